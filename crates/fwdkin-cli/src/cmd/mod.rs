@@ -1,0 +1,12 @@
+//! One module per subcommand.
+
+pub mod analyze;
+pub mod bench;
+pub mod convert;
+pub mod fk;
+pub mod info;
+pub mod jacobian;
+pub mod list;
+pub mod plot;
+pub mod symbolic;
+pub mod workspace;

@@ -1,0 +1,66 @@
+//! The `fwdkin` command: forward kinematics of robot manipulators from the shell.
+//!
+//! Every subcommand lives in its own module under `cmd/`; they share model
+//! loading, joint-value parsing and output helpers from `common`.
+
+mod cmd;
+mod common;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// fwdkin: forward kinematics of robot manipulators.
+#[derive(Parser)]
+#[command(name = "fwdkin", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Pose of the end effector or of chosen frames for joint values q.
+    Fk(cmd::fk::Args),
+    /// Joints, frames and tree of a model.
+    Info(cmd::info::Args),
+    /// The built-in models.
+    List(cmd::list::Args),
+    /// Geometric (or analytical) Jacobian of a frame.
+    Jacobian(cmd::jacobian::Args),
+    /// Degrees of mobility, task DOF, redundancy and Jacobian rank.
+    Analyze(cmd::analyze::Args),
+    /// Sample, measure and draw the reachable workspace.
+    Workspace(cmd::workspace::Args),
+    /// Draw the robot at a configuration.
+    Plot(cmd::plot::Args),
+    /// What FK costs for a model on this machine.
+    Bench(cmd::bench::Args),
+    /// Closed-form symbolic FK as text, LaTeX or generated code.
+    Symbolic(cmd::symbolic::Args),
+    /// Convert a model to DH, modified DH, POE, ETS or URDF.
+    Convert(cmd::convert::Args),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Fk(a) => cmd::fk::run(a),
+        Command::Info(a) => cmd::info::run(a),
+        Command::List(a) => cmd::list::run(a),
+        Command::Jacobian(a) => cmd::jacobian::run(a),
+        Command::Analyze(a) => cmd::analyze::run(a),
+        Command::Workspace(a) => cmd::workspace::run(a),
+        Command::Plot(a) => cmd::plot::run(a),
+        Command::Bench(a) => cmd::bench::run(a),
+        Command::Symbolic(a) => cmd::symbolic::run(a),
+        Command::Convert(a) => cmd::convert::run(a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            // One line, whatever the error says.
+            eprintln!("fwdkin: error: {}", e.replace('\n', " "));
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,224 @@
+//! fwdkin's one error type.
+//!
+//! Every error prints as one line that says what is wrong and where: the file,
+//! line and column of a syntax or schema error, the offending token, the joint
+//! names expected.
+
+use std::fmt;
+
+/// A place in a source text: file (if any), 1-based line and column.
+#[derive(Clone, Debug, PartialEq, Eq, Default)]
+pub struct Location {
+    /// The file name as the user gave it, or `None` for a string.
+    pub file: Option<String>,
+    /// 1-based line.
+    pub line: usize,
+    /// 1-based column (in characters).
+    pub column: usize,
+}
+
+impl Location {
+    /// The location of byte offset `offset` in `text`.
+    pub fn from_offset(file: Option<&str>, text: &str, offset: usize) -> Location {
+        let offset = offset.min(text.len());
+        let before = &text[..floor_char_boundary(text, offset)];
+        let line = before.matches('\n').count() + 1;
+        let line_start = before.rfind('\n').map(|i| i + 1).unwrap_or(0);
+        let column = before[line_start..].chars().count() + 1;
+        Location {
+            file: file.map(str::to_string),
+            line,
+            column,
+        }
+    }
+}
+
+fn floor_char_boundary(s: &str, mut i: usize) -> usize {
+    while i > 0 && !s.is_char_boundary(i) {
+        i -= 1;
+    }
+    i
+}
+
+impl fmt::Display for Location {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match &self.file {
+            Some(file) => write!(f, "{file}:{}:{}", self.line, self.column),
+            None => write!(f, "{}:{}", self.line, self.column),
+        }
+    }
+}
+
+/// Everything that can go wrong in fwdkin.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Error {
+    /// A syntax or schema error in a model file or string, at a location.
+    Parse {
+        /// Where.
+        location: Location,
+        /// What was found and what was expected.
+        message: String,
+    },
+    /// A model that is well-formed text but not a valid robot (a zero axis,
+    /// a cycle, a duplicate name, ...).
+    InvalidModel(String),
+    /// A file that could not be read.
+    Io {
+        /// The path as given.
+        path: String,
+        /// The system's reason.
+        message: String,
+    },
+    /// The wrong number of joint values.
+    JointCount {
+        /// How many the model takes.
+        expected: usize,
+        /// How many were given.
+        got: usize,
+        /// The model's joint variables in order.
+        names: Vec<String>,
+    },
+    /// A joint value that is NaN or infinite.
+    NonFinite {
+        /// The joint variable.
+        joint: String,
+        /// The value.
+        value: f64,
+    },
+    /// A joint value outside its limits (only raised where limits are enforced).
+    OutOfLimits {
+        /// The joint variable.
+        joint: String,
+        /// The value.
+        value: f64,
+        /// Lower limit.
+        lower: f64,
+        /// Upper limit.
+        upper: f64,
+    },
+    /// A joint name that the model does not have.
+    UnknownJoint {
+        /// The name asked for.
+        name: String,
+        /// The joint variables the model has.
+        known: Vec<String>,
+    },
+    /// A joint that follows another (mimic) and cannot be set directly.
+    MimicJoint {
+        /// The mimic joint.
+        name: String,
+        /// The joint it follows.
+        follows: String,
+    },
+    /// A frame name that the model does not have.
+    UnknownFrame {
+        /// The name asked for.
+        name: String,
+        /// The model's frames.
+        known: Vec<String>,
+    },
+    /// An unknown `builtin:NAME`.
+    UnknownBuiltin {
+        /// The name asked for.
+        name: String,
+        /// The built-in models.
+        available: Vec<String>,
+    },
+    /// Numeric work asked of a model with symbolic parameters that have no value.
+    Unbound {
+        /// The parameters without a value.
+        params: Vec<String>,
+    },
+    /// An operation that the model does not support (e.g. a planar
+    /// representation of a non-planar chain), with the reason.
+    Unsupported(String),
+}
+
+/// fwdkin's result type.
+pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+fn list(names: &[String]) -> String {
+    const MAX: usize = 40;
+    if names.len() <= MAX {
+        names.join(", ")
+    } else {
+        format!("{}, ... ({} in all)", names[..MAX].join(", "), names.len())
+    }
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::Parse { location, message } => write!(f, "{location}: {message}"),
+            Error::InvalidModel(m) => write!(f, "invalid model: {m}"),
+            Error::Io { path, message } => write!(f, "cannot read {path}: {message}"),
+            Error::JointCount {
+                expected,
+                got,
+                names,
+            } => write!(
+                f,
+                "expected {expected} joint values ({}), got {got}",
+                list(names)
+            ),
+            Error::NonFinite { joint, value } => {
+                write!(f, "joint {joint}: value {value} is not finite")
+            }
+            Error::OutOfLimits {
+                joint,
+                value,
+                lower,
+                upper,
+            } => write!(
+                f,
+                "joint {joint}: value {value} is outside its limits [{lower}, {upper}]"
+            ),
+            Error::UnknownJoint { name, known } => {
+                write!(f, "unknown joint '{name}' (joints: {})", list(known))
+            }
+            Error::MimicJoint { name, follows } => write!(
+                f,
+                "joint '{name}' mimics '{follows}' and cannot be set; set '{follows}' instead"
+            ),
+            Error::UnknownFrame { name, known } => {
+                write!(f, "unknown frame '{name}' (frames: {})", list(known))
+            }
+            Error::UnknownBuiltin { name, available } => write!(
+                f,
+                "unknown built-in model '{name}' (available: {})",
+                list(available)
+            ),
+            Error::Unbound { params } => write!(
+                f,
+                "parameters without a value: {} (give them values in [params], or use symbolic FK)",
+                list(params)
+            ),
+            Error::Unsupported(m) => write!(f, "{m}"),
+        }
+    }
+}
+
+impl std::error::Error for Error {}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn location_counts_lines_and_characters() {
+        let text = "a = 1\nbé = x\n";
+        let at = text.find('x').unwrap();
+        let loc = Location::from_offset(Some("m.toml"), text, at);
+        assert_eq!(loc.to_string(), "m.toml:2:6");
+    }
+
+    #[test]
+    fn joint_count_lists_names() {
+        let e = Error::JointCount {
+            expected: 2,
+            got: 3,
+            names: vec!["q1".into(), "q2".into()],
+        };
+        assert_eq!(e.to_string(), "expected 2 joint values (q1, q2), got 3");
+    }
+}

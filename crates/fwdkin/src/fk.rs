@@ -1,0 +1,106 @@
+//! Forward kinematics: the pose of every link and frame for joint values `q`.
+//!
+//! The model is immutable; one computation writes a [`Data`] (Pinocchio's
+//! model/data split), so the hot path allocates nothing and threads share a
+//! model, each with its own `Data`.
+
+use crate::error::Result;
+use crate::model::Model;
+use crate::pose::Pose;
+
+/// Scratch space and results of one forward-kinematics computation.
+#[derive(Clone, Debug)]
+pub struct Data {
+    /// `world_T_link` for every link, in the model's link order.
+    pub o_m_link: Vec<Pose>,
+    /// `world_T_frame` for every frame, in the model's frame order.
+    pub o_m_frame: Vec<Pose>,
+    /// Each joint's first variable, mimics resolved (before flip and offset).
+    pub joint_values: Vec<f64>,
+}
+
+impl Data {
+    /// Scratch space sized for `model`.
+    pub fn new(model: &Model) -> Data {
+        Data {
+            o_m_link: vec![Pose::IDENTITY; model.links().len()],
+            o_m_frame: vec![Pose::IDENTITY; model.frames().len()],
+            joint_values: vec![0.0; model.joints().len()],
+        }
+    }
+}
+
+impl Model {
+    /// Scratch space for this model's computations.
+    pub fn data(&self) -> Data {
+        Data::new(self)
+    }
+
+    /// Computes `world_T_link` of every link (into `data.o_m_link`), checking `q`.
+    pub fn link_poses(&self, q: &[f64], data: &mut Data) -> Result<()> {
+        self.require_numeric()?;
+        self.check_q(q)?;
+        self.link_poses_unchecked(q, data);
+        Ok(())
+    }
+
+    /// As [`Model::link_poses`], without checking `q` (length and finiteness
+    /// are the caller's promise; a short `q` panics).
+    pub fn link_poses_unchecked(&self, q: &[f64], data: &mut Data) {
+        self.joint_values(q, &mut data.joint_values);
+        data.o_m_link[0] = self.base.value;
+        let mut buf = [0.0f64; 6];
+        for (j, joint) in self.joints.iter().enumerate() {
+            let dof = joint.joint_type.dof().max(1);
+            buf[0] = data.joint_values[j];
+            if dof > 1 {
+                let v = joint.variable.expect("multi-variable joints are free");
+                buf[1..dof].copy_from_slice(&q[v + 1..v + dof]);
+            }
+            let motion = joint.motion(&buf[..dof]);
+            let parent = data.o_m_link[joint.parent];
+            data.o_m_link[joint.child] = parent * joint.origin.value * motion;
+        }
+    }
+
+    /// Computes every link and every frame (`data.o_m_frame`), checking `q`.
+    ///
+    /// ```
+    /// let model = fwdkin::builtin::load("planar2r").unwrap();
+    /// let mut data = model.data();
+    /// model.forward_kinematics(&[0.0, 0.0], &mut data).unwrap();
+    /// let tool = model.frame_index("tool").unwrap();
+    /// assert!((data.o_m_frame[tool].translation[0] - 2.0).abs() < 1e-12);
+    /// ```
+    pub fn forward_kinematics(&self, q: &[f64], data: &mut Data) -> Result<()> {
+        self.link_poses(q, data)?;
+        self.update_frames(data);
+        Ok(())
+    }
+
+    /// Recomputes `data.o_m_frame` from `data.o_m_link`.
+    pub fn update_frames(&self, data: &mut Data) {
+        for (f, frame) in self.frames.iter().enumerate() {
+            data.o_m_frame[f] = if frame.placement.is_identity() {
+                data.o_m_link[frame.link]
+            } else {
+                data.o_m_link[frame.link] * frame.placement.value
+            };
+        }
+    }
+
+    /// `world_T_frame` of one frame (allocates a `Data`; for loops, use
+    /// [`Model::forward_kinematics`] with a reused `Data`).
+    pub fn frame_pose(&self, q: &[f64], frame: usize) -> Result<Pose> {
+        let mut data = self.data();
+        self.link_poses(q, &mut data)?;
+        let f = &self.frames[frame];
+        Ok(data.o_m_link[f.link] * f.placement.value)
+    }
+
+    /// `world_T_frame` of the frame called `name`.
+    pub fn frame_pose_by_name(&self, q: &[f64], name: &str) -> Result<Pose> {
+        let f = self.frame_index(name)?;
+        self.frame_pose(q, f)
+    }
+}

@@ -1,0 +1,67 @@
+//! # fwdkin — forward kinematics of robot manipulators
+//!
+//! Given a robot and its joint variables θ, fwdkin computes the pose of every
+//! link frame and of the end effector, `T_be(θ) = T_b0 · T_01(θ1) ⋯ T_{n-1,n}(θn) · T_ne`.
+//!
+//! It works like a compiler: every front end ([`frontend::dh`], modified DH,
+//! POE, screw axes, ETS strings, URDF) compiles a description into one
+//! [`Model`], a tree of links and joints with named frames; every back end
+//! (numeric FK, batches, Jacobians, workspaces, symbolic FK, export) reads only
+//! that model.
+//!
+//! ```
+//! let model = fwdkin::load("builtin:planar2r").unwrap();
+//! let mut data = model.data();
+//! model.forward_kinematics(&[0.3, -0.5], &mut data).unwrap();
+//! let tool = model.frame_index("tool").unwrap();
+//! let o_m_tool = data.o_m_frame[tool]; // world_T_tool
+//! assert!(o_m_tool.translation[2].abs() < 1e-15);
+//! ```
+//!
+//! Poses are fwdkin's own [`Pose`] (`a_T_b`: maps coordinates in frame b to
+//! frame a); conversions to `nalgebra` and `glam` types sit behind the cargo
+//! features of the same names.
+#![warn(missing_docs)]
+
+pub mod builtin;
+pub mod elementary;
+pub mod error;
+pub mod expr;
+pub mod fk;
+pub mod frontend;
+pub mod model;
+pub mod pose;
+
+pub use error::{Error, Location, Result};
+pub use fk::Data;
+pub use model::{Frame, Joint, JointType, Limits, Link, Model, ModelBuilder, Variable};
+pub use pose::Pose;
+
+/// Loads a model from a specification: `builtin:NAME`, a `.urdf` file, or a
+/// `.toml` model file.
+pub fn load(spec: &str) -> Result<Model> {
+    if let Some(name) = spec.strip_prefix("builtin:") {
+        return builtin::load(name);
+    }
+    let lower = spec.to_ascii_lowercase();
+    if lower.ends_with(".urdf") || lower.ends_with(".xml") {
+        frontend::urdf::load_file(spec)
+    } else {
+        frontend::model_file::load_file(spec)
+    }
+}
+
+/// Reads a whole text file, with an [`Error::Io`] that names it.
+pub(crate) fn read_text(path: &str) -> Result<String> {
+    let bytes = std::fs::read(path).map_err(|e| Error::Io {
+        path: path.to_string(),
+        message: e.to_string(),
+    })?;
+    String::from_utf8(bytes).map_err(|e| Error::Io {
+        path: path.to_string(),
+        message: format!(
+            "not UTF-8 (invalid byte at offset {})",
+            e.utf8_error().valid_up_to()
+        ),
+    })
+}

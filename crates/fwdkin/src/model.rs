@@ -1,0 +1,1098 @@
+//! The kinematic model: a tree of links joined by joints, with named frames.
+//!
+//! Every front end (DH, modified DH, POE, screw axes, ETS, URDF) compiles into
+//! a [`Model`]; every back end (FK, batches, Jacobians, workspaces, symbolic
+//! FK, export) reads only a `Model`. A model is immutable once built, so
+//! many threads can share one; the scratch space of a computation lives in
+//! [`crate::Data`].
+//!
+//! Conventions:
+//! - links are stored in topological order: link 0 is the root, and joint
+//!   `j` is the parent joint of link `j + 1` (`joints.len() == links.len() - 1`);
+//! - `world_T_root = base`, and for joint `j` with parent link `P` and child `C`:
+//!   `world_T_C = world_T_P · origin · motion(q)`;
+//! - the joint variables `q` are in the order the front end declared the
+//!   moving, non-mimic joints (for a URDF, file order), which need not be the
+//!   topological order.
+
+use crate::elementary::ConstTransform;
+use crate::error::{Error, Result};
+use crate::expr::Params;
+use crate::pose::{norm, Pose, Vec3};
+use std::collections::HashMap;
+
+/// The kind of motion a joint allows.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum JointType {
+    /// Rotation about the axis, within limits.
+    Revolute,
+    /// Rotation about the axis, no limits.
+    Continuous,
+    /// Translation along the axis.
+    Prismatic,
+    /// No motion.
+    Fixed,
+    /// Rotation about the axis by `v` and translation along it by `pitch · v`
+    /// (a screw joint, as a Lynch & Park screw axis with non-zero pitch).
+    Helical {
+        /// Translation per radian.
+        pitch: f64,
+    },
+    /// Six variables `x, y, z, roll, pitch, yaw`: `Trans(x, y, z) · Rz(yaw) · Ry(pitch) · Rx(roll)`.
+    Floating,
+    /// Three variables `x, y, theta`: translation in the plane normal to the
+    /// axis, then rotation about it (see [`planar_basis`]).
+    Planar,
+}
+
+impl JointType {
+    /// How many joint variables this joint has when it is free (not a mimic).
+    pub fn dof(self) -> usize {
+        match self {
+            JointType::Fixed => 0,
+            JointType::Floating => 6,
+            JointType::Planar => 3,
+            _ => 1,
+        }
+    }
+
+    /// The name used in model files and URDF (`revolute`, `prismatic`, ...).
+    pub fn name(self) -> &'static str {
+        match self {
+            JointType::Revolute => "revolute",
+            JointType::Continuous => "continuous",
+            JointType::Prismatic => "prismatic",
+            JointType::Fixed => "fixed",
+            JointType::Helical { .. } => "helical",
+            JointType::Floating => "floating",
+            JointType::Planar => "planar",
+        }
+    }
+
+    /// Whether the (single) variable is an angle.
+    pub fn is_angular(self) -> bool {
+        matches!(
+            self,
+            JointType::Revolute | JointType::Continuous | JointType::Helical { .. }
+        )
+    }
+}
+
+/// Limits on a joint variable, `lower ≤ q ≤ upper`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Limits {
+    /// Lower limit.
+    pub lower: f64,
+    /// Upper limit.
+    pub upper: f64,
+}
+
+impl Limits {
+    /// Whether `q` lies within the limits (inclusive, with a 1e-12 slack).
+    pub fn contains(&self, q: f64) -> bool {
+        q >= self.lower - 1e-12 && q <= self.upper + 1e-12
+    }
+}
+
+/// A joint that follows another: `q = multiplier · q_followed + offset`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Mimic {
+    /// Index of the followed joint in [`Model::joints`].
+    pub joint: usize,
+    /// Multiplier.
+    pub multiplier: f64,
+    /// Offset.
+    pub offset: f64,
+}
+
+/// Data that other tools keep on a joint (URDF `<limit>` effort and velocity,
+/// `<dynamics>`, `<calibration>`, `<safety_controller>`). Kinematics ignores it.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct JointExtras {
+    /// `<limit effort>`.
+    pub effort: Option<f64>,
+    /// `<limit velocity>`.
+    pub velocity: Option<f64>,
+    /// `<dynamics damping>`.
+    pub damping: Option<f64>,
+    /// `<dynamics friction>`.
+    pub friction: Option<f64>,
+    /// `<calibration rising>`.
+    pub calibration_rising: Option<f64>,
+    /// `<calibration falling>`.
+    pub calibration_falling: Option<f64>,
+    /// `<safety_controller soft_lower_limit>`.
+    pub soft_lower_limit: Option<f64>,
+    /// `<safety_controller soft_upper_limit>`.
+    pub soft_upper_limit: Option<f64>,
+    /// `<safety_controller k_position>`.
+    pub k_position: Option<f64>,
+    /// `<safety_controller k_velocity>`.
+    pub k_velocity: Option<f64>,
+}
+
+/// A joint: how a child link moves relative to its parent.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Joint {
+    /// Unique name.
+    pub name: String,
+    /// Kind of motion.
+    pub joint_type: JointType,
+    /// Parent link index.
+    pub parent: usize,
+    /// Child link index (always `index + 1`, see the module docs).
+    pub child: usize,
+    /// `parent_T_joint` at zero motion.
+    pub origin: ConstTransform,
+    /// Unit axis in the joint frame (ignored for fixed and floating joints).
+    pub axis: Vec3,
+    /// Limits on the joint variable (single-variable joints).
+    pub limits: Option<Limits>,
+    /// Added to the (possibly flipped) variable: `v = (flip ? −q : q) + offset`.
+    pub offset: f64,
+    /// Negate the joint variable (as Corke's toolbox `flip`).
+    pub flip: bool,
+    /// The joint this one follows, if any; a mimic joint has no variable of its own.
+    pub mimic: Option<Mimic>,
+    /// Index in `q` of this joint's first variable (`None` for fixed and mimic joints).
+    pub variable: Option<usize>,
+    /// Data kept for other tools.
+    pub extras: JointExtras,
+}
+
+impl Joint {
+    /// The joint's motion for its (already resolved) variable values.
+    ///
+    /// `values` holds [`JointType::dof`] numbers, before flip and offset.
+    pub fn motion(&self, values: &[f64]) -> Pose {
+        let v = |i: usize| {
+            let q = values[i];
+            if i == 0 {
+                (if self.flip { -q } else { q }) + self.offset
+            } else {
+                q
+            }
+        };
+        let a = self.axis;
+        match self.joint_type {
+            JointType::Fixed => Pose::IDENTITY,
+            JointType::Revolute | JointType::Continuous => Pose::rot_axis(a, v(0)),
+            JointType::Prismatic => {
+                let d = v(0);
+                Pose::trans(a[0] * d, a[1] * d, a[2] * d)
+            }
+            JointType::Helical { pitch } => {
+                let t = v(0);
+                let mut p = Pose::rot_axis(a, t);
+                p.translation = [a[0] * pitch * t, a[1] * pitch * t, a[2] * pitch * t];
+                p
+            }
+            JointType::Floating => {
+                let mut p = Pose::from_rpy(values[3], values[4], values[5]);
+                p.translation = [values[0], values[1], values[2]];
+                p
+            }
+            JointType::Planar => {
+                let (u, w) = planar_basis(a);
+                let (x, y) = (values[0], values[1]);
+                let mut p = Pose::rot_axis(a, values[2]);
+                p.translation = [
+                    x * u[0] + y * w[0],
+                    x * u[1] + y * w[1],
+                    x * u[2] + y * w[2],
+                ];
+                p
+            }
+        }
+    }
+}
+
+/// The in-plane directions `(u, w)` of a planar joint with unit normal `n`:
+/// `u` is the coordinate axis least aligned with `n` (x first on a tie), made
+/// orthogonal to `n`; `w = n × u`. For `n = z` this is `(x, y)`.
+pub fn planar_basis(n: Vec3) -> (Vec3, Vec3) {
+    let mut k = 0;
+    for i in 1..3 {
+        if n[i].abs() < n[k].abs() - 1e-12 {
+            k = i;
+        }
+    }
+    let mut u = [0.0; 3];
+    u[k] = 1.0;
+    let d = crate::pose::dot(u, n);
+    let u = [u[0] - d * n[0], u[1] - d * n[1], u[2] - d * n[2]];
+    let l = norm(u);
+    let u = [u[0] / l, u[1] / l, u[2] / l];
+    (u, crate::pose::cross(n, u))
+}
+
+/// Mass properties of a link (URDF `<inertial>`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Inertial {
+    /// `link_T_com`.
+    pub origin: Pose,
+    /// Mass (kg).
+    pub mass: f64,
+    /// `[ixx, ixy, ixz, iyy, iyz, izz]` about the centre of mass, in the `origin` frame.
+    pub inertia: [f64; 6],
+}
+
+/// A geometric shape (URDF `<geometry>`), kept as data.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Shape {
+    /// A box with its side lengths.
+    Box {
+        /// Side lengths.
+        size: Vec3,
+    },
+    /// A cylinder along z.
+    Cylinder {
+        /// Radius.
+        radius: f64,
+        /// Length.
+        length: f64,
+    },
+    /// A sphere.
+    Sphere {
+        /// Radius.
+        radius: f64,
+    },
+    /// A mesh file, its path kept exactly as written (`package://...`), never resolved.
+    Mesh {
+        /// The file name as written.
+        filename: String,
+        /// Scale factors.
+        scale: Vec3,
+    },
+}
+
+/// A visual or collision element of a link.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Geometry {
+    /// Its `name` attribute, if any.
+    pub name: Option<String>,
+    /// `link_T_geometry`.
+    pub origin: Pose,
+    /// The shape.
+    pub shape: Shape,
+}
+
+/// A rigid body of the tree.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Link {
+    /// Unique name.
+    pub name: String,
+    /// The joint whose child this link is (`None` for the root).
+    pub parent_joint: Option<usize>,
+    /// Mass properties, if known.
+    pub inertial: Option<Inertial>,
+    /// Visual elements.
+    pub visuals: Vec<Geometry>,
+    /// Collision elements.
+    pub collisions: Vec<Geometry>,
+}
+
+/// A named frame fixed to a link: `link_T_frame = placement`.
+///
+/// Link frames (placement identity), DH frames, the tool and user frames
+/// (a TCP, a camera) are all frames.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frame {
+    /// Unique name.
+    pub name: String,
+    /// The link it is fixed to.
+    pub link: usize,
+    /// `link_T_frame`.
+    pub placement: ConstTransform,
+}
+
+/// One joint variable, an entry of `q`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Variable {
+    /// Its name (the joint's name; `JOINT/x`, ... for floating and planar joints).
+    pub name: String,
+    /// Index of its joint in [`Model::joints`].
+    pub joint: usize,
+    /// Which of the joint's variables (0 for single-variable joints).
+    pub component: usize,
+    /// Limits, if any.
+    pub limits: Option<Limits>,
+    /// Whether it is an angle (rad) rather than a length (m).
+    pub angular: bool,
+}
+
+/// A kinematic model: links, joints, frames and joint variables.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Model {
+    pub(crate) name: String,
+    pub(crate) links: Vec<Link>,
+    pub(crate) joints: Vec<Joint>,
+    pub(crate) frames: Vec<Frame>,
+    pub(crate) variables: Vec<Variable>,
+    pub(crate) base: ConstTransform,
+    pub(crate) params: Params,
+    pub(crate) unbound: Vec<String>,
+    pub(crate) frame_index: HashMap<String, usize>,
+    pub(crate) variable_index: HashMap<String, usize>,
+}
+
+impl Model {
+    /// The model's name (TOML `name`, URDF robot name, or the built-in's name).
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    /// Links in topological order (link 0 is the root).
+    pub fn links(&self) -> &[Link] {
+        &self.links
+    }
+    /// Joints; joint `j` is the parent joint of link `j + 1`.
+    pub fn joints(&self) -> &[Joint] {
+        &self.joints
+    }
+    /// Named frames.
+    pub fn frames(&self) -> &[Frame] {
+        &self.frames
+    }
+    /// The joint variables, in `q` order.
+    pub fn variables(&self) -> &[Variable] {
+        &self.variables
+    }
+    /// Number of joint variables (the degrees of mobility).
+    pub fn dof(&self) -> usize {
+        self.variables.len()
+    }
+    /// Names of the joint variables, in `q` order.
+    pub fn variable_names(&self) -> Vec<String> {
+        self.variables.iter().map(|v| v.name.clone()).collect()
+    }
+    /// `world_T_root`.
+    pub fn base(&self) -> &ConstTransform {
+        &self.base
+    }
+    /// Parameter values the constant transforms were valued with.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+    /// Parameters used by the model that have no value (symbolic models).
+    pub fn unbound_params(&self) -> &[String] {
+        &self.unbound
+    }
+    /// Errors unless every parameter has a value (numeric work needs that).
+    pub fn require_numeric(&self) -> Result<()> {
+        if self.unbound.is_empty() {
+            Ok(())
+        } else {
+            Err(Error::Unbound {
+                params: self.unbound.clone(),
+            })
+        }
+    }
+
+    /// Index of the frame called `name`.
+    pub fn frame_index(&self, name: &str) -> Result<usize> {
+        self.frame_index
+            .get(name)
+            .copied()
+            .ok_or_else(|| Error::UnknownFrame {
+                name: name.to_string(),
+                known: self.frames.iter().map(|f| f.name.clone()).collect(),
+            })
+    }
+
+    /// The frame called `name`.
+    pub fn frame(&self, name: &str) -> Result<&Frame> {
+        Ok(&self.frames[self.frame_index(name)?])
+    }
+
+    /// Index in `q` of the variable called `name`. A mimic joint's name gives
+    /// [`Error::MimicJoint`], naming the joint it follows.
+    pub fn variable_index(&self, name: &str) -> Result<usize> {
+        if let Some(&i) = self.variable_index.get(name) {
+            return Ok(i);
+        }
+        if let Some(j) = self.joints.iter().find(|j| j.name == name) {
+            if let Some(m) = j.mimic {
+                return Err(Error::MimicJoint {
+                    name: name.to_string(),
+                    follows: self.joints[m.joint].name.clone(),
+                });
+            }
+        }
+        Err(Error::UnknownJoint {
+            name: name.to_string(),
+            known: self.variable_names(),
+        })
+    }
+
+    /// Index of the link called `name`.
+    pub fn link_index(&self, name: &str) -> Option<usize> {
+        self.links.iter().position(|l| l.name == name)
+    }
+
+    /// Index of the joint called `name`.
+    pub fn joint_index(&self, name: &str) -> Option<usize> {
+        self.joints.iter().position(|j| j.name == name)
+    }
+
+    /// Links that are no joint's parent (the leaves of the tree).
+    pub fn leaf_links(&self) -> Vec<usize> {
+        let mut is_parent = vec![false; self.links.len()];
+        for j in &self.joints {
+            is_parent[j.parent] = true;
+        }
+        (0..self.links.len()).filter(|&l| !is_parent[l]).collect()
+    }
+
+    /// The end-effector frames: the frame `tool` if the model has one, else
+    /// the frames of the leaf links.
+    pub fn end_effector_frames(&self) -> Vec<usize> {
+        if let Some(&t) = self.frame_index.get("tool") {
+            return vec![t];
+        }
+        let leaves = self.leaf_links();
+        self.frames
+            .iter()
+            .enumerate()
+            .filter(|(_, f)| leaves.contains(&f.link) && f.placement.is_identity())
+            .map(|(i, _)| i)
+            .collect()
+    }
+
+    /// The joints on the path from the root to `link`, root first.
+    pub fn chain_to_link(&self, link: usize) -> Vec<usize> {
+        let mut out = Vec::new();
+        let mut l = link;
+        while let Some(j) = self.links[l].parent_joint {
+            out.push(j);
+            l = self.joints[j].parent;
+        }
+        out.reverse();
+        out
+    }
+
+    /// Checks a joint-value vector: its length and that every value is finite.
+    pub fn check_q(&self, q: &[f64]) -> Result<()> {
+        if q.len() != self.variables.len() {
+            return Err(Error::JointCount {
+                expected: self.variables.len(),
+                got: q.len(),
+                names: self.variable_names(),
+            });
+        }
+        for (v, &x) in self.variables.iter().zip(q) {
+            if !x.is_finite() {
+                return Err(Error::NonFinite {
+                    joint: v.name.clone(),
+                    value: x,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// The variables whose values in `q` lie outside their limits.
+    pub fn limit_violations(&self, q: &[f64]) -> Vec<Error> {
+        self.variables
+            .iter()
+            .zip(q)
+            .filter_map(|(v, &x)| {
+                let l = v.limits?;
+                (!l.contains(x)).then(|| Error::OutOfLimits {
+                    joint: v.name.clone(),
+                    value: x,
+                    lower: l.lower,
+                    upper: l.upper,
+                })
+            })
+            .collect()
+    }
+
+    /// The value of every joint's variables, mimics resolved, before flip
+    /// and offset: `out[j]` holds joint `j`'s first variable (0 for fixed joints).
+    /// Floating and planar joints read their further variables from `q` directly.
+    pub fn joint_values(&self, q: &[f64], out: &mut [f64]) {
+        // Mimic chains were ordered at build time so that a followed joint's
+        // value is known first (see `mimic_order`).
+        for (j, joint) in self.joints.iter().enumerate() {
+            out[j] = match joint.variable {
+                Some(v) => q[v],
+                None => 0.0,
+            };
+        }
+        for j in self.mimic_order() {
+            let m = self.joints[j].mimic.expect("mimic_order yields mimics");
+            out[j] = m.multiplier * out[m.joint] + m.offset;
+        }
+    }
+
+    /// Mimic joints ordered so that each comes after the joint it follows.
+    pub fn mimic_order(&self) -> Vec<usize> {
+        let mut order = Vec::new();
+        let mut done = vec![false; self.joints.len()];
+        fn visit(m: &Model, j: usize, done: &mut [bool], order: &mut Vec<usize>) {
+            if done[j] {
+                return;
+            }
+            done[j] = true;
+            if let Some(mm) = m.joints[j].mimic {
+                visit(m, mm.joint, done, order);
+                order.push(j);
+            }
+        }
+        for j in 0..self.joints.len() {
+            visit(self, j, &mut done, &mut order);
+        }
+        order
+    }
+}
+
+/// What a front end says about one joint; see [`ModelBuilder::add_joint`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct JointSpec {
+    /// Unique name.
+    pub name: String,
+    /// Kind of motion.
+    pub joint_type: JointType,
+    /// Parent link name.
+    pub parent: String,
+    /// Child link name.
+    pub child: String,
+    /// `parent_T_joint` at zero motion.
+    pub origin: ConstTransform,
+    /// Axis in the joint frame; normalised by the builder (a zero axis on a moving joint is an error).
+    pub axis: Vec3,
+    /// Limits on the (first) variable.
+    pub limits: Option<Limits>,
+    /// Offset added to the (possibly flipped) variable.
+    pub offset: f64,
+    /// Negate the variable.
+    pub flip: bool,
+    /// `(followed joint name, multiplier, offset)`.
+    pub mimic: Option<(String, f64, f64)>,
+    /// Data for other tools.
+    pub extras: JointExtras,
+}
+
+impl JointSpec {
+    /// A joint with no limits, offset, flip or mimic.
+    pub fn new(
+        name: impl Into<String>,
+        joint_type: JointType,
+        parent: impl Into<String>,
+        child: impl Into<String>,
+        origin: ConstTransform,
+        axis: Vec3,
+    ) -> JointSpec {
+        JointSpec {
+            name: name.into(),
+            joint_type,
+            parent: parent.into(),
+            child: child.into(),
+            origin,
+            axis,
+            limits: None,
+            offset: 0.0,
+            flip: false,
+            mimic: None,
+            extras: JointExtras::default(),
+        }
+    }
+
+    /// The same joint with limits.
+    pub fn with_limits(mut self, lower: f64, upper: f64) -> JointSpec {
+        self.limits = Some(Limits { lower, upper });
+        self
+    }
+}
+
+/// Builds a [`Model`]: add links, joints and frames in any order; `build`
+/// checks the tree and orders it.
+#[derive(Clone, Debug, Default)]
+pub struct ModelBuilder {
+    name: String,
+    links: Vec<Link>,
+    link_frames: Vec<bool>,
+    joints: Vec<JointSpec>,
+    frames: Vec<(String, String, ConstTransform)>,
+    base: ConstTransform,
+    params: Params,
+    unbound: Vec<String>,
+}
+
+impl ModelBuilder {
+    /// A builder for a model called `name`.
+    pub fn new(name: impl Into<String>) -> Self {
+        ModelBuilder {
+            name: name.into(),
+            ..Default::default()
+        }
+    }
+
+    /// Adds a link. With `frame`, the link's own frame is a named frame of
+    /// the model (the usual case); without, the link is internal (a screw
+    /// model's links, an ETS chain's intermediate bodies).
+    pub fn add_link(&mut self, link: Link, frame: bool) -> &mut Self {
+        self.links.push(link);
+        self.link_frames.push(frame);
+        self
+    }
+
+    /// Adds a link with only a name, its frame named after it.
+    pub fn add_named_link(&mut self, name: impl Into<String>) -> &mut Self {
+        self.add_link(
+            Link {
+                name: name.into(),
+                ..Default::default()
+            },
+            true,
+        )
+    }
+
+    /// Adds a joint. Joints with variables get them in the order they are added.
+    pub fn add_joint(&mut self, joint: JointSpec) -> &mut Self {
+        self.joints.push(joint);
+        self
+    }
+
+    /// Adds a named frame fixed to the link called `link`.
+    pub fn add_frame(
+        &mut self,
+        name: impl Into<String>,
+        link: impl Into<String>,
+        placement: ConstTransform,
+    ) -> &mut Self {
+        self.frames.push((name.into(), link.into(), placement));
+        self
+    }
+
+    /// Sets `world_T_root`.
+    pub fn set_base(&mut self, base: ConstTransform) -> &mut Self {
+        self.base = base;
+        self
+    }
+
+    /// Records the parameter values used to value the constant transforms,
+    /// and the parameters that have none.
+    pub fn set_params(&mut self, params: Params, unbound: Vec<String>) -> &mut Self {
+        self.params = params;
+        for u in unbound {
+            self.note_unbound(u);
+        }
+        self
+    }
+
+    /// Records a parameter that has no value.
+    pub fn note_unbound(&mut self, name: impl Into<String>) -> &mut Self {
+        let name = name.into();
+        if !self.unbound.contains(&name) {
+            self.unbound.push(name);
+        }
+        self
+    }
+
+    /// Checks the tree and builds the model.
+    ///
+    /// Errors: duplicate link, joint or frame names; a joint whose parent or
+    /// child link does not exist; a link that is the child of two joints; no
+    /// root or several roots; a cycle; a zero or non-finite axis on a moving
+    /// joint; non-finite numbers; limits with `lower > upper`; a mimic of a
+    /// missing joint, of a joint with several variables, or a mimic cycle.
+    pub fn build(&self) -> Result<Model> {
+        let invalid = |m: String| Err(Error::InvalidModel(m));
+        // Links by name.
+        let mut link_by_name: HashMap<&str, usize> = HashMap::new();
+        for (i, l) in self.links.iter().enumerate() {
+            if link_by_name.insert(l.name.as_str(), i).is_some() {
+                return invalid(format!("duplicate link name '{}'", l.name));
+            }
+        }
+        if self.links.is_empty() {
+            return invalid("the model has no links".into());
+        }
+        // Joints: names, parent/child, axes.
+        let mut joint_by_name: HashMap<&str, usize> = HashMap::new();
+        let mut parent_joint_of: Vec<Option<usize>> = vec![None; self.links.len()];
+        let mut ends = Vec::with_capacity(self.joints.len());
+        for (j, js) in self.joints.iter().enumerate() {
+            if joint_by_name.insert(js.name.as_str(), j).is_some() {
+                return invalid(format!("duplicate joint name '{}'", js.name));
+            }
+            let Some(&p) = link_by_name.get(js.parent.as_str()) else {
+                return invalid(format!(
+                    "joint '{}': parent link '{}' does not exist",
+                    js.name, js.parent
+                ));
+            };
+            let Some(&c) = link_by_name.get(js.child.as_str()) else {
+                return invalid(format!(
+                    "joint '{}': child link '{}' does not exist",
+                    js.name, js.child
+                ));
+            };
+            if let Some(other) = parent_joint_of[c] {
+                return invalid(format!(
+                    "link '{}' is the child of two joints, '{}' and '{}'",
+                    js.child, self.joints[other].name, js.name
+                ));
+            }
+            parent_joint_of[c] = Some(j);
+            if !js.origin.value.is_finite() {
+                return invalid(format!("joint '{}': origin is not finite", js.name));
+            }
+            if !js.offset.is_finite() {
+                return invalid(format!("joint '{}': offset is not finite", js.name));
+            }
+            if let Some(l) = js.limits {
+                if !l.lower.is_finite() || !l.upper.is_finite() || l.lower > l.upper {
+                    return invalid(format!(
+                        "joint '{}': limits [{}, {}] are not an interval",
+                        js.name, l.lower, l.upper
+                    ));
+                }
+            }
+            if let JointType::Helical { pitch } = js.joint_type {
+                if !pitch.is_finite() {
+                    return invalid(format!("joint '{}': pitch is not finite", js.name));
+                }
+            }
+            ends.push((p, c));
+        }
+        // Root: the one link that is no joint's child.
+        let roots: Vec<usize> = (0..self.links.len())
+            .filter(|&l| parent_joint_of[l].is_none())
+            .collect();
+        if roots.len() != 1 {
+            return if roots.is_empty() {
+                invalid("no root link: every link is a joint's child (a cycle)".into())
+            } else {
+                invalid(format!(
+                    "several root links (links that are no joint's child): {}",
+                    roots
+                        .iter()
+                        .map(|&l| self.links[l].name.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ))
+            };
+        }
+        // Topological order: depth-first from the root, children in joint order.
+        let mut children: Vec<Vec<usize>> = vec![Vec::new(); self.links.len()];
+        for (j, &(p, _)) in ends.iter().enumerate() {
+            children[p].push(j);
+        }
+        let mut link_order = Vec::with_capacity(self.links.len());
+        let mut joint_order = Vec::with_capacity(self.joints.len());
+        let mut stack = vec![(roots[0], None::<usize>)];
+        while let Some((l, via)) = stack.pop() {
+            link_order.push(l);
+            if let Some(j) = via {
+                joint_order.push(j);
+            }
+            for &j in children[l].iter().rev() {
+                stack.push((ends[j].1, Some(j)));
+            }
+        }
+        if link_order.len() != self.links.len() {
+            let reached: std::collections::HashSet<usize> = link_order.iter().copied().collect();
+            let lost = (0..self.links.len())
+                .find(|l| !reached.contains(l))
+                .expect("some link was not reached");
+            return invalid(format!(
+                "link '{}' is on a cycle of joints, not connected to the root '{}'",
+                self.links[lost].name, self.links[roots[0]].name
+            ));
+        }
+        let mut new_link = vec![0; self.links.len()];
+        for (n, &l) in link_order.iter().enumerate() {
+            new_link[l] = n;
+        }
+        let mut new_joint = vec![0; self.joints.len()];
+        for (n, &j) in joint_order.iter().enumerate() {
+            new_joint[j] = n;
+        }
+        // Joints in topological order, variables in declaration order.
+        let mut joints: Vec<Joint> = Vec::with_capacity(self.joints.len());
+        for &j in &joint_order {
+            let js = &self.joints[j];
+            let moving = js.joint_type != JointType::Fixed && js.joint_type != JointType::Floating;
+            let axis = if moving {
+                let n = norm(js.axis);
+                if !n.is_finite() || js.axis.iter().any(|v| !v.is_finite()) {
+                    return invalid(format!("joint '{}': axis is not finite", js.name));
+                }
+                if n < 1e-12 {
+                    return invalid(format!("joint '{}': zero axis on a moving joint", js.name));
+                }
+                [js.axis[0] / n, js.axis[1] / n, js.axis[2] / n]
+            } else {
+                [1.0, 0.0, 0.0]
+            };
+            let mimic = match &js.mimic {
+                None => None,
+                Some((name, multiplier, offset)) => {
+                    let Some(&f) = joint_by_name.get(name.as_str()) else {
+                        return invalid(format!(
+                            "joint '{}' mimics joint '{}', which does not exist",
+                            js.name, name
+                        ));
+                    };
+                    if self.joints[f].joint_type.dof() != 1 {
+                        return invalid(format!(
+                            "joint '{}' mimics joint '{}', which has no single variable",
+                            js.name, name
+                        ));
+                    }
+                    if js.joint_type.dof() != 1 {
+                        return invalid(format!(
+                            "joint '{}' is {} and cannot mimic another joint",
+                            js.name,
+                            js.joint_type.name()
+                        ));
+                    }
+                    if !multiplier.is_finite() || !offset.is_finite() {
+                        return invalid(format!(
+                            "joint '{}': mimic multiplier or offset is not finite",
+                            js.name
+                        ));
+                    }
+                    Some(Mimic {
+                        joint: new_joint[f],
+                        multiplier: *multiplier,
+                        offset: *offset,
+                    })
+                }
+            };
+            joints.push(Joint {
+                name: js.name.clone(),
+                joint_type: js.joint_type,
+                parent: new_link[ends[j].0],
+                child: new_link[ends[j].1],
+                origin: js.origin.clone(),
+                axis,
+                limits: if js.joint_type == JointType::Continuous {
+                    None
+                } else {
+                    js.limits
+                },
+                offset: js.offset,
+                flip: js.flip,
+                mimic,
+                variable: None,
+                extras: js.extras.clone(),
+            });
+        }
+        // Mimic cycles.
+        for start in 0..joints.len() {
+            let mut j = start;
+            let mut steps = 0;
+            while let Some(m) = joints[j].mimic {
+                j = m.joint;
+                steps += 1;
+                if steps > joints.len() {
+                    return invalid(format!(
+                        "mimic cycle through joint '{}'",
+                        joints[start].name
+                    ));
+                }
+            }
+        }
+        // Variables in declaration order.
+        let mut variables = Vec::new();
+        for (j, js) in self.joints.iter().enumerate() {
+            let nj = new_joint[j];
+            if js.mimic.is_some() || js.joint_type.dof() == 0 {
+                continue;
+            }
+            joints[nj].variable = Some(variables.len());
+            match js.joint_type {
+                JointType::Floating => {
+                    for (c, s) in ["x", "y", "z", "roll", "pitch", "yaw"].iter().enumerate() {
+                        variables.push(Variable {
+                            name: format!("{}/{s}", js.name),
+                            joint: nj,
+                            component: c,
+                            limits: None,
+                            angular: c >= 3,
+                        });
+                    }
+                }
+                JointType::Planar => {
+                    for (c, s) in ["x", "y", "theta"].iter().enumerate() {
+                        variables.push(Variable {
+                            name: format!("{}/{s}", js.name),
+                            joint: nj,
+                            component: c,
+                            limits: None,
+                            angular: c == 2,
+                        });
+                    }
+                }
+                t => variables.push(Variable {
+                    name: js.name.clone(),
+                    joint: nj,
+                    component: 0,
+                    limits: joints[nj].limits,
+                    angular: t.is_angular(),
+                }),
+            }
+        }
+        // Links.
+        let mut links: Vec<Link> = link_order.iter().map(|&l| self.links[l].clone()).collect();
+        for (n, link) in links.iter_mut().enumerate() {
+            link.parent_joint = parent_joint_of[link_order[n]].map(|j| new_joint[j]);
+        }
+        // Frames: link frames first (topological order), then the named ones.
+        let mut frames = Vec::new();
+        for (n, &l) in link_order.iter().enumerate() {
+            if self.link_frames[l] {
+                frames.push(Frame {
+                    name: self.links[l].name.clone(),
+                    link: n,
+                    placement: ConstTransform::identity(),
+                });
+            }
+        }
+        for (name, link, placement) in &self.frames {
+            let Some(&l) = link_by_name.get(link.as_str()) else {
+                return invalid(format!("frame '{name}': link '{link}' does not exist"));
+            };
+            if !placement.value.is_finite() {
+                return invalid(format!("frame '{name}': placement is not finite"));
+            }
+            frames.push(Frame {
+                name: name.clone(),
+                link: new_link[l],
+                placement: placement.clone(),
+            });
+        }
+        let mut frame_index = HashMap::new();
+        for (i, f) in frames.iter().enumerate() {
+            if frame_index.insert(f.name.clone(), i).is_some() {
+                return invalid(format!("duplicate frame name '{}'", f.name));
+            }
+        }
+        let mut variable_index = HashMap::new();
+        for (i, v) in variables.iter().enumerate() {
+            variable_index.insert(v.name.clone(), i);
+        }
+        if !self.base.value.is_finite() {
+            return invalid("base transform is not finite".into());
+        }
+        Ok(Model {
+            name: self.name.clone(),
+            links,
+            joints,
+            frames,
+            variables,
+            base: self.base.clone(),
+            params: self.params.clone(),
+            unbound: self.unbound.clone(),
+            frame_index,
+            variable_index,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn two_link_tree() -> ModelBuilder {
+        let mut b = ModelBuilder::new("t");
+        b.add_named_link("tip")
+            .add_named_link("base")
+            .add_named_link("mid");
+        // Declared child-first, to check the topological ordering.
+        b.add_joint(JointSpec::new(
+            "j2",
+            JointType::Prismatic,
+            "mid",
+            "tip",
+            ConstTransform::from_pose(Pose::trans(1.0, 0.0, 0.0)),
+            [0.0, 0.0, 2.0],
+        ));
+        b.add_joint(JointSpec::new(
+            "j1",
+            JointType::Revolute,
+            "base",
+            "mid",
+            ConstTransform::identity(),
+            [0.0, 0.0, 1.0],
+        ));
+        b
+    }
+
+    #[test]
+    fn orders_links_topologically_and_variables_by_declaration() {
+        let m = two_link_tree().build().unwrap();
+        let names: Vec<&str> = m.links().iter().map(|l| l.name.as_str()).collect();
+        assert_eq!(names, ["base", "mid", "tip"]);
+        assert_eq!(m.joints()[0].name, "j1");
+        assert_eq!(m.variable_names(), ["j2", "j1"]);
+        assert_eq!(m.joints()[1].axis, [0.0, 0.0, 1.0], "axis normalised");
+        for (j, joint) in m.joints().iter().enumerate() {
+            assert_eq!(joint.child, j + 1);
+        }
+    }
+
+    #[test]
+    fn rejects_broken_trees() {
+        let mut b = two_link_tree();
+        b.add_joint(JointSpec::new(
+            "j3",
+            JointType::Fixed,
+            "tip",
+            "mid",
+            ConstTransform::identity(),
+            [0.0; 3],
+        ));
+        let e = b.build().unwrap_err().to_string();
+        assert!(e.contains("child of two joints"), "{e}");
+
+        let mut b = two_link_tree();
+        b.add_named_link("orphan");
+        let e = b.build().unwrap_err().to_string();
+        assert!(e.contains("several root links"), "{e}");
+
+        let mut b = ModelBuilder::new("z");
+        b.add_named_link("a").add_named_link("b");
+        b.add_joint(JointSpec::new(
+            "j",
+            JointType::Revolute,
+            "a",
+            "b",
+            ConstTransform::identity(),
+            [0.0; 3],
+        ));
+        let e = b.build().unwrap_err().to_string();
+        assert!(e.contains("zero axis"), "{e}");
+    }
+
+    #[test]
+    fn mimic_joint_is_no_variable_and_cycles_are_errors() {
+        let mut b = two_link_tree();
+        b.joints[0].mimic = Some(("j1".into(), 2.0, 0.5));
+        let m = b.build().unwrap();
+        assert_eq!(m.variable_names(), ["j1"]);
+        let e = m.variable_index("j2").unwrap_err().to_string();
+        assert!(e.contains("mimics 'j1'"), "{e}");
+        let mut vals = [0.0; 2];
+        m.joint_values(&[0.25], &mut vals);
+        assert_eq!(vals, [0.25, 1.0]);
+
+        let mut b = two_link_tree();
+        b.joints[0].mimic = Some(("j1".into(), 1.0, 0.0));
+        b.joints[1].mimic = Some(("j2".into(), 1.0, 0.0));
+        let e = b.build().unwrap_err().to_string();
+        assert!(e.contains("mimic cycle"), "{e}");
+    }
+
+    #[test]
+    fn planar_basis_is_right_handed() {
+        let (u, w) = planar_basis([0.0, 0.0, 1.0]);
+        assert_eq!((u, w), ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0]));
+        let n = [0.0, 0.6, 0.8];
+        let (u, w) = planar_basis(n);
+        assert!((crate::pose::dot(crate::pose::cross(u, w), n) - 1.0).abs() < 1e-15);
+    }
+}
