@@ -29,6 +29,7 @@ pub mod error;
 pub mod expr;
 pub mod fk;
 pub mod frontend;
+pub mod interop;
 pub mod model;
 pub mod pose;
 
