@@ -15,7 +15,8 @@ pub struct Data {
     pub o_m_link: Vec<Pose>,
     /// `world_T_frame` for every frame, in the model's frame order.
     pub o_m_frame: Vec<Pose>,
-    /// Each joint's first variable, mimics resolved (before flip and offset).
+    /// Each joint's first variable, mimics resolved (before flip and offset);
+    /// filled by the reference path ([`Model::link_poses_reference_unchecked`]).
     pub joint_values: Vec<f64>,
 }
 
@@ -45,8 +46,17 @@ impl Model {
     }
 
     /// As [`Model::link_poses`], without checking `q` (length and finiteness
-    /// are the caller's promise; a short `q` panics).
+    /// are the caller's promise; a short `q` panics). Runs the compiled
+    /// [`crate::plan::Plan`]: no allocation, no tree walk.
+    #[inline]
     pub fn link_poses_unchecked(&self, q: &[f64], data: &mut Data) {
+        self.plan.link_poses(self, q, &mut data.o_m_link);
+    }
+
+    /// The straightforward tree walk `world_T_C = world_T_P · origin · motion(v)`,
+    /// joint by joint with std's `sin`/`cos`: the scalar reference the compiled
+    /// plan is tested against. Fills `data.o_m_link` and `data.joint_values`.
+    pub fn link_poses_reference_unchecked(&self, q: &[f64], data: &mut Data) {
         self.joint_values(q, &mut data.joint_values);
         data.o_m_link[0] = self.base.value;
         let mut buf = [0.0f64; 6];
@@ -63,6 +73,16 @@ impl Model {
         }
     }
 
+    /// [`Model::forward_kinematics`] by the reference tree walk (for tests and
+    /// cross-checks; [`Model::forward_kinematics`] is faster and agrees to 1e-12).
+    pub fn forward_kinematics_reference(&self, q: &[f64], data: &mut Data) -> Result<()> {
+        self.require_numeric()?;
+        self.check_q(q)?;
+        self.link_poses_reference_unchecked(q, data);
+        self.update_frames(data);
+        Ok(())
+    }
+
     /// Computes every link and every frame (`data.o_m_frame`), checking `q`.
     ///
     /// ```
@@ -73,9 +93,17 @@ impl Model {
     /// assert!((data.o_m_frame[tool].translation[0] - 2.0).abs() < 1e-12);
     /// ```
     pub fn forward_kinematics(&self, q: &[f64], data: &mut Data) -> Result<()> {
-        self.link_poses(q, data)?;
-        self.update_frames(data);
+        self.require_numeric()?;
+        self.check_q(q)?;
+        self.forward_kinematics_unchecked(q, data);
         Ok(())
+    }
+
+    /// As [`Model::forward_kinematics`], without checking `q` (the caller's promise).
+    #[inline]
+    pub fn forward_kinematics_unchecked(&self, q: &[f64], data: &mut Data) {
+        self.plan.link_poses(self, q, &mut data.o_m_link);
+        self.plan.frame_poses(&data.o_m_link, &mut data.o_m_frame);
     }
 
     /// Recomputes `data.o_m_frame` from `data.o_m_link`.

@@ -31,7 +31,9 @@ pub mod fk;
 pub mod frontend;
 pub mod interop;
 pub mod model;
+pub mod plan;
 pub mod pose;
+pub mod sincos;
 
 pub use error::{Error, Location, Result};
 pub use fk::Data;

@@ -334,6 +334,9 @@ pub struct Model {
     pub(crate) unbound: Vec<String>,
     pub(crate) frame_index: HashMap<String, usize>,
     pub(crate) variable_index: HashMap<String, usize>,
+    /// Compiled FK steps, derived from the fields above by `build`
+    /// (code that changes them must call `Plan::compile` again).
+    pub(crate) plan: crate::plan::Plan,
 }
 
 impl Model {
@@ -372,6 +375,10 @@ impl Model {
     /// Parameter values the constant transforms were valued with.
     pub fn params(&self) -> &Params {
         &self.params
+    }
+    /// The compiled FK plan (see [`crate::plan`]).
+    pub fn plan(&self) -> &crate::plan::Plan {
+        &self.plan
     }
     /// Parameters used by the model that have no value (symbolic models).
     pub fn unbound_params(&self) -> &[String] {
@@ -978,7 +985,7 @@ impl ModelBuilder {
         if !self.base.value.is_finite() {
             return invalid("base transform is not finite".into());
         }
-        Ok(Model {
+        let mut model = Model {
             name: self.name.clone(),
             links,
             joints,
@@ -989,7 +996,10 @@ impl ModelBuilder {
             unbound: self.unbound.clone(),
             frame_index,
             variable_index,
-        })
+            plan: Default::default(),
+        };
+        model.plan = crate::plan::Plan::compile(&model);
+        Ok(model)
     }
 }
 

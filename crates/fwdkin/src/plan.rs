@@ -1,0 +1,591 @@
+//! The compiled FK plan: the model's tree flattened, at load time, into a
+//! flat array of steps that FK runs with no allocation, lock, hash or tree walk.
+//!
+//! - Fixed joints are folded away: every link is fixed to a *body* (the root,
+//!   or the child of a moving joint) by a constant `body_T_link`, and frames
+//!   get the composed placement `body_T_frame = body_T_link · link_T_frame`.
+//! - Each moving joint is one step, in topological order. The constant
+//!   `M = body_T_parent · origin` in front of it is pre-multiplied into its
+//!   motion. For a rotation about the unit axis `a`, Rodrigues' formula
+//!   `R = c(I − aaᵀ) + sK + aaᵀ` makes the local transform linear in `(c, s)`:
+//!   `L = M·R = c·U + s·V + W`, with `U = M(I − aaᵀ)`, `V = M·K`, `W = M·aaᵀ`
+//!   (plus `M`'s translation) computed here. The axis specialisation happens in
+//!   this compilation: about ±x/±y/±z, `U`, `V` and `W` are `M`'s columns,
+//!   permuted and negated, so a joint costs two multiply-adds per entry of `L`
+//!   whatever its axis. Prismatic: `L = W + d·H`; helical: `c·U + s·V + W + t·H`.
+//!   Floating and planar joints call [`crate::Joint::motion`] (rare, general).
+//! - Flip, offset and mimic chains are resolved into one `v = scale·q[var] + offset`.
+//!
+//! Poses are evaluated as 3×4 row blocks `[R_i0, R_i1, R_i2, t_i]`, so a
+//! composition is three broadcast multiply-adds per row (SIMD within a pose).
+//! The batch path ([`crate::batch`]) runs the same steps with the same
+//! per-entry formulas across lanes of configurations.
+
+use crate::model::{JointType, Model};
+use crate::pose::{mat_mul, mat_vec, Pose, Rotation, Vec3};
+use crate::sincos::{fmadd, sin_cos};
+
+/// A pose as three rows `[R_i0, R_i1, R_i2, t_i]`.
+pub(crate) type Rows = [[f64; 4]; 3];
+
+/// What a step's local transform depends on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum StepKind {
+    /// `L = c·U + s·V + W`, `(s, c) = sin_cos(v)`.
+    Revolute,
+    /// `L = W + d·H`, `d = v`.
+    Prismatic,
+    /// `L = c·U + s·V + W + t·H`, `t = v`.
+    Helical,
+    /// `L = W · joint.motion(q[var..var + dof])` (floating, planar).
+    General {
+        /// The joint (index in [`Model::joints`]).
+        joint: usize,
+        /// Its number of variables.
+        dof: usize,
+    },
+}
+
+/// One moving joint.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Step {
+    /// The parent body (a link index).
+    pub parent: usize,
+    /// The child link, a body.
+    pub child: usize,
+    /// How `L` is formed.
+    pub kind: StepKind,
+    /// Index in `q` of the (followed) variable.
+    pub var: usize,
+    /// `v = scale · q[var] + offset` (flip, offset and mimics resolved).
+    pub scale: f64,
+    /// See `scale`.
+    pub offset: f64,
+    /// Coefficient of `cos v`.
+    pub u: Rows,
+    /// Coefficient of `sin v`.
+    pub v: Rows,
+    /// Constant part (for `General`: `M` itself).
+    pub w: Rows,
+    /// Coefficient of `v` (translation only).
+    pub h: Rows,
+}
+
+/// A link on a fixed joint: `world_T_link = world_T_body · x`.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Folded {
+    pub link: usize,
+    pub body: usize,
+    pub x: Pose,
+}
+
+/// A named frame: `world_T_frame = world_T_body · x` (`None`: identity).
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct FrameSource {
+    pub body: usize,
+    pub x: Option<Pose>,
+}
+
+/// The compiled FK plan of a [`Model`] (built with it, see the module docs).
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Plan {
+    pub(crate) base: Pose,
+    pub(crate) steps: Vec<Step>,
+    pub(crate) folded: Vec<Folded>,
+    pub(crate) frames: Vec<FrameSource>,
+    /// For every link: its body and `body_T_link`.
+    pub(crate) link_body: Vec<(usize, Pose)>,
+}
+
+/// `[R | t]` as rows.
+#[inline(always)]
+pub(crate) fn rows_of(p: &Pose) -> Rows {
+    let r = &p.rotation;
+    let t = &p.translation;
+    [
+        [r[0][0], r[0][1], r[0][2], t[0]],
+        [r[1][0], r[1][1], r[1][2], t[1]],
+        [r[2][0], r[2][1], r[2][2], t[2]],
+    ]
+}
+
+/// Rows back to a [`Pose`].
+#[inline(always)]
+pub(crate) fn pose_of(m: &Rows) -> Pose {
+    Pose {
+        rotation: [
+            [m[0][0], m[0][1], m[0][2]],
+            [m[1][0], m[1][1], m[1][2]],
+            [m[2][0], m[2][1], m[2][2]],
+        ],
+        translation: [m[0][3], m[1][3], m[2][3]],
+    }
+}
+
+fn rows_from(r: &Rotation, t: Vec3) -> Rows {
+    rows_of(&Pose::new(*r, t))
+}
+
+/// Entry `(i, j)` of `P · L` (rows `p = P[i]`, column `j` of `L`): the one
+/// formula both the scalar and the batch path use, so they agree bit for bit.
+#[inline(always)]
+pub(crate) fn compose_entry(p: [f64; 4], l0: f64, l1: f64, l2: f64, translation: bool) -> f64 {
+    let last = if translation {
+        fmadd(p[2], l2, p[3])
+    } else {
+        p[2] * l2
+    };
+    fmadd(p[0], l0, fmadd(p[1], l1, last))
+}
+
+/// An entry of `L = c·U + s·V + W` (revolute).
+#[inline(always)]
+pub(crate) fn revolute_entry(c: f64, s: f64, u: f64, v: f64, w: f64) -> f64 {
+    fmadd(c, u, fmadd(s, v, w))
+}
+
+/// An entry of `L = c·U + s·V + W + t·H` (helical).
+#[inline(always)]
+pub(crate) fn helical_entry(c: f64, s: f64, t: f64, u: f64, v: f64, w: f64, h: f64) -> f64 {
+    fmadd(c, u, fmadd(s, v, fmadd(t, h, w)))
+}
+
+/// `P · L` for rows.
+#[inline(always)]
+pub(crate) fn compose_rows(p: &Rows, l: &Rows) -> Rows {
+    let mut out = [[0.0; 4]; 3];
+    for i in 0..3 {
+        for j in 0..4 {
+            out[i][j] = compose_entry(p[i], l[0][j], l[1][j], l[2][j], j == 3);
+        }
+    }
+    out
+}
+
+fn skew(a: Vec3) -> Rotation {
+    [[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]]
+}
+
+impl Plan {
+    /// Compiles the plan of a built model.
+    pub(crate) fn compile(model: &Model) -> Plan {
+        let n = model.links.len();
+        // Body of every link and body_T_link; links are topologically ordered.
+        let mut link_body: Vec<(usize, Pose)> = vec![(0, Pose::IDENTITY); n];
+        let mut steps = Vec::new();
+        let mut folded = Vec::new();
+        // Each joint's value as `a · q[var] + b` before flip and offset.
+        let mut affine: Vec<Option<(usize, f64, f64)>> = vec![None; model.joints.len()];
+        for j in 0..model.joints.len() {
+            affine[j] = resolve(model, j);
+        }
+        for (j, joint) in model.joints.iter().enumerate() {
+            let (body, b_t_p) = link_body[joint.parent];
+            let m = b_t_p * joint.origin.value;
+            let c = joint.child;
+            if joint.joint_type == JointType::Fixed {
+                link_body[c] = (body, m);
+                folded.push(Folded {
+                    link: c,
+                    body,
+                    x: m,
+                });
+                continue;
+            }
+            link_body[c] = (c, Pose::IDENTITY);
+            let a = joint.axis;
+            let (var, scale, offset) = match joint.joint_type {
+                JointType::Floating | JointType::Planar => (joint.variable.unwrap_or(0), 1.0, 0.0),
+                _ => {
+                    let (var, ma, mb) = affine[j].unwrap_or((0, 0.0, 0.0));
+                    let sign = if joint.flip { -1.0 } else { 1.0 };
+                    (var, sign * ma, sign * mb + joint.offset)
+                }
+            };
+            let zero = [[0.0; 4]; 3];
+            let aat = [
+                [a[0] * a[0], a[0] * a[1], a[0] * a[2]],
+                [a[1] * a[0], a[1] * a[1], a[1] * a[2]],
+                [a[2] * a[0], a[2] * a[1], a[2] * a[2]],
+            ];
+            let mut i_aat = aat;
+            for (r, row) in i_aat.iter_mut().enumerate() {
+                for (k, x) in row.iter_mut().enumerate() {
+                    *x = if r == k { 1.0 - *x } else { -*x };
+                }
+            }
+            let mr = &m.rotation;
+            let rotary = |h: Rows| Step {
+                parent: body,
+                child: c,
+                kind: StepKind::Revolute,
+                var,
+                scale,
+                offset,
+                u: rows_from(&mat_mul(mr, &i_aat), [0.0; 3]),
+                v: rows_from(&mat_mul(mr, &skew(a)), [0.0; 3]),
+                w: rows_from(&mat_mul(mr, &aat), m.translation),
+                h,
+            };
+            let dir = mat_vec(mr, a);
+            let along = |k: f64| rows_from(&[[0.0; 3]; 3], [k * dir[0], k * dir[1], k * dir[2]]);
+            let step = match joint.joint_type {
+                JointType::Revolute | JointType::Continuous => rotary(zero),
+                JointType::Helical { pitch } => Step {
+                    kind: StepKind::Helical,
+                    ..rotary(along(pitch))
+                },
+                JointType::Prismatic => Step {
+                    parent: body,
+                    child: c,
+                    kind: StepKind::Prismatic,
+                    var,
+                    scale,
+                    offset,
+                    u: zero,
+                    v: zero,
+                    w: rows_of(&m),
+                    h: along(1.0),
+                },
+                JointType::Floating | JointType::Planar => Step {
+                    parent: body,
+                    child: c,
+                    kind: StepKind::General {
+                        joint: j,
+                        dof: joint.joint_type.dof(),
+                    },
+                    var,
+                    scale,
+                    offset,
+                    u: zero,
+                    v: zero,
+                    w: rows_of(&m),
+                    h: zero,
+                },
+                JointType::Fixed => unreachable!("fixed joints are folded above"),
+            };
+            steps.push(step);
+        }
+        let frames = model
+            .frames
+            .iter()
+            .map(|f| {
+                let (body, b_t_l) = link_body[f.link];
+                let x = b_t_l * f.placement.value;
+                FrameSource {
+                    body,
+                    x: (x != Pose::IDENTITY).then_some(x),
+                }
+            })
+            .collect();
+        Plan {
+            base: model.base.value,
+            steps,
+            folded,
+            frames,
+            link_body,
+        }
+    }
+
+    /// Number of moving-joint steps.
+    pub fn steps(&self) -> usize {
+        self.steps.len()
+    }
+
+    /// Number of links folded onto a body (links on fixed joints).
+    pub fn folded_links(&self) -> usize {
+        self.folded.len()
+    }
+
+    /// `world_T_link` for every link, into `o_m_link` (checked `q`).
+    #[inline]
+    pub(crate) fn link_poses(&self, model: &Model, q: &[f64], o_m_link: &mut [Pose]) {
+        o_m_link[0] = self.base;
+        let mut prev_link = 0;
+        let mut prev = rows_of(&self.base);
+        for s in &self.steps {
+            // A chain's parent is the step before: keep it in registers.
+            let p = if s.parent == prev_link {
+                prev
+            } else {
+                rows_of(&o_m_link[s.parent])
+            };
+            let child = compose_rows(&p, &s.local(model, q));
+            o_m_link[s.child] = pose_of(&child);
+            prev = child;
+            prev_link = s.child;
+        }
+        for f in &self.folded {
+            o_m_link[f.link] = o_m_link[f.body] * f.x;
+        }
+    }
+
+    /// `world_T_frame` for every frame, from the body poses in `o_m_link`.
+    #[inline]
+    pub(crate) fn frame_poses(&self, o_m_link: &[Pose], o_m_frame: &mut [Pose]) {
+        for (out, f) in o_m_frame.iter_mut().zip(&self.frames) {
+            *out = match &f.x {
+                None => o_m_link[f.body],
+                Some(x) => o_m_link[f.body] * *x,
+            };
+        }
+    }
+}
+
+impl Step {
+    /// The value `v` of the step's (first) variable.
+    #[inline(always)]
+    pub(crate) fn value(&self, q: &[f64]) -> f64 {
+        fmadd(self.scale, q[self.var], self.offset)
+    }
+
+    /// The local transform `L = M · motion(v)`.
+    #[inline(always)]
+    pub(crate) fn local(&self, model: &Model, q: &[f64]) -> Rows {
+        let mut l = [[0.0; 4]; 3];
+        match self.kind {
+            StepKind::Revolute => {
+                let (s, c) = sin_cos(self.value(q));
+                for k in 0..3 {
+                    for j in 0..4 {
+                        l[k][j] = revolute_entry(c, s, self.u[k][j], self.v[k][j], self.w[k][j]);
+                    }
+                }
+            }
+            StepKind::Prismatic => {
+                let d = self.value(q);
+                for k in 0..3 {
+                    for j in 0..4 {
+                        l[k][j] = fmadd(d, self.h[k][j], self.w[k][j]);
+                    }
+                }
+            }
+            StepKind::Helical => {
+                let t = self.value(q);
+                let (s, c) = sin_cos(t);
+                for k in 0..3 {
+                    for j in 0..4 {
+                        l[k][j] = helical_entry(
+                            c,
+                            s,
+                            t,
+                            self.u[k][j],
+                            self.v[k][j],
+                            self.w[k][j],
+                            self.h[k][j],
+                        );
+                    }
+                }
+            }
+            StepKind::General { joint, dof } => {
+                let motion = model.joints[joint].motion(&q[self.var..self.var + dof]);
+                l = rows_of(&(pose_of(&self.w) * motion));
+            }
+        }
+        l
+    }
+}
+
+/// Joint `j`'s value before flip and offset as `a · q[var] + b`, following
+/// mimic chains (`None` for fixed joints).
+fn resolve(model: &Model, j: usize) -> Option<(usize, f64, f64)> {
+    let joint = &model.joints[j];
+    if let Some(v) = joint.variable {
+        return Some((v, 1.0, 0.0));
+    }
+    let m = joint.mimic?;
+    let (v, a, b) = resolve(model, m.joint)?;
+    Some((v, m.multiplier * a, fmadd(m.multiplier, b, m.offset)))
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::elementary::ConstTransform;
+    use crate::model::{JointSpec, JointType, ModelBuilder};
+    use crate::pose::Pose;
+
+    /// A tree with every joint type, flips, offsets, a mimic chain, general
+    /// and axis-aligned axes, fixed joints in the middle and frames on folded links.
+    pub(crate) fn zoo() -> crate::Model {
+        let mut b = ModelBuilder::new("zoo");
+        for l in ["base", "a", "b", "c", "d", "e", "f", "g", "h", "i", "k"] {
+            b.add_named_link(l);
+        }
+        let o = |x: f64, y: f64, z: f64, r: f64, p: f64, w: f64| {
+            let mut t = Pose::from_rpy(r, p, w);
+            t.translation = [x, y, z];
+            ConstTransform::from_pose(t)
+        };
+        let j = |name: &str, t: JointType, p: &str, c: &str, org, axis| {
+            JointSpec::new(name, t, p, c, org, axis)
+        };
+        let mut r1 = j(
+            "r1",
+            JointType::Revolute,
+            "base",
+            "a",
+            o(0.1, 0.0, 0.3, 0.0, 0.0, 0.0),
+            [0.0, 0.0, 1.0],
+        );
+        r1.offset = 0.25;
+        let mut r2 = j(
+            "r2",
+            JointType::Continuous,
+            "a",
+            "b",
+            o(0.0, 0.2, 0.0, -1.5707963267948966, 0.0, 0.0),
+            [0.0, -1.0, 0.0],
+        );
+        r2.flip = true;
+        let fx = j(
+            "fx",
+            JointType::Fixed,
+            "b",
+            "c",
+            o(0.05, 0.0, 0.1, 0.3, 0.2, 0.1),
+            [0.0; 3],
+        );
+        let mut p1 = j(
+            "p1",
+            JointType::Prismatic,
+            "c",
+            "d",
+            o(0.0, 0.0, 0.2, 0.0, 0.0, 0.7),
+            [0.3, 0.4, 0.5],
+        );
+        p1.offset = -0.1;
+        let mut m1 = j(
+            "m1",
+            JointType::Revolute,
+            "d",
+            "e",
+            o(0.3, 0.0, 0.0, 0.0, 1.5707963267948966, 0.0),
+            [1.0, 1.0, 0.0],
+        );
+        m1.mimic = Some(("r1".into(), -2.0, 0.5));
+        let mut m2 = j(
+            "m2",
+            JointType::Revolute,
+            "e",
+            "f",
+            o(0.0, 0.1, 0.0, 0.0, 0.0, 0.0),
+            [1.0, 0.0, 0.0],
+        );
+        m2.mimic = Some(("m1".into(), 0.5, -0.2));
+        m2.flip = true;
+        let h = j(
+            "h",
+            JointType::Helical { pitch: 0.05 },
+            "f",
+            "g",
+            o(0.0, 0.0, 0.1, 0.2, 0.0, 0.0),
+            [0.0, 1.0, 0.0],
+        );
+        let fl = j(
+            "fl",
+            JointType::Floating,
+            "base",
+            "h",
+            o(1.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+            [0.0; 3],
+        );
+        let pl = j(
+            "pl",
+            JointType::Planar,
+            "h",
+            "i",
+            o(0.0, 0.5, 0.0, 0.1, 0.2, 0.3),
+            [0.0, 0.6, 0.8],
+        );
+        let fx2 = j(
+            "fx2",
+            JointType::Fixed,
+            "i",
+            "k",
+            o(0.0, 0.0, 0.4, 0.0, 0.0, 3.0),
+            [0.0; 3],
+        );
+        for s in [r1, r2, fx, p1, m1, m2, h, fl, pl, fx2] {
+            b.add_joint(s);
+        }
+        b.add_frame(
+            "tcp",
+            "c",
+            ConstTransform::from_pose(Pose::trans(0.0, 0.0, 0.05)),
+        );
+        b.add_frame("cam", "k", ConstTransform::from_pose(Pose::rot_x(0.3)));
+        b.set_base(ConstTransform::from_pose(
+            Pose::trans(0.0, 0.0, 1.0) * Pose::rot_z(0.4),
+        ));
+        b.build().unwrap()
+    }
+
+    fn assert_matches_reference(m: &crate::Model, q: &[f64]) {
+        let mut fast = m.data();
+        let mut reference = m.data();
+        m.forward_kinematics(q, &mut fast).unwrap();
+        m.forward_kinematics_reference(q, &mut reference).unwrap();
+        for (l, (a, b)) in fast.o_m_link.iter().zip(&reference.o_m_link).enumerate() {
+            let d = a.max_abs_diff(b);
+            assert!(
+                d < 1e-12,
+                "link {} differs by {d:e} at q = {q:?}",
+                m.links()[l].name
+            );
+        }
+        for (f, (a, b)) in fast.o_m_frame.iter().zip(&reference.o_m_frame).enumerate() {
+            let d = a.max_abs_diff(b);
+            assert!(
+                d < 1e-12,
+                "frame {} differs by {d:e} at q = {q:?}",
+                m.frames()[f].name
+            );
+        }
+    }
+
+    #[test]
+    fn plan_folds_fixed_joints_and_has_one_step_per_moving_joint() {
+        let m = zoo();
+        assert_eq!(m.plan().steps(), 8);
+        assert_eq!(m.plan().folded_links(), 2);
+    }
+
+    #[test]
+    fn plan_equals_reference_on_every_joint_type_including_1000_rad() {
+        let m = zoo();
+        let n = m.dof();
+        assert_eq!(n, 13);
+        let mut seed = 7u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        for scale in [0.0, 1.0, 3.2, 1000.0] {
+            for _ in 0..50 {
+                let q: Vec<f64> = (0..n).map(|_| scale * rnd()).collect();
+                assert_matches_reference(&m, &q);
+            }
+        }
+        assert_matches_reference(&m, &vec![1000.0; n]);
+        assert_matches_reference(&m, &vec![-1000.0; n]);
+    }
+
+    #[test]
+    fn plan_gives_closed_form_planar2r() {
+        // x = cos q1 + cos(q1 + q2), y = sin q1 + sin(q1 + q2) for a1 = a2 = 1.
+        let m = crate::builtin::load("planar2r").unwrap();
+        let tool = m.frame_index("tool").unwrap();
+        let mut d = m.data();
+        for (q1, q2) in [(0.3, -0.5), (1000.0, -1000.0), (2.0, 2.5)] {
+            m.forward_kinematics(&[q1, q2], &mut d).unwrap();
+            let t = d.o_m_frame[tool].translation;
+            let (x, y) = (q1.cos() + (q1 + q2).cos(), q1.sin() + (q1 + q2).sin());
+            assert!(
+                (t[0] - x).abs() < 1e-12 && (t[1] - y).abs() < 1e-12,
+                "{t:?}"
+            );
+        }
+    }
+}
