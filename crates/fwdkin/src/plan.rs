@@ -21,6 +21,9 @@
 //! The batch path ([`crate::batch`]) runs the same steps with the same
 //! per-entry formulas across lanes of configurations.
 
+// Index loops over fixed-size arrays read like the matrix algebra and vectorise.
+#![allow(clippy::needless_range_loop)]
+
 use crate::model::{JointType, Model};
 use crate::pose::{mat_mul, mat_vec, Pose, Rotation, Vec3};
 use crate::sincos::{fmadd, sin_cos};
@@ -76,14 +79,14 @@ pub(crate) struct Step {
 pub(crate) struct Folded {
     pub link: usize,
     pub body: usize,
-    pub x: Pose,
+    pub x: Rows,
 }
 
 /// A named frame: `world_T_frame = world_T_body · x` (`None`: identity).
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct FrameSource {
     pub body: usize,
-    pub x: Option<Pose>,
+    pub x: Option<Rows>,
 }
 
 /// The compiled FK plan of a [`Model`] (built with it, see the module docs).
@@ -175,10 +178,8 @@ impl Plan {
         let mut steps = Vec::new();
         let mut folded = Vec::new();
         // Each joint's value as `a · q[var] + b` before flip and offset.
-        let mut affine: Vec<Option<(usize, f64, f64)>> = vec![None; model.joints.len()];
-        for j in 0..model.joints.len() {
-            affine[j] = resolve(model, j);
-        }
+        let affine: Vec<Option<(usize, f64, f64)>> =
+            (0..model.joints.len()).map(|j| resolve(model, j)).collect();
         for (j, joint) in model.joints.iter().enumerate() {
             let (body, b_t_p) = link_body[joint.parent];
             let m = b_t_p * joint.origin.value;
@@ -188,7 +189,7 @@ impl Plan {
                 folded.push(Folded {
                     link: c,
                     body,
-                    x: m,
+                    x: rows_of(&m),
                 });
                 continue;
             }
@@ -274,7 +275,7 @@ impl Plan {
                 let x = b_t_l * f.placement.value;
                 FrameSource {
                     body,
-                    x: (x != Pose::IDENTITY).then_some(x),
+                    x: (x != Pose::IDENTITY).then(|| rows_of(&x)),
                 }
             })
             .collect();
@@ -316,7 +317,7 @@ impl Plan {
             prev_link = s.child;
         }
         for f in &self.folded {
-            o_m_link[f.link] = o_m_link[f.body] * f.x;
+            o_m_link[f.link] = pose_of(&compose_rows(&rows_of(&o_m_link[f.body]), &f.x));
         }
     }
 
@@ -326,7 +327,7 @@ impl Plan {
         for (out, f) in o_m_frame.iter_mut().zip(&self.frames) {
             *out = match &f.x {
                 None => o_m_link[f.body],
-                Some(x) => o_m_link[f.body] * *x,
+                Some(x) => pose_of(&compose_rows(&rows_of(&o_m_link[f.body]), x)),
             };
         }
     }
@@ -399,10 +400,11 @@ fn resolve(model: &Model, j: usize) -> Option<(usize, f64, f64)> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use crate::elementary::ConstTransform;
     use crate::model::{JointSpec, JointType, ModelBuilder};
     use crate::pose::Pose;
+    use std::f64::consts::FRAC_PI_2;
 
     /// A tree with every joint type, flips, offsets, a mimic chain, general
     /// and axis-aligned axes, fixed joints in the middle and frames on folded links.
@@ -433,7 +435,7 @@ mod tests {
             JointType::Continuous,
             "a",
             "b",
-            o(0.0, 0.2, 0.0, -1.5707963267948966, 0.0, 0.0),
+            o(0.0, 0.2, 0.0, -FRAC_PI_2, 0.0, 0.0),
             [0.0, -1.0, 0.0],
         );
         r2.flip = true;
@@ -459,7 +461,7 @@ mod tests {
             JointType::Revolute,
             "d",
             "e",
-            o(0.3, 0.0, 0.0, 0.0, 1.5707963267948966, 0.0),
+            o(0.3, 0.0, 0.0, 0.0, FRAC_PI_2, 0.0),
             [1.0, 1.0, 0.0],
         );
         m1.mimic = Some(("r1".into(), -2.0, 0.5));

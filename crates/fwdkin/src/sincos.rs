@@ -22,19 +22,23 @@ const P3: f64 = f64::from_bits(0x3BA3_198A_2E00_0000);
 // k mod 2^51 in the low mantissa bits: no `round()` library call.
 const SHIFTER: f64 = 6_755_399_441_055_744.0;
 
-// fdlibm __kernel_sin / __kernel_cos coefficients on [−π/4, π/4].
-const S1: f64 = -1.666_666_666_666_663_243_48e-01;
-const S2: f64 = 8.333_333_333_322_489_461_24e-03;
-const S3: f64 = -1.984_126_982_985_794_931_34e-04;
-const S4: f64 = 2.755_731_370_707_006_767_89e-06;
-const S5: f64 = -2.505_076_025_340_686_341_95e-08;
-const S6: f64 = 1.589_690_995_211_550_102_21e-10;
-const C1: f64 = 4.166_666_666_666_660_190_37e-02;
-const C2: f64 = -1.388_888_888_887_410_957_49e-03;
-const C3: f64 = 2.480_158_728_947_672_941_78e-05;
-const C4: f64 = -2.755_731_435_139_066_330_35e-07;
-const C5: f64 = 2.087_572_321_298_174_827_90e-09;
-const C6: f64 = -1.135_964_755_778_819_482_65e-11;
+// fdlibm __kernel_sin / __kernel_cos coefficients on [−π/4, π/4], as fdlibm writes them.
+#[allow(clippy::excessive_precision)]
+mod coefficients {
+    pub const S1: f64 = -1.666_666_666_666_663_243_48e-01;
+    pub const S2: f64 = 8.333_333_333_322_489_461_24e-03;
+    pub const S3: f64 = -1.984_126_982_985_794_931_34e-04;
+    pub const S4: f64 = 2.755_731_370_707_006_767_89e-06;
+    pub const S5: f64 = -2.505_076_025_340_686_341_95e-08;
+    pub const S6: f64 = 1.589_690_995_211_550_102_21e-10;
+    pub const C1: f64 = 4.166_666_666_666_660_190_37e-02;
+    pub const C2: f64 = -1.388_888_888_887_410_957_49e-03;
+    pub const C3: f64 = 2.480_158_728_947_672_941_78e-05;
+    pub const C4: f64 = -2.755_731_435_139_066_330_35e-07;
+    pub const C5: f64 = 2.087_572_321_298_174_827_90e-09;
+    pub const C6: f64 = -1.135_964_755_778_819_482_65e-11;
+}
+use coefficients::*;
 
 /// `a · b + c`: one fused instruction when the build targets FMA
 /// (`-C target-cpu=native` on x86-64-v3 and later), else a multiply and an add
@@ -109,7 +113,7 @@ pub fn sin_cos_lanes<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
     // Rare: a huge or non-finite angle (NaN fails the test too).
     if !x.iter().all(|v| v.abs() <= REDUCTION_LIMIT) {
         for l in 0..N {
-            if !(x[l].abs() <= REDUCTION_LIMIT) {
+            if x[l].is_nan() || x[l].abs() > REDUCTION_LIMIT {
                 (s[l], c[l]) = x[l].sin_cos();
             }
         }

@@ -1,0 +1,529 @@
+//! Batched FK: many configurations at once, SIMD across configurations.
+//!
+//! Joint values come in structure-of-arrays layout: for `n` configurations,
+//! variable `v` of configuration `i` is `qs[v * n + i]` (see [`to_soa`]). The
+//! compiled [`crate::plan::Plan`] runs on blocks of [`LANES`] configurations
+//! held in fixed arrays, so every arithmetic line is a loop over lanes that
+//! LLVM turns into vector instructions (one AVX-512 register per line with
+//! `-C target-cpu=native`; SSE2 pairs in a portable build), sine and cosine
+//! included ([`crate::sincos::sin_cos_lanes`]). Each lane runs the scalar
+//! path's formulas, so a batch result equals [`Model::forward_kinematics`]'s
+//! bit for bit up to the final frame placement (tested to 1e-12).
+//!
+//! Only the steps the requested frames depend on are run, and only their
+//! poses or positions are written: a batch's working set stays in L1.
+//! With the `parallel` feature, `par_*` spread blocks over rayon's threads;
+//! the result does not depend on the number of threads.
+//!
+//! ```
+//! let model = fwdkin::builtin::load("planar2r").unwrap();
+//! let tool = model.frame_index("tool").unwrap();
+//! let configs = [vec![0.0, 0.0], vec![std::f64::consts::FRAC_PI_2, 0.0]];
+//! let qs = fwdkin::batch::to_soa(&model, &configs).unwrap();
+//! let mut out = vec![[0.0; 3]; 2];
+//! fwdkin::batch::positions(&model, tool, &qs, &mut out).unwrap();
+//! assert!((out[0][0] - 2.0).abs() < 1e-15 && (out[1][1] - 2.0).abs() < 1e-15);
+//! ```
+
+// Index loops over fixed-size arrays read like the matrix algebra and vectorise.
+#![allow(clippy::needless_range_loop)]
+
+use crate::error::{Error, Result};
+use crate::model::Model;
+use crate::plan::{compose_entry, helical_entry, pose_of, revolute_entry, rows_of, Rows, StepKind};
+use crate::pose::Pose;
+use crate::sincos::{fmadd, sin_cos_lanes};
+
+/// Configurations per block (the SIMD width across configurations).
+pub const LANES: usize = 8;
+
+/// Configurations per parallel work item (a multiple of [`LANES`]).
+#[cfg(feature = "parallel")]
+const CHUNK: usize = 512;
+
+type Lane = [f64; LANES];
+/// A pose for a block of configurations: `m[row][col][lane]`.
+type BlockPose = [[Lane; 4]; 3];
+
+const ZERO_POSE: BlockPose = [[[0.0; LANES]; 4]; 3];
+
+/// One requested frame: its body's slot and `body_T_frame`.
+#[derive(Clone, Debug)]
+struct Target {
+    slot: usize,
+    x: Option<Rows>,
+}
+
+/// A compiled batch evaluation for chosen frames of one model.
+#[derive(Clone, Debug)]
+pub struct BatchFk<'m> {
+    model: &'m Model,
+    frames: Vec<usize>,
+    /// `(step index, parent slot, child slot)`, in plan order.
+    steps: Vec<(usize, usize, usize)>,
+    slots: usize,
+    targets: Vec<Target>,
+}
+
+impl<'m> BatchFk<'m> {
+    /// A batch evaluation of the frames `frames` (indices in [`Model::frames`]).
+    ///
+    /// Errors: a symbolic model with unbound parameters, a frame index out of range.
+    pub fn new(model: &'m Model, frames: &[usize]) -> Result<BatchFk<'m>> {
+        model.require_numeric()?;
+        let plan = model.plan();
+        for &f in frames {
+            if f >= model.frames().len() {
+                return Err(Error::UnknownFrame {
+                    name: format!("#{f}"),
+                    known: model.frames().iter().map(|f| f.name.clone()).collect(),
+                });
+            }
+        }
+        // Bodies the frames hang from, and all their ancestors.
+        let nlinks = model.links().len();
+        let mut needed = vec![false; nlinks];
+        let mut step_of_body = vec![usize::MAX; nlinks];
+        for (i, s) in plan.steps.iter().enumerate() {
+            step_of_body[s.child] = i;
+        }
+        for &f in frames {
+            let mut b = plan.frames[f].body;
+            while !needed[b] {
+                needed[b] = true;
+                if b == 0 {
+                    break;
+                }
+                b = plan.steps[step_of_body[b]].parent;
+            }
+        }
+        needed[0] = true;
+        let mut slot = vec![usize::MAX; nlinks];
+        slot[0] = 0;
+        let mut slots = 1;
+        let mut steps = Vec::new();
+        for (i, s) in plan.steps.iter().enumerate() {
+            if needed[s.child] {
+                slot[s.child] = slots;
+                steps.push((i, slot[s.parent], slots));
+                slots += 1;
+            }
+        }
+        let targets = frames
+            .iter()
+            .map(|&f| Target {
+                slot: slot[plan.frames[f].body],
+                x: plan.frames[f].x,
+            })
+            .collect();
+        Ok(BatchFk {
+            model,
+            frames: frames.to_vec(),
+            steps,
+            slots,
+            targets,
+        })
+    }
+
+    /// A batch evaluation of the model's end-effector frames ([`leaf_frames`]).
+    pub fn leaves(model: &'m Model) -> Result<BatchFk<'m>> {
+        BatchFk::new(model, &leaf_frames(model))
+    }
+
+    /// The frames evaluated, in output order.
+    pub fn frames(&self) -> &[usize] {
+        &self.frames
+    }
+
+    /// `world_T_frame` of every chosen frame for every configuration:
+    /// `out[i * frames.len() + k]` is frame `frames[k]` at configuration `i`;
+    /// the number of configurations is `out.len() / frames.len()`.
+    pub fn poses(&self, qs: &[f64], out: &mut [Pose]) -> Result<()> {
+        let n = self.count(qs, out.len())?;
+        let mut scratch = vec![ZERO_POSE; self.slots];
+        self.run(qs, n, 0, out, &mut scratch, write_poses);
+        Ok(())
+    }
+
+    /// The world position of every chosen frame for every configuration,
+    /// laid out as in [`BatchFk::poses`].
+    pub fn positions(&self, qs: &[f64], out: &mut [[f64; 3]]) -> Result<()> {
+        let n = self.count(qs, out.len())?;
+        let mut scratch = vec![ZERO_POSE; self.slots];
+        self.run(qs, n, 0, out, &mut scratch, write_positions);
+        Ok(())
+    }
+
+    /// [`BatchFk::poses`] on all of rayon's threads (same result for any
+    /// number of threads).
+    #[cfg(feature = "parallel")]
+    pub fn par_poses(&self, qs: &[f64], out: &mut [Pose]) -> Result<()> {
+        let n = self.count(qs, out.len())?;
+        self.par_run(qs, n, out, write_poses);
+        Ok(())
+    }
+
+    /// [`BatchFk::positions`] on all of rayon's threads.
+    #[cfg(feature = "parallel")]
+    pub fn par_positions(&self, qs: &[f64], out: &mut [[f64; 3]]) -> Result<()> {
+        let n = self.count(qs, out.len())?;
+        self.par_run(qs, n, out, write_positions);
+        Ok(())
+    }
+
+    #[cfg(feature = "parallel")]
+    fn par_run<T: Send>(
+        &self,
+        qs: &[f64],
+        n: usize,
+        out: &mut [T],
+        write: fn(&BatchFk, &[BlockPose], usize, &mut [T]),
+    ) {
+        use rayon::prelude::*;
+        let nf = self.frames.len().max(1);
+        out.par_chunks_mut(CHUNK * nf).enumerate().for_each_init(
+            || vec![ZERO_POSE; self.slots],
+            |scratch, (c, chunk)| self.run(qs, n, c * CHUNK, chunk, scratch, write),
+        );
+    }
+
+    /// Checks the layout and values; returns the number of configurations.
+    fn count(&self, qs: &[f64], out_len: usize) -> Result<usize> {
+        let nf = self.frames.len();
+        if nf == 0 {
+            return Ok(0);
+        }
+        if out_len % nf != 0 {
+            return Err(Error::Unsupported(format!(
+                "batch output holds {out_len} entries, not a multiple of the {nf} frames"
+            )));
+        }
+        let n = out_len / nf;
+        let dof = self.model.dof();
+        if qs.len() != dof * n {
+            return Err(Error::Unsupported(format!(
+                "a batch of {n} configurations of {dof} joint variables needs {} values \
+                 (structure of arrays), got {}",
+                dof * n,
+                qs.len()
+            )));
+        }
+        if let Some(k) = qs.iter().position(|v| !v.is_finite()) {
+            return Err(Error::NonFinite {
+                joint: self.model.variables()[k / n].name.clone(),
+                value: qs[k],
+            });
+        }
+        Ok(n)
+    }
+
+    /// Configurations `start..` (as many as `out` holds) into `out`.
+    fn run<T>(
+        &self,
+        qs: &[f64],
+        n: usize,
+        start: usize,
+        out: &mut [T],
+        scratch: &mut [BlockPose],
+        write: fn(&BatchFk, &[BlockPose], usize, &mut [T]),
+    ) {
+        let nf = self.frames.len();
+        let base = rows_of(&self.model.plan().base);
+        for k in 0..3 {
+            for j in 0..4 {
+                scratch[0][k][j] = [base[k][j]; LANES];
+            }
+        }
+        for (b, block) in out.chunks_mut(LANES * nf).enumerate() {
+            let i0 = start + b * LANES;
+            let valid = block.len() / nf;
+            self.block(qs, n, i0, valid, scratch);
+            write(self, scratch, valid, block);
+        }
+    }
+
+    /// Runs the steps for configurations `i0 .. i0 + valid` (`valid ≤ LANES`;
+    /// the other lanes repeat the first configuration).
+    #[inline]
+    fn block(&self, qs: &[f64], n: usize, i0: usize, valid: usize, scratch: &mut [BlockPose]) {
+        let plan = self.model.plan();
+        let load = |var: usize| -> Lane {
+            let col = &qs[var * n + i0..var * n + i0 + valid];
+            let mut q = [col[0]; LANES];
+            q[..valid].copy_from_slice(col);
+            q
+        };
+        for &(si, ps, cs) in &self.steps {
+            let s = &plan.steps[si];
+            let mut l = ZERO_POSE;
+            match s.kind {
+                StepKind::Revolute | StepKind::Helical => {
+                    let q = load(s.var);
+                    let mut v = [0.0; LANES];
+                    for i in 0..LANES {
+                        v[i] = fmadd(s.scale, q[i], s.offset);
+                    }
+                    let (sn, cs) = sin_cos_lanes(&v);
+                    let helical = s.kind == StepKind::Helical;
+                    for k in 0..3 {
+                        for j in 0..4 {
+                            let (u, w, h, vv) = (s.u[k][j], s.w[k][j], s.h[k][j], s.v[k][j]);
+                            let e = &mut l[k][j];
+                            if helical {
+                                for i in 0..LANES {
+                                    e[i] = helical_entry(cs[i], sn[i], v[i], u, vv, w, h);
+                                }
+                            } else {
+                                for i in 0..LANES {
+                                    e[i] = revolute_entry(cs[i], sn[i], u, vv, w);
+                                }
+                            }
+                        }
+                    }
+                }
+                StepKind::Prismatic => {
+                    let q = load(s.var);
+                    let mut d = [0.0; LANES];
+                    for i in 0..LANES {
+                        d[i] = fmadd(s.scale, q[i], s.offset);
+                    }
+                    for k in 0..3 {
+                        for j in 0..4 {
+                            let (h, w) = (s.h[k][j], s.w[k][j]);
+                            for i in 0..LANES {
+                                l[k][j][i] = fmadd(d[i], h, w);
+                            }
+                        }
+                    }
+                }
+                StepKind::General { dof, .. } => {
+                    let cols: Vec<Lane> = (0..dof).map(|c| load(s.var + c)).collect();
+                    let mut full = vec![0.0; self.model.dof()];
+                    for i in 0..LANES {
+                        for (c, col) in cols.iter().enumerate() {
+                            full[s.var + c] = col[i];
+                        }
+                        let li = s.local(self.model, &full);
+                        for k in 0..3 {
+                            for j in 0..4 {
+                                l[k][j][i] = li[k][j];
+                            }
+                        }
+                    }
+                }
+            }
+            let (lo, hi) = scratch.split_at_mut(cs);
+            let p = &lo[ps];
+            let c = &mut hi[0];
+            compose_block(p, &l, c);
+        }
+    }
+}
+
+/// `c = p · l` lane by lane, with the scalar path's per-entry formula.
+#[inline(always)]
+fn compose_block(p: &BlockPose, l: &BlockPose, c: &mut BlockPose) {
+    for r in 0..3 {
+        for j in 0..4 {
+            for i in 0..LANES {
+                c[r][j][i] = compose_entry(
+                    [p[r][0][i], p[r][1][i], p[r][2][i], p[r][3][i]],
+                    l[0][j][i],
+                    l[1][j][i],
+                    l[2][j][i],
+                    j == 3,
+                );
+            }
+        }
+    }
+}
+
+fn write_poses(fk: &BatchFk, scratch: &[BlockPose], valid: usize, out: &mut [Pose]) {
+    let nf = fk.frames.len();
+    for (k, t) in fk.targets.iter().enumerate() {
+        let p = &scratch[t.slot];
+        for i in 0..valid {
+            let rows = [
+                [p[0][0][i], p[0][1][i], p[0][2][i], p[0][3][i]],
+                [p[1][0][i], p[1][1][i], p[1][2][i], p[1][3][i]],
+                [p[2][0][i], p[2][1][i], p[2][2][i], p[2][3][i]],
+            ];
+            out[i * nf + k] = match &t.x {
+                None => pose_of(&rows),
+                Some(x) => pose_of(&crate::plan::compose_rows(&rows, x)),
+            };
+        }
+    }
+}
+
+fn write_positions(fk: &BatchFk, scratch: &[BlockPose], valid: usize, out: &mut [[f64; 3]]) {
+    let nf = fk.frames.len();
+    for (k, t) in fk.targets.iter().enumerate() {
+        let p = &scratch[t.slot];
+        let mut xyz = [[0.0; LANES]; 3];
+        for (r, row) in xyz.iter_mut().enumerate() {
+            match &t.x {
+                None => *row = p[r][3],
+                Some(x) => {
+                    for i in 0..LANES {
+                        let pr = [p[r][0][i], p[r][1][i], p[r][2][i], p[r][3][i]];
+                        row[i] = compose_entry(pr, x[0][3], x[1][3], x[2][3], true);
+                    }
+                }
+            }
+        }
+        for i in 0..valid {
+            out[i * nf + k] = [xyz[0][i], xyz[1][i], xyz[2][i]];
+        }
+    }
+}
+
+/// The end-effector frames: on each leaf link (a link that is no joint's
+/// parent), the last frame declared on it (a DH model's `tool`, a URDF's leaf link).
+pub fn leaf_frames(model: &Model) -> Vec<usize> {
+    let mut is_parent = vec![false; model.links().len()];
+    for j in model.joints() {
+        is_parent[j.parent] = true;
+    }
+    let mut last = vec![None; model.links().len()];
+    for (f, frame) in model.frames().iter().enumerate() {
+        last[frame.link] = Some(f);
+    }
+    (0..model.links().len())
+        .filter(|&l| !is_parent[l])
+        .filter_map(|l| last[l])
+        .collect()
+}
+
+/// `world_T_frame` of the frames `frames` for every configuration in `qs`
+/// (structure of arrays), into `out[i * frames.len() + k]`.
+pub fn fk_batch(model: &Model, frames: &[usize], qs: &[f64], out: &mut [Pose]) -> Result<()> {
+    BatchFk::new(model, frames)?.poses(qs, out)
+}
+
+/// The world position of one frame for `out.len()` configurations (`qs` in
+/// structure of arrays: `qs[v * out.len() + i]`), on the calling thread.
+pub fn positions(model: &Model, frame: usize, qs: &[f64], out: &mut [[f64; 3]]) -> Result<()> {
+    BatchFk::new(model, &[frame])?.positions(qs, out)
+}
+
+/// [`positions`] on all of rayon's threads (same result for any number of threads).
+#[cfg(feature = "parallel")]
+pub fn par_positions(model: &Model, frame: usize, qs: &[f64], out: &mut [[f64; 3]]) -> Result<()> {
+    BatchFk::new(model, &[frame])?.par_positions(qs, out)
+}
+
+/// Configurations (one joint vector each) in the structure-of-arrays layout
+/// the batch functions read; checks each vector's length.
+pub fn to_soa(model: &Model, configs: &[Vec<f64>]) -> Result<Vec<f64>> {
+    let n = configs.len();
+    let dof = model.dof();
+    let mut qs = vec![0.0; dof * n];
+    for (i, q) in configs.iter().enumerate() {
+        if q.len() != dof {
+            return Err(Error::JointCount {
+                expected: dof,
+                got: q.len(),
+                names: model.variable_names(),
+            });
+        }
+        for (v, &x) in q.iter().enumerate() {
+            qs[v * n + i] = x;
+        }
+    }
+    Ok(qs)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn random_configs(model: &Model, n: usize, scale: f64, seed: u64) -> Vec<Vec<f64>> {
+        let mut s = seed;
+        (0..n)
+            .map(|_| {
+                (0..model.dof())
+                    .map(|_| {
+                        s = s
+                            .wrapping_mul(6364136223846793005)
+                            .wrapping_add(1442695040888963407);
+                        scale * ((s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0)
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn batch_equals_single_on_every_joint_type() {
+        let m = crate::plan::tests::zoo();
+        let frames: Vec<usize> = (0..m.frames().len()).collect();
+        let fk = BatchFk::new(&m, &frames).unwrap();
+        let mut data = m.data();
+        for scale in [1.0, 1000.0] {
+            // 21 configurations: two full blocks and a partial one.
+            let configs = random_configs(&m, 21, scale, 3);
+            let qs = to_soa(&m, &configs).unwrap();
+            let mut poses = vec![Pose::IDENTITY; 21 * frames.len()];
+            let mut pos = vec![[0.0; 3]; 21 * frames.len()];
+            fk.poses(&qs, &mut poses).unwrap();
+            fk.positions(&qs, &mut pos).unwrap();
+            for (i, q) in configs.iter().enumerate() {
+                m.forward_kinematics_reference(q, &mut data).unwrap();
+                for (k, &f) in frames.iter().enumerate() {
+                    let want = data.o_m_frame[f];
+                    let got = poses[i * frames.len() + k];
+                    assert!(got.max_abs_diff(&want) < 1e-12, "config {i} frame {f}");
+                    for r in 0..3 {
+                        assert!((pos[i * frames.len() + k][r] - want.translation[r]).abs() < 1e-12);
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn batch_prunes_steps_the_frames_do_not_need() {
+        let m = crate::plan::tests::zoo();
+        let tcp = m.frame_index("tcp").unwrap();
+        assert_eq!(BatchFk::new(&m, &[tcp]).unwrap().steps.len(), 2);
+    }
+
+    #[test]
+    fn batch_rejects_bad_layout_and_non_finite_values() {
+        let m = crate::builtin::load("planar2r").unwrap();
+        let tool = m.frame_index("tool").unwrap();
+        let mut out = vec![[0.0; 3]; 2];
+        let e = positions(&m, tool, &[0.0; 3], &mut out)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("needs 4 values"), "{e}");
+        let e = positions(&m, tool, &[0.0, 0.0, f64::NAN, 0.0], &mut out).unwrap_err();
+        assert!(
+            matches!(e, Error::NonFinite { ref joint, .. } if joint == "q2"),
+            "{e}"
+        );
+        assert!(positions(&m, 99, &[0.0; 4], &mut out).is_err());
+    }
+
+    #[cfg(feature = "parallel")]
+    #[test]
+    fn parallel_result_is_independent_of_thread_count() {
+        let m = crate::plan::tests::zoo();
+        let f = m.frame_index("cam").unwrap();
+        let configs = random_configs(&m, 2 * CHUNK + 37, 3.0, 11);
+        let qs = to_soa(&m, &configs).unwrap();
+        let mut serial = vec![[0.0; 3]; configs.len()];
+        positions(&m, f, &qs, &mut serial).unwrap();
+        for threads in [1, 2, 3] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let mut par = vec![[0.0; 3]; configs.len()];
+            pool.install(|| par_positions(&m, f, &qs, &mut par))
+                .unwrap();
+            assert_eq!(par, serial, "{threads} threads");
+        }
+    }
+}
