@@ -145,6 +145,217 @@ impl fmt::Display for Expr {
     }
 }
 
+/// A parse error: the byte offset of the offending character and what was expected.
+pub type ParseError = (usize, String);
+
+impl Expr {
+    /// Parses a constant expression: numbers (`2`, `-0.5`, `1e-3`, `.5`), `pi`,
+    /// named parameters (`l1`, `d_3`), unary minus, `+ - * /` with the usual
+    /// precedence, and parentheses.
+    ///
+    /// Errors give the byte offset of the offending character in `text`.
+    ///
+    /// ```
+    /// use fwdkin::expr::{Expr, Params};
+    /// let e = Expr::parse("-0.5*l1 + pi/2").unwrap();
+    /// let mut p = Params::new();
+    /// p.insert("l1".into(), 2.0);
+    /// assert_eq!(e.eval(&p).unwrap(), -1.0 + std::f64::consts::FRAC_PI_2);
+    /// assert_eq!(Expr::parse("l1 + * 2").unwrap_err().0, 5);
+    /// ```
+    pub fn parse(text: &str) -> Result<Expr, ParseError> {
+        let mut p = ExprParser { text, pos: 0 };
+        let e = p.sum()?;
+        p.skip_space();
+        if p.pos < text.len() {
+            let c = p.peek_char().unwrap_or(' ');
+            return Err((
+                p.pos,
+                format!(
+                    "unexpected '{c}': expected an operator (+ - * /) or the end of the expression"
+                ),
+            ));
+        }
+        Ok(e)
+    }
+}
+
+/// Whether `c` may start a parameter name.
+pub(crate) fn is_ident_start(c: char) -> bool {
+    c.is_ascii_alphabetic() || c == '_'
+}
+
+/// Whether `c` may continue a parameter name.
+pub(crate) fn is_ident_char(c: char) -> bool {
+    c.is_ascii_alphanumeric() || c == '_'
+}
+
+/// Recursive-descent parser: `sum := product (('+'|'-') product)*`,
+/// `product := unary (('*'|'/') unary)*`, `unary := ('-'|'+') unary | atom`,
+/// `atom := number | name | '(' sum ')'`.
+struct ExprParser<'a> {
+    text: &'a str,
+    pos: usize,
+}
+
+impl ExprParser<'_> {
+    fn peek_char(&self) -> Option<char> {
+        self.text[self.pos..].chars().next()
+    }
+
+    fn skip_space(&mut self) {
+        while let Some(c) = self.peek_char() {
+            if c.is_whitespace() {
+                self.pos += c.len_utf8();
+            } else {
+                break;
+            }
+        }
+    }
+
+    fn sum(&mut self) -> Result<Expr, ParseError> {
+        let mut e = self.product()?;
+        loop {
+            self.skip_space();
+            match self.peek_char() {
+                Some('+') => {
+                    self.pos += 1;
+                    e = Expr::Add(Box::new(e), Box::new(self.product()?));
+                }
+                Some('-') => {
+                    self.pos += 1;
+                    e = Expr::Sub(Box::new(e), Box::new(self.product()?));
+                }
+                _ => return Ok(e),
+            }
+        }
+    }
+
+    fn product(&mut self) -> Result<Expr, ParseError> {
+        let mut e = self.unary()?;
+        loop {
+            self.skip_space();
+            match self.peek_char() {
+                Some('*') => {
+                    self.pos += 1;
+                    e = Expr::Mul(Box::new(e), Box::new(self.unary()?));
+                }
+                Some('/') => {
+                    self.pos += 1;
+                    e = Expr::Div(Box::new(e), Box::new(self.unary()?));
+                }
+                _ => return Ok(e),
+            }
+        }
+    }
+
+    fn unary(&mut self) -> Result<Expr, ParseError> {
+        self.skip_space();
+        match self.peek_char() {
+            Some('-') => {
+                self.pos += 1;
+                let a = self.unary()?;
+                // Fold a negated literal, so that "-0.5" is the number -0.5.
+                Ok(match a {
+                    Expr::Num(v) => Expr::Num(-v),
+                    a => Expr::Neg(Box::new(a)),
+                })
+            }
+            Some('+') => {
+                self.pos += 1;
+                self.unary()
+            }
+            _ => self.atom(),
+        }
+    }
+
+    fn atom(&mut self) -> Result<Expr, ParseError> {
+        self.skip_space();
+        let start = self.pos;
+        match self.peek_char() {
+            None => Err((
+                start,
+                "unexpected end: expected a number, a parameter name, pi or '('".into(),
+            )),
+            Some('(') => {
+                self.pos += 1;
+                let e = self.sum()?;
+                self.skip_space();
+                if self.peek_char() == Some(')') {
+                    self.pos += 1;
+                    Ok(e)
+                } else {
+                    Err((
+                        self.pos,
+                        format!("expected ')' to close the '(' at offset {start}"),
+                    ))
+                }
+            }
+            Some(c) if c.is_ascii_digit() || c == '.' => self.number(),
+            Some(c) if is_ident_start(c) => {
+                while self.peek_char().is_some_and(is_ident_char) {
+                    self.pos += 1;
+                }
+                let name = &self.text[start..self.pos];
+                Ok(if name == "pi" {
+                    Expr::Pi
+                } else {
+                    Expr::param(name)
+                })
+            }
+            Some(c) => Err((
+                start,
+                format!("unexpected '{c}': expected a number, a parameter name, pi or '('"),
+            )),
+        }
+    }
+
+    fn number(&mut self) -> Result<Expr, ParseError> {
+        let start = self.pos;
+        let bytes = self.text.as_bytes();
+        let digits = |p: &mut usize| {
+            let s = *p;
+            while *p < bytes.len() && bytes[*p].is_ascii_digit() {
+                *p += 1;
+            }
+            *p > s
+        };
+        let mut p = self.pos;
+        let mut any = digits(&mut p);
+        if p < bytes.len() && bytes[p] == b'.' {
+            p += 1;
+            any |= digits(&mut p);
+        }
+        if !any {
+            return Err((start, "'.' must be followed by digits, as in .5".into()));
+        }
+        if p < bytes.len() && (bytes[p] == b'e' || bytes[p] == b'E') {
+            let mut e = p + 1;
+            if e < bytes.len() && (bytes[e] == b'+' || bytes[e] == b'-') {
+                e += 1;
+            }
+            if !digits(&mut e) {
+                return Err((e, "expected the digits of an exponent, as in 1e-3".into()));
+            }
+            p = e;
+        }
+        if p < bytes.len() && (is_ident_char(bytes[p] as char) || bytes[p] == b'.') {
+            return Err((p, format!("unexpected '{}' in a number", bytes[p] as char)));
+        }
+        let v: f64 = self.text[start..p]
+            .parse()
+            .map_err(|_| (start, "malformed number".to_string()))?;
+        if !v.is_finite() {
+            return Err((
+                start,
+                format!("number '{}' is out of range", &self.text[start..p]),
+            ));
+        }
+        self.pos = p;
+        Ok(Expr::Num(v))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -176,5 +387,52 @@ mod tests {
             Box::new(Expr::Neg(Box::new(Expr::param("b")))),
         );
         assert_eq!(e.to_string(), "(a + 1.0)*-b");
+    }
+
+    #[test]
+    fn parses_numbers_names_and_precedence() {
+        let mut p = Params::new();
+        p.insert("l1".into(), 2.0);
+        p.insert("d_3".into(), 0.25);
+        let cases: [(&str, f64); 10] = [
+            ("1e-3", 1e-3),
+            (".5", 0.5),
+            ("2.", 2.0),
+            ("-pi/2", -std::f64::consts::FRAC_PI_2),
+            ("1 + 2*3", 7.0),
+            ("(1 + 2)*3", 9.0),
+            ("8/2/2", 2.0),
+            ("-l1 - -d_3", -1.75),
+            ("l1 + 0.1", 2.1),
+            ("-(l1*2) + 1E+1", 6.0),
+        ];
+        for (text, want) in cases {
+            let e = Expr::parse(text).unwrap_or_else(|e| panic!("{text}: {e:?}"));
+            assert_eq!(e.eval(&p).unwrap(), want, "{text}");
+            // Display prints something that parses back to the same value.
+            let again = Expr::parse(&e.to_string()).unwrap();
+            assert_eq!(again.eval(&p).unwrap(), want, "{text} -> {e}");
+        }
+        assert_eq!(Expr::parse("-0.5").unwrap(), Expr::Num(-0.5));
+    }
+
+    #[test]
+    fn parse_errors_point_at_the_offending_character() {
+        let cases: [(&str, usize, &str); 9] = [
+            ("", 0, "unexpected end"),
+            ("1 +", 3, "unexpected end"),
+            ("l1 $ 2", 3, "unexpected '$'"),
+            ("(1 + 2", 6, "expected ')'"),
+            ("1e", 2, "exponent"),
+            ("2x", 1, "in a number"),
+            ("1e999", 0, "out of range"),
+            ("*2", 0, "unexpected '*'"),
+            ("1 2", 2, "expected an operator"),
+        ];
+        for (text, at, msg) in cases {
+            let (pos, m) = Expr::parse(text).unwrap_err();
+            assert_eq!(pos, at, "{text}: {m}");
+            assert!(m.contains(msg), "{text}: {m}");
+        }
     }
 }

@@ -1,0 +1,234 @@
+//! Product of exponentials in the parameterisation of the classic routine
+//! `fwdkin(theta, type, H, P, n)`: joint axes `h_i` and inter-link vectors
+//! `p_{i-1,i}`, every frame sharing the base orientation at θ = 0.
+//!
+//! - revolute: `A_i = [exp(ĥ_i θ_i), p_{i-1,i}; 0 1]` (Rodrigues, closed form);
+//! - prismatic: `A_i = [I, p_{i-1,i} + θ_i h_i; 0 1]`;
+//! - `T = A_1 ⋯ A_n · [I, p_{n,e}; 0 1]`, with the optional tool offset `p_{n,e}`.
+//!
+//! In the model, joint `i`'s origin is `Trans(p_{i-1,i})` and its axis `h_i`;
+//! frames `link0` (the base), `link<i>` = `A_1 ⋯ A_i` and `tool`.
+
+use crate::elementary::{Axis, ConstTransform, Elementary};
+use crate::error::{Error, Result};
+use crate::expr::{Expr, Params};
+use crate::model::{JointSpec, JointType, Limits, Model, ModelBuilder};
+use crate::pose::{norm, Vec3};
+
+/// How far from 1 the length of an axis may be (typed values such as
+/// `0.7071` for √½ are refused: write them to full precision).
+pub const UNIT_TOLERANCE: f64 = 1e-9;
+
+/// A POE chain in `fwdkin(theta, type, H, P, n)` form.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PoeChain {
+    /// Model name.
+    pub name: String,
+    /// Unit joint axes `h_1 … h_n`.
+    pub axes: Vec<Vec3>,
+    /// `p_{0,1} … p_{n-1,n}`, and optionally `p_{n,e}` (n + 1 entries).
+    pub offsets: Vec<[Expr; 3]>,
+    /// Revolute, continuous or prismatic, per joint.
+    pub types: Vec<JointType>,
+    /// Joint names (default `q<i>`).
+    pub names: Option<Vec<String>>,
+    /// Limits per joint.
+    pub limits: Option<Vec<Limits>>,
+    /// Parameter values for the offsets.
+    pub params: Params,
+    /// `T_b0`.
+    pub base: ConstTransform,
+    /// Extra tool transform, after `p_{n,e}`.
+    pub tool: ConstTransform,
+}
+
+impl PoeChain {
+    /// A chain from numeric axes, offsets and types, with no names or limits.
+    pub fn new(
+        name: impl Into<String>,
+        axes: Vec<Vec3>,
+        offsets: Vec<Vec3>,
+        types: Vec<JointType>,
+    ) -> PoeChain {
+        PoeChain {
+            name: name.into(),
+            axes,
+            offsets: offsets.into_iter().map(|p| p.map(Expr::Num)).collect(),
+            types,
+            names: None,
+            limits: None,
+            params: Params::new(),
+            base: ConstTransform::identity(),
+            tool: ConstTransform::identity(),
+        }
+    }
+
+    /// The same chain with limits.
+    pub fn with_limits(mut self, limits: Vec<Limits>) -> PoeChain {
+        self.limits = Some(limits);
+        self
+    }
+
+    /// Compiles the chain into a [`Model`].
+    ///
+    /// ```
+    /// use fwdkin::frontend::poe::PoeChain;
+    /// use fwdkin::JointType::Revolute;
+    /// let c = PoeChain::new("1r", vec![[0.0, 0.0, 1.0]],
+    ///     vec![[0.0, 0.0, 1.0], [1.0, 0.0, 0.0]], vec![Revolute]);
+    /// let m = c.to_model().unwrap();
+    /// let p = m.frame_pose_by_name(&[std::f64::consts::FRAC_PI_2], "tool").unwrap();
+    /// assert!(p.translation[0].abs() < 1e-15 && (p.translation[1] - 1.0).abs() < 1e-15);
+    /// ```
+    pub fn to_model(&self) -> Result<Model> {
+        let n = self.axes.len();
+        let invalid = |m: String| Err(Error::InvalidModel(m));
+        if self.types.len() != n {
+            return invalid(format!(
+                "POE: {} joint types for {n} axes",
+                self.types.len()
+            ));
+        }
+        if self.offsets.len() != n && self.offsets.len() != n + 1 {
+            return invalid(format!(
+                "POE: {} offsets for {n} axes: give n = {n} (p_01 … p_{{n-1,n}}) or n + 1 = {} (with the tool offset p_ne)",
+                self.offsets.len(),
+                n + 1
+            ));
+        }
+        if let Some(names) = &self.names {
+            if names.len() != n {
+                return invalid(format!("POE: {} names for {n} joints", names.len()));
+            }
+        }
+        if let Some(limits) = &self.limits {
+            if limits.len() != n {
+                return invalid(format!("POE: {} limits for {n} joints", limits.len()));
+            }
+        }
+        let mut b = ModelBuilder::new(self.name.clone());
+        b.set_base(self.base.clone());
+        b.add_named_link("link0");
+        let mut unbound = Vec::new();
+        let mut trans = |p: &[Expr; 3]| {
+            let seq = [Axis::X, Axis::Y, Axis::Z]
+                .iter()
+                .zip(p)
+                .map(|(&a, e)| Elementary::Trans(a, e.clone()))
+                .collect();
+            let (t, u) = ConstTransform::from_sequence(seq, &self.params);
+            unbound.extend(u);
+            t
+        };
+        for (k, (&h, &t)) in self.axes.iter().zip(&self.types).enumerate() {
+            let i = k + 1;
+            check_unit_axis(h, &format!("POE joint {i}: axis h_{i}"))?;
+            if !matches!(
+                t,
+                JointType::Revolute | JointType::Continuous | JointType::Prismatic
+            ) {
+                return invalid(format!(
+                    "POE joint {i}: type must be revolute, continuous or prismatic, not {}",
+                    t.name()
+                ));
+            }
+            let link = format!("link{i}");
+            b.add_named_link(link.clone());
+            let mut j = JointSpec::new(
+                self.names
+                    .as_ref()
+                    .map(|n| n[k].clone())
+                    .unwrap_or_else(|| format!("q{i}")),
+                t,
+                format!("link{k}"),
+                link,
+                trans(&self.offsets[k]),
+                h,
+            );
+            j.limits = self.limits.as_ref().map(|l| l[k]);
+            b.add_joint(j);
+        }
+        let tool = match self.offsets.get(n) {
+            Some(p) => trans(p),
+            None => ConstTransform::identity(),
+        };
+        b.add_frame("tool", format!("link{n}"), tool.then(&self.tool));
+        b.set_params(self.params.clone(), unbound);
+        b.build()
+    }
+}
+
+/// Errors unless `v` is finite and of unit length (to [`UNIT_TOLERANCE`]).
+pub(crate) fn check_unit_axis(v: Vec3, what: &str) -> Result<()> {
+    let n = norm(v);
+    if !n.is_finite() {
+        return Err(Error::InvalidModel(format!("{what} {v:?} is not finite")));
+    }
+    if n < UNIT_TOLERANCE {
+        return Err(Error::InvalidModel(format!("{what} is a zero axis")));
+    }
+    if (n - 1.0).abs() > UNIT_TOLERANCE {
+        return Err(Error::InvalidModel(format!(
+            "{what} {v:?} has length {n}, not 1 (give a unit vector)"
+        )));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::pose::Pose;
+
+    #[test]
+    fn frames_are_the_products_of_a_i() {
+        let c = PoeChain::new(
+            "t",
+            vec![[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0]],
+            vec![
+                [0.0, 1.0, 0.0],
+                [0.0, 0.0, 0.5],
+                [0.0, 0.0, 1.0],
+                [0.2, 0.0, 0.0],
+            ],
+            vec![
+                JointType::Prismatic,
+                JointType::Revolute,
+                JointType::Revolute,
+            ],
+        );
+        let m = c.to_model().unwrap();
+        let q = [0.3, 0.7, -1.1];
+        let a1 = Pose::trans(0.0, 1.0 + 0.3, 0.0);
+        let a2 = Pose::trans(0.0, 0.0, 0.5) * Pose::rot_z(0.7);
+        let a3 = Pose::trans(0.0, 0.0, 1.0) * Pose::rot_x(1.1);
+        let tool = a1 * a2 * a3 * Pose::trans(0.2, 0.0, 0.0);
+        for (name, want) in [
+            ("link1", a1),
+            ("link2", a1 * a2),
+            ("link3", a1 * a2 * a3),
+            ("tool", tool),
+        ] {
+            let got = m.frame_pose_by_name(&q, name).unwrap();
+            assert!(got.max_abs_diff(&want) < 1e-15, "{name}: {got:?}");
+        }
+    }
+
+    #[test]
+    fn rejects_bad_axes_and_counts() {
+        let mut c = PoeChain::new(
+            "t",
+            vec![[0.0, 0.0, 0.0]],
+            vec![[0.0; 3]],
+            vec![JointType::Revolute],
+        );
+        assert!(c.to_model().unwrap_err().to_string().contains("zero axis"));
+        c.axes[0] = [0.0, 0.0, 2.0];
+        assert!(c.to_model().unwrap_err().to_string().contains("length 2"));
+        c.axes[0] = [0.0, f64::NAN, 1.0];
+        assert!(c.to_model().unwrap_err().to_string().contains("not finite"));
+        c.axes[0] = [0.0, 0.0, 1.0];
+        c.offsets.clear();
+        assert!(c.to_model().unwrap_err().to_string().contains("0 offsets"));
+    }
+}
