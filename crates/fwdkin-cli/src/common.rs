@@ -1,10 +1,444 @@
 //! Shared by the subcommands: loading models, reading joint values, printing.
 
+use fwdkin::{Model, Pose};
+use serde_json::{json, Map, Value};
+use std::io::{self, Write};
+
 /// A command's result: `Err` holds the one-line message printed on stderr.
 pub type CmdResult = Result<(), String>;
 
 /// Loads `MODEL` (a `.toml` or `.urdf` path, or `builtin:NAME`).
-#[allow(dead_code)] // used as the subcommands land
 pub fn load_model(spec: &str) -> Result<fwdkin::Model, String> {
-    fwdkin::load(spec).map_err(|e| e.to_string())
+    fwdkin::load(spec).map_err(|e| {
+        // `fwdkin fk scara` most likely means the built-in.
+        let builtin = fwdkin::builtin::BUILTINS.iter().any(|(n, _)| *n == spec);
+        if builtin && matches!(e, fwdkin::Error::Io { .. }) {
+            format!("{e} (did you mean builtin:{spec}?)")
+        } else {
+            e.to_string()
+        }
+    })
+}
+
+/// Output format of a subcommand (`--format`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// Aligned text for people.
+    Text,
+    /// JSON for scripts (one object; JSON Lines for several configurations).
+    Json,
+}
+
+/// How a pose is written (`fk --repr`). Every representation goes through
+/// [`pose_text`] and [`pose_json`], so a new one is a variant and two match arms.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Repr {
+    /// The 4×4 homogeneous matrix `[[R, p], [0, 0, 0, 1]]`.
+    Matrix,
+}
+
+/// A write error as a command error. A closed pipe (`fwdkin ... | head`)
+/// is no error: the reader has what it wanted, so the command ends quietly.
+pub fn write_error(e: io::Error) -> String {
+    if e.kind() == io::ErrorKind::BrokenPipe {
+        std::process::exit(0);
+    }
+    format!("cannot write the output: {e}")
+}
+
+// ---------------------------------------------------------------------------
+// Joint values
+
+/// Parses `--q VALUES` (or one line of `--q-file`) into joint values in the
+/// user's units (degrees for angles with `--deg`; see [`to_si`]).
+///
+/// VALUES is either comma-separated numbers in the model's joint order, or
+/// a JSON object from joint name to value (missing joints are 0). Empty text
+/// gives no values. Every value is finite; the count is checked against the
+/// model for the object form only (the caller checks it with
+/// [`Model::check_q`] after converting units).
+pub fn parse_q(model: &Model, text: &str) -> Result<Vec<f64>, String> {
+    let text = text.trim();
+    if text.starts_with('{') {
+        return parse_q_object(model, text);
+    }
+    if text.is_empty() {
+        return Ok(Vec::new());
+    }
+    let names = model.variable_names();
+    text.split(',')
+        .enumerate()
+        .map(|(i, token)| {
+            let token = token.trim();
+            let what = match names.get(i) {
+                Some(n) => format!("value {} ({n})", i + 1),
+                None => format!("value {}", i + 1),
+            };
+            if token.is_empty() {
+                return Err(format!(
+                    "{what} is empty in '{text}' (expected {} comma-separated numbers: {})",
+                    names.len(),
+                    names.join(", ")
+                ));
+            }
+            parse_number(token).map_err(|m| format!("{what}: {m}"))
+        })
+        .collect()
+}
+
+/// One finite number, with an error that quotes the token.
+fn parse_number(token: &str) -> Result<f64, String> {
+    match token.parse::<f64>() {
+        Ok(x) if x.is_finite() => Ok(x),
+        Ok(_) => Err(format!("'{token}' is not a finite number")),
+        Err(_) => Err(format!("'{token}' is not a number")),
+    }
+}
+
+fn parse_q_object(model: &Model, text: &str) -> Result<Vec<f64>, String> {
+    let entries: Entries =
+        serde_json::from_str(text).map_err(|e| format!("joint values '{text}': {e}"))?;
+    let mut q = vec![0.0; model.dof()];
+    let mut seen = vec![false; model.dof()];
+    for (name, value) in entries.0 {
+        let i = model.variable_index(&name).map_err(|e| e.to_string())?;
+        if std::mem::replace(&mut seen[i], true) {
+            return Err(format!("joint '{name}' is given twice in '{text}'"));
+        }
+        q[i] = match &value {
+            Value::Number(n) => n.as_f64().filter(|x| x.is_finite()),
+            _ => None,
+        }
+        .ok_or_else(|| format!("joint '{name}': {value} is not a finite number"))?;
+    }
+    Ok(q)
+}
+
+/// A JSON object's entries in order, duplicates kept (so that they can be
+/// reported instead of silently taking the last one).
+struct Entries(Vec<(String, Value)>);
+
+impl<'de> serde::Deserialize<'de> for Entries {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = Entries;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("an object from joint name to value")
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                mut map: A,
+            ) -> Result<Entries, A::Error> {
+                let mut out = Vec::new();
+                while let Some(entry) = map.next_entry::<String, Value>()? {
+                    out.push(entry);
+                }
+                Ok(Entries(out))
+            }
+        }
+        d.deserialize_map(V)
+    }
+}
+
+/// Joint values in the user's units converted to SI (radians, metres):
+/// with `deg`, angular variables are read in degrees.
+pub fn to_si(model: &Model, user: &[f64], deg: bool) -> Vec<f64> {
+    user.iter()
+        .zip(model.variables())
+        .map(|(&x, v)| if deg && v.angular { x.to_radians() } else { x })
+        .chain(user.iter().skip(model.dof()).copied())
+        .collect()
+}
+
+/// The value of SI quantity `x` of a variable in the user's units.
+fn user_units(x: f64, angular: bool, deg: bool) -> f64 {
+    if deg && angular {
+        x.to_degrees()
+    } else {
+        x
+    }
+}
+
+/// Checks `q` (SI) against the limits: a warning on stderr per joint outside
+/// them, or with `strict` an error. Values are shown in the user's units;
+/// `context` (e.g. `file:line`) prefixes the messages.
+pub fn check_limits(
+    model: &Model,
+    q: &[f64],
+    deg: bool,
+    strict: bool,
+    context: Option<&str>,
+) -> CmdResult {
+    for (v, &x) in model.variables().iter().zip(q) {
+        let Some(l) = v.limits else { continue };
+        if l.contains(x) {
+            continue;
+        }
+        let unit = if deg && v.angular { "°" } else { "" };
+        let u = |x| user_units(x, v.angular, deg);
+        let message = format!(
+            "{}joint {}: value {}{unit} is outside its limits [{}{unit}, {}{unit}]",
+            context.map(|c| format!("{c}: ")).unwrap_or_default(),
+            v.name,
+            u(x),
+            u(l.lower),
+            u(l.upper)
+        );
+        if strict {
+            return Err(format!("{message} (--strict)"));
+        }
+        eprintln!("fwdkin: warning: {message}");
+    }
+    Ok(())
+}
+
+/// The joint values as a JSON object `{NAME: VALUE, ...}` in `q` order
+/// (`user` in the user's units).
+pub fn q_json(model: &Model, user: &[f64]) -> Value {
+    let mut m = Map::new();
+    for (v, &x) in model.variables().iter().zip(user) {
+        m.insert(v.name.clone(), json!(x));
+    }
+    Value::Object(m)
+}
+
+/// The joint values as text, `q1 = 0.3, q2 = -0.5` (`user` in the user's
+/// units; angles marked `°` with `deg`).
+pub fn q_text(model: &Model, user: &[f64], deg: bool) -> String {
+    model
+        .variables()
+        .iter()
+        .zip(user)
+        .map(|(v, &x)| {
+            let unit = if deg && v.angular { "°" } else { "" };
+            format!("{} = {x}{unit}", v.name)
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+// ---------------------------------------------------------------------------
+// Poses
+
+/// A pose as JSON in representation `repr` (`deg`: angles in degrees, for
+/// representations that have angles).
+pub fn pose_json(pose: &Pose, repr: Repr, _deg: bool) -> Result<Value, String> {
+    match repr {
+        Repr::Matrix => Ok(json!(pose.to_matrix())),
+    }
+}
+
+/// A pose as text lines in representation `repr`, titled `title`
+/// (e.g. `world_T_tool`).
+pub fn pose_text(title: &str, pose: &Pose, repr: Repr, _deg: bool) -> Result<String, String> {
+    match repr {
+        Repr::Matrix => Ok(matrix_text(title, &pose.to_matrix())),
+    }
+}
+
+/// `x` with 6 decimals, never `-0.000000`.
+pub fn fixed6(x: f64) -> String {
+    let s = format!("{x:.6}");
+    if s.trim_start_matches('-')
+        .bytes()
+        .all(|b| b == b'0' || b == b'.')
+    {
+        s.trim_start_matches('-').to_string()
+    } else {
+        s
+    }
+}
+
+/// A 4×4 homogeneous matrix with its columns labelled n, s, a, p, the
+/// rotation and translation parts separated by a bar. Columns are at least
+/// as wide as `-0.000000`, so that matrices printed together line up.
+fn matrix_text(title: &str, m: &[[f64; 4]; 4]) -> String {
+    let cells: Vec<Vec<String>> = m
+        .iter()
+        .map(|r| r.iter().map(|&x| fixed6(x)).collect())
+        .collect();
+    let w = cells
+        .iter()
+        .flatten()
+        .map(String::len)
+        .max()
+        .unwrap_or(0)
+        .max(9);
+    let mut out = format!("{title} =\n");
+    out += &format!("   {:>w$}  {:>w$}  {:>w$}   {:>w$}\n", "n", "s", "a", "p");
+    for r in &cells {
+        out += &format!(
+            "  [{:>w$}  {:>w$}  {:>w$} | {:>w$} ]\n",
+            r[0], r[1], r[2], r[3]
+        );
+    }
+    out
+}
+
+/// One forward-kinematics result to print: a model at a configuration, and
+/// the poses of the chosen frames.
+pub struct FramesOutput<'a> {
+    /// The model.
+    pub model: &'a Model,
+    /// The joint values in the user's units.
+    pub q_user: &'a [f64],
+    /// `(frame name, reference_T_frame)` in output order.
+    pub frames: &'a [(&'a str, Pose)],
+    /// The frame the poses are expressed in (`world` without `--relative-to`).
+    pub reference: &'a str,
+    /// How to write each pose.
+    pub repr: Repr,
+    /// Angles in degrees.
+    pub deg: bool,
+}
+
+/// Prints one FK result: in JSON one line
+/// `{"model": NAME, "q": {JOINT: VALUE, ...}, "frames": {FRAME: POSE, ...}}`,
+/// in text the configuration then each frame's pose.
+pub fn print_frames(out: &mut impl Write, r: &FramesOutput, format: Format) -> CmdResult {
+    match format {
+        Format::Json => {
+            let mut frames = Map::new();
+            for (name, pose) in r.frames {
+                frames.insert(name.to_string(), pose_json(pose, r.repr, r.deg)?);
+            }
+            let obj = json!({
+                "model": r.model.name(),
+                "q": q_json(r.model, r.q_user),
+                "frames": Value::Object(frames),
+            });
+            writeln!(out, "{obj}").map_err(write_error)
+        }
+        Format::Text => {
+            let mut text = format!("{}: {}\n", r.model.name(), q_text(r.model, r.q_user, r.deg));
+            if r.model.dof() == 0 {
+                text = format!("{}: no joint variables\n", r.model.name());
+            }
+            for (name, pose) in r.frames {
+                text.push('\n');
+                text += &pose_text(&format!("{}_T_{name}", r.reference), pose, r.repr, r.deg)?;
+            }
+            writeln!(out, "{text}").map_err(write_error)
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Text tables
+
+/// Rows of cells as aligned columns (left-aligned, two spaces apart, no
+/// trailing blanks), each line indented by `indent`.
+pub fn table(rows: &[Vec<String>], indent: &str) -> String {
+    let ncol = rows.iter().map(Vec::len).max().unwrap_or(0);
+    let mut width = vec![0; ncol];
+    for r in rows {
+        for (i, c) in r.iter().enumerate() {
+            width[i] = width[i].max(c.chars().count());
+        }
+    }
+    let mut out = String::new();
+    for r in rows {
+        let mut line = indent.to_string();
+        for (i, c) in r.iter().enumerate() {
+            line += c;
+            if i + 1 < r.len() {
+                line += &" ".repeat(width[i] - c.chars().count() + 2);
+            }
+        }
+        out += line.trim_end();
+        out.push('\n');
+    }
+    out
+}
+
+/// A number in short form for people: at most 6 decimals, trailing zeros
+/// dropped (`1`, `-0.5`, `2.792527`), never `-0`.
+pub fn short(x: f64) -> String {
+    let s = fixed6(x);
+    let s = if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    };
+    if s == "-0" {
+        "0".into()
+    } else {
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn planar2r() -> Model {
+        fwdkin::builtin::load("planar2r").unwrap()
+    }
+
+    #[test]
+    fn parses_comma_separated_values_with_signs_and_exponents() {
+        let m = planar2r();
+        assert_eq!(parse_q(&m, "-0.5, 1.2e-1").unwrap(), [-0.5, 0.12]);
+        assert_eq!(parse_q(&m, " ").unwrap(), Vec::<f64>::new());
+    }
+
+    #[test]
+    fn malformed_values_name_the_token() {
+        let m = planar2r();
+        let e = parse_q(&m, "1,abc").unwrap_err();
+        assert!(
+            e.contains("'abc' is not a number") && e.contains("(q2)"),
+            "{e}"
+        );
+        let e = parse_q(&m, "1,,2").unwrap_err();
+        assert!(e.contains("value 2 (q2) is empty"), "{e}");
+        let e = parse_q(&m, "1,inf").unwrap_err();
+        assert!(e.contains("'inf' is not a finite number"), "{e}");
+        let e = parse_q(&m, "1,1e999").unwrap_err();
+        assert!(e.contains("not a finite number"), "{e}");
+    }
+
+    #[test]
+    fn object_form_fills_missing_joints_with_zero_and_rejects_duplicates() {
+        let m = planar2r();
+        assert_eq!(parse_q(&m, r#"{"q2": 0.25}"#).unwrap(), [0.0, 0.25]);
+        let e = parse_q(&m, r#"{"q2": 0.25, "q2": 1}"#).unwrap_err();
+        assert!(e.contains("given twice"), "{e}");
+        let e = parse_q(&m, r#"{"q9": 1}"#).unwrap_err();
+        assert!(
+            e.contains("unknown joint 'q9'") && e.contains("q1, q2"),
+            "{e}"
+        );
+        let e = parse_q(&m, r#"{"q1": "x"}"#).unwrap_err();
+        assert!(e.contains("not a finite number"), "{e}");
+        let e = parse_q(&m, r#"{"q1": 1"#).unwrap_err();
+        assert!(e.contains("joint values"), "{e}");
+    }
+
+    #[test]
+    fn degrees_convert_only_angles() {
+        let m = planar2r();
+        let q = to_si(&m, &[180.0, -90.0], true);
+        assert_eq!(q, [std::f64::consts::PI, -std::f64::consts::FRAC_PI_2]);
+        assert_eq!(to_si(&m, &[180.0, 1.0, 7.0], false), [180.0, 1.0, 7.0]);
+    }
+
+    #[test]
+    fn numbers_for_people_have_no_negative_zero() {
+        assert_eq!(fixed6(-1e-9), "0.000000");
+        assert_eq!(fixed6(-0.25), "-0.250000");
+        assert_eq!(short(-1e-9), "0");
+        assert_eq!(short(2.0), "2");
+        assert_eq!(short(-2.7925268), "-2.792527");
+    }
+
+    #[test]
+    fn table_aligns_columns() {
+        let rows = vec![
+            vec!["a".to_string(), "bb".into(), "c".into()],
+            vec!["ccc".to_string(), "d".into(), "".into()],
+        ];
+        assert_eq!(table(&rows, " "), " a    bb  c\n ccc  d\n");
+    }
 }

@@ -1,15 +1,193 @@
-//! `fwdkin fk` (not implemented yet).
+//! `fwdkin fk`: the pose of the end effector, or of chosen frames, for joint values q.
 
-use crate::common::CmdResult;
+use crate::common::{self, CmdResult, Format, FramesOutput, Repr};
+use fwdkin::{Data, Model, Pose};
+use std::io::{self, BufRead, Write};
+
+/// Which frames `--frames` prints.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum FrameSet {
+    /// The end effector: the `tool` frame, or the leaf links of a tree.
+    Ee,
+    /// Every frame of the model, in model order.
+    All,
+}
 
 /// Arguments of `fwdkin fk`.
 #[derive(clap::Args)]
 pub struct Args {
     /// The model: a .toml or .urdf file, or builtin:NAME.
-    pub model: Option<String>,
+    pub model: String,
+    /// Joint values: comma-separated numbers in the model's joint order
+    /// (`-0.5,1.2`), or a JSON object from joint name to value (missing
+    /// joints are 0). Omitted: all zeros.
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        value_name = "VALUES",
+        conflicts_with = "q_file"
+    )]
+    pub q: Option<String>,
+    /// Read many configurations, one per line (comma-separated; `-` for
+    /// stdin; blank lines and `#` comments skipped). JSON Lines with --format json.
+    #[arg(long, value_name = "FILE")]
+    pub q_file: Option<String>,
+    /// Which frames to print: `ee` (the tool frame, or the leaf links) or `all`.
+    #[arg(long, value_enum, default_value_t = FrameSet::Ee, conflicts_with = "frame")]
+    pub frames: FrameSet,
+    /// Print this frame (repeatable; replaces --frames).
+    #[arg(long = "frame", value_name = "NAME")]
+    pub frame: Vec<String>,
+    /// Express every pose in this frame of the model instead of the world (base) frame.
+    #[arg(long, value_name = "FRAME")]
+    pub relative_to: Option<String>,
+    /// Read and print angles in degrees.
+    #[arg(long)]
+    pub deg: bool,
+    /// Joint values outside their limits are an error, not a warning.
+    #[arg(long)]
+    pub strict: bool,
+    /// How to write each pose.
+    #[arg(long, value_enum, default_value_t = Repr::Matrix)]
+    pub repr: Repr,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
 }
 
 /// Runs `fwdkin fk`.
-pub fn run(_args: Args) -> CmdResult {
-    Err("'fk' is not implemented yet".into())
+pub fn run(args: Args) -> CmdResult {
+    let model = common::load_model(&args.model)?;
+    model.require_numeric().map_err(|e| e.to_string())?;
+    let frames = selected_frames(&model, &args)?;
+    let reference = match &args.relative_to {
+        Some(name) => Some(model.frame_index(name).map_err(|e| e.to_string())?),
+        None => None,
+    };
+    let mut fk = Fk {
+        model: &model,
+        args: &args,
+        frames,
+        reference,
+        data: model.data(),
+    };
+    let stdout = io::stdout();
+    let mut out = stdout.lock();
+    match &args.q_file {
+        None => {
+            let q = match &args.q {
+                Some(text) => common::parse_q(&model, text).map_err(|e| format!("--q: {e}"))?,
+                None => vec![0.0; model.dof()],
+            };
+            fk.print(&mut out, &q, None)
+        }
+        Some(path) if path == "-" => fk.stream(io::stdin().lock(), "<stdin>", &mut out),
+        Some(path) => {
+            let file = std::fs::File::open(path).map_err(|e| format!("cannot read {path}: {e}"))?;
+            fk.stream(io::BufReader::new(file), path, &mut out)
+        }
+    }
+}
+
+/// The frames to print, in output order, without repeats.
+fn selected_frames(model: &Model, args: &Args) -> Result<Vec<usize>, String> {
+    let mut frames: Vec<usize> = Vec::new();
+    if args.frame.is_empty() {
+        frames = match args.frames {
+            FrameSet::Ee => model.end_effector_frames(),
+            FrameSet::All => (0..model.frames().len()).collect(),
+        };
+    } else {
+        for name in &args.frame {
+            let f = model.frame_index(name).map_err(|e| e.to_string())?;
+            if !frames.contains(&f) {
+                frames.push(f);
+            }
+        }
+    }
+    if frames.is_empty() {
+        return Err(format!(
+            "model '{}' has no end-effector frame; choose one with --frame NAME or use --frames all",
+            model.name()
+        ));
+    }
+    Ok(frames)
+}
+
+/// One `fk` invocation: the model, what to print, and the scratch space
+/// reused for every configuration.
+struct Fk<'a> {
+    model: &'a Model,
+    args: &'a Args,
+    frames: Vec<usize>,
+    reference: Option<usize>,
+    data: Data,
+}
+
+impl Fk<'_> {
+    /// Computes and prints one configuration `q_user` (in the user's units);
+    /// `context` (`file:line`) prefixes errors and warnings.
+    fn print(&mut self, out: &mut impl Write, q_user: &[f64], context: Option<&str>) -> CmdResult {
+        let prefix = |e: String| match context {
+            Some(c) => format!("{c}: {e}"),
+            None => e,
+        };
+        let model = self.model;
+        let q = common::to_si(model, q_user, self.args.deg);
+        model.check_q(&q).map_err(|e| prefix(e.to_string()))?;
+        common::check_limits(model, &q, self.args.deg, self.args.strict, context)?;
+        model
+            .forward_kinematics(&q, &mut self.data)
+            .map_err(|e| prefix(e.to_string()))?;
+        let o_m_frame = &self.data.o_m_frame;
+        // reference_T_frame = (world_T_reference)^-1 · world_T_frame
+        let ref_m_o = self.reference.map(|r| o_m_frame[r].inverse());
+        let poses: Vec<(&str, Pose)> = self
+            .frames
+            .iter()
+            .map(|&f| {
+                let o_m_f = o_m_frame[f];
+                let pose = match &ref_m_o {
+                    Some(ref_m_o) => *ref_m_o * o_m_f,
+                    None => o_m_f,
+                };
+                (model.frames()[f].name.as_str(), pose)
+            })
+            .collect();
+        let reference = match self.reference {
+            Some(r) => model.frames()[r].name.as_str(),
+            None => "world",
+        };
+        let result = FramesOutput {
+            model,
+            q_user,
+            frames: &poses,
+            reference,
+            repr: self.args.repr,
+            deg: self.args.deg,
+        };
+        common::print_frames(out, &result, self.args.format).map_err(prefix)
+    }
+
+    /// Evaluates one configuration per line of `input` (named `name` in
+    /// errors), printing each result as soon as it is computed.
+    fn stream(&mut self, input: impl BufRead, name: &str, out: &mut impl Write) -> CmdResult {
+        for (i, line) in input.lines().enumerate() {
+            let context = format!("{name}:{}", i + 1);
+            let line = line.map_err(|e| format!("{context}: cannot read: {e}"))?;
+            let text = line.trim();
+            // A JSON object may hold '#' in a joint name; other lines end at a comment.
+            let text = if text.starts_with('{') {
+                text
+            } else {
+                text.split('#').next().unwrap_or("").trim()
+            };
+            if text.is_empty() {
+                continue;
+            }
+            let q = common::parse_q(self.model, text).map_err(|e| format!("{context}: {e}"))?;
+            self.print(out, &q, Some(&context))?;
+        }
+        out.flush().map_err(common::write_error)
+    }
 }

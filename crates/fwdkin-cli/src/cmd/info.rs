@@ -1,15 +1,370 @@
-//! `fwdkin info` (not implemented yet).
+//! `fwdkin info`: a model's joints in q order, its frames, degrees of mobility
+//! and its tree of links and joints.
 
-use crate::common::CmdResult;
+use crate::common::{self, short, table, CmdResult, Format};
+use fwdkin::pose::IDENTITY_ROTATION;
+use fwdkin::{Joint, JointType, Limits, Model};
+use serde_json::{json, Value};
 
 /// Arguments of `fwdkin info`.
 #[derive(clap::Args)]
 pub struct Args {
     /// The model: a .toml or .urdf file, or builtin:NAME.
-    pub model: Option<String>,
+    pub model: String,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
 }
 
 /// Runs `fwdkin info`.
-pub fn run(_args: Args) -> CmdResult {
-    Err("'info' is not implemented yet".into())
+pub fn run(args: Args) -> CmdResult {
+    let model = common::load_model(&args.model)?;
+    let text = match args.format {
+        Format::Text => text(&model),
+        Format::Json => serde_json::to_string(&json(&model)).expect("JSON values print") + "\n",
+    };
+    use std::io::Write;
+    std::io::stdout()
+        .lock()
+        .write_all(text.as_bytes())
+        .map_err(common::write_error)
+}
+
+/// A joint type for people (`revolute`, `helical (pitch 0.1)`).
+fn type_text(t: JointType) -> String {
+    match t {
+        JointType::Helical { pitch } => format!("helical (pitch {})", short(pitch)),
+        t => t.name().to_string(),
+    }
+}
+
+/// An axis for people: `z`, `-y`, or `[0.6, 0, 0.8]`.
+fn axis_text(a: [f64; 3]) -> String {
+    for (i, name) in ["x", "y", "z"].iter().enumerate() {
+        let others_zero = (0..3).filter(|&k| k != i).all(|k| a[k] == 0.0);
+        if others_zero && a[i] == 1.0 {
+            return name.to_string();
+        }
+        if others_zero && a[i] == -1.0 {
+            return format!("-{name}");
+        }
+    }
+    format!("[{}, {}, {}]", short(a[0]), short(a[1]), short(a[2]))
+}
+
+/// Limits for people, with degrees beside radians for angles.
+fn limits_text(l: Option<Limits>, angular: bool) -> String {
+    match l {
+        None => "none".into(),
+        Some(l) if angular => format!(
+            "[{}, {}] rad = [{}°, {}°]",
+            short(l.lower),
+            short(l.upper),
+            short(l.lower.to_degrees()),
+            short(l.upper.to_degrees())
+        ),
+        Some(l) => format!("[{}, {}] m", short(l.lower), short(l.upper)),
+    }
+}
+
+/// Whether a joint has an axis worth showing.
+fn has_axis(j: &Joint) -> bool {
+    !matches!(j.joint_type, JointType::Fixed | JointType::Floating)
+}
+
+fn text(model: &Model) -> String {
+    let joints = model.joints();
+    let mut out = format!("model: {}\n", model.name());
+    out += &format!(
+        "degrees of mobility: {} ({} joints, {} links)\n",
+        model.dof(),
+        joints.len(),
+        model.links().len()
+    );
+    if !model.unbound_params().is_empty() {
+        out += &format!(
+            "symbolic parameters without a value: {}\n",
+            model.unbound_params().join(", ")
+        );
+    }
+
+    // Joint variables, in q order.
+    out += "\njoint variables (the order of q):\n";
+    let with_offset = model.variables().iter().any(|v| {
+        let j = &joints[v.joint];
+        j.offset != 0.0 || j.flip
+    });
+    let mut rows = vec![vec![
+        "#".to_string(),
+        "name".into(),
+        "type".into(),
+        "axis".into(),
+        "limits".into(),
+    ]];
+    if with_offset {
+        rows[0].push("offset".into());
+    }
+    for (i, v) in model.variables().iter().enumerate() {
+        let j = &joints[v.joint];
+        let mut t = type_text(j.joint_type);
+        if j.joint_type.dof() > 1 {
+            t += &format!(" ({})", if v.angular { "angle" } else { "length" });
+        }
+        let axis = if has_axis(j) {
+            axis_text(j.axis)
+        } else {
+            "-".into()
+        };
+        let mut row = vec![
+            (i + 1).to_string(),
+            v.name.clone(),
+            t,
+            axis,
+            limits_text(v.limits, v.angular),
+        ];
+        if with_offset {
+            let mut o = if v.component == 0 {
+                short(j.offset)
+            } else {
+                "0".into()
+            };
+            if j.flip {
+                o += ", flipped";
+            }
+            row.push(o);
+        }
+        rows.push(row);
+    }
+    if model.dof() == 0 {
+        out += "  (none)\n";
+    } else {
+        out += &table(&rows, "  ");
+    }
+
+    let mimics: Vec<&Joint> = joints.iter().filter(|j| j.mimic.is_some()).collect();
+    if !mimics.is_empty() {
+        out += "\nmimic joints (no variable of their own):\n";
+        let rows: Vec<Vec<String>> = mimics
+            .iter()
+            .map(|j| {
+                let m = j.mimic.expect("filtered");
+                vec![
+                    j.name.clone(),
+                    format!(
+                        "= {} · {} + {}",
+                        short(m.multiplier),
+                        joints[m.joint].name,
+                        short(m.offset)
+                    ),
+                    type_text(j.joint_type),
+                    axis_text(j.axis),
+                ]
+            })
+            .collect();
+        out += &table(&rows, "  ");
+    }
+
+    // Frames.
+    out += "\nframes:\n";
+    let mut rows = vec![vec![
+        "name".to_string(),
+        "on link".into(),
+        "placement".into(),
+    ]];
+    for f in model.frames() {
+        let p = &f.placement.value;
+        let placement = if f.placement.is_identity() {
+            "link frame".to_string()
+        } else {
+            let t = p.translation;
+            let mut s = format!("p = [{}, {}, {}]", short(t[0]), short(t[1]), short(t[2]));
+            if p.rotation != IDENTITY_ROTATION {
+                s += ", rotated";
+            }
+            s
+        };
+        rows.push(vec![
+            f.name.clone(),
+            model.links()[f.link].name.clone(),
+            placement,
+        ]);
+    }
+    out += &table(&rows, "  ");
+    let ee: Vec<&str> = model
+        .end_effector_frames()
+        .iter()
+        .map(|&f| model.frames()[f].name.as_str())
+        .collect();
+    out += &format!("end effector (fk --frames ee): {}\n", ee.join(", "));
+
+    out += "\ntree:\n";
+    out += &tree(model, "  ");
+    out
+}
+
+/// The tree of links and joints, one link per line, children indented under
+/// their parent: `└─ JOINT (type axis) → LINK  [frames on it]`.
+fn tree(model: &Model, indent: &str) -> String {
+    let links = model.links();
+    let joints = model.joints();
+    let mut children: Vec<Vec<usize>> = vec![Vec::new(); links.len()];
+    for (j, joint) in joints.iter().enumerate() {
+        children[joint.parent].push(j);
+    }
+    // Frames other than the link's own, shown beside the link.
+    let mut extra_frames: Vec<Vec<&str>> = vec![Vec::new(); links.len()];
+    for f in model.frames() {
+        if f.name != links[f.link].name {
+            extra_frames[f.link].push(&f.name);
+        }
+    }
+    let link_text = |l: usize| {
+        if extra_frames[l].is_empty() {
+            links[l].name.clone()
+        } else {
+            format!("{}  [{}]", links[l].name, extra_frames[l].join(", "))
+        }
+    };
+    let mut out = format!("{indent}{}\n", link_text(0));
+    // Iterative depth-first walk (deep chains must not overflow the stack):
+    // (joint, prefix of its line, whether it is its parent's last child).
+    let mut stack: Vec<(usize, String, bool)> = Vec::new();
+    let push_children = |stack: &mut Vec<(usize, String, bool)>, l: usize, prefix: &str| {
+        let n = children[l].len();
+        for (k, &j) in children[l].iter().enumerate().rev() {
+            stack.push((j, prefix.to_string(), k + 1 == n));
+        }
+    };
+    push_children(&mut stack, 0, "");
+    while let Some((j, prefix, last)) = stack.pop() {
+        let joint = &joints[j];
+        let mut label = type_text(joint.joint_type);
+        if has_axis(joint) {
+            label += &format!(" {}", axis_text(joint.axis));
+        }
+        if let Some(m) = joint.mimic {
+            label += &format!(", mimics {}", joints[m.joint].name);
+        }
+        out += &format!(
+            "{indent}{prefix}{}{} ({label}) → {}\n",
+            if last { "└─ " } else { "├─ " },
+            joint.name,
+            link_text(joint.child)
+        );
+        let child_prefix = format!("{prefix}{}", if last { "   " } else { "│  " });
+        push_children(&mut stack, joint.child, &child_prefix);
+    }
+    out
+}
+
+fn limits_json(l: Option<Limits>) -> Value {
+    match l {
+        Some(l) => json!([l.lower, l.upper]),
+        None => Value::Null,
+    }
+}
+
+fn json(model: &Model) -> Value {
+    let joints = model.joints();
+    let links = model.links();
+    let variables: Vec<Value> = model
+        .variables()
+        .iter()
+        .map(|v| {
+            json!({
+                "name": v.name,
+                "joint": joints[v.joint].name,
+                "type": joints[v.joint].joint_type.name(),
+                "angular": v.angular,
+                "limits": limits_json(v.limits),
+            })
+        })
+        .collect();
+    let joints_json: Vec<Value> = joints
+        .iter()
+        .map(|j| {
+            let mut o = json!({
+                "name": j.name,
+                "type": j.joint_type.name(),
+                "parent": links[j.parent].name,
+                "child": links[j.child].name,
+                "axis": if has_axis(j) { json!(j.axis) } else { Value::Null },
+                "limits": limits_json(j.limits),
+                "offset": j.offset,
+                "flip": j.flip,
+                "mimic": j.mimic.map(|m| json!({
+                    "joint": joints[m.joint].name,
+                    "multiplier": m.multiplier,
+                    "offset": m.offset,
+                })),
+                "origin": j.origin.value.to_matrix(),
+            });
+            if let JointType::Helical { pitch } = j.joint_type {
+                o["pitch"] = json!(pitch);
+            }
+            o
+        })
+        .collect();
+    let links_json: Vec<Value> = links
+        .iter()
+        .map(|l| {
+            json!({
+                "name": l.name,
+                "parent_joint": l.parent_joint.map(|j| joints[j].name.clone()),
+            })
+        })
+        .collect();
+    let frames: Vec<Value> = model
+        .frames()
+        .iter()
+        .map(|f| {
+            json!({
+                "name": f.name,
+                "link": links[f.link].name,
+                "placement": f.placement.value.to_matrix(),
+            })
+        })
+        .collect();
+    let ee: Vec<&str> = model
+        .end_effector_frames()
+        .iter()
+        .map(|&f| model.frames()[f].name.as_str())
+        .collect();
+    json!({
+        "model": model.name(),
+        "dof": model.dof(),
+        "variables": variables,
+        "joints": joints_json,
+        "links": links_json,
+        "frames": frames,
+        "end_effector_frames": ee,
+        "base": model.base().value.to_matrix(),
+        "unbound_params": model.unbound_params(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn axes_print_by_name_when_on_a_coordinate_axis() {
+        assert_eq!(axis_text([0.0, 0.0, 1.0]), "z");
+        assert_eq!(axis_text([0.0, -1.0, 0.0]), "-y");
+        assert_eq!(axis_text([0.6, 0.0, 0.8]), "[0.6, 0, 0.8]");
+    }
+
+    #[test]
+    fn limits_show_degrees_for_angles() {
+        let l = Some(Limits {
+            lower: -std::f64::consts::FRAC_PI_2,
+            upper: 1.0,
+        });
+        assert_eq!(
+            limits_text(l, true),
+            "[-1.570796, 1] rad = [-90°, 57.29578°]"
+        );
+        assert_eq!(limits_text(l, false), "[-1.570796, 1] m");
+        assert_eq!(limits_text(None, true), "none");
+    }
 }
