@@ -151,39 +151,37 @@ pub fn to_si(model: &Model, user: &[f64], deg: bool) -> Vec<f64> {
         .collect()
 }
 
-/// The value of SI quantity `x` of a variable in the user's units.
-fn user_units(x: f64, angular: bool, deg: bool) -> f64 {
-    if deg && angular {
-        x.to_degrees()
-    } else {
-        x
-    }
-}
-
 /// Checks `q` (SI) against the limits: a warning on stderr per joint outside
-/// them, or with `strict` an error. Values are shown in the user's units;
-/// `context` (e.g. `file:line`) prefixes the messages.
+/// them, or with `strict` an error. Messages show the values as the user gave
+/// them (`q_user`) and, with `deg`, angular limits in degrees; `context`
+/// (e.g. `file:line`) prefixes them.
 pub fn check_limits(
     model: &Model,
     q: &[f64],
+    q_user: &[f64],
     deg: bool,
     strict: bool,
     context: Option<&str>,
 ) -> CmdResult {
-    for (v, &x) in model.variables().iter().zip(q) {
+    for ((v, &x), &shown) in model.variables().iter().zip(q).zip(q_user) {
         let Some(l) = v.limits else { continue };
         if l.contains(x) {
             continue;
         }
+        let limits = if deg && v.angular {
+            format!(
+                "[{}°, {}°]",
+                short(l.lower.to_degrees()),
+                short(l.upper.to_degrees())
+            )
+        } else {
+            format!("[{}, {}]", l.lower, l.upper)
+        };
         let unit = if deg && v.angular { "°" } else { "" };
-        let u = |x| user_units(x, v.angular, deg);
         let message = format!(
-            "{}joint {}: value {}{unit} is outside its limits [{}{unit}, {}{unit}]",
+            "{}joint {}: value {shown}{unit} is outside its limits {limits}",
             context.map(|c| format!("{c}: ")).unwrap_or_default(),
             v.name,
-            u(x),
-            u(l.lower),
-            u(l.upper)
         );
         if strict {
             return Err(format!("{message} (--strict)"));
@@ -368,9 +366,91 @@ pub fn short(x: f64) -> String {
     }
 }
 
+/// A small tree for unit tests: a body with two legs (hip revolute about y,
+/// knee prismatic, limits on both), a fixed foot on one, a mimic knee on the other
+/// and a TCP frame.
+#[cfg(test)]
+pub fn test_tree() -> Model {
+    use fwdkin::elementary::ConstTransform;
+    use fwdkin::model::JointSpec;
+    use fwdkin::JointType::{Fixed, Prismatic, Revolute};
+    let at = |x: f64, y: f64| ConstTransform::from_pose(Pose::trans(x, y, 0.0));
+    let mut b = fwdkin::ModelBuilder::new("biped");
+    for l in ["body", "l_thigh", "l_shin", "l_foot", "r_thigh", "r_shin"] {
+        b.add_named_link(l);
+    }
+    let hip = |name: &str, child: &str, y: f64| {
+        JointSpec::new(name, Revolute, "body", child, at(0.0, y), [0.0, 1.0, 0.0])
+            .with_limits(-1.0, 1.0)
+    };
+    b.add_joint(hip("l_hip", "l_thigh", 0.2));
+    b.add_joint(
+        JointSpec::new(
+            "l_knee",
+            Prismatic,
+            "l_thigh",
+            "l_shin",
+            at(0.0, 0.0),
+            [0.0, 0.0, -1.0],
+        )
+        .with_limits(0.0, 0.5),
+    );
+    b.add_joint(JointSpec::new(
+        "l_ankle",
+        Fixed,
+        "l_shin",
+        "l_foot",
+        at(0.1, 0.0),
+        [0.0; 3],
+    ));
+    b.add_joint(hip("r_hip", "r_thigh", -0.2));
+    let mut knee = JointSpec::new(
+        "r_knee",
+        Prismatic,
+        "r_thigh",
+        "r_shin",
+        at(0.0, 0.0),
+        [0.0, 0.0, -1.0],
+    );
+    knee.mimic = Some(("l_knee".into(), 2.0, 0.1));
+    b.add_joint(knee);
+    b.add_frame("tcp", "l_foot", at(0.05, 0.0));
+    b.build().unwrap()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn mimic_joint_in_q_object_names_the_joint_it_follows() {
+        let m = test_tree();
+        assert_eq!(m.variable_names(), ["l_hip", "l_knee", "r_hip"]);
+        let e = parse_q(&m, r#"{"r_knee": 0.2}"#).unwrap_err();
+        assert!(e.contains("'r_knee' mimics 'l_knee'"), "{e}");
+        assert_eq!(parse_q(&m, r#"{"r_hip": 0.5}"#).unwrap(), [0.0, 0.0, 0.5]);
+    }
+
+    #[test]
+    fn limits_are_an_error_with_strict_in_the_users_units() {
+        let m = test_tree();
+        let q = [0.5, 0.7, 1.5];
+        let inside = [0.5, 0.2, -1.0];
+        assert!(check_limits(&m, &inside, &inside, false, true, None).is_ok());
+        let e = check_limits(&m, &q, &q, false, true, Some("q.csv:3")).unwrap_err();
+        assert_eq!(
+            e,
+            "q.csv:3: joint l_knee: value 0.7 is outside its limits [0, 0.5] (--strict)"
+        );
+        let user = [120.0, 0.1, 0.0];
+        let e = check_limits(&m, &to_si(&m, &user, true), &user, true, true, None).unwrap_err();
+        assert_eq!(
+            e,
+            "joint l_hip: value 120° is outside its limits [-57.29578°, 57.29578°] (--strict)"
+        );
+        // Without --strict: warnings only.
+        assert!(check_limits(&m, &q, &q, false, false, None).is_ok());
+    }
 
     fn planar2r() -> Model {
         fwdkin::builtin::load("planar2r").unwrap()

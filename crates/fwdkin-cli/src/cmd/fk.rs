@@ -135,7 +135,7 @@ impl Fk<'_> {
         let model = self.model;
         let q = common::to_si(model, q_user, self.args.deg);
         model.check_q(&q).map_err(|e| prefix(e.to_string()))?;
-        common::check_limits(model, &q, self.args.deg, self.args.strict, context)?;
+        common::check_limits(model, &q, q_user, self.args.deg, self.args.strict, context)?;
         model
             .forward_kinematics(&q, &mut self.data)
             .map_err(|e| prefix(e.to_string()))?;

@@ -348,6 +348,68 @@ mod tests {
     use super::*;
 
     #[test]
+    fn tree_shows_every_branch_indented_under_its_parent() {
+        let m = crate::common::test_tree();
+        assert_eq!(
+            tree(&m, ""),
+            "body\n\
+             ├─ l_hip (revolute y) → l_thigh\n\
+             │  └─ l_knee (prismatic -z) → l_shin\n\
+             │     └─ l_ankle (fixed) → l_foot  [tcp]\n\
+             └─ r_hip (revolute y) → r_thigh\n\
+             \x20  └─ r_knee (prismatic -z, mimics l_knee) → r_shin\n"
+        );
+    }
+
+    #[test]
+    fn text_lists_variables_in_q_order_mimics_and_end_effectors() {
+        let t = text(&crate::common::test_tree());
+        assert!(
+            t.starts_with("model: biped\ndegrees of mobility: 3 (5 joints, 6 links)\n"),
+            "{t}"
+        );
+        assert!(
+            t.contains("  1  l_hip   revolute   y     [-1, 1] rad = [-57.29578°, 57.29578°]\n"),
+            "{t}"
+        );
+        assert!(
+            t.contains("  2  l_knee  prismatic  -z    [0, 0.5] m\n"),
+            "{t}"
+        );
+        assert!(
+            t.contains("  r_knee  = 2 · l_knee + 0.1  prismatic  -z\n"),
+            "{t}"
+        );
+        assert!(t.contains("  tcp      l_foot   p = [0.05, 0, 0]\n"), "{t}");
+        // The leaf links: no tool frame in this model.
+        assert!(
+            t.contains("end effector (fk --frames ee): l_foot, r_shin\n"),
+            "{t}"
+        );
+    }
+
+    #[test]
+    fn deep_chains_print_without_recursion() {
+        use fwdkin::elementary::ConstTransform;
+        use fwdkin::model::JointSpec;
+        let mut b = fwdkin::ModelBuilder::new("deep");
+        b.add_named_link("l0");
+        for i in 1..=20_000 {
+            b.add_named_link(format!("l{i}"));
+            b.add_joint(JointSpec::new(
+                format!("j{i}"),
+                JointType::Revolute,
+                format!("l{}", i - 1),
+                format!("l{i}"),
+                ConstTransform::identity(),
+                [0.0, 0.0, 1.0],
+            ));
+        }
+        let t = tree(&b.build().unwrap(), "");
+        assert_eq!(t.lines().count(), 20_001);
+    }
+
+    #[test]
     fn axes_print_by_name_when_on_a_coordinate_axis() {
         assert_eq!(axis_text([0.0, 0.0, 1.0]), "z");
         assert_eq!(axis_text([0.0, -1.0, 0.0]), "-y");
