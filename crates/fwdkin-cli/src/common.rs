@@ -309,10 +309,12 @@ pub fn print_frames(out: &mut impl Write, r: &FramesOutput, format: Format) -> C
             writeln!(out, "{obj}").map_err(write_error)
         }
         Format::Text => {
-            let mut text = format!("{}: {}\n", r.model.name(), q_text(r.model, r.q_user, r.deg));
-            if r.model.dof() == 0 {
-                text = format!("{}: no joint variables\n", r.model.name());
-            }
+            let q = if r.model.dof() == 0 {
+                "no joint variables".to_string()
+            } else {
+                q_text(r.model, r.q_user, r.deg)
+            };
+            let mut text = format!("{}: {q}\n", r.model.name());
             for (name, pose) in r.frames {
                 text.push('\n');
                 text += &pose_text(&format!("{}_T_{name}", r.reference), pose, r.repr, r.deg)?;
