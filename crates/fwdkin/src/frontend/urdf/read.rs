@@ -1,0 +1,594 @@
+//! Reading a URDF's XML into links and joints, keeping the byte offset of
+//! every element that a later check may have to point at.
+
+use super::number::{parse_number, tokens};
+use crate::elementary::{ConstTransform, Elementary};
+use crate::error::{Error, Location, Result};
+use crate::model::{Geometry, Inertial, JointExtras, JointType, Limits, Link, Shape};
+use crate::pose::{Pose, Vec3};
+use roxmltree::{Attribute, Document, Node};
+use std::cell::OnceCell;
+
+/// The text being read, its file name, and the warnings collected so far.
+pub(super) struct Source<'a> {
+    text: &'a str,
+    file: Option<&'a str>,
+    /// Byte offsets of line starts, built on the first warning (so many
+    /// warnings stay linear in the file size).
+    line_starts: OnceCell<Vec<usize>>,
+    pub warnings: Vec<String>,
+}
+
+impl<'a> Source<'a> {
+    pub fn new(text: &'a str, file: Option<&'a str>) -> Self {
+        Source {
+            text,
+            file,
+            line_starts: OnceCell::new(),
+            warnings: Vec::new(),
+        }
+    }
+
+    /// The location of byte `offset`.
+    pub fn location(&self, offset: usize) -> Location {
+        let starts = self.line_starts.get_or_init(|| {
+            std::iter::once(0)
+                .chain(self.text.match_indices('\n').map(|(i, _)| i + 1))
+                .collect()
+        });
+        let offset = offset.min(self.text.len());
+        let line = starts.partition_point(|&s| s <= offset);
+        let start = starts[line - 1];
+        let column = self
+            .text
+            .get(start..offset)
+            .map(|s| s.chars().count())
+            .unwrap_or_else(|| Location::from_offset(None, self.text, offset).column - 1)
+            + 1;
+        Location {
+            file: self.file.map(str::to_string),
+            line,
+            column,
+        }
+    }
+
+    /// A parse error at byte `offset`.
+    pub fn error(&self, offset: usize, message: impl Into<String>) -> Error {
+        Error::Parse {
+            location: self.location(offset),
+            message: message.into(),
+        }
+    }
+
+    /// Records a warning at byte `offset`.
+    pub fn warn(&mut self, offset: usize, message: impl std::fmt::Display) {
+        let w = format!("{}: warning: {message}", self.location(offset));
+        self.warnings.push(w);
+    }
+}
+
+/// A `<link>` as read, with where it is.
+pub(super) struct RawLink {
+    pub link: Link,
+    pub at: usize,
+}
+
+/// A `<joint>` as read, with where its parts are.
+pub(super) struct RawJoint {
+    pub name: String,
+    pub joint_type: JointType,
+    pub parent: String,
+    pub child: String,
+    pub origin: ConstTransform,
+    pub axis: Vec3,
+    pub limits: Option<Limits>,
+    pub mimic: Option<(String, f64, f64)>,
+    pub extras: JointExtras,
+    pub at: usize,
+    pub parent_at: usize,
+    pub child_at: usize,
+    pub mimic_at: usize,
+}
+
+/// The `<robot>`: its name, links and joints in file order.
+pub(super) struct RawRobot {
+    pub name: String,
+    pub at: usize,
+    pub links: Vec<RawLink>,
+    pub joints: Vec<RawJoint>,
+}
+
+/// Parses the XML and reads the `<robot>`.
+pub(super) fn read_robot(src: &mut Source) -> Result<RawRobot> {
+    let text = src.text;
+    let doc = match Document::parse(text) {
+        Ok(d) => d,
+        Err(e) => return Err(xml_error(src, &e)),
+    };
+    reject_xacro(src, &doc)?;
+    let root = doc.root_element();
+    let at = root.range().start;
+    if root.tag_name().name() != "robot" {
+        return Err(src.error(
+            at,
+            format!(
+                "the root element is <{}>, not <robot>: this is not a URDF",
+                root.tag_name().name()
+            ),
+        ));
+    }
+    let name = required(src, root, "name", "<robot>")?.to_string();
+    let mut links = Vec::new();
+    let mut joints = Vec::new();
+    for node in root.children().filter(Node::is_element) {
+        match node.tag_name().name() {
+            "link" => links.push(read_link(src, node)?),
+            "joint" => joints.push(read_joint(src, node)?),
+            // <material>, <gazebo>, <transmission> and anything else: for other tools.
+            _ => {}
+        }
+    }
+    if links.is_empty() {
+        return Err(src.error(at, "<robot> has no <link>"));
+    }
+    Ok(RawRobot {
+        name,
+        at,
+        links,
+        joints,
+    })
+}
+
+fn xml_error(src: &Source, e: &roxmltree::Error) -> Error {
+    let pos = e.pos();
+    let message = e.to_string().replace(&format!(" at {pos}"), "");
+    if let roxmltree::Error::UnknownNamespace(prefix, _) = e {
+        if prefix == "xacro" {
+            return Error::Parse {
+                location: text_pos(src, pos),
+                message: xacro_message("a <xacro:...> element"),
+            };
+        }
+    }
+    let location = match e {
+        roxmltree::Error::UnexpectedEndOfStream | roxmltree::Error::UnclosedRootNode => {
+            src.location(src.text.len())
+        }
+        _ => text_pos(src, pos),
+    };
+    Error::Parse {
+        location,
+        message: format!("not well-formed XML: {message}"),
+    }
+}
+
+fn text_pos(src: &Source, pos: roxmltree::TextPos) -> Location {
+    Location {
+        file: src.file.map(str::to_string),
+        line: pos.row as usize,
+        column: pos.col as usize,
+    }
+}
+
+fn xacro_message(what: &str) -> String {
+    format!(
+        "{what}: this is a xacro file, not plain URDF; expand it first \
+         (`xacro robot.urdf.xacro > robot.urdf`) and load the result"
+    )
+}
+
+/// A xacro file (an element in the xacro namespace or with the `xacro:`
+/// prefix, or a `${...}` / `$(...)` substitution in an attribute) is refused.
+/// Expanded files often still declare `xmlns:xacro`; that alone is fine.
+fn reject_xacro(src: &Source, doc: &Document) -> Result<()> {
+    let text = src.text;
+    for node in doc.descendants().filter(Node::is_element) {
+        let start = node.range().start;
+        let prefixed = text
+            .get(start + 1..)
+            .is_some_and(|s| s.starts_with("xacro:"));
+        let in_ns = node
+            .tag_name()
+            .namespace()
+            .is_some_and(|ns| ns.contains("wiki/xacro"));
+        if prefixed || in_ns {
+            return Err(src.error(
+                start,
+                xacro_message(&format!("<xacro:{}> element", node.tag_name().name())),
+            ));
+        }
+        for a in node.attributes() {
+            let v = a.value();
+            if v.contains("${") || v.contains("$(") {
+                return Err(src.error(
+                    a.range_value().start,
+                    xacro_message(&format!("{}=\"{v}\" has a xacro expression", a.name())),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The first child element called `name`.
+fn child<'a, 'i>(node: Node<'a, 'i>, name: &str) -> Option<Node<'a, 'i>> {
+    node.children()
+        .find(|c| c.is_element() && c.tag_name().name() == name)
+}
+
+fn attr<'a, 'i>(node: Node<'a, 'i>, name: &str) -> Option<Attribute<'a, 'i>> {
+    node.attributes().find(|a| a.name() == name)
+}
+
+fn required<'a>(src: &Source, node: Node<'a, '_>, name: &str, what: &str) -> Result<&'a str> {
+    match attr(node, name) {
+        Some(a) => Ok(a.value()),
+        None => Err(src.error(
+            node.range().start,
+            format!("{what} has no '{name}' attribute"),
+        )),
+    }
+}
+
+/// Byte offset of the token at `tok_offset` within the attribute's value; the
+/// attribute's start where entities make the raw text differ from the value.
+fn token_offset(src: &Source, a: &Attribute, tok_offset: usize) -> usize {
+    let r = a.range_value();
+    match src.text.get(r.clone()) {
+        Some(raw) if raw == a.value() => r.start + tok_offset,
+        _ => a.range().start,
+    }
+}
+
+/// The attribute `name` as exactly `N` numbers, or `None` if it is absent.
+fn numbers<const N: usize>(
+    src: &Source,
+    node: Node,
+    name: &str,
+    what: &str,
+) -> Result<Option<[f64; N]>> {
+    let Some(a) = attr(node, name) else {
+        return Ok(None);
+    };
+    let mut out = [0.0; N];
+    let mut count = 0;
+    for (off, tok) in tokens(a.value()) {
+        let v = parse_number(tok)
+            .map_err(|m| src.error(token_offset(src, &a, off), format!("{what}: {name}: {m}")))?;
+        if count < N {
+            out[count] = v;
+        }
+        count += 1;
+    }
+    if count != N {
+        let needs = if N == 1 {
+            "1 number".to_string()
+        } else {
+            format!("{N} numbers")
+        };
+        return Err(src.error(
+            a.range_value().start,
+            format!("{what}: {name} needs {needs}, got {count}"),
+        ));
+    }
+    Ok(Some(out))
+}
+
+fn number(src: &Source, node: Node, name: &str, what: &str) -> Result<Option<f64>> {
+    Ok(numbers::<1>(src, node, name, what)?.map(|v| v[0]))
+}
+
+/// `<origin xyz rpy>` as the elementary sequence `Tx Ty Tz Rz Ry Rx` (zeros
+/// left out) and its value `Trans(xyz) · Rz(yaw) · Ry(pitch) · Rx(roll)`.
+fn origin(src: &Source, parent: Node, what: &str) -> Result<ConstTransform> {
+    let Some(o) = child(parent, "origin") else {
+        return Ok(ConstTransform::identity());
+    };
+    let what = format!("{what} <origin>");
+    let xyz = numbers::<3>(src, o, "xyz", &what)?.unwrap_or([0.0; 3]);
+    let rpy = numbers::<3>(src, o, "rpy", &what)?.unwrap_or([0.0; 3]);
+    let [x, y, z] = xyz;
+    let [roll, pitch, yaw] = rpy;
+    let sequence = [
+        Elementary::tx(x),
+        Elementary::ty(y),
+        Elementary::tz(z),
+        Elementary::rz(yaw),
+        Elementary::ry(pitch),
+        Elementary::rx(roll),
+    ]
+    .into_iter()
+    .filter(|e| !e.is_identity())
+    .collect();
+    Ok(ConstTransform {
+        sequence,
+        value: Pose::trans(x, y, z) * Pose::from_rpy(roll, pitch, yaw),
+    })
+}
+
+fn read_link(src: &mut Source, node: Node) -> Result<RawLink> {
+    let at = node.range().start;
+    let name = required(src, node, "name", "<link>")?.to_string();
+    let what = format!("link '{name}'");
+    let mut link = Link {
+        name,
+        ..Default::default()
+    };
+    if let Some(i) = child(node, "inertial") {
+        link.inertial = Some(read_inertial(src, i, &what)?);
+    }
+    for c in node.children().filter(Node::is_element) {
+        let kind = c.tag_name().name();
+        if kind == "visual" || kind == "collision" {
+            if let Some(g) = read_geometry(src, c, &format!("{what} <{kind}>"))? {
+                if kind == "visual" {
+                    link.visuals.push(g);
+                } else {
+                    link.collisions.push(g);
+                }
+            }
+        }
+    }
+    Ok(RawLink { link, at })
+}
+
+fn read_inertial(src: &mut Source, node: Node, what: &str) -> Result<Inertial> {
+    let origin = origin(src, node, &format!("{what} <inertial>"))?.value;
+    let mass = match child(node, "mass") {
+        Some(m) => number(src, m, "value", &format!("{what} <mass>"))?,
+        None => None,
+    };
+    let mass = mass.unwrap_or_else(|| {
+        src.warn(
+            node.range().start,
+            format!("{what}: <inertial> without a <mass value>; mass taken as 0"),
+        );
+        0.0
+    });
+    let mut inertia = [0.0; 6];
+    match child(node, "inertia") {
+        Some(t) => {
+            let w = format!("{what} <inertia>");
+            for (k, n) in ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"]
+                .iter()
+                .enumerate()
+            {
+                match number(src, t, n, &w)? {
+                    Some(v) => inertia[k] = v,
+                    None => src.warn(t.range().start, format!("{w} has no '{n}'; taken as 0")),
+                }
+            }
+        }
+        None => src.warn(
+            node.range().start,
+            format!("{what}: <inertial> without <inertia>; inertia taken as 0"),
+        ),
+    }
+    Ok(Inertial {
+        origin,
+        mass,
+        inertia,
+    })
+}
+
+/// A `<visual>` or `<collision>`; `None` (with a warning) when it has no
+/// geometry this reader knows.
+fn read_geometry(src: &mut Source, node: Node, what: &str) -> Result<Option<Geometry>> {
+    let origin = origin(src, node, what)?.value;
+    let name = attr(node, "name").map(|a| a.value().to_string());
+    let Some(g) = child(node, "geometry") else {
+        src.warn(
+            node.range().start,
+            format!("{what} has no <geometry>; skipped"),
+        );
+        return Ok(None);
+    };
+    let Some(shape) = g.children().find(Node::is_element) else {
+        src.warn(
+            g.range().start,
+            format!("{what}: empty <geometry>; skipped"),
+        );
+        return Ok(None);
+    };
+    let kind = shape.tag_name().name();
+    let w = format!("{what} <{kind}>");
+    let need = |v: Option<f64>, attr_name: &str| {
+        v.ok_or_else(|| {
+            src.error(
+                shape.range().start,
+                format!("{w} has no '{attr_name}' attribute"),
+            )
+        })
+    };
+    let shape = match kind {
+        "box" => Shape::Box {
+            size: numbers::<3>(src, shape, "size", &w)?.ok_or_else(|| {
+                src.error(shape.range().start, format!("{w} has no 'size' attribute"))
+            })?,
+        },
+        "cylinder" => Shape::Cylinder {
+            radius: need(number(src, shape, "radius", &w)?, "radius")?,
+            length: need(number(src, shape, "length", &w)?, "length")?,
+        },
+        "sphere" => Shape::Sphere {
+            radius: need(number(src, shape, "radius", &w)?, "radius")?,
+        },
+        "mesh" => Shape::Mesh {
+            filename: required(src, shape, "filename", &w)?.to_string(),
+            scale: numbers::<3>(src, shape, "scale", &w)?.unwrap_or([1.0; 3]),
+        },
+        other => {
+            src.warn(
+                shape.range().start,
+                format!("{what}: unknown geometry <{other}>; skipped"),
+            );
+            return Ok(None);
+        }
+    };
+    Ok(Some(Geometry {
+        name,
+        origin,
+        shape,
+    }))
+}
+
+fn joint_type(src: &Source, node: Node, name: &str) -> Result<JointType> {
+    let Some(a) = attr(node, "type") else {
+        return Err(src.error(
+            node.range().start,
+            format!("<joint> '{name}' has no 'type' attribute"),
+        ));
+    };
+    Ok(match a.value() {
+        "revolute" => JointType::Revolute,
+        "continuous" => JointType::Continuous,
+        "prismatic" => JointType::Prismatic,
+        "fixed" => JointType::Fixed,
+        "floating" => JointType::Floating,
+        "planar" => JointType::Planar,
+        other => {
+            return Err(src.error(
+                a.range_value().start,
+                format!(
+                    "joint '{name}': unknown joint type '{other}' (expected revolute, \
+                     continuous, prismatic, fixed, floating or planar)"
+                ),
+            ))
+        }
+    })
+}
+
+/// `<parent link>` or `<child link>`: the link name and where it is written.
+fn end_link(src: &Source, node: Node, which: &str, what: &str) -> Result<(String, usize)> {
+    let Some(e) = child(node, which) else {
+        return Err(src.error(
+            node.range().start,
+            format!("{what} has no <{which}> element"),
+        ));
+    };
+    match attr(e, "link") {
+        Some(a) => Ok((a.value().to_string(), a.range_value().start)),
+        None => Err(src.error(
+            e.range().start,
+            format!("{what} <{which}> has no 'link' attribute"),
+        )),
+    }
+}
+
+fn read_joint(src: &mut Source, node: Node) -> Result<RawJoint> {
+    let at = node.range().start;
+    let name = required(src, node, "name", "<joint>")?.to_string();
+    let joint_type = joint_type(src, node, &name)?;
+    let what = format!("joint '{name}'");
+    let (parent, parent_at) = end_link(src, node, "parent", &what)?;
+    let (child_name, child_at) = end_link(src, node, "child", &what)?;
+    let origin = origin(src, node, &what)?;
+    let moving = !matches!(joint_type, JointType::Fixed | JointType::Floating);
+    // URDF's default axis is x.
+    let mut axis = [1.0, 0.0, 0.0];
+    if let Some(a) = child(node, "axis") {
+        if let Some(v) = numbers::<3>(src, a, "xyz", &format!("{what} <axis>"))? {
+            if moving {
+                if crate::pose::norm(v) < 1e-12 {
+                    return Err(src.error(
+                        a.range().start,
+                        format!(
+                            "{what} <axis>: xyz=\"{}\" is a zero axis; a {} joint needs a direction",
+                            attr(a, "xyz").map(|x| x.value()).unwrap_or(""),
+                            joint_type.name()
+                        ),
+                    ));
+                }
+                // Huge components would overflow the norm; their direction is what counts.
+                axis = if crate::pose::norm(v).is_finite() {
+                    v
+                } else {
+                    let m = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+                    [v[0] / m, v[1] / m, v[2] / m]
+                };
+            }
+        }
+    }
+    let mut extras = JointExtras::default();
+    let mut limits = None;
+    match child(node, "limit") {
+        Some(l) => {
+            let w = format!("{what} <limit>");
+            let lower = number(src, l, "lower", &w)?;
+            let upper = number(src, l, "upper", &w)?;
+            extras.effort = number(src, l, "effort", &w)?;
+            extras.velocity = number(src, l, "velocity", &w)?;
+            if matches!(joint_type, JointType::Revolute | JointType::Prismatic) {
+                // urdfdom's defaults: an absent bound is 0.
+                let (lower, upper) = (lower.unwrap_or(0.0), upper.unwrap_or(0.0));
+                if lower > upper {
+                    return Err(src.error(
+                        l.range().start,
+                        format!("{w}: lower {lower} is above upper {upper}"),
+                    ));
+                }
+                limits = Some(Limits { lower, upper });
+            }
+        }
+        None => {
+            if matches!(joint_type, JointType::Revolute | JointType::Prismatic) {
+                src.warn(
+                    at,
+                    format!(
+                        "{what} is {} but has no <limit>; loaded without limits",
+                        joint_type.name()
+                    ),
+                );
+            }
+        }
+    }
+    let mut mimic = None;
+    let mut mimic_at = at;
+    if let Some(m) = child(node, "mimic") {
+        let w = format!("{what} <mimic>");
+        let followed = required(src, m, "joint", &w)?.to_string();
+        let multiplier = number(src, m, "multiplier", &w)?.unwrap_or(1.0);
+        let offset = number(src, m, "offset", &w)?.unwrap_or(0.0);
+        mimic_at = m.range().start;
+        if joint_type == JointType::Fixed {
+            src.warn(
+                mimic_at,
+                format!("{w}: a fixed joint does not move; ignored"),
+            );
+        } else {
+            mimic = Some((followed, multiplier, offset));
+        }
+    }
+    if let Some(d) = child(node, "dynamics") {
+        let w = format!("{what} <dynamics>");
+        extras.damping = number(src, d, "damping", &w)?;
+        extras.friction = number(src, d, "friction", &w)?;
+    }
+    if let Some(c) = child(node, "calibration") {
+        let w = format!("{what} <calibration>");
+        extras.calibration_rising = number(src, c, "rising", &w)?;
+        extras.calibration_falling = number(src, c, "falling", &w)?;
+    }
+    if let Some(s) = child(node, "safety_controller") {
+        let w = format!("{what} <safety_controller>");
+        extras.soft_lower_limit = number(src, s, "soft_lower_limit", &w)?;
+        extras.soft_upper_limit = number(src, s, "soft_upper_limit", &w)?;
+        extras.k_position = number(src, s, "k_position", &w)?;
+        extras.k_velocity = number(src, s, "k_velocity", &w)?;
+    }
+    Ok(RawJoint {
+        name,
+        joint_type,
+        parent,
+        child: child_name,
+        origin,
+        axis,
+        limits,
+        mimic,
+        extras,
+        at,
+        parent_at,
+        child_at,
+        mimic_at,
+    })
+}

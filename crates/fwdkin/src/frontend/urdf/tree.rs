@@ -1,0 +1,256 @@
+//! The checks that need the whole file (names, the tree, mimics), each
+//! pointing at the element at fault, and the build into a [`Model`].
+//!
+//! `ModelBuilder::build` checks the same things again, without locations;
+//! doing them here first means a user sees `robot.urdf:41:9`, not only a name.
+
+use super::read::{RawJoint, RawRobot, Source};
+use crate::error::{Error, Result};
+use crate::model::{JointSpec, Model, ModelBuilder};
+use std::collections::HashMap;
+
+/// How many names an error message lists at most.
+const LIST_MAX: usize = 10;
+
+fn quoted_list<'a>(names: impl Iterator<Item = &'a str>) -> String {
+    let names: Vec<&str> = names.collect();
+    let mut s = names
+        .iter()
+        .take(LIST_MAX)
+        .map(|n| format!("'{n}'"))
+        .collect::<Vec<_>>()
+        .join(", ");
+    if names.len() > LIST_MAX {
+        s.push_str(&format!(", ... ({} in all)", names.len()));
+    }
+    s
+}
+
+/// Follows `next` pointers from every node; returns a cycle (its nodes in
+/// pointer order) if there is one. Linear: each node is walked once.
+fn find_cycle(next: &[Option<usize>]) -> Option<Vec<usize>> {
+    // 0: not seen, 1: on the current walk, 2: known to end outside any cycle.
+    let mut state = vec![0u8; next.len()];
+    let mut path = Vec::new();
+    for start in 0..next.len() {
+        path.clear();
+        let mut n = start;
+        loop {
+            match state[n] {
+                2 => break,
+                1 => {
+                    let at = path.iter().position(|&p| p == n).expect("n is on the walk");
+                    return Some(path[at..].to_vec());
+                }
+                _ => {
+                    state[n] = 1;
+                    path.push(n);
+                    match next[n] {
+                        Some(m) => n = m,
+                        None => break,
+                    }
+                }
+            }
+        }
+        for &p in &path {
+            state[p] = 2;
+        }
+    }
+    None
+}
+
+/// Checks the tree and mimics, then builds the model.
+pub(super) fn build(src: &Source, robot: RawRobot) -> Result<Model> {
+    let line = |at: usize| src.location(at).line;
+    let mut link_by_name: HashMap<&str, usize> = HashMap::with_capacity(robot.links.len());
+    for (i, l) in robot.links.iter().enumerate() {
+        if let Some(&first) = link_by_name.get(l.link.name.as_str()) {
+            return Err(src.error(
+                l.at,
+                format!(
+                    "duplicate link name '{}' (first defined on line {})",
+                    l.link.name,
+                    line(robot.links[first].at)
+                ),
+            ));
+        }
+        link_by_name.insert(&l.link.name, i);
+    }
+    let mut joint_by_name: HashMap<&str, usize> = HashMap::with_capacity(robot.joints.len());
+    let mut parent_joint: Vec<Option<usize>> = vec![None; robot.links.len()];
+    let mut parent_link: Vec<Option<usize>> = vec![None; robot.links.len()];
+    for (j, js) in robot.joints.iter().enumerate() {
+        if let Some(&first) = joint_by_name.get(js.name.as_str()) {
+            return Err(src.error(
+                js.at,
+                format!(
+                    "duplicate joint name '{}' (first defined on line {})",
+                    js.name,
+                    line(robot.joints[first].at)
+                ),
+            ));
+        }
+        joint_by_name.insert(&js.name, j);
+        let Some(&p) = link_by_name.get(js.parent.as_str()) else {
+            return Err(src.error(
+                js.parent_at,
+                format!(
+                    "joint '{}': parent link '{}' does not exist",
+                    js.name, js.parent
+                ),
+            ));
+        };
+        let Some(&c) = link_by_name.get(js.child.as_str()) else {
+            return Err(src.error(
+                js.child_at,
+                format!(
+                    "joint '{}': child link '{}' does not exist",
+                    js.name, js.child
+                ),
+            ));
+        };
+        if let Some(other) = parent_joint[c] {
+            let o = &robot.joints[other];
+            return Err(src.error(
+                js.child_at,
+                format!(
+                    "link '{}' is the child of two joints, '{}' (line {}) and '{}'",
+                    js.child,
+                    o.name,
+                    line(o.at),
+                    js.name
+                ),
+            ));
+        }
+        parent_joint[c] = Some(j);
+        parent_link[c] = Some(p);
+    }
+    if let Some(cycle) = find_cycle(&parent_link) {
+        // The walk went child to parent; show it parent to child.
+        let mut links: Vec<&str> = cycle
+            .iter()
+            .rev()
+            .map(|&l| robot.links[l].link.name.as_str())
+            .collect();
+        links.push(links[0]);
+        let joints: Vec<usize> = cycle
+            .iter()
+            .rev()
+            .map(|&l| parent_joint[l].expect("links on a cycle have parents"))
+            .collect();
+        let last = *joints.iter().max().expect("a cycle has joints");
+        return Err(src.error(
+            robot.joints[last].at,
+            format!(
+                "the joints {} form a cycle ({}); a URDF must be a tree",
+                quoted_list(joints.iter().map(|&j| robot.joints[j].name.as_str())),
+                links.join(" -> ")
+            ),
+        ));
+    }
+    let roots: Vec<usize> = (0..robot.links.len())
+        .filter(|&l| parent_joint[l].is_none())
+        .collect();
+    if roots.len() > 1 {
+        return Err(src.error(
+            robot.links[roots[1]].at,
+            format!(
+                "{} root links (links that are no joint's child): {}; a URDF has exactly one",
+                if roots.len() == 2 { "two" } else { "several" },
+                quoted_list(roots.iter().map(|&l| robot.links[l].link.name.as_str()))
+            ),
+        ));
+    }
+    check_mimics(src, &robot.joints, &joint_by_name)?;
+
+    let mut b = ModelBuilder::new(robot.name.clone());
+    for l in robot.links {
+        b.add_link(l.link, true);
+    }
+    for js in robot.joints {
+        let mut spec = JointSpec::new(
+            js.name,
+            js.joint_type,
+            js.parent,
+            js.child,
+            js.origin,
+            js.axis,
+        );
+        spec.limits = js.limits;
+        spec.mimic = js.mimic;
+        spec.extras = js.extras;
+        b.add_joint(spec);
+    }
+    b.build().map_err(|e| {
+        let message = match e {
+            Error::InvalidModel(m) => m,
+            other => other.to_string(),
+        };
+        src.error(robot.at, message)
+    })
+}
+
+fn check_mimics(src: &Source, joints: &[RawJoint], by_name: &HashMap<&str, usize>) -> Result<()> {
+    let mut follows: Vec<Option<usize>> = vec![None; joints.len()];
+    for (j, js) in joints.iter().enumerate() {
+        let Some((name, _, _)) = &js.mimic else {
+            continue;
+        };
+        let Some(&f) = by_name.get(name.as_str()) else {
+            return Err(src.error(
+                js.mimic_at,
+                format!(
+                    "joint '{}' mimics joint '{name}', which does not exist",
+                    js.name
+                ),
+            ));
+        };
+        let ft = joints[f].joint_type;
+        if ft.dof() != 1 {
+            return Err(src.error(
+                js.mimic_at,
+                format!(
+                    "joint '{}' mimics '{name}', a {} joint, which has no single variable to follow",
+                    js.name,
+                    ft.name()
+                ),
+            ));
+        }
+        if js.joint_type.dof() != 1 {
+            return Err(src.error(
+                js.mimic_at,
+                format!(
+                    "joint '{}' is {} and cannot mimic another joint",
+                    js.name,
+                    js.joint_type.name()
+                ),
+            ));
+        }
+        follows[j] = Some(f);
+    }
+    if let Some(cycle) = find_cycle(&follows) {
+        let mut names: Vec<&str> = cycle.iter().map(|&j| joints[j].name.as_str()).collect();
+        names.push(names[0]);
+        return Err(src.error(
+            joints[cycle[0]].mimic_at,
+            format!(
+                "mimic cycle: {} (each follows the next); one of them must be a free joint",
+                names.join(" -> ")
+            ),
+        ));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::find_cycle;
+
+    #[test]
+    fn finds_cycles_and_only_cycles() {
+        assert_eq!(find_cycle(&[None, Some(0), Some(1)]), None);
+        assert_eq!(find_cycle(&[Some(0)]), Some(vec![0]));
+        let c = find_cycle(&[None, Some(2), Some(3), Some(1), Some(3)]).unwrap();
+        assert_eq!(c, vec![1, 2, 3]);
+    }
+}
