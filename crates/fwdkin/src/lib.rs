@@ -23,6 +23,7 @@
 //! features of the same names.
 #![warn(missing_docs)]
 
+pub mod batch;
 pub mod builtin;
 pub mod elementary;
 pub mod error;
@@ -31,7 +32,9 @@ pub mod fk;
 pub mod frontend;
 pub mod interop;
 pub mod model;
+pub mod plan;
 pub mod pose;
+pub mod sincos;
 
 pub use error::{Error, Location, Result};
 pub use fk::Data;
