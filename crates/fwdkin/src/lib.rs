@@ -29,7 +29,9 @@ pub mod error;
 pub mod expr;
 pub mod fk;
 pub mod frontend;
+pub mod jacobian;
 pub mod model;
+pub mod orientation;
 pub mod pose;
 
 pub use error::{Error, Location, Result};

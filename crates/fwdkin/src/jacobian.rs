@@ -1,0 +1,419 @@
+//! The geometric Jacobian of a frame, its manipulability, and the analytical
+//! Jacobian of a minimal orientation representation.
+//!
+//! For a frame F with world pose `(R_F, p_F)`, the geometric Jacobian maps
+//! joint rates to F's twist: `[ṗ_F; ω_F] = J(q) q̇`, 6 × n, **linear rows
+//! first** (`vx, vy, vz, ωx, ωy, ωz`), in the world (base) frame by default;
+//! [`Reference::Frame`] gives both parts in F's own axes (`diag(R_Fᵀ, R_Fᵀ) J`,
+//! still for the velocity of F's origin).
+//!
+//! Column of a joint with world axis `z` through the point `p` (Siciliano
+//! eq. 3.30), for the rate of its value `v`:
+//! revolute / continuous `[z × (p_F − p); z]`, prismatic `[z; 0]`, helical
+//! `[z × (p_F − p) + pitch · z; z]`. Its variable's column receives it times
+//! `dv/dq`: −1 for a flipped joint, and for a mimic joint the product of the
+//! multipliers down to the variable it follows (so a mimic adds to the
+//! followed variable's column). Floating joints give one column per
+//! variable (`x, y, z` along the joint frame's axes; roll, pitch, yaw about
+//! `Rz(yaw)Ry(pitch)x`, `Rz(yaw)y`, `z` of the joint frame); planar joints
+//! likewise (`x, y` along the plane's basis, `theta` about the normal).
+//! Joints not between the root and F give zero columns. Everything comes
+//! from one FK pass; nothing is differentiated numerically.
+
+use crate::error::{Error, Result};
+use crate::fk::Data;
+use crate::model::{planar_basis, JointType, Model};
+use crate::orientation::{Representation, Rpy, Zyz};
+use crate::pose::{cross, mat_vec, transpose, Pose, Rotation, Vec3};
+
+/// The frame whose axes the Jacobian's rows are written in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Reference {
+    /// World (base) axes.
+    World,
+    /// The frame's own axes.
+    Frame,
+}
+
+/// Row labels of a 6 × n Jacobian, in order.
+pub const ROW_LABELS: [&str; 6] = ["vx", "vy", "vz", "wx", "wy", "wz"];
+
+/// A 6 × n Jacobian (linear rows first), stored by columns.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Jacobian {
+    cols: Vec<[f64; 6]>,
+}
+
+impl Jacobian {
+    /// A zero 6 × n Jacobian.
+    pub fn zeros(n: usize) -> Jacobian {
+        Jacobian {
+            cols: vec![[0.0; 6]; n],
+        }
+    }
+
+    /// Number of columns (joint variables).
+    pub fn ncols(&self) -> usize {
+        self.cols.len()
+    }
+
+    /// Entry `(row, col)`.
+    pub fn get(&self, row: usize, col: usize) -> f64 {
+        self.cols[col][row]
+    }
+
+    /// Column `k`: `[vx, vy, vz, ωx, ωy, ωz]` per unit rate of variable `k`.
+    pub fn column(&self, k: usize) -> [f64; 6] {
+        self.cols[k]
+    }
+
+    /// The 6 rows, each of length n.
+    pub fn rows(&self) -> Vec<Vec<f64>> {
+        (0..6).map(|r| self.row(r)).collect()
+    }
+
+    /// Row `r` (length n).
+    pub fn row(&self, r: usize) -> Vec<f64> {
+        self.cols.iter().map(|c| c[r]).collect()
+    }
+
+    /// The rows `rows` (indices into `vx, vy, vz, ωx, ωy, ωz`), row-major.
+    pub fn select(&self, rows: &[usize]) -> Vec<Vec<f64>> {
+        rows.iter().map(|&r| self.row(r)).collect()
+    }
+
+    /// Rank of the sub-Jacobian made of `rows` (Gaussian elimination with
+    /// complete pivoting; a pivot below `1e-9 ·` the largest entry counts as zero).
+    pub fn rank(&self, rows: &[usize]) -> usize {
+        rank(&self.select(rows), 1e-9)
+    }
+
+    /// Manipulability `√det(J Jᵀ)` of the sub-Jacobian made of `rows`
+    /// (Yoshikawa). Zero when it has more rows than columns, since `J Jᵀ`
+    /// is then singular.
+    pub fn manipulability(&self, rows: &[usize]) -> f64 {
+        let j = self.select(rows);
+        let m = j.len();
+        if m > self.ncols() {
+            return 0.0;
+        }
+        let mut jjt = vec![vec![0.0; m]; m];
+        for a in 0..m {
+            for b in 0..m {
+                jjt[a][b] = j[a].iter().zip(&j[b]).map(|(x, y)| x * y).sum();
+            }
+        }
+        det(jjt).max(0.0).sqrt()
+    }
+
+    fn add(&mut self, k: usize, factor: f64, lin: Vec3, ang: Vec3) {
+        let c = &mut self.cols[k];
+        for i in 0..3 {
+            c[i] += factor * lin[i];
+            c[i + 3] += factor * ang[i];
+        }
+    }
+}
+
+/// Rank of a row-major matrix, Gaussian elimination with complete pivoting;
+/// pivots below `rel_tol ·` the largest entry count as zero.
+pub fn rank(m: &[Vec<f64>], rel_tol: f64) -> usize {
+    let mut a: Vec<Vec<f64>> = m.to_vec();
+    let rows = a.len();
+    let cols = a.first().map_or(0, |r| r.len());
+    let scale = a.iter().flatten().fold(0.0f64, |s, v| s.max(v.abs()));
+    if scale == 0.0 {
+        return 0;
+    }
+    let tol = rel_tol * scale;
+    let mut r = 0;
+    while r < rows.min(cols) {
+        let (mut pi, mut pj, mut best) = (r, r, 0.0);
+        for (i, row) in a.iter().enumerate().skip(r) {
+            for (j, v) in row.iter().enumerate().skip(r) {
+                if v.abs() > best {
+                    (pi, pj, best) = (i, j, v.abs());
+                }
+            }
+        }
+        if best <= tol {
+            break;
+        }
+        a.swap(r, pi);
+        for row in a.iter_mut() {
+            row.swap(r, pj);
+        }
+        let pivot = a[r][r];
+        for i in r + 1..rows {
+            let f = a[i][r] / pivot;
+            for j in r..cols {
+                a[i][j] -= f * a[r][j];
+            }
+        }
+        r += 1;
+    }
+    r
+}
+
+/// Determinant of a square matrix (Gaussian elimination, partial pivoting).
+fn det(mut a: Vec<Vec<f64>>) -> f64 {
+    let n = a.len();
+    let mut d = 1.0;
+    for k in 0..n {
+        let p = (k..n)
+            .max_by(|&i, &j| a[i][k].abs().total_cmp(&a[j][k].abs()))
+            .expect("non-empty range");
+        if a[p][k] == 0.0 {
+            return 0.0;
+        }
+        if p != k {
+            a.swap(p, k);
+            d = -d;
+        }
+        d *= a[k][k];
+        for i in k + 1..n {
+            let f = a[i][k] / a[k][k];
+            for j in k..n {
+                a[i][j] -= f * a[k][j];
+            }
+        }
+    }
+    d
+}
+
+fn col(r: &Rotation, k: usize) -> Vec3 {
+    [r[0][k], r[1][k], r[2][k]]
+}
+
+fn sub(a: Vec3, b: Vec3) -> Vec3 {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+impl Model {
+    /// The geometric Jacobian of frame `frame` (an index into
+    /// [`Model::frames`]) at `q`; see the [module docs](crate::jacobian).
+    ///
+    /// ```
+    /// use fwdkin::jacobian::Reference;
+    /// let m = fwdkin::load("builtin:planar2r").unwrap();
+    /// let tool = m.frame_index("tool").unwrap();
+    /// let j = m.jacobian(&[0.0, std::f64::consts::FRAC_PI_2], tool, Reference::World).unwrap();
+    /// // Siciliano (3.41): ∂x/∂θ1 = −a1 s1 − a2 s12 = −1, ∂y/∂θ2 = a2 c12 = 0.
+    /// assert!((j.get(0, 0) + 1.0).abs() < 1e-15 && j.get(1, 1).abs() < 1e-15);
+    /// assert_eq!(j.get(5, 0), 1.0);
+    /// ```
+    pub fn jacobian(&self, q: &[f64], frame: usize, reference: Reference) -> Result<Jacobian> {
+        let mut data = self.data();
+        let mut j = Jacobian::zeros(self.dof());
+        self.jacobian_into(q, frame, reference, &mut data, &mut j)?;
+        Ok(j)
+    }
+
+    /// As [`Model::jacobian`], writing into reused scratch and output
+    /// (allocation-free: `jac` must have [`Model::dof`] columns). Leaves
+    /// the link poses at `q` in `data.o_m_link`; returns `world_T_frame`.
+    pub fn jacobian_into(
+        &self,
+        q: &[f64],
+        frame: usize,
+        reference: Reference,
+        data: &mut Data,
+        jac: &mut Jacobian,
+    ) -> Result<Pose> {
+        self.require_numeric()?;
+        self.check_q(q)?;
+        let f = self.frames.get(frame).ok_or_else(|| Error::UnknownFrame {
+            name: format!("#{frame}"),
+            known: self.frames.iter().map(|f| f.name.clone()).collect(),
+        })?;
+        if jac.ncols() != self.dof() {
+            return Err(Error::Unsupported(format!(
+                "Jacobian buffer has {} columns, the model {} variables",
+                jac.ncols(),
+                self.dof()
+            )));
+        }
+        self.link_poses_unchecked(q, data);
+        let o_m_f = data.o_m_link[f.link] * f.placement.value;
+        let pe = o_m_f.translation;
+        jac.cols.iter_mut().for_each(|c| *c = [0.0; 6]);
+        let mut link = f.link;
+        while let Some(j) = self.links[link].parent_joint {
+            link = self.joints[j].parent;
+            let joint = &self.joints[j];
+            if joint.joint_type == JointType::Fixed {
+                continue;
+            }
+            let o_m_joint = data.o_m_link[joint.parent] * joint.origin.value;
+            let r0 = o_m_joint.rotation;
+            // The variable this joint's value derives from, and dv/dq.
+            let mut factor = if joint.flip { -1.0 } else { 1.0 };
+            let mut root = j;
+            while let Some(m) = self.joints[root].mimic {
+                factor *= m.multiplier;
+                root = m.joint;
+            }
+            let Some(var) = self.joints[root].variable else {
+                continue;
+            };
+            let z = mat_vec(&r0, joint.axis);
+            let p = o_m_joint.translation;
+            match joint.joint_type {
+                JointType::Fixed => {}
+                JointType::Revolute | JointType::Continuous => {
+                    jac.add(var, factor, cross(z, sub(pe, p)), z);
+                }
+                JointType::Prismatic => jac.add(var, factor, z, [0.0; 3]),
+                JointType::Helical { pitch } => {
+                    let l = cross(z, sub(pe, p));
+                    let lin = [
+                        l[0] + pitch * z[0],
+                        l[1] + pitch * z[1],
+                        l[2] + pitch * z[2],
+                    ];
+                    jac.add(var, factor, lin, z);
+                }
+                JointType::Floating => {
+                    let pc = data.o_m_link[joint.child].translation;
+                    let (pitch, yaw) = (q[var + 4], q[var + 5]);
+                    for k in 0..3 {
+                        jac.add(var + k, 1.0, col(&r0, k), [0.0; 3]);
+                    }
+                    let r_yaw = (o_m_joint * Pose::rot_axis([0.0, 0.0, 1.0], yaw)).rotation;
+                    let r_pitch = (Pose::from_rotation(r_yaw)
+                        * Pose::rot_axis([0.0, 1.0, 0.0], pitch))
+                    .rotation;
+                    let axes = [col(&r_pitch, 0), col(&r_yaw, 1), col(&r0, 2)];
+                    for (k, w) in axes.into_iter().enumerate() {
+                        jac.add(var + 3 + k, 1.0, cross(w, sub(pe, pc)), w);
+                    }
+                }
+                JointType::Planar => {
+                    let pc = data.o_m_link[joint.child].translation;
+                    let (u, w) = planar_basis(joint.axis);
+                    jac.add(var, 1.0, mat_vec(&r0, u), [0.0; 3]);
+                    jac.add(var + 1, 1.0, mat_vec(&r0, w), [0.0; 3]);
+                    jac.add(var + 2, 1.0, cross(z, sub(pe, pc)), z);
+                }
+            }
+        }
+        if reference == Reference::Frame {
+            let rt = transpose(&o_m_f.rotation);
+            for c in jac.cols.iter_mut() {
+                let l = mat_vec(&rt, [c[0], c[1], c[2]]);
+                let a = mat_vec(&rt, [c[3], c[4], c[5]]);
+                *c = [l[0], l[1], l[2], a[0], a[1], a[2]];
+            }
+        }
+        Ok(o_m_f)
+    }
+
+    /// The analytical Jacobian `J_A = T_A(φ)⁻¹ J` of frame `frame` for the
+    /// minimal representation `repr` ([`Representation::Rpy`] or
+    /// [`Representation::Zyz`]), with `ẋ = [ṗ; φ̇] = J_A q̇`, and φ itself.
+    ///
+    /// Rows 3..6 hold `φ̇` in the order of the representation (`roll, pitch,
+    /// yaw` or `α, β, γ`). At a representation singularity (`T(φ)` not
+    /// invertible: pitch = ±π/2, β = 0 or π) this is an error.
+    pub fn analytical_jacobian(
+        &self,
+        q: &[f64],
+        frame: usize,
+        repr: Representation,
+    ) -> Result<(Jacobian, [f64; 3])> {
+        let mut data = self.data();
+        let mut j = Jacobian::zeros(self.dof());
+        let o_m_f = self.jacobian_into(q, frame, Reference::World, &mut data, &mut j)?;
+        let r = &o_m_f.rotation;
+        let name = &self.frames[frame].name;
+        let (t, phi, singular) = match repr {
+            Representation::Rpy => {
+                let a = Rpy::from_rotation(r);
+                (a.rate_matrix(), a.to_array(), a.singular)
+            }
+            Representation::Zyz => {
+                let a = Zyz::from_rotation(r);
+                (a.rate_matrix(), a.to_array(), a.singular)
+            }
+            other => {
+                return Err(Error::Unsupported(format!(
+                    "the analytical Jacobian is defined here for rpy and zyz, not {}",
+                    other.name()
+                )))
+            }
+        };
+        let inv = inverse3(&t).filter(|_| !singular).ok_or_else(|| {
+            Error::Unsupported(format!(
+                "frame '{name}' is at a representation singularity of {} ({:?}): T(φ) is not \
+                 invertible, so the analytical Jacobian does not exist there",
+                repr.name(),
+                phi
+            ))
+        })?;
+        for c in j.cols.iter_mut() {
+            let a = mat_vec(&inv, [c[3], c[4], c[5]]);
+            c[3..6].copy_from_slice(&a);
+        }
+        Ok((j, phi))
+    }
+}
+
+/// Inverse of a 3×3 matrix, `None` when `|det| < 1e-12`.
+fn inverse3(m: &Rotation) -> Option<Rotation> {
+    let c0 = col(m, 0);
+    let c1 = col(m, 1);
+    let c2 = col(m, 2);
+    let d = crate::pose::dot(c0, cross(c1, c2));
+    if d.abs() < 1e-12 {
+        return None;
+    }
+    // Rows of the inverse are the cross products of the columns / det.
+    let r0 = cross(c1, c2);
+    let r1 = cross(c2, c0);
+    let r2 = cross(c0, c1);
+    Some([r0, r1, r2].map(|r| r.map(|v| v / d)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rank_of_parallel_columns_drops() {
+        let m = vec![vec![1.0, 2.0, 0.0], vec![0.5, 1.0, 0.0]];
+        assert_eq!(rank(&m, 1e-9), 1);
+        assert_eq!(rank(&[vec![1.0, 0.0], vec![0.0, 1e-3]], 1e-9), 2);
+        assert_eq!(rank(&[vec![0.0; 3]], 1e-9), 0);
+    }
+
+    #[test]
+    fn determinant_and_inverse() {
+        let a = vec![vec![2.0, 1.0], vec![1.0, 3.0]];
+        assert!((det(a) - 5.0).abs() < 1e-15);
+        let m = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 2.0]];
+        let i = inverse3(&m).unwrap();
+        let p = crate::pose::mat_mul(&m, &i);
+        assert!(p
+            .iter()
+            .flatten()
+            .zip(crate::pose::IDENTITY_ROTATION.iter().flatten())
+            .all(|(a, b)| (a - b).abs() < 1e-15));
+        assert!(inverse3(&[[1.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 1.0]]).is_none());
+    }
+
+    #[test]
+    fn planar_2r_manipulability_is_a1_a2_abs_sin_theta2() {
+        let m = crate::load("builtin:planar2r").unwrap();
+        let tool = m.frame_index("tool").unwrap();
+        for q2 in [0.3, -1.2, 2.5] {
+            let j = m.jacobian(&[0.7, q2], tool, Reference::World).unwrap();
+            let w = j.manipulability(&[0, 1]);
+            assert!(
+                (w - q2.sin().abs()).abs() < 1e-14,
+                "{w} vs {}",
+                q2.sin().abs()
+            );
+            assert_eq!(j.manipulability(&[0, 1, 2, 3, 4, 5]), 0.0);
+        }
+    }
+}
