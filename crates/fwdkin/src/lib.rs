@@ -23,6 +23,7 @@
 //! features of the same names.
 #![warn(missing_docs)]
 
+pub mod analysis;
 pub mod builtin;
 pub mod elementary;
 pub mod error;

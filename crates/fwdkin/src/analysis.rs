@@ -1,0 +1,553 @@
+//! Operational-space analysis: tasks, kinematic redundancy, the generic rank
+//! of the task Jacobian, singular configurations, and planar chains.
+//!
+//! A [`Task`] selects components of the end-effector motion, i.e. rows of
+//! the geometric Jacobian (in world axes): `x, y, z` (linear velocity) and
+//! `roll, pitch, yaw` (angular velocity about the world x, y, z axes; `wx,
+//! wy, wz` are aliases). Named tasks: `position` (x, y, z), `orientation`
+//! (roll, pitch, yaw), `pose` (all six), `planar` (x, y, yaw) and
+//! `planar-position` (x, y).
+//!
+//! Following Siciliano et al. (§3.1.1, §3.3): with n the degrees of mobility
+//! (the joint variables that move the frame) and m the task's degrees of
+//! freedom, the manipulator is kinematically redundant for the task when
+//! m < n, with degree of redundancy n − m. Beside that count, [`analyze`]
+//! reports the generic rank of the task Jacobian: its largest rank over
+//! sampled configurations; a chain whose joints cannot produce m independent
+//! motions shows a rank below m.
+
+use crate::error::{Error, Result};
+use crate::jacobian::{Jacobian, Reference};
+use crate::model::{JointType, Model};
+use crate::pose::{cross, mat_vec, norm, Pose};
+
+/// Names of the six task components, in Jacobian row order.
+pub const COMPONENTS: [&str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
+
+/// A task: which components of the frame's motion are specified.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Task {
+    /// The name it was given (`pose`, `planar`, `x,y,z,yaw`, ...).
+    pub name: String,
+    /// Jacobian rows (0..6: x, y, z, roll, pitch, yaw), in the order given.
+    pub rows: Vec<usize>,
+}
+
+impl Task {
+    /// A named task, or a comma-separated list of components.
+    pub fn parse(s: &str) -> Result<Task> {
+        let rows: Vec<usize> = match s {
+            "position" => vec![0, 1, 2],
+            "orientation" => vec![3, 4, 5],
+            "pose" => vec![0, 1, 2, 3, 4, 5],
+            "planar" => vec![0, 1, 5],
+            "planar-position" => vec![0, 1],
+            list => {
+                let mut rows = Vec::new();
+                for tok in list.split(',').map(str::trim) {
+                    let r = match tok {
+                        "wx" => 3,
+                        "wy" => 4,
+                        "wz" => 5,
+                        t => COMPONENTS.iter().position(|c| *c == t).ok_or_else(|| {
+                            Error::Unsupported(format!(
+                                "unknown task '{s}': component '{tok}' is none of {} \
+                                 (or a task position, orientation, pose, planar, planar-position)",
+                                COMPONENTS.join(", ")
+                            ))
+                        })?,
+                    };
+                    if rows.contains(&r) {
+                        return Err(Error::Unsupported(format!(
+                            "task '{s}': component '{tok}' is given twice"
+                        )));
+                    }
+                    rows.push(r);
+                }
+                rows
+            }
+        };
+        Ok(Task {
+            name: s.to_string(),
+            rows,
+        })
+    }
+
+    /// The task's degrees of freedom m.
+    pub fn m(&self) -> usize {
+        self.rows.len()
+    }
+
+    /// Names of the components, in order.
+    pub fn component_names(&self) -> Vec<&'static str> {
+        self.rows.iter().map(|&r| COMPONENTS[r]).collect()
+    }
+}
+
+/// The joints between the root and `frame`, root first.
+fn chain_of(model: &Model, frame: usize) -> Vec<usize> {
+    model.chain_to_link(model.frames()[frame].link)
+}
+
+/// Checks that the chain from the root to `frame` (every joint, if `None`)
+/// moves in the world x-y plane: every revolute, continuous and zero-pitch
+/// helical axis parallel to the world z axis, every prismatic axis
+/// perpendicular to it, planar joints with normal z, no floating joints, all
+/// judged in world coordinates at q = 0.
+///
+/// That q = 0 suffices: if every rotation axis is parallel to z at q = 0,
+/// each joint's motion turns everything after it about a z-parallel axis,
+/// which keeps z-parallel axes parallel to z and maps directions
+/// perpendicular to z to directions perpendicular to z; so by induction
+/// along the chain the conditions hold at every q.
+///
+/// The error names the first offending joint and why.
+pub fn check_planar(model: &Model, frame: Option<usize>) -> Result<()> {
+    model.require_numeric()?;
+    let joints: Vec<usize> = match frame {
+        Some(f) => chain_of(model, f),
+        None => (0..model.joints().len()).collect(),
+    };
+    let mut data = model.data();
+    model.link_poses_unchecked(&vec![0.0; model.dof()], &mut data);
+    const TOL: f64 = 1e-9;
+    for j in joints {
+        let joint = &model.joints()[j];
+        let o_m_joint = data.o_m_link[joint.parent] * joint.origin.value;
+        let a = mat_vec(&o_m_joint.rotation, joint.axis);
+        let parallel = norm(cross(a, [0.0, 0.0, 1.0])) < TOL;
+        let fmt = |v: [f64; 3]| format!("[{:.6}, {:.6}, {:.6}]", v[0], v[1], v[2]);
+        let why = match joint.joint_type {
+            JointType::Fixed => None,
+            JointType::Helical { pitch } if pitch == 0.0 => (!parallel).then(|| {
+                format!(
+                    "its axis {} (world, q = 0) is not parallel to the base z axis",
+                    fmt(a)
+                )
+            }),
+            JointType::Revolute | JointType::Continuous => (!parallel).then(|| {
+                format!(
+                    "its axis {} (world, q = 0) is not parallel to the base z axis",
+                    fmt(a)
+                )
+            }),
+            JointType::Helical { .. } => Some(if parallel {
+                "a helical joint about z also translates along z, out of the plane".to_string()
+            } else {
+                format!("its axis {} is not parallel to the base z axis", fmt(a))
+            }),
+            JointType::Prismatic => (a[2].abs() > TOL).then(|| {
+                format!(
+                    "its axis {} (world, q = 0) is not perpendicular to the base z axis",
+                    fmt(a)
+                )
+            }),
+            JointType::Planar => (!parallel).then(|| {
+                format!(
+                    "its plane normal {} is not parallel to the base z axis",
+                    fmt(a)
+                )
+            }),
+            JointType::Floating => Some("a floating joint moves in 3-D".to_string()),
+        };
+        if let Some(why) = why {
+            return Err(Error::Unsupported(format!(
+                "not a planar chain: joint '{}' ({}): {why}",
+                joint.name,
+                joint.joint_type.name()
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The planar coordinates `[px, py, φ]` of a pose, `φ = atan2(r10, r00)`
+/// (the rotation about z of the frame's x axis). Meaningful for frames of a
+/// planar chain (see [`check_planar`]); an error when the frame's x axis is
+/// along z, where φ is undefined.
+pub fn planar_coordinates(pose: &Pose) -> Result<[f64; 3]> {
+    let r = &pose.rotation;
+    if r[0][0].hypot(r[1][0]) < 1e-9 {
+        return Err(Error::Unsupported(
+            "the frame's x axis is normal to the x-y plane, so its planar angle is undefined"
+                .into(),
+        ));
+    }
+    let phi = r[1][0].atan2(r[0][0]);
+    let phi = if phi <= -std::f64::consts::PI {
+        std::f64::consts::PI
+    } else {
+        phi + 0.0
+    };
+    Ok([pose.translation[0], pose.translation[1], phi])
+}
+
+/// What [`analyze`] is asked to do.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AnalysisOptions {
+    /// The task; `None`: `planar` for a planar chain, else `pose`.
+    pub task: Option<Task>,
+    /// The frame (index into [`Model::frames`]); `None`: the first end-effector frame.
+    pub frame: Option<usize>,
+    /// Random configurations for the generic rank.
+    pub samples: usize,
+    /// Seed of the sampler (the same seed gives the same samples).
+    pub seed: u64,
+    /// Search for singular configurations.
+    pub singularities: bool,
+}
+
+impl Default for AnalysisOptions {
+    fn default() -> Self {
+        AnalysisOptions {
+            task: None,
+            frame: None,
+            samples: 64,
+            seed: 0x5EED_F0D_C1A0,
+            singularities: false,
+        }
+    }
+}
+
+/// A configuration where the task Jacobian loses rank.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Singularity {
+    /// The configuration.
+    pub q: Vec<f64>,
+    /// The task Jacobian's rank there.
+    pub rank: usize,
+}
+
+/// The result of [`analyze`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Analysis {
+    /// The frame analysed.
+    pub frame: String,
+    /// The task.
+    pub task: Task,
+    /// Whether the frame's chain is planar (see [`check_planar`]).
+    pub planar: bool,
+    /// Degrees of mobility: joint variables that move the frame.
+    pub n: usize,
+    /// The names of those variables.
+    pub variables: Vec<String>,
+    /// Task degrees of freedom.
+    pub m: usize,
+    /// `m < n`.
+    pub redundant: bool,
+    /// Degree of redundancy `n − m` (0 when not redundant).
+    pub degree: usize,
+    /// Largest rank of the task Jacobian over the samples.
+    pub jacobian_rank: usize,
+    /// Configurations sampled.
+    pub samples: usize,
+    /// Singular configurations found (empty unless asked for).
+    pub singularities: Vec<Singularity>,
+}
+
+/// A small deterministic generator (SplitMix64), so that analyses repeat.
+#[derive(Clone, Debug)]
+pub struct SplitMix64(u64);
+
+impl SplitMix64 {
+    /// A generator from a seed.
+    pub fn new(seed: u64) -> Self {
+        SplitMix64(seed)
+    }
+    /// The next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// Uniform in [0, 1).
+    pub fn next_f64(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// The range each variable is sampled over: its limits, else [−π, π] for
+/// angles and [−1, 1] m for lengths.
+pub fn sample_ranges(model: &Model) -> Vec<(f64, f64)> {
+    model
+        .variables()
+        .iter()
+        .map(|v| match v.limits {
+            Some(l) => (l.lower, l.upper),
+            None if v.angular => (-std::f64::consts::PI, std::f64::consts::PI),
+            None => (-1.0, 1.0),
+        })
+        .collect()
+}
+
+/// Rows and columns of the pivots of Gaussian elimination with complete
+/// pivoting on `a` (the rows and columns of a well-conditioned square minor).
+fn pivots(a: &[Vec<f64>], r: usize) -> (Vec<usize>, Vec<usize>) {
+    let mut a = a.to_vec();
+    let rows = a.len();
+    let cols = a[0].len();
+    let mut ri: Vec<usize> = (0..rows).collect();
+    let mut ci: Vec<usize> = (0..cols).collect();
+    for k in 0..r {
+        let (mut pi, mut pj, mut best) = (k, k, -1.0);
+        for (i, row) in a.iter().enumerate().skip(k) {
+            for (j, v) in row.iter().enumerate().skip(k) {
+                if v.abs() > best {
+                    (pi, pj, best) = (i, j, v.abs());
+                }
+            }
+        }
+        a.swap(k, pi);
+        ri.swap(k, pi);
+        for row in a.iter_mut() {
+            row.swap(k, pj);
+        }
+        ci.swap(k, pj);
+        for i in k + 1..rows {
+            let f = a[i][k] / a[k][k];
+            for j in k..cols {
+                a[i][j] -= f * a[k][j];
+            }
+        }
+    }
+    (ri[..r].to_vec(), ci[..r].to_vec())
+}
+
+/// Determinant of the minor `rows × cols` of a Jacobian.
+fn minor_det(j: &Jacobian, rows: &[usize], cols: &[usize]) -> f64 {
+    let n = rows.len();
+    let mut a: Vec<Vec<f64>> = rows
+        .iter()
+        .map(|&r| cols.iter().map(|&c| j.get(r, c)).collect())
+        .collect();
+    let mut d = 1.0;
+    for k in 0..n {
+        let p = (k..n)
+            .max_by(|&x, &y| a[x][k].abs().total_cmp(&a[y][k].abs()))
+            .expect("non-empty");
+        if a[p][k] == 0.0 {
+            return 0.0;
+        }
+        if p != k {
+            a.swap(p, k);
+            d = -d;
+        }
+        d *= a[k][k];
+        for i in k + 1..n {
+            let f = a[i][k] / a[k][k];
+            for c in k..n {
+                a[i][c] -= f * a[k][c];
+            }
+        }
+    }
+    d
+}
+
+/// Counts n and m, and finds the generic rank of the task Jacobian and,
+/// when asked, singular configurations.
+///
+/// Singularities are searched along lines: from sampled configurations,
+/// each variable of the chain is swept over its range while the
+/// determinant of a square minor of the task Jacobian (of the generic rank,
+/// chosen by complete pivoting at the start) is watched; where it changes
+/// sign, bisection finds the zero, and a configuration is kept if the task
+/// Jacobian's rank really drops there. The all-zero configuration (clamped
+/// into the limits) is tested as well. This finds the singular surfaces that
+/// a line crosses (wrist, elbow, shoulder singularities of an arm); it is a
+/// search, not a proof that no other singularity exists.
+///
+/// ```
+/// use fwdkin::analysis::{analyze, AnalysisOptions, Task};
+/// let m = fwdkin::load("builtin:planar2r").unwrap();
+/// let opts = AnalysisOptions { task: Some(Task::parse("planar-position").unwrap()),
+///     singularities: true, ..Default::default() };
+/// let a = analyze(&m, &opts).unwrap();
+/// assert_eq!((a.n, a.m, a.redundant, a.jacobian_rank), (2, 2, false, 2));
+/// // Outstretched and folded arm: sin θ2 = 0.
+/// assert!(a.singularities.iter().all(|s| s.q[1].sin().abs() < 1e-9));
+/// ```
+pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
+    model.require_numeric()?;
+    let frame = match opts.frame {
+        Some(f) => f,
+        None => *model.end_effector_frames().first().ok_or_else(|| {
+            Error::Unsupported("the model has no end-effector frame; name one".into())
+        })?,
+    };
+    let planar = check_planar(model, Some(frame)).is_ok();
+    let task = match &opts.task {
+        Some(t) => t.clone(),
+        None => Task::parse(if planar { "planar" } else { "pose" })?,
+    };
+    // Variables that move the frame: those of its chain's joints (mimics
+    // resolved to the variable they follow).
+    let mut moving = vec![false; model.dof()];
+    for j in chain_of(model, frame) {
+        let mut root = j;
+        while let Some(m) = model.joints()[root].mimic {
+            root = m.joint;
+        }
+        let joint = &model.joints()[root];
+        if let Some(v) = joint.variable {
+            for k in 0..joint.joint_type.dof() {
+                moving[v + k] = true;
+            }
+        }
+    }
+    let cols: Vec<usize> = (0..model.dof()).filter(|&v| moving[v]).collect();
+    let n = cols.len();
+    let m = task.m();
+    let ranges = sample_ranges(model);
+    let mut rng = SplitMix64::new(opts.seed);
+    let mut data = model.data();
+    let mut jac = Jacobian::zeros(model.dof());
+    let mut starts: Vec<(Vec<f64>, usize)> = Vec::new();
+    let mut jacobian_rank = 0;
+    for _ in 0..opts.samples.max(1) {
+        let q: Vec<f64> = ranges
+            .iter()
+            .map(|&(lo, hi)| lo + (hi - lo) * rng.next_f64())
+            .collect();
+        model.jacobian_into(&q, frame, Reference::World, &mut data, &mut jac)?;
+        let r = jac.rank(&task.rows);
+        jacobian_rank = jacobian_rank.max(r);
+        starts.push((q, r));
+    }
+    let mut singularities = Vec::new();
+    if opts.singularities && jacobian_rank > 0 {
+        let found = |q: Vec<f64>, rank: usize, list: &mut Vec<Singularity>| {
+            let dup = list
+                .iter()
+                .any(|s: &Singularity| s.q.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-6));
+            if !dup && list.len() < 20 {
+                list.push(Singularity { q, rank });
+            }
+        };
+        let home: Vec<f64> = ranges
+            .iter()
+            .map(|&(lo, hi)| 0.0f64.clamp(lo, hi))
+            .collect();
+        model.jacobian_into(&home, frame, Reference::World, &mut data, &mut jac)?;
+        let r = jac.rank(&task.rows);
+        if r < jacobian_rank {
+            found(home, r, &mut singularities);
+        }
+        const STEPS: usize = 48;
+        for (q0, r0) in starts.iter().filter(|(_, r)| *r == jacobian_rank).take(12) {
+            debug_assert_eq!(*r0, jacobian_rank);
+            model.jacobian_into(q0, frame, Reference::World, &mut data, &mut jac)?;
+            let sub: Vec<Vec<f64>> = task
+                .rows
+                .iter()
+                .map(|&row| cols.iter().map(|&c| jac.get(row, c)).collect())
+                .collect();
+            let (pr, pc) = pivots(&sub, jacobian_rank);
+            let pc: Vec<usize> = pc.iter().map(|&k| cols[k]).collect();
+            let pr: Vec<usize> = pr.iter().map(|&k| task.rows[k]).collect();
+            for &k in &cols {
+                let (lo, hi) = ranges[k];
+                let mut q = q0.clone();
+                // The watched minor along the line, and the task rank there.
+                let mut g = |t: f64, q: &mut Vec<f64>, with_rank: bool| -> Result<(f64, usize)> {
+                    q[k] = t;
+                    model.jacobian_into(q, frame, Reference::World, &mut data, &mut jac)?;
+                    let rank = if with_rank { jac.rank(&task.rows) } else { 0 };
+                    Ok((minor_det(&jac, &pr, &pc), rank))
+                };
+                let mut t_prev = lo;
+                let mut g_prev = g(lo, &mut q, false)?.0;
+                for s in 1..=STEPS {
+                    let t = lo + (hi - lo) * s as f64 / STEPS as f64;
+                    let gt = g(t, &mut q, false)?.0;
+                    if g_prev == 0.0 || g_prev.signum() != gt.signum() {
+                        let (mut a, mut b, mut ga) = (t_prev, t, g_prev);
+                        for _ in 0..60 {
+                            let c = 0.5 * (a + b);
+                            let gc = g(c, &mut q, false)?.0;
+                            if gc == 0.0 {
+                                (a, b) = (c, c);
+                                break;
+                            }
+                            if gc.signum() == ga.signum() {
+                                (a, ga) = (c, gc);
+                            } else {
+                                b = c;
+                            }
+                        }
+                        let t_star = if g(a, &mut q, false)?.0.abs() < g(b, &mut q, false)?.0.abs()
+                        {
+                            a
+                        } else {
+                            b
+                        };
+                        let (_, r) = g(t_star, &mut q, true)?;
+                        if r < jacobian_rank {
+                            found(q.clone(), r, &mut singularities);
+                        }
+                    }
+                    (t_prev, g_prev) = (t, gt);
+                }
+            }
+        }
+    }
+    Ok(Analysis {
+        frame: model.frames()[frame].name.clone(),
+        task,
+        planar,
+        n,
+        variables: cols
+            .iter()
+            .map(|&v| model.variables()[v].name.clone())
+            .collect(),
+        m,
+        redundant: m < n,
+        degree: n.saturating_sub(m),
+        jacobian_rank,
+        samples: starts.len(),
+        singularities,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tasks_parse_by_name_and_components() {
+        assert_eq!(Task::parse("pose").unwrap().m(), 6);
+        assert_eq!(Task::parse("planar").unwrap().rows, [0, 1, 5]);
+        let t = Task::parse("x,y,z,yaw").unwrap();
+        assert_eq!(
+            (t.m(), t.component_names()),
+            (4, vec!["x", "y", "z", "yaw"])
+        );
+        let e = Task::parse("x,q").unwrap_err().to_string();
+        assert!(e.contains("component 'q'"), "{e}");
+        assert!(Task::parse("x,x")
+            .unwrap_err()
+            .to_string()
+            .contains("twice"));
+    }
+
+    #[test]
+    fn planar_coordinates_of_a_turned_frame() {
+        let p = Pose::trans(1.0, 2.0, 0.5) * Pose::rot_z(0.25);
+        let c = planar_coordinates(&p).unwrap();
+        assert!((c[0] - 1.0).abs() < 1e-15 && (c[1] - 2.0).abs() < 1e-15);
+        assert!((c[2] - 0.25).abs() < 1e-15);
+        assert!(planar_coordinates(&Pose::rot_y(std::f64::consts::FRAC_PI_2)).is_err());
+    }
+
+    #[test]
+    fn splitmix_is_deterministic_and_in_range() {
+        let mut a = SplitMix64::new(7);
+        let mut b = SplitMix64::new(7);
+        for _ in 0..100 {
+            let x = a.next_f64();
+            assert!((0.0..1.0).contains(&x));
+            assert_eq!(x, b.next_f64());
+        }
+    }
+}
