@@ -91,19 +91,33 @@ impl Jacobian {
     /// Manipulability `√det(J Jᵀ)` of the sub-Jacobian made of `rows`
     /// (Yoshikawa). Zero when it has more rows than columns, since `J Jᵀ`
     /// is then singular.
+    ///
+    /// Computed as the product of the norms of the rows after Gram–Schmidt
+    /// orthogonalisation (`J = L Q`, `det(J Jᵀ) = Π l_ii²`), which keeps its
+    /// accuracy near singularities, where forming `J Jᵀ` would not.
     pub fn manipulability(&self, rows: &[usize]) -> f64 {
-        let j = self.select(rows);
-        let m = j.len();
-        if m > self.ncols() {
+        if rows.len() > self.ncols() {
             return 0.0;
         }
-        let mut jjt = vec![vec![0.0; m]; m];
-        for a in 0..m {
-            for b in 0..m {
-                jjt[a][b] = j[a].iter().zip(&j[b]).map(|(x, y)| x * y).sum();
+        let mut basis: Vec<Vec<f64>> = Vec::with_capacity(rows.len());
+        let mut w = 1.0;
+        for &r in rows {
+            let mut v = self.row(r);
+            for _ in 0..2 {
+                // Twice: classical re-orthogonalisation.
+                for e in &basis {
+                    let d: f64 = v.iter().zip(e).map(|(a, b)| a * b).sum();
+                    v.iter_mut().zip(e).for_each(|(a, b)| *a -= d * b);
+                }
             }
+            let n = v.iter().map(|a| a * a).sum::<f64>().sqrt();
+            if n == 0.0 {
+                return 0.0;
+            }
+            w *= n;
+            basis.push(v.into_iter().map(|a| a / n).collect());
         }
-        det(jjt).max(0.0).sqrt()
+        w
     }
 
     fn add(&mut self, k: usize, factor: f64, lin: Vec3, ang: Vec3) {
@@ -153,32 +167,6 @@ pub fn rank(m: &[Vec<f64>], rel_tol: f64) -> usize {
         r += 1;
     }
     r
-}
-
-/// Determinant of a square matrix (Gaussian elimination, partial pivoting).
-fn det(mut a: Vec<Vec<f64>>) -> f64 {
-    let n = a.len();
-    let mut d = 1.0;
-    for k in 0..n {
-        let p = (k..n)
-            .max_by(|&i, &j| a[i][k].abs().total_cmp(&a[j][k].abs()))
-            .expect("non-empty range");
-        if a[p][k] == 0.0 {
-            return 0.0;
-        }
-        if p != k {
-            a.swap(p, k);
-            d = -d;
-        }
-        d *= a[k][k];
-        for i in k + 1..n {
-            let f = a[i][k] / a[k][k];
-            for j in k..n {
-                a[i][j] -= f * a[k][j];
-            }
-        }
-    }
-    d
 }
 
 fn col(r: &Rotation, k: usize) -> Vec3 {
@@ -387,9 +375,7 @@ mod tests {
     }
 
     #[test]
-    fn determinant_and_inverse() {
-        let a = vec![vec![2.0, 1.0], vec![1.0, 3.0]];
-        assert!((det(a) - 5.0).abs() < 1e-15);
+    fn inverse_of_a_3x3_matrix() {
         let m = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 2.0]];
         let i = inverse3(&m).unwrap();
         let p = crate::pose::mat_mul(&m, &i);

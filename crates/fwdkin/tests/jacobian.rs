@@ -1,0 +1,479 @@
+//! The geometric and analytical Jacobians against central finite differences
+//! of FK and textbook closed forms; redundancy analysis of arms and
+//! degenerate chains.
+
+mod opspace_common;
+
+use fwdkin::analysis::{analyze, check_planar, planar_coordinates, AnalysisOptions, Task};
+use fwdkin::elementary::ConstTransform;
+use fwdkin::frontend::dh::{Convention, DhRow, DhTable};
+use fwdkin::jacobian::{Jacobian, Reference};
+use fwdkin::model::{JointSpec, JointType, ModelBuilder};
+use fwdkin::orientation::{Representation, Rpy, Zyz};
+use fwdkin::{Model, Pose};
+use opspace_common::{dh_robot, fd_jacobian, random_q, Rng, DH_ROBOTS};
+
+fn assert_close_to_fd(m: &Model, q: &[f64], frame: usize, what: &str) {
+    let j = m.jacobian(q, frame, Reference::World).unwrap();
+    let fd = fd_jacobian(m, q, frame);
+    for (k, c) in fd.iter().enumerate() {
+        for r in 0..6 {
+            let d = (j.get(r, k) - c[r]).abs();
+            assert!(
+                d < 1e-6,
+                "{what}: J[{r}][{k}] = {} vs finite differences {} at q = {q:?}",
+                j.get(r, k),
+                c[r]
+            );
+        }
+    }
+}
+
+#[test]
+fn jacobian_matches_finite_differences_on_the_dh_reference_robots() {
+    let mut rng = Rng(11);
+    for name in DH_ROBOTS {
+        let (m, _) = dh_robot(name);
+        for f in 0..m.frames().len() {
+            for _ in 0..10 {
+                let q = random_q(&m, &mut rng);
+                assert_close_to_fd(&m, &q, f, &format!("{name} frame {}", m.frames()[f].name));
+            }
+        }
+    }
+}
+
+/// One chain with every joint type: a tilted revolute, a helical joint, a
+/// flipped prismatic one with an offset, a floating joint, a tilted planar
+/// joint and a revolute mimic of the first joint; a branch; a tool frame.
+fn every_joint_type() -> Model {
+    let mut b = ModelBuilder::new("all");
+    for l in ["base", "l1", "l2", "l3", "l4", "l5", "l6", "side"] {
+        b.add_named_link(l);
+    }
+    let at = |x: f64, y: f64, z: f64, r: f64, p: f64, yw: f64| {
+        ConstTransform::from_pose(Pose::trans(x, y, z) * Pose::from_rpy(r, p, yw))
+    };
+    b.add_joint(JointSpec::new(
+        "j1",
+        JointType::Revolute,
+        "base",
+        "l1",
+        at(0.0, 0.0, 0.3, 0.2, 0.0, 0.0),
+        [0.3, 0.4, 1.0],
+    ));
+    b.add_joint(JointSpec::new(
+        "j2",
+        JointType::Helical { pitch: 0.05 },
+        "l1",
+        "l2",
+        at(0.2, 0.1, 0.0, 0.0, 0.7, 0.0),
+        [0.0, 1.0, 0.0],
+    ));
+    let mut j3 = JointSpec::new(
+        "j3",
+        JointType::Prismatic,
+        "l2",
+        "l3",
+        at(0.0, 0.3, 0.1, 0.1, 0.2, 0.3),
+        [1.0, 0.0, 1.0],
+    );
+    j3.flip = true;
+    j3.offset = 0.1;
+    b.add_joint(j3);
+    b.add_joint(JointSpec::new(
+        "j4",
+        JointType::Floating,
+        "l3",
+        "l4",
+        at(0.1, 0.0, 0.0, 0.0, 0.0, 0.4),
+        [0.0; 3],
+    ));
+    b.add_joint(JointSpec::new(
+        "j5",
+        JointType::Planar,
+        "l4",
+        "l5",
+        at(0.0, 0.0, 0.2, 0.3, 0.0, 0.0),
+        [0.0, 0.6, 0.8],
+    ));
+    let mut j6 = JointSpec::new(
+        "j6",
+        JointType::Revolute,
+        "l5",
+        "l6",
+        at(0.25, 0.0, 0.0, 0.0, 0.0, 0.0),
+        [0.0, 0.0, 1.0],
+    );
+    j6.mimic = Some(("j1".into(), -1.5, 0.2));
+    j6.flip = true;
+    b.add_joint(j6);
+    b.add_joint(JointSpec::new(
+        "js",
+        JointType::Continuous,
+        "l1",
+        "side",
+        at(0.0, 0.5, 0.0, 0.0, 0.0, 0.0),
+        [1.0, 0.0, 0.0],
+    ));
+    b.add_frame("tool", "l6", at(0.1, 0.05, 0.2, 0.5, -0.3, 0.8));
+    b.build().unwrap()
+}
+
+#[test]
+fn jacobian_matches_finite_differences_for_every_joint_type_and_mimic() {
+    let m = every_joint_type();
+    assert_eq!(m.dof(), 1 + 1 + 1 + 6 + 3 + 1);
+    let mut rng = Rng(12);
+    for _ in 0..30 {
+        let q: Vec<f64> = (0..m.dof()).map(|_| rng.range(-1.2, 1.2)).collect();
+        for f in 0..m.frames().len() {
+            assert_close_to_fd(&m, &q, f, &format!("frame {}", m.frames()[f].name));
+        }
+    }
+    // The side branch's variable does not move the tool.
+    let tool = m.frame_index("tool").unwrap();
+    let j = m.jacobian(&[0.3; 13], tool, Reference::World).unwrap();
+    let side = m.variable_index("js").unwrap();
+    assert_eq!(j.column(side), [0.0; 6]);
+}
+
+#[test]
+fn jacobian_in_the_frame_is_the_world_one_rotated() {
+    let (m, _) = dh_robot("puma560");
+    let tool = m.frame_index("tool").unwrap();
+    let q = [0.1, 0.5, -0.7, 0.3, 0.9, -0.4];
+    let jw = m.jacobian(&q, tool, Reference::World).unwrap();
+    let jf = m.jacobian(&q, tool, Reference::Frame).unwrap();
+    let r = m.frame_pose(&q, tool).unwrap().rotation;
+    for k in 0..6 {
+        let (w, f) = (jw.column(k), jf.column(k));
+        for part in [0, 3] {
+            for i in 0..3 {
+                // R · J_frame = J_world.
+                let v: f64 = (0..3).map(|l| r[i][l] * f[part + l]).sum();
+                assert!((v - w[part + i]).abs() < 1e-14);
+            }
+        }
+    }
+}
+
+#[test]
+fn allocation_free_variant_reuses_buffers_and_checks_them() {
+    let (m, _) = dh_robot("stanford");
+    let tool = m.frame_index("tool").unwrap();
+    let mut data = m.data();
+    let mut j = Jacobian::zeros(6);
+    let q = [0.2, -0.3, 0.4, 0.5, -0.6, 0.7];
+    let p = m
+        .jacobian_into(&q, tool, Reference::World, &mut data, &mut j)
+        .unwrap();
+    assert!(p.max_abs_diff(&m.frame_pose(&q, tool).unwrap()) < 1e-15);
+    assert_eq!(j, m.jacobian(&q, tool, Reference::World).unwrap());
+    let mut wrong = Jacobian::zeros(5);
+    assert!(m
+        .jacobian_into(&q, tool, Reference::World, &mut data, &mut wrong)
+        .is_err());
+    let e = m
+        .jacobian(&[0.0; 5], tool, Reference::World)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("expected 6 joint values"), "{e}");
+    let e = m
+        .jacobian(&[0.0, 0.0, f64::NAN, 0.0, 0.0, 0.0], tool, Reference::World)
+        .unwrap_err();
+    assert!(e.to_string().contains("not finite"));
+}
+
+fn planar3(a: [f64; 3]) -> Model {
+    let rows = a.iter().map(|&ai| DhRow::revolute(0.0, ai, 0.0)).collect();
+    DhTable::new("planar3r", Convention::Standard, rows)
+        .to_model()
+        .unwrap()
+}
+
+#[test]
+fn planar_three_link_matches_the_closed_form() {
+    let a = [0.5, 0.4, 0.3];
+    let m = planar3(a);
+    check_planar(&m, None).unwrap();
+    let tool = m.frame_index("tool").unwrap();
+    let mut rng = Rng(13);
+    for _ in 0..100 {
+        let t: Vec<f64> = (0..3).map(|_| rng.range(-3.1, 3.1)).collect();
+        let (t1, t12, t123) = (t[0], t[0] + t[1], t[0] + t[1] + t[2]);
+        let x = planar_coordinates(&m.frame_pose(&t, tool).unwrap()).unwrap();
+        let px = a[0] * t1.cos() + a[1] * t12.cos() + a[2] * t123.cos();
+        let py = a[0] * t1.sin() + a[1] * t12.sin() + a[2] * t123.sin();
+        let phi = (t123.sin()).atan2(t123.cos());
+        assert!(
+            (x[0] - px).abs() < 1e-14 && (x[1] - py).abs() < 1e-14,
+            "{x:?}"
+        );
+        assert!(
+            (x[2] - phi).abs() < 1e-13
+                || ((x[2] - phi).abs() - 2.0 * std::f64::consts::PI).abs() < 1e-13
+        );
+        // Siciliano (3.35)-style planar Jacobian rows x, y, φ.
+        let j = m.jacobian(&t, tool, Reference::World).unwrap();
+        let jx = [
+            -a[0] * t1.sin() - a[1] * t12.sin() - a[2] * t123.sin(),
+            -a[1] * t12.sin() - a[2] * t123.sin(),
+            -a[2] * t123.sin(),
+        ];
+        let jy = [
+            a[0] * t1.cos() + a[1] * t12.cos() + a[2] * t123.cos(),
+            a[1] * t12.cos() + a[2] * t123.cos(),
+            a[2] * t123.cos(),
+        ];
+        for k in 0..3 {
+            assert!((j.get(0, k) - jx[k]).abs() < 1e-14 && (j.get(1, k) - jy[k]).abs() < 1e-14);
+            assert!((j.get(5, k) - 1.0).abs() < 1e-15);
+            for r in 2..5 {
+                assert!(j.get(r, k).abs() < 1e-15);
+            }
+        }
+    }
+}
+
+#[test]
+fn planar_check_names_the_offending_joint() {
+    let (m, _) = dh_robot("puma560");
+    let e = check_planar(&m, None).unwrap_err().to_string();
+    assert!(
+        e.contains("not a planar chain: joint 'q2'") && e.contains("not parallel"),
+        "{e}"
+    );
+    // A prismatic joint along z moves out of the plane.
+    let mut rows = vec![
+        DhRow::revolute(0.0, 1.0, 0.0),
+        DhRow::prismatic(0.0, 0.0, 0.0),
+    ];
+    rows[1].joint_type = JointType::Prismatic;
+    let m = DhTable::new("rp", Convention::Standard, rows)
+        .to_model()
+        .unwrap();
+    let e = check_planar(&m, None).unwrap_err().to_string();
+    assert!(
+        e.contains("joint 'q2' (prismatic)") && e.contains("not perpendicular"),
+        "{e}"
+    );
+    // SCARA (cobra600): revolute axes along ±z, but the prismatic joint is along z.
+    let (m, _) = dh_robot("cobra600");
+    assert!(check_planar(&m, None)
+        .unwrap_err()
+        .to_string()
+        .contains("'q3' (prismatic)"));
+}
+
+#[test]
+fn analytical_jacobian_matches_finite_differences_of_the_angles() {
+    let (m, _) = dh_robot("puma560");
+    let tool = m.frame_index("tool").unwrap();
+    let mut rng = Rng(14);
+    let h = 1e-6;
+    let angles = |repr: Representation, q: &[f64]| -> [f64; 3] {
+        let r = m.frame_pose(q, tool).unwrap().rotation;
+        match repr {
+            Representation::Rpy => Rpy::from_rotation(&r).to_array(),
+            _ => Zyz::from_rotation(&r).to_array(),
+        }
+    };
+    for repr in [Representation::Rpy, Representation::Zyz] {
+        let mut done = 0;
+        while done < 20 {
+            let q = random_q(&m, &mut rng);
+            let (ja, phi) = m.analytical_jacobian(&q, tool, repr).unwrap();
+            assert_eq!(phi, angles(repr, &q));
+            let jg = m.jacobian(&q, tool, Reference::World).unwrap();
+            let mut ok = true;
+            for k in 0..6 {
+                let mut qp = q.clone();
+                let mut qm = q.clone();
+                qp[k] += h;
+                qm[k] -= h;
+                let (a, b) = (angles(repr, &qp), angles(repr, &qm));
+                for i in 0..3 {
+                    let d = a[i] - b[i];
+                    if d.abs() > 1.0 {
+                        ok = false; // wrapped across ±π: skip this sample
+                    }
+                    let fd = d / (2.0 * h);
+                    if ok {
+                        assert!(
+                            (ja.get(3 + i, k) - fd).abs() < 1e-5,
+                            "{repr:?} q = {q:?}: {} vs {fd}",
+                            ja.get(3 + i, k)
+                        );
+                    }
+                }
+                for i in 0..3 {
+                    assert_eq!(ja.get(i, k), jg.get(i, k));
+                }
+            }
+            done += ok as usize;
+        }
+    }
+    // At a representation singularity the analytical Jacobian is an error.
+    let m = planar3([1.0, 1.0, 1.0]);
+    let tool = m.frame_index("tool").unwrap();
+    let e = m
+        .analytical_jacobian(&[0.1, 0.2, 0.3], tool, Representation::Zyz)
+        .unwrap_err();
+    assert!(
+        e.to_string().contains("representation singularity of zyz"),
+        "{e}"
+    );
+    assert!(m
+        .analytical_jacobian(&[0.1, 0.2, 0.3], tool, Representation::Rpy)
+        .is_ok());
+    assert!(m
+        .analytical_jacobian(&[0.1, 0.2, 0.3], tool, Representation::Quaternion)
+        .is_err());
+}
+
+fn opts(task: &str) -> AnalysisOptions {
+    AnalysisOptions {
+        task: Some(Task::parse(task).unwrap()),
+        ..Default::default()
+    }
+}
+
+#[test]
+fn six_axis_arms_have_n_6_m_6_rank_6() {
+    for name in ["puma560", "stanford", "ur5"] {
+        let (m, _) = dh_robot(name);
+        let a = analyze(&m, &AnalysisOptions::default()).unwrap();
+        assert_eq!(
+            (a.n, a.m, a.redundant, a.degree, a.jacobian_rank),
+            (6, 6, false, 0, 6),
+            "{name}"
+        );
+        assert_eq!(a.task.name, "pose");
+        assert!(!a.planar);
+        // For the position task alone a 6R arm is redundant of degree 3.
+        let a = analyze(&m, &opts("position")).unwrap();
+        assert_eq!(
+            (a.m, a.redundant, a.degree, a.jacobian_rank),
+            (3, true, 3, 3),
+            "{name}"
+        );
+    }
+    let (m, _) = dh_robot("panda");
+    let a = analyze(&m, &AnalysisOptions::default()).unwrap();
+    assert_eq!(
+        (a.n, a.m, a.redundant, a.degree, a.jacobian_rank),
+        (7, 6, true, 1, 6)
+    );
+    // SCARA: 4 joints, but only x, y, z and yaw can move: rank 4 for pose.
+    let (m, _) = dh_robot("cobra600");
+    let a = analyze(&m, &AnalysisOptions::default()).unwrap();
+    assert_eq!((a.n, a.m, a.jacobian_rank), (4, 6, 4));
+    let a = analyze(&m, &opts("x,y,z,yaw")).unwrap();
+    assert_eq!((a.m, a.redundant, a.jacobian_rank), (4, false, 4));
+}
+
+#[test]
+fn planar_3r_arm_is_redundant_for_a_planar_position_task() {
+    let m = planar3([1.0, 1.0, 1.0]);
+    let a = analyze(&m, &AnalysisOptions::default()).unwrap();
+    assert!(a.planar);
+    assert_eq!(a.task.name, "planar");
+    assert_eq!((a.n, a.m, a.redundant, a.jacobian_rank), (3, 3, false, 3));
+    let a = analyze(&m, &opts("planar-position")).unwrap();
+    assert_eq!(
+        (a.n, a.m, a.redundant, a.degree, a.jacobian_rank),
+        (3, 2, true, 1, 2)
+    );
+}
+
+#[test]
+fn two_parallel_prismatic_joints_lose_rank() {
+    // P along x, then P along x again, then R about z: n = 3, m = 3 (planar),
+    // but only 2 independent motions.
+    let mut b = ModelBuilder::new("ppr");
+    for l in ["base", "a", "b", "c"] {
+        b.add_named_link(l);
+    }
+    let id = ConstTransform::identity;
+    b.add_joint(JointSpec::new(
+        "p1",
+        JointType::Prismatic,
+        "base",
+        "a",
+        id(),
+        [1.0, 0.0, 0.0],
+    ));
+    b.add_joint(JointSpec::new(
+        "p2",
+        JointType::Prismatic,
+        "a",
+        "b",
+        ConstTransform::from_pose(Pose::trans(0.0, 0.3, 0.0)),
+        [1.0, 0.0, 0.0],
+    ));
+    b.add_joint(JointSpec::new(
+        "r3",
+        JointType::Revolute,
+        "b",
+        "c",
+        id(),
+        [0.0, 0.0, 1.0],
+    ));
+    b.add_frame(
+        "tool",
+        "c",
+        ConstTransform::from_pose(Pose::trans(0.5, 0.0, 0.0)),
+    );
+    let m = b.build().unwrap();
+    let mut o = AnalysisOptions::default();
+    o.singularities = true;
+    let a = analyze(&m, &o).unwrap();
+    assert!(a.planar);
+    assert_eq!((a.n, a.m, a.redundant, a.jacobian_rank), (3, 3, false, 2));
+    // For the 2-D position task the generic rank is 2; it drops to 1 where
+    // the link r3 → tool is along y (r3 = ±π/2), so that turning it moves
+    // the tool along x, as the prismatic joints do.
+    let mut o = opts("planar-position");
+    o.singularities = true;
+    let a = analyze(&m, &o).unwrap();
+    assert_eq!(
+        (a.m, a.redundant, a.degree, a.jacobian_rank),
+        (2, true, 1, 2)
+    );
+    assert!(!a.singularities.is_empty());
+    for s in &a.singularities {
+        assert_eq!(s.rank, 1);
+        assert!(s.q[2].cos().abs() < 1e-9, "{s:?}");
+    }
+}
+
+#[test]
+fn singularity_search_finds_the_puma_wrist_and_elbow() {
+    let (m, _) = dh_robot("puma560");
+    let mut o = AnalysisOptions::default();
+    o.singularities = true;
+    let a = analyze(&m, &o).unwrap();
+    assert!(!a.singularities.is_empty());
+    let tool = m.frame_index("tool").unwrap();
+    let (mut wrist, mut elbow) = (false, false);
+    for s in &a.singularities {
+        assert!(s.rank < 6);
+        // Independent check: the 6×6 Jacobian's determinant vanishes there.
+        let j = m.jacobian(&s.q, tool, Reference::World).unwrap();
+        assert!(j.manipulability(&[0, 1, 2, 3, 4, 5]) < 1e-9, "{s:?}");
+        wrist |= s.q[4].sin().abs() < 1e-9;
+        // Elbow: the wrist centre on the line of links 2-3, d4 c3 + a3 s3 = 0.
+        elbow |= (0.4318 * s.q[2].cos() + 0.0203 * s.q[2].sin()).abs() < 1e-9;
+    }
+    assert!(
+        wrist,
+        "the wrist singularity θ5 = 0 was not found: {:?}",
+        a.singularities
+    );
+    assert!(
+        elbow,
+        "the elbow singularity was not found: {:?}",
+        a.singularities
+    );
+}
