@@ -17,7 +17,7 @@
 //! motions shows a rank below m.
 
 use crate::error::{Error, Result};
-use crate::jacobian::{Jacobian, Reference};
+use crate::jacobian::{det, pivot_minor, Jacobian, Reference};
 use crate::model::{JointType, Model};
 use crate::pose::{cross, mat_vec, norm, Pose};
 
@@ -119,7 +119,7 @@ pub fn check_planar(model: &Model, frame: Option<usize>) -> Result<()> {
         let fmt = |v: [f64; 3]| format!("[{:.6}, {:.6}, {:.6}]", v[0], v[1], v[2]);
         let why = match joint.joint_type {
             JointType::Fixed => None,
-            JointType::Helical { pitch } if pitch == 0.0 => (!parallel).then(|| {
+            JointType::Helical { pitch: 0.0 } => (!parallel).then(|| {
                 format!(
                     "its axis {} (world, q = 0) is not parallel to the base z axis",
                     fmt(a)
@@ -203,7 +203,7 @@ impl Default for AnalysisOptions {
             task: None,
             frame: None,
             samples: 64,
-            seed: 0x5EED_F0D_C1A0,
+            seed: 0x5EED_C0DE,
             singularities: false,
         }
     }
@@ -282,67 +282,12 @@ pub fn sample_ranges(model: &Model) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// Rows and columns of the pivots of Gaussian elimination with complete
-/// pivoting on `a` (the rows and columns of a well-conditioned square minor).
-fn pivots(a: &[Vec<f64>], r: usize) -> (Vec<usize>, Vec<usize>) {
-    let mut a = a.to_vec();
-    let rows = a.len();
-    let cols = a[0].len();
-    let mut ri: Vec<usize> = (0..rows).collect();
-    let mut ci: Vec<usize> = (0..cols).collect();
-    for k in 0..r {
-        let (mut pi, mut pj, mut best) = (k, k, -1.0);
-        for (i, row) in a.iter().enumerate().skip(k) {
-            for (j, v) in row.iter().enumerate().skip(k) {
-                if v.abs() > best {
-                    (pi, pj, best) = (i, j, v.abs());
-                }
-            }
-        }
-        a.swap(k, pi);
-        ri.swap(k, pi);
-        for row in a.iter_mut() {
-            row.swap(k, pj);
-        }
-        ci.swap(k, pj);
-        for i in k + 1..rows {
-            let f = a[i][k] / a[k][k];
-            for j in k..cols {
-                a[i][j] -= f * a[k][j];
-            }
-        }
-    }
-    (ri[..r].to_vec(), ci[..r].to_vec())
-}
-
 /// Determinant of the minor `rows × cols` of a Jacobian.
 fn minor_det(j: &Jacobian, rows: &[usize], cols: &[usize]) -> f64 {
-    let n = rows.len();
-    let mut a: Vec<Vec<f64>> = rows
+    det(rows
         .iter()
         .map(|&r| cols.iter().map(|&c| j.get(r, c)).collect())
-        .collect();
-    let mut d = 1.0;
-    for k in 0..n {
-        let p = (k..n)
-            .max_by(|&x, &y| a[x][k].abs().total_cmp(&a[y][k].abs()))
-            .expect("non-empty");
-        if a[p][k] == 0.0 {
-            return 0.0;
-        }
-        if p != k {
-            a.swap(p, k);
-            d = -d;
-        }
-        d *= a[k][k];
-        for i in k + 1..n {
-            let f = a[i][k] / a[k][k];
-            for c in k..n {
-                a[i][c] -= f * a[k][c];
-            }
-        }
-    }
-    d
+        .collect())
 }
 
 /// Counts n and m, and finds the generic rank of the task Jacobian and,
@@ -443,7 +388,8 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
                 .iter()
                 .map(|&row| cols.iter().map(|&c| jac.get(row, c)).collect())
                 .collect();
-            let (pr, pc) = pivots(&sub, jacobian_rank);
+            let (pr, pc) = pivot_minor(&sub, 1e-9);
+            debug_assert_eq!(pr.len(), jacobian_rank);
             let pc: Vec<usize> = pc.iter().map(|&k| cols[k]).collect();
             let pr: Vec<usize> = pr.iter().map(|&k| task.rows[k]).collect();
             for &k in &cols {

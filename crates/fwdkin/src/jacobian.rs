@@ -132,13 +132,20 @@ impl Jacobian {
 /// Rank of a row-major matrix, Gaussian elimination with complete pivoting;
 /// pivots below `rel_tol ·` the largest entry count as zero.
 pub fn rank(m: &[Vec<f64>], rel_tol: f64) -> usize {
+    pivot_minor(m, rel_tol).0.len()
+}
+
+/// The rows and columns of the pivots of Gaussian elimination with complete
+/// pivoting on `m`, as many as its numerical rank (pivots below `rel_tol ·`
+/// the largest entry count as zero): the rows and columns of a
+/// well-conditioned square minor of that size.
+pub fn pivot_minor(m: &[Vec<f64>], rel_tol: f64) -> (Vec<usize>, Vec<usize>) {
     let mut a: Vec<Vec<f64>> = m.to_vec();
     let rows = a.len();
     let cols = a.first().map_or(0, |r| r.len());
+    let mut ri: Vec<usize> = (0..rows).collect();
+    let mut ci: Vec<usize> = (0..cols).collect();
     let scale = a.iter().flatten().fold(0.0f64, |s, v| s.max(v.abs()));
-    if scale == 0.0 {
-        return 0;
-    }
     let tol = rel_tol * scale;
     let mut r = 0;
     while r < rows.min(cols) {
@@ -150,23 +157,55 @@ pub fn rank(m: &[Vec<f64>], rel_tol: f64) -> usize {
                 }
             }
         }
-        if best <= tol {
+        if best <= tol || best == 0.0 {
             break;
         }
         a.swap(r, pi);
+        ri.swap(r, pi);
         for row in a.iter_mut() {
             row.swap(r, pj);
         }
-        let pivot = a[r][r];
-        for i in r + 1..rows {
-            let f = a[i][r] / pivot;
-            for j in r..cols {
-                a[i][j] -= f * a[r][j];
-            }
-        }
+        ci.swap(r, pj);
+        eliminate_below(&mut a, r);
         r += 1;
     }
-    r
+    ri.truncate(r);
+    ci.truncate(r);
+    (ri, ci)
+}
+
+/// One step of Gaussian elimination: subtracts multiples of row `k` from the
+/// rows below it, zeroing column `k` there.
+fn eliminate_below(a: &mut [Vec<f64>], k: usize) {
+    let (top, bottom) = a.split_at_mut(k + 1);
+    let pivot = &top[k];
+    for row in bottom {
+        let f = row[k] / pivot[k];
+        for (x, p) in row[k..].iter_mut().zip(&pivot[k..]) {
+            *x -= f * p;
+        }
+    }
+}
+
+/// Determinant of a square matrix (Gaussian elimination, partial pivoting).
+pub fn det(mut a: Vec<Vec<f64>>) -> f64 {
+    let n = a.len();
+    let mut d = 1.0;
+    for k in 0..n {
+        let p = (k..n)
+            .max_by(|&i, &j| a[i][k].abs().total_cmp(&a[j][k].abs()))
+            .expect("non-empty range");
+        if a[p][k] == 0.0 {
+            return 0.0;
+        }
+        if p != k {
+            a.swap(p, k);
+            d = -d;
+        }
+        d *= a[k][k];
+        eliminate_below(&mut a, k);
+    }
+    d
 }
 
 fn col(r: &Rotation, k: usize) -> Vec3 {
@@ -375,7 +414,12 @@ mod tests {
     }
 
     #[test]
-    fn inverse_of_a_3x3_matrix() {
+    fn determinant_and_inverse() {
+        assert!((det(vec![vec![2.0, 1.0], vec![1.0, 3.0]]) - 5.0).abs() < 1e-15);
+        assert_eq!(
+            pivot_minor(&[vec![0.0, 2.0], vec![0.0, 1.0]], 1e-9),
+            (vec![0], vec![1])
+        );
         let m = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 2.0]];
         let i = inverse3(&m).unwrap();
         let p = crate::pose::mat_mul(&m, &i);

@@ -2,6 +2,8 @@
 //! of FK and textbook closed forms; redundancy analysis of arms and
 //! degenerate chains.
 
+#![allow(clippy::needless_range_loop)] // index loops read as the formulas
+
 mod opspace_common;
 
 use fwdkin::analysis::{analyze, check_planar, planar_coordinates, AnalysisOptions, Task};
@@ -426,8 +428,10 @@ fn two_parallel_prismatic_joints_lose_rank() {
         ConstTransform::from_pose(Pose::trans(0.5, 0.0, 0.0)),
     );
     let m = b.build().unwrap();
-    let mut o = AnalysisOptions::default();
-    o.singularities = true;
+    let o = AnalysisOptions {
+        singularities: true,
+        ..Default::default()
+    };
     let a = analyze(&m, &o).unwrap();
     assert!(a.planar);
     assert_eq!((a.n, a.m, a.redundant, a.jacobian_rank), (3, 3, false, 2));
@@ -451,8 +455,10 @@ fn two_parallel_prismatic_joints_lose_rank() {
 #[test]
 fn singularity_search_finds_the_puma_wrist_and_elbow() {
     let (m, _) = dh_robot("puma560");
-    let mut o = AnalysisOptions::default();
-    o.singularities = true;
+    let o = AnalysisOptions {
+        singularities: true,
+        ..Default::default()
+    };
     let a = analyze(&m, &o).unwrap();
     assert!(!a.singularities.is_empty());
     let tool = m.frame_index("tool").unwrap();

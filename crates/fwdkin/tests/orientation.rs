@@ -161,9 +161,9 @@ fn rpy_recovers_generic_angles() {
     let mut rng = Rng(7);
     for _ in 0..1000 {
         let (r, p, y) = (
-            rng.range(-3.14, 3.14),
+            rng.range(-3.1, 3.1),
             rng.range(-1.5, 1.5),
-            rng.range(-3.14, 3.14),
+            rng.range(-3.1, 3.1),
         );
         let a = Rpy::from_rotation(&Pose::from_rpy(r, p, y).rotation);
         assert!(
@@ -191,9 +191,9 @@ fn zyz_round_trip_ranges_and_singular_flag() {
     let mut rng = Rng(8);
     for _ in 0..1000 {
         let (al, b, g) = (
-            rng.range(-3.14, 3.14),
-            rng.range(0.01, 3.13),
-            rng.range(-3.14, 3.14),
+            rng.range(-3.1, 3.1),
+            rng.range(0.01, 3.1),
+            rng.range(-3.1, 3.1),
         );
         let a = Zyz::from_rotation(&mat_mul(&mat_mul(&rz(al), &ry(b)), &rz(g)));
         assert!(

@@ -1,6 +1,6 @@
 //! Shared by the operational-space tests: a small RNG, the DH reference
 //! robots built from their JSON, and finite differences of FK.
-#![allow(dead_code)]
+#![allow(dead_code, clippy::needless_range_loop)]
 
 use fwdkin::elementary::ConstTransform;
 use fwdkin::expr::Expr;
