@@ -380,6 +380,7 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
             found(home, r, &mut singularities);
         }
         const STEPS: usize = 48;
+        let mut seen: Vec<(usize, f64)> = Vec::new();
         for (q0, r0) in starts.iter().filter(|(_, r)| *r == jacobian_rank).take(12) {
             debug_assert_eq!(*r0, jacobian_rank);
             model.jacobian_into(q0, frame, Reference::World, &mut data, &mut jac)?;
@@ -428,9 +429,27 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
                         } else {
                             b
                         };
-                        let (_, r) = g(t_star, &mut q, true)?;
-                        if r < jacobian_rank {
-                            found(q.clone(), r, &mut singularities);
+                        // The same surface q_k = t* met again from another start.
+                        let seen_before = seen
+                            .iter()
+                            .any(|&(kk, tt)| kk == k && (tt - t_star).abs() < 1e-6);
+                        if !seen_before {
+                            seen.push((k, t_star));
+                            let (_, mut r) = g(t_star, &mut q, true)?;
+                            // A right angle found to rounding is that right angle.
+                            let quarter = std::f64::consts::FRAC_PI_2;
+                            let snapped = (t_star / quarter).round() * quarter;
+                            if (snapped - t_star).abs() < 1e-9 && snapped >= lo && snapped <= hi {
+                                let (_, rs) = g(snapped, &mut q, true)?;
+                                if rs < jacobian_rank {
+                                    r = rs;
+                                } else {
+                                    g(t_star, &mut q, false)?;
+                                }
+                            }
+                            if r < jacobian_rank {
+                                found(q.clone(), r, &mut singularities);
+                            }
                         }
                     }
                     (t_prev, g_prev) = (t, gt);

@@ -1,15 +1,163 @@
-//! `fwdkin analyze` (not implemented yet).
+//! `fwdkin analyze`: degrees of mobility, task DOF, kinematic redundancy,
+//! generic rank of the task Jacobian and (on request) singular configurations.
 
-use crate::common::CmdResult;
+use crate::common::{load_model, CmdResult};
+use fwdkin::analysis::{analyze, AnalysisOptions, Task};
+use fwdkin::Model;
+use serde_json::json;
 
 /// Arguments of `fwdkin analyze`.
 #[derive(clap::Args)]
 pub struct Args {
     /// The model: a .toml or .urdf file, or builtin:NAME.
-    pub model: Option<String>,
+    pub model: String,
+    /// The task: position, orientation, pose, planar, planar-position, or
+    /// components such as x,y,z,yaw (default: planar for a planar chain, else pose).
+    #[arg(long)]
+    pub task: Option<String>,
+    /// The frame (default: the end effector).
+    #[arg(long)]
+    pub frame: Option<String>,
+    /// Search for configurations where the task Jacobian loses rank.
+    #[arg(long)]
+    pub singularities: bool,
+    /// Configurations sampled for the generic rank.
+    #[arg(long, default_value_t = 64)]
+    pub samples: usize,
+    /// Seed of the sampler.
+    #[arg(long, default_value_t = AnalysisOptions::default().seed)]
+    pub seed: u64,
+    /// Output format.
+    #[arg(long, value_name = "text|json", default_value = "text")]
+    pub format: String,
+}
+
+/// Parses `--q`: comma-separated numbers, one per joint variable.
+// TODO(cli): replace with the shared parser in common.rs once it lands.
+pub fn parse_q(model: &Model, text: &str, deg: bool) -> Result<Vec<f64>, String> {
+    let mut q = Vec::new();
+    for (i, tok) in text.split(',').map(str::trim).enumerate() {
+        let v: f64 = tok
+            .parse()
+            .map_err(|_| format!("--q: value {} '{tok}' is not a number", i + 1))?;
+        q.push(v);
+    }
+    model.check_q(&q).map_err(|e| e.to_string())?;
+    if deg {
+        for (v, x) in model.variables().iter().zip(q.iter_mut()) {
+            if v.angular {
+                *x = x.to_radians();
+            }
+        }
+    }
+    Ok(q)
 }
 
 /// Runs `fwdkin analyze`.
-pub fn run(_args: Args) -> CmdResult {
-    Err("'analyze' is not implemented yet".into())
+pub fn run(args: Args) -> CmdResult {
+    let model = load_model(&args.model)?;
+    let frame = match &args.frame {
+        Some(f) => Some(model.frame_index(f).map_err(|e| e.to_string())?),
+        None => None,
+    };
+    let task = match &args.task {
+        Some(t) => Some(Task::parse(t).map_err(|e| e.to_string())?),
+        None => None,
+    };
+    if args.samples == 0 {
+        return Err("--samples must be at least 1".into());
+    }
+    let opts = AnalysisOptions {
+        task,
+        frame,
+        samples: args.samples,
+        seed: args.seed,
+        singularities: args.singularities,
+    };
+    let a = analyze(&model, &opts).map_err(|e| e.to_string())?;
+    match args.format.as_str() {
+        "json" => {
+            let mut out = json!({
+                "model": model.name(),
+                "frame": a.frame,
+                "task": a.task.name,
+                "components": a.task.component_names(),
+                "planar": a.planar,
+                "n": a.n,
+                "m": a.m,
+                "redundant": a.redundant,
+                "degree": a.degree,
+                "jacobian_rank": a.jacobian_rank,
+                "full_rank": a.jacobian_rank == a.m,
+                "variables": a.variables,
+                "samples": a.samples,
+                "seed": args.seed,
+            });
+            if args.singularities {
+                out["singularities"] = a
+                    .singularities
+                    .iter()
+                    .map(|s| json!({"q": s.q, "rank": s.rank}))
+                    .collect();
+            }
+            println!("{out}");
+        }
+        "text" => {
+            println!(
+                "model {}, frame {}, task {} ({})",
+                model.name(),
+                a.frame,
+                a.task.name,
+                a.task.component_names().join(", ")
+            );
+            println!("planar chain: {}", if a.planar { "yes" } else { "no" });
+            println!(
+                "degrees of mobility  n = {} ({})",
+                a.n,
+                a.variables.join(", ")
+            );
+            println!("task DOF             m = {}", a.m);
+            if a.redundant {
+                println!(
+                    "kinematically redundant: yes, degree of redundancy n - m = {}",
+                    a.degree
+                );
+            } else if a.m > a.n {
+                println!(
+                    "kinematically redundant: no (m > n: the joints cannot produce every task motion)"
+                );
+            } else {
+                println!("kinematically redundant: no (n = m)");
+            }
+            let note = if a.jacobian_rank < a.m {
+                format!(
+                    ": below m, only {} independent task motions",
+                    a.jacobian_rank
+                )
+            } else {
+                String::new()
+            };
+            println!(
+                "generic rank of the task Jacobian: {} (max over {} sampled configurations){note}",
+                a.jacobian_rank, a.samples
+            );
+            if args.singularities {
+                if a.singularities.is_empty() {
+                    println!("singular configurations: none found");
+                } else {
+                    println!(
+                        "singular configurations found (rank < {}):",
+                        a.jacobian_rank
+                    );
+                    for s in &a.singularities {
+                        let q: Vec<String> =
+                            s.q.iter().map(|v| format!("{:.6}", v + 0.0)).collect();
+                        println!("  q = [{}]  rank {}", q.join(", "), s.rank);
+                    }
+                }
+            }
+        }
+        other => return Err(format!("--format: expected text or json, got '{other}'")),
+    }
+    Ok(())
 }
