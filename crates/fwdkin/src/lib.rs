@@ -30,6 +30,7 @@ pub mod error;
 pub mod expr;
 pub mod fk;
 pub mod frontend;
+pub mod interop;
 pub mod jacobian;
 pub mod model;
 pub mod orientation;
