@@ -65,9 +65,11 @@ fn every_link_of_every_robot_matches_the_reference_at_all_50_configurations() {
                 assert!(d < 1e-9, "{robot} case {k} link {link}: off by {d:e}");
             }
             // Mimic joints take the derived values the reference gives.
+            let mut joint_values = vec![0.0; model.joints().len()];
+            model.joint_values(&q, &mut joint_values);
             for (name, v) in case["mimic_values"].as_object().unwrap() {
                 let j = model.joint_index(name).unwrap();
-                let got = data.joint_values[j];
+                let got = joint_values[j];
                 assert!((got - v.as_f64().unwrap()).abs() < 1e-12, "{robot} {name}");
             }
         }
