@@ -23,6 +23,7 @@
 //! features of the same names.
 #![warn(missing_docs)]
 
+pub mod analysis;
 pub mod batch;
 pub mod builtin;
 pub mod elementary;
@@ -31,7 +32,9 @@ pub mod expr;
 pub mod fk;
 pub mod frontend;
 pub mod interop;
+pub mod jacobian;
 pub mod model;
+pub mod orientation;
 pub mod plan;
 pub mod pose;
 pub mod sincos;
