@@ -1,9 +1,7 @@
 //! Shared by the fast-FK tests and the benches: the benchmark robots.
 #![allow(dead_code)]
 
-use fwdkin::elementary::ConstTransform;
-use fwdkin::model::{JointSpec, JointType, Link, ModelBuilder};
-use fwdkin::{Model, Pose};
+use fwdkin::Model;
 
 /// Path of a file under `crates/fwdkin/tests/data`.
 pub fn data(rel: &str) -> String {
@@ -19,76 +17,9 @@ pub fn robots() -> Vec<(&'static str, String)> {
     ]
 }
 
-/// Loads a URDF with fwdkin's loader, or, while that is not on this branch
-/// yet, with the small reader below (the URDF subset these files use).
+/// Loads a URDF with fwdkin's loader.
 pub fn load_urdf(path: &str) -> Model {
-    fwdkin::load(path).unwrap_or_else(|_| read_urdf_subset(path))
-}
-
-fn nums(s: Option<&str>, default: [f64; 3]) -> [f64; 3] {
-    match s {
-        None => default,
-        Some(s) => {
-            let v: Vec<f64> = s.split_whitespace().map(|x| x.parse().unwrap()).collect();
-            [v[0], v[1], v[2]]
-        }
-    }
-}
-
-/// Links, joints (origin, axis, limits, mimic) of a URDF: no geometry.
-fn read_urdf_subset(path: &str) -> Model {
-    let text = std::fs::read_to_string(path).unwrap();
-    let doc = roxmltree::Document::parse(&text).unwrap();
-    let robot = doc.root_element();
-    let mut b = ModelBuilder::new(robot.attribute("name").unwrap_or("robot"));
-    for l in robot.children().filter(|n| n.has_tag_name("link")) {
-        let link = Link {
-            name: l.attribute("name").unwrap().to_string(),
-            ..Default::default()
-        };
-        b.add_link(link, true);
-    }
-    for j in robot.children().filter(|n| n.has_tag_name("joint")) {
-        let child = |tag: &str| j.children().find(|n| n.has_tag_name(tag));
-        let kind = match j.attribute("type").unwrap() {
-            "revolute" => JointType::Revolute,
-            "continuous" => JointType::Continuous,
-            "prismatic" => JointType::Prismatic,
-            "fixed" => JointType::Fixed,
-            t => panic!("joint type {t} not in the subset"),
-        };
-        let origin = child("origin");
-        let xyz = nums(origin.and_then(|o| o.attribute("xyz")), [0.0; 3]);
-        let rpy = nums(origin.and_then(|o| o.attribute("rpy")), [0.0; 3]);
-        let axis = nums(
-            child("axis").and_then(|a| a.attribute("xyz")),
-            [1.0, 0.0, 0.0],
-        );
-        let pose = Pose::from_translation(xyz) * Pose::from_rpy(rpy[0], rpy[1], rpy[2]);
-        let mut spec = JointSpec::new(
-            j.attribute("name").unwrap(),
-            kind,
-            child("parent").unwrap().attribute("link").unwrap(),
-            child("child").unwrap().attribute("link").unwrap(),
-            ConstTransform::from_pose(pose),
-            axis,
-        );
-        if let Some(l) = child("limit") {
-            if let (Some(lo), Some(hi)) = (l.attribute("lower"), l.attribute("upper")) {
-                spec = spec.with_limits(lo.parse().unwrap(), hi.parse().unwrap());
-            }
-        }
-        if let Some(m) = child("mimic") {
-            let f = |a: &str, d: f64| m.attribute(a).map_or(d, |v| v.parse().unwrap());
-            spec.mimic = Some((
-                m.attribute("joint").unwrap().to_string(),
-                f("multiplier", 1.0),
-                f("offset", 0.0),
-            ));
-        }
-        b.add_joint(spec);
-    }
-    b.build().unwrap()
+    fwdkin::load(path).unwrap_or_else(|e| panic!("{path}: {e}"))
 }
 
 /// `n` random configurations within the limits (±π where there are none),
