@@ -22,7 +22,9 @@ fn fk(c: &mut Criterion) {
     for (name, path) in support::robots() {
         let model = support::load_urdf(&path);
         let qs = support::random_soa(&model, CONFIGS, 42);
-        let configs: Vec<Vec<f64>> = (0..CONFIGS).map(|i| support::config(&qs, model.dof(), i)).collect();
+        let configs: Vec<Vec<f64>> = (0..CONFIGS)
+            .map(|i| support::config(&qs, model.dof(), i))
+            .collect();
         let mut g = c.benchmark_group(name);
         g.warm_up_time(Duration::from_millis(500))
             .measurement_time(Duration::from_secs(2))
@@ -33,14 +35,18 @@ fn fk(c: &mut Criterion) {
         g.bench_function("fwdkin single all frames", |b| {
             b.iter(|| {
                 i = (i + 1) & (CONFIGS - 1);
-                model.forward_kinematics(black_box(&configs[i]), &mut data).unwrap();
+                model
+                    .forward_kinematics(black_box(&configs[i]), &mut data)
+                    .unwrap();
                 black_box(&data.o_m_frame);
             })
         });
         g.bench_function("fwdkin single reference tree walk", |b| {
             b.iter(|| {
                 i = (i + 1) & (CONFIGS - 1);
-                model.forward_kinematics_reference(black_box(&configs[i]), &mut data).unwrap();
+                model
+                    .forward_kinematics_reference(black_box(&configs[i]), &mut data)
+                    .unwrap();
                 black_box(&data.o_m_frame);
             })
         });
@@ -55,17 +61,23 @@ fn fk(c: &mut Criterion) {
         g.bench_function(BenchmarkId::new("fwdkin batch ee pose", CONFIGS), |b| {
             b.iter(|| one.poses(black_box(&qs), &mut poses).unwrap())
         });
-        g.bench_function(BenchmarkId::new("fwdkin batch all leaf poses", CONFIGS), |b| {
-            b.iter(|| leaves.poses(black_box(&qs), &mut leaf_poses).unwrap())
-        });
-        g.bench_function(BenchmarkId::new("fwdkin batch ee positions", CONFIGS), |b| {
-            b.iter(|| one.positions(black_box(&qs), &mut positions).unwrap())
-        });
+        g.bench_function(
+            BenchmarkId::new("fwdkin batch all leaf poses", CONFIGS),
+            |b| b.iter(|| leaves.poses(black_box(&qs), &mut leaf_poses).unwrap()),
+        );
+        g.bench_function(
+            BenchmarkId::new("fwdkin batch ee positions", CONFIGS),
+            |b| b.iter(|| one.positions(black_box(&qs), &mut positions).unwrap()),
+        );
         g.throughput(Throughput::Elements(1));
 
         let chain = k::Chain::<f64>::from_urdf_file(&path).unwrap();
         let kq: Vec<Vec<f64>> = (0..CONFIGS)
-            .map(|i| (0..chain.dof()).map(|j| configs[i][j % model.dof()]).collect())
+            .map(|i| {
+                (0..chain.dof())
+                    .map(|j| configs[i][j % model.dof()])
+                    .collect()
+            })
             .collect();
         g.bench_function("k set + update_transforms", |b| {
             b.iter(|| {

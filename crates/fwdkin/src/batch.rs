@@ -30,7 +30,7 @@
 
 use crate::error::{Error, Result};
 use crate::model::Model;
-use crate::plan::{compose_entry, helical_entry, pose_of, revolute_entry, rows_of, Rows, StepKind};
+use crate::plan::{compose_entry, helical_entry, revolute_entry, rows_of, Rows, StepKind};
 use crate::pose::Pose;
 use crate::sincos::{fmadd, sin_cos_lanes};
 
@@ -61,6 +61,9 @@ pub struct BatchFk<'m> {
     frames: Vec<usize>,
     /// `(step index, parent slot, child slot)`, in plan order.
     steps: Vec<(usize, usize, usize)>,
+    /// Per step, which entries of its local transform `L` are exactly zero:
+    /// their terms of `P · L` are skipped (adding an exact zero changes nothing).
+    zeros: Vec<[[bool; 4]; 3]>,
     slots: usize,
     targets: Vec<Target>,
 }
@@ -102,10 +105,19 @@ impl<'m> BatchFk<'m> {
         slot[0] = 0;
         let mut slots = 1;
         let mut steps = Vec::new();
+        let mut zeros = Vec::new();
         for (i, s) in plan.steps.iter().enumerate() {
             if needed[s.child] {
                 slot[s.child] = slots;
                 steps.push((i, slot[s.parent], slots));
+                let mut z = [[false; 4]; 3];
+                let general = matches!(s.kind, StepKind::General { .. });
+                for k in 0..3 {
+                    for j in 0..4 {
+                        z[k][j] = !general && [s.u, s.v, s.w, s.h].iter().all(|m| m[k][j] == 0.0);
+                    }
+                }
+                zeros.push(z);
                 slots += 1;
             }
         }
@@ -120,6 +132,7 @@ impl<'m> BatchFk<'m> {
             model,
             frames: frames.to_vec(),
             steps,
+            zeros,
             slots,
             targets,
         })
@@ -248,12 +261,18 @@ impl<'m> BatchFk<'m> {
     fn block(&self, qs: &[f64], n: usize, i0: usize, valid: usize, scratch: &mut [BlockPose]) {
         let plan = self.model.plan();
         let load = |var: usize| -> Lane {
-            let col = &qs[var * n + i0..var * n + i0 + valid];
-            let mut q = [col[0]; LANES];
-            q[..valid].copy_from_slice(col);
-            q
+            let at = var * n + i0;
+            if valid == LANES {
+                qs[at..at + LANES].try_into().expect("a full block")
+            } else {
+                let mut q = [qs[at]; LANES];
+                for (i, x) in q.iter_mut().enumerate().take(valid) {
+                    *x = qs[at + i];
+                }
+                q
+            }
         };
-        for &(si, ps, cs) in &self.steps {
+        for (&(si, ps, cs), zeros) in self.steps.iter().zip(&self.zeros) {
             let s = &plan.steps[si];
             let mut l = ZERO_POSE;
             match s.kind {
@@ -267,6 +286,9 @@ impl<'m> BatchFk<'m> {
                     let helical = s.kind == StepKind::Helical;
                     for k in 0..3 {
                         for j in 0..4 {
+                            if zeros[k][j] {
+                                continue;
+                            }
                             let (u, w, h, vv) = (s.u[k][j], s.w[k][j], s.h[k][j], s.v[k][j]);
                             let e = &mut l[k][j];
                             if helical {
@@ -289,6 +311,9 @@ impl<'m> BatchFk<'m> {
                     }
                     for k in 0..3 {
                         for j in 0..4 {
+                            if zeros[k][j] {
+                                continue;
+                            }
                             let (h, w) = (s.h[k][j], s.w[k][j]);
                             for i in 0..LANES {
                                 l[k][j][i] = fmadd(d[i], h, w);
@@ -315,7 +340,39 @@ impl<'m> BatchFk<'m> {
             let (lo, hi) = scratch.split_at_mut(cs);
             let p = &lo[ps];
             let c = &mut hi[0];
-            compose_block(p, &l, c);
+            compose_sparse(p, &l, zeros, c);
+        }
+    }
+}
+
+/// [`compose_block`] without the terms of `L`'s zero entries: the same
+/// result (up to the sign of zero), with about a third of the work for the
+/// axis-aligned joints and right-angle origins of most robots.
+#[inline(always)]
+fn compose_sparse(p: &BlockPose, l: &BlockPose, zeros: &[[bool; 4]; 3], c: &mut BlockPose) {
+    for j in 0..4 {
+        for r in 0..3 {
+            let pr = &p[r];
+            // compose_entry's order: k = 2 innermost, then 1, then 0.
+            let mut acc = if j == 3 { pr[3] } else { [0.0; LANES] };
+            let mut empty = j != 3;
+            for k in (0..3).rev() {
+                if zeros[k][j] {
+                    continue;
+                }
+                let (pk, lk) = (&pr[k], &l[k][j]);
+                if empty {
+                    for i in 0..LANES {
+                        acc[i] = pk[i] * lk[i];
+                    }
+                    empty = false;
+                } else {
+                    for i in 0..LANES {
+                        acc[i] = fmadd(pk[i], lk[i], acc[i]);
+                    }
+                }
+            }
+            c[r][j] = acc;
         }
     }
 }
@@ -340,17 +397,29 @@ fn compose_block(p: &BlockPose, l: &BlockPose, c: &mut BlockPose) {
 
 fn write_poses(fk: &BatchFk, scratch: &[BlockPose], valid: usize, out: &mut [Pose]) {
     let nf = fk.frames.len();
+    let mut placed = ZERO_POSE;
     for (k, t) in fk.targets.iter().enumerate() {
-        let p = &scratch[t.slot];
+        let p = match &t.x {
+            None => &scratch[t.slot],
+            Some(x) => {
+                let mut xb = ZERO_POSE;
+                for r in 0..3 {
+                    for j in 0..4 {
+                        xb[r][j] = [x[r][j]; LANES];
+                    }
+                }
+                compose_block(&scratch[t.slot], &xb, &mut placed);
+                &placed
+            }
+        };
         for i in 0..valid {
-            let rows = [
-                [p[0][0][i], p[0][1][i], p[0][2][i], p[0][3][i]],
-                [p[1][0][i], p[1][1][i], p[1][2][i], p[1][3][i]],
-                [p[2][0][i], p[2][1][i], p[2][2][i], p[2][3][i]],
-            ];
-            out[i * nf + k] = match &t.x {
-                None => pose_of(&rows),
-                Some(x) => pose_of(&crate::plan::compose_rows(&rows, x)),
+            out[i * nf + k] = Pose {
+                rotation: [
+                    [p[0][0][i], p[0][1][i], p[0][2][i]],
+                    [p[1][0][i], p[1][1][i], p[1][2][i]],
+                    [p[2][0][i], p[2][1][i], p[2][2][i]],
+                ],
+                translation: [p[0][3][i], p[1][3][i], p[2][3][i]],
             };
         }
     }

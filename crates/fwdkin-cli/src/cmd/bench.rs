@@ -1,15 +1,179 @@
-//! `fwdkin bench` (not implemented yet).
+//! `fwdkin bench`: what FK costs for a model on this machine.
+//!
+//! On random configurations within the joint limits (±π where there are
+//! none; fixed seed) it times, as medians over repeated runs:
+//! single-configuration FK of every link and frame
+//! ([`fwdkin::Model::forward_kinematics`]), and batched FK of the
+//! end-effector (leaf) frames' poses ([`fwdkin::batch::BatchFk`]) on one
+//! thread and on `--threads` threads.
 
-use crate::common::CmdResult;
+use crate::common::{CmdResult, Format};
+use fwdkin::batch::{leaf_frames, BatchFk};
+use fwdkin::{Model, Pose};
+use serde_json::json;
+use std::hint::black_box;
+use std::time::Instant;
 
 /// Arguments of `fwdkin bench`.
 #[derive(clap::Args)]
 pub struct Args {
     /// The model: a .toml or .urdf file, or builtin:NAME.
-    pub model: Option<String>,
+    pub model: String,
+    /// Number of random configurations (one batch).
+    #[arg(long, default_value_t = 4096)]
+    pub configs: usize,
+    /// Threads for the parallel batch (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Timed repetitions per measurement (the median is reported).
+    #[arg(long, default_value_t = 15)]
+    pub reps: usize,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+}
+
+/// Random configurations within the limits, structure of arrays (`qs[v * n + i]`).
+fn random_configs(model: &Model, n: usize) -> Vec<f64> {
+    let mut state = 0x9E37_79B9_7F4A_7C15u64;
+    let mut next = move || {
+        // splitmix64
+        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut qs = vec![0.0; model.dof() * n];
+    for (v, var) in model.variables().iter().enumerate() {
+        let (lo, hi) = var
+            .limits
+            .map_or((-std::f64::consts::PI, std::f64::consts::PI), |l| {
+                (l.lower, l.upper)
+            });
+        for i in 0..n {
+            qs[v * n + i] = lo + next() * (hi - lo);
+        }
+    }
+    qs
+}
+
+/// Median over `reps` runs of `f` of the time per item, in ns; each run
+/// repeats `f` (which handles `items` items) until it has taken ≥ 5 ms.
+fn median_ns(reps: usize, items: usize, mut f: impl FnMut()) -> f64 {
+    f(); // warm-up
+    let start = Instant::now();
+    f();
+    let once = start.elapsed().as_secs_f64().max(1e-9);
+    let passes = ((5e-3 / once).ceil() as usize).max(1);
+    let mut samples: Vec<f64> = (0..reps.max(1))
+        .map(|_| {
+            let t = Instant::now();
+            for _ in 0..passes {
+                f();
+            }
+            t.elapsed().as_secs_f64() * 1e9 / (passes * items) as f64
+        })
+        .collect();
+    samples.sort_by(f64::total_cmp);
+    samples[samples.len() / 2]
 }
 
 /// Runs `fwdkin bench`.
-pub fn run(_args: Args) -> CmdResult {
-    Err("'bench' is not implemented yet".into())
+pub fn run(args: Args) -> CmdResult {
+    let model = crate::common::load_model(&args.model)?;
+    model.require_numeric().map_err(|e| e.to_string())?;
+    if args.configs == 0 {
+        return Err("--configs must be at least 1".into());
+    }
+    let threads = match args.threads {
+        Some(0) => return Err("--threads must be at least 1".into()),
+        Some(t) => t,
+        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
+    };
+    let n = args.configs;
+    let dof = model.dof();
+    let qs = random_configs(&model, n);
+    let configs: Vec<Vec<f64>> = (0..n)
+        .map(|i| (0..dof).map(|v| qs[v * n + i]).collect())
+        .collect();
+
+    let mut data = model.data();
+    let single = median_ns(args.reps, n, || {
+        for q in &configs {
+            model
+                .forward_kinematics(black_box(q), &mut data)
+                .expect("configurations are valid");
+        }
+        black_box(&data.o_m_frame);
+    });
+
+    let ee = leaf_frames(&model);
+    let batch = BatchFk::new(&model, &ee).map_err(|e| e.to_string())?;
+    let mut out = vec![Pose::IDENTITY; n * ee.len()];
+    let one_thread = median_ns(args.reps, n, || {
+        batch.poses(black_box(&qs), &mut out).expect("valid batch");
+        black_box(&out);
+    });
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| format!("cannot start {threads} threads: {e}"))?;
+    let all_threads = pool.install(|| {
+        median_ns(args.reps, n, || {
+            batch
+                .par_poses(black_box(&qs), &mut out)
+                .expect("valid batch");
+            black_box(&out);
+        })
+    });
+
+    let ee_names: Vec<&str> = ee
+        .iter()
+        .map(|&f| model.frames()[f].name.as_str())
+        .collect();
+    match args.format {
+        Format::Json => {
+            let v = json!({
+                "model": model.name(),
+                "dof": dof,
+                "links": model.links().len(),
+                "frames": model.frames().len(),
+                "ee_frames": ee_names,
+                "configs": n,
+                "reps": args.reps,
+                "single_all_frames_ns": round2(single),
+                "batch_ee_ns_per_config": round2(one_thread),
+                "batch_ee_ns_per_config_all_threads": round2(all_threads),
+                "threads": threads,
+            });
+            println!("{v}");
+        }
+        Format::Text => {
+            println!(
+                "model {}: {dof} joint variables, {} links, {} frames",
+                model.name(),
+                model.links().len(),
+                model.frames().len()
+            );
+            println!(
+                "{n} random configurations within the limits, medians of {} runs",
+                args.reps
+            );
+            println!("single configuration, all frames:      {single:9.1} ns");
+            println!(
+                "batch, end-effector poses, 1 thread:   {one_thread:9.1} ns per configuration ({})",
+                ee_names.join(", ")
+            );
+            println!(
+                "batch, end-effector poses, {threads} thread{}: {all_threads:9.1} ns per configuration",
+                if threads == 1 { " " } else { "s" }
+            );
+        }
+    }
+    Ok(())
+}
+
+fn round2(x: f64) -> f64 {
+    (x * 100.0).round() / 100.0
 }
