@@ -30,7 +30,7 @@
 
 use crate::error::{Error, Result};
 use crate::model::Model;
-use crate::plan::{compose_entry, helical_entry, revolute_entry, rows_of, Rows, StepKind};
+use crate::plan::{compose_entry, helical_entry, revolute_entry, rows_of, Rows, Step, StepKind};
 use crate::pose::Pose;
 use crate::sincos::{fmadd, sin_cos_lanes};
 
@@ -61,9 +61,8 @@ pub struct BatchFk<'m> {
     frames: Vec<usize>,
     /// `(step index, parent slot, child slot)`, in plan order.
     steps: Vec<(usize, usize, usize)>,
-    /// Per step, which entries of its local transform `L` are exactly zero:
-    /// their terms of `P · L` are skipped (adding an exact zero changes nothing).
-    zeros: Vec<[[bool; 4]; 3]>,
+    /// Per step, the work its local transform `L` needs (see [`Program`]).
+    programs: Vec<Program>,
     slots: usize,
     targets: Vec<Target>,
 }
@@ -105,19 +104,12 @@ impl<'m> BatchFk<'m> {
         slot[0] = 0;
         let mut slots = 1;
         let mut steps = Vec::new();
-        let mut zeros = Vec::new();
+        let mut programs = Vec::new();
         for (i, s) in plan.steps.iter().enumerate() {
             if needed[s.child] {
                 slot[s.child] = slots;
                 steps.push((i, slot[s.parent], slots));
-                let mut z = [[false; 4]; 3];
-                let general = matches!(s.kind, StepKind::General { .. });
-                for k in 0..3 {
-                    for j in 0..4 {
-                        z[k][j] = !general && [s.u, s.v, s.w, s.h].iter().all(|m| m[k][j] == 0.0);
-                    }
-                }
-                zeros.push(z);
+                programs.push(Program::compile(s));
                 slots += 1;
             }
         }
@@ -132,7 +124,7 @@ impl<'m> BatchFk<'m> {
             model,
             frames: frames.to_vec(),
             steps,
-            zeros,
+            programs,
             slots,
             targets,
         })
@@ -272,107 +264,186 @@ impl<'m> BatchFk<'m> {
                 q
             }
         };
-        for (&(si, ps, cs), zeros) in self.steps.iter().zip(&self.zeros) {
+        // Entries of `L` that are zero for a step are never read (see
+        // `Program`), so one buffer serves every step without clearing.
+        let mut l = ZERO_POSE;
+        for (&(si, ps, cs), prog) in self.steps.iter().zip(&self.programs) {
             let s = &plan.steps[si];
-            let mut l = ZERO_POSE;
-            match s.kind {
-                StepKind::Revolute | StepKind::Helical => {
-                    let q = load(s.var);
-                    let mut v = [0.0; LANES];
-                    for i in 0..LANES {
-                        v[i] = fmadd(s.scale, q[i], s.offset);
+            if let StepKind::General { dof, .. } = s.kind {
+                let mut full = vec![0.0; self.model.dof()];
+                for i in 0..LANES {
+                    for c in 0..dof {
+                        full[s.var + c] = load(s.var + c)[i];
                     }
-                    let (sn, cs) = sin_cos_lanes(&v);
-                    let helical = s.kind == StepKind::Helical;
+                    let li = s.local(self.model, &full);
                     for k in 0..3 {
                         for j in 0..4 {
-                            if zeros[k][j] {
-                                continue;
-                            }
-                            let (u, w, h, vv) = (s.u[k][j], s.w[k][j], s.h[k][j], s.v[k][j]);
-                            let e = &mut l[k][j];
-                            if helical {
-                                for i in 0..LANES {
-                                    e[i] = helical_entry(cs[i], sn[i], v[i], u, vv, w, h);
-                                }
-                            } else {
-                                for i in 0..LANES {
-                                    e[i] = revolute_entry(cs[i], sn[i], u, vv, w);
-                                }
-                            }
+                            l[k][j][i] = li[k][j];
                         }
                     }
                 }
-                StepKind::Prismatic => {
-                    let q = load(s.var);
-                    let mut d = [0.0; LANES];
-                    for i in 0..LANES {
-                        d[i] = fmadd(s.scale, q[i], s.offset);
-                    }
-                    for k in 0..3 {
-                        for j in 0..4 {
-                            if zeros[k][j] {
-                                continue;
-                            }
-                            let (h, w) = (s.h[k][j], s.w[k][j]);
-                            for i in 0..LANES {
-                                l[k][j][i] = fmadd(d[i], h, w);
-                            }
+            } else {
+                let q = load(s.var);
+                let mut v = [0.0; LANES];
+                for i in 0..LANES {
+                    v[i] = fmadd(s.scale, q[i], s.offset);
+                }
+                let (sn, cs) = if s.kind == StepKind::Prismatic {
+                    ([0.0; LANES], [0.0; LANES])
+                } else {
+                    sin_cos_lanes(&v)
+                };
+                for e in &prog.entries {
+                    let out = &mut l[e.k][e.j];
+                    let (u, vv, w, h) = (e.u, e.v, e.w, e.h);
+                    match e.form {
+                        Form::Cu => lanes(out, |i| cs[i] * u),
+                        Form::Sv => lanes(out, |i| sn[i] * vv),
+                        Form::CuW => lanes(out, |i| fmadd(cs[i], u, w)),
+                        Form::SvW => lanes(out, |i| fmadd(sn[i], vv, w)),
+                        Form::CuSv => lanes(out, |i| fmadd(cs[i], u, sn[i] * vv)),
+                        Form::CuSvW => lanes(out, |i| revolute_entry(cs[i], sn[i], u, vv, w)),
+                        Form::Helical => {
+                            lanes(out, |i| helical_entry(cs[i], sn[i], v[i], u, vv, w, h))
                         }
+                        Form::Prismatic => lanes(out, |i| fmadd(v[i], h, w)),
                     }
                 }
-                StepKind::General { dof, .. } => {
-                    let cols: Vec<Lane> = (0..dof).map(|c| load(s.var + c)).collect();
-                    let mut full = vec![0.0; self.model.dof()];
-                    for i in 0..LANES {
-                        for (c, col) in cols.iter().enumerate() {
-                            full[s.var + c] = col[i];
-                        }
-                        let li = s.local(self.model, &full);
-                        for k in 0..3 {
-                            for j in 0..4 {
-                                l[k][j][i] = li[k][j];
-                            }
-                        }
-                    }
+                for &(k, j, w) in &prog.consts {
+                    l[k][j] = [w; LANES];
                 }
             }
             let (lo, hi) = scratch.split_at_mut(cs);
             let p = &lo[ps];
             let c = &mut hi[0];
-            compose_sparse(p, &l, zeros, c);
+            prog.compose(p, &l, c);
         }
     }
 }
 
-/// [`compose_block`] without the terms of `L`'s zero entries: the same
-/// result (up to the sign of zero), with about a third of the work for the
-/// axis-aligned joints and right-angle origins of most robots.
 #[inline(always)]
-fn compose_sparse(p: &BlockPose, l: &BlockPose, zeros: &[[bool; 4]; 3], c: &mut BlockPose) {
-    for j in 0..4 {
-        for r in 0..3 {
-            let pr = &p[r];
-            // compose_entry's order: k = 2 innermost, then 1, then 0.
-            let mut acc = if j == 3 { pr[3] } else { [0.0; LANES] };
-            let mut empty = j != 3;
+fn lanes(out: &mut Lane, f: impl Fn(usize) -> f64) {
+    for i in 0..LANES {
+        out[i] = f(i);
+    }
+}
+
+/// How an entry of `L` is formed: the revolute formula `c·u + s·v + w`
+/// without its zero terms (the same value: adding an exact zero changes
+/// nothing but the sign of a zero), or the helical / prismatic one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Form {
+    Cu,
+    Sv,
+    CuW,
+    SvW,
+    CuSv,
+    CuSvW,
+    Helical,
+    Prismatic,
+}
+
+/// One varying entry `L[k][j]`.
+#[derive(Clone, Copy, Debug)]
+struct Entry {
+    k: usize,
+    j: usize,
+    form: Form,
+    u: f64,
+    v: f64,
+    w: f64,
+    h: f64,
+}
+
+/// A step's work, compiled for the batch path: which entries of `L` vary
+/// and how, which are constant, and for `P · L` only the non-zero terms.
+/// Axis-aligned joints behind right-angle origins (most robots) have about
+/// four varying entries and a third of the dense product's terms.
+#[derive(Clone, Debug)]
+struct Program {
+    entries: Vec<Entry>,
+    consts: Vec<(usize, usize, f64)>,
+    /// Column `j` of `L`: its non-zero rows, in `compose_entry`'s order (2, 1, 0).
+    cols: [([usize; 3], usize); 4],
+}
+
+impl Program {
+    fn compile(s: &Step) -> Program {
+        let general = matches!(s.kind, StepKind::General { .. });
+        let mut entries = Vec::new();
+        let mut consts = Vec::new();
+        let mut cols = [([0; 3], 0); 4];
+        for j in 0..4 {
             for k in (0..3).rev() {
-                if zeros[k][j] {
+                let (u, v, w, h) = (s.u[k][j], s.v[k][j], s.w[k][j], s.h[k][j]);
+                let nonzero = general || u != 0.0 || v != 0.0 || w != 0.0 || h != 0.0;
+                if !nonzero {
                     continue;
                 }
-                let (pk, lk) = (&pr[k], &l[k][j]);
-                if empty {
-                    for i in 0..LANES {
-                        acc[i] = pk[i] * lk[i];
-                    }
-                    empty = false;
-                } else {
-                    for i in 0..LANES {
-                        acc[i] = fmadd(pk[i], lk[i], acc[i]);
-                    }
+                let (ks, n) = &mut cols[j];
+                ks[*n] = k;
+                *n += 1;
+                if general {
+                    continue;
+                }
+                let form = match s.kind {
+                    StepKind::Helical => Some(Form::Helical),
+                    StepKind::Prismatic => (h != 0.0).then_some(Form::Prismatic),
+                    _ => match (u != 0.0, v != 0.0, w != 0.0) {
+                        (false, false, _) => None,
+                        (true, false, false) => Some(Form::Cu),
+                        (false, true, false) => Some(Form::Sv),
+                        (true, false, true) => Some(Form::CuW),
+                        (false, true, true) => Some(Form::SvW),
+                        (true, true, false) => Some(Form::CuSv),
+                        (true, true, true) => Some(Form::CuSvW),
+                    },
+                };
+                match form {
+                    Some(form) => entries.push(Entry {
+                        k,
+                        j,
+                        form,
+                        u,
+                        v,
+                        w,
+                        h,
+                    }),
+                    None => consts.push((k, j, w)),
                 }
             }
-            c[r][j] = acc;
+        }
+        Program {
+            entries,
+            consts,
+            cols,
+        }
+    }
+
+    /// `c = p · l` over the non-zero terms, in [`compose_entry`]'s order.
+    #[inline(always)]
+    fn compose(&self, p: &BlockPose, l: &BlockPose, c: &mut BlockPose) {
+        for j in 0..4 {
+            let (ks, n) = self.cols[j];
+            let ks = &ks[..n];
+            for r in 0..3 {
+                let pr = &p[r];
+                let mut acc = [0.0; LANES];
+                let rest = if j == 3 {
+                    acc = pr[3];
+                    ks
+                } else if let Some((&k0, rest)) = ks.split_first() {
+                    lanes(&mut acc, |i| pr[k0][i] * l[k0][j][i]);
+                    rest
+                } else {
+                    ks
+                };
+                for &k in rest {
+                    let prev = acc;
+                    lanes(&mut acc, |i| fmadd(pr[k][i], l[k][j][i], prev[i]));
+                }
+                c[r][j] = acc;
+            }
         }
     }
 }

@@ -28,9 +28,22 @@ pub struct Args {
     /// Timed repetitions per measurement (the median is reported).
     #[arg(long, default_value_t = 15)]
     pub reps: usize,
+    /// Which statistic of the repetitions to report: the median (default),
+    /// or the minimum (closer to the true cost on a busy, shared machine).
+    #[arg(long, value_enum, default_value_t = Statistic::Median)]
+    pub statistic: Statistic,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
+}
+
+/// The statistic reported over the repetitions.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Statistic {
+    /// The median.
+    Median,
+    /// The minimum.
+    Min,
 }
 
 /// Random configurations within the limits, structure of arrays (`qs[v * n + i]`).
@@ -58,14 +71,14 @@ fn random_configs(model: &Model, n: usize) -> Vec<f64> {
     qs
 }
 
-/// Median over `reps` runs of `f` of the time per item, in ns; each run
-/// repeats `f` (which handles `items` items) until it has taken ≥ 5 ms.
-fn median_ns(reps: usize, items: usize, mut f: impl FnMut()) -> f64 {
+/// Median (or minimum) over `reps` runs of `f` of the time per item, in ns;
+/// each run repeats `f` (which handles `items` items) for at least 2 ms.
+fn time_ns(stat: Statistic, reps: usize, items: usize, mut f: impl FnMut()) -> f64 {
     f(); // warm-up
     let start = Instant::now();
     f();
     let once = start.elapsed().as_secs_f64().max(1e-9);
-    let passes = ((5e-3 / once).ceil() as usize).max(1);
+    let passes = ((2e-3 / once).ceil() as usize).max(1);
     let mut samples: Vec<f64> = (0..reps.max(1))
         .map(|_| {
             let t = Instant::now();
@@ -76,7 +89,10 @@ fn median_ns(reps: usize, items: usize, mut f: impl FnMut()) -> f64 {
         })
         .collect();
     samples.sort_by(f64::total_cmp);
-    samples[samples.len() / 2]
+    match stat {
+        Statistic::Median => samples[samples.len() / 2],
+        Statistic::Min => samples[0],
+    }
 }
 
 /// Runs `fwdkin bench`.
@@ -99,7 +115,7 @@ pub fn run(args: Args) -> CmdResult {
         .collect();
 
     let mut data = model.data();
-    let single = median_ns(args.reps, n, || {
+    let single = time_ns(args.statistic, args.reps, n, || {
         for q in &configs {
             model
                 .forward_kinematics(black_box(q), &mut data)
@@ -111,7 +127,7 @@ pub fn run(args: Args) -> CmdResult {
     let ee = leaf_frames(&model);
     let batch = BatchFk::new(&model, &ee).map_err(|e| e.to_string())?;
     let mut out = vec![Pose::IDENTITY; n * ee.len()];
-    let one_thread = median_ns(args.reps, n, || {
+    let one_thread = time_ns(args.statistic, args.reps, n, || {
         batch.poses(black_box(&qs), &mut out).expect("valid batch");
         black_box(&out);
     });
@@ -120,7 +136,7 @@ pub fn run(args: Args) -> CmdResult {
         .build()
         .map_err(|e| format!("cannot start {threads} threads: {e}"))?;
     let all_threads = pool.install(|| {
-        median_ns(args.reps, n, || {
+        time_ns(args.statistic, args.reps, n, || {
             batch
                 .par_poses(black_box(&qs), &mut out)
                 .expect("valid batch");
@@ -142,6 +158,7 @@ pub fn run(args: Args) -> CmdResult {
                 "ee_frames": ee_names,
                 "configs": n,
                 "reps": args.reps,
+                "statistic": if args.statistic == Statistic::Min { "min" } else { "median" },
                 "single_all_frames_ns": round2(single),
                 "batch_ee_ns_per_config": round2(one_thread),
                 "batch_ee_ns_per_config_all_threads": round2(all_threads),
@@ -157,13 +174,28 @@ pub fn run(args: Args) -> CmdResult {
                 model.frames().len()
             );
             println!(
-                "{n} random configurations within the limits, medians of {} runs",
+                "{n} random configurations within the limits, {} of {} runs",
+                if args.statistic == Statistic::Min {
+                    "minimum"
+                } else {
+                    "median"
+                },
                 args.reps
+            );
+            let shown: Vec<&str> = ee_names.iter().take(4).copied().collect();
+            let more = ee_names.len().saturating_sub(shown.len());
+            println!(
+                "end-effector (leaf) frames: {}{}",
+                shown.join(", "),
+                if more > 0 {
+                    format!(" and {more} more")
+                } else {
+                    String::new()
+                }
             );
             println!("single configuration, all frames:      {single:9.1} ns");
             println!(
-                "batch, end-effector poses, 1 thread:   {one_thread:9.1} ns per configuration ({})",
-                ee_names.join(", ")
+                "batch, end-effector poses, 1 thread:   {one_thread:9.1} ns per configuration"
             );
             println!(
                 "batch, end-effector poses, {threads} thread{}: {all_threads:9.1} ns per configuration",
