@@ -4,7 +4,7 @@
 //! variable `v` of configuration `i` is `qs[v * n + i]` (see [`to_soa`]). The
 //! compiled [`crate::plan::Plan`] runs on blocks of [`LANES`] configurations
 //! held in fixed arrays, so every arithmetic line is a loop over lanes that
-//! LLVM turns into vector instructions (one AVX-512 register per line with
+//! LLVM turns into vector instructions (four AVX2 / two AVX-512 registers per line with
 //! `-C target-cpu=native`; SSE2 pairs in a portable build), sine and cosine
 //! included ([`crate::sincos::sin_cos_lanes`]). Each lane runs the scalar
 //! path's formulas, so a batch result equals [`Model::forward_kinematics`]'s
@@ -34,8 +34,10 @@ use crate::plan::{compose_entry, helical_entry, revolute_entry, rows_of, Rows, S
 use crate::pose::Pose;
 use crate::sincos::{fmadd, sin_cos_lanes};
 
-/// Configurations per block (the SIMD width across configurations).
-pub const LANES: usize = 8;
+/// Configurations per block (the SIMD width across configurations; 16
+/// measured faster than 8 or 32 here: more independent work per instruction
+/// stream, still a small working set).
+pub const LANES: usize = 16;
 
 /// Configurations per parallel work item (a multiple of [`LANES`]).
 #[cfg(feature = "parallel")]
