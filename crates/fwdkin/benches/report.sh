@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Re-runs the performance figures of the README (section "performance"):
+# `fwdkin bench` for the portable and the native (-C target-cpu=native) build on
+# Panda, UR5 and the 32-DOF humanoid, then Pinocchio on the same URDFs if its
+# comparison script is there (../shared/bench/pinocchio, optional).
+#   crates/fwdkin/benches/report.sh [--statistic min]
+set -euo pipefail
+cd "$(dirname "$0")/../../.."
+data=crates/fwdkin/tests/data
+robots=("$data/urdf/panda_nomimic.urdf" "$data/robots/ur5.urdf" "$data/urdf/humanoid32.urdf")
+lscpu | grep 'Model name' || true
+cargo build --release -q -p fwdkin-cli
+CARGO_TARGET_DIR=target/native RUSTFLAGS="-C target-cpu=native" cargo build --release -q -p fwdkin-cli
+for r in "${robots[@]}"; do
+  for bin in target/release/fwdkin target/native/release/fwdkin; do
+    echo "== $bin $(basename "$r")"
+    "$bin" bench "$r" --configs 4096 --reps 21 --format json "$@"
+  done
+  pin=../shared/bench/pinocchio/compare.sh
+  [ -x "$pin" ] && "$pin" "$r" | grep -v ratio || true
+done
