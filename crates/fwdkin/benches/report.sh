@@ -2,7 +2,7 @@
 # Re-runs the performance figures of the README (section "performance"):
 # `fwdkin bench` for the portable and the native (-C target-cpu=native) build on
 # Panda, UR5 and the 32-DOF humanoid, then Pinocchio on the same URDFs if its
-# comparison script is there (../shared/bench/pinocchio, optional).
+# comparison script is there ($PINOCCHIO, or ../shared/bench/pinocchio/compare.sh; optional).
 #   crates/fwdkin/benches/report.sh [--statistic min]
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
@@ -16,6 +16,7 @@ for r in "${robots[@]}"; do
     echo "== $bin $(basename "$r")"
     "$bin" bench "$r" --configs 4096 --reps 21 --format json "$@"
   done
-  pin=../shared/bench/pinocchio/compare.sh
-  [ -x "$pin" ] && "$pin" "$r" | grep -v ratio || true
+  for pin in "${PINOCCHIO:-}" ../shared/bench/pinocchio/compare.sh ../../shared/bench/pinocchio/compare.sh; do
+    if [ -n "$pin" ] && [ -x "$pin" ]; then "$pin" "$r" | grep -v ratio; break; fi
+  done
 done

@@ -46,6 +46,15 @@ fn main() {
     let mut p1 = vec![Pose::IDENTITY; n];
     let mut pa = vec![Pose::IDENTITY; n * leaves.len()];
     let mut pos = vec![[0.0; 3]; n];
+    if std::env::args().nth(2).is_some() {
+        for _ in 0..20 {
+            one.positions(black_box(&qs), &mut pos).unwrap();
+            t("batch 1 ee position", n, || {
+                one.positions(black_box(&qs), &mut pos).unwrap()
+            });
+        }
+        return;
+    }
     t("batch 1 ee pose", n, || {
         one.poses(black_box(&qs), &mut p1).unwrap()
     });
