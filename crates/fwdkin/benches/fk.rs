@@ -52,7 +52,20 @@ fn fk(c: &mut Criterion) {
         });
 
         let leaves = BatchFk::leaves(&model).unwrap();
-        let ee = batch::leaf_frames(&model)[0];
+        // The end effector: the leaf frame with the most moving joints above it.
+        let depth = |f: usize| {
+            let mut link = model.frames()[f].link;
+            let mut n = 0;
+            while let Some(j) = model.links()[link].parent_joint {
+                n += usize::from(model.joints()[j].joint_type != fwdkin::JointType::Fixed);
+                link = model.joints()[j].parent;
+            }
+            n
+        };
+        let ee = batch::leaf_frames(&model)
+            .into_iter()
+            .max_by_key(|&f| depth(f))
+            .unwrap();
         let one = BatchFk::new(&model, &[ee]).unwrap();
         let mut poses = vec![Pose::IDENTITY; CONFIGS];
         let mut leaf_poses = vec![Pose::IDENTITY; CONFIGS * leaves.frames().len()];
