@@ -30,7 +30,9 @@
 
 use crate::error::{Error, Result};
 use crate::model::Model;
-use crate::plan::{compose_entry, helical_entry, revolute_entry, rows_of, Rows, Step, StepKind};
+use crate::plan::{
+    compose_entry, helical_entry, revolute_entry, rows_of, Placement, Step, StepKind,
+};
 use crate::pose::Pose;
 use crate::sincos::{fmadd, sin_cos_lanes};
 
@@ -53,7 +55,7 @@ const ZERO_POSE: BlockPose = [[[0.0; LANES]; 4]; 3];
 #[derive(Clone, Debug)]
 struct Target {
     slot: usize,
-    x: Option<Rows>,
+    x: Placement,
 }
 
 /// A compiled batch evaluation for chosen frames of one model.
@@ -215,7 +217,14 @@ impl<'m> BatchFk<'m> {
                 qs.len()
             )));
         }
-        if let Some(k) = qs.iter().position(|v| !v.is_finite()) {
+        // Branch-free per chunk (it vectorises); find the culprit only on failure.
+        let finite = qs
+            .chunks(256)
+            .all(|c| c.iter().fold(true, |ok, v| ok & v.is_finite()));
+        if let Some(k) = (!finite)
+            .then(|| qs.iter().position(|v| !v.is_finite()))
+            .flatten()
+        {
             return Err(Error::NonFinite {
                 joint: self.model.variables()[k / n].name.clone(),
                 value: qs[k],
@@ -473,8 +482,13 @@ fn write_poses(fk: &BatchFk, scratch: &[BlockPose], valid: usize, out: &mut [Pos
     let mut placed = ZERO_POSE;
     for (k, t) in fk.targets.iter().enumerate() {
         let p = match &t.x {
-            None => &scratch[t.slot],
-            Some(x) => {
+            Placement::Identity => &scratch[t.slot],
+            Placement::Translation(x) => {
+                placed = scratch[t.slot];
+                translate(&scratch[t.slot], x, &mut placed);
+                &placed
+            }
+            Placement::General(x) => {
                 let mut xb = ZERO_POSE;
                 for r in 0..3 {
                     for j in 0..4 {
@@ -498,24 +512,36 @@ fn write_poses(fk: &BatchFk, scratch: &[BlockPose], valid: usize, out: &mut [Pos
     }
 }
 
+/// The translation column of `p · x` for a frame offset `x` (as the scalar path).
+#[inline(always)]
+fn translate(p: &BlockPose, x: &[f64; 3], out: &mut BlockPose) {
+    for r in 0..3 {
+        for i in 0..LANES {
+            let pr = [p[r][0][i], p[r][1][i], p[r][2][i], p[r][3][i]];
+            out[r][3][i] = compose_entry(pr, x[0], x[1], x[2], true);
+        }
+    }
+}
+
 fn write_positions(fk: &BatchFk, scratch: &[BlockPose], valid: usize, out: &mut [[f64; 3]]) {
     let nf = fk.frames.len();
+    let mut placed = ZERO_POSE;
     for (k, t) in fk.targets.iter().enumerate() {
         let p = &scratch[t.slot];
-        let mut xyz = [[0.0; LANES]; 3];
-        for (r, row) in xyz.iter_mut().enumerate() {
-            match &t.x {
-                None => *row = p[r][3],
-                Some(x) => {
-                    for i in 0..LANES {
-                        let pr = [p[r][0][i], p[r][1][i], p[r][2][i], p[r][3][i]];
-                        row[i] = compose_entry(pr, x[0][3], x[1][3], x[2][3], true);
-                    }
-                }
+        let offset = match &t.x {
+            Placement::Identity => None,
+            Placement::Translation(x) => Some(*x),
+            Placement::General(x) => Some([x[0][3], x[1][3], x[2][3]]),
+        };
+        let p = match offset {
+            None => p,
+            Some(x) => {
+                translate(p, &x, &mut placed);
+                &placed
             }
-        }
+        };
         for i in 0..valid {
-            out[i * nf + k] = [xyz[0][i], xyz[1][i], xyz[2][i]];
+            out[i * nf + k] = [p[0][3][i], p[1][3][i], p[2][3][i]];
         }
     }
 }

@@ -74,19 +74,60 @@ pub(crate) struct Step {
     pub h: Rows,
 }
 
+/// A constant `body_T_frame`, by how much work placing a frame with it takes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Placement {
+    /// The body's own pose (a copy).
+    Identity,
+    /// A pure translation (the rotation is copied: most sensor and marker frames).
+    Translation([f64; 3]),
+    /// Anything else.
+    General(Rows),
+}
+
+impl Placement {
+    fn of(x: &Pose) -> Placement {
+        if *x == Pose::IDENTITY {
+            Placement::Identity
+        } else if x.rotation == crate::pose::IDENTITY_ROTATION {
+            Placement::Translation(x.translation)
+        } else {
+            Placement::General(rows_of(x))
+        }
+    }
+
+    /// `world_T_body · x`; the same numbers as the general product (whose
+    /// terms with the identity's zeros and ones are exact).
+    #[inline(always)]
+    pub(crate) fn place(&self, o_m_body: &Pose) -> Pose {
+        match self {
+            Placement::Identity => *o_m_body,
+            Placement::Translation(t) => {
+                let p = rows_of(o_m_body);
+                let mut out = *o_m_body;
+                for i in 0..3 {
+                    out.translation[i] = compose_entry(p[i], t[0], t[1], t[2], true);
+                }
+                out
+            }
+            Placement::General(x) => pose_of(&compose_rows(&rows_of(o_m_body), x)),
+        }
+    }
+}
+
 /// A link on a fixed joint: `world_T_link = world_T_body · x`.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct Folded {
     pub link: usize,
     pub body: usize,
-    pub x: Rows,
+    pub x: Placement,
 }
 
-/// A named frame: `world_T_frame = world_T_body · x` (`None`: identity).
+/// A named frame: `world_T_frame = world_T_body · x`.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct FrameSource {
     pub body: usize,
-    pub x: Option<Rows>,
+    pub x: Placement,
 }
 
 /// The compiled FK plan of a [`Model`] (built with it, see the module docs).
@@ -189,7 +230,7 @@ impl Plan {
                 folded.push(Folded {
                     link: c,
                     body,
-                    x: rows_of(&m),
+                    x: Placement::of(&m),
                 });
                 continue;
             }
@@ -275,7 +316,7 @@ impl Plan {
                 let x = b_t_l * f.placement.value;
                 FrameSource {
                     body,
-                    x: (x != Pose::IDENTITY).then(|| rows_of(&x)),
+                    x: Placement::of(&x),
                 }
             })
             .collect();
@@ -327,7 +368,7 @@ impl Plan {
             }
         }
         for f in &self.folded {
-            o_m_link[f.link] = pose_of(&compose_rows(&rows_of(&o_m_link[f.body]), &f.x));
+            o_m_link[f.link] = f.x.place(&o_m_link[f.body]);
         }
     }
 
@@ -335,10 +376,7 @@ impl Plan {
     #[inline]
     pub(crate) fn frame_poses(&self, o_m_link: &[Pose], o_m_frame: &mut [Pose]) {
         for (out, f) in o_m_frame.iter_mut().zip(&self.frames) {
-            *out = match &f.x {
-                None => o_m_link[f.body],
-                Some(x) => pose_of(&compose_rows(&rows_of(&o_m_link[f.body]), x)),
-            };
+            *out = f.x.place(&o_m_link[f.body]);
         }
     }
 }
