@@ -1,9 +1,11 @@
 //! URDF, the Unified Robot Description Format of ROS.
 //!
-//! The XML is parsed with `roxmltree` (which keeps the position of every
-//! element and attribute and builds its tree without recursion, so deeply
-//! nested input cannot overflow the stack); the URDF semantics and checks are
-//! fwdkin's own. Loading is linear in the file's size.
+//! The XML is parsed with `roxmltree`, which keeps the position of every
+//! element and attribute; the URDF semantics and checks are fwdkin's own.
+//! roxmltree 0.20 parses nested elements recursively and has no depth limit
+//! of its own, so a linear pre-scan refuses elements nested more than 64 deep
+//! before it runs (a deeply nested file cannot overflow the stack). Loading is linear in the
+//! file's size.
 //!
 //! # What is read
 //! - `<robot name>`, its `<link>`s and `<joint>`s (direct children of `<robot>`).
@@ -41,7 +43,7 @@
 //! joint's child frame. The root is the one link that is no joint's child.
 //!
 //! # What is checked (each error names the element and its line:column)
-//! Not UTF-8 or not well-formed XML; a root element other than `<robot>`; a
+//! Not UTF-8 or not well-formed XML; elements nested more than 64 deep; a root element other than `<robot>`; a
 //! xacro file (`<xacro:...>` elements or `${...}`/`$(...)` substitutions: expand
 //! it with `xacro` first); a missing required attribute or element (`name`,
 //! `type`, `<parent link>`, `<child link>`, `<mimic joint>`, a mesh's
@@ -77,6 +79,7 @@
 //! assert_eq!(p.translation, [0.0, 0.0, 0.5]);
 //! ```
 
+mod nesting;
 mod number;
 mod read;
 mod tree;

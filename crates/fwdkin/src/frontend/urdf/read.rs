@@ -101,6 +101,15 @@ pub(super) struct RawRobot {
 /// Parses the XML and reads the `<robot>`.
 pub(super) fn read_robot(src: &mut Source) -> Result<RawRobot> {
     let text = src.text;
+    if let Some(at) = super::nesting::too_deep(text, super::nesting::MAX_DEPTH) {
+        return Err(src.error(
+            at,
+            format!(
+                "elements nested more than {} deep; a URDF needs a handful",
+                super::nesting::MAX_DEPTH
+            ),
+        ));
+    }
     let doc = match Document::parse(text) {
         Ok(d) => d,
         Err(e) => return Err(xml_error(src, &e)),
