@@ -56,15 +56,32 @@ impl<'a> Source<'a> {
     pub fn error(&self, offset: usize, message: impl Into<String>) -> Error {
         Error::Parse {
             location: self.location(offset),
-            message: message.into(),
+            message: one_line(&message.into()),
         }
     }
 
     /// Records a warning at byte `offset`.
     pub fn warn(&mut self, offset: usize, message: impl std::fmt::Display) {
         let w = format!("{}: warning: {message}", self.location(offset));
-        self.warnings.push(w);
+        self.warnings.push(one_line(&w));
     }
+}
+
+/// Messages quote names and values from the file, which may hold newlines
+/// (`&#10;`) or other control characters: escape them to keep one line.
+fn one_line(s: &str) -> String {
+    if !s.chars().any(char::is_control) {
+        return s.to_string();
+    }
+    s.chars()
+        .map(|c| {
+            if c.is_control() {
+                c.escape_default().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
 }
 
 /// A `<link>` as read, with where it is.
@@ -167,7 +184,7 @@ fn xml_error(src: &Source, e: &roxmltree::Error) -> Error {
     };
     Error::Parse {
         location,
-        message: format!("not well-formed XML: {message}"),
+        message: one_line(&format!("not well-formed XML: {message}")),
     }
 }
 

@@ -1,0 +1,182 @@
+//! The URDF front end never panics: thousands of mutated and truncated
+//! variants of the real robots (deterministic, seeded in-test generator).
+//! Whatever loads must also give finite poses at q = 0.
+
+use fwdkin::frontend::urdf;
+
+/// xorshift64*: small, deterministic, good enough to pick mutations.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n.max(1) as u64) as usize
+    }
+}
+
+/// Fragments that hit the parser's and the checker's corners.
+const TOKENS: &[&str] = &[
+    "<",
+    ">",
+    "/>",
+    "</",
+    "\"",
+    "'",
+    "=",
+    " ",
+    "\n",
+    "&",
+    "&amp;",
+    "&#0;",
+    "&#x10FFFF;",
+    "<!--",
+    "-->",
+    "<![CDATA[",
+    "]]>",
+    "<?xml?>",
+    "<!DOCTYPE r>",
+    "nan",
+    "inf",
+    "-0",
+    "1e999",
+    "1e-08",
+    ".649",
+    "+0.5",
+    "0 0 0",
+    "${x}",
+    "$(find p)",
+    "<xacro:if>",
+    "<link name=\"a\"/>",
+    "<link name=\"base\"/>",
+    "<joint name=\"j\" type=\"fixed\">",
+    "</joint>",
+    "<mimic joint=\"",
+    "type=\"planar\"",
+    "type=\"floating\"",
+    "type=\"bogus\"",
+    "<axis xyz=\"0 0 0\"/>",
+    "<limit lower=\"1\" upper=\"-1\"/>",
+    "<parent link=\"",
+    "<child link=\"",
+    "é",
+    "\u{feff}",
+    "\u{0}",
+    "<robot name=\"x\">",
+    "</robot>",
+];
+
+fn mutate(rng: &mut Rng, src: &[u8]) -> Vec<u8> {
+    let mut v = src.to_vec();
+    for _ in 0..1 + rng.below(4) {
+        let n = v.len();
+        match rng.below(7) {
+            0 => v.truncate(rng.below(n + 1)),
+            1 => {
+                let a = rng.below(n + 1);
+                let b = (a + rng.below(64)).min(n);
+                v.drain(a..b);
+            }
+            2 => {
+                let at = rng.below(n + 1);
+                let t = TOKENS[rng.below(TOKENS.len())].as_bytes();
+                v.splice(at..at, t.iter().copied());
+            }
+            3 => {
+                if n > 0 {
+                    let at = rng.below(n);
+                    v[at] = rng.next() as u8;
+                }
+            }
+            4 => {
+                // Duplicate a slice (duplicate names, repeated elements).
+                let a = rng.below(n + 1);
+                let b = (a + rng.below(400)).min(n);
+                let piece = v[a..b].to_vec();
+                let at = rng.below(n + 1);
+                v.splice(at..at, piece);
+            }
+            5 => {
+                // Swap a digit for another character.
+                if let Some(p) = (0..16)
+                    .map(|_| rng.below(n))
+                    .find(|&p| v[p].is_ascii_digit())
+                {
+                    v[p] = b"0123456789.-+eE x"[rng.below(17)];
+                }
+            }
+            _ => {
+                // Replace an attribute value's quote, unbalancing the markup.
+                if let Some(p) = (0..16).map(|_| rng.below(n)).find(|&p| v[p] == b'"') {
+                    v[p] = b'\'';
+                }
+            }
+        }
+    }
+    v
+}
+
+#[test]
+fn thousands_of_mutated_robots_never_panic() {
+    let dir = format!("{}/tests/data", env!("CARGO_MANIFEST_DIR"));
+    let files = [
+        "robots/ur5.urdf",
+        "robots/panda.urdf",
+        "robots/iiwa14.urdf",
+        "robots/kinova_j2s6s200.urdf",
+        "robots/solo12.urdf",
+        "urdf/joint_types.urdf",
+        "urdf/mimic_chain.urdf",
+        "urdf/tolerated.urdf",
+    ];
+    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    let (mut loaded, mut rejected) = (0, 0);
+    for file in files {
+        let src = std::fs::read(format!("{dir}/{file}")).unwrap();
+        for i in 0..400 {
+            let bytes = mutate(&mut rng, &src);
+            let text = String::from_utf8_lossy(&bytes);
+            let result = std::panic::catch_unwind(|| {
+                urdf::load_str(&text, Some(file)).map(|m| {
+                    let mut data = m.data();
+                    m.forward_kinematics(&vec![0.0; m.dof()], &mut data)
+                        .unwrap();
+                    assert!(data.o_m_frame.iter().all(|p| p.is_finite()));
+                })
+            });
+            match result {
+                Ok(Ok(())) => loaded += 1,
+                Ok(Err(e)) => {
+                    let e = e.to_string();
+                    assert!(!e.contains('\n') && !e.is_empty(), "{file} #{i}: {e:?}");
+                    rejected += 1;
+                }
+                Err(_) => panic!("{file} variant #{i} panicked; its text:\n{text}"),
+            }
+        }
+    }
+    // Both outcomes occur, so the mutations reach past the XML parser.
+    assert!(
+        loaded > 200 && rejected > 1000,
+        "{loaded} loaded, {rejected} rejected"
+    );
+}
+
+#[test]
+fn every_truncation_of_a_real_robot_is_handled() {
+    let text = std::fs::read_to_string(format!(
+        "{}/tests/data/robots/iiwa14.urdf",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
+    for end in (0..text.len())
+        .filter(|&e| text.is_char_boundary(e))
+        .step_by(3)
+    {
+        let _ = urdf::load_str(&text[..end], None);
+    }
+}
