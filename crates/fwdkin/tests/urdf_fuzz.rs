@@ -1,6 +1,6 @@
 //! The URDF front end never panics: thousands of mutated and truncated
 //! variants of the real robots (deterministic, seeded in-test generator).
-//! Whatever loads must also give finite poses at q = 0.
+//! Whatever loads must also give finite poses at q = 0, and export and load again.
 
 use fwdkin::frontend::urdf;
 
@@ -146,6 +146,10 @@ fn thousands_of_mutated_robots_never_panic() {
                     m.forward_kinematics(&vec![0.0; m.dof()], &mut data)
                         .unwrap();
                     assert!(data.o_m_frame.iter().all(|p| p.is_finite()));
+                    // What loads can be written and loads again.
+                    let text = fwdkin::export::urdf::to_urdf(&m).unwrap();
+                    let back = urdf::load_str(&text, None).unwrap();
+                    assert_eq!(back.variable_names(), m.variable_names());
                 })
             });
             match result {

@@ -25,7 +25,8 @@
 //! - `<limit lower upper effort velocity>`: an absent `lower`/`upper` is 0,
 //!   as in urdfdom; the position limits apply to revolute and prismatic joints
 //!   (a continuous joint has none). A revolute or prismatic joint without
-//!   `<limit>` loads with a warning and no limits.
+//!   `<limit>` loads with a warning (none for a mimic joint, whose limits
+//!   bound no variable) and no limits.
 //! - `<mimic joint multiplier offset>` (defaults 1 and 0): the joint follows
 //!   `multiplier · q + offset` and is no variable; chains of mimics resolve.
 //!   A `<mimic>` on a fixed joint is ignored with a warning.

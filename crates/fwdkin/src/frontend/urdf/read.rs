@@ -557,7 +557,9 @@ fn read_joint(src: &mut Source, node: Node) -> Result<RawJoint> {
             }
         }
         None => {
-            if matches!(joint_type, JointType::Revolute | JointType::Prismatic) {
+            // A mimic joint's limits bound no variable, so none is no loss.
+            let free = child(node, "mimic").is_none();
+            if free && matches!(joint_type, JointType::Revolute | JointType::Prismatic) {
                 src.warn(
                     at,
                     format!(

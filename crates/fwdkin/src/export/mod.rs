@@ -1,0 +1,3 @@
+//! Back ends that write a model in another format (they read only the [`crate::Model`]).
+
+pub mod urdf;
