@@ -1,0 +1,85 @@
+//! URDF loading and all-link FK: fwdkin against the `k` crate (0.32, which
+//! parses with urdf-rs) on the same files, in the same run.
+//!
+//! `cargo bench -p fwdkin --bench urdf -- --warm-up-time 1 --measurement-time 3`
+//!
+//! - `load`: file to model (`fwdkin::frontend::urdf::load_file`, which also
+//!   validates the tree and compiles the FK plan) vs `k::Chain::from_urdf_file`;
+//! - `fk all links`: the world pose of every link for one configuration,
+//!   fwdkin `forward_kinematics` into a reused `Data` vs k
+//!   `set_joint_positions` + `update_transforms` (which returns a new `Vec`).
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use std::hint::black_box;
+
+const ROBOTS: &[&str] = &["panda", "solo12"];
+const CONFIGS: usize = 256;
+
+fn path(robot: &str) -> String {
+    format!("{}/tests/data/robots/{robot}.urdf", env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Deterministic joint values in [-1, 1].
+fn configs(n: usize, seed: u64) -> Vec<Vec<f64>> {
+    let mut s = seed;
+    (0..CONFIGS)
+        .map(|_| {
+            (0..n)
+                .map(|_| {
+                    s = s
+                        .wrapping_mul(6364136223846793005)
+                        .wrapping_add(1442695040888963407);
+                    (s >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+                })
+                .collect()
+        })
+        .collect()
+}
+
+fn load(c: &mut Criterion) {
+    let mut g = c.benchmark_group("load");
+    for robot in ROBOTS {
+        let p = path(robot);
+        g.bench_function(format!("{robot}/fwdkin"), |b| {
+            b.iter(|| fwdkin::frontend::urdf::load_file(black_box(&p)).unwrap())
+        });
+        g.bench_function(format!("{robot}/k"), |b| {
+            b.iter(|| k::Chain::<f64>::from_urdf_file(black_box(&p)).unwrap())
+        });
+    }
+    g.finish();
+}
+
+fn fk_all_links(c: &mut Criterion) {
+    let mut g = c.benchmark_group("fk all links");
+    for robot in ROBOTS {
+        let p = path(robot);
+        let model = fwdkin::frontend::urdf::load_file(&p).unwrap();
+        let qs = configs(model.dof(), 42);
+        let mut data = model.data();
+        let mut i = 0;
+        g.bench_function(format!("{robot}/fwdkin"), |b| {
+            b.iter(|| {
+                i = (i + 1) % CONFIGS;
+                model
+                    .forward_kinematics(black_box(&qs[i]), &mut data)
+                    .unwrap();
+                black_box(&data.o_m_link);
+            })
+        });
+        let chain = k::Chain::<f64>::from_urdf_file(&p).unwrap();
+        // k counts mimic joints as its own variables (Panda: 9 for fwdkin's 8).
+        let kq = configs(chain.dof(), 42);
+        g.bench_function(format!("{robot}/k"), |b| {
+            b.iter(|| {
+                i = (i + 1) % CONFIGS;
+                chain.set_joint_positions(black_box(&kq[i])).unwrap();
+                black_box(chain.update_transforms());
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, load, fk_all_links);
+criterion_main!(benches);
