@@ -8,8 +8,15 @@ use std::io::{self, Write};
 pub type CmdResult = Result<(), String>;
 
 /// Loads `MODEL` (a `.toml` or `.urdf` path, or `builtin:NAME`).
+/// The front end's warnings (a URDF joint without `<limit>`) go to stderr.
 pub fn load_model(spec: &str) -> Result<fwdkin::Model, String> {
-    fwdkin::load(spec).map_err(|e| {
+    let loaded = fwdkin::load_with_warnings(spec).map(|(model, warnings)| {
+        for w in warnings {
+            eprintln!("fwdkin: {w}");
+        }
+        model
+    });
+    loaded.map_err(|e| {
         // `fwdkin fk scara` most likely means the built-in.
         let builtin = fwdkin::builtin::BUILTINS.iter().any(|(n, _)| *n == spec);
         if builtin && matches!(e, fwdkin::Error::Io { .. }) {

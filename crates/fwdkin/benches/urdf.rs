@@ -6,8 +6,11 @@
 //! - `load`: file to model (`fwdkin::frontend::urdf::load_file`, which also
 //!   validates the tree and compiles the FK plan) vs `k::Chain::from_urdf_file`;
 //! - `fk all links`: the world pose of every link for one configuration,
-//!   fwdkin `forward_kinematics` into a reused `Data` vs k
-//!   `set_joint_positions` + `update_transforms` (which returns a new `Vec`).
+//!   fwdkin `forward_kinematics` into a reused `Data` (which checks `q`'s
+//!   length and finiteness) vs k `set_joint_positions_unchecked` +
+//!   `update_transforms` (k's fastest path: its checked `set_joint_positions`
+//!   also rejects values outside the limits; `update_transforms` returns a
+//!   new `Vec`).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
@@ -16,7 +19,10 @@ const ROBOTS: &[&str] = &["panda", "solo12"];
 const CONFIGS: usize = 256;
 
 fn path(robot: &str) -> String {
-    format!("{}/tests/data/robots/{robot}.urdf", env!("CARGO_MANIFEST_DIR"))
+    format!(
+        "{}/tests/data/robots/{robot}.urdf",
+        env!("CARGO_MANIFEST_DIR")
+    )
 }
 
 /// Deterministic joint values in [-1, 1].
@@ -73,7 +79,7 @@ fn fk_all_links(c: &mut Criterion) {
         g.bench_function(format!("{robot}/k"), |b| {
             b.iter(|| {
                 i = (i + 1) % CONFIGS;
-                chain.set_joint_positions(black_box(&kq[i])).unwrap();
+                chain.set_joint_positions_unchecked(black_box(&kq[i]));
                 black_box(chain.update_transforms());
             })
         });

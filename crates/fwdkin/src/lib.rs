@@ -48,14 +48,20 @@ pub use pose::Pose;
 /// Loads a model from a specification: `builtin:NAME`, a `.urdf` file, or a
 /// `.toml` model file.
 pub fn load(spec: &str) -> Result<Model> {
+    load_with_warnings(spec).map(|(model, _)| model)
+}
+
+/// As [`load`], with the warnings the front end gave (one line each, e.g. a
+/// URDF revolute joint without `<limit>`, `file:line:column: warning: ...`).
+pub fn load_with_warnings(spec: &str) -> Result<(Model, Vec<String>)> {
     if let Some(name) = spec.strip_prefix("builtin:") {
-        return builtin::load(name);
+        return builtin::load(name).map(|m| (m, Vec::new()));
     }
     let lower = spec.to_ascii_lowercase();
     if lower.ends_with(".urdf") || lower.ends_with(".xml") {
-        frontend::urdf::load_file(spec)
+        frontend::urdf::load_file_with_warnings(spec)
     } else {
-        frontend::model_file::load_file(spec)
+        frontend::model_file::load_file(spec).map(|m| (m, Vec::new()))
     }
 }
 

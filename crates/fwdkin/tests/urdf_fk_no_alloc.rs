@@ -23,7 +23,10 @@ static GLOBAL: Counting = Counting;
 #[test]
 fn forward_kinematics_with_a_reused_data_does_not_allocate() {
     for robot in ["panda", "solo12"] {
-        let path = format!("{}/tests/data/robots/{robot}.urdf", env!("CARGO_MANIFEST_DIR"));
+        let path = format!(
+            "{}/tests/data/robots/{robot}.urdf",
+            env!("CARGO_MANIFEST_DIR")
+        );
         let model = fwdkin::frontend::urdf::load_file(&path).unwrap();
         let mut data = model.data();
         let q = vec![0.3; model.dof()];
