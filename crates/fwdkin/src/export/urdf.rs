@@ -249,14 +249,17 @@ impl<'m> Writer<'m> {
         Ok(self.out)
     }
 
+    /// `<origin>` with the attributes that are not zero (none: no element).
     fn origin(&mut self, indent: &str, xyz: [f64; 3], rpy: [f64; 3]) {
-        if xyz != [0.0; 3] || rpy != [0.0; 3] {
-            let _ = writeln!(
-                self.out,
-                "{indent}<origin xyz=\"{}\" rpy=\"{}\"/>",
-                nums(&xyz),
-                nums(&rpy)
-            );
+        let mut attrs = String::new();
+        if xyz != [0.0; 3] {
+            let _ = write!(attrs, " xyz=\"{}\"", nums(&xyz));
+        }
+        if rpy != [0.0; 3] {
+            let _ = write!(attrs, " rpy=\"{}\"", nums(&rpy));
+        }
+        if !attrs.is_empty() {
+            let _ = writeln!(self.out, "{indent}<origin{attrs}/>");
         }
     }
 
