@@ -86,12 +86,21 @@ pub fn parse_q(model: &Model, text: &str) -> Result<Vec<f64>, String> {
         .collect()
 }
 
-/// One finite number, with an error that quotes the token.
+/// One finite number, or a constant expression of numbers and `pi`
+/// (`pi/2`, `-3*pi/4`), with an error that quotes the token.
 fn parse_number(token: &str) -> Result<f64, String> {
-    match token.parse::<f64>() {
-        Ok(x) if x.is_finite() => Ok(x),
-        Ok(_) => Err(format!("'{token}' is not a finite number")),
-        Err(_) => Err(format!("'{token}' is not a number")),
+    let x = match token.parse::<f64>() {
+        Ok(x) => x,
+        Err(_) => fwdkin::expr::Expr::parse(token)
+            .ok()
+            .filter(|e| e.param_names().is_empty())
+            .and_then(|e| e.eval(&fwdkin::expr::Params::new()).ok())
+            .ok_or_else(|| format!("'{token}' is not a number"))?,
+    };
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(format!("'{token}' is not a finite number"))
     }
 }
 
@@ -463,6 +472,11 @@ mod tests {
         let m = planar2r();
         assert_eq!(parse_q(&m, "-0.5, 1.2e-1").unwrap(), [-0.5, 0.12]);
         assert_eq!(parse_q(&m, " ").unwrap(), Vec::<f64>::new());
+        let pi = std::f64::consts::PI;
+        assert_eq!(
+            parse_q(&m, "pi/2, -3*pi/4").unwrap(),
+            [pi / 2.0, -3.0 * pi / 4.0]
+        );
     }
 
     #[test]
@@ -479,6 +493,10 @@ mod tests {
         assert!(e.contains("'inf' is not a finite number"), "{e}");
         let e = parse_q(&m, "1,1e999").unwrap_err();
         assert!(e.contains("not a finite number"), "{e}");
+        let e = parse_q(&m, "1,1/0").unwrap_err();
+        assert!(e.contains("'1/0' is not a finite number"), "{e}");
+        let e = parse_q(&m, "1,l1/2").unwrap_err();
+        assert!(e.contains("'l1/2' is not a number"), "{e}");
     }
 
     #[test]

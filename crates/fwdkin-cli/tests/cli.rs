@@ -161,9 +161,197 @@ fn json_contract_matches_the_planar2r_closed_form() {
         ["tool"],
         "ee is the tool frame"
     );
-    let m = matrix(&frames["tool"]);
-    assert_homogeneous(&m);
-    assert_position(&m, planar2r_tool_position(0.3, -0.5));
+    // The textbook's T_be = [[0, s12, c12, a1c1 + a2c12], [0, -c12, s12, a1s1 + a2s12], [1, 0, 0, 0]].
+    let (c1, s1, c12, s12) = (0.3f64.cos(), 0.3f64.sin(), (-0.2f64).cos(), (-0.2f64).sin());
+    let expected = [
+        [0.0, s12, c12, c1 + c12],
+        [0.0, -c12, s12, s1 + s12],
+        [1.0, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ];
+    assert_close(&matrix(&frames["tool"]), &expected, 1e-15);
+}
+
+/// The SCARA's T04 (d0 = l1 = l2 = 1, d30 = 0): [[c124, -s124, 0, -l1s1 - l2s12],
+/// [s124, c124, 0, l1c1 + l2c12], [0, 0, 1, d0 - θ3 - d30]].
+fn scara_t04(q: [f64; 4]) -> [[f64; 4]; 4] {
+    let (s1, c1) = q[0].sin_cos();
+    let (s12, c12) = (q[0] + q[1]).sin_cos();
+    let (s124, c124) = (q[0] + q[1] + q[3]).sin_cos();
+    [
+        [c124, -s124, 0.0, -s1 - s12],
+        [s124, c124, 0.0, c1 + c12],
+        [0.0, 0.0, 1.0, 1.0 - q[2]],
+        [0.0, 0.0, 0.0, 1.0],
+    ]
+}
+
+#[test]
+fn scara_matches_the_textbook_t04() {
+    for q in [
+        [0.3, -0.5, 0.1, 0.2],
+        [0.0; 4],
+        [-2.5, 1.9, 0.3, 3.0],
+        [1.1, 2.2, 0.05, -1.7],
+    ] {
+        let arg = q.map(|x| x.to_string()).join(",");
+        let v = json(&ok(fwdkin(&[
+            "fk",
+            "builtin:scara",
+            "--q",
+            &arg,
+            "--format",
+            "json",
+        ])));
+        assert_eq!(v["model"], "scara");
+        assert_close(&matrix(&v["frames"]["tool"]), &scara_t04(q), 1e-14);
+    }
+}
+
+#[test]
+fn readme_setup_command_prints_the_scara_pose() {
+    let out = ok(fwdkin(&["fk", "builtin:scara", "--q", "0.3,-0.5,0.1,0.2"]));
+    let t = scara_t04([0.3, -0.5, 0.1, 0.2]);
+    let expected = format!(
+        "scara: q1 = 0.3, q2 = -0.5, q3 = 0.1, q4 = 0.2\n\n\
+         world_T_tool =\n\
+         \x20          n          s          a           p\n\
+         \x20 [ 1.000000   0.000000   0.000000 | {:>9.6} ]\n\
+         \x20 [ 0.000000   1.000000   0.000000 | {:>9.6} ]\n\
+         \x20 [ 0.000000   0.000000   1.000000 | {:>9.6} ]\n\
+         \x20 [ 0.000000   0.000000   0.000000 |  1.000000 ]\n\n",
+        t[0][3], t[1][3], t[2][3]
+    );
+    assert_eq!(out, expected);
+}
+
+#[test]
+fn out_of_limit_values_warn_and_strict_makes_them_errors() {
+    let out = fwdkin(&[
+        "fk",
+        "builtin:scara",
+        "--q",
+        "3,0,0.5,0",
+        "--format",
+        "json",
+    ]);
+    assert!(out.status.success());
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(
+        stderr,
+        "fwdkin: warning: joint q1: value 3 is outside its limits [-2.6, 2.6]\n\
+         fwdkin: warning: joint q3: value 0.5 is outside its limits [0, 0.3]\n"
+    );
+    let v = json(&String::from_utf8(out.stdout).unwrap());
+    assert_close(
+        &matrix(&v["frames"]["tool"]),
+        &scara_t04([3.0, 0.0, 0.5, 0.0]),
+        1e-14,
+    );
+
+    let e = err(fwdkin(&[
+        "fk",
+        "builtin:scara",
+        "--q",
+        "3,0,0.5,0",
+        "--strict",
+    ]));
+    assert_eq!(
+        e,
+        "joint q1: value 3 is outside its limits [-2.6, 2.6] (--strict)"
+    );
+    // In degrees, and naming the line of a --q-file.
+    let e = err(fwdkin_with_stdin(
+        &["fk", "builtin:scara", "--q-file", "-", "--deg", "--strict"],
+        "0,0,0,0\n150,0,0,0\n",
+    ));
+    assert_eq!(
+        e,
+        "<stdin>:2: joint q1: value 150° is outside its limits [-148.969027°, 148.969027°] (--strict)"
+    );
+    // The limits are inclusive.
+    ok(fwdkin(&[
+        "fk",
+        "builtin:scara",
+        "--q",
+        "-2.6,2.6,0.3,3.1",
+        "--strict",
+    ]));
+}
+
+#[test]
+fn deg_converts_angles_only_not_lengths() {
+    let v = json(&ok(fwdkin(&[
+        "fk",
+        "builtin:scara",
+        "--q",
+        "90,-30,0.1,15",
+        "--deg",
+        "--format",
+        "json",
+    ])));
+    assert_eq!(
+        v["q"],
+        json(r#"{"q1": 90.0, "q2": -30.0, "q3": 0.1, "q4": 15.0}"#)
+    );
+    let q = [
+        90f64.to_radians(),
+        (-30f64).to_radians(),
+        0.1,
+        15f64.to_radians(),
+    ];
+    assert_close(&matrix(&v["frames"]["tool"]), &scara_t04(q), 1e-14);
+}
+
+#[test]
+fn every_builtin_runs_through_fk_info_and_all_frames() {
+    for (name, _) in fwdkin::builtin::BUILTINS {
+        let spec = format!("builtin:{name}");
+        let info = json(&ok(fwdkin(&["info", &spec, "--format", "json"])));
+        let dof = info["dof"].as_u64().unwrap() as usize;
+        let frames: Vec<&str> = info["frames"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|f| f["name"].as_str().unwrap())
+            .collect();
+        // A configuration inside the limits: each variable's midpoint.
+        let q: Vec<String> = info["variables"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| match v["limits"].as_array() {
+                Some(l) => ((l[0].as_f64().unwrap() + l[1].as_f64().unwrap()) / 2.0).to_string(),
+                None => "0.25".into(),
+            })
+            .collect();
+        assert_eq!(q.len(), dof, "{name}");
+        let v = json(&ok(fwdkin(&[
+            "fk",
+            &spec,
+            "--q",
+            &q.join(","),
+            "--frames",
+            "all",
+            "--strict",
+            "--format",
+            "json",
+        ])));
+        let got = v["frames"].as_object().unwrap();
+        assert_eq!(
+            got.keys().map(String::as_str).collect::<Vec<_>>(),
+            frames,
+            "{name}"
+        );
+        for m in got.values() {
+            assert_homogeneous(&matrix(m));
+        }
+        let text = ok(fwdkin(&["info", &spec]));
+        assert!(
+            text.contains(&format!("degrees of mobility: {dof} ")),
+            "{text}"
+        );
+    }
 }
 
 #[test]

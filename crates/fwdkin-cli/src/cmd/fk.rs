@@ -19,8 +19,8 @@ pub struct Args {
     /// The model: a .toml or .urdf file, or builtin:NAME.
     pub model: String,
     /// Joint values: comma-separated numbers in the model's joint order
-    /// (`-0.5,1.2`), or a JSON object from joint name to value (missing
-    /// joints are 0). Omitted: all zeros.
+    /// (`-0.5,1.2`; `pi/2` works too), or a JSON object from joint name to
+    /// value (missing joints are 0). Omitted: all zeros.
     #[arg(
         long,
         allow_hyphen_values = true,

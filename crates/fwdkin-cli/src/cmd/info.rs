@@ -90,22 +90,15 @@ fn text(model: &Model) -> String {
 
     // Joint variables, in q order.
     out += "\njoint variables (the order of q):\n";
-    let with_offset = model.variables().iter().any(|v| {
-        let j = &joints[v.joint];
-        j.offset != 0.0 || j.flip
-    });
-    let mut rows = vec![vec![
-        "#".to_string(),
-        "name".into(),
-        "type".into(),
-        "axis".into(),
-        "limits".into(),
-    ]];
-    if with_offset {
-        rows[0].push("offset".into());
-    }
+    let of_joint = |v: &fwdkin::Variable| &joints[v.joint];
+    let with_offset = model.variables().iter().any(|v| of_joint(v).offset != 0.0);
+    let with_flip = model.variables().iter().any(|v| of_joint(v).flip);
+    let mut header = vec!["#", "name", "type", "axis", "limits"];
+    header.extend(with_offset.then_some("offset"));
+    header.extend(with_flip.then_some("flip"));
+    let mut rows = vec![header.iter().map(|h| h.to_string()).collect::<Vec<_>>()];
     for (i, v) in model.variables().iter().enumerate() {
-        let j = &joints[v.joint];
+        let j = of_joint(v);
         let mut t = type_text(j.joint_type);
         if j.joint_type.dof() > 1 {
             t += &format!(" ({})", if v.angular { "angle" } else { "length" });
@@ -122,16 +115,13 @@ fn text(model: &Model) -> String {
             axis,
             limits_text(v.limits, v.angular),
         ];
+        // Offset and flip act on the joint's first variable only.
+        let first = v.component == 0;
         if with_offset {
-            let mut o = if v.component == 0 {
-                short(j.offset)
-            } else {
-                "0".into()
-            };
-            if j.flip {
-                o += ", flipped";
-            }
-            row.push(o);
+            row.push(if first { short(j.offset) } else { "0".into() });
+        }
+        if with_flip {
+            row.push(if first && j.flip { "yes" } else { "no" }.into());
         }
         rows.push(row);
     }
@@ -227,16 +217,20 @@ fn tree(model: &Model, indent: &str) -> String {
     };
     let mut out = format!("{indent}{}\n", link_text(0));
     // Iterative depth-first walk (deep chains must not overflow the stack):
-    // (joint, prefix of its line, whether it is its parent's last child).
-    let mut stack: Vec<(usize, String, bool)> = Vec::new();
-    let push_children = |stack: &mut Vec<(usize, String, bool)>, l: usize, prefix: &str| {
-        let n = children[l].len();
-        for (k, &j) in children[l].iter().enumerate().rev() {
-            stack.push((j, prefix.to_string(), k + 1 == n));
-        }
-    };
-    push_children(&mut stack, 0, "");
-    while let Some((j, prefix, last)) = stack.pop() {
+    // (joint, prefix of its line, whether it is its parent's last child, depth).
+    // Indentation stops growing at MAX_INDENT levels, so that the text stays
+    // linear in the model's size; deeper lines say their depth instead.
+    const MAX_INDENT: usize = 32;
+    let mut stack: Vec<(usize, String, bool, usize)> = Vec::new();
+    let push_children =
+        |stack: &mut Vec<(usize, String, bool, usize)>, l: usize, prefix: &str, depth: usize| {
+            let n = children[l].len();
+            for (k, &j) in children[l].iter().enumerate().rev() {
+                stack.push((j, prefix.to_string(), k + 1 == n, depth));
+            }
+        };
+    push_children(&mut stack, 0, "", 1);
+    while let Some((j, prefix, last, depth)) = stack.pop() {
         let joint = &joints[j];
         let mut label = type_text(joint.joint_type);
         if has_axis(joint) {
@@ -245,14 +239,23 @@ fn tree(model: &Model, indent: &str) -> String {
         if let Some(m) = joint.mimic {
             label += &format!(", mimics {}", joints[m.joint].name);
         }
+        let deep = if depth > MAX_INDENT {
+            format!("[depth {depth}] ")
+        } else {
+            String::new()
+        };
         out += &format!(
-            "{indent}{prefix}{}{} ({label}) → {}\n",
+            "{indent}{prefix}{}{deep}{} ({label}) → {}\n",
             if last { "└─ " } else { "├─ " },
             joint.name,
             link_text(joint.child)
         );
-        let child_prefix = format!("{prefix}{}", if last { "   " } else { "│  " });
-        push_children(&mut stack, joint.child, &child_prefix);
+        let child_prefix = if depth < MAX_INDENT {
+            format!("{prefix}{}", if last { "   " } else { "│  " })
+        } else {
+            prefix
+        };
+        push_children(&mut stack, joint.child, &child_prefix, depth + 1);
     }
     out
 }
@@ -407,6 +410,15 @@ mod tests {
         }
         let t = tree(&b.build().unwrap(), "");
         assert_eq!(t.lines().count(), 20_001);
+        let last = t.lines().last().unwrap();
+        assert_eq!(
+            last,
+            format!(
+                "{}└─ [depth 20000] j20000 (revolute z) → l20000",
+                " ".repeat(93)
+            )
+        );
+        assert!(t.len() < 20_001 * 150, "linear in the depth");
     }
 
     #[test]
