@@ -191,3 +191,65 @@ impl Fk<'_> {
         out.flush().map_err(common::write_error)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn args(format: Format) -> Args {
+        Args {
+            model: String::new(),
+            q: None,
+            q_file: None,
+            frames: FrameSet::Ee,
+            frame: Vec::new(),
+            relative_to: None,
+            deg: false,
+            strict: false,
+            repr: Repr::Matrix,
+            format,
+        }
+    }
+
+    /// `fk` on a tree with a mimic joint, as a URDF gives it: `ee` is the
+    /// leaf links, and the mimic knee follows `r_knee = 2 · l_knee + 0.1`.
+    #[test]
+    fn ee_of_a_tree_is_its_leaf_links_and_mimics_follow() {
+        let model = crate::common::test_tree();
+        let args = args(Format::Json);
+        let mut fk = Fk {
+            model: &model,
+            frames: selected_frames(&model, &args).unwrap(),
+            args: &args,
+            reference: None,
+            data: model.data(),
+        };
+        let (l_hip, l_knee, r_hip) = (0.3, 0.2, -0.4);
+        let mut out = Vec::new();
+        fk.print(&mut out, &[l_hip, l_knee, r_hip], None).unwrap();
+        let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+        let frames = v["frames"].as_object().unwrap();
+        assert_eq!(frames.keys().collect::<Vec<_>>(), ["l_foot", "r_shin"]);
+        // r_shin: hip at (0, -0.2, 0), rotated about y by r_hip, then down -z by the knee.
+        let d = 2.0 * l_knee + 0.1;
+        let expected = [-d * f64::sin(r_hip), -0.2, -d * f64::cos(r_hip)];
+        let p: Vec<f64> = (0..3)
+            .map(|i| frames["r_shin"][i][3].as_f64().unwrap())
+            .collect();
+        for i in 0..3 {
+            assert!((p[i] - expected[i]).abs() < 1e-15, "{p:?} vs {expected:?}");
+        }
+        // l_foot: 0.1 along the shin's x from the left knee.
+        let expected = [
+            0.1 * f64::cos(l_hip) - l_knee * f64::sin(l_hip),
+            0.2,
+            -0.1 * f64::sin(l_hip) - l_knee * f64::cos(l_hip),
+        ];
+        let p: Vec<f64> = (0..3)
+            .map(|i| frames["l_foot"][i][3].as_f64().unwrap())
+            .collect();
+        for i in 0..3 {
+            assert!((p[i] - expected[i]).abs() < 1e-15, "{p:?} vs {expected:?}");
+        }
+    }
+}
