@@ -54,9 +54,8 @@ pub fn write_error(e: io::Error) -> String {
 ///
 /// VALUES is either comma-separated numbers in the model's joint order, or
 /// a JSON object from joint name to value (missing joints are 0). Empty text
-/// gives no values. Every value is finite; the count is checked against the
-/// model for the object form only (the caller checks it with
-/// [`Model::check_q`] after converting units).
+/// gives no values. Every value is finite; the caller checks the count with
+/// [`Model::check_q`] (after [`to_si`], which keeps surplus values).
 pub fn parse_q(model: &Model, text: &str) -> Result<Vec<f64>, String> {
     let text = text.trim();
     if text.starts_with('{') {
@@ -76,7 +75,8 @@ pub fn parse_q(model: &Model, text: &str) -> Result<Vec<f64>, String> {
             };
             if token.is_empty() {
                 return Err(format!(
-                    "{what} is empty in '{text}' (expected {} comma-separated numbers: {})",
+                    "{what} is empty in '{}' (expected {} comma-separated numbers: {})",
+                    clip(text),
                     names.len(),
                     names.join(", ")
                 ));
@@ -89,30 +89,43 @@ pub fn parse_q(model: &Model, text: &str) -> Result<Vec<f64>, String> {
 /// One finite number, or a constant expression of numbers and `pi`
 /// (`pi/2`, `-3*pi/4`), with an error that quotes the token.
 fn parse_number(token: &str) -> Result<f64, String> {
+    // The expression parser recurses on nesting: a long token is no expression
+    // a user writes, and must not exhaust the stack.
+    const MAX_EXPR_LEN: usize = 200;
     let x = match token.parse::<f64>() {
         Ok(x) => x,
-        Err(_) => fwdkin::expr::Expr::parse(token)
-            .ok()
+        Err(_) => (token.len() <= MAX_EXPR_LEN)
+            .then(|| fwdkin::expr::Expr::parse(token).ok())
+            .flatten()
             .filter(|e| e.param_names().is_empty())
             .and_then(|e| e.eval(&fwdkin::expr::Params::new()).ok())
-            .ok_or_else(|| format!("'{token}' is not a number"))?,
+            .ok_or_else(|| format!("'{}' is not a number", clip(token)))?,
     };
     if x.is_finite() {
         Ok(x)
     } else {
-        Err(format!("'{token}' is not a finite number"))
+        Err(format!("'{}' is not a finite number", clip(token)))
+    }
+}
+
+/// User text quoted in a message, cut short if it is long.
+fn clip(text: &str) -> String {
+    const MAX: usize = 60;
+    match text.char_indices().nth(MAX) {
+        Some((i, _)) => format!("{}...", &text[..i]),
+        None => text.to_string(),
     }
 }
 
 fn parse_q_object(model: &Model, text: &str) -> Result<Vec<f64>, String> {
     let entries: Entries =
-        serde_json::from_str(text).map_err(|e| format!("joint values '{text}': {e}"))?;
+        serde_json::from_str(text).map_err(|e| format!("joint values '{}': {e}", clip(text)))?;
     let mut q = vec![0.0; model.dof()];
     let mut seen = vec![false; model.dof()];
     for (name, value) in entries.0 {
         let i = model.variable_index(&name).map_err(|e| e.to_string())?;
         if std::mem::replace(&mut seen[i], true) {
-            return Err(format!("joint '{name}' is given twice in '{text}'"));
+            return Err(format!("joint '{name}' is given twice in '{}'", clip(text)));
         }
         q[i] = match &value {
             Value::Number(n) => n.as_f64().filter(|x| x.is_finite()),
@@ -497,6 +510,9 @@ mod tests {
         assert!(e.contains("'1/0' is not a finite number"), "{e}");
         let e = parse_q(&m, "1,l1/2").unwrap_err();
         assert!(e.contains("'l1/2' is not a number"), "{e}");
+        let deep = format!("{}1{}", "(".repeat(50_000), ")".repeat(50_000));
+        let e = parse_q(&m, &format!("{deep},0")).unwrap_err();
+        assert!(e.ends_with("((((...' is not a number"), "{e}");
     }
 
     #[test]
