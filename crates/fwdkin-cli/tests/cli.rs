@@ -889,3 +889,118 @@ fn bad_options_get_one_line_errors_too() {
     let e = err(fwdkin(&["fk"]));
     assert!(e.contains("<MODEL>"), "{e}");
 }
+
+// ---------------------------------------------------------------------------
+// URDF models: trees, file-order joints, mimics, leaf links as end effector.
+
+fn test_data(path: &str) -> String {
+    format!("{}/../fwdkin/tests/data/{path}", env!("CARGO_MANIFEST_DIR"))
+}
+
+#[test]
+fn urdf_fk_matches_the_reference_link_poses() {
+    for robot in ["ur5", "panda", "iiwa14", "kinova_j2s6s200", "solo12"] {
+        let reference =
+            json(&std::fs::read_to_string(test_data(&format!("reference/{robot}.json"))).unwrap());
+        let urdf = test_data(&format!("robots/{robot}.urdf"));
+        let joints: Vec<&str> = reference["joints"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|j| j["name"].as_str().unwrap())
+            .collect();
+        for case in reference["cases"].as_array().unwrap().iter().take(3) {
+            // Both forms of --q: by name, and in the model's (file) order.
+            let by_name = case["q"].to_string();
+            let in_order: Vec<String> = joints.iter().map(|j| case["q"][j].to_string()).collect();
+            for q in [by_name, in_order.join(",")] {
+                let out = fwdkin(&[
+                    "fk", &urdf, "--q", &q, "--frames", "all", "--format", "json",
+                ]);
+                assert!(
+                    out.status.success(),
+                    "{robot}: {}",
+                    String::from_utf8_lossy(&out.stderr)
+                );
+                let v = json(&String::from_utf8(out.stdout).unwrap());
+                let q_keys: Vec<&String> = v["q"].as_object().unwrap().keys().collect();
+                assert_eq!(q_keys, joints, "{robot}: q in file order");
+                for (link, pose) in case["poses"].as_object().unwrap() {
+                    let got = v["frames"]
+                        .get(link)
+                        .unwrap_or_else(|| panic!("{robot}: no frame {link}"));
+                    assert_close(&matrix(got), &matrix(pose), 1e-9);
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn urdf_end_effector_is_the_leaf_links() {
+    let v = json(&ok(fwdkin(&[
+        "fk",
+        &test_data("robots/solo12.urdf"),
+        "--format",
+        "json",
+    ])));
+    let feet: Vec<&String> = v["frames"].as_object().unwrap().keys().collect();
+    assert_eq!(feet, ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]);
+}
+
+#[test]
+fn urdf_mimic_joint_cannot_be_set() {
+    let e = err(fwdkin(&[
+        "fk",
+        &test_data("robots/panda.urdf"),
+        "--q",
+        r#"{"panda_finger_joint2": 0.01}"#,
+    ]));
+    assert!(
+        e.contains("'panda_finger_joint2' mimics 'panda_finger_joint1'"),
+        "{e}"
+    );
+}
+
+#[test]
+fn urdf_info_shows_the_tree_and_the_file_order() {
+    let text = ok(fwdkin(&["info", &test_data("robots/solo12.urdf")]));
+    assert!(
+        text.contains("degrees of mobility: 12 (16 joints, 17 links)"),
+        "{text}"
+    );
+    let tree = &text[text.find("\ntree:\n").unwrap()..];
+    assert!(tree.contains(
+        "\n  base_link\n  ├─ FL_HAA (revolute x) → FL_SHOULDER\n  │  └─ FL_HFE (revolute y) → FL_UPPER_LEG\n"
+    ), "{tree}");
+    assert!(
+        tree.contains("\n  └─ HR_HAA (revolute x) → HR_SHOULDER\n"),
+        "{tree}"
+    );
+    assert!(
+        tree.contains("\n           └─ HR_ANKLE (fixed) → HR_FOOT\n"),
+        "{tree}"
+    );
+    let reference = json(&std::fs::read_to_string(test_data("reference/panda.json")).unwrap());
+    let v = json(&ok(fwdkin(&[
+        "info",
+        &test_data("robots/panda.urdf"),
+        "--format",
+        "json",
+    ])));
+    let names: Vec<&str> = v["variables"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x["name"].as_str().unwrap())
+        .collect();
+    let expected: Vec<&str> = reference["joints"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|j| j["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, expected);
+    let text = ok(fwdkin(&["info", &test_data("robots/panda.urdf")]));
+    assert!(text.contains("mimic joints (no variable of their own):\n  panda_finger_joint2  = 1 · panda_finger_joint1 + 0"), "{text}");
+}
