@@ -458,6 +458,77 @@ impl Model {
             .collect()
     }
 
+    /// The same model with `base` composed in front of its base:
+    /// `world_T_root = base · (old world_T_root)`.
+    pub fn with_base(mut self, base: &ConstTransform) -> Model {
+        self.base = base.then(&self.base);
+        self
+    }
+
+    /// The same model with another name.
+    pub fn with_name(mut self, name: impl Into<String>) -> Model {
+        self.name = name.into();
+        self
+    }
+
+    /// The same model with a named frame added at `placement` from `parent`,
+    /// which is a frame of the model (its placement is composed in front) or,
+    /// failing that, a link.
+    ///
+    /// Errors if the name is taken, the parent does not exist, or the placement
+    /// is not finite.
+    ///
+    /// ```
+    /// use fwdkin::elementary::ConstTransform;
+    /// use fwdkin::Pose;
+    /// let m = fwdkin::builtin::load("planar2r").unwrap();
+    /// let m = m.with_frame("tcp", "link2", ConstTransform::from_pose(Pose::trans(0.0, 0.0, 0.1))).unwrap();
+    /// let p = m.frame_pose_by_name(&[0.0, 0.0], "tcp").unwrap();
+    /// assert_eq!(p.translation, [2.0, 0.0, 0.1]);
+    /// ```
+    pub fn with_frame(
+        mut self,
+        name: impl Into<String>,
+        parent: &str,
+        placement: ConstTransform,
+    ) -> Result<Model> {
+        let name = name.into();
+        if self.frame_index.contains_key(&name) {
+            return Err(Error::InvalidModel(format!(
+                "frame '{name}' already exists"
+            )));
+        }
+        if !placement.value.is_finite() {
+            return Err(Error::InvalidModel(format!(
+                "frame '{name}': placement is not finite"
+            )));
+        }
+        let (link, placement) = if let Some(&f) = self.frame_index.get(parent) {
+            let pf = &self.frames[f];
+            (pf.link, pf.placement.then(&placement))
+        } else if let Some(l) = self.link_index(parent) {
+            (l, placement)
+        } else {
+            let mut known: Vec<String> = self.frames.iter().map(|f| f.name.clone()).collect();
+            for l in &self.links {
+                if !known.contains(&l.name) {
+                    known.push(l.name.clone());
+                }
+            }
+            return Err(Error::InvalidModel(format!(
+                "frame '{name}': parent '{parent}' is neither a frame nor a link of the model (known: {})",
+                known.join(", ")
+            )));
+        };
+        self.frame_index.insert(name.clone(), self.frames.len());
+        self.frames.push(Frame {
+            name,
+            link,
+            placement,
+        });
+        Ok(self)
+    }
+
     /// The joints on the path from the root to `link`, root first.
     pub fn chain_to_link(&self, link: usize) -> Vec<usize> {
         let mut out = Vec::new();

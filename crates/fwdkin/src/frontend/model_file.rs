@@ -1,12 +1,759 @@
-//! The TOML model file (`[dh]`, `[mdh]`, `[poe]`, `[screw]`, `ets = "..."`, `urdf = "..."`).
+//! The TOML model file: one of `[dh]`, `[mdh]`, `[poe]`, `[screw]`,
+//! `ets = "..."` or `urdf = "..."`, with optional `name`, `[params]`,
+//! `[base]`, `[tool]` and `[[frames]]`.
+//!
+//! ```toml
+//! name = "scara"
+//! [dh]                              # or [mdh] for the modified convention
+//! joints = [
+//!   { type = "revolute",  theta = 0.0, d = 0.0, a = 1.0, alpha = 0.0, limits = [-2.6, 2.6] },
+//!   { type = "prismatic", theta = 0.0, d = 0.0, a = 0.0, alpha = 0.0, offset = 0.1, limits = [0.0, 0.3] },
+//!   { type = "revolute",  d = 0.2, a = 0.0, alpha = 3.14159, offset = 0.5, flip = true },
+//! ]
+//! [base]                            # optional, and [tool] likewise
+//! xyz = [0, 0, 0.5]
+//! rpy = [0, 0, 1.5708]              # R = Rz(yaw)·Ry(pitch)·Rx(roll), as URDF
+//! # or: matrix = [[1,0,0,0],[0,1,0,0],[0,0,1,0.5],[0,0,0,1]]
+//! ```
+//!
+//! Where a number is expected in a DH row (`theta`, `d`, `a`, `alpha`,
+//! `offset`), a POE offset, a limit, or a base, tool or frame `xyz`/`rpy`,
+//! a string holding a constant expression may stand instead (`"pi/2"`,
+//! `"l1"`, `"-0.5*l1 + 0.1"`, see [`crate::expr::Expr::parse`]); its
+//! parameters take their values from `[params]`. A parameter without a value
+//! stays symbolic in lengths and angles of constant transforms (numeric FK
+//! then reports it unbound); offsets and limits must be numbers.
+//!
+//! Every syntax or schema error names `file:line:column` and what was
+//! expected; unknown keys are errors.
 
-use crate::error::{Error, Result};
+use crate::elementary::{Axis, ConstTransform, Elementary};
+use crate::error::{Error, Location, Result};
+use crate::expr::{Expr, Params};
+use crate::frontend::dh::{Convention, DhRow, DhTable};
+use crate::frontend::ets::EtsChain;
+use crate::frontend::poe::PoeChain;
+use crate::frontend::screw::{ScrewChain, ScrewFrame};
+use crate::model::{JointType, Limits};
+use crate::pose::Pose;
 use crate::Model;
+use serde::de::{self, Deserializer, Visitor};
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::ops::Range;
+use toml::Spanned;
 
 /// Loads a TOML model file.
 pub fn load_file(path: &str) -> Result<Model> {
-    let _text = crate::read_text(path)?;
-    Err(Error::Unsupported(format!(
-        "{path}: TOML model files are not implemented yet"
-    )))
+    let text = crate::read_text(path)?;
+    load_str(&text, path)
+}
+
+/// Loads a model file's text; `file_name` names it in error messages and
+/// anchors a relative `urdf = "..."` path.
+///
+/// ```
+/// let m = fwdkin::frontend::model_file::load_str(
+///     "ets = \"Rz(q1) Tx(l1)\"\n[params]\nl1 = 0.5\n", "arm.toml").unwrap();
+/// assert_eq!(m.name(), "arm");
+/// let e = fwdkin::frontend::model_file::load_str("ets = \"Rz(q1) Tz(l1\"", "arm.toml").unwrap_err();
+/// assert_eq!(e.to_string(), "arm.toml:1:17: in ETS string: this '(' is never closed");
+/// ```
+pub fn load_str(text: &str, file_name: &str) -> Result<Model> {
+    let cx = Cx {
+        text,
+        file: file_name,
+        params: Params::new(),
+    };
+    let spec: FileSpec = toml::from_str(text).map_err(|e| {
+        let at = e.span().map(|s| s.start).unwrap_or(0);
+        cx.error(at, e.message().trim_end().to_string())
+    })?;
+    cx.build(spec)
+}
+
+/// A number, or a string holding a constant expression.
+#[derive(Clone, Debug)]
+enum NumOrExpr {
+    Num(f64),
+    Text(String),
+}
+
+impl<'de> Deserialize<'de> for NumOrExpr {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        struct V;
+        impl Visitor<'_> for V {
+            type Value = NumOrExpr;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                write!(f, "a number or an expression string such as \"pi/2\"")
+            }
+            fn visit_f64<E: de::Error>(self, v: f64) -> std::result::Result<NumOrExpr, E> {
+                Ok(NumOrExpr::Num(v))
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> std::result::Result<NumOrExpr, E> {
+                Ok(NumOrExpr::Num(v as f64))
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> std::result::Result<NumOrExpr, E> {
+                Ok(NumOrExpr::Num(v as f64))
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> std::result::Result<NumOrExpr, E> {
+                Ok(NumOrExpr::Text(v.to_string()))
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+type Num = Spanned<NumOrExpr>;
+type List<T> = Spanned<Vec<Spanned<T>>>;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FileSpec {
+    name: Option<Spanned<String>>,
+    ets: Option<Spanned<String>>,
+    limits: Option<List<Vec<Num>>>,
+    urdf: Option<Spanned<String>>,
+    dh: Option<Spanned<DhSpec>>,
+    mdh: Option<Spanned<DhSpec>>,
+    poe: Option<Spanned<PoeSpec>>,
+    screw: Option<Spanned<ScrewSpec>>,
+    params: Option<BTreeMap<Spanned<String>, Num>>,
+    base: Option<Spanned<PlacementSpec>>,
+    tool: Option<Spanned<PlacementSpec>>,
+    frames: Option<Vec<Spanned<FrameSpec>>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct DhSpec {
+    joints: List<DhJointSpec>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct DhJointSpec {
+    #[serde(rename = "type")]
+    joint_type: Spanned<String>,
+    theta: Option<Num>,
+    d: Option<Num>,
+    a: Option<Num>,
+    alpha: Option<Num>,
+    offset: Option<Num>,
+    limits: Option<Spanned<Vec<Num>>>,
+    flip: Option<bool>,
+    name: Option<Spanned<String>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PoeSpec {
+    axes: List<Vec<f64>>,
+    offsets: List<Vec<Num>>,
+    types: List<String>,
+    names: Option<List<String>>,
+    limits: Option<List<Vec<Num>>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ScrewSpec {
+    frame: Spanned<String>,
+    axes: List<Vec<f64>>,
+    home: Spanned<Vec<Vec<f64>>>,
+    names: Option<List<String>>,
+    limits: Option<List<Vec<Num>>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PlacementSpec {
+    xyz: Option<Spanned<Vec<Num>>>,
+    rpy: Option<Spanned<Vec<Num>>>,
+    matrix: Option<Spanned<Vec<Vec<f64>>>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FrameSpec {
+    name: Spanned<String>,
+    parent: Spanned<String>,
+    xyz: Option<Spanned<Vec<Num>>>,
+    rpy: Option<Spanned<Vec<Num>>>,
+    matrix: Option<Spanned<Vec<Vec<f64>>>>,
+}
+
+/// What the conversion needs: the text (for locations) and the parameters.
+struct Cx<'a> {
+    text: &'a str,
+    file: &'a str,
+    params: Params,
+}
+
+impl Cx<'_> {
+    fn error(&self, at: usize, message: String) -> Error {
+        Error::Parse {
+            location: Location::from_offset(Some(self.file), self.text, at),
+            message,
+        }
+    }
+
+    fn err<T>(&self, span: Range<usize>, message: String) -> Result<T> {
+        Err(self.error(span.start, message))
+    }
+
+    /// Offset in the file of byte `at` of a string value at `span`, when the
+    /// string is written without escapes (else the string's start).
+    fn inside_string(&self, span: &Range<usize>, value: &str, at: usize) -> usize {
+        let raw = &self.text[span.clone()];
+        for quote in ["\"\"\"", "'''", "\"", "'"] {
+            if raw.len() >= 2 * quote.len()
+                && raw.starts_with(quote)
+                && raw.ends_with(quote)
+                && &raw[quote.len()..raw.len() - quote.len()] == value
+            {
+                return span.start + quote.len() + at;
+            }
+        }
+        span.start
+    }
+
+    /// The expression a number-or-string stands for.
+    fn expr(&self, v: &Num) -> Result<Expr> {
+        match v.get_ref() {
+            NumOrExpr::Num(x) if !x.is_finite() => {
+                self.err(v.span(), format!("{x} is not a finite number"))
+            }
+            NumOrExpr::Num(x) => Ok(Expr::Num(*x)),
+            NumOrExpr::Text(t) => Expr::parse(t).map_err(|(at, m)| {
+                self.error(
+                    self.inside_string(&v.span(), t, at),
+                    format!("in expression \"{t}\": {m}"),
+                )
+            }),
+        }
+    }
+
+    /// A number-or-string that must have a value now.
+    fn number(&self, v: &Num, what: &str) -> Result<f64> {
+        let e = self.expr(v)?;
+        match e.eval(&self.params) {
+            Ok(x) if x.is_finite() => Ok(x),
+            Ok(x) => self.err(
+                v.span(),
+                format!("{what} evaluates to {x}, not a finite number"),
+            ),
+            Err(p) => self.err(
+                v.span(),
+                format!("{what} must be a number, but parameter '{p}' has no value in [params]"),
+            ),
+        }
+    }
+
+    fn limits(&self, v: &Spanned<Vec<Num>>) -> Result<Limits> {
+        if v.get_ref().len() != 2 {
+            return self.err(
+                v.span(),
+                format!(
+                    "expected limits [lower, upper], got {} numbers",
+                    v.get_ref().len()
+                ),
+            );
+        }
+        let lower = self.number(&v.get_ref()[0], "a limit")?;
+        let upper = self.number(&v.get_ref()[1], "a limit")?;
+        if lower > upper {
+            return self.err(
+                v.span(),
+                format!("limits [{lower}, {upper}]: the lower limit exceeds the upper"),
+            );
+        }
+        Ok(Limits { lower, upper })
+    }
+
+    fn limits_list(&self, v: &List<Vec<Num>>, n: usize, what: &str) -> Result<Vec<Limits>> {
+        if v.get_ref().len() != n {
+            return self.err(
+                v.span(),
+                format!(
+                    "{} limits given for the {n} joints of {what}: expected one [lower, upper] per joint",
+                    v.get_ref().len()
+                ),
+            );
+        }
+        v.get_ref().iter().map(|l| self.limits(l)).collect()
+    }
+
+    fn names(&self, v: &List<String>, n: usize, what: &str) -> Result<Vec<String>> {
+        if v.get_ref().len() != n {
+            return self.err(
+                v.span(),
+                format!(
+                    "{} names given for the {n} joints of {what}",
+                    v.get_ref().len()
+                ),
+            );
+        }
+        Ok(v.get_ref().iter().map(|s| s.get_ref().clone()).collect())
+    }
+
+    fn vec3(&self, v: &Spanned<Vec<f64>>, what: &str) -> Result<[f64; 3]> {
+        let x = v.get_ref();
+        if x.len() != 3 {
+            return self.err(
+                v.span(),
+                format!("{what}: expected 3 numbers, got {}", x.len()),
+            );
+        }
+        if x.iter().any(|c| !c.is_finite()) {
+            return self.err(v.span(), format!("{what} {x:?} is not finite"));
+        }
+        Ok([x[0], x[1], x[2]])
+    }
+
+    fn matrix(&self, v: &Spanned<Vec<Vec<f64>>>) -> Result<Pose> {
+        let m = v.get_ref();
+        if m.len() != 4 || m.iter().any(|r| r.len() != 4) {
+            return self.err(
+                v.span(),
+                "expected a 4x4 matrix [[r00, r01, r02, x], [r10, r11, r12, y], [r20, r21, r22, z], [0, 0, 0, 1]]"
+                    .into(),
+            );
+        }
+        let mut a = [[0.0; 4]; 4];
+        for (i, row) in m.iter().enumerate() {
+            a[i].copy_from_slice(row);
+        }
+        Pose::from_matrix(&a).or_else(|e| self.err(v.span(), e))
+    }
+
+    /// `xyz` + `rpy` (`Trans(xyz) · Rz(yaw) · Ry(pitch) · Rx(roll)`) or `matrix`.
+    fn placement(
+        &self,
+        xyz: &Option<Spanned<Vec<Num>>>,
+        rpy: &Option<Spanned<Vec<Num>>>,
+        matrix: &Option<Spanned<Vec<Vec<f64>>>>,
+        unbound: &mut Vec<String>,
+    ) -> Result<ConstTransform> {
+        if let Some(m) = matrix {
+            if let Some(other) = xyz.as_ref().or(rpy.as_ref()) {
+                return self.err(
+                    other.span(),
+                    "give either matrix or xyz/rpy, not both".into(),
+                );
+            }
+            return Ok(ConstTransform::from_pose(self.matrix(m)?));
+        }
+        let three = |v: &Spanned<Vec<Num>>, what: &str| -> Result<Vec<Expr>> {
+            if v.get_ref().len() != 3 {
+                return self.err(
+                    v.span(),
+                    format!("{what}: expected 3 numbers, got {}", v.get_ref().len()),
+                );
+            }
+            v.get_ref().iter().map(|x| self.expr(x)).collect()
+        };
+        let mut seq = Vec::new();
+        if let Some(v) = xyz {
+            for (a, e) in [Axis::X, Axis::Y, Axis::Z]
+                .into_iter()
+                .zip(three(v, "xyz")?)
+            {
+                seq.push(Elementary::Trans(a, e));
+            }
+        }
+        if let Some(v) = rpy {
+            let e = three(v, "rpy")?;
+            seq.push(Elementary::Rot(Axis::Z, e[2].clone()));
+            seq.push(Elementary::Rot(Axis::Y, e[1].clone()));
+            seq.push(Elementary::Rot(Axis::X, e[0].clone()));
+        }
+        let (t, u) = ConstTransform::from_sequence(seq, &self.params);
+        unbound.extend(u);
+        Ok(t)
+    }
+
+    fn place(
+        &self,
+        p: &Option<Spanned<PlacementSpec>>,
+        unbound: &mut Vec<String>,
+    ) -> Result<ConstTransform> {
+        match p {
+            None => Ok(ConstTransform::identity()),
+            Some(p) => {
+                let s = p.get_ref();
+                self.placement(&s.xyz, &s.rpy, &s.matrix, unbound)
+            }
+        }
+    }
+
+    fn build(mut self, spec: FileSpec) -> Result<Model> {
+        // Parameters first: every other value may use them.
+        if let Some(params) = &spec.params {
+            for (k, v) in params {
+                let name = k.get_ref();
+                let ok = name.chars().next().is_some_and(crate::expr::is_ident_start)
+                    && name.chars().all(crate::expr::is_ident_char)
+                    && name != "pi";
+                if !ok {
+                    return self.err(
+                        k.span(),
+                        format!("parameter name '{name}': expected a name of letters, digits and _ (not pi)"),
+                    );
+                }
+                let x = self.number(v, &format!("parameter {name}"))?;
+                self.params.insert(name.clone(), x);
+            }
+        }
+        // Exactly one description.
+        let kinds: Vec<(&str, Range<usize>)> = [
+            ("[dh]", spec.dh.as_ref().map(|s| s.span())),
+            ("[mdh]", spec.mdh.as_ref().map(|s| s.span())),
+            ("[poe]", spec.poe.as_ref().map(|s| s.span())),
+            ("[screw]", spec.screw.as_ref().map(|s| s.span())),
+            ("ets", spec.ets.as_ref().map(|s| s.span())),
+            ("urdf", spec.urdf.as_ref().map(|s| s.span())),
+        ]
+        .into_iter()
+        .filter_map(|(k, s)| s.map(|s| (k, s)))
+        .collect();
+        const ONE_OF: &str = "one of [dh], [mdh], [poe], [screw], ets = \"...\" or urdf = \"...\"";
+        match kinds.len() {
+            0 => return Err(self.error(0, format!("no robot described: expected {ONE_OF}"))),
+            1 => {}
+            _ => {
+                let (a, b) = (&kinds[0], &kinds[1]);
+                let second = if a.1.start > b.1.start { a } else { b };
+                let first = if a.1.start > b.1.start { b } else { a };
+                return self.err(
+                    second.1.clone(),
+                    format!(
+                        "{} given as well as {}: a model file describes its robot with exactly {ONE_OF}",
+                        second.0, first.0
+                    ),
+                );
+            }
+        }
+        if let (Some(l), None) = (&spec.limits, &spec.ets) {
+            return self.err(
+                l.span(),
+                "top-level limits belong to an ets string; for [dh] and [mdh] give limits in each joint, for [poe] and [screw] in their table"
+                    .into(),
+            );
+        }
+        let name = match &spec.name {
+            Some(n) => n.get_ref().clone(),
+            None => std::path::Path::new(self.file)
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| "model".into()),
+        };
+        let mut unbound = Vec::new();
+        let base = self.place(&spec.base, &mut unbound)?;
+        let tool = self.place(&spec.tool, &mut unbound)?;
+        if let Some(u) = &spec.urdf {
+            return self.urdf(u, &spec, base, tool, unbound);
+        }
+        let model = if let Some(dh) = spec.dh.as_ref().or(spec.mdh.as_ref()) {
+            let convention = if spec.dh.is_some() {
+                Convention::Standard
+            } else {
+                Convention::Modified
+            };
+            let mut rows = Vec::new();
+            for j in dh.get_ref().joints.get_ref() {
+                rows.push(self.dh_row(j)?);
+            }
+            let mut t = DhTable::new(name, convention, rows);
+            t.base = base;
+            t.tool = tool;
+            t.params = self.params.clone();
+            t.to_model()
+        } else if let Some(p) = &spec.poe {
+            self.poe(p.get_ref(), name, base, tool)
+        } else if let Some(s) = &spec.screw {
+            self.screw(s.get_ref(), name, base, tool)
+        } else {
+            let ets = spec.ets.as_ref().expect("one description is given");
+            let text = ets.get_ref();
+            let terms = crate::frontend::ets::parse(text).map_err(|(at, m)| {
+                self.error(
+                    self.inside_string(&ets.span(), text, at),
+                    format!("in ETS string: {m}"),
+                )
+            })?;
+            let mut c = EtsChain {
+                name,
+                terms,
+                params: self.params.clone(),
+                limits: None,
+                base,
+                tool,
+            };
+            if let Some(l) = &spec.limits {
+                c.limits = Some(self.limits_list(l, c.joint_count(), "the ets string")?);
+            }
+            c.to_model()
+        }?;
+        let mut model = self.add_frames(model, &spec, &mut unbound)?;
+        for u in unbound {
+            if !model.unbound.contains(&u) {
+                model.unbound.push(u);
+            }
+        }
+        Ok(model)
+    }
+
+    fn dh_row(&self, j: &Spanned<DhJointSpec>) -> Result<DhRow> {
+        let s = j.get_ref();
+        let joint_type =
+            match s.joint_type.get_ref().as_str() {
+                "revolute" => JointType::Revolute,
+                "prismatic" => JointType::Prismatic,
+                other => return self.err(
+                    s.joint_type.span(),
+                    format!(
+                        "unknown joint type \"{other}\": expected \"revolute\" or \"prismatic\""
+                    ),
+                ),
+            };
+        let e = |v: &Option<Num>| -> Result<Expr> {
+            v.as_ref().map_or(Ok(Expr::Num(0.0)), |v| self.expr(v))
+        };
+        Ok(DhRow {
+            name: s.name.as_ref().map(|n| n.get_ref().clone()),
+            joint_type,
+            theta: e(&s.theta)?,
+            d: e(&s.d)?,
+            a: e(&s.a)?,
+            alpha: e(&s.alpha)?,
+            offset: match &s.offset {
+                Some(o) => self.number(o, "offset")?,
+                None => 0.0,
+            },
+            limits: s.limits.as_ref().map(|l| self.limits(l)).transpose()?,
+            flip: s.flip.unwrap_or(false),
+        })
+    }
+
+    fn poe(
+        &self,
+        p: &PoeSpec,
+        name: String,
+        base: ConstTransform,
+        tool: ConstTransform,
+    ) -> Result<Model> {
+        let n = p.axes.get_ref().len();
+        let mut axes = Vec::with_capacity(n);
+        for (k, a) in p.axes.get_ref().iter().enumerate() {
+            let h = self.vec3(a, &format!("axis h_{}", k + 1))?;
+            crate::frontend::poe::check_unit_axis(h, &format!("axis h_{}", k + 1))
+                .map_err(|e| self.located(a.span(), e))?;
+            axes.push(h);
+        }
+        let m = p.offsets.get_ref().len();
+        if m != n && m != n + 1 {
+            return self.err(
+                p.offsets.span(),
+                format!("{m} offsets for {n} axes: expected {n} (p_01 … p_{{n-1,n}}) or {} (with the tool offset p_ne)", n + 1),
+            );
+        }
+        let mut offsets = Vec::with_capacity(m);
+        for o in p.offsets.get_ref() {
+            if o.get_ref().len() != 3 {
+                return self.err(
+                    o.span(),
+                    format!("expected 3 numbers, got {}", o.get_ref().len()),
+                );
+            }
+            let v = o.get_ref();
+            offsets.push([self.expr(&v[0])?, self.expr(&v[1])?, self.expr(&v[2])?]);
+        }
+        if p.types.get_ref().len() != n {
+            return self.err(
+                p.types.span(),
+                format!("{} types for {n} axes", p.types.get_ref().len()),
+            );
+        }
+        let mut types = Vec::with_capacity(n);
+        for t in p.types.get_ref() {
+            types.push(match t.get_ref().as_str() {
+                "revolute" => JointType::Revolute,
+                "continuous" => JointType::Continuous,
+                "prismatic" => JointType::Prismatic,
+                other => {
+                    return self.err(
+                        t.span(),
+                        format!("unknown joint type \"{other}\": expected \"revolute\", \"continuous\" or \"prismatic\""),
+                    )
+                }
+            });
+        }
+        let chain = PoeChain {
+            name,
+            axes,
+            offsets,
+            types,
+            names: p
+                .names
+                .as_ref()
+                .map(|v| self.names(v, n, "[poe]"))
+                .transpose()?,
+            limits: p
+                .limits
+                .as_ref()
+                .map(|v| self.limits_list(v, n, "[poe]"))
+                .transpose()?,
+            params: self.params.clone(),
+            base,
+            tool,
+        };
+        chain.to_model()
+    }
+
+    fn screw(
+        &self,
+        s: &ScrewSpec,
+        name: String,
+        base: ConstTransform,
+        tool: ConstTransform,
+    ) -> Result<Model> {
+        let frame = match s.frame.get_ref().as_str() {
+            "space" => ScrewFrame::Space,
+            "body" => ScrewFrame::Body,
+            other => {
+                return self.err(
+                    s.frame.span(),
+                    format!("unknown screw frame \"{other}\": expected \"space\" or \"body\""),
+                )
+            }
+        };
+        let n = s.axes.get_ref().len();
+        let mut axes = Vec::with_capacity(n);
+        for (k, a) in s.axes.get_ref().iter().enumerate() {
+            let v = a.get_ref();
+            if v.len() != 6 {
+                return self.err(
+                    a.span(),
+                    format!(
+                        "screw axis {}: expected 6 numbers (wx, wy, wz, vx, vy, vz), got {}",
+                        k + 1,
+                        v.len()
+                    ),
+                );
+            }
+            let s6 = [v[0], v[1], v[2], v[3], v[4], v[5]];
+            crate::frontend::screw::check_axis(&s6, k + 1)
+                .map_err(|e| self.located(a.span(), e))?;
+            axes.push(s6);
+        }
+        let chain = ScrewChain {
+            name,
+            frame,
+            axes,
+            home: self.matrix(&s.home)?,
+            names: s
+                .names
+                .as_ref()
+                .map(|v| self.names(v, n, "[screw]"))
+                .transpose()?,
+            limits: s
+                .limits
+                .as_ref()
+                .map(|v| self.limits_list(v, n, "[screw]"))
+                .transpose()?,
+            base,
+            tool,
+        };
+        chain.to_model()
+    }
+
+    /// An error from the model layer, placed at `span`.
+    fn located(&self, span: Range<usize>, e: Error) -> Error {
+        let message = match e {
+            Error::InvalidModel(m) => m,
+            other => other.to_string(),
+        };
+        self.error(span.start, message)
+    }
+
+    fn urdf(
+        &self,
+        u: &Spanned<String>,
+        spec: &FileSpec,
+        base: ConstTransform,
+        tool: ConstTransform,
+        mut unbound: Vec<String>,
+    ) -> Result<Model> {
+        let dir = std::path::Path::new(self.file)
+            .parent()
+            .unwrap_or(std::path::Path::new(""));
+        let path = dir.join(u.get_ref());
+        let path = path.to_string_lossy();
+        let mut model = crate::frontend::urdf::load_file(&path).map_err(|e| match e {
+            e @ Error::Parse { .. } => e,
+            other => self.located(u.span(), other),
+        })?;
+        if let Some(n) = &spec.name {
+            model = model.with_name(n.get_ref().clone());
+        }
+        model = model.with_base(&base);
+        if let Some(t) = &spec.tool {
+            let leaves = model.leaf_links();
+            if leaves.len() != 1 {
+                let names: Vec<&str> = leaves
+                    .iter()
+                    .map(|&l| model.links()[l].name.as_str())
+                    .collect();
+                return self.err(
+                    t.span(),
+                    format!(
+                        "[tool] needs one end link, but the URDF has {} leaf links ({}); add a [[frames]] entry with name = \"tool\" and its parent link instead",
+                        leaves.len(),
+                        names.join(", ")
+                    ),
+                );
+            }
+            let leaf = model.links()[leaves[0]].name.clone();
+            model = model
+                .with_frame("tool", &leaf, tool)
+                .map_err(|e| self.located(t.span(), e))?;
+        }
+        model = self.add_frames(model, spec, &mut unbound)?;
+        for n in unbound {
+            if !model.unbound.contains(&n) {
+                model.unbound.push(n);
+            }
+        }
+        Ok(model)
+    }
+
+    fn add_frames(
+        &self,
+        mut model: Model,
+        spec: &FileSpec,
+        unbound: &mut Vec<String>,
+    ) -> Result<Model> {
+        for f in spec.frames.iter().flatten() {
+            let s = f.get_ref();
+            let placement = self.placement(&s.xyz, &s.rpy, &s.matrix, unbound)?;
+            model = model
+                .with_frame(s.name.get_ref().clone(), s.parent.get_ref(), placement)
+                .map_err(|e| {
+                    let span = if self.text[s.name.span()].contains(s.name.get_ref().as_str())
+                        && model_has_frame_error(&e)
+                    {
+                        s.name.span()
+                    } else {
+                        s.parent.span()
+                    };
+                    self.located(span, e)
+                })?;
+        }
+        Ok(model)
+    }
+}
+
+fn model_has_frame_error(e: &Error) -> bool {
+    matches!(e, Error::InvalidModel(m) if m.contains("already exists") || m.contains("not finite"))
 }

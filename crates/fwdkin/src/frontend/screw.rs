@@ -151,6 +151,11 @@ impl ScrewChain {
     }
 }
 
+/// Errors unless `s` is a valid screw axis of joint `i` (see the module docs).
+pub(crate) fn check_axis(s: &[f64; 6], i: usize) -> Result<()> {
+    classify(s, i, [0.0; 3]).map(|_| ())
+}
+
 /// `(type, unit axis, point on the axis)` of screw axis `s` of joint `i`.
 fn classify(s: &[f64; 6], i: usize, q_prev: Vec3) -> Result<(JointType, Vec3, Vec3)> {
     let invalid = |m: String| Err(Error::InvalidModel(m));
