@@ -480,3 +480,26 @@ rpy = [0, 0, "pi/2"]
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn params_may_use_each_other_in_any_order() {
+    let m = load_str(
+        "ets = \"Tx(a) Rz(q1) Tx(b)\"\n[params]\na = \"2*b + c\"\nb = \"c/2\"\nc = 0.5\n",
+        "p.toml",
+    )
+    .unwrap();
+    assert_eq!(m.params().get("a"), Some(&1.0));
+    assert_eq!(m.params().get("b"), Some(&0.25));
+    assert_eq!(
+        error("ets = \"Rz(q1)\"\n[params]\na = \"b + 1\"\nb = \"2*a\"\n"),
+        "bad.toml:3:5: parameter a uses parameter 'b', which depends on it in turn (a cycle)"
+    );
+    assert_eq!(
+        error("ets = \"Rz(q1)\"\n[params]\na = \"x + 1\"\n"),
+        "bad.toml:3:5: parameter a uses parameter 'x', which has no value in [params]"
+    );
+    assert_eq!(
+        error("ets = \"Rz(q1)\"\n[params]\na = \"1/0\"\n"),
+        "bad.toml:3:5: parameter a evaluates to inf, not a finite number"
+    );
+}

@@ -388,8 +388,10 @@ impl Cx<'_> {
     }
 
     fn build(mut self, spec: FileSpec) -> Result<Model> {
-        // Parameters first: every other value may use them.
+        // Parameters first: every other value may use them. A parameter may
+        // be an expression of others, in any order (resolved in passes).
         if let Some(params) = &spec.params {
+            let mut pending = Vec::new();
             for (k, v) in params {
                 let name = k.get_ref();
                 let ok = name.chars().next().is_some_and(crate::expr::is_ident_start)
@@ -401,8 +403,48 @@ impl Cx<'_> {
                         format!("parameter name '{name}': expected a name of letters, digits and _ (not pi)"),
                     );
                 }
-                let x = self.number(v, &format!("parameter {name}"))?;
-                self.params.insert(name.clone(), x);
+                pending.push((name.clone(), v));
+            }
+            loop {
+                let before = pending.len();
+                let mut left = Vec::new();
+                for (name, v) in pending {
+                    match self.number(v, &format!("parameter {name}")) {
+                        Ok(x) => {
+                            self.params.insert(name, x);
+                        }
+                        Err(_) => left.push((name, v)),
+                    }
+                }
+                pending = left;
+                if pending.is_empty() {
+                    break;
+                }
+                if pending.len() == before {
+                    // No progress: report the first one's own error (an unknown
+                    // parameter, or a cycle).
+                    let (name, v) = &pending[0];
+                    let e = self.expr(v)?;
+                    let missing = match e.eval(&self.params) {
+                        Err(p) => p,
+                        // Valued but refused (not finite): number() says why.
+                        Ok(_) => {
+                            let what = format!("parameter {name}");
+                            return Err(self.number(v, &what).err().unwrap_or_else(|| {
+                                self.error(v.span().start, format!("{what} cannot be valued"))
+                            }));
+                        }
+                    };
+                    let why = if pending.iter().any(|(n, _)| *n == missing) {
+                        "which depends on it in turn (a cycle)"
+                    } else {
+                        "which has no value in [params]"
+                    };
+                    return self.err(
+                        v.span(),
+                        format!("parameter {name} uses parameter '{missing}', {why}"),
+                    );
+                }
             }
         }
         // Exactly one description.
@@ -506,17 +548,18 @@ impl Cx<'_> {
 
     fn dh_row(&self, j: &Spanned<DhJointSpec>) -> Result<DhRow> {
         let s = j.get_ref();
-        let joint_type =
-            match s.joint_type.get_ref().as_str() {
-                "revolute" => JointType::Revolute,
-                "prismatic" => JointType::Prismatic,
-                other => return self.err(
+        let joint_type = match s.joint_type.get_ref().as_str() {
+            "revolute" => JointType::Revolute,
+            "prismatic" => JointType::Prismatic,
+            other => {
+                return self.err(
                     s.joint_type.span(),
                     format!(
                         "unknown joint type \"{other}\": expected \"revolute\" or \"prismatic\""
                     ),
-                ),
-            };
+                )
+            }
+        };
         let e = |v: &Option<Num>| -> Result<Expr> {
             v.as_ref().map_or(Ok(Expr::Num(0.0)), |v| self.expr(v))
         };
