@@ -503,3 +503,86 @@ fn params_may_use_each_other_in_any_order() {
         "bad.toml:3:5: parameter a evaluates to inf, not a finite number"
     );
 }
+
+#[test]
+#[ignore = "needs the URDF front end (crate::frontend::urdf), which lands on main separately"]
+fn urdf_wrapper_tool_needs_one_leaf_link() {
+    // The panda's hand branches into two fingers: [tool] cannot pick one.
+    let urdf = format!(
+        "{}/tests/data/robots/panda.urdf",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let text = format!("urdf = {urdf:?}\n[tool]\nxyz = [0, 0, 0.1]\n");
+    let e = load_str(&text, "panda.toml").unwrap_err().to_string();
+    assert!(
+        e.starts_with("panda.toml:2:1: [tool] needs one end link, but the URDF has"),
+        "{e}"
+    );
+    let text = format!("urdf = {urdf:?}\n[[frames]]\nname = \"tool\"\nparent = \"panda_hand\"\nxyz = [0, 0, 0.1]\n");
+    let m = load_str(&text, "panda.toml").unwrap();
+    assert!(m.frame_index("tool").is_ok());
+}
+
+#[test]
+fn mangled_model_files_give_errors_not_panics() {
+    let sources: Vec<String> = [
+        "issue-dh.toml",
+        "issue-poe.toml",
+        "issue-screw.toml",
+        "issue-ets.toml",
+        "scara.toml",
+    ]
+    .iter()
+    .map(|f| std::fs::read_to_string(example(f)).unwrap())
+    .collect();
+    let junk = [
+        '"', '\'', '[', ']', '{', '}', '=', ',', '(', ')', '-', '*', 'q', '9', '.', 'e', '\n', ' ',
+        'é', '#',
+    ];
+    let mut rng = Rng::new(99);
+    for i in 0..3000 {
+        let src = &sources[i % sources.len()];
+        let mut chars: Vec<char> = src.chars().collect();
+        for _ in 0..1 + (rng.next_f64() * 3.0) as usize {
+            if chars.is_empty() {
+                break;
+            }
+            let at = (rng.next_f64() * chars.len() as f64) as usize;
+            match (rng.next_f64() * 3.0) as usize {
+                0 => {
+                    chars.remove(at.min(chars.len() - 1));
+                }
+                1 => chars.insert(at, junk[(rng.next_f64() * junk.len() as f64) as usize]),
+                _ => chars.truncate(at),
+            }
+        }
+        let text: String = chars.into_iter().collect();
+        if let Ok(m) = load_str(&text, "m.toml") {
+            // Whatever loads, computes finite poses (or reports unbound parameters).
+            let q = vec![0.1; m.dof()];
+            if let Ok(p) = m.frame_pose_by_name(&q, "tool") {
+                assert!(p.is_finite(), "{text}");
+            }
+        }
+    }
+}
+
+#[test]
+fn random_ets_strings_give_errors_not_panics() {
+    let pieces = [
+        "Rz(", "Tx(", "Ry", "q1", "q2", "-q3", ")", " ", "*", "pi", "/", "2", ".5", "1e", "-", "+",
+        "(", "l1", "é", "Qz",
+    ];
+    let mut rng = Rng::new(7);
+    for _ in 0..20000 {
+        let n = 1 + (rng.next_f64() * 8.0) as usize;
+        let s: String = (0..n)
+            .map(|_| pieces[(rng.next_f64() * pieces.len() as f64) as usize])
+            .collect();
+        match fwdkin::frontend::ets::parse(&s) {
+            Ok(_) => {}
+            Err((at, m)) => assert!(at <= s.len() && !m.is_empty(), "{s}"),
+        }
+        let _ = fwdkin::expr::Expr::parse(&s);
+    }
+}
