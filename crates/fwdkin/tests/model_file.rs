@@ -359,6 +359,23 @@ fn schema_errors_name_line_column_and_what_was_expected() {
 }
 
 #[test]
+fn duplicate_joint_names_are_located() {
+    let cases = [
+        (
+            "[dh]\njoints = [\n { type = \"revolute\" },\n { type = \"revolute\", name = \"q1\" },\n]",
+            "bad.toml:4:30: joint name 'q1' is used twice (joints 1 and 2)",
+        ),
+        (
+            "[poe]\naxes = [[0, 0, 1], [0, 0, 1]]\noffsets = [[0, 0, 0], [0, 0, 0]]\ntypes = [\"revolute\", \"revolute\"]\nnames = [\"a\", \"a\"]",
+            "bad.toml:5:15: joint name 'a' is used twice (joints 1 and 2)",
+        ),
+    ];
+    for (text, want) in cases {
+        assert_eq!(error(text), want, "for:\n{text}");
+    }
+}
+
+#[test]
 fn zero_axis_is_an_error() {
     assert_eq!(
         error("[poe]\naxes = [[0, 0, 0]]\noffsets = [[0, 0, 1]]\ntypes = [\"revolute\"]"),

@@ -294,7 +294,32 @@ impl Cx<'_> {
                 ),
             );
         }
-        Ok(v.get_ref().iter().map(|s| s.get_ref().clone()).collect())
+        let names: Vec<String> = v.get_ref().iter().map(|s| s.get_ref().clone()).collect();
+        let spans: Vec<Option<Range<usize>>> = v.get_ref().iter().map(|s| Some(s.span())).collect();
+        self.unique_names(&names, &spans)?;
+        Ok(names)
+    }
+
+    /// Errors at the second use of a joint name (`spans[i]`: where name `i`
+    /// is written, `None` for a default name).
+    fn unique_names(&self, names: &[String], spans: &[Option<Range<usize>>]) -> Result<()> {
+        for (i, n) in names.iter().enumerate() {
+            if let Some(first) = names[..i].iter().position(|m| m == n) {
+                let at = spans[i]
+                    .clone()
+                    .or_else(|| spans[first].clone())
+                    .unwrap_or(0..0);
+                return self.err(
+                    at,
+                    format!(
+                        "joint name '{n}' is used twice (joints {} and {})",
+                        first + 1,
+                        i + 1
+                    ),
+                );
+            }
+        }
+        Ok(())
     }
 
     fn vec3(&self, v: &Spanned<Vec<f64>>, what: &str) -> Result<[f64; 3]> {
@@ -503,9 +528,15 @@ impl Cx<'_> {
                 Convention::Modified
             };
             let mut rows = Vec::new();
-            for j in dh.get_ref().joints.get_ref() {
-                rows.push(self.dh_row(j)?);
+            let mut names = Vec::new();
+            let mut spans = Vec::new();
+            for (k, j) in dh.get_ref().joints.get_ref().iter().enumerate() {
+                let row = self.dh_row(j)?;
+                names.push(row.name.clone().unwrap_or_else(|| format!("q{}", k + 1)));
+                spans.push(j.get_ref().name.as_ref().map(|n| n.span()));
+                rows.push(row);
             }
+            self.unique_names(&names, &spans)?;
             let mut t = DhTable::new(name, convention, rows);
             t.base = base;
             t.tool = tool;
@@ -780,23 +811,15 @@ impl Cx<'_> {
         for f in spec.frames.iter().flatten() {
             let s = f.get_ref();
             let placement = self.placement(&s.xyz, &s.rpy, &s.matrix, unbound)?;
+            let name = s.name.get_ref();
+            if model.frame_index(name).is_ok() {
+                return self.err(s.name.span(), format!("frame '{name}' already exists"));
+            }
+            // What is left to go wrong is the parent.
             model = model
-                .with_frame(s.name.get_ref().clone(), s.parent.get_ref(), placement)
-                .map_err(|e| {
-                    let span = if self.text[s.name.span()].contains(s.name.get_ref().as_str())
-                        && model_has_frame_error(&e)
-                    {
-                        s.name.span()
-                    } else {
-                        s.parent.span()
-                    };
-                    self.located(span, e)
-                })?;
+                .with_frame(name.clone(), s.parent.get_ref(), placement)
+                .map_err(|e| self.located(s.parent.span(), e))?;
         }
         Ok(model)
     }
-}
-
-fn model_has_frame_error(e: &Error) -> bool {
-    matches!(e, Error::InvalidModel(m) if m.contains("already exists") || m.contains("not finite"))
 }
