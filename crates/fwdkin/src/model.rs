@@ -469,6 +469,8 @@ impl Model {
     /// `world_T_root = base · (old world_T_root)`.
     pub fn with_base(mut self, base: &ConstTransform) -> Model {
         self.base = base.then(&self.base);
+        // The FK plan folds the base in: recompile it.
+        self.plan = crate::plan::Plan::compile(&self);
         self
     }
 
@@ -533,6 +535,7 @@ impl Model {
             link,
             placement,
         });
+        self.plan = crate::plan::Plan::compile(&self);
         Ok(self)
     }
 

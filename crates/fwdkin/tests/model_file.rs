@@ -443,7 +443,6 @@ fn unreadable_file_is_an_io_error() {
 }
 
 #[test]
-#[ignore = "needs the URDF front end (crate::frontend::urdf), which lands on main separately"]
 fn urdf_wrapper_adds_base_tool_and_frames() {
     let dir = std::env::temp_dir().join(format!("fwdkin-urdf-wrapper-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -522,7 +521,6 @@ fn params_may_use_each_other_in_any_order() {
 }
 
 #[test]
-#[ignore = "needs the URDF front end (crate::frontend::urdf), which lands on main separately"]
 fn urdf_wrapper_tool_needs_one_leaf_link() {
     // The panda's hand branches into two fingers: [tool] cannot pick one.
     let urdf = format!(
@@ -602,4 +600,41 @@ fn random_ets_strings_give_errors_not_panics() {
         }
         let _ = fwdkin::expr::Expr::parse(&s);
     }
+}
+
+/// Regression: `with_base` and `with_frame` changed the model after its FK plan
+/// was compiled, and FK ignored the new base (the URDF wrapper's tool was 1 m low).
+#[test]
+fn with_base_and_with_frame_recompile_the_fk_plan() {
+    use fwdkin::elementary::ConstTransform;
+    let b = builtin::load("planar2r").unwrap();
+    let lift = ConstTransform::from_pose(Pose::trans(0.0, 0.0, 1.0));
+    let m = b
+        .clone()
+        .with_base(&lift)
+        .with_frame("tcp", "tool", lift.clone())
+        .unwrap();
+    let q = [0.4, -0.2];
+    let mut data = m.data();
+    m.forward_kinematics(&q, &mut data).unwrap();
+    let want = Pose::trans(0.0, 0.0, 1.0) * tool(&b, &q);
+    assert_pose(
+        &data.o_m_frame[m.frame_index("tool").unwrap()],
+        &want,
+        1e-15,
+        "tool",
+    );
+    let tcp = want * Pose::trans(0.0, 0.0, 1.0);
+    assert_pose(
+        &data.o_m_frame[m.frame_index("tcp").unwrap()],
+        &tcp,
+        1e-15,
+        "tcp",
+    );
+    assert_pose(
+        &m.frame_pose_by_name(&q, "tcp").unwrap(),
+        &tcp,
+        1e-15,
+        "tcp by name",
+    );
 }
