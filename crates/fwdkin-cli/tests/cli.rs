@@ -1004,3 +1004,57 @@ fn urdf_info_shows_the_tree_and_the_file_order() {
     let text = ok(fwdkin(&["info", &test_data("robots/panda.urdf")]));
     assert!(text.contains("mimic joints (no variable of their own):\n  panda_finger_joint2  = 1 · panda_finger_joint1 + 0"), "{text}");
 }
+
+// ---------------------------------------------------------------------------
+// TOML model files.
+
+fn example(name: &str) -> String {
+    format!(
+        "{}/../../examples/models/{name}",
+        env!("CARGO_MANIFEST_DIR")
+    )
+}
+
+#[test]
+fn toml_model_file_gives_the_scara_t04() {
+    let q = [0.4, -1.1, 0.25, 0.7];
+    let arg = q.map(|x| x.to_string()).join(",");
+    let v = json(&ok(fwdkin(&[
+        "fk",
+        &example("scara.toml"),
+        "--q",
+        &arg,
+        "--format",
+        "json",
+    ])));
+    assert_eq!(v["model"], "scara");
+    assert_close(&matrix(&v["frames"]["tool"]), &scara_t04(q), 1e-14);
+}
+
+#[test]
+fn toml_errors_name_file_line_and_column() {
+    let dir = std::env::temp_dir().join(format!("fwdkin-cli-toml-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad = dir.join("bad.toml");
+    std::fs::write(&bad, "name = \"x\"\nets = \"Rz(q1) Tx(1) Rq(q2)\"\n").unwrap();
+    let bad = bad.to_str().unwrap();
+    for cmd in ["fk", "info"] {
+        let e = err(fwdkin(&[cmd, bad]));
+        assert!(e.starts_with(&format!("{bad}:2:")), "{e}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn symbolic_model_has_info_but_no_numeric_fk() {
+    let model = example("planar2r-symbolic.toml");
+    let text = ok(fwdkin(&["info", &model]));
+    assert!(
+        text.contains("symbolic parameters without a value: a1, a2\n"),
+        "{text}"
+    );
+    let v = json(&ok(fwdkin(&["info", &model, "--format", "json"])));
+    assert_eq!(v["unbound_params"], json(r#"["a1", "a2"]"#));
+    let e = err(fwdkin(&["fk", &model, "--q", "0,0"]));
+    assert!(e.starts_with("parameters without a value: a1, a2"), "{e}");
+}
