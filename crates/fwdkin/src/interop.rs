@@ -5,7 +5,7 @@
 //! - `nalgebra`: `Isometry3<f64>` (both ways) and `Matrix4<f64>` (to; and a
 //!   checked `try_from_matrix4`).
 //! - `glam`: `DAffine3` (both ways; a `DAffine3` with scale or shear is
-//!   rejected by [`pose_from_daffine3`]).
+//!   rejected by `pose_from_daffine3`).
 
 #[allow(unused_imports)]
 use crate::pose::Pose;
