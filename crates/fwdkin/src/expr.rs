@@ -164,7 +164,22 @@ impl Expr {
     /// assert_eq!(Expr::parse("l1 + * 2").unwrap_err().0, 5);
     /// ```
     pub fn parse(text: &str) -> Result<Expr, ParseError> {
-        let mut p = ExprParser { text, pos: 0 };
+        // Expressions are evaluated, printed and dropped recursively: bound
+        // their size so that no input can overflow the stack.
+        if text.len() > MAX_EXPR_LEN {
+            return Err((
+                MAX_EXPR_LEN,
+                format!(
+                    "expression too long ({} bytes; at most {MAX_EXPR_LEN})",
+                    text.len()
+                ),
+            ));
+        }
+        let mut p = ExprParser {
+            text,
+            pos: 0,
+            depth: 0,
+        };
         let e = p.sum()?;
         p.skip_space();
         if p.pos < text.len() {
@@ -196,7 +211,14 @@ pub(crate) fn is_ident_char(c: char) -> bool {
 struct ExprParser<'a> {
     text: &'a str,
     pos: usize,
+    /// Current nesting of unary operators and parentheses.
+    depth: usize,
 }
+
+/// Longest expression text accepted, in bytes.
+const MAX_EXPR_LEN: usize = 4096;
+/// Deepest nesting of parentheses and unary signs accepted.
+const MAX_EXPR_DEPTH: usize = 64;
 
 impl ExprParser<'_> {
     fn peek_char(&self) -> Option<char> {
@@ -251,6 +273,19 @@ impl ExprParser<'_> {
 
     fn unary(&mut self) -> Result<Expr, ParseError> {
         self.skip_space();
+        self.depth += 1;
+        if self.depth > MAX_EXPR_DEPTH {
+            return Err((
+                self.pos,
+                format!("expression nested too deeply (more than {MAX_EXPR_DEPTH} levels)"),
+            ));
+        }
+        let e = self.unary_inner();
+        self.depth -= 1;
+        e
+    }
+
+    fn unary_inner(&mut self) -> Result<Expr, ParseError> {
         match self.peek_char() {
             Some('-') => {
                 self.pos += 1;
@@ -414,6 +449,20 @@ mod tests {
             assert_eq!(again.eval(&p).unwrap(), want, "{text} -> {e}");
         }
         assert_eq!(Expr::parse("-0.5").unwrap(), Expr::Num(-0.5));
+    }
+
+    #[test]
+    fn deeply_nested_or_huge_input_is_an_error_not_a_stack_overflow() {
+        let deep = format!("{}1{}", "(".repeat(50_000), ")".repeat(50_000));
+        assert!(Expr::parse(&deep).unwrap_err().1.contains("too long"));
+        let nested = format!("{}1{}", "(".repeat(100), ")".repeat(100));
+        assert!(Expr::parse(&nested)
+            .unwrap_err()
+            .1
+            .contains("nested too deeply"));
+        assert!(Expr::parse(&"-".repeat(1000)).is_err());
+        let fine = format!("{}1{}", "(".repeat(30), ")".repeat(30));
+        assert_eq!(Expr::parse(&fine).unwrap(), Expr::Num(1.0));
     }
 
     #[test]
