@@ -35,6 +35,69 @@ pub enum Format {
 pub enum Repr {
     /// The 4×4 homogeneous matrix `[[R, p], [0, 0, 0, 1]]`.
     Matrix,
+    /// x = [p; quaternion w, x, y, z] (canonical sign, w ≥ 0).
+    Quat,
+    /// x = [p; roll, pitch, yaw], R = Rz(yaw) Ry(pitch) Rx(roll) (URDF).
+    Rpy,
+    /// x = [p; α, β, γ], R = Rz(α) Ry(β) Rz(γ).
+    Zyz,
+    /// x = [p; axis, angle], angle in [0, π].
+    AxisAngle,
+    /// x = [p; axis · angle].
+    Rotvec,
+    /// x = [px, py, φ] for planar chains, φ = atan2(r10, r00).
+    Planar,
+}
+
+impl Repr {
+    /// The library's orientation representation (`None` for matrix and planar).
+    pub fn orientation(self) -> Option<fwdkin::orientation::Representation> {
+        use fwdkin::orientation::Representation as R;
+        match self {
+            Repr::Matrix | Repr::Planar => None,
+            Repr::Quat => Some(R::Quaternion),
+            Repr::Rpy => Some(R::Rpy),
+            Repr::Zyz => Some(R::Zyz),
+            Repr::AxisAngle => Some(R::AxisAngle),
+            Repr::Rotvec => Some(R::RotationVector),
+        }
+    }
+}
+
+/// The operational-space coordinates x = [p; φ] of a pose: labels, values
+/// (angles in degrees with `deg`), and, at a representation singularity,
+/// a note saying so. Not for [`Repr::Matrix`].
+pub fn operational_coordinates(
+    pose: &Pose,
+    repr: Repr,
+    deg: bool,
+) -> Result<(Vec<&'static str>, Vec<f64>, Option<&'static str>), String> {
+    use fwdkin::orientation::Representation as R;
+    let angle = |x: f64| if deg { x.to_degrees() } else { x };
+    if repr == Repr::Planar {
+        let x = fwdkin::analysis::planar_coordinates(pose);
+        return Ok((vec!["px", "py", "phi"], vec![x[0], x[1], angle(x[2])], None));
+    }
+    let o = repr
+        .orientation()
+        .ok_or("the matrix representation has no coordinates")?;
+    let (mut phi, singular) = o.components(&pose.rotation);
+    match o {
+        R::Quaternion | R::Matrix => {}
+        R::AxisAngle => phi[3] = angle(phi[3]),
+        _ => phi.iter_mut().for_each(|v| *v = angle(*v)),
+    }
+    let note = singular.then_some(match o {
+        R::Rpy => "pitch = ±π/2: the angles are not unique (only yaw ∓ roll is); roll set to 0",
+        R::Zyz => "β = 0 or π: the angles are not unique (only α ± γ is); γ set to 0",
+        R::AxisAngle => "angle 0 or π: the axis is not unique",
+        _ => "angle π: r and −r are the same rotation",
+    });
+    let mut labels = vec!["x", "y", "z"];
+    labels.extend_from_slice(o.labels());
+    let mut values = pose.translation.to_vec();
+    values.extend(phi);
+    Ok((labels, values, note))
 }
 
 /// A write error as a command error. A closed pipe (`fwdkin ... | head`)
@@ -221,17 +284,51 @@ pub fn q_text(model: &Model, user: &[f64], deg: bool) -> String {
 
 /// A pose as JSON in representation `repr` (`deg`: angles in degrees, for
 /// representations that have angles).
-pub fn pose_json(pose: &Pose, repr: Repr, _deg: bool) -> Result<Value, String> {
+pub fn pose_json(pose: &Pose, repr: Repr, deg: bool) -> Result<Value, String> {
     match repr {
         Repr::Matrix => Ok(json!(pose.to_matrix())),
+        Repr::Planar => {
+            let (_, x, _) = operational_coordinates(pose, repr, deg)?;
+            Ok(json!({ "planar": x }))
+        }
+        _ => {
+            let o = repr.orientation().expect("not matrix or planar");
+            let (_, x, note) = operational_coordinates(pose, repr, deg)?;
+            let mut obj = json!({ "p": &x[..3], o.key(): &x[3..] });
+            if o != fwdkin::orientation::Representation::Quaternion {
+                obj["singular"] = json!(note.is_some());
+            }
+            Ok(obj)
+        }
     }
 }
 
 /// A pose as text lines in representation `repr`, titled `title`
 /// (e.g. `world_T_tool`).
-pub fn pose_text(title: &str, pose: &Pose, repr: Repr, _deg: bool) -> Result<String, String> {
+pub fn pose_text(title: &str, pose: &Pose, repr: Repr, deg: bool) -> Result<String, String> {
     match repr {
         Repr::Matrix => Ok(matrix_text(title, &pose.to_matrix())),
+        _ => {
+            let (labels, x, note) = operational_coordinates(pose, repr, deg)?;
+            let what = match repr {
+                Repr::Planar => "[px, py, φ]".to_string(),
+                r => format!("[p; {}]", r.orientation().expect("not matrix").name()),
+            };
+            let unit = if deg && repr != Repr::Quat {
+                ", angles in degrees"
+            } else {
+                ""
+            };
+            let rows = vec![
+                labels.iter().map(|l| l.to_string()).collect(),
+                x.iter().map(|&v| fixed6(v)).collect::<Vec<String>>(),
+            ];
+            let mut out = format!("{title}: x = {what}{unit}\n{}", table(&rows, "  "));
+            if let Some(n) = note {
+                out += &format!("  ({n})\n");
+            }
+            Ok(out)
+        }
     }
 }
 

@@ -59,33 +59,44 @@ fn jacobian_in_frame_and_analytical() {
         "--format",
         "json",
     ]);
-    // In the tool's axes the stretched arm's tip moves along its y axis: (0, 2) and (0, 1).
+    // The tool frame is Siciliano's: n = z0, a along link 2, so s = a × n.
+    // Stretched arm, unit rate of θ1: the tip moves at 2 m/s perpendicular
+    // to the arm, which is −s; nothing along n or a.
     let j = v["jacobian"].as_array().unwrap();
-    assert!(
-        j[0][0].as_f64().unwrap().abs() < 1e-15 && (j[1][0].as_f64().unwrap() - 2.0).abs() < 1e-15
-    );
+    let at = |r: usize, c: usize| j[r][c].as_f64().unwrap();
+    assert!(at(0, 0).abs() < 1e-15 && (at(1, 0) + 2.0).abs() < 1e-15 && at(2, 0).abs() < 1e-15);
+    assert!((at(1, 1) + 1.0).abs() < 1e-15);
+    // The rotation is about z0 = n: angular rows (1, 0, 0) in the frame.
+    assert_eq!((at(3, 0), at(4, 0), at(5, 0)), (1.0, 0.0, 0.0));
     let v = json(&[
         "jacobian",
         "builtin:planar2r",
         "--q",
         "0.5,0.2",
         "--kind",
-        "rpy",
+        "zyz",
         "--format",
         "json",
     ]);
-    assert_eq!(v["rows"][5], "dyaw");
-    assert!((v["rpy"][2].as_f64().unwrap() - 0.7).abs() < 1e-15);
+    assert_eq!(v["rows"][3], "dalpha");
+    // R = Rz(θ1 + θ2) Ry(π/2) Rz(π): α = θ1 + θ2, and α̇ = θ̇1 + θ̇2.
+    assert!((v["zyz"][0].as_f64().unwrap() - 0.7).abs() < 1e-15);
+    let j = v["jacobian"].as_array().unwrap();
+    for c in 0..2 {
+        assert!((j[3][c].as_f64().unwrap() - 1.0).abs() < 1e-15);
+        assert!(j[4][c].as_f64().unwrap().abs() < 1e-15 && j[5][c].as_f64().unwrap().abs() < 1e-15);
+    }
+    // x = n = z0 means pitch = −π/2 for every q: RPY is singular there.
     let (ok, _, err) = fwdkin(&[
         "jacobian",
         "builtin:planar2r",
         "--q",
         "0.5,0.2",
         "--kind",
-        "zyz",
+        "rpy",
     ]);
     assert!(
-        !ok && err.contains("representation singularity of zyz"),
+        !ok && err.contains("representation singularity of rpy"),
         "{err}"
     );
 }
@@ -167,4 +178,149 @@ fn analyze_planar_2r() {
     }
     let (ok, _, err) = fwdkin(&["analyze", "builtin:planar2r", "--task", "x,w"]);
     assert!(!ok && err.contains("component 'w'"), "{err}");
+}
+
+#[test]
+fn fk_repr_planar_is_the_planar_3r_closed_form() {
+    // builtin:planar3r: a = 1, 0.8, 0.4 m.
+    let (t1, t2, t3) = (0.3f64, -0.7f64, 1.1f64);
+    let v = json(&[
+        "fk",
+        "builtin:planar3r",
+        "--q",
+        "0.3,-0.7,1.1",
+        "--repr",
+        "planar",
+        "--format",
+        "json",
+    ]);
+    let x = v["frames"]["tool"]["planar"].as_array().unwrap();
+    let (c1, c12, c123) = (t1.cos(), (t1 + t2).cos(), (t1 + t2 + t3).cos());
+    let (s1, s12, s123) = (t1.sin(), (t1 + t2).sin(), (t1 + t2 + t3).sin());
+    assert!((x[0].as_f64().unwrap() - (c1 + 0.8 * c12 + 0.4 * c123)).abs() < 1e-14);
+    assert!((x[1].as_f64().unwrap() - (s1 + 0.8 * s12 + 0.4 * s123)).abs() < 1e-14);
+    assert!((x[2].as_f64().unwrap() - (t1 + t2 + t3)).abs() < 1e-14);
+    let (ok, out, _) = fwdkin(&[
+        "fk",
+        "builtin:planar3r",
+        "--q",
+        "90,0,0",
+        "--deg",
+        "--repr",
+        "planar",
+    ]);
+    assert!(ok);
+    assert!(
+        out.contains("world_T_tool: x = [px, py, φ], angles in degrees"),
+        "{out}"
+    );
+    assert!(out.contains("90.000000"), "{out}");
+    // A spatial arm is no planar chain: the error names the joint.
+    let (ok, _, err) = fwdkin(&["fk", "builtin:puma560", "--repr", "planar"]);
+    assert!(
+        !ok && err.contains("not a planar chain: joint 'q2'"),
+        "{err}"
+    );
+}
+
+#[test]
+fn fk_repr_orientation_keys_and_known_values() {
+    let h = 0.5f64.sqrt();
+    // planar3r at θ1 = π/2: the tool frame is Rz(π/2).
+    let q = "1.5707963267948966,0,0";
+    let v = json(&[
+        "fk",
+        "builtin:planar3r",
+        "--q",
+        q,
+        "--repr",
+        "quat",
+        "--format",
+        "json",
+    ]);
+    let t = &v["frames"]["tool"];
+    let p = t["p"].as_array().unwrap();
+    assert!(p[0].as_f64().unwrap().abs() < 1e-15 && (p[1].as_f64().unwrap() - 2.2).abs() < 1e-15);
+    let quat: Vec<f64> = t["quat"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    assert!(
+        (quat[0] - h).abs() < 1e-15
+            && quat[1] == 0.0
+            && quat[2] == 0.0
+            && (quat[3] - h).abs() < 1e-15
+    );
+    let v = json(&[
+        "fk",
+        "builtin:planar3r",
+        "--q",
+        q,
+        "--repr",
+        "rpy",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(v["frames"]["tool"]["singular"], false);
+    assert!(
+        (v["frames"]["tool"]["rpy"][2].as_f64().unwrap() - std::f64::consts::FRAC_PI_2).abs()
+            < 1e-15
+    );
+    let v = json(&[
+        "fk",
+        "builtin:planar3r",
+        "--q",
+        q,
+        "--repr",
+        "axis-angle",
+        "--format",
+        "json",
+    ]);
+    let aa = v["frames"]["tool"]["axis_angle"].as_array().unwrap();
+    assert_eq!(aa.len(), 4);
+    assert!((aa[2].as_f64().unwrap() - 1.0).abs() < 1e-15);
+    assert!((aa[3].as_f64().unwrap() - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+    let v = json(&[
+        "fk",
+        "builtin:planar3r",
+        "--q",
+        q,
+        "--repr",
+        "rotvec",
+        "--format",
+        "json",
+    ]);
+    assert!(
+        (v["frames"]["tool"]["rotvec"][2].as_f64().unwrap() - std::f64::consts::FRAC_PI_2).abs()
+            < 1e-15
+    );
+    // ZYZ of Rz(π/2) is singular (β = 0): γ = 0, α = π/2.
+    let v = json(&[
+        "fk",
+        "builtin:planar3r",
+        "--q",
+        q,
+        "--repr",
+        "zyz",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(v["frames"]["tool"]["singular"], true);
+    assert_eq!(v["frames"]["tool"]["zyz"][2], 0.0);
+    let (ok, out, _) = fwdkin(&["fk", "builtin:planar3r", "--q", q, "--repr", "zyz"]);
+    assert!(ok && out.contains("γ set to 0"), "{out}");
+    // matrix keeps the foundation's layout.
+    let v = json(&[
+        "fk",
+        "builtin:planar3r",
+        "--q",
+        q,
+        "--repr",
+        "matrix",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(v["frames"]["tool"].as_array().unwrap().len(), 4);
 }

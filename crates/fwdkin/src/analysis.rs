@@ -161,25 +161,28 @@ pub fn check_planar(model: &Model, frame: Option<usize>) -> Result<()> {
     Ok(())
 }
 
-/// The planar coordinates `[px, py, φ]` of a pose, `φ = atan2(r10, r00)`
-/// (the rotation about z of the frame's x axis). Meaningful for frames of a
-/// planar chain (see [`check_planar`]); an error when the frame's x axis is
-/// along z, where φ is undefined.
-pub fn planar_coordinates(pose: &Pose) -> Result<[f64; 3]> {
+/// The planar coordinates `[px, py, φ]` of a pose, `φ = atan2(r10, r00)`:
+/// the rotation about z of the frame's x axis. Meaningful for frames of a
+/// planar chain (see [`check_planar`]), whose rotation is `Rz(φ + c) · R0`.
+///
+/// A frame whose x axis is normal to the plane (Siciliano's tool frame of the
+/// planar arm: `n = z0`, approach `a` along the last link) has no such
+/// angle; φ is then that of its approach (z) axis, `atan2(r12, r02)`, which
+/// lies in the plane.
+pub fn planar_coordinates(pose: &Pose) -> [f64; 3] {
     let r = &pose.rotation;
-    if r[0][0].hypot(r[1][0]) < 1e-9 {
-        return Err(Error::Unsupported(
-            "the frame's x axis is normal to the x-y plane, so its planar angle is undefined"
-                .into(),
-        ));
-    }
-    let phi = r[1][0].atan2(r[0][0]);
+    let phi = if r[0][0].hypot(r[1][0]) > 1e-9 {
+        r[1][0].atan2(r[0][0])
+    } else {
+        // x = ±z, so z (orthogonal to it) lies in the plane.
+        r[1][2].atan2(r[0][2])
+    };
     let phi = if phi <= -std::f64::consts::PI {
         std::f64::consts::PI
     } else {
         phi + 0.0
     };
-    Ok([pose.translation[0], pose.translation[1], phi])
+    [pose.translation[0], pose.translation[1], phi]
 }
 
 /// What [`analyze`] is asked to do.
@@ -499,10 +502,12 @@ mod tests {
     #[test]
     fn planar_coordinates_of_a_turned_frame() {
         let p = Pose::trans(1.0, 2.0, 0.5) * Pose::rot_z(0.25);
-        let c = planar_coordinates(&p).unwrap();
+        let c = planar_coordinates(&p);
         assert!((c[0] - 1.0).abs() < 1e-15 && (c[1] - 2.0).abs() < 1e-15);
         assert!((c[2] - 0.25).abs() < 1e-15);
-        assert!(planar_coordinates(&Pose::rot_y(std::f64::consts::FRAC_PI_2)).is_err());
+        // x along z: the approach axis gives the angle (Siciliano's tool frame).
+        let p = Pose::rot_z(0.7) * Pose::rot_y(std::f64::consts::FRAC_PI_2);
+        assert!((planar_coordinates(&p)[2] - 0.7).abs() < 1e-15);
     }
 
     #[test]

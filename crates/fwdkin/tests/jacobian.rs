@@ -204,7 +204,7 @@ fn planar_three_link_matches_the_closed_form() {
     for _ in 0..100 {
         let t: Vec<f64> = (0..3).map(|_| rng.range(-3.1, 3.1)).collect();
         let (t1, t12, t123) = (t[0], t[0] + t[1], t[0] + t[1] + t[2]);
-        let x = planar_coordinates(&m.frame_pose(&t, tool).unwrap()).unwrap();
+        let x = planar_coordinates(&m.frame_pose(&t, tool).unwrap());
         let px = a[0] * t1.cos() + a[1] * t12.cos() + a[2] * t123.cos();
         let py = a[0] * t1.sin() + a[1] * t12.sin() + a[2] * t123.sin();
         let phi = (t123.sin()).atan2(t123.cos());

@@ -1,9 +1,8 @@
 //! `fwdkin analyze`: degrees of mobility, task DOF, kinematic redundancy,
 //! generic rank of the task Jacobian and (on request) singular configurations.
 
-use crate::common::{load_model, CmdResult};
+use crate::common::{fixed6, load_model, CmdResult, Format};
 use fwdkin::analysis::{analyze, AnalysisOptions, Task};
-use fwdkin::Model;
 use serde_json::json;
 
 /// Arguments of `fwdkin analyze`.
@@ -28,29 +27,8 @@ pub struct Args {
     #[arg(long, default_value_t = AnalysisOptions::default().seed)]
     pub seed: u64,
     /// Output format.
-    #[arg(long, value_name = "text|json", default_value = "text")]
-    pub format: String,
-}
-
-/// Parses `--q`: comma-separated numbers, one per joint variable.
-// TODO(cli): replace with the shared parser in common.rs once it lands.
-pub fn parse_q(model: &Model, text: &str, deg: bool) -> Result<Vec<f64>, String> {
-    let mut q = Vec::new();
-    for (i, tok) in text.split(',').map(str::trim).enumerate() {
-        let v: f64 = tok
-            .parse()
-            .map_err(|_| format!("--q: value {} '{tok}' is not a number", i + 1))?;
-        q.push(v);
-    }
-    model.check_q(&q).map_err(|e| e.to_string())?;
-    if deg {
-        for (v, x) in model.variables().iter().zip(q.iter_mut()) {
-            if v.angular {
-                *x = x.to_radians();
-            }
-        }
-    }
-    Ok(q)
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
 }
 
 /// Runs `fwdkin analyze`.
@@ -75,8 +53,8 @@ pub fn run(args: Args) -> CmdResult {
         singularities: args.singularities,
     };
     let a = analyze(&model, &opts).map_err(|e| e.to_string())?;
-    match args.format.as_str() {
-        "json" => {
+    match args.format {
+        Format::Json => {
             let mut out = json!({
                 "model": model.name(),
                 "frame": a.frame,
@@ -102,7 +80,7 @@ pub fn run(args: Args) -> CmdResult {
             }
             println!("{out}");
         }
-        "text" => {
+        Format::Text => {
             println!(
                 "model {}, frame {}, task {} ({})",
                 model.name(),
@@ -150,14 +128,12 @@ pub fn run(args: Args) -> CmdResult {
                         a.jacobian_rank
                     );
                     for s in &a.singularities {
-                        let q: Vec<String> =
-                            s.q.iter().map(|v| format!("{:.6}", v + 0.0)).collect();
+                        let q: Vec<String> = s.q.iter().map(|&v| fixed6(v)).collect();
                         println!("  q = [{}]  rank {}", q.join(", "), s.rank);
                     }
                 }
             }
         }
-        other => return Err(format!("--format: expected text or json, got '{other}'")),
     }
     Ok(())
 }

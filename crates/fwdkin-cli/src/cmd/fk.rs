@@ -64,6 +64,13 @@ pub fn run(args: Args) -> CmdResult {
         Some(name) => Some(model.frame_index(name).map_err(|e| e.to_string())?),
         None => None,
     };
+    if args.repr == Repr::Planar {
+        // x = [px, py, φ] only means something for a chain moving in the x-y plane.
+        for &f in frames.iter().chain(&reference) {
+            fwdkin::analysis::check_planar(&model, Some(f))
+                .map_err(|e| format!("--repr planar: frame '{}': {e}", model.frames()[f].name))?;
+        }
+    }
     let mut fk = Fk {
         model: &model,
         args: &args,

@@ -1,46 +1,75 @@
 //! `fwdkin jacobian`: the geometric (or analytical) Jacobian of a frame, and
 //! the manipulability measure.
 
-use crate::common::{load_model, CmdResult};
+use crate::common::{self, load_model, CmdResult, Format};
 use fwdkin::analysis::{check_planar, Task};
 use fwdkin::jacobian::{Reference, ROW_LABELS};
 use fwdkin::orientation::Representation;
 use serde_json::json;
+
+/// The axes the Jacobian's rows are written in (`--in`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum In {
+    /// The world (base) frame's axes.
+    Base,
+    /// The frame's own axes.
+    Frame,
+}
+
+/// Which Jacobian (`--kind`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Kind {
+    /// The geometric Jacobian: rows vx, vy, vz, wx, wy, wz.
+    Geometric,
+    /// The analytical Jacobian of roll-pitch-yaw angles: rows vx, vy, vz, droll, dpitch, dyaw.
+    Rpy,
+    /// The analytical Jacobian of Z-Y-Z Euler angles: rows vx, vy, vz, dalpha, dbeta, dgamma.
+    Zyz,
+}
 
 /// Arguments of `fwdkin jacobian`.
 #[derive(clap::Args)]
 pub struct Args {
     /// The model: a .toml or .urdf file, or builtin:NAME.
     pub model: String,
-    /// Joint values, comma-separated, in the model's variable order.
-    #[arg(long, allow_hyphen_values = true)]
-    pub q: String,
-    /// Joint angles in degrees (lengths stay in metres).
+    /// Joint values: comma-separated numbers in the model's joint order, or
+    /// a JSON object from joint name to value (missing joints are 0). Omitted: all zeros.
+    #[arg(long, allow_hyphen_values = true, value_name = "VALUES")]
+    pub q: Option<String>,
+    /// Read angles in degrees (lengths stay in metres; the Jacobian stays per radian).
     #[arg(long)]
     pub deg: bool,
+    /// Joint values outside their limits are an error, not a warning.
+    #[arg(long)]
+    pub strict: bool,
     /// The frame (default: the end effector).
     #[arg(long)]
     pub frame: Option<String>,
-    /// Axes of the rows: `base` (world) or the frame's own.
-    #[arg(long = "in", value_name = "base|frame", default_value = "base")]
-    pub reference: String,
-    /// `geometric`, or the analytical Jacobian of `rpy` or `zyz` angles
-    /// (rows 4-6 are then the angles' rates, in world axes).
-    #[arg(long, default_value = "geometric")]
-    pub kind: String,
+    /// Axes of the rows: the base (world) frame's or the frame's own.
+    #[arg(long = "in", value_enum, default_value_t = In::Base)]
+    pub reference: In,
+    /// The geometric Jacobian, or the analytical Jacobian of rpy or zyz angles.
+    #[arg(long, value_enum, default_value_t = Kind::Geometric)]
+    pub kind: Kind,
     /// Rows that the manipulability √det(J Jᵀ) is taken over: a task as in
-    /// `fwdkin analyze` (default: `planar-position` for a planar chain, else `pose`).
+    /// `fwdkin analyze` (default: planar-position for a planar chain, else pose).
     #[arg(long)]
     pub task: Option<String>,
     /// Output format.
-    #[arg(long, value_name = "text|json", default_value = "text")]
-    pub format: String,
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
 }
 
 /// Runs `fwdkin jacobian`.
 pub fn run(args: Args) -> CmdResult {
     let model = load_model(&args.model)?;
-    let q = crate::cmd::analyze::parse_q(&model, &args.q, args.deg)?;
+    let q_user = match &args.q {
+        Some(text) => common::parse_q(&model, text).map_err(|e| format!("--q: {e}"))?,
+        None => vec![0.0; model.dof()],
+    };
+    let q = common::to_si(&model, &q_user, args.deg);
+    model.check_q(&q).map_err(|e| e.to_string())?;
+    common::check_limits(&model, &q, &q_user, args.deg, args.strict, None)?;
     let frame = match &args.frame {
         Some(f) => model.frame_index(f).map_err(|e| e.to_string())?,
         None => *model
@@ -49,28 +78,30 @@ pub fn run(args: Args) -> CmdResult {
             .ok_or("the model has no end-effector frame; choose one with --frame")?,
     };
     let frame_name = &model.frames()[frame].name;
-    let reference = match args.reference.as_str() {
-        "base" | "world" => Reference::World,
-        "frame" => Reference::Frame,
-        other => return Err(format!("--in: expected base or frame, got '{other}'")),
+    let reference = match args.reference {
+        In::Base => Reference::World,
+        In::Frame => Reference::Frame,
     };
-    let (jac, phi, repr) = match args.kind.as_str() {
-        "geometric" => (
+    let repr = match args.kind {
+        Kind::Geometric => None,
+        Kind::Rpy => Some(Representation::Rpy),
+        Kind::Zyz => Some(Representation::Zyz),
+    };
+    let (jac, phi) = match repr {
+        None => (
             model
                 .jacobian(&q, frame, reference)
                 .map_err(|e| e.to_string())?,
             None,
-            None,
         ),
-        k => {
-            let repr: Representation = k.parse().map_err(|e: fwdkin::Error| e.to_string())?;
+        Some(repr) => {
             if reference == Reference::Frame {
                 return Err("--in frame applies to the geometric Jacobian only".into());
             }
             let (j, phi) = model
                 .analytical_jacobian(&q, frame, repr)
                 .map_err(|e| e.to_string())?;
-            (j, Some(phi), Some(repr))
+            (j, Some(phi))
         }
     };
     let planar = check_planar(&model, Some(frame)).is_ok();
@@ -87,12 +118,13 @@ pub fn run(args: Args) -> CmdResult {
         }
     }
     let names = model.variable_names();
-    match args.format.as_str() {
-        "json" => {
+    match args.format {
+        Format::Json => {
             let mut out = json!({
                 "frame": frame_name,
                 "in": if reference == Reference::World { "base" } else { "frame" },
-                "kind": args.kind,
+                "kind": repr.map_or("geometric", |r| r.name()),
+                "q": common::q_json(&model, &q_user),
                 "variables": names,
                 "rows": labels,
                 "jacobian": jac.rows(),
@@ -104,7 +136,7 @@ pub fn run(args: Args) -> CmdResult {
             }
             println!("{out}");
         }
-        "text" => {
+        Format::Text => {
             let axes = if reference == Reference::World {
                 "base axes"
             } else {
@@ -114,13 +146,18 @@ pub fn run(args: Args) -> CmdResult {
                 None => "geometric Jacobian".to_string(),
                 Some(r) => format!("analytical Jacobian ({})", r.name()),
             };
+            println!(
+                "{}: {}",
+                model.name(),
+                common::q_text(&model, &q_user, args.deg)
+            );
             println!("{what} of frame {frame_name} ({axes}), linear rows first");
             if let (Some(r), Some(p)) = (repr, phi) {
                 let parts: Vec<String> = r
                     .labels()
                     .iter()
                     .zip(p)
-                    .map(|(l, v)| format!("{l} = {v:.6}"))
+                    .map(|(l, v)| format!("{l} = {}", common::fixed6(v)))
                     .collect();
                 println!("at {}", parts.join(", "));
             }
@@ -133,17 +170,17 @@ pub fn run(args: Args) -> CmdResult {
             for (r, label) in labels.iter().enumerate() {
                 print!("{label:>8}");
                 for v in jac.row(r) {
-                    print!(" {:>width$.6}", v + 0.0);
+                    print!(" {:>width$}", common::fixed6(v));
                 }
                 println!();
             }
             println!(
-                "manipulability sqrt(det(J J^T)) over {} ({}): {w:.6}",
+                "manipulability sqrt(det(J J^T)) over {} ({}): {}",
                 task.name,
-                task.component_names().join(", ")
+                task.component_names().join(", "),
+                common::fixed6(w)
             );
         }
-        other => return Err(format!("--format: expected text or json, got '{other}'")),
     }
     Ok(())
 }
