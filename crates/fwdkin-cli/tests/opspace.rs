@@ -82,9 +82,15 @@ fn jacobian_in_frame_and_analytical() {
     // R = Rz(θ1 + θ2) Ry(π/2) Rz(π): α = θ1 + θ2, and α̇ = θ̇1 + θ̇2.
     assert!((v["zyz"][0].as_f64().unwrap() - 0.7).abs() < 1e-15);
     let j = v["jacobian"].as_array().unwrap();
-    for c in 0..2 {
-        assert!((j[3][c].as_f64().unwrap() - 1.0).abs() < 1e-15);
-        assert!(j[4][c].as_f64().unwrap().abs() < 1e-15 && j[5][c].as_f64().unwrap().abs() < 1e-15);
+    for ((a, b), g) in j[3]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(j[4].as_array().unwrap())
+        .zip(j[5].as_array().unwrap())
+    {
+        assert!((a.as_f64().unwrap() - 1.0).abs() < 1e-15);
+        assert!(b.as_f64().unwrap().abs() < 1e-15 && g.as_f64().unwrap().abs() < 1e-15);
     }
     // x = n = z0 means pitch = −π/2 for every q: RPY is singular there.
     let (ok, _, err) = fwdkin(&[
