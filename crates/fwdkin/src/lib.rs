@@ -24,6 +24,7 @@
 #![warn(missing_docs)]
 
 pub mod analysis;
+pub mod batch;
 pub mod builtin;
 pub mod elementary;
 pub mod error;
@@ -34,7 +35,9 @@ pub mod interop;
 pub mod jacobian;
 pub mod model;
 pub mod orientation;
+pub mod plan;
 pub mod pose;
+pub mod sincos;
 
 pub use error::{Error, Location, Result};
 pub use fk::Data;
