@@ -64,19 +64,28 @@ impl Repr {
     }
 }
 
-/// The operational-space coordinates x = [p; φ] of a pose: labels, values
-/// (angles in degrees with `deg`), and, at a representation singularity,
-/// a note saying so. Not for [`Repr::Matrix`].
-pub fn operational_coordinates(
-    pose: &Pose,
-    repr: Repr,
-    deg: bool,
-) -> Result<(Vec<&'static str>, Vec<f64>, Option<&'static str>), String> {
+/// Operational-space coordinates x = [p; φ] as printed.
+pub struct Coordinates {
+    /// Component labels (`x, y, z, roll, pitch, yaw`, ...).
+    pub labels: Vec<&'static str>,
+    /// Values (angles in degrees with `--deg`).
+    pub values: Vec<f64>,
+    /// At a representation singularity, what is not unique.
+    pub note: Option<&'static str>,
+}
+
+/// The operational-space coordinates x = [p; φ] of a pose (angles in
+/// degrees with `deg`). Not for [`Repr::Matrix`].
+pub fn operational_coordinates(pose: &Pose, repr: Repr, deg: bool) -> Result<Coordinates, String> {
     use fwdkin::orientation::Representation as R;
     let angle = |x: f64| if deg { x.to_degrees() } else { x };
     if repr == Repr::Planar {
         let x = fwdkin::analysis::planar_coordinates(pose);
-        return Ok((vec!["px", "py", "phi"], vec![x[0], x[1], angle(x[2])], None));
+        return Ok(Coordinates {
+            labels: vec!["px", "py", "phi"],
+            values: vec![x[0], x[1], angle(x[2])],
+            note: None,
+        });
     }
     let o = repr
         .orientation()
@@ -97,7 +106,11 @@ pub fn operational_coordinates(
     labels.extend_from_slice(o.labels());
     let mut values = pose.translation.to_vec();
     values.extend(phi);
-    Ok((labels, values, note))
+    Ok(Coordinates {
+        labels,
+        values,
+        note,
+    })
 }
 
 /// A write error as a command error. A closed pipe (`fwdkin ... | head`)
@@ -288,15 +301,15 @@ pub fn pose_json(pose: &Pose, repr: Repr, deg: bool) -> Result<Value, String> {
     match repr {
         Repr::Matrix => Ok(json!(pose.to_matrix())),
         Repr::Planar => {
-            let (_, x, _) = operational_coordinates(pose, repr, deg)?;
+            let x = operational_coordinates(pose, repr, deg)?.values;
             Ok(json!({ "planar": x }))
         }
         _ => {
             let o = repr.orientation().expect("not matrix or planar");
-            let (_, x, note) = operational_coordinates(pose, repr, deg)?;
-            let mut obj = json!({ "p": &x[..3], o.key(): &x[3..] });
+            let c = operational_coordinates(pose, repr, deg)?;
+            let mut obj = json!({ "p": &c.values[..3], o.key(): &c.values[3..] });
             if o != fwdkin::orientation::Representation::Quaternion {
-                obj["singular"] = json!(note.is_some());
+                obj["singular"] = json!(c.note.is_some());
             }
             Ok(obj)
         }
@@ -309,7 +322,11 @@ pub fn pose_text(title: &str, pose: &Pose, repr: Repr, deg: bool) -> Result<Stri
     match repr {
         Repr::Matrix => Ok(matrix_text(title, &pose.to_matrix())),
         _ => {
-            let (labels, x, note) = operational_coordinates(pose, repr, deg)?;
+            let Coordinates {
+                labels,
+                values: x,
+                note,
+            } = operational_coordinates(pose, repr, deg)?;
             let what = match repr {
                 Repr::Planar => "[px, py, φ]".to_string(),
                 r => format!("[p; {}]", r.orientation().expect("not matrix").name()),
