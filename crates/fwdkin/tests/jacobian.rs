@@ -483,3 +483,149 @@ fn singularity_search_finds_the_puma_wrist_and_elbow() {
         a.singularities
     );
 }
+
+const URDF_ROBOTS: [&str; 5] = ["ur5", "panda", "iiwa14", "kinova_j2s6s200", "solo12"];
+
+fn urdf_robot(name: &str) -> Model {
+    fwdkin::load(&opspace_common::data_path(&format!("robots/{name}.urdf"))).unwrap()
+}
+
+#[test]
+fn jacobian_matches_finite_differences_on_the_urdf_robots() {
+    let mut rng = Rng(15);
+    for name in URDF_ROBOTS {
+        let m = urdf_robot(name);
+        for f in 0..m.frames().len() {
+            for _ in 0..4 {
+                let q = random_q(&m, &mut rng);
+                assert_close_to_fd(&m, &q, f, &format!("{name} frame {}", m.frames()[f].name));
+            }
+        }
+    }
+}
+
+#[test]
+fn panda_mimic_finger_moves_with_the_followed_variable() {
+    // panda_finger_joint2 mimics panda_finger_joint1 (multiplier 1): the
+    // right finger's column is that of finger joint 1, along its own axis.
+    let m = urdf_robot("panda");
+    assert_eq!(m.dof(), 8);
+    let right = m.frame_index("panda_rightfinger").unwrap();
+    let left = m.frame_index("panda_leftfinger").unwrap();
+    let f1 = m.variable_index("panda_finger_joint1").unwrap();
+    let q = [0.1, -0.4, 0.2, -2.0, 0.3, 1.6, 0.5, 0.02];
+    let jr = m.jacobian(&q, right, Reference::World).unwrap();
+    let jl = m.jacobian(&q, left, Reference::World).unwrap();
+    let (cr, cl) = (jr.column(f1), jl.column(f1));
+    // The fingers open in opposite directions, at unit speed, without turning.
+    for i in 0..3 {
+        assert!((cr[i] + cl[i]).abs() < 1e-15);
+        assert_eq!((cr[i + 3], cl[i + 3]), (0.0, 0.0));
+    }
+    assert!((cr[..3].iter().map(|v| v * v).sum::<f64>() - 1.0).abs() < 1e-15);
+    let a = analyze(
+        &m,
+        &AnalysisOptions {
+            frame: Some(right),
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    // 7 arm joints + the finger (through the mimic) move the right finger.
+    assert_eq!(
+        (a.n, a.m, a.redundant, a.degree, a.jacobian_rank),
+        (8, 6, true, 2, 6)
+    );
+}
+
+#[test]
+fn solo12_legs_are_separate_chains() {
+    let m = urdf_robot("solo12");
+    assert_eq!(m.dof(), 12);
+    for foot in m.end_effector_frames() {
+        let a = analyze(
+            &m,
+            &AnalysisOptions {
+                frame: Some(foot),
+                task: Some(Task::parse("position").unwrap()),
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        // Each leg: hip abduction, hip flexion, knee; full rank for the foot position.
+        assert_eq!(
+            (a.n, a.m, a.redundant, a.jacobian_rank),
+            (3, 3, false, 3),
+            "{}",
+            a.frame
+        );
+        let j = m.jacobian(&[0.3; 12], foot, Reference::World).unwrap();
+        let zero_cols = (0..12).filter(|&k| j.column(k) == [0.0; 6]).count();
+        assert_eq!(zero_cols, 9, "{}", a.frame);
+    }
+}
+
+#[test]
+fn jacobian_matches_finite_differences_on_every_builtin() {
+    let mut rng = Rng(16);
+    for name in fwdkin::builtin::names() {
+        let m = fwdkin::builtin::load(&name).unwrap();
+        for f in 0..m.frames().len() {
+            for _ in 0..3 {
+                let q = random_q(&m, &mut rng);
+                assert_close_to_fd(
+                    &m,
+                    &q,
+                    f,
+                    &format!("builtin {name} frame {}", m.frames()[f].name),
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn builtin_arms_n_m_and_rank() {
+    // (model, task, n, m, redundant, degree, generic rank)
+    let cases: &[(&str, &str, usize, usize, bool, usize, usize)] = &[
+        ("planar2r", "planar-position", 2, 2, false, 0, 2),
+        ("planar3r", "planar", 3, 3, false, 0, 3),
+        ("planar3r", "planar-position", 3, 2, true, 1, 2),
+        ("cartesian", "position", 3, 3, false, 0, 3),
+        // PPP cannot rotate: rank 3 for the 6-DOF pose.
+        ("cartesian", "pose", 3, 6, false, 0, 3),
+        ("cylindrical", "position", 3, 3, false, 0, 3),
+        ("spherical", "position", 3, 3, false, 0, 3),
+        ("anthropomorphic", "position", 3, 3, false, 0, 3),
+        ("scara", "x,y,z,yaw", 4, 4, false, 0, 4),
+        ("scara", "pose", 4, 6, false, 0, 4),
+        ("rhino", "pose", 6, 6, false, 0, 6),
+        ("puma560", "pose", 6, 6, false, 0, 6),
+        ("stanford", "pose", 6, 6, false, 0, 6),
+        ("ur5", "pose", 6, 6, false, 0, 6),
+        ("panda-mdh", "pose", 7, 6, true, 1, 6),
+        ("panda-mdh", "position", 7, 3, true, 4, 3),
+    ];
+    for &(name, task, n, m, redundant, degree, rank) in cases {
+        let model = fwdkin::builtin::load(name).unwrap();
+        let a = analyze(&model, &opts(task)).unwrap();
+        assert_eq!(
+            (a.n, a.m, a.redundant, a.degree, a.jacobian_rank),
+            (n, m, redundant, degree, rank),
+            "{name} {task}"
+        );
+    }
+    // The default task follows the chain: planar for planar3r, pose for puma560.
+    let a = analyze(
+        &fwdkin::builtin::load("planar3r").unwrap(),
+        &AnalysisOptions::default(),
+    )
+    .unwrap();
+    assert!(a.planar && a.task.name == "planar");
+    let a = analyze(
+        &fwdkin::builtin::load("puma560").unwrap(),
+        &AnalysisOptions::default(),
+    )
+    .unwrap();
+    assert!(!a.planar && a.task.name == "pose");
+}
