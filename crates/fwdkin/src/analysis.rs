@@ -219,6 +219,8 @@ pub struct Singularity {
     pub q: Vec<f64>,
     /// The task Jacobian's rank there.
     pub rank: usize,
+    /// The variable whose sweep met it (`None` for the all-zero configuration).
+    pub swept: Option<usize>,
 }
 
 /// The result of [`analyze`].
@@ -365,14 +367,15 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
     }
     let mut singularities = Vec::new();
     if opts.singularities && jacobian_rank > 0 {
-        let found = |q: Vec<f64>, rank: usize, list: &mut Vec<Singularity>| {
-            let dup = list
-                .iter()
-                .any(|s: &Singularity| s.q.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-6));
-            if !dup && list.len() < 20 {
-                list.push(Singularity { q, rank });
-            }
-        };
+        let found =
+            |q: Vec<f64>, rank: usize, swept: Option<usize>, list: &mut Vec<Singularity>| {
+                let dup = list
+                    .iter()
+                    .any(|s: &Singularity| s.q.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-6));
+                if !dup && list.len() < 20 {
+                    list.push(Singularity { q, rank, swept });
+                }
+            };
         let home: Vec<f64> = ranges
             .iter()
             .map(|&(lo, hi)| 0.0f64.clamp(lo, hi))
@@ -380,7 +383,7 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
         model.jacobian_into(&home, frame, Reference::World, &mut data, &mut jac)?;
         let r = jac.rank(&task.rows);
         if r < jacobian_rank {
-            found(home, r, &mut singularities);
+            found(home, r, None, &mut singularities);
         }
         const STEPS: usize = 48;
         let mut seen: Vec<(usize, f64)> = Vec::new();
@@ -451,7 +454,7 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
                                 }
                             }
                             if r < jacobian_rank {
-                                found(q.clone(), r, &mut singularities);
+                                found(q.clone(), r, Some(k), &mut singularities);
                             }
                         }
                     }

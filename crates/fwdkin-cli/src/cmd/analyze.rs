@@ -75,7 +75,10 @@ pub fn run(args: Args) -> CmdResult {
                 out["singularities"] = a
                     .singularities
                     .iter()
-                    .map(|s| json!({"q": s.q, "rank": s.rank}))
+                    .map(|s| {
+                        let swept = s.swept.map(|k| model.variables()[k].name.clone());
+                        json!({"q": s.q, "rank": s.rank, "swept": swept})
+                    })
                     .collect();
             }
             println!("{out}");
@@ -129,7 +132,11 @@ pub fn run(args: Args) -> CmdResult {
                     );
                     for s in &a.singularities {
                         let q: Vec<String> = s.q.iter().map(|&v| fixed6(v)).collect();
-                        println!("  q = [{}]  rank {}", q.join(", "), s.rank);
+                        let how = match s.swept {
+                            Some(k) => format!("met sweeping {}", model.variables()[k].name),
+                            None => "the zero configuration".to_string(),
+                        };
+                        println!("  q = [{}]  rank {}  ({how})", q.join(", "), s.rank);
                     }
                 }
             }
