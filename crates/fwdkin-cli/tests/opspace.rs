@@ -330,3 +330,17 @@ fn fk_repr_orientation_keys_and_known_values() {
     ]);
     assert_eq!(v["frames"]["tool"].as_array().unwrap().len(), 4);
 }
+
+#[test]
+fn manipulability_is_of_the_geometric_jacobian_whatever_is_printed() {
+    let q = "0,0.5,-0.5,0,0.3,0";
+    let w = |extra: &[&str]| {
+        let mut args = vec!["jacobian", "builtin:puma560", "--q", q, "--format", "json"];
+        args.extend_from_slice(extra);
+        json(&args)["manipulability"].as_f64().unwrap()
+    };
+    let base = w(&[]);
+    assert!(base > 0.01);
+    assert!((w(&["--kind", "zyz"]) - base).abs() < 1e-15);
+    assert!((w(&["--in", "frame"]) - base).abs() < 1e-15);
+}

@@ -51,8 +51,9 @@ pub struct Args {
     /// The geometric Jacobian, or the analytical Jacobian of rpy or zyz angles.
     #[arg(long, value_enum, default_value_t = Kind::Geometric)]
     pub kind: Kind,
-    /// Rows that the manipulability √det(J Jᵀ) is taken over: a task as in
-    /// `fwdkin analyze` (default: planar-position for a planar chain, else pose).
+    /// Rows of the geometric Jacobian (base axes) that the manipulability
+    /// √det(J Jᵀ) is taken over: a task as in `fwdkin analyze` (default:
+    /// planar-position for a planar chain, else pose).
     #[arg(long)]
     pub task: Option<String>,
     /// Output format.
@@ -110,7 +111,15 @@ pub fn run(args: Args) -> CmdResult {
         None => Task::parse(if planar { "planar-position" } else { "pose" })
             .map_err(|e| e.to_string())?,
     };
-    let w = jac.manipulability(&task.rows);
+    // Yoshikawa's measure is of the geometric Jacobian in base axes, whatever is printed.
+    let w = if reference == Reference::World && repr.is_none() {
+        jac.manipulability(&task.rows)
+    } else {
+        model
+            .jacobian(&q, frame, Reference::World)
+            .map_err(|e| e.to_string())?
+            .manipulability(&task.rows)
+    };
     let mut labels: Vec<String> = ROW_LABELS.iter().map(|s| s.to_string()).collect();
     if let Some(r) = repr {
         for (i, l) in r.labels().iter().enumerate() {
@@ -175,7 +184,7 @@ pub fn run(args: Args) -> CmdResult {
                 println!();
             }
             println!(
-                "manipulability sqrt(det(J J^T)) over {} ({}): {}",
+                "manipulability sqrt(det(J J^T)) of the geometric Jacobian over {} ({}): {}",
                 task.name,
                 task.component_names().join(", "),
                 common::fixed6(w)
