@@ -19,6 +19,18 @@
 //! likewise (`x, y` along the plane's basis, `theta` about the normal).
 //! Joints not between the root and F give zero columns. Everything comes
 //! from one FK pass; nothing is differentiated numerically.
+//!
+//! ```
+//! use fwdkin::jacobian::Reference;
+//! use fwdkin::orientation::Quaternion;
+//! let m = fwdkin::load("builtin:puma560").unwrap();
+//! let tool = m.frame_index("tool").unwrap();
+//! let q = [0.0, 0.5, -0.5, 0.0, 0.3, 0.0];
+//! let j = m.jacobian(&q, tool, Reference::World).unwrap(); // 6×n, linear rows first
+//! let w = j.manipulability(&[0, 1, 2, 3, 4, 5]);          // √det(J Jᵀ)
+//! let quat = Quaternion::from_rotation(&m.frame_pose(&q, tool).unwrap().rotation);
+//! assert!((w - 0.018809).abs() < 1e-6 && quat.w > 0.0);
+//! ```
 
 use crate::error::{Error, Result};
 use crate::fk::Data;
