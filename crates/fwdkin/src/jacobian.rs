@@ -444,6 +444,18 @@ mod tests {
     }
 
     #[test]
+    fn manipulability_keeps_its_accuracy_next_to_a_singularity() {
+        // Forming det(J Jᵀ) = sin²θ2 ≈ 1e-20 drowns it in rounding (~1e-15,
+        // so w would be off by ~3e-8); the orthogonalised rows keep w to the
+        // ~1e-16 absolute accuracy of J's entries.
+        let m = crate::load("builtin:planar2r").unwrap();
+        let tool = m.frame_index("tool").unwrap();
+        let j = m.jacobian(&[0.7, 1e-10], tool, Reference::World).unwrap();
+        let w = j.manipulability(&[0, 1]);
+        assert!((w - 1e-10).abs() < 1e-15, "{w:e}");
+    }
+
+    #[test]
     fn planar_2r_manipulability_is_a1_a2_abs_sin_theta2() {
         let m = crate::load("builtin:planar2r").unwrap();
         let tool = m.frame_index("tool").unwrap();
