@@ -317,6 +317,31 @@ fn fk_repr_orientation_keys_and_known_values() {
     assert_eq!(v["frames"]["tool"]["zyz"][2], 0.0);
     let (ok, out, _) = fwdkin(&["fk", "builtin:planar3r", "--q", q, "--repr", "zyz"]);
     assert!(ok && out.contains("γ set to 0"), "{out}");
+    // --deg prints angles in degrees (the quaternion has none).
+    let v = json(&[
+        "fk",
+        "builtin:planar3r",
+        "--q",
+        "90,0,0",
+        "--deg",
+        "--repr",
+        "rpy",
+        "--format",
+        "json",
+    ]);
+    assert!((v["frames"]["tool"]["rpy"][2].as_f64().unwrap() - 90.0).abs() < 1e-12);
+    let v = json(&[
+        "fk",
+        "builtin:planar3r",
+        "--q",
+        "90,0,0",
+        "--deg",
+        "--repr",
+        "quat",
+        "--format",
+        "json",
+    ]);
+    assert!((v["frames"]["tool"]["quat"][3].as_f64().unwrap() - h).abs() < 1e-15);
     // matrix keeps the foundation's layout.
     let v = json(&[
         "fk",

@@ -506,7 +506,16 @@ impl Representation {
             )));
         }
         Ok(match self {
-            Representation::Matrix => [[c[0], c[1], c[2]], [c[3], c[4], c[5]], [c[6], c[7], c[8]]],
+            Representation::Matrix => {
+                let r = [[c[0], c[1], c[2]], [c[3], c[4], c[5]], [c[6], c[7], c[8]]];
+                let e = crate::pose::orthonormality_error(&r);
+                if e > 1e-6 {
+                    return Err(Error::Unsupported(format!(
+                        "matrix is not a rotation (orthonormal, det +1): error {e:.1e}"
+                    )));
+                }
+                r
+            }
             Representation::Quaternion => Quaternion {
                 w: c[0],
                 x: c[1],
