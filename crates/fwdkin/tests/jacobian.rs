@@ -629,3 +629,53 @@ fn builtin_arms_n_m_and_rank() {
     .unwrap();
     assert!(!a.planar && a.task.name == "pose");
 }
+
+#[test]
+fn jacobian_matches_finite_differences_on_the_screw_reference_chains() {
+    use fwdkin::frontend::screw::{ScrewChain, ScrewFrame};
+    let mut rng = Rng(17);
+    for file in ["ur5_space", "ur5_body", "rrprrr_space"] {
+        let r = opspace_common::read_json(&format!("reference/screw/{file}.json"));
+        let frame = if r["frame"] == "space" {
+            ScrewFrame::Space
+        } else {
+            ScrewFrame::Body
+        };
+        let axes = r["axes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|a| {
+                let v: Vec<f64> = a
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|x| x.as_f64().unwrap())
+                    .collect();
+                [v[0], v[1], v[2], v[3], v[4], v[5]]
+            })
+            .collect();
+        let home = opspace_common::pose(&r["home"]);
+        let m = ScrewChain::new(file, frame, axes, home).to_model().unwrap();
+        // The model reproduces the reference (so the Jacobian is of the right arm).
+        let case = &r["cases"].as_array().unwrap()[5];
+        let q: Vec<f64> = case["q"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        let tool = m.frame_index("tool").unwrap();
+        let t = m.frame_pose(&q, tool).unwrap();
+        assert!(
+            t.max_abs_diff(&opspace_common::pose(&case["T"])) < 1e-9,
+            "{file}"
+        );
+        for f in 0..m.frames().len() {
+            for _ in 0..5 {
+                let q = random_q(&m, &mut rng);
+                assert_close_to_fd(&m, &q, f, &format!("{file} frame {}", m.frames()[f].name));
+            }
+        }
+    }
+}
