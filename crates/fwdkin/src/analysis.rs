@@ -306,7 +306,8 @@ fn minor_det(j: &Jacobian, rows: &[usize], cols: &[usize]) -> f64 {
 /// Jacobian's rank really drops there. The all-zero configuration (clamped
 /// into the limits) is tested as well. This finds the singular surfaces that
 /// a line crosses (wrist, elbow, shoulder singularities of an arm); it is a
-/// search, not a proof that no other singularity exists.
+/// search, not a proof that no other singularity exists; for a redundant
+/// task (m < n) the singular set has codimension ≥ 2 and is rarely met.
 ///
 /// ```
 /// use fwdkin::analysis::{analyze, AnalysisOptions, Task};
