@@ -84,6 +84,13 @@ impl Task {
     }
 }
 
+impl std::str::FromStr for Task {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Task> {
+        Task::parse(s)
+    }
+}
+
 /// The joints between the root and `frame`, root first.
 fn chain_of(model: &Model, frame: usize) -> Vec<usize> {
     model.chain_to_link(model.frames()[frame].link)
@@ -489,6 +496,7 @@ mod tests {
     #[test]
     fn tasks_parse_by_name_and_components() {
         assert_eq!(Task::parse("pose").unwrap().m(), 6);
+        assert_eq!("position".parse::<Task>().unwrap().rows, [0, 1, 2]);
         assert_eq!(Task::parse("planar").unwrap().rows, [0, 1, 5]);
         let t = Task::parse("x,y,z,yaw").unwrap();
         assert_eq!(
