@@ -84,6 +84,13 @@ impl Task {
     }
 }
 
+impl std::str::FromStr for Task {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Task> {
+        Task::parse(s)
+    }
+}
+
 /// The joints between the root and `frame`, root first.
 fn chain_of(model: &Model, frame: usize) -> Vec<usize> {
     model.chain_to_link(model.frames()[frame].link)
@@ -161,25 +168,28 @@ pub fn check_planar(model: &Model, frame: Option<usize>) -> Result<()> {
     Ok(())
 }
 
-/// The planar coordinates `[px, py, φ]` of a pose, `φ = atan2(r10, r00)`
-/// (the rotation about z of the frame's x axis). Meaningful for frames of a
-/// planar chain (see [`check_planar`]); an error when the frame's x axis is
-/// along z, where φ is undefined.
-pub fn planar_coordinates(pose: &Pose) -> Result<[f64; 3]> {
+/// The planar coordinates `[px, py, φ]` of a pose, `φ = atan2(r10, r00)`:
+/// the rotation about z of the frame's x axis. Meaningful for frames of a
+/// planar chain (see [`check_planar`]), whose rotation is `Rz(φ + c) · R0`.
+///
+/// A frame whose x axis is normal to the plane (Siciliano's tool frame of the
+/// planar arm: `n = z0`, approach `a` along the last link) has no such
+/// angle; φ is then that of its approach (z) axis, `atan2(r12, r02)`, which
+/// lies in the plane.
+pub fn planar_coordinates(pose: &Pose) -> [f64; 3] {
     let r = &pose.rotation;
-    if r[0][0].hypot(r[1][0]) < 1e-9 {
-        return Err(Error::Unsupported(
-            "the frame's x axis is normal to the x-y plane, so its planar angle is undefined"
-                .into(),
-        ));
-    }
-    let phi = r[1][0].atan2(r[0][0]);
+    let phi = if r[0][0].hypot(r[1][0]) > 1e-9 {
+        r[1][0].atan2(r[0][0])
+    } else {
+        // x = ±z, so z (orthogonal to it) lies in the plane.
+        r[1][2].atan2(r[0][2])
+    };
     let phi = if phi <= -std::f64::consts::PI {
         std::f64::consts::PI
     } else {
         phi + 0.0
     };
-    Ok([pose.translation[0], pose.translation[1], phi])
+    [pose.translation[0], pose.translation[1], phi]
 }
 
 /// What [`analyze`] is asked to do.
@@ -216,6 +226,8 @@ pub struct Singularity {
     pub q: Vec<f64>,
     /// The task Jacobian's rank there.
     pub rank: usize,
+    /// The variable whose sweep met it (`None` for the all-zero configuration).
+    pub swept: Option<usize>,
 }
 
 /// The result of [`analyze`].
@@ -301,7 +313,8 @@ fn minor_det(j: &Jacobian, rows: &[usize], cols: &[usize]) -> f64 {
 /// Jacobian's rank really drops there. The all-zero configuration (clamped
 /// into the limits) is tested as well. This finds the singular surfaces that
 /// a line crosses (wrist, elbow, shoulder singularities of an arm); it is a
-/// search, not a proof that no other singularity exists.
+/// search, not a proof that no other singularity exists; for a redundant
+/// task (m < n) the singular set has codimension ≥ 2 and is rarely met.
 ///
 /// ```
 /// use fwdkin::analysis::{analyze, AnalysisOptions, Task};
@@ -362,14 +375,15 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
     }
     let mut singularities = Vec::new();
     if opts.singularities && jacobian_rank > 0 {
-        let found = |q: Vec<f64>, rank: usize, list: &mut Vec<Singularity>| {
-            let dup = list
-                .iter()
-                .any(|s: &Singularity| s.q.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-6));
-            if !dup && list.len() < 20 {
-                list.push(Singularity { q, rank });
-            }
-        };
+        let found =
+            |q: Vec<f64>, rank: usize, swept: Option<usize>, list: &mut Vec<Singularity>| {
+                let dup = list
+                    .iter()
+                    .any(|s: &Singularity| s.q.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-6));
+                if !dup && list.len() < 20 {
+                    list.push(Singularity { q, rank, swept });
+                }
+            };
         let home: Vec<f64> = ranges
             .iter()
             .map(|&(lo, hi)| 0.0f64.clamp(lo, hi))
@@ -377,7 +391,7 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
         model.jacobian_into(&home, frame, Reference::World, &mut data, &mut jac)?;
         let r = jac.rank(&task.rows);
         if r < jacobian_rank {
-            found(home, r, &mut singularities);
+            found(home, r, None, &mut singularities);
         }
         const STEPS: usize = 48;
         let mut seen: Vec<(usize, f64)> = Vec::new();
@@ -448,7 +462,7 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
                                 }
                             }
                             if r < jacobian_rank {
-                                found(q.clone(), r, &mut singularities);
+                                found(q.clone(), r, Some(k), &mut singularities);
                             }
                         }
                     }
@@ -482,6 +496,7 @@ mod tests {
     #[test]
     fn tasks_parse_by_name_and_components() {
         assert_eq!(Task::parse("pose").unwrap().m(), 6);
+        assert_eq!("position".parse::<Task>().unwrap().rows, [0, 1, 2]);
         assert_eq!(Task::parse("planar").unwrap().rows, [0, 1, 5]);
         let t = Task::parse("x,y,z,yaw").unwrap();
         assert_eq!(
@@ -499,10 +514,12 @@ mod tests {
     #[test]
     fn planar_coordinates_of_a_turned_frame() {
         let p = Pose::trans(1.0, 2.0, 0.5) * Pose::rot_z(0.25);
-        let c = planar_coordinates(&p).unwrap();
+        let c = planar_coordinates(&p);
         assert!((c[0] - 1.0).abs() < 1e-15 && (c[1] - 2.0).abs() < 1e-15);
         assert!((c[2] - 0.25).abs() < 1e-15);
-        assert!(planar_coordinates(&Pose::rot_y(std::f64::consts::FRAC_PI_2)).is_err());
+        // x along z: the approach axis gives the angle (Siciliano's tool frame).
+        let p = Pose::rot_z(0.7) * Pose::rot_y(std::f64::consts::FRAC_PI_2);
+        assert!((planar_coordinates(&p)[2] - 0.7).abs() < 1e-15);
     }
 
     #[test]
