@@ -11,6 +11,9 @@
 //!   `update_transforms` (k's fastest path: its checked `set_joint_positions`
 //!   also rejects values outside the limits; `update_transforms` returns a
 //!   new `Vec`).
+//! - `load chain`: generated serial chains of 1 000 to 64 000 links; the
+//!   time per link (criterion's `thrpt`) stays flat but for one step where
+//!   the model outgrows the caches: loading is linear.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
@@ -87,5 +90,35 @@ fn fk_all_links(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, load, fk_all_links);
+/// A serial chain of `n` revolute links, for loading time against file size.
+fn chain_urdf(n: usize) -> String {
+    let mut s = String::from("<robot name=\"chain\">\n<link name=\"l0\"/>\n");
+    for i in 1..=n {
+        s.push_str(&format!(
+            "<link name=\"l{i}\"/><joint name=\"j{i}\" type=\"revolute\"><parent link=\"l{}\"/>\
+             <child link=\"l{i}\"/><origin xyz=\"0.1 0 0\" rpy=\"0 0.2 0\"/><axis xyz=\"0 0 1\"/>\
+             <limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n",
+            i - 1
+        ));
+    }
+    s.push_str("</robot>\n");
+    s
+}
+
+/// Loading time per link against the number of links (linear in size, up
+/// to a step where the model outgrows the caches).
+fn load_scaling(c: &mut Criterion) {
+    let mut g = c.benchmark_group("load chain");
+    g.sample_size(10);
+    for n in [1_000, 4_000, 16_000, 64_000] {
+        let text = chain_urdf(n);
+        g.throughput(criterion::Throughput::Elements(n as u64));
+        g.bench_function(format!("{n} links"), |b| {
+            b.iter(|| fwdkin::frontend::urdf::load_str(black_box(&text), None).unwrap())
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, load, fk_all_links, load_scaling);
 criterion_main!(benches);
