@@ -408,3 +408,18 @@ fn deep_xml_nesting_is_refused_before_it_can_overflow_the_stack() {
         .unwrap();
     handle.join().unwrap();
 }
+
+#[test]
+fn a_byte_order_mark_and_windows_line_ends_are_fine_and_columns_still_count() {
+    let text = "\u{feff}<?xml version=\"1.0\"?>\r\n<robot name=\"r\">\r\n  <link name=\"a\"/>\r\n  <link name=\"b\"/>\r\n  <joint name=\"j\" type=\"fixed\">\r\n    <parent link=\"a\"/>\r\n    <child link=\"b\"/>\r\n    <origin xyz=\"1 2\"/>\r\n  </joint>\r\n</robot>\r\n";
+    let e = urdf::load_str(text, Some("crlf.urdf"))
+        .unwrap_err()
+        .to_string();
+    assert_eq!(
+        e,
+        "crlf.urdf:8:18: joint 'j' <origin>: xyz needs 3 numbers, got 2"
+    );
+    let fixed = text.replace("\"1 2\"", "\"1 2 3\"");
+    let m = urdf::load_str(&fixed, None).unwrap();
+    assert_eq!(pose(&m, &[], "b").translation, [1.0, 2.0, 3.0]);
+}

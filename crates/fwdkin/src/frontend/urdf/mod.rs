@@ -23,7 +23,9 @@
 //! - `<axis xyz>` (default `1 0 0`) in any direction, normalised; a zero axis
 //!   on a moving joint is an error, on a fixed or floating joint it is ignored.
 //! - `<limit lower upper effort velocity>`: an absent `lower`/`upper` is 0,
-//!   as in urdfdom; the position limits apply to revolute and prismatic joints
+//!   as in urdfdom; an absent `effort`/`velocity` stays absent (urdfdom
+//!   refuses the file; kinematics has no use for them); the position limits
+//!   apply to revolute and prismatic joints
 //!   (a continuous joint has none). A revolute or prismatic joint without
 //!   `<limit>` loads with a warning (none for a mimic joint, whose limits
 //!   bound no variable) and no limits.
