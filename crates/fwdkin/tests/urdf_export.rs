@@ -368,3 +368,27 @@ fn every_robot_round_trips_to_an_equivalent_urdf() {
         assert_eq!(again.joints(), back.joints(), "{file}");
     }
 }
+
+#[test]
+fn names_with_markup_and_dashes_survive_and_control_characters_are_refused() {
+    let mut b = ModelBuilder::new("a---b <&> \"q\" 'x'");
+    b.add_named_link("l--0").add_named_link("l&1");
+    b.add_joint(JointSpec::new(
+        "j<1>",
+        JointType::Continuous,
+        "l--0",
+        "l&1",
+        ConstTransform::identity(),
+        [0.0, 0.0, 1.0],
+    ));
+    let model = b.build().unwrap();
+    let back = round_trip(&model, 1e-15);
+    assert_eq!(back.name(), "a---b <&> \"q\" 'x'");
+    let mut b = ModelBuilder::new("bell\u{7}");
+    b.add_named_link("a");
+    let e = to_urdf(&b.build().unwrap()).unwrap_err().to_string();
+    assert_eq!(
+        e,
+        "cannot write \"bell\\u{7}\" as URDF: XML cannot hold its control characters"
+    );
+}

@@ -50,7 +50,39 @@ use std::fmt::Write;
 /// ```
 pub fn to_urdf(model: &Model) -> Result<String> {
     model.require_numeric()?;
+    check_names(model)?;
     Writer::new(model).write()
+}
+
+/// XML 1.0 cannot hold most control characters, not even as `&#...;`.
+fn check_names(model: &Model) -> Result<()> {
+    let bad = |s: &str| {
+        s.chars().any(|c| {
+            (c.is_control() && !matches!(c, '\t' | '\n' | '\r'))
+                || matches!(c, '\u{fffe}' | '\u{ffff}')
+        })
+    };
+    let names = std::iter::once(model.name())
+        .chain(model.frames().iter().map(|f| f.name.as_str()))
+        .chain(model.joints().iter().map(|j| j.name.as_str()))
+        .chain(model.links().iter().map(|l| l.name.as_str()))
+        .chain(model.links().iter().flat_map(|l| {
+            l.visuals.iter().chain(&l.collisions).flat_map(|g| {
+                let file = match &g.shape {
+                    Shape::Mesh { filename, .. } => Some(filename.as_str()),
+                    _ => None,
+                };
+                g.name.as_deref().into_iter().chain(file)
+            })
+        }));
+    for n in names {
+        if bad(n) {
+            return Err(crate::Error::Unsupported(format!(
+                "cannot write {n:?} as URDF: XML cannot hold its control characters"
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// The roll, pitch and yaw of a rotation, `R = Rz(yaw)·Ry(pitch)·Rx(roll)`.
@@ -209,11 +241,7 @@ impl<'m> Writer<'m> {
             })
             .collect();
         let _ = writeln!(self.out, "<?xml version=\"1.0\"?>");
-        let _ = writeln!(
-            self.out,
-            "<!-- Written by fwdkin from the model '{}'. -->",
-            esc(m.name()).replace("--", "- -")
-        );
+        self.out.push_str("<!-- Written by fwdkin. -->\n");
         let _ = writeln!(self.out, "<robot name=\"{}\">", esc(m.name()));
         for (l, link) in m.links().iter().enumerate() {
             self.link(&link_name[l], link);
