@@ -139,6 +139,47 @@ pub struct Plan {
     pub(crate) frames: Vec<FrameSource>,
     /// For every link: its body and `body_T_link`.
     pub(crate) link_body: Vec<(usize, Pose)>,
+    /// `folded` and `frames` sorted by kind into compact lists, so that
+    /// placing a humanoid's hundred frames is a tight loop of copies.
+    links_placed: Placements,
+    frames_placed: Placements,
+}
+
+/// Outputs placed on bodies, by kind: `(output, body[, offset])`.
+#[derive(Clone, Debug, PartialEq, Default)]
+struct Placements {
+    copies: Vec<(u32, u32)>,
+    translations: Vec<(u32, u32, [f64; 3])>,
+    generals: Vec<(u32, u32, Rows)>,
+}
+
+impl Placements {
+    fn new(items: impl Iterator<Item = (usize, usize, Placement)>) -> Placements {
+        let mut p = Placements::default();
+        for (out, body, x) in items {
+            let (out, body) = (out as u32, body as u32);
+            match x {
+                Placement::Identity => p.copies.push((out, body)),
+                Placement::Translation(t) => p.translations.push((out, body, t)),
+                Placement::General(r) => p.generals.push((out, body, r)),
+            }
+        }
+        p
+    }
+
+    /// `out[o] = o_m_body[b] · x` for every entry.
+    #[inline(always)]
+    fn run(&self, o_m_body: &[Pose], out: &mut [Pose]) {
+        for &(o, b) in &self.copies {
+            out[o as usize] = o_m_body[b as usize];
+        }
+        for (o, b, t) in &self.translations {
+            out[*o as usize] = Placement::Translation(*t).place(&o_m_body[*b as usize]);
+        }
+        for (o, b, x) in &self.generals {
+            out[*o as usize] = Placement::General(*x).place(&o_m_body[*b as usize]);
+        }
+    }
 }
 
 /// `[R | t]` as rows.
@@ -308,7 +349,7 @@ impl Plan {
             };
             steps.push(step);
         }
-        let frames = model
+        let frames: Vec<FrameSource> = model
             .frames
             .iter()
             .map(|f| {
@@ -320,12 +361,21 @@ impl Plan {
                 }
             })
             .collect();
+        let links_placed = Placements::new(folded.iter().map(|f| (f.link, f.body, f.x)));
+        let frames_placed = Placements::new(
+            frames
+                .iter()
+                .enumerate()
+                .map(|(i, f): (usize, &FrameSource)| (i, f.body, f.x)),
+        );
         Plan {
             base: model.base.value,
             steps,
             folded,
             frames,
             link_body,
+            links_placed,
+            frames_placed,
         }
     }
 
@@ -367,17 +417,29 @@ impl Plan {
                 prev_link = s.child;
             }
         }
-        for f in &self.folded {
-            o_m_link[f.link] = f.x.place(&o_m_link[f.body]);
+        self.place_links(o_m_link);
+    }
+
+    /// Links on fixed joints, from their bodies (never from another folded
+    /// link): [`Placements::run`] in place.
+    #[inline(always)]
+    fn place_links(&self, o_m_link: &mut [Pose]) {
+        let p = &self.links_placed;
+        for &(o, b) in &p.copies {
+            o_m_link[o as usize] = o_m_link[b as usize];
+        }
+        for (o, b, t) in &p.translations {
+            o_m_link[*o as usize] = Placement::Translation(*t).place(&o_m_link[*b as usize]);
+        }
+        for (o, b, x) in &p.generals {
+            o_m_link[*o as usize] = Placement::General(*x).place(&o_m_link[*b as usize]);
         }
     }
 
     /// `world_T_frame` for every frame, from the body poses in `o_m_link`.
     #[inline]
     pub(crate) fn frame_poses(&self, o_m_link: &[Pose], o_m_frame: &mut [Pose]) {
-        for (out, f) in o_m_frame.iter_mut().zip(&self.frames) {
-            *out = f.x.place(&o_m_link[f.body]);
-        }
+        self.frames_placed.run(o_m_link, o_m_frame);
     }
 }
 
