@@ -14,7 +14,9 @@ CARGO_TARGET_DIR=target/native RUSTFLAGS="-C target-cpu=native" cargo build --re
 for r in "${robots[@]}"; do
   for bin in target/release/fwdkin target/native/release/fwdkin; do
     echo "== $bin $(basename "$r")"
-    "$bin" bench "$r" --configs 4096 --reps 21 --format json "$@"
+    "$bin" bench "$r" --configs 4096 --reps 21 --format json "$@" | python3 -c 'import json, sys
+d = json.load(sys.stdin)
+print({k: d[k] for k in ["single_all_frames_ns", "batch_ee_ns_per_config", "batch_ee_ns_per_config_all_threads", "threads"]}, len(d["ee_frames"]), "ee frames")' 
   done
   for pin in "${PINOCCHIO:-}" ../shared/bench/pinocchio/compare.sh ../../shared/bench/pinocchio/compare.sh; do
     if [ -n "$pin" ] && [ -x "$pin" ]; then "$pin" "$r" | grep -v ratio; break; fi
