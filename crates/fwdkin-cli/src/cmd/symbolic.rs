@@ -1,15 +1,71 @@
-//! `fwdkin symbolic` (not implemented yet).
+//! `fwdkin symbolic`: the closed-form pose of a frame as text, LaTeX or code.
 
-use crate::common::CmdResult;
+use crate::common::{load_model, CmdResult};
+use fwdkin::symbolic::{forward_kinematics, Language, Options};
+
+/// Output formats of `fwdkin symbolic`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// The 4×4 matrix entry by entry (and x = [p; φ] for a planar chain), with a legend.
+    Text,
+    /// A LaTeX document with the matrix as a bmatrix.
+    Latex,
+    /// One dependency-free Rust function.
+    Rust,
+    /// One C function (needs <math.h>).
+    C,
+    /// A Python module with `def fk(q, **params)`, using only `math`.
+    Python,
+}
 
 /// Arguments of `fwdkin symbolic`.
 #[derive(clap::Args)]
 pub struct Args {
     /// The model: a .toml or .urdf file, or builtin:NAME.
-    pub model: Option<String>,
+    pub model: String,
+    /// The frame whose pose to derive.
+    #[arg(long, default_value = "tool")]
+    pub frame: String,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+    /// Substitute the model's values for its named parameters (by default they stay symbols).
+    #[arg(long)]
+    pub subs: bool,
+    /// Name of the generated function (rust, c, python).
+    #[arg(long, default_value = "fk")]
+    pub name: String,
 }
 
 /// Runs `fwdkin symbolic`.
-pub fn run(_args: Args) -> CmdResult {
-    Err("'symbolic' is not implemented yet".into())
+pub fn run(args: Args) -> CmdResult {
+    let model = load_model(&args.model)?;
+    let options = Options {
+        substitute_params: args.subs,
+    };
+    let fk = forward_kinematics(&model, &args.frame, &options).map_err(|e| e.to_string())?;
+    let valid_name = args
+        .name
+        .chars()
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && args
+            .name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_');
+    if !valid_name {
+        return Err(format!(
+            "--name '{}' is not an identifier (letters, digits and '_', not starting with a digit)",
+            args.name
+        ));
+    }
+    let out = match args.format {
+        Format::Text => fk.to_text(),
+        Format::Latex => fk.to_latex(),
+        Format::Rust => fk.to_code(Language::Rust, &args.name),
+        Format::C => fk.to_code(Language::C, &args.name),
+        Format::Python => fk.to_code(Language::Python, &args.name),
+    };
+    print!("{out}");
+    Ok(())
 }

@@ -1,0 +1,600 @@
+//! Code generation: one dependency-free Rust or C function, or a Python
+//! module, computing the 4×4 matrix of a symbolic result.
+//!
+//! Each entry is factored greedily (the factor common to most terms first,
+//! a multivariate Horner scheme), the pieces are hash-consed into one DAG for
+//! all entries, and every piece used more than once becomes a local; every
+//! sine and cosine is computed once.
+
+use super::poly::{Angle, Factor, Real, SymExpr, SymbolId, Trig};
+use super::print::abbreviation;
+use super::{SymbolKind, SymbolicFk};
+use std::collections::{BTreeMap, HashMap, HashSet};
+use std::fmt::Write;
+
+/// A target language.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Language {
+    /// One `pub fn NAME(q: &[f64; N], params…) -> [[f64; 4]; 4]`.
+    Rust,
+    /// One `void NAME(const double *q, params…, double T[4][4])` (needs `<math.h>`).
+    C,
+    /// A module with `def NAME(q, **params)` returning nested lists, using only `math`.
+    Python,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+enum Leaf {
+    Trig(Angle, Trig),
+    Symbol(SymbolId),
+}
+
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+enum Node {
+    Num(Real),
+    Leaf(usize),
+    /// `k · Π children` (k ≠ 0).
+    Mul(Real, Vec<usize>),
+    /// `Σ children`.
+    Add(Vec<usize>),
+}
+
+#[derive(Default)]
+struct Dag {
+    leaves: Vec<Leaf>,
+    leaf_index: HashMap<Leaf, usize>,
+    nodes: Vec<Node>,
+    index: HashMap<Node, usize>,
+}
+
+type Terms = Vec<(f64, Vec<usize>)>;
+
+impl Dag {
+    fn intern(&mut self, n: Node) -> usize {
+        if let Some(&i) = self.index.get(&n) {
+            return i;
+        }
+        self.nodes.push(n.clone());
+        self.index.insert(n, self.nodes.len() - 1);
+        self.nodes.len() - 1
+    }
+
+    fn leaf(&mut self, l: Leaf) -> usize {
+        if let Some(&i) = self.leaf_index.get(&l) {
+            return i;
+        }
+        self.leaves.push(l.clone());
+        self.leaf_index.insert(l, self.leaves.len() - 1);
+        self.leaves.len() - 1
+    }
+
+    fn terms_of(&mut self, e: &SymExpr) -> Terms {
+        e.terms()
+            .map(|(m, k)| {
+                let mut ls = Vec::new();
+                for (f, p) in m.factors() {
+                    let l = match f {
+                        Factor::Symbol(s) => Leaf::Symbol(*s),
+                        Factor::Trig(a, t) => Leaf::Trig(a.clone(), *t),
+                    };
+                    let id = self.leaf(l);
+                    ls.extend(std::iter::repeat_n(id, *p as usize));
+                }
+                (k, ls)
+            })
+            .collect()
+    }
+
+    /// `k · Π nodes`, flattening products.
+    fn mul(&mut self, k: f64, factors: Vec<usize>) -> usize {
+        let mut k = k;
+        let mut flat = Vec::new();
+        for f in factors {
+            match &self.nodes[f] {
+                Node::Mul(c, xs) => {
+                    k *= c.get();
+                    flat.extend(xs.iter().copied());
+                }
+                Node::Num(c) => k *= c.get(),
+                _ => flat.push(f),
+            }
+        }
+        if flat.is_empty() || k == 0.0 {
+            return self.intern(Node::Num(Real::new(k)));
+        }
+        flat.sort_unstable();
+        if k == 1.0 && flat.len() == 1 {
+            return flat[0];
+        }
+        self.intern(Node::Mul(Real::new(k), flat))
+    }
+
+    fn product(&mut self, k: f64, leaves: &[usize]) -> usize {
+        let nodes = leaves.iter().map(|&l| self.intern(Node::Leaf(l))).collect();
+        self.mul(k, nodes)
+    }
+
+    fn add(&mut self, parts: Vec<usize>) -> usize {
+        let mut flat = Vec::new();
+        for p in parts {
+            match &self.nodes[p] {
+                Node::Add(xs) => flat.extend(xs.iter().copied()),
+                _ => flat.push(p),
+            }
+        }
+        if flat.len() == 1 {
+            return flat[0];
+        }
+        self.intern(Node::Add(flat))
+    }
+
+    /// Greedy factoring: pull out the leaf common to most terms, recursively.
+    fn build(&mut self, terms: Terms) -> usize {
+        match terms.len() {
+            0 => return self.intern(Node::Num(Real::new(0.0))),
+            1 => return self.product(terms[0].0, &terms[0].1),
+            _ => {}
+        }
+        if terms.iter().all(|(k, _)| *k < 0.0) {
+            let neg = terms.into_iter().map(|(k, l)| (-k, l)).collect();
+            let inner = self.build(neg);
+            return self.mul(-1.0, vec![inner]);
+        }
+        let mut count: BTreeMap<usize, usize> = BTreeMap::new();
+        for (_, ls) in &terms {
+            let mut seen = ls.clone();
+            seen.dedup();
+            for l in seen {
+                *count.entry(l).or_insert(0) += 1;
+            }
+        }
+        let best = count
+            .iter()
+            .max_by(|a, b| a.1.cmp(b.1).then(b.0.cmp(a.0)))
+            .map(|(&l, &c)| (l, c));
+        let Some((leaf, n)) = best.filter(|&(_, c)| c >= 2) else {
+            let parts = terms.iter().map(|(k, ls)| self.product(*k, ls)).collect();
+            return self.add(parts);
+        };
+        let _ = n;
+        let (mut with, mut without) = (Vec::new(), Vec::new());
+        for (k, mut ls) in terms {
+            match ls.iter().position(|&l| l == leaf) {
+                Some(i) => {
+                    ls.remove(i);
+                    with.push((k, ls));
+                }
+                None => without.push((k, ls)),
+            }
+        }
+        let inner = self.build(with);
+        let leaf_node = self.intern(Node::Leaf(leaf));
+        let factored = self.mul(1.0, vec![leaf_node, inner]);
+        if without.is_empty() {
+            return factored;
+        }
+        let rest = self.build(without);
+        self.add(vec![factored, rest])
+    }
+}
+
+const KEYWORDS: &[&str] = &[
+    "as", "break", "const", "continue", "crate", "else", "enum", "extern", "false", "fn", "for",
+    "if", "impl", "in", "let", "loop", "match", "mod", "move", "mut", "pub", "ref", "return",
+    "self", "static", "struct", "super", "trait", "true", "type", "unsafe", "use", "where",
+    "while", "async", "await", "dyn", "abstract", "become", "box", "do", "final", "macro",
+    "override", "priv", "typeof", "unsized", "virtual", "yield", "try", "auto", "case", "char",
+    "default", "double", "float", "goto", "int", "long", "register", "short", "signed", "sizeof",
+    "switch", "typedef", "union", "unsigned", "void", "volatile", "inline", "restrict", "and",
+    "assert", "class", "def", "del", "elif", "except", "finally", "from", "global", "import", "is",
+    "lambda", "nonlocal", "not", "or", "pass", "raise", "with", "None", "True", "False", "q", "T",
+    "math", "params", "float", "len", "set", "sin", "cos", "sqrt",
+];
+
+/// Whether `s` has the shape of a generated local (`s12`, `c1_10`, `sa3`, `t7`).
+fn local_shaped(s: &str) -> bool {
+    let mut c = s.chars();
+    match c.next() {
+        Some('s' | 'c' | 't') => {}
+        _ => return false,
+    }
+    let rest: String = c.collect();
+    let rest = rest.strip_prefix('a').unwrap_or(&rest);
+    rest.chars().all(|c| c.is_ascii_digit() || c == '_')
+}
+
+/// Identifiers for the parameters: the name where it is a safe identifier,
+/// else a sanitised `p_` form, unique.
+fn param_idents(fk: &SymbolicFk, fn_name: &str) -> HashMap<SymbolId, String> {
+    let mut out = HashMap::new();
+    let mut used: HashSet<String> = HashSet::new();
+    used.insert(fn_name.to_string());
+    for (id, s) in fk.symbols.params() {
+        let mut name: String = s
+            .name
+            .chars()
+            .map(|c| {
+                if c.is_ascii_alphanumeric() || c == '_' {
+                    c
+                } else {
+                    '_'
+                }
+            })
+            .collect();
+        if name.is_empty()
+            || name.starts_with(|c: char| c.is_ascii_digit())
+            || name.starts_with("__")
+            || KEYWORDS.contains(&name.as_str())
+            || local_shaped(&name)
+        {
+            name = format!("p_{name}");
+        }
+        let mut unique = name.clone();
+        let mut n = 2;
+        while !used.insert(unique.clone()) {
+            unique = format!("{name}_{n}");
+            n += 1;
+        }
+        out.insert(id, unique);
+    }
+    out
+}
+
+struct Emitter<'a> {
+    fk: &'a SymbolicFk,
+    dag: Dag,
+    params: HashMap<SymbolId, String>,
+    leaf_names: Vec<String>,
+    temp_names: HashMap<usize, String>,
+}
+
+fn literal(v: f64) -> String {
+    let s = format!("{v:?}");
+    if s.contains(['.', 'e']) {
+        s
+    } else {
+        format!("{s}.0")
+    }
+}
+
+impl Emitter<'_> {
+    fn symbol_code(&self, s: SymbolId) -> String {
+        match self.fk.symbols.list()[s].kind {
+            SymbolKind::Joint { variable, .. } => format!("q[{variable}]"),
+            SymbolKind::Param => self.params[&s].clone(),
+        }
+    }
+
+    fn angle_code(&self, a: &Angle) -> String {
+        let mut out = String::new();
+        for (i, (s, k)) in a.terms().enumerate() {
+            let x = self.symbol_code(s);
+            let body = if k.abs() == 1.0 {
+                x
+            } else {
+                format!("{} * {x}", literal(k.abs()))
+            };
+            match (i, k < 0.0) {
+                (0, true) => write!(out, "-{body}").unwrap(),
+                (0, false) => out.push_str(&body),
+                (_, true) => write!(out, " - {body}").unwrap(),
+                (_, false) => write!(out, " + {body}").unwrap(),
+            }
+        }
+        if a.offset() != 0.0 {
+            let sign = if a.offset() < 0.0 { '-' } else { '+' };
+            write!(out, " {sign} {}", literal(a.offset().abs())).unwrap();
+        }
+        out
+    }
+
+    /// Names of the trig leaves: `s12`, `c1`, or numbered `sa3` for other angles.
+    fn name_leaves(&mut self) {
+        let dof = self.fk.dof();
+        let mut other: BTreeMap<Angle, usize> = BTreeMap::new();
+        self.leaf_names = self
+            .dag
+            .leaves
+            .iter()
+            .map(|l| match l {
+                Leaf::Symbol(s) => self.symbol_code(*s),
+                Leaf::Trig(a, t) => {
+                    let p = if *t == Trig::Sin { "s" } else { "c" };
+                    match abbreviation(a, &self.fk.symbols) {
+                        Some(j) => {
+                            let sep = if dof < 10 { "" } else { "_" };
+                            let label: Vec<String> = j.iter().map(|x| x.to_string()).collect();
+                            format!("{p}{}", label.join(sep))
+                        }
+                        None => {
+                            let n = other.len();
+                            let n = *other.entry(a.clone()).or_insert(n);
+                            format!("{p}a{n}")
+                        }
+                    }
+                }
+            })
+            .collect();
+    }
+
+    /// `(text, precedence)`: 0 sum, 1 product or negation, 2 atom.
+    fn render(&self, n: usize, top: bool) -> (String, u8) {
+        if !top {
+            if let Some(t) = self.temp_names.get(&n) {
+                return (t.clone(), 2);
+            }
+        }
+        match &self.dag.nodes[n] {
+            Node::Num(v) => {
+                let v = v.get();
+                if v < 0.0 {
+                    (format!("-{}", literal(-v)), 1)
+                } else {
+                    (literal(v), 2)
+                }
+            }
+            Node::Leaf(l) => (self.leaf_names[*l].clone(), 2),
+            Node::Mul(k, xs) => {
+                let (s, neg) = self.render_product(k.get(), xs);
+                if neg {
+                    (format!("-{s}"), 1)
+                } else {
+                    (s, 1)
+                }
+            }
+            Node::Add(xs) => {
+                let mut out = String::new();
+                for (i, &x) in xs.iter().enumerate() {
+                    let (body, neg) = match &self.dag.nodes[x] {
+                        Node::Mul(k, ys) if !self.temp_names.contains_key(&x) => {
+                            self.render_product(k.get(), ys)
+                        }
+                        Node::Num(v) if v.get() < 0.0 => (literal(-v.get()), true),
+                        _ => (self.render(x, false).0, false),
+                    };
+                    match (i, neg) {
+                        (0, true) => write!(out, "-{body}").unwrap(),
+                        (0, false) => out.push_str(&body),
+                        (_, true) => write!(out, " - {body}").unwrap(),
+                        (_, false) => write!(out, " + {body}").unwrap(),
+                    }
+                }
+                (out, 0)
+            }
+        }
+    }
+
+    /// `|k| · Π xs` and whether `k < 0`.
+    fn render_product(&self, k: f64, xs: &[usize]) -> (String, bool) {
+        let mut parts = Vec::new();
+        if k.abs() != 1.0 {
+            parts.push(literal(k.abs()));
+        }
+        for &x in xs {
+            let (s, p) = self.render(x, false);
+            parts.push(if p < 2 { format!("({s})") } else { s });
+        }
+        (parts.join(" * "), k < 0.0)
+    }
+}
+
+/// Generates the code of `fk` in `lang`, the function called `name`.
+pub fn generate(fk: &SymbolicFk, lang: Language, name: &str) -> String {
+    let mut dag = Dag::default();
+    let mut roots = [[0usize; 4]; 4];
+    for (i, row) in fk.matrix.iter().enumerate() {
+        for (j, e) in row.iter().enumerate() {
+            let terms = dag.terms_of(e);
+            roots[i][j] = dag.build(terms);
+        }
+    }
+    let params = param_idents(fk, name);
+    let mut em = Emitter {
+        fk,
+        dag,
+        params,
+        leaf_names: Vec::new(),
+        temp_names: HashMap::new(),
+    };
+    em.name_leaves();
+    // Uses of each node, from the roots down; a node used twice becomes a local.
+    let mut uses = vec![0usize; em.dag.nodes.len()];
+    let mut seen = vec![false; em.dag.nodes.len()];
+    let mut stack: Vec<usize> = roots.iter().flatten().copied().collect();
+    for &r in &stack {
+        uses[r] += 1;
+    }
+    while let Some(n) = stack.pop() {
+        if std::mem::replace(&mut seen[n], true) {
+            continue;
+        }
+        if let Node::Mul(_, xs) | Node::Add(xs) = &em.dag.nodes[n] {
+            for &x in xs {
+                uses[x] += 1;
+                stack.push(x);
+            }
+        }
+    }
+    let mut temps = Vec::new();
+    for (n, node) in em.dag.nodes.iter().enumerate() {
+        if seen[n] && uses[n] >= 2 && matches!(node, Node::Mul(..) | Node::Add(..)) {
+            temps.push(n);
+        }
+    }
+    for (i, &n) in temps.iter().enumerate() {
+        em.temp_names.insert(n, format!("t{i}"));
+    }
+    // Trig leaves in use, grouped by angle (sin_cos once in Rust).
+    let mut angles: BTreeMap<Angle, [Option<String>; 2]> = BTreeMap::new();
+    for (l, leaf) in em.dag.leaves.iter().enumerate() {
+        if let Leaf::Trig(a, t) = leaf {
+            angles.entry(a.clone()).or_default()[(*t == Trig::Sin) as usize] =
+                Some(em.leaf_names[l].clone());
+        }
+    }
+    let mut body = String::new();
+    let ind = "    ";
+    for (a, [c, s]) in &angles {
+        let x = em.angle_code(a);
+        match lang {
+            Language::Rust => {
+                let plain = a.terms().count() == 1 && a.terms().all(|(_, k)| k == 1.0);
+                let recv = if plain && a.offset() == 0.0 {
+                    x.clone()
+                } else {
+                    format!("({x})")
+                };
+                match (s, c) {
+                    (Some(s), Some(c)) => {
+                        writeln!(body, "{ind}let ({s}, {c}) = {recv}.sin_cos();").unwrap()
+                    }
+                    (Some(s), None) => writeln!(body, "{ind}let {s} = {recv}.sin();").unwrap(),
+                    (None, Some(c)) => writeln!(body, "{ind}let {c} = {recv}.cos();").unwrap(),
+                    (None, None) => {}
+                }
+            }
+            Language::C | Language::Python => {
+                let (decl, end, pre) = match lang {
+                    Language::C => ("const double ", ";", ""),
+                    _ => ("", "", "math."),
+                };
+                if let Some(s) = s {
+                    writeln!(body, "{ind}{decl}{s} = {pre}sin({x}){end}").unwrap();
+                }
+                if let Some(c) = c {
+                    writeln!(body, "{ind}{decl}{c} = {pre}cos({x}){end}").unwrap();
+                }
+            }
+        }
+    }
+    for &n in &temps {
+        let t = &em.temp_names[&n];
+        let (e, _) = em.render(n, true);
+        match lang {
+            Language::Rust => writeln!(body, "{ind}let {t} = {e};").unwrap(),
+            Language::C => writeln!(body, "{ind}const double {t} = {e};").unwrap(),
+            Language::Python => writeln!(body, "{ind}{t} = {e}").unwrap(),
+        }
+    }
+    let entry = |i: usize, j: usize| em.render(roots[i][j], false).0;
+    let dof = fk.dof();
+    let vars = fk.variables.join(", ");
+    let param_list: Vec<(String, Option<f64>, String)> = fk
+        .symbols
+        .params()
+        .map(|(id, s)| (em.params[&id].clone(), s.value, s.name.clone()))
+        .collect();
+    let values: Vec<String> = param_list
+        .iter()
+        .map(|(ident, v, _)| match v {
+            Some(v) => format!("{ident} = {v:?}"),
+            None => format!("{ident} (no value)"),
+        })
+        .collect();
+    let doc = format!(
+        "Forward kinematics of '{}': world_T_{} as a row-major 4x4 matrix, generated by `fwdkin symbolic`.",
+        fk.model, fk.frame
+    );
+    let qdoc = format!("q: the {dof} joint values in model order ({vars}), rad or m.");
+    let pdoc = if values.is_empty() {
+        String::new()
+    } else {
+        format!("Parameters (model values): {}.", values.join(", "))
+    };
+    let mut out = String::new();
+    match lang {
+        Language::Rust => {
+            writeln!(out, "/// {doc}\n///\n/// {qdoc}").unwrap();
+            if !pdoc.is_empty() {
+                writeln!(out, "/// {pdoc}").unwrap();
+            }
+            let q = if dof == 0 { "_q" } else { "q" };
+            let mut args = vec![format!("{q}: &[f64; {dof}]")];
+            args.extend(param_list.iter().map(|(i, _, _)| format!("{i}: f64")));
+            writeln!(out, "#[allow(clippy::all, unused_variables)]").unwrap();
+            writeln!(
+                out,
+                "pub fn {name}({}) -> [[f64; 4]; 4] {{",
+                args.join(", ")
+            )
+            .unwrap();
+            out.push_str(&body);
+            writeln!(out, "{ind}[").unwrap();
+            for i in 0..4 {
+                let row: Vec<String> = (0..4).map(|j| entry(i, j)).collect();
+                writeln!(out, "{ind}{ind}[{}],", row.join(", ")).unwrap();
+            }
+            writeln!(out, "{ind}]\n}}").unwrap();
+        }
+        Language::C => {
+            writeln!(out, "#include <math.h>\n").unwrap();
+            writeln!(out, "/* {doc}\n * {qdoc}").unwrap();
+            if !pdoc.is_empty() {
+                writeln!(out, " * {pdoc}").unwrap();
+            }
+            writeln!(out, " * The result is written to T. */").unwrap();
+            let mut args = vec!["const double *q".to_string()];
+            args.extend(param_list.iter().map(|(i, _, _)| format!("double {i}")));
+            args.push("double T[4][4]".into());
+            writeln!(out, "void {name}({})\n{{", args.join(", ")).unwrap();
+            if dof == 0 {
+                writeln!(out, "{ind}(void)q;").unwrap();
+            }
+            out.push_str(&body);
+            for i in 0..4 {
+                for j in 0..4 {
+                    writeln!(out, "{ind}T[{i}][{j}] = {};", entry(i, j)).unwrap();
+                }
+            }
+            out.push_str("}\n");
+        }
+        Language::Python => {
+            writeln!(out, "\"\"\"{doc}\"\"\"\n\nimport math\n").unwrap();
+            let defaults: Vec<String> = param_list
+                .iter()
+                .map(|(_, v, n)| match v {
+                    Some(v) => format!("{n:?}: {}", literal(*v)),
+                    None => format!("{n:?}: None"),
+                })
+                .collect();
+            writeln!(out, "PARAMS = {{{}}}\n\n", defaults.join(", ")).unwrap();
+            writeln!(out, "def {name}(q, **params):").unwrap();
+            writeln!(
+                out,
+                "{ind}\"\"\"world_T_{} as nested lists (row-major 4x4).\n\n{ind}{qdoc}\n{ind}params: the symbolic parameters by name; defaults in PARAMS.\n{ind}\"\"\"",
+                fk.frame
+            )
+            .unwrap();
+            writeln!(out, "{ind}if len(q) != {dof}:").unwrap();
+            writeln!(
+                out,
+                "{ind}{ind}raise ValueError(\"expected {dof} joint values ({vars}), got %d\" % len(q))"
+            )
+            .unwrap();
+            writeln!(out, "{ind}unknown = sorted(set(params) - set(PARAMS))").unwrap();
+            writeln!(out, "{ind}if unknown:").unwrap();
+            writeln!(
+                out,
+                "{ind}{ind}raise TypeError(\"unknown parameters: \" + \", \".join(unknown))"
+            )
+            .unwrap();
+            for (ident, _, n) in &param_list {
+                writeln!(out, "{ind}{ident} = params.get({n:?}, PARAMS[{n:?}])").unwrap();
+                writeln!(out, "{ind}if {ident} is None:").unwrap();
+                writeln!(
+                    out,
+                    "{ind}{ind}raise TypeError(\"parameter {n} has no value: pass {n}=...\")"
+                )
+                .unwrap();
+            }
+            out.push_str(&body);
+            writeln!(out, "{ind}return [").unwrap();
+            for i in 0..4 {
+                let row: Vec<String> = (0..4).map(|j| entry(i, j)).collect();
+                writeln!(out, "{ind}{ind}[{}],", row.join(", ")).unwrap();
+            }
+            writeln!(out, "{ind}]").unwrap();
+        }
+    }
+    out
+}

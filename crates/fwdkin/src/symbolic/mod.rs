@@ -1,0 +1,312 @@
+//! Symbolic forward kinematics: the pose of a frame in closed form, simplified
+//! as a textbook writes it, printed as text or LaTeX, and turned into code.
+//!
+//! Joint variables are symbols (`θ1`, `θ2`, … in text and LaTeX, `q[0]`,
+//! `q[1]`, … in code); so are the model's named parameters (`l1`), unless
+//! [`Options::substitute_params`] replaces those that have a value by it.
+//! The result is kept in a dedicated representation ([`SymExpr`]: sums of
+//! numeric coefficient × monomial in lengths and prismatic variables × sines
+//! and cosines of angle sums), where the angle-sum identities fold products
+//! into `c12 = cos(θ1 + θ2)`, `s123`, … as the chain is multiplied out.
+//!
+//! ```
+//! use fwdkin::symbolic::{forward_kinematics, Options};
+//! let model = fwdkin::builtin::load("planar2r").unwrap();
+//! let fk = forward_kinematics(&model, "tool", &Options::default()).unwrap();
+//! assert_eq!(fk.entry_text(0, 3), "c1 + c12");
+//! assert_eq!(fk.entry_text(1, 2), "s12");
+//! let t = fk.eval(&[0.3, -0.5], &Default::default()).unwrap();
+//! let numeric = model.frame_pose_by_name(&[0.3, -0.5], "tool").unwrap();
+//! assert!((t[0][3] - numeric.translation[0]).abs() < 1e-15);
+//! ```
+//!
+//! Supported joints: revolute and continuous (about any unit axis; a general
+//! axis gives numeric Rodrigues coefficients), prismatic, helical, fixed,
+//! floating and planar (their variables are symbols too), with flip, offset
+//! and mimic joints. Constant transforms come from each joint's
+//! `origin.sequence`; an angle must be linear in its parameters, and a
+//! divisor must be a number.
+
+mod chain;
+mod codegen;
+mod parse;
+pub mod poly;
+mod print;
+mod simplify;
+
+pub use codegen::Language;
+pub use poly::{Angle, Factor, Monomial, SymExpr, SymbolId, Trig};
+
+use crate::error::{Error, Result};
+use crate::expr::Params;
+use crate::model::Model;
+use crate::pose::Pose;
+use std::collections::HashMap;
+
+/// What a symbol stands for.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SymbolKind {
+    /// The joint variable `q[variable]`.
+    Joint {
+        /// Index in `q`.
+        variable: usize,
+        /// Whether it is an angle.
+        angular: bool,
+    },
+    /// A named parameter of the model.
+    Param,
+}
+
+/// One symbol of a symbolic result.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Symbol {
+    /// The joint variable's or parameter's name in the model.
+    pub name: String,
+    /// What it stands for.
+    pub kind: SymbolKind,
+    /// A parameter's value in the model, if it has one.
+    pub value: Option<f64>,
+}
+
+/// The symbols of a result, in order of first appearance along the chain.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Symbols {
+    list: Vec<Symbol>,
+    joints: HashMap<usize, SymbolId>,
+    params: HashMap<String, SymbolId>,
+}
+
+impl Symbols {
+    /// All symbols; the index is the [`SymbolId`].
+    pub fn list(&self) -> &[Symbol] {
+        &self.list
+    }
+
+    /// The symbol of `q[variable]`, if the result uses it.
+    pub fn joint(&self, variable: usize) -> Option<SymbolId> {
+        self.joints.get(&variable).copied()
+    }
+
+    /// The symbol of parameter `name`, if the result uses it.
+    pub fn param(&self, name: &str) -> Option<SymbolId> {
+        self.params.get(name).copied()
+    }
+
+    /// The symbols that are parameters, in order of appearance.
+    pub fn params(&self) -> impl Iterator<Item = (SymbolId, &Symbol)> {
+        self.list
+            .iter()
+            .enumerate()
+            .filter(|(_, s)| s.kind == SymbolKind::Param)
+    }
+
+    pub(crate) fn push(&mut self, s: Symbol) -> SymbolId {
+        let id = self.list.len();
+        match s.kind {
+            SymbolKind::Joint { variable, .. } => {
+                self.joints.insert(variable, id);
+            }
+            SymbolKind::Param => {
+                self.params.insert(s.name.clone(), id);
+            }
+        }
+        self.list.push(s);
+        id
+    }
+}
+
+/// Options of symbolic FK.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Options {
+    /// Replace every named parameter that has a value in the model by that
+    /// value (by default they stay symbols, printed by name). Parameters
+    /// without a value stay symbols either way.
+    pub substitute_params: bool,
+}
+
+/// The symbolic pose `world_T_frame` of one frame of a model.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SymbolicFk {
+    /// The model's name.
+    pub model: String,
+    /// The frame's name.
+    pub frame: String,
+    /// The model's joint variable names, in `q` order.
+    pub variables: Vec<String>,
+    /// The symbols the entries use.
+    pub symbols: Symbols,
+    /// The 4×4 matrix, row-major (the last row of a pose is `[0, 0, 0, 1]`).
+    pub matrix: [[SymExpr; 4]; 4],
+}
+
+/// The symbolic pose of frame `frame` of `model`.
+///
+/// Errors for an unknown frame, and for constant transforms that have no
+/// polynomial form (an angle that is not linear in its parameters, a division
+/// by a parameter).
+pub fn forward_kinematics(model: &Model, frame: &str, options: &Options) -> Result<SymbolicFk> {
+    let f = model.frame(frame)?;
+    let mut chain = chain::Chain::new(model.params(), options);
+    chain.apply_const(model.base())?;
+    for j in model.chain_to_link(f.link) {
+        chain.apply_const(&model.joints()[j].origin)?;
+        chain.apply_motion(model, j)?;
+    }
+    chain.apply_const(&f.placement)?;
+    let mut matrix: [[SymExpr; 4]; 4] = Default::default();
+    for i in 0..3 {
+        for j in 0..3 {
+            matrix[i][j] = std::mem::take(&mut chain.r[i][j]);
+        }
+        matrix[i][3] = std::mem::take(&mut chain.p[i]);
+    }
+    matrix[3][3] = SymExpr::constant(1.0);
+    Ok(SymbolicFk {
+        model: model.name().to_string(),
+        frame: frame.to_string(),
+        variables: model.variable_names(),
+        symbols: chain.symbols,
+        matrix,
+    })
+}
+
+impl SymbolicFk {
+    /// Number of joint variables of the model (the length of `q`).
+    pub fn dof(&self) -> usize {
+        self.variables.len()
+    }
+
+    /// The value of every symbol: joint variables from `q`, parameters from
+    /// `params`, else from the model. Errors for a wrong `q` length or a
+    /// parameter without a value.
+    pub fn symbol_values(&self, q: &[f64], params: &Params) -> Result<Vec<f64>> {
+        if q.len() != self.dof() {
+            return Err(Error::JointCount {
+                expected: self.dof(),
+                got: q.len(),
+                names: self.variables.clone(),
+            });
+        }
+        let mut unbound = Vec::new();
+        let values = self
+            .symbols
+            .list
+            .iter()
+            .map(|s| match s.kind {
+                SymbolKind::Joint { variable, .. } => q[variable],
+                SymbolKind::Param => match params.get(&s.name).copied().or(s.value) {
+                    Some(v) => v,
+                    None => {
+                        unbound.push(s.name.clone());
+                        f64::NAN
+                    }
+                },
+            })
+            .collect();
+        if unbound.is_empty() {
+            Ok(values)
+        } else {
+            Err(Error::Unbound { params: unbound })
+        }
+    }
+
+    /// The 4×4 matrix at `q` (parameters from `params`, else the model's).
+    pub fn eval(&self, q: &[f64], params: &Params) -> Result<[[f64; 4]; 4]> {
+        let v = self.symbol_values(q, params)?;
+        Ok(self
+            .matrix
+            .each_ref()
+            .map(|row| row.each_ref().map(|e| e.eval(&v))))
+    }
+
+    /// The pose at `q`, as [`SymbolicFk::eval`].
+    pub fn eval_pose(&self, q: &[f64], params: &Params) -> Result<Pose> {
+        let m = self.eval(q, params)?;
+        Ok(Pose::new(
+            [
+                [m[0][0], m[0][1], m[0][2]],
+                [m[1][0], m[1][1], m[1][2]],
+                [m[2][0], m[2][1], m[2][2]],
+            ],
+            [m[0][3], m[1][3], m[2][3]],
+        ))
+    }
+
+    /// `∂T/∂q[variable]`, entry by entry (its last row is 0): the columns of
+    /// the closed-form Jacobian follow from it.
+    pub fn diff(&self, variable: usize) -> SymbolicFk {
+        let mut out = self.clone();
+        match self.symbols.joint(variable) {
+            Some(s) => {
+                for row in out.matrix.iter_mut() {
+                    for e in row.iter_mut() {
+                        *e = e.diff(s);
+                    }
+                }
+            }
+            None => out.matrix = Default::default(),
+        }
+        out
+    }
+
+    /// Entry `(row, col)` as text (`"−l1s1 − l2s12"`).
+    pub fn entry_text(&self, row: usize, col: usize) -> String {
+        print::expr(&self.matrix[row][col], &self.symbols, print::Style::Text)
+    }
+
+    /// Entry `(row, col)` as LaTeX.
+    pub fn entry_latex(&self, row: usize, col: usize) -> String {
+        print::expr(&self.matrix[row][col], &self.symbols, print::Style::Latex)
+    }
+
+    /// Any expression over this result's symbols as text.
+    pub fn expr_text(&self, e: &SymExpr) -> String {
+        print::expr(e, &self.symbols, print::Style::Text)
+    }
+
+    /// The whole result as text: the matrix entry by entry (preceded by
+    /// `x = [p; φ]` for a planar chain) and a legend for the abbreviations.
+    pub fn to_text(&self) -> String {
+        print::text(self)
+    }
+
+    /// A LaTeX document with the matrix as a `bmatrix`, which compiles as is.
+    pub fn to_latex(&self) -> String {
+        print::latex(self)
+    }
+
+    /// Source code of one dependency-free function (Rust or C) or a Python
+    /// module computing the 4×4 matrix; each sine and cosine is computed once
+    /// and common subexpressions are shared. `name` is the function's name.
+    pub fn to_code(&self, language: Language, name: &str) -> String {
+        codegen::generate(self, language, name)
+    }
+
+    /// The planar form, if the frame moves in a plane of the world: the
+    /// rotation is a rotation by an angle φ about a fixed world axis and the
+    /// position along that axis is constant.
+    pub fn planar(&self) -> Option<Planar> {
+        print::planar(self)
+    }
+
+    /// Parses an expression in the textbook notation this result prints
+    /// (`"−l1s1 − l2s12"`, `"c1(c2c4s5 + s2c5) − s1s4s5"`, `"d0 + d1 − θ3"`):
+    /// `cN…`/`sN…` are the cosine and sine of the sum of the numbered joint
+    /// angles, `θN` or `qN` joint variable N, other names the parameters;
+    /// juxtaposition, `*` and `·` multiply; `^n` and `²` raise. For writing
+    /// textbook results down in tests.
+    pub fn parse(&self, text: &str) -> Result<SymExpr> {
+        parse::parse(text, &self.symbols)
+    }
+}
+
+/// A planar result `x = [p; φ]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Planar {
+    /// The world axis normal to the plane (0 = x, 1 = y, 2 = z).
+    pub normal: usize,
+    /// The two in-plane position coordinates, in cyclic order after `normal`.
+    pub position: [SymExpr; 2],
+    /// The orientation angle in the plane.
+    pub angle: Angle,
+}

@@ -1,0 +1,226 @@
+//! The textbook notation, read back: `−l1s1 − l2s12`, `c1(c2c4s5 + s2c5)`,
+//! `d0 + d1 − θ3 − d3`. For writing a textbook's result down in a test and
+//! comparing it with the computed one term by term.
+
+use super::poly::{Angle, SymExpr};
+use super::simplify::fold;
+use super::{SymbolKind, Symbols};
+use crate::error::{Error, Location, Result};
+
+struct Parser<'a> {
+    text: &'a str,
+    chars: Vec<(usize, char)>,
+    pos: usize,
+    symbols: &'a Symbols,
+}
+
+/// Parses `text` over `symbols` (see [`super::SymbolicFk::parse`]).
+pub fn parse(text: &str, symbols: &Symbols) -> Result<SymExpr> {
+    let mut p = Parser {
+        text,
+        chars: text.char_indices().collect(),
+        pos: 0,
+        symbols,
+    };
+    let mut e = p.sum()?;
+    p.skip_space();
+    if p.pos < p.chars.len() {
+        return Err(p.error("expected an operator or the end"));
+    }
+    fold(&mut e);
+    Ok(e)
+}
+
+fn is_minus(c: char) -> bool {
+    c == '-' || c == '−'
+}
+
+impl Parser<'_> {
+    fn error(&self, what: &str) -> Error {
+        let offset = self.chars.get(self.pos).map_or(self.text.len(), |c| c.0);
+        let found = self
+            .chars
+            .get(self.pos)
+            .map_or("the end".to_string(), |c| format!("'{}'", c.1));
+        Error::Parse {
+            location: Location::from_offset(None, self.text, offset),
+            message: format!("{what}, found {found}"),
+        }
+    }
+
+    fn peek(&self) -> Option<char> {
+        self.chars.get(self.pos).map(|c| c.1)
+    }
+
+    fn skip_space(&mut self) {
+        while self.peek().is_some_and(char::is_whitespace) {
+            self.pos += 1;
+        }
+    }
+
+    fn sum(&mut self) -> Result<SymExpr> {
+        self.skip_space();
+        let mut e = self.product()?;
+        loop {
+            self.skip_space();
+            match self.peek() {
+                Some('+') => {
+                    self.pos += 1;
+                    e = &e + &self.product()?;
+                }
+                Some(c) if is_minus(c) => {
+                    self.pos += 1;
+                    e = &e - &self.product()?;
+                }
+                _ => return Ok(e),
+            }
+        }
+    }
+
+    fn product(&mut self) -> Result<SymExpr> {
+        self.skip_space();
+        let mut e = self.power()?;
+        loop {
+            self.skip_space();
+            match self.peek() {
+                Some('*' | '·') => {
+                    self.pos += 1;
+                    e = &e * &self.power()?;
+                }
+                Some(c) if c.is_alphanumeric() || c == '(' || c == '.' => {
+                    e = &e * &self.power()?;
+                }
+                _ => return Ok(e),
+            }
+        }
+    }
+
+    fn power(&mut self) -> Result<SymExpr> {
+        let base = self.atom()?;
+        let n = match self.peek() {
+            Some('²') => {
+                self.pos += 1;
+                2
+            }
+            Some('³') => {
+                self.pos += 1;
+                3
+            }
+            Some('^') => {
+                self.pos += 1;
+                let start = self.pos;
+                while self.peek().is_some_and(|c| c.is_ascii_digit()) {
+                    self.pos += 1;
+                }
+                let digits: String = self.chars[start..self.pos].iter().map(|c| c.1).collect();
+                digits.parse().map_err(|_| self.error("expected a power"))?
+            }
+            _ => 1,
+        };
+        let mut e = SymExpr::constant(1.0);
+        for _ in 0..n {
+            e = &e * &base;
+        }
+        Ok(e)
+    }
+
+    fn atom(&mut self) -> Result<SymExpr> {
+        self.skip_space();
+        let Some(c) = self.peek() else {
+            return Err(self.error("expected a term"));
+        };
+        if is_minus(c) {
+            self.pos += 1;
+            return Ok(self.power()?.scale(-1.0));
+        }
+        if c == '(' {
+            self.pos += 1;
+            let e = self.sum()?;
+            self.skip_space();
+            if self.peek() != Some(')') {
+                return Err(self.error("expected ')'"));
+            }
+            self.pos += 1;
+            return Ok(e);
+        }
+        if c.is_ascii_digit() || c == '.' {
+            let start = self.pos;
+            while self
+                .peek()
+                .is_some_and(|c| c.is_ascii_digit() || c == '.' || c == 'e')
+            {
+                self.pos += 1;
+            }
+            let s: String = self.chars[start..self.pos].iter().map(|c| c.1).collect();
+            let v: f64 = s.parse().map_err(|_| {
+                self.pos = start;
+                self.error("expected a number")
+            })?;
+            return Ok(SymExpr::constant(v));
+        }
+        if !(c.is_alphabetic() || c == '_') {
+            return Err(self.error("expected a term"));
+        }
+        // A name: letters, then digits (the digits end it, so `l1s12` is l1·s12).
+        let start = self.pos;
+        while self.peek().is_some_and(|c| c.is_alphabetic() || c == '_') {
+            self.pos += 1;
+        }
+        let letters_end = self.pos;
+        while self.peek().is_some_and(|c| c.is_ascii_digit()) {
+            self.pos += 1;
+        }
+        let letters: String = self.chars[start..letters_end].iter().map(|c| c.1).collect();
+        let digits: String = self.chars[letters_end..self.pos]
+            .iter()
+            .map(|c| c.1)
+            .collect();
+        let name = format!("{letters}{digits}");
+        if let Some(id) = self.symbols.param(&name) {
+            return Ok(SymExpr::symbol(id));
+        }
+        let joint = |n: usize| {
+            self.symbols.list().iter().position(
+                |s| matches!(s.kind, SymbolKind::Joint { variable, .. } if variable + 1 == n),
+            )
+        };
+        let numbers: Vec<usize> = digits
+            .chars()
+            .map(|d| d.to_digit(10).expect("digit") as usize)
+            .collect();
+        match letters.as_str() {
+            "θ" | "q" if !digits.is_empty() => {
+                let n: usize = digits.parse().expect("digits");
+                match joint(n) {
+                    Some(id) => Ok(SymExpr::symbol(id)),
+                    None => {
+                        self.pos = start;
+                        Err(self.error(&format!("joint variable {n} is not used here")))
+                    }
+                }
+            }
+            "c" | "s" if !digits.is_empty() => {
+                let mut terms = Vec::new();
+                for n in numbers {
+                    match joint(n) {
+                        Some(id) => terms.push((id, 1.0)),
+                        None => {
+                            self.pos = start;
+                            return Err(self.error(&format!("joint variable {n} is not used here")));
+                        }
+                    }
+                }
+                let a = Angle::new(terms, 0.0);
+                Ok(if letters == "c" {
+                    SymExpr::cos(&a)
+                } else {
+                    SymExpr::sin(&a)
+                })
+            }
+            _ => {
+                self.pos = start;
+                Err(self.error(&format!("unknown name '{name}'")))
+            }
+        }
+    }
+}
