@@ -192,9 +192,9 @@ impl<'a> Chain<'a> {
         let mut out: [[SymExpr; 3]; 3] = Default::default();
         for (i, row) in out.iter_mut().enumerate() {
             for (j, e) in row.iter_mut().enumerate() {
-                for k in 0..3 {
-                    if !self.r[i][k].is_zero() && !m[k][j].is_zero() {
-                        e.add_scaled(1.0, &(&self.r[i][k] * &m[k][j]));
+                for (a, mk) in self.r[i].iter().zip(m) {
+                    if !a.is_zero() && !mk[j].is_zero() {
+                        e.add_scaled(1.0, &(a * &mk[j]));
                     }
                 }
                 fold(e);

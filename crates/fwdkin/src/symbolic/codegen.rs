@@ -511,7 +511,11 @@ pub fn generate(fk: &SymbolicFk, lang: Language, name: &str) -> String {
             let q = if dof == 0 { "_q" } else { "q" };
             let mut args = vec![format!("{q}: &[f64; {dof}]")];
             args.extend(param_list.iter().map(|(i, _, _)| format!("{i}: f64")));
-            writeln!(out, "#[allow(clippy::all, unused_variables)]").unwrap();
+            writeln!(
+                out,
+                "#[rustfmt::skip]\n#[allow(clippy::all, unused_variables)]"
+            )
+            .unwrap();
             writeln!(
                 out,
                 "pub fn {name}({}) -> [[f64; 4]; 4] {{",

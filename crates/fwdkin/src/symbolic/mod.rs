@@ -154,11 +154,11 @@ pub fn forward_kinematics(model: &Model, frame: &str, options: &Options) -> Resu
     }
     chain.apply_const(&f.placement)?;
     let mut matrix: [[SymExpr; 4]; 4] = Default::default();
-    for i in 0..3 {
-        for j in 0..3 {
-            matrix[i][j] = std::mem::take(&mut chain.r[i][j]);
+    for (i, row) in matrix.iter_mut().take(3).enumerate() {
+        for (j, e) in row.iter_mut().take(3).enumerate() {
+            *e = std::mem::take(&mut chain.r[i][j]);
         }
-        matrix[i][3] = std::mem::take(&mut chain.p[i]);
+        row[3] = std::mem::take(&mut chain.p[i]);
     }
     matrix[3][3] = SymExpr::constant(1.0);
     Ok(SymbolicFk {

@@ -352,6 +352,7 @@ impl SymExpr {
     }
 
     /// Number of terms.
+    #[allow(clippy::len_without_is_empty)] // `is_zero` is the emptiness test
     pub fn len(&self) -> usize {
         self.terms.len()
     }

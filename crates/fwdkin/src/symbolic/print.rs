@@ -67,6 +67,9 @@ fn latex_name(name: &str) -> String {
 /// A number: integers without a decimal point, shortest round-trip digits
 /// otherwise, an exponent for very small or large magnitudes.
 pub fn number(v: f64, style: Style) -> String {
+    // 15 significant digits: a sum such as 0.672 − 0.00017 shows as 0.67183,
+    // not 0.6718299999999999 (the generated code keeps every digit).
+    let v: f64 = format!("{v:.14e}").parse().expect("a formatted f64 parses");
     let a = v.abs();
     if a == a.trunc() && a < 1e15 || (1e-4..1e15).contains(&a) {
         format!("{v}")

@@ -1,0 +1,68 @@
+//! Generated closed-form FK (benches/generated/*.rs) against the library's
+//! numeric FK, for the Puma560 and the UR5; and symbolic generation itself
+//! for a 7-joint arm (the Panda).
+
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use fwdkin::symbolic::{forward_kinematics, Options};
+
+#[path = "../tests/support/models.rs"]
+mod models;
+
+#[path = "generated/puma560.rs"]
+mod puma560;
+#[path = "generated/ur5.rs"]
+mod ur5;
+
+type Generated = fn(&[f64; 6]) -> [[f64; 4]; 4];
+
+fn fk(c: &mut Criterion) {
+    let arms: [(&str, Generated); 2] = [("puma560", puma560::fk), ("ur5", ur5::fk)];
+    for (name, generated) in arms {
+        let model = models::dh_references()
+            .into_iter()
+            .find(|r| r.name == format!("dh/{name}"))
+            .unwrap()
+            .model;
+        let q = [0.3, -0.7, 1.1, 0.4, -0.9, 2.0];
+        // Same answer, or the comparison means nothing.
+        let tool = model.frame("tool").unwrap().clone();
+        let want = model.frame_pose_by_name(&q, "tool").unwrap().to_matrix();
+        let got = generated(&q);
+        for i in 0..4 {
+            for j in 0..4 {
+                assert!((got[i][j] - want[i][j]).abs() < 1e-12);
+            }
+        }
+        let mut g = c.benchmark_group(format!("fk_{name}"));
+        g.bench_function("generated", |b| b.iter(|| generated(black_box(&q))));
+        let mut data = model.data();
+        g.bench_function("numeric_tool", |b| {
+            b.iter(|| {
+                model.link_poses_unchecked(black_box(&q), &mut data);
+                data.o_m_link[tool.link] * tool.placement.value
+            })
+        });
+        g.bench_function("numeric_all_frames", |b| {
+            b.iter(|| model.forward_kinematics(black_box(&q), &mut data).unwrap())
+        });
+        g.finish();
+    }
+}
+
+fn generation(c: &mut Criterion) {
+    let mut g = c.benchmark_group("symbolic_generation");
+    for name in ["panda", "puma560"] {
+        let model = models::dh_references()
+            .into_iter()
+            .find(|r| r.name == format!("dh/{name}"))
+            .unwrap()
+            .model;
+        g.bench_function(name, |b| {
+            b.iter(|| forward_kinematics(&model, "tool", &Options::default()).unwrap())
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, fk, generation);
+criterion_main!(benches);

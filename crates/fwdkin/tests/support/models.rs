@@ -1,0 +1,476 @@
+//! Models for the symbolic tests: the textbook arms written out with
+//! symbolic parameters, and the reference models of tests/data/reference
+//! (DH tables through the DH front end; POE and screw chains built with the
+//! ModelBuilder exactly as their formulas read), with their stored poses.
+#![allow(dead_code)]
+
+use fwdkin::elementary::{ConstTransform, Elementary};
+use fwdkin::expr::{Expr, Params};
+use fwdkin::frontend::dh::{Convention, DhRow, DhTable};
+use fwdkin::model::{JointSpec, ModelBuilder};
+use fwdkin::{JointType, Model, Pose};
+use serde_json::Value;
+
+pub type Matrix = [[f64; 4]; 4];
+
+/// A model with independent reference poses of one frame.
+pub struct Reference {
+    pub name: String,
+    pub model: Model,
+    pub frame: String,
+    pub cases: Vec<(Vec<f64>, Matrix)>,
+}
+
+const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/reference");
+
+fn json(path: &str) -> Value {
+    let text = std::fs::read_to_string(format!("{DATA}/{path}")).unwrap();
+    serde_json::from_str(&text).unwrap()
+}
+
+pub fn matrix(v: &Value) -> Matrix {
+    let mut m = [[0.0; 4]; 4];
+    for (i, row) in v.as_array().unwrap().iter().enumerate() {
+        for (j, x) in row.as_array().unwrap().iter().enumerate() {
+            m[i][j] = x.as_f64().unwrap();
+        }
+    }
+    m
+}
+
+fn vec3(v: &Value) -> [f64; 3] {
+    let a: Vec<f64> = v
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    [a[0], a[1], a[2]]
+}
+
+fn floats(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+fn pose(v: &Value) -> Pose {
+    Pose::from_matrix(&matrix(v)).unwrap()
+}
+
+fn trans(p: [f64; 3]) -> ConstTransform {
+    ConstTransform::from_sequence(
+        vec![
+            Elementary::tx(p[0]),
+            Elementary::ty(p[1]),
+            Elementary::tz(p[2]),
+        ],
+        &Params::new(),
+    )
+    .0
+}
+
+/// The DH tables of tests/data/reference/dh, through the DH front end.
+pub fn dh_references() -> Vec<Reference> {
+    ["puma560", "panda", "ur5", "stanford", "cobra600"]
+        .iter()
+        .map(|name| {
+            let d = json(&format!("dh/{name}.json"));
+            let convention = match d["convention"].as_str().unwrap() {
+                "standard" => Convention::Standard,
+                _ => Convention::Modified,
+            };
+            let rows = d["links"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|l| {
+                    let f = |k: &str| l[k].as_f64().unwrap();
+                    let mut row = if l["type"] == "revolute" {
+                        DhRow::revolute(f("d"), f("a"), f("alpha"))
+                    } else {
+                        DhRow::prismatic(f("theta"), f("a"), f("alpha"))
+                    };
+                    row.offset = f("offset");
+                    row.flip = l["flip"].as_bool().unwrap();
+                    row
+                })
+                .collect();
+            let mut t = DhTable::new(format!("dh-{name}"), convention, rows);
+            t.base = ConstTransform::from_pose(pose(&d["base"]));
+            t.tool = ConstTransform::from_pose(pose(&d["tool"]));
+            let cases = d["cases"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|c| (floats(&c["q"]), matrix(&c["fkine"])))
+                .collect();
+            Reference {
+                name: format!("dh/{name}"),
+                model: t.to_model().unwrap(),
+                frame: "tool".into(),
+                cases,
+            }
+        })
+        .collect()
+}
+
+/// A serial chain: joint i has origin `origins[i]` and axis `axes[i]`.
+pub fn serial(
+    name: &str,
+    base: ConstTransform,
+    joints: Vec<(JointType, ConstTransform, [f64; 3])>,
+    tool: ConstTransform,
+    params: Params,
+    unbound: Vec<String>,
+) -> Model {
+    let n = joints.len();
+    let mut b = ModelBuilder::new(name);
+    b.set_base(base);
+    b.add_named_link("link0");
+    for (i, (t, origin, axis)) in joints.into_iter().enumerate() {
+        b.add_named_link(format!("link{}", i + 1));
+        b.add_joint(JointSpec::new(
+            format!("q{}", i + 1),
+            t,
+            format!("link{i}"),
+            format!("link{}", i + 1),
+            origin,
+            axis,
+        ));
+    }
+    b.add_frame("tool", format!("link{n}"), tool);
+    b.set_params(params, unbound);
+    b.build().unwrap()
+}
+
+/// The POE chains of tests/data/reference/poe: `A_i = [exp(ĥθ), p; 0 1]`.
+pub fn poe_references() -> Vec<Reference> {
+    ["scara_rrpr", "rhino_prrrrr"]
+        .iter()
+        .map(|name| {
+            let d = json(&format!("poe/{name}.json"));
+            let types = d["type"].as_array().unwrap();
+            let joints = (0..types.len())
+                .map(|i| {
+                    let t = if types[i].as_i64() == Some(1) {
+                        JointType::Prismatic
+                    } else {
+                        JointType::Revolute
+                    };
+                    (t, trans(vec3(&d["P"][i])), vec3(&d["H"][i]))
+                })
+                .collect();
+            let model = serial(
+                name,
+                ConstTransform::identity(),
+                joints,
+                ConstTransform::identity(),
+                Params::new(),
+                vec![],
+            );
+            let cases = d["cases"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|c| (floats(&c["q"]), matrix(&c["T"])))
+                .collect();
+            Reference {
+                name: format!("poe/{name}"),
+                model,
+                frame: "tool".into(),
+                cases,
+            }
+        })
+        .collect()
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// The screw chains of tests/data/reference/screw: a revolute screw
+/// `(ω, v)` turns about the line through `r = ω × v`, so
+/// `e^[S]q = Trans(r) Rot(ω, q) Trans(−r)`; a prismatic one slides along `v`.
+pub fn screw_references() -> Vec<Reference> {
+    ["ur5_space", "ur5_body", "rrprrr_space"]
+        .iter()
+        .map(|name| {
+            let d = json(&format!("screw/{name}.json"));
+            let home = pose(&d["home"]);
+            let body = d["frame"] == "body";
+            let mut r_prev = [0.0; 3];
+            let mut joints = Vec::new();
+            for axis in d["axes"].as_array().unwrap() {
+                let s = floats(axis);
+                let (w, v) = ([s[0], s[1], s[2]], [s[3], s[4], s[5]]);
+                if w == [0.0; 3] {
+                    joints.push((JointType::Prismatic, ConstTransform::identity(), v));
+                } else {
+                    let r = cross(w, v);
+                    let step = [r[0] - r_prev[0], r[1] - r_prev[1], r[2] - r_prev[2]];
+                    joints.push((JointType::Revolute, trans(step), w));
+                    r_prev = r;
+                }
+            }
+            let back = trans([-r_prev[0], -r_prev[1], -r_prev[2]]);
+            let (base, tool) = if body {
+                (ConstTransform::from_pose(home), back)
+            } else {
+                (
+                    ConstTransform::identity(),
+                    back.then(&ConstTransform::from_pose(home)),
+                )
+            };
+            let model = serial(name, base, joints, tool, Params::new(), vec![]);
+            let cases = d["cases"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|c| (floats(&c["q"]), matrix(&c["T"])))
+                .collect();
+            Reference {
+                name: format!("screw/{name}"),
+                model,
+                frame: "tool".into(),
+                cases,
+            }
+        })
+        .collect()
+}
+
+/// The URDF robots with their reference poses of every link, when the URDF
+/// front end loads them (`Err` with its message otherwise).
+pub fn urdf_references() -> Vec<(String, Result<Vec<Reference>, String>)> {
+    ["ur5", "panda", "iiwa14", "kinova_j2s6s200", "solo12"]
+        .iter()
+        .map(|name| {
+            let d = json(&format!("{name}.json"));
+            let path = format!("{DATA}/{}", d["urdf"].as_str().unwrap());
+            let refs = fwdkin::load(&path).map_err(|e| e.to_string()).map(|model| {
+                let links: Vec<String> = d["links"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|l| l.as_str().unwrap().to_string())
+                    .collect();
+                links
+                    .iter()
+                    .filter(|l| model.frame_index(l).is_ok())
+                    .map(|link| {
+                        let cases = d["cases"]
+                            .as_array()
+                            .unwrap()
+                            .iter()
+                            .map(|c| {
+                                let mut q = vec![0.0; model.dof()];
+                                for (j, v) in c["q"].as_object().unwrap() {
+                                    q[model.variable_index(j).unwrap()] = v.as_f64().unwrap();
+                                }
+                                (q, matrix(&c["poses"][link.as_str()]))
+                            })
+                            .collect();
+                        Reference {
+                            name: format!("{name}/{link}"),
+                            model: model.clone(),
+                            frame: link.clone(),
+                            cases,
+                        }
+                    })
+                    .collect()
+            });
+            (name.to_string(), refs)
+        })
+        .collect()
+}
+
+/// A planar nR arm `Rz(θ1) Tx(a1) ⋯ Rz(θn) Tx(an)` with symbolic `a1…an`
+/// (valued `values`).
+pub fn planar(n: usize, values: &[f64]) -> Model {
+    let mut t = DhTable::new(
+        format!("planar{n}r"),
+        Convention::Standard,
+        (1..=n)
+            .map(|i| {
+                let mut r = DhRow::revolute(0.0, 0.0, 0.0);
+                r.a = Expr::param(format!("a{i}"));
+                r
+            })
+            .collect(),
+    );
+    for (i, v) in values.iter().enumerate() {
+        t.params.insert(format!("a{}", i + 1), *v);
+    }
+    t.to_model().unwrap()
+}
+
+fn p(name: &str) -> Expr {
+    Expr::param(name)
+}
+
+/// The lecture's SCARA (RRPR, recursive formulation): `Tz(d0) Rz(θ1) Ty(l1)
+/// Tz(d1) Rz(θ2) Ty(l2) T(−z θ3) Tz(−d3) Rz(θ4)`, the prismatic joint along −z.
+/// `values` (d0, l1, d1, l2, d3), or all symbolic.
+pub fn scara(values: Option<[f64; 5]>) -> Model {
+    let names = ["d0", "l1", "d1", "l2", "d3"];
+    let mut params = Params::new();
+    if let Some(v) = values {
+        for (n, x) in names.iter().zip(v) {
+            params.insert(n.to_string(), x);
+        }
+    }
+    let seq = |s: Vec<Elementary>| ConstTransform::from_sequence(s, &params).0;
+    let joints = vec![
+        (
+            JointType::Revolute,
+            seq(vec![Elementary::tz(p("d0"))]),
+            [0.0, 0.0, 1.0],
+        ),
+        (
+            JointType::Revolute,
+            seq(vec![Elementary::ty(p("l1")), Elementary::tz(p("d1"))]),
+            [0.0, 0.0, 1.0],
+        ),
+        (
+            JointType::Prismatic,
+            seq(vec![Elementary::ty(p("l2"))]),
+            [0.0, 0.0, -1.0],
+        ),
+        (
+            JointType::Revolute,
+            seq(vec![Elementary::tz(Expr::Neg(Box::new(p("d3"))))]),
+            [0.0, 0.0, 1.0],
+        ),
+    ];
+    let unbound = if values.is_none() {
+        names.iter().map(|s| s.to_string()).collect()
+    } else {
+        vec![]
+    };
+    serial(
+        "scara",
+        ConstTransform::identity(),
+        joints,
+        ConstTransform::identity(),
+        params,
+        unbound,
+    )
+}
+
+/// The Stanford arm as Spong, Hutchinson & Vidyasagar tabulate it (d2, d6
+/// symbolic, the prismatic joint 3 sliding by d3 = θ3).
+pub fn stanford_spong(values: Option<[f64; 2]>) -> Model {
+    use std::f64::consts::FRAC_PI_2;
+    let mut rows = vec![
+        DhRow::revolute(0.0, 0.0, -FRAC_PI_2),
+        DhRow::revolute(0.0, 0.0, FRAC_PI_2),
+        DhRow::prismatic(0.0, 0.0, 0.0),
+        DhRow::revolute(0.0, 0.0, -FRAC_PI_2),
+        DhRow::revolute(0.0, 0.0, FRAC_PI_2),
+        DhRow::revolute(0.0, 0.0, 0.0),
+    ];
+    rows[1].d = p("d2");
+    rows[5].d = p("d6");
+    let mut t = DhTable::new("stanford-spong", Convention::Standard, rows);
+    if let Some([d2, d6]) = values {
+        t.params.insert("d2".into(), d2);
+        t.params.insert("d6".into(), d6);
+    }
+    t.to_model().unwrap()
+}
+
+/// Every model the generated code is checked on: built-ins, references,
+/// textbook arms (with values), URDF robots when they load. `(name, model, frames)`.
+pub fn all_models() -> Vec<(String, Model, Vec<String>)> {
+    let mut out = Vec::new();
+    for (name, _) in fwdkin::builtin::BUILTINS {
+        let m = fwdkin::builtin::load(name).unwrap();
+        let frames = ee_frames(&m);
+        out.push((format!("builtin:{name}"), m, frames));
+    }
+    for r in dh_references()
+        .into_iter()
+        .chain(poe_references())
+        .chain(screw_references())
+    {
+        out.push((r.name, r.model, vec![r.frame]));
+    }
+    out.push((
+        "planar3r".into(),
+        planar(3, &[0.5, 0.4, 0.3]),
+        vec!["tool".into()],
+    ));
+    out.push((
+        "scara".into(),
+        scara(Some([1.0, 1.0, 0.2, 1.0, 0.2])),
+        vec!["tool".into()],
+    ));
+    out.push((
+        "stanford-spong".into(),
+        stanford_spong(Some([0.15, 0.2])),
+        vec!["tool".into()],
+    ));
+    for (name, refs) in urdf_references() {
+        match refs {
+            Ok(refs) if !refs.is_empty() => {
+                let m = refs[0].model.clone();
+                let frames = ee_frames(&m);
+                out.push((format!("urdf/{name}"), m, frames));
+            }
+            Ok(_) => {}
+            Err(e) => eprintln!("note: URDF {name} skipped: {e}"),
+        }
+    }
+    out
+}
+
+/// The end-effector frames of a model (its `tool`, else the leaf links).
+pub fn ee_frames(m: &Model) -> Vec<String> {
+    m.end_effector_frames()
+        .into_iter()
+        .map(|f| m.frames()[f].name.clone())
+        .collect()
+}
+
+/// Deterministic pseudo-random configurations: angles in [−π, π], lengths in [−1, 1].
+pub fn random_q(m: &Model, seed: u64, count: usize) -> Vec<Vec<f64>> {
+    let mut s = seed
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
+    let mut next = move || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((s >> 11) as f64) / ((1u64 << 53) as f64) * 2.0 - 1.0
+    };
+    (0..count)
+        .map(|_| {
+            m.variables()
+                .iter()
+                .map(|v| {
+                    let x = next();
+                    if v.angular {
+                        x * std::f64::consts::PI
+                    } else {
+                        x
+                    }
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// Largest entry-wise difference of two 4×4 matrices.
+pub fn max_diff(a: &Matrix, b: &Matrix) -> f64 {
+    a.iter()
+        .flatten()
+        .zip(b.iter().flatten())
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}

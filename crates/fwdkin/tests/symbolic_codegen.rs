@@ -1,0 +1,353 @@
+//! The generated Rust, C and Python, compiled and run, equal the numeric FK
+//! to 1e-12 at random configurations, for every built-in and reference model.
+
+#[path = "support/models.rs"]
+mod models;
+
+use fwdkin::expr::Params;
+use fwdkin::symbolic::{forward_kinematics, Language, Options, SymbolicFk};
+use models::*;
+use std::fmt::Write;
+use std::path::PathBuf;
+use std::process::Command;
+
+/// One generated function and the configurations it is run at.
+struct Case {
+    label: String,
+    fk: SymbolicFk,
+    /// `(q, expected)`.
+    runs: Vec<(Vec<f64>, Matrix)>,
+}
+
+fn cases() -> Vec<Case> {
+    let mut out = Vec::new();
+    for (name, m, frames) in all_models() {
+        for frame in frames {
+            let fk = forward_kinematics(&m, &frame, &Options::default()).unwrap();
+            let f = m.frame_index(&frame).unwrap();
+            let runs = random_q(&m, 17 + out.len() as u64, 3)
+                .into_iter()
+                .map(|q| {
+                    let t = m.frame_pose(&q, f).unwrap().to_matrix();
+                    (q, t)
+                })
+                .collect();
+            out.push(Case {
+                label: format!("{name} frame {frame}"),
+                fk,
+                runs,
+            });
+        }
+    }
+    assert!(out.len() >= 14, "only {} models", out.len());
+    out
+}
+
+fn temp_dir(what: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("fwdkin-symbolic-{what}-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn param_values(fk: &SymbolicFk) -> Vec<f64> {
+    fk.symbols
+        .params()
+        .map(|(_, s)| s.value.expect("test models have values"))
+        .collect()
+}
+
+fn list(v: &[f64]) -> String {
+    v.iter()
+        .map(|x| format!("{x:?}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Parses the driver's output lines `case run m00 … m33` and compares.
+fn check_output(stdout: &str, cases: &[Case], language: &str) {
+    let mut seen = 0;
+    for line in stdout.lines() {
+        let v: Vec<&str> = line.split_whitespace().collect();
+        let (c, r): (usize, usize) = (v[0].parse().unwrap(), v[1].parse().unwrap());
+        let got: Vec<f64> = v[2..].iter().map(|x| x.parse().unwrap()).collect();
+        assert_eq!(got.len(), 16, "{line}");
+        let want = &cases[c].runs[r].1;
+        let mut m = [[0.0; 4]; 4];
+        for i in 0..16 {
+            m[i / 4][i % 4] = got[i];
+        }
+        let d = max_diff(&m, want);
+        assert!(
+            d < 1e-12,
+            "{language} code of {} differs by {d:e} at {:?}",
+            cases[c].label,
+            cases[c].runs[r].0
+        );
+        seen += 1;
+    }
+    let expected: usize = cases.iter().map(|c| c.runs.len()).sum();
+    assert_eq!(seen, expected, "{language}: not every run printed a result");
+}
+
+#[test]
+fn generated_rust_compiles_and_equals_the_numeric_fk() {
+    let cases = cases();
+    let mut src = String::new();
+    for (i, c) in cases.iter().enumerate() {
+        writeln!(
+            src,
+            "mod m{i} {{\n{}}}",
+            c.fk.to_code(Language::Rust, &format!("fk_{i}"))
+        )
+        .unwrap();
+    }
+    src.push_str("fn main() {\n");
+    for (i, c) in cases.iter().enumerate() {
+        for (r, (q, _)) in c.runs.iter().enumerate() {
+            let mut args = vec![format!("&[{}]", list(q))];
+            args.extend(param_values(&c.fk).iter().map(|v| format!("{v:?}")));
+            writeln!(
+                src,
+                "    let t = m{i}::fk_{i}({});\n    print!(\"{i} {r}\");\n    for x in t.iter().flatten() {{ print!(\" {{x:?}}\"); }}\n    println!();",
+                args.join(", ")
+            )
+            .unwrap();
+        }
+    }
+    src.push_str("}\n");
+    let dir = temp_dir("rust");
+    std::fs::write(dir.join("main.rs"), &src).unwrap();
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    let out = Command::new(&rustc)
+        .args(["--edition", "2021", "-C", "opt-level=0", "-o"])
+        .arg(dir.join("generated"))
+        .arg(dir.join("main.rs"))
+        .output()
+        .expect("rustc runs");
+    assert!(
+        out.status.success(),
+        "rustc failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let warnings = String::from_utf8_lossy(&out.stderr);
+    assert!(!warnings.contains("warning"), "rustc warns:\n{warnings}");
+    let run = Command::new(dir.join("generated")).output().unwrap();
+    assert!(run.status.success());
+    check_output(&String::from_utf8_lossy(&run.stdout), &cases, "Rust");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn generated_c_compiles_and_equals_the_numeric_fk() {
+    let cases = cases();
+    let mut src = String::from("#include <stdio.h>\n");
+    for (i, c) in cases.iter().enumerate() {
+        src.push_str(&c.fk.to_code(Language::C, &format!("fk_{i}")));
+    }
+    src.push_str("int main(void)\n{\n    double T[4][4];\n");
+    for (i, c) in cases.iter().enumerate() {
+        for (r, (q, _)) in c.runs.iter().enumerate() {
+            let q = if q.is_empty() {
+                "0.0".to_string()
+            } else {
+                list(q)
+            };
+            let mut args = vec![format!("(const double[]){{{q}}}")];
+            args.extend(param_values(&c.fk).iter().map(|v| format!("{v:?}")));
+            args.push("T".into());
+            writeln!(
+                src,
+                "    fk_{i}({});\n    printf(\"{i} {r}\");\n    for (int k = 0; k < 16; k++) printf(\" %.17g\", T[k / 4][k % 4]);\n    printf(\"\\n\");",
+                args.join(", ")
+            )
+            .unwrap();
+        }
+    }
+    src.push_str("    return 0;\n}\n");
+    let dir = temp_dir("c");
+    std::fs::write(dir.join("main.c"), &src).unwrap();
+    let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
+    let out = match Command::new(&cc)
+        .args(["-std=c99", "-Wall", "-Wextra", "-O0", "-o"])
+        .arg(dir.join("generated"))
+        .arg(dir.join("main.c"))
+        .arg("-lm")
+        .output()
+    {
+        Ok(out) => out,
+        Err(_) => {
+            eprintln!("note: no C compiler ({cc}); the generated C was not compiled");
+            return;
+        }
+    };
+    assert!(
+        out.status.success(),
+        "cc failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let warnings = String::from_utf8_lossy(&out.stderr);
+    assert!(!warnings.contains("warning"), "cc warns:\n{warnings}");
+    let run = Command::new(dir.join("generated")).output().unwrap();
+    assert!(run.status.success());
+    check_output(&String::from_utf8_lossy(&run.stdout), &cases, "C");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn generated_python_runs_and_equals_the_numeric_fk() {
+    let cases = cases();
+    let dir = temp_dir("python");
+    let mut driver = String::from("import sys\nsys.path.insert(0, '.')\n");
+    for (i, c) in cases.iter().enumerate() {
+        std::fs::write(
+            dir.join(format!("m{i}.py")),
+            c.fk.to_code(Language::Python, "fk"),
+        )
+        .unwrap();
+        writeln!(driver, "import m{i}").unwrap();
+        for (r, (q, _)) in c.runs.iter().enumerate() {
+            writeln!(
+                driver,
+                "print('{i} {r} ' + ' '.join(repr(x) for row in m{i}.fk([{}]) for x in row))",
+                list(q)
+            )
+            .unwrap();
+        }
+    }
+    std::fs::write(dir.join("driver.py"), &driver).unwrap();
+    let python = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
+    let out = match Command::new(&python)
+        .arg("driver.py")
+        .current_dir(&dir)
+        .output()
+    {
+        Ok(out) => out,
+        Err(_) => {
+            eprintln!("note: {python} not found; the generated Python was not run");
+            return;
+        }
+    };
+    assert!(
+        out.status.success(),
+        "python failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    check_output(&String::from_utf8_lossy(&out.stdout), &cases, "Python");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn generated_python_takes_parameters_by_name_and_rejects_bad_input() {
+    let m = scara(None);
+    let fk = forward_kinematics(&m, "tool", &Options::default()).unwrap();
+    let dir = temp_dir("python-params");
+    std::fs::write(dir.join("scara.py"), fk.to_code(Language::Python, "fk")).unwrap();
+    let q = [0.3, -0.5, 0.1, 0.2];
+    let script = format!(
+        "import scara\n\
+         print(' '.join(repr(x) for row in scara.fk({q:?}, d0=1.0, l1=0.5, d1=0.2, l2=0.4, d3=0.1) for x in row))\n\
+         for bad in [lambda: scara.fk([0.0]), lambda: scara.fk([0.0] * 4, d0=1.0), lambda: scara.fk([0.0] * 4, zz=1.0)]:\n\
+         \x20   try:\n\
+         \x20       bad()\n\
+         \x20       print('accepted')\n\
+         \x20   except (ValueError, TypeError) as e:\n\
+         \x20       print('error:', e)\n"
+    );
+    std::fs::write(dir.join("run.py"), script).unwrap();
+    let Ok(out) = Command::new("python3")
+        .arg("run.py")
+        .current_dir(&dir)
+        .output()
+    else {
+        eprintln!("note: python3 not found; the generated Python was not run");
+        return;
+    };
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let mut lines = stdout.lines();
+    let got: Vec<f64> = lines
+        .next()
+        .unwrap()
+        .split(' ')
+        .map(|x| x.parse().unwrap())
+        .collect();
+    let values: Params = [
+        ("d0", 1.0),
+        ("l1", 0.5),
+        ("d1", 0.2),
+        ("l2", 0.4),
+        ("d3", 0.1),
+    ]
+    .map(|(n, v)| (n.to_string(), v))
+    .into();
+    let want = fk.eval(&q, &values).unwrap();
+    for i in 0..16 {
+        assert!((got[i] - want[i / 4][i % 4]).abs() < 1e-12);
+    }
+    let errors: Vec<&str> = lines.collect();
+    assert!(errors[0].contains("expected 4 joint values"), "{errors:?}");
+    assert!(
+        errors[1].contains("parameter l1 has no value"),
+        "{errors:?}"
+    );
+    assert!(errors[2].contains("unknown parameters: zz"), "{errors:?}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn generated_code_computes_each_sine_and_cosine_once() {
+    let puma = dh_references()
+        .into_iter()
+        .find(|r| r.name == "dh/puma560")
+        .unwrap();
+    let fk = forward_kinematics(&puma.model, "tool", &Options::default()).unwrap();
+    let rust = fk.to_code(Language::Rust, "fk");
+    // θ1, θ2, θ2+θ3, θ4, θ5, θ6: six sin_cos calls and no other trig.
+    assert_eq!(rust.matches(".sin_cos()").count(), 6, "{rust}");
+    assert_eq!(
+        rust.matches(".sin()").count() + rust.matches(".cos()").count(),
+        0
+    );
+    assert!(
+        rust.contains("let (s23, c23) = (q[1] + q[2]).sin_cos();"),
+        "{rust}"
+    );
+    // Shared subexpressions became locals.
+    assert!(rust.contains("let t0 = "), "{rust}");
+    let c = fk.to_code(Language::C, "fk");
+    assert_eq!(c.matches("sin(").count(), 6);
+    assert_eq!(c.matches("cos(").count(), 6);
+}
+
+/// The generated functions the bench uses (benches/generated/*.rs) are what
+/// the generator makes now; `FWDKIN_BLESS=1` rewrites them.
+#[test]
+fn bench_generated_code_is_up_to_date() {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("benches/generated");
+    for name in ["puma560", "ur5"] {
+        let r = dh_references()
+            .into_iter()
+            .find(|r| r.name == format!("dh/{name}"))
+            .unwrap();
+        let fk = forward_kinematics(&r.model, "tool", &Options::default()).unwrap();
+        let code = format!(
+            "// Generated by `fwdkin symbolic --format rust` from tests/data/reference/dh/{name}.json\n\
+             // (the test bench_generated_code_is_up_to_date checks it; FWDKIN_BLESS=1 rewrites it).\n\n{}",
+            fk.to_code(Language::Rust, "fk")
+        );
+        let path = dir.join(format!("{name}.rs"));
+        if std::env::var_os("FWDKIN_BLESS").is_some() {
+            std::fs::write(&path, &code).unwrap();
+        }
+        let stored = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            stored == code,
+            "{} is out of date: run FWDKIN_BLESS=1 cargo test -p fwdkin --test symbolic_codegen",
+            path.display()
+        );
+    }
+}
