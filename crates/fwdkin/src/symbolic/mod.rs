@@ -14,7 +14,7 @@
 //! let model = fwdkin::builtin::load("planar2r").unwrap();
 //! let fk = forward_kinematics(&model, "tool", &Options::default()).unwrap();
 //! assert_eq!(fk.entry_text(0, 3), "c1 + c12");
-//! assert_eq!(fk.entry_text(1, 2), "s12");
+//! assert_eq!(fk.entry_text(1, 3), "s1 + s12");
 //! let t = fk.eval(&[0.3, -0.5], &Default::default()).unwrap();
 //! let numeric = model.frame_pose_by_name(&[0.3, -0.5], "tool").unwrap();
 //! assert!((t[0][3] - numeric.translation[0]).abs() < 1e-15);
