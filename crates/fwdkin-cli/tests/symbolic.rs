@@ -25,7 +25,10 @@ fn symbolic_text_shows_entries_planar_form_and_legend() {
     assert!(text.contains("  px  = c1 + c12\n"), "{text}");
     assert!(text.contains("  py  = s1 + s12\n"), "{text}");
     assert!(text.contains("φ  = θ1 + θ2"), "{text}");
-    assert!(text.contains("c12 = cos(θ1 + θ2), s12 = sin(θ1 + θ2)"), "{text}");
+    assert!(
+        text.contains("c12 = cos(θ1 + θ2), s12 = sin(θ1 + θ2)"),
+        "{text}"
+    );
     assert!(text.contains("last row = [0, 0, 0, 1]"), "{text}");
 }
 
@@ -33,12 +36,28 @@ fn symbolic_text_shows_entries_planar_form_and_legend() {
 fn symbolic_formats_and_function_name() {
     let tex = stdout(&["symbolic", "builtin:planar2r", "--format", "latex"]);
     assert!(tex.starts_with("\\documentclass{article}") && tex.contains("\\begin{bmatrix}"));
-    let rust = stdout(&["symbolic", "builtin:planar2r", "--format", "rust", "--name", "fk_2r"]);
-    assert!(rust.contains("pub fn fk_2r(q: &[f64; 2]) -> [[f64; 4]; 4] {"), "{rust}");
+    let rust = stdout(&[
+        "symbolic",
+        "builtin:planar2r",
+        "--format",
+        "rust",
+        "--name",
+        "fk_2r",
+    ]);
+    assert!(
+        rust.contains("pub fn fk_2r(q: &[f64; 2]) -> [[f64; 4]; 4] {"),
+        "{rust}"
+    );
     let c = stdout(&["symbolic", "builtin:planar2r", "--format", "c"]);
-    assert!(c.contains("void fk(const double *q, double T[4][4])"), "{c}");
+    assert!(
+        c.contains("void fk(const double *q, double T[4][4])"),
+        "{c}"
+    );
     let py = stdout(&["symbolic", "builtin:planar2r", "--format", "python"]);
-    assert!(py.contains("import math") && py.contains("def fk(q, **params):"), "{py}");
+    assert!(
+        py.contains("import math") && py.contains("def fk(q, **params):"),
+        "{py}"
+    );
     // --subs on a model without parameters changes nothing.
     assert_eq!(
         stdout(&["symbolic", "builtin:planar2r", "--subs"]),
@@ -57,15 +76,28 @@ fn symbolic_bad_input_is_a_one_line_error() {
             "unknown frame 'nope'",
         ),
         (
-            &["symbolic", "builtin:planar2r", "--format", "rust", "--name", "1x"][..],
+            &[
+                "symbolic",
+                "builtin:planar2r",
+                "--format",
+                "rust",
+                "--name",
+                "1x",
+            ][..],
             "--name '1x' is not an identifier",
         ),
-        (&["symbolic", "builtin:nope"][..], "unknown built-in model 'nope'"),
+        (
+            &["symbolic", "builtin:nope"][..],
+            "unknown built-in model 'nope'",
+        ),
     ] {
         let out = fwdkin(args);
         assert_eq!(out.status.code(), Some(1), "{args:?}");
         let err = String::from_utf8(out.stderr).unwrap();
         assert_eq!(err.lines().count(), 1, "{err}");
-        assert!(err.starts_with("fwdkin: error: ") && err.contains(message), "{err}");
+        assert!(
+            err.starts_with("fwdkin: error: ") && err.contains(message),
+            "{err}"
+        );
     }
 }

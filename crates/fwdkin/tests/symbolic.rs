@@ -404,3 +404,120 @@ fn generation_for_a_seven_joint_arm_is_fast_enough_to_be_interactive() {
     let terms: usize = fk.matrix.iter().flatten().map(|e| e.len()).sum();
     assert!(terms < 400, "{terms} terms");
 }
+
+#[test]
+fn every_joint_kind_flip_offset_mimic_and_general_axes() {
+    use fwdkin::elementary::{ConstTransform, Elementary};
+    use fwdkin::expr::Expr;
+    use fwdkin::model::{JointSpec, ModelBuilder};
+    use fwdkin::JointType;
+    let mut params = Params::new();
+    params.insert("l".into(), 0.3);
+    params.insert("alpha".into(), 0.25);
+    let seq = |s: Vec<Elementary>| ConstTransform::from_sequence(s, &params).0;
+    let mut b = ModelBuilder::new("kinds");
+    for l in ["base", "body", "slider", "arm", "twin", "screw", "tip"] {
+        b.add_named_link(l);
+    }
+    let mut j = |spec: JointSpec| {
+        b.add_joint(spec);
+    };
+    j(JointSpec::new(
+        "float",
+        JointType::Floating,
+        "base",
+        "body",
+        seq(vec![]),
+        [0.0; 3],
+    ));
+    j(JointSpec::new(
+        "plane",
+        JointType::Planar,
+        "body",
+        "slider",
+        seq(vec![Elementary::rx(Expr::param("alpha"))]),
+        [0.0, 0.6, 0.8],
+    ));
+    let mut arm = JointSpec::new(
+        "arm",
+        JointType::Revolute,
+        "slider",
+        "arm",
+        seq(vec![
+            Elementary::tx(Expr::param("l")),
+            Elementary::Pose(fwdkin::Pose::rot_y(0.4)),
+        ]),
+        [1.0, 2.0, 2.0], // a general axis: numeric Rodrigues coefficients
+    );
+    arm.flip = true;
+    arm.offset = 0.3;
+    j(arm);
+    let mut twin = JointSpec::new(
+        "twin",
+        JointType::Revolute,
+        "arm",
+        "twin",
+        seq(vec![Elementary::ty(0.2)]),
+        [0.0, -1.0, 0.0],
+    );
+    twin.mimic = Some(("arm".into(), -2.0, 0.1));
+    j(twin);
+    j(JointSpec::new(
+        "screw",
+        JointType::Helical { pitch: 0.05 },
+        "twin",
+        "screw",
+        seq(vec![Elementary::tz(0.1)]),
+        [0.0, 0.0, 1.0],
+    ));
+    let mut slide = JointSpec::new(
+        "slide",
+        JointType::Prismatic,
+        "screw",
+        "tip",
+        seq(vec![Elementary::rz(Expr::Pi)]),
+        [1.0, 0.0, 0.0],
+    );
+    slide.offset = -0.2;
+    j(slide);
+    b.add_frame("tool", "tip", seq(vec![Elementary::tz(Expr::param("l"))]));
+    b.set_params(params.clone(), vec![]);
+    let m = b.build().unwrap();
+    assert_eq!(m.dof(), 6 + 3 + 1 + 1 + 1);
+    for subs in [false, true] {
+        let fk = forward_kinematics(
+            &m,
+            "tool",
+            &Options {
+                substitute_params: subs,
+            },
+        )
+        .unwrap();
+        assert_numeric(&fk, &m, &Params::new(), 9);
+    }
+}
+
+#[test]
+fn nonlinear_angles_and_symbolic_divisors_are_errors() {
+    use fwdkin::elementary::{ConstTransform, Elementary};
+    use fwdkin::expr::Expr;
+    let square = Expr::Mul(Box::new(Expr::param("a")), Box::new(Expr::param("a")));
+    let a_plus_1 = Expr::Add(Box::new(Expr::param("a")), Box::new(Expr::Num(1.0)));
+    let over = Expr::Div(Box::new(Expr::Num(1.0)), Box::new(a_plus_1));
+    for (e, message) in [
+        (Elementary::rz(square), "is not linear in its parameters"),
+        (Elementary::tx(over), "cannot divide by 'a + 1.0'"),
+    ] {
+        let base = ConstTransform::from_sequence(vec![e], &Params::new()).0;
+        let m = serial(
+            "bad",
+            base,
+            vec![],
+            ConstTransform::identity(),
+            Params::new(),
+            vec!["a".into()],
+        );
+        let err = forward_kinematics(&m, "tool", &Options::default()).unwrap_err();
+        assert!(err.to_string().contains(message), "{err}");
+    }
+}

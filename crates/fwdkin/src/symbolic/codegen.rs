@@ -602,3 +602,43 @@ pub fn generate(fk: &SymbolicFk, lang: Language, name: &str) -> String {
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn literals_are_valid_in_every_language() {
+        assert_eq!(literal(2.0), "2.0");
+        assert_eq!(literal(0.4318), "0.4318");
+        assert_eq!(literal(1e-7), "1e-7");
+        assert_eq!(literal(1e20), "1e20");
+    }
+
+    #[test]
+    fn names_that_would_clash_with_locals_get_a_prefix() {
+        assert!(local_shaped("s12") && local_shaped("c1_10") && local_shaped("sa3"));
+        assert!(local_shaped("t0"));
+        assert!(!local_shaped("l1") && !local_shaped("d3") && !local_shaped("shoulder"));
+    }
+
+    #[test]
+    fn greedy_factoring_shares_the_common_factor() {
+        // a·x + a·y + b → a·(x + y) + b: one Mul over a leaf and a sum.
+        let mut dag = Dag::default();
+        let (a, x, y, b) = (0, 1, 2, 3);
+        let root = dag.build(vec![(1.0, vec![a, x]), (1.0, vec![a, y]), (1.0, vec![b])]);
+        let Node::Add(parts) = &dag.nodes[root] else {
+            panic!("{:?}", dag.nodes[root])
+        };
+        assert_eq!(parts.len(), 2);
+        let Node::Mul(k, xs) = &dag.nodes[parts[0]] else {
+            panic!()
+        };
+        assert_eq!(k.get(), 1.0);
+        assert_eq!(xs.len(), 2);
+        assert!(
+            matches!(dag.nodes[xs[1]], Node::Add(_)) || matches!(dag.nodes[xs[0]], Node::Add(_))
+        );
+    }
+}

@@ -224,3 +224,54 @@ impl Parser<'_> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::{Symbol, SymbolKind};
+    use super::*;
+
+    fn symbols() -> Symbols {
+        let mut s = Symbols::default();
+        for v in 0..2 {
+            s.push(Symbol {
+                name: format!("q{}", v + 1),
+                kind: SymbolKind::Joint {
+                    variable: v,
+                    angular: v == 0,
+                },
+                value: None,
+            });
+        }
+        s.push(Symbol {
+            name: "l1".into(),
+            kind: SymbolKind::Param,
+            value: None,
+        });
+        s
+    }
+
+    #[test]
+    fn reads_juxtaposition_parentheses_and_powers() {
+        let s = symbols();
+        let e = parse("−l1s1 + 2(θ2 − c12)²", &s).unwrap();
+        let v = [0.3, -0.4, 1.5];
+        let want = -1.5 * 0.3f64.sin() + 2.0 * (-0.4 - (-0.1f64).cos()).powi(2);
+        assert!((e.eval(&v) - want).abs() < 1e-15);
+        // Angle sums fold on reading: c1c2 − s1s2 is c12.
+        assert_eq!(
+            parse("c1c2 - s1*s2", &s).unwrap(),
+            parse("c12", &s).unwrap()
+        );
+    }
+
+    #[test]
+    fn errors_point_at_the_offending_character() {
+        let s = symbols();
+        let e = parse("l1 + s13", &s).unwrap_err().to_string();
+        assert_eq!(e, "1:6: joint variable 3 is not used here, found 's'");
+        let e = parse("l1 + zz", &s).unwrap_err().to_string();
+        assert_eq!(e, "1:6: unknown name 'zz', found 'z'");
+        let e = parse("(l1", &s).unwrap_err().to_string();
+        assert_eq!(e, "1:4: expected ')', found the end");
+    }
+}

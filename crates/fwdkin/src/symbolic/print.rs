@@ -561,3 +561,72 @@ pub fn latex(fk: &SymbolicFk) -> String {
     out.push_str("\\end{document}\n");
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::{Symbol, SymbolKind, Symbols};
+    use super::*;
+
+    fn symbols() -> Symbols {
+        let mut s = Symbols::default();
+        for v in 0..3 {
+            s.push(Symbol {
+                name: format!("q{}", v + 1),
+                kind: SymbolKind::Joint {
+                    variable: v,
+                    angular: true,
+                },
+                value: None,
+            });
+        }
+        for p in ["l1", "alpha2", "upper_arm"] {
+            s.push(Symbol {
+                name: p.into(),
+                kind: SymbolKind::Param,
+                value: Some(0.5),
+            });
+        }
+        s
+    }
+
+    #[test]
+    fn numbers_print_short_and_round_noise() {
+        assert_eq!(number(2.0, Style::Text), "2");
+        assert_eq!(number(0.4318, Style::Text), "0.4318");
+        assert_eq!(number(0.6718299999999999, Style::Text), "0.67183");
+        assert_eq!(number(1.5e-7, Style::Text), "1.5e-7");
+        assert_eq!(number(1.5e-7, Style::Latex), "1.5 \\cdot 10^{-7}");
+    }
+
+    #[test]
+    fn names_in_latex() {
+        assert_eq!(latex_name("l1"), "l_{1}");
+        assert_eq!(latex_name("alpha2"), "\\alpha_{2}");
+        assert_eq!(latex_name("upper_arm"), "\\mathrm{upper\\_arm}");
+        assert_eq!(latex_name("d"), "d");
+    }
+
+    #[test]
+    fn terms_print_as_a_textbook_writes_them() {
+        let s = symbols();
+        let th = |i| Angle::new([(i, 1.0)], 0.0);
+        let sum = Angle::new([(0, 1.0), (1, 1.0)], 0.0);
+        // −l1·s1 − 2·alpha2·c12 + cos(θ1 − θ3 + 0.3), ordered by the last
+        // symbol each term uses (θ3 comes before l1 in this table).
+        let mut e = (&SymExpr::symbol(3) * &SymExpr::sin(&th(0))).scale(-1.0);
+        e.add_scaled(-2.0, &(&SymExpr::symbol(4) * &SymExpr::cos(&sum)));
+        e.add_scaled(1.0, &SymExpr::cos(&Angle::new([(0, 1.0), (2, -1.0)], 0.3)));
+        assert_eq!(
+            expr(&e, &s, Style::Text),
+            "cos(θ1 − θ3 + 0.3) − l1s1 − 2alpha2·c12"
+        );
+        assert_eq!(
+            expr(&e, &s, Style::Latex),
+            "\\cos(\\theta_{1} - \\theta_{3} + 0.3) - l_{1} s_{1} - 2 \\alpha_{2} c_{12}"
+        );
+        // A long name is not run together with its neighbours.
+        let e = &SymExpr::symbol(5) * &(&SymExpr::cos(&th(1)) * &SymExpr::cos(&th(1)));
+        assert_eq!(expr(&e, &s, Style::Text), "upper_arm·c2²");
+        assert_eq!(expr(&SymExpr::zero(), &s, Style::Text), "0");
+    }
+}
