@@ -429,8 +429,8 @@ fn legend(fk: &SymbolicFk, style: Style) -> Vec<String> {
         .collect();
     if !params.is_empty() {
         let note = match style {
-            Style::Text => "parameters (model values; --subs substitutes them)",
-            Style::Latex => "parameters (model values)",
+            Style::Text => "parameters, kept as symbols (model values)",
+            Style::Latex => "parameters, kept as symbols (model values)",
         };
         lines.push(format!("{note}: {}", params.join(", ")));
     }
@@ -533,13 +533,14 @@ pub fn latex(fk: &SymbolicFk) -> String {
                     .chunks(4)
                     .enumerate()
                     .map(|(n, c)| {
-                        let s = join_signed(c, style);
-                        // Later chunks continue the sum: give them their sign.
-                        if n > 0 && !c[0].0 {
-                            format!("+ {s}")
-                        } else {
-                            s
+                        if n == 0 {
+                            return join_signed(c, style);
                         }
+                        // A later chunk continues the sum: its first sign is binary.
+                        let mut first = c.to_vec();
+                        let sign = if first[0].0 { "-" } else { "+" };
+                        first[0].0 = false;
+                        format!("{sign} {}", join_signed(&first, style))
                     })
                     .collect();
                 lines.push(format!(
