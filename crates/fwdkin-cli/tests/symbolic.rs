@@ -68,8 +68,45 @@ fn symbolic_formats_and_function_name() {
     assert!(link1.contains("  px  = c1\n"), "{link1}");
 }
 
+fn example(name: &str) -> String {
+    format!(
+        "{}/../../examples/models/{name}",
+        env!("CARGO_MANIFEST_DIR")
+    )
+}
+
+#[test]
+fn symbolic_keeps_or_substitutes_model_file_parameters() {
+    let scara = example("scara.toml");
+    let text = stdout(&["symbolic", &scara]);
+    assert!(text.contains("  pz  = d0 + d1 − θ3 − d3\n"), "{text}");
+    assert!(
+        text.contains("d0 = 1, l1 = 1, d1 = 0.2, l2 = 1, d3 = 0.2"),
+        "{text}"
+    );
+    let subs = stdout(&["symbolic", &scara, "--subs"]);
+    assert!(subs.contains("  pz  = 1 − θ3\n"), "{subs}");
+    assert!(subs.contains("  px  = −s1 − s12\n"), "{subs}");
+    // Unbound parameters stay symbols, and generated code asks for them.
+    let sym = example("planar2r-symbolic.toml");
+    let text = stdout(&["symbolic", &sym]);
+    assert!(text.contains("  px = a1c1 + a2c12\n"), "{text}");
+    assert!(text.contains("a1 (no value), a2 (no value)"), "{text}");
+    let py = stdout(&["symbolic", &sym, "--format", "python"]);
+    assert!(py.contains("PARAMS = {\"a1\": None, \"a2\": None}"), "{py}");
+    let rust = stdout(&["symbolic", &sym, "--format", "rust"]);
+    assert!(
+        rust.contains("pub fn fk(q: &[f64; 2], a1: f64, a2: f64)"),
+        "{rust}"
+    );
+}
+
 #[test]
 fn symbolic_bad_input_is_a_one_line_error() {
+    let ur5 = format!(
+        "{}/../fwdkin/tests/data/robots/ur5.urdf",
+        env!("CARGO_MANIFEST_DIR")
+    );
     for (args, message) in [
         (
             &["symbolic", "builtin:planar2r", "--frame", "nope"][..],
@@ -89,6 +126,10 @@ fn symbolic_bad_input_is_a_one_line_error() {
         (
             &["symbolic", "builtin:nope"][..],
             "unknown built-in model 'nope'",
+        ),
+        (
+            &["symbolic", &ur5][..],
+            "several end-effector frames (ee_link, tool0, base); choose one with --frame",
         ),
     ] {
         let out = fwdkin(args);

@@ -1,12 +1,9 @@
 //! Generated closed-form FK (benches/generated/*.rs) against the library's
 //! numeric FK, for the Puma560 and the UR5; and symbolic generation itself
-//! for a 7-joint arm (the Panda).
+//! for a 7-joint arm (the Panda, `builtin:panda-mdh`).
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use fwdkin::symbolic::{forward_kinematics, Options};
-
-#[path = "../tests/support/models.rs"]
-mod models;
 
 #[path = "generated/puma560.rs"]
 mod puma560;
@@ -18,11 +15,7 @@ type Generated = fn(&[f64; 6]) -> [[f64; 4]; 4];
 fn fk(c: &mut Criterion) {
     let arms: [(&str, Generated); 2] = [("puma560", puma560::fk), ("ur5", ur5::fk)];
     for (name, generated) in arms {
-        let model = models::dh_references()
-            .into_iter()
-            .find(|r| r.name == format!("dh/{name}"))
-            .unwrap()
-            .model;
+        let model = fwdkin::builtin::load(name).unwrap();
         let q = [0.3, -0.7, 1.1, 0.4, -0.9, 2.0];
         // Same answer, or the comparison means nothing.
         let tool = model.frame("tool").unwrap().clone();
@@ -51,12 +44,8 @@ fn fk(c: &mut Criterion) {
 
 fn generation(c: &mut Criterion) {
     let mut g = c.benchmark_group("symbolic_generation");
-    for name in ["panda", "puma560"] {
-        let model = models::dh_references()
-            .into_iter()
-            .find(|r| r.name == format!("dh/{name}"))
-            .unwrap()
-            .model;
+    for name in ["panda-mdh", "puma560"] {
+        let model = fwdkin::builtin::load(name).unwrap();
         g.bench_function(name, |b| {
             b.iter(|| forward_kinematics(&model, "tool", &Options::default()).unwrap())
         });

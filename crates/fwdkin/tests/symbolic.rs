@@ -521,3 +521,42 @@ fn nonlinear_angles_and_symbolic_divisors_are_errors() {
         assert!(err.to_string().contains(message), "{err}");
     }
 }
+
+#[test]
+fn builtin_scara_planar2r_and_rhino_are_the_textbook_forms() {
+    let load = |n: &str| fwdkin::builtin::load(n).unwrap();
+    // The scara built-in keeps d0, l1, d1, l2, d3 as named parameters.
+    let fk = symbolic(&load("scara"));
+    assert_matrix(
+        &fk,
+        [
+            ["c124", "−s124", "0", "−l1s1 − l2s12"],
+            ["s124", "c124", "0", "l1c1 + l2c12"],
+            ["0", "0", "1", "d0 + d1 − θ3 − d3"],
+        ],
+    );
+    assert_eq!(fk.entry_text(2, 3), "d0 + d1 − θ3 − d3");
+    // planar2r: a1 = a2 = 1 and Siciliano's tool frame.
+    let fk = symbolic(&load("planar2r"));
+    assert_matrix(
+        &fk,
+        [
+            ["0", "s12", "c12", "c1 + c12"],
+            ["0", "−c12", "s12", "s1 + s12"],
+            ["1", "0", "0", "0"],
+        ],
+    );
+    let fk = symbolic(&load("rhino"));
+    assert_entry(&fk, 0, 3, "−s2c3 − s2c34");
+    assert_entry(&fk, 1, 3, "1 + θ1 + c2c3 + c2c34");
+    assert_entry(&fk, 2, 1, "−s345");
+}
+
+#[test]
+fn puma560_and_ur5_fold_to_c23_and_c234() {
+    let fk = symbolic(&fwdkin::builtin::load("puma560").unwrap());
+    assert_entry(&fk, 2, 2, "c23c5 − s23c4s5");
+    let fk = symbolic(&fwdkin::builtin::load("ur5").unwrap());
+    assert_entry(&fk, 2, 2, "−s234s5");
+    assert_entry(&fk, 2, 0, "c234s6 + s234c5c6");
+}

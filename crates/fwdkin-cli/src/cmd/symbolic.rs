@@ -23,9 +23,10 @@ pub enum Format {
 pub struct Args {
     /// The model: a .toml or .urdf file, or builtin:NAME.
     pub model: String,
-    /// The frame whose pose to derive.
-    #[arg(long, default_value = "tool")]
-    pub frame: String,
+    /// The frame whose pose to derive [default: `tool`, or the model's one
+    /// end-effector frame].
+    #[arg(long)]
+    pub frame: Option<String>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
@@ -43,7 +44,11 @@ pub fn run(args: Args) -> CmdResult {
     let options = Options {
         substitute_params: args.subs,
     };
-    let fk = forward_kinematics(&model, &args.frame, &options).map_err(|e| e.to_string())?;
+    let frame = match &args.frame {
+        Some(f) => f.clone(),
+        None => default_frame(&model)?,
+    };
+    let fk = forward_kinematics(&model, &frame, &options).map_err(|e| e.to_string())?;
     let valid_name = args
         .name
         .chars()
@@ -68,4 +73,21 @@ pub fn run(args: Args) -> CmdResult {
     };
     print!("{out}");
     Ok(())
+}
+
+/// `tool`, else the model's only end-effector frame.
+fn default_frame(model: &fwdkin::Model) -> Result<String, String> {
+    let ee: Vec<String> = model
+        .end_effector_frames()
+        .into_iter()
+        .map(|f| model.frames()[f].name.clone())
+        .collect();
+    match ee.as_slice() {
+        [one] => Ok(one.clone()),
+        [] => Err("the model has no end-effector frame; choose one with --frame".into()),
+        several => Err(format!(
+            "the model has several end-effector frames ({}); choose one with --frame",
+            several.join(", ")
+        )),
+    }
 }

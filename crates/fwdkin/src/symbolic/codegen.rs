@@ -541,7 +541,12 @@ pub fn generate(fk: &SymbolicFk, lang: Language, name: &str) -> String {
             args.extend(param_list.iter().map(|(i, _, _)| format!("double {i}")));
             args.push("double T[4][4]".into());
             writeln!(out, "void {name}({})\n{{", args.join(", ")).unwrap();
-            if dof == 0 {
+            let uses_q = fk
+                .symbols
+                .list()
+                .iter()
+                .any(|s| matches!(s.kind, SymbolKind::Joint { .. }));
+            if !uses_q {
                 writeln!(out, "{ind}(void)q;").unwrap();
             }
             out.push_str(&body);
