@@ -494,6 +494,23 @@ fn every_joint_kind_flip_offset_mimic_and_general_axes() {
         )
         .unwrap();
         assert_numeric(&fk, &m, &Params::new(), 9);
+        let tool = m.frame_index("tool").unwrap();
+        for q in random_q(&m, 10, 5) {
+            let got = fk.eval_jacobian(&q, &Params::new()).unwrap();
+            let want = m
+                .jacobian(&q, tool, fwdkin::jacobian::Reference::World)
+                .unwrap();
+            for (k, col) in got.iter().enumerate() {
+                for (r, g) in col.iter().enumerate() {
+                    let d = (g - want.get(r, k)).abs();
+                    assert!(
+                        d < 1e-12,
+                        "J[{r}][{k}] off by {d:e} ({g} vs {})",
+                        want.get(r, k)
+                    );
+                }
+            }
+        }
     }
 }
 
@@ -559,4 +576,38 @@ fn puma560_and_ur5_fold_to_c23_and_c234() {
     let fk = symbolic(&fwdkin::builtin::load("ur5").unwrap());
     assert_entry(&fk, 2, 2, "−s234s5");
     assert_entry(&fk, 2, 0, "c234s6 + s234c5c6");
+}
+
+#[test]
+fn closed_form_jacobian_equals_the_numeric_one() {
+    use fwdkin::jacobian::Reference;
+    // Planar 3R: the first column is [−py, px, 0, 0, 0, 1].
+    let fk = symbolic(&planar(3, &[]));
+    let j = fk.jacobian();
+    assert_eq!(fk.expr_text(&j[0][0]), "−a1s1 − a2s12 − a3s123");
+    assert_eq!(fk.expr_text(&j[0][1]), "a1c1 + a2c12 + a3c123");
+    assert_eq!(fk.expr_text(&j[2][0]), "−a3s123");
+    assert_eq!(
+        j[1][3..]
+            .iter()
+            .map(|e| fk.expr_text(e))
+            .collect::<Vec<_>>(),
+        ["0", "0", "1"]
+    );
+    // Every frame of every model, against the library's numeric Jacobian.
+    for (name, m, _) in all_models() {
+        for (f, frame) in m.frames().iter().enumerate() {
+            let fk = forward_kinematics(&m, &frame.name, &Options::default()).unwrap();
+            for q in random_q(&m, 13, 3) {
+                let got = fk.eval_jacobian(&q, &Params::new()).unwrap();
+                let want = m.jacobian(&q, f, Reference::World).unwrap();
+                for (k, col) in got.iter().enumerate() {
+                    for (r, g) in col.iter().enumerate() {
+                        let d = (g - want.get(r, k)).abs();
+                        assert!(d < 1e-12, "{name} {}: J[{r}][{k}] off by {d:e}", frame.name);
+                    }
+                }
+            }
+        }
+    }
 }

@@ -9,12 +9,16 @@ use crate::error::{Error, Result};
 use crate::expr::{Expr, Params};
 use crate::model::{planar_basis, JointType, Model};
 use crate::pose::{Pose, Vec3};
+use std::collections::HashMap;
 
 /// The running product `world_T_current`: rotation `r` and translation `p`.
 pub(crate) struct Chain<'a> {
     pub symbols: Symbols,
     pub r: [[SymExpr; 3]; 3],
     pub p: [SymExpr; 3],
+    /// The world angular velocity per unit rate of each joint symbol: the sum
+    /// of (coefficient × world axis) over the rotations whose angle uses it.
+    pub omega: HashMap<usize, [SymExpr; 3]>,
     params: &'a Params,
     options: &'a Options,
 }
@@ -56,6 +60,7 @@ impl<'a> Chain<'a> {
                 [zero(), zero(), one()],
             ],
             p: [zero(), zero(), zero()],
+            omega: HashMap::new(),
             params,
             options,
         }
@@ -137,8 +142,28 @@ impl<'a> Chain<'a> {
         Ok(Angle::new(terms, offset))
     }
 
+    /// Records that rotating about `world_axis` by `angle` turns the frame.
+    fn note_rotation(&mut self, world_axis: [SymExpr; 3], angle: &Angle) {
+        for (s, k) in angle.terms() {
+            if !matches!(self.symbols.list()[s].kind, SymbolKind::Joint { .. }) {
+                continue;
+            }
+            let w = self.omega.entry(s).or_default();
+            for (wi, ai) in w.iter_mut().zip(&world_axis) {
+                wi.add_scaled(k, ai);
+                fold(wi);
+            }
+        }
+    }
+
     /// `self ·= Rot(axis k, angle)`.
     fn rotate_coordinate(&mut self, k: usize, angle: &Angle) {
+        let axis = [
+            self.r[0][k].clone(),
+            self.r[1][k].clone(),
+            self.r[2][k].clone(),
+        ];
+        self.note_rotation(axis, angle);
         let c = SymExpr::cos(angle);
         let s = SymExpr::sin(angle);
         if s.is_zero() && c.as_constant() == Some(1.0) {
@@ -168,6 +193,15 @@ impl<'a> Chain<'a> {
                 return self.rotate_coordinate(k, &angle.neg());
             }
         }
+        let world_axis: [SymExpr; 3] = std::array::from_fn(|i| {
+            let mut e = SymExpr::zero();
+            for (rik, ak) in self.r[i].iter().zip(axis) {
+                e.add_scaled(snap(ak), rik);
+            }
+            fold(&mut e);
+            e
+        });
+        self.note_rotation(world_axis, angle);
         // Rodrigues: R = (I + K²) + sin·K − cos·K², numeric coefficients.
         let kk = crate::pose::rodrigues(axis, 0.0, 1.0); // I
         let k1 = crate::pose::rodrigues(axis, 1.0, 1.0); // I + K

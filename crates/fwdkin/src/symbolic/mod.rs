@@ -137,6 +137,10 @@ pub struct SymbolicFk {
     pub symbols: Symbols,
     /// The 4×4 matrix, row-major (the last row of a pose is `[0, 0, 0, 1]`).
     pub matrix: [[SymExpr; 4]; 4],
+    /// Per joint variable (in `q` order), the frame's angular velocity in
+    /// world axes per unit rate of that variable: the angular rows of the
+    /// geometric Jacobian (see [`SymbolicFk::jacobian`]).
+    pub omega: Vec<[SymExpr; 3]>,
 }
 
 /// The symbolic pose of frame `frame` of `model`.
@@ -161,12 +165,22 @@ pub fn forward_kinematics(model: &Model, frame: &str, options: &Options) -> Resu
         row[3] = std::mem::take(&mut chain.p[i]);
     }
     matrix[3][3] = SymExpr::constant(1.0);
+    let omega = (0..model.dof())
+        .map(|v| {
+            chain
+                .symbols
+                .joint(v)
+                .and_then(|s| chain.omega.remove(&s))
+                .unwrap_or_default()
+        })
+        .collect();
     Ok(SymbolicFk {
         model: model.name().to_string(),
         frame: frame.to_string(),
         variables: model.variable_names(),
         symbols: chain.symbols,
         matrix,
+        omega,
     })
 }
 
@@ -232,10 +246,11 @@ impl SymbolicFk {
         ))
     }
 
-    /// `∂T/∂q[variable]`, entry by entry (its last row is 0): the columns of
-    /// the closed-form Jacobian follow from it.
+    /// `∂T/∂q[variable]`, entry by entry (its last row is 0). The result's
+    /// [`SymbolicFk::omega`] is zero (it is no pose).
     pub fn diff(&self, variable: usize) -> SymbolicFk {
         let mut out = self.clone();
+        out.omega = vec![Default::default(); self.dof()];
         match self.symbols.joint(variable) {
             Some(s) => {
                 for row in out.matrix.iter_mut() {
@@ -247,6 +262,34 @@ impl SymbolicFk {
             None => out.matrix = Default::default(),
         }
         out
+    }
+
+    /// The geometric Jacobian in closed form, in world axes: one column
+    /// `[vx, vy, vz, ωx, ωy, ωz]` per joint variable, where `v = ∂p/∂q`
+    /// and `ω` is [`SymbolicFk::omega`] (as [`crate::Model::jacobian`] with
+    /// [`crate::jacobian::Reference::World`]).
+    pub fn jacobian(&self) -> Vec<[SymExpr; 6]> {
+        (0..self.dof())
+            .map(|v| {
+                let d = self
+                    .symbols
+                    .joint(v)
+                    .map(|s| [0, 1, 2].map(|i| self.matrix[i][3].diff(s)));
+                let [vx, vy, vz] = d.unwrap_or_default();
+                let [wx, wy, wz] = self.omega[v].clone();
+                [vx, vy, vz, wx, wy, wz]
+            })
+            .collect()
+    }
+
+    /// The geometric Jacobian at `q`, column by column (see [`SymbolicFk::jacobian`]).
+    pub fn eval_jacobian(&self, q: &[f64], params: &Params) -> Result<Vec<[f64; 6]>> {
+        let v = self.symbol_values(q, params)?;
+        Ok(self
+            .jacobian()
+            .iter()
+            .map(|col| col.each_ref().map(|e| e.eval(&v)))
+            .collect())
     }
 
     /// Entry `(row, col)` as text (`"−l1s1 − l2s12"`).
