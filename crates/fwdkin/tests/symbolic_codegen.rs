@@ -19,9 +19,57 @@ struct Case {
     runs: Vec<(Vec<f64>, Matrix)>,
 }
 
+/// A chain whose parameter names clash with the generated locals and with
+/// keywords of the three languages.
+fn awkward_names() -> fwdkin::Model {
+    use fwdkin::elementary::{ConstTransform, Elementary};
+    use fwdkin::expr::Expr;
+    use fwdkin::JointType;
+    let names = ["s1", "c12", "t0", "q", "def", "int", "l-1", "T", "fk_0"];
+    let params: Params = names
+        .iter()
+        .enumerate()
+        .map(|(i, n)| (n.to_string(), 0.1 * (i + 1) as f64))
+        .collect();
+    let seq = |e: Vec<Elementary>| ConstTransform::from_sequence(e, &params).0;
+    let p = |n: &str| Expr::param(n);
+    let joints = vec![
+        (
+            JointType::Revolute,
+            seq(vec![Elementary::tx(p("s1")), Elementary::tz(p("c12"))]),
+            [0.0, 0.0, 1.0],
+        ),
+        (
+            JointType::Revolute,
+            seq(vec![Elementary::ty(p("t0")), Elementary::rx(p("q"))]),
+            [0.0, 0.0, 1.0],
+        ),
+        (
+            JointType::Prismatic,
+            seq(vec![Elementary::tx(p("def")), Elementary::ty(p("int"))]),
+            [0.0, 1.0, 0.0],
+        ),
+    ];
+    let tool = seq(vec![
+        Elementary::tx(p("l-1")),
+        Elementary::tz(p("T")),
+        Elementary::ty(p("fk_0")),
+    ]);
+    serial(
+        "awkward",
+        ConstTransform::identity(),
+        joints,
+        tool,
+        params,
+        vec![],
+    )
+}
+
 fn cases() -> Vec<Case> {
     let mut out = Vec::new();
-    for (name, m, frames) in all_models() {
+    let mut models = all_models();
+    models.push(("awkward-names".into(), awkward_names(), vec!["tool".into()]));
+    for (name, m, frames) in models {
         for frame in frames {
             let fk = forward_kinematics(&m, &frame, &Options::default()).unwrap();
             let f = m.frame_index(&frame).unwrap();

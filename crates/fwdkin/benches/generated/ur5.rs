@@ -5,7 +5,7 @@
 ///
 /// q: the 6 joint values in model order (q1, q2, q3, q4, q5, q6), rad or m.
 #[rustfmt::skip]
-#[allow(clippy::all, unused_variables)]
+#[allow(clippy::all, unused_variables, non_snake_case)]
 pub fn fk(q: &[f64; 6]) -> [[f64; 4]; 4] {
     let (s1, c1) = q[0].sin_cos();
     let (s2, c2) = q[1].sin_cos();

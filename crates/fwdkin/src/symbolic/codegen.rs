@@ -513,7 +513,7 @@ pub fn generate(fk: &SymbolicFk, lang: Language, name: &str) -> String {
             args.extend(param_list.iter().map(|(i, _, _)| format!("{i}: f64")));
             writeln!(
                 out,
-                "#[rustfmt::skip]\n#[allow(clippy::all, unused_variables)]"
+                "#[rustfmt::skip]\n#[allow(clippy::all, unused_variables, non_snake_case)]"
             )
             .unwrap();
             writeln!(
