@@ -128,6 +128,10 @@ fn symbolic_bad_input_is_a_one_line_error() {
             "unknown built-in model 'nope'",
         ),
         (
+            &["symbolic", "builtin:scara", "--snap-angles", "1"][..],
+            "--snap-angles 1: expected a tolerance in [0, 0.5) rad",
+        ),
+        (
             &["symbolic", &ur5][..],
             "several end-effector frames (ee_link, tool0, base); choose one with --frame",
         ),

@@ -267,6 +267,7 @@ fn references_agree_with_the_stored_poses() {
         for subs in [false, true] {
             let options = Options {
                 substitute_params: subs,
+                ..Options::default()
             };
             let fk = forward_kinematics(&r.model, &r.frame, &options).unwrap();
             for (q, t) in &r.cases {
@@ -291,6 +292,7 @@ fn parameters_stay_symbols_unless_substituted() {
         "tool",
         &Options {
             substitute_params: true,
+            ..Options::default()
         },
     )
     .unwrap();
@@ -490,6 +492,7 @@ fn every_joint_kind_flip_offset_mimic_and_general_axes() {
             "tool",
             &Options {
                 substitute_params: subs,
+                ..Options::default()
             },
         )
         .unwrap();
@@ -609,5 +612,37 @@ fn closed_form_jacobian_equals_the_numeric_one() {
                 }
             }
         }
+    }
+}
+
+#[test]
+fn a_looser_right_angle_tolerance_gives_the_textbook_form_of_a_urdf() {
+    // The UR5 URDF writes π/2 as 1.570796325: with the default tolerance the
+    // 1.8e-9 error stays (as coefficients of 1e-11), with 1e-6 it folds.
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/robots/ur5.urdf");
+    let m = fwdkin::load(path).unwrap();
+    let exact = forward_kinematics(&m, "tool0", &Options::default()).unwrap();
+    assert!(
+        exact.entry_text(2, 2).contains("e-12"),
+        "{}",
+        exact.entry_text(2, 2)
+    );
+    let snapped = forward_kinematics(
+        &m,
+        "tool0",
+        &Options {
+            right_angle_tolerance: 1e-6,
+            ..Options::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(snapped.entry_text(2, 2), "−s234s5");
+    assert_eq!(snapped.entry_text(2, 0), "c234s6 + s234c5c6");
+    let f = m.frame_index("tool0").unwrap();
+    for q in random_q(&m, 21, 10) {
+        let want = m.frame_pose(&q, f).unwrap().to_matrix();
+        assert!(max_diff(&exact.eval(&q, &Params::new()).unwrap(), &want) < 1e-12);
+        let d = max_diff(&snapped.eval(&q, &Params::new()).unwrap(), &want);
+        assert!(d < 1e-8, "snapping moved the result by {d:e}");
     }
 }

@@ -33,6 +33,11 @@ pub struct Args {
     /// Substitute the model's values for its named parameters (by default they stay symbols).
     #[arg(long)]
     pub subs: bool,
+    /// Take constant angles within this of a multiple of π/2 as exact (the
+    /// default 1e-12 removes rounding only; 1e-6 turns a URDF's 1.570796325
+    /// into π/2, changing the result by up to about that much).
+    #[arg(long, value_name = "TOL", default_value_t = 1e-12)]
+    pub snap_angles: f64,
     /// Name of the generated function (rust, c, python).
     #[arg(long, default_value = "fk")]
     pub name: String,
@@ -41,8 +46,15 @@ pub struct Args {
 /// Runs `fwdkin symbolic`.
 pub fn run(args: Args) -> CmdResult {
     let model = load_model(&args.model)?;
+    if !(args.snap_angles.is_finite() && (0.0..0.5).contains(&args.snap_angles)) {
+        return Err(format!(
+            "--snap-angles {}: expected a tolerance in [0, 0.5) rad",
+            args.snap_angles
+        ));
+    }
     let options = Options {
         substitute_params: args.subs,
+        right_angle_tolerance: args.snap_angles,
     };
     let frame = match &args.frame {
         Some(f) => f.clone(),

@@ -123,6 +123,18 @@ impl<'a> Chain<'a> {
         })
     }
 
+    /// `a` with its constant part snapped to a multiple of π/2 when within
+    /// [`Options::right_angle_tolerance`] of one.
+    fn snap_angle(&self, a: Angle) -> Angle {
+        use std::f64::consts::FRAC_PI_2;
+        let k = (a.offset() / FRAC_PI_2).round();
+        if (a.offset() - k * FRAC_PI_2).abs() < self.options.right_angle_tolerance.max(1e-12) {
+            Angle::new(a.terms().collect::<Vec<_>>(), k * FRAC_PI_2)
+        } else {
+            a
+        }
+    }
+
     /// A constant expression used as an angle: it must be linear in its parameters.
     fn angle(&mut self, e: &Expr) -> Result<Angle> {
         let p = self.poly(e)?;
@@ -139,7 +151,7 @@ impl<'a> Chain<'a> {
                 }
             }
         }
-        Ok(Angle::new(terms, offset))
+        Ok(self.snap_angle(Angle::new(terms, offset)))
     }
 
     /// Records that rotating about `world_axis` by `angle` turns the frame.
@@ -364,11 +376,13 @@ impl<'a> Chain<'a> {
         let value = &SymExpr::symbol(sym).scale(k) + &SymExpr::constant(c);
         match joint.joint_type {
             JointType::Revolute | JointType::Continuous => {
-                self.rotate(axis, &Angle::new([(sym, k)], c));
+                let angle = self.snap_angle(Angle::new([(sym, k)], c));
+                self.rotate(axis, &angle);
             }
             JointType::Prismatic => self.translate_along(axis, &value),
             JointType::Helical { pitch } => {
-                self.rotate(axis, &Angle::new([(sym, k)], c));
+                let angle = self.snap_angle(Angle::new([(sym, k)], c));
+                self.rotate(axis, &angle);
                 self.translate_along(axis, &value.scale(pitch));
             }
             JointType::Fixed | JointType::Floating | JointType::Planar => unreachable!(),

@@ -116,12 +116,27 @@ impl Symbols {
 }
 
 /// Options of symbolic FK.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Options {
     /// Replace every named parameter that has a value in the model by that
     /// value (by default they stay symbols, printed by name). Parameters
     /// without a value stay symbols either way.
     pub substitute_params: bool,
+    /// A constant angle (a rotation's argument, a joint offset) within this
+    /// of a multiple of π/2 is taken as exactly that multiple. The default,
+    /// 1e-12, only removes rounding; a looser value (1e-6) turns a URDF's
+    /// `1.570796325` into π/2 and gives the textbook form, at the price of
+    /// results that differ from the model by up to about this much.
+    pub right_angle_tolerance: f64,
+}
+
+impl Default for Options {
+    fn default() -> Options {
+        Options {
+            substitute_params: false,
+            right_angle_tolerance: 1e-12,
+        }
+    }
 }
 
 /// The symbolic pose `world_T_frame` of one frame of a model.
