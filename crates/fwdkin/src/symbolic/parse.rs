@@ -113,7 +113,10 @@ impl Parser<'_> {
                     self.pos += 1;
                 }
                 let digits: String = self.chars[start..self.pos].iter().map(|c| c.1).collect();
-                digits.parse().map_err(|_| self.error("expected a power"))?
+                match digits.parse::<u32>() {
+                    Ok(n) if n <= 64 => n,
+                    _ => return Err(self.error("expected a power from 0 to 64")),
+                }
             }
             _ => 1,
         };
@@ -190,7 +193,7 @@ impl Parser<'_> {
             .collect();
         match letters.as_str() {
             "θ" | "q" if !digits.is_empty() => {
-                let n: usize = digits.parse().expect("digits");
+                let n: usize = digits.parse().unwrap_or(usize::MAX);
                 match joint(n) {
                     Some(id) => Ok(SymExpr::symbol(id)),
                     None => {
@@ -271,6 +274,10 @@ mod tests {
         assert_eq!(e, "1:6: joint variable 3 is not used here, found 's'");
         let e = parse("l1 + zz", &s).unwrap_err().to_string();
         assert_eq!(e, "1:6: unknown name 'zz', found 'z'");
+        let e = parse("θ99999999999999999999999", &s)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("is not used here"), "{e}");
         let e = parse("(l1", &s).unwrap_err().to_string();
         assert_eq!(e, "1:4: expected ')', found the end");
     }
