@@ -24,6 +24,7 @@
 #![warn(missing_docs)]
 
 pub mod builtin;
+pub mod derive;
 pub mod elementary;
 pub mod error;
 pub mod expr;

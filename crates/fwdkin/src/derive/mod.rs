@@ -1,0 +1,16 @@
+//! Model conversion: a serial chain's DH tables derived from its joint geometry.
+//!
+//! [`SerialChain::extract`] takes the chain from the root to one frame out of
+//! any [`crate::Model`] (whatever front end built it), with every joint axis
+//! as a line in space at q = 0; [`SerialChain::dh`] derives the standard or
+//! modified DH table from the common normals between consecutive axes
+//! ([`line::dh_step`] lists the cases and choices), with the base and tool
+//! transforms that make the table's tool pose equal the chain's end pose.
+
+pub mod chain;
+pub mod dh;
+pub mod line;
+
+pub use chain::{default_end, ChainJoint, SerialChain};
+pub use dh::{DeriveOptions, DhDerivation};
+pub use line::{AxisRelation, Line};

@@ -1,0 +1,376 @@
+//! DH tables derived from joint geometry reproduce the original chains' FK.
+
+use fwdkin::derive::{AxisRelation, DeriveOptions, SerialChain};
+use fwdkin::elementary::ConstTransform;
+use fwdkin::frontend::dh::{Convention, DhRow, DhTable};
+use fwdkin::model::{JointSpec, ModelBuilder};
+use fwdkin::{JointType, Model, Pose};
+use serde_json::Value;
+use std::f64::consts::{FRAC_PI_2, PI};
+
+const DH_REFS: [&str; 5] = ["puma560", "panda", "ur5", "stanford", "cobra600"];
+
+fn pose4(v: &Value) -> Pose {
+    let mut m = [[0.0; 4]; 4];
+    for (i, row) in v.as_array().unwrap().iter().enumerate() {
+        for (j, x) in row.as_array().unwrap().iter().enumerate() {
+            m[i][j] = x.as_f64().unwrap();
+        }
+    }
+    Pose::from_matrix(&m).unwrap()
+}
+
+/// A reference DH robot as fwdkin's DH front end compiles it.
+fn reference_dh(name: &str) -> (Model, Value) {
+    let path = format!(
+        "{}/tests/data/reference/dh/{name}.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let v: Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let convention = match v["convention"].as_str().unwrap() {
+        "standard" => Convention::Standard,
+        _ => Convention::Modified,
+    };
+    let rows = v["links"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|l| {
+            let f = |k: &str| l[k].as_f64().unwrap();
+            let mut r = if l["type"] == "prismatic" {
+                DhRow::prismatic(f("theta"), f("a"), f("alpha"))
+            } else {
+                DhRow::revolute(f("d"), f("a"), f("alpha"))
+            };
+            r.offset = f("offset");
+            r.flip = l["flip"].as_bool().unwrap();
+            if let Some(q) = l["qlim"].as_array() {
+                r = r.with_limits(q[0].as_f64().unwrap(), q[1].as_f64().unwrap());
+            }
+            r
+        })
+        .collect();
+    let mut t = DhTable::new(name, convention, rows);
+    t.base = ConstTransform::from_pose(pose4(&v["base"]));
+    t.tool = ConstTransform::from_pose(pose4(&v["tool"]));
+    (t.to_model().unwrap(), v)
+}
+
+/// Deterministic uniform numbers in [lo, hi] (xorshift).
+struct Rng(u64);
+impl Rng {
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        lo + (hi - lo) * (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// Largest tool-pose difference between the original chain (end frame `end`)
+/// and the derived model (frame `tool`) over random configurations, with the
+/// joints matched by name.
+fn max_fk_diff(original: &Model, end: &str, derived: &Model, cases: usize) -> f64 {
+    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    let mut worst: f64 = 0.0;
+    for case in 0..cases {
+        let q: Vec<f64> = original
+            .variables()
+            .iter()
+            .map(|v| {
+                if case == 0 {
+                    0.0
+                } else if v.angular {
+                    rng.uniform(-PI, PI)
+                } else {
+                    rng.uniform(-0.5, 0.5)
+                }
+            })
+            .collect();
+        let qd: Vec<f64> = derived
+            .variable_names()
+            .iter()
+            .map(|n| q[original.variable_index(n).unwrap()])
+            .collect();
+        let a = original.frame_pose_by_name(&q, end).unwrap();
+        let b = derived.frame_pose_by_name(&qd, "tool").unwrap();
+        worst = worst.max(a.max_abs_diff(&b));
+    }
+    worst
+}
+
+fn derive(model: &Model, end: Option<&str>, convention: Convention) -> (Model, DhTable) {
+    let chain = SerialChain::extract(model, end).unwrap();
+    let d = chain.dh(convention, &DeriveOptions::default()).unwrap();
+    (d.table.to_model().unwrap(), d.table)
+}
+
+#[test]
+fn dh_references_rederived_in_both_conventions_reproduce_fk() {
+    for name in DH_REFS {
+        let (model, v) = reference_dh(name);
+        // The front end matches the independent reference first.
+        let case = &v["cases"][3];
+        let q: Vec<f64> = case["q"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        let fk = model.frame_pose_by_name(&q, "tool").unwrap();
+        assert!(fk.max_abs_diff(&pose4(&case["fkine"])) < 1e-9, "{name}");
+        for conv in [Convention::Standard, Convention::Modified] {
+            let (derived, table) = derive(&model, None, conv);
+            let d = max_fk_diff(&model, "tool", &derived, 40);
+            assert!(d < 1e-9, "{name} {conv:?}: {d:e}");
+            // Names, limits and flips are kept.
+            for (row, orig) in table.rows.iter().zip(model.joints()) {
+                assert_eq!(row.name.as_deref(), Some(orig.name.as_str()));
+                assert_eq!(row.limits, orig.limits, "{name}");
+                assert_eq!(row.flip, orig.flip, "{name}");
+            }
+        }
+    }
+}
+
+/// The parameters of a standard table, `[θ_or_offset, d_or_offset, a, α]` per row.
+fn params(t: &DhTable) -> Vec<[f64; 4]> {
+    t.rows
+        .iter()
+        .map(|r| {
+            let n = |e: &fwdkin::expr::Expr| e.as_number().unwrap();
+            if r.joint_type == JointType::Prismatic {
+                [n(&r.theta), r.offset, n(&r.a), n(&r.alpha)]
+            } else {
+                [r.offset, n(&r.d), n(&r.a), n(&r.alpha)]
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn puma560_gives_its_textbook_table() {
+    // Corke's Puma: d1 = 0.6718 with the world frame at the floor. The world z
+    // axis lies on joint 1's axis, so frame 0 is the world frame and d1 stays.
+    let (model, _) = reference_dh("puma560");
+    let (_, t) = derive(&model, None, Convention::Standard);
+    let want = [
+        [0.0, 0.67183, 0.0, FRAC_PI_2],
+        [0.0, 0.0, 0.4318, 0.0],
+        [0.0, 0.15005, 0.0203, -FRAC_PI_2],
+        [0.0, 0.4318, 0.0, FRAC_PI_2],
+        [0.0, 0.0, 0.0, -FRAC_PI_2],
+        [0.0, 0.0, 0.0, 0.0],
+    ];
+    for (i, (got, w)) in params(&t).iter().zip(&want).enumerate() {
+        for k in 0..4 {
+            assert!(
+                (got[k] - w[k]).abs() < 1e-12,
+                "row {}: {got:?} vs {w:?}",
+                i + 1
+            );
+        }
+    }
+    assert_eq!(t.base.value, Pose::IDENTITY);
+    assert!(t.tool.value.max_abs_diff(&Pose::IDENTITY) < 1e-12);
+}
+
+#[test]
+fn ur5_gives_corkes_table_with_its_negative_a() {
+    // The sign rule (x within 90° of the previous x) keeps every θ offset 0,
+    // so the lengths a2, a3 come out negative, as Corke writes them.
+    let (model, v) = reference_dh("ur5");
+    let (_, t) = derive(&model, None, Convention::Standard);
+    for (got, l) in params(&t).iter().zip(v["links"].as_array().unwrap()) {
+        let w = [
+            l["offset"].as_f64().unwrap(),
+            l["d"].as_f64().unwrap(),
+            l["a"].as_f64().unwrap(),
+            l["alpha"].as_f64().unwrap(),
+        ];
+        for k in 0..4 {
+            assert!((got[k] - w[k]).abs() < 1e-12, "{got:?} vs {w:?}");
+        }
+    }
+}
+
+#[test]
+fn puma560_standard_to_modified_gives_craigs_table() {
+    // Craig's Puma 560 (Introduction to Robotics, 3rd ed., Fig. 3.21):
+    // α_{i-1} = 0, −π/2, 0, −π/2, π/2, −π/2; a_{i-1} = 0, 0, a2, a3, 0, 0;
+    // d = 0, 0, d3, d4, 0, 0 — up to the signs of Corke's alphas, which the
+    // modified table inherits (his standard α are +π/2, 0, −π/2, π/2, −π/2).
+    let (model, _) = reference_dh("puma560");
+    let (_, t) = derive(&model, None, Convention::Modified);
+    let p = params(&t);
+    let a: Vec<f64> = p.iter().map(|r| r[2]).collect();
+    let alpha: Vec<f64> = p.iter().map(|r| r[3]).collect();
+    let d: Vec<f64> = p.iter().map(|r| r[1]).collect();
+    let close = |x: &[f64], y: &[f64]| x.iter().zip(y).all(|(a, b)| (a - b).abs() < 1e-12);
+    assert!(close(&a, &[0.0, 0.0, 0.4318, 0.0203, 0.0, 0.0]), "{a:?}");
+    assert!(
+        close(
+            &alpha,
+            &[0.0, FRAC_PI_2, 0.0, -FRAC_PI_2, FRAC_PI_2, -FRAC_PI_2]
+        ),
+        "{alpha:?}"
+    );
+    assert!(
+        close(&d, &[0.67183, 0.0, 0.15005, 0.4318, 0.0, 0.0]),
+        "{d:?}"
+    );
+}
+
+/// A chain of revolute/prismatic joints, each given by its joint frame in
+/// the previous one and its local axis.
+fn hand_chain(joints: &[(JointType, Pose, [f64; 3])], tool: Pose) -> Model {
+    let mut b = ModelBuilder::new("hand");
+    b.add_named_link("l0");
+    for (i, (t, origin, axis)) in joints.iter().enumerate() {
+        b.add_named_link(format!("l{}", i + 1));
+        b.add_joint(JointSpec::new(
+            format!("j{}", i + 1),
+            *t,
+            format!("l{i}"),
+            format!("l{}", i + 1),
+            ConstTransform::from_pose(*origin),
+            *axis,
+        ));
+    }
+    b.add_frame(
+        "tool",
+        format!("l{}", joints.len()),
+        ConstTransform::from_pose(tool),
+    );
+    b.build().unwrap()
+}
+
+fn relations_and_fk(model: &Model, tol: f64) -> Vec<AxisRelation> {
+    let chain = SerialChain::extract(model, None).unwrap();
+    let opts = DeriveOptions { tolerance: tol };
+    let mut rel = Vec::new();
+    for conv in [Convention::Standard, Convention::Modified] {
+        let d = chain.dh(conv, &opts).unwrap();
+        let derived = d.table.to_model().unwrap();
+        let diff = max_fk_diff(model, "tool", &derived, 40);
+        assert!(diff < 1e-9, "{conv:?}: {diff:e}");
+        rel = d.relations;
+    }
+    rel
+}
+
+const R: JointType = JointType::Revolute;
+const P: JointType = JointType::Prismatic;
+
+#[test]
+fn each_axis_relation_is_found_and_reproduces_fk() {
+    let rpy = Pose::from_rpy;
+    let t = Pose::trans;
+    // skew, parallel, intersecting, coincident, then the end frame.
+    let m = hand_chain(
+        &[
+            (R, t(0.1, -0.2, 0.3) * rpy(0.2, 0.1, -0.4), [0.0, 0.0, 1.0]),
+            (R, t(0.3, 0.2, 0.1) * rpy(1.1, 0.0, 0.0), [0.0, 0.0, 1.0]),
+            (R, t(0.0, 0.4, 0.0), [0.0, 0.0, 1.0]),
+            (R, t(0.0, 0.0, 0.2) * rpy(0.0, 0.7, 0.0), [0.0, 0.0, 1.0]),
+            (R, t(0.0, 0.0, 0.35), [0.0, 0.0, 1.0]),
+        ],
+        t(0.05, 0.0, 0.1) * rpy(0.3, -0.2, 0.1),
+    );
+    let rel = relations_and_fk(&m, 1e-9);
+    use AxisRelation::*;
+    assert_eq!(&rel[..4], &[Skew, Parallel, Intersecting, Coincident]);
+}
+
+#[test]
+fn general_axes_and_flips_and_offsets_reproduce_fk() {
+    let mut m = hand_chain(
+        &[
+            (R, Pose::trans(0.2, 0.0, 0.1), [0.3, -0.5, 0.8]),
+            (P, Pose::from_rpy(0.4, 0.2, 0.0), [0.0, 1.0, 1.0]),
+            (R, Pose::trans(0.1, 0.1, 0.4), [-1.0, 0.0, 0.0]),
+            (R, Pose::trans(0.0, -0.3, 0.0), [0.0, -1.0, 0.0]),
+        ],
+        Pose::trans(0.0, 0.0, 0.12),
+    );
+    // Build again with offsets and flips on two joints.
+    let mut b = ModelBuilder::new("flip");
+    b.add_named_link("l0");
+    for (i, j) in m.joints().iter().enumerate() {
+        b.add_named_link(format!("l{}", i + 1));
+        let mut s = JointSpec::new(
+            j.name.clone(),
+            j.joint_type,
+            format!("l{i}"),
+            format!("l{}", i + 1),
+            j.origin.clone(),
+            j.axis,
+        );
+        s.flip = i % 2 == 0;
+        s.offset = 0.3 * (i as f64 + 1.0);
+        b.add_joint(s.with_limits(-1.0, 1.0));
+    }
+    b.add_frame(
+        "tool",
+        "l4",
+        ConstTransform::from_pose(Pose::trans(0.0, 0.0, 0.12)),
+    );
+    m = b.build().unwrap();
+    relations_and_fk(&m, 1e-9);
+}
+
+#[test]
+fn prismatic_axes_are_placed_to_zero_the_lengths() {
+    // Stanford-like: R (z), R (y, off the first axis), P along the new z
+    // placed far off, then a wrist R on a line parallel to the slide.
+    let m = hand_chain(
+        &[
+            (R, Pose::trans(0.0, 0.0, 0.4), [0.0, 0.0, 1.0]),
+            (
+                R,
+                Pose::trans(0.0, 0.15, 0.0) * Pose::rot_x(-FRAC_PI_2),
+                [0.0, 0.0, 1.0],
+            ),
+            (P, Pose::trans(0.3, 0.3, 0.0), [1.0, 0.0, 0.0]),
+            (R, Pose::trans(-0.3, -0.3, 0.2), [1.0, 0.0, 0.0]),
+        ],
+        Pose::trans(0.0, 0.0, 0.1),
+    );
+    let chain = SerialChain::extract(&m, None).unwrap();
+    let d = chain
+        .dh(Convention::Standard, &DeriveOptions::default())
+        .unwrap();
+    let p = params(&d.table);
+    // The slide's line coincides with the wrist axis and meets joint 2's axis:
+    // a2 = 0 (intersecting), a3 = 0 and α3 = 0 (coincident).
+    assert_eq!(d.relations[1], AxisRelation::Intersecting);
+    assert_eq!(d.relations[2], AxisRelation::Coincident);
+    assert_eq!((p[1][2], p[2][2], p[2][3]), (0.0, 0.0, 0.0));
+    relations_and_fk(&m, 1e-9);
+}
+
+#[test]
+fn nearly_parallel_axes_within_tolerance_still_reproduce_fk() {
+    let m = hand_chain(
+        &[
+            (R, Pose::IDENTITY, [0.0, 0.0, 1.0]),
+            (
+                R,
+                Pose::trans(0.5, 0.0, 0.0) * Pose::rot_y(1e-11),
+                [0.0, 0.0, 1.0],
+            ),
+            (R, Pose::trans(0.4, 1e-12, 0.0), [0.0, 0.0, 1.0]),
+        ],
+        Pose::trans(0.3, 0.0, 0.0),
+    );
+    let rel = relations_and_fk(&m, 1e-9);
+    assert_eq!(rel[0], AxisRelation::Parallel);
+    // With a tighter tolerance the first two axes meet 5e10 m away: the
+    // tolerance is what keeps such tables usable.
+    let chain = SerialChain::extract(&m, None).unwrap();
+    let d = chain
+        .dh(Convention::Standard, &DeriveOptions { tolerance: 1e-13 })
+        .unwrap();
+    assert_eq!(d.relations[0], AxisRelation::Intersecting);
+    assert!(params(&d.table)[0][1].abs() > 1e10);
+}
