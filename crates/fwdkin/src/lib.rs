@@ -27,6 +27,7 @@ pub mod builtin;
 pub mod derive;
 pub mod elementary;
 pub mod error;
+pub mod export;
 pub mod expr;
 pub mod fk;
 pub mod frontend;

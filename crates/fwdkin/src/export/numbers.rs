@@ -1,0 +1,170 @@
+//! Numbers, angles and poses as the exporters write them.
+
+use crate::pose::Pose;
+use std::f64::consts::{FRAC_PI_2, PI};
+
+/// A number as TOML reads it back to the same f64 (shortest round-trip
+/// form, `1.0`, `0.089159`, `1e-5`; `-0.0` is written `0.0`).
+pub fn toml_number(x: f64) -> String {
+    if x == 0.0 {
+        "0.0".into()
+    } else {
+        format!("{x:?}")
+    }
+}
+
+/// A number without exponent, for ETS strings (`0.00001`, `-0.425`, `1`).
+pub fn plain_number(x: f64) -> String {
+    if x == 0.0 {
+        "0".into()
+    } else {
+        format!("{x}")
+    }
+}
+
+/// An angle as an ETS constant: `pi/2`, `-pi/2`, `pi` at right angles
+/// (within 1e-12), otherwise the number.
+pub fn ets_angle(a: f64) -> String {
+    let k = (a / FRAC_PI_2).round();
+    if (a - k * FRAC_PI_2).abs() < 1e-12 && k.abs() <= 4.0 {
+        return match k as i64 {
+            0 => "0".into(),
+            1 => "pi/2".into(),
+            -1 => "-pi/2".into(),
+            2 => "pi".into(),
+            -2 => "-pi".into(),
+            3 => "3*pi/2".into(),
+            -3 => "-3*pi/2".into(),
+            4 => "2*pi".into(),
+            _ => "-2*pi".into(),
+        };
+    }
+    plain_number(a)
+}
+
+/// An angle for people: `π/2`, `-π/2`, `π`, `0`, otherwise with 6 decimals.
+pub fn text_angle(a: f64) -> String {
+    let k = (a / FRAC_PI_2).round();
+    if (a - k * FRAC_PI_2).abs() < 1e-12 && k.abs() <= 2.0 {
+        return match k as i64 {
+            0 => "0".into(),
+            1 => "π/2".into(),
+            -1 => "-π/2".into(),
+            2 => "π".into(),
+            _ => "-π".into(),
+        };
+    }
+    text_number(a)
+}
+
+/// A number for people: up to 6 decimals, trailing zeros dropped.
+pub fn text_number(x: f64) -> String {
+    let s = format!("{x:.6}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    match s {
+        "-0" | "" => "0".into(),
+        _ => s.into(),
+    }
+}
+
+/// URDF roll-pitch-yaw `(roll, pitch, yaw)` of a rotation, `R = Rz(yaw) Ry(pitch) Rx(roll)`.
+/// At pitch = ±π/2 the yaw is taken as 0.
+pub fn rpy(p: &Pose) -> [f64; 3] {
+    let r = &p.rotation;
+    let cp = r[0][0].hypot(r[1][0]);
+    let pitch = (-r[2][0]).atan2(cp);
+    if cp > 1e-12 {
+        [r[2][1].atan2(r[2][2]), pitch, r[1][0].atan2(r[0][0])]
+    } else {
+        [(-r[1][2]).atan2(r[1][1]), pitch, 0.0]
+    }
+    .map(snap)
+}
+
+fn snap(a: f64) -> f64 {
+    let k = (a / FRAC_PI_2).round();
+    if (a - k * FRAC_PI_2).abs() < 1e-12 {
+        match k as i64 {
+            0 => 0.0,
+            1 => FRAC_PI_2,
+            -1 => -FRAC_PI_2,
+            2 => PI,
+            -2 => -PI,
+            _ => a,
+        }
+    } else {
+        a
+    }
+}
+
+/// A `[base]` or `[tool]` table: `xyz` and `rpy` when they give the pose back
+/// to 1e-15, else the 4×4 `matrix`.
+pub fn toml_pose_table(header: &str, p: &Pose) -> String {
+    let t = p.translation;
+    let [r, pi, y] = rpy(p);
+    let back = Pose::trans(t[0], t[1], t[2]) * Pose::from_rpy(r, pi, y);
+    let list = |v: &[f64]| {
+        v.iter()
+            .map(|x| toml_number(*x))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    if back.max_abs_diff(p) <= 1e-15 {
+        format!(
+            "[{header}]\nxyz = [{}]\nrpy = [{}]\n",
+            list(&t),
+            list(&[r, pi, y])
+        )
+    } else {
+        let m = p.to_matrix();
+        let rows: Vec<String> = m.iter().map(|row| format!("[{}]", list(row))).collect();
+        format!("[{header}]\nmatrix = [{}]\n", rows.join(", "))
+    }
+}
+
+/// A TOML basic string, quoted and escaped.
+pub fn toml_string(s: &str) -> String {
+    let mut out = String::with_capacity(s.len() + 2);
+    out.push('"');
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            '\n' => out.push_str("\\n"),
+            '\t' => out.push_str("\\t"),
+            c if (c as u32) < 0x20 || c as u32 == 0x7f => {
+                out.push_str(&format!("\\u{:04X}", c as u32))
+            }
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rpy_round_trips_including_gimbal_lock() {
+        for (r, p, y) in [(0.3, -0.4, 2.0), (0.0, FRAC_PI_2, 0.0), (1.0, -FRAC_PI_2, 0.0)] {
+            let pose = Pose::from_rpy(r, p, y);
+            let [r2, p2, y2] = rpy(&pose);
+            assert!(Pose::from_rpy(r2, p2, y2).max_abs_diff(&pose) < 1e-15);
+        }
+        assert_eq!(rpy(&Pose::rot_z(FRAC_PI_2)), [0.0, 0.0, FRAC_PI_2]);
+    }
+
+    #[test]
+    fn numbers_parse_back() {
+        for x in [0.089159, -0.425, 1e-5, 1.0, 1e20, -0.0] {
+            assert_eq!(toml_number(x).parse::<f64>().unwrap(), x);
+            assert_eq!(plain_number(x).parse::<f64>().unwrap(), x);
+        }
+        assert_eq!(ets_angle(-FRAC_PI_2), "-pi/2");
+        assert_eq!(text_angle(PI), "π");
+        assert_eq!(text_number(0.0891590000001), "0.089159");
+        assert_eq!(toml_string("a\"b"), "\"a\\\"b\"");
+    }
+}
