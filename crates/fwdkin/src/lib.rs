@@ -31,6 +31,7 @@ pub mod export;
 pub mod expr;
 pub mod fk;
 pub mod frontend;
+pub mod interop;
 pub mod model;
 pub mod pose;
 
