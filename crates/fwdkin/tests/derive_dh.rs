@@ -1,5 +1,7 @@
 //! DH tables derived from joint geometry reproduce the original chains' FK.
 
+mod common;
+
 use fwdkin::derive::{AxisRelation, DeriveOptions, SerialChain};
 use fwdkin::elementary::ConstTransform;
 use fwdkin::frontend::dh::{Convention, DhRow, DhTable};
@@ -10,23 +12,11 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 const DH_REFS: [&str; 5] = ["puma560", "panda", "ur5", "stanford", "cobra600"];
 
-fn pose4(v: &Value) -> Pose {
-    let mut m = [[0.0; 4]; 4];
-    for (i, row) in v.as_array().unwrap().iter().enumerate() {
-        for (j, x) in row.as_array().unwrap().iter().enumerate() {
-            m[i][j] = x.as_f64().unwrap();
-        }
-    }
-    Pose::from_matrix(&m).unwrap()
-}
+use common::pose as pose4;
 
 /// A reference DH robot as fwdkin's DH front end compiles it.
-fn reference_dh(name: &str) -> (Model, Value) {
-    let path = format!(
-        "{}/tests/data/reference/dh/{name}.json",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    let v: Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+pub fn reference_dh(name: &str) -> (Model, Value) {
+    let v = common::reference(&format!("dh/{name}.json"));
     let convention = match v["convention"].as_str().unwrap() {
         "standard" => Convention::Standard,
         _ => Convention::Modified,
@@ -56,22 +46,11 @@ fn reference_dh(name: &str) -> (Model, Value) {
     (t.to_model().unwrap(), v)
 }
 
-/// Deterministic uniform numbers in [lo, hi] (xorshift).
-struct Rng(u64);
-impl Rng {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        lo + (hi - lo) * (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
 /// Largest tool-pose difference between the original chain (end frame `end`)
 /// and the derived model (frame `tool`) over random configurations, with the
 /// joints matched by name.
 fn max_fk_diff(original: &Model, end: &str, derived: &Model, cases: usize) -> f64 {
-    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    let mut rng = common::Rng::new(7);
     let mut worst: f64 = 0.0;
     for case in 0..cases {
         let q: Vec<f64> = original

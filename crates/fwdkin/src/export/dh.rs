@@ -130,7 +130,8 @@ pub fn to_text(table: &DhTable) -> String {
         },
         match table.convention {
             Convention::Standard => "A_i = Rz(θ_i) Tz(d_i) Tx(a_i) Rx(α_i)",
-            Convention::Modified => "A_i = Rx(α_{i-1}) Tx(a_{i-1}) Rz(θ_i) Tz(d_i); row i holds a_{i-1}, α_{i-1}",
+            Convention::Modified =>
+                "A_i = Rx(α_{i-1}) Tx(a_{i-1}) Rz(θ_i) Tz(d_i); row i holds a_{i-1}, α_{i-1}",
         }
     );
     for l in &lines {

@@ -13,6 +13,7 @@
 
 use super::numbers::{ets_angle, plain_number, rpy, toml_number, toml_string};
 use crate::derive::SerialChain;
+use crate::frontend::ets::EtsChain;
 use crate::model::Limits;
 use crate::pose::Pose;
 
@@ -69,8 +70,16 @@ fn constant_terms(p: &Pose, out: &mut Vec<String>) {
     }
 }
 
+/// The chain as an [`EtsChain`] (joints `q1 … qn`, limits when every joint has them).
+pub fn ets_chain(chain: &SerialChain) -> crate::Result<EtsChain> {
+    let mut c = EtsChain::parse(chain.name.clone(), &to_ets(chain))?;
+    c.limits = chain.joints.iter().map(|j| j.limits).collect();
+    Ok(c)
+}
+
 /// The chain as a TOML model file: `name`, `ets`, and `limits` when every
-/// joint has them.
+/// joint has them (the ETS front end takes all or none); a comment maps
+/// `q1 … qn` to the joints' names, which an ETS string does not carry.
 pub fn to_toml(chain: &SerialChain) -> String {
     let mut out = format!(
         "name = {}\n# joints: {}\nets = {}\n",

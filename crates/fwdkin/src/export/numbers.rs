@@ -148,7 +148,11 @@ mod tests {
 
     #[test]
     fn rpy_round_trips_including_gimbal_lock() {
-        for (r, p, y) in [(0.3, -0.4, 2.0), (0.0, FRAC_PI_2, 0.0), (1.0, -FRAC_PI_2, 0.0)] {
+        for (r, p, y) in [
+            (0.3, -0.4, 2.0),
+            (0.0, FRAC_PI_2, 0.0),
+            (1.0, -FRAC_PI_2, 0.0),
+        ] {
             let pose = Pose::from_rpy(r, p, y);
             let [r2, p2, y2] = rpy(&pose);
             assert!(Pose::from_rpy(r2, p2, y2).max_abs_diff(&pose) < 1e-15);

@@ -12,92 +12,113 @@
 
 use super::numbers::{toml_number, toml_pose_table, toml_string};
 use crate::derive::SerialChain;
-use crate::model::Limits;
+use crate::elementary::ConstTransform;
+use crate::expr::Expr;
+use crate::frontend::poe::PoeChain;
+use crate::model::{JointType, Limits};
 use crate::pose::{Pose, Vec3};
 
-/// A chain in the POE parameterisation.
-#[derive(Clone, Debug, PartialEq)]
-pub struct PoeForm {
-    /// Model name.
-    pub name: String,
-    /// `h_i`, unit, world orientation.
-    pub axes: Vec<Vec3>,
-    /// `p_{0,1} … p_{n-1,n}`, then `p_{n,e}` (n + 1 entries).
-    pub offsets: Vec<Vec3>,
-    /// Whether each joint is prismatic.
-    pub prismatic: Vec<bool>,
-    /// Joint names.
-    pub names: Vec<String>,
-    /// Joint limits.
-    pub limits: Vec<Option<Limits>>,
-    /// The end frame's orientation at q = 0 (a pure rotation).
-    pub tool: Pose,
-}
-
-impl PoeForm {
-    /// The POE form of a serial chain.
-    pub fn from_chain(chain: &SerialChain) -> PoeForm {
-        let mut offsets = Vec::with_capacity(chain.joints.len() + 1);
-        let mut last = [0.0; 3];
-        let points = chain
+/// The POE form of a serial chain, as the POE front end takes it.
+///
+/// A revolute joint without limits becomes `continuous` (what a revolute
+/// joint without limits is). Limits are all or none in `[poe]`: a continuous
+/// joint gets `[-π, π]`, which the model ignores for that type; if a
+/// prismatic or revolute joint has none, the chain gets none.
+///
+/// ```
+/// let m = fwdkin::builtin::load("planar2r").unwrap();
+/// let chain = fwdkin::derive::SerialChain::extract(&m, None).unwrap();
+/// let poe = fwdkin::export::poe::from_chain(&chain);
+/// assert_eq!(poe.axes, [[0.0, 0.0, 1.0], [0.0, 0.0, 1.0]]);
+/// ```
+pub fn from_chain(chain: &SerialChain) -> PoeChain {
+    let mut offsets: Vec<Vec3> = Vec::with_capacity(chain.joints.len() + 1);
+    let mut last = [0.0; 3];
+    let points = chain
+        .joints
+        .iter()
+        .map(|j| j.o_m_joint.translation)
+        .chain(std::iter::once(chain.o_m_end.translation));
+    for p in points {
+        offsets.push([p[0] - last[0], p[1] - last[1], p[2] - last[2]].map(clean));
+        last = p;
+    }
+    let types: Vec<JointType> = chain
+        .joints
+        .iter()
+        .map(|j| match j.joint_type {
+            JointType::Revolute if j.limits.is_none() => JointType::Continuous,
+            t => t,
+        })
+        .collect();
+    let limits: Option<Vec<Limits>> = chain
+        .joints
+        .iter()
+        .zip(&types)
+        .map(|(j, t)| match t {
+            JointType::Continuous => Some(Limits {
+                lower: -std::f64::consts::PI,
+                upper: std::f64::consts::PI,
+            }),
+            _ => j.limits,
+        })
+        .collect();
+    let mut poe = PoeChain::new(
+        chain.name.clone(),
+        chain
             .joints
             .iter()
-            .map(|j| j.o_m_joint.translation)
-            .chain(std::iter::once(chain.o_m_end.translation));
-        for p in points {
-            offsets.push([p[0] - last[0], p[1] - last[1], p[2] - last[2]].map(clean));
-            last = p;
-        }
-        PoeForm {
-            name: chain.name.clone(),
-            axes: chain
-                .joints
-                .iter()
-                .map(|j| j.signed_direction().map(clean))
-                .collect(),
-            offsets,
-            prismatic: chain.joints.iter().map(|j| j.is_prismatic()).collect(),
-            names: chain.joints.iter().map(|j| j.name.clone()).collect(),
-            limits: chain.joints.iter().map(|j| j.limits).collect(),
-            tool: Pose::from_rotation(chain.o_m_end.rotation),
-        }
-    }
+            .map(|j| j.signed_direction().map(clean))
+            .collect(),
+        offsets,
+        types,
+    );
+    poe.names = Some(chain.joints.iter().map(|j| j.name.clone()).collect());
+    poe.limits = limits;
+    poe.tool = ConstTransform::from_pose(Pose::from_rotation(chain.o_m_end.rotation));
+    poe
+}
 
-    /// The TOML model file (`[poe]`, and `[tool]` when the end frame is turned).
-    ///
-    /// Limits are written when every joint has them (the `[poe]` table takes
-    /// all or none); a chain with a continuous joint has none.
-    pub fn to_toml(&self) -> String {
-        let vecs = |v: &[Vec3]| {
-            v.iter()
-                .map(|a| format!("[{}]", a.map(toml_number).join(", ")))
-                .collect::<Vec<_>>()
-                .join(", ")
-        };
-        let mut out = format!("name = {}\n\n[poe]\n", toml_string(&self.name));
-        out.push_str(&format!("axes    = [{}]\n", vecs(&self.axes)));
-        out.push_str(&format!("offsets = [{}]\n", vecs(&self.offsets)));
-        let types: Vec<&str> = self
-            .prismatic
-            .iter()
-            .map(|&p| if p { "\"prismatic\"" } else { "\"revolute\"" })
-            .collect();
-        out.push_str(&format!("types   = [{}]\n", types.join(", ")));
-        let names: Vec<String> = self.names.iter().map(|n| toml_string(n)).collect();
+/// A POE chain as a TOML model file (`[poe]`, with `[base]` and `[tool]`
+/// when they are not the identity).
+pub fn to_toml(poe: &PoeChain) -> String {
+    let vecs = |v: &[Vec3]| {
+        v.iter()
+            .map(|a| format!("[{}]", a.map(toml_number).join(", ")))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let offsets: Vec<Vec3> = poe
+        .offsets
+        .iter()
+        .map(|p| {
+            p.clone()
+                .map(|e: Expr| e.eval(&poe.params).unwrap_or(f64::NAN))
+        })
+        .collect();
+    let mut out = format!("name = {}\n\n[poe]\n", toml_string(&poe.name));
+    out.push_str(&format!("axes    = [{}]\n", vecs(&poe.axes)));
+    out.push_str(&format!("offsets = [{}]\n", vecs(&offsets)));
+    let types: Vec<String> = poe.types.iter().map(|t| toml_string(t.name())).collect();
+    out.push_str(&format!("types   = [{}]\n", types.join(", ")));
+    if let Some(names) = &poe.names {
+        let names: Vec<String> = names.iter().map(|n| toml_string(n)).collect();
         out.push_str(&format!("names   = [{}]\n", names.join(", ")));
-        if let Some(limits) = self.limits.iter().copied().collect::<Option<Vec<Limits>>>() {
-            let l: Vec<String> = limits
-                .iter()
-                .map(|l| format!("[{}, {}]", toml_number(l.lower), toml_number(l.upper)))
-                .collect();
-            out.push_str(&format!("limits  = [{}]\n", l.join(", ")));
-        }
-        if self.tool.max_abs_diff(&Pose::IDENTITY) > 0.0 {
-            out.push('\n');
-            out.push_str(&toml_pose_table("tool", &self.tool));
-        }
-        out
     }
+    if let Some(limits) = &poe.limits {
+        let l: Vec<String> = limits
+            .iter()
+            .map(|l| format!("[{}, {}]", toml_number(l.lower), toml_number(l.upper)))
+            .collect();
+        out.push_str(&format!("limits  = [{}]\n", l.join(", ")));
+    }
+    for (header, t) in [("base", &poe.base), ("tool", &poe.tool)] {
+        if t.value.max_abs_diff(&Pose::IDENTITY) > 0.0 {
+            out.push('\n');
+            out.push_str(&toml_pose_table(header, &t.value));
+        }
+    }
+    out
 }
 
 /// Rounding left-overs below 1e-15 become 0 (so `h = [0, 0, 1]`, not `[6e-17, 0, 1]`).

@@ -1,0 +1,148 @@
+//! Every model converted to DH, modified DH, POE and ETS and back: the
+//! converted model's tool pose equals the original chain's end pose.
+
+mod common;
+
+use fwdkin::derive::{DeriveOptions, SerialChain};
+use fwdkin::export::{ets, poe};
+use fwdkin::frontend::dh::Convention;
+use fwdkin::{JointType, Model};
+use std::f64::consts::FRAC_PI_2;
+
+/// Largest difference between the original end pose and the converted
+/// model's `tool` over 30 random configurations (and q = 0); the converted
+/// model's variables are the chain's joints in chain order.
+fn max_diff(original: &Model, chain: &SerialChain, converted: &Model) -> f64 {
+    assert_eq!(converted.dof(), chain.joints.len());
+    let mut rng = common::Rng::new(11);
+    let mut worst: f64 = 0.0;
+    for case in 0..31 {
+        let mut q = rng.config(original);
+        if case == 0 {
+            q.iter_mut().for_each(|v| *v = 0.0);
+        }
+        let qc: Vec<f64> = chain
+            .joints
+            .iter()
+            .map(|j| q[original.variable_index(&j.name).unwrap()])
+            .collect();
+        let a = original.frame_pose_by_name(&q, &chain.end).unwrap();
+        let b = converted.frame_pose_by_name(&qc, "tool").unwrap();
+        worst = worst.max(a.max_abs_diff(&b));
+    }
+    worst
+}
+
+/// Converts the chain to every description and checks each against the original.
+fn check_all_conversions(original: &Model, end: Option<&str>, what: &str) {
+    let chain = SerialChain::extract(original, end).unwrap();
+    let opts = DeriveOptions::default();
+    for conv in [Convention::Standard, Convention::Modified] {
+        let t = chain.dh(conv, &opts).unwrap().table;
+        let d = max_diff(original, &chain, &t.to_model().unwrap());
+        assert!(d < 1e-9, "{what} {conv:?}: {d:e}");
+    }
+    let p = poe::from_chain(&chain).to_model().unwrap();
+    let d = max_diff(original, &chain, &p);
+    assert!(d < 1e-9, "{what} POE: {d:e}");
+    let e = ets::ets_chain(&chain).unwrap().to_model().unwrap();
+    let d = max_diff(original, &chain, &e);
+    assert!(d < 1e-9, "{what} ETS: {d:e}\n{}", ets::to_ets(&chain));
+    // And back: DH derived from the POE and ETS forms still reproduces the original.
+    for (via, m) in [("POE", &p), ("ETS", &e)] {
+        let c2 = SerialChain::extract(m, None).unwrap();
+        for conv in [Convention::Standard, Convention::Modified] {
+            let t = c2.dh(conv, &opts).unwrap().table;
+            let d = max_diff(original, &chain, &t.to_model().unwrap());
+            assert!(d < 1e-9, "{what} via {via} to {conv:?}: {d:e}");
+        }
+    }
+}
+
+#[test]
+fn every_builtin_converts_to_dh_mdh_poe_ets_and_back() {
+    for name in fwdkin::builtin::names() {
+        let m = fwdkin::builtin::load(&name).unwrap();
+        check_all_conversions(&m, None, &name);
+    }
+}
+
+#[test]
+fn puma560_from_its_poe_and_ets_forms_gives_the_textbook_table() {
+    let puma = fwdkin::builtin::load("puma560").unwrap();
+    let chain = SerialChain::extract(&puma, None).unwrap();
+    let from_poe = poe::from_chain(&chain).to_model().unwrap();
+    let from_ets = ets::ets_chain(&chain).unwrap().to_model().unwrap();
+    for m in [from_poe, from_ets] {
+        let t = SerialChain::extract(&m, None)
+            .unwrap()
+            .dh(Convention::Standard, &DeriveOptions::default())
+            .unwrap()
+            .table;
+        let got: Vec<[f64; 4]> = t
+            .rows
+            .iter()
+            .map(|r| {
+                assert_eq!(r.joint_type, JointType::Revolute);
+                [
+                    r.offset,
+                    r.d.as_number().unwrap(),
+                    r.a.as_number().unwrap(),
+                    r.alpha.as_number().unwrap(),
+                ]
+            })
+            .collect();
+        // Textbook (Corke, after Paul & Zhang): d1 on the floor-mounted base,
+        // a2 = 0.4318, a3 = 0.0203, d3 = 0.15005, d4 = 0.4318.
+        let want = [
+            [0.0, 0.67183, 0.0, FRAC_PI_2],
+            [0.0, 0.0, 0.4318, 0.0],
+            [0.0, 0.15005, 0.0203, -FRAC_PI_2],
+            [0.0, 0.4318, 0.0, FRAC_PI_2],
+            [0.0, 0.0, 0.0, -FRAC_PI_2],
+            [0.0, 0.0, 0.0, 0.0],
+        ];
+        for (i, (g, w)) in got.iter().zip(&want).enumerate() {
+            for k in 0..4 {
+                assert!((g[k] - w[k]).abs() < 1e-12, "row {}: {g:?} vs {w:?}", i + 1);
+            }
+        }
+    }
+}
+
+#[test]
+fn ets_export_turns_general_axes_onto_z_exactly() {
+    let m = fwdkin::builtin::load("rhino").unwrap();
+    let chain = SerialChain::extract(&m, None).unwrap();
+    let s = ets::to_ets(&chain);
+    // Rhino: h = y, z, -x, -x, -x, y; p01 = y, p12 = 0, p23 = z, p34 = p45 = y, p56 = 0.
+    assert_eq!(
+        s,
+        "Ty(1) Ty(q1) Rz(q2) Tz(1) Rx(-q3) Ty(1) Rx(-q4) Ty(1) Rx(-q5) Ry(q6)"
+    );
+    // General axes get Rz(φ) Ry(ψ) before the joint; the chain still matches.
+    let unit = |v: [f64; 3]| {
+        let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        v.map(|x| x / n)
+    };
+    let axes = vec![
+        unit([0.3, -0.5, 0.8]),
+        unit([0.0, 1.0, 1.0]),
+        unit([-1.0, 0.2, 0.0]),
+        [0.0, 0.0, -1.0],
+    ];
+    let offsets = vec![
+        [0.1, 0.0, 0.3],
+        [0.0, 0.2, 0.1],
+        [0.4, 0.0, -0.1],
+        [0.0, 0.3, 0.0],
+        [0.05, 0.0, 0.1],
+    ];
+    use JointType::{Prismatic as P, Revolute as R};
+    let m = fwdkin::frontend::poe::PoeChain::new("general", axes, offsets, vec![R, P, R, R])
+        .to_model()
+        .unwrap();
+    let s = ets::to_ets(&SerialChain::extract(&m, None).unwrap());
+    assert!(s.contains("Tz(q2)") && s.contains("Rz(-q4)"), "{s}");
+    check_all_conversions(&m, None, "general axes");
+}
