@@ -1,15 +1,79 @@
-//! `fwdkin convert` (not implemented yet).
+//! `fwdkin convert`: a model's serial chain written as a standard or modified
+//! DH table, a POE model or an ETS string (a TOML model file that fwdkin
+//! loads back, or text for people).
 
-use crate::common::CmdResult;
+use crate::common::{self, CmdResult};
+use fwdkin::derive::DeriveOptions;
+use fwdkin::export::convert::{convert, Output, Target};
+
+/// The description to write (`--to`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum To {
+    /// Standard DH table (Spong, Siciliano), derived from the joint axes.
+    Dh,
+    /// Modified DH table (Craig), derived from the joint axes.
+    Mdh,
+    /// Product of exponentials: h_i and p_{i-1,i} in base orientation.
+    Poe,
+    /// Elementary transform string with numeric constants.
+    Ets,
+}
+
+/// Output format (`--format`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ConvertFormat {
+    /// A TOML model file that fwdkin loads back.
+    Toml,
+    /// Aligned text (the DH table with its base and tool transforms).
+    Text,
+}
 
 /// Arguments of `fwdkin convert`.
 #[derive(clap::Args)]
 pub struct Args {
     /// The model: a .toml or .urdf file, or builtin:NAME.
-    pub model: Option<String>,
+    pub model: String,
+    /// The description to write.
+    #[arg(long, value_enum)]
+    pub to: To,
+    /// The chain's end frame (a link of a URDF tree; default: `tool`, or the one leaf link).
+    #[arg(long)]
+    pub frame: Option<String>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = ConvertFormat::Toml)]
+    pub format: ConvertFormat,
+    /// Axes closer than this to parallel or to meeting count as such.
+    #[arg(long, default_value_t = 1e-9)]
+    pub tolerance: f64,
 }
 
 /// Runs `fwdkin convert`.
-pub fn run(_args: Args) -> CmdResult {
-    Err("'convert' is not implemented yet".into())
+pub fn run(args: Args) -> CmdResult {
+    if !(args.tolerance.is_finite() && args.tolerance >= 0.0) {
+        return Err(format!(
+            "--tolerance {}: expected a finite number ≥ 0",
+            args.tolerance
+        ));
+    }
+    let model = common::load_model(&args.model)?;
+    let target = match args.to {
+        To::Dh => Target::Dh,
+        To::Mdh => Target::Mdh,
+        To::Poe => Target::Poe,
+        To::Ets => Target::Ets,
+    };
+    let output = match args.format {
+        ConvertFormat::Toml => Output::Toml,
+        ConvertFormat::Text => Output::Text,
+    };
+    let options = DeriveOptions {
+        tolerance: args.tolerance,
+    };
+    let text = convert(&model, target, args.frame.as_deref(), output, &options)
+        .map_err(|e| e.to_string())?;
+    use std::io::Write;
+    std::io::stdout()
+        .lock()
+        .write_all(text.as_bytes())
+        .map_err(common::write_error)
 }

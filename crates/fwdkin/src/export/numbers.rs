@@ -3,9 +3,33 @@
 use crate::pose::Pose;
 use std::f64::consts::{FRAC_PI_2, PI};
 
-/// A number as TOML reads it back to the same f64 (shortest round-trip
-/// form, `1.0`, `0.089159`, `1e-5`; `-0.0` is written `0.0`).
+/// The shortest decimal within 4 ulp of `x`: `0.4318` for the
+/// `0.43179999999999996` that a product of transforms leaves. The change
+/// (≤ 1e-15 relative) is far below any kinematic tolerance.
+pub fn tidy(x: f64) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    // Right angles stay the nearest double to kπ/2 (never a shorter neighbour).
+    let k = (x / FRAC_PI_2).round();
+    if k != 0.0 && k.abs() <= 4.0 && (x - k * FRAC_PI_2).abs() <= 4.0 * f64::EPSILON * x.abs() {
+        return k * FRAC_PI_2;
+    }
+    let tol = 4.0 * f64::EPSILON * x.abs();
+    for digits in 0..17 {
+        if let Ok(y) = format!("{x:.digits$e}").parse::<f64>() {
+            if (y - x).abs() <= tol {
+                return y;
+            }
+        }
+    }
+    x
+}
+
+/// A number (tidied, see [`tidy`]) in a form TOML reads back exactly:
+/// `1.0`, `0.089159`, `1e-5`; `-0.0` is written `0.0`.
 pub fn toml_number(x: f64) -> String {
+    let x = tidy(x);
     if x == 0.0 {
         "0.0".into()
     } else {
@@ -13,8 +37,9 @@ pub fn toml_number(x: f64) -> String {
     }
 }
 
-/// A number without exponent, for ETS strings (`0.00001`, `-0.425`, `1`).
+/// A number (tidied) without exponent, for ETS strings (`0.00001`, `-0.425`, `1`).
 pub fn plain_number(x: f64) -> String {
+    let x = tidy(x);
     if x == 0.0 {
         "0".into()
     } else {
@@ -163,9 +188,13 @@ mod tests {
     #[test]
     fn numbers_parse_back() {
         for x in [0.089159, -0.425, 1e-5, 1.0, 1e20, -0.0] {
-            assert_eq!(toml_number(x).parse::<f64>().unwrap(), x);
-            assert_eq!(plain_number(x).parse::<f64>().unwrap(), x);
+            assert_eq!(toml_number(x).parse::<f64>().unwrap(), x, "{x}");
+            assert_eq!(plain_number(x).parse::<f64>().unwrap(), x, "{x}");
         }
+        assert_eq!(toml_number(0.43179999999999996), "0.4318");
+        assert_eq!(toml_number(0.020299999999999985), "0.0203");
+        assert_eq!(toml_number(PI), "3.141592653589793");
+        assert_eq!(toml_number(FRAC_PI_2), "1.5707963267948966");
         assert_eq!(ets_angle(-FRAC_PI_2), "-pi/2");
         assert_eq!(text_angle(PI), "π");
         assert_eq!(text_number(0.0891590000001), "0.089159");

@@ -20,10 +20,11 @@ use crate::pose::{Pose, Vec3};
 
 /// The POE form of a serial chain, as the POE front end takes it.
 ///
-/// A revolute joint without limits becomes `continuous` (what a revolute
-/// joint without limits is). Limits are all or none in `[poe]`: a continuous
-/// joint gets `[-π, π]`, which the model ignores for that type; if a
-/// prismatic or revolute joint has none, the chain gets none.
+/// Limits are all or none in `[poe]`: when some joints have limits, a
+/// revolute joint without becomes `continuous` (what a revolute joint
+/// without limits is) and a continuous joint gets `[-π, π]`, which the model
+/// ignores for that type; if a prismatic joint has none, or no joint has
+/// any, the chain gets none.
 ///
 /// ```
 /// let m = fwdkin::builtin::load("planar2r").unwrap();
@@ -43,11 +44,14 @@ pub fn from_chain(chain: &SerialChain) -> PoeChain {
         offsets.push([p[0] - last[0], p[1] - last[1], p[2] - last[2]].map(clean));
         last = p;
     }
+    // Limits are all or none: with some, a revolute joint without becomes
+    // continuous (what it is), whose placeholder limits the model ignores.
+    let any_limits = chain.joints.iter().any(|j| j.limits.is_some());
     let types: Vec<JointType> = chain
         .joints
         .iter()
         .map(|j| match j.joint_type {
-            JointType::Revolute if j.limits.is_none() => JointType::Continuous,
+            JointType::Revolute if any_limits && j.limits.is_none() => JointType::Continuous,
             t => t,
         })
         .collect();
@@ -62,7 +66,8 @@ pub fn from_chain(chain: &SerialChain) -> PoeChain {
             }),
             _ => j.limits,
         })
-        .collect();
+        .collect::<Option<Vec<Limits>>>()
+        .filter(|_| any_limits);
     let mut poe = PoeChain::new(
         chain.name.clone(),
         chain
