@@ -23,6 +23,8 @@
 //! features of the same names.
 #![warn(missing_docs)]
 
+pub mod analysis;
+pub mod batch;
 pub mod builtin;
 pub mod derive;
 pub mod elementary;
@@ -32,8 +34,12 @@ pub mod expr;
 pub mod fk;
 pub mod frontend;
 pub mod interop;
+pub mod jacobian;
 pub mod model;
+pub mod orientation;
+pub mod plan;
 pub mod pose;
+pub mod sincos;
 
 pub use error::{Error, Location, Result};
 pub use fk::Data;
