@@ -146,3 +146,145 @@ fn ets_export_turns_general_axes_onto_z_exactly() {
     assert!(s.contains("Tz(q2)") && s.contains("Rz(-q4)"), "{s}");
     check_all_conversions(&m, None, "general axes");
 }
+
+fn urdf(robot: &str) -> Model {
+    fwdkin::load(&format!(
+        "{}/tests/data/robots/{robot}.urdf",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap()
+}
+
+/// The converted chains' tool poses against the reference poses of the end
+/// link (computed with Pinocchio), at the reference's 50 configurations.
+fn check_against_reference(robot: &str, end: &str, converted: &Model, what: &str) {
+    let r = common::reference(&format!("{robot}.json"));
+    let mut worst: f64 = 0.0;
+    for case in r["cases"].as_array().unwrap() {
+        let q: Vec<f64> = converted
+            .variable_names()
+            .iter()
+            .map(|n| case["q"][n.as_str()].as_f64().unwrap())
+            .collect();
+        let got = converted.frame_pose_by_name(&q, "tool").unwrap();
+        worst = worst.max(got.max_abs_diff(&common::pose(&case["poses"][end])));
+    }
+    assert!(worst < 1e-9, "{robot} to {end} as {what}: {worst:e}");
+}
+
+const URDF_CHAINS: [(&str, &str); 12] = [
+    ("ur5", "tool0"),
+    ("ur5", "ee_link"),
+    ("panda", "panda_hand_tcp"),
+    ("panda", "panda_link8"),
+    ("panda", "panda_leftfinger"),
+    ("iiwa14", "tool0"),
+    ("kinova_j2s6s200", "j2s6s200_end_effector"),
+    ("kinova_j2s6s200", "j2s6s200_link_finger_tip_1"),
+    ("solo12", "FL_FOOT"),
+    ("solo12", "FR_FOOT"),
+    ("solo12", "HL_FOOT"),
+    ("solo12", "HR_FOOT"),
+];
+
+#[test]
+fn urdf_robot_chains_convert_to_every_description_and_match_the_reference() {
+    for (robot, end) in URDF_CHAINS {
+        let m = urdf(robot);
+        check_all_conversions(&m, Some(end), &format!("{robot} to {end}"));
+        let chain = SerialChain::extract(&m, Some(end)).unwrap();
+        let opts = DeriveOptions::default();
+        for conv in [Convention::Standard, Convention::Modified] {
+            let t = chain.dh(conv, &opts).unwrap().table;
+            check_against_reference(robot, end, &t.to_model().unwrap(), &format!("{conv:?}"));
+        }
+        let p = poe::from_chain(&chain).to_model().unwrap();
+        check_against_reference(robot, end, &p, "POE");
+    }
+}
+
+#[test]
+fn a_mimic_joint_on_the_chain_is_an_error_that_says_so() {
+    let m = urdf("panda");
+    let e = SerialChain::extract(&m, Some("panda_rightfinger"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("'panda_finger_joint2'") && e.contains("mimics 'panda_finger_joint1'"),
+        "{e}"
+    );
+    let e = SerialChain::extract(&urdf("solo12"), None)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("FL_FOOT, FR_FOOT, HL_FOOT, HR_FOOT"), "{e}");
+}
+
+#[test]
+fn ur5_urdf_gives_the_familiar_ur5_table() {
+    // The URDF's zero pose has the arm stretched along y with shoulder and
+    // elbow offsets; the derived table is the UR5's usual one, with the
+    // URDF's own lengths (0.089159, 0.425, 0.39225, 0.10915, 0.09465, 0.0823).
+    let m = urdf("ur5");
+    let chain = SerialChain::extract(&m, Some("ee_link")).unwrap();
+    let t = chain
+        .dh(Convention::Standard, &DeriveOptions::default())
+        .unwrap()
+        .table;
+    let d: Vec<f64> = t.rows.iter().map(|r| r.d.as_number().unwrap()).collect();
+    let a: Vec<f64> = t.rows.iter().map(|r| r.a.as_number().unwrap()).collect();
+    let alpha: Vec<f64> = t
+        .rows
+        .iter()
+        .map(|r| r.alpha.as_number().unwrap())
+        .collect();
+    println!("d {d:?}\na {a:?}\nalpha {alpha:?}");
+    let close = |x: &[f64], y: &[f64]| x.iter().zip(y).all(|(a, b)| (a.abs() - b).abs() < 1e-12);
+    assert!(close(&a, &[0.0, 0.425, 0.39225, 0.0, 0.0, 0.0]), "{a:?}");
+    assert!(
+        close(&d, &[0.089159, 0.0, 0.0, 0.10915, 0.09465, 0.0823]),
+        "{d:?}"
+    );
+    let names: Vec<&str> = t.rows.iter().map(|r| r.name.as_deref().unwrap()).collect();
+    assert_eq!(names[0], "shoulder_pan_joint");
+}
+
+#[test]
+fn panda_urdf_gives_frankas_published_modified_table() {
+    // Franka's published Craig parameters (as in Corke's Panda model,
+    // tests/data/reference/dh/panda.json): the URDF's geometry gives them back.
+    // The one free choice that differs: Corke puts the flange's 0.107 in d7,
+    // Craig's rule (d_n = 0 on the last axis) puts it in the tool.
+    let m = urdf("panda");
+    let chain = SerialChain::extract(&m, Some("panda_link8")).unwrap();
+    let t = chain
+        .dh(Convention::Modified, &DeriveOptions::default())
+        .unwrap()
+        .table;
+    let r = common::reference("dh/panda.json");
+    for (i, (row, l)) in t
+        .rows
+        .iter()
+        .zip(r["links"].as_array().unwrap())
+        .enumerate()
+    {
+        for (got, key) in [(&row.d, "d"), (&row.a, "a"), (&row.alpha, "alpha")] {
+            let want = if i == 6 && key == "d" {
+                0.0
+            } else {
+                l[key].as_f64().unwrap()
+            };
+            assert!(
+                (got.as_number().unwrap() - want).abs() < 1e-12,
+                "{:?} {key}: {got} vs {want}",
+                row.name
+            );
+        }
+        assert_eq!(row.offset, l["offset"].as_f64().unwrap());
+    }
+    assert!(
+        t.tool
+            .value
+            .max_abs_diff(&fwdkin::Pose::trans(0.0, 0.0, 0.107))
+            < 1e-12
+    );
+}
