@@ -43,7 +43,7 @@ pub struct Args {
     #[arg(long, value_enum, default_value_t = ConvertFormat::Toml)]
     pub format: ConvertFormat,
     /// Axes closer than this to parallel or to meeting count as such.
-    #[arg(long, default_value_t = 1e-9)]
+    #[arg(long, default_value_t = 1e-9, allow_hyphen_values = true)]
     pub tolerance: f64,
 }
 

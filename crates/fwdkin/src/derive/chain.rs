@@ -143,14 +143,28 @@ impl SerialChain {
 }
 
 /// The end frame picked when none is named: `tool` if the model has it, else
-/// its one leaf link; a tree with several leaves is an error listing them.
+/// its one leaf link reached through a moving joint (a ROS `base` link fixed
+/// to the root is no end); several such leaves are an error listing them.
 pub fn default_end(model: &Model) -> Result<String> {
     if model.frame("tool").is_ok() {
         return Ok("tool".into());
     }
-    let leaves = model.leaf_links();
+    let leaves: Vec<usize> = model
+        .leaf_links()
+        .into_iter()
+        .filter(|&l| {
+            model
+                .chain_to_link(l)
+                .iter()
+                .any(|&j| model.joints()[j].joint_type != JointType::Fixed)
+        })
+        .collect();
     match leaves.as_slice() {
         [l] => Ok(model.links()[*l].name.clone()),
+        [] => Err(Error::Unsupported(format!(
+            "model '{}' has no moving joint to convert",
+            model.name()
+        ))),
         _ => Err(Error::Unsupported(format!(
             "the model branches into several end links ({}); name the chain's end frame",
             leaves

@@ -1,0 +1,135 @@
+//! `fwdkin convert`: the derived tables and exports as the command prints them.
+
+use std::process::{Command, Output};
+
+fn fwdkin(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_fwdkin"))
+        .args(args)
+        .output()
+        .expect("the fwdkin binary runs")
+}
+
+fn ok(out: Output) -> String {
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "failed: {stderr}");
+    assert!(stderr.is_empty(), "unexpected stderr: {stderr}");
+    String::from_utf8(out.stdout).unwrap()
+}
+
+/// The one-line error of a failed run.
+fn err(out: Output) -> String {
+    assert!(!out.status.success(), "expected a failure");
+    assert!(out.stdout.is_empty());
+    let e = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(e.lines().count(), 1, "one line: {e}");
+    e
+}
+
+fn robot(name: &str) -> String {
+    format!(
+        "{}/../fwdkin/tests/data/robots/{name}.urdf",
+        env!("CARGO_MANIFEST_DIR")
+    )
+}
+
+#[test]
+fn text_dh_table_of_the_puma_is_the_textbook_one() {
+    let out = ok(fwdkin(&[
+        "convert",
+        "builtin:puma560",
+        "--to",
+        "dh",
+        "--format",
+        "text",
+    ]));
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(
+        lines[1],
+        "i  joint  θ   d        a       α     type      offset"
+    );
+    assert_eq!(lines[2], "1  q1     q1  0.67183  0       π/2   revolute  0");
+    assert_eq!(lines[3], "2  q2     q2  0        0.4318  0     revolute  0");
+    assert_eq!(lines[4], "3  q3     q3  0.15005  0.0203  -π/2  revolute  0");
+    assert_eq!(lines[5], "4  q4     q4  0.4318   0       π/2   revolute  0");
+    assert!(
+        out.contains("base T_b0:") && out.contains("tool T_ne:"),
+        "{out}"
+    );
+}
+
+#[test]
+fn urdf_chain_by_frame_keeps_the_joint_names() {
+    let out = ok(fwdkin(&[
+        "convert",
+        &robot("ur5"),
+        "--to",
+        "dh",
+        "--frame",
+        "tool0",
+    ]));
+    assert!(out.contains("[dh]"), "{out}");
+    assert!(
+        out.contains(
+            "{ name = \"shoulder_pan_joint\", type = \"revolute\", theta = 0.0, d = 0.089159,"
+        ),
+        "{out}"
+    );
+    let out = ok(fwdkin(&[
+        "convert",
+        &robot("iiwa14"),
+        "--to",
+        "ets",
+        "--format",
+        "text",
+    ]));
+    // The URDF's origins (joint_a2 at x = -0.00043624, z = 0.36) and its
+    // axes z, y, z, -y, ...: coordinate axes, so no alignment constants.
+    assert!(
+        out.starts_with(
+            "Rz(q1) Tx(-0.00043624) Tz(0.36) Ry(q2) Rz(q3) Tx(0.00043624) Tz(0.42) Ry(-q4)"
+        ),
+        "{out}"
+    );
+    let out = ok(fwdkin(&[
+        "convert",
+        &robot("panda"),
+        "--to",
+        "poe",
+        "--frame",
+        "panda_link8",
+    ]));
+    assert!(out.contains("names   = [\"panda_joint1\""), "{out}");
+}
+
+#[test]
+fn bad_conversions_are_one_line_errors() {
+    let e = err(fwdkin(&[
+        "convert",
+        &robot("panda"),
+        "--to",
+        "mdh",
+        "--frame",
+        "panda_rightfinger",
+    ]));
+    assert!(e.contains("mimics 'panda_finger_joint1'"), "{e}");
+    let e = err(fwdkin(&["convert", &robot("solo12"), "--to", "dh"]));
+    assert!(e.contains("FL_FOOT, FR_FOOT, HL_FOOT, HR_FOOT"), "{e}");
+    let e = err(fwdkin(&[
+        "convert",
+        &robot("ur5"),
+        "--to",
+        "dh",
+        "--frame",
+        "nope",
+    ]));
+    assert!(e.contains("unknown frame 'nope'"), "{e}");
+    let e = err(fwdkin(&[
+        "convert",
+        "builtin:ur5",
+        "--to",
+        "dh",
+        "--tolerance",
+        "-1",
+    ]));
+    assert!(e.contains("--tolerance"), "{e}");
+}
