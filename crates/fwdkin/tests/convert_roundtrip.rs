@@ -225,7 +225,7 @@ fn ur5_urdf_gives_the_familiar_ur5_table() {
     // elbow offsets; the derived table is the UR5's usual one, with the
     // URDF's own lengths (0.089159, 0.425, 0.39225, 0.10915, 0.09465, 0.0823).
     let m = urdf("ur5");
-    let chain = SerialChain::extract(&m, Some("ee_link")).unwrap();
+    let chain = SerialChain::extract(&m, Some("tool0")).unwrap();
     let t = chain
         .dh(Convention::Standard, &DeriveOptions::default())
         .unwrap()
@@ -237,12 +237,17 @@ fn ur5_urdf_gives_the_familiar_ur5_table() {
         .iter()
         .map(|r| r.alpha.as_number().unwrap())
         .collect();
-    println!("d {d:?}\na {a:?}\nalpha {alpha:?}");
-    let close = |x: &[f64], y: &[f64]| x.iter().zip(y).all(|(a, b)| (a.abs() - b).abs() < 1e-12);
+    // The URDF writes π/2 as 1.57079632679 (5e-12 short): lengths come out
+    // within 1e-11 of the nominal ones.
+    let close = |x: &[f64], y: &[f64]| x.iter().zip(y).all(|(a, b)| (a.abs() - b).abs() < 1e-11);
     assert!(close(&a, &[0.0, 0.425, 0.39225, 0.0, 0.0, 0.0]), "{a:?}");
     assert!(
         close(&d, &[0.089159, 0.0, 0.0, 0.10915, 0.09465, 0.0823]),
         "{d:?}"
+    );
+    assert!(
+        close(&alpha, &[FRAC_PI_2, 0.0, 0.0, FRAC_PI_2, FRAC_PI_2, 0.0]),
+        "{alpha:?}"
     );
     let names: Vec<&str> = t.rows.iter().map(|r| r.name.as_deref().unwrap()).collect();
     assert_eq!(names[0], "shoulder_pan_joint");

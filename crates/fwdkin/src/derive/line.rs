@@ -168,11 +168,15 @@ pub fn dh_step(k: &Pose, next: &Line, tol: f64, anchor: Option<Vec3>) -> DhStep 
             }
         }
     };
+    // Angles within the tolerance of a right angle (a URDF's 1.57079632679)
+    // and lengths within it of 0 are taken as such: the next step measures
+    // from the frame so built, so the difference does not accumulate.
+    let snap = tol.max(1e-12);
     DhStep {
-        theta: snap_angle(step.theta),
-        d: snap_length(step.d),
-        a: snap_length(step.a),
-        alpha: snap_angle(step.alpha),
+        theta: snap_angle_within(step.theta, snap),
+        d: snap_length_within(step.d, snap),
+        a: snap_length_within(step.a, snap),
+        alpha: snap_angle_within(step.alpha, snap),
         relation: step.relation,
     }
 }
@@ -191,8 +195,13 @@ fn sign_choice(projection: f64, tol: f64, tie: f64) -> f64 {
 
 /// Angles within 1e-12 of a multiple of π/2 become that multiple (in (−π, π]).
 pub fn snap_angle(a: f64) -> f64 {
+    snap_angle_within(a, 1e-12)
+}
+
+/// Angles within `tol` of a multiple of π/2 become that multiple (in (−π, π]).
+pub fn snap_angle_within(a: f64, tol: f64) -> f64 {
     let k = (a / FRAC_PI_2).round();
-    if (a - k * FRAC_PI_2).abs() < 1e-12 {
+    if (a - k * FRAC_PI_2).abs() <= tol {
         match (k as i64).rem_euclid(4) {
             0 => 0.0,
             1 => FRAC_PI_2,
@@ -206,7 +215,12 @@ pub fn snap_angle(a: f64) -> f64 {
 
 /// Lengths below 1e-12 (rounding left-overs) become 0.
 pub fn snap_length(x: f64) -> f64 {
-    if x.abs() < 1e-12 {
+    snap_length_within(x, 1e-12)
+}
+
+/// Lengths within `tol` of 0 become 0.
+pub fn snap_length_within(x: f64, tol: f64) -> f64 {
+    if x.abs() <= tol {
         0.0
     } else {
         x
