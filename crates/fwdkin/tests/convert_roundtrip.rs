@@ -293,3 +293,45 @@ fn panda_urdf_gives_frankas_published_modified_table() {
             < 1e-12
     );
 }
+
+#[test]
+fn screw_models_convert_and_match_modern_robotics() {
+    use fwdkin::frontend::screw::{ScrewChain, ScrewFrame};
+    for file in ["ur5_space", "ur5_body", "rrprrr_space"] {
+        let r = common::reference(&format!("screw/{file}.json"));
+        let frame = if r["frame"] == "space" {
+            ScrewFrame::Space
+        } else {
+            ScrewFrame::Body
+        };
+        let axes: Vec<[f64; 6]> = serde_json::from_value(r["axes"].clone()).unwrap();
+        let m = ScrewChain::new(file, frame, axes, common::pose(&r["home"]))
+            .to_model()
+            .unwrap();
+        check_all_conversions(&m, None, file);
+        let chain = SerialChain::extract(&m, None).unwrap();
+        let opts = DeriveOptions::default();
+        let converted = [
+            chain
+                .dh(Convention::Standard, &opts)
+                .unwrap()
+                .table
+                .to_model()
+                .unwrap(),
+            chain
+                .dh(Convention::Modified, &opts)
+                .unwrap()
+                .table
+                .to_model()
+                .unwrap(),
+            poe::from_chain(&chain).to_model().unwrap(),
+        ];
+        for c in &converted {
+            for case in r["cases"].as_array().unwrap() {
+                let q = common::floats(&case["q"]);
+                let got = c.frame_pose_by_name(&q, "tool").unwrap();
+                common::assert_pose(&got, &common::pose(&case["T"]), 1e-9, file);
+            }
+        }
+    }
+}
