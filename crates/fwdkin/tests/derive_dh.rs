@@ -344,6 +344,29 @@ fn nearly_parallel_axes_within_tolerance_still_reproduce_fk() {
     );
     let rel = relations_and_fk(&m, 1e-9);
     assert_eq!(rel[0], AxisRelation::Parallel);
+    // Nearly intersecting (1e-11 apart): intersecting, a = 0, FK still matches.
+    let near = hand_chain(
+        &[
+            (R, Pose::IDENTITY, [0.0, 0.0, 1.0]),
+            (
+                R,
+                Pose::trans(1e-11, 0.0, 0.3) * Pose::rot_x(FRAC_PI_2),
+                [0.0, 0.0, 1.0],
+            ),
+            (R, Pose::trans(0.4, 0.0, 0.0), [0.0, 0.0, 1.0]),
+        ],
+        Pose::trans(0.3, 0.0, 0.0),
+    );
+    let rel = relations_and_fk(&near, 1e-9);
+    assert_eq!(rel[0], AxisRelation::Intersecting);
+    let chain = SerialChain::extract(&near, None).unwrap();
+    let bad = chain.dh(
+        Convention::Standard,
+        &DeriveOptions {
+            tolerance: f64::NAN,
+        },
+    );
+    assert!(bad.unwrap_err().to_string().contains("tolerance"));
     // With a tighter tolerance the first two axes meet 5e10 m away: the
     // tolerance is what keeps such tables usable.
     let chain = SerialChain::extract(&m, None).unwrap();

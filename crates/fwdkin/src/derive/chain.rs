@@ -251,6 +251,10 @@ mod tests {
         let m = tree(JointType::Helical { pitch: 0.01 }).build().unwrap();
         let e = SerialChain::extract(&m, None).unwrap_err().to_string();
         assert!(e.contains("'j2'") && e.contains("helical"), "{e}");
+        assert!(e.contains("DH table cannot express a screw motion"), "{e}");
+        let m = tree(JointType::Planar).build().unwrap();
+        let e = SerialChain::extract(&m, None).unwrap_err().to_string();
+        assert!(e.contains("'j2'") && e.contains("is planar"), "{e}");
     }
 
     #[test]

@@ -80,6 +80,11 @@ impl SerialChain {
     /// ```
     pub fn dh(&self, convention: Convention, options: &DeriveOptions) -> Result<DhDerivation> {
         let tol = options.tolerance;
+        if !(tol.is_finite() && tol >= 0.0) {
+            return Err(crate::Error::Unsupported(format!(
+                "derivation tolerance {tol}: expected a finite number ≥ 0"
+            )));
+        }
         let axes = place_axes(self, tol);
         let n = axes.len();
         let end_z = Line::z_axis_of(&self.o_m_end);
