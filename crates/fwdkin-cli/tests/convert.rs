@@ -133,3 +133,45 @@ fn bad_conversions_are_one_line_errors() {
     ]));
     assert!(e.contains("--tolerance"), "{e}");
 }
+
+/// `fwdkin fk MODEL --q Q --frame FRAME --format json`: that frame's matrix.
+fn fk_matrix(model: &str, q: &str, frame: &str) -> Vec<f64> {
+    let out = ok(fwdkin(&[
+        "fk", model, "--q", q, "--frame", frame, "--format", "json",
+    ]));
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    v["frames"][frame]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|r| r.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()))
+        .collect()
+}
+
+#[test]
+fn converted_model_files_load_back_and_give_the_same_pose() {
+    let dir = std::env::temp_dir().join(format!("fwdkin-convert-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let ur5 = robot("ur5");
+    let q = r#"{"shoulder_pan_joint": 0.3, "shoulder_lift_joint": -1.1, "elbow_joint": 0.7, "wrist_1_joint": 2.0, "wrist_2_joint": -0.4, "wrist_3_joint": 1.3}"#;
+    let want = fk_matrix(&ur5, q, "tool0");
+    for to in ["dh", "mdh", "poe", "ets"] {
+        let text = ok(fwdkin(&["convert", &ur5, "--to", to, "--frame", "tool0"]));
+        let path = dir.join(format!("ur5-{to}.toml"));
+        std::fs::write(&path, text).unwrap();
+        // The ETS string names its joints q1 … q6; the others keep the URDF's names.
+        let q = if to == "ets" {
+            "0.3,-1.1,0.7,2.0,-0.4,1.3"
+        } else {
+            q
+        };
+        let got = fk_matrix(path.to_str().unwrap(), q, "tool");
+        let d = got
+            .iter()
+            .zip(&want)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(d < 1e-9, "--to {to}: differs by {d:e}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -4,8 +4,9 @@
 mod common;
 
 use fwdkin::derive::{DeriveOptions, SerialChain};
-use fwdkin::export::{ets, poe};
+use fwdkin::export::{dh, ets, poe};
 use fwdkin::frontend::dh::Convention;
+use fwdkin::frontend::model_file::load_str;
 use fwdkin::{JointType, Model};
 use std::f64::consts::FRAC_PI_2;
 
@@ -37,17 +38,33 @@ fn max_diff(original: &Model, chain: &SerialChain, converted: &Model) -> f64 {
 fn check_all_conversions(original: &Model, end: Option<&str>, what: &str) {
     let chain = SerialChain::extract(original, end).unwrap();
     let opts = DeriveOptions::default();
+    let toml = |text: &str, via: &str| {
+        let m = load_str(text, "converted.toml")
+            .unwrap_or_else(|e| panic!("{what} as {via} does not load back: {e}\n{text}"));
+        let d = max_diff(original, &chain, &m);
+        assert!(d < 1e-9, "{what} as a {via} model file: {d:e}\n{text}");
+        m
+    };
     for conv in [Convention::Standard, Convention::Modified] {
         let t = chain.dh(conv, &opts).unwrap().table;
         let d = max_diff(original, &chain, &t.to_model().unwrap());
         assert!(d < 1e-9, "{what} {conv:?}: {d:e}");
+        let back = toml(&dh::to_toml(&t), &format!("{conv:?} DH"));
+        let names: Vec<String> = chain.joints.iter().map(|j| j.name.clone()).collect();
+        assert_eq!(back.variable_names(), names, "{what}: names kept");
+        for (v, j) in back.variables().iter().zip(&chain.joints) {
+            assert_eq!(v.limits, j.limits, "{what}: limits kept");
+        }
     }
-    let p = poe::from_chain(&chain).to_model().unwrap();
+    let poe_chain = poe::from_chain(&chain);
+    let p = poe_chain.to_model().unwrap();
     let d = max_diff(original, &chain, &p);
     assert!(d < 1e-9, "{what} POE: {d:e}");
+    toml(&poe::to_toml(&poe_chain), "POE");
     let e = ets::ets_chain(&chain).unwrap().to_model().unwrap();
     let d = max_diff(original, &chain, &e);
     assert!(d < 1e-9, "{what} ETS: {d:e}\n{}", ets::to_ets(&chain));
+    toml(&ets::to_toml(&chain), "ETS");
     // And back: DH derived from the POE and ETS forms still reproduces the original.
     for (via, m) in [("POE", &p), ("ETS", &e)] {
         let c2 = SerialChain::extract(m, None).unwrap();

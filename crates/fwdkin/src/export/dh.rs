@@ -1,7 +1,9 @@
 //! DH tables written out: as a TOML model file (`[dh]` or `[mdh]`) that
 //! fwdkin loads back, and as the aligned text table.
 
-use super::numbers::{text_angle, text_number, toml_number, toml_pose_table, toml_string};
+use super::numbers::{
+    text_angle, text_number, toml_number, toml_pose_table, toml_string, toml_tidy,
+};
 use crate::expr::Expr;
 use crate::frontend::dh::{Convention, DhTable};
 use crate::model::JointType;
@@ -47,11 +49,11 @@ pub fn to_toml(table: &DhTable) -> String {
                     "revolute"
                 }
             ),
-            format!("theta = {}", toml_number(value(&row.theta, table))),
-            format!("d = {}", toml_number(value(&row.d, table))),
-            format!("a = {}", toml_number(value(&row.a, table))),
-            format!("alpha = {}", toml_number(value(&row.alpha, table))),
-            format!("offset = {}", toml_number(row.offset)),
+            format!("theta = {}", toml_tidy(value(&row.theta, table))),
+            format!("d = {}", toml_tidy(value(&row.d, table))),
+            format!("a = {}", toml_tidy(value(&row.a, table))),
+            format!("alpha = {}", toml_tidy(value(&row.alpha, table))),
+            format!("offset = {}", toml_tidy(row.offset)),
         ];
         if row.flip {
             fields.push("flip = true".into());

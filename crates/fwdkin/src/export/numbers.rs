@@ -26,10 +26,15 @@ pub fn tidy(x: f64) -> f64 {
     x
 }
 
-/// A number (tidied, see [`tidy`]) in a form TOML reads back exactly:
-/// `1.0`, `0.089159`, `1e-5`; `-0.0` is written `0.0`.
+/// A computed number (a derived length or angle), tidied (see [`tidy`]),
+/// in a form TOML reads back exactly.
+pub fn toml_tidy(x: f64) -> String {
+    toml_number(tidy(x))
+}
+
+/// A number in a form TOML reads back to the same f64: `1.0`, `0.089159`,
+/// `1e-5`; `-0.0` is written `0.0`. Given data (limits) is written so.
 pub fn toml_number(x: f64) -> String {
-    let x = tidy(x);
     if x == 0.0 {
         "0.0".into()
     } else {
@@ -130,7 +135,7 @@ pub fn toml_pose_table(header: &str, p: &Pose) -> String {
     let back = Pose::trans(t[0], t[1], t[2]) * Pose::from_rpy(r, pi, y);
     let list = |v: &[f64]| {
         v.iter()
-            .map(|x| toml_number(*x))
+            .map(|x| toml_tidy(*x))
             .collect::<Vec<_>>()
             .join(", ")
     };
@@ -191,10 +196,11 @@ mod tests {
             assert_eq!(toml_number(x).parse::<f64>().unwrap(), x, "{x}");
             assert_eq!(plain_number(x).parse::<f64>().unwrap(), x, "{x}");
         }
-        assert_eq!(toml_number(0.43179999999999996), "0.4318");
-        assert_eq!(toml_number(0.020299999999999985), "0.0203");
-        assert_eq!(toml_number(PI), "3.141592653589793");
-        assert_eq!(toml_number(FRAC_PI_2), "1.5707963267948966");
+        assert_eq!(toml_tidy(0.43179999999999996), "0.4318");
+        assert_eq!(toml_tidy(0.020299999999999985), "0.0203");
+        assert_eq!(toml_tidy(PI), "3.141592653589793");
+        assert_eq!(toml_tidy(FRAC_PI_2), "1.5707963267948966");
+        assert_eq!(toml_number(0.7853981633974481), "0.7853981633974481");
         assert_eq!(ets_angle(-FRAC_PI_2), "-pi/2");
         assert_eq!(text_angle(PI), "π");
         assert_eq!(text_number(0.0891590000001), "0.089159");

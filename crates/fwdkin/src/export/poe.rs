@@ -10,7 +10,7 @@
 //! the `[tool]` rotation. A flipped joint's `h` is negated (the `[poe]` table
 //! has no flip); joint offsets are in the q = 0 geometry.
 
-use super::numbers::{toml_number, toml_pose_table, toml_string};
+use super::numbers::{toml_number, toml_pose_table, toml_string, toml_tidy};
 use crate::derive::SerialChain;
 use crate::elementary::ConstTransform;
 use crate::expr::Expr;
@@ -89,7 +89,7 @@ pub fn from_chain(chain: &SerialChain) -> PoeChain {
 pub fn to_toml(poe: &PoeChain) -> String {
     let vecs = |v: &[Vec3]| {
         v.iter()
-            .map(|a| format!("[{}]", a.map(toml_number).join(", ")))
+            .map(|a| format!("[{}]", a.map(toml_tidy).join(", ")))
             .collect::<Vec<_>>()
             .join(", ")
     };
