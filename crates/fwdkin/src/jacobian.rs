@@ -19,6 +19,18 @@
 //! likewise (`x, y` along the plane's basis, `theta` about the normal).
 //! Joints not between the root and F give zero columns. Everything comes
 //! from one FK pass; nothing is differentiated numerically.
+//!
+//! ```
+//! use fwdkin::jacobian::Reference;
+//! use fwdkin::orientation::Quaternion;
+//! let m = fwdkin::load("builtin:puma560").unwrap();
+//! let tool = m.frame_index("tool").unwrap();
+//! let q = [0.0, 0.5, -0.5, 0.0, 0.3, 0.0];
+//! let j = m.jacobian(&q, tool, Reference::World).unwrap(); // 6×n, linear rows first
+//! let w = j.manipulability(&[0, 1, 2, 3, 4, 5]);          // √det(J Jᵀ)
+//! let quat = Quaternion::from_rotation(&m.frame_pose(&q, tool).unwrap().rotation);
+//! assert!((w - 0.018809).abs() < 1e-6 && quat.w > 0.0);
+//! ```
 
 use crate::error::{Error, Result};
 use crate::fk::Data;
@@ -429,6 +441,18 @@ mod tests {
             .zip(crate::pose::IDENTITY_ROTATION.iter().flatten())
             .all(|(a, b)| (a - b).abs() < 1e-15));
         assert!(inverse3(&[[1.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 1.0]]).is_none());
+    }
+
+    #[test]
+    fn manipulability_keeps_its_accuracy_next_to_a_singularity() {
+        // Forming det(J Jᵀ) = sin²θ2 ≈ 1e-20 drowns it in rounding (~1e-15,
+        // so w would be off by ~3e-8); the orthogonalised rows keep w to the
+        // ~1e-16 absolute accuracy of J's entries.
+        let m = crate::load("builtin:planar2r").unwrap();
+        let tool = m.frame_index("tool").unwrap();
+        let j = m.jacobian(&[0.7, 1e-10], tool, Reference::World).unwrap();
+        let w = j.manipulability(&[0, 1]);
+        assert!((w - 1e-10).abs() < 1e-15, "{w:e}");
     }
 
     #[test]
