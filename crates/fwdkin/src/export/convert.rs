@@ -59,6 +59,12 @@ pub fn convert(
         if joints == 1 { "" } else { "s" },
         chain.end
     );
+    let root = &model.links()[0].name;
+    let chain_line = format!(
+        "chain: {joints} joint{} from '{root}' to '{}'\n",
+        if joints == 1 { "" } else { "s" },
+        chain.end
+    );
     Ok(match (target, output) {
         (Target::Dh | Target::Mdh, _) => {
             let conv = if target == Target::Dh {
@@ -85,12 +91,12 @@ pub fn convert(
                         })
                         .collect();
                     text.push_str(&format!("axes: {}\n", rel.join(", ")));
-                    text
+                    chain_line + &text
                 }
             }
         }
         (Target::Poe, Output::Toml) => origin + &poe::to_toml(&poe::from_chain(&chain)),
-        (Target::Poe, Output::Text) => poe_text(&chain),
+        (Target::Poe, Output::Text) => chain_line + &poe_text(&chain),
         (Target::Ets, Output::Toml) => origin + &ets::to_toml(&chain),
         (Target::Ets, Output::Text) => ets::to_ets(&chain) + "\n",
     })
