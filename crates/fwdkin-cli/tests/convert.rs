@@ -42,7 +42,11 @@ fn text_dh_table_of_the_puma_is_the_textbook_one() {
         "--format",
         "text",
     ]));
-    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(
+        out.lines().next(),
+        Some("chain: 6 joints from 'link0' to 'tool'")
+    );
+    let lines: Vec<&str> = out.lines().skip(1).collect();
     assert_eq!(
         lines[1],
         "i  joint  θ   d        a       α     type      offset"
