@@ -1,6 +1,7 @@
-//! `fwdkin convert`: a model's serial chain written as a standard or modified
-//! DH table, a POE model or an ETS string (a TOML model file that fwdkin
-//! loads back, or text for people).
+//! `fwdkin convert MODEL --to TARGET`: the model written in another
+//! description, on stdout: the whole model as URDF, or one serial chain of it
+//! as a standard or modified DH table, a POE model or an ETS string (a TOML
+//! model file that fwdkin loads back, or text for people).
 
 use crate::common::{self, CmdResult};
 use fwdkin::derive::DeriveOptions;
@@ -9,6 +10,8 @@ use fwdkin::export::convert::{convert, Output, Target};
 /// The description to write (`--to`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum To {
+    /// URDF: every named frame a link, joints with their names, types, axes, limits and mimics.
+    Urdf,
     /// Standard DH table (Spong, Siciliano), derived from the joint axes.
     Dh,
     /// Modified DH table (Craig), derived from the joint axes.
@@ -36,12 +39,13 @@ pub struct Args {
     /// The description to write.
     #[arg(long, value_enum)]
     pub to: To,
-    /// The chain's end frame (a link of a URDF tree; default: `tool`, or the one leaf link).
+    /// The chain's end frame for dh, mdh, poe and ets (a link of a URDF tree;
+    /// default: `tool`, or the one leaf link reached through a moving joint).
     #[arg(long)]
     pub frame: Option<String>,
-    /// Output format.
-    #[arg(long, value_enum, default_value_t = ConvertFormat::Toml)]
-    pub format: ConvertFormat,
+    /// Output format for dh, mdh, poe and ets (default: toml).
+    #[arg(long, value_enum)]
+    pub format: Option<ConvertFormat>,
     /// Axes closer than this to parallel or to meeting count as such.
     #[arg(long, default_value_t = 1e-9, allow_hyphen_values = true)]
     pub tolerance: f64,
@@ -55,14 +59,15 @@ pub fn run(args: Args) -> CmdResult {
             args.tolerance
         ));
     }
-    let model = common::load_model(&args.model)?;
     let target = match args.to {
+        To::Urdf => return urdf(&args),
         To::Dh => Target::Dh,
         To::Mdh => Target::Mdh,
         To::Poe => Target::Poe,
         To::Ets => Target::Ets,
     };
-    let output = match args.format {
+    let model = common::load_model(&args.model)?;
+    let output = match args.format.unwrap_or(ConvertFormat::Toml) {
         ConvertFormat::Toml => Output::Toml,
         ConvertFormat::Text => Output::Text,
     };
@@ -71,6 +76,21 @@ pub fn run(args: Args) -> CmdResult {
     };
     let text = convert(&model, target, args.frame.as_deref(), output, &options)
         .map_err(|e| e.to_string())?;
+    write(&text)
+}
+
+/// `--to urdf`: the whole model (a URDF holds trees, so no chain is picked).
+fn urdf(args: &Args) -> CmdResult {
+    if args.frame.is_some() || args.format.is_some() {
+        return Err("--frame and --format apply to --to dh, mdh, poe and ets; \
+                    --to urdf writes the whole model as URDF"
+            .into());
+    }
+    let model = common::load_model(&args.model)?;
+    write(&fwdkin::export::urdf::to_urdf(&model).map_err(|e| e.to_string())?)
+}
+
+fn write(text: &str) -> CmdResult {
     use std::io::Write;
     std::io::stdout()
         .lock()

@@ -97,18 +97,10 @@ pub fn text_number(x: f64) -> String {
     }
 }
 
-/// URDF roll-pitch-yaw `(roll, pitch, yaw)` of a rotation, `R = Rz(yaw) Ry(pitch) Rx(roll)`.
-/// At pitch = ±π/2 the yaw is taken as 0.
+/// URDF roll-pitch-yaw `[roll, pitch, yaw]` of a rotation, `R = Rz(yaw) Ry(pitch) Rx(roll)`
+/// ([`super::urdf::rpy_of`]), with angles within 1e-12 of a right angle made exact.
 pub fn rpy(p: &Pose) -> [f64; 3] {
-    let r = &p.rotation;
-    let cp = r[0][0].hypot(r[1][0]);
-    let pitch = (-r[2][0]).atan2(cp);
-    if cp > 1e-12 {
-        [r[2][1].atan2(r[2][2]), pitch, r[1][0].atan2(r[0][0])]
-    } else {
-        [(-r[1][2]).atan2(r[1][1]), pitch, 0.0]
-    }
-    .map(snap)
+    super::urdf::rpy_of(&p.rotation).map(snap)
 }
 
 fn snap(a: f64) -> f64 {

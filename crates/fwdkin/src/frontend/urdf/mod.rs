@@ -1,9 +1,11 @@
 //! URDF, the Unified Robot Description Format of ROS.
 //!
-//! The XML is parsed with `roxmltree` (which keeps the position of every
-//! element and attribute and builds its tree without recursion, so deeply
-//! nested input cannot overflow the stack); the URDF semantics and checks are
-//! fwdkin's own. Loading is linear in the file's size.
+//! The XML is parsed with `roxmltree`, which keeps the position of every
+//! element and attribute; the URDF semantics and checks are fwdkin's own.
+//! roxmltree 0.20 parses nested elements recursively and has no depth limit
+//! of its own, so a linear pre-scan refuses elements nested more than 64 deep
+//! before it runs (a deeply nested file cannot overflow the stack). Loading is linear in the
+//! file's size.
 //!
 //! # What is read
 //! - `<robot name>`, its `<link>`s and `<joint>`s (direct children of `<robot>`).
@@ -21,9 +23,12 @@
 //! - `<axis xyz>` (default `1 0 0`) in any direction, normalised; a zero axis
 //!   on a moving joint is an error, on a fixed or floating joint it is ignored.
 //! - `<limit lower upper effort velocity>`: an absent `lower`/`upper` is 0,
-//!   as in urdfdom; the position limits apply to revolute and prismatic joints
+//!   as in urdfdom; an absent `effort`/`velocity` stays absent (urdfdom
+//!   refuses the file; kinematics has no use for them); the position limits
+//!   apply to revolute and prismatic joints
 //!   (a continuous joint has none). A revolute or prismatic joint without
-//!   `<limit>` loads with a warning and no limits.
+//!   `<limit>` loads with a warning (none for a mimic joint, whose limits
+//!   bound no variable) and no limits.
 //! - `<mimic joint multiplier offset>` (defaults 1 and 0): the joint follows
 //!   `multiplier · q + offset` and is no variable; chains of mimics resolve.
 //!   A `<mimic>` on a fixed joint is ignored with a warning.
@@ -41,7 +46,7 @@
 //! joint's child frame. The root is the one link that is no joint's child.
 //!
 //! # What is checked (each error names the element and its line:column)
-//! Not UTF-8 or not well-formed XML; a root element other than `<robot>`; a
+//! Not UTF-8 or not well-formed XML; elements nested more than 64 deep; a root element other than `<robot>`; a
 //! xacro file (`<xacro:...>` elements or `${...}`/`$(...)` substitutions: expand
 //! it with `xacro` first); a missing required attribute or element (`name`,
 //! `type`, `<parent link>`, `<child link>`, `<mimic joint>`, a mesh's
@@ -77,6 +82,7 @@
 //! assert_eq!(p.translation, [0.0, 0.0, 0.5]);
 //! ```
 
+mod nesting;
 mod number;
 mod read;
 mod tree;

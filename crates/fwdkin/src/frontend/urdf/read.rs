@@ -56,15 +56,32 @@ impl<'a> Source<'a> {
     pub fn error(&self, offset: usize, message: impl Into<String>) -> Error {
         Error::Parse {
             location: self.location(offset),
-            message: message.into(),
+            message: one_line(&message.into()),
         }
     }
 
     /// Records a warning at byte `offset`.
     pub fn warn(&mut self, offset: usize, message: impl std::fmt::Display) {
         let w = format!("{}: warning: {message}", self.location(offset));
-        self.warnings.push(w);
+        self.warnings.push(one_line(&w));
     }
+}
+
+/// Messages quote names and values from the file, which may hold newlines
+/// (`&#10;`) or other control characters: escape them to keep one line.
+fn one_line(s: &str) -> String {
+    if !s.chars().any(char::is_control) {
+        return s.to_string();
+    }
+    s.chars()
+        .map(|c| {
+            if c.is_control() {
+                c.escape_default().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
 }
 
 /// A `<link>` as read, with where it is.
@@ -101,6 +118,15 @@ pub(super) struct RawRobot {
 /// Parses the XML and reads the `<robot>`.
 pub(super) fn read_robot(src: &mut Source) -> Result<RawRobot> {
     let text = src.text;
+    if let Some(at) = super::nesting::too_deep(text, super::nesting::MAX_DEPTH) {
+        return Err(src.error(
+            at,
+            format!(
+                "elements nested more than {} deep; a URDF needs a handful",
+                super::nesting::MAX_DEPTH
+            ),
+        ));
+    }
     let doc = match Document::parse(text) {
         Ok(d) => d,
         Err(e) => return Err(xml_error(src, &e)),
@@ -158,7 +184,7 @@ fn xml_error(src: &Source, e: &roxmltree::Error) -> Error {
     };
     Error::Parse {
         location,
-        message: format!("not well-formed XML: {message}"),
+        message: one_line(&format!("not well-formed XML: {message}")),
     }
 }
 
@@ -531,7 +557,9 @@ fn read_joint(src: &mut Source, node: Node) -> Result<RawJoint> {
             }
         }
         None => {
-            if matches!(joint_type, JointType::Revolute | JointType::Prismatic) {
+            // A mimic joint's limits bound no variable, so none is no loss.
+            let free = child(node, "mimic").is_none();
+            if free && matches!(joint_type, JointType::Revolute | JointType::Prismatic) {
                 src.warn(
                     at,
                     format!(
