@@ -376,3 +376,23 @@ fn nearly_parallel_axes_within_tolerance_still_reproduce_fk() {
     assert_eq!(d.relations[0], AxisRelation::Intersecting);
     assert!(params(&d.table)[0][1].abs() > 1e10);
 }
+
+#[test]
+fn planar2r_with_the_lectures_tool_frame_keeps_a2_in_the_table() {
+    // The tool frame's z (approach) runs along link 2, across the last axis:
+    // the last link's length stays a2 and the tool is the lecture's rotation
+    // (n = z0, a along link 2), T_be(0) = [[0, 0, 1, 2], [0, -1, 0, 0], [1, 0, 0, 0]].
+    let m = fwdkin::builtin::load("planar2r").unwrap();
+    let (derived, t) = derive(&m, None, Convention::Standard);
+    assert_eq!(params(&t), [[0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 1.0, 0.0]]);
+    let want = Pose::new(
+        [[0.0, 0.0, 1.0], [0.0, -1.0, 0.0], [1.0, 0.0, 0.0]],
+        [0.0; 3],
+    );
+    assert!(
+        t.tool.value.max_abs_diff(&want) < 1e-15,
+        "{:?}",
+        t.tool.value
+    );
+    assert!(max_fk_diff(&m, "tool", &derived, 20) < 1e-12);
+}

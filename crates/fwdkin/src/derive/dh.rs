@@ -26,10 +26,13 @@
 //! - a prismatic joint fixes only a direction: its axis line is placed to
 //!   coincide with the next (or else the previous) axis when parallel to it,
 //!   or else to meet both neighbouring axes, so that `a` vanishes where it can;
-//! - the last frame's z lies on the end frame's z axis, so the standard tool
-//!   transform is `Tz · Rz` only; where the normal may slide (the end z axis
-//!   parallel to, or on, the last joint's axis) the standard frame `n` is at
-//!   the end frame's origin and the tool is a pure `Rz`.
+//! - the last frame: when the end frame's z axis is parallel to the last
+//!   joint's axis, it is the line after the last axis; otherwise the parallel
+//!   to the last axis through the end frame's origin is (`α_n = 0`, the last
+//!   link's length in `a_n`, as textbooks write a planar arm). The standard
+//!   frame `n` then sits at the end frame's origin, so its tool transform is
+//!   a pure rotation (`Rz` alone when the z axes are parallel); the modified
+//!   table keeps Craig's `d_n = 0` and its tool holds the rest.
 
 use super::chain::SerialChain;
 use super::line::{dh_step, snap_angle, snap_length, AxisRelation, DhStep, Line};
@@ -60,7 +63,7 @@ pub struct DhDerivation {
     /// The table, with base `T_b0` and tool `T_ne`, joint names and limits kept.
     pub table: DhTable,
     /// How axis `i` lies relative to axis `i + 1` (the last entry: the last
-    /// joint's axis relative to the end frame's z axis).
+    /// joint's axis relative to the line after it, see the module docs).
     pub relations: Vec<AxisRelation>,
     /// The axis lines used, in world coordinates at q = 0 (prismatic ones placed).
     pub axes: Vec<Line>,
@@ -87,8 +90,18 @@ impl SerialChain {
         }
         let axes = place_axes(self, tol);
         let n = axes.len();
+        // The line after the last axis: the end frame's z axis where it is
+        // parallel to the last axis, else the parallel to the last axis
+        // through the end frame's origin (so the last link's length is a_n,
+        // as textbooks write it, and the tool is a pure rotation).
         let end_z = Line::z_axis_of(&self.o_m_end);
-        let next = |i: usize| if i + 1 < n { axes[i + 1] } else { end_z };
+        let last = axes[n - 1].direction;
+        let end_line = if norm(cross(end_z.direction, last)) <= tol {
+            end_z
+        } else {
+            Line::new(self.o_m_end.translation, last)
+        };
+        let next = |i: usize| if i + 1 < n { axes[i + 1] } else { end_line };
         // K_0 on joint 1's axis, and the modified convention's frame 0 with its α_0, a_0.
         let (k0, mdh_base, a0, alpha0) = match convention {
             Convention::Standard => {

@@ -22,7 +22,8 @@ use crate::pose::Pose;
 /// ```
 /// let m = fwdkin::builtin::load("planar2r").unwrap();
 /// let chain = fwdkin::derive::SerialChain::extract(&m, None).unwrap();
-/// assert_eq!(fwdkin::export::ets::to_ets(&chain), "Rz(q1) Tx(1) Rz(q2) Tx(1)");
+/// // The tool frame (approach along link 2) turns by Ry(π/2) Rz(π), written in rpy order.
+/// assert_eq!(fwdkin::export::ets::to_ets(&chain), "Rz(q1) Tx(1) Rz(q2) Tx(1) Ry(-pi/2) Rx(pi)");
 /// ```
 pub fn to_ets(chain: &SerialChain) -> String {
     let mut terms: Vec<String> = Vec::new();
