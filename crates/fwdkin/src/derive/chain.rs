@@ -258,6 +258,20 @@ mod tests {
     }
 
     #[test]
+    fn symbolic_models_need_values_first() {
+        use crate::frontend::dh::{Convention, DhRow, DhTable};
+        let mut t = DhTable::new(
+            "s",
+            Convention::Standard,
+            vec![DhRow::revolute(0.0, 1.0, 0.0)],
+        );
+        t.rows[0].a = crate::expr::Expr::param("l1");
+        let m = t.to_model().unwrap();
+        let e = SerialChain::extract(&m, None).unwrap_err().to_string();
+        assert!(e.contains("l1"), "{e}");
+    }
+
+    #[test]
     fn several_leaves_need_a_named_end() {
         let mut b = tree(JointType::Revolute);
         b.add_named_link("other").add_joint(JointSpec::new(

@@ -182,6 +182,15 @@ mod tests {
     }
 
     #[test]
+    fn limits_are_written_exactly_not_tidied() {
+        // Regression: tidying gave -0.785398163397448 for the Puma's
+        // -0.7853981633974483 limit, so the limits did not round-trip.
+        let l = -(PI / 4.0);
+        assert_eq!(toml_number(l).parse::<f64>().unwrap(), l);
+        assert_ne!(toml_tidy(l).parse::<f64>().unwrap(), l);
+    }
+
+    #[test]
     fn numbers_parse_back() {
         for x in [0.089159, -0.425, 1e-5, 1.0, 1e20, -0.0] {
             assert_eq!(toml_number(x).parse::<f64>().unwrap(), x, "{x}");
