@@ -354,3 +354,28 @@ fn screw_models_convert_and_match_modern_robotics() {
         }
     }
 }
+
+#[test]
+fn flips_and_offsets_survive_every_conversion() {
+    // The issue's example table: a flipped joint with an offset, a prismatic
+    // joint with an offset, alpha = 3.14159 (not quite π).
+    let text = r#"
+name = "scara"
+[dh]
+joints = [
+  { type = "revolute",  theta = 0.0, d = 0.0, a = 1.0, alpha = 0.0, limits = [-2.6, 2.6] },
+  { type = "prismatic", theta = 0.0, d = 0.0, a = 0.0, alpha = 0.0, offset = 0.1, limits = [0.0, 0.3] },
+  { type = "revolute",  d = 0.2, a = 0.0, alpha = 3.14159, offset = 0.5, flip = true },
+]
+"#;
+    let m = load_str(text, "scara.toml").unwrap();
+    check_all_conversions(&m, None, "issue scara");
+    let chain = SerialChain::extract(&m, None).unwrap();
+    let t = chain
+        .dh(Convention::Standard, &DeriveOptions::default())
+        .unwrap()
+        .table;
+    assert!(t.rows[2].flip && !t.rows[0].flip);
+    assert!(dh::to_toml(&t).contains("flip = true"));
+    assert!(ets::to_ets(&chain).contains("Rz(-q3)"));
+}
