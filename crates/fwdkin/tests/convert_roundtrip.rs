@@ -49,6 +49,11 @@ fn check_all_conversions(original: &Model, end: Option<&str>, what: &str) {
         let t = chain.dh(conv, &opts).unwrap().table;
         let d = max_diff(original, &chain, &t.to_model().unwrap());
         assert!(d < 1e-9, "{what} {conv:?}: {d:e}");
+        if conv == Convention::Standard {
+            // Frame n sits at the end frame's origin: the tool only turns.
+            let p = t.tool.value.translation;
+            assert!(p.iter().all(|x| x.abs() < 1e-9), "{what}: tool {p:?}");
+        }
         let back = toml(&dh::to_toml(&t), &format!("{conv:?} DH"));
         let names: Vec<String> = chain.joints.iter().map(|j| j.name.clone()).collect();
         assert_eq!(back.variable_names(), names, "{what}: names kept");
