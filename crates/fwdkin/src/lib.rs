@@ -31,6 +31,7 @@ pub mod fk;
 pub mod frontend;
 pub mod model;
 pub mod pose;
+pub mod workspace;
 
 pub use error::{Error, Location, Result};
 pub use fk::Data;

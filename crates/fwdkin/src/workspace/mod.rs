@@ -1,0 +1,439 @@
+//! Workspaces: sample joint space within the limits, compute a frame's
+//! position for every sample, and measure the reachable set
+//! `W = {p(θ) : θ_min ≤ θ ≤ θ_max}`: bounding box, maximum reach, and volume
+//! (or, for a planar arm, area) with an error estimate.
+//!
+//! - Sampling ([`Method`]): uniform random (xoshiro256**), Sobol (Joe–Kuo) or
+//!   a regular grid; see [`joint_ranges`] for the ranges.
+//! - Positions are computed in fixed chunks of [`CHUNK`] samples on all cores
+//!   (feature `parallel`); a sample depends only on its index and the seed,
+//!   so the results are byte-identical however many threads run.
+//! - Positions stream into an occupancy grid chunk by chunk; nothing is
+//!   stored unless an observer keeps it. The measure's method and error are
+//!   described in [`occupancy`].
+//!
+//! ```
+//! use fwdkin::workspace::{self, Options};
+//! let model = fwdkin::builtin::load("planar2r").unwrap();
+//! let options = Options { samples: 20_000, ..Options::default() };
+//! let ranges = [workspace::RangeOverride::parse("q1=-3.1416:3.1416").unwrap(),
+//!               workspace::RangeOverride::parse("q2=-3.1416:3.1416").unwrap()];
+//! let w = workspace::sample(&model, &Options { ranges: ranges.to_vec(), ..options }, None).unwrap();
+//! // A full-turn 2R arm with a1 = a2 = 1 reaches the disc of radius 2.
+//! assert!((w.max_reach - 2.0).abs() < 1e-3);
+//! let area = w.size.area().unwrap();
+//! assert!((area - 4.0 * std::f64::consts::PI).abs() < 0.05 * 4.0 * std::f64::consts::PI);
+//! ```
+
+pub mod occupancy;
+pub mod plane;
+pub mod rng;
+mod sampling;
+pub mod sobol;
+
+pub use sampling::{joint_ranges, JointRange, Method, RangeOverride};
+
+use crate::error::{Error, Result};
+use crate::fk::Data;
+use crate::model::Model;
+use crate::pose::Vec3;
+use occupancy::{Lattice, SharedGrid};
+use sampling::Sampler;
+
+/// Samples per chunk: the unit of parallel work and of random streams.
+pub const CHUNK: usize = 4096;
+/// Random samples of the pilot pass, which sizes the occupancy grid.
+pub const PILOT_SAMPLES: u64 = 32_768;
+
+/// What to sample and how.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Options {
+    /// The frame whose positions make the workspace (`None`: the first end effector).
+    pub frame: Option<String>,
+    /// Sampling method.
+    pub method: Method,
+    /// Number of samples (a grid rounds down to `k^dof`).
+    pub samples: u64,
+    /// Seed of random and Sobol sampling.
+    pub seed: u64,
+    /// Ranges that replace or supply joint limits.
+    pub ranges: Vec<RangeOverride>,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            frame: None,
+            method: Method::Random,
+            samples: 100_000,
+            seed: 0,
+            ranges: Vec::new(),
+        }
+    }
+}
+
+/// The size of the workspace: a volume, or an area when all positions lie
+/// in one plane.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Size {
+    /// A spatial workspace.
+    Volume {
+        /// Volume (m³).
+        m3: f64,
+        /// Error estimate (m³).
+        error: f64,
+    },
+    /// A planar workspace.
+    Area {
+        /// Area (m²).
+        m2: f64,
+        /// Error estimate (m²).
+        error: f64,
+        /// Unit normal of the plane.
+        normal: Vec3,
+    },
+}
+
+impl Size {
+    /// The volume, if spatial.
+    pub fn volume(&self) -> Option<f64> {
+        match self {
+            Size::Volume { m3, .. } => Some(*m3),
+            Size::Area { .. } => None,
+        }
+    }
+    /// The area, if planar.
+    pub fn area(&self) -> Option<f64> {
+        match self {
+            Size::Area { m2, .. } => Some(*m2),
+            Size::Volume { .. } => None,
+        }
+    }
+    /// The error estimate, in m³ or m².
+    pub fn error(&self) -> f64 {
+        match self {
+            Size::Volume { error, .. } | Size::Area { error, .. } => *error,
+        }
+    }
+}
+
+/// The measured workspace.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Workspace {
+    /// The frame measured.
+    pub frame: String,
+    /// How joint space was sampled.
+    pub method: Method,
+    /// The seed.
+    pub seed: u64,
+    /// Samples computed.
+    pub samples: u64,
+    /// The joint ranges sampled, in `q` order.
+    pub ranges: Vec<JointRange>,
+    /// Lower corner of the positions' bounding box (world, m).
+    pub bbox_min: Vec3,
+    /// Upper corner.
+    pub bbox_max: Vec3,
+    /// Largest distance of a position from the base origin (m).
+    pub max_reach: f64,
+    /// Volume or area, with its error estimate.
+    pub size: Size,
+    /// The occupancy grid's cell size per axis (m; the grid's own axes).
+    pub cell: Vec3,
+    /// Occupied cells.
+    pub occupied_cells: u64,
+    /// Faces between occupied and empty cells (the voxelized surface).
+    pub boundary_faces: u64,
+}
+
+/// One chunk of computed samples, as an observer sees it.
+#[derive(Clone, Copy, Debug)]
+pub struct Chunk<'a> {
+    /// Index of the chunk's first sample.
+    pub first: u64,
+    /// Joint values, `dof` per sample.
+    pub q: &'a [f64],
+    /// Number of joint variables.
+    pub dof: usize,
+    /// The frame's position (world) for each sample.
+    pub positions: &'a [Vec3],
+}
+
+/// Called for each chunk, on whichever thread computed it, in no set order.
+pub type Observer<'a> = &'a (dyn Fn(&Chunk<'_>) + Sync);
+
+/// Per-thread scratch: FK data and the chunk's buffers.
+struct Scratch {
+    data: Data,
+    q: Vec<f64>,
+    positions: Vec<Vec3>,
+}
+
+/// Positions of one frame for many configurations (the workspace's inner loop).
+struct PositionKernel<'m> {
+    model: &'m Model,
+    link: usize,
+    placement: Vec3,
+}
+
+impl PositionKernel<'_> {
+    fn scratch(&self, dof: usize) -> Scratch {
+        Scratch {
+            data: self.model.data(),
+            q: vec![0.0; CHUNK * dof.max(1)],
+            positions: Vec::with_capacity(CHUNK),
+        }
+    }
+
+    /// Computes samples `chunk·CHUNK ..` of `sampler` into the scratch.
+    fn run(&self, sampler: &Sampler, chunk: u64, s: &mut Scratch) -> u64 {
+        let first = chunk * CHUNK as u64;
+        let n = (sampler.count - first).min(CHUNK as u64) as usize;
+        let dof = sampler.dof();
+        sampler.fill(chunk, first, n, &mut s.q);
+        s.positions.clear();
+        let t = self.placement;
+        for i in 0..n {
+            let q = &s.q[i * dof..(i + 1) * dof];
+            self.model.link_poses_unchecked(q, &mut s.data);
+            let o_m_link = &s.data.o_m_link[self.link];
+            let r = &o_m_link.rotation;
+            let p = o_m_link.translation;
+            s.positions.push([
+                r[0][0] * t[0] + r[0][1] * t[1] + r[0][2] * t[2] + p[0],
+                r[1][0] * t[0] + r[1][1] * t[1] + r[1][2] * t[2] + p[1],
+                r[2][0] * t[0] + r[2][1] * t[1] + r[2][2] * t[2] + p[2],
+            ]);
+        }
+        first
+    }
+}
+
+/// Maps `f` over chunk indices `0..n` (on all cores with feature
+/// `parallel`), results in chunk order.
+fn map_chunks<S, T: Send>(
+    n: u64,
+    init: impl Fn() -> S + Sync + Send,
+    f: impl Fn(&mut S, u64) -> T + Sync + Send,
+) -> Vec<T> {
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        (0..n).into_par_iter().map_init(init, f).collect()
+    }
+    #[cfg(not(feature = "parallel"))]
+    {
+        let mut s = init();
+        (0..n).map(|c| f(&mut s, c)).collect()
+    }
+}
+
+/// What a chunk of the main pass reports.
+struct ChunkStats {
+    min: Vec3,
+    max: Vec3,
+    reach2: f64,
+    plane_distance: f64,
+    outside: Vec<Vec3>,
+}
+
+/// Samples the workspace of `model` and measures it; `observer`, if any,
+/// sees every chunk of samples (to keep positions, draw a progress bar).
+///
+/// Errors: unbound parameters, an unknown frame or joint in the options, a
+/// joint without limits or range, zero samples, too many joints for Sobol.
+pub fn sample(
+    model: &Model,
+    options: &Options,
+    observer: Option<Observer<'_>>,
+) -> Result<Workspace> {
+    model.require_numeric()?;
+    let frame_index = match &options.frame {
+        Some(name) => model.frame_index(name)?,
+        None => *model.end_effector_frames().first().ok_or_else(|| {
+            Error::Unsupported("the model has no end-effector frame: name one".into())
+        })?,
+    };
+    let frame = &model.frames()[frame_index];
+    let ranges = joint_ranges(model, &options.ranges)?;
+    let sampler = Sampler::new(
+        options.method,
+        options.samples,
+        options.seed,
+        ranges.clone(),
+    )?;
+    if sampler.count == 0 {
+        return Err(Error::Unsupported(
+            "the number of samples must be at least 1".into(),
+        ));
+    }
+    let kernel = PositionKernel {
+        model,
+        link: frame.link,
+        placement: frame.placement.value.translation,
+    };
+    let base = model.base().value.translation;
+
+    // Pilot pass: a few random samples fix the grid's frame, extent and cell size.
+    let pilot = sampling::pilot_sampler(&ranges, PILOT_SAMPLES, options.seed);
+    let dof = sampler.dof();
+    let pilot_points: Vec<Vec3> = map_chunks(
+        pilot.count.div_ceil(CHUNK as u64),
+        || kernel.scratch(dof),
+        |s, c| {
+            kernel.run(&pilot, c, s);
+            s.positions.clone()
+        },
+    )
+    .concat();
+    let plane = plane::fit(&pilot_points);
+    let (lo, hi) = bbox(&pilot_points);
+    let diag = dist(lo, hi);
+    let tolerance = 1e-9 * diag + 1e-12;
+    let mut planar = plane.max_distance <= tolerance;
+
+    loop {
+        let lattice = plan_lattice(&pilot_points, &plane, planar, sampler.count);
+        let grid = SharedGrid::new(lattice);
+        let stats = map_chunks(
+            sampler.count.div_ceil(CHUNK as u64),
+            || kernel.scratch(dof),
+            |s, c| {
+                let first = kernel.run(&sampler, c, s);
+                if let Some(obs) = observer {
+                    obs(&Chunk {
+                        first,
+                        q: &s.q[..s.positions.len() * dof],
+                        dof,
+                        positions: &s.positions,
+                    });
+                }
+                let (min, max) = bbox(&s.positions);
+                let mut st = ChunkStats {
+                    min,
+                    max,
+                    reach2: 0.0,
+                    plane_distance: 0.0,
+                    outside: Vec::new(),
+                };
+                for &p in &s.positions {
+                    let d = [p[0] - base[0], p[1] - base[1], p[2] - base[2]];
+                    st.reach2 = st.reach2.max(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+                    if planar {
+                        let l = grid.lattice.local(p);
+                        st.plane_distance = st.plane_distance.max(l[2].abs());
+                    }
+                    if !grid.insert(p) {
+                        st.outside.push(p);
+                    }
+                }
+                st
+            },
+        );
+        let plane_distance = stats.iter().map(|s| s.plane_distance).fold(0.0, f64::max);
+        if planar && plane_distance > 10.0 * tolerance {
+            // The pilot looked planar, the samples are not: measure a volume.
+            planar = false;
+            continue;
+        }
+        let mut bbox_min = [f64::INFINITY; 3];
+        let mut bbox_max = [f64::NEG_INFINITY; 3];
+        let mut reach2: f64 = 0.0;
+        let mut outside = Vec::new();
+        for s in stats {
+            for a in 0..3 {
+                bbox_min[a] = bbox_min[a].min(s.min[a]);
+                bbox_max[a] = bbox_max[a].max(s.max[a]);
+            }
+            reach2 = reach2.max(s.reach2);
+            outside.extend(s.outside);
+        }
+        let (lattice, bits) = grid.finish(&outside);
+        let m = occupancy::measure(&lattice, &bits);
+        // A workspace of one point (no moving joint) has no extent at all.
+        let degenerate = dist(bbox_min, bbox_max) <= 1e-12;
+        let (value, error) = if degenerate {
+            (0.0, 0.0)
+        } else {
+            (m.value, m.error)
+        };
+        let size = if planar {
+            Size::Area {
+                m2: value,
+                error,
+                normal: plane.normal,
+            }
+        } else {
+            Size::Volume { m3: value, error }
+        };
+        return Ok(Workspace {
+            frame: frame.name.clone(),
+            method: options.method,
+            seed: options.seed,
+            samples: sampler.count,
+            ranges,
+            bbox_min,
+            bbox_max,
+            max_reach: reach2.sqrt(),
+            size,
+            cell: lattice.h,
+            occupied_cells: m.occupied,
+            boundary_faces: m.faces,
+        });
+    }
+}
+
+/// The grid for `samples` samples: in the pilot's plane if planar, with
+/// cells sized from the pilot's own (coarse) occupancy.
+fn plan_lattice(pilot: &[Vec3], plane: &plane::Plane, planar: bool, samples: u64) -> Lattice {
+    let (origin, axes, dims) = if planar {
+        (plane.centroid, [plane.u, plane.w, plane.normal], 2)
+    } else {
+        (
+            [0.0; 3],
+            [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            3,
+        )
+    };
+    let probe = Lattice::around(origin, axes, dims, [0.0; 3], [0.0; 3], 1.0);
+    let local: Vec<Vec3> = pilot.iter().map(|&p| probe.local(p)).collect();
+    let (lo, hi) = bbox(&local);
+    let extent = (0..dims)
+        .map(|a| hi[a] - lo[a])
+        .fold(0.0, f64::max)
+        .max(1e-12);
+    // Cells of the pilot grid: about 4 pilot samples each if the box were full.
+    let box_measure: f64 = (0..dims)
+        .map(|a| (hi[a] - lo[a]).max(extent * 1e-3))
+        .product();
+    let h0 = (box_measure / (pilot.len() as f64 / 4.0)).powf(1.0 / dims as f64);
+    let coarse = Lattice::around(origin, axes, dims, lo, hi, h0);
+    let occupied = occupancy::grid_from_points(&coarse, pilot).count();
+    let estimate = occupied as f64 * coarse.cell_measure();
+    let mut h = (estimate * occupancy::SAMPLES_PER_CELL / samples as f64).powf(1.0 / dims as f64);
+    // Never coarser than the pilot grid, never larger than MAX_CELLS.
+    h = h.min(h0).max(extent * 1e-6);
+    loop {
+        let l = Lattice::around(origin, axes, dims, lo, hi, h);
+        if l.cells() <= occupancy::MAX_CELLS {
+            return l;
+        }
+        h *= 1.1;
+    }
+}
+
+fn bbox(points: &[Vec3]) -> (Vec3, Vec3) {
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for p in points {
+        for a in 0..3 {
+            lo[a] = lo[a].min(p[a]);
+            hi[a] = hi[a].max(p[a]);
+        }
+    }
+    (lo, hi)
+}
+
+fn dist(a: Vec3, b: Vec3) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+}

@@ -1,0 +1,446 @@
+//! Joint-space sampling within limits: the ranges of the joint variables
+//! and the sample points of each method, generated chunk by chunk so that a
+//! sample depends only on its index and the seed, never on the thread that
+//! computes it.
+
+use super::rng::{derive_seed, Xoshiro256};
+use super::sobol::{Sobol, MAX_DIMS};
+use crate::error::{Error, Location, Result};
+use crate::model::{JointType, Model};
+use std::f64::consts::PI;
+use std::fmt;
+use std::str::FromStr;
+
+/// How joint space is sampled.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// Independent uniform samples (xoshiro256**, per-chunk streams from the seed).
+    Random,
+    /// Sobol low-discrepancy points (Joe–Kuo directions, digitally shifted by the seed).
+    Sobol,
+    /// A regular grid with `k` values per joint, `k^dof ≤ N`, limits included.
+    Grid,
+}
+
+impl Method {
+    /// `random`, `sobol` or `grid`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Random => "random",
+            Method::Sobol => "sobol",
+            Method::Grid => "grid",
+        }
+    }
+}
+
+impl fmt::Display for Method {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for Method {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Method> {
+        match s {
+            "random" => Ok(Method::Random),
+            "sobol" => Ok(Method::Sobol),
+            "grid" => Ok(Method::Grid),
+            _ => Err(Error::Unsupported(format!(
+                "unknown sampling method '{s}' (expected random, sobol or grid)"
+            ))),
+        }
+    }
+}
+
+/// A user-given range for one joint variable, `JOINT=LO:HI`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RangeOverride {
+    /// The joint variable's name.
+    pub joint: String,
+    /// Lower end (rad or m).
+    pub lower: f64,
+    /// Upper end (rad or m).
+    pub upper: f64,
+}
+
+impl RangeOverride {
+    /// Parses `JOINT=LO:HI`; `LO` and `HI` are numbers, in rad or m, or in
+    /// degrees with a `deg` suffix (`q1=-90deg:90deg`). Errors name the token
+    /// and its column.
+    ///
+    /// ```
+    /// use fwdkin::workspace::RangeOverride;
+    /// let r = RangeOverride::parse("q1=-1.5:2").unwrap();
+    /// assert_eq!((r.joint.as_str(), r.lower, r.upper), ("q1", -1.5, 2.0));
+    /// let e = RangeOverride::parse("q1=0:x").unwrap_err().to_string();
+    /// assert!(e.contains("'x'"), "{e}");
+    /// ```
+    pub fn parse(spec: &str) -> Result<RangeOverride> {
+        let err = |offset: usize, message: String| Error::Parse {
+            location: Location {
+                file: Some("--range".into()),
+                line: 1,
+                column: spec[..offset].chars().count() + 1,
+            },
+            message: format!("{message} in '{spec}' (expected JOINT=LO:HI)"),
+        };
+        let Some(eq) = spec.find('=') else {
+            return Err(err(0, "missing '='".into()));
+        };
+        let joint = spec[..eq].trim();
+        if joint.is_empty() {
+            return Err(err(0, "missing joint name".into()));
+        }
+        let rest = &spec[eq + 1..];
+        let Some(colon) = rest.find(':') else {
+            return Err(err(eq + 1, format!("missing ':' in range '{rest}'")));
+        };
+        let number = |text: &str, offset: usize| -> Result<f64> {
+            let t = text.trim();
+            let (num, scale) = match t.strip_suffix("deg") {
+                Some(n) => (n, PI / 180.0),
+                None => (t, 1.0),
+            };
+            match num.trim().parse::<f64>() {
+                Ok(v) if v.is_finite() => Ok(v * scale),
+                _ => Err(err(offset, format!("bad number '{t}'"))),
+            }
+        };
+        let lo_at = eq + 1;
+        let hi_at = eq + 1 + colon + 1;
+        let lower = number(&rest[..colon], lo_at)?;
+        let upper = number(&rest[colon + 1..], hi_at)?;
+        if lower > upper {
+            return Err(err(
+                lo_at,
+                format!("lower end {lower} above upper end {upper}"),
+            ));
+        }
+        Ok(RangeOverride {
+            joint: joint.to_string(),
+            lower,
+            upper,
+        })
+    }
+}
+
+impl FromStr for RangeOverride {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<RangeOverride> {
+        RangeOverride::parse(s)
+    }
+}
+
+/// The sampled range of one joint variable.
+#[derive(Clone, Debug, PartialEq)]
+pub struct JointRange {
+    /// The variable's name.
+    pub name: String,
+    /// Lower end.
+    pub lower: f64,
+    /// Upper end.
+    pub upper: f64,
+    /// A continuous joint's full turn, whose ends are the same configuration
+    /// (a grid then leaves out the upper end).
+    pub full_turn: bool,
+}
+
+/// The range of every joint variable of `model`, in `q` order: an override
+/// if given, else the limits; a continuous joint without either turns fully
+/// (`[−π, π]`). A revolute or prismatic variable with neither is an error,
+/// as is an override naming a joint the model does not have.
+pub fn joint_ranges(model: &Model, overrides: &[RangeOverride]) -> Result<Vec<JointRange>> {
+    let mut given: Vec<Option<&RangeOverride>> = vec![None; model.dof()];
+    for o in overrides {
+        given[model.variable_index(&o.joint)?] = Some(o);
+    }
+    model
+        .variables()
+        .iter()
+        .zip(given)
+        .map(|(v, o)| {
+            let continuous = model.joints()[v.joint].joint_type == JointType::Continuous;
+            if let Some(o) = o {
+                return Ok(JointRange {
+                    name: v.name.clone(),
+                    lower: o.lower,
+                    upper: o.upper,
+                    full_turn: false,
+                });
+            }
+            match v.limits {
+                Some(l) => Ok(JointRange {
+                    name: v.name.clone(),
+                    lower: l.lower,
+                    upper: l.upper,
+                    full_turn: false,
+                }),
+                None if continuous => Ok(JointRange {
+                    name: v.name.clone(),
+                    lower: -PI,
+                    upper: PI,
+                    full_turn: true,
+                }),
+                None => Err(Error::Unsupported(format!(
+                    "joint '{}' ({}) has no limits: give it a range, e.g. --range {}=LO:HI",
+                    v.name,
+                    model.joints()[v.joint].joint_type.name(),
+                    v.name
+                ))),
+            }
+        })
+        .collect()
+}
+
+/// Generates the joint values of samples by index.
+#[derive(Clone, Debug)]
+pub(crate) struct Sampler {
+    method: Method,
+    seed: u64,
+    ranges: Vec<JointRange>,
+    /// Grid: values per joint.
+    per_joint: u64,
+    /// How many samples there are.
+    pub count: u64,
+    sobol_shift: Vec<u32>,
+}
+
+impl Sampler {
+    /// A sampler of (about) `samples` points; a grid rounds down to `k^dof`.
+    pub fn new(
+        method: Method,
+        samples: u64,
+        seed: u64,
+        ranges: Vec<JointRange>,
+    ) -> Result<Sampler> {
+        let dof = ranges.len();
+        let mut per_joint = 0;
+        let count = match method {
+            Method::Random => samples,
+            Method::Sobol => {
+                if dof > MAX_DIMS {
+                    return Err(Error::Unsupported(format!(
+                        "Sobol sampling supports up to {MAX_DIMS} joint variables, the model has {dof}"
+                    )));
+                }
+                if samples > 1 << 32 {
+                    return Err(Error::Unsupported(
+                        "Sobol sampling supports up to 2^32 samples".into(),
+                    ));
+                }
+                samples
+            }
+            Method::Grid => {
+                if dof == 0 {
+                    samples.min(1)
+                } else {
+                    let mut k = (samples as f64).powf(1.0 / dof as f64).floor() as u64;
+                    // Correct the floating-point root at exact powers.
+                    while (k + 1)
+                        .checked_pow(dof as u32)
+                        .is_some_and(|n| n <= samples)
+                    {
+                        k += 1;
+                    }
+                    while k > 1 && k.checked_pow(dof as u32).is_none_or(|n| n > samples) {
+                        k -= 1;
+                    }
+                    per_joint = k;
+                    k.pow(dof as u32)
+                }
+            }
+        };
+        let mut s = derive_seed(seed, u64::MAX);
+        let sobol_shift = (0..dof)
+            .map(|_| (super::rng::splitmix64(&mut s) >> 32) as u32)
+            .collect();
+        Ok(Sampler {
+            method,
+            seed,
+            ranges,
+            per_joint,
+            count,
+            sobol_shift,
+        })
+    }
+
+    /// Number of joint variables.
+    pub fn dof(&self) -> usize {
+        self.ranges.len()
+    }
+
+    /// Writes samples `first .. first + n` (row-major, `dof` values each)
+    /// into `q`; `chunk` is the chunk's index (it seeds random sampling).
+    pub fn fill(&self, chunk: u64, first: u64, n: usize, q: &mut [f64]) {
+        let dof = self.dof();
+        if dof == 0 {
+            return;
+        }
+        let scale = |q: &mut [f64]| {
+            for (x, r) in q.iter_mut().zip(&self.ranges) {
+                *x = r.lower + *x * (r.upper - r.lower);
+            }
+        };
+        match self.method {
+            Method::Random => {
+                let mut rng = Xoshiro256::seed_from(derive_seed(self.seed, chunk));
+                for row in q[..n * dof].chunks_exact_mut(dof) {
+                    for x in row.iter_mut() {
+                        *x = rng.next_f64();
+                    }
+                    scale(row);
+                }
+            }
+            Method::Sobol => {
+                let mut s = Sobol::new(dof).with_shift(self.sobol_shift.clone());
+                s.seek(first);
+                for row in q[..n * dof].chunks_exact_mut(dof) {
+                    s.next_point(row);
+                    scale(row);
+                }
+            }
+            Method::Grid => {
+                let k = self.per_joint;
+                for (i, row) in q[..n * dof].chunks_exact_mut(dof).enumerate() {
+                    // Mixed-radix digits of the index, the last joint fastest.
+                    let mut idx = first + i as u64;
+                    for (x, r) in row.iter_mut().zip(&self.ranges).rev() {
+                        let d = idx % k;
+                        idx /= k;
+                        *x = if k == 1 {
+                            0.5
+                        } else if r.full_turn {
+                            d as f64 / k as f64
+                        } else {
+                            d as f64 / (k - 1) as f64
+                        };
+                    }
+                    scale(row);
+                }
+            }
+        }
+    }
+}
+
+/// Random samples for the pilot pass (geometry of the occupancy grid).
+pub(crate) fn pilot_sampler(ranges: &[JointRange], samples: u64, seed: u64) -> Sampler {
+    Sampler::new(
+        Method::Random,
+        samples,
+        derive_seed(seed, u64::MAX - 1),
+        ranges.to_vec(),
+    )
+    .expect("random sampling has no limits")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::frontend::dh::{Convention, DhRow, DhTable};
+
+    fn ranges(n: usize) -> Vec<JointRange> {
+        (0..n)
+            .map(|i| JointRange {
+                name: format!("q{i}"),
+                lower: -1.0,
+                upper: 3.0,
+                full_turn: false,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn range_override_parses_numbers_and_degrees() {
+        let r = RangeOverride::parse("elbow=-90deg:45deg").unwrap();
+        assert_eq!(r.joint, "elbow");
+        assert!((r.lower + PI / 2.0).abs() < 1e-15 && (r.upper - PI / 4.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn bad_range_syntax_names_the_token() {
+        let cases = [
+            ("q1", "missing '='"),
+            ("q1=1", "missing ':'"),
+            ("q1=a:2", "bad number 'a'"),
+            ("q1=0:2..", "bad number '2..'"),
+            ("=0:1", "missing joint name"),
+            ("q1=2:1", "lower end 2 above upper end 1"),
+        ];
+        for (spec, want) in cases {
+            let e = RangeOverride::parse(spec).unwrap_err().to_string();
+            assert!(e.contains(want) && e.contains(spec), "{spec}: {e}");
+        }
+        let e = RangeOverride::parse("q1=0:zz").unwrap_err().to_string();
+        assert!(e.starts_with("--range:1:6: bad number 'zz'"), "{e}");
+    }
+
+    #[test]
+    fn unlimited_revolute_joint_is_an_error_unless_given_a_range() {
+        let m = DhTable::new(
+            "2r",
+            Convention::Standard,
+            vec![
+                DhRow::revolute(0.0, 1.0, 0.0).with_limits(-1.0, 1.0),
+                DhRow::revolute(0.0, 1.0, 0.0),
+            ],
+        )
+        .to_model()
+        .unwrap();
+        let e = joint_ranges(&m, &[]).unwrap_err().to_string();
+        assert!(e.contains("joint 'q2'") && e.contains("no limits"), "{e}");
+        let r = joint_ranges(&m, &[RangeOverride::parse("q2=0:2").unwrap()]).unwrap();
+        assert_eq!(
+            (r[0].lower, r[0].upper, r[1].lower, r[1].upper),
+            (-1.0, 1.0, 0.0, 2.0)
+        );
+        let e = joint_ranges(&m, &[RangeOverride::parse("q9=0:2").unwrap()]).unwrap_err();
+        assert!(e.to_string().contains("unknown joint 'q9'"), "{e}");
+    }
+
+    #[test]
+    fn samples_lie_within_the_ranges() {
+        for method in [Method::Random, Method::Sobol, Method::Grid] {
+            let s = Sampler::new(method, 1000, 3, ranges(3)).unwrap();
+            let mut q = vec![0.0; 3 * s.count as usize];
+            s.fill(0, 0, s.count as usize, &mut q);
+            assert!(q.iter().all(|&x| (-1.0..=3.0).contains(&x)), "{method}");
+        }
+    }
+
+    #[test]
+    fn grid_has_k_values_per_joint_including_the_limits() {
+        let s = Sampler::new(Method::Grid, 1000, 0, ranges(3)).unwrap();
+        assert_eq!(s.count, 1000);
+        let mut q = vec![0.0; 3000];
+        s.fill(0, 0, 1000, &mut q);
+        assert_eq!(&q[..6], &[-1.0, -1.0, -1.0, -1.0, -1.0, -1.0 + 4.0 / 9.0]);
+        assert_eq!(&q[2997..], &[3.0, 3.0, 3.0]);
+        let s = Sampler::new(Method::Grid, 999, 0, ranges(3)).unwrap();
+        assert_eq!(s.count, 729);
+    }
+
+    #[test]
+    fn full_turn_grid_leaves_out_the_repeated_end() {
+        let r = vec![JointRange {
+            name: "q".into(),
+            lower: -PI,
+            upper: PI,
+            full_turn: true,
+        }];
+        let s = Sampler::new(Method::Grid, 4, 0, r).unwrap();
+        let mut q = vec![0.0; 4];
+        s.fill(0, 0, 4, &mut q);
+        assert_eq!(q, [-PI, -PI / 2.0, 0.0, PI / 2.0]);
+    }
+
+    #[test]
+    fn sobol_chunks_continue_the_sequence() {
+        let s = Sampler::new(Method::Sobol, 100, 1, ranges(2)).unwrap();
+        let mut all = vec![0.0; 200];
+        s.fill(0, 0, 100, &mut all);
+        let mut tail = vec![0.0; 100];
+        s.fill(1, 50, 50, &mut tail);
+        assert_eq!(&all[100..], &tail[..]);
+    }
+}
