@@ -235,6 +235,7 @@ struct ChunkStats {
     reach2: f64,
     plane_distance: f64,
     outside: Vec<Vec3>,
+    coarse_outside: Vec<Vec3>,
 }
 
 /// Samples the workspace of `model` and measures it; `observer`, if any,
@@ -294,7 +295,15 @@ pub fn sample(
 
     loop {
         let lattice = plan_lattice(&pilot_points, &plane, planar, sampler.count);
+        let dims = lattice.dims as u32;
         let grid = SharedGrid::new(lattice);
+        // The Richardson grid: the first N / 2^d samples on cells twice as large.
+        let subset = match options.method {
+            Method::Grid => 0,
+            _ => sampler.count >> dims,
+        };
+        let coarse = (subset >= 64)
+            .then(|| SharedGrid::new(plan_lattice(&pilot_points, &plane, planar, subset)));
         let stats = map_chunks(
             sampler.count.div_ceil(CHUNK as u64),
             || kernel.scratch(dof),
@@ -315,7 +324,16 @@ pub fn sample(
                     reach2: 0.0,
                     plane_distance: 0.0,
                     outside: Vec::new(),
+                    coarse_outside: Vec::new(),
                 };
+                if let Some(cg) = &coarse {
+                    let n = subset.saturating_sub(first).min(s.positions.len() as u64) as usize;
+                    for &p in &s.positions[..n] {
+                        if !cg.insert(p) {
+                            st.coarse_outside.push(p);
+                        }
+                    }
+                }
                 for &p in &s.positions {
                     let d = [p[0] - base[0], p[1] - base[1], p[2] - base[2]];
                     st.reach2 = st.reach2.max(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
@@ -340,6 +358,7 @@ pub fn sample(
         let mut bbox_max = [f64::NEG_INFINITY; 3];
         let mut reach2: f64 = 0.0;
         let mut outside = Vec::new();
+        let mut coarse_outside = Vec::new();
         for s in stats {
             for a in 0..3 {
                 bbox_min[a] = bbox_min[a].min(s.min[a]);
@@ -347,9 +366,16 @@ pub fn sample(
             }
             reach2 = reach2.max(s.reach2);
             outside.extend(s.outside);
+            coarse_outside.extend(s.coarse_outside);
         }
         let (lattice, bits) = grid.finish(&outside);
-        let m = occupancy::measure(&lattice, &bits);
+        let m = match coarse {
+            Some(cg) => {
+                let (cl, cb) = cg.finish(&coarse_outside);
+                occupancy::measure_extrapolated((&lattice, &bits), (&cl, &cb))
+            }
+            None => occupancy::measure(&lattice, &bits),
+        };
         // A workspace of one point (no moving joint) has no extent at all.
         let degenerate = dist(bbox_min, bbox_max) <= 1e-12;
         let (value, error) = if degenerate {
@@ -411,8 +437,8 @@ fn plan_lattice(pilot: &[Vec3], plane: &plane::Plane, planar: bool, samples: u64
     let occupied = occupancy::grid_from_points(&coarse, pilot).count();
     let estimate = occupied as f64 * coarse.cell_measure();
     let mut h = (estimate * occupancy::SAMPLES_PER_CELL / samples as f64).powf(1.0 / dims as f64);
-    // Never coarser than the pilot grid, never larger than MAX_CELLS.
-    h = h.min(h0).max(extent * 1e-6);
+    // Never finer than a millionth of the extent, never more than MAX_CELLS.
+    h = h.max(extent * 1e-6);
     loop {
         let l = Lattice::around(origin, axes, dims, lo, hi, h);
         if l.cells() <= occupancy::MAX_CELLS {

@@ -12,14 +12,21 @@
 //!    voxelized region has exactly as many faces between an occupied and an
 //!    empty cell, so `measure = (occupied − faces / 2) · h^d` (unbiased for a
 //!    smooth boundary of any orientation, up to `O(h²)` at edges and corners);
-//! 3. the error estimate is `|measure(h) − measure(2h)|`, the change when
-//!    the same samples are counted on cells twice as large.
+//! 3. cells the boundary barely clips are often missed by the samples, which
+//!    biases step 2 low by an amount proportional to `h` (at a fixed number
+//!    of samples per cell): a second grid with cells about twice as large,
+//!    fed the first `N / 2^d` samples, has twice the bias, and Richardson
+//!    extrapolation `(r·V_h − V_2h) / (r − 1)` removes it (see
+//!    [`measure_extrapolated`]); the error estimate is the size of that
+//!    correction. For `--method grid`, whose subsets are not uniform, the
+//!    second grid merges the first's cells instead and no extrapolation is made.
 //!
 //! The grid is aligned with the pilot's bounding box so that its faces fall
 //! in the middle of cells (the faces of a Cartesian arm's box are then
 //! counted exactly); cells may differ in size per axis. The error of step 2
 //! is `O(h)` per unit of surface at worst, and averages out on curved
-//! surfaces; it goes to zero as `N → ∞`.
+//! surfaces; it goes to zero as `N → ∞`. Measured on arms with closed-form
+//! workspaces (tests/workspace.rs): within 3 % at 2·10^5 samples.
 
 use crate::pose::Vec3;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -396,7 +403,8 @@ fn corrected(grid: &BitGrid, dims: usize, cell: f64) -> (f64, u64, u64) {
     )
 }
 
-/// Measures the occupied region of `grid`; see the module docs.
+/// Measures the occupied region of `grid` alone; the error estimate is the
+/// change when its cells are merged two by two along each axis.
 pub fn measure(lattice: &Lattice, grid: &BitGrid) -> Measure {
     let cell = lattice.cell_measure();
     let (value, occupied, faces) = corrected(grid, lattice.dims, cell);
@@ -405,6 +413,25 @@ pub fn measure(lattice: &Lattice, grid: &BitGrid) -> Measure {
     Measure {
         value,
         error: (value - coarse).abs(),
+        occupied,
+        faces,
+    }
+}
+
+/// Measures with Richardson extrapolation: `fine` holds all `N` samples,
+/// `coarse` the first `N / 2^d` of them on cells about twice as large (the
+/// same samples per cell). The leading error is proportional to the cell
+/// size, so `V = (r·V_fine − V_coarse) / (r − 1)` with `r = h_coarse / h_fine`
+/// removes it; the error estimate is the size of that correction.
+pub fn measure_extrapolated(fine: (&Lattice, &BitGrid), coarse: (&Lattice, &BitGrid)) -> Measure {
+    let dims = fine.0.dims;
+    let (vf, occupied, faces) = corrected(fine.1, dims, fine.0.cell_measure());
+    let (vc, _, _) = corrected(coarse.1, dims, coarse.0.cell_measure());
+    let r = (coarse.0.cell_measure() / fine.0.cell_measure()).powf(1.0 / dims as f64);
+    let value = (r * vf - vc) / (r - 1.0);
+    Measure {
+        value,
+        error: (value - vf).abs(),
         occupied,
         faces,
     }
