@@ -33,8 +33,8 @@ pub mod sobol;
 
 pub use sampling::{joint_ranges, JointRange, Method, RangeOverride};
 
+use crate::batch::BatchFk;
 use crate::error::{Error, Result};
-use crate::fk::Data;
 use crate::model::Model;
 use crate::pose::Vec3;
 use occupancy::{Lattice, SharedGrid};
@@ -151,7 +151,8 @@ pub struct Workspace {
 pub struct Chunk<'a> {
     /// Index of the chunk's first sample.
     pub first: u64,
-    /// Joint values, `dof` per sample.
+    /// Joint values in structure-of-arrays layout: variable `v` of the
+    /// chunk's sample `i` is `q[v * positions.len() + i]`.
     pub q: &'a [f64],
     /// Number of joint variables.
     pub dof: usize,
@@ -162,50 +163,37 @@ pub struct Chunk<'a> {
 /// Called for each chunk, on whichever thread computed it, in no set order.
 pub type Observer<'a> = &'a (dyn Fn(&Chunk<'_>) + Sync);
 
-/// Per-thread scratch: FK data and the chunk's buffers.
+/// Per-thread scratch: the chunk's buffers.
 struct Scratch {
-    data: Data,
     q: Vec<f64>,
     positions: Vec<Vec3>,
 }
 
-/// Positions of one frame for many configurations (the workspace's inner loop).
+/// Positions of one frame for many configurations: the batched FK of
+/// [`crate::batch`] (SIMD across configurations), chunk by chunk.
 struct PositionKernel<'m> {
-    model: &'m Model,
-    link: usize,
-    placement: Vec3,
+    batch: BatchFk<'m>,
 }
 
 impl PositionKernel<'_> {
     fn scratch(&self, dof: usize) -> Scratch {
         Scratch {
-            data: self.model.data(),
             q: vec![0.0; CHUNK * dof.max(1)],
-            positions: Vec::with_capacity(CHUNK),
+            positions: vec![[0.0; 3]; CHUNK],
         }
     }
 
-    /// Computes samples `chunk·CHUNK ..` of `sampler` into the scratch.
-    fn run(&self, sampler: &Sampler, chunk: u64, s: &mut Scratch) -> u64 {
+    /// Computes samples `chunk·CHUNK ..` of `sampler` into the scratch
+    /// (`q` in structure-of-arrays layout); returns the first index and count.
+    fn run(&self, sampler: &Sampler, chunk: u64, s: &mut Scratch) -> (u64, usize) {
         let first = chunk * CHUNK as u64;
         let n = (sampler.count - first).min(CHUNK as u64) as usize;
         let dof = sampler.dof();
         sampler.fill(chunk, first, n, &mut s.q);
-        s.positions.clear();
-        let t = self.placement;
-        for i in 0..n {
-            let q = &s.q[i * dof..(i + 1) * dof];
-            self.model.link_poses_unchecked(q, &mut s.data);
-            let o_m_link = &s.data.o_m_link[self.link];
-            let r = &o_m_link.rotation;
-            let p = o_m_link.translation;
-            s.positions.push([
-                r[0][0] * t[0] + r[0][1] * t[1] + r[0][2] * t[2] + p[0],
-                r[1][0] * t[0] + r[1][1] * t[1] + r[1][2] * t[2] + p[1],
-                r[2][0] * t[0] + r[2][1] * t[1] + r[2][2] * t[2] + p[2],
-            ]);
-        }
-        first
+        self.batch
+            .positions(&s.q[..n * dof], &mut s.positions[..n])
+            .expect("sampled joint values are finite and sized for the model");
+        (first, n)
     }
 }
 
@@ -269,9 +257,7 @@ pub fn sample(
         ));
     }
     let kernel = PositionKernel {
-        model,
-        link: frame.link,
-        placement: frame.placement.value.translation,
+        batch: BatchFk::new(model, &[frame_index])?,
     };
     let base = model.base().value.translation;
 
@@ -282,8 +268,8 @@ pub fn sample(
         pilot.count.div_ceil(CHUNK as u64),
         || kernel.scratch(dof),
         |s, c| {
-            kernel.run(&pilot, c, s);
-            s.positions.clone()
+            let (_, n) = kernel.run(&pilot, c, s);
+            s.positions[..n].to_vec()
         },
     )
     .concat();
@@ -308,16 +294,17 @@ pub fn sample(
             sampler.count.div_ceil(CHUNK as u64),
             || kernel.scratch(dof),
             |s, c| {
-                let first = kernel.run(&sampler, c, s);
+                let (first, n) = kernel.run(&sampler, c, s);
+                let positions = &s.positions[..n];
                 if let Some(obs) = observer {
                     obs(&Chunk {
                         first,
-                        q: &s.q[..s.positions.len() * dof],
+                        q: &s.q[..n * dof],
                         dof,
-                        positions: &s.positions,
+                        positions,
                     });
                 }
-                let (min, max) = bbox(&s.positions);
+                let (min, max) = bbox(positions);
                 let mut st = ChunkStats {
                     min,
                     max,
@@ -327,14 +314,14 @@ pub fn sample(
                     coarse_outside: Vec::new(),
                 };
                 if let Some(cg) = &coarse {
-                    let n = subset.saturating_sub(first).min(s.positions.len() as u64) as usize;
-                    for &p in &s.positions[..n] {
+                    let k = subset.saturating_sub(first).min(n as u64) as usize;
+                    for &p in &positions[..k] {
                         if !cg.insert(p) {
                             st.coarse_outside.push(p);
                         }
                     }
                 }
-                for &p in &s.positions {
+                for &p in positions {
                     let d = [p[0] - base[0], p[1] - base[1], p[2] - base[2]];
                     st.reach2 = st.reach2.max(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
                     if planar {

@@ -215,6 +215,11 @@ impl Sampler {
         ranges: Vec<JointRange>,
     ) -> Result<Sampler> {
         let dof = ranges.len();
+        if dof > MAX_ROW {
+            return Err(Error::Unsupported(format!(
+                "workspace sampling supports up to {MAX_ROW} joint variables, the model has {dof}"
+            )));
+        }
         let mut per_joint = 0;
         let count = match method {
             Method::Random => samples,
@@ -270,39 +275,43 @@ impl Sampler {
         self.ranges.len()
     }
 
-    /// Writes samples `first .. first + n` (row-major, `dof` values each)
-    /// into `q`; `chunk` is the chunk's index (it seeds random sampling).
+    /// Writes samples `first .. first + n` into `q` in structure-of-arrays
+    /// layout (variable `v` of sample `i` at `q[v * n + i]`, as
+    /// [`crate::batch`] takes them); `chunk` is the chunk's index (it seeds
+    /// random sampling).
     pub fn fill(&self, chunk: u64, first: u64, n: usize, q: &mut [f64]) {
         let dof = self.dof();
         if dof == 0 {
             return;
         }
-        let scale = |q: &mut [f64]| {
-            for (x, r) in q.iter_mut().zip(&self.ranges) {
-                *x = r.lower + *x * (r.upper - r.lower);
+        let mut row = [0.0f64; MAX_ROW];
+        let row = &mut row[..dof];
+        let mut put = |i: usize, row: &mut [f64]| {
+            for (v, (x, r)) in row.iter().zip(&self.ranges).enumerate() {
+                q[v * n + i] = r.lower + x * (r.upper - r.lower);
             }
         };
         match self.method {
             Method::Random => {
                 let mut rng = Xoshiro256::seed_from(derive_seed(self.seed, chunk));
-                for row in q[..n * dof].chunks_exact_mut(dof) {
+                for i in 0..n {
                     for x in row.iter_mut() {
                         *x = rng.next_f64();
                     }
-                    scale(row);
+                    put(i, row);
                 }
             }
             Method::Sobol => {
                 let mut s = Sobol::new(dof).with_shift(self.sobol_shift.clone());
                 s.seek(first);
-                for row in q[..n * dof].chunks_exact_mut(dof) {
+                for i in 0..n {
                     s.next_point(row);
-                    scale(row);
+                    put(i, row);
                 }
             }
             Method::Grid => {
                 let k = self.per_joint;
-                for (i, row) in q[..n * dof].chunks_exact_mut(dof).enumerate() {
+                for i in 0..n {
                     // Mixed-radix digits of the index, the last joint fastest.
                     let mut idx = first + i as u64;
                     for (x, r) in row.iter_mut().zip(&self.ranges).rev() {
@@ -316,12 +325,15 @@ impl Sampler {
                             d as f64 / (k - 1) as f64
                         };
                     }
-                    scale(row);
+                    put(i, row);
                 }
             }
         }
     }
 }
+
+/// The most joint variables a sample may have.
+pub const MAX_ROW: usize = 256;
 
 /// Random samples for the pilot pass (geometry of the occupancy grid).
 pub(crate) fn pilot_sampler(ranges: &[JointRange], samples: u64, seed: u64) -> Sampler {
@@ -414,8 +426,11 @@ mod tests {
         assert_eq!(s.count, 1000);
         let mut q = vec![0.0; 3000];
         s.fill(0, 0, 1000, &mut q);
-        assert_eq!(&q[..6], &[-1.0, -1.0, -1.0, -1.0, -1.0, -1.0 + 4.0 / 9.0]);
-        assert_eq!(&q[2997..], &[3.0, 3.0, 3.0]);
+        // Sample 1 is (lo, lo, lo + step); the last is (hi, hi, hi).
+        let sample = |i: usize| [q[i], q[1000 + i], q[2000 + i]];
+        assert_eq!(sample(0), [-1.0, -1.0, -1.0]);
+        assert_eq!(sample(1), [-1.0, -1.0, -1.0 + 4.0 / 9.0]);
+        assert_eq!(sample(999), [3.0, 3.0, 3.0]);
         let s = Sampler::new(Method::Grid, 999, 0, ranges(3)).unwrap();
         assert_eq!(s.count, 729);
     }
@@ -441,6 +456,7 @@ mod tests {
         s.fill(0, 0, 100, &mut all);
         let mut tail = vec![0.0; 100];
         s.fill(1, 50, 50, &mut tail);
-        assert_eq!(&all[100..], &tail[..]);
+        assert_eq!(&all[50..100], &tail[..50]);
+        assert_eq!(&all[150..], &tail[50..]);
     }
 }
