@@ -5,6 +5,7 @@
 
 mod cmd;
 mod common;
+mod render;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;

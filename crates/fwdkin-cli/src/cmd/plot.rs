@@ -1,15 +1,112 @@
-//! `fwdkin plot` (not implemented yet).
+//! `fwdkin plot`: draw the robot at a configuration — links as a skeleton
+//! from joint origin to joint origin, joints marked by type and axis, every
+//! frame as an RGB triad with its name.
 
-use crate::common::CmdResult;
+use crate::common::{self, CmdResult};
+use crate::render::{self, ImageFormat, JointKind, JointMark, Scene, Triad, View};
+use fwdkin::{JointType, Model};
 
 /// Arguments of `fwdkin plot`.
 #[derive(clap::Args)]
 pub struct Args {
     /// The model: a .toml or .urdf file, or builtin:NAME.
-    pub model: Option<String>,
+    pub model: String,
+    /// Joint values: comma-separated numbers in the model's joint order, or
+    /// a JSON object from joint name to value. Omitted: all zeros.
+    #[arg(long, allow_hyphen_values = true, value_name = "VALUES")]
+    pub q: Option<String>,
+    /// Read angles in degrees.
+    #[arg(long)]
+    pub deg: bool,
+    /// The picture: .png or .svg.
+    #[arg(long, value_name = "FILE")]
+    pub out: String,
+    /// How to look at the robot.
+    #[arg(long, value_enum, default_value_t = View::Iso)]
+    pub view: View,
 }
 
 /// Runs `fwdkin plot`.
-pub fn run(_args: Args) -> CmdResult {
-    Err("'plot' is not implemented yet".into())
+pub fn run(args: Args) -> CmdResult {
+    ImageFormat::of(&args.out)?;
+    let model = common::load_model(&args.model)?;
+    let user = match &args.q {
+        Some(text) => common::parse_q(&model, text)?,
+        None => vec![0.0; model.dof()],
+    };
+    let q = common::to_si(&model, &user, args.deg);
+    model.check_q(&q).map_err(|e| e.to_string())?;
+    common::check_limits(&model, &q, &user, args.deg, false, None)?;
+    let scene = scene(&model, &q, &args.model)?;
+    render::draw_robot(&args.out, &scene, args.view)
+}
+
+/// The skeleton, joints and frames of `model` at `q`.
+pub fn scene(model: &Model, q: &[f64], title: &str) -> Result<Scene, String> {
+    let mut data = model.data();
+    model
+        .forward_kinematics(q, &mut data)
+        .map_err(|e| e.to_string())?;
+    let mut s = Scene {
+        title: title.to_string(),
+        ..Scene::default()
+    };
+    for joint in model.joints() {
+        let o_m_parent = data.o_m_link[joint.parent];
+        let o_m_joint = o_m_parent * joint.origin.value;
+        let at = o_m_joint.translation;
+        let child = data.o_m_link[joint.child].translation;
+        s.links.push((o_m_parent.translation, at));
+        let kind = match joint.joint_type {
+            JointType::Revolute | JointType::Continuous | JointType::Helical { .. } => {
+                JointKind::Revolute
+            }
+            JointType::Prismatic => JointKind::Prismatic,
+            _ => JointKind::Fixed,
+        };
+        if kind == JointKind::Prismatic {
+            s.slides.push((at, child));
+        }
+        s.joints.push(JointMark {
+            position: at,
+            axis: o_m_joint.transform_vector(joint.axis),
+            kind,
+        });
+    }
+    // Frames placed away from their link (DH frames, the tool): a segment too.
+    for (f, frame) in model.frames().iter().enumerate() {
+        let o = data.o_m_frame[f].translation;
+        let l = data.o_m_link[frame.link].translation;
+        if !frame.placement.is_identity() && dist(o, l) > 1e-9 {
+            s.links.push((l, o));
+        }
+    }
+    // One triad per distinct pose, named after all its frames.
+    let mut triads: Vec<(fwdkin::Pose, Vec<String>)> = Vec::new();
+    for (f, frame) in model.frames().iter().enumerate() {
+        let pose = data.o_m_frame[f];
+        match triads
+            .iter_mut()
+            .find(|(p, _)| p.max_abs_diff(&pose) < 1e-9)
+        {
+            Some((_, names)) => names.push(frame.name.clone()),
+            None => triads.push((pose, vec![frame.name.clone()])),
+        }
+    }
+    s.triads = triads
+        .into_iter()
+        .map(|(p, names)| {
+            let r = p.rotation;
+            Triad {
+                origin: p.translation,
+                axes: [0, 1, 2].map(|c| [r[0][c], r[1][c], r[2][c]]),
+                label: names.join(", "),
+            }
+        })
+        .collect();
+    Ok(s)
+}
+
+fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
 }

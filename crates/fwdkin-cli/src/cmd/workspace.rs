@@ -1,15 +1,377 @@
-//! `fwdkin workspace` (not implemented yet).
+//! `fwdkin workspace`: sample the joint space within the limits, compute a
+//! frame's position for every sample on all cores, and report the bounding
+//! box, the maximum reach and the volume (or, for a planar arm, the area)
+//! with an error estimate; optionally write the points and draw them.
 
-use crate::common::CmdResult;
+use crate::common::{self, CmdResult, Format};
+use crate::render::{self, Cloud, ImageFormat, JointSpace};
+use fwdkin::workspace::{self, Chunk, Method, Options, RangeOverride, Size, Workspace, CHUNK};
+use serde_json::json;
+use std::io::{self, IsTerminal, Write};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::Mutex;
+
+/// Sampling method (`--method`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum MethodArg {
+    /// Uniform random samples (xoshiro256**, seeded).
+    Random,
+    /// Sobol low-discrepancy points (Joe–Kuo, digitally shifted by the seed).
+    Sobol,
+    /// A regular grid, k values per joint (k^dof ≤ N), limits included.
+    Grid,
+}
 
 /// Arguments of `fwdkin workspace`.
 #[derive(clap::Args)]
 pub struct Args {
     /// The model: a .toml or .urdf file, or builtin:NAME.
-    pub model: Option<String>,
+    pub model: String,
+    /// The frame whose positions make the workspace (default: the end effector).
+    #[arg(long, value_name = "NAME")]
+    pub frame: Option<String>,
+    /// Number of joint-space samples.
+    #[arg(long, value_name = "N", default_value_t = 1_000_000)]
+    pub samples: u64,
+    /// Seed of random and Sobol sampling (same seed, same output, any thread count).
+    #[arg(long, value_name = "S", default_value_t = 0)]
+    pub seed: u64,
+    /// How joint space is sampled.
+    #[arg(long, value_enum, default_value_t = MethodArg::Random)]
+    pub method: MethodArg,
+    /// Range of a joint, replacing its limits or giving one to a joint
+    /// without (`q1=-3.14:3.14`, `q2=-90deg:90deg`); repeatable.
+    #[arg(long = "range", value_name = "JOINT=LO:HI", allow_hyphen_values = true)]
+    pub range: Vec<String>,
+    /// Write every position: .csv (x,y,z) or .ply (ASCII point cloud).
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<String>,
+    /// Draw the workspace: .png or .svg.
+    #[arg(long, value_name = "FILE")]
+    pub plot: Option<String>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// Points kept for a picture at most (every k-th sample).
+const PLOT_POINTS: u64 = 40_000;
+
+/// Which kind of points file `--out` names.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum OutKind {
+    Csv,
+    Ply,
 }
 
 /// Runs `fwdkin workspace`.
-pub fn run(_args: Args) -> CmdResult {
-    Err("'workspace' is not implemented yet".into())
+pub fn run(args: Args) -> CmdResult {
+    let out_kind = match &args.out {
+        None => None,
+        Some(p) if p.to_ascii_lowercase().ends_with(".csv") => Some(OutKind::Csv),
+        Some(p) if p.to_ascii_lowercase().ends_with(".ply") => Some(OutKind::Ply),
+        Some(p) => return Err(format!("--out '{p}': expected a .csv or .ply file name")),
+    };
+    if let Some(p) = &args.plot {
+        ImageFormat::of(p)?;
+    }
+    let model = common::load_model(&args.model)?;
+    let ranges = args
+        .range
+        .iter()
+        .map(|r| RangeOverride::parse(r).map_err(|e| e.to_string()))
+        .collect::<Result<Vec<_>, _>>()?;
+    let options = Options {
+        frame: args.frame.clone(),
+        method: match args.method {
+            MethodArg::Random => Method::Random,
+            MethodArg::Sobol => Method::Sobol,
+            MethodArg::Grid => Method::Grid,
+        },
+        samples: args.samples,
+        seed: args.seed,
+        ranges,
+    };
+    // Checks the options (frame, ranges) before any work or file is made.
+    workspace::joint_ranges(&model, &options.ranges).map_err(|e| e.to_string())?;
+
+    let dof = model.dof();
+    let stride = args.samples.div_ceil(PLOT_POINTS).max(1);
+    let kept_for_out: Mutex<Vec<Option<Vec<[f64; 3]>>>> =
+        Mutex::new(vec![None; args.samples.div_ceil(CHUNK as u64) as usize]);
+    let kept_for_plot: Mutex<Vec<(u64, [f64; 3], [f64; 2])>> = Mutex::new(Vec::new());
+    let done = AtomicU64::new(0);
+    let observer = |c: &Chunk<'_>| {
+        let n = c.positions.len();
+        if out_kind.is_some() {
+            let mut keep = kept_for_out.lock().expect("no panics while held");
+            let slot = (c.first / CHUNK as u64) as usize;
+            if slot < keep.len() {
+                keep[slot] = Some(c.positions.to_vec());
+            }
+        }
+        if args.plot.is_some() {
+            let mut mine = Vec::new();
+            for i in 0..n {
+                let index = c.first + i as u64;
+                if index % stride == 0 {
+                    let q2 = if dof >= 2 {
+                        [c.q[i], c.q[n + i]]
+                    } else {
+                        [0.0; 2]
+                    };
+                    mine.push((index, c.positions[i], q2));
+                }
+            }
+            kept_for_plot
+                .lock()
+                .expect("no panics while held")
+                .extend(mine);
+        }
+        done.fetch_add(n as u64, Ordering::Relaxed);
+    };
+
+    let show_progress = !args.quiet && io::stderr().is_terminal();
+    let finished = AtomicBool::new(false);
+    let result = std::thread::scope(|s| {
+        if show_progress {
+            s.spawn(|| progress(&done, &finished, args.samples));
+        }
+        let r = workspace::sample(&model, &options, Some(&observer));
+        finished.store(true, Ordering::Relaxed);
+        r
+    })
+    .map_err(|e| e.to_string())?;
+
+    if let (Some(kind), Some(path)) = (out_kind, &args.out) {
+        let chunks = kept_for_out.into_inner().expect("no panics while held");
+        write_points(path, kind, &chunks, &model, &result)?;
+    }
+    if let Some(path) = &args.plot {
+        let mut kept = kept_for_plot.into_inner().expect("no panics while held");
+        kept.sort_by_key(|k| k.0);
+        plot(
+            path,
+            &args.model,
+            &result,
+            &kept,
+            model.base().value.translation,
+        )?;
+    }
+    print_result(&args, &model, &result)
+}
+
+/// A progress bar on stderr, redrawn until `finished`.
+fn progress(done: &AtomicU64, finished: &AtomicBool, total: u64) {
+    let mut err = io::stderr();
+    while !finished.load(Ordering::Relaxed) {
+        let d = done.load(Ordering::Relaxed).min(total);
+        let frac = d as f64 / total.max(1) as f64;
+        let width = 40;
+        let filled = (frac * width as f64) as usize;
+        let _ = write!(
+            err,
+            "\r[{}{}] {:3.0}% {d}/{total} samples",
+            "#".repeat(filled),
+            " ".repeat(width - filled),
+            frac * 100.0
+        );
+        let _ = err.flush();
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
+    let _ = write!(err, "\r{}\r", " ".repeat(80));
+    let _ = err.flush();
+}
+
+fn write_points(
+    path: &str,
+    kind: OutKind,
+    chunks: &[Option<Vec<[f64; 3]>>],
+    model: &fwdkin::Model,
+    w: &Workspace,
+) -> CmdResult {
+    let file = std::fs::File::create(path).map_err(|e| format!("cannot create {path}: {e}"))?;
+    let mut out = io::BufWriter::new(file);
+    let werr = |e: io::Error| format!("cannot write {path}: {e}");
+    match kind {
+        OutKind::Csv => writeln!(out, "x,y,z").map_err(werr)?,
+        OutKind::Ply => write!(
+            out,
+            "ply\nformat ascii 1.0\ncomment fwdkin workspace of {}, frame {}, {} samples ({}, seed {})\n\
+             element vertex {}\nproperty double x\nproperty double y\nproperty double z\nend_header\n",
+            model.name(),
+            w.frame,
+            w.samples,
+            w.method,
+            w.seed,
+            w.samples
+        )
+        .map_err(werr)?,
+    }
+    let sep = if kind == OutKind::Csv { ',' } else { ' ' };
+    for chunk in chunks.iter().flatten() {
+        for p in chunk {
+            writeln!(out, "{}{sep}{}{sep}{}", p[0], p[1], p[2]).map_err(werr)?;
+        }
+    }
+    out.flush().map_err(werr)
+}
+
+fn plot(
+    path: &str,
+    spec: &str,
+    w: &Workspace,
+    kept: &[(u64, [f64; 3], [f64; 2])],
+    base: [f64; 3],
+) -> CmdResult {
+    let points: Vec<[f64; 3]> = kept.iter().map(|k| k.1).collect();
+    let title = format!("{spec}: workspace of frame {}", w.frame);
+    let subtitle = format!(
+        "{} · {} of {} samples shown ({}, seed {})",
+        size_text(w),
+        points.len(),
+        w.samples,
+        w.method,
+        w.seed
+    );
+    match &w.size {
+        Size::Area { normal, .. } => {
+            let values: Vec<f64> = points.iter().map(|p| dist(*p, base)).collect();
+            let (u, v, names) = plane_axes(*normal);
+            let cloud = Cloud {
+                points: &points,
+                values: &values,
+                value_title: "distance from base (m)".into(),
+                title,
+                subtitle,
+                plane: Some((base, u, v, names)),
+            };
+            let q: Vec<[f64; 2]> = kept.iter().map(|k| k.2).collect();
+            let joints = (w.ranges.len() == 2).then(|| JointSpace {
+                names: [w.ranges[0].name.clone(), w.ranges[1].name.clone()],
+                ranges: [
+                    (w.ranges[0].lower, w.ranges[0].upper),
+                    (w.ranges[1].lower, w.ranges[1].upper),
+                ],
+                q: &q,
+            });
+            render::draw_workspace(path, &cloud, joints.as_ref())
+        }
+        Size::Volume { .. } => {
+            let values: Vec<f64> = points.iter().map(|p| p[2]).collect();
+            let cloud = Cloud {
+                points: &points,
+                values: &values,
+                value_title: "height z (m)".into(),
+                title,
+                subtitle,
+                plane: None,
+            };
+            render::draw_workspace(path, &cloud, None)
+        }
+    }
+}
+
+/// In-plane axes for a plane of normal `n`: the world's own when the plane
+/// is a coordinate plane, else two orthonormal ones named u and w.
+fn plane_axes(n: [f64; 3]) -> ([f64; 3], [f64; 3], [&'static str; 2]) {
+    let tol = 1e-9;
+    if (n[2].abs() - 1.0).abs() < tol {
+        ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], ["x", "y"])
+    } else if (n[1].abs() - 1.0).abs() < tol {
+        ([1.0, 0.0, 0.0], [0.0, 0.0, 1.0], ["x", "z"])
+    } else if (n[0].abs() - 1.0).abs() < tol {
+        ([0.0, 1.0, 0.0], [0.0, 0.0, 1.0], ["y", "z"])
+    } else {
+        let (u, w) = fwdkin::model::planar_basis(n);
+        (u, w, ["u", "w"])
+    }
+}
+
+fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+}
+
+fn size_text(w: &Workspace) -> String {
+    match &w.size {
+        Size::Volume { m3, error } => format!("volume {} ± {} m³", sig(*m3), sig(*error)),
+        Size::Area { m2, error, .. } => format!("area {} ± {} m²", sig(*m2), sig(*error)),
+    }
+}
+
+/// Four significant digits.
+fn sig(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
+    }
+    let digits = (3 - x.abs().log10().floor() as i32).max(0) as usize;
+    format!("{x:.digits$}")
+}
+
+fn vec_text(v: [f64; 3]) -> String {
+    format!("{:>10.6} {:>10.6} {:>10.6}", v[0], v[1], v[2])
+}
+
+fn print_result(args: &Args, model: &fwdkin::Model, w: &Workspace) -> CmdResult {
+    let mut out = io::stdout().lock();
+    match args.format {
+        Format::Json => {
+            let mut v = json!({
+                "model": model.name(),
+                "frame": w.frame,
+                "samples": w.samples,
+                "method": w.method.name(),
+                "seed": w.seed,
+                "bbox_min": w.bbox_min,
+                "bbox_max": w.bbox_max,
+                "max_reach": w.max_reach,
+            });
+            let m = v.as_object_mut().expect("an object");
+            match &w.size {
+                Size::Volume { m3, error } => {
+                    m.insert("volume_m3".into(), json!(m3));
+                    m.insert("volume_error".into(), json!(error));
+                }
+                Size::Area { m2, error, normal } => {
+                    m.insert("area_m2".into(), json!(m2));
+                    m.insert("area_error".into(), json!(error));
+                    m.insert("plane_normal".into(), json!(normal));
+                }
+            }
+            m.insert("cell_m".into(), json!(w.cell));
+            m.insert("occupied_cells".into(), json!(w.occupied_cells));
+            writeln!(out, "{v}").map_err(common::write_error)
+        }
+        Format::Text => {
+            let (name, value, error, unit) = match &w.size {
+                Size::Volume { m3, error } => ("volume", *m3, *error, "m³"),
+                Size::Area { m2, error, .. } => ("area", *m2, *error, "m²"),
+            };
+            let text = format!(
+                "workspace of {} (frame {})\n\
+                 samples    {} ({}, seed {})\n\
+                 bbox min   {} m\n\
+                 bbox max   {} m\n\
+                 max reach  {:.6} m\n\
+                 {name:<10} {} ± {} {unit}\n\
+                 cells      {} occupied, {:.4} m\n",
+                model.name(),
+                w.frame,
+                w.samples,
+                w.method,
+                w.seed,
+                vec_text(w.bbox_min),
+                vec_text(w.bbox_max),
+                w.max_reach,
+                sig(value),
+                sig(error),
+                w.occupied_cells,
+                w.cell[0],
+            );
+            out.write_all(text.as_bytes()).map_err(common::write_error)
+        }
+    }
 }

@@ -1,0 +1,118 @@
+//! The one renderer of the CLI: workspace point clouds and robot skeletons,
+//! as PNG or SVG, with plotters and the embedded DejaVu Sans font (no system
+//! fonts needed).
+//!
+//! Everything is drawn on 2D charts: the three orthogonal projections XY, XZ
+//! and YZ have labelled axes in metres and equal scales; the 3D view is an
+//! oblique projection of our own (camera at azimuth −45°, elevation ~30°)
+//! with its bounding box and labelled edges.
+
+mod projection;
+mod robot;
+mod workspace;
+
+pub use projection::View;
+pub use robot::{draw_robot, JointKind, JointMark, Scene, Triad};
+pub use workspace::{draw_workspace, Cloud, JointSpace};
+
+use plotters::prelude::*;
+use std::sync::Once;
+
+/// The font family every text uses.
+pub const FONT: &str = "sans-serif";
+static FONT_BYTES: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
+
+/// Registers the embedded font with plotters (once per process).
+pub fn init_font() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        // The font is compiled in and known to parse; a failure would only
+        // drop the text, so it is not worth an error path.
+        let _ = plotters::style::register_font(FONT, FontStyle::Normal, FONT_BYTES);
+    });
+}
+
+/// Picture formats, from the file extension.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ImageFormat {
+    /// A PNG bitmap.
+    Png,
+    /// An SVG drawing.
+    Svg,
+}
+
+impl ImageFormat {
+    /// The format of `path` by its extension (`.png` or `.svg`).
+    pub fn of(path: &str) -> Result<ImageFormat, String> {
+        let lower = path.to_ascii_lowercase();
+        if lower.ends_with(".png") {
+            Ok(ImageFormat::Png)
+        } else if lower.ends_with(".svg") {
+            Ok(ImageFormat::Svg)
+        } else {
+            Err(format!(
+                "picture '{path}': expected a .png or .svg file name"
+            ))
+        }
+    }
+}
+
+/// A drawing error as a command error.
+pub fn err<E: std::fmt::Display>(e: E) -> String {
+    format!("cannot draw the picture: {e}")
+}
+
+/// Runs `draw` on a PNG or SVG backend of `size` pixels writing `path`.
+macro_rules! with_backend {
+    ($path:expr, $size:expr, |$root:ident| $body:expr) => {{
+        let path: &str = $path;
+        $crate::render::init_font();
+        match $crate::render::ImageFormat::of(path)? {
+            $crate::render::ImageFormat::Png => {
+                let $root = plotters::prelude::BitMapBackend::new(path, $size).into_drawing_area();
+                $body?;
+                $root.present().map_err($crate::render::err)
+            }
+            $crate::render::ImageFormat::Svg => {
+                let $root = plotters::prelude::SVGBackend::new(path, $size).into_drawing_area();
+                $body?;
+                $root.present().map_err($crate::render::err)
+            }
+        }
+    }};
+}
+pub(crate) use with_backend;
+
+/// A viridis-like colour for `t` in `[0, 1]` (dark blue → green → yellow).
+pub fn colour(t: f64) -> RGBColor {
+    const STOPS: [(f64, f64, f64); 6] = [
+        (68.0, 1.0, 84.0),
+        (65.0, 68.0, 135.0),
+        (42.0, 120.0, 142.0),
+        (34.0, 168.0, 132.0),
+        (122.0, 209.0, 81.0),
+        (253.0, 231.0, 37.0),
+    ];
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let x = t * (STOPS.len() - 1) as f64;
+    let i = (x.floor() as usize).min(STOPS.len() - 2);
+    let f = x - i as f64;
+    let (a, b) = (STOPS[i], STOPS[i + 1]);
+    let mix = |p: f64, q: f64| (p + (q - p) * f).round() as u8;
+    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+}
+
+/// A number for an axis label: few digits, no trailing zeros.
+pub fn tick(x: f64) -> String {
+    let s = format!("{x:.2}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" {
+        "0".into()
+    } else {
+        s.to_string()
+    }
+}
