@@ -1,0 +1,62 @@
+//! Workspace throughput: end-effector positions per second on all cores.
+//!
+//! - `positions`: batched FK only (`batch::par_positions` on 1M random
+//!   configurations within the limits, structure of arrays);
+//! - `sample`: the whole `workspace::sample` (sampling, FK, occupancy grid,
+//!   volume), 1M and 10M samples.
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use fwdkin::workspace::{self, Options};
+use std::hint::black_box;
+use std::time::Duration;
+
+const ARMS: [&str; 2] = ["puma560", "panda-mdh"];
+
+fn random_configs(model: &fwdkin::Model, n: usize) -> Vec<f64> {
+    let ranges = workspace::joint_ranges(model, &[]).unwrap();
+    let mut rng = workspace::rng::Xoshiro256::seed_from(1);
+    let mut qs = vec![0.0; n * ranges.len()];
+    for (v, r) in ranges.iter().enumerate() {
+        for x in &mut qs[v * n..(v + 1) * n] {
+            *x = r.lower + rng.next_f64() * (r.upper - r.lower);
+        }
+    }
+    qs
+}
+
+fn positions(c: &mut Criterion) {
+    let mut g = c.benchmark_group("workspace/positions");
+    g.sample_size(10).measurement_time(Duration::from_secs(4));
+    let n = 1_000_000;
+    for arm in ARMS {
+        let model = fwdkin::builtin::load(arm).unwrap();
+        let tool = model.frame_index("tool").unwrap();
+        let qs = random_configs(&model, n);
+        let mut out = vec![[0.0; 3]; n];
+        g.throughput(Throughput::Elements(n as u64));
+        g.bench_function(BenchmarkId::from_parameter(arm), |b| {
+            b.iter(|| fwdkin::batch::par_positions(&model, tool, black_box(&qs), &mut out).unwrap())
+        });
+    }
+    g.finish();
+}
+
+fn sample(c: &mut Criterion) {
+    let mut g = c.benchmark_group("workspace/sample");
+    g.sample_size(10).measurement_time(Duration::from_secs(6));
+    for (arm, n) in [("puma560", 1_000_000u64), ("panda-mdh", 1_000_000), ("puma560", 10_000_000)] {
+        let model = fwdkin::builtin::load(arm).unwrap();
+        let options = Options {
+            samples: n,
+            ..Options::default()
+        };
+        g.throughput(Throughput::Elements(n));
+        g.bench_function(BenchmarkId::new(arm, n), |b| {
+            b.iter(|| workspace::sample(&model, black_box(&options), None).unwrap())
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, positions, sample);
+criterion_main!(benches);
