@@ -57,8 +57,10 @@ pub struct Args {
     pub quiet: bool,
 }
 
-/// Points kept for a picture at most (every k-th sample).
-const PLOT_POINTS: u64 = 40_000;
+/// Points kept for a picture at most (every k-th sample): enough to show
+/// the shape and its density; an SVG holds one element per point.
+const PLOT_POINTS_PNG: u64 = 25_000;
+const PLOT_POINTS_SVG: u64 = 6_000;
 
 /// Which kind of points file `--out` names.
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -99,7 +101,11 @@ pub fn run(args: Args) -> CmdResult {
     workspace::joint_ranges(&model, &options.ranges).map_err(|e| e.to_string())?;
 
     let dof = model.dof();
-    let stride = args.samples.div_ceil(PLOT_POINTS).max(1);
+    let most = match args.plot.as_deref().map(ImageFormat::of) {
+        Some(Ok(ImageFormat::Svg)) => PLOT_POINTS_SVG,
+        _ => PLOT_POINTS_PNG,
+    };
+    let stride = args.samples.div_ceil(most).max(1);
     let kept_for_out: Mutex<Vec<Option<Vec<[f64; 3]>>>> =
         Mutex::new(vec![None; args.samples.div_ceil(CHUNK as u64) as usize]);
     let kept_for_plot: Mutex<Vec<(u64, [f64; 3], [f64; 2])>> = Mutex::new(Vec::new());

@@ -84,6 +84,7 @@ fn draw<DB: DrawingBackend>(
     let mut chart = ChartBuilder::on(root)
         .caption(format!("{} — {}", scene.title, view.title()), (FONT, 28))
         .margin(18)
+        .margin_bottom(64)
         .x_label_area_size(if view == View::Iso { 0 } else { 52 })
         .y_label_area_size(if view == View::Iso { 0 } else { 72 })
         .build_cartesian_2d(window.0 .0..window.0 .1, window.1 .0..window.1 .1)
@@ -210,7 +211,7 @@ fn draw<DB: DrawingBackend>(
 /// A key in the lower left: marker meanings, and for the 3D view the world axes.
 fn legend<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, view: View) -> Result<(), String> {
     let (_, h) = root.dim_in_pixel();
-    let y = h as i32 - 40;
+    let y = h as i32 - 24;
     let style = (FONT, 18).into_font();
     let orange = RGBColor(235, 130, 20);
     let slide = RGBColor(140, 60, 170);
@@ -232,7 +233,7 @@ fn legend<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, view: View) -> Resu
     ))
     .map_err(err)?;
     if view == View::Iso {
-        let o = (980i32, h as i32 - 70);
+        let o = (1000i32, h as i32 - 60);
         let rgb = [
             RGBColor(220, 30, 30),
             RGBColor(20, 160, 40),
