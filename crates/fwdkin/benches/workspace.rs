@@ -44,7 +44,11 @@ fn positions(c: &mut Criterion) {
 fn sample(c: &mut Criterion) {
     let mut g = c.benchmark_group("workspace/sample");
     g.sample_size(10).measurement_time(Duration::from_secs(6));
-    for (arm, n) in [("puma560", 1_000_000u64), ("panda-mdh", 1_000_000), ("puma560", 10_000_000)] {
+    for (arm, n) in [
+        ("puma560", 1_000_000u64),
+        ("panda-mdh", 1_000_000),
+        ("puma560", 10_000_000),
+    ] {
         let model = fwdkin::builtin::load(arm).unwrap();
         let options = Options {
             samples: n,

@@ -4,7 +4,7 @@
 //! with an error estimate; optionally write the points and draw them.
 
 use crate::common::{self, CmdResult, Format};
-use crate::render::{self, Cloud, ImageFormat, JointSpace};
+use crate::render::{self, Cloud, ImageFormat, JointSpace, PlaneAxes};
 use fwdkin::workspace::{self, Chunk, Method, Options, RangeOverride, Size, Workspace, CHUNK};
 use serde_json::json;
 use std::io::{self, IsTerminal, Write};
@@ -62,6 +62,9 @@ pub struct Args {
 const PLOT_POINTS_PNG: u64 = 25_000;
 const PLOT_POINTS_SVG: u64 = 6_000;
 
+/// A sample kept for the picture: its index, position and first two joint values.
+type Kept = (u64, [f64; 3], [f64; 2]);
+
 /// Which kind of points file `--out` names.
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum OutKind {
@@ -108,7 +111,7 @@ pub fn run(args: Args) -> CmdResult {
     let stride = args.samples.div_ceil(most).max(1);
     let kept_for_out: Mutex<Vec<Option<Vec<[f64; 3]>>>> =
         Mutex::new(vec![None; args.samples.div_ceil(CHUNK as u64) as usize]);
-    let kept_for_plot: Mutex<Vec<(u64, [f64; 3], [f64; 2])>> = Mutex::new(Vec::new());
+    let kept_for_plot: Mutex<Vec<Kept>> = Mutex::new(Vec::new());
     let done = AtomicU64::new(0);
     let observer = |c: &Chunk<'_>| {
         let n = c.positions.len();
@@ -226,13 +229,7 @@ fn write_points(
     out.flush().map_err(werr)
 }
 
-fn plot(
-    path: &str,
-    spec: &str,
-    w: &Workspace,
-    kept: &[(u64, [f64; 3], [f64; 2])],
-    base: [f64; 3],
-) -> CmdResult {
+fn plot(path: &str, spec: &str, w: &Workspace, kept: &[Kept], base: [f64; 3]) -> CmdResult {
     let points: Vec<[f64; 3]> = kept.iter().map(|k| k.1).collect();
     let title = format!("{spec}: workspace of frame {}", w.frame);
     let subtitle = format!(
@@ -253,7 +250,12 @@ fn plot(
                 value_title: "distance from base (m)".into(),
                 title,
                 subtitle,
-                plane: Some((base, u, v, names)),
+                plane: Some(PlaneAxes {
+                    origin: base,
+                    u,
+                    w: v,
+                    names,
+                }),
             };
             let q: Vec<[f64; 2]> = kept.iter().map(|k| k.2).collect();
             let joints = (w.ranges.len() == 2).then(|| JointSpace {

@@ -13,7 +13,7 @@ mod workspace;
 
 pub use projection::View;
 pub use robot::{draw_robot, JointKind, JointMark, Scene, Triad};
-pub use workspace::{draw_workspace, Cloud, JointSpace};
+pub use workspace::{draw_workspace, Cloud, JointSpace, PlaneAxes};
 
 use plotters::prelude::*;
 use std::sync::Once;

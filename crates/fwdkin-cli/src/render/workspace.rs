@@ -19,8 +19,21 @@ pub struct Cloud<'a> {
     pub title: String,
     /// Second title line (the measured numbers).
     pub subtitle: String,
-    /// For a planar workspace: the plane's origin and in-plane axes, and their names.
-    pub plane: Option<([f64; 3], [f64; 3], [f64; 3], [&'a str; 2])>,
+    /// For a planar workspace: the plane in which to draw it.
+    pub plane: Option<PlaneAxes<'a>>,
+}
+
+/// A plane to draw in: its origin, in-plane unit axes, and their names.
+#[derive(Clone, Copy, Debug)]
+pub struct PlaneAxes<'a> {
+    /// Origin (world).
+    pub origin: [f64; 3],
+    /// Horizontal axis of the picture.
+    pub u: [f64; 3],
+    /// Vertical axis of the picture.
+    pub w: [f64; 3],
+    /// Names of the two axes (`x`, `y`, ...).
+    pub names: [&'a str; 2],
 }
 
 /// The joint-space side of a 2-joint planar arm's picture.
@@ -82,7 +95,13 @@ fn draw<DB: DrawingBackend>(
     let t = |v: f64| if hi > lo { (v - lo) / (hi - lo) } else { 0.5 };
     let radius = 2;
 
-    if let Some((origin, u, w_axis, names)) = cloud.plane {
+    if let Some(PlaneAxes {
+        origin,
+        u,
+        w: w_axis,
+        names,
+    }) = cloud.plane
+    {
         let local: Vec<(f64, f64)> = cloud
             .points
             .iter()

@@ -241,11 +241,11 @@ impl BitGrid {
         let valid = self.valid_mask();
         for z in 0..self.n[2] {
             for y in 0..self.n[1] {
-                for wi in 0..self.words_per_row {
+                for (wi, &mask) in valid.iter().enumerate() {
                     let nb = self.neighbour_words(wi, y, z, dims);
                     let all = nb.iter().fold(!0u64, |a, &b| a & b);
                     let i = (z * self.n[1] + y) * self.words_per_row + wi;
-                    out.words[i] |= all & valid[wi];
+                    out.words[i] |= all & mask;
                 }
             }
         }
