@@ -8,8 +8,15 @@ use std::io::{self, Write};
 pub type CmdResult = Result<(), String>;
 
 /// Loads `MODEL` (a `.toml` or `.urdf` path, or `builtin:NAME`).
+/// The front end's warnings (a URDF joint without `<limit>`) go to stderr.
 pub fn load_model(spec: &str) -> Result<fwdkin::Model, String> {
-    fwdkin::load(spec).map_err(|e| {
+    let loaded = fwdkin::load_with_warnings(spec).map(|(model, warnings)| {
+        for w in warnings {
+            eprintln!("fwdkin: {w}");
+        }
+        model
+    });
+    loaded.map_err(|e| {
         // `fwdkin fk scara` most likely means the built-in.
         let builtin = fwdkin::builtin::BUILTINS.iter().any(|(n, _)| *n == spec);
         if builtin && matches!(e, fwdkin::Error::Io { .. }) {
@@ -35,6 +42,82 @@ pub enum Format {
 pub enum Repr {
     /// The 4×4 homogeneous matrix `[[R, p], [0, 0, 0, 1]]`.
     Matrix,
+    /// x = [p; quaternion w, x, y, z] (canonical sign, w ≥ 0).
+    Quat,
+    /// x = [p; roll, pitch, yaw], R = Rz(yaw) Ry(pitch) Rx(roll) (URDF).
+    Rpy,
+    /// x = [p; α, β, γ], R = Rz(α) Ry(β) Rz(γ).
+    Zyz,
+    /// x = [p; axis, angle], angle in [0, π].
+    AxisAngle,
+    /// x = [p; axis · angle].
+    Rotvec,
+    /// x = [px, py, φ] for planar chains, φ = atan2(r10, r00).
+    Planar,
+}
+
+impl Repr {
+    /// The library's orientation representation (`None` for matrix and planar).
+    pub fn orientation(self) -> Option<fwdkin::orientation::Representation> {
+        use fwdkin::orientation::Representation as R;
+        match self {
+            Repr::Matrix | Repr::Planar => None,
+            Repr::Quat => Some(R::Quaternion),
+            Repr::Rpy => Some(R::Rpy),
+            Repr::Zyz => Some(R::Zyz),
+            Repr::AxisAngle => Some(R::AxisAngle),
+            Repr::Rotvec => Some(R::RotationVector),
+        }
+    }
+}
+
+/// Operational-space coordinates x = [p; φ] as printed.
+pub struct Coordinates {
+    /// Component labels (`x, y, z, roll, pitch, yaw`, ...).
+    pub labels: Vec<&'static str>,
+    /// Values (angles in degrees with `--deg`).
+    pub values: Vec<f64>,
+    /// At a representation singularity, what is not unique.
+    pub note: Option<&'static str>,
+}
+
+/// The operational-space coordinates x = [p; φ] of a pose (angles in
+/// degrees with `deg`). Not for [`Repr::Matrix`].
+pub fn operational_coordinates(pose: &Pose, repr: Repr, deg: bool) -> Result<Coordinates, String> {
+    use fwdkin::orientation::Representation as R;
+    let angle = |x: f64| if deg { x.to_degrees() } else { x };
+    if repr == Repr::Planar {
+        let x = fwdkin::analysis::planar_coordinates(pose);
+        return Ok(Coordinates {
+            labels: vec!["px", "py", "phi"],
+            values: vec![x[0], x[1], angle(x[2])],
+            note: None,
+        });
+    }
+    let o = repr
+        .orientation()
+        .ok_or("the matrix representation has no coordinates")?;
+    let (mut phi, singular) = o.components(&pose.rotation);
+    match o {
+        R::Quaternion | R::Matrix => {}
+        R::AxisAngle => phi[3] = angle(phi[3]),
+        _ => phi.iter_mut().for_each(|v| *v = angle(*v)),
+    }
+    let note = singular.then_some(match o {
+        R::Rpy => "pitch = ±π/2: the angles are not unique (only yaw ∓ roll is); roll set to 0",
+        R::Zyz => "β = 0 or π: the angles are not unique (only α ± γ is); γ set to 0",
+        R::AxisAngle => "angle 0 or π: the axis is not unique",
+        _ => "angle π: r and −r are the same rotation",
+    });
+    let mut labels = vec!["x", "y", "z"];
+    labels.extend_from_slice(o.labels());
+    let mut values = pose.translation.to_vec();
+    values.extend(phi);
+    Ok(Coordinates {
+        labels,
+        values,
+        note,
+    })
 }
 
 /// A write error as a command error. A closed pipe (`fwdkin ... | head`)
@@ -54,9 +137,8 @@ pub fn write_error(e: io::Error) -> String {
 ///
 /// VALUES is either comma-separated numbers in the model's joint order, or
 /// a JSON object from joint name to value (missing joints are 0). Empty text
-/// gives no values. Every value is finite; the count is checked against the
-/// model for the object form only (the caller checks it with
-/// [`Model::check_q`] after converting units).
+/// gives no values. Every value is finite; the caller checks the count with
+/// [`Model::check_q`] (after [`to_si`], which keeps surplus values).
 pub fn parse_q(model: &Model, text: &str) -> Result<Vec<f64>, String> {
     let text = text.trim();
     if text.starts_with('{') {
@@ -76,7 +158,8 @@ pub fn parse_q(model: &Model, text: &str) -> Result<Vec<f64>, String> {
             };
             if token.is_empty() {
                 return Err(format!(
-                    "{what} is empty in '{text}' (expected {} comma-separated numbers: {})",
+                    "{what} is empty in '{}' (expected {} comma-separated numbers: {})",
+                    clip(text),
                     names.len(),
                     names.join(", ")
                 ));
@@ -86,24 +169,46 @@ pub fn parse_q(model: &Model, text: &str) -> Result<Vec<f64>, String> {
         .collect()
 }
 
-/// One finite number, with an error that quotes the token.
+/// One finite number, or a constant expression of numbers and `pi`
+/// (`pi/2`, `-3*pi/4`), with an error that quotes the token.
 fn parse_number(token: &str) -> Result<f64, String> {
-    match token.parse::<f64>() {
-        Ok(x) if x.is_finite() => Ok(x),
-        Ok(_) => Err(format!("'{token}' is not a finite number")),
-        Err(_) => Err(format!("'{token}' is not a number")),
+    // The expression parser recurses on nesting: a long token is no expression
+    // a user writes, and must not exhaust the stack.
+    const MAX_EXPR_LEN: usize = 200;
+    let x = match token.parse::<f64>() {
+        Ok(x) => x,
+        Err(_) => (token.len() <= MAX_EXPR_LEN)
+            .then(|| fwdkin::expr::Expr::parse(token).ok())
+            .flatten()
+            .filter(|e| e.param_names().is_empty())
+            .and_then(|e| e.eval(&fwdkin::expr::Params::new()).ok())
+            .ok_or_else(|| format!("'{}' is not a number", clip(token)))?,
+    };
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(format!("'{}' is not a finite number", clip(token)))
+    }
+}
+
+/// User text quoted in a message, cut short if it is long.
+fn clip(text: &str) -> String {
+    const MAX: usize = 60;
+    match text.char_indices().nth(MAX) {
+        Some((i, _)) => format!("{}...", &text[..i]),
+        None => text.to_string(),
     }
 }
 
 fn parse_q_object(model: &Model, text: &str) -> Result<Vec<f64>, String> {
     let entries: Entries =
-        serde_json::from_str(text).map_err(|e| format!("joint values '{text}': {e}"))?;
+        serde_json::from_str(text).map_err(|e| format!("joint values '{}': {e}", clip(text)))?;
     let mut q = vec![0.0; model.dof()];
     let mut seen = vec![false; model.dof()];
     for (name, value) in entries.0 {
         let i = model.variable_index(&name).map_err(|e| e.to_string())?;
         if std::mem::replace(&mut seen[i], true) {
-            return Err(format!("joint '{name}' is given twice in '{text}'"));
+            return Err(format!("joint '{name}' is given twice in '{}'", clip(text)));
         }
         q[i] = match &value {
             Value::Number(n) => n.as_f64().filter(|x| x.is_finite()),
@@ -221,17 +326,55 @@ pub fn q_text(model: &Model, user: &[f64], deg: bool) -> String {
 
 /// A pose as JSON in representation `repr` (`deg`: angles in degrees, for
 /// representations that have angles).
-pub fn pose_json(pose: &Pose, repr: Repr, _deg: bool) -> Result<Value, String> {
+pub fn pose_json(pose: &Pose, repr: Repr, deg: bool) -> Result<Value, String> {
     match repr {
         Repr::Matrix => Ok(json!(pose.to_matrix())),
+        Repr::Planar => {
+            let x = operational_coordinates(pose, repr, deg)?.values;
+            Ok(json!({ "planar": x }))
+        }
+        _ => {
+            let o = repr.orientation().expect("not matrix or planar");
+            let c = operational_coordinates(pose, repr, deg)?;
+            let mut obj = json!({ "p": &c.values[..3], o.key(): &c.values[3..] });
+            if o != fwdkin::orientation::Representation::Quaternion {
+                obj["singular"] = json!(c.note.is_some());
+            }
+            Ok(obj)
+        }
     }
 }
 
 /// A pose as text lines in representation `repr`, titled `title`
 /// (e.g. `world_T_tool`).
-pub fn pose_text(title: &str, pose: &Pose, repr: Repr, _deg: bool) -> Result<String, String> {
+pub fn pose_text(title: &str, pose: &Pose, repr: Repr, deg: bool) -> Result<String, String> {
     match repr {
         Repr::Matrix => Ok(matrix_text(title, &pose.to_matrix())),
+        _ => {
+            let Coordinates {
+                labels,
+                values: x,
+                note,
+            } = operational_coordinates(pose, repr, deg)?;
+            let what = match repr {
+                Repr::Planar => "[px, py, φ]".to_string(),
+                r => format!("[p; {}]", r.orientation().expect("not matrix").name()),
+            };
+            let unit = if deg && repr != Repr::Quat {
+                ", angles in degrees"
+            } else {
+                ""
+            };
+            let rows = vec![
+                labels.iter().map(|l| l.to_string()).collect(),
+                x.iter().map(|&v| fixed6(v)).collect::<Vec<String>>(),
+            ];
+            let mut out = format!("{title}: x = {what}{unit}\n{}", table(&rows, "  "));
+            if let Some(n) = note {
+                out += &format!("  ({n})\n");
+            }
+            Ok(out)
+        }
     }
 }
 
@@ -463,6 +606,11 @@ mod tests {
         let m = planar2r();
         assert_eq!(parse_q(&m, "-0.5, 1.2e-1").unwrap(), [-0.5, 0.12]);
         assert_eq!(parse_q(&m, " ").unwrap(), Vec::<f64>::new());
+        let pi = std::f64::consts::PI;
+        assert_eq!(
+            parse_q(&m, "pi/2, -3*pi/4").unwrap(),
+            [pi / 2.0, -3.0 * pi / 4.0]
+        );
     }
 
     #[test]
@@ -479,6 +627,13 @@ mod tests {
         assert!(e.contains("'inf' is not a finite number"), "{e}");
         let e = parse_q(&m, "1,1e999").unwrap_err();
         assert!(e.contains("not a finite number"), "{e}");
+        let e = parse_q(&m, "1,1/0").unwrap_err();
+        assert!(e.contains("'1/0' is not a finite number"), "{e}");
+        let e = parse_q(&m, "1,l1/2").unwrap_err();
+        assert!(e.contains("'l1/2' is not a number"), "{e}");
+        let deep = format!("{}1{}", "(".repeat(50_000), ")".repeat(50_000));
+        let e = parse_q(&m, &format!("{deep},0")).unwrap_err();
+        assert!(e.ends_with("((((...' is not a number"), "{e}");
     }
 
     #[test]
