@@ -110,3 +110,46 @@ pub fn scene(model: &Model, q: &[f64], title: &str) -> Result<Scene, String> {
 fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn close(a: [f64; 3], b: [f64; 3]) -> bool {
+        dist(a, b) < 1e-12
+    }
+
+    #[test]
+    fn planar_2r_skeleton_runs_through_the_joints_to_the_tool() {
+        let m = fwdkin::builtin::load("planar2r").unwrap();
+        let q1 = std::f64::consts::FRAC_PI_2;
+        let s = scene(&m, &[q1, 0.0], "2r").unwrap();
+        // Joints at the base and at the elbow (a1 = 1 along y for q1 = 90°).
+        assert_eq!(s.joints.len(), 2);
+        assert!(close(s.joints[0].position, [0.0, 0.0, 0.0]));
+        assert!(close(s.joints[1].position, [0.0, 1.0, 0.0]));
+        assert!(s
+            .joints
+            .iter()
+            .all(|j| j.kind == JointKind::Revolute && close(j.axis, [0.0, 0.0, 1.0])));
+        // The tool triad at (0, 2, 0): Siciliano's tool frame, n = z0 and
+        // a (its z axis) along link 2.
+        let tool = s.triads.iter().find(|t| t.label.contains("tool")).unwrap();
+        assert!(close(tool.origin, [0.0, 2.0, 0.0]));
+        assert!(close(tool.axes[0], [0.0, 0.0, 1.0]));
+        assert!(close(tool.axes[2], [0.0, 1.0, 0.0]));
+        // Some link segment ends at the tool.
+        assert!(s.links.iter().any(|&(_, b)| close(b, [0.0, 2.0, 0.0])));
+    }
+
+    #[test]
+    fn prismatic_joints_get_a_slide() {
+        let m = fwdkin::builtin::load("cartesian").unwrap();
+        let s = scene(&m, &[0.2, 0.3, 0.4], "ppp").unwrap();
+        assert_eq!(s.slides.len(), 3);
+        let travel: Vec<f64> = s.slides.iter().map(|&(a, b)| dist(a, b)).collect();
+        for (t, want) in travel.iter().zip([0.2, 0.3, 0.4]) {
+            assert!((t - want).abs() < 1e-12, "{travel:?}");
+        }
+    }
+}

@@ -116,3 +116,32 @@ pub fn tick(x: f64) -> String {
         s.to_string()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn picture_format_comes_from_the_extension() {
+        assert_eq!(ImageFormat::of("a/b.PNG"), Ok(ImageFormat::Png));
+        assert_eq!(ImageFormat::of("w.svg"), Ok(ImageFormat::Svg));
+        let e = ImageFormat::of("w.jpg").unwrap_err();
+        assert_eq!(e, "picture 'w.jpg': expected a .png or .svg file name");
+    }
+
+    #[test]
+    fn colour_map_runs_from_dark_blue_to_yellow() {
+        assert_eq!(colour(0.0), RGBColor(68, 1, 84));
+        assert_eq!(colour(1.0), RGBColor(253, 231, 37));
+        assert_eq!(colour(-3.0), colour(0.0));
+        assert_eq!(colour(f64::NAN), colour(0.0));
+    }
+
+    #[test]
+    fn ticks_are_short() {
+        assert_eq!(tick(0.5), "0.5");
+        assert_eq!(tick(-0.0001), "0");
+        assert_eq!(tick(2.0), "2");
+        assert_eq!(tick(1.234567), "1.23");
+    }
+}
