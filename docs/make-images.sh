@@ -12,6 +12,9 @@ for arm in planar2r cartesian cylindrical spherical scara anthropomorphic puma56
     $fwdkin workspace builtin:$arm --samples 1000000 --seed 0 --quiet \
         --plot "$out/workspace-$arm.png" > "$out/workspace-$arm.txt"
 done
+# The textbook figure: a 2R arm's rectangle of limits and the region it maps to.
+$fwdkin workspace builtin:planar2r --samples 1000000 --quiet --range q1=-1:1.5 --range q2=0.3:2.6 \
+    --plot "$out/workspace-planar2r-limits.png" > "$out/workspace-planar2r-limits.txt"
 # The same 2R figure as SVG.
 $fwdkin workspace builtin:planar2r --samples 100000 --quiet --plot "$out/workspace-planar2r.svg" > /dev/null
 

@@ -147,6 +147,25 @@ fn full_turn_planar_2r_area_is_an_annulus() {
 }
 
 #[test]
+fn limited_planar_2r_area_is_the_integral_of_its_jacobian() {
+    // |det J| = a1·a2·|sin q2|; for q2 in (0, π) and Δq1 < 2π the map is
+    // one-to-one, so the area is Δq1·a1·a2·(cos q2min − cos q2max).
+    let (a1, a2) = (1.0, 0.6);
+    let exact = 2.5 * a1 * a2 * (0.3f64.cos() - 2.6f64.cos());
+    for method in [Method::Random, Method::Sobol] {
+        let w = run(
+            &planar2r(a1, a2),
+            method,
+            200_000,
+            &["q1=-1:1.5", "q2=0.3:2.6"],
+        );
+        let rel = report("2r limits", &w, exact);
+        assert!(w.size.area().is_some());
+        assert!(rel.abs() < 0.03, "{method}: {rel}");
+    }
+}
+
+#[test]
 fn spherical_arm_volume_is_a_shell() {
     let (r0, r1) = (0.3, 0.8);
     let exact = 4.0 / 3.0 * PI * (r1 * r1 * r1 - r0 * r0 * r0);

@@ -85,7 +85,7 @@ fn draw<DB: DrawingBackend>(
     colour_bar(
         &header,
         w as i32 - 520,
-        30,
+        40,
         440,
         26,
         lo,
@@ -223,12 +223,8 @@ fn colour_bar<DB: DrawingBackend>(
         style.clone(),
     ))
     .map_err(err)?;
-    area.draw(&Text::new(
-        format!("colour: {title}"),
-        (x + width / 2 - 90, y + height + 6),
-        style,
-    ))
-    .map_err(err)?;
+    area.draw(&Text::new(format!("colour: {title}"), (x, y - 28), style))
+        .map_err(err)?;
     Ok(())
 }
 
@@ -422,7 +418,7 @@ fn iso_panel<DB: DrawingBackend>(
         let at = match name {
             "x" => (mid.0 - 0.22 * du, mid.1 - 0.02 * dv),
             "y" => (mid.0 + 0.02 * du, mid.1 - 0.02 * dv),
-            _ => (mid.0 - 0.31 * du, mid.1),
+            _ => (mid.0 - 0.36 * du, mid.1),
         };
         chart
             .draw_series(std::iter::once(Text::new(text, at, style.clone())))
