@@ -139,6 +139,29 @@ fn a_seed_gives_byte_identical_output_on_one_and_two_threads() {
         "2",
     ]));
     assert_ne!(a, b);
+    // The points file too.
+    let (c1, c2) = (tmp("t1.csv"), tmp("t2.csv"));
+    let args = |c: &str| {
+        [
+            "workspace",
+            "builtin:scara",
+            "--samples",
+            "10000",
+            "--out",
+            c,
+        ]
+        .map(String::from)
+    };
+    let run = |c: &str, t: &str| {
+        let a = args(c);
+        ok(fwdkin_env(
+            &a.iter().map(String::as_str).collect::<Vec<_>>(),
+            t,
+        ))
+    };
+    run(&c1, "1");
+    run(&c2, "2");
+    assert_eq!(std::fs::read(&c1).unwrap(), std::fs::read(&c2).unwrap());
 }
 
 #[test]
