@@ -411,6 +411,28 @@ mod tests {
     }
 
     #[test]
+    fn continuous_joint_turns_fully() {
+        use crate::elementary::ConstTransform;
+        use crate::model::{JointSpec, ModelBuilder};
+        let mut b = ModelBuilder::new("wheel");
+        b.add_named_link("base").add_named_link("wheel");
+        b.add_joint(JointSpec::new(
+            "spin",
+            JointType::Continuous,
+            "base",
+            "wheel",
+            ConstTransform::identity(),
+            [0.0, 0.0, 1.0],
+        ));
+        let m = b.build().unwrap();
+        let r = joint_ranges(&m, &[]).unwrap();
+        assert_eq!((r[0].lower, r[0].upper, r[0].full_turn), (-PI, PI, true));
+        // An override replaces the full turn.
+        let r = joint_ranges(&m, &[RangeOverride::parse("spin=0:1").unwrap()]).unwrap();
+        assert_eq!((r[0].lower, r[0].upper, r[0].full_turn), (0.0, 1.0, false));
+    }
+
+    #[test]
     fn samples_lie_within_the_ranges() {
         for method in [Method::Random, Method::Sobol, Method::Grid] {
             let s = Sampler::new(method, 1000, 3, ranges(3)).unwrap();
