@@ -109,8 +109,13 @@ pub fn run(args: Args) -> CmdResult {
         _ => PLOT_POINTS_PNG,
     };
     let stride = args.samples.div_ceil(most).max(1);
-    let kept_for_out: Mutex<Vec<Option<Vec<[f64; 3]>>>> =
-        Mutex::new(vec![None; args.samples.div_ceil(CHUNK as u64) as usize]);
+    // One slot per chunk, only when --out needs the positions.
+    let slots = if out_kind.is_some() {
+        args.samples.div_ceil(CHUNK as u64) as usize
+    } else {
+        0
+    };
+    let kept_for_out: Mutex<Vec<Option<Vec<[f64; 3]>>>> = Mutex::new(vec![None; slots]);
     let kept_for_plot: Mutex<Vec<Kept>> = Mutex::new(Vec::new());
     let done = AtomicU64::new(0);
     let observer = |c: &Chunk<'_>| {
