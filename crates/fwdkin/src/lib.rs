@@ -40,6 +40,7 @@ pub mod orientation;
 pub mod plan;
 pub mod pose;
 pub mod sincos;
+pub mod workspace;
 
 pub use error::{Error, Location, Result};
 pub use fk::Data;
