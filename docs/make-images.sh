@@ -15,10 +15,16 @@ done
 # The textbook figure: a 2R arm's rectangle of limits and the region it maps to.
 $fwdkin workspace builtin:planar2r --samples 1000000 --quiet --range q1=-1:1.5 --range q2=0.3:2.6 \
     --plot "$out/workspace-planar2r-limits.png" > "$out/workspace-planar2r-limits.txt"
-# The same 2R figure as SVG.
-$fwdkin workspace builtin:planar2r --samples 100000 --quiet --plot "$out/workspace-planar2r.svg" > /dev/null
 
 # The robots themselves.
 $fwdkin plot builtin:puma560 --q 0,0.6,-1.2,0,0.5,0 --out "$out/robot-puma560.png"
 $fwdkin plot builtin:scara --q 0.5,-1.0,0.1,0 --view xy --out "$out/robot-scara-xy.png"
 $fwdkin plot builtin:stanford --q 0.3,1.0,0.4,0,0.6,0 --out "$out/robot-stanford.svg"
+
+# Palette-quantise the PNGs (visually lossless, about 4x smaller) when pngquant is installed
+# (Debian package pngquant).
+if command -v pngquant >/dev/null 2>&1; then
+    for f in "$out"/*.png; do
+        pngquant --quality 70-95 --speed 1 --force --output "$f" "$f"
+    done
+fi
