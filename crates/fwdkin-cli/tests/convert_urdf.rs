@@ -57,11 +57,19 @@ fn a_urdf_converts_to_an_equivalent_urdf() {
 
 #[test]
 fn other_targets_and_bad_models_get_a_one_line_error() {
-    let out = fwdkin(&["convert", "builtin:planar2r", "--to", "ets"]);
+    let out = fwdkin(&[
+        "convert",
+        "builtin:planar2r",
+        "--to",
+        "urdf",
+        "--format",
+        "text",
+    ]);
     assert_eq!(out.status.code(), Some(1));
     assert_eq!(
         String::from_utf8_lossy(&out.stderr),
-        "fwdkin: error: convert --to ets: not implemented yet\n"
+        "fwdkin: error: --frame and --format apply to --to dh, mdh, poe and ets; \
+         --to urdf writes the whole model as URDF\n"
     );
     let bad = format!(
         "{}/../fwdkin/tests/data/urdf/bad/wrong_count.urdf",

@@ -1,23 +1,34 @@
 //! `fwdkin convert MODEL --to TARGET`: the model written in another
-//! description, on stdout. `urdf` for now; the DH-derivation work adds `dh`,
-//! `mdh`, `poe` and `ets`.
+//! description, on stdout: the whole model as URDF, or one serial chain of it
+//! as a standard or modified DH table, a POE model or an ETS string (a TOML
+//! model file that fwdkin loads back, or text for people).
 
 use crate::common::{self, CmdResult};
-use std::io::Write;
+use fwdkin::derive::DeriveOptions;
+use fwdkin::export::convert::{convert, Output, Target};
 
 /// The description to write (`--to`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum To {
     /// URDF: every named frame a link, joints with their names, types, axes, limits and mimics.
     Urdf,
-    /// Standard DH table (not implemented yet).
+    /// Standard DH table (Spong, Siciliano), derived from the joint axes.
     Dh,
-    /// Modified DH table (not implemented yet).
+    /// Modified DH table (Craig), derived from the joint axes.
     Mdh,
-    /// Product of exponentials (not implemented yet).
+    /// Product of exponentials: h_i and p_{i-1,i} in base orientation.
     Poe,
-    /// Elementary transform string (not implemented yet).
+    /// Elementary transform string with numeric constants.
     Ets,
+}
+
+/// Output format (`--format`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ConvertFormat {
+    /// A TOML model file that fwdkin loads back.
+    Toml,
+    /// Aligned text (the DH table with its base and tool transforms).
+    Text,
 }
 
 /// Arguments of `fwdkin convert`.
@@ -28,18 +39,59 @@ pub struct Args {
     /// The description to write.
     #[arg(long, value_enum)]
     pub to: To,
+    /// The chain's end frame for dh, mdh, poe and ets (a link of a URDF tree;
+    /// default: `tool`, or the one leaf link reached through a moving joint).
+    #[arg(long)]
+    pub frame: Option<String>,
+    /// Output format for dh, mdh, poe and ets (default: toml).
+    #[arg(long, value_enum)]
+    pub format: Option<ConvertFormat>,
+    /// Axes closer than this to parallel or to meeting count as such.
+    #[arg(long, default_value_t = 1e-9, allow_hyphen_values = true)]
+    pub tolerance: f64,
 }
 
 /// Runs `fwdkin convert`.
 pub fn run(args: Args) -> CmdResult {
-    let model = common::load_model(&args.model)?;
-    let text = match args.to {
-        To::Urdf => fwdkin::export::urdf::to_urdf(&model).map_err(|e| e.to_string())?,
-        other => {
-            let name = format!("{other:?}").to_lowercase();
-            return Err(format!("convert --to {name}: not implemented yet"));
-        }
+    if !(args.tolerance.is_finite() && args.tolerance >= 0.0) {
+        return Err(format!(
+            "--tolerance {}: expected a finite number ≥ 0",
+            args.tolerance
+        ));
+    }
+    let target = match args.to {
+        To::Urdf => return urdf(&args),
+        To::Dh => Target::Dh,
+        To::Mdh => Target::Mdh,
+        To::Poe => Target::Poe,
+        To::Ets => Target::Ets,
     };
+    let model = common::load_model(&args.model)?;
+    let output = match args.format.unwrap_or(ConvertFormat::Toml) {
+        ConvertFormat::Toml => Output::Toml,
+        ConvertFormat::Text => Output::Text,
+    };
+    let options = DeriveOptions {
+        tolerance: args.tolerance,
+    };
+    let text = convert(&model, target, args.frame.as_deref(), output, &options)
+        .map_err(|e| e.to_string())?;
+    write(&text)
+}
+
+/// `--to urdf`: the whole model (a URDF holds trees, so no chain is picked).
+fn urdf(args: &Args) -> CmdResult {
+    if args.frame.is_some() || args.format.is_some() {
+        return Err("--frame and --format apply to --to dh, mdh, poe and ets; \
+                    --to urdf writes the whole model as URDF"
+            .into());
+    }
+    let model = common::load_model(&args.model)?;
+    write(&fwdkin::export::urdf::to_urdf(&model).map_err(|e| e.to_string())?)
+}
+
+fn write(text: &str) -> CmdResult {
+    use std::io::Write;
     std::io::stdout()
         .lock()
         .write_all(text.as_bytes())
