@@ -26,6 +26,7 @@
 pub mod analysis;
 pub mod batch;
 pub mod builtin;
+pub mod derive;
 pub mod elementary;
 pub mod error;
 pub mod export;
@@ -39,6 +40,8 @@ pub mod orientation;
 pub mod plan;
 pub mod pose;
 pub mod sincos;
+pub mod symbolic;
+pub mod workspace;
 
 pub use error::{Error, Location, Result};
 pub use fk::Data;

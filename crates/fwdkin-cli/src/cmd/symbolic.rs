@@ -1,15 +1,105 @@
-//! `fwdkin symbolic` (not implemented yet).
+//! `fwdkin symbolic`: the closed-form pose of a frame as text, LaTeX or code.
 
-use crate::common::CmdResult;
+use crate::common::{load_model, CmdResult};
+use fwdkin::symbolic::{forward_kinematics, Language, Options};
+
+/// Output formats of `fwdkin symbolic`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// The 4×4 matrix entry by entry (and x = [p; φ] for a planar chain), with a legend.
+    Text,
+    /// A LaTeX document with the matrix as a bmatrix.
+    Latex,
+    /// One dependency-free Rust function.
+    Rust,
+    /// One C function (needs <math.h>).
+    C,
+    /// A Python module with `def fk(q, **params)`, using only `math`.
+    Python,
+}
 
 /// Arguments of `fwdkin symbolic`.
 #[derive(clap::Args)]
 pub struct Args {
     /// The model: a .toml or .urdf file, or builtin:NAME.
-    pub model: Option<String>,
+    pub model: String,
+    /// The frame whose pose to derive [default: `tool`, or the model's one
+    /// end-effector frame].
+    #[arg(long)]
+    pub frame: Option<String>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+    /// Substitute the model's values for its named parameters (by default they stay symbols).
+    #[arg(long)]
+    pub subs: bool,
+    /// Take constant angles within this of a multiple of π/2 as exact (the
+    /// default 1e-12 removes rounding only; 1e-6 turns a URDF's 1.570796325
+    /// into π/2, changing the result by up to about that much).
+    #[arg(long, value_name = "TOL", default_value_t = 1e-12)]
+    pub snap_angles: f64,
+    /// Name of the generated function (rust, c, python).
+    #[arg(long, default_value = "fk")]
+    pub name: String,
 }
 
 /// Runs `fwdkin symbolic`.
-pub fn run(_args: Args) -> CmdResult {
-    Err("'symbolic' is not implemented yet".into())
+pub fn run(args: Args) -> CmdResult {
+    let model = load_model(&args.model)?;
+    if !(args.snap_angles.is_finite() && (0.0..0.5).contains(&args.snap_angles)) {
+        return Err(format!(
+            "--snap-angles {}: expected a tolerance in [0, 0.5) rad",
+            args.snap_angles
+        ));
+    }
+    let options = Options {
+        substitute_params: args.subs,
+        right_angle_tolerance: args.snap_angles,
+    };
+    let frame = match &args.frame {
+        Some(f) => f.clone(),
+        None => default_frame(&model)?,
+    };
+    let fk = forward_kinematics(&model, &frame, &options).map_err(|e| e.to_string())?;
+    let valid_name = args
+        .name
+        .chars()
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && args
+            .name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_');
+    if !valid_name {
+        return Err(format!(
+            "--name '{}' is not an identifier (letters, digits and '_', not starting with a digit)",
+            args.name
+        ));
+    }
+    let out = match args.format {
+        Format::Text => fk.to_text(),
+        Format::Latex => fk.to_latex(),
+        Format::Rust => fk.to_code(Language::Rust, &args.name),
+        Format::C => fk.to_code(Language::C, &args.name),
+        Format::Python => fk.to_code(Language::Python, &args.name),
+    };
+    print!("{out}");
+    Ok(())
+}
+
+/// `tool`, else the model's only end-effector frame.
+fn default_frame(model: &fwdkin::Model) -> Result<String, String> {
+    let ee: Vec<String> = model
+        .end_effector_frames()
+        .into_iter()
+        .map(|f| model.frames()[f].name.clone())
+        .collect();
+    match ee.as_slice() {
+        [one] => Ok(one.clone()),
+        [] => Err("the model has no end-effector frame; choose one with --frame".into()),
+        several => Err(format!(
+            "the model has several end-effector frames ({}); choose one with --frame",
+            several.join(", ")
+        )),
+    }
 }
