@@ -278,8 +278,19 @@ impl<'m> BatchFk<'m> {
         // Entries of `L` that are zero for a step are never read (see
         // `Program`), so one buffer serves every step without clearing.
         let mut l = ZERO_POSE;
-        for (&(si, ps, cs), prog) in self.steps.iter().zip(&self.programs) {
+        for (&(si, ps, child), prog) in self.steps.iter().zip(&self.programs) {
             let s = &plan.steps[si];
+            if s.kind == StepKind::Revolute {
+                let q = load(s.var);
+                let mut v = [0.0; LANES];
+                for i in 0..LANES {
+                    v[i] = fmadd(s.scale, q[i], s.offset);
+                }
+                let (sn, cs) = sin_cos_lanes(&v);
+                let (lo, hi) = scratch.split_at_mut(child);
+                revolute_fused(s, &sn, &cs, &lo[ps], &mut hi[0]);
+                continue;
+            }
             if let StepKind::General { dof, .. } = s.kind {
                 let mut full = vec![0.0; self.model.dof()];
                 for i in 0..LANES {
@@ -308,12 +319,6 @@ impl<'m> BatchFk<'m> {
                     let out = &mut l[e.k][e.j];
                     let (u, vv, w, h) = (e.u, e.v, e.w, e.h);
                     match e.form {
-                        Form::Cu => lanes(out, |i| cs[i] * u),
-                        Form::Sv => lanes(out, |i| sn[i] * vv),
-                        Form::CuW => lanes(out, |i| fmadd(cs[i], u, w)),
-                        Form::SvW => lanes(out, |i| fmadd(sn[i], vv, w)),
-                        Form::CuSv => lanes(out, |i| fmadd(cs[i], u, sn[i] * vv)),
-                        Form::CuSvW => lanes(out, |i| revolute_entry(cs[i], sn[i], u, vv, w)),
                         Form::Helical => {
                             lanes(out, |i| helical_entry(cs[i], sn[i], v[i], u, vv, w, h))
                         }
@@ -324,10 +329,29 @@ impl<'m> BatchFk<'m> {
                     l[k][j] = [w; LANES];
                 }
             }
-            let (lo, hi) = scratch.split_at_mut(cs);
-            let p = &lo[ps];
-            let c = &mut hi[0];
-            prog.compose(p, &l, c);
+            let (lo, hi) = scratch.split_at_mut(child);
+            prog.compose(&lo[ps], &l, &mut hi[0]);
+        }
+    }
+}
+
+/// A revolute step lane by lane, `L` and `P · L` kept in registers: one
+/// loop over the lanes that LLVM vectorises, with the scalar path's formulas.
+#[inline(always)]
+fn revolute_fused(s: &Step, sn: &Lane, cs: &Lane, p: &BlockPose, c: &mut BlockPose) {
+    let (u, v, w) = (&s.u, &s.v, &s.w);
+    for i in 0..LANES {
+        let mut l = [[0.0; 4]; 3];
+        for k in 0..3 {
+            for j in 0..4 {
+                l[k][j] = revolute_entry(cs[i], sn[i], u[k][j], v[k][j], w[k][j]);
+            }
+        }
+        for r in 0..3 {
+            let pr = [p[r][0][i], p[r][1][i], p[r][2][i], p[r][3][i]];
+            for j in 0..4 {
+                c[r][j][i] = compose_entry(pr, l[0][j], l[1][j], l[2][j], j == 3);
+            }
         }
     }
 }
@@ -339,17 +363,10 @@ fn lanes(out: &mut Lane, f: impl Fn(usize) -> f64) {
     }
 }
 
-/// How an entry of `L` is formed: the revolute formula `c·u + s·v + w`
-/// without its zero terms (the same value: adding an exact zero changes
-/// nothing but the sign of a zero), or the helical / prismatic one.
+/// How a varying entry of `L` is formed (helical and prismatic steps;
+/// revolute steps run [`revolute_fused`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Form {
-    Cu,
-    Sv,
-    CuW,
-    SvW,
-    CuSv,
-    CuSvW,
     Helical,
     Prismatic,
 }
@@ -366,10 +383,11 @@ struct Entry {
     h: f64,
 }
 
-/// A step's work, compiled for the batch path: which entries of `L` vary
-/// and how, which are constant, and for `P · L` only the non-zero terms.
-/// Axis-aligned joints behind right-angle origins (most robots) have about
-/// four varying entries and a third of the dense product's terms.
+/// A helical, prismatic or general step's work, compiled for the batch
+/// path: which entries of `L` vary and how, which are constant, and for
+/// `P · L` only the non-zero terms. (Revolute steps, the common case, run
+/// [`revolute_fused`], which keeps `L` in registers: faster than skipping
+/// zeros through memory.)
 #[derive(Clone, Debug)]
 struct Program {
     entries: Vec<Entry>,
@@ -400,15 +418,7 @@ impl Program {
                 let form = match s.kind {
                     StepKind::Helical => Some(Form::Helical),
                     StepKind::Prismatic => (h != 0.0).then_some(Form::Prismatic),
-                    _ => match (u != 0.0, v != 0.0, w != 0.0) {
-                        (false, false, _) => None,
-                        (true, false, false) => Some(Form::Cu),
-                        (false, true, false) => Some(Form::Sv),
-                        (true, false, true) => Some(Form::CuW),
-                        (false, true, true) => Some(Form::SvW),
-                        (true, true, false) => Some(Form::CuSv),
-                        (true, true, true) => Some(Form::CuSvW),
-                    },
+                    _ => None,
                 };
                 match form {
                     Some(form) => entries.push(Entry {
