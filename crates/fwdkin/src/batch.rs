@@ -288,7 +288,7 @@ impl<'m> BatchFk<'m> {
                 }
                 let (sn, cs) = sin_cos_lanes(&v);
                 let (lo, hi) = scratch.split_at_mut(child);
-                revolute_fused(s, &sn, &cs, &lo[ps], &mut hi[0]);
+                revolute_fused(s, prog.masks, &sn, &cs, &lo[ps], &mut hi[0]);
                 continue;
             }
             if let StepKind::General { dof, .. } = s.kind {
@@ -335,23 +335,78 @@ impl<'m> BatchFk<'m> {
     }
 }
 
-/// A revolute step lane by lane, `L` and `P · L` kept in registers: one
-/// loop over the lanes that LLVM vectorises, with the scalar path's formulas.
+/// A revolute step lane by lane, `L` and `P · L` kept in registers: per
+/// column of `L`, one loop over the lanes (LLVM vectorises it) specialised
+/// for which rows of that column are non-zero (`masks[j]`, bit `k`), with
+/// the scalar path's formulas and order of operations.
 #[inline(always)]
-fn revolute_fused(s: &Step, sn: &Lane, cs: &Lane, p: &BlockPose, c: &mut BlockPose) {
+fn revolute_fused(
+    s: &Step,
+    masks: [u8; 4],
+    sn: &Lane,
+    cs: &Lane,
+    p: &BlockPose,
+    c: &mut BlockPose,
+) {
+    macro_rules! column {
+        ($j:expr, $t:literal) => {
+            match masks[$j] {
+                0 => revolute_column::<0, $t>(s, $j, sn, cs, p, c),
+                1 => revolute_column::<1, $t>(s, $j, sn, cs, p, c),
+                2 => revolute_column::<2, $t>(s, $j, sn, cs, p, c),
+                3 => revolute_column::<3, $t>(s, $j, sn, cs, p, c),
+                4 => revolute_column::<4, $t>(s, $j, sn, cs, p, c),
+                5 => revolute_column::<5, $t>(s, $j, sn, cs, p, c),
+                6 => revolute_column::<6, $t>(s, $j, sn, cs, p, c),
+                _ => revolute_column::<7, $t>(s, $j, sn, cs, p, c),
+            }
+        };
+    }
+    column!(0, false);
+    column!(1, false);
+    column!(2, false);
+    column!(3, true);
+}
+
+/// Column `j` of `P · L` for a revolute step whose column `j` of `L` is
+/// non-zero in the rows of `MASK` (bit `k`); `TRANSLATION` for `j = 3`.
+#[inline(always)]
+fn revolute_column<const MASK: u8, const TRANSLATION: bool>(
+    s: &Step,
+    j: usize,
+    sn: &Lane,
+    cs: &Lane,
+    p: &BlockPose,
+    c: &mut BlockPose,
+) {
     let (u, v, w) = (&s.u, &s.v, &s.w);
+    let (u, v, w) = (
+        [u[0][j], u[1][j], u[2][j]],
+        [v[0][j], v[1][j], v[2][j]],
+        [w[0][j], w[1][j], w[2][j]],
+    );
     for i in 0..LANES {
-        let mut l = [[0.0; 4]; 3];
+        let mut l = [0.0; 3];
         for k in 0..3 {
-            for j in 0..4 {
-                l[k][j] = revolute_entry(cs[i], sn[i], u[k][j], v[k][j], w[k][j]);
+            if MASK & (1 << k) != 0 {
+                l[k] = revolute_entry(cs[i], sn[i], u[k], v[k], w[k]);
             }
         }
         for r in 0..3 {
-            let pr = [p[r][0][i], p[r][1][i], p[r][2][i], p[r][3][i]];
-            for j in 0..4 {
-                c[r][j][i] = compose_entry(pr, l[0][j], l[1][j], l[2][j], j == 3);
+            // compose_entry's order: k = 2 innermost, then 1, then 0.
+            let mut acc = if TRANSLATION { p[r][3][i] } else { 0.0 };
+            let mut empty = !TRANSLATION;
+            for k in [2, 1, 0] {
+                if MASK & (1 << k) != 0 {
+                    acc = if empty {
+                        p[r][k][i] * l[k]
+                    } else {
+                        fmadd(p[r][k][i], l[k], acc)
+                    };
+                    empty = false;
+                }
             }
+            c[r][j][i] = acc;
         }
     }
 }
@@ -394,6 +449,8 @@ struct Program {
     consts: Vec<(usize, usize, f64)>,
     /// Column `j` of `L`: its non-zero rows, in `compose_entry`'s order (2, 1, 0).
     cols: [([usize; 3], usize); 4],
+    /// The same as bit masks (bit `k`: row `k` non-zero), for [`revolute_fused`].
+    masks: [u8; 4],
 }
 
 impl Program {
@@ -434,10 +491,12 @@ impl Program {
                 }
             }
         }
+        let masks = cols.map(|(ks, n)| ks[..n].iter().fold(0u8, |m, &k| m | 1 << k));
         Program {
             entries,
             consts,
             cols,
+            masks,
         }
     }
 
