@@ -8,7 +8,7 @@
 //! `-C target-cpu=native`; SSE2 pairs in a portable build), sine and cosine
 //! included ([`crate::sincos::sin_cos_lanes`]). Each lane runs the scalar
 //! path's formulas, so a batch result equals [`Model::forward_kinematics`]'s
-//! bit for bit up to the final frame placement (tested to 1e-12).
+//! up to the sign of zero (skipped terms are exact zeros; tested to 1e-12).
 //!
 //! Only the steps the requested frames depend on are run, and only their
 //! poses or positions are written: a batch's working set stays in L1.
