@@ -1,7 +1,7 @@
 //! Every model converted to DH, modified DH, POE and ETS and back: the
 //! converted model's tool pose equals the original chain's end pose.
 
-mod common;
+mod support;
 
 use fwdkin::derive::{DeriveOptions, SerialChain};
 use fwdkin::export::{dh, ets, poe};
@@ -15,7 +15,7 @@ use std::f64::consts::FRAC_PI_2;
 /// model's variables are the chain's joints in chain order.
 fn max_diff(original: &Model, chain: &SerialChain, converted: &Model) -> f64 {
     assert_eq!(converted.dof(), chain.joints.len());
-    let mut rng = common::Rng::new(11);
+    let mut rng = support::Rng::new(11);
     let mut worst: f64 = 0.0;
     for case in 0..31 {
         let mut q = rng.config(original);
@@ -171,18 +171,10 @@ fn ets_export_turns_general_axes_onto_z_exactly() {
     check_all_conversions(&m, None, "general axes");
 }
 
-fn urdf(robot: &str) -> Model {
-    fwdkin::load(&format!(
-        "{}/tests/data/robots/{robot}.urdf",
-        env!("CARGO_MANIFEST_DIR")
-    ))
-    .unwrap()
-}
-
 /// The converted chains' tool poses against the reference poses of the end
 /// link (computed with Pinocchio), at the reference's 50 configurations.
 fn check_against_reference(robot: &str, end: &str, converted: &Model, what: &str) {
-    let r = common::reference(&format!("{robot}.json"));
+    let r = support::reference(&format!("{robot}.json"));
     let mut worst: f64 = 0.0;
     for case in r["cases"].as_array().unwrap() {
         let q: Vec<f64> = converted
@@ -191,7 +183,7 @@ fn check_against_reference(robot: &str, end: &str, converted: &Model, what: &str
             .map(|n| case["q"][n.as_str()].as_f64().unwrap())
             .collect();
         let got = converted.frame_pose_by_name(&q, "tool").unwrap();
-        worst = worst.max(got.max_abs_diff(&common::pose(&case["poses"][end])));
+        worst = worst.max(got.max_abs_diff(&support::pose(&case["poses"][end])));
     }
     assert!(worst < 1e-9, "{robot} to {end} as {what}: {worst:e}");
 }
@@ -214,7 +206,7 @@ const URDF_CHAINS: [(&str, &str); 12] = [
 #[test]
 fn urdf_robot_chains_convert_to_every_description_and_match_the_reference() {
     for (robot, end) in URDF_CHAINS {
-        let m = urdf(robot);
+        let m = support::robot(robot);
         check_all_conversions(&m, Some(end), &format!("{robot} to {end}"));
         let chain = SerialChain::extract(&m, Some(end)).unwrap();
         let opts = DeriveOptions::default();
@@ -229,7 +221,7 @@ fn urdf_robot_chains_convert_to_every_description_and_match_the_reference() {
 
 #[test]
 fn a_mimic_joint_on_the_chain_is_an_error_that_says_so() {
-    let m = urdf("panda");
+    let m = support::robot("panda");
     let e = SerialChain::extract(&m, Some("panda_rightfinger"))
         .unwrap_err()
         .to_string();
@@ -237,7 +229,7 @@ fn a_mimic_joint_on_the_chain_is_an_error_that_says_so() {
         e.contains("'panda_finger_joint2'") && e.contains("mimics 'panda_finger_joint1'"),
         "{e}"
     );
-    let e = SerialChain::extract(&urdf("solo12"), None)
+    let e = SerialChain::extract(&support::robot("solo12"), None)
         .unwrap_err()
         .to_string();
     assert!(e.contains("FL_FOOT, FR_FOOT, HL_FOOT, HR_FOOT"), "{e}");
@@ -248,7 +240,7 @@ fn ur5_urdf_gives_the_familiar_ur5_table() {
     // The URDF's zero pose has the arm stretched along y with shoulder and
     // elbow offsets; the derived table is the UR5's usual one, with the
     // URDF's own lengths (0.089159, 0.425, 0.39225, 0.10915, 0.09465, 0.0823).
-    let m = urdf("ur5");
+    let m = support::robot("ur5");
     let chain = SerialChain::extract(&m, Some("tool0")).unwrap();
     let t = chain
         .dh(Convention::Standard, &DeriveOptions::default())
@@ -283,13 +275,13 @@ fn panda_urdf_gives_frankas_published_modified_table() {
     // tests/data/reference/dh/panda.json): the URDF's geometry gives them back.
     // The one free choice that differs: Corke puts the flange's 0.107 in d7,
     // Craig's rule (d_n = 0 on the last axis) puts it in the tool.
-    let m = urdf("panda");
+    let m = support::robot("panda");
     let chain = SerialChain::extract(&m, Some("panda_link8")).unwrap();
     let t = chain
         .dh(Convention::Modified, &DeriveOptions::default())
         .unwrap()
         .table;
-    let r = common::reference("dh/panda.json");
+    let r = support::reference("dh/panda.json");
     for (i, (row, l)) in t
         .rows
         .iter()
@@ -320,18 +312,8 @@ fn panda_urdf_gives_frankas_published_modified_table() {
 
 #[test]
 fn screw_models_convert_and_match_modern_robotics() {
-    use fwdkin::frontend::screw::{ScrewChain, ScrewFrame};
     for file in ["ur5_space", "ur5_body", "rrprrr_space"] {
-        let r = common::reference(&format!("screw/{file}.json"));
-        let frame = if r["frame"] == "space" {
-            ScrewFrame::Space
-        } else {
-            ScrewFrame::Body
-        };
-        let axes: Vec<[f64; 6]> = serde_json::from_value(r["axes"].clone()).unwrap();
-        let m = ScrewChain::new(file, frame, axes, common::pose(&r["home"]))
-            .to_model()
-            .unwrap();
+        let (m, r) = support::models::screw_chain(file);
         check_all_conversions(&m, None, file);
         let chain = SerialChain::extract(&m, None).unwrap();
         let opts = DeriveOptions::default();
@@ -352,9 +334,9 @@ fn screw_models_convert_and_match_modern_robotics() {
         ];
         for c in &converted {
             for case in r["cases"].as_array().unwrap() {
-                let q = common::floats(&case["q"]);
+                let q = support::floats(&case["q"]);
                 let got = c.frame_pose_by_name(&q, "tool").unwrap();
-                common::assert_pose(&got, &common::pose(&case["T"]), 1e-9, file);
+                support::assert_pose(&got, &support::pose(&case["T"]), 1e-9, file);
             }
         }
     }

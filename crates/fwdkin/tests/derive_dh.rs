@@ -1,56 +1,22 @@
 //! DH tables derived from joint geometry reproduce the original chains' FK.
 
-mod common;
+mod support;
 
 use fwdkin::derive::{AxisRelation, DeriveOptions, SerialChain};
 use fwdkin::elementary::ConstTransform;
-use fwdkin::frontend::dh::{Convention, DhRow, DhTable};
+use fwdkin::frontend::dh::{Convention, DhTable};
 use fwdkin::model::{JointSpec, ModelBuilder};
 use fwdkin::{JointType, Model, Pose};
-use serde_json::Value;
 use std::f64::consts::{FRAC_PI_2, PI};
 
-const DH_REFS: [&str; 5] = ["puma560", "panda", "ur5", "stanford", "cobra600"];
-
-use common::pose as pose4;
-
-/// A reference DH robot as fwdkin's DH front end compiles it.
-pub fn reference_dh(name: &str) -> (Model, Value) {
-    let v = common::reference(&format!("dh/{name}.json"));
-    let convention = match v["convention"].as_str().unwrap() {
-        "standard" => Convention::Standard,
-        _ => Convention::Modified,
-    };
-    let rows = v["links"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|l| {
-            let f = |k: &str| l[k].as_f64().unwrap();
-            let mut r = if l["type"] == "prismatic" {
-                DhRow::prismatic(f("theta"), f("a"), f("alpha"))
-            } else {
-                DhRow::revolute(f("d"), f("a"), f("alpha"))
-            };
-            r.offset = f("offset");
-            r.flip = l["flip"].as_bool().unwrap();
-            if let Some(q) = l["qlim"].as_array() {
-                r = r.with_limits(q[0].as_f64().unwrap(), q[1].as_f64().unwrap());
-            }
-            r
-        })
-        .collect();
-    let mut t = DhTable::new(name, convention, rows);
-    t.base = ConstTransform::from_pose(pose4(&v["base"]));
-    t.tool = ConstTransform::from_pose(pose4(&v["tool"]));
-    (t.to_model().unwrap(), v)
-}
+use support::models::{dh_robot, DH_ROBOTS};
+use support::pose as pose4;
 
 /// Largest tool-pose difference between the original chain (end frame `end`)
 /// and the derived model (frame `tool`) over random configurations, with the
 /// joints matched by name.
 fn max_fk_diff(original: &Model, end: &str, derived: &Model, cases: usize) -> f64 {
-    let mut rng = common::Rng::new(7);
+    let mut rng = support::Rng::new(7);
     let mut worst: f64 = 0.0;
     for case in 0..cases {
         let q: Vec<f64> = original
@@ -86,16 +52,11 @@ fn derive(model: &Model, end: Option<&str>, convention: Convention) -> (Model, D
 
 #[test]
 fn dh_references_rederived_in_both_conventions_reproduce_fk() {
-    for name in DH_REFS {
-        let (model, v) = reference_dh(name);
+    for name in DH_ROBOTS {
+        let (model, v) = dh_robot(name);
         // The front end matches the independent reference first.
         let case = &v["cases"][3];
-        let q: Vec<f64> = case["q"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|x| x.as_f64().unwrap())
-            .collect();
+        let q = support::floats(&case["q"]);
         let fk = model.frame_pose_by_name(&q, "tool").unwrap();
         assert!(fk.max_abs_diff(&pose4(&case["fkine"])) < 1e-9, "{name}");
         for conv in [Convention::Standard, Convention::Modified] {
@@ -131,7 +92,7 @@ fn params(t: &DhTable) -> Vec<[f64; 4]> {
 fn puma560_gives_its_textbook_table() {
     // Corke's Puma: d1 = 0.6718 with the world frame at the floor. The world z
     // axis lies on joint 1's axis, so frame 0 is the world frame and d1 stays.
-    let (model, _) = reference_dh("puma560");
+    let (model, _) = dh_robot("puma560");
     let (_, t) = derive(&model, None, Convention::Standard);
     let want = [
         [0.0, 0.67183, 0.0, FRAC_PI_2],
@@ -158,7 +119,7 @@ fn puma560_gives_its_textbook_table() {
 fn ur5_gives_corkes_table_with_its_negative_a() {
     // The sign rule (x within 90° of the previous x) keeps every θ offset 0,
     // so the lengths a2, a3 come out negative, as Corke writes them.
-    let (model, v) = reference_dh("ur5");
+    let (model, v) = dh_robot("ur5");
     let (_, t) = derive(&model, None, Convention::Standard);
     for (got, l) in params(&t).iter().zip(v["links"].as_array().unwrap()) {
         let w = [
@@ -179,7 +140,7 @@ fn puma560_standard_to_modified_gives_craigs_table() {
     // α_{i-1} = 0, −π/2, 0, −π/2, π/2, −π/2; a_{i-1} = 0, 0, a2, a3, 0, 0;
     // d = 0, 0, d3, d4, 0, 0 — up to the signs of Corke's alphas, which the
     // modified table inherits (his standard α are +π/2, 0, −π/2, π/2, −π/2).
-    let (model, _) = reference_dh("puma560");
+    let (model, _) = dh_robot("puma560");
     let (_, t) = derive(&model, None, Convention::Modified);
     let p = params(&t);
     let a: Vec<f64> = p.iter().map(|r| r[2]).collect();

@@ -5,54 +5,32 @@ mod support;
 
 use fwdkin::batch::{self, BatchFk};
 use fwdkin::{Model, Pose};
-use serde_json::Value;
 
 const URDF_ROBOTS: [&str; 5] = ["panda", "ur5", "iiwa14", "kinova_j2s6s200", "solo12"];
 
-fn robot(name: &str) -> Model {
-    support::load_urdf(&support::data(&format!("robots/{name}.urdf")))
-}
-
 fn all_models() -> Vec<Model> {
-    let mut v: Vec<Model> = URDF_ROBOTS.iter().map(|r| robot(r)).collect();
-    v.push(support::load_urdf(&support::data("urdf/humanoid32.urdf")));
-    v.push(support::load_urdf(&support::data(
-        "urdf/panda_nomimic.urdf",
-    )));
+    let mut v: Vec<Model> = URDF_ROBOTS.iter().map(|r| support::robot(r)).collect();
+    v.push(support::load("urdf/humanoid32.urdf"));
+    v.push(support::load("urdf/panda_nomimic.urdf"));
     for b in fwdkin::builtin::names() {
         v.push(fwdkin::builtin::load(&b).unwrap());
     }
     v
 }
 
-fn pose_from_json(m: &Value) -> Pose {
-    let mut a = [[0.0; 4]; 4];
-    for (r, row) in a.iter_mut().enumerate() {
-        for (c, x) in row.iter_mut().enumerate() {
-            *x = m[r][c].as_f64().unwrap();
-        }
-    }
-    Pose::from_matrix(&a).unwrap()
-}
-
 #[test]
 fn fast_fk_matches_reference_poses_of_every_urdf_robot() {
     for name in URDF_ROBOTS {
-        let text =
-            std::fs::read_to_string(support::data(&format!("reference/{name}.json"))).unwrap();
-        let refdata: Value = serde_json::from_str(&text).unwrap();
-        let m = robot(name);
+        let refdata = support::reference(&format!("{name}.json"));
+        let m = support::robot(name);
         let mut data = m.data();
         let mut worst: f64 = 0.0;
         for case in refdata["cases"].as_array().unwrap() {
-            let mut q = vec![0.0; m.dof()];
-            for (joint, v) in case["q"].as_object().unwrap() {
-                q[m.variable_index(joint).unwrap()] = v.as_f64().unwrap();
-            }
+            let q = support::urdf_case_q(&m, case);
             m.forward_kinematics(&q, &mut data).unwrap();
             for (link, pose) in case["poses"].as_object().unwrap() {
                 let f = m.frame_index(link).unwrap();
-                worst = worst.max(data.o_m_frame[f].max_abs_diff(&pose_from_json(pose)));
+                worst = worst.max(data.o_m_frame[f].max_abs_diff(&support::pose(pose)));
             }
         }
         assert!(worst < 1e-9, "{name}: {worst:e}");
@@ -67,7 +45,7 @@ fn fast_fk_equals_reference_path_to_1e_12_up_to_1000_rad() {
         for (k, scale) in [0.0, 1.0, 10.0, 1000.0].into_iter().enumerate() {
             let qs = support::random_soa(&m, 40, 17 + k as u64);
             for i in 0..40 {
-                let mut q = support::config(&qs, m.dof(), i);
+                let mut q = support::soa_config(&qs, m.dof(), i);
                 if scale != 1.0 {
                     // Angles far outside the limits: ±scale·(value in [−1, 1]).
                     let l = q.len() as f64;
@@ -109,7 +87,7 @@ fn batch_equals_single_configuration_fk_on_every_robot() {
         batch::positions(&m, leaves[0], &qs, &mut pos).unwrap();
         let mut data = m.data();
         for i in 0..n {
-            m.forward_kinematics(&support::config(&qs, m.dof(), i), &mut data)
+            m.forward_kinematics(&support::soa_config(&qs, m.dof(), i), &mut data)
                 .unwrap();
             for f in 0..all.len() {
                 let d = poses[i * all.len() + f].max_abs_diff(&data.o_m_frame[f]);
@@ -125,9 +103,9 @@ fn batch_equals_single_configuration_fk_on_every_robot() {
 
 #[test]
 fn benchmark_robots_have_the_documented_size() {
-    let h = support::load_urdf(&support::data("urdf/humanoid32.urdf"));
+    let h = support::load("urdf/humanoid32.urdf");
     assert_eq!((h.dof(), h.links().len(), h.plan().steps()), (32, 120, 32));
-    let p = robot("panda");
+    let p = support::robot("panda");
     assert_eq!(
         (p.dof(), p.plan().steps(), p.plan().folded_links()),
         (8, 9, 3)

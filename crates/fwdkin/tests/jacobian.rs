@@ -4,7 +4,7 @@
 
 #![allow(clippy::needless_range_loop)] // index loops read as the formulas
 
-mod opspace_common;
+mod support;
 
 use fwdkin::analysis::{analyze, check_planar, planar_coordinates, AnalysisOptions, Task};
 use fwdkin::elementary::ConstTransform;
@@ -13,7 +13,8 @@ use fwdkin::jacobian::{Jacobian, Reference};
 use fwdkin::model::{JointSpec, JointType, ModelBuilder};
 use fwdkin::orientation::{Representation, Rpy, Zyz};
 use fwdkin::{Model, Pose};
-use opspace_common::{dh_robot, fd_jacobian, random_q, Rng, DH_ROBOTS};
+use support::models::{dh_robot, DH_ROBOTS};
+use support::{fd_jacobian, Rng};
 
 fn assert_close_to_fd(m: &Model, q: &[f64], frame: usize, what: &str) {
     let j = m.jacobian(q, frame, Reference::World).unwrap();
@@ -33,12 +34,12 @@ fn assert_close_to_fd(m: &Model, q: &[f64], frame: usize, what: &str) {
 
 #[test]
 fn jacobian_matches_finite_differences_on_the_dh_reference_robots() {
-    let mut rng = Rng(11);
+    let mut rng = Rng::new(11);
     for name in DH_ROBOTS {
         let (m, _) = dh_robot(name);
         for f in 0..m.frames().len() {
             for _ in 0..10 {
-                let q = random_q(&m, &mut rng);
+                let q = rng.config_in(&m, 3.1);
                 assert_close_to_fd(&m, &q, f, &format!("{name} frame {}", m.frames()[f].name));
             }
         }
@@ -126,9 +127,9 @@ fn every_joint_type() -> Model {
 fn jacobian_matches_finite_differences_for_every_joint_type_and_mimic() {
     let m = every_joint_type();
     assert_eq!(m.dof(), 1 + 1 + 1 + 6 + 3 + 1);
-    let mut rng = Rng(12);
+    let mut rng = Rng::new(12);
     for _ in 0..30 {
-        let q: Vec<f64> = (0..m.dof()).map(|_| rng.range(-1.2, 1.2)).collect();
+        let q: Vec<f64> = (0..m.dof()).map(|_| rng.uniform(-1.2, 1.2)).collect();
         for f in 0..m.frames().len() {
             assert_close_to_fd(&m, &q, f, &format!("frame {}", m.frames()[f].name));
         }
@@ -200,9 +201,9 @@ fn planar_three_link_matches_the_closed_form() {
     let m = planar3(a);
     check_planar(&m, None).unwrap();
     let tool = m.frame_index("tool").unwrap();
-    let mut rng = Rng(13);
+    let mut rng = Rng::new(13);
     for _ in 0..100 {
-        let t: Vec<f64> = (0..3).map(|_| rng.range(-3.1, 3.1)).collect();
+        let t: Vec<f64> = (0..3).map(|_| rng.uniform(-3.1, 3.1)).collect();
         let (t1, t12, t123) = (t[0], t[0] + t[1], t[0] + t[1] + t[2]);
         let x = planar_coordinates(&m.frame_pose(&t, tool).unwrap());
         let px = a[0] * t1.cos() + a[1] * t12.cos() + a[2] * t123.cos();
@@ -272,7 +273,7 @@ fn planar_check_names_the_offending_joint() {
 fn analytical_jacobian_matches_finite_differences_of_the_angles() {
     let (m, _) = dh_robot("puma560");
     let tool = m.frame_index("tool").unwrap();
-    let mut rng = Rng(14);
+    let mut rng = Rng::new(14);
     let h = 1e-6;
     let angles = |repr: Representation, q: &[f64]| -> [f64; 3] {
         let r = m.frame_pose(q, tool).unwrap().rotation;
@@ -284,7 +285,7 @@ fn analytical_jacobian_matches_finite_differences_of_the_angles() {
     for repr in [Representation::Rpy, Representation::Zyz] {
         let mut done = 0;
         while done < 20 {
-            let q = random_q(&m, &mut rng);
+            let q = rng.config_in(&m, 3.1);
             let (ja, phi) = m.analytical_jacobian(&q, tool, repr).unwrap();
             assert_eq!(phi, angles(repr, &q));
             let jg = m.jacobian(&q, tool, Reference::World).unwrap();
@@ -486,18 +487,14 @@ fn singularity_search_finds_the_puma_wrist_and_elbow() {
 
 const URDF_ROBOTS: [&str; 5] = ["ur5", "panda", "iiwa14", "kinova_j2s6s200", "solo12"];
 
-fn urdf_robot(name: &str) -> Model {
-    fwdkin::load(&opspace_common::data_path(&format!("robots/{name}.urdf"))).unwrap()
-}
-
 #[test]
 fn jacobian_matches_finite_differences_on_the_urdf_robots() {
-    let mut rng = Rng(15);
+    let mut rng = Rng::new(15);
     for name in URDF_ROBOTS {
-        let m = urdf_robot(name);
+        let m = support::robot(name);
         for f in 0..m.frames().len() {
             for _ in 0..4 {
-                let q = random_q(&m, &mut rng);
+                let q = rng.config_in(&m, 3.1);
                 assert_close_to_fd(&m, &q, f, &format!("{name} frame {}", m.frames()[f].name));
             }
         }
@@ -508,7 +505,7 @@ fn jacobian_matches_finite_differences_on_the_urdf_robots() {
 fn panda_mimic_finger_moves_with_the_followed_variable() {
     // panda_finger_joint2 mimics panda_finger_joint1 (multiplier 1): the
     // right finger's column is that of finger joint 1, along its own axis.
-    let m = urdf_robot("panda");
+    let m = support::robot("panda");
     assert_eq!(m.dof(), 8);
     let right = m.frame_index("panda_rightfinger").unwrap();
     let left = m.frame_index("panda_leftfinger").unwrap();
@@ -540,7 +537,7 @@ fn panda_mimic_finger_moves_with_the_followed_variable() {
 
 #[test]
 fn solo12_legs_are_separate_chains() {
-    let m = urdf_robot("solo12");
+    let m = support::robot("solo12");
     assert_eq!(m.dof(), 12);
     for foot in m.end_effector_frames() {
         let a = analyze(
@@ -567,12 +564,12 @@ fn solo12_legs_are_separate_chains() {
 
 #[test]
 fn jacobian_matches_finite_differences_on_every_builtin() {
-    let mut rng = Rng(16);
+    let mut rng = Rng::new(16);
     for name in fwdkin::builtin::names() {
         let m = fwdkin::builtin::load(&name).unwrap();
         for f in 0..m.frames().len() {
             for _ in 0..3 {
-                let q = random_q(&m, &mut rng);
+                let q = rng.config_in(&m, 3.1);
                 assert_close_to_fd(
                     &m,
                     &q,
@@ -632,48 +629,18 @@ fn builtin_arms_n_m_and_rank() {
 
 #[test]
 fn jacobian_matches_finite_differences_on_the_screw_reference_chains() {
-    use fwdkin::frontend::screw::{ScrewChain, ScrewFrame};
-    let mut rng = Rng(17);
+    let mut rng = Rng::new(17);
     for file in ["ur5_space", "ur5_body", "rrprrr_space"] {
-        let r = opspace_common::read_json(&format!("reference/screw/{file}.json"));
-        let frame = if r["frame"] == "space" {
-            ScrewFrame::Space
-        } else {
-            ScrewFrame::Body
-        };
-        let axes = r["axes"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|a| {
-                let v: Vec<f64> = a
-                    .as_array()
-                    .unwrap()
-                    .iter()
-                    .map(|x| x.as_f64().unwrap())
-                    .collect();
-                [v[0], v[1], v[2], v[3], v[4], v[5]]
-            })
-            .collect();
-        let home = opspace_common::pose(&r["home"]);
-        let m = ScrewChain::new(file, frame, axes, home).to_model().unwrap();
+        let (m, r) = support::models::screw_chain(file);
         // The model reproduces the reference (so the Jacobian is of the right arm).
         let case = &r["cases"].as_array().unwrap()[5];
-        let q: Vec<f64> = case["q"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|x| x.as_f64().unwrap())
-            .collect();
+        let q = support::floats(&case["q"]);
         let tool = m.frame_index("tool").unwrap();
         let t = m.frame_pose(&q, tool).unwrap();
-        assert!(
-            t.max_abs_diff(&opspace_common::pose(&case["T"])) < 1e-9,
-            "{file}"
-        );
+        assert!(t.max_abs_diff(&support::pose(&case["T"])) < 1e-9, "{file}");
         for f in 0..m.frames().len() {
             for _ in 0..5 {
-                let q = random_q(&m, &mut rng);
+                let q = rng.config_in(&m, 3.1);
                 assert_close_to_fd(&m, &q, f, &format!("{file} frame {}", m.frames()[f].name));
             }
         }

@@ -2,11 +2,11 @@
 //! `examples/models/`, and one test per kind of bad input.
 #![allow(clippy::approx_constant)] // the example writes 1.5708 and 3.14159, not π/2 and π
 
-mod common;
+mod support;
 
-use common::{assert_pose, Rng};
 use fwdkin::frontend::model_file::load_str;
 use fwdkin::{builtin, Error, Pose};
+use support::{assert_pose, Rng};
 
 fn example(name: &str) -> String {
     format!(

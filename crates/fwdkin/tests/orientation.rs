@@ -1,13 +1,14 @@
 //! Orientation representations: round trips over random rotations, exactly
 //! singular ones and angles near π; known values; the reference robots' poses.
 
-mod opspace_common;
+mod support;
 
 use fwdkin::orientation::{AxisAngle, Quaternion, Representation, RotationVector, Rpy, Zyz};
 use fwdkin::pose::{mat_mul, Rotation};
 use fwdkin::Pose;
-use opspace_common::{dh_robot, pose, read_json, Rng, DH_ROBOTS};
 use std::f64::consts::{FRAC_PI_2, PI};
+use support::models::{dh_robot, DH_ROBOTS};
+use support::{pose, reference, Rng};
 
 fn diff(a: &Rotation, b: &Rotation) -> f64 {
     a.iter()
@@ -54,8 +55,8 @@ fn about(axis: [f64; 3], angle: f64) -> Rotation {
 }
 
 fn random_axis(rng: &mut Rng) -> [f64; 3] {
-    let z = rng.range(-1.0, 1.0);
-    let t = rng.range(-PI, PI);
+    let z = rng.uniform(-1.0, 1.0);
+    let t = rng.uniform(-PI, PI);
     let r = (1.0 - z * z).sqrt();
     [r * t.cos(), r * t.sin(), z]
 }
@@ -63,18 +64,18 @@ fn random_axis(rng: &mut Rng) -> [f64; 3] {
 /// Random rotations plus the hard ones: exactly singular for each
 /// representation, and angles π − 1e-9, π − 1e-12, π, 1e-9, 0.
 fn test_rotations() -> Vec<Rotation> {
-    let mut rng = Rng(20261213);
+    let mut rng = Rng::new(20261213);
     let mut out = Vec::new();
     for _ in 0..2000 {
         let a = random_axis(&mut rng);
-        out.push(about(a, rng.range(0.0, PI)));
+        out.push(about(a, rng.uniform(0.0, PI)));
     }
     for _ in 0..200 {
         let a = random_axis(&mut rng);
         for angle in [PI, PI - 1e-9, PI - 1e-12, PI - 1e-15, 1e-9, 1e-14, 0.0] {
             out.push(about(a, angle));
         }
-        let (y, r) = (rng.range(-PI, PI), rng.range(-PI, PI));
+        let (y, r) = (rng.uniform(-PI, PI), rng.uniform(-PI, PI));
         for p in [FRAC_PI_2, -FRAC_PI_2, FRAC_PI_2 - 1e-9, -FRAC_PI_2 + 1e-13] {
             out.push(mat_mul(&mat_mul(&rz(y), &ry(p)), &rx(r)));
         }
@@ -158,12 +159,12 @@ fn rpy_round_trip_ranges_and_singular_flag() {
 
 #[test]
 fn rpy_recovers_generic_angles() {
-    let mut rng = Rng(7);
+    let mut rng = Rng::new(7);
     for _ in 0..1000 {
         let (r, p, y) = (
-            rng.range(-3.1, 3.1),
-            rng.range(-1.5, 1.5),
-            rng.range(-3.1, 3.1),
+            rng.uniform(-3.1, 3.1),
+            rng.uniform(-1.5, 1.5),
+            rng.uniform(-3.1, 3.1),
         );
         let a = Rpy::from_rotation(&Pose::from_rpy(r, p, y).rotation);
         assert!(
@@ -188,12 +189,12 @@ fn zyz_round_trip_ranges_and_singular_flag() {
             assert_eq!(a.gamma, 0.0);
         }
     }
-    let mut rng = Rng(8);
+    let mut rng = Rng::new(8);
     for _ in 0..1000 {
         let (al, b, g) = (
-            rng.range(-3.1, 3.1),
-            rng.range(0.01, 3.1),
-            rng.range(-3.1, 3.1),
+            rng.uniform(-3.1, 3.1),
+            rng.uniform(0.01, 3.1),
+            rng.uniform(-3.1, 3.1),
         );
         let a = Zyz::from_rotation(&mat_mul(&mat_mul(&rz(al), &ry(b)), &rz(g)));
         assert!(
@@ -264,7 +265,7 @@ fn every_representation_reproduces_the_reference_robot_poses() {
         }
     }
     for name in ["ur5", "panda", "iiwa14", "kinova_j2s6s200", "solo12"] {
-        let j = read_json(&format!("reference/{name}.json"));
+        let j = reference(&format!("{name}.json"));
         for case in j["cases"].as_array().unwrap().iter().take(10) {
             for (_, m) in case["poses"].as_object().unwrap() {
                 let r = pose(m).rotation;

@@ -2,9 +2,8 @@
 //! match them) against the reference poses in `tests/data/reference/`
 //! (roboticstoolbox-python, scipy, modern_robotics).
 
-mod common;
+mod support;
 
-use common::{assert_pose, floats, pose, reference, vec3};
 use fwdkin::elementary::ConstTransform;
 use fwdkin::expr::Expr;
 use fwdkin::frontend::dh::{Convention, DhRow, DhTable};
@@ -12,6 +11,7 @@ use fwdkin::frontend::poe::PoeChain;
 use fwdkin::frontend::screw::{ScrewChain, ScrewFrame};
 use fwdkin::{JointType, Limits, Model};
 use serde_json::Value;
+use support::{assert_pose, floats, pose, reference, vec3};
 
 const TOL: f64 = 1e-9;
 

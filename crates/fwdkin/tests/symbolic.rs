@@ -1,12 +1,12 @@
 //! Symbolic FK against the textbooks' closed forms and against numbers.
 
-#[path = "support/models.rs"]
-mod models;
+mod support;
 
 use fwdkin::expr::Params;
 use fwdkin::symbolic::{forward_kinematics, Options, SymbolicFk};
 use fwdkin::Model;
-use models::*;
+use support::models::*;
+use support::*;
 
 fn symbolic(m: &Model) -> SymbolicFk {
     forward_kinematics(m, "tool", &Options::default()).unwrap()

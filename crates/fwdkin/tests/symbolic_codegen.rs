@@ -1,15 +1,15 @@
 //! The generated Rust, C and Python, compiled and run, equal the numeric FK
 //! to 1e-12 at random configurations, for every built-in and reference model.
 
-#[path = "support/models.rs"]
-mod models;
+mod support;
 
 use fwdkin::expr::Params;
 use fwdkin::symbolic::{forward_kinematics, Language, Options, SymbolicFk};
-use models::*;
 use std::fmt::Write;
 use std::path::PathBuf;
 use std::process::Command;
+use support::models::*;
+use support::*;
 
 /// One generated function and the configurations it is run at.
 struct Case {

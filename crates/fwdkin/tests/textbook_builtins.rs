@@ -1,11 +1,11 @@
 //! Built-in models against the textbook's closed forms, and properties over
 //! random configurations.
 
-mod common;
+mod support;
 
-use common::{assert_pose, Rng};
 use fwdkin::pose::{det3, orthonormality_error};
 use fwdkin::{builtin, Pose};
+use support::{assert_pose, Rng};
 
 fn tool(model: &fwdkin::Model, q: &[f64]) -> Pose {
     model.frame_pose_by_name(q, "tool").unwrap()

@@ -2,6 +2,8 @@
 //! kinematics for every frame, with the same variables; a URDF round-trips
 //! to an equivalent URDF.
 
+mod support;
+
 use fwdkin::elementary::{ConstTransform, Elementary};
 use fwdkin::export::urdf::to_urdf;
 use fwdkin::expr::{Expr, Params};
@@ -9,17 +11,6 @@ use fwdkin::frontend::dh::{Convention, DhRow, DhTable};
 use fwdkin::frontend::urdf;
 use fwdkin::model::{JointSpec, JointType, Link};
 use fwdkin::{Model, ModelBuilder, Pose};
-
-struct Lcg(u64);
-impl Lcg {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
-    }
-}
 
 /// Exports `model`, loads the text back, and checks every frame's pose at
 /// the zero configuration and 20 random ones. Returns the loaded model.
@@ -40,7 +31,7 @@ fn round_trip(model: &Model, tol: f64) -> Model {
         })
         .count();
     assert_eq!(warnings.len(), unlimited, "{warnings:?}");
-    let mut rng = Lcg(7);
+    let mut rng = support::Rng::new(7);
     let (mut da, mut db) = (model.data(), back.data());
     for case in 0..21 {
         let q: Vec<f64> = (0..model.dof())

@@ -2,34 +2,18 @@
 //! (Pinocchio, cross-checked with yourdfpy and an independent numpy FK) at
 //! all 50 configurations, to 1e-9.
 
+mod support;
+
 use fwdkin::frontend::urdf;
-use serde_json::Value;
 use std::path::Path;
 
 const ROBOTS: &[&str] = &["ur5", "panda", "iiwa14", "kinova_j2s6s200", "solo12"];
 
-fn data(rel: &str) -> String {
-    format!("{}/tests/data/{rel}", env!("CARGO_MANIFEST_DIR"))
-}
-
-fn matrix(v: &Value) -> [[f64; 4]; 4] {
-    let mut m = [[0.0; 4]; 4];
-    for (r, row) in v.as_array().unwrap().iter().enumerate() {
-        for (c, x) in row.as_array().unwrap().iter().enumerate() {
-            m[r][c] = x.as_f64().unwrap();
-        }
-    }
-    m
-}
-
 #[test]
 fn every_link_of_every_robot_matches_the_reference_at_all_50_configurations() {
     for robot in ROBOTS {
-        let reference: Value = serde_json::from_str(
-            &std::fs::read_to_string(data(&format!("reference/{robot}.json"))).unwrap(),
-        )
-        .unwrap();
-        let path = data(&format!("robots/{robot}.urdf"));
+        let reference = support::reference(&format!("{robot}.json"));
+        let path = support::data(&format!("robots/{robot}.urdf"));
         assert!(Path::new(&path).exists());
         let model = urdf::load_file(&path).unwrap();
         // Variable order: the file order of the moving, non-mimic joints.
@@ -59,7 +43,7 @@ fn every_link_of_every_robot_matches_the_reference_at_all_50_configurations() {
             model.forward_kinematics(&q, &mut data).unwrap();
             for link in &links {
                 let f = model.frame_index(link).unwrap();
-                let expect = fwdkin::Pose::from_matrix(&matrix(&case["poses"][link])).unwrap();
+                let expect = support::pose(&case["poses"][link]);
                 let d = data.o_m_frame[f].max_abs_diff(&expect);
                 worst = worst.max(d);
                 assert!(d < 1e-9, "{robot} case {k} link {link}: off by {d:e}");
@@ -79,7 +63,7 @@ fn every_link_of_every_robot_matches_the_reference_at_all_50_configurations() {
 
 #[test]
 fn panda_finger_joint2_mimics_joint1_and_cannot_be_set() {
-    let model = urdf::load_file(&data("robots/panda.urdf")).unwrap();
+    let model = urdf::load_file(&support::data("robots/panda.urdf")).unwrap();
     let e = model.variable_index("panda_finger_joint2").unwrap_err();
     assert_eq!(
         e.to_string(),
@@ -90,7 +74,7 @@ fn panda_finger_joint2_mimics_joint1_and_cannot_be_set() {
 
 #[test]
 fn real_files_keep_extras_inertials_and_meshes() {
-    let model = urdf::load_file(&data("robots/panda.urdf")).unwrap();
+    let model = urdf::load_file(&support::data("robots/panda.urdf")).unwrap();
     let j1 = &model.joints()[model.joint_index("panda_joint1").unwrap()];
     assert_eq!(j1.extras.effort, Some(87.0));
     assert_eq!(j1.extras.velocity, Some(2.175));
@@ -104,7 +88,7 @@ fn real_files_keep_extras_inertials_and_meshes() {
     let hand = &model.links()[model.link_index("panda_leftfinger").unwrap()];
     assert_eq!(hand.inertial.as_ref().unwrap().mass, 0.015);
     assert!(!hand.visuals.is_empty());
-    let kinova = urdf::load_file(&data("robots/kinova_j2s6s200.urdf")).unwrap();
+    let kinova = urdf::load_file(&support::data("robots/kinova_j2s6s200.urdf")).unwrap();
     let l1 = &kinova.links()[kinova.link_index("j2s6s200_link_1").unwrap()];
     match &l1.visuals[0].shape {
         fwdkin::model::Shape::Mesh { filename, .. } => assert_eq!(

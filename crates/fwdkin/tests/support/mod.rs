@@ -1,100 +1,147 @@
-//! Shared by the fast-FK tests and the benches: the benchmark robots.
-#![allow(dead_code)]
+//! Test support shared by the integration tests: data paths, the reference
+//! JSON (tests/data/reference, see its README) and its 4x4 poses, a small
+//! deterministic RNG with random configurations, and finite differences of FK.
+//! Each test binary includes it with `mod support;`; not every binary uses
+//! every helper.
+#![allow(dead_code, clippy::needless_range_loop)]
 
-use fwdkin::elementary::ConstTransform;
-use fwdkin::model::{JointSpec, JointType, Link, ModelBuilder};
+pub mod models;
+
 use fwdkin::{Model, Pose};
+use serde_json::Value;
+
+/// A 4x4 homogeneous matrix, row-major.
+pub type Matrix = [[f64; 4]; 4];
 
 /// Path of a file under `crates/fwdkin/tests/data`.
 pub fn data(rel: &str) -> String {
     format!("{}/tests/data/{rel}", env!("CARGO_MANIFEST_DIR"))
 }
 
-/// The benchmark robots: (name, URDF path).
-pub fn robots() -> Vec<(&'static str, String)> {
-    vec![
-        ("panda", data("robots/panda.urdf")),
-        ("ur5", data("robots/ur5.urdf")),
-        ("humanoid32", data("urdf/humanoid32.urdf")),
-    ]
+/// A reference file under `tests/data/reference/`, parsed.
+pub fn reference(rel: &str) -> Value {
+    let full = data(&format!("reference/{rel}"));
+    let text = std::fs::read_to_string(&full).unwrap_or_else(|e| panic!("{full}: {e}"));
+    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{full}: {e}"))
 }
 
-/// Loads a URDF with fwdkin's loader, or, while that is not on this branch
-/// yet, with the small reader below (the URDF subset these files use).
-pub fn load_urdf(path: &str) -> Model {
-    fwdkin::load(path).unwrap_or_else(|_| read_urdf_subset(path))
+/// Loads a model file under `tests/data` (`robots/panda.urdf`, …).
+pub fn load(rel: &str) -> Model {
+    let path = data(rel);
+    fwdkin::load(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
 }
 
-fn nums(s: Option<&str>, default: [f64; 3]) -> [f64; 3] {
-    match s {
-        None => default,
-        Some(s) => {
-            let v: Vec<f64> = s.split_whitespace().map(|x| x.parse().unwrap()).collect();
-            [v[0], v[1], v[2]]
-        }
-    }
+/// The URDF robot `tests/data/robots/NAME.urdf`.
+pub fn robot(name: &str) -> Model {
+    load(&format!("robots/{name}.urdf"))
 }
 
-/// Links, joints (origin, axis, limits, mimic) of a URDF: no geometry.
-fn read_urdf_subset(path: &str) -> Model {
-    let text = std::fs::read_to_string(path).unwrap();
-    let doc = roxmltree::Document::parse(&text).unwrap();
-    let robot = doc.root_element();
-    let mut b = ModelBuilder::new(robot.attribute("name").unwrap_or("robot"));
-    for l in robot.children().filter(|n| n.has_tag_name("link")) {
-        let link = Link {
-            name: l.attribute("name").unwrap().to_string(),
-            ..Default::default()
-        };
-        b.add_link(link, true);
-    }
-    for j in robot.children().filter(|n| n.has_tag_name("joint")) {
-        let child = |tag: &str| j.children().find(|n| n.has_tag_name(tag));
-        let kind = match j.attribute("type").unwrap() {
-            "revolute" => JointType::Revolute,
-            "continuous" => JointType::Continuous,
-            "prismatic" => JointType::Prismatic,
-            "fixed" => JointType::Fixed,
-            t => panic!("joint type {t} not in the subset"),
-        };
-        let origin = child("origin");
-        let xyz = nums(origin.and_then(|o| o.attribute("xyz")), [0.0; 3]);
-        let rpy = nums(origin.and_then(|o| o.attribute("rpy")), [0.0; 3]);
-        let axis = nums(
-            child("axis").and_then(|a| a.attribute("xyz")),
-            [1.0, 0.0, 0.0],
-        );
-        let pose = Pose::from_translation(xyz) * Pose::from_rpy(rpy[0], rpy[1], rpy[2]);
-        let mut spec = JointSpec::new(
-            j.attribute("name").unwrap(),
-            kind,
-            child("parent").unwrap().attribute("link").unwrap(),
-            child("child").unwrap().attribute("link").unwrap(),
-            ConstTransform::from_pose(pose),
-            axis,
-        );
-        if let Some(l) = child("limit") {
-            if let (Some(lo), Some(hi)) = (l.attribute("lower"), l.attribute("upper")) {
-                spec = spec.with_limits(lo.parse().unwrap(), hi.parse().unwrap());
-            }
+/// A JSON 4x4 as a matrix.
+pub fn matrix(v: &Value) -> Matrix {
+    let mut m = [[0.0; 4]; 4];
+    for (i, row) in v.as_array().unwrap().iter().enumerate() {
+        for (j, x) in row.as_array().unwrap().iter().enumerate() {
+            m[i][j] = x.as_f64().unwrap();
         }
-        if let Some(m) = child("mimic") {
-            let f = |a: &str, d: f64| m.attribute(a).map_or(d, |v| v.parse().unwrap());
-            spec.mimic = Some((
-                m.attribute("joint").unwrap().to_string(),
-                f("multiplier", 1.0),
-                f("offset", 0.0),
-            ));
-        }
-        b.add_joint(spec);
     }
-    b.build().unwrap()
+    m
+}
+
+/// A JSON 4x4 as a pose (reference values are exact rotations).
+pub fn pose(v: &Value) -> Pose {
+    Pose::from_matrix(&matrix(v)).unwrap()
+}
+
+/// A JSON list of numbers.
+pub fn floats(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+/// A JSON 3-vector.
+pub fn vec3(v: &Value) -> [f64; 3] {
+    let f = floats(v);
+    [f[0], f[1], f[2]]
+}
+
+/// The configuration of a URDF reference case (`q`: {joint name: value}) in
+/// the model's variable order.
+pub fn urdf_case_q(model: &Model, case: &Value) -> Vec<f64> {
+    let mut q = vec![0.0; model.dof()];
+    for (joint, v) in case["q"].as_object().unwrap() {
+        q[model.variable_index(joint).unwrap()] = v.as_f64().unwrap();
+    }
+    q
+}
+
+/// Largest entry-wise difference of two 4×4 matrices.
+pub fn max_diff(a: &Matrix, b: &Matrix) -> f64 {
+    a.iter()
+        .flatten()
+        .zip(b.iter().flatten())
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+/// Asserts two poses agree entry-wise to `tol`.
+#[track_caller]
+pub fn assert_pose(got: &Pose, want: &Pose, tol: f64, what: &str) {
+    let d = got.max_abs_diff(want);
+    assert!(
+        d <= tol,
+        "{what}: differs by {d:e}\n got  {got:?}\n want {want:?}"
+    );
+}
+
+/// A tiny deterministic random-number generator (SplitMix64), kept here so
+/// the tests need no extra crates and do not depend on the code under test.
+pub struct Rng(u64);
+
+impl Rng {
+    /// Seeded generator.
+    pub fn new(seed: u64) -> Rng {
+        Rng(seed)
+    }
+    /// Uniform in [0, 1).
+    pub fn next_f64(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        (z >> 11) as f64 / (1u64 << 53) as f64
+    }
+    /// Uniform in [lo, hi).
+    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.next_f64()
+    }
+    /// A configuration within the model's limits (±π, or ±1 m, where it has none).
+    pub fn config(&mut self, model: &Model) -> Vec<f64> {
+        self.config_in(model, std::f64::consts::PI)
+    }
+    /// A configuration within the model's limits (±`max_angle`, or ±1 m,
+    /// where it has none).
+    pub fn config_in(&mut self, model: &Model, max_angle: f64) -> Vec<f64> {
+        model
+            .variables()
+            .iter()
+            .map(|v| match v.limits {
+                Some(l) => self.uniform(l.lower, l.upper),
+                None if v.angular => self.uniform(-max_angle, max_angle),
+                None => self.uniform(-1.0, 1.0),
+            })
+            .collect()
+    }
 }
 
 /// `n` random configurations within the limits (±π where there are none),
-/// structure of arrays, from a fixed seed.
+/// structure of arrays (`qs[v * n + i]` = variable v of configuration i),
+/// from a fixed seed.
 pub fn random_soa(model: &Model, n: usize, seed: u64) -> Vec<f64> {
-    let mut s = seed;
+    let mut rng = Rng::new(seed);
     let mut qs = vec![0.0; model.dof() * n];
     for (v, var) in model.variables().iter().enumerate() {
         let (lo, hi) = var
@@ -103,18 +150,47 @@ pub fn random_soa(model: &Model, n: usize, seed: u64) -> Vec<f64> {
                 (l.lower, l.upper)
             });
         for i in 0..n {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            let u = (s >> 11) as f64 / (1u64 << 53) as f64;
-            qs[v * n + i] = lo + u * (hi - lo);
+            qs[v * n + i] = rng.uniform(lo, hi);
         }
     }
     qs
 }
 
 /// Configuration `i` of a structure-of-arrays batch.
-pub fn config(qs: &[f64], dof: usize, i: usize) -> Vec<f64> {
+pub fn soa_config(qs: &[f64], dof: usize, i: usize) -> Vec<f64> {
     let n = qs.len() / dof.max(1);
     (0..dof).map(|v| qs[v * n + i]).collect()
+}
+
+/// Central differences of FK: column k = [dp/dq_k; ω_k] with [ω_k]× = (dR/dq_k) Rᵀ.
+pub fn fd_jacobian(m: &Model, q: &[f64], frame: usize) -> Vec<[f64; 6]> {
+    let h = 1e-6;
+    let r = m.frame_pose(q, frame).unwrap().rotation;
+    (0..q.len())
+        .map(|k| {
+            let mut qp = q.to_vec();
+            let mut qm = q.to_vec();
+            qp[k] += h;
+            qm[k] -= h;
+            let a = m.frame_pose(&qp, frame).unwrap();
+            let b = m.frame_pose(&qm, frame).unwrap();
+            let mut c = [0.0; 6];
+            for i in 0..3 {
+                c[i] = (a.translation[i] - b.translation[i]) / (2.0 * h);
+            }
+            // S = dR Rᵀ, skew: ω = (S21, S02, S10).
+            let mut s = [[0.0; 3]; 3];
+            for i in 0..3 {
+                for j in 0..3 {
+                    s[i][j] = (0..3)
+                        .map(|l| (a.rotation[i][l] - b.rotation[i][l]) / (2.0 * h) * r[j][l])
+                        .sum();
+                }
+            }
+            c[3] = s[2][1];
+            c[4] = s[0][2];
+            c[5] = s[1][0];
+            c
+        })
+        .collect()
 }

@@ -1,17 +1,16 @@
-//! Models for the symbolic tests: the textbook arms written out with
-//! symbolic parameters, and the reference models of tests/data/reference
+//! Reference models: the textbook arms written out with symbolic
+//! parameters (for the symbolic tests), and the reference models of tests/data/reference
 //! (DH tables through the DH front end; POE and screw chains built with the
 //! ModelBuilder exactly as their formulas read), with their stored poses.
-#![allow(dead_code)]
 
 use fwdkin::elementary::{ConstTransform, Elementary};
 use fwdkin::expr::{Expr, Params};
 use fwdkin::frontend::dh::{Convention, DhRow, DhTable};
 use fwdkin::model::{JointSpec, ModelBuilder};
-use fwdkin::{JointType, Model, Pose};
+use fwdkin::{JointType, Model};
 use serde_json::Value;
 
-pub type Matrix = [[f64; 4]; 4];
+use super::{data, floats, matrix, pose, reference, urdf_case_q, vec3, Matrix, Rng};
 
 /// A model with independent reference poses of one frame.
 pub struct Reference {
@@ -21,43 +20,46 @@ pub struct Reference {
     pub cases: Vec<(Vec<f64>, Matrix)>,
 }
 
-const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/reference");
+/// The DH reference robots of tests/data/reference/dh.
+pub const DH_ROBOTS: [&str; 5] = ["puma560", "stanford", "ur5", "panda", "cobra600"];
 
-fn json(path: &str) -> Value {
-    let text = std::fs::read_to_string(format!("{DATA}/{path}")).unwrap();
-    serde_json::from_str(&text).unwrap()
-}
-
-pub fn matrix(v: &Value) -> Matrix {
-    let mut m = [[0.0; 4]; 4];
-    for (i, row) in v.as_array().unwrap().iter().enumerate() {
-        for (j, x) in row.as_array().unwrap().iter().enumerate() {
-            m[i][j] = x.as_f64().unwrap();
-        }
-    }
-    m
-}
-
-fn vec3(v: &Value) -> [f64; 3] {
-    let a: Vec<f64> = v
+/// The DH reference robot `name` (tests/data/reference/dh/NAME.json) as a
+/// table (with its limits), and its JSON.
+pub fn dh_table(name: &str) -> (DhTable, Value) {
+    let d = reference(&format!("dh/{name}.json"));
+    let convention = match d["convention"].as_str().unwrap() {
+        "standard" => Convention::Standard,
+        _ => Convention::Modified,
+    };
+    let rows = d["links"]
         .as_array()
         .unwrap()
         .iter()
-        .map(|x| x.as_f64().unwrap())
+        .map(|l| {
+            let f = |k: &str| l[k].as_f64().unwrap();
+            let mut row = if l["type"] == "revolute" {
+                DhRow::revolute(f("d"), f("a"), f("alpha"))
+            } else {
+                DhRow::prismatic(f("theta"), f("a"), f("alpha"))
+            };
+            row.offset = f("offset");
+            row.flip = l["flip"].as_bool().unwrap();
+            if let Some(q) = l["qlim"].as_array() {
+                row = row.with_limits(q[0].as_f64().unwrap(), q[1].as_f64().unwrap());
+            }
+            row
+        })
         .collect();
-    [a[0], a[1], a[2]]
+    let mut t = DhTable::new(name, convention, rows);
+    t.base = ConstTransform::from_pose(pose(&d["base"]));
+    t.tool = ConstTransform::from_pose(pose(&d["tool"]));
+    (t, d)
 }
 
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect()
-}
-
-fn pose(v: &Value) -> Pose {
-    Pose::from_matrix(&matrix(v)).unwrap()
+/// The DH reference robot `name` through the DH front end, and its JSON.
+pub fn dh_robot(name: &str) -> (Model, Value) {
+    let (t, d) = dh_table(name);
+    (t.to_model().unwrap(), d)
 }
 
 fn trans(p: [f64; 3]) -> ConstTransform {
@@ -77,30 +79,8 @@ pub fn dh_references() -> Vec<Reference> {
     ["puma560", "panda", "ur5", "stanford", "cobra600"]
         .iter()
         .map(|name| {
-            let d = json(&format!("dh/{name}.json"));
-            let convention = match d["convention"].as_str().unwrap() {
-                "standard" => Convention::Standard,
-                _ => Convention::Modified,
-            };
-            let rows = d["links"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|l| {
-                    let f = |k: &str| l[k].as_f64().unwrap();
-                    let mut row = if l["type"] == "revolute" {
-                        DhRow::revolute(f("d"), f("a"), f("alpha"))
-                    } else {
-                        DhRow::prismatic(f("theta"), f("a"), f("alpha"))
-                    };
-                    row.offset = f("offset");
-                    row.flip = l["flip"].as_bool().unwrap();
-                    row
-                })
-                .collect();
-            let mut t = DhTable::new(format!("dh-{name}"), convention, rows);
-            t.base = ConstTransform::from_pose(pose(&d["base"]));
-            t.tool = ConstTransform::from_pose(pose(&d["tool"]));
+            let (mut t, d) = dh_table(name);
+            t.name = format!("dh-{name}");
             let cases = d["cases"]
                 .as_array()
                 .unwrap()
@@ -115,6 +95,23 @@ pub fn dh_references() -> Vec<Reference> {
             }
         })
         .collect()
+}
+
+/// The screw reference chain `file` (tests/data/reference/screw/FILE.json)
+/// through the screw front end, and its JSON.
+pub fn screw_chain(file: &str) -> (Model, Value) {
+    use fwdkin::frontend::screw::{ScrewChain, ScrewFrame};
+    let r = reference(&format!("screw/{file}.json"));
+    let frame = if r["frame"] == "space" {
+        ScrewFrame::Space
+    } else {
+        ScrewFrame::Body
+    };
+    let axes: Vec<[f64; 6]> = serde_json::from_value(r["axes"].clone()).unwrap();
+    let m = ScrewChain::new(file, frame, axes, pose(&r["home"]))
+        .to_model()
+        .unwrap();
+    (m, r)
 }
 
 /// A serial chain: joint i has origin `origins[i]` and axis `axes[i]`.
@@ -151,7 +148,7 @@ pub fn poe_references() -> Vec<Reference> {
     ["scara_rrpr", "rhino_prrrrr"]
         .iter()
         .map(|name| {
-            let d = json(&format!("poe/{name}.json"));
+            let d = reference(&format!("poe/{name}.json"));
             let types = d["type"].as_array().unwrap();
             let joints = (0..types.len())
                 .map(|i| {
@@ -202,7 +199,7 @@ pub fn screw_references() -> Vec<Reference> {
     ["ur5_space", "ur5_body", "rrprrr_space"]
         .iter()
         .map(|name| {
-            let d = json(&format!("screw/{name}.json"));
+            let d = reference(&format!("screw/{name}.json"));
             let home = pose(&d["home"]);
             let body = d["frame"] == "body";
             let mut r_prev = [0.0; 3];
@@ -251,8 +248,8 @@ pub fn urdf_references() -> Vec<(String, Result<Vec<Reference>, String>)> {
     ["ur5", "panda", "iiwa14", "kinova_j2s6s200", "solo12"]
         .iter()
         .map(|name| {
-            let d = json(&format!("{name}.json"));
-            let path = format!("{DATA}/{}", d["urdf"].as_str().unwrap());
+            let d = reference(&format!("{name}.json"));
+            let path = data(&format!("reference/{}", d["urdf"].as_str().unwrap()));
             let refs = fwdkin::load(&path).map_err(|e| e.to_string()).map(|model| {
                 let links: Vec<String> = d["links"]
                     .as_array()
@@ -268,13 +265,7 @@ pub fn urdf_references() -> Vec<(String, Result<Vec<Reference>, String>)> {
                             .as_array()
                             .unwrap()
                             .iter()
-                            .map(|c| {
-                                let mut q = vec![0.0; model.dof()];
-                                for (j, v) in c["q"].as_object().unwrap() {
-                                    q[model.variable_index(j).unwrap()] = v.as_f64().unwrap();
-                                }
-                                (q, matrix(&c["poses"][link.as_str()]))
-                            })
+                            .map(|c| (urdf_case_q(&model, c), matrix(&c["poses"][link.as_str()])))
                             .collect();
                         Reference {
                             name: format!("{name}/{link}"),
@@ -438,39 +429,22 @@ pub fn ee_frames(m: &Model) -> Vec<String> {
         .collect()
 }
 
-/// Deterministic pseudo-random configurations: angles in [−π, π], lengths in [−1, 1].
+/// Deterministic pseudo-random configurations, limits ignored: angles in
+/// [−π, π), lengths in [−1, 1).
 pub fn random_q(m: &Model, seed: u64, count: usize) -> Vec<Vec<f64>> {
-    let mut s = seed
-        .wrapping_mul(6364136223846793005)
-        .wrapping_add(1442695040888963407);
-    let mut next = move || {
-        s = s
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((s >> 11) as f64) / ((1u64 << 53) as f64) * 2.0 - 1.0
-    };
+    let mut rng = Rng::new(seed);
     (0..count)
         .map(|_| {
             m.variables()
                 .iter()
                 .map(|v| {
-                    let x = next();
                     if v.angular {
-                        x * std::f64::consts::PI
+                        rng.uniform(-std::f64::consts::PI, std::f64::consts::PI)
                     } else {
-                        x
+                        rng.uniform(-1.0, 1.0)
                     }
                 })
                 .collect()
         })
         .collect()
-}
-
-/// Largest entry-wise difference of two 4×4 matrices.
-pub fn max_diff(a: &Matrix, b: &Matrix) -> f64 {
-    a.iter()
-        .flatten()
-        .zip(b.iter().flatten())
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max)
 }
