@@ -523,10 +523,7 @@ fn params_may_use_each_other_in_any_order() {
 #[test]
 fn urdf_wrapper_tool_needs_one_leaf_link() {
     // The panda's hand branches into two fingers: [tool] cannot pick one.
-    let urdf = format!(
-        "{}/tests/data/robots/panda.urdf",
-        env!("CARGO_MANIFEST_DIR")
-    );
+    let urdf = support::data("robots/panda.urdf");
     let text = format!("urdf = {urdf:?}\n[tool]\nxyz = [0, 0, 0.1]\n");
     let e = load_str(&text, "panda.toml").unwrap_err().to_string();
     assert!(

@@ -619,8 +619,7 @@ fn closed_form_jacobian_equals_the_numeric_one() {
 fn a_looser_right_angle_tolerance_gives_the_textbook_form_of_a_urdf() {
     // The UR5 URDF writes π/2 as 1.570796325: with the default tolerance the
     // 1.8e-9 error stays (as coefficients of 1e-11), with 1e-6 it folds.
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/robots/ur5.urdf");
-    let m = fwdkin::load(path).unwrap();
+    let m = support::robot("ur5");
     let exact = forward_kinematics(&m, "tool0", &Options::default()).unwrap();
     assert!(
         exact.entry_text(2, 2).contains("e-12"),

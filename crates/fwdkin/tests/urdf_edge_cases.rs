@@ -2,12 +2,14 @@
 //! every joint type, non-unit and slightly-off axes, mimic chains, numbers as
 //! real files write them, elements for other tools, deep and wide trees.
 
+mod support;
+
 use fwdkin::frontend::urdf;
 use fwdkin::model::Shape;
 use fwdkin::{Model, Pose};
 
 fn load(name: &str) -> (Model, Vec<String>) {
-    let path = format!("{}/tests/data/urdf/{name}", env!("CARGO_MANIFEST_DIR"));
+    let path = support::data(&format!("urdf/{name}"));
     let text = std::fs::read_to_string(path).unwrap();
     urdf::load_str_with_warnings(&text, Some(name)).unwrap()
 }

@@ -2,13 +2,12 @@
 //! one-line message (element, line and column). The files are in
 //! tests/data/urdf/bad/.
 
+mod support;
+
 use fwdkin::frontend::urdf;
 
 fn bad(name: &str) -> String {
-    format!(
-        "{}/tests/data/urdf/bad/{name}.urdf",
-        env!("CARGO_MANIFEST_DIR")
-    )
+    support::data(&format!("urdf/bad/{name}.urdf"))
 }
 
 #[test]
@@ -115,7 +114,7 @@ fn every_malformed_file_gets_its_located_message() {
             r#"bad/zero_axis.urdf:8:5: joint 'j' <axis>: xyz="0 0 0" is a zero axis; a prismatic joint needs a direction"#,
         ),
     ];
-    let dir = format!("{}/tests/data/urdf/bad", env!("CARGO_MANIFEST_DIR"));
+    let dir = support::data("urdf/bad");
     let on_disk = std::fs::read_dir(dir).unwrap().count();
     assert_eq!(
         on_disk,

@@ -286,7 +286,6 @@ fn every_joint_type_offset_flip_mimic_and_frame_exports_to_the_same_fk() {
 
 #[test]
 fn every_robot_round_trips_to_an_equivalent_urdf() {
-    let dir = format!("{}/tests/data", env!("CARGO_MANIFEST_DIR"));
     for file in [
         "robots/ur5.urdf",
         "robots/panda.urdf",
@@ -299,7 +298,7 @@ fn every_robot_round_trips_to_an_equivalent_urdf() {
         "urdf/numbers.urdf",
         "urdf/tolerated.urdf",
     ] {
-        let model = urdf::load_file(&format!("{dir}/{file}")).unwrap();
+        let model = urdf::load_file(&support::data(file)).unwrap();
         let back = round_trip(&model, 1e-12);
         // Equivalent: the same links, joints, limits, mimics and kept data;
         // no generated links (every URDF link is a frame).

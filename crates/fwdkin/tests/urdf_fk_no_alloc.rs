@@ -1,6 +1,8 @@
 //! All-link FK of a loaded URDF allocates nothing per call (a counting
 //! global allocator in this test binary).
 
+mod support;
+
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -23,10 +25,7 @@ static GLOBAL: Counting = Counting;
 #[test]
 fn forward_kinematics_with_a_reused_data_does_not_allocate() {
     for robot in ["panda", "solo12"] {
-        let path = format!(
-            "{}/tests/data/robots/{robot}.urdf",
-            env!("CARGO_MANIFEST_DIR")
-        );
+        let path = support::data(&format!("robots/{robot}.urdf"));
         let model = fwdkin::frontend::urdf::load_file(&path).unwrap();
         let mut data = model.data();
         let q = vec![0.3; model.dof()];

@@ -2,22 +2,11 @@
 //! variants of the real robots (deterministic, seeded in-test generator).
 //! Whatever loads must also give finite poses at q = 0, and export and load again.
 
+mod support;
+
 use fwdkin::frontend::urdf;
 
-/// xorshift64*: small, deterministic, good enough to pick mutations.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
-    }
-}
+use support::Rng;
 
 /// Fragments that hit the parser's and the checker's corners.
 const TOKENS: &[&str] = &[
@@ -89,7 +78,7 @@ fn mutate(rng: &mut Rng, src: &[u8]) -> Vec<u8> {
             3 => {
                 if n > 0 {
                     let at = rng.below(n);
-                    v[at] = rng.next() as u8;
+                    v[at] = rng.next_u64() as u8;
                 }
             }
             4 => {
@@ -102,7 +91,9 @@ fn mutate(rng: &mut Rng, src: &[u8]) -> Vec<u8> {
             }
             5 => {
                 // Swap a digit for another character.
+                // (An empty text has no position to pick.)
                 if let Some(p) = (0..16)
+                    .filter(|_| n > 0)
                     .map(|_| rng.below(n))
                     .find(|&p| v[p].is_ascii_digit())
                 {
@@ -111,7 +102,11 @@ fn mutate(rng: &mut Rng, src: &[u8]) -> Vec<u8> {
             }
             _ => {
                 // Replace an attribute value's quote, unbalancing the markup.
-                if let Some(p) = (0..16).map(|_| rng.below(n)).find(|&p| v[p] == b'"') {
+                if let Some(p) = (0..16)
+                    .filter(|_| n > 0)
+                    .map(|_| rng.below(n))
+                    .find(|&p| v[p] == b'"')
+                {
                     v[p] = b'\'';
                 }
             }
@@ -122,7 +117,6 @@ fn mutate(rng: &mut Rng, src: &[u8]) -> Vec<u8> {
 
 #[test]
 fn thousands_of_mutated_robots_never_panic() {
-    let dir = format!("{}/tests/data", env!("CARGO_MANIFEST_DIR"));
     let files = [
         "robots/ur5.urdf",
         "robots/panda.urdf",
@@ -133,10 +127,10 @@ fn thousands_of_mutated_robots_never_panic() {
         "urdf/mimic_chain.urdf",
         "urdf/tolerated.urdf",
     ];
-    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    let mut rng = Rng::new(0x9e37_79b9_7f4a_7c15);
     let (mut loaded, mut rejected) = (0, 0);
     for file in files {
-        let src = std::fs::read(format!("{dir}/{file}")).unwrap();
+        let src = std::fs::read(support::data(file)).unwrap();
         for i in 0..400 {
             let bytes = mutate(&mut rng, &src);
             let text = String::from_utf8_lossy(&bytes);
@@ -172,11 +166,7 @@ fn thousands_of_mutated_robots_never_panic() {
 
 #[test]
 fn every_truncation_of_a_real_robot_is_handled() {
-    let text = std::fs::read_to_string(format!(
-        "{}/tests/data/robots/iiwa14.urdf",
-        env!("CARGO_MANIFEST_DIR")
-    ))
-    .unwrap();
+    let text = std::fs::read_to_string(support::data("robots/iiwa14.urdf")).unwrap();
     for end in (0..text.len())
         .filter(|&e| text.is_char_boundary(e))
         .step_by(3)
