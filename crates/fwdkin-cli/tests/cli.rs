@@ -2,77 +2,11 @@
 //! output against closed forms, the text layout, `--deg`, `--relative-to`,
 //! `--q-file`, and a one-line error for every bad input.
 
-use serde_json::Value;
+mod support;
+
 use std::io::Write;
-use std::process::{Command, Output, Stdio};
-
-fn fwdkin(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_fwdkin"))
-        .args(args)
-        .output()
-        .expect("the fwdkin binary runs")
-}
-
-fn fwdkin_with_stdin(args: &[&str], input: &str) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_fwdkin"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("the fwdkin binary runs");
-    let mut stdin = child.stdin.take().unwrap();
-    let input = input.to_string();
-    let writer = std::thread::spawn(move || {
-        let _ = stdin.write_all(input.as_bytes());
-    });
-    let out = child.wait_with_output().unwrap();
-    writer.join().unwrap();
-    out
-}
-
-/// Stdout of a successful run (stderr must be empty: no warnings expected).
-fn ok(out: Output) -> String {
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "failed: {stderr}");
-    assert!(stderr.is_empty(), "unexpected stderr: {stderr}");
-    String::from_utf8(out.stdout).unwrap()
-}
-
-/// The error message of a failed run: exactly one line `fwdkin: error: ...`
-/// on stderr, nothing on stdout, a non-zero status.
-fn err(out: Output) -> String {
-    let stderr = String::from_utf8(out.stderr).unwrap();
-    assert!(
-        !out.status.success(),
-        "succeeded, stdout: {}",
-        String::from_utf8_lossy(&out.stdout)
-    );
-    assert!(!stderr.contains("panicked"), "panic: {stderr}");
-    assert_eq!(stderr.lines().count(), 1, "not one line: {stderr:?}");
-    let line = stderr.trim_end();
-    assert!(line.starts_with("fwdkin: error: "), "{line}");
-    line["fwdkin: error: ".len()..].to_string()
-}
-
-fn json(text: &str) -> Value {
-    serde_json::from_str(text).unwrap_or_else(|e| panic!("not JSON ({e}): {text}"))
-}
-
-/// A frame's 4×4 matrix from the JSON output.
-fn matrix(v: &Value) -> [[f64; 4]; 4] {
-    let mut m = [[0.0; 4]; 4];
-    let rows = v.as_array().expect("4 rows");
-    assert_eq!(rows.len(), 4);
-    for (i, r) in rows.iter().enumerate() {
-        let r = r.as_array().expect("a row");
-        assert_eq!(r.len(), 4);
-        for (j, x) in r.iter().enumerate() {
-            m[i][j] = x.as_f64().expect("a number");
-        }
-    }
-    m
-}
+use std::process::{Command, Stdio};
+use support::{err, example, fwdkin, fwdkin_with_stdin, json, json_of, matrix, ok, test_data};
 
 fn mat_mul(a: &[[f64; 4]; 4], b: &[[f64; 4]; 4]) -> [[f64; 4]; 4] {
     let mut c = [[0.0; 4]; 4];
@@ -195,14 +129,7 @@ fn scara_matches_the_textbook_t04() {
         [1.1, 2.2, 0.05, -1.7],
     ] {
         let arg = q.map(|x| x.to_string()).join(",");
-        let v = json(&ok(fwdkin(&[
-            "fk",
-            "builtin:scara",
-            "--q",
-            &arg,
-            "--format",
-            "json",
-        ])));
+        let v = json_of(&["fk", "builtin:scara", "--q", &arg, "--format", "json"]);
         assert_eq!(v["model"], "scara");
         assert_close(&matrix(&v["frames"]["tool"]), &scara_t04(q), 1e-14);
     }
@@ -281,7 +208,7 @@ fn out_of_limit_values_warn_and_strict_makes_them_errors() {
 
 #[test]
 fn deg_converts_angles_only_not_lengths() {
-    let v = json(&ok(fwdkin(&[
+    let v = json_of(&[
         "fk",
         "builtin:scara",
         "--q",
@@ -289,7 +216,7 @@ fn deg_converts_angles_only_not_lengths() {
         "--deg",
         "--format",
         "json",
-    ])));
+    ]);
     assert_eq!(
         v["q"],
         json(r#"{"q1": 90.0, "q2": -30.0, "q3": 0.1, "q4": 15.0}"#)
@@ -307,7 +234,7 @@ fn deg_converts_angles_only_not_lengths() {
 fn every_builtin_runs_through_fk_info_and_all_frames() {
     for (name, _) in fwdkin::builtin::BUILTINS {
         let spec = format!("builtin:{name}");
-        let info = json(&ok(fwdkin(&["info", &spec, "--format", "json"])));
+        let info = json_of(&["info", &spec, "--format", "json"]);
         let dof = info["dof"].as_u64().unwrap() as usize;
         let frames: Vec<&str> = info["frames"]
             .as_array()
@@ -326,7 +253,7 @@ fn every_builtin_runs_through_fk_info_and_all_frames() {
             })
             .collect();
         assert_eq!(q.len(), dof, "{name}");
-        let v = json(&ok(fwdkin(&[
+        let v = json_of(&[
             "fk",
             &spec,
             "--q",
@@ -336,7 +263,7 @@ fn every_builtin_runs_through_fk_info_and_all_frames() {
             "--strict",
             "--format",
             "json",
-        ])));
+        ]);
         let got = v["frames"].as_object().unwrap();
         assert_eq!(
             got.keys().map(String::as_str).collect::<Vec<_>>(),
@@ -358,14 +285,7 @@ fn every_builtin_runs_through_fk_info_and_all_frames() {
 fn json_numbers_parse_back_to_the_same_f64() {
     let q = [0.123456789012345, -2.2];
     let arg = format!("{},{}", q[0], q[1]);
-    let v = json(&ok(fwdkin(&[
-        "fk",
-        "builtin:planar2r",
-        "--q",
-        &arg,
-        "--format",
-        "json",
-    ])));
+    let v = json_of(&["fk", "builtin:planar2r", "--q", &arg, "--format", "json"]);
     let model = fwdkin::load("builtin:planar2r").unwrap();
     let expected = model.frame_pose_by_name(&q, "tool").unwrap().to_matrix();
     let got = matrix(&v["frames"]["tool"]);
@@ -379,7 +299,7 @@ fn json_numbers_parse_back_to_the_same_f64() {
 
 #[test]
 fn frames_all_lists_every_frame_in_model_order() {
-    let v = json(&ok(fwdkin(&[
+    let v = json_of(&[
         "fk",
         "builtin:planar2r",
         "--q",
@@ -388,7 +308,7 @@ fn frames_all_lists_every_frame_in_model_order() {
         "all",
         "--format",
         "json",
-    ])));
+    ]);
     let frames = v["frames"].as_object().unwrap();
     assert_eq!(
         frames.keys().collect::<Vec<_>>(),
@@ -401,7 +321,7 @@ fn frames_all_lists_every_frame_in_model_order() {
 
 #[test]
 fn frame_option_picks_frames_in_the_given_order_without_repeats() {
-    let v = json(&ok(fwdkin(&[
+    let v = json_of(&[
         "fk",
         "builtin:planar2r",
         "--frame",
@@ -412,7 +332,7 @@ fn frame_option_picks_frames_in_the_given_order_without_repeats() {
         "link1",
         "--format",
         "json",
-    ])));
+    ]);
     let frames = v["frames"].as_object().unwrap();
     assert_eq!(frames.keys().collect::<Vec<_>>(), ["link1", "link0"]);
     assert_position(&matrix(&frames["link1"]), [1.0, 0.0, 0.0]);
@@ -420,7 +340,7 @@ fn frame_option_picks_frames_in_the_given_order_without_repeats() {
 
 #[test]
 fn omitted_q_is_all_zeros() {
-    let v = json(&ok(fwdkin(&["fk", "builtin:planar2r", "--format", "json"])));
+    let v = json_of(&["fk", "builtin:planar2r", "--format", "json"]);
     assert_eq!(v["q"], json(r#"{"q1": 0.0, "q2": 0.0}"#));
     assert_position(&matrix(&v["frames"]["tool"]), [2.0, 0.0, 0.0]);
 }
@@ -429,7 +349,7 @@ fn omitted_q_is_all_zeros() {
 fn leading_minus_in_q_is_a_value_not_an_option() {
     for q in [["--q", "-0.5,1.2"], ["--q=-0.5,1.2", "--frames=ee"]] {
         let args = [&["fk", "builtin:planar2r"], &q[..], &["--format", "json"]].concat();
-        let v = json(&ok(fwdkin(&args)));
+        let v = json_of(&args);
         assert_position(
             &matrix(&v["frames"]["tool"]),
             planar2r_tool_position(-0.5, 1.2),
@@ -439,14 +359,14 @@ fn leading_minus_in_q_is_a_value_not_an_option() {
 
 #[test]
 fn q_as_json_object_by_joint_name_missing_joints_zero() {
-    let v = json(&ok(fwdkin(&[
+    let v = json_of(&[
         "fk",
         "builtin:planar2r",
         "--q",
         r#"{"q2": 0.5}"#,
         "--format",
         "json",
-    ])));
+    ]);
     assert_eq!(v["q"], json(r#"{"q1": 0.0, "q2": 0.5}"#));
     assert_position(
         &matrix(&v["frames"]["tool"]),
@@ -492,7 +412,7 @@ fn text_output_shows_the_matrix_with_n_s_a_p_columns() {
 
 #[test]
 fn deg_reads_and_prints_angles_in_degrees() {
-    let deg = json(&ok(fwdkin(&[
+    let deg = json_of(&[
         "fk",
         "builtin:planar2r",
         "--q",
@@ -500,7 +420,7 @@ fn deg_reads_and_prints_angles_in_degrees() {
         "--deg",
         "--format",
         "json",
-    ])));
+    ]);
     assert_eq!(
         deg["q"],
         json(r#"{"q1": 30.0, "q2": -45.0}"#),
@@ -536,7 +456,7 @@ fn deg_reads_and_prints_angles_in_degrees() {
 #[test]
 fn relative_to_is_the_inverse_composition() {
     let q = "0.9,-0.35";
-    let world = json(&ok(fwdkin(&[
+    let world = json_of(&[
         "fk",
         "builtin:planar2r",
         "--q",
@@ -545,8 +465,8 @@ fn relative_to_is_the_inverse_composition() {
         "all",
         "--format",
         "json",
-    ])));
-    let rel = json(&ok(fwdkin(&[
+    ]);
+    let rel = json_of(&[
         "fk",
         "builtin:planar2r",
         "--q",
@@ -557,7 +477,7 @@ fn relative_to_is_the_inverse_composition() {
         "link1",
         "--format",
         "json",
-    ])));
+    ]);
     let o_m_1 = matrix(&world["frames"]["link1"]);
     for name in ["link0", "link1", "link2", "tool"] {
         let expected = mat_mul(&inverse(&o_m_1), &matrix(&world["frames"][name]));
@@ -606,8 +526,7 @@ fn check_json_lines(out: &str) {
 
 #[test]
 fn q_file_evaluates_one_configuration_per_line_as_json_lines() {
-    let dir = std::env::temp_dir().join(format!("fwdkin-cli-test-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = support::tmp_dir("cli-test");
     let path = dir.join("q.csv");
     std::fs::write(&path, Q_FILE).unwrap();
     let path = path.to_str().unwrap();
@@ -718,12 +637,7 @@ fn info_shows_joints_frames_mobility_and_tree() {
         "{text}"
     );
 
-    let v = json(&ok(fwdkin(&[
-        "info",
-        "builtin:planar2r",
-        "--format",
-        "json",
-    ])));
+    let v = json_of(&["info", "builtin:planar2r", "--format", "json"]);
     assert_eq!(v["model"], "planar2r");
     assert_eq!(v["dof"], 2);
     let names: Vec<&str> = v["variables"]
@@ -748,7 +662,7 @@ fn info_shows_joints_frames_mobility_and_tree() {
 #[test]
 fn list_shows_every_builtin() {
     let text = ok(fwdkin(&["list"]));
-    let v = json(&ok(fwdkin(&["list", "--format", "json"])));
+    let v = json_of(&["list", "--format", "json"]);
     let list = v["builtins"].as_array().unwrap();
     assert_eq!(list.len(), fwdkin::builtin::BUILTINS.len());
     for ((name, description), entry) in fwdkin::builtin::BUILTINS.iter().zip(list) {
@@ -893,10 +807,6 @@ fn bad_options_get_one_line_errors_too() {
 // ---------------------------------------------------------------------------
 // URDF models: trees, file-order joints, mimics, leaf links as end effector.
 
-fn test_data(path: &str) -> String {
-    format!("{}/../fwdkin/tests/data/{path}", env!("CARGO_MANIFEST_DIR"))
-}
-
 #[test]
 fn urdf_fk_matches_the_reference_link_poses() {
     for robot in ["ur5", "panda", "iiwa14", "kinova_j2s6s200", "solo12"] {
@@ -938,12 +848,7 @@ fn urdf_fk_matches_the_reference_link_poses() {
 
 #[test]
 fn urdf_end_effector_is_the_leaf_links() {
-    let v = json(&ok(fwdkin(&[
-        "fk",
-        &test_data("robots/solo12.urdf"),
-        "--format",
-        "json",
-    ])));
+    let v = json_of(&["fk", &test_data("robots/solo12.urdf"), "--format", "json"]);
     let feet: Vec<&String> = v["frames"].as_object().unwrap().keys().collect();
     assert_eq!(feet, ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]);
 }
@@ -982,12 +887,7 @@ fn urdf_info_shows_the_tree_and_the_file_order() {
         "{tree}"
     );
     let reference = json(&std::fs::read_to_string(test_data("reference/panda.json")).unwrap());
-    let v = json(&ok(fwdkin(&[
-        "info",
-        &test_data("robots/panda.urdf"),
-        "--format",
-        "json",
-    ])));
+    let v = json_of(&["info", &test_data("robots/panda.urdf"), "--format", "json"]);
     let names: Vec<&str> = v["variables"]
         .as_array()
         .unwrap()
@@ -1008,33 +908,25 @@ fn urdf_info_shows_the_tree_and_the_file_order() {
 // ---------------------------------------------------------------------------
 // TOML model files.
 
-fn example(name: &str) -> String {
-    format!(
-        "{}/../../examples/models/{name}",
-        env!("CARGO_MANIFEST_DIR")
-    )
-}
-
 #[test]
 fn toml_model_file_gives_the_scara_t04() {
     let q = [0.4, -1.1, 0.25, 0.7];
     let arg = q.map(|x| x.to_string()).join(",");
-    let v = json(&ok(fwdkin(&[
+    let v = json_of(&[
         "fk",
         &example("scara.toml"),
         "--q",
         &arg,
         "--format",
         "json",
-    ])));
+    ]);
     assert_eq!(v["model"], "scara");
     assert_close(&matrix(&v["frames"]["tool"]), &scara_t04(q), 1e-14);
 }
 
 #[test]
 fn toml_errors_name_file_line_and_column() {
-    let dir = std::env::temp_dir().join(format!("fwdkin-cli-toml-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = support::tmp_dir("cli-toml");
     let bad = dir.join("bad.toml");
     std::fs::write(&bad, "name = \"x\"\nets = \"Rz(q1) Tx(1) Rq(q2)\"\n").unwrap();
     let bad = bad.to_str().unwrap();
@@ -1053,7 +945,7 @@ fn symbolic_model_has_info_but_no_numeric_fk() {
         text.contains("symbolic parameters without a value: a1, a2\n"),
         "{text}"
     );
-    let v = json(&ok(fwdkin(&["info", &model, "--format", "json"])));
+    let v = json_of(&["info", &model, "--format", "json"]);
     assert_eq!(v["unbound_params"], json(r#"["a1", "a2"]"#));
     let e = err(fwdkin(&["fk", &model, "--q", "0,0"]));
     assert!(e.starts_with("parameters without a value: a1, a2"), "{e}");

@@ -1,36 +1,8 @@
 //! `fwdkin convert`: the derived tables and exports as the command prints them.
 
-use std::process::{Command, Output};
+mod support;
 
-fn fwdkin(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_fwdkin"))
-        .args(args)
-        .output()
-        .expect("the fwdkin binary runs")
-}
-
-fn ok(out: Output) -> String {
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "failed: {stderr}");
-    assert!(stderr.is_empty(), "unexpected stderr: {stderr}");
-    String::from_utf8(out.stdout).unwrap()
-}
-
-/// The one-line error of a failed run.
-fn err(out: Output) -> String {
-    assert!(!out.status.success(), "expected a failure");
-    assert!(out.stdout.is_empty());
-    let e = String::from_utf8(out.stderr).unwrap();
-    assert_eq!(e.lines().count(), 1, "one line: {e}");
-    e
-}
-
-fn robot(name: &str) -> String {
-    format!(
-        "{}/../fwdkin/tests/data/robots/{name}.urdf",
-        env!("CARGO_MANIFEST_DIR")
-    )
-}
+use support::{err_alone as err, fwdkin, json, ok, robot};
 
 #[test]
 fn text_dh_table_of_the_puma_is_the_textbook_one() {
@@ -143,8 +115,7 @@ fn fk_matrix(model: &str, q: &str, frame: &str) -> Vec<f64> {
     let out = ok(fwdkin(&[
         "fk", model, "--q", q, "--frame", frame, "--format", "json",
     ]));
-    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-    v["frames"][frame]
+    json(&out)["frames"][frame]
         .as_array()
         .unwrap()
         .iter()
@@ -154,8 +125,7 @@ fn fk_matrix(model: &str, q: &str, frame: &str) -> Vec<f64> {
 
 #[test]
 fn converted_model_files_load_back_and_give_the_same_pose() {
-    let dir = std::env::temp_dir().join(format!("fwdkin-convert-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = support::tmp_dir("convert");
     let ur5 = robot("ur5");
     let q = r#"{"shoulder_pan_joint": 0.3, "shoulder_lift_joint": -1.1, "elbow_joint": 0.7, "wrist_1_joint": 2.0, "wrist_2_joint": -0.4, "wrist_3_joint": 1.3}"#;
     let want = fk_matrix(&ur5, q, "tool0");

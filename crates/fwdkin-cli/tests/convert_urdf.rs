@@ -2,28 +2,12 @@
 //! loads back to the same FK for every frame; a URDF converts to an
 //! equivalent URDF; bad input gets a one-line error.
 
-use std::process::{Command, Output};
+mod support;
 
-fn fwdkin(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_fwdkin"))
-        .args(args)
-        .output()
-        .expect("the fwdkin binary runs")
-}
-
-fn robot(name: &str) -> String {
-    format!(
-        "{}/../fwdkin/tests/data/robots/{name}.urdf",
-        env!("CARGO_MANIFEST_DIR")
-    )
-}
+use support::{fwdkin, ok, robot, test_data};
 
 fn converted(model: &str) -> fwdkin::Model {
-    let out = fwdkin(&["convert", model, "--to", "urdf"]);
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "{stderr}");
-    assert!(stderr.is_empty(), "{stderr}");
-    let text = String::from_utf8(out.stdout).unwrap();
+    let text = ok(fwdkin(&["convert", model, "--to", "urdf"]));
     assert!(text.starts_with("<?xml version=\"1.0\"?>\n"), "{text}");
     fwdkin::frontend::urdf::load_str(&text, Some("stdout")).unwrap()
 }
@@ -71,10 +55,7 @@ fn other_targets_and_bad_models_get_a_one_line_error() {
         "fwdkin: error: --frame and --format apply to --to dh, mdh, poe and ets; \
          --to urdf writes the whole model as URDF\n"
     );
-    let bad = format!(
-        "{}/../fwdkin/tests/data/urdf/bad/wrong_count.urdf",
-        env!("CARGO_MANIFEST_DIR")
-    );
+    let bad = test_data("urdf/bad/wrong_count.urdf");
     let out = fwdkin(&["convert", &bad, "--to", "urdf"]);
     assert_eq!(out.status.code(), Some(1));
     let e = String::from_utf8_lossy(&out.stderr);
@@ -86,10 +67,7 @@ fn other_targets_and_bad_models_get_a_one_line_error() {
 
 #[test]
 fn urdf_warnings_go_to_stderr_and_the_command_succeeds() {
-    let path = format!(
-        "{}/../fwdkin/tests/data/urdf/tolerated.urdf",
-        env!("CARGO_MANIFEST_DIR")
-    );
+    let path = test_data("urdf/tolerated.urdf");
     let out = fwdkin(&["convert", &path, "--to", "urdf"]);
     assert!(out.status.success());
     assert_eq!(

@@ -1,25 +1,8 @@
 //! `fwdkin jacobian` and `fwdkin analyze` from the shell.
 
-use serde_json::Value;
-use std::process::Command;
+mod support;
 
-fn fwdkin(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_fwdkin"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.success(),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
-
-fn json(args: &[&str]) -> Value {
-    let (ok, out, err) = fwdkin(args);
-    assert!(ok, "{args:?}: {err}");
-    serde_json::from_str(&out).unwrap()
-}
+use support::{err, fwdkin, json_of as json, ok};
 
 #[test]
 fn jacobian_json_is_the_planar_2r_closed_form() {
@@ -93,41 +76,42 @@ fn jacobian_in_frame_and_analytical() {
         assert!(b.as_f64().unwrap().abs() < 1e-15 && g.as_f64().unwrap().abs() < 1e-15);
     }
     // x = n = z0 means pitch = −π/2 for every q: RPY is singular there.
-    let (ok, _, err) = fwdkin(&[
+    let e = err(fwdkin(&[
         "jacobian",
         "builtin:planar2r",
         "--q",
         "0.5,0.2",
         "--kind",
         "rpy",
-    ]);
-    assert!(
-        !ok && err.contains("representation singularity of rpy"),
-        "{err}"
-    );
+    ]));
+    assert!(e.contains("representation singularity of rpy"), "{e}");
 }
 
 #[test]
 fn jacobian_rejects_bad_input_in_one_line() {
-    let (ok, _, err) = fwdkin(&["jacobian", "builtin:planar2r", "--q", "0.5"]);
-    assert!(
-        !ok && err.contains("expected 2 joint values (q1, q2), got 1"),
-        "{err}"
-    );
-    let (ok, _, err) = fwdkin(&["jacobian", "builtin:planar2r", "--q", "0.5,x"]);
-    assert!(!ok && err.contains("'x'"), "{err}");
-    let (ok, _, err) = fwdkin(&[
+    let e = err(fwdkin(&["jacobian", "builtin:planar2r", "--q", "0.5"]));
+    assert!(e.contains("expected 2 joint values (q1, q2), got 1"), "{e}");
+    let e = err(fwdkin(&["jacobian", "builtin:planar2r", "--q", "0.5,x"]));
+    assert!(e.contains("'x'"), "{e}");
+    let e = err(fwdkin(&[
         "jacobian",
         "builtin:planar2r",
         "--q",
         "0,0",
         "--frame",
         "hand",
-    ]);
-    assert!(!ok && err.contains("unknown frame 'hand'"), "{err}");
-    let (ok, _, err) = fwdkin(&["jacobian", "builtin:planar2r", "--q", "0,0", "--in", "tool"]);
-    assert!(!ok && err.contains("--in"), "{err}");
-    assert_eq!(err.lines().count(), 1);
+    ]));
+    assert!(e.contains("unknown frame 'hand'"), "{e}");
+    let e = err(fwdkin(&[
+        "jacobian",
+        "builtin:planar2r",
+        "--q",
+        "0,0",
+        "--in",
+        "tool",
+    ]));
+    assert!(e.contains("--in"), "{e}");
+    assert_eq!(e.lines().count(), 1);
 }
 
 #[test]
@@ -182,8 +166,8 @@ fn analyze_planar_2r() {
         assert_eq!(c["rank"], 1);
         assert!(c["q"][1].as_f64().unwrap().sin().abs() < 1e-12);
     }
-    let (ok, _, err) = fwdkin(&["analyze", "builtin:planar2r", "--task", "x,w"]);
-    assert!(!ok && err.contains("component 'w'"), "{err}");
+    let e = err(fwdkin(&["analyze", "builtin:planar2r", "--task", "x,w"]));
+    assert!(e.contains("component 'w'"), "{e}");
 }
 
 #[test]
@@ -206,7 +190,7 @@ fn fk_repr_planar_is_the_planar_3r_closed_form() {
     assert!((x[0].as_f64().unwrap() - (c1 + 0.8 * c12 + 0.4 * c123)).abs() < 1e-14);
     assert!((x[1].as_f64().unwrap() - (s1 + 0.8 * s12 + 0.4 * s123)).abs() < 1e-14);
     assert!((x[2].as_f64().unwrap() - (t1 + t2 + t3)).abs() < 1e-14);
-    let (ok, out, _) = fwdkin(&[
+    let out = ok(fwdkin(&[
         "fk",
         "builtin:planar3r",
         "--q",
@@ -214,19 +198,15 @@ fn fk_repr_planar_is_the_planar_3r_closed_form() {
         "--deg",
         "--repr",
         "planar",
-    ]);
-    assert!(ok);
+    ]));
     assert!(
         out.contains("world_T_tool: x = [px, py, φ], angles in degrees"),
         "{out}"
     );
     assert!(out.contains("90.000000"), "{out}");
     // A spatial arm is no planar chain: the error names the joint.
-    let (ok, _, err) = fwdkin(&["fk", "builtin:puma560", "--repr", "planar"]);
-    assert!(
-        !ok && err.contains("not a planar chain: joint 'q2'"),
-        "{err}"
-    );
+    let e = err(fwdkin(&["fk", "builtin:puma560", "--repr", "planar"]));
+    assert!(e.contains("not a planar chain: joint 'q2'"), "{e}");
 }
 
 #[test]
@@ -315,8 +295,15 @@ fn fk_repr_orientation_keys_and_known_values() {
     ]);
     assert_eq!(v["frames"]["tool"]["singular"], true);
     assert_eq!(v["frames"]["tool"]["zyz"][2], 0.0);
-    let (ok, out, _) = fwdkin(&["fk", "builtin:planar3r", "--q", q, "--repr", "zyz"]);
-    assert!(ok && out.contains("γ set to 0"), "{out}");
+    let out = ok(fwdkin(&[
+        "fk",
+        "builtin:planar3r",
+        "--q",
+        q,
+        "--repr",
+        "zyz",
+    ]));
+    assert!(out.contains("γ set to 0"), "{out}");
     // --deg prints angles in degrees (the quaternion has none).
     let v = json(&[
         "fk",

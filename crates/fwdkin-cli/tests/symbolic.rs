@@ -1,27 +1,12 @@
 //! `fwdkin symbolic`: formats, options and errors.
 
-use std::process::{Command, Output};
+mod support;
 
-fn fwdkin(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_fwdkin"))
-        .args(args)
-        .output()
-        .expect("fwdkin runs")
-}
-
-fn stdout(args: &[&str]) -> String {
-    let out = fwdkin(args);
-    assert!(
-        out.status.success(),
-        "fwdkin {args:?} failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
-}
+use support::{err, example, fwdkin, ok};
 
 #[test]
 fn symbolic_text_shows_entries_planar_form_and_legend() {
-    let text = stdout(&["symbolic", "builtin:planar2r"]);
+    let text = ok(fwdkin(&["symbolic", "builtin:planar2r"]));
     assert!(text.contains("  px  = c1 + c12\n"), "{text}");
     assert!(text.contains("  py  = s1 + s12\n"), "{text}");
     assert!(text.contains("φ  = θ1 + θ2"), "{text}");
@@ -34,67 +19,75 @@ fn symbolic_text_shows_entries_planar_form_and_legend() {
 
 #[test]
 fn symbolic_formats_and_function_name() {
-    let tex = stdout(&["symbolic", "builtin:planar2r", "--format", "latex"]);
+    let tex = ok(fwdkin(&[
+        "symbolic",
+        "builtin:planar2r",
+        "--format",
+        "latex",
+    ]));
     assert!(tex.starts_with("\\documentclass{article}") && tex.contains("\\begin{bmatrix}"));
-    let rust = stdout(&[
+    let rust = ok(fwdkin(&[
         "symbolic",
         "builtin:planar2r",
         "--format",
         "rust",
         "--name",
         "fk_2r",
-    ]);
+    ]));
     assert!(
         rust.contains("pub fn fk_2r(q: &[f64; 2]) -> [[f64; 4]; 4] {"),
         "{rust}"
     );
-    let c = stdout(&["symbolic", "builtin:planar2r", "--format", "c"]);
+    let c = ok(fwdkin(&["symbolic", "builtin:planar2r", "--format", "c"]));
     assert!(
         c.contains("void fk(const double *q, double T[4][4])"),
         "{c}"
     );
-    let py = stdout(&["symbolic", "builtin:planar2r", "--format", "python"]);
+    let py = ok(fwdkin(&[
+        "symbolic",
+        "builtin:planar2r",
+        "--format",
+        "python",
+    ]));
     assert!(
         py.contains("import math") && py.contains("def fk(q, **params):"),
         "{py}"
     );
     // --subs on a model without parameters changes nothing.
     assert_eq!(
-        stdout(&["symbolic", "builtin:planar2r", "--subs"]),
-        stdout(&["symbolic", "builtin:planar2r"])
+        ok(fwdkin(&["symbolic", "builtin:planar2r", "--subs"])),
+        ok(fwdkin(&["symbolic", "builtin:planar2r"]))
     );
     // Frames other than the tool.
-    let link1 = stdout(&["symbolic", "builtin:planar2r", "--frame", "link1"]);
+    let link1 = ok(fwdkin(&[
+        "symbolic",
+        "builtin:planar2r",
+        "--frame",
+        "link1",
+    ]));
     assert!(link1.contains("  px  = c1\n"), "{link1}");
-}
-
-fn example(name: &str) -> String {
-    format!(
-        "{}/../../examples/models/{name}",
-        env!("CARGO_MANIFEST_DIR")
-    )
 }
 
 #[test]
 fn symbolic_keeps_or_substitutes_model_file_parameters() {
     let scara = example("scara.toml");
-    let text = stdout(&["symbolic", &scara]);
+    let text = ok(fwdkin(&["symbolic", &scara]));
     assert!(text.contains("  pz  = d0 + d1 − θ3 − d3\n"), "{text}");
     assert!(
         text.contains("d0 = 1, l1 = 1, d1 = 0.2, l2 = 1, d3 = 0.2"),
         "{text}"
     );
-    let subs = stdout(&["symbolic", &scara, "--subs"]);
+    let subs = ok(fwdkin(&["symbolic", &scara, "--subs"]));
     assert!(subs.contains("  pz  = 1 − θ3\n"), "{subs}");
     assert!(subs.contains("  px  = −s1 − s12\n"), "{subs}");
     // Unbound parameters stay symbols, and generated code asks for them.
     let sym = example("planar2r-symbolic.toml");
-    let text = stdout(&["symbolic", &sym]);
+    let text = ok(fwdkin(&["symbolic", &sym]));
     assert!(text.contains("  px = a1c1 + a2c12\n"), "{text}");
     assert!(text.contains("a1 (no value), a2 (no value)"), "{text}");
-    let py = stdout(&["symbolic", &sym, "--format", "python"]);
+    let py = ok(fwdkin(&["symbolic", &sym, "--format", "python"]));
     assert!(py.contains("PARAMS = {\"a1\": None, \"a2\": None}"), "{py}");
-    let rust = stdout(&["symbolic", &sym, "--format", "rust"]);
+    let rust = ok(fwdkin(&["symbolic", &sym, "--format", "rust"]));
     assert!(
         rust.contains("pub fn fk(q: &[f64; 2], a1: f64, a2: f64)"),
         "{rust}"
@@ -138,11 +131,7 @@ fn symbolic_bad_input_is_a_one_line_error() {
     ] {
         let out = fwdkin(args);
         assert_eq!(out.status.code(), Some(1), "{args:?}");
-        let err = String::from_utf8(out.stderr).unwrap();
-        assert_eq!(err.lines().count(), 1, "{err}");
-        assert!(
-            err.starts_with("fwdkin: error: ") && err.contains(message),
-            "{err}"
-        );
+        let e = err(out);
+        assert!(e.contains(message), "{e}");
     }
 }

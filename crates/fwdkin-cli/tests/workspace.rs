@@ -2,43 +2,22 @@
 //! closed forms, byte-identical output for a seed on any thread count,
 //! points files, pictures, and one-line errors for bad input.
 
-use serde_json::Value;
-use std::process::{Command, Output};
+mod support;
 
-fn fwdkin_env(args: &[&str], threads: &str) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_fwdkin"))
-        .args(args)
-        .env("RAYON_NUM_THREADS", threads)
-        .output()
-        .expect("the fwdkin binary runs")
-}
+use support::{err as fails, fwdkin_threads as fwdkin_env, json, ok};
 
-fn fwdkin(args: &[&str]) -> Output {
+/// Two worker threads unless a test asks otherwise: the seeded output must
+/// not depend on the count.
+fn fwdkin(args: &[&str]) -> std::process::Output {
     fwdkin_env(args, "2")
 }
 
-fn ok(out: Output) -> String {
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "failed: {stderr}");
-    assert!(
-        stderr.is_empty(),
-        "unexpected stderr (no progress bar off a terminal): {stderr}"
-    );
-    String::from_utf8(out.stdout).unwrap()
-}
-
-/// The one-line error of a failed run.
-fn fails(out: Output) -> String {
-    assert!(!out.status.success(), "expected a failure");
-    let stderr = String::from_utf8(out.stderr).unwrap();
-    assert_eq!(stderr.lines().count(), 1, "one line: {stderr}");
-    stderr
-}
-
+/// A path in this run's temporary folder.
 fn tmp(name: &str) -> String {
-    let dir = std::env::temp_dir().join(format!("fwdkin-ws-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name).to_string_lossy().into_owned()
+    support::tmp_dir("ws")
+        .join(name)
+        .to_string_lossy()
+        .into_owned()
 }
 
 #[test]
@@ -51,7 +30,7 @@ fn cartesian_builtin_volume_is_the_unit_cube() {
         "--format",
         "json",
     ]));
-    let v: Value = serde_json::from_str(&out).unwrap();
+    let v = json(&out);
     for key in [
         "samples",
         "bbox_min",
@@ -88,7 +67,7 @@ fn planar_arm_reports_an_area() {
         "--format",
         "json",
     ]));
-    let v: Value = serde_json::from_str(&out).unwrap();
+    let v = json(&out);
     assert!(v.get("volume_m3").is_none());
     // Limits ±π on both joints, a1 = a2 = 1: the disc of radius 2, 4π m².
     let area = v["area_m2"].as_f64().unwrap();
@@ -349,6 +328,6 @@ fn unlimited_joint_with_a_range_is_sampled() {
         "--range",
         "q6=-90deg:90deg",
     ]));
-    let v: Value = serde_json::from_str(&out).unwrap();
+    let v = json(&out);
     assert!(v["max_reach"].as_f64().unwrap() > 0.5);
 }
