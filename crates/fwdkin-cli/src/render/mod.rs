@@ -83,6 +83,34 @@ macro_rules! with_backend {
 }
 pub(crate) use with_backend;
 
+/// A 2D chart in world units (m or rad on both axes).
+pub type Chart2d<'a, DB> = ChartContext<
+    'a,
+    DB,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+/// The grid with axis titles and short tick labels; `grid` = (light, bold)
+/// line colours.
+pub fn draw_mesh<DB: DrawingBackend>(
+    chart: &mut Chart2d<'_, DB>,
+    (xt, yt): (&str, &str),
+    grid: (RGBColor, RGBColor),
+) -> Result<(), String> {
+    chart
+        .configure_mesh()
+        .x_desc(xt)
+        .y_desc(yt)
+        .label_style((FONT, 18))
+        .axis_desc_style((FONT, 20))
+        .x_label_formatter(&|x| tick(*x))
+        .y_label_formatter(&|y| tick(*y))
+        .light_line_style(grid.0)
+        .bold_line_style(grid.1)
+        .draw()
+        .map_err(err)
+}
+
 /// A viridis-like colour for `t` in `[0, 1]` (dark blue → green → yellow).
 pub fn colour(t: f64) -> RGBColor {
     const STOPS: [(f64, f64, f64); 6] = [

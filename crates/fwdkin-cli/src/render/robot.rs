@@ -90,18 +90,11 @@ fn draw<DB: DrawingBackend>(
         .build_cartesian_2d(window.0 .0..window.0 .1, window.1 .0..window.1 .1)
         .map_err(err)?;
     if view != View::Iso {
-        chart
-            .configure_mesh()
-            .x_desc(xt)
-            .y_desc(yt)
-            .label_style((FONT, 18))
-            .axis_desc_style((FONT, 20))
-            .x_label_formatter(&|x| super::tick(*x))
-            .y_label_formatter(&|y| super::tick(*y))
-            .light_line_style(RGBColor(240, 240, 240))
-            .bold_line_style(RGBColor(220, 220, 220))
-            .draw()
-            .map_err(err)?;
+        super::draw_mesh(
+            &mut chart,
+            (xt, yt),
+            (RGBColor(240, 240, 240), RGBColor(220, 220, 220)),
+        )?;
     }
     let p = |x: [f64; 3]| view.project(x);
     let link_style = RGBColor(70, 70, 80).stroke_width(7);

@@ -3,7 +3,7 @@
 //! plane, beside the joint-space rectangle of limits for a 2-joint arm.
 
 use super::projection::{square_window, View};
-use super::{colour, err, tick, with_backend, FONT};
+use super::{colour, draw_mesh, err, tick, with_backend, Chart2d, FONT};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -243,25 +243,36 @@ pub(super) fn scatter<DB: DrawingBackend>(
     } else {
         window
     };
-    let mut chart = ChartBuilder::on(area)
+    let mut chart = panel_chart(area, title, window)?;
+    draw_mesh(&mut chart, (xt, yt), GRID)?;
+    draw_points(&mut chart, pts, radius)
+}
+
+/// The grid colours of the workspace panels: (light, bold).
+const GRID: (RGBColor, RGBColor) = (RGBColor(238, 238, 238), RGBColor(215, 215, 215));
+
+/// A panel's chart over `window`, captioned, in the layout [`equal_aspect`]
+/// assumes (margins, label areas).
+fn panel_chart<'a, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    title: &str,
+    window: ((f64, f64), (f64, f64)),
+) -> Result<Chart2d<'a, DB>, String> {
+    ChartBuilder::on(area)
         .caption(title, (FONT, 26))
         .margin(14)
         .x_label_area_size(52)
         .y_label_area_size(72)
         .build_cartesian_2d(window.0 .0..window.0 .1, window.1 .0..window.1 .1)
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc(xt)
-        .y_desc(yt)
-        .label_style((FONT, 18))
-        .axis_desc_style((FONT, 20))
-        .x_label_formatter(&|x| tick(*x))
-        .y_label_formatter(&|y| tick(*y))
-        .light_line_style(RGBColor(238, 238, 238))
-        .bold_line_style(RGBColor(215, 215, 215))
-        .draw()
-        .map_err(err)?;
+        .map_err(err)
+}
+
+/// The points as filled dots.
+fn draw_points<DB: DrawingBackend>(
+    chart: &mut Chart2d<'_, DB>,
+    pts: &[(f64, f64, RGBColor)],
+    radius: i32,
+) -> Result<(), String> {
     chart
         .draw_series(
             pts.iter()
@@ -302,31 +313,17 @@ fn joint_panel<DB: DrawingBackend>(
 ) -> Result<(), String> {
     let [(a0, a1), (b0, b1)] = js.ranges;
     let (ma, mb) = ((a1 - a0) * 0.06, (b1 - b0) * 0.06);
-    let mut chart = ChartBuilder::on(area)
-        .caption("joint space: the rectangle of limits", (FONT, 26))
-        .margin(14)
-        .x_label_area_size(52)
-        .y_label_area_size(72)
-        .build_cartesian_2d((a0 - ma)..(a1 + ma), (b0 - mb)..(b1 + mb))
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc(format!("{} (rad)", js.names[0]))
-        .y_desc(format!("{} (rad)", js.names[1]))
-        .label_style((FONT, 18))
-        .axis_desc_style((FONT, 20))
-        .x_label_formatter(&|x| tick(*x))
-        .y_label_formatter(&|y| tick(*y))
-        .light_line_style(RGBColor(238, 238, 238))
-        .bold_line_style(RGBColor(215, 215, 215))
-        .draw()
-        .map_err(err)?;
-    chart
-        .draw_series(
-            pts.iter()
-                .map(|&(u, v, c)| Circle::new((u, v), radius, c.filled())),
-        )
-        .map_err(err)?;
+    let mut chart = panel_chart(
+        area,
+        "joint space: the rectangle of limits",
+        ((a0 - ma, a1 + ma), (b0 - mb, b1 + mb)),
+    )?;
+    let (xt, yt) = (
+        format!("{} (rad)", js.names[0]),
+        format!("{} (rad)", js.names[1]),
+    );
+    draw_mesh(&mut chart, (&xt, &yt), GRID)?;
+    draw_points(&mut chart, pts, radius)?;
     chart
         .draw_series(std::iter::once(PathElement::new(
             vec![(a0, b0), (a1, b0), (a1, b1), (a0, b1), (a0, b0)],
@@ -363,13 +360,7 @@ fn iso_panel<DB: DrawingBackend>(
     };
     let corners: Vec<(f64, f64)> = (0..8).map(|i| View::Iso.project(corner(i))).collect();
     let window = equal_aspect(area, square_window(corners.iter().copied(), 0.1));
-    let mut chart = ChartBuilder::on(area)
-        .caption("3D view (z up)", (FONT, 26))
-        .margin(14)
-        .x_label_area_size(52)
-        .y_label_area_size(72)
-        .build_cartesian_2d(window.0 .0..window.0 .1, window.1 .0..window.1 .1)
-        .map_err(err)?;
+    let mut chart = panel_chart(area, "3D view (z up)", window)?;
     let edges: Vec<(usize, usize)> = (0..8)
         .flat_map(|i| {
             [1, 2, 4]
@@ -401,12 +392,7 @@ fn iso_panel<DB: DrawingBackend>(
             )))
             .map_err(err)?;
     }
-    chart
-        .draw_series(
-            pts.iter()
-                .map(|&(u, v, c)| Circle::new((u, v), radius, c.filled())),
-        )
-        .map_err(err)?;
+    draw_points(&mut chart, pts, radius)?;
     let style = (FONT, 20).into_font();
     let (du, dv) = (window.0 .1 - window.0 .0, window.1 .1 - window.1 .0);
     for (a, b, axis, name) in labelled {
