@@ -27,6 +27,35 @@ pub fn load_model(spec: &str) -> Result<fwdkin::Model, String> {
     })
 }
 
+/// A model and one configuration of it: the arguments of the commands that
+/// look at a single configuration (`jacobian`, `plot`), `#[command(flatten)]`ed.
+#[derive(clap::Args)]
+pub struct ModelAtQ {
+    /// The model: a .toml or .urdf file, or builtin:NAME.
+    pub model: String,
+    /// Joint values: comma-separated numbers in the model's joint order, or
+    /// a JSON object from joint name to value (missing joints are 0). Omitted: all zeros.
+    #[arg(long, allow_hyphen_values = true, value_name = "VALUES")]
+    pub q: Option<String>,
+}
+
+impl ModelAtQ {
+    /// Loads the model and reads `--q` (`deg`: angles in degrees):
+    /// `(model, q in SI units, q as the user wrote it)`, checked; values
+    /// outside the limits are a warning, or an error when `strict`.
+    pub fn load(&self, deg: bool, strict: bool) -> Result<(Model, Vec<f64>, Vec<f64>), String> {
+        let model = load_model(&self.model)?;
+        let q_user = match &self.q {
+            Some(text) => parse_q(&model, text).map_err(|e| format!("--q: {e}"))?,
+            None => vec![0.0; model.dof()],
+        };
+        let q = to_si(&model, &q_user, deg);
+        model.check_q(&q).map_err(|e| e.to_string())?;
+        check_limits(&model, &q, &q_user, deg, strict, None)?;
+        Ok((model, q, q_user))
+    }
+}
+
 /// Output format of a subcommand (`--format`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum Format {

@@ -1,7 +1,7 @@
 //! `fwdkin jacobian`: the geometric (or analytical) Jacobian of a frame, and
 //! the manipulability measure.
 
-use crate::common::{self, load_model, CmdResult, Format};
+use crate::common::{self, CmdResult, Format, ModelAtQ};
 use fwdkin::analysis::{check_planar, Task};
 use fwdkin::jacobian::{Reference, ROW_LABELS};
 use fwdkin::orientation::Representation;
@@ -30,12 +30,8 @@ pub enum Kind {
 /// Arguments of `fwdkin jacobian`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// The model: a .toml or .urdf file, or builtin:NAME.
-    pub model: String,
-    /// Joint values: comma-separated numbers in the model's joint order, or
-    /// a JSON object from joint name to value (missing joints are 0). Omitted: all zeros.
-    #[arg(long, allow_hyphen_values = true, value_name = "VALUES")]
-    pub q: Option<String>,
+    #[command(flatten)]
+    pub at: ModelAtQ,
     /// Read angles in degrees (lengths stay in metres; the Jacobian stays per radian).
     #[arg(long)]
     pub deg: bool,
@@ -63,14 +59,7 @@ pub struct Args {
 
 /// Runs `fwdkin jacobian`.
 pub fn run(args: Args) -> CmdResult {
-    let model = load_model(&args.model)?;
-    let q_user = match &args.q {
-        Some(text) => common::parse_q(&model, text).map_err(|e| format!("--q: {e}"))?,
-        None => vec![0.0; model.dof()],
-    };
-    let q = common::to_si(&model, &q_user, args.deg);
-    model.check_q(&q).map_err(|e| e.to_string())?;
-    common::check_limits(&model, &q, &q_user, args.deg, args.strict, None)?;
+    let (model, q, q_user) = args.at.load(args.deg, args.strict)?;
     let frame = match &args.frame {
         Some(f) => model.frame_index(f).map_err(|e| e.to_string())?,
         None => *model

@@ -2,19 +2,15 @@
 //! from joint origin to joint origin, joints marked by type and axis, every
 //! frame as an RGB triad with its name.
 
-use crate::common::{self, CmdResult};
+use crate::common::{CmdResult, ModelAtQ};
 use crate::render::{self, ImageFormat, JointKind, JointMark, Scene, Triad, View};
 use fwdkin::{JointType, Model};
 
 /// Arguments of `fwdkin plot`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// The model: a .toml or .urdf file, or builtin:NAME.
-    pub model: String,
-    /// Joint values: comma-separated numbers in the model's joint order, or
-    /// a JSON object from joint name to value. Omitted: all zeros.
-    #[arg(long, allow_hyphen_values = true, value_name = "VALUES")]
-    pub q: Option<String>,
+    #[command(flatten)]
+    pub at: ModelAtQ,
     /// Read angles in degrees.
     #[arg(long)]
     pub deg: bool,
@@ -29,15 +25,8 @@ pub struct Args {
 /// Runs `fwdkin plot`.
 pub fn run(args: Args) -> CmdResult {
     ImageFormat::of(&args.out)?;
-    let model = common::load_model(&args.model)?;
-    let user = match &args.q {
-        Some(text) => common::parse_q(&model, text)?,
-        None => vec![0.0; model.dof()],
-    };
-    let q = common::to_si(&model, &user, args.deg);
-    model.check_q(&q).map_err(|e| e.to_string())?;
-    common::check_limits(&model, &q, &user, args.deg, false, None)?;
-    let scene = scene(&model, &q, &args.model)?;
+    let (model, q, _) = args.at.load(args.deg, false)?;
+    let scene = scene(&model, &q, &args.at.model)?;
     render::draw_robot(&args.out, &scene, args.view)
 }
 
