@@ -4,8 +4,8 @@
 use super::number::{parse_number, tokens};
 use crate::elementary::{ConstTransform, Elementary};
 use crate::error::{Error, Location, Result};
-use crate::model::{Geometry, Inertial, JointExtras, JointType, Limits, Link, Shape};
-use crate::pose::{Pose, Vec3};
+use crate::model::{Geometry, Inertial, JointExtras, JointSpec, JointType, Limits, Link, Shape};
+use crate::pose::Pose;
 use roxmltree::{Attribute, Document, Node};
 use std::cell::OnceCell;
 
@@ -92,15 +92,7 @@ pub(super) struct RawLink {
 
 /// A `<joint>` as read, with where its parts are.
 pub(super) struct RawJoint {
-    pub name: String,
-    pub joint_type: JointType,
-    pub parent: String,
-    pub child: String,
-    pub origin: ConstTransform,
-    pub axis: Vec3,
-    pub limits: Option<Limits>,
-    pub mimic: Option<(String, f64, f64)>,
-    pub extras: JointExtras,
+    pub spec: JointSpec,
     pub at: usize,
     pub parent_at: usize,
     pub child_at: usize,
@@ -604,16 +596,12 @@ fn read_joint(src: &mut Source, node: Node) -> Result<RawJoint> {
         extras.k_position = number(src, s, "k_position", &w)?;
         extras.k_velocity = number(src, s, "k_velocity", &w)?;
     }
+    let mut spec = JointSpec::new(name, joint_type, parent, child_name, origin, axis);
+    spec.limits = limits;
+    spec.mimic = mimic;
+    spec.extras = extras;
     Ok(RawJoint {
-        name,
-        joint_type,
-        parent,
-        child: child_name,
-        origin,
-        axis,
-        limits,
-        mimic,
-        extras,
+        spec,
         at,
         parent_at,
         child_at,

@@ -6,7 +6,7 @@
 
 use super::read::{RawJoint, RawRobot, Source};
 use crate::error::{Error, Result};
-use crate::model::{JointSpec, Model, ModelBuilder};
+use crate::model::{Model, ModelBuilder};
 use std::collections::HashMap;
 
 /// How many names an error message lists at most.
@@ -80,32 +80,32 @@ pub(super) fn build(src: &Source, robot: RawRobot) -> Result<Model> {
     let mut parent_joint: Vec<Option<usize>> = vec![None; robot.links.len()];
     let mut parent_link: Vec<Option<usize>> = vec![None; robot.links.len()];
     for (j, js) in robot.joints.iter().enumerate() {
-        if let Some(&first) = joint_by_name.get(js.name.as_str()) {
+        if let Some(&first) = joint_by_name.get(js.spec.name.as_str()) {
             return Err(src.error(
                 js.at,
                 format!(
                     "duplicate joint name '{}' (first defined on line {})",
-                    js.name,
+                    js.spec.name,
                     line(robot.joints[first].at)
                 ),
             ));
         }
-        joint_by_name.insert(&js.name, j);
-        let Some(&p) = link_by_name.get(js.parent.as_str()) else {
+        joint_by_name.insert(&js.spec.name, j);
+        let Some(&p) = link_by_name.get(js.spec.parent.as_str()) else {
             return Err(src.error(
                 js.parent_at,
                 format!(
                     "joint '{}': parent link '{}' does not exist",
-                    js.name, js.parent
+                    js.spec.name, js.spec.parent
                 ),
             ));
         };
-        let Some(&c) = link_by_name.get(js.child.as_str()) else {
+        let Some(&c) = link_by_name.get(js.spec.child.as_str()) else {
             return Err(src.error(
                 js.child_at,
                 format!(
                     "joint '{}': child link '{}' does not exist",
-                    js.name, js.child
+                    js.spec.name, js.spec.child
                 ),
             ));
         };
@@ -115,10 +115,10 @@ pub(super) fn build(src: &Source, robot: RawRobot) -> Result<Model> {
                 js.child_at,
                 format!(
                     "link '{}' is the child of two joints, '{}' (line {}) and '{}'",
-                    js.child,
-                    o.name,
+                    js.spec.child,
+                    o.spec.name,
                     line(o.at),
-                    js.name
+                    js.spec.name
                 ),
             ));
         }
@@ -143,7 +143,7 @@ pub(super) fn build(src: &Source, robot: RawRobot) -> Result<Model> {
             robot.joints[last].at,
             format!(
                 "the joints {} form a cycle ({}); a URDF must be a tree",
-                quoted_list(joints.iter().map(|&j| robot.joints[j].name.as_str())),
+                quoted_list(joints.iter().map(|&j| robot.joints[j].spec.name.as_str())),
                 links.join(" -> ")
             ),
         ));
@@ -168,18 +168,7 @@ pub(super) fn build(src: &Source, robot: RawRobot) -> Result<Model> {
         b.add_link(l.link, true);
     }
     for js in robot.joints {
-        let mut spec = JointSpec::new(
-            js.name,
-            js.joint_type,
-            js.parent,
-            js.child,
-            js.origin,
-            js.axis,
-        );
-        spec.limits = js.limits;
-        spec.mimic = js.mimic;
-        spec.extras = js.extras;
-        b.add_joint(spec);
+        b.add_joint(js.spec);
     }
     b.build().map_err(|e| {
         let message = match e {
@@ -193,7 +182,7 @@ pub(super) fn build(src: &Source, robot: RawRobot) -> Result<Model> {
 fn check_mimics(src: &Source, joints: &[RawJoint], by_name: &HashMap<&str, usize>) -> Result<()> {
     let mut follows: Vec<Option<usize>> = vec![None; joints.len()];
     for (j, js) in joints.iter().enumerate() {
-        let Some((name, _, _)) = &js.mimic else {
+        let Some((name, _, _)) = &js.spec.mimic else {
             continue;
         };
         let Some(&f) = by_name.get(name.as_str()) else {
@@ -201,35 +190,38 @@ fn check_mimics(src: &Source, joints: &[RawJoint], by_name: &HashMap<&str, usize
                 js.mimic_at,
                 format!(
                     "joint '{}' mimics joint '{name}', which does not exist",
-                    js.name
+                    js.spec.name
                 ),
             ));
         };
-        let ft = joints[f].joint_type;
+        let ft = joints[f].spec.joint_type;
         if ft.dof() != 1 {
             return Err(src.error(
                 js.mimic_at,
                 format!(
                     "joint '{}' mimics '{name}', a {} joint, which has no single variable to follow",
-                    js.name,
+                    js.spec.name,
                     ft.name()
                 ),
             ));
         }
-        if js.joint_type.dof() != 1 {
+        if js.spec.joint_type.dof() != 1 {
             return Err(src.error(
                 js.mimic_at,
                 format!(
                     "joint '{}' is {} and cannot mimic another joint",
-                    js.name,
-                    js.joint_type.name()
+                    js.spec.name,
+                    js.spec.joint_type.name()
                 ),
             ));
         }
         follows[j] = Some(f);
     }
     if let Some(cycle) = find_cycle(&follows) {
-        let mut names: Vec<&str> = cycle.iter().map(|&j| joints[j].name.as_str()).collect();
+        let mut names: Vec<&str> = cycle
+            .iter()
+            .map(|&j| joints[j].spec.name.as_str())
+            .collect();
         names.push(names[0]);
         return Err(src.error(
             joints[cycle[0]].mimic_at,
