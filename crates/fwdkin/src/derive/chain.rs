@@ -184,34 +184,39 @@ mod tests {
 
     fn tree(second: JointType) -> ModelBuilder {
         let mut b = ModelBuilder::new("t");
-        b.add_named_link("base")
-            .add_named_link("a")
-            .add_named_link("b")
-            .add_named_link("c");
-        b.add_joint(JointSpec::new(
-            "j1",
-            JointType::Revolute,
-            "base",
-            "a",
-            ConstTransform::from_pose(Pose::trans(0.0, 0.0, 0.5)),
-            [0.0, 0.0, 1.0],
-        ));
-        b.add_joint(JointSpec::new(
-            "j2",
-            second,
-            "a",
-            "b",
-            ConstTransform::from_pose(Pose::trans(1.0, 0.0, 0.0) * Pose::rot_x(0.3)),
-            [0.0, 1.0, 0.0],
-        ));
-        b.add_joint(JointSpec::new(
-            "j3",
-            JointType::Revolute,
-            "b",
-            "c",
-            ConstTransform::from_pose(Pose::trans(0.0, 1.0, 0.0)),
-            [1.0, 0.0, 0.0],
-        ));
+        // A chain base -> a -> b -> c through j1, j2, j3.
+        let links = ["base", "a", "b", "c"];
+        for l in links {
+            b.add_named_link(l);
+        }
+        let joints = [
+            (
+                JointType::Revolute,
+                Pose::trans(0.0, 0.0, 0.5),
+                [0.0, 0.0, 1.0],
+            ),
+            (
+                second,
+                Pose::trans(1.0, 0.0, 0.0) * Pose::rot_x(0.3),
+                [0.0, 1.0, 0.0],
+            ),
+            (
+                JointType::Revolute,
+                Pose::trans(0.0, 1.0, 0.0),
+                [1.0, 0.0, 0.0],
+            ),
+        ];
+        for (i, (t, origin, axis)) in joints.into_iter().enumerate() {
+            let origin = ConstTransform::from_pose(origin);
+            b.add_joint(JointSpec::new(
+                format!("j{}", i + 1),
+                t,
+                links[i],
+                links[i + 1],
+                origin,
+                axis,
+            ));
+        }
         b
     }
 
