@@ -119,35 +119,27 @@ fn draw<DB: DrawingBackend>(
         let panels = body.split_evenly((1, 2));
         let window = square_window(local.iter().copied(), 0.08);
         let titles = (format!("{} (m)", names[0]), format!("{} (m)", names[1]));
-        match joints {
+        // With a joint-space panel, the plane goes beside it.
+        let plane_panel = match joints {
             Some(js) => {
                 let pts: Vec<(f64, f64, RGBColor)> = order
                     .iter()
                     .map(|&i| (js.q[i][0], js.q[i][1], colour(t(cloud.values[i]))))
                     .collect();
                 joint_panel(&panels[0], js, &pts, radius)?;
-                scatter(
-                    &panels[1],
-                    "reachable set in the plane",
-                    (&titles.0, &titles.1),
-                    &image,
-                    window,
-                    radius,
-                    true,
-                )?;
+                &panels[1]
             }
-            None => {
-                scatter(
-                    &panels[0],
-                    "reachable set in the plane",
-                    (&titles.0, &titles.1),
-                    &image,
-                    window,
-                    radius,
-                    true,
-                )?;
-            }
-        }
+            None => &panels[0],
+        };
+        scatter(
+            plane_panel,
+            "reachable set in the plane",
+            (&titles.0, &titles.1),
+            &image,
+            window,
+            radius,
+            true,
+        )?;
         return Ok(());
     }
 
