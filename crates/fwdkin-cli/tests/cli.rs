@@ -6,7 +6,9 @@ mod support;
 
 use std::io::Write;
 use std::process::{Command, Stdio};
-use support::{err, example, fwdkin, fwdkin_with_stdin, json, json_of, matrix, ok, test_data};
+use support::{
+    err, example, fwdkin, fwdkin_with_stdin, json, json_of, matrix, names, ok, test_data,
+};
 
 fn mat_mul(a: &[[f64; 4]; 4], b: &[[f64; 4]; 4]) -> [[f64; 4]; 4] {
     let mut c = [[0.0; 4]; 4];
@@ -236,12 +238,7 @@ fn every_builtin_runs_through_fk_info_and_all_frames() {
         let spec = format!("builtin:{name}");
         let info = json_of(&["info", &spec, "--format", "json"]);
         let dof = info["dof"].as_u64().unwrap() as usize;
-        let frames: Vec<&str> = info["frames"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|f| f["name"].as_str().unwrap())
-            .collect();
+        let frames = names(&info["frames"]);
         // A configuration inside the limits: each variable's midpoint.
         let q: Vec<String> = info["variables"]
             .as_array()
@@ -640,21 +637,10 @@ fn info_shows_joints_frames_mobility_and_tree() {
     let v = json_of(&["info", "builtin:planar2r", "--format", "json"]);
     assert_eq!(v["model"], "planar2r");
     assert_eq!(v["dof"], 2);
-    let names: Vec<&str> = v["variables"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x["name"].as_str().unwrap())
-        .collect();
-    assert_eq!(names, ["q1", "q2"]);
+    assert_eq!(names(&v["variables"]), ["q1", "q2"]);
     assert_eq!(v["joints"][1]["parent"], "link1");
     assert_eq!(v["joints"][1]["axis"], json("[0.0, 0.0, 1.0]"));
-    let frames: Vec<&str> = v["frames"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x["name"].as_str().unwrap())
-        .collect();
+    let frames = names(&v["frames"]);
     assert_eq!(frames, ["link0", "link1", "link2", "tool"]);
     assert_eq!(v["end_effector_frames"], json(r#"["tool"]"#));
 }
@@ -682,56 +668,46 @@ fn list_shows_every_builtin() {
 // ---------------------------------------------------------------------------
 // Bad input: one line on stderr, non-zero status, never a panic.
 
+/// The one-line error of `fwdkin fk builtin:planar2r --q Q`.
+fn planar2r_q_error(q: &str) -> String {
+    err(fwdkin(&["fk", "builtin:planar2r", "--q", q]))
+}
+
 #[test]
 fn wrong_joint_count_says_how_many_and_lists_the_joints() {
-    let e = err(fwdkin(&["fk", "builtin:planar2r", "--q", "1,2,3"]));
+    let e = planar2r_q_error("1,2,3");
     assert_eq!(e, "expected 2 joint values (q1, q2), got 3");
-    let e = err(fwdkin(&["fk", "builtin:planar2r", "--q", "1"]));
+    let e = planar2r_q_error("1");
     assert_eq!(e, "expected 2 joint values (q1, q2), got 1");
 }
 
 #[test]
 fn non_finite_values_are_errors() {
     for bad in ["nan,0", "0,inf", "-inf,0", "1e999,0"] {
-        let e = err(fwdkin(&["fk", "builtin:planar2r", "--q", bad]));
+        let e = planar2r_q_error(bad);
         assert!(e.contains("is not a finite number"), "{bad}: {e}");
     }
-    let e = err(fwdkin(&[
-        "fk",
-        "builtin:planar2r",
-        "--q",
-        r#"{"q1": 1e999}"#,
-    ]));
+    let e = planar2r_q_error(r#"{"q1": 1e999}"#);
     assert!(e.contains("number out of range at line 1 column 12"), "{e}");
 }
 
 #[test]
 fn malformed_values_name_the_token() {
-    let e = err(fwdkin(&["fk", "builtin:planar2r", "--q", "1,,2"]));
+    let e = planar2r_q_error("1,,2");
     assert!(e.contains("value 2 (q2) is empty in '1,,2'"), "{e}");
-    let e = err(fwdkin(&["fk", "builtin:planar2r", "--q", "1,abc"]));
+    let e = planar2r_q_error("1,abc");
     assert!(e.contains("'abc' is not a number"), "{e}");
-    let e = err(fwdkin(&["fk", "builtin:planar2r", "--q", "0.1 0.2"]));
+    let e = planar2r_q_error("0.1 0.2");
     assert!(e.contains("'0.1 0.2' is not a number"), "{e}");
-    let e = err(fwdkin(&["fk", "builtin:planar2r", "--q", r#"{"q1": 1"#]));
+    let e = planar2r_q_error(r#"{"q1": 1"#);
     assert!(e.contains("joint values"), "{e}");
-    let e = err(fwdkin(&[
-        "fk",
-        "builtin:planar2r",
-        "--q",
-        r#"{"q1": 1, "q1": 2}"#,
-    ]));
+    let e = planar2r_q_error(r#"{"q1": 1, "q1": 2}"#);
     assert!(e.contains("'q1' is given twice"), "{e}");
 }
 
 #[test]
 fn unknown_joint_name_lists_the_joints() {
-    let e = err(fwdkin(&[
-        "fk",
-        "builtin:planar2r",
-        "--q",
-        r#"{"elbow": 1}"#,
-    ]));
+    let e = planar2r_q_error(r#"{"elbow": 1}"#);
     assert!(e.contains("unknown joint 'elbow' (joints: q1, q2)"), "{e}");
 }
 
@@ -813,12 +789,7 @@ fn urdf_fk_matches_the_reference_link_poses() {
         let reference =
             json(&std::fs::read_to_string(test_data(&format!("reference/{robot}.json"))).unwrap());
         let urdf = test_data(&format!("robots/{robot}.urdf"));
-        let joints: Vec<&str> = reference["joints"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|j| j["name"].as_str().unwrap())
-            .collect();
+        let joints = names(&reference["joints"]);
         for case in reference["cases"].as_array().unwrap().iter().take(3) {
             // Both forms of --q: by name, and in the model's (file) order.
             let by_name = case["q"].to_string();
@@ -888,19 +859,7 @@ fn urdf_info_shows_the_tree_and_the_file_order() {
     );
     let reference = json(&std::fs::read_to_string(test_data("reference/panda.json")).unwrap());
     let v = json_of(&["info", &test_data("robots/panda.urdf"), "--format", "json"]);
-    let names: Vec<&str> = v["variables"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x["name"].as_str().unwrap())
-        .collect();
-    let expected: Vec<&str> = reference["joints"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|j| j["name"].as_str().unwrap())
-        .collect();
-    assert_eq!(names, expected);
+    assert_eq!(names(&v["variables"]), names(&reference["joints"]));
     let text = ok(fwdkin(&["info", &test_data("robots/panda.urdf")]));
     assert!(text.contains("mimic joints (no variable of their own):\n  panda_finger_joint2  = 1 · panda_finger_joint1 + 0"), "{text}");
 }

@@ -214,16 +214,19 @@ fn fk_repr_orientation_keys_and_known_values() {
     let h = 0.5f64.sqrt();
     // planar3r at θ1 = π/2: the tool frame is Rz(π/2).
     let q = "1.5707963267948966,0,0";
-    let v = json(&[
-        "fk",
-        "builtin:planar3r",
-        "--q",
-        q,
-        "--repr",
-        "quat",
-        "--format",
-        "json",
-    ]);
+    let repr = |r: &str| {
+        json(&[
+            "fk",
+            "builtin:planar3r",
+            "--q",
+            q,
+            "--repr",
+            r,
+            "--format",
+            "json",
+        ])
+    };
+    let v = repr("quat");
     let t = &v["frames"]["tool"];
     let p = t["p"].as_array().unwrap();
     assert!(p[0].as_f64().unwrap().abs() < 1e-15 && (p[1].as_f64().unwrap() - 2.2).abs() < 1e-15);
@@ -239,60 +242,24 @@ fn fk_repr_orientation_keys_and_known_values() {
             && quat[2] == 0.0
             && (quat[3] - h).abs() < 1e-15
     );
-    let v = json(&[
-        "fk",
-        "builtin:planar3r",
-        "--q",
-        q,
-        "--repr",
-        "rpy",
-        "--format",
-        "json",
-    ]);
+    let v = repr("rpy");
     assert_eq!(v["frames"]["tool"]["singular"], false);
     assert!(
         (v["frames"]["tool"]["rpy"][2].as_f64().unwrap() - std::f64::consts::FRAC_PI_2).abs()
             < 1e-15
     );
-    let v = json(&[
-        "fk",
-        "builtin:planar3r",
-        "--q",
-        q,
-        "--repr",
-        "axis-angle",
-        "--format",
-        "json",
-    ]);
+    let v = repr("axis-angle");
     let aa = v["frames"]["tool"]["axis_angle"].as_array().unwrap();
     assert_eq!(aa.len(), 4);
     assert!((aa[2].as_f64().unwrap() - 1.0).abs() < 1e-15);
     assert!((aa[3].as_f64().unwrap() - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
-    let v = json(&[
-        "fk",
-        "builtin:planar3r",
-        "--q",
-        q,
-        "--repr",
-        "rotvec",
-        "--format",
-        "json",
-    ]);
+    let v = repr("rotvec");
     assert!(
         (v["frames"]["tool"]["rotvec"][2].as_f64().unwrap() - std::f64::consts::FRAC_PI_2).abs()
             < 1e-15
     );
     // ZYZ of Rz(π/2) is singular (β = 0): γ = 0, α = π/2.
-    let v = json(&[
-        "fk",
-        "builtin:planar3r",
-        "--q",
-        q,
-        "--repr",
-        "zyz",
-        "--format",
-        "json",
-    ]);
+    let v = repr("zyz");
     assert_eq!(v["frames"]["tool"]["singular"], true);
     assert_eq!(v["frames"]["tool"]["zyz"][2], 0.0);
     let out = ok(fwdkin(&[
@@ -330,16 +297,7 @@ fn fk_repr_orientation_keys_and_known_values() {
     ]);
     assert!((v["frames"]["tool"]["quat"][3].as_f64().unwrap() - h).abs() < 1e-15);
     // matrix keeps the foundation's layout.
-    let v = json(&[
-        "fk",
-        "builtin:planar3r",
-        "--q",
-        q,
-        "--repr",
-        "matrix",
-        "--format",
-        "json",
-    ]);
+    let v = repr("matrix");
     assert_eq!(v["frames"]["tool"].as_array().unwrap().len(), 4);
 }
 

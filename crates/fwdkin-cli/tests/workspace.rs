@@ -251,59 +251,56 @@ fn pictures_are_written_as_png_and_svg() {
 
 #[test]
 fn bad_inputs_are_one_line_errors() {
-    let e = fails(fwdkin(&["workspace", "builtin:ur5", "--samples", "100"]));
-    assert!(
-        e.contains("joint 'q1' (revolute) has no limits") && e.contains("--range q1=LO:HI"),
-        "{e}"
-    );
-    let e = fails(fwdkin(&[
-        "workspace",
-        "builtin:planar2r",
-        "--range",
-        "q1=0:oops",
-    ]));
-    assert!(
-        e.contains("bad number 'oops'") && e.contains("q1=0:oops"),
-        "{e}"
-    );
-    let e = fails(fwdkin(&["workspace", "builtin:planar2r", "--range", "q1"]));
-    assert!(e.contains("missing '='"), "{e}");
-    let e = fails(fwdkin(&[
-        "workspace",
-        "builtin:planar2r",
-        "--range",
-        "elbow=0:1",
-    ]));
-    assert!(e.contains("unknown joint 'elbow'"), "{e}");
-    let e = fails(fwdkin(&[
-        "workspace",
-        "builtin:planar2r",
-        "--frame",
-        "flange",
-        "--samples",
-        "100",
-    ]));
-    assert!(e.contains("unknown frame 'flange'"), "{e}");
-    let e = fails(fwdkin(&["workspace", "builtin:planar2r", "--out", "p.txt"]));
-    assert!(e.contains("expected a .csv or .ply"), "{e}");
-    let e = fails(fwdkin(&[
-        "workspace",
-        "builtin:planar2r",
-        "--plot",
-        "p.jpg",
-    ]));
-    assert!(e.contains("expected a .png or .svg"), "{e}");
-    let e = fails(fwdkin(&["workspace", "builtin:planar2r", "--samples", "0"]));
-    assert!(e.contains("at least 1"), "{e}");
-    let e = fails(fwdkin(&[
-        "plot",
-        "builtin:planar2r",
-        "--q",
-        "1",
-        "--out",
-        "r.png",
-    ]));
-    assert!(e.contains("expected 2 joint values"), "{e}");
+    for (args, wants) in [
+        (
+            &["workspace", "builtin:ur5", "--samples", "100"][..],
+            &["joint 'q1' (revolute) has no limits", "--range q1=LO:HI"][..],
+        ),
+        (
+            &["workspace", "builtin:planar2r", "--range", "q1=0:oops"][..],
+            &["bad number 'oops'", "q1=0:oops"][..],
+        ),
+        (
+            &["workspace", "builtin:planar2r", "--range", "q1"][..],
+            &["missing '='"][..],
+        ),
+        (
+            &["workspace", "builtin:planar2r", "--range", "elbow=0:1"][..],
+            &["unknown joint 'elbow'"][..],
+        ),
+        (
+            &[
+                "workspace",
+                "builtin:planar2r",
+                "--frame",
+                "flange",
+                "--samples",
+                "100",
+            ][..],
+            &["unknown frame 'flange'"][..],
+        ),
+        (
+            &["workspace", "builtin:planar2r", "--out", "p.txt"][..],
+            &["expected a .csv or .ply"][..],
+        ),
+        (
+            &["workspace", "builtin:planar2r", "--plot", "p.jpg"][..],
+            &["expected a .png or .svg"][..],
+        ),
+        (
+            &["workspace", "builtin:planar2r", "--samples", "0"][..],
+            &["at least 1"][..],
+        ),
+        (
+            &["plot", "builtin:planar2r", "--q", "1", "--out", "r.png"][..],
+            &["expected 2 joint values"][..],
+        ),
+    ] {
+        let e = fails(fwdkin(args));
+        for want in wants {
+            assert!(e.contains(want), "{args:?}: {e}");
+        }
+    }
 }
 
 #[test]

@@ -97,6 +97,15 @@ pub fn json_of(args: &[&str]) -> Value {
     json(&ok(fwdkin(args)))
 }
 
+/// The `name` of each object in a JSON list (frames, variables, joints).
+pub fn names(list: &Value) -> Vec<&str> {
+    list.as_array()
+        .expect("a list")
+        .iter()
+        .map(|x| x["name"].as_str().expect("a name"))
+        .collect()
+}
+
 /// A frame's 4×4 matrix from the JSON output.
 pub fn matrix(v: &Value) -> [[f64; 4]; 4] {
     let mut m = [[0.0; 4]; 4];
