@@ -103,34 +103,10 @@ fn puma560_from_its_poe_ets_and_urdf_forms_gives_the_textbook_table() {
             .dh(Convention::Standard, &DeriveOptions::default())
             .unwrap()
             .table;
-        let got: Vec<[f64; 4]> = t
-            .rows
-            .iter()
-            .map(|r| {
-                assert_eq!(r.joint_type, JointType::Revolute);
-                [
-                    r.offset,
-                    r.d.as_number().unwrap(),
-                    r.a.as_number().unwrap(),
-                    r.alpha.as_number().unwrap(),
-                ]
-            })
-            .collect();
-        // Textbook (Corke, after Paul & Zhang): d1 on the floor-mounted base,
-        // a2 = 0.4318, a3 = 0.0203, d3 = 0.15005, d4 = 0.4318.
-        let want = [
-            [0.0, 0.67183, 0.0, FRAC_PI_2],
-            [0.0, 0.0, 0.4318, 0.0],
-            [0.0, 0.15005, 0.0203, -FRAC_PI_2],
-            [0.0, 0.4318, 0.0, FRAC_PI_2],
-            [0.0, 0.0, 0.0, -FRAC_PI_2],
-            [0.0, 0.0, 0.0, 0.0],
-        ];
-        for (i, (g, w)) in got.iter().zip(&want).enumerate() {
-            for k in 0..4 {
-                assert!((g[k] - w[k]).abs() < 1e-12, "row {}: {g:?} vs {w:?}", i + 1);
-            }
+        for r in &t.rows {
+            assert_eq!(r.joint_type, JointType::Revolute);
         }
+        support::models::assert_dh_params(&t, &support::models::PUMA560_TEXTBOOK_DH);
     }
 }
 

@@ -9,7 +9,7 @@ use fwdkin::model::{JointSpec, ModelBuilder};
 use fwdkin::{JointType, Model, Pose};
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use support::models::{dh_robot, DH_ROBOTS};
+use support::models::{assert_dh_params, dh_params, dh_robot, DH_ROBOTS, PUMA560_TEXTBOOK_DH};
 use support::pose as pose4;
 
 /// Largest tool-pose difference between the original chain (end frame `end`)
@@ -73,44 +73,13 @@ fn dh_references_rederived_in_both_conventions_reproduce_fk() {
     }
 }
 
-/// The parameters of a standard table, `[θ_or_offset, d_or_offset, a, α]` per row.
-fn params(t: &DhTable) -> Vec<[f64; 4]> {
-    t.rows
-        .iter()
-        .map(|r| {
-            let n = |e: &fwdkin::expr::Expr| e.as_number().unwrap();
-            if r.joint_type == JointType::Prismatic {
-                [n(&r.theta), r.offset, n(&r.a), n(&r.alpha)]
-            } else {
-                [r.offset, n(&r.d), n(&r.a), n(&r.alpha)]
-            }
-        })
-        .collect()
-}
-
 #[test]
 fn puma560_gives_its_textbook_table() {
     // Corke's Puma: d1 = 0.6718 with the world frame at the floor. The world z
     // axis lies on joint 1's axis, so frame 0 is the world frame and d1 stays.
     let (model, _) = dh_robot("puma560");
     let (_, t) = derive(&model, None, Convention::Standard);
-    let want = [
-        [0.0, 0.67183, 0.0, FRAC_PI_2],
-        [0.0, 0.0, 0.4318, 0.0],
-        [0.0, 0.15005, 0.0203, -FRAC_PI_2],
-        [0.0, 0.4318, 0.0, FRAC_PI_2],
-        [0.0, 0.0, 0.0, -FRAC_PI_2],
-        [0.0, 0.0, 0.0, 0.0],
-    ];
-    for (i, (got, w)) in params(&t).iter().zip(&want).enumerate() {
-        for k in 0..4 {
-            assert!(
-                (got[k] - w[k]).abs() < 1e-12,
-                "row {}: {got:?} vs {w:?}",
-                i + 1
-            );
-        }
-    }
+    assert_dh_params(&t, &PUMA560_TEXTBOOK_DH);
     assert_eq!(t.base.value, Pose::IDENTITY);
     assert!(t.tool.value.max_abs_diff(&Pose::IDENTITY) < 1e-12);
 }
@@ -121,7 +90,7 @@ fn ur5_gives_corkes_table_with_its_negative_a() {
     // so the lengths a2, a3 come out negative, as Corke writes them.
     let (model, v) = dh_robot("ur5");
     let (_, t) = derive(&model, None, Convention::Standard);
-    for (got, l) in params(&t).iter().zip(v["links"].as_array().unwrap()) {
+    for (got, l) in dh_params(&t).iter().zip(v["links"].as_array().unwrap()) {
         let w = [
             l["offset"].as_f64().unwrap(),
             l["d"].as_f64().unwrap(),
@@ -142,7 +111,7 @@ fn puma560_standard_to_modified_gives_craigs_table() {
     // modified table inherits (his standard α are +π/2, 0, −π/2, π/2, −π/2).
     let (model, _) = dh_robot("puma560");
     let (_, t) = derive(&model, None, Convention::Modified);
-    let p = params(&t);
+    let p = dh_params(&t);
     let a: Vec<f64> = p.iter().map(|r| r[2]).collect();
     let alpha: Vec<f64> = p.iter().map(|r| r[3]).collect();
     let d: Vec<f64> = p.iter().map(|r| r[1]).collect();
@@ -280,7 +249,7 @@ fn prismatic_axes_are_placed_to_zero_the_lengths() {
     let d = chain
         .dh(Convention::Standard, &DeriveOptions::default())
         .unwrap();
-    let p = params(&d.table);
+    let p = dh_params(&d.table);
     // The slide's line coincides with the wrist axis and meets joint 2's axis:
     // a2 = 0 (intersecting), a3 = 0 and α3 = 0 (coincident).
     assert_eq!(d.relations[1], AxisRelation::Intersecting);
@@ -335,7 +304,7 @@ fn nearly_parallel_axes_within_tolerance_still_reproduce_fk() {
         .dh(Convention::Standard, &DeriveOptions { tolerance: 1e-13 })
         .unwrap();
     assert_eq!(d.relations[0], AxisRelation::Intersecting);
-    assert!(params(&d.table)[0][1].abs() > 1e10);
+    assert!(dh_params(&d.table)[0][1].abs() > 1e10);
 }
 
 #[test]
@@ -345,7 +314,7 @@ fn planar2r_with_the_lectures_tool_frame_keeps_a2_in_the_table() {
     // (n = z0, a along link 2), T_be(0) = [[0, 0, 1, 2], [0, -1, 0, 0], [1, 0, 0, 0]].
     let m = fwdkin::builtin::load("planar2r").unwrap();
     let (derived, t) = derive(&m, None, Convention::Standard);
-    assert_eq!(params(&t), [[0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 1.0, 0.0]]);
+    assert_eq!(dh_params(&t), [[0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 1.0, 0.0]]);
     let want = Pose::new(
         [[0.0, 0.0, 1.0], [0.0, -1.0, 0.0], [1.0, 0.0, 0.0]],
         [0.0; 3],

@@ -9,6 +9,7 @@ use fwdkin::frontend::dh::{Convention, DhRow, DhTable};
 use fwdkin::model::{JointSpec, ModelBuilder};
 use fwdkin::{JointType, Model};
 use serde_json::Value;
+use std::f64::consts::FRAC_PI_2;
 
 use super::{data, floats, matrix, pose, reference, urdf_case_q, vec3, Matrix, Rng};
 
@@ -56,6 +57,46 @@ pub fn dh_table(name: &str) -> (DhTable, Value) {
     (t, d)
 }
 
+/// The parameters of a table, `[θ_or_offset, d_or_offset, a, α]` per row
+/// (a revolute row's θ is its offset, a prismatic row's d).
+pub fn dh_params(t: &DhTable) -> Vec<[f64; 4]> {
+    t.rows
+        .iter()
+        .map(|r| {
+            let n = |e: &Expr| e.as_number().unwrap();
+            if r.joint_type == JointType::Prismatic {
+                [n(&r.theta), r.offset, n(&r.a), n(&r.alpha)]
+            } else {
+                [r.offset, n(&r.d), n(&r.a), n(&r.alpha)]
+            }
+        })
+        .collect()
+}
+
+/// The Puma 560's standard DH table as the textbook gives it (Corke, after
+/// Paul & Zhang), rows as [`dh_params`]: d1 on the floor-mounted base,
+/// a2 = 0.4318, a3 = 0.0203, d3 = 0.15005, d4 = 0.4318.
+pub const PUMA560_TEXTBOOK_DH: [[f64; 4]; 6] = [
+    [0.0, 0.67183, 0.0, FRAC_PI_2],
+    [0.0, 0.0, 0.4318, 0.0],
+    [0.0, 0.15005, 0.0203, -FRAC_PI_2],
+    [0.0, 0.4318, 0.0, FRAC_PI_2],
+    [0.0, 0.0, 0.0, -FRAC_PI_2],
+    [0.0, 0.0, 0.0, 0.0],
+];
+
+/// Asserts a table's [`dh_params`] rows equal `want` to 1e-12.
+#[track_caller]
+pub fn assert_dh_params(t: &DhTable, want: &[[f64; 4]]) {
+    let got = dh_params(t);
+    assert_eq!(got.len(), want.len(), "rows: {got:?}");
+    for (i, (g, w)) in got.iter().zip(want).enumerate() {
+        for k in 0..4 {
+            assert!((g[k] - w[k]).abs() < 1e-12, "row {}: {g:?} vs {w:?}", i + 1);
+        }
+    }
+}
+
 /// The DH reference robot `name` through the DH front end, and its JSON.
 pub fn dh_robot(name: &str) -> (Model, Value) {
     let (t, d) = dh_table(name);
@@ -74,6 +115,22 @@ fn trans(p: [f64; 3]) -> ConstTransform {
     .0
 }
 
+/// A reference of the `tool` frame: the cases' `q` with their pose `key`.
+fn tool_reference(name: String, model: Model, d: &Value, key: &str) -> Reference {
+    let cases = d["cases"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| (floats(&c["q"]), matrix(&c[key])))
+        .collect();
+    Reference {
+        name,
+        model,
+        frame: "tool".into(),
+        cases,
+    }
+}
+
 /// The DH tables of tests/data/reference/dh, through the DH front end.
 pub fn dh_references() -> Vec<Reference> {
     ["puma560", "panda", "ur5", "stanford", "cobra600"]
@@ -81,18 +138,7 @@ pub fn dh_references() -> Vec<Reference> {
         .map(|name| {
             let (mut t, d) = dh_table(name);
             t.name = format!("dh-{name}");
-            let cases = d["cases"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|c| (floats(&c["q"]), matrix(&c["fkine"])))
-                .collect();
-            Reference {
-                name: format!("dh/{name}"),
-                model: t.to_model().unwrap(),
-                frame: "tool".into(),
-                cases,
-            }
+            tool_reference(format!("dh/{name}"), t.to_model().unwrap(), &d, "fkine")
         })
         .collect()
 }
@@ -168,18 +214,7 @@ pub fn poe_references() -> Vec<Reference> {
                 Params::new(),
                 vec![],
             );
-            let cases = d["cases"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|c| (floats(&c["q"]), matrix(&c["T"])))
-                .collect();
-            Reference {
-                name: format!("poe/{name}"),
-                model,
-                frame: "tool".into(),
-                cases,
-            }
+            tool_reference(format!("poe/{name}"), model, &d, "T")
         })
         .collect()
 }
@@ -226,18 +261,7 @@ pub fn screw_references() -> Vec<Reference> {
                 )
             };
             let model = serial(name, base, joints, tool, Params::new(), vec![]);
-            let cases = d["cases"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|c| (floats(&c["q"]), matrix(&c["T"])))
-                .collect();
-            Reference {
-                name: format!("screw/{name}"),
-                model,
-                frame: "tool".into(),
-                cases,
-            }
+            tool_reference(format!("screw/{name}"), model, &d, "T")
         })
         .collect()
 }
