@@ -36,7 +36,7 @@
 //! ```
 
 use crate::error::{Error, Result};
-use crate::pose::{mat_mul, transpose, Rotation, Vec3};
+use crate::pose::{mat_mul, transpose, Pose, Rotation, Vec3};
 use std::f64::consts::PI;
 use std::str::FromStr;
 
@@ -55,19 +55,17 @@ fn wrap(a: f64) -> f64 {
     }
 }
 
+// The elementary rotations are the pose module's (exact at right angles).
 fn rx(a: f64) -> Rotation {
-    let (s, c) = a.sin_cos();
-    [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]]
+    Pose::rot_x(a).rotation
 }
 
 fn ry(a: f64) -> Rotation {
-    let (s, c) = a.sin_cos();
-    [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]]
+    Pose::rot_y(a).rotation
 }
 
 fn rz(a: f64) -> Rotation {
-    let (s, c) = a.sin_cos();
-    [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]
+    Pose::rot_z(a).rotation
 }
 
 /// A unit quaternion `w + x i + y j + z k`.
