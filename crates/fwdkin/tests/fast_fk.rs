@@ -6,10 +6,11 @@ mod support;
 use fwdkin::batch::{self, BatchFk};
 use fwdkin::{Model, Pose};
 
-const URDF_ROBOTS: [&str; 5] = ["panda", "ur5", "iiwa14", "kinova_j2s6s200", "solo12"];
-
 fn all_models() -> Vec<Model> {
-    let mut v: Vec<Model> = URDF_ROBOTS.iter().map(|r| support::robot(r)).collect();
+    let mut v: Vec<Model> = support::URDF_ROBOTS
+        .iter()
+        .map(|r| support::robot(r))
+        .collect();
     v.push(support::load("urdf/humanoid32.urdf"));
     v.push(support::load("urdf/panda_nomimic.urdf"));
     for b in fwdkin::builtin::names() {
@@ -20,7 +21,7 @@ fn all_models() -> Vec<Model> {
 
 #[test]
 fn fast_fk_matches_reference_poses_of_every_urdf_robot() {
-    for name in URDF_ROBOTS {
+    for name in support::URDF_ROBOTS {
         let refdata = support::reference(&format!("{name}.json"));
         let m = support::robot(name);
         let mut data = m.data();

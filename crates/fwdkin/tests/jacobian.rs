@@ -14,7 +14,7 @@ use fwdkin::model::{JointSpec, JointType, ModelBuilder};
 use fwdkin::orientation::{Representation, Rpy, Zyz};
 use fwdkin::{Model, Pose};
 use support::models::{dh_robot, DH_ROBOTS};
-use support::{fd_jacobian, Rng};
+use support::{fd_jacobian, Rng, URDF_ROBOTS};
 
 fn assert_close_to_fd(m: &Model, q: &[f64], frame: usize, what: &str) {
     let j = m.jacobian(q, frame, Reference::World).unwrap();
@@ -484,8 +484,6 @@ fn singularity_search_finds_the_puma_wrist_and_elbow() {
         a.singularities
     );
 }
-
-const URDF_ROBOTS: [&str; 5] = ["ur5", "panda", "iiwa14", "kinova_j2s6s200", "solo12"];
 
 #[test]
 fn jacobian_matches_finite_differences_on_the_urdf_robots() {

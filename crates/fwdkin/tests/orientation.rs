@@ -264,7 +264,7 @@ fn every_representation_reproduces_the_reference_robot_poses() {
             }
         }
     }
-    for name in ["ur5", "panda", "iiwa14", "kinova_j2s6s200", "solo12"] {
+    for name in support::URDF_ROBOTS {
         let j = reference(&format!("{name}.json"));
         for case in j["cases"].as_array().unwrap().iter().take(10) {
             for (_, m) in case["poses"].as_object().unwrap() {

@@ -286,18 +286,13 @@ fn every_joint_type_offset_flip_mimic_and_frame_exports_to_the_same_fk() {
 
 #[test]
 fn every_robot_round_trips_to_an_equivalent_urdf() {
-    for file in [
-        "robots/ur5.urdf",
-        "robots/panda.urdf",
-        "robots/iiwa14.urdf",
-        "robots/kinova_j2s6s200.urdf",
-        "robots/solo12.urdf",
+    for file in &support::urdf_files(&[
         "urdf/joint_types.urdf",
         "urdf/axes.urdf",
         "urdf/mimic_chain.urdf",
         "urdf/numbers.urdf",
         "urdf/tolerated.urdf",
-    ] {
+    ]) {
         let model = urdf::load_file(&support::data(file)).unwrap();
         let back = round_trip(&model, 1e-12);
         // Equivalent: the same links, joints, limits, mimics and kept data;

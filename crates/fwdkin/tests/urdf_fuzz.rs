@@ -117,19 +117,14 @@ fn mutate(rng: &mut Rng, src: &[u8]) -> Vec<u8> {
 
 #[test]
 fn thousands_of_mutated_robots_never_panic() {
-    let files = [
-        "robots/ur5.urdf",
-        "robots/panda.urdf",
-        "robots/iiwa14.urdf",
-        "robots/kinova_j2s6s200.urdf",
-        "robots/solo12.urdf",
+    let files = support::urdf_files(&[
         "urdf/joint_types.urdf",
         "urdf/mimic_chain.urdf",
         "urdf/tolerated.urdf",
-    ];
+    ]);
     let mut rng = Rng::new(0x9e37_79b9_7f4a_7c15);
     let (mut loaded, mut rejected) = (0, 0);
-    for file in files {
+    for file in &files {
         let src = std::fs::read(support::data(file)).unwrap();
         for i in 0..400 {
             let bytes = mutate(&mut rng, &src);

@@ -7,11 +7,9 @@ mod support;
 use fwdkin::frontend::urdf;
 use std::path::Path;
 
-const ROBOTS: &[&str] = &["ur5", "panda", "iiwa14", "kinova_j2s6s200", "solo12"];
-
 #[test]
 fn every_link_of_every_robot_matches_the_reference_at_all_50_configurations() {
-    for robot in ROBOTS {
+    for robot in support::URDF_ROBOTS {
         let reference = support::reference(&format!("{robot}.json"));
         let path = support::data(&format!("robots/{robot}.urdf"));
         assert!(Path::new(&path).exists());

@@ -25,6 +25,19 @@ pub fn reference(rel: &str) -> Value {
     serde_json::from_str(&text).unwrap_or_else(|e| panic!("{full}: {e}"))
 }
 
+/// The URDF robots of `tests/data/robots` that have reference poses
+/// (`tests/data/reference/NAME.json`).
+pub const URDF_ROBOTS: [&str; 5] = ["ur5", "panda", "iiwa14", "kinova_j2s6s200", "solo12"];
+
+/// The paths under `tests/data` of the [`URDF_ROBOTS`], then `more`.
+pub fn urdf_files(more: &[&str]) -> Vec<String> {
+    URDF_ROBOTS
+        .iter()
+        .map(|r| format!("robots/{r}.urdf"))
+        .chain(more.iter().map(|f| f.to_string()))
+        .collect()
+}
+
 /// Loads a model file under `tests/data` (`robots/panda.urdf`, …).
 pub fn load(rel: &str) -> Model {
     let path = data(rel);

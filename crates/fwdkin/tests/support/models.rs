@@ -269,7 +269,7 @@ pub fn screw_references() -> Vec<Reference> {
 /// The URDF robots with their reference poses of every link, when the URDF
 /// front end loads them (`Err` with its message otherwise).
 pub fn urdf_references() -> Vec<(String, Result<Vec<Reference>, String>)> {
-    ["ur5", "panda", "iiwa14", "kinova_j2s6s200", "solo12"]
+    super::URDF_ROBOTS
         .iter()
         .map(|name| {
             let d = reference(&format!("{name}.json"));
