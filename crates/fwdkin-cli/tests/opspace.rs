@@ -214,18 +214,12 @@ fn fk_repr_orientation_keys_and_known_values() {
     let h = 0.5f64.sqrt();
     // planar3r at θ1 = π/2: the tool frame is Rz(π/2).
     let q = "1.5707963267948966,0,0";
-    let repr = |r: &str| {
-        json(&[
-            "fk",
-            "builtin:planar3r",
-            "--q",
-            q,
-            "--repr",
-            r,
-            "--format",
-            "json",
-        ])
+    let repr_at = |q: &str, r: &str, deg: &[&str]| {
+        let mut args = vec!["fk", "builtin:planar3r", "--q", q, "--repr", r];
+        args.extend_from_slice(deg);
+        json(&[&args[..], &["--format", "json"]].concat())
     };
+    let repr = |r: &str| repr_at(q, r, &[]);
     let v = repr("quat");
     let t = &v["frames"]["tool"];
     let p = t["p"].as_array().unwrap();
@@ -272,29 +266,9 @@ fn fk_repr_orientation_keys_and_known_values() {
     ]));
     assert!(out.contains("γ set to 0"), "{out}");
     // --deg prints angles in degrees (the quaternion has none).
-    let v = json(&[
-        "fk",
-        "builtin:planar3r",
-        "--q",
-        "90,0,0",
-        "--deg",
-        "--repr",
-        "rpy",
-        "--format",
-        "json",
-    ]);
+    let v = repr_at("90,0,0", "rpy", &["--deg"]);
     assert!((v["frames"]["tool"]["rpy"][2].as_f64().unwrap() - 90.0).abs() < 1e-12);
-    let v = json(&[
-        "fk",
-        "builtin:planar3r",
-        "--q",
-        "90,0,0",
-        "--deg",
-        "--repr",
-        "quat",
-        "--format",
-        "json",
-    ]);
+    let v = repr_at("90,0,0", "quat", &["--deg"]);
     assert!((v["frames"]["tool"]["quat"][3].as_f64().unwrap() - h).abs() < 1e-15);
     // matrix keeps the foundation's layout.
     let v = repr("matrix");

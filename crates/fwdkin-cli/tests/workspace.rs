@@ -163,17 +163,22 @@ fn text_output_names_the_measure() {
     );
 }
 
-#[test]
-fn points_files_hold_every_sample() {
-    let csv = tmp("points.csv");
+/// `fwdkin workspace builtin:planar2r --samples 5000 --out PATH`.
+fn write_points(path: &str) {
     ok(fwdkin(&[
         "workspace",
         "builtin:planar2r",
         "--samples",
         "5000",
         "--out",
-        &csv,
+        path,
     ]));
+}
+
+#[test]
+fn points_files_hold_every_sample() {
+    let csv = tmp("points.csv");
+    write_points(&csv);
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
     assert_eq!(lines.next(), Some("x,y,z"));
@@ -186,14 +191,7 @@ fn points_files_hold_every_sample() {
         .iter()
         .all(|r| r.len() == 3 && r[2] == 0.0 && r[0].hypot(r[1]) <= 2.0 + 1e-12));
     let ply = tmp("points.ply");
-    ok(fwdkin(&[
-        "workspace",
-        "builtin:planar2r",
-        "--samples",
-        "5000",
-        "--out",
-        &ply,
-    ]));
+    write_points(&ply);
     let text = std::fs::read_to_string(&ply).unwrap();
     assert!(text.starts_with("ply\nformat ascii 1.0\n"));
     assert!(text.contains("element vertex 5000\n"));
