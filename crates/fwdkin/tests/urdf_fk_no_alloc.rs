@@ -1,17 +1,26 @@
 //! All-link FK of a loaded URDF allocates nothing per call (a counting
-//! global allocator in this test binary).
+//! global allocator in this test binary). Only allocations made on the
+//! thread that asked for counting are counted: the test harness allocates on
+//! its own threads meanwhile, which made a global count flaky under load.
 
 mod support;
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
 struct Counting;
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+thread_local! {
+    // `const` initialisers: reading them never allocates (no lazy TLS set-up).
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        if COUNTING.with(Cell::get) {
+            ALLOCATIONS.with(|a| a.set(a.get() + 1));
+        }
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
@@ -30,11 +39,13 @@ fn forward_kinematics_with_a_reused_data_does_not_allocate() {
         let mut data = model.data();
         let q = vec![0.3; model.dof()];
         model.forward_kinematics(&q, &mut data).unwrap();
-        let before = ALLOCATIONS.load(Ordering::Relaxed);
+        ALLOCATIONS.with(|a| a.set(0));
+        COUNTING.with(|c| c.set(true));
         for _ in 0..100 {
             model.forward_kinematics(&q, &mut data).unwrap();
         }
-        let after = ALLOCATIONS.load(Ordering::Relaxed);
-        assert_eq!(after - before, 0, "{robot}: allocations in 100 FK calls");
+        COUNTING.with(|c| c.set(false));
+        let count = ALLOCATIONS.with(Cell::get);
+        assert_eq!(count, 0, "{robot}: allocations in 100 FK calls");
     }
 }
