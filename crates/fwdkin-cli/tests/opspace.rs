@@ -1,25 +1,8 @@
 //! `fwdkin jacobian` and `fwdkin analyze` from the shell.
 
-use serde_json::Value;
-use std::process::Command;
+mod support;
 
-fn fwdkin(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_fwdkin"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.success(),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
-
-fn json(args: &[&str]) -> Value {
-    let (ok, out, err) = fwdkin(args);
-    assert!(ok, "{args:?}: {err}");
-    serde_json::from_str(&out).unwrap()
-}
+use support::{err, fwdkin, json_of as json, ok};
 
 #[test]
 fn jacobian_json_is_the_planar_2r_closed_form() {
@@ -93,41 +76,42 @@ fn jacobian_in_frame_and_analytical() {
         assert!(b.as_f64().unwrap().abs() < 1e-15 && g.as_f64().unwrap().abs() < 1e-15);
     }
     // x = n = z0 means pitch = −π/2 for every q: RPY is singular there.
-    let (ok, _, err) = fwdkin(&[
+    let e = err(fwdkin(&[
         "jacobian",
         "builtin:planar2r",
         "--q",
         "0.5,0.2",
         "--kind",
         "rpy",
-    ]);
-    assert!(
-        !ok && err.contains("representation singularity of rpy"),
-        "{err}"
-    );
+    ]));
+    assert!(e.contains("representation singularity of rpy"), "{e}");
 }
 
 #[test]
 fn jacobian_rejects_bad_input_in_one_line() {
-    let (ok, _, err) = fwdkin(&["jacobian", "builtin:planar2r", "--q", "0.5"]);
-    assert!(
-        !ok && err.contains("expected 2 joint values (q1, q2), got 1"),
-        "{err}"
-    );
-    let (ok, _, err) = fwdkin(&["jacobian", "builtin:planar2r", "--q", "0.5,x"]);
-    assert!(!ok && err.contains("'x'"), "{err}");
-    let (ok, _, err) = fwdkin(&[
+    let e = err(fwdkin(&["jacobian", "builtin:planar2r", "--q", "0.5"]));
+    assert!(e.contains("expected 2 joint values (q1, q2), got 1"), "{e}");
+    let e = err(fwdkin(&["jacobian", "builtin:planar2r", "--q", "0.5,x"]));
+    assert!(e.contains("'x'"), "{e}");
+    let e = err(fwdkin(&[
         "jacobian",
         "builtin:planar2r",
         "--q",
         "0,0",
         "--frame",
         "hand",
-    ]);
-    assert!(!ok && err.contains("unknown frame 'hand'"), "{err}");
-    let (ok, _, err) = fwdkin(&["jacobian", "builtin:planar2r", "--q", "0,0", "--in", "tool"]);
-    assert!(!ok && err.contains("--in"), "{err}");
-    assert_eq!(err.lines().count(), 1);
+    ]));
+    assert!(e.contains("unknown frame 'hand'"), "{e}");
+    let e = err(fwdkin(&[
+        "jacobian",
+        "builtin:planar2r",
+        "--q",
+        "0,0",
+        "--in",
+        "tool",
+    ]));
+    assert!(e.contains("--in"), "{e}");
+    assert_eq!(e.lines().count(), 1);
 }
 
 #[test]
@@ -182,8 +166,8 @@ fn analyze_planar_2r() {
         assert_eq!(c["rank"], 1);
         assert!(c["q"][1].as_f64().unwrap().sin().abs() < 1e-12);
     }
-    let (ok, _, err) = fwdkin(&["analyze", "builtin:planar2r", "--task", "x,w"]);
-    assert!(!ok && err.contains("component 'w'"), "{err}");
+    let e = err(fwdkin(&["analyze", "builtin:planar2r", "--task", "x,w"]));
+    assert!(e.contains("component 'w'"), "{e}");
 }
 
 #[test]
@@ -206,7 +190,7 @@ fn fk_repr_planar_is_the_planar_3r_closed_form() {
     assert!((x[0].as_f64().unwrap() - (c1 + 0.8 * c12 + 0.4 * c123)).abs() < 1e-14);
     assert!((x[1].as_f64().unwrap() - (s1 + 0.8 * s12 + 0.4 * s123)).abs() < 1e-14);
     assert!((x[2].as_f64().unwrap() - (t1 + t2 + t3)).abs() < 1e-14);
-    let (ok, out, _) = fwdkin(&[
+    let out = ok(fwdkin(&[
         "fk",
         "builtin:planar3r",
         "--q",
@@ -214,19 +198,15 @@ fn fk_repr_planar_is_the_planar_3r_closed_form() {
         "--deg",
         "--repr",
         "planar",
-    ]);
-    assert!(ok);
+    ]));
     assert!(
         out.contains("world_T_tool: x = [px, py, φ], angles in degrees"),
         "{out}"
     );
     assert!(out.contains("90.000000"), "{out}");
     // A spatial arm is no planar chain: the error names the joint.
-    let (ok, _, err) = fwdkin(&["fk", "builtin:puma560", "--repr", "planar"]);
-    assert!(
-        !ok && err.contains("not a planar chain: joint 'q2'"),
-        "{err}"
-    );
+    let e = err(fwdkin(&["fk", "builtin:puma560", "--repr", "planar"]));
+    assert!(e.contains("not a planar chain: joint 'q2'"), "{e}");
 }
 
 #[test]
@@ -234,16 +214,13 @@ fn fk_repr_orientation_keys_and_known_values() {
     let h = 0.5f64.sqrt();
     // planar3r at θ1 = π/2: the tool frame is Rz(π/2).
     let q = "1.5707963267948966,0,0";
-    let v = json(&[
-        "fk",
-        "builtin:planar3r",
-        "--q",
-        q,
-        "--repr",
-        "quat",
-        "--format",
-        "json",
-    ]);
+    let repr_at = |q: &str, r: &str, deg: &[&str]| {
+        let mut args = vec!["fk", "builtin:planar3r", "--q", q, "--repr", r];
+        args.extend_from_slice(deg);
+        json(&[&args[..], &["--format", "json"]].concat())
+    };
+    let repr = |r: &str| repr_at(q, r, &[]);
+    let v = repr("quat");
     let t = &v["frames"]["tool"];
     let p = t["p"].as_array().unwrap();
     assert!(p[0].as_f64().unwrap().abs() < 1e-15 && (p[1].as_f64().unwrap() - 2.2).abs() < 1e-15);
@@ -259,100 +236,42 @@ fn fk_repr_orientation_keys_and_known_values() {
             && quat[2] == 0.0
             && (quat[3] - h).abs() < 1e-15
     );
-    let v = json(&[
-        "fk",
-        "builtin:planar3r",
-        "--q",
-        q,
-        "--repr",
-        "rpy",
-        "--format",
-        "json",
-    ]);
+    let v = repr("rpy");
     assert_eq!(v["frames"]["tool"]["singular"], false);
     assert!(
         (v["frames"]["tool"]["rpy"][2].as_f64().unwrap() - std::f64::consts::FRAC_PI_2).abs()
             < 1e-15
     );
-    let v = json(&[
-        "fk",
-        "builtin:planar3r",
-        "--q",
-        q,
-        "--repr",
-        "axis-angle",
-        "--format",
-        "json",
-    ]);
+    let v = repr("axis-angle");
     let aa = v["frames"]["tool"]["axis_angle"].as_array().unwrap();
     assert_eq!(aa.len(), 4);
     assert!((aa[2].as_f64().unwrap() - 1.0).abs() < 1e-15);
     assert!((aa[3].as_f64().unwrap() - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
-    let v = json(&[
-        "fk",
-        "builtin:planar3r",
-        "--q",
-        q,
-        "--repr",
-        "rotvec",
-        "--format",
-        "json",
-    ]);
+    let v = repr("rotvec");
     assert!(
         (v["frames"]["tool"]["rotvec"][2].as_f64().unwrap() - std::f64::consts::FRAC_PI_2).abs()
             < 1e-15
     );
     // ZYZ of Rz(π/2) is singular (β = 0): γ = 0, α = π/2.
-    let v = json(&[
+    let v = repr("zyz");
+    assert_eq!(v["frames"]["tool"]["singular"], true);
+    assert_eq!(v["frames"]["tool"]["zyz"][2], 0.0);
+    let out = ok(fwdkin(&[
         "fk",
         "builtin:planar3r",
         "--q",
         q,
         "--repr",
         "zyz",
-        "--format",
-        "json",
-    ]);
-    assert_eq!(v["frames"]["tool"]["singular"], true);
-    assert_eq!(v["frames"]["tool"]["zyz"][2], 0.0);
-    let (ok, out, _) = fwdkin(&["fk", "builtin:planar3r", "--q", q, "--repr", "zyz"]);
-    assert!(ok && out.contains("γ set to 0"), "{out}");
+    ]));
+    assert!(out.contains("γ set to 0"), "{out}");
     // --deg prints angles in degrees (the quaternion has none).
-    let v = json(&[
-        "fk",
-        "builtin:planar3r",
-        "--q",
-        "90,0,0",
-        "--deg",
-        "--repr",
-        "rpy",
-        "--format",
-        "json",
-    ]);
+    let v = repr_at("90,0,0", "rpy", &["--deg"]);
     assert!((v["frames"]["tool"]["rpy"][2].as_f64().unwrap() - 90.0).abs() < 1e-12);
-    let v = json(&[
-        "fk",
-        "builtin:planar3r",
-        "--q",
-        "90,0,0",
-        "--deg",
-        "--repr",
-        "quat",
-        "--format",
-        "json",
-    ]);
+    let v = repr_at("90,0,0", "quat", &["--deg"]);
     assert!((v["frames"]["tool"]["quat"][3].as_f64().unwrap() - h).abs() < 1e-15);
     // matrix keeps the foundation's layout.
-    let v = json(&[
-        "fk",
-        "builtin:planar3r",
-        "--q",
-        q,
-        "--repr",
-        "matrix",
-        "--format",
-        "json",
-    ]);
+    let v = repr("matrix");
     assert_eq!(v["frames"]["tool"].as_array().unwrap().len(), 4);
 }
 

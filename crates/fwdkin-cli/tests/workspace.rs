@@ -2,43 +2,22 @@
 //! closed forms, byte-identical output for a seed on any thread count,
 //! points files, pictures, and one-line errors for bad input.
 
-use serde_json::Value;
-use std::process::{Command, Output};
+mod support;
 
-fn fwdkin_env(args: &[&str], threads: &str) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_fwdkin"))
-        .args(args)
-        .env("RAYON_NUM_THREADS", threads)
-        .output()
-        .expect("the fwdkin binary runs")
-}
+use support::{err as fails, fwdkin_threads as fwdkin_env, json, ok};
 
-fn fwdkin(args: &[&str]) -> Output {
+/// Two worker threads unless a test asks otherwise: the seeded output must
+/// not depend on the count.
+fn fwdkin(args: &[&str]) -> std::process::Output {
     fwdkin_env(args, "2")
 }
 
-fn ok(out: Output) -> String {
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "failed: {stderr}");
-    assert!(
-        stderr.is_empty(),
-        "unexpected stderr (no progress bar off a terminal): {stderr}"
-    );
-    String::from_utf8(out.stdout).unwrap()
-}
-
-/// The one-line error of a failed run.
-fn fails(out: Output) -> String {
-    assert!(!out.status.success(), "expected a failure");
-    let stderr = String::from_utf8(out.stderr).unwrap();
-    assert_eq!(stderr.lines().count(), 1, "one line: {stderr}");
-    stderr
-}
-
+/// A path in this run's temporary folder.
 fn tmp(name: &str) -> String {
-    let dir = std::env::temp_dir().join(format!("fwdkin-ws-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name).to_string_lossy().into_owned()
+    support::tmp_dir("ws")
+        .join(name)
+        .to_string_lossy()
+        .into_owned()
 }
 
 #[test]
@@ -51,7 +30,7 @@ fn cartesian_builtin_volume_is_the_unit_cube() {
         "--format",
         "json",
     ]));
-    let v: Value = serde_json::from_str(&out).unwrap();
+    let v = json(&out);
     for key in [
         "samples",
         "bbox_min",
@@ -88,7 +67,7 @@ fn planar_arm_reports_an_area() {
         "--format",
         "json",
     ]));
-    let v: Value = serde_json::from_str(&out).unwrap();
+    let v = json(&out);
     assert!(v.get("volume_m3").is_none());
     // Limits ±π on both joints, a1 = a2 = 1: the disc of radius 2, 4π m².
     let area = v["area_m2"].as_f64().unwrap();
@@ -184,17 +163,22 @@ fn text_output_names_the_measure() {
     );
 }
 
-#[test]
-fn points_files_hold_every_sample() {
-    let csv = tmp("points.csv");
+/// `fwdkin workspace builtin:planar2r --samples 5000 --out PATH`.
+fn write_points(path: &str) {
     ok(fwdkin(&[
         "workspace",
         "builtin:planar2r",
         "--samples",
         "5000",
         "--out",
-        &csv,
+        path,
     ]));
+}
+
+#[test]
+fn points_files_hold_every_sample() {
+    let csv = tmp("points.csv");
+    write_points(&csv);
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
     assert_eq!(lines.next(), Some("x,y,z"));
@@ -207,14 +191,7 @@ fn points_files_hold_every_sample() {
         .iter()
         .all(|r| r.len() == 3 && r[2] == 0.0 && r[0].hypot(r[1]) <= 2.0 + 1e-12));
     let ply = tmp("points.ply");
-    ok(fwdkin(&[
-        "workspace",
-        "builtin:planar2r",
-        "--samples",
-        "5000",
-        "--out",
-        &ply,
-    ]));
+    write_points(&ply);
     let text = std::fs::read_to_string(&ply).unwrap();
     assert!(text.starts_with("ply\nformat ascii 1.0\n"));
     assert!(text.contains("element vertex 5000\n"));
@@ -272,59 +249,56 @@ fn pictures_are_written_as_png_and_svg() {
 
 #[test]
 fn bad_inputs_are_one_line_errors() {
-    let e = fails(fwdkin(&["workspace", "builtin:ur5", "--samples", "100"]));
-    assert!(
-        e.contains("joint 'q1' (revolute) has no limits") && e.contains("--range q1=LO:HI"),
-        "{e}"
-    );
-    let e = fails(fwdkin(&[
-        "workspace",
-        "builtin:planar2r",
-        "--range",
-        "q1=0:oops",
-    ]));
-    assert!(
-        e.contains("bad number 'oops'") && e.contains("q1=0:oops"),
-        "{e}"
-    );
-    let e = fails(fwdkin(&["workspace", "builtin:planar2r", "--range", "q1"]));
-    assert!(e.contains("missing '='"), "{e}");
-    let e = fails(fwdkin(&[
-        "workspace",
-        "builtin:planar2r",
-        "--range",
-        "elbow=0:1",
-    ]));
-    assert!(e.contains("unknown joint 'elbow'"), "{e}");
-    let e = fails(fwdkin(&[
-        "workspace",
-        "builtin:planar2r",
-        "--frame",
-        "flange",
-        "--samples",
-        "100",
-    ]));
-    assert!(e.contains("unknown frame 'flange'"), "{e}");
-    let e = fails(fwdkin(&["workspace", "builtin:planar2r", "--out", "p.txt"]));
-    assert!(e.contains("expected a .csv or .ply"), "{e}");
-    let e = fails(fwdkin(&[
-        "workspace",
-        "builtin:planar2r",
-        "--plot",
-        "p.jpg",
-    ]));
-    assert!(e.contains("expected a .png or .svg"), "{e}");
-    let e = fails(fwdkin(&["workspace", "builtin:planar2r", "--samples", "0"]));
-    assert!(e.contains("at least 1"), "{e}");
-    let e = fails(fwdkin(&[
-        "plot",
-        "builtin:planar2r",
-        "--q",
-        "1",
-        "--out",
-        "r.png",
-    ]));
-    assert!(e.contains("expected 2 joint values"), "{e}");
+    for (args, wants) in [
+        (
+            &["workspace", "builtin:ur5", "--samples", "100"][..],
+            &["joint 'q1' (revolute) has no limits", "--range q1=LO:HI"][..],
+        ),
+        (
+            &["workspace", "builtin:planar2r", "--range", "q1=0:oops"][..],
+            &["bad number 'oops'", "q1=0:oops"][..],
+        ),
+        (
+            &["workspace", "builtin:planar2r", "--range", "q1"][..],
+            &["missing '='"][..],
+        ),
+        (
+            &["workspace", "builtin:planar2r", "--range", "elbow=0:1"][..],
+            &["unknown joint 'elbow'"][..],
+        ),
+        (
+            &[
+                "workspace",
+                "builtin:planar2r",
+                "--frame",
+                "flange",
+                "--samples",
+                "100",
+            ][..],
+            &["unknown frame 'flange'"][..],
+        ),
+        (
+            &["workspace", "builtin:planar2r", "--out", "p.txt"][..],
+            &["expected a .csv or .ply"][..],
+        ),
+        (
+            &["workspace", "builtin:planar2r", "--plot", "p.jpg"][..],
+            &["expected a .png or .svg"][..],
+        ),
+        (
+            &["workspace", "builtin:planar2r", "--samples", "0"][..],
+            &["at least 1"][..],
+        ),
+        (
+            &["plot", "builtin:planar2r", "--q", "1", "--out", "r.png"][..],
+            &["expected 2 joint values"][..],
+        ),
+    ] {
+        let e = fails(fwdkin(args));
+        for want in wants {
+            assert!(e.contains(want), "{args:?}: {e}");
+        }
+    }
 }
 
 #[test]
@@ -349,6 +323,6 @@ fn unlimited_joint_with_a_range_is_sampled() {
         "--range",
         "q6=-90deg:90deg",
     ]));
-    let v: Value = serde_json::from_str(&out).unwrap();
+    let v = json(&out);
     assert!(v["max_reach"].as_f64().unwrap() > 0.5);
 }

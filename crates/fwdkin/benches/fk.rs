@@ -19,11 +19,17 @@ use std::time::Duration;
 const CONFIGS: usize = 1024;
 
 fn fk(c: &mut Criterion) {
-    for (name, path) in support::robots() {
-        let model = support::load_urdf(&path);
+    let robots = [
+        ("panda", "robots/panda.urdf"),
+        ("ur5", "robots/ur5.urdf"),
+        ("humanoid32", "urdf/humanoid32.urdf"),
+    ];
+    for (name, rel) in robots {
+        let path = support::data(rel);
+        let model = support::load(rel);
         let qs = support::random_soa(&model, CONFIGS, 42);
         let configs: Vec<Vec<f64>> = (0..CONFIGS)
-            .map(|i| support::config(&qs, model.dof(), i))
+            .map(|i| support::soa_config(&qs, model.dof(), i))
             .collect();
         let mut g = c.benchmark_group(name);
         g.warm_up_time(Duration::from_millis(500))

@@ -1,56 +1,22 @@
 //! DH tables derived from joint geometry reproduce the original chains' FK.
 
-mod common;
+mod support;
 
 use fwdkin::derive::{AxisRelation, DeriveOptions, SerialChain};
 use fwdkin::elementary::ConstTransform;
-use fwdkin::frontend::dh::{Convention, DhRow, DhTable};
+use fwdkin::frontend::dh::{Convention, DhTable};
 use fwdkin::model::{JointSpec, ModelBuilder};
 use fwdkin::{JointType, Model, Pose};
-use serde_json::Value;
 use std::f64::consts::{FRAC_PI_2, PI};
 
-const DH_REFS: [&str; 5] = ["puma560", "panda", "ur5", "stanford", "cobra600"];
-
-use common::pose as pose4;
-
-/// A reference DH robot as fwdkin's DH front end compiles it.
-pub fn reference_dh(name: &str) -> (Model, Value) {
-    let v = common::reference(&format!("dh/{name}.json"));
-    let convention = match v["convention"].as_str().unwrap() {
-        "standard" => Convention::Standard,
-        _ => Convention::Modified,
-    };
-    let rows = v["links"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|l| {
-            let f = |k: &str| l[k].as_f64().unwrap();
-            let mut r = if l["type"] == "prismatic" {
-                DhRow::prismatic(f("theta"), f("a"), f("alpha"))
-            } else {
-                DhRow::revolute(f("d"), f("a"), f("alpha"))
-            };
-            r.offset = f("offset");
-            r.flip = l["flip"].as_bool().unwrap();
-            if let Some(q) = l["qlim"].as_array() {
-                r = r.with_limits(q[0].as_f64().unwrap(), q[1].as_f64().unwrap());
-            }
-            r
-        })
-        .collect();
-    let mut t = DhTable::new(name, convention, rows);
-    t.base = ConstTransform::from_pose(pose4(&v["base"]));
-    t.tool = ConstTransform::from_pose(pose4(&v["tool"]));
-    (t.to_model().unwrap(), v)
-}
+use support::models::{assert_dh_params, dh_params, dh_robot, DH_ROBOTS, PUMA560_TEXTBOOK_DH};
+use support::pose as pose4;
 
 /// Largest tool-pose difference between the original chain (end frame `end`)
 /// and the derived model (frame `tool`) over random configurations, with the
 /// joints matched by name.
 fn max_fk_diff(original: &Model, end: &str, derived: &Model, cases: usize) -> f64 {
-    let mut rng = common::Rng::new(7);
+    let mut rng = support::Rng::new(7);
     let mut worst: f64 = 0.0;
     for case in 0..cases {
         let q: Vec<f64> = original
@@ -86,16 +52,11 @@ fn derive(model: &Model, end: Option<&str>, convention: Convention) -> (Model, D
 
 #[test]
 fn dh_references_rederived_in_both_conventions_reproduce_fk() {
-    for name in DH_REFS {
-        let (model, v) = reference_dh(name);
+    for name in DH_ROBOTS {
+        let (model, v) = dh_robot(name);
         // The front end matches the independent reference first.
         let case = &v["cases"][3];
-        let q: Vec<f64> = case["q"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|x| x.as_f64().unwrap())
-            .collect();
+        let q = support::floats(&case["q"]);
         let fk = model.frame_pose_by_name(&q, "tool").unwrap();
         assert!(fk.max_abs_diff(&pose4(&case["fkine"])) < 1e-9, "{name}");
         for conv in [Convention::Standard, Convention::Modified] {
@@ -112,44 +73,13 @@ fn dh_references_rederived_in_both_conventions_reproduce_fk() {
     }
 }
 
-/// The parameters of a standard table, `[θ_or_offset, d_or_offset, a, α]` per row.
-fn params(t: &DhTable) -> Vec<[f64; 4]> {
-    t.rows
-        .iter()
-        .map(|r| {
-            let n = |e: &fwdkin::expr::Expr| e.as_number().unwrap();
-            if r.joint_type == JointType::Prismatic {
-                [n(&r.theta), r.offset, n(&r.a), n(&r.alpha)]
-            } else {
-                [r.offset, n(&r.d), n(&r.a), n(&r.alpha)]
-            }
-        })
-        .collect()
-}
-
 #[test]
 fn puma560_gives_its_textbook_table() {
     // Corke's Puma: d1 = 0.6718 with the world frame at the floor. The world z
     // axis lies on joint 1's axis, so frame 0 is the world frame and d1 stays.
-    let (model, _) = reference_dh("puma560");
+    let (model, _) = dh_robot("puma560");
     let (_, t) = derive(&model, None, Convention::Standard);
-    let want = [
-        [0.0, 0.67183, 0.0, FRAC_PI_2],
-        [0.0, 0.0, 0.4318, 0.0],
-        [0.0, 0.15005, 0.0203, -FRAC_PI_2],
-        [0.0, 0.4318, 0.0, FRAC_PI_2],
-        [0.0, 0.0, 0.0, -FRAC_PI_2],
-        [0.0, 0.0, 0.0, 0.0],
-    ];
-    for (i, (got, w)) in params(&t).iter().zip(&want).enumerate() {
-        for k in 0..4 {
-            assert!(
-                (got[k] - w[k]).abs() < 1e-12,
-                "row {}: {got:?} vs {w:?}",
-                i + 1
-            );
-        }
-    }
+    assert_dh_params(&t, &PUMA560_TEXTBOOK_DH);
     assert_eq!(t.base.value, Pose::IDENTITY);
     assert!(t.tool.value.max_abs_diff(&Pose::IDENTITY) < 1e-12);
 }
@@ -158,9 +88,9 @@ fn puma560_gives_its_textbook_table() {
 fn ur5_gives_corkes_table_with_its_negative_a() {
     // The sign rule (x within 90° of the previous x) keeps every θ offset 0,
     // so the lengths a2, a3 come out negative, as Corke writes them.
-    let (model, v) = reference_dh("ur5");
+    let (model, v) = dh_robot("ur5");
     let (_, t) = derive(&model, None, Convention::Standard);
-    for (got, l) in params(&t).iter().zip(v["links"].as_array().unwrap()) {
+    for (got, l) in dh_params(&t).iter().zip(v["links"].as_array().unwrap()) {
         let w = [
             l["offset"].as_f64().unwrap(),
             l["d"].as_f64().unwrap(),
@@ -179,9 +109,9 @@ fn puma560_standard_to_modified_gives_craigs_table() {
     // α_{i-1} = 0, −π/2, 0, −π/2, π/2, −π/2; a_{i-1} = 0, 0, a2, a3, 0, 0;
     // d = 0, 0, d3, d4, 0, 0 — up to the signs of Corke's alphas, which the
     // modified table inherits (his standard α are +π/2, 0, −π/2, π/2, −π/2).
-    let (model, _) = reference_dh("puma560");
+    let (model, _) = dh_robot("puma560");
     let (_, t) = derive(&model, None, Convention::Modified);
-    let p = params(&t);
+    let p = dh_params(&t);
     let a: Vec<f64> = p.iter().map(|r| r[2]).collect();
     let alpha: Vec<f64> = p.iter().map(|r| r[3]).collect();
     let d: Vec<f64> = p.iter().map(|r| r[1]).collect();
@@ -319,7 +249,7 @@ fn prismatic_axes_are_placed_to_zero_the_lengths() {
     let d = chain
         .dh(Convention::Standard, &DeriveOptions::default())
         .unwrap();
-    let p = params(&d.table);
+    let p = dh_params(&d.table);
     // The slide's line coincides with the wrist axis and meets joint 2's axis:
     // a2 = 0 (intersecting), a3 = 0 and α3 = 0 (coincident).
     assert_eq!(d.relations[1], AxisRelation::Intersecting);
@@ -374,7 +304,7 @@ fn nearly_parallel_axes_within_tolerance_still_reproduce_fk() {
         .dh(Convention::Standard, &DeriveOptions { tolerance: 1e-13 })
         .unwrap();
     assert_eq!(d.relations[0], AxisRelation::Intersecting);
-    assert!(params(&d.table)[0][1].abs() > 1e10);
+    assert!(dh_params(&d.table)[0][1].abs() > 1e10);
 }
 
 #[test]
@@ -384,7 +314,7 @@ fn planar2r_with_the_lectures_tool_frame_keeps_a2_in_the_table() {
     // (n = z0, a along link 2), T_be(0) = [[0, 0, 1, 2], [0, -1, 0, 0], [1, 0, 0, 0]].
     let m = fwdkin::builtin::load("planar2r").unwrap();
     let (derived, t) = derive(&m, None, Convention::Standard);
-    assert_eq!(params(&t), [[0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 1.0, 0.0]]);
+    assert_eq!(dh_params(&t), [[0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 1.0, 0.0]]);
     let want = Pose::new(
         [[0.0, 0.0, 1.0], [0.0, -1.0, 0.0], [1.0, 0.0, 0.0]],
         [0.0; 3],

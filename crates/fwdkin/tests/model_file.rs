@@ -2,11 +2,11 @@
 //! `examples/models/`, and one test per kind of bad input.
 #![allow(clippy::approx_constant)] // the example writes 1.5708 and 3.14159, not π/2 and π
 
-mod common;
+mod support;
 
-use common::{assert_pose, Rng};
 use fwdkin::frontend::model_file::load_str;
 use fwdkin::{builtin, Error, Pose};
+use support::{assert_pose, Rng};
 
 fn example(name: &str) -> String {
     format!(
@@ -523,10 +523,7 @@ fn params_may_use_each_other_in_any_order() {
 #[test]
 fn urdf_wrapper_tool_needs_one_leaf_link() {
     // The panda's hand branches into two fingers: [tool] cannot pick one.
-    let urdf = format!(
-        "{}/tests/data/robots/panda.urdf",
-        env!("CARGO_MANIFEST_DIR")
-    );
+    let urdf = support::data("robots/panda.urdf");
     let text = format!("urdf = {urdf:?}\n[tool]\nxyz = [0, 0, 0.1]\n");
     let e = load_str(&text, "panda.toml").unwrap_err().to_string();
     assert!(

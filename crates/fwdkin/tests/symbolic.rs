@@ -1,12 +1,12 @@
 //! Symbolic FK against the textbooks' closed forms and against numbers.
 
-#[path = "support/models.rs"]
-mod models;
+mod support;
 
 use fwdkin::expr::Params;
 use fwdkin::symbolic::{forward_kinematics, Options, SymbolicFk};
 use fwdkin::Model;
-use models::*;
+use support::models::*;
+use support::*;
 
 fn symbolic(m: &Model) -> SymbolicFk {
     forward_kinematics(m, "tool", &Options::default()).unwrap()
@@ -619,8 +619,7 @@ fn closed_form_jacobian_equals_the_numeric_one() {
 fn a_looser_right_angle_tolerance_gives_the_textbook_form_of_a_urdf() {
     // The UR5 URDF writes π/2 as 1.570796325: with the default tolerance the
     // 1.8e-9 error stays (as coefficients of 1e-11), with 1e-6 it folds.
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/robots/ur5.urdf");
-    let m = fwdkin::load(path).unwrap();
+    let m = support::robot("ur5");
     let exact = forward_kinematics(&m, "tool0", &Options::default()).unwrap();
     assert!(
         exact.entry_text(2, 2).contains("e-12"),
