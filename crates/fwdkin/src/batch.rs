@@ -244,6 +244,9 @@ impl<'m> BatchFk<'m> {
         write: fn(&BatchFk, &[BlockPose], usize, &mut [T]),
     ) {
         let nf = self.frames.len();
+        if nf == 0 {
+            return;
+        }
         let base = rows_of(&self.model.plan().base);
         for k in 0..3 {
             for j in 0..4 {
@@ -741,6 +744,16 @@ mod tests {
             "{e}"
         );
         assert!(positions(&m, 99, &[0.0; 4], &mut out).is_err());
+    }
+
+    #[test]
+    fn batch_with_no_frames_or_no_configurations_does_not_panic() {
+        let m = crate::builtin::load("planar2r").unwrap();
+        let tool = m.frame_index("tool").unwrap();
+        let none = BatchFk::new(&m, &[]).unwrap();
+        none.poses(&[], &mut []).unwrap();
+        none.positions(&[], &mut []).unwrap();
+        positions(&m, tool, &[], &mut []).unwrap();
     }
 
     #[cfg(feature = "parallel")]
