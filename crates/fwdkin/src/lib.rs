@@ -64,7 +64,7 @@ pub fn load_with_warnings(spec: &str) -> Result<(Model, Vec<String>)> {
     if lower.ends_with(".urdf") || lower.ends_with(".xml") {
         frontend::urdf::load_file_with_warnings(spec)
     } else {
-        frontend::model_file::load_file(spec).map(|m| (m, Vec::new()))
+        frontend::model_file::load_file_with_warnings(spec)
     }
 }
 

@@ -635,3 +635,32 @@ fn with_base_and_with_frame_recompile_the_fk_plan() {
         "tcp by name",
     );
 }
+
+/// A URDF wrapped by a model file gave its loader warnings (a revolute joint
+/// without `<limit>`) to nobody: they were dropped on the TOML path.
+#[test]
+fn urdf_wrapper_passes_on_the_urdf_warnings() {
+    let dir = std::env::temp_dir().join(format!("fwdkin-urdf-warn-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("arm.urdf"),
+        r#"<robot name="one">
+  <link name="base"/><link name="upper"/>
+  <joint name="shoulder" type="revolute">
+    <parent link="base"/><child link="upper"/><axis xyz="0 0 1"/>
+  </joint>
+</robot>"#,
+    )
+    .unwrap();
+    let toml = dir.join("arm.toml");
+    std::fs::write(&toml, "urdf = \"arm.urdf\"\n").unwrap();
+    let (model, warnings) = fwdkin::load_with_warnings(toml.to_str().unwrap()).unwrap();
+    std::fs::remove_dir_all(&dir).ok();
+    assert_eq!(model.dof(), 1);
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    assert!(
+        warnings[0].contains("arm.urdf:3:") && warnings[0].contains("shoulder"),
+        "{}",
+        warnings[0]
+    );
+}

@@ -45,8 +45,13 @@ use toml::Spanned;
 
 /// Loads a TOML model file.
 pub fn load_file(path: &str) -> Result<Model> {
+    load_file_with_warnings(path).map(|(m, _)| m)
+}
+
+/// As [`load_file`], with the warnings of a wrapped URDF (one line each).
+pub fn load_file_with_warnings(path: &str) -> Result<(Model, Vec<String>)> {
     let text = crate::read_text(path)?;
-    load_str(&text, path)
+    load_str_with_warnings(&text, path)
 }
 
 /// Loads a model file's text; `file_name` names it in error messages and
@@ -60,16 +65,24 @@ pub fn load_file(path: &str) -> Result<Model> {
 /// assert_eq!(e.to_string(), "arm.toml:1:17: in ETS string: this '(' is never closed");
 /// ```
 pub fn load_str(text: &str, file_name: &str) -> Result<Model> {
+    load_str_with_warnings(text, file_name).map(|(m, _)| m)
+}
+
+/// As [`load_str`], with the warnings of a wrapped URDF (one line each).
+pub fn load_str_with_warnings(text: &str, file_name: &str) -> Result<(Model, Vec<String>)> {
+    let warnings = std::cell::RefCell::new(Vec::new());
     let cx = Cx {
         text,
         file: file_name,
         params: Params::new(),
+        warnings: &warnings,
     };
     let spec: FileSpec = toml::from_str(text).map_err(|e| {
         let at = e.span().map(|s| s.start).unwrap_or(0);
         cx.error(at, e.message().trim_end().to_string())
     })?;
-    cx.build(spec)
+    let model = cx.build(spec)?;
+    Ok((model, warnings.into_inner()))
 }
 
 /// A number, or a string holding a constant expression.
@@ -188,6 +201,8 @@ struct Cx<'a> {
     text: &'a str,
     file: &'a str,
     params: Params,
+    /// Warnings of a wrapped URDF, passed on to the caller.
+    warnings: &'a std::cell::RefCell<Vec<String>>,
 }
 
 impl Cx<'_> {
@@ -764,10 +779,12 @@ impl Cx<'_> {
             .unwrap_or(std::path::Path::new(""));
         let path = dir.join(u.get_ref());
         let path = path.to_string_lossy();
-        let mut model = crate::frontend::urdf::load_file(&path).map_err(|e| match e {
-            e @ Error::Parse { .. } => e,
-            other => self.located(u.span(), other),
-        })?;
+        let (mut model, warnings) =
+            crate::frontend::urdf::load_file_with_warnings(&path).map_err(|e| match e {
+                e @ Error::Parse { .. } => e,
+                other => self.located(u.span(), other),
+            })?;
+        self.warnings.borrow_mut().extend(warnings);
         if let Some(n) = &spec.name {
             model = model.with_name(n.get_ref().clone());
         }

@@ -65,9 +65,9 @@ pub struct RangeOverride {
 }
 
 impl RangeOverride {
-    /// Parses `JOINT=LO:HI`; `LO` and `HI` are numbers, in rad or m, or in
-    /// degrees with a `deg` suffix (`q1=-90deg:90deg`). Errors name the token
-    /// and its column.
+    /// Parses `JOINT=LO:HI`; `LO` and `HI` are numbers or constant
+    /// expressions (`-pi/2`), in rad or m, or in degrees with a `deg` suffix
+    /// (`q1=-90deg:90deg`). Errors name the token and its column.
     ///
     /// ```
     /// use fwdkin::workspace::RangeOverride;
@@ -102,8 +102,12 @@ impl RangeOverride {
                 Some(n) => (n, PI / 180.0),
                 None => (t, 1.0),
             };
-            match num.trim().parse::<f64>() {
-                Ok(v) if v.is_finite() => Ok(v * scale),
+            // A number or a constant expression such as `-pi/2`.
+            let value = crate::expr::Expr::parse(num.trim())
+                .ok()
+                .and_then(|e| e.eval(&crate::expr::Params::new()).ok());
+            match value {
+                Some(v) if v.is_finite() => Ok(v * scale),
                 _ => Err(err(offset, format!("bad number '{t}'"))),
             }
         };
@@ -360,6 +364,16 @@ mod tests {
                 full_turn: false,
             })
             .collect()
+    }
+
+    #[test]
+    fn range_override_takes_pi_expressions() {
+        let r = RangeOverride::parse("q2=-pi/2:3*pi/4").unwrap();
+        assert_eq!((r.lower, r.upper), (-PI / 2.0, 3.0 * PI / 4.0));
+        assert!(
+            RangeOverride::parse("q2=-pi/2:l1").is_err(),
+            "no parameters here"
+        );
     }
 
     #[test]
