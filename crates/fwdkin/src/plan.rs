@@ -28,6 +28,9 @@ use crate::model::{JointType, Model};
 use crate::pose::{mat_mul, mat_vec, Pose, Rotation, Vec3};
 use crate::sincos::{fmadd, sin_cos, sin_cos_lanes};
 
+/// Steps whose sines and cosines are computed before their chain runs.
+const BLOCK: usize = 32;
+
 /// A pose as three rows `[R_i0, R_i1, R_i2, t_i]`.
 pub(crate) type Rows = [[f64; 4]; 3];
 
@@ -396,21 +399,33 @@ impl Plan {
         let mut prev_link = 0;
         let mut prev = rows_of(&self.base);
         // Sines and cosines eight steps at a time, in SIMD lanes (a third of
-        // the cost of one-by-one calls); results are the same bit for bit.
-        for group in self.steps.chunks(8) {
-            let mut angles = [0.0; 8];
-            for (a, s) in angles.iter_mut().zip(group) {
-                *a = s.value(q);
+        // the cost of one-by-one calls; results are the same bit for bit),
+        // all of a block before its chain so that they overlap one another
+        // instead of stalling the chain at every eighth step.
+        for block in self.steps.chunks(BLOCK) {
+            let mut sines = [0.0; BLOCK];
+            let mut cosines = [0.0; BLOCK];
+            for ((group, sn), cs) in block
+                .chunks(8)
+                .zip(sines.chunks_exact_mut(8))
+                .zip(cosines.chunks_exact_mut(8))
+            {
+                let mut angles = [0.0; 8];
+                for (a, s) in angles.iter_mut().zip(group) {
+                    *a = s.value(q);
+                }
+                let (s8, c8) = sin_cos_lanes(&angles);
+                sn.copy_from_slice(&s8);
+                cs.copy_from_slice(&c8);
             }
-            let (sines, cosines) = sin_cos_lanes(&angles);
-            for (k, s) in group.iter().enumerate() {
+            for ((s, &sn), &cs) in block.iter().zip(&sines).zip(&cosines) {
                 // A chain's parent is the step before: keep it in registers.
                 let p = if s.parent == prev_link {
                     prev
                 } else {
                     rows_of(&o_m_link[s.parent])
                 };
-                let l = s.local_with(model, q, sines[k], cosines[k]);
+                let l = s.local_with(model, q, sn, cs);
                 let child = compose_rows(&p, &l);
                 o_m_link[s.child] = pose_of(&child);
                 prev = child;
