@@ -479,9 +479,11 @@ impl Step {
         match self.kind {
             StepKind::Revolute => {
                 for k in 0..3 {
-                    for j in 0..4 {
+                    for j in 0..3 {
                         l[k][j] = revolute_entry(c, s, self.u[k][j], self.v[k][j], self.w[k][j]);
                     }
+                    // U and V have no translation: the general formula gives W's exactly.
+                    l[k][3] = self.w[k][3];
                 }
             }
             StepKind::Prismatic => {
