@@ -48,15 +48,8 @@ pub enum Statistic {
 
 /// Random configurations within the limits, structure of arrays (`qs[v * n + i]`).
 fn random_configs(model: &Model, n: usize) -> Vec<f64> {
-    let mut state = 0x9E37_79B9_7F4A_7C15u64;
-    let mut next = move || {
-        // splitmix64
-        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    };
+    // The workspace sampler's generator, from a fixed seed: the same configurations every run.
+    let mut rng = fwdkin::workspace::rng::Xoshiro256::seed_from(0x9E37_79B9_7F4A_7C15);
     let mut qs = vec![0.0; model.dof() * n];
     for (v, var) in model.variables().iter().enumerate() {
         let (lo, hi) = var
@@ -65,7 +58,7 @@ fn random_configs(model: &Model, n: usize) -> Vec<f64> {
                 (l.lower, l.upper)
             });
         for i in 0..n {
-            qs[v * n + i] = lo + next() * (hi - lo);
+            qs[v * n + i] = lo + rng.next_f64() * (hi - lo);
         }
     }
     qs
