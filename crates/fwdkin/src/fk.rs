@@ -106,7 +106,9 @@ impl Model {
         self.plan.frame_poses(&data.o_m_link, &mut data.o_m_frame);
     }
 
-    /// Recomputes `data.o_m_frame` from `data.o_m_link`.
+    /// Recomputes `data.o_m_frame` from `data.o_m_link`, frame by frame from the
+    /// model (the reference path's frame step; the compiled plan has its own,
+    /// faster one, which this one checks in the tests).
     pub fn update_frames(&self, data: &mut Data) {
         for (f, frame) in self.frames.iter().enumerate() {
             data.o_m_frame[f] = if frame.placement.is_identity() {
