@@ -40,6 +40,14 @@ enum Command {
     Symbolic(cmd::symbolic::Args),
     /// Convert a model to DH, modified DH, POE, ETS or URDF.
     Convert(cmd::convert::Args),
+    /// The FK derivation step by step; check a student's expressions.
+    Explain(cmd::explain::Args),
+    /// Validate URDF, xacro, MJCF and model files, listing every problem.
+    Check(cmd::check::Args),
+    /// Expand a xacro file and print the URDF.
+    Xacro(cmd::xacro::Args),
+    /// View the robot in the browser, with joint sliders and live poses.
+    View(cmd::view::Args),
 }
 
 fn main() -> ExitCode {
@@ -58,6 +66,10 @@ fn main() -> ExitCode {
         Command::Bench(a) => cmd::bench::run(a),
         Command::Symbolic(a) => cmd::symbolic::run(a),
         Command::Convert(a) => cmd::convert::run(a),
+        Command::Explain(a) => cmd::explain::run(a),
+        Command::Check(a) => cmd::check::run(a),
+        Command::Xacro(a) => cmd::xacro::run(a),
+        Command::View(a) => cmd::view::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -29,6 +29,7 @@ pub mod builtin;
 pub mod derive;
 pub mod elementary;
 pub mod error;
+pub mod explain;
 pub mod export;
 pub mod expr;
 pub mod fk;
@@ -37,6 +38,7 @@ pub mod interop;
 pub mod jacobian;
 pub mod model;
 pub mod orientation;
+pub mod package;
 pub mod plan;
 pub mod pose;
 pub mod sincos;
@@ -48,10 +50,76 @@ pub use fk::Data;
 pub use model::{Frame, Joint, JointType, Limits, Link, Model, ModelBuilder, Variable};
 pub use pose::Pose;
 
-/// Loads a model from a specification: `builtin:NAME`, a `.urdf` file, or a
-/// `.toml` model file.
+/// Loads a model from a specification: `builtin:NAME`, or a file — a URDF,
+/// a xacro file (`*.xacro`), an MJCF file or a TOML model file.
 pub fn load(spec: &str) -> Result<Model> {
     load_with_warnings(spec).map(|(model, _)| model)
+}
+
+/// The description formats a model file can be in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FileFormat {
+    /// A URDF file (`<robot>` root).
+    Urdf,
+    /// A xacro file to expand into URDF (`*.xacro`).
+    Xacro,
+    /// A MuJoCo MJCF file (`<mujoco>` root).
+    Mjcf,
+    /// A fwdkin TOML model file.
+    Toml,
+}
+
+/// The format of the model file at `path`: `*.xacro` is xacro, `*.toml` is
+/// TOML, and otherwise the content decides — an XML file whose root element is
+/// `<robot>` is URDF, `<mujoco>` is MJCF — so a URDF named `robot.xml` or
+/// `robot` loads as URDF. A file that cannot be read is reported by the loader.
+pub fn detect_format(path: &str) -> FileFormat {
+    let lower = path.to_ascii_lowercase();
+    if lower.ends_with(".xacro") {
+        return FileFormat::Xacro;
+    }
+    if lower.ends_with(".toml") {
+        return FileFormat::Toml;
+    }
+    match sniff_root_element(path).as_deref() {
+        Some("mujoco") => FileFormat::Mjcf,
+        Some(_) => FileFormat::Urdf,
+        None if lower.ends_with(".urdf") || lower.ends_with(".xml") => FileFormat::Urdf,
+        None => FileFormat::Toml,
+    }
+}
+
+/// The name of the first element of an XML file (after the declaration,
+/// comments and a doctype), read from its first 64 KiB; `None` when the file
+/// does not start like XML.
+fn sniff_root_element(path: &str) -> Option<String> {
+    use std::io::Read;
+    let file = std::fs::File::open(path).ok()?;
+    if !file.metadata().ok()?.is_file() {
+        return None;
+    }
+    let mut head = Vec::new();
+    file.take(64 * 1024).read_to_end(&mut head).ok()?;
+    let text = String::from_utf8_lossy(&head);
+    let mut rest = text.trim_start_matches('\u{feff}').trim_start();
+    loop {
+        if let Some(after) = rest.strip_prefix("<?") {
+            rest = after.split_once("?>")?.1.trim_start();
+        } else if let Some(after) = rest.strip_prefix("<!--") {
+            rest = after.split_once("-->")?.1.trim_start();
+        } else if let Some(after) = rest.strip_prefix("<!") {
+            rest = after.split_once('>')?.1.trim_start();
+        } else {
+            break;
+        }
+    }
+    let name = rest.strip_prefix('<')?;
+    let end = name
+        .find(|c: char| c.is_whitespace() || c == '>' || c == '/')
+        .unwrap_or(name.len());
+    let name = &name[..end];
+    let local = name.rsplit(':').next().unwrap_or(name);
+    (!local.is_empty()).then(|| local.to_string())
 }
 
 /// As [`load`], with the warnings the front end gave (one line each, e.g. a
@@ -60,11 +128,11 @@ pub fn load_with_warnings(spec: &str) -> Result<(Model, Vec<String>)> {
     if let Some(name) = spec.strip_prefix("builtin:") {
         return builtin::load(name).map(|m| (m, Vec::new()));
     }
-    let lower = spec.to_ascii_lowercase();
-    if lower.ends_with(".urdf") || lower.ends_with(".xml") {
-        frontend::urdf::load_file_with_warnings(spec)
-    } else {
-        frontend::model_file::load_file_with_warnings(spec)
+    match detect_format(spec) {
+        FileFormat::Urdf => frontend::urdf::load_file_with_warnings(spec),
+        FileFormat::Xacro => frontend::xacro::load_file_with_warnings(spec),
+        FileFormat::Mjcf => frontend::mjcf::load_file_with_warnings(spec),
+        FileFormat::Toml => frontend::model_file::load_file_with_warnings(spec),
     }
 }
 

@@ -2,7 +2,9 @@
 
 pub mod dh;
 pub mod ets;
+pub mod mjcf;
 pub mod model_file;
 pub mod poe;
 pub mod screw;
 pub mod urdf;
+pub mod xacro;
