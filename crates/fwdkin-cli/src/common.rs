@@ -7,10 +7,22 @@ use std::io::{self, Write};
 /// A command's result: `Err` holds the one-line message printed on stderr.
 pub type CmdResult = Result<(), String>;
 
-/// Loads `MODEL` (a `.toml` or `.urdf` path, or `builtin:NAME`).
+static LOAD_OPTIONS: std::sync::OnceLock<fwdkin::LoadOptions> = std::sync::OnceLock::new();
+
+/// The global `--package-path` and `--xacro-arg` options, set once by `main`.
+pub fn set_load_options(options: fwdkin::LoadOptions) {
+    let _ = LOAD_OPTIONS.set(options);
+}
+
+/// The global load options (`--package-path`, `--xacro-arg`).
+pub fn load_options() -> &'static fwdkin::LoadOptions {
+    LOAD_OPTIONS.get_or_init(Default::default)
+}
+
+/// Loads `MODEL` (a URDF, xacro, MJCF or `.toml` path, or `builtin:NAME`).
 /// The front end's warnings (a URDF joint without `<limit>`) go to stderr.
 pub fn load_model(spec: &str) -> Result<fwdkin::Model, String> {
-    let loaded = fwdkin::load_with_warnings(spec).map(|(model, warnings)| {
+    let loaded = fwdkin::load_with_options(spec, load_options()).map(|(model, warnings)| {
         for w in warnings {
             eprintln!("fwdkin: {w}");
         }

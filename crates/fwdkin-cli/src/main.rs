@@ -16,6 +16,21 @@ use std::process::ExitCode;
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// A folder to search for ROS packages (`package://PKG/...`, xacro's
+    /// `$(find PKG)`), before ROS_PACKAGE_PATH and AMENT_PREFIX_PATH; repeatable.
+    #[arg(long = "package-path", global = true, value_name = "DIR")]
+    package_path: Vec<std::path::PathBuf>,
+    /// A xacro argument, `NAME:=VALUE`, for `*.xacro` models; repeatable.
+    #[arg(long = "xacro-arg", global = true, value_name = "NAME:=VALUE", value_parser = parse_xacro_arg)]
+    xacro_arg: Vec<(String, String)>,
+}
+
+/// `NAME:=VALUE` as xacro writes its arguments.
+fn parse_xacro_arg(s: &str) -> Result<(String, String), String> {
+    match s.split_once(":=") {
+        Some((name, value)) if !name.is_empty() => Ok((name.to_string(), value.to_string())),
+        _ => Err(format!("'{s}' is not NAME:=VALUE")),
+    }
 }
 
 #[derive(Subcommand)]
@@ -55,6 +70,10 @@ fn main() -> ExitCode {
         Ok(cli) => cli,
         Err(e) => return usage_error(e),
     };
+    common::set_load_options(fwdkin::LoadOptions {
+        xacro_args: cli.xacro_arg,
+        package_paths: cli.package_path,
+    });
     let result = match cli.command {
         Command::Fk(a) => cmd::fk::run(a),
         Command::Info(a) => cmd::info::run(a),

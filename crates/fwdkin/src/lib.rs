@@ -125,12 +125,28 @@ fn sniff_root_element(path: &str) -> Option<String> {
 /// As [`load`], with the warnings the front end gave (one line each, e.g. a
 /// URDF revolute joint without `<limit>`, `file:line:column: warning: ...`).
 pub fn load_with_warnings(spec: &str) -> Result<(Model, Vec<String>)> {
+    load_with_options(spec, &LoadOptions::default())
+}
+
+/// How model files are read: the arguments of a xacro file and where ROS
+/// packages are (see [`package`]).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct LoadOptions {
+    /// xacro arguments, `NAME:=VALUE` as `(NAME, VALUE)`, overriding `<xacro:arg>` defaults.
+    pub xacro_args: Vec<(String, String)>,
+    /// Folders to search for ROS packages (`package://`, `$(find PKG)`),
+    /// before `ROS_PACKAGE_PATH` and `AMENT_PREFIX_PATH`.
+    pub package_paths: Vec<std::path::PathBuf>,
+}
+
+/// As [`load_with_warnings`], with xacro arguments and package folders.
+pub fn load_with_options(spec: &str, options: &LoadOptions) -> Result<(Model, Vec<String>)> {
     if let Some(name) = spec.strip_prefix("builtin:") {
         return builtin::load(name).map(|m| (m, Vec::new()));
     }
     match detect_format(spec) {
         FileFormat::Urdf => frontend::urdf::load_file_with_warnings(spec),
-        FileFormat::Xacro => frontend::xacro::load_file_with_warnings(spec),
+        FileFormat::Xacro => frontend::xacro::load_file_with_options(spec, options),
         FileFormat::Mjcf => frontend::mjcf::load_file_with_warnings(spec),
         FileFormat::Toml => frontend::model_file::load_file_with_warnings(spec),
     }

@@ -266,6 +266,17 @@ pub enum Shape {
     },
 }
 
+/// The look of a visual element (URDF `<material>`), kept for viewers.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Material {
+    /// Its `name`, if any (a URDF visual may refer to a robot-level material by name).
+    pub name: Option<String>,
+    /// Red, green, blue, alpha in [0, 1], from `<color rgba>` (or the named material's).
+    pub rgba: Option<[f64; 4]>,
+    /// A texture file name as written (`package://...`), never resolved.
+    pub texture: Option<String>,
+}
+
 /// A visual or collision element of a link.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Geometry {
@@ -275,6 +286,8 @@ pub struct Geometry {
     pub origin: Pose,
     /// The shape.
     pub shape: Shape,
+    /// Its material (visual elements only).
+    pub material: Option<Material>,
 }
 
 /// A rigid body of the tree.

@@ -4,7 +4,9 @@
 use super::number::{parse_number, tokens};
 use crate::elementary::{ConstTransform, Elementary};
 use crate::error::{Error, Location, Result};
-use crate::model::{Geometry, Inertial, JointExtras, JointSpec, JointType, Limits, Link, Shape};
+use crate::model::{
+    Geometry, Inertial, JointExtras, JointSpec, JointType, Limits, Link, Material, Shape,
+};
 use crate::pose::Pose;
 use roxmltree::{Attribute, Document, Node};
 use std::cell::OnceCell;
@@ -138,12 +140,33 @@ pub(super) fn read_robot(src: &mut Source) -> Result<RawRobot> {
     let name = required(src, root, "name", "<robot>")?.to_string();
     let mut links = Vec::new();
     let mut joints = Vec::new();
+    let mut materials = std::collections::HashMap::new();
     for node in root.children().filter(Node::is_element) {
         match node.tag_name().name() {
             "link" => links.push(read_link(src, node)?),
             "joint" => joints.push(read_joint(src, node)?),
-            // <material>, <gazebo>, <transmission> and anything else: for other tools.
+            "material" => {
+                let m = read_material(src, node, "<robot> <material>")?;
+                if let Some(name) = m.name.clone() {
+                    materials.insert(name, m);
+                }
+            }
+            // <gazebo>, <transmission> and anything else: for other tools.
             _ => {}
+        }
+    }
+    // A visual's <material name="..."/> without a colour of its own takes the
+    // robot-level material of that name (declared before or after the link).
+    for raw in &mut links {
+        for g in &mut raw.link.visuals {
+            if let Some(m) = g.material.as_mut() {
+                if let Some(named) = m.name.as_ref().and_then(|n| materials.get(n)) {
+                    m.rgba = m.rgba.or(named.rgba);
+                    if m.texture.is_none() {
+                        m.texture.clone_from(&named.texture);
+                    }
+                }
+            }
         }
     }
     if links.is_empty() {
@@ -443,11 +466,34 @@ fn read_geometry(src: &mut Source, node: Node, what: &str) -> Result<Option<Geom
             return Ok(None);
         }
     };
+    let material = match child(node, "material") {
+        Some(m) if node.tag_name().name() == "visual" => {
+            Some(read_material(src, m, &format!("{what} <material>"))?)
+        }
+        _ => None,
+    };
     Ok(Some(Geometry {
         name,
         origin,
         shape,
+        material,
     }))
+}
+
+/// A `<material>`: its name, `<color rgba>` and `<texture filename>`.
+fn read_material(src: &mut Source, node: Node, what: &str) -> Result<Material> {
+    let rgba = match child(node, "color") {
+        Some(c) => numbers::<4>(src, c, "rgba", &format!("{what} <color>"))?,
+        None => None,
+    };
+    let texture = child(node, "texture")
+        .and_then(|t| attr(t, "filename"))
+        .map(|a| a.value().to_string());
+    Ok(Material {
+        name: attr(node, "name").map(|a| a.value().to_string()),
+        rgba,
+        texture,
+    })
 }
 
 fn joint_type(src: &Source, node: Node, name: &str) -> Result<JointType> {
