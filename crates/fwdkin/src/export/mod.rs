@@ -11,6 +11,7 @@
 pub mod convert;
 pub mod dh;
 pub mod ets;
+pub mod mjcf;
 pub mod numbers;
 pub mod poe;
 pub mod urdf;

@@ -1,0 +1,1 @@
+//! Any model as a MuJoCo MJCF document. Not implemented yet.
