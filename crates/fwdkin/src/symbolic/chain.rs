@@ -390,3 +390,109 @@ impl<'a> Chain<'a> {
         Ok(())
     }
 }
+
+/// The chain's factors one by one, for back ends that show a derivation
+/// step by step (`fwdkin explain`).
+impl super::SymbolicFk {
+    /// The factors of `world_T_frame`, each a symbolic 4×4 transform over one
+    /// shared symbol table, in chain order: the model's base, then per joint
+    /// along [`Model::chain_to_link`] its constant origin and its motion, then
+    /// the frame's placement. Their product (with [`super::SymbolicFk::then`])
+    /// is [`super::forward_kinematics`]'s result; `frame` of each is a label
+    /// (`base`, `origin NAME`, `motion NAME`, `placement FRAME`).
+    pub fn chain_factors(
+        model: &Model,
+        frame: &str,
+        options: &Options,
+    ) -> Result<Vec<super::SymbolicFk>> {
+        let f = model.frame(frame)?;
+        let mut chain = Chain::new(model.params(), options);
+        let mut factors: Vec<(String, [[SymExpr; 3]; 3], [SymExpr; 3])> = Vec::new();
+        let take = |chain: &mut Chain, label: String, out: &mut Vec<_>| {
+            let fresh = Chain::new(chain.params, chain.options);
+            let r = std::mem::replace(&mut chain.r, fresh.r);
+            let p = std::mem::replace(&mut chain.p, fresh.p);
+            out.push((label, r, p));
+        };
+        chain.apply_const(model.base())?;
+        take(&mut chain, "base".into(), &mut factors);
+        for j in model.chain_to_link(f.link) {
+            let name = &model.joints()[j].name;
+            chain.apply_const(&model.joints()[j].origin)?;
+            take(&mut chain, format!("origin {name}"), &mut factors);
+            chain.apply_motion(model, j)?;
+            take(&mut chain, format!("motion {name}"), &mut factors);
+        }
+        chain.apply_const(&f.placement)?;
+        take(&mut chain, format!("placement {frame}"), &mut factors);
+        let symbols = chain.symbols;
+        Ok(factors
+            .into_iter()
+            .map(|(label, r, p)| {
+                let mut fk = super::SymbolicFk {
+                    model: model.name().to_string(),
+                    frame: label,
+                    variables: model.variable_names(),
+                    symbols: symbols.clone(),
+                    matrix: Default::default(),
+                    omega: vec![Default::default(); model.dof()],
+                };
+                set_pose(&mut fk.matrix, r, p);
+                fk
+            })
+            .collect())
+    }
+
+    /// `self · other` (both poses over the same symbol table), simplified as
+    /// the chain is: angle sums folded.
+    pub fn then(&self, other: &super::SymbolicFk) -> super::SymbolicFk {
+        let mut out = self.clone();
+        out.frame = other.frame.clone();
+        for i in 0..3 {
+            for j in 0..4 {
+                let mut e = if j == 3 {
+                    self.matrix[i][3].clone()
+                } else {
+                    SymExpr::zero()
+                };
+                for k in 0..3 {
+                    let (a, b) = (&self.matrix[i][k], &other.matrix[k][j]);
+                    if !a.is_zero() && !b.is_zero() {
+                        e.add_scaled(1.0, &(a * b));
+                    }
+                }
+                fold(&mut e);
+                out.matrix[i][j] = e;
+            }
+        }
+        out
+    }
+
+    /// The inverse of a pose: `[Rᵀ, −Rᵀp]`.
+    pub fn inverse(&self) -> super::SymbolicFk {
+        let mut out = self.clone();
+        let m = &self.matrix;
+        for i in 0..3 {
+            let mut p = SymExpr::zero();
+            for j in 0..3 {
+                out.matrix[i][j] = m[j][i].clone();
+                if !m[j][i].is_zero() && !m[j][3].is_zero() {
+                    p.add_scaled(-1.0, &(&m[j][i] * &m[j][3]));
+                }
+            }
+            fold(&mut p);
+            out.matrix[i][3] = p;
+        }
+        out
+    }
+}
+
+fn set_pose(m: &mut [[SymExpr; 4]; 4], r: [[SymExpr; 3]; 3], p: [SymExpr; 3]) {
+    for (i, (row, pi)) in r.into_iter().zip(p).enumerate() {
+        for (j, e) in row.into_iter().enumerate() {
+            m[i][j] = e;
+        }
+        m[i][3] = pi;
+    }
+    m[3][3] = SymExpr::constant(1.0);
+}

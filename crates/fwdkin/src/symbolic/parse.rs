@@ -1,41 +1,167 @@
 //! The textbook notation, read back: `−l1s1 − l2s12`, `c1(c2c4s5 + s2c5)`,
-//! `d0 + d1 − θ3 − d3`. For writing a textbook's result down in a test and
-//! comparing it with the computed one term by term.
+//! `d0 + d1 − θ3 − d3`, and a student's `cos(q1)*l1 + l2*cos(q1+q2)`.
+//! For writing a textbook's result down in a test and comparing it with the
+//! computed one term by term, and for checking an answer (`fwdkin explain
+//! --check`). One parser, two meanings: exact ([`SymExpr`], when the text is
+//! a polynomial in the symbols and in sines and cosines of linear angles) and
+//! numeric (any expression, `sqrt` and powers of sums included).
 
-use super::poly::{Angle, SymExpr};
+use super::poly::{Angle, SymExpr, Trig};
 use super::simplify::fold;
 use super::{SymbolKind, Symbols};
 use crate::error::{Error, Location, Result};
 
-struct Parser<'a> {
+/// What the parser builds its result with.
+trait Algebra {
+    type V: Clone;
+    fn num(&self, v: f64) -> Self::V;
+    fn symbol(&self, id: usize) -> Self::V;
+    fn add(&self, a: &Self::V, b: &Self::V) -> Self::V;
+    fn sub(&self, a: &Self::V, b: &Self::V) -> Self::V;
+    fn mul(&self, a: &Self::V, b: &Self::V) -> Self::V;
+    fn neg(&self, a: &Self::V) -> Self::V;
+    fn div(&self, a: &Self::V, b: &Self::V) -> std::result::Result<Self::V, String>;
+    fn trig(&self, kind: Trig, a: &Self::V) -> std::result::Result<Self::V, String>;
+    fn sqrt(&self, a: &Self::V) -> std::result::Result<Self::V, String>;
+}
+
+/// Exact: sums of products of symbols and sines and cosines.
+struct Exact;
+
+impl Algebra for Exact {
+    type V = SymExpr;
+    fn num(&self, v: f64) -> SymExpr {
+        SymExpr::constant(v)
+    }
+    fn symbol(&self, id: usize) -> SymExpr {
+        SymExpr::symbol(id)
+    }
+    fn add(&self, a: &SymExpr, b: &SymExpr) -> SymExpr {
+        a + b
+    }
+    fn sub(&self, a: &SymExpr, b: &SymExpr) -> SymExpr {
+        a - b
+    }
+    fn mul(&self, a: &SymExpr, b: &SymExpr) -> SymExpr {
+        a * b
+    }
+    fn neg(&self, a: &SymExpr) -> SymExpr {
+        a.scale(-1.0)
+    }
+    fn div(&self, a: &SymExpr, b: &SymExpr) -> std::result::Result<SymExpr, String> {
+        match b.as_constant() {
+            Some(v) if v != 0.0 => Ok(a.scale(1.0 / v)),
+            _ => Err("the divisor is not a non-zero number".into()),
+        }
+    }
+    fn trig(&self, kind: Trig, a: &SymExpr) -> std::result::Result<SymExpr, String> {
+        let mut terms = Vec::new();
+        let mut offset = 0.0;
+        for (m, k) in a.terms() {
+            match m.factors() {
+                [] => offset += k,
+                [(super::poly::Factor::Symbol(s), 1)] => terms.push((*s, k)),
+                _ => return Err("the angle is not linear in the variables".into()),
+            }
+        }
+        Ok(SymExpr::trig(kind, &Angle::new(terms, offset)))
+    }
+    fn sqrt(&self, a: &SymExpr) -> std::result::Result<SymExpr, String> {
+        match a.as_constant() {
+            Some(v) if v >= 0.0 => Ok(SymExpr::constant(v.sqrt())),
+            _ => Err("sqrt of a non-constant".into()),
+        }
+    }
+}
+
+/// Numeric: the value at given symbol values.
+struct Numeric<'a>(&'a [f64]);
+
+impl Algebra for Numeric<'_> {
+    type V = f64;
+    fn num(&self, v: f64) -> f64 {
+        v
+    }
+    fn symbol(&self, id: usize) -> f64 {
+        self.0.get(id).copied().unwrap_or(f64::NAN)
+    }
+    fn add(&self, a: &f64, b: &f64) -> f64 {
+        a + b
+    }
+    fn sub(&self, a: &f64, b: &f64) -> f64 {
+        a - b
+    }
+    fn mul(&self, a: &f64, b: &f64) -> f64 {
+        a * b
+    }
+    fn neg(&self, a: &f64) -> f64 {
+        -a
+    }
+    fn div(&self, a: &f64, b: &f64) -> std::result::Result<f64, String> {
+        Ok(a / b)
+    }
+    fn trig(&self, kind: Trig, a: &f64) -> std::result::Result<f64, String> {
+        Ok(match kind {
+            Trig::Cos => a.cos(),
+            Trig::Sin => a.sin(),
+        })
+    }
+    fn sqrt(&self, a: &f64) -> std::result::Result<f64, String> {
+        Ok(a.sqrt())
+    }
+}
+
+struct Parser<'a, A: Algebra> {
     text: &'a str,
     chars: Vec<(usize, char)>,
     pos: usize,
     symbols: &'a Symbols,
+    alg: A,
 }
 
 /// Parses `text` over `symbols` (see [`super::SymbolicFk::parse`]).
 pub fn parse(text: &str, symbols: &Symbols) -> Result<SymExpr> {
+    let mut e = run(text, symbols, Exact)?;
+    fold(&mut e);
+    Ok(e)
+}
+
+/// The value of `text` when the symbols take `values` (indexed by symbol id).
+pub fn eval(text: &str, symbols: &Symbols, values: &[f64]) -> Result<f64> {
+    run(text, symbols, Numeric(values))
+}
+
+fn run<A: Algebra>(text: &str, symbols: &Symbols, alg: A) -> Result<A::V> {
     let mut p = Parser {
         text,
         chars: text.char_indices().collect(),
         pos: 0,
         symbols,
+        alg,
     };
-    let mut e = p.sum()?;
+    let e = p.sum()?;
     p.skip_space();
     if p.pos < p.chars.len() {
         return Err(p.error("expected an operator or the end"));
     }
-    fold(&mut e);
     Ok(e)
+}
+
+impl super::SymbolicFk {
+    /// The value of an expression in the notation [`super::SymbolicFk::parse`]
+    /// reads, plus `cos(…)`, `sin(…)` and `sqrt(…)` of anything, where the
+    /// symbols take `values` (as [`super::SymbolicFk::symbol_values`] gives
+    /// them). For expressions that have no exact form (`sqrt(l1^2)`).
+    pub fn eval_text(&self, text: &str, values: &[f64]) -> Result<f64> {
+        eval(text, &self.symbols, values)
+    }
 }
 
 fn is_minus(c: char) -> bool {
     c == '-' || c == '−'
 }
 
-impl Parser<'_> {
+impl<A: Algebra> Parser<'_, A> {
     fn error(&self, what: &str) -> Error {
         let offset = self.chars.get(self.pos).map_or(self.text.len(), |c| c.0);
         let found = self
@@ -48,6 +174,11 @@ impl Parser<'_> {
         }
     }
 
+    fn error_at(&mut self, start: usize, what: &str) -> Error {
+        self.pos = start;
+        self.error(what)
+    }
+
     fn peek(&self) -> Option<char> {
         self.chars.get(self.pos).map(|c| c.1)
     }
@@ -58,7 +189,7 @@ impl Parser<'_> {
         }
     }
 
-    fn sum(&mut self) -> Result<SymExpr> {
+    fn sum(&mut self) -> Result<A::V> {
         self.skip_space();
         let mut e = self.product()?;
         loop {
@@ -66,36 +197,50 @@ impl Parser<'_> {
             match self.peek() {
                 Some('+') => {
                     self.pos += 1;
-                    e = &e + &self.product()?;
+                    let b = self.product()?;
+                    e = self.alg.add(&e, &b);
                 }
                 Some(c) if is_minus(c) => {
                     self.pos += 1;
-                    e = &e - &self.product()?;
+                    let b = self.product()?;
+                    e = self.alg.sub(&e, &b);
                 }
                 _ => return Ok(e),
             }
         }
     }
 
-    fn product(&mut self) -> Result<SymExpr> {
+    fn product(&mut self) -> Result<A::V> {
         self.skip_space();
         let mut e = self.power()?;
         loop {
             self.skip_space();
             match self.peek() {
-                Some('*' | '·') => {
+                Some('*' | '·' | '⋅') => {
                     self.pos += 1;
-                    e = &e * &self.power()?;
+                    let b = self.power()?;
+                    e = self.alg.mul(&e, &b);
+                }
+                Some('/') => {
+                    self.pos += 1;
+                    self.skip_space();
+                    let start = self.pos;
+                    let b = self.power()?;
+                    e = match self.alg.div(&e, &b) {
+                        Ok(v) => v,
+                        Err(m) => return Err(self.error_at(start, &m)),
+                    };
                 }
                 Some(c) if c.is_alphanumeric() || c == '(' || c == '.' => {
-                    e = &e * &self.power()?;
+                    let b = self.power()?;
+                    e = self.alg.mul(&e, &b);
                 }
                 _ => return Ok(e),
             }
         }
     }
 
-    fn power(&mut self) -> Result<SymExpr> {
+    fn power(&mut self) -> Result<A::V> {
         let base = self.atom()?;
         let n = match self.peek() {
             Some('²') => {
@@ -120,31 +265,41 @@ impl Parser<'_> {
             }
             _ => 1,
         };
-        let mut e = SymExpr::constant(1.0);
+        let mut e = self.alg.num(1.0);
         for _ in 0..n {
-            e = &e * &base;
+            e = self.alg.mul(&e, &base);
         }
         Ok(e)
     }
 
-    fn atom(&mut self) -> Result<SymExpr> {
+    /// `( sum )`, after a function name or as a group.
+    fn group(&mut self) -> Result<A::V> {
+        self.skip_space();
+        if self.peek() != Some('(') {
+            return Err(self.error("expected '('"));
+        }
+        self.pos += 1;
+        let e = self.sum()?;
+        self.skip_space();
+        if self.peek() != Some(')') {
+            return Err(self.error("expected ')'"));
+        }
+        self.pos += 1;
+        Ok(e)
+    }
+
+    fn atom(&mut self) -> Result<A::V> {
         self.skip_space();
         let Some(c) = self.peek() else {
             return Err(self.error("expected a term"));
         };
-        if is_minus(c) {
+        if is_minus(c) || c == '+' {
             self.pos += 1;
-            return Ok(self.power()?.scale(-1.0));
+            let e = self.power()?;
+            return Ok(if c == '+' { e } else { self.alg.neg(&e) });
         }
         if c == '(' {
-            self.pos += 1;
-            let e = self.sum()?;
-            self.skip_space();
-            if self.peek() != Some(')') {
-                return Err(self.error("expected ')'"));
-            }
-            self.pos += 1;
-            return Ok(e);
+            return self.group();
         }
         if c.is_ascii_digit() || c == '.' {
             let start = self.pos;
@@ -159,14 +314,21 @@ impl Parser<'_> {
                 self.pos = start;
                 self.error("expected a number")
             })?;
-            return Ok(SymExpr::constant(v));
+            return Ok(self.alg.num(v));
+        }
+        if c == 'π' {
+            self.pos += 1;
+            return Ok(self.alg.num(std::f64::consts::PI));
         }
         if !(c.is_alphabetic() || c == '_') {
             return Err(self.error("expected a term"));
         }
         // A name: letters, then digits (the digits end it, so `l1s12` is l1·s12).
         let start = self.pos;
-        while self.peek().is_some_and(|c| c.is_alphabetic() || c == '_') {
+        while self
+            .peek()
+            .is_some_and(|c| (c.is_alphabetic() && c != 'π') || c == '_')
+        {
             self.pos += 1;
         }
         let letters_end = self.pos;
@@ -180,7 +342,30 @@ impl Parser<'_> {
             .collect();
         let name = format!("{letters}{digits}");
         if let Some(id) = self.symbols.param(&name) {
-            return Ok(SymExpr::symbol(id));
+            return Ok(self.alg.symbol(id));
+        }
+        if digits.is_empty() {
+            let kind = match letters.as_str() {
+                "cos" => Some(Trig::Cos),
+                "sin" => Some(Trig::Sin),
+                _ => None,
+            };
+            if let Some(kind) = kind {
+                let arg_start = self.pos;
+                let a = self.group()?;
+                return self
+                    .alg
+                    .trig(kind, &a)
+                    .map_err(|m| self.error_at(arg_start, &m));
+            }
+            if letters == "sqrt" {
+                let arg_start = self.pos;
+                let a = self.group()?;
+                return self.alg.sqrt(&a).map_err(|m| self.error_at(arg_start, &m));
+            }
+            if letters == "pi" {
+                return Ok(self.alg.num(std::f64::consts::PI));
+            }
         }
         let joint = |n: usize| {
             self.symbols.list().iter().position(
@@ -189,41 +374,38 @@ impl Parser<'_> {
         };
         let numbers: Vec<usize> = digits
             .chars()
-            .map(|d| d.to_digit(10).expect("digit") as usize)
+            .map(|d| d.to_digit(10).unwrap_or(0) as usize)
             .collect();
-        match letters.as_str() {
-            "θ" | "q" if !digits.is_empty() => {
+        // `θ_1`, `q_1`, `theta1` name joint variable 1 too.
+        match letters.trim_end_matches('_') {
+            "θ" | "q" | "theta" if !digits.is_empty() => {
                 let n: usize = digits.parse().unwrap_or(usize::MAX);
                 match joint(n) {
-                    Some(id) => Ok(SymExpr::symbol(id)),
-                    None => {
-                        self.pos = start;
-                        Err(self.error(&format!("joint variable {n} is not used here")))
-                    }
+                    Some(id) => Ok(self.alg.symbol(id)),
+                    None => Err(self.error_at(start, &format!("joint variable {n} is not used here"))),
                 }
             }
             "c" | "s" if !digits.is_empty() => {
-                let mut terms = Vec::new();
+                let mut angle = self.alg.num(0.0);
                 for n in numbers {
                     match joint(n) {
-                        Some(id) => terms.push((id, 1.0)),
+                        Some(id) => angle = self.alg.add(&angle, &self.alg.symbol(id)),
                         None => {
-                            self.pos = start;
-                            return Err(self.error(&format!("joint variable {n} is not used here")));
+                            return Err(self
+                                .error_at(start, &format!("joint variable {n} is not used here")))
                         }
                     }
                 }
-                let a = Angle::new(terms, 0.0);
-                Ok(if letters == "c" {
-                    SymExpr::cos(&a)
+                let kind = if letters.starts_with('c') {
+                    Trig::Cos
                 } else {
-                    SymExpr::sin(&a)
-                })
+                    Trig::Sin
+                };
+                self.alg
+                    .trig(kind, &angle)
+                    .map_err(|m| self.error_at(start, &m))
             }
-            _ => {
-                self.pos = start;
-                Err(self.error(&format!("unknown name '{name}'")))
-            }
+            _ => Err(self.error_at(start, &format!("unknown name '{name}'"))),
         }
     }
 }
@@ -265,6 +447,20 @@ mod tests {
             parse("c1c2 - s1*s2", &s).unwrap(),
             parse("c12", &s).unwrap()
         );
+    }
+
+    #[test]
+    fn reads_a_students_functions_pi_and_division() {
+        let s = symbols();
+        let e = parse("cos(q1)*l1 + sin(θ_1 + q2) - cos(pi/2)", &s).unwrap();
+        assert_eq!(e, parse("l1c1 + s12", &s).unwrap());
+        let v = [0.3, -0.4, 1.5];
+        let x = eval("sqrt(l1^2) * cos(θ1) / 2", &s, &v).unwrap();
+        assert!((x - 0.75 * 0.3f64.cos()).abs() < 1e-15);
+        let e = parse("sqrt(l1)", &s).unwrap_err().to_string();
+        assert_eq!(e, "1:5: sqrt of a non-constant, found '('");
+        let e = parse("l1/θ2", &s).unwrap_err().to_string();
+        assert_eq!(e, "1:4: the divisor is not a non-zero number, found 'θ'");
     }
 
     #[test]

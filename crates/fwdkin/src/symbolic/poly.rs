@@ -271,6 +271,15 @@ pub struct SymExpr {
 }
 
 impl SymExpr {
+    /// This expression simplified as the symbolic back end simplifies every
+    /// result: angle-sum identities folded (`c1c2 − s1s2 → c12`) and
+    /// `sin² + cos²` folded to 1.
+    pub fn simplified(&self) -> SymExpr {
+        let mut e = self.clone();
+        super::simplify::fold(&mut e);
+        e
+    }
+
     /// 0.
     pub fn zero() -> SymExpr {
         SymExpr::default()

@@ -1,0 +1,86 @@
+//! Escaping of names (which come from downloaded files) for each format
+//! explain writes: LaTeX text, HTML/MathML, Markdown.
+
+/// Escapes text for LaTeX text mode (`\text{…}`): every special character
+/// becomes a command, a line break a space.
+pub fn latex_text(s: &str) -> String {
+    let mut out = String::new();
+    for c in s.chars() {
+        match c {
+            '_' | '#' | '%' | '&' | '$' | '{' | '}' => {
+                out.push('\\');
+                out.push(c);
+            }
+            '~' => out.push_str("\\textasciitilde{}"),
+            '^' => out.push_str("\\textasciicircum{}"),
+            '\\' => out.push_str("\\textbackslash{}"),
+            '<' => out.push_str("\\textless{}"),
+            '>' => out.push_str("\\textgreater{}"),
+            '\n' | '\r' | '\t' => out.push(' '),
+            c if c.is_control() => {}
+            // pdflatex has no glyphs for most of Unicode: keep ASCII only.
+            c if !c.is_ascii() => out.push('?'),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// Escapes text for HTML and MathML element content and attribute values.
+pub fn html_escape(s: &str) -> String {
+    let mut out = String::new();
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            '\n' | '\r' | '\t' => out.push(' '),
+            c if c.is_control() => {}
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// Escapes text for Markdown prose: punctuation that Markdown or its math
+/// (`$`) gives meaning is backslash-escaped, `<` and `&` become entities, a
+/// line break a space.
+pub fn markdown_text(s: &str) -> String {
+    let mut out = String::new();
+    for c in s.chars() {
+        match c {
+            '\\' | '`' | '*' | '_' | '{' | '}' | '[' | ']' | '(' | ')' | '#' | '+' | '-' | '.'
+            | '!' | '|' | '$' | '~' => {
+                out.push('\\');
+                out.push(c);
+            }
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '&' => out.push_str("&amp;"),
+            '\n' | '\r' | '\t' => out.push(' '),
+            c if c.is_control() => {}
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hostile_names_stay_text() {
+        let name = "</math><script>alert(1)</script>}\\input{/etc/passwd}\nx";
+        let h = html_escape(name);
+        assert!(!h.contains('<') && !h.contains('\n'), "{h}");
+        let l = latex_text(name);
+        assert!(!l.contains("\\input") && !l.contains('\n'), "{l}");
+        assert!(!l.replace("\\{", "").replace("\\}", "").contains(['{', '}'])
+            || l.contains("textbackslash{}"));
+        let m = markdown_text(name);
+        assert!(!m.contains('<') && !m.contains('\n') && m.contains("\\$") == name.contains('$'));
+    }
+}

@@ -1,0 +1,242 @@
+//! The derivation as a LaTeX document that compiles with pdflatex
+//! (`amsmath`: `align*`, `bmatrix`); every model name is escaped.
+
+use super::escape::latex_text;
+use super::math::{terms, Atom, Math, Term};
+use super::steps::{Equation, Inline, Item};
+use super::Explanation;
+use crate::symbolic::{SymExpr, Symbols, Trig};
+
+const GREEK: &[&str] = &[
+    "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa",
+    "lambda", "mu", "nu", "xi", "pi", "rho", "sigma", "tau", "upsilon", "phi", "chi", "psi",
+    "omega",
+];
+
+/// A model's parameter name in math mode: `l1` → `l_{1}`, `alpha2` →
+/// `\alpha_{2}`, anything else as escaped `\mathrm{…}`.
+pub fn param_name(name: &str) -> String {
+    let letters: String = name
+        .chars()
+        .take_while(|c| c.is_ascii_alphabetic())
+        .collect();
+    let rest = &name[letters.len()..];
+    let digits_only = rest.chars().all(|c| c.is_ascii_digit());
+    if letters.is_empty() || !digits_only {
+        return format!("\\mathrm{{{}}}", latex_text(name));
+    }
+    let base = if GREEK.contains(&letters.as_str()) {
+        format!("\\{letters}")
+    } else if letters.len() == 1 {
+        letters
+    } else {
+        format!("\\mathrm{{{letters}}}")
+    };
+    if rest.is_empty() {
+        base
+    } else {
+        format!("{base}_{{{rest}}}")
+    }
+}
+
+fn letter(base: &str) -> String {
+    match base {
+        "θ" => "\\theta".into(),
+        "φ" => "\\varphi".into(),
+        "α" => "\\alpha".into(),
+        "ĥ" => "\\hat{h}".into(),
+        "" => "{}".into(),
+        b if b.chars().all(|c| c.is_ascii_alphabetic()) => b.into(),
+        b => param_name(b),
+    }
+}
+
+fn sub_text(s: &str) -> String {
+    latex_text(s).replace('−', "-")
+}
+
+fn atom(a: &Atom) -> String {
+    match a {
+        Atom::Joint(n) => format!("\\theta_{{{n}}}"),
+        Atom::Param(p) => param_name(p),
+        Atom::Short(k, j) => {
+            let l: Vec<String> = j.iter().map(|n| n.to_string()).collect();
+            let sep = if j.iter().any(|&n| n >= 10) { "," } else { "" };
+            format!("{}_{{{}}}", if *k == Trig::Cos { "c" } else { "s" }, l.join(sep))
+        }
+        Atom::Long(k, parts) => {
+            let mut s = String::new();
+            for (i, (neg, n, a)) in parts.iter().enumerate() {
+                match (i, neg) {
+                    (0, true) => s.push('-'),
+                    (0, false) => {}
+                    (_, true) => s.push_str(" - "),
+                    (_, false) => s.push_str(" + "),
+                }
+                s.push_str(n);
+                if let Some(a) = a {
+                    s.push_str(&atom(a));
+                }
+            }
+            format!("\\{}({s})", if *k == Trig::Cos { "cos" } else { "sin" })
+        }
+    }
+}
+
+fn term(t: &Term) -> String {
+    let mut parts = Vec::new();
+    if let Some(c) = &t.coefficient {
+        parts.push(number(c));
+    }
+    for (a, p) in &t.atoms {
+        let s = atom(a);
+        parts.push(if *p > 1 { format!("{{{s}}}^{{{p}}}") } else { s });
+    }
+    parts.join(" ")
+}
+
+fn number(n: &str) -> String {
+    match n.split_once('e') {
+        Some((m, e)) => format!("{m} \\cdot 10^{{{e}}}"),
+        None => n.to_string(),
+    }
+}
+
+/// An expression in math mode.
+pub fn expr(e: &SymExpr, symbols: &Symbols) -> String {
+    let ts = terms(e, symbols);
+    if ts.is_empty() {
+        return "0".into();
+    }
+    let mut s = String::new();
+    for (i, t) in ts.iter().enumerate() {
+        match (i, t.negative) {
+            (0, true) => s.push('-'),
+            (0, false) => {}
+            (_, true) => s.push_str(" - "),
+            (_, false) => s.push_str(" + "),
+        }
+        s.push_str(&term(t));
+    }
+    s
+}
+
+/// A formula in math mode.
+pub fn math(m: &Math, symbols: &Symbols) -> String {
+    match m {
+        Math::Name { base, sub, sup } => {
+            let mut s = letter(base);
+            if !sub.is_empty() {
+                s = format!("{s}_{{{}}}", sub_text(sub));
+            }
+            if !sup.is_empty() {
+                s = format!("{s}^{{{}}}", sub_text(sup));
+            }
+            s
+        }
+        Math::Num(n) => number(n),
+        Math::Op(o) => match o.as_str() {
+            "⋯" => "\\cdots".into(),
+            "−" => "-".into(),
+            "(" | ")" => o.clone(),
+            o => format!(" {} ", latex_text(o)),
+        },
+        Math::Row(parts) => parts
+            .iter()
+            .map(|p| math(p, symbols))
+            .collect::<Vec<_>>()
+            .join(" "),
+        Math::Power(b, p) => format!("{}^{{{}}}", math(b, symbols), math(p, symbols)),
+        Math::Apply(f, a) => format!("\\mathrm{{{}}}({})", latex_text(f), math(a, symbols)),
+        Math::Matrix(rows) => {
+            let body: Vec<String> = rows
+                .iter()
+                .map(|r| {
+                    r.iter()
+                        .map(|c| math(c, symbols))
+                        .collect::<Vec<_>>()
+                        .join(" & ")
+                })
+                .collect();
+            format!("\\begin{{bmatrix}} {} \\end{{bmatrix}}", body.join(" \\\\ "))
+        }
+        Math::Expr(e) => expr(e, symbols),
+        Math::Text(t) => format!("\\text{{{}}}", latex_text(t)),
+    }
+}
+
+/// Prose in LaTeX text mode (inline formulas in `$…$`).
+pub fn prose(parts: &[Inline], symbols: &Symbols) -> String {
+    parts
+        .iter()
+        .map(|p| match p {
+            Inline::Text(t) => text_mode(t),
+            Inline::Name(n) => format!("\\texttt{{{}}}", latex_text(n)),
+            Inline::Math(m) => format!("${}$", math(m, symbols)),
+        })
+        .collect()
+}
+
+/// fwdkin's own words, with the few Unicode symbols they use written for pdflatex.
+fn text_mode(t: &str) -> String {
+    let mut out = String::new();
+    for c in t.chars() {
+        match c {
+            'θ' => out.push_str("$\\theta$"),
+            'α' => out.push_str("$\\alpha$"),
+            '·' => out.push_str("$\\cdot$"),
+            '…' => out.push_str("\\ldots{}"),
+            '−' => out.push('-'),
+            c => out.push_str(&latex_text(&c.to_string())),
+        }
+    }
+    out
+}
+
+/// One equation as align* lines: `lhs &= rhs_1 \\ &= rhs_2`.
+pub fn equation(e: &Equation, symbols: &Symbols) -> String {
+    let mut s = math(&e.lhs, symbols);
+    for (i, r) in e.rhs.iter().enumerate() {
+        if i > 0 {
+            s.push_str(" \\\\\n  ");
+        }
+        s.push_str(" &= ");
+        s.push_str(&math(r, symbols));
+    }
+    if let Some(v) = &e.value {
+        s.push_str(" \\\\\n  &\\phantom{=}\\ \\text{at } q\\text{: } ");
+        s.push_str(&math(v, symbols));
+    }
+    s
+}
+
+/// The whole derivation as a LaTeX document.
+pub fn document(ex: &Explanation) -> String {
+    let symbols = &ex.fk.symbols;
+    let mut out = String::from(
+        "\\documentclass[10pt]{article}\n\\usepackage{amsmath}\n\\setcounter{MaxMatrixCols}{20}\n\\allowdisplaybreaks\n\\begin{document}\n",
+    );
+    out.push_str(&format!(
+        "\\section*{{Forward kinematics of \\texttt{{{}}}, frame \\texttt{{{}}}}}\n",
+        latex_text(&ex.model),
+        latex_text(&ex.frame)
+    ));
+    for s in &ex.sections {
+        out.push_str(&format!("\n\\subsection*{{{}}}\n", latex_text(&s.title)));
+        for item in &s.items {
+            match item {
+                Item::Para(p) => {
+                    out.push_str(&prose(p, symbols));
+                    out.push_str("\n\n");
+                }
+                Item::Eq(e) => {
+                    out.push_str("\\begin{align*}\n  ");
+                    out.push_str(&equation(e, symbols));
+                    out.push_str("\n\\end{align*}\n");
+                }
+            }
+        }
+    }
+    out.push_str("\\end{document}\n");
+    out
+}

@@ -1,0 +1,286 @@
+//! Which notation a model's chain was written in, read from what the model
+//! records (each constant transform keeps its elementary sequence), and the
+//! chain's factors regrouped into that notation's per-joint transforms: a
+//! standard DH table's `A_i = Rz(θ_i) Tz(d_i) Tx(a_i) Rx(α_i)`, a modified
+//! one's `A_i = Rx(α_{i-1}) Tx(a_{i-1}) Rz(θ_i) Tz(d_i)`, a POE chain's
+//! `T_{i-1,i} = [e^{ĥ_i θ_i}, p_{i-1,i}; 0 1]`, any other chain's
+//! `T_{i-1,i} = origin · motion`.
+
+use super::steps::Inline;
+use crate::elementary::{ConstTransform, Elementary};
+use crate::error::{Error, Result};
+use crate::model::{JointType, Model};
+use crate::symbolic::{Options, SymbolicFk};
+
+/// The notation of a chain.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Notation {
+    /// Standard DH (Spong, Siciliano): `A_i = Rz(θ_i) Tz(d_i) Tx(a_i) Rx(α_i)`.
+    StandardDh,
+    /// Modified DH (Craig): `A_i = Rx(α_{i-1}) Tx(a_{i-1}) Rz(θ_i) Tz(d_i)`.
+    ModifiedDh,
+    /// Product of exponentials with joint axes `h_i` and offsets `p_{i-1,i}`,
+    /// all frames in the base orientation at q = 0 (POE, screw in space
+    /// form, an ETS or URDF chain whose origins are pure translations).
+    Poe,
+    /// Any other chain (ETS, URDF): `T_{i-1,i}` = the joint's origin, as its
+    /// elementary transforms, times its motion.
+    General,
+}
+
+impl Notation {
+    /// How the notation reads in a sentence.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Notation::StandardDh => "a standard DH table: A_i = Rz(θ_i) Tz(d_i) Tx(a_i) Rx(α_i)",
+            Notation::ModifiedDh => {
+                "a modified DH table: A_i = Rx(α_{i−1}) Tx(a_{i−1}) Rz(θ_i) Tz(d_i)"
+            }
+            Notation::Poe => "product of exponentials: joint axes h_i and offsets p_{i−1,i}",
+            Notation::General => "elementary transforms: T_{i−1,i} = origin · joint motion",
+        }
+    }
+}
+
+/// One joint's step of the chain.
+#[derive(Clone, Debug)]
+pub struct Link {
+    /// The joint's name.
+    pub joint: String,
+    /// `T_{i-1,i}` (or `A_i`).
+    pub transform: SymbolicFk,
+    /// The joint's axis in frame `i-1` (POE's `h_i`, flip included).
+    pub axis: [f64; 3],
+    /// A prismatic joint.
+    pub prismatic: bool,
+    /// What the step is made of, as the model wrote it (`Tz(d1) Rx(pi/2)`).
+    pub description: Vec<Inline>,
+}
+
+/// The chain to one frame in its notation.
+#[derive(Clone, Debug)]
+pub struct Grouped {
+    /// The notation.
+    pub notation: Notation,
+    /// `T_b0`: the model's base transform.
+    pub base: SymbolicFk,
+    /// The joints' steps.
+    pub links: Vec<Link>,
+    /// `T_ne`: from the last joint's frame to the frame derived.
+    pub tool: SymbolicFk,
+}
+
+fn seq_text(seq: &[Elementary]) -> String {
+    seq.iter()
+        .map(|e| e.to_string())
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+fn is_trans(e: &Elementary) -> bool {
+    matches!(e, Elementary::Trans(..))
+}
+
+fn motion_text(model: &Model, j: usize) -> String {
+    let joint = &model.joints()[j];
+    let var = joint.variable.map_or("q".into(), |v| format!("θ{}", v + 1));
+    let mut arg = if joint.flip { format!("−{var}") } else { var };
+    if joint.offset != 0.0 {
+        let sign = if joint.offset < 0.0 { "−" } else { "+" };
+        arg = format!("{arg} {sign} {}", super::math::number(joint.offset.abs()));
+    }
+    let axis = joint.axis;
+    let letter = match axis {
+        [0.0, 0.0, 1.0] => "z",
+        [0.0, 1.0, 0.0] => "y",
+        [1.0, 0.0, 0.0] => "x",
+        _ => "",
+    };
+    match (joint.joint_type, letter) {
+        (JointType::Prismatic, "") => format!("T(h, {arg})"),
+        (JointType::Prismatic, l) => format!("T{l}({arg})"),
+        (JointType::Fixed, _) => String::new(),
+        (_, "") => format!("Rot(h, {arg})"),
+        (_, l) => format!("R{l}({arg})"),
+    }
+}
+
+/// The frame fixed to `link` whose placement is a DH row's `Tx(a) Rx(α)`
+/// (the front end drops the zero ones), preferring a non-empty one.
+fn dh_frame(model: &Model, link: usize) -> Option<usize> {
+    use crate::elementary::Axis;
+    let x_only = |f: &crate::model::Frame| {
+        f.link == link
+            && f.placement.sequence.iter().all(|e| {
+                matches!(e, Elementary::Trans(Axis::X, _) | Elementary::Rot(Axis::X, _))
+            })
+    };
+    let frames = model.frames();
+    let candidates: Vec<usize> = (0..frames.len()).filter(|&f| x_only(&frames[f])).collect();
+    candidates
+        .iter()
+        .copied()
+        .find(|&f| !frames[f].placement.sequence.is_empty())
+        .or(candidates.first().copied())
+}
+
+fn starts_with(t: &ConstTransform, prefix: &ConstTransform) -> bool {
+    let (a, b) = (&t.sequence, &prefix.sequence);
+    a.len() >= b.len() && a[..b.len()] == b[..]
+}
+
+/// Groups the chain to `frame` in the notation its transforms were written in.
+pub fn group(model: &Model, frame: &str, options: &Options) -> Result<Grouped> {
+    let chain = model.chain_to_link(model.frame(frame)?.link);
+    let factors = SymbolicFk::chain_factors(model, frame, options)?;
+    let n = chain.len();
+    let single = chain.iter().all(|&j| {
+        let t = model.joints()[j].joint_type;
+        matches!(
+            t,
+            JointType::Revolute | JointType::Continuous | JointType::Prismatic
+        ) && model.joints()[j].mimic.is_none()
+    });
+    if n == 0 {
+        return Err(Error::InvalidModel(format!(
+            "frame '{frame}' moves with no joint: there is nothing to derive"
+        )));
+    }
+    let z_axes = chain.iter().all(|&j| model.joints()[j].axis == [0.0, 0.0, 1.0]);
+    // Standard DH: a frame `Tx(a_i) Rx(α_i)` on each link, which the next
+    // joint's origin starts with.
+    let dh_frames: Vec<Option<usize>> = chain
+        .iter()
+        .map(|&j| dh_frame(model, model.joints()[j].child))
+        .collect();
+    let standard = single
+        && z_axes
+        && dh_frames.iter().all(Option::is_some)
+        && dh_frames
+            .iter()
+            .flatten()
+            .any(|&f| !model.frames()[f].placement.sequence.is_empty())
+        && (1..n).all(|k| {
+            let f = dh_frames[k - 1].map(|f| &model.frames()[f].placement);
+            f.is_some_and(|p| starts_with(&model.joints()[chain[k]].origin, p))
+        });
+    // Modified DH: each origin is X rotations and translations, then Z ones.
+    let modified = single
+        && z_axes
+        && chain.iter().all(|&j| {
+            let seq = &model.joints()[j].origin.sequence;
+            let is_x = |e: &Elementary| {
+                matches!(
+                    e,
+                    Elementary::Trans(crate::elementary::Axis::X, _)
+                        | Elementary::Rot(crate::elementary::Axis::X, _)
+                )
+            };
+            let is_z = |e: &Elementary| {
+                matches!(
+                    e,
+                    Elementary::Trans(crate::elementary::Axis::Z, _)
+                        | Elementary::Rot(crate::elementary::Axis::Z, _)
+                )
+            };
+            let split = seq.iter().position(|e| !is_x(e)).unwrap_or(seq.len());
+            seq[split..].iter().all(is_z)
+        })
+        && chain
+            .iter()
+            .any(|&j| model.joints()[j].origin.sequence.iter().any(|e| matches!(e, Elementary::Rot(crate::elementary::Axis::X, _))));
+    let poe = single
+        && chain
+            .iter()
+            .all(|&j| model.joints()[j].origin.sequence.iter().all(is_trans));
+    let notation = if standard {
+        Notation::StandardDh
+    } else if modified {
+        Notation::ModifiedDh
+    } else if poe {
+        Notation::Poe
+    } else {
+        Notation::General
+    };
+    let base = factors[0].clone();
+    let mut links = Vec::with_capacity(n);
+    let mut tool = factors[2 * n + 1].clone();
+    // Standard DH: P_i = Tx(a_i) Rx(α_i), the placement of link i's DH frame.
+    let placements: Vec<SymbolicFk> = if standard {
+        let mut out = Vec::new();
+        for f in dh_frames.iter().flatten() {
+            let name = &model.frames()[*f].name;
+            let fs = SymbolicFk::chain_factors(model, name, options)?;
+            let mut p = fs[fs.len() - 1].clone();
+            p.symbols = factors[0].symbols.clone();
+            out.push(p);
+        }
+        out
+    } else {
+        Vec::new()
+    };
+    for (k, &j) in chain.iter().enumerate() {
+        let joint = &model.joints()[j];
+        let (origin, motion) = (&factors[2 * k + 1], &factors[2 * k + 2]);
+        let sign = if joint.flip { -1.0 } else { 1.0 };
+        let axis = joint.axis.map(|a| sign * a);
+        let prismatic = joint.joint_type == JointType::Prismatic;
+        let mut description = vec![Inline::Text(format!("joint {} (", k + 1)), Inline::Name(joint.name.clone()), Inline::Text("): ".into())];
+        let origin_seq = &joint.origin.sequence;
+        let transform = if standard {
+            let own = if k == 0 {
+                origin.clone()
+            } else {
+                placements[k - 1].inverse().then(origin)
+            };
+            let skip = if k == 0 {
+                0
+            } else {
+                dh_frames[k - 1].map_or(0, |f| model.frames()[f].placement.sequence.len())
+            };
+            let own_seq = origin_seq.get(skip..).unwrap_or(&[]);
+            let placement = &model.frames()[dh_frames[k].unwrap_or_default()].placement;
+            description.push(Inline::Math(super::math::Math::name("A", (k + 1).to_string())));
+            let parts = [
+                motion_text(model, j),
+                seq_text(own_seq),
+                seq_text(&placement.sequence),
+            ];
+            let parts: Vec<&str> = parts.iter().map(String::as_str).filter(|p| !p.is_empty()).collect();
+            description.push(Inline::Text(format!(" = {}", parts.join(" "))));
+            own.then(motion).then(&placements[k])
+        } else {
+            let label = match notation {
+                Notation::ModifiedDh => super::math::Math::name("A", (k + 1).to_string()),
+                _ => super::math::Math::name("T", super::steps::sub(k, k + 1)),
+            };
+            description.push(Inline::Math(label));
+            let o = seq_text(origin_seq);
+            let o = if o.is_empty() && !joint.origin.is_identity() {
+                "(numeric origin)".to_string()
+            } else {
+                o
+            };
+            let parts = [o, motion_text(model, j)];
+            let parts: Vec<&str> = parts.iter().map(String::as_str).filter(|p| !p.is_empty()).collect();
+            description.push(Inline::Text(format!(" = {}", parts.join(" "))));
+            origin.then(motion)
+        };
+        links.push(Link {
+            joint: joint.name.clone(),
+            transform,
+            axis,
+            prismatic,
+            description,
+        });
+    }
+    if standard {
+        tool = placements[n - 1].inverse().then(&tool);
+    }
+    Ok(Grouped {
+        notation,
+        base,
+        links,
+        tool,
+    })
+}
