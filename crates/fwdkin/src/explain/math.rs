@@ -55,6 +55,47 @@ impl Math {
     pub fn row(parts: Vec<Math>) -> Math {
         Math::Row(parts)
     }
+
+    /// A plain ASCII label for finding a step: `R_01`, `(p_12)_1`, `T_0e`.
+    pub fn plain(&self) -> String {
+        match self {
+            Math::Name { base, sub, sup } => {
+                let mut s = base.clone();
+                if !sub.is_empty() {
+                    s = format!("{s}_{sub}");
+                }
+                if !sup.is_empty() {
+                    s = format!("{s}^{sup}");
+                }
+                s
+            }
+            Math::Num(n) | Math::Op(n) | Math::Text(n) => n.clone(),
+            Math::Row(parts) => parts.iter().map(Math::plain).collect(),
+            Math::Power(b, p) => format!("{}^({})", b.plain(), p.plain()),
+            Math::Apply(f, a) => format!("{f}({})", a.plain()),
+            Math::Matrix(_) => "[…]".into(),
+            Math::Expr(_) => "…".into(),
+        }
+    }
+
+    /// The entries of a matrix of expressions (`None` for anything else).
+    pub fn expressions(&self) -> Option<Vec<Vec<SymExpr>>> {
+        match self {
+            Math::Matrix(rows) => rows
+                .iter()
+                .map(|r| {
+                    r.iter()
+                        .map(|c| match c {
+                            Math::Expr(e) => Some(e.clone()),
+                            _ => None,
+                        })
+                        .collect()
+                })
+                .collect(),
+            Math::Expr(e) => Some(vec![vec![e.clone()]]),
+            _ => None,
+        }
+    }
 }
 
 /// A number as the symbolic back end prints it: integers without a point,

@@ -97,6 +97,28 @@ pub fn explain(model: &Model, frame: &str, options: &Options) -> Result<Explanat
 }
 
 impl Explanation {
+    /// The first equation whose left side reads `label` ([`math::Math::plain`]:
+    /// `R_01`, `(p_12)_1`, `A_3`, `T_03`, `x`).
+    pub fn equation(&self, label: &str) -> Option<&Equation> {
+        self.sections
+            .iter()
+            .flat_map(|s| &s.items)
+            .find_map(|i| match i {
+                Item::Eq(e) if e.lhs.plain().split('=').any(|p| p == label) => Some(e),
+                _ => None,
+            })
+    }
+
+    /// The symbolic matrix (or vector) an equation ends with: the last of
+    /// its forms that is one.
+    pub fn matrix(&self, label: &str) -> Option<Vec<Vec<crate::symbolic::SymExpr>>> {
+        self.equation(label)?
+            .rhs
+            .iter()
+            .rev()
+            .find_map(math::Math::expressions)
+    }
+
     /// The derivation in `format`.
     pub fn render(&self, format: Format) -> String {
         match format {

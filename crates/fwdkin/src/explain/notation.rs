@@ -45,8 +45,6 @@ impl Notation {
 /// One joint's step of the chain.
 #[derive(Clone, Debug)]
 pub struct Link {
-    /// The joint's name.
-    pub joint: String,
     /// `T_{i-1,i}` (or `A_i`).
     pub transform: SymbolicFk,
     /// The joint's axis in frame `i-1` (POE's `h_i`, flip included).
@@ -267,7 +265,6 @@ pub fn group(model: &Model, frame: &str, options: &Options) -> Result<Grouped> {
             origin.then(motion)
         };
         links.push(Link {
-            joint: joint.name.clone(),
             transform,
             axis,
             prismatic,
