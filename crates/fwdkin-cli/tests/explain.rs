@@ -17,7 +17,11 @@ fn stdout(out: &std::process::Output) -> String {
 #[test]
 fn scara_derivation_in_the_terminal() {
     let out = fwdkin(&["explain", "builtin:scara"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = stdout(&out);
     for want in [
         "Rotational kinematics",
@@ -40,8 +44,20 @@ fn every_format_with_values_at_q() {
         ("html", "<math display=\"block\">"),
         ("text", "at q:"),
     ] {
-        let out = fwdkin(&["explain", "builtin:planar2r", "--format", format, "--q", "30,45", "--deg"]);
-        assert!(out.status.success(), "{format}: {}", String::from_utf8_lossy(&out.stderr));
+        let out = fwdkin(&[
+            "explain",
+            "builtin:planar2r",
+            "--format",
+            format,
+            "--q",
+            "30,45",
+            "--deg",
+        ]);
+        assert!(
+            out.status.success(),
+            "{format}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         let s = stdout(&out);
         assert!(s.contains(want), "{format}: {s}");
         // cos 30° + cos 75° = 1.124844
@@ -64,7 +80,10 @@ fn check_equal_exits_0_and_differs_exits_1_with_a_hint() {
     let out = fwdkin(&["explain", "builtin:scara", "--check", "px = -l1*s1"]);
     assert_eq!(out.status.code(), Some(1));
     let s = stdout(&out);
-    assert!(s.contains("differs (exact)") && s.contains("hint: missing term −l2s12"), "{s}");
+    assert!(
+        s.contains("differs (exact)") && s.contains("hint: missing term −l2s12"),
+        "{s}"
+    );
     assert!(s.contains("at q = q1 = "), "{s}");
     assert!(out.stderr.is_empty());
 }
@@ -90,7 +109,11 @@ fn check_json_for_graders() {
     assert_eq!(checks[1]["equal"], false);
     assert_eq!(checks[1]["hint"], "missing term θ3");
     let q = &checks[1]["q"];
-    let (q1, q2, q3) = (q["q1"].as_f64().unwrap(), q["q2"].as_f64().unwrap(), q["q3"].as_f64().unwrap());
+    let (q1, q2, q3) = (
+        q["q1"].as_f64().unwrap(),
+        q["q2"].as_f64().unwrap(),
+        q["q3"].as_f64().unwrap(),
+    );
     assert!((checks[1]["expected"].as_f64().unwrap() - (q1 + q2 + q3)).abs() < 1e-12);
     assert!((checks[1]["got"].as_f64().unwrap() - (q1 + q2)).abs() < 1e-12);
 }
@@ -98,11 +121,20 @@ fn check_json_for_graders() {
 #[test]
 fn bad_input_is_one_line_and_non_zero() {
     for (args, want) in [
-        (vec!["explain", "builtin:scara", "--check", "px = l1 c1 +"], "column 13"),
-        (vec!["explain", "builtin:scara", "--check", "qq = 1"], "unknown entry 'qq"),
+        (
+            vec!["explain", "builtin:scara", "--check", "px = l1 c1 +"],
+            "column 13",
+        ),
+        (
+            vec!["explain", "builtin:scara", "--check", "qq = 1"],
+            "unknown entry 'qq",
+        ),
         (vec!["explain", "builtin:scara", "--q", "1,2"], "--q"),
         (vec!["explain", "builtin:scara", "--frame", "nope"], "nope"),
-        (vec!["explain", "builtin:scara", "--format", "json"], "--check"),
+        (
+            vec!["explain", "builtin:scara", "--format", "json"],
+            "--check",
+        ),
     ] {
         let out = fwdkin(&args);
         assert!(!out.status.success(), "{args:?}");

@@ -46,7 +46,13 @@ fn matrix_of(v: &Value) -> Vec<Vec<f64>> {
     v.as_array()
         .unwrap()
         .iter()
-        .map(|r| r.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect())
+        .map(|r| {
+            r.as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_f64().unwrap())
+                .collect()
+        })
         .collect()
 }
 
@@ -60,9 +66,29 @@ fn eval(ex: &Explanation, m: &[Vec<SymExpr>], q: &[f64]) -> Vec<Vec<f64>> {
 #[test]
 fn scara_rotational_and_translational_steps_are_the_lectures() {
     let ex = derivation(&load("scara"));
-    assert_step(&ex, "R_01", &[&["c1", "-s1", "0"], &["s1", "c1", "0"], &["0", "0", "1"]]);
-    assert_step(&ex, "R_02", &[&["c12", "-s12", "0"], &["s12", "c12", "0"], &["0", "0", "1"]]);
-    assert_step(&ex, "R_04", &[&["c124", "-s124", "0"], &["s124", "c124", "0"], &["0", "0", "1"]]);
+    assert_step(
+        &ex,
+        "R_01",
+        &[&["c1", "-s1", "0"], &["s1", "c1", "0"], &["0", "0", "1"]],
+    );
+    assert_step(
+        &ex,
+        "R_02",
+        &[
+            &["c12", "-s12", "0"],
+            &["s12", "c12", "0"],
+            &["0", "0", "1"],
+        ],
+    );
+    assert_step(
+        &ex,
+        "R_04",
+        &[
+            &["c124", "-s124", "0"],
+            &["s124", "c124", "0"],
+            &["0", "0", "1"],
+        ],
+    );
     // Each p_{i-1,i} in its own frame: l1 y1 + d1 z1, …
     assert_step(&ex, "(p_01)_0", &[&["0"], &["0"], &["d0"]]);
     assert_step(&ex, "(p_12)_1", &[&["0"], &["l1"], &["d1"]]);
@@ -74,7 +100,11 @@ fn scara_rotational_and_translational_steps_are_the_lectures() {
     assert_step(
         &ex,
         "(p_04)_0",
-        &[&["−l1s1 − l2s12"], &["l1c1 + l2c12"], &["d0 + d1 − θ3 − d3"]],
+        &[
+            &["−l1s1 − l2s12"],
+            &["l1c1 + l2c12"],
+            &["d0 + d1 − θ3 − d3"],
+        ],
     );
     assert_step(
         &ex,
@@ -99,7 +129,12 @@ fn planar_2r_with_its_tool_frame() {
     assert_step(
         &ex,
         "A_1",
-        &[&["c1", "-s1", "0", "c1"], &["s1", "c1", "0", "s1"], &["0", "0", "1", "0"], &["0", "0", "0", "1"]],
+        &[
+            &["c1", "-s1", "0", "c1"],
+            &["s1", "c1", "0", "s1"],
+            &["0", "0", "1", "0"],
+            &["0", "0", "0", "1"],
+        ],
     );
     assert_step(
         &ex,
@@ -146,19 +181,36 @@ fn rhino_p06_completed_matches_the_poe_reference_poses() {
     assert_step(
         &ex,
         "(p_06)_0",
-        &[&["−s2c3 − s2c34"], &["1 + θ1 + c2c3 + c2c34"], &["1 − s3 − s34"]],
+        &[
+            &["−s2c3 − s2c34"],
+            &["1 + θ1 + c2c3 + c2c34"],
+            &["1 − s3 − s34"],
+        ],
     );
     let p06 = ex.matrix("(p_06)_0").unwrap();
     let r06 = ex.matrix("R_06").unwrap();
-    let cases = reference("poe/rhino_prrrrr.json")["cases"].as_array().unwrap().clone();
+    let cases = reference("poe/rhino_prrrrr.json")["cases"]
+        .as_array()
+        .unwrap()
+        .clone();
     assert!(cases.len() >= 10);
     for case in cases {
-        let q: Vec<f64> = case["q"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+        let q: Vec<f64> = case["q"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
         let t = matrix_of(&case["T"]);
         let p = eval(&ex, &p06, &q);
         let r = eval(&ex, &r06, &q);
         for i in 0..3 {
-            assert!((p[i][0] - t[i][3]).abs() < 1e-12, "q = {q:?}: p{i} {} vs {}", p[i][0], t[i][3]);
+            assert!(
+                (p[i][0] - t[i][3]).abs() < 1e-12,
+                "q = {q:?}: p{i} {} vs {}",
+                p[i][0],
+                t[i][3]
+            );
             for j in 0..3 {
                 assert!((r[i][j] - t[i][j]).abs() < 1e-12, "q = {q:?}: r{i}{j}");
             }
@@ -184,9 +236,16 @@ fn dh_arm_against_reference(name: &str, file: &str) {
     let r = reference(file);
     let links = r["links"].as_array().unwrap();
     let n = links.len();
-    let a_steps: Vec<_> = (1..=n).map(|i| ex.matrix(&format!("A_{i}")).unwrap()).collect();
+    let a_steps: Vec<_> = (1..=n)
+        .map(|i| ex.matrix(&format!("A_{i}")).unwrap())
+        .collect();
     for case in r["cases"].as_array().unwrap() {
-        let q: Vec<f64> = case["q"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+        let q: Vec<f64> = case["q"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
         let all = case["fkine_all"].as_array().unwrap();
         let mut t0i = [[0.0; 4]; 4];
         for (i, row) in t0i.iter_mut().enumerate() {
@@ -204,7 +263,11 @@ fn dh_arm_against_reference(name: &str, file: &str) {
             let got = eval(&ex, &a_steps[i], &q);
             for r in 0..4 {
                 for c in 0..4 {
-                    assert!((got[r][c] - want[r][c]).abs() < 1e-12, "{name} A_{} ({r},{c}) at {q:?}", i + 1);
+                    assert!(
+                        (got[r][c] - want[r][c]).abs() < 1e-12,
+                        "{name} A_{} ({r},{c}) at {q:?}",
+                        i + 1
+                    );
                 }
             }
             // T_0i against the toolbox's fkine_all (its first entry is the base).
@@ -214,7 +277,10 @@ fn dh_arm_against_reference(name: &str, file: &str) {
                 let got = eval(&ex, &m, &q);
                 for r in 0..3 {
                     for c in 0..4 {
-                        assert!((got[r][c] - expected[r][c]).abs() < 1e-9, "{name} {step} at {q:?}");
+                        assert!(
+                            (got[r][c] - expected[r][c]).abs() < 1e-9,
+                            "{name} {step} at {q:?}"
+                        );
                     }
                 }
             }
@@ -231,7 +297,10 @@ fn dh_arm_against_reference(name: &str, file: &str) {
         for r in 0..3 {
             for c in 0..4 {
                 assert!((fk[r][c] - fkine[r][c]).abs() < 1e-9, "{name} T at {q:?}");
-                assert!((t0i[r][c] - fkine[r][c]).abs() < 1e-9, "{name} product at {q:?}");
+                assert!(
+                    (t0i[r][c] - fkine[r][c]).abs() < 1e-9,
+                    "{name} product at {q:?}"
+                );
             }
         }
     }
@@ -245,7 +314,12 @@ fn puma560_a_i_and_t_0i_match_corkes_toolbox() {
     assert_step(
         &ex,
         "A_1",
-        &[&["c1", "0", "s1", "0"], &["s1", "0", "-c1", "0"], &["0", "1", "0", "0.6718299999999999"], &["0", "0", "0", "1"]],
+        &[
+            &["c1", "0", "s1", "0"],
+            &["s1", "0", "-c1", "0"],
+            &["0", "1", "0", "0.6718299999999999"],
+            &["0", "0", "0", "1"],
+        ],
     );
 }
 
@@ -304,7 +378,12 @@ fn fk(name: &str) -> (Model, SymbolicFk) {
 
 fn difference(m: &Model, f: &SymbolicFk, spec: &str) -> Option<Difference> {
     match check(m, f, spec).unwrap().verdict {
-        Verdict::Differs { difference, expected, got, .. } => {
+        Verdict::Differs {
+            difference,
+            expected,
+            got,
+            ..
+        } => {
             assert!((expected - got).abs() > 1e-9);
             difference
         }
@@ -332,22 +411,36 @@ fn checks_accept_equivalent_forms() {
     let c = check(&m, &f, "px = -sqrt(l1^2)*s1 - l2*s12").unwrap();
     assert_eq!(c.verdict, Verdict::Equal);
     let c = check(&m, &f, "px = -sqrt(l1)*s1 - l2*s12").unwrap();
-    assert!(matches!(c.comparison, fwdkin::explain::Comparison::Numeric { .. }));
+    assert!(matches!(
+        c.comparison,
+        fwdkin::explain::Comparison::Numeric { .. }
+    ));
     // An identity the simplifier does not fold: numeric, equal.
     let (m2, f2) = fk("planar2r");
-    let c = check(&m2, &f2, "px = c1 + c1*c2 - sqrt(1 - c2^2)*s1*sqrt(s2^2)/s2").unwrap();
+    let c = check(
+        &m2,
+        &f2,
+        "px = c1 + c1*c2 - sqrt(1 - c2^2)*s1*sqrt(s2^2)/s2",
+    )
+    .unwrap();
     assert_eq!(c.verdict, Verdict::Equal);
 }
 
 #[test]
 fn checks_name_each_kind_of_mistake() {
     let (m, f) = fk("scara");
-    assert_eq!(difference(&m, &f, "px = -l1*s1"), Some(Difference::MissingTerm("−l2s12".into())));
+    assert_eq!(
+        difference(&m, &f, "px = -l1*s1"),
+        Some(Difference::MissingTerm("−l2s12".into()))
+    );
     assert_eq!(
         difference(&m, &f, "py = l1c1 + l2c12 + d1"),
         Some(Difference::ExtraTerm("d1".into()))
     );
-    assert_eq!(difference(&m, &f, "px = l1s1 + l2s12"), Some(Difference::Sign));
+    assert_eq!(
+        difference(&m, &f, "px = l1s1 + l2s12"),
+        Some(Difference::Sign)
+    );
     assert_eq!(
         difference(&m, &f, "py = l1c1 - l2c12"),
         Some(Difference::TermSign("l2c12".into()))
@@ -363,7 +456,10 @@ fn checks_name_each_kind_of_mistake() {
     );
     // The configuration reported reproduces the two values.
     let c = check(&m, &f, "px = -l1*s1").unwrap();
-    if let Verdict::Differs { q, expected, got, .. } = c.verdict {
+    if let Verdict::Differs {
+        q, expected, got, ..
+    } = c.verdict
+    {
         let pose = m.frame_pose_by_name(&q, "tool").unwrap();
         assert!((expected - pose.translation[0]).abs() < 1e-12);
         assert!((got - (-q[0].sin())).abs() < 1e-12);
@@ -374,22 +470,43 @@ fn checks_name_each_kind_of_mistake() {
 fn bad_answers_are_errors_with_a_column() {
     let (m, f) = fk("scara");
     let e = check(&m, &f, "px = l1*c1 + zz").unwrap_err().to_string();
-    assert!(e.contains("column 14") && e.contains("unknown name 'zz'"), "{e}");
-    assert!(check(&m, &f, "pw = c1").unwrap_err().to_string().contains("unknown entry"));
-    assert!(check(&m, &f, "c1").unwrap_err().to_string().contains("ENTRY = EXPRESSION"));
-    assert!(check(&m, &f, "x = c1").unwrap_err().to_string().contains("plane"));
+    assert!(
+        e.contains("column 14") && e.contains("unknown name 'zz'"),
+        "{e}"
+    );
+    assert!(check(&m, &f, "pw = c1")
+        .unwrap_err()
+        .to_string()
+        .contains("unknown entry"));
+    assert!(check(&m, &f, "c1")
+        .unwrap_err()
+        .to_string()
+        .contains("ENTRY = EXPRESSION"));
+    assert!(check(&m, &f, "x = c1")
+        .unwrap_err()
+        .to_string()
+        .contains("plane"));
 }
 
 #[test]
 fn hostile_names_are_escaped_in_every_format() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/explain/hostile_names.toml");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/explain/hostile_names.toml"
+    );
     let model = fwdkin::load(path).unwrap();
     let ex = explain(&model, "tool", &Options::default()).unwrap();
     let html = ex.render(Format::Html);
-    assert!(!html.contains("<script>") && !html.contains("</math><"), "{html}");
+    assert!(
+        !html.contains("<script>") && !html.contains("</math><"),
+        "{html}"
+    );
     assert!(html.contains("&lt;/math&gt;&lt;script&gt;"));
     let latex = ex.render(Format::Latex);
-    assert!(!latex.contains("}\\input{") && !latex.contains("\\input{"), "{latex}");
+    assert!(
+        !latex.contains("}\\input{") && !latex.contains("\\input{"),
+        "{latex}"
+    );
     let md = ex.render(Format::Markdown);
     assert!(!md.contains("<script>") && !md.contains("</math>"), "{md}");
     let text = ex.render(Format::Text);

@@ -107,7 +107,10 @@ pub fn run(args: Args) -> CmdResult {
         Format::Markdown => explain::Format::Markdown,
         Format::Html => explain::Format::Html,
         Format::Json => {
-            return Err("--format json is for --check; the derivation is text, latex, markdown or html".into())
+            return Err(
+                "--format json is for --check; the derivation is text, latex, markdown or html"
+                    .into(),
+            )
         }
     };
     emit(&ex.render(format))
@@ -125,7 +128,9 @@ fn q_user(model: &fwdkin::Model, q: &[f64], deg: bool) -> Vec<f64> {
 fn check_json(model: &fwdkin::Model, c: &Check, deg: bool) -> Value {
     let comparison = match c.comparison {
         Comparison::Exact => json!("exact"),
-        Comparison::Numeric { samples } => json!(format!("numeric ({samples} random configurations)")),
+        Comparison::Numeric { samples } => {
+            json!(format!("numeric ({samples} random configurations)"))
+        }
     };
     let mut o = json!({
         "entry": c.entry,
@@ -135,7 +140,12 @@ fn check_json(model: &fwdkin::Model, c: &Check, deg: bool) -> Value {
     });
     match &c.verdict {
         Verdict::Equal => o["equal"] = json!(true),
-        Verdict::Differs { q, expected, got, difference } => {
+        Verdict::Differs {
+            q,
+            expected,
+            got,
+            difference,
+        } => {
             o["equal"] = json!(false);
             o["q"] = common::q_json(model, &q_user(model, q, deg));
             o["expected"] = json!(expected);
@@ -153,7 +163,12 @@ fn check_text(model: &fwdkin::Model, c: &Check, deg: bool) -> String {
     };
     match &c.verdict {
         Verdict::Equal => format!("{} = {}: equal ({how})\n", c.entry, c.answer),
-        Verdict::Differs { q, expected, got, difference } => {
+        Verdict::Differs {
+            q,
+            expected,
+            got,
+            difference,
+        } => {
             let mut s = format!("{} = {}: differs ({how})\n", c.entry, c.answer);
             s.push_str(&format!("  model:  {} = {}\n", c.entry, c.model));
             s.push_str(&format!(
@@ -176,7 +191,8 @@ fn run_checks(
     frame: &str,
     options: &fwdkin::symbolic::Options,
 ) -> CmdResult {
-    let fk = fwdkin::symbolic::forward_kinematics(model, frame, options).map_err(|e| e.to_string())?;
+    let fk =
+        fwdkin::symbolic::forward_kinematics(model, frame, options).map_err(|e| e.to_string())?;
     let checks: Vec<Check> = args
         .check
         .iter()
@@ -185,13 +201,19 @@ fn run_checks(
     let all_equal = checks.iter().all(|c| c.verdict == Verdict::Equal);
     let out = match args.format {
         Format::Json => {
-            let list: Vec<Value> = checks.iter().map(|c| check_json(model, c, args.deg)).collect();
+            let list: Vec<Value> = checks
+                .iter()
+                .map(|c| check_json(model, c, args.deg))
+                .collect();
             format!(
                 "{}\n",
                 json!({"model": model.name(), "frame": frame, "all_equal": all_equal, "checks": list})
             )
         }
-        Format::Text => checks.iter().map(|c| check_text(model, c, args.deg)).collect(),
+        Format::Text => checks
+            .iter()
+            .map(|c| check_text(model, c, args.deg))
+            .collect(),
         _ => return Err("--check prints text or json (--format text|json)".into()),
     };
     emit(&out)?;

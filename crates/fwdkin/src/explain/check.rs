@@ -207,7 +207,9 @@ fn diagnose(fk: &SymbolicFk, model: &SymExpr, answer: &SymExpr) -> Option<Differ
             let (mb, kb) = &terms[b];
             let want = swap_trig(&SymExpr::term(*ka, ma.clone()));
             if model.coefficient(ma) != 0.0
-                && (&want - &SymExpr::term(-kb, mb.clone())).simplified().is_zero()
+                && (&want - &SymExpr::term(-kb, mb.clone()))
+                    .simplified()
+                    .is_zero()
             {
                 return Some(Difference::Other(format!(
                     "sine and cosine swapped in the term {}",
@@ -294,7 +296,9 @@ pub fn check(model: &Model, fk: &SymbolicFk, spec: &str) -> Result<Check> {
             let expected = want.eval(&values);
             let got = fk.eval_text(answer, &values).map_err(at)?;
             let scale = 1.0 + expected.abs().max(got.abs());
-            if !((expected - got).abs() <= 1e-9 * scale) {
+            // A NaN (sqrt of a negative) is a difference too.
+            let same = (expected - got).abs() <= 1e-9 * scale;
+            if !same {
                 return Ok(Some((q, expected, got)));
             }
         }

@@ -78,8 +78,10 @@ mod tests {
         assert!(!h.contains('<') && !h.contains('\n'), "{h}");
         let l = latex_text(name);
         assert!(!l.contains("\\input") && !l.contains('\n'), "{l}");
-        assert!(!l.replace("\\{", "").replace("\\}", "").contains(['{', '}'])
-            || l.contains("textbackslash{}"));
+        assert!(
+            !l.replace("\\{", "").replace("\\}", "").contains(['{', '}'])
+                || l.contains("textbackslash{}")
+        );
         let m = markdown_text(name);
         assert!(!m.contains('<') && !m.contains('\n') && m.contains("\\$") == name.contains('$'));
     }

@@ -42,7 +42,10 @@ fn atom(a: &Atom) -> String {
         Atom::Short(k, j) => {
             let l: Vec<String> = j.iter().map(|n| n.to_string()).collect();
             let sep = if j.iter().any(|&n| n >= 10) { "," } else { "" };
-            msub(mi(if *k == Trig::Cos { "c" } else { "s" }), mn(&l.join(sep)))
+            msub(
+                mi(if *k == Trig::Cos { "c" } else { "s" }),
+                mn(&l.join(sep)),
+            )
         }
         Atom::Long(k, parts) => {
             let mut s = String::new();
@@ -193,7 +196,8 @@ fn equation(e: &Equation, symbols: &Symbols) -> String {
     out
 }
 
-const STYLE: &str = "body{font-family:serif;max-width:60em;margin:2em auto;padding:0 1em;line-height:1.4}\
+const STYLE: &str =
+    "body{font-family:serif;max-width:60em;margin:2em auto;padding:0 1em;line-height:1.4}\
 h1{font-size:1.5em}h2{font-size:1.2em;border-bottom:1px solid #ccc}\
 math[display=block]{margin:0.6em 0;overflow-x:auto}.at{color:#555;margin-left:2em}\
 code{background:#f3f3f3;padding:0 0.2em}";
@@ -210,7 +214,14 @@ pub fn document(ex: &Explanation) -> String {
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{title}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n<h1>{title}</h1>\n"
     );
     for s in &ex.sections {
-        out.push_str(&format!("<h2>{}</h2>\n", html_escape(&s.title)));
+        // Linkable sections: `page.html#translational-kinematics`.
+        let id: String = s
+            .title
+            .to_lowercase()
+            .chars()
+            .map(|c| if c.is_ascii_alphanumeric() { c } else { '-' })
+            .collect();
+        out.push_str(&format!("<h2 id=\"{id}\">{}</h2>\n", html_escape(&s.title)));
         for item in &s.items {
             match item {
                 Item::Para(p) => out.push_str(&format!("<p>{}</p>\n", prose(p, symbols))),

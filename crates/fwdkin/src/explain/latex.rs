@@ -62,7 +62,11 @@ fn atom(a: &Atom) -> String {
         Atom::Short(k, j) => {
             let l: Vec<String> = j.iter().map(|n| n.to_string()).collect();
             let sep = if j.iter().any(|&n| n >= 10) { "," } else { "" };
-            format!("{}_{{{}}}", if *k == Trig::Cos { "c" } else { "s" }, l.join(sep))
+            format!(
+                "{}_{{{}}}",
+                if *k == Trig::Cos { "c" } else { "s" },
+                l.join(sep)
+            )
         }
         Atom::Long(k, parts) => {
             let mut s = String::new();
@@ -90,7 +94,11 @@ fn term(t: &Term) -> String {
     }
     for (a, p) in &t.atoms {
         let s = atom(a);
-        parts.push(if *p > 1 { format!("{{{s}}}^{{{p}}}") } else { s });
+        parts.push(if *p > 1 {
+            format!("{{{s}}}^{{{p}}}")
+        } else {
+            s
+        });
     }
     parts.join(" ")
 }
@@ -158,7 +166,10 @@ pub fn math(m: &Math, symbols: &Symbols) -> String {
                         .join(" & ")
                 })
                 .collect();
-            format!("\\begin{{bmatrix}} {} \\end{{bmatrix}}", body.join(" \\\\ "))
+            format!(
+                "\\begin{{bmatrix}} {} \\end{{bmatrix}}",
+                body.join(" \\\\ ")
+            )
         }
         Math::Expr(e) => expr(e, symbols),
         Math::Text(t) => format!("\\text{{{}}}", latex_text(t)),

@@ -110,7 +110,10 @@ fn dh_frame(model: &Model, link: usize) -> Option<usize> {
     let x_only = |f: &crate::model::Frame| {
         f.link == link
             && f.placement.sequence.iter().all(|e| {
-                matches!(e, Elementary::Trans(Axis::X, _) | Elementary::Rot(Axis::X, _))
+                matches!(
+                    e,
+                    Elementary::Trans(Axis::X, _) | Elementary::Rot(Axis::X, _)
+                )
             })
     };
     let frames = model.frames();
@@ -144,7 +147,9 @@ pub fn group(model: &Model, frame: &str, options: &Options) -> Result<Grouped> {
             "frame '{frame}' moves with no joint: there is nothing to derive"
         )));
     }
-    let z_axes = chain.iter().all(|&j| model.joints()[j].axis == [0.0, 0.0, 1.0]);
+    let z_axes = chain
+        .iter()
+        .all(|&j| model.joints()[j].axis == [0.0, 0.0, 1.0]);
     // Standard DH: a frame `Tx(a_i) Rx(α_i)` on each link, which the next
     // joint's origin starts with.
     let dh_frames: Vec<Option<usize>> = chain
@@ -184,9 +189,13 @@ pub fn group(model: &Model, frame: &str, options: &Options) -> Result<Grouped> {
             let split = seq.iter().position(|e| !is_x(e)).unwrap_or(seq.len());
             seq[split..].iter().all(is_z)
         })
-        && chain
-            .iter()
-            .any(|&j| model.joints()[j].origin.sequence.iter().any(|e| matches!(e, Elementary::Rot(crate::elementary::Axis::X, _))));
+        && chain.iter().any(|&j| {
+            model.joints()[j]
+                .origin
+                .sequence
+                .iter()
+                .any(|e| matches!(e, Elementary::Rot(crate::elementary::Axis::X, _)))
+        });
     let poe = single
         && chain
             .iter()
@@ -223,7 +232,11 @@ pub fn group(model: &Model, frame: &str, options: &Options) -> Result<Grouped> {
         let sign = if joint.flip { -1.0 } else { 1.0 };
         let axis = joint.axis.map(|a| sign * a);
         let prismatic = joint.joint_type == JointType::Prismatic;
-        let mut description = vec![Inline::Text(format!("joint {} (", k + 1)), Inline::Name(joint.name.clone()), Inline::Text("): ".into())];
+        let mut description = vec![
+            Inline::Text(format!("joint {} (", k + 1)),
+            Inline::Name(joint.name.clone()),
+            Inline::Text("): ".into()),
+        ];
         let origin_seq = &joint.origin.sequence;
         let transform = if standard {
             let own = if k == 0 {
@@ -238,13 +251,20 @@ pub fn group(model: &Model, frame: &str, options: &Options) -> Result<Grouped> {
             };
             let own_seq = origin_seq.get(skip..).unwrap_or(&[]);
             let placement = &model.frames()[dh_frames[k].unwrap_or_default()].placement;
-            description.push(Inline::Math(super::math::Math::name("A", (k + 1).to_string())));
+            description.push(Inline::Math(super::math::Math::name(
+                "A",
+                (k + 1).to_string(),
+            )));
             let parts = [
                 motion_text(model, j),
                 seq_text(own_seq),
                 seq_text(&placement.sequence),
             ];
-            let parts: Vec<&str> = parts.iter().map(String::as_str).filter(|p| !p.is_empty()).collect();
+            let parts: Vec<&str> = parts
+                .iter()
+                .map(String::as_str)
+                .filter(|p| !p.is_empty())
+                .collect();
             description.push(Inline::Text(format!(" = {}", parts.join(" "))));
             own.then(motion).then(&placements[k])
         } else {
@@ -260,7 +280,11 @@ pub fn group(model: &Model, frame: &str, options: &Options) -> Result<Grouped> {
                 o
             };
             let parts = [o, motion_text(model, j)];
-            let parts: Vec<&str> = parts.iter().map(String::as_str).filter(|p| !p.is_empty()).collect();
+            let parts: Vec<&str> = parts
+                .iter()
+                .map(String::as_str)
+                .filter(|p| !p.is_empty())
+                .collect();
             description.push(Inline::Text(format!(" = {}", parts.join(" "))));
             origin.then(motion)
         };

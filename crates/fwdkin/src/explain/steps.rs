@@ -62,7 +62,11 @@ pub fn sub(a: usize, b: usize) -> String {
 fn rot(fk: &SymbolicFk) -> Math {
     Math::Matrix(
         (0..3)
-            .map(|i| (0..3).map(|j| Math::Expr(fk.matrix[i][j].clone())).collect())
+            .map(|i| {
+                (0..3)
+                    .map(|j| Math::Expr(fk.matrix[i][j].clone()))
+                    .collect()
+            })
             .collect(),
     )
 }
@@ -78,7 +82,11 @@ fn pos(fk: &SymbolicFk) -> [SymExpr; 3] {
 fn hom(fk: &SymbolicFk) -> Math {
     Math::Matrix(
         (0..4)
-            .map(|i| (0..4).map(|j| Math::Expr(fk.matrix[i][j].clone())).collect())
+            .map(|i| {
+                (0..4)
+                    .map(|j| Math::Expr(fk.matrix[i][j].clone()))
+                    .collect()
+            })
             .collect(),
     )
 }
@@ -131,7 +139,8 @@ fn is_identity(fk: &SymbolicFk) -> bool {
     (0..3).all(|i| {
         (0..4).all(|j| {
             let want = if i == j { 1.0 } else { 0.0 };
-            fk.matrix[i][j].as_constant() == Some(want) || (want == 0.0 && fk.matrix[i][j].is_zero())
+            fk.matrix[i][j].as_constant() == Some(want)
+                || (want == 0.0 && fk.matrix[i][j].is_zero())
         })
     })
 }
@@ -163,7 +172,11 @@ fn eq(lhs: Math, rhs: Vec<Math>, value: Option<Math>) -> Item {
 }
 
 fn vector_math(v: [f64; 3]) -> Math {
-    Math::Matrix(v.iter().map(|x| vec![Math::Num(super::math::number(*x))]).collect())
+    Math::Matrix(
+        v.iter()
+            .map(|x| vec![Math::Num(super::math::number(*x))])
+            .collect(),
+    )
 }
 
 /// The derivation (see [`super::explain`]).
@@ -308,15 +321,25 @@ fn rotational(ctx: &Ctx, cumulative: &[SymbolicFk]) -> Section {
             } else {
                 Math::Power(
                     Box::new(Math::name("e", "")),
-                    Box::new(Math::row(vec![Math::name("ĥ", i.to_string()), Math::name("θ", i.to_string())])),
+                    Box::new(Math::row(vec![
+                        Math::name("ĥ", i.to_string()),
+                        Math::name("θ", i.to_string()),
+                    ])),
                 )
             });
         }
         rhs.push(rot(&l.transform));
-        items.push(eq(frame_sub("R", i - 1, i), rhs, ctx.at(&l.transform, 3, 0..3)));
+        items.push(eq(
+            frame_sub("R", i - 1, i),
+            rhs,
+            ctx.at(&l.transform, 3, 0..3),
+        ));
         if k > 0 {
             let t = &cumulative[k];
-            let mut rhs = vec![Math::row(vec![frame_sub("R", 0, i - 1), frame_sub("R", i - 1, i)])];
+            let mut rhs = vec![Math::row(vec![
+                frame_sub("R", 0, i - 1),
+                frame_sub("R", i - 1, i),
+            ])];
             if !ctx.long(t, 3, 3) {
                 rhs.push(rot(t));
             }
@@ -335,7 +358,12 @@ fn translational(ctx: &Ctx, cumulative: &[SymbolicFk]) -> Section {
     let mut items = vec![para(vec![
         text("Each offset in its own frame, then all in frame 0: "),
         Inline::Math(Math::row(vec![
-            Math::row(vec![Math::op("("), frame_sub("p", 0, n), Math::op(")"), Math::name("", "0")]),
+            Math::row(vec![
+                Math::op("("),
+                frame_sub("p", 0, n),
+                Math::op(")"),
+                Math::name("", "0"),
+            ]),
             Math::op("="),
             p_in(1),
             Math::op("+"),
@@ -409,7 +437,12 @@ fn translational(ctx: &Ctx, cumulative: &[SymbolicFk]) -> Section {
         rhs.push(column(&p));
     }
     items.push(eq(
-        Math::row(vec![Math::op("("), frame_sub("p", 0, n), Math::op(")"), Math::name("", "0")]),
+        Math::row(vec![
+            Math::op("("),
+            frame_sub("p", 0, n),
+            Math::op(")"),
+            Math::name("", "0"),
+        ]),
         rhs,
         ctx.at_vec(&p),
     ));
@@ -465,7 +498,11 @@ fn homogeneous(ctx: &Ctx, cumulative: &[SymbolicFk], fk: &SymbolicFk) -> Section
         } else {
             name
         };
-        items.push(eq(lhs, vec![hom(&l.transform)], ctx.at(&l.transform, 4, 0..4)));
+        items.push(eq(
+            lhs,
+            vec![hom(&l.transform)],
+            ctx.at(&l.transform, 4, 0..4),
+        ));
     }
     // Cumulative products, bounded: once T_0i grows too long, a named
     // intermediate T_0k stands for it and T_ki is expanded from there.
@@ -520,15 +557,30 @@ fn homogeneous(ctx: &Ctx, cumulative: &[SymbolicFk], fk: &SymbolicFk) -> Section
     if !base_id || !tool_id {
         let mut product = Vec::new();
         if !base_id {
-            items.push(eq(Math::name("T", "b0"), entries_or_matrix(ctx, &g.base), ctx.at(&g.base, 4, 0..4)));
+            items.push(eq(
+                Math::name("T", "b0"),
+                entries_or_matrix(ctx, &g.base),
+                ctx.at(&g.base, 4, 0..4),
+            ));
             product.push(Math::name("T", "b0"));
         }
         product.push(frame_sub("T", 0, n));
         if !tool_id {
-            items.push(eq(Math::name("T", format!("{n}e")), entries_or_matrix(ctx, &g.tool), ctx.at(&g.tool, 4, 0..4)));
+            items.push(eq(
+                Math::name("T", format!("{n}e")),
+                entries_or_matrix(ctx, &g.tool),
+                ctx.at(&g.tool, 4, 0..4),
+            ));
             product.push(Math::name("T", format!("{n}e")));
         }
-        let lhs = Math::name("T", if base_id { "0e".to_string() } else { "be".to_string() });
+        let lhs = Math::name(
+            "T",
+            if base_id {
+                "0e".to_string()
+            } else {
+                "be".to_string()
+            },
+        );
         let mut rhs = vec![Math::row(product)];
         rhs.extend(entries_or_matrix(ctx, fk));
         items.push(eq(lhs.clone(), rhs, ctx.at(fk, 4, 0..4)));
@@ -574,17 +626,19 @@ fn operational(ctx: &Ctx, fk: &SymbolicFk) -> Option<Section> {
     if planar.angle.offset() != 0.0 {
         angle.add_scaled(planar.angle.offset(), &SymExpr::constant(1.0));
     }
-    let x = [planar.position[0].clone(), planar.position[1].clone(), angle];
+    let x = [
+        planar.position[0].clone(),
+        planar.position[1].clone(),
+        angle,
+    ];
     let value = ctx.at_vec(&x);
     Some(Section {
         title: "Operational space".into(),
         items: vec![
-            para(vec![
-                text(&format!(
-                    "The frame moves in the {}{} plane: position and the angle about {}.",
-                    axes[a], axes[b], axes[planar.normal]
-                )),
-            ]),
+            para(vec![text(&format!(
+                "The frame moves in the {}{} plane: position and the angle about {}.",
+                axes[a], axes[b], axes[planar.normal]
+            ))]),
             eq(
                 Math::name("x", ""),
                 vec![

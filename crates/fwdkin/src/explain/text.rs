@@ -79,7 +79,12 @@ fn inline(m: &Math, fk: &SymbolicFk) -> String {
         Math::Matrix(rows) => {
             let rows: Vec<String> = rows
                 .iter()
-                .map(|r| r.iter().map(|c| inline(c, fk)).collect::<Vec<_>>().join(" "))
+                .map(|r| {
+                    r.iter()
+                        .map(|c| inline(c, fk))
+                        .collect::<Vec<_>>()
+                        .join(" ")
+                })
                 .collect();
             format!("[{}]", rows.join("; "))
         }
@@ -142,7 +147,13 @@ fn matrix(rows: &[Vec<Math>], fk: &SymbolicFk) -> Block {
         .collect();
     let cols = cells.iter().map(Vec::len).max().unwrap_or(0);
     let widths: Vec<usize> = (0..cols)
-        .map(|j| cells.iter().map(|r| r.get(j).map_or(0, |c| width(c))).max().unwrap_or(0))
+        .map(|j| {
+            cells
+                .iter()
+                .map(|r| r.get(j).map_or(0, |c| width(c)))
+                .max()
+                .unwrap_or(0)
+        })
         .collect();
     let n = cells.len();
     let lines = cells

@@ -469,6 +469,7 @@ impl super::SymbolicFk {
     }
 
     /// The inverse of a pose: `[Rᵀ, −Rᵀp]`.
+    #[allow(clippy::needless_range_loop)] // (i, j) index the transposed pairs
     pub fn inverse(&self) -> super::SymbolicFk {
         let mut out = self.clone();
         let m = &self.matrix;

@@ -382,7 +382,9 @@ impl<A: Algebra> Parser<'_, A> {
                 let n: usize = digits.parse().unwrap_or(usize::MAX);
                 match joint(n) {
                     Some(id) => Ok(self.alg.symbol(id)),
-                    None => Err(self.error_at(start, &format!("joint variable {n} is not used here"))),
+                    None => {
+                        Err(self.error_at(start, &format!("joint variable {n} is not used here")))
+                    }
                 }
             }
             "c" | "s" if !digits.is_empty() => {
