@@ -512,3 +512,99 @@ fn hostile_names_are_escaped_in_every_format() {
     let text = ex.render(Format::Text);
     assert!(!text.contains("evil\nname"));
 }
+
+fn matmul(a: &[Vec<f64>], b: &[Vec<f64>]) -> Vec<Vec<f64>> {
+    (0..4)
+        .map(|i| {
+            (0..4)
+                .map(|j| (0..4).map(|k| a[i][k] * b[k][j]).sum())
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn every_builtins_steps_multiply_to_its_numeric_pose() {
+    for (name, _) in fwdkin::builtin::BUILTINS {
+        steps_multiply_to_the_pose(&load(name), "tool");
+    }
+}
+
+#[test]
+fn a_urdf_chain_in_general_notation() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/robots/iiwa14.urdf");
+    let model = fwdkin::load(path).unwrap();
+    let frame = fwdkin::derive::default_end(&model).unwrap();
+    let ex = explain(&model, &frame, &Options::default()).unwrap();
+    assert_eq!(ex.notation, fwdkin::explain::Notation::General);
+    steps_multiply_to_the_pose(&model, &frame);
+}
+
+fn steps_multiply_to_the_pose(model: &Model, frame: &str) {
+    let name = model.name();
+    {
+        let ex = explain(model, frame, &Options::default()).unwrap();
+        let dh = matches!(
+            ex.notation,
+            fwdkin::explain::Notation::StandardDh | fwdkin::explain::Notation::ModifiedDh
+        );
+        let step = |i: usize| {
+            let label = if dh {
+                format!("A_{i}")
+            } else if i < 10 {
+                format!("T_{}{i}", i - 1)
+            } else {
+                format!("T_{},{i}", i - 1)
+            };
+            ex.matrix(&label)
+        };
+        let steps: Vec<_> = (1..).map_while(step).collect();
+        assert!(!steps.is_empty(), "{name}");
+        for k in 0..5 {
+            let q: Vec<f64> = (0..model.dof())
+                .map(|i| 0.3 + 0.37 * (k * 7 + i) as f64 % 1.1 - 0.5)
+                .collect();
+            let mut t: Vec<Vec<f64>> = (0..4)
+                .map(|i| (0..4).map(|j| f64::from(u8::from(i == j))).collect())
+                .collect();
+            if let Some(b) = ex.matrix("T_b0") {
+                t = eval(&ex, &b, &q);
+            }
+            for s in &steps {
+                t = matmul(&t, &eval(&ex, s, &q));
+            }
+            let n = steps.len();
+            if let Some(e) = ex.matrix(&format!("T_{n}e")) {
+                t = matmul(&t, &eval(&ex, &e, &q));
+            }
+            let pose = model.frame_pose_by_name(&q, frame).unwrap();
+            for i in 0..3 {
+                assert!(
+                    (t[i][3] - pose.translation[i]).abs() < 1e-9,
+                    "{name} at {q:?}: p{i}"
+                );
+                for j in 0..3 {
+                    assert!(
+                        (t[i][j] - pose.rotation[i][j]).abs() < 1e-9,
+                        "{name} at {q:?}: r{i}{j}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn the_notation_follows_the_front_end() {
+    use fwdkin::explain::Notation;
+    for (name, want) in [
+        ("puma560", Notation::StandardDh),
+        ("puma560-mdh", Notation::ModifiedDh),
+        ("panda-mdh", Notation::ModifiedDh),
+        ("scara-poe", Notation::Poe),
+        ("rhino", Notation::Poe),
+        ("scara", Notation::Poe),
+    ] {
+        assert_eq!(derivation(&load(name)).notation, want, "{name}");
+    }
+}

@@ -71,18 +71,31 @@ pub fn markdown_text(s: &str) -> String {
 mod tests {
     use super::*;
 
+    const HOSTILE: &str = "</math><script>alert(1)</script>}\\input{/etc/passwd}\n$x$ *b*";
+
     #[test]
-    fn hostile_names_stay_text() {
-        let name = "</math><script>alert(1)</script>}\\input{/etc/passwd}\nx";
-        let h = html_escape(name);
-        assert!(!h.contains('<') && !h.contains('\n'), "{h}");
-        let l = latex_text(name);
-        assert!(!l.contains("\\input") && !l.contains('\n'), "{l}");
-        assert!(
-            !l.replace("\\{", "").replace("\\}", "").contains(['{', '}'])
-                || l.contains("textbackslash{}")
+    fn html_keeps_hostile_names_text() {
+        let h = html_escape(HOSTILE);
+        assert_eq!(
+            h,
+            "&lt;/math&gt;&lt;script&gt;alert(1)&lt;/script&gt;}\\input{/etc/passwd} $x$ *b*"
         );
-        let m = markdown_text(name);
-        assert!(!m.contains('<') && !m.contains('\n') && m.contains("\\$") == name.contains('$'));
+    }
+
+    #[test]
+    fn latex_keeps_hostile_names_text() {
+        let l = latex_text(HOSTILE);
+        assert_eq!(
+            l,
+            "\\textless{}/math\\textgreater{}\\textless{}script\\textgreater{}alert(1)\\textless{}/script\\textgreater{}\\}\\textbackslash{}input\\{/etc/passwd\\} \\$x\\$ *b*"
+        );
+        assert_eq!(latex_text("θ"), "?");
+    }
+
+    #[test]
+    fn markdown_keeps_hostile_names_text() {
+        let m = markdown_text(HOSTILE);
+        assert!(!m.contains('<') && !m.contains('\n'), "{m}");
+        assert!(m.contains("\\$x\\$ \\*b\\*"), "{m}");
     }
 }

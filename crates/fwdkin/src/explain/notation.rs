@@ -75,6 +75,14 @@ fn seq_text(seq: &[Elementary]) -> String {
         .join(" ")
 }
 
+fn is_z(e: &Elementary) -> bool {
+    use crate::elementary::Axis;
+    matches!(
+        e,
+        Elementary::Trans(Axis::Z, _) | Elementary::Rot(Axis::Z, _)
+    )
+}
+
 fn is_trans(e: &Elementary) -> bool {
     matches!(e, Elementary::Trans(..))
 }
@@ -166,6 +174,15 @@ pub fn group(model: &Model, frame: &str, options: &Options) -> Result<Grouped> {
         && (1..n).all(|k| {
             let f = dh_frames[k - 1].map(|f| &model.frames()[f].placement);
             f.is_some_and(|p| starts_with(&model.joints()[chain[k]].origin, p))
+        })
+        // What is left of each origin is the row's Tz(d_i) (or Rz(θ_i)).
+        && (0..n).all(|k| {
+            let skip = match k {
+                0 => 0,
+                _ => dh_frames[k - 1].map_or(0, |f| model.frames()[f].placement.sequence.len()),
+            };
+            let seq = &model.joints()[chain[k]].origin.sequence;
+            seq.get(skip..).is_some_and(|rest| rest.iter().all(is_z))
         });
     // Modified DH: each origin is X rotations and translations, then Z ones.
     let modified = single
@@ -177,13 +194,6 @@ pub fn group(model: &Model, frame: &str, options: &Options) -> Result<Grouped> {
                     e,
                     Elementary::Trans(crate::elementary::Axis::X, _)
                         | Elementary::Rot(crate::elementary::Axis::X, _)
-                )
-            };
-            let is_z = |e: &Elementary| {
-                matches!(
-                    e,
-                    Elementary::Trans(crate::elementary::Axis::Z, _)
-                        | Elementary::Rot(crate::elementary::Axis::Z, _)
                 )
             };
             let split = seq.iter().position(|e| !is_x(e)).unwrap_or(seq.len());

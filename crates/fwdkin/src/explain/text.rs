@@ -236,3 +236,27 @@ pub fn document(ex: &Explanation) -> String {
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn subscripts_in_unicode_or_spelled_out() {
+        assert_eq!(subscript("01"), "₀₁");
+        assert_eq!(subscript("i−1,i"), "ᵢ₋₁,ᵢ");
+        assert_eq!(subscript("9,10"), "₉,₁₀");
+        assert_eq!(subscript("b0"), "_b0");
+    }
+
+    #[test]
+    fn blocks_align_on_their_baselines() {
+        let a = Block::line("x = ".into());
+        let m = Block {
+            lines: vec!["⎡ 1 ⎤".into(), "⎢ 2 ⎥".into(), "⎣ 3 ⎦".into()],
+            base: 1,
+        };
+        let b = a.beside(m);
+        assert_eq!(b.lines, ["    ⎡ 1 ⎤", "x = ⎢ 2 ⎥", "    ⎣ 3 ⎦"]);
+    }
+}
