@@ -1,5 +1,6 @@
 //! `fwdkin explain`: the lecture's worked examples step by step, the DH
 //! arms against Corke's toolbox references, answer checks, escaping.
+#![allow(clippy::needless_range_loop)] // matrices indexed (row, column) as written
 
 use fwdkin::explain::{check, explain, Difference, Explanation, Format, Options, Verdict};
 use fwdkin::symbolic::{forward_kinematics, SymExpr, SymbolicFk};
