@@ -44,15 +44,15 @@ pub fn html_escape(s: &str) -> String {
     out
 }
 
-/// Escapes text for Markdown prose: punctuation that Markdown or its math
-/// (`$`) gives meaning is backslash-escaped, `<` and `&` become entities, a
-/// line break a space.
+/// Escapes text for Markdown prose (never at the start of a line): the
+/// punctuation that Markdown or its math gives meaning anywhere in a line
+/// (emphasis, code, links, tables, `$`) is backslash-escaped, `<`, `>` and
+/// `&` become entities, a line break a space.
 pub fn markdown_text(s: &str) -> String {
     let mut out = String::new();
     for c in s.chars() {
         match c {
-            '\\' | '`' | '*' | '_' | '{' | '}' | '[' | ']' | '(' | ')' | '#' | '+' | '-' | '.'
-            | '!' | '|' | '$' | '~' => {
+            '\\' | '`' | '*' | '_' | '[' | ']' | '|' | '$' | '~' => {
                 out.push('\\');
                 out.push(c);
             }

@@ -52,7 +52,7 @@ fn letter(base: &str) -> String {
 }
 
 fn sub_text(s: &str) -> String {
-    latex_text(s).replace('−', "-")
+    latex_text(&s.replace('−', "-"))
 }
 
 fn atom(a: &Atom) -> String {
@@ -195,6 +195,7 @@ fn text_mode(t: &str) -> String {
         match c {
             'θ' => out.push_str("$\\theta$"),
             'α' => out.push_str("$\\alpha$"),
+            'π' => out.push_str("$\\pi$"),
             '·' => out.push_str("$\\cdot$"),
             '…' => out.push_str("\\ldots{}"),
             '−' => out.push('-'),

@@ -68,9 +68,37 @@ pub struct Grouped {
     pub tool: SymbolicFk,
 }
 
+/// An elementary transform as the model wrote it, numbers tidied
+/// (`Tz(0.67183)`, `Rx(π/2)`).
+fn elementary_text(e: &Elementary) -> String {
+    use std::f64::consts::FRAC_PI_2;
+    let constant = |x: &crate::expr::Expr| match x.param_names().is_empty() {
+        true => x.eval(&Default::default()).ok(),
+        false => None,
+    };
+    let arg = |x: &crate::expr::Expr, angle: bool| match constant(x) {
+        Some(v) if angle && v != 0.0 && (v / FRAC_PI_2 - (v / FRAC_PI_2).round()).abs() < 1e-12 => {
+            match (v / FRAC_PI_2).round() as i64 {
+                1 => "π/2".to_string(),
+                -1 => "−π/2".to_string(),
+                2 => "π".to_string(),
+                -2 => "−π".to_string(),
+                k => format!("{k}π/2").replace('-', "−"),
+            }
+        }
+        Some(v) => super::math::number(v).replace('-', "−"),
+        None => x.to_string().replace("pi", "π").replace("-", "−"),
+    };
+    match e {
+        Elementary::Rot(a, x) => format!("R{}({})", a.name(), arg(x, true)),
+        Elementary::Trans(a, x) => format!("T{}({})", a.name(), arg(x, false)),
+        Elementary::Pose(_) => e.to_string(),
+    }
+}
+
 fn seq_text(seq: &[Elementary]) -> String {
     seq.iter()
-        .map(|e| e.to_string())
+        .map(elementary_text)
         .collect::<Vec<_>>()
         .join(" ")
 }
