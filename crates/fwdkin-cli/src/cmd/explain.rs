@@ -121,7 +121,14 @@ fn q_user(model: &fwdkin::Model, q: &[f64], deg: bool) -> Vec<f64> {
         .variables()
         .iter()
         .zip(q)
-        .map(|(v, x)| if deg && v.angular { x.to_degrees() } else { *x })
+        // Degrees to 6 decimals: -4.068°, not -4.068000000000001°.
+        .map(|(v, x)| {
+            if deg && v.angular {
+                (x.to_degrees() * 1e6).round() / 1e6
+            } else {
+                *x
+            }
+        })
         .collect()
 }
 

@@ -226,7 +226,7 @@ pub fn equation(e: &Equation, symbols: &Symbols) -> String {
 pub fn document(ex: &Explanation) -> String {
     let symbols = &ex.fk.symbols;
     let mut out = String::from(
-        "\\documentclass[10pt]{article}\n\\usepackage{amsmath}\n\\setcounter{MaxMatrixCols}{20}\n\\allowdisplaybreaks\n\\begin{document}\n",
+        "\\documentclass[10pt,a4paper]{article}\n\\usepackage{amsmath}\n% Wide matrices: narrow margins, without packages beyond amsmath.\n\\setlength{\\textwidth}{18cm}\\setlength{\\oddsidemargin}{-1cm}\n\\setlength{\\textheight}{25cm}\\setlength{\\topmargin}{-2cm}\n\\setcounter{MaxMatrixCols}{20}\n\\allowdisplaybreaks\n\\begin{document}\n",
     );
     out.push_str(&format!(
         "\\section*{{Forward kinematics of \\texttt{{{}}}, frame \\texttt{{{}}}}}\n",
