@@ -427,7 +427,17 @@ fn translational(ctx: &Ctx, cumulative: &[SymbolicFk]) -> Section {
         let long = term.iter().any(|e| e.len() > ctx.max_terms);
         let rhs = if long { vec![] } else { vec![column(&term)] };
         if !rhs.is_empty() {
-            items.push(eq(name, rhs, ctx.at_vec(&term)));
+            items.push(eq(name.clone(), rhs, ctx.at_vec(&term)));
+        }
+        // The running sum, as the POE procedure writes it:
+        // (p_0i)_0 = (p_0,i-1)_0 + R_0,i-1 (p_{i-1,i})_{i-1}.
+        if i < n {
+            let so_far = pos(&cumulative[k]);
+            let mut rhs = vec![Math::row(vec![p0(i - 1), Math::op("+"), name])];
+            if !so_far.iter().any(|e| e.len() > ctx.max_terms) {
+                rhs.push(column(&so_far));
+            }
+            items.push(eq(p0(i), rhs, ctx.at_vec(&so_far)));
         }
     }
     let total = &cumulative[n - 1];
@@ -450,6 +460,16 @@ fn translational(ctx: &Ctx, cumulative: &[SymbolicFk]) -> Section {
         title: "Translational kinematics".into(),
         items,
     }
+}
+
+/// `(p_0i)_0`.
+fn p0(i: usize) -> Math {
+    Math::row(vec![
+        Math::op("("),
+        frame_sub("p", 0, i),
+        Math::op(")"),
+        Math::name("", "0"),
+    ])
 }
 
 /// The identity over the same symbols as `fk`.
