@@ -98,6 +98,13 @@ fn scara_rotational_and_translational_steps_are_the_lectures() {
     // … then in frame 0.
     assert_step(&ex, "R_01(p_12)_1", &[&["-l1s1"], &["l1c1"], &["d1"]]);
     assert_step(&ex, "R_02(p_23)_2", &[&["-l2s12"], &["l2c12"], &["-θ3"]]);
+    // The running sum of the POE procedure.
+    assert_step(&ex, "(p_02)_0", &[&["-l1s1"], &["l1c1"], &["d0 + d1"]]);
+    assert_step(
+        &ex,
+        "(p_03)_0",
+        &[&["−l1s1 − l2s12"], &["l1c1 + l2c12"], &["d0 + d1 − θ3"]],
+    );
     assert_step(
         &ex,
         "(p_04)_0",
