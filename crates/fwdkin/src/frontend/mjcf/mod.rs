@@ -1,14 +1,137 @@
-//! MJCF: MuJoCo's XML model format.
+//! MJCF, MuJoCo's XML model format: the subset that decides kinematics, read
+//! exactly as MuJoCo's compiler reads it (checked against `mujoco`'s own
+//! `mj_kinematics` to 1e-9 on real models, see `tests/mjcf_reference.rs`).
 //!
-//! Not implemented yet: a file whose root element is `<mujoco>` is refused
-//! with a message saying so.
+//! # What is read
+//! - `<compiler angle eulerseq autolimits meshdir assetdir>`; angles are in
+//!   degrees unless `angle="radian"` (MuJoCo's default).
+//! - `<default>` classes, nested, for `<joint>`, `<geom>`, `<site>` and
+//!   `<camera>`: the top-level `<default>` is class `main`, a nested class
+//!   starts from its parent's values; an element uses its own `class`, else
+//!   the nearest enclosing `childclass` (body or frame), else `main`; its own
+//!   attributes override the class's.
+//! - `<worldbody>`, nested `<body pos ...>` with every orientation form
+//!   (`quat` w x y z, `axisangle`, `euler` with `eulerseq`, `xyaxes`,
+//!   `zaxis`), `<frame>` (its placement composed into its children).
+//! - `<joint>` hinge and slide with `pos` (the anchor, in the body frame),
+//!   `axis` (default `0 0 1`), `range`, `limited` (`auto` follows
+//!   `autolimits`), `ref`; several joints in one body in MuJoCo's order.
+//!   `ball`, `free` and `<freejoint>` are read and refused by name (the model
+//!   has no such joints yet).
+//! - `<site>` and `<camera>` as named frames on their body; geoms as visuals
+//!   (mesh files resolved against `meshdir`); `<include file>` relative to the
+//!   including file, cycles refused; `<equality>` kept (listed as warnings and
+//!   in [`Mjcf::equalities`], not applied); `<keyframe>` qpos as
+//!   [`Mjcf::keyframes`].
+//!
+//! # Names
+//! Each body is a link whose frame carries the body's name (`world` is the
+//! root). A name used by one body, site or camera only is the frame's name;
+//! a name shared across kinds gets the kind as prefix (`body:NAME`,
+//! `site:NAME`, `camera:NAME`). Unnamed elements get `body_ID`, `joint_ID`,
+//! `site_ID`, `camera_ID` with MuJoCo's id, made unique if a real name has
+//! taken them. `q` is MuJoCo's `qpos`, in MuJoCo's order.
+//!
+//! # What is ignored
+//! `<option>`, `<size>`, `<visual>`, `<statistic>`, `<actuator>`, `<sensor>`,
+//! `<contact>`, `<tendon>`, `<extension>`, `<custom>`, `<deformable>`,
+//! `<light>`, `<inertial>`, every dynamics attribute, plane/hfield/sdf geoms.
+//!
+//! ```
+//! let xml = r#"<mujoco><worldbody>
+//!   <body name="arm" pos="0 0 1"><joint name="j" axis="0 0 1"/>
+//!     <site name="tip" pos="1 0 0"/></body>
+//! </worldbody></mujoco>"#;
+//! let model = fwdkin::frontend::mjcf::load_str(xml, None).unwrap();
+//! let p = model.frame_pose_by_name(&[std::f64::consts::FRAC_PI_2], "tip").unwrap();
+//! assert!((p.translation[1] - 1.0).abs() < 1e-12 && (p.translation[2] - 1.0).abs() < 1e-12);
+//! ```
+
+mod assets;
+mod bodies;
+mod build;
+mod compiler;
+mod defaults;
+mod extras;
+mod numbers;
+mod orientation;
+mod source;
+
+pub use extras::{Equality, Keyframe};
 
 use crate::error::{Error, Result};
 use crate::Model;
 
+/// A loaded MJCF model with what the model itself does not hold.
+#[derive(Clone, Debug)]
+pub struct Mjcf {
+    /// The kinematic model.
+    pub model: Model,
+    /// `file:line:column: warning: ...` lines.
+    pub warnings: Vec<String>,
+    /// MuJoCo's `qpos0` (each joint's `ref`).
+    pub qpos0: Vec<f64>,
+    /// The `<keyframe>` configurations.
+    pub keyframes: Vec<Keyframe>,
+    /// The `<equality>` constraints, not applied.
+    pub equalities: Vec<Equality>,
+}
+
+/// Loads an MJCF file.
+pub fn load_file(path: &str) -> Result<Model> {
+    read_file(path).map(|m| m.model)
+}
+
 /// Loads an MJCF file; returns the model and the warnings.
 pub fn load_file_with_warnings(path: &str) -> Result<(Model, Vec<String>)> {
-    Err(Error::Unsupported(format!(
-        "{path}: MuJoCo MJCF models (<mujoco>) are not supported yet"
-    )))
+    read_file(path).map(|m| (m.model, m.warnings))
+}
+
+/// Loads an MJCF model from a string; `file_name` is named in errors and
+/// includes are resolved relative to it.
+pub fn load_str(text: &str, file_name: Option<&str>) -> Result<Model> {
+    read_str(text, file_name).map(|m| m.model)
+}
+
+/// Reads an MJCF file with its keyframes and equalities.
+pub fn read_file(path: &str) -> Result<Mjcf> {
+    let bytes = std::fs::read(path).map_err(|e| Error::Io {
+        path: path.to_string(),
+        message: e.to_string(),
+    })?;
+    let text = String::from_utf8(bytes).map_err(|e| Error::Parse {
+        location: crate::error::Location::from_offset(Some(path), "", 0),
+        message: format!("not UTF-8: invalid byte at offset {}", e.utf8_error().valid_up_to()),
+    })?;
+    read_str(&text, Some(path))
+}
+
+/// Reads an MJCF model from a string with its keyframes and equalities.
+pub fn read_str(text: &str, file_name: Option<&str>) -> Result<Mjcf> {
+    let (mut files, root) = source::read(text, file_name.unwrap_or(""))?;
+    let compiler = compiler::read(&files, &root)?;
+    let classes = defaults::read(&files, &root)?;
+    let (meshes, materials) = assets::read(&files, &root, &compiler)?;
+    let cx = bodies::Context {
+        files: &files,
+        classes: &classes,
+        compiler: &compiler,
+        meshes: &meshes,
+        materials: &materials,
+    };
+    let world = bodies::read_world(&cx, &root)?;
+    let name = root.attr("model").map(|a| a.value.clone()).unwrap_or_else(|| "MuJoCo Model".into());
+    let (model, qpos0) = build::build(&files, &name, &world)?;
+    let keyframes = extras::keyframes(&files, &root, &qpos0)?;
+    let equalities = extras::equalities(&root);
+    for (e, el) in equalities.iter().zip(root.children_named("equality").flat_map(|e| e.children.iter())) {
+        files.warn(el.at, format!("{} is kept but not applied (as in MuJoCo's mj_kinematics)", e.describe()));
+    }
+    Ok(Mjcf {
+        model,
+        warnings: files.warnings,
+        qpos0,
+        keyframes,
+        equalities,
+    })
 }

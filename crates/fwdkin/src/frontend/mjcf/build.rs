@@ -1,0 +1,171 @@
+//! The body tree into a [`Model`].
+//!
+//! Each body is a link named after it (`world` is the root). MuJoCo moves a
+//! body with joints `J1..Jn` (anchors `p_i`, in the body frame) as
+//! `parent_t_body · T(p1)·M1·T(−p1) · … · T(pn)·Mn·T(−pn)`; fwdkin encodes
+//! exactly that: joint `i` has origin `T(−p_{i−1})·T(p_i)` (the body's
+//! placement in front of the first), its child is an internal link, and a
+//! fixed joint `T(−pn)` ends on the body's link (left out when `pn = 0`).
+//! A body without joints is welded to its parent by a fixed joint, its frame
+//! kept. A hinge's variable is MuJoCo's qpos: the motion is `qpos − ref`.
+
+use super::bodies::{JointKind, RawBody, RawJoint};
+use super::source::Files;
+use crate::elementary::ConstTransform;
+use crate::error::Result;
+use crate::model::{JointSpec, JointType, Link, ModelBuilder};
+use crate::pose::Pose;
+use crate::Model;
+use std::collections::{HashMap, HashSet};
+
+/// Names taken so far in one namespace of the model.
+#[derive(Default)]
+struct Names(HashSet<String>);
+
+impl Names {
+    /// `base`, or `base_2`, `base_3`, ... whichever is free first.
+    fn fresh(&mut self, base: &str) -> String {
+        let mut n = base.to_string();
+        let mut k = 2;
+        while self.0.contains(&n) {
+            n = format!("{base}_{k}");
+            k += 1;
+        }
+        self.0.insert(n.clone());
+        n
+    }
+}
+
+/// The model and its qpos0 (the joints' `ref`).
+pub(super) fn build(files: &Files, name: &str, world: &RawBody) -> Result<(Model, Vec<f64>)> {
+    // MuJoCo's ids: bodies, joints, sites and cameras numbered depth first in file order.
+    let mut bodies: Vec<(&RawBody, Option<usize>)> = Vec::new();
+    collect(world, None, &mut bodies);
+    // Frame names: bare when the name is unique across bodies, sites and
+    // cameras, else prefixed by the kind (MuJoCo keeps one namespace per kind).
+    let mut count: HashMap<&str, usize> = HashMap::new();
+    for (b, _) in &bodies {
+        for n in b.name.iter().chain(b.sites.iter().filter_map(|s| s.name.as_ref())).chain(b.cameras.iter().filter_map(|c| c.name.as_ref())) {
+            *count.entry(n.as_str()).or_default() += 1;
+        }
+    }
+    let mut frame_names = Names::default();
+    for (n, c) in &count {
+        if *c == 1 {
+            frame_names.0.insert(n.to_string());
+        }
+    }
+    let mut frame_name = |kind: &str, name: &Option<String>, id: usize| -> String {
+        match name {
+            Some(n) if count.get(n.as_str()) == Some(&1) => n.clone(),
+            Some(n) => frame_names.fresh(&format!("{kind}:{n}")),
+            None => frame_names.fresh(&format!("{kind}_{id}")),
+        }
+    };
+    let link_names: Vec<String> = bodies.iter().enumerate().map(|(i, (b, _))| frame_name("body", &b.name, i)).collect();
+    let mut site_id = 0;
+    let mut camera_id = 0;
+    let mut frames = Vec::new();
+    for (i, (b, _)) in bodies.iter().enumerate() {
+        for s in &b.sites {
+            frames.push((frame_name("site", &s.name, site_id), i, s.body_t_frame));
+            site_id += 1;
+        }
+        for c in &b.cameras {
+            frames.push((frame_name("camera", &c.name, camera_id), i, c.body_t_frame));
+            camera_id += 1;
+        }
+    }
+    // Joint names: MuJoCo's where given, generated ones that cannot clash.
+    let mut joint_names = Names::default();
+    for (b, _) in &bodies {
+        for j in &b.joints {
+            if let Some(n) = &j.name {
+                if !joint_names.0.insert(n.clone()) {
+                    return Err(files.error(j.at, format!("duplicate joint name '{n}'")));
+                }
+            }
+        }
+    }
+    let mut builder = ModelBuilder::new(name);
+    let mut internal = Names(link_names.iter().cloned().collect());
+    let mut qpos0 = Vec::new();
+    let mut joint_id = 0;
+    for (i, (b, parent)) in bodies.iter().enumerate() {
+        builder.add_link(
+            Link {
+                name: link_names[i].clone(),
+                visuals: b.geoms.clone(),
+                ..Default::default()
+            },
+            true,
+        );
+        let Some(parent) = *parent else { continue };
+        let mut prev = link_names[parent].clone();
+        let mut pending = b.parent_t_body;
+        for (k, j) in b.joints.iter().enumerate() {
+            let jname = match &j.name {
+                Some(n) => n.clone(),
+                None => joint_names.fresh(&format!("joint_{joint_id}")),
+            };
+            joint_id += 1;
+            let last = k + 1 == b.joints.len();
+            let anchor = if j.kind == JointKind::Slide { [0.0; 3] } else { j.pos };
+            let child = if last && anchor == [0.0; 3] {
+                link_names[i].clone()
+            } else {
+                let l = internal.fresh(&format!("{}#{}", link_names[i], jname));
+                builder.add_link(Link { name: l.clone(), ..Default::default() }, false);
+                l
+            };
+            let origin = pending * Pose::from_translation(anchor);
+            let spec = joint_spec(files, j, jname, &prev, &child, origin, &mut qpos0)?;
+            builder.add_joint(spec);
+            pending = Pose::from_translation(anchor.map(|v| -v));
+            prev = child;
+        }
+        if prev != link_names[i] {
+            let weld = joint_names.fresh(&format!("{}_fixed", link_names[i]));
+            builder.add_joint(JointSpec::new(weld, JointType::Fixed, prev, link_names[i].clone(), ConstTransform::from_pose(pending), [1.0, 0.0, 0.0]));
+        }
+    }
+    for (n, link, placement) in frames {
+        builder.add_frame(n, link_names[link].clone(), ConstTransform::from_pose(placement));
+    }
+    let model = builder.build()?;
+    Ok((model, qpos0))
+}
+
+fn collect<'a>(b: &'a RawBody, parent: Option<usize>, out: &mut Vec<(&'a RawBody, Option<usize>)>) {
+    let me = out.len();
+    out.push((b, parent));
+    for c in &b.children {
+        collect(c, Some(me), out);
+    }
+}
+
+fn joint_spec(files: &Files, j: &RawJoint, name: String, parent: &str, child: &str, origin: Pose, qpos0: &mut Vec<f64>) -> Result<JointSpec> {
+    let origin = ConstTransform::from_pose(origin);
+    let (joint_type, angular) = match j.kind {
+        JointKind::Hinge if j.limits.is_some() => (JointType::Revolute, true),
+        JointKind::Hinge => (JointType::Continuous, true),
+        JointKind::Slide => (JointType::Prismatic, false),
+        JointKind::Ball | JointKind::Free => return ball_or_free(files, j, &name),
+    };
+    let _ = angular;
+    let mut spec = JointSpec::new(name, joint_type, parent, child, origin, j.axis);
+    if let Some([lo, hi]) = j.limits {
+        spec = spec.with_limits(lo, hi);
+    }
+    // MuJoCo moves the body by qpos − ref (qpos0 = ref).
+    spec.offset = -j.reference;
+    qpos0.push(j.reference);
+    Ok(spec)
+}
+
+/// The one place that turns a ball or free joint into the model's joints.
+/// The model has no such joints yet, so this refuses them by name.
+fn ball_or_free(files: &Files, j: &RawJoint, name: &str) -> Result<JointSpec> {
+    let kind = if j.kind == JointKind::Ball { "ball" } else { "free" };
+    Err(files.error(j.at, format!("{kind} joint '{name}' is not supported yet")))
+}

@@ -1,0 +1,117 @@
+#!/usr/bin/env python3
+"""Reference poses for fwdkin's MJCF reader, computed by MuJoCo itself.
+
+    python3 -m venv /tmp/mjvenv && /tmp/mjvenv/bin/pip install mujoco numpy
+    /tmp/mjvenv/bin/python generate_reference.py            # models -> reference/*.json
+    /tmp/mjvenv/bin/python generate_reference.py --exports DIR
+        # DIR holds fwdkin's `--to mjcf` exports NAME.xml with NAME.q.json
+        # ({"q": [[...], ...]}); writes exports/NAME.json with MuJoCo's poses
+        # of every body and site at those q (the round trip through MuJoCo's loader).
+
+Each JSON file: {"model", "mujoco" (version), "nq", "samples": [{"qpos": [...],
+"frames": {FRAME: [16 numbers, world_T_frame row-major 4x4]}}]}. FRAME is the
+name fwdkin gives the body or site: the MuJoCo name when no other body, site
+or camera has it, else "body:NAME" / "site:NAME"; unnamed ones "body_ID" /
+"site_ID" with MuJoCo's id. The tests need no MuJoCo.
+"""
+import json, os, sys
+from collections import Counter
+import numpy as np
+import mujoco
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+MODELS = ["panda", "ur5e", "features", "include_main", "humanoid_ball"]
+SAMPLES = 8
+
+
+def frame_names(m):
+    names = Counter()
+    for kind, n in (("body", m.nbody), ("site", m.nsite), ("camera", m.ncam)):
+        for i in range(n):
+            nm = getattr(m, kind)(i).name
+            if nm:
+                names[nm] += 1
+    out = {}
+    for kind, n in (("body", m.nbody), ("site", m.nsite)):
+        for i in range(n):
+            nm = getattr(m, kind)(i).name
+            if not nm:
+                out[(kind, i)] = f"{kind}_{i}"
+            elif names[nm] == 1:
+                out[(kind, i)] = nm
+            else:
+                out[(kind, i)] = f"{kind}:{nm}"
+    return out
+
+
+def random_qpos(m, rng):
+    q = np.zeros(m.nq)
+    for j in range(m.njnt):
+        a = m.jnt_qposadr[j]
+        t = m.jnt_type[j]
+        if t == mujoco.mjtJoint.mjJNT_FREE:
+            quat = rng.normal(size=4)
+            q[a:a + 7] = np.concatenate([rng.uniform(-1, 1, 3), quat / np.linalg.norm(quat)])
+        elif t == mujoco.mjtJoint.mjJNT_BALL:
+            quat = rng.normal(size=4)
+            q[a:a + 4] = quat / np.linalg.norm(quat)
+        else:
+            lo, hi = (m.jnt_range[j] if m.jnt_limited[j] else
+                      ((-np.pi, np.pi) if t == mujoco.mjtJoint.mjJNT_HINGE else (-1.0, 1.0)))
+            q[a] = rng.uniform(lo, hi)
+    return q
+
+
+def poses(m, d, names):
+    mujoco.mj_kinematics(m, d)
+    out = {}
+    for (kind, i), name in names.items():
+        pos = d.xpos[i] if kind == "body" else d.site_xpos[i]
+        mat = (d.xmat[i] if kind == "body" else d.site_xmat[i]).reshape(3, 3)
+        t = np.eye(4)
+        t[:3, :3] = mat
+        t[:3, 3] = pos
+        out[name] = [float(v) for v in t.reshape(16)]
+    return out
+
+
+def record(m, qs):
+    d = mujoco.MjData(m)
+    names = frame_names(m)
+    samples = []
+    for q in qs:
+        d.qpos[:] = q
+        samples.append({"qpos": [float(v) for v in q], "frames": poses(m, d, names)})
+    return {"mujoco": mujoco.__version__, "nq": int(m.nq), "samples": samples}
+
+
+def main():
+    if len(sys.argv) == 3 and sys.argv[1] == "--exports":
+        src = sys.argv[2]
+        os.makedirs(os.path.join(HERE, "exports"), exist_ok=True)
+        for f in sorted(os.listdir(src)):
+            if not f.endswith(".xml"):
+                continue
+            stem = f[:-4]
+            m = mujoco.MjModel.from_xml_path(os.path.join(src, f))
+            qs = json.load(open(os.path.join(src, stem + ".q.json")))["q"]
+            rec = record(m, qs)
+            rec["model"] = f
+            with open(os.path.join(HERE, "exports", stem + ".json"), "w") as fh:
+                json.dump(rec, fh, indent=0)
+            print("export", stem, "ok")
+        return
+    rng = np.random.default_rng(20261216)
+    os.makedirs(os.path.join(HERE, "reference"), exist_ok=True)
+    for name in MODELS:
+        m = mujoco.MjModel.from_xml_path(os.path.join(HERE, name + ".xml"))
+        qs = [m.qpos0.copy()] + [random_qpos(m, rng) for _ in range(SAMPLES)]
+        rec = record(m, qs)
+        rec["model"] = name + ".xml"
+        with open(os.path.join(HERE, "reference", name + ".json"), "w") as fh:
+            json.dump(rec, fh, indent=0)
+        print(name, "nq", m.nq, "frames", len(rec["samples"][0]["frames"]))
+
+
+if __name__ == "__main__":
+    main()
