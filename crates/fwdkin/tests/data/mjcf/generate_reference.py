@@ -4,8 +4,10 @@
     python3 -m venv /tmp/mjvenv && /tmp/mjvenv/bin/pip install mujoco numpy
     /tmp/mjvenv/bin/python generate_reference.py            # models -> reference/*.json
     /tmp/mjvenv/bin/python generate_reference.py --exports DIR
-        # DIR holds fwdkin's `--to mjcf` exports NAME.xml with NAME.q.json
-        # ({"q": [[...], ...]}); writes exports/NAME.json with MuJoCo's poses
+        # DIR holds fwdkin's MJCF exports NAME.xml with NAME.q.json ({"q": [qpos, ...],
+        # "q_model": [fwdkin q, ...]}), written by
+        # FWDKIN_WRITE_MJCF_EXPORTS=DIR cargo test -p fwdkin --test mjcf_export;
+        # mesh geoms are dropped (no mesh files); writes exports/NAME.json with MuJoCo's poses
         # of every body and site at those q (the round trip through MuJoCo's loader).
 
 Each JSON file: {"model", "mujoco" (version), "nq", "samples": [{"qpos": [...],
@@ -14,7 +16,7 @@ name fwdkin gives the body or site: the MuJoCo name when no other body, site
 or camera has it, else "body:NAME" / "site:NAME"; unnamed ones "body_ID" /
 "site_ID" with MuJoCo's id. The tests need no MuJoCo.
 """
-import json, os, sys
+import json, os, re, sys
 from collections import Counter
 import numpy as np
 import mujoco
@@ -93,9 +95,16 @@ def main():
             if not f.endswith(".xml"):
                 continue
             stem = f[:-4]
-            m = mujoco.MjModel.from_xml_path(os.path.join(src, f))
-            qs = json.load(open(os.path.join(src, stem + ".q.json")))["q"]
-            rec = record(m, qs)
+            xml = open(os.path.join(src, f)).read()
+            # The mesh files (package:// paths) are not here: drop mesh geoms
+            # and assets, which do not change the kinematics.
+            xml = re.sub(r'<geom[^>]*type="mesh"[^>]*/>', "", xml)
+            xml = re.sub(r"<asset>.*?</asset>", "", xml, flags=re.S)
+            m = mujoco.MjModel.from_xml_string(xml)
+            qj = json.load(open(os.path.join(src, stem + ".q.json")))
+            rec = record(m, qj["q"])
+            for s, qm in zip(rec["samples"], qj["q_model"]):
+                s["q_model"] = qm
             rec["model"] = f
             with open(os.path.join(HERE, "exports", stem + ".json"), "w") as fh:
                 json.dump(rec, fh, indent=0)
