@@ -49,6 +49,17 @@ fn ur5e_matches_mujoco_on_every_body_and_site() {
 }
 
 #[test]
+fn leap_hand_with_eight_joint_classes_matches_mujoco() {
+    assert_eq!(check("leap_hand"), 18 * 9);
+}
+
+#[test]
+#[ignore = "free joints are not in the kinematic model yet (issue #15, later phase); the reference data is ready"]
+fn go1_quadruped_with_a_free_joint_matches_mujoco() {
+    assert_eq!(check("go1"), 20 * 9);
+}
+
+#[test]
 fn hand_written_features_match_mujoco() {
     // Orientation forms in degrees with eulerseq zyx, nested defaults,
     // childclass on bodies and frames, anchors, ref, two joints per body,

@@ -242,7 +242,7 @@ fn include(files: &mut Files, file: usize, node: roxmltree::Node) -> Result<Vec<
         if same {
             return Err(files.error(
                 here,
-                format!("include cycle: '{name}' includes itself (through this <include>)"),
+                format!("include cycle: '{name}' is already being read higher up this include chain"),
             ));
         }
         f = files.files[i].included_from.map(|a| a.file);

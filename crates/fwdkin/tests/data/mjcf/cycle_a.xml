@@ -1,0 +1,3 @@
+<mujoco model="cycle">
+  <include file="cycle_b.xml"/>
+</mujoco>

@@ -1,0 +1,5 @@
+<mujoco>
+  <worldbody>
+    <include file="cycle_a.xml"/>
+  </worldbody>
+</mujoco>

@@ -1,0 +1,5 @@
+<mujoco model="include_bad">
+  <worldbody>
+    <include file="include_bad_part.xml"/>
+  </worldbody>
+</mujoco>
