@@ -164,7 +164,11 @@ fn parse_file(files: &mut Files, index: usize) -> Result<El> {
         Err(e) => {
             let pos = e.pos();
             let message = e.to_string().replace(&format!(" at {pos}"), "");
-            let offset = offset_of(&text, pos.row as usize, pos.col as usize);
+            let offset = match e {
+                // Reported at the root's start; the end of the text is where it is missing.
+                roxmltree::Error::UnexpectedEndOfStream | roxmltree::Error::UnclosedRootNode => text.len(),
+                _ => offset_of(&text, pos.row as usize, pos.col as usize),
+            };
             return Err(files.error(
                 At {
                     file: index,
