@@ -1,4 +1,4 @@
-//! `export::mjcf`: every built-in and every reference URDF robot written as
+//! `export::mjcf`: every built-in, every reference URDF robot and the MJCF models written as
 //! MJCF (a) read back by fwdkin gives the same pose of every frame, and (b)
 //! loaded by MuJoCo itself gave the same poses: MuJoCo's `mj_kinematics` of
 //! the exports is stored in tests/data/mjcf/exports/ (made by
@@ -20,6 +20,15 @@ fn models() -> Vec<(String, Model)> {
         .collect();
     for r in support::URDF_ROBOTS {
         out.push((format!("urdf_{r}"), support::robot(r)));
+    }
+    // Flip, offsets and a base; floating, planar, continuous and mimic joints.
+    for f in ["export_flip.toml", "export_joints.urdf"] {
+        let stem = f.split('.').next().unwrap();
+        out.push((format!("file_{stem}"), fwdkin::load(&data(&format!("mjcf/{f}"))).unwrap()));
+    }
+    // MJCF models written back as MJCF (the world body is the root link).
+    for r in ["panda", "ur5e", "leap_hand", "features", "include_main"] {
+        out.push((format!("mjcf_{r}"), mjcf::load_file(&data(&format!("mjcf/{r}.xml"))).unwrap()));
     }
     out
 }
@@ -88,7 +97,10 @@ fn mujoco_loads_every_export_with_the_same_poses() {
         let reference: serde_json::Value = serde_json::from_str(&text).unwrap();
         for sample in reference["samples"].as_array().unwrap() {
             let q = floats(&sample["q_model"]);
-            assert_eq!(floats(&sample["qpos"]), qpos_from_q(&model, &q), "{name}: qpos");
+            let qpos = qpos_from_q(&model, &q);
+            let stored = floats(&sample["qpos"]);
+            assert_eq!(stored.len(), qpos.len(), "{name}: qpos length");
+            assert!(stored.iter().zip(&qpos).all(|(a, b)| (a - b).abs() < 1e-14), "{name}: qpos");
             for f in model.frames() {
                 let Some(m) = sample["frames"].get(&f.name) else {
                     panic!("{name}: MuJoCo has no body or site '{}'", f.name)

@@ -75,11 +75,14 @@ pub fn qpos_from_q(model: &Model, q: &[f64]) -> Vec<f64> {
         .collect()
 }
 
+/// The shortest decimal that reads back as `x` (`1`, `0.333`, `6.9e-18`).
 fn num(x: f64) -> String {
     if x == 0.0 {
         "0".into()
+    } else if (1e-5..1e15).contains(&x.abs()) {
+        format!("{x}")
     } else {
-        format!("{x:?}")
+        format!("{x:e}")
     }
 }
 
