@@ -18,24 +18,66 @@ fn body(inner: &str) -> String {
 #[test]
 fn each_error_names_file_line_column_and_the_token() {
     let cases: [(&str, &str); 14] = [
-        ("<joint axis=\"0 0 x\"/>", "t.xml:4:18: <joint>: axis: 'x' is not a number"),
-        ("<joint axis=\"0 0\"/>", "t.xml:4:14: <joint>: axis needs 3 numbers, got 2"),
+        (
+            "<joint axis=\"0 0 x\"/>",
+            "t.xml:4:18: <joint>: axis: 'x' is not a number",
+        ),
+        (
+            "<joint axis=\"0 0\"/>",
+            "t.xml:4:14: <joint>: axis needs 3 numbers, got 2",
+        ),
         ("<joint axis=\"0 0 0\"/>", "t.xml:4:14: <joint>: zero axis"),
-        ("<joint type=\"screw\"/>", "t.xml:4:14: <joint>: unknown joint type 'screw'"),
-        ("<joint range=\"1 -1\"/>", "t.xml:4:15: <joint>: range: lower 1 must be below upper -1"),
-        ("<joint limited=\"true\"/>", "t.xml:4:1: <joint>: limited=\"true\" but no range"),
-        ("<joint limited=\"yes\" range=\"0 1\"/>", "t.xml:4:17: <joint>: limited: 'yes'"),
-        ("<joint class=\"nope\"/>", "t.xml:4:15: unknown default class 'nope'"),
-        ("<joint ref=\"nan\"/>", "t.xml:4:13: <joint>: ref: 'nan' is not a finite number"),
-        ("<site quat=\"0 0 0 0\"/>", "t.xml:4:13: <site>: quat: zero quaternion"),
-        ("<site quat=\"1 0 0 0\" euler=\"0 0 1\"/>", "t.xml:4:29: <site>: more than one orientation (quat and euler)"),
-        ("<site xyaxes=\"1 0 0 2 0 0\"/>", "t.xml:4:15: <site>: xyaxes: the axes are zero or parallel"),
-        ("<joint ball=\"1\" type=\"ball\" name=\"sh\"/>", "t.xml:4:1: ball joint 'sh' is not supported yet"),
-        ("<freejoint name=\"root\"/>", "t.xml:4:1: free joint 'root' is not supported yet"),
+        (
+            "<joint type=\"screw\"/>",
+            "t.xml:4:14: <joint>: unknown joint type 'screw'",
+        ),
+        (
+            "<joint range=\"1 -1\"/>",
+            "t.xml:4:15: <joint>: range: lower 1 must not exceed upper -1",
+        ),
+        (
+            "<joint limited=\"true\"/>",
+            "t.xml:4:1: <joint>: limited=\"true\" but no range",
+        ),
+        (
+            "<joint limited=\"yes\" range=\"0 1\"/>",
+            "t.xml:4:17: <joint>: limited: 'yes'",
+        ),
+        (
+            "<joint class=\"nope\"/>",
+            "t.xml:4:15: unknown default class 'nope'",
+        ),
+        (
+            "<joint ref=\"nan\"/>",
+            "t.xml:4:13: <joint>: ref: 'nan' is not a finite number",
+        ),
+        (
+            "<site quat=\"0 0 0 0\"/>",
+            "t.xml:4:13: <site>: quat: zero quaternion",
+        ),
+        (
+            "<site quat=\"1 0 0 0\" euler=\"0 0 1\"/>",
+            "t.xml:4:29: <site>: more than one orientation (quat and euler)",
+        ),
+        (
+            "<site xyaxes=\"1 0 0 2 0 0\"/>",
+            "t.xml:4:15: <site>: xyaxes: the axes are zero or parallel",
+        ),
+        (
+            "<joint ball=\"1\" type=\"ball\" name=\"sh\"/>",
+            "t.xml:4:1: ball joint 'sh' is not supported yet",
+        ),
+        (
+            "<freejoint name=\"root\"/>",
+            "t.xml:4:1: free joint 'root' is not supported yet",
+        ),
     ];
     for (inner, want) in cases {
         let got = err(&body(inner));
-        assert!(got.starts_with(want), "for {inner}\n got: {got}\nwant: {want}");
+        assert!(
+            got.starts_with(want),
+            "for {inner}\n got: {got}\nwant: {want}"
+        );
         assert!(!got.contains('\n'), "{got}");
     }
 }
@@ -44,29 +86,63 @@ fn each_error_names_file_line_column_and_the_token() {
 fn document_level_errors_are_located() {
     assert!(err("<robot/>").starts_with("t.xml:1:1: the root element is <robot>"));
     assert!(err("<mujoco><worldbody>").starts_with("t.xml:1:20: not well-formed XML"));
-    assert!(err("<mujoco><compiler angle=\"grad\"/></mujoco>").starts_with("t.xml:1:26: <compiler> angle: 'grad'"));
-    assert!(err("<mujoco><compiler eulerseq=\"xyw\"/></mujoco>").starts_with("t.xml:1:29: <compiler> eulerseq"));
-    assert!(err("<mujoco><default><default/></default></mujoco>").starts_with("t.xml:1:18: a nested <default> needs a 'class'"));
-    assert!(err("<mujoco><default><default class=\"a\"/><default class=\"a\"/></default></mujoco>")
-        .starts_with("t.xml:1:38: duplicate default class 'a' (first defined at t.xml:1:18)"));
-    assert!(err("<mujoco><worldbody><joint/></worldbody></mujoco>").starts_with("t.xml:1:20: <joint> in <worldbody>"));
-    assert!(err("<mujoco><worldbody><body name=\"world\"/></worldbody></mujoco>").starts_with("t.xml:1:20: a body cannot be called 'world'"));
+    assert!(err("<mujoco><compiler angle=\"grad\"/></mujoco>")
+        .starts_with("t.xml:1:26: <compiler> angle: 'grad'"));
+    assert!(err("<mujoco><compiler eulerseq=\"xyw\"/></mujoco>")
+        .starts_with("t.xml:1:29: <compiler> eulerseq"));
+    assert!(err("<mujoco><default><default/></default></mujoco>")
+        .starts_with("t.xml:1:18: a nested <default> needs a 'class'"));
+    assert!(err(
+        "<mujoco><default><default class=\"a\"/><default class=\"a\"/></default></mujoco>"
+    )
+    .starts_with("t.xml:1:38: duplicate default class 'a' (first defined at t.xml:1:18)"));
+    assert!(err("<mujoco><worldbody><joint/></worldbody></mujoco>")
+        .starts_with("t.xml:1:20: <joint> in <worldbody>"));
+    assert!(
+        err("<mujoco><worldbody><body name=\"world\"/></worldbody></mujoco>")
+            .starts_with("t.xml:1:20: a body cannot be called 'world'")
+    );
     assert!(err("<mujoco><worldbody><body><joint name=\"j\"/></body><body><joint name=\"j\"/></body></worldbody></mujoco>")
         .starts_with("t.xml:1:56: duplicate joint name 'j'"));
     assert!(err("<mujoco><worldbody><body><joint/></body></worldbody><keyframe><key qpos=\"1 2\"/></keyframe></mujoco>")
         .starts_with("t.xml:1:74: <key 'key_0'>: qpos has 2 numbers, the model's qpos has 1"));
-    let deep = format!("<mujoco><worldbody>{}{}</worldbody></mujoco>", "<body>".repeat(200), "</body>".repeat(200));
+    let deep = format!(
+        "<mujoco><worldbody>{}{}</worldbody></mujoco>",
+        "<body>".repeat(200),
+        "</body>".repeat(200)
+    );
     assert!(err(&deep).contains("nested more than 128 deep"));
 }
 
 #[test]
 fn include_errors_name_the_chain() {
-    let e = mjcf::load_file(&format!("{DATA}/cycle_a.xml")).unwrap_err().to_string();
-    assert!(e.contains("cycle_b.xml:3:5: include cycle: 'cycle_a.xml'"), "{e}");
-    assert!(e.ends_with(&format!("(included from {DATA}/cycle_a.xml:2:3)")), "{e}");
-    let e = mjcf::load_file(&format!("{DATA}/include_bad.xml")).unwrap_err().to_string();
-    assert!(e.contains("include_bad_part.xml:3:31: <joint 'j'>: axis: 'x' is not a number"), "{e}");
+    let e = mjcf::load_file(&format!("{DATA}/cycle_a.xml"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("cycle_b.xml:3:5: include cycle: 'cycle_a.xml'"),
+        "{e}"
+    );
+    assert!(
+        e.ends_with(&format!("(included from {DATA}/cycle_a.xml:2:3)")),
+        "{e}"
+    );
+    let e = mjcf::load_file(&format!("{DATA}/include_bad.xml"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("include_bad_part.xml:3:31: <joint 'j'>: axis: 'x' is not a number"),
+        "{e}"
+    );
     assert!(e.contains("(included from "), "{e}");
-    let e = mjcf::load_str("<mujoco><include file=\"missing.xml\"/></mujoco>", Some("t.xml")).unwrap_err().to_string();
-    assert!(e.starts_with("t.xml:1:9: <include file=\"missing.xml\">: missing.xml:"), "{e}");
+    let e = mjcf::load_str(
+        "<mujoco><include file=\"missing.xml\"/></mujoco>",
+        Some("t.xml"),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.starts_with("t.xml:1:9: <include file=\"missing.xml\">: missing.xml:"),
+        "{e}"
+    );
 }

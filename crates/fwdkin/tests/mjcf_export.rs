@@ -24,11 +24,17 @@ fn models() -> Vec<(String, Model)> {
     // Flip, offsets and a base; floating, planar, continuous and mimic joints.
     for f in ["export_flip.toml", "export_joints.urdf"] {
         let stem = f.split('.').next().unwrap();
-        out.push((format!("file_{stem}"), fwdkin::load(&data(&format!("mjcf/{f}"))).unwrap()));
+        out.push((
+            format!("file_{stem}"),
+            fwdkin::load(&data(&format!("mjcf/{f}"))).unwrap(),
+        ));
     }
     // MJCF models written back as MJCF (the world body is the root link).
     for r in ["panda", "ur5e", "leap_hand", "features", "include_main"] {
-        out.push((format!("mjcf_{r}"), mjcf::load_file(&data(&format!("mjcf/{r}.xml"))).unwrap()));
+        out.push((
+            format!("mjcf_{r}"),
+            mjcf::load_file(&data(&format!("mjcf/{r}.xml"))).unwrap(),
+        ));
     }
     out
 }
@@ -58,7 +64,13 @@ fn every_builtin_and_urdf_robot_round_trips_through_the_mjcf_reader() {
             Ok(x) => x,
             Err(e) => {
                 // Only a screw joint has no MJCF form; the error names it.
-                assert!(model.joints().iter().any(|j| matches!(j.joint_type, fwdkin::model::JointType::Helical { .. })), "{name}: {e}");
+                assert!(
+                    model
+                        .joints()
+                        .iter()
+                        .any(|j| matches!(j.joint_type, fwdkin::model::JointType::Helical { .. })),
+                    "{name}: {e}"
+                );
                 assert!(e.to_string().contains("helical"), "{name}: {e}");
                 continue;
             }
@@ -70,8 +82,15 @@ fn every_builtin_and_urdf_robot_round_trips_through_the_mjcf_reader() {
             assert_eq!(qpos.len(), back.dof(), "{name}: qpos length");
             for f in model.frames() {
                 let a = model.frame_pose_by_name(q, &f.name).unwrap();
-                let b = back.frame_pose_by_name(&qpos, &f.name).unwrap_or_else(|e| panic!("{name}: {e}"));
-                assert!(diff(&a, &b) < 1e-9, "{name}: frame {} differs by {:e}", f.name, diff(&a, &b));
+                let b = back
+                    .frame_pose_by_name(&qpos, &f.name)
+                    .unwrap_or_else(|e| panic!("{name}: {e}"));
+                assert!(
+                    diff(&a, &b) < 1e-9,
+                    "{name}: frame {} differs by {:e}",
+                    f.name,
+                    diff(&a, &b)
+                );
             }
         }
         if let Some(dir) = &write_to {
@@ -91,7 +110,10 @@ fn mujoco_loads_every_export_with_the_same_poses() {
         let path = data(&format!("mjcf/exports/{name}.json"));
         let Ok(text) = std::fs::read_to_string(&path) else {
             // Only models with a helical joint have no export.
-            assert!(to_mjcf(&model).is_err(), "{name}: no MuJoCo reference at {path}");
+            assert!(
+                to_mjcf(&model).is_err(),
+                "{name}: no MuJoCo reference at {path}"
+            );
             continue;
         };
         let reference: serde_json::Value = serde_json::from_str(&text).unwrap();
@@ -100,7 +122,10 @@ fn mujoco_loads_every_export_with_the_same_poses() {
             let qpos = qpos_from_q(&model, &q);
             let stored = floats(&sample["qpos"]);
             assert_eq!(stored.len(), qpos.len(), "{name}: qpos length");
-            assert!(stored.iter().zip(&qpos).all(|(a, b)| (a - b).abs() < 1e-14), "{name}: qpos");
+            assert!(
+                stored.iter().zip(&qpos).all(|(a, b)| (a - b).abs() < 1e-14),
+                "{name}: qpos"
+            );
             for f in model.frames() {
                 let Some(m) = sample["frames"].get(&f.name) else {
                     panic!("{name}: MuJoCo has no body or site '{}'", f.name)
@@ -114,7 +139,11 @@ fn mujoco_loads_every_export_with_the_same_poses() {
                     }
                     worst = worst.max((a.translation[i] - m[4 * i + 3]).abs());
                 }
-                assert!(worst < 1e-9, "{name}: frame {} differs from MuJoCo by {worst:e}", f.name);
+                assert!(
+                    worst < 1e-9,
+                    "{name}: frame {} differs from MuJoCo by {worst:e}",
+                    f.name
+                );
                 checked += 1;
             }
         }

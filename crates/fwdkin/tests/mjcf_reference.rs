@@ -14,12 +14,26 @@ fn check(name: &str) -> usize {
     let model = mjcf::load_file(&path).unwrap_or_else(|e| panic!("{e}"));
     let text = std::fs::read_to_string(format!("{DATA}/reference/{name}.json")).unwrap();
     let reference: Value = serde_json::from_str(&text).unwrap();
-    assert_eq!(reference["nq"].as_u64().unwrap() as usize, model.dof(), "{name}: nq");
+    assert_eq!(
+        reference["nq"].as_u64().unwrap() as usize,
+        model.dof(),
+        "{name}: nq"
+    );
     let mut compared = 0;
     for sample in reference["samples"].as_array().unwrap() {
-        let q: Vec<f64> = sample["qpos"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+        let q: Vec<f64> = sample["qpos"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
         for (frame, m) in sample["frames"].as_object().unwrap() {
-            let m: Vec<f64> = m.as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+            let m: Vec<f64> = m
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_f64().unwrap())
+                .collect();
             let p = model
                 .frame_pose_by_name(&q, frame)
                 .unwrap_or_else(|e| panic!("{name}: frame {frame}: {e}"));
@@ -30,7 +44,10 @@ fn check(name: &str) -> usize {
                 }
                 worst = worst.max((p.translation[i] - m[4 * i + 3]).abs());
             }
-            assert!(worst < 1e-9, "{name}: frame {frame} at q {q:?} differs from MuJoCo by {worst:e}");
+            assert!(
+                worst < 1e-9,
+                "{name}: frame {frame} at q {q:?} differs from MuJoCo by {worst:e}"
+            );
             compared += 1;
         }
     }

@@ -153,7 +153,11 @@ fn body_names(model: &Model) -> Vec<String> {
     names
         .iter()
         .map(|n| {
-            if !model.frames().iter().any(|f| &f.name == n && is_site(model, f)) {
+            if !model
+                .frames()
+                .iter()
+                .any(|f| &f.name == n && is_site(model, f))
+            {
                 return n.clone();
             }
             let mut k = 1;
@@ -200,12 +204,19 @@ fn write(model: &Model) -> Result<(String, Vec<Source>)> {
     }
     let mut doc = String::new();
     let _ = writeln!(doc, "<mujoco model=\"{}\">", esc(model.name()));
-    doc.push_str("  <!-- written by fwdkin: the kinematics of the model; qpos follows the body order -->\n");
+    doc.push_str(
+        "  <!-- written by fwdkin: the kinematics of the model; qpos follows the body order -->\n",
+    );
     doc.push_str("  <compiler angle=\"radian\" autolimits=\"true\" boundmass=\"1e-6\" boundinertia=\"1e-9\"/>\n");
     if !w.meshes.is_empty() {
         doc.push_str("  <asset>\n");
         for (name, file, scale) in &w.meshes {
-            let _ = write!(doc, "    <mesh name=\"{}\" file=\"{}\"", esc(name), esc(file));
+            let _ = write!(
+                doc,
+                "    <mesh name=\"{}\" file=\"{}\"",
+                esc(name),
+                esc(file)
+            );
             if *scale != [1.0; 3] {
                 let _ = write!(doc, " scale=\"{}\"", nums(scale));
             }
@@ -232,7 +243,11 @@ impl Writer<'_> {
     fn body(&mut self, link: usize, parent_t_body: &Pose, joint: Option<usize>, depth: usize) {
         let pad = "  ".repeat(depth);
         let name = esc(&self.body_names[link]);
-        let _ = writeln!(self.out, "{pad}<body name=\"{name}\"{}>", placement(parent_t_body));
+        let _ = writeln!(
+            self.out,
+            "{pad}<body name=\"{name}\"{}>",
+            placement(parent_t_body)
+        );
         if let Some(j) = joint {
             self.joint(j, depth + 1);
         }
@@ -274,7 +289,11 @@ impl Writer<'_> {
             } else {
                 format!(" size=\"{size}\"")
             };
-            let name = g.name.as_ref().map(|n| format!(" name=\"{}\"", esc(n))).unwrap_or_default();
+            let name = g
+                .name
+                .as_ref()
+                .map(|n| format!(" name=\"{}\"", esc(n)))
+                .unwrap_or_default();
             let rgba = g
                 .material
                 .as_ref()
@@ -289,7 +308,12 @@ impl Writer<'_> {
         }
         for f in model.frames() {
             if f.link == link && is_site(model, f) {
-                let _ = writeln!(self.out, "{pad}<site name=\"{}\"{}/>", esc(&f.name), placement(&f.placement.value));
+                let _ = writeln!(
+                    self.out,
+                    "{pad}<site name=\"{}\"{}/>",
+                    esc(&f.name),
+                    placement(&f.placement.value)
+                );
             }
         }
         for j in self.children[link].clone() {
@@ -307,13 +331,20 @@ impl Writer<'_> {
         let a = joint.axis;
         match joint.joint_type {
             JointType::Revolute | JointType::Continuous | JointType::Prismatic => {
-                let kind = if joint.joint_type == JointType::Prismatic { "slide" } else { "hinge" };
+                let kind = if joint.joint_type == JointType::Prismatic {
+                    "slide"
+                } else {
+                    "hinge"
+                };
                 let (axis, reference) = if joint.flip {
                     (a.map(|v| -v), joint.offset)
                 } else {
                     (a, -joint.offset)
                 };
-                let mut s = format!("{pad}<joint name=\"{name}\" type=\"{kind}\" axis=\"{}\"", nums(&axis));
+                let mut s = format!(
+                    "{pad}<joint name=\"{name}\" type=\"{kind}\" axis=\"{}\"",
+                    nums(&axis)
+                );
                 if reference != 0.0 {
                     let _ = write!(s, " ref=\"{}\"", num(reference));
                 }
@@ -343,14 +374,26 @@ impl Writer<'_> {
                     ("roll", "hinge", [1.0, 0.0, 0.0], 3),
                 ];
                 for (suffix, kind, axis, k) in parts {
-                    let _ = writeln!(self.out, "{pad}<joint name=\"{name}/{suffix}\" type=\"{kind}\" axis=\"{}\"/>", nums(&axis));
+                    let _ = writeln!(
+                        self.out,
+                        "{pad}<joint name=\"{name}/{suffix}\" type=\"{kind}\" axis=\"{}\"/>",
+                        nums(&axis)
+                    );
                     self.sources.push(Source::Component(j, k));
                 }
             }
             JointType::Planar => {
                 let (u, w) = planar_basis(a);
-                for (suffix, kind, axis, k) in [("x", "slide", u, 0), ("y", "slide", w, 1), ("theta", "hinge", a, 2)] {
-                    let _ = writeln!(self.out, "{pad}<joint name=\"{name}/{suffix}\" type=\"{kind}\" axis=\"{}\"/>", nums(&axis));
+                for (suffix, kind, axis, k) in [
+                    ("x", "slide", u, 0),
+                    ("y", "slide", w, 1),
+                    ("theta", "hinge", a, 2),
+                ] {
+                    let _ = writeln!(
+                        self.out,
+                        "{pad}<joint name=\"{name}/{suffix}\" type=\"{kind}\" axis=\"{}\"/>",
+                        nums(&axis)
+                    );
                     self.sources.push(Source::Component(j, k));
                 }
             }

@@ -92,7 +92,9 @@ fn class_of<'e>(cx: &Context, el: &'e El, inherited: &'e str) -> Result<&'e str>
     match el.attr("class") {
         Some(a) => {
             if !cx.classes.has(&a.value) {
-                return Err(cx.files.error(a.at, format!("unknown default class '{}'", a.value)));
+                return Err(cx
+                    .files
+                    .error(a.at, format!("unknown default class '{}'", a.value)));
             }
             Ok(&a.value)
         }
@@ -104,7 +106,9 @@ fn childclass<'e>(cx: &Context, el: &'e El, inherited: &'e str) -> Result<&'e st
     match el.attr("childclass") {
         Some(a) => {
             if !cx.classes.has(&a.value) {
-                return Err(cx.files.error(a.at, format!("unknown default class '{}'", a.value)));
+                return Err(cx
+                    .files
+                    .error(a.at, format!("unknown default class '{}'", a.value)));
             }
             Ok(&a.value)
         }
@@ -113,16 +117,28 @@ fn childclass<'e>(cx: &Context, el: &'e El, inherited: &'e str) -> Result<&'e st
 }
 
 fn name_of(el: &El) -> Option<String> {
-    el.attr("name").map(|a| a.value.clone()).filter(|n| !n.is_empty())
+    el.attr("name")
+        .map(|a| a.value.clone())
+        .filter(|n| !n.is_empty())
 }
 
 /// The children of a body or frame `el` into `body`; `body_t_el` places `el` in the body.
-fn read_contents(cx: &Context, el: &El, body: &mut RawBody, class: &str, body_t_el: &Pose, world: bool) -> Result<()> {
+fn read_contents(
+    cx: &Context,
+    el: &El,
+    body: &mut RawBody,
+    class: &str,
+    body_t_el: &Pose,
+    world: bool,
+) -> Result<()> {
     for c in &el.children {
         match c.name.as_str() {
             "body" => {
                 let cc = childclass(cx, c, class)?;
-                let what = format!("<body{}>", name_of(c).map(|n| format!(" '{n}'")).unwrap_or_default());
+                let what = format!(
+                    "<body{}>",
+                    name_of(c).map(|n| format!(" '{n}'")).unwrap_or_default()
+                );
                 let own = placement(cx.files, &c.attrs, &[], cx.compiler, &what)?;
                 let mut child = RawBody {
                     name: name_of(c),
@@ -130,7 +146,10 @@ fn read_contents(cx: &Context, el: &El, body: &mut RawBody, class: &str, body_t_
                     ..Default::default()
                 };
                 if child.name.as_deref() == Some("world") {
-                    return Err(cx.files.error(c.at, "a body cannot be called 'world' (MuJoCo's world body has that name)"));
+                    return Err(cx.files.error(
+                        c.at,
+                        "a body cannot be called 'world' (MuJoCo's world body has that name)",
+                    ));
                 }
                 read_contents(cx, c, &mut child, cc, &Pose::IDENTITY, false)?;
                 body.children.push(child);
@@ -142,14 +161,21 @@ fn read_contents(cx: &Context, el: &El, body: &mut RawBody, class: &str, body_t_
             }
             "joint" | "freejoint" => {
                 if world {
-                    return Err(cx.files.error(c.at, format!("<{}> in <worldbody>: the world body cannot move", c.name)));
+                    return Err(cx.files.error(
+                        c.at,
+                        format!("<{}> in <worldbody>: the world body cannot move", c.name),
+                    ));
                 }
                 body.joints.push(read_joint(cx, c, class)?);
             }
             "site" | "camera" => {
                 let cl = class_of(cx, c, class)?;
                 let defaults = cx.classes.get(cx.files, cl, &c.name, c.at)?;
-                let what = format!("<{}{}>", c.name, name_of(c).map(|n| format!(" '{n}'")).unwrap_or_default());
+                let what = format!(
+                    "<{}{}>",
+                    c.name,
+                    name_of(c).map(|n| format!(" '{n}'")).unwrap_or_default()
+                );
                 let p = placement(cx.files, &c.attrs, defaults, cx.compiler, &what)?;
                 let f = RawFrame {
                     name: name_of(c),
@@ -179,7 +205,11 @@ fn read_contents(cx: &Context, el: &El, body: &mut RawBody, class: &str, body_t_
 fn read_joint(cx: &Context, el: &El, class: &str) -> Result<RawJoint> {
     let files = cx.files;
     let name = name_of(el);
-    let what = format!("<{}{}>", el.name, name.as_ref().map(|n| format!(" '{n}'")).unwrap_or_default());
+    let what = format!(
+        "<{}{}>",
+        el.name,
+        name.as_ref().map(|n| format!(" '{n}'")).unwrap_or_default()
+    );
     if el.name == "freejoint" {
         return Ok(RawJoint {
             name,
@@ -200,7 +230,10 @@ fn read_joint(cx: &Context, el: &El, class: &str) -> Result<RawJoint> {
         Some(("ball", _)) => JointKind::Ball,
         Some(("free", _)) => JointKind::Free,
         Some((t, at)) => {
-            return Err(files.error(at, format!("{what}: unknown joint type '{t}' (hinge, slide, ball or free)")))
+            return Err(files.error(
+                at,
+                format!("{what}: unknown joint type '{t}' (hinge, slide, ball or free)"),
+            ))
         }
     };
     let vec3 = |n: &str, d: Vec3| -> Result<Vec3> {
@@ -216,7 +249,11 @@ fn read_joint(cx: &Context, el: &El, class: &str) -> Result<RawJoint> {
         return Err(files.error(at, format!("{what}: zero axis")));
     }
     let angular = kind == JointKind::Hinge;
-    let unit = if angular { cx.compiler.angle_to_rad } else { 1.0 };
+    let unit = if angular {
+        cx.compiler.angle_to_rad
+    } else {
+        1.0
+    };
     let range = match get("range") {
         Some(a) => {
             let [lo, hi] = fixed::<2>(files, a, &what)?;
@@ -235,13 +272,23 @@ fn read_joint(cx: &Context, el: &El, class: &str) -> Result<RawJoint> {
         Some(("true", _)) => true,
         Some(("false", _)) => false,
         Some((v, at)) => {
-            return Err(files.error(at, format!("{what}: limited: '{v}' is not 'true', 'false' or 'auto'")))
+            return Err(files.error(
+                at,
+                format!("{what}: limited: '{v}' is not 'true', 'false' or 'auto'"),
+            ))
         }
     };
     let limits = match (limited, range) {
         (true, Some((r, a))) => {
-            if r[0] >= r[1] && kind != JointKind::Ball {
-                return Err(files.error(a.at, format!("{what}: range: lower {} must be below upper {}", r[0] / unit, r[1] / unit)));
+            if r[0] > r[1] && kind != JointKind::Ball {
+                return Err(files.error(
+                    a.at,
+                    format!(
+                        "{what}: range: lower {} must not exceed upper {}",
+                        r[0] / unit,
+                        r[1] / unit
+                    ),
+                ));
             }
             Some(r)
         }
@@ -271,7 +318,10 @@ fn read_geom(cx: &Context, el: &El, class: &[Attr]) -> Result<Option<Geometry>> 
     let attrs = merged(class, &el.attrs);
     let get = |n: &str| attrs.iter().find(|a| a.name == n);
     let name = name_of(el);
-    let what = format!("<geom{}>", name.as_ref().map(|n| format!(" '{n}'")).unwrap_or_default());
+    let what = format!(
+        "<geom{}>",
+        name.as_ref().map(|n| format!(" '{n}'")).unwrap_or_default()
+    );
     let mesh = get("mesh").map(|a| a.value.clone());
     let kind = match get("type") {
         Some(a) => a.value.trim().to_string(),
@@ -290,8 +340,16 @@ fn read_geom(cx: &Context, el: &El, class: &[Attr]) -> Result<Option<Geometry>> 
         let v = fixed::<6>(files, a, &what)?;
         let d = [v[3] - v[0], v[4] - v[1], v[5] - v[2]];
         half_length = 0.5 * norm(d);
-        let centre = [0.5 * (v[0] + v[3]), 0.5 * (v[1] + v[4]), 0.5 * (v[2] + v[5])];
-        let rotation = if half_length > 0.0 { z_axis(d) } else { crate::pose::IDENTITY_ROTATION };
+        let centre = [
+            0.5 * (v[0] + v[3]),
+            0.5 * (v[1] + v[4]),
+            0.5 * (v[2] + v[5]),
+        ];
+        let rotation = if half_length > 0.0 {
+            z_axis(d)
+        } else {
+            crate::pose::IDENTITY_ROTATION
+        };
         origin = Pose::new(rotation, centre);
     }
     let shape = match kind.as_str() {
@@ -305,7 +363,10 @@ fn read_geom(cx: &Context, el: &El, class: &[Attr]) -> Result<Option<Geometry>> 
         },
         "mesh" => {
             let Some(m) = mesh else {
-                return Err(files.error(el.at, format!("{what}: type=\"mesh\" without a 'mesh' attribute")));
+                return Err(files.error(
+                    el.at,
+                    format!("{what}: type=\"mesh\" without a 'mesh' attribute"),
+                ));
             };
             let Some((file, scale)) = cx.meshes.get(&m) else {
                 let at = get("mesh").map(|a| a.at).unwrap_or(el.at);

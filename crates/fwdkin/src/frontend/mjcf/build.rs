@@ -45,7 +45,12 @@ pub(super) fn build(files: &Files, name: &str, world: &RawBody) -> Result<(Model
     // cameras, else prefixed by the kind (MuJoCo keeps one namespace per kind).
     let mut count: HashMap<&str, usize> = HashMap::new();
     for (b, _) in &bodies {
-        for n in b.name.iter().chain(b.sites.iter().filter_map(|s| s.name.as_ref())).chain(b.cameras.iter().filter_map(|c| c.name.as_ref())) {
+        for n in b
+            .name
+            .iter()
+            .chain(b.sites.iter().filter_map(|s| s.name.as_ref()))
+            .chain(b.cameras.iter().filter_map(|c| c.name.as_ref()))
+        {
             *count.entry(n.as_str()).or_default() += 1;
         }
     }
@@ -62,7 +67,11 @@ pub(super) fn build(files: &Files, name: &str, world: &RawBody) -> Result<(Model
             None => frame_names.fresh(&format!("{kind}_{id}")),
         }
     };
-    let link_names: Vec<String> = bodies.iter().enumerate().map(|(i, (b, _))| frame_name("body", &b.name, i)).collect();
+    let link_names: Vec<String> = bodies
+        .iter()
+        .enumerate()
+        .map(|(i, (b, _))| frame_name("body", &b.name, i))
+        .collect();
     let mut site_id = 0;
     let mut camera_id = 0;
     let mut frames = Vec::new();
@@ -110,12 +119,22 @@ pub(super) fn build(files: &Files, name: &str, world: &RawBody) -> Result<(Model
             };
             joint_id += 1;
             let last = k + 1 == b.joints.len();
-            let anchor = if j.kind == JointKind::Slide { [0.0; 3] } else { j.pos };
+            let anchor = if j.kind == JointKind::Slide {
+                [0.0; 3]
+            } else {
+                j.pos
+            };
             let child = if last && anchor == [0.0; 3] {
                 link_names[i].clone()
             } else {
                 let l = internal.fresh(&format!("{}#{}", link_names[i], jname));
-                builder.add_link(Link { name: l.clone(), ..Default::default() }, false);
+                builder.add_link(
+                    Link {
+                        name: l.clone(),
+                        ..Default::default()
+                    },
+                    false,
+                );
                 l
             };
             let origin = pending * Pose::from_translation(anchor);
@@ -126,11 +145,22 @@ pub(super) fn build(files: &Files, name: &str, world: &RawBody) -> Result<(Model
         }
         if prev != link_names[i] {
             let weld = joint_names.fresh(&format!("{}_fixed", link_names[i]));
-            builder.add_joint(JointSpec::new(weld, JointType::Fixed, prev, link_names[i].clone(), ConstTransform::from_pose(pending), [1.0, 0.0, 0.0]));
+            builder.add_joint(JointSpec::new(
+                weld,
+                JointType::Fixed,
+                prev,
+                link_names[i].clone(),
+                ConstTransform::from_pose(pending),
+                [1.0, 0.0, 0.0],
+            ));
         }
     }
     for (n, link, placement) in frames {
-        builder.add_frame(n, link_names[link].clone(), ConstTransform::from_pose(placement));
+        builder.add_frame(
+            n,
+            link_names[link].clone(),
+            ConstTransform::from_pose(placement),
+        );
     }
     let model = builder.build()?;
     Ok((model, qpos0))
@@ -144,15 +174,22 @@ fn collect<'a>(b: &'a RawBody, parent: Option<usize>, out: &mut Vec<(&'a RawBody
     }
 }
 
-fn joint_spec(files: &Files, j: &RawJoint, name: String, parent: &str, child: &str, origin: Pose, qpos0: &mut Vec<f64>) -> Result<JointSpec> {
+fn joint_spec(
+    files: &Files,
+    j: &RawJoint,
+    name: String,
+    parent: &str,
+    child: &str,
+    origin: Pose,
+    qpos0: &mut Vec<f64>,
+) -> Result<JointSpec> {
     let origin = ConstTransform::from_pose(origin);
-    let (joint_type, angular) = match j.kind {
-        JointKind::Hinge if j.limits.is_some() => (JointType::Revolute, true),
-        JointKind::Hinge => (JointType::Continuous, true),
-        JointKind::Slide => (JointType::Prismatic, false),
+    let joint_type = match j.kind {
+        JointKind::Hinge if j.limits.is_some() => JointType::Revolute,
+        JointKind::Hinge => JointType::Continuous,
+        JointKind::Slide => JointType::Prismatic,
         JointKind::Ball | JointKind::Free => return ball_or_free(files, j, &name),
     };
-    let _ = angular;
     let mut spec = JointSpec::new(name, joint_type, parent, child, origin, j.axis);
     if let Some([lo, hi]) = j.limits {
         spec = spec.with_limits(lo, hi);
@@ -166,6 +203,10 @@ fn joint_spec(files: &Files, j: &RawJoint, name: String, parent: &str, child: &s
 /// The one place that turns a ball or free joint into the model's joints.
 /// The model has no such joints yet, so this refuses them by name.
 fn ball_or_free(files: &Files, j: &RawJoint, name: &str) -> Result<JointSpec> {
-    let kind = if j.kind == JointKind::Ball { "ball" } else { "free" };
+    let kind = if j.kind == JointKind::Ball {
+        "ball"
+    } else {
+        "free"
+    };
     Err(files.error(j.at, format!("{kind} joint '{name}' is not supported yet")))
 }

@@ -54,7 +54,10 @@ pub(super) fn read(files: &Files, root: &El) -> Result<Compiler> {
                     if v.len() != 3 || !v.iter().all(|b| b"xyzXYZ".contains(b)) {
                         return Err(files.error(
                             a.at,
-                            format!("<compiler> eulerseq: '{}' is not three of x, y, z, X, Y, Z", a.value),
+                            format!(
+                                "<compiler> eulerseq: '{}' is not three of x, y, z, X, Y, Z",
+                                a.value
+                            ),
                         ));
                     }
                     c.eulerseq = [v[0], v[1], v[2]];

@@ -39,8 +39,19 @@ pub(super) fn read(files: &Files, root: &El) -> Result<Classes> {
     out.classes.insert("main".into(), HashMap::new());
     let mut first_at: HashMap<String, At> = HashMap::new();
     for d in root.children_named("default") {
-        let name = d.attr("class").map(|a| a.value.clone()).unwrap_or_else(|| "main".into());
-        read_class(files, d, &name, &HashMap::new(), &mut out, &mut first_at, true)?;
+        let name = d
+            .attr("class")
+            .map(|a| a.value.clone())
+            .unwrap_or_else(|| "main".into());
+        read_class(
+            files,
+            d,
+            &name,
+            &HashMap::new(),
+            &mut out,
+            &mut first_at,
+            true,
+        )?;
     }
     Ok(out)
 }
@@ -78,9 +89,6 @@ fn read_class(
                 } else {
                     list.push(a.clone());
                 }
-            }
-            if c.name == "joint" {
-                // <freejoint> never takes joint defaults; nothing to do.
             }
         }
     }

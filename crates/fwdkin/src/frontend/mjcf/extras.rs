@@ -35,26 +35,48 @@ impl Equality {
         if self.kind != "joint" {
             return None;
         }
-        let get = |n: &str| self.attributes.iter().find(|(k, _)| k == n).map(|(_, v)| v.clone());
+        let get = |n: &str| {
+            self.attributes
+                .iter()
+                .find(|(k, _)| k == n)
+                .map(|(_, v)| v.clone())
+        };
         let j1 = get("joint1")?;
         let j2 = get("joint2").unwrap_or_default();
         let coef: Vec<f64> = match get("polycoef") {
-            Some(p) => p.split_ascii_whitespace().map(|t| t.parse().ok()).collect::<Option<_>>()?,
+            Some(p) => p
+                .split_ascii_whitespace()
+                .map(|t| t.parse().ok())
+                .collect::<Option<_>>()?,
             None => vec![0.0, 1.0, 0.0, 0.0, 0.0],
         };
         if coef.iter().skip(2).any(|c| *c != 0.0) {
             return None;
         }
-        Some((j1, j2, coef.first().copied().unwrap_or(0.0), coef.get(1).copied().unwrap_or(0.0)))
+        Some((
+            j1,
+            j2,
+            coef.first().copied().unwrap_or(0.0),
+            coef.get(1).copied().unwrap_or(0.0),
+        ))
     }
 
     /// One line for listings: `joint 'a' = 0 + 1·'b'`, `weld body1=... body2=...`.
     pub fn describe(&self) -> String {
-        let name = self.name.as_ref().map(|n| format!(" '{n}'")).unwrap_or_default();
+        let name = self
+            .name
+            .as_ref()
+            .map(|n| format!(" '{n}'"))
+            .unwrap_or_default();
         let attrs: Vec<String> = self
             .attributes
             .iter()
-            .filter(|(k, _)| !matches!(k.as_str(), "name" | "class" | "solref" | "solimp" | "active"))
+            .filter(|(k, _)| {
+                !matches!(
+                    k.as_str(),
+                    "name" | "class" | "solref" | "solimp" | "active"
+                )
+            })
             .map(|(k, v)| format!("{k}=\"{v}\""))
             .collect();
         format!("<equality> {}{name}: {}", self.kind, attrs.join(" "))
@@ -68,7 +90,11 @@ pub(super) fn equalities(root: &El) -> Vec<Equality> {
         .map(|c| Equality {
             kind: c.name.clone(),
             name: c.attr("name").map(|a| a.value.clone()),
-            attributes: c.attrs.iter().map(|a| (a.name.clone(), a.value.clone())).collect(),
+            attributes: c
+                .attrs
+                .iter()
+                .map(|a| (a.name.clone(), a.value.clone()))
+                .collect(),
         })
         .collect()
 }
@@ -76,15 +102,26 @@ pub(super) fn equalities(root: &El) -> Vec<Equality> {
 /// Every `<key>` of the root; a `qpos` of the wrong length is an error.
 pub(super) fn keyframes(files: &Files, root: &El, qpos0: &[f64]) -> Result<Vec<Keyframe>> {
     let mut out = Vec::new();
-    for (i, k) in root.children_named("keyframe").flat_map(|e| e.children_named("key")).enumerate() {
-        let name = k.attr("name").map(|a| a.value.clone()).unwrap_or_else(|| format!("key_{i}"));
+    for (i, k) in root
+        .children_named("keyframe")
+        .flat_map(|e| e.children_named("key"))
+        .enumerate()
+    {
+        let name = k
+            .attr("name")
+            .map(|a| a.value.clone())
+            .unwrap_or_else(|| format!("key_{i}"));
         let qpos = match k.attr("qpos") {
             Some(a) => {
                 let v = numbers(files, a, &format!("<key '{name}'>"), 0, usize::MAX)?;
                 if v.len() != qpos0.len() {
                     return Err(files.error(
                         a.at,
-                        format!("<key '{name}'>: qpos has {} numbers, the model's qpos has {}", v.len(), qpos0.len()),
+                        format!(
+                            "<key '{name}'>: qpos has {} numbers, the model's qpos has {}",
+                            v.len(),
+                            qpos0.len()
+                        ),
                     ));
                 }
                 v

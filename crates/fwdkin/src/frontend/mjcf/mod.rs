@@ -101,7 +101,10 @@ pub fn read_file(path: &str) -> Result<Mjcf> {
     })?;
     let text = String::from_utf8(bytes).map_err(|e| Error::Parse {
         location: crate::error::Location::from_offset(Some(path), "", 0),
-        message: format!("not UTF-8: invalid byte at offset {}", e.utf8_error().valid_up_to()),
+        message: format!(
+            "not UTF-8: invalid byte at offset {}",
+            e.utf8_error().valid_up_to()
+        ),
     })?;
     read_str(&text, Some(path))
 }
@@ -120,12 +123,24 @@ pub fn read_str(text: &str, file_name: Option<&str>) -> Result<Mjcf> {
         materials: &materials,
     };
     let world = bodies::read_world(&cx, &root)?;
-    let name = root.attr("model").map(|a| a.value.clone()).unwrap_or_else(|| "MuJoCo Model".into());
+    let name = root
+        .attr("model")
+        .map(|a| a.value.clone())
+        .unwrap_or_else(|| "MuJoCo Model".into());
     let (model, qpos0) = build::build(&files, &name, &world)?;
     let keyframes = extras::keyframes(&files, &root, &qpos0)?;
     let equalities = extras::equalities(&root);
-    for (e, el) in equalities.iter().zip(root.children_named("equality").flat_map(|e| e.children.iter())) {
-        files.warn(el.at, format!("{} is kept but not applied (as in MuJoCo's mj_kinematics)", e.describe()));
+    for (e, el) in equalities.iter().zip(
+        root.children_named("equality")
+            .flat_map(|e| e.children.iter()),
+    ) {
+        files.warn(
+            el.at,
+            format!(
+                "{} is kept but not applied (as in MuJoCo's mj_kinematics)",
+                e.describe()
+            ),
+        );
     }
     Ok(Mjcf {
         model,

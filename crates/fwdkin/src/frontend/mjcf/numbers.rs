@@ -7,12 +7,21 @@ use crate::error::Result;
 
 /// The attribute's numbers; exactly `count` of them, or `min..=count` when
 /// `min < count` (MuJoCo's `size`, for instance, takes 1 to 3).
-pub(super) fn numbers(files: &Files, a: &Attr, what: &str, min: usize, count: usize) -> Result<Vec<f64>> {
+pub(super) fn numbers(
+    files: &Files,
+    a: &Attr,
+    what: &str,
+    min: usize,
+    count: usize,
+) -> Result<Vec<f64>> {
     let mut out = Vec::with_capacity(count.min(16));
     let mut offset = 0;
     for tok in a.value.split_ascii_whitespace() {
         // Offset of this token in the value (for the error's column).
-        let start = a.value[offset..].find(tok).map(|i| offset + i).unwrap_or(offset);
+        let start = a.value[offset..]
+            .find(tok)
+            .map(|i| offset + i)
+            .unwrap_or(offset);
         offset = start + tok.len();
         let at = At {
             file: a.at.file,
@@ -21,9 +30,14 @@ pub(super) fn numbers(files: &Files, a: &Attr, what: &str, min: usize, count: us
         let v = match tok.parse::<f64>() {
             Ok(v) if v.is_finite() => v,
             Ok(_) => {
-                return Err(files.error(at, format!("{what}: {}: '{tok}' is not a finite number", a.name)))
+                return Err(files.error(
+                    at,
+                    format!("{what}: {}: '{tok}' is not a finite number", a.name),
+                ))
             }
-            Err(_) => return Err(files.error(at, format!("{what}: {}: '{tok}' is not a number", a.name))),
+            Err(_) => {
+                return Err(files.error(at, format!("{what}: {}: '{tok}' is not a number", a.name)))
+            }
         };
         out.push(v);
     }
@@ -33,7 +47,10 @@ pub(super) fn numbers(files: &Files, a: &Attr, what: &str, min: usize, count: us
         } else {
             format!("{min} to {count} numbers")
         };
-        return Err(files.error(a.at, format!("{what}: {} needs {needs}, got {}", a.name, out.len())));
+        return Err(files.error(
+            a.at,
+            format!("{what}: {} needs {needs}, got {}", a.name, out.len()),
+        ));
     }
     Ok(out)
 }
@@ -51,6 +68,9 @@ pub(super) fn boolean(files: &Files, a: &Attr, what: &str) -> Result<bool> {
     match a.value.trim() {
         "true" => Ok(true),
         "false" => Ok(false),
-        v => Err(files.error(a.at, format!("{what}: {}: '{v}' is neither 'true' nor 'false'", a.name))),
+        v => Err(files.error(
+            a.at,
+            format!("{what}: {}: '{v}' is neither 'true' nor 'false'", a.name),
+        )),
     }
 }

@@ -17,13 +17,20 @@ const FORMS: [&str; 5] = ["quat", "axisangle", "euler", "xyaxes", "zaxis"];
 /// The element's `parent_T_element` from its own attributes `own` and its
 /// default class's `class` attributes (used for `pos` and the orientation
 /// only where the element gives none of its own).
-pub(super) fn placement(files: &Files, own: &[Attr], class: &[Attr], c: &Compiler, what: &str) -> Result<Pose> {
+pub(super) fn placement(
+    files: &Files,
+    own: &[Attr],
+    class: &[Attr],
+    c: &Compiler,
+    what: &str,
+) -> Result<Pose> {
     let get = |list: &[Attr], n: &str| list.iter().find(|a| a.name == n).cloned();
     let pos = match get(own, "pos").or_else(|| get(class, "pos")) {
         Some(a) => fixed::<3>(files, &a, what)?,
         None => [0.0; 3],
     };
-    let given = |list: &[Attr]| -> Vec<Attr> { FORMS.iter().filter_map(|f| get(list, f)).collect() };
+    let given =
+        |list: &[Attr]| -> Vec<Attr> { FORMS.iter().filter_map(|f| get(list, f)).collect() };
     let mut forms = given(own);
     if forms.is_empty() {
         forms = given(class);
@@ -107,7 +114,11 @@ pub(super) fn euler(angles: [f64; 3], seq: [u8; 3]) -> Rotation {
             _ => [0.0, 0.0, 1.0],
         };
         let step = Pose::from_rotation(axis_angle(axis, angle));
-        r = if ch.is_ascii_lowercase() { r * step } else { step * r };
+        r = if ch.is_ascii_lowercase() {
+            r * step
+        } else {
+            step * r
+        };
     }
     r.rotation
 }
@@ -139,7 +150,13 @@ pub(super) fn z_axis(z: Vec3) -> Rotation {
     let s = norm(axis);
     if s < 1e-14 {
         return if v[2] < 0.0 {
-            Quaternion { w: 0.0, x: 1.0, y: 0.0, z: 0.0 }.to_rotation()
+            Quaternion {
+                w: 0.0,
+                x: 1.0,
+                y: 0.0,
+                z: 0.0,
+            }
+            .to_rotation()
         } else {
             crate::pose::IDENTITY_ROTATION
         };
@@ -170,7 +187,10 @@ mod tests {
         let r = xy_axes([2.0, 0.0, 0.0], [1.0, 3.0, 0.0]).unwrap();
         assert!(close(&r, &crate::pose::IDENTITY_ROTATION));
         let r = z_axis([1.0, 0.0, 0.0]);
-        assert!(close(&r, &Pose::rot_y(std::f64::consts::FRAC_PI_2).rotation));
+        assert!(close(
+            &r,
+            &Pose::rot_y(std::f64::consts::FRAC_PI_2).rotation
+        ));
         let r = z_axis([0.0, 0.0, -2.0]);
         assert!(close(&r, &Pose::rot_x(std::f64::consts::PI).rotation));
     }

@@ -137,7 +137,10 @@ pub(super) fn read(text: &str, name: &str) -> Result<(Files, El)> {
     if root.name != "mujoco" {
         return Err(files.error(
             root.at,
-            format!("the root element is <{}>, an MJCF file has <mujoco>", root.name),
+            format!(
+                "the root element is <{}>, an MJCF file has <mujoco>",
+                root.name
+            ),
         ));
     }
     Ok((files, root))
@@ -166,7 +169,9 @@ fn parse_file(files: &mut Files, index: usize) -> Result<El> {
             let message = e.to_string().replace(&format!(" at {pos}"), "");
             let offset = match e {
                 // Reported at the root's start; the end of the text is where it is missing.
-                roxmltree::Error::UnexpectedEndOfStream | roxmltree::Error::UnclosedRootNode => text.len(),
+                roxmltree::Error::UnexpectedEndOfStream | roxmltree::Error::UnclosedRootNode => {
+                    text.len()
+                }
                 _ => offset_of(&text, pos.row as usize, pos.col as usize),
             };
             return Err(files.error(
@@ -246,15 +251,21 @@ fn include(files: &mut Files, file: usize, node: roxmltree::Node) -> Result<Vec<
         if same {
             return Err(files.error(
                 here,
-                format!("include cycle: '{name}' is already being read higher up this include chain"),
+                format!(
+                    "include cycle: '{name}' is already being read higher up this include chain"
+                ),
             ));
         }
         f = files.files[i].included_from.map(|a| a.file);
     }
     let bytes = std::fs::read(&path)
         .map_err(|e| files.error(here, format!("<include file=\"{name}\">: {path_name}: {e}")))?;
-    let text = String::from_utf8(bytes)
-        .map_err(|_| files.error(here, format!("<include file=\"{name}\">: {path_name} is not UTF-8")))?;
+    let text = String::from_utf8(bytes).map_err(|_| {
+        files.error(
+            here,
+            format!("<include file=\"{name}\">: {path_name} is not UTF-8"),
+        )
+    })?;
     files.files.push(File {
         name: path_name,
         text,
@@ -265,7 +276,10 @@ fn include(files: &mut Files, file: usize, node: roxmltree::Node) -> Result<Vec<
     if root.name != "mujoco" {
         return Err(files.error(
             root.at,
-            format!("an included file's root element must be <mujoco>, not <{}>", root.name),
+            format!(
+                "an included file's root element must be <mujoco>, not <{}>",
+                root.name
+            ),
         ));
     }
     Ok(root.children)
