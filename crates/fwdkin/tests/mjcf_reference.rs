@@ -1,4 +1,5 @@
-//! MJCF models against MuJoCo's own `mj_kinematics`: every body and site, at
+//! MJCF models against MuJoCo's own `mj_kinematics`: every body, site and
+//! fixed camera (`mj_camlight`), at
 //! MuJoCo's qpos0 and at random qpos, to 1e-9. The numbers were computed by
 //! the `mujoco` Python package (tests/data/mjcf/generate_reference.py); this
 //! test needs no MuJoCo.
@@ -80,8 +81,8 @@ fn go1_quadruped_with_a_free_joint_matches_mujoco() {
 fn hand_written_features_match_mujoco() {
     // Orientation forms in degrees with eulerseq zyx, nested defaults,
     // childclass on bodies and frames, anchors, ref, two joints per body,
-    // unnamed bodies and sites, a body and a site both called 'tip'.
-    assert_eq!(check("features"), 13 * 9);
+    // unnamed bodies and sites, a body and a site both called 'tip', a camera.
+    assert_eq!(check("features"), 14 * 9);
 }
 
 #[test]

@@ -12,9 +12,9 @@
 
 Each JSON file: {"model", "mujoco" (version), "nq", "samples": [{"qpos": [...],
 "frames": {FRAME: [16 numbers, world_T_frame row-major 4x4]}}]}. FRAME is the
-name fwdkin gives the body or site: the MuJoCo name when no other body, site
-or camera has it, else "body:NAME" / "site:NAME"; unnamed ones "body_ID" /
-"site_ID" with MuJoCo's id. The tests need no MuJoCo.
+name fwdkin gives the body, site or camera: the MuJoCo name when no other body, site
+or camera has it, else "body:NAME" / "site:NAME" / "camera:NAME"; unnamed ones "body_ID" /
+"site_ID" / "camera_ID" with MuJoCo's id. The tests need no MuJoCo.
 """
 import json, os, re, sys
 from collections import Counter
@@ -34,9 +34,11 @@ def frame_names(m):
             if nm:
                 names[nm] += 1
     out = {}
-    for kind, n in (("body", m.nbody), ("site", m.nsite)):
+    for kind, n in (("body", m.nbody), ("site", m.nsite), ("camera", m.ncam)):
         for i in range(n):
             nm = getattr(m, kind)(i).name
+            if kind == "camera" and m.cam_mode[i] != mujoco.mjtCamLight.mjCAMLIGHT_FIXED:
+                continue  # tracking cameras are not fixed to their body
             if not nm:
                 out[(kind, i)] = f"{kind}_{i}"
             elif names[nm] == 1:
@@ -66,10 +68,11 @@ def random_qpos(m, rng):
 
 def poses(m, d, names):
     mujoco.mj_kinematics(m, d)
+    mujoco.mj_camlight(m, d)  # camera poses (after the kinematics)
     out = {}
     for (kind, i), name in names.items():
-        pos = d.xpos[i] if kind == "body" else d.site_xpos[i]
-        mat = (d.xmat[i] if kind == "body" else d.site_xmat[i]).reshape(3, 3)
+        pos = {"body": d.xpos, "site": d.site_xpos, "camera": d.cam_xpos}[kind][i]
+        mat = {"body": d.xmat, "site": d.site_xmat, "camera": d.cam_xmat}[kind][i].reshape(3, 3)
         t = np.eye(4)
         t[:3, :3] = mat
         t[:3, 3] = pos
