@@ -86,6 +86,13 @@ fn hand_written_features_match_mujoco() {
 }
 
 #[test]
+fn every_orientation_form_with_an_extrinsic_eulerseq_matches_mujoco() {
+    // quat (not unit), axisangle, euler with eulerseq XZY, xyaxes, zaxis, nested
+    // frames, three joints in one body with anchors and a ref.
+    assert_eq!(check("orientations"), 8 * 9);
+}
+
+#[test]
 fn included_files_match_mujoco() {
     assert_eq!(check("include_main"), 4 * 9);
 }
