@@ -104,6 +104,14 @@ fn document_level_errors_are_located() {
     );
     assert!(err("<mujoco><worldbody><body><joint name=\"j\"/></body><body><joint name=\"j\"/></body></worldbody></mujoco>")
         .starts_with("t.xml:1:56: duplicate joint name 'j'"));
+    assert!(
+        err("<mujoco><worldbody><body name=\"a\"/><body name=\"a\"/></worldbody></mujoco>")
+            .starts_with("t.xml:1:36: duplicate body name 'a' (first at t.xml:1:20)")
+    );
+    assert!(err(
+        "<mujoco><worldbody><site name=\"s\"/><body><site name=\"s\"/></body></worldbody></mujoco>"
+    )
+    .starts_with("t.xml:1:42: duplicate site name 's' (first at t.xml:1:20)"));
     assert!(err("<mujoco><worldbody><body><joint/></body></worldbody><keyframe><key qpos=\"1 2\"/></keyframe></mujoco>")
         .starts_with("t.xml:1:74: <key 'key_0'>: qpos has 2 numbers, the model's qpos has 1"));
     let deep = format!(
@@ -145,4 +153,35 @@ fn include_errors_name_the_chain() {
         e.starts_with("t.xml:1:9: <include file=\"missing.xml\">: missing.xml:"),
         "{e}"
     );
+}
+
+#[test]
+fn truncated_or_mangled_files_give_errors_never_panics() {
+    let text = std::fs::read_to_string(format!("{DATA}/features.xml")).unwrap();
+    let bytes = text.as_bytes();
+    let mut outcomes = (0, 0);
+    for cut in (0..bytes.len()).step_by(7) {
+        let Ok(t) = std::str::from_utf8(&bytes[..cut]) else {
+            continue;
+        };
+        match mjcf::load_str(t, Some("f.xml")) {
+            Ok(_) => outcomes.0 += 1,
+            Err(e) => {
+                assert!(e.to_string().starts_with("f.xml:"), "{e}");
+                outcomes.1 += 1
+            }
+        }
+    }
+    // Replace one character at a time by characters that break numbers and names.
+    for (i, c) in text.char_indices().step_by(5) {
+        for r in ["x", "-", "\"", "<", " "] {
+            let mut t = text.clone();
+            t.replace_range(i..i + c.len_utf8(), r);
+            if let Err(e) = mjcf::load_str(&t, Some("f.xml")) {
+                assert!(e.to_string().starts_with("f.xml:"), "{e}");
+                assert!(!e.to_string().contains('\n'));
+            }
+        }
+    }
+    assert!(outcomes.1 > 100, "{outcomes:?}");
 }

@@ -45,6 +45,7 @@ pub(super) struct RawJoint {
 pub(super) struct RawFrame {
     pub name: Option<String>,
     pub body_t_frame: Pose,
+    pub at: At,
 }
 
 /// One `<body>` (or the world body).
@@ -57,6 +58,7 @@ pub(super) struct RawBody {
     pub cameras: Vec<RawFrame>,
     pub geoms: Vec<Geometry>,
     pub children: Vec<RawBody>,
+    pub at: At,
 }
 
 /// What the walk needs besides the element.
@@ -143,6 +145,7 @@ fn read_contents(
                 let mut child = RawBody {
                     name: name_of(c),
                     parent_t_body: *body_t_el * own,
+                    at: c.at,
                     ..Default::default()
                 };
                 if child.name.as_deref() == Some("world") {
@@ -180,6 +183,7 @@ fn read_contents(
                 let f = RawFrame {
                     name: name_of(c),
                     body_t_frame: *body_t_el * p,
+                    at: c.at,
                 };
                 if c.name == "site" {
                     body.sites.push(f);

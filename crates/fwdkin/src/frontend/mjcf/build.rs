@@ -41,6 +41,30 @@ pub(super) fn build(files: &Files, name: &str, world: &RawBody) -> Result<(Model
     // MuJoCo's ids: bodies, joints, sites and cameras numbered depth first in file order.
     let mut bodies: Vec<(&RawBody, Option<usize>)> = Vec::new();
     collect(world, None, &mut bodies);
+    // MuJoCo refuses two bodies, two sites or two cameras of one name.
+    let mut seen: HashMap<(&str, &str), super::source::At> = HashMap::new();
+    for (b, _) in &bodies {
+        let named = b.name.iter().map(|n| ("body", n.as_str(), b.at));
+        let sites = b
+            .sites
+            .iter()
+            .filter_map(|s| s.name.as_deref().map(|n| ("site", n, s.at)));
+        let cameras = b
+            .cameras
+            .iter()
+            .filter_map(|c| c.name.as_deref().map(|n| ("camera", n, c.at)));
+        for (kind, n, at) in named.chain(sites).chain(cameras) {
+            if let Some(first) = seen.insert((kind, n), at) {
+                return Err(files.error(
+                    at,
+                    format!(
+                        "duplicate {kind} name '{n}' (first at {})",
+                        files.location(first)
+                    ),
+                ));
+            }
+        }
+    }
     // Frame names: bare when the name is unique across bodies, sites and
     // cameras, else prefixed by the kind (MuJoCo keeps one namespace per kind).
     let mut count: HashMap<&str, usize> = HashMap::new();
