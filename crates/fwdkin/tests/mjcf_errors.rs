@@ -17,7 +17,11 @@ fn body(inner: &str) -> String {
 
 #[test]
 fn each_error_names_file_line_column_and_the_token() {
-    let cases: [(&str, &str); 14] = [
+    let cases: [(&str, &str); 15] = [
+        (
+            "<replicate count=\"3\"/>",
+            "t.xml:4:1: <replicate> is not supported",
+        ),
         (
             "<joint axis=\"0 0 x\"/>",
             "t.xml:4:18: <joint>: axis: 'x' is not a number",

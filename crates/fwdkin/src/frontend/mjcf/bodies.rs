@@ -200,6 +200,13 @@ fn read_contents(
                     body.geoms.push(g);
                 }
             }
+            // These generate bodies and joints; ignoring them would be a wrong tree.
+            "replicate" | "attach" | "composite" | "flexcomp" => {
+                return Err(cx.files.error(
+                    c.at,
+                    format!("<{}> is not supported (it adds bodies and joints); expand it with MuJoCo first (mj_saveLastXML)", c.name),
+                ));
+            }
             _ => {}
         }
     }
