@@ -30,7 +30,15 @@ fn models() -> Vec<(String, Model)> {
         ));
     }
     // MJCF models written back as MJCF (the world body is the root link).
-    for r in ["panda", "ur5e", "leap_hand", "features", "include_main"] {
+    for r in [
+        "panda",
+        "ur5e",
+        "leap_hand",
+        "humanoid_welded",
+        "features",
+        "orientations",
+        "include_main",
+    ] {
         out.push((
             format!("mjcf_{r}"),
             mjcf::load_file(&data(&format!("mjcf/{r}.xml"))).unwrap(),

@@ -78,6 +78,19 @@ fn go1_quadruped_with_a_free_joint_matches_mujoco() {
 }
 
 #[test]
+fn mujoco_humanoid_with_its_root_welded_matches_mujoco() {
+    // MuJoCo's own humanoid.xml (degrees, nested classes under a childclass,
+    // two joints sharing an anchor, knee and ankle anchors) without its free joint.
+    assert_eq!(check("humanoid_welded"), 18 * 9);
+}
+
+#[test]
+#[ignore = "free joints are not in the kinematic model yet (issue #15, later phase); the reference data is ready"]
+fn mujoco_humanoid_with_its_free_root_matches_mujoco() {
+    assert_eq!(check("humanoid"), 18 * 9);
+}
+
+#[test]
 fn hand_written_features_match_mujoco() {
     // Orientation forms in degrees with eulerseq zyx, nested defaults,
     // childclass on bodies and frames, anchors, ref, two joints per body,
