@@ -94,6 +94,8 @@ fn document_level_errors_are_located() {
         .starts_with("t.xml:1:26: <compiler> angle: 'grad'"));
     assert!(err("<mujoco><compiler eulerseq=\"xyw\"/></mujoco>")
         .starts_with("t.xml:1:29: <compiler> eulerseq"));
+    assert!(err("<mujoco><compiler autolimits=\"false\"/><worldbody><body><joint range=\"0 1\"/></body></worldbody></mujoco>")
+        .starts_with("t.xml:1:70: <joint>: has 'range' but not 'limited'"));
     assert!(err("<mujoco><default><default/></default></mujoco>")
         .starts_with("t.xml:1:18: a nested <default> needs a 'class'"));
     assert!(err(

@@ -273,13 +273,16 @@ fn read_joint(cx: &Context, el: &El, class: &str) -> Result<RawJoint> {
         None => None,
     };
     let limited = match get("limited").map(|a| (a.value.trim(), a.at)) {
-        None | Some(("auto", _)) => {
-            if cx.compiler.autolimits {
-                range.is_some()
-            } else {
-                false
+        None | Some(("auto", _)) => match (&range, cx.compiler.autolimits) {
+            (Some((_, a)), false) => {
+                // MuJoCo refuses this too: with autolimits off, `range` needs `limited`.
+                return Err(files.error(
+                    a.at,
+                    format!("{what}: has 'range' but not 'limited', and <compiler autolimits=\"false\">; say limited=\"true\" or \"false\""),
+                ));
             }
-        }
+            (r, _) => r.is_some(),
+        },
         Some(("true", _)) => true,
         Some(("false", _)) => false,
         Some((v, at)) => {
