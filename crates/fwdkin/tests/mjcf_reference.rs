@@ -108,6 +108,8 @@ fn every_orientation_form_with_an_extrinsic_eulerseq_matches_mujoco() {
 #[test]
 fn included_files_match_mujoco() {
     assert_eq!(check("include_main"), 4 * 9);
+    // world, part, leaf_in_main_dir: MuJoCo resolves a nested include against the main file's directory.
+    assert_eq!(check("include_dirs"), 3 * 9);
 }
 
 #[test]

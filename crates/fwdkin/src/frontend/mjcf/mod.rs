@@ -19,8 +19,8 @@
 //!   `ball`, `free` and `<freejoint>` are read and refused by name (the model
 //!   has no such joints yet).
 //! - `<site>` and `<camera>` as named frames on their body; geoms as visuals
-//!   (mesh files resolved against `meshdir`); `<include file>` relative to the
-//!   including file, cycles refused; `<equality>` kept (listed as warnings and
+//!   (mesh files resolved against `meshdir`); `<include file>` relative to the main
+//!   file's directory (as MuJoCo, also inside included files), cycles refused; `<equality>` kept (listed as warnings and
 //!   in [`Mjcf::equalities`], not applied); `<keyframe>` qpos as
 //!   [`Mjcf::keyframes`].
 //!

@@ -228,8 +228,9 @@ fn convert(files: &mut Files, file: usize, node: roxmltree::Node) -> Result<El> 
 }
 
 /// The top-level children of the file an `<include file>` names, resolved
-/// relative to the including file; a file that includes itself (directly or
-/// through others) is an error.
+/// as MuJoCo does: relative to the main file's directory, also for an include
+/// inside an included file; a file that includes itself (directly or through
+/// others) is an error.
 fn include(files: &mut Files, file: usize, node: roxmltree::Node) -> Result<Vec<El>> {
     let here = At {
         file,
@@ -238,7 +239,7 @@ fn include(files: &mut Files, file: usize, node: roxmltree::Node) -> Result<Vec<
     let Some(name) = node.attribute("file") else {
         return Err(files.error(here, "<include> has no 'file' attribute"));
     };
-    let path = dir_of(&files.files[file].name).join(name);
+    let path = files.main_dir().join(name);
     let path_name = path.to_string_lossy().into_owned();
     // The include chain of `here`, and the file about to be included on it?
     let canonical = std::fs::canonicalize(&path).ok();

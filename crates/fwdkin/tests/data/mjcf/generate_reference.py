@@ -22,7 +22,7 @@ import numpy as np
 import mujoco
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-MODELS = ["panda", "ur5e", "leap_hand", "go1", "humanoid", "humanoid_welded", "features", "orientations", "include_main", "humanoid_ball"]
+MODELS = ["panda", "ur5e", "leap_hand", "go1", "humanoid", "humanoid_welded", "features", "orientations", "include_main", "include_dirs", "humanoid_ball"]
 SAMPLES = 8
 
 
