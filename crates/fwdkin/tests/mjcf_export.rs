@@ -10,6 +10,7 @@ mod support;
 use fwdkin::export::mjcf::{qpos_from_q, to_mjcf};
 use fwdkin::frontend::mjcf;
 use fwdkin::{Model, Pose};
+use std::f64::consts::FRAC_PI_2;
 use support::{data, floats, Rng};
 
 /// The models exported: every built-in, every reference URDF robot.
@@ -157,4 +158,33 @@ fn mujoco_loads_every_export_with_the_same_poses() {
         }
     }
     assert!(checked >= 900, "only {checked} poses compared");
+}
+
+#[test]
+fn names_are_escaped_and_a_link_called_world_is_renamed() {
+    let urdf = r#"<robot name="a&amp;b">
+      <link name="base"/><link name="world"/><link name="x&lt;&quot;y"/>
+      <joint name="j&amp;1" type="revolute"><parent link="base"/><child link="world"/>
+        <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+      <joint name="j2" type="fixed"><parent link="world"/><child link="x&lt;&quot;y"/>
+        <origin xyz="1 0 0"/></joint>
+    </robot>"#;
+    let model = fwdkin::frontend::urdf::load_str(urdf, None).unwrap();
+    let xml = to_mjcf(&model).unwrap();
+    assert!(xml.contains(r#"<mujoco model="a&amp;b">"#), "{xml}");
+    assert!(xml.contains(r#"<body name="world_link">"#), "{xml}");
+    assert!(
+        xml.contains(r#"<body name="x&lt;&quot;y" pos="1 0 0">"#),
+        "{xml}"
+    );
+    let back = mjcf::load_str(&xml, None).unwrap();
+    assert_eq!(back.variable_names(), ["j&1"]);
+    let p = back.frame_pose_by_name(&[FRAC_PI_2], "x<\"y").unwrap();
+    assert!(
+        diff(
+            &p,
+            &model.frame_pose_by_name(&[FRAC_PI_2], "x<\"y").unwrap()
+        ) < 1e-12
+    );
+    assert!((p.translation[1] - 1.0).abs() < 1e-12);
 }

@@ -138,7 +138,8 @@ fn is_site(model: &Model, f: &crate::model::Frame) -> bool {
     !(f.name == model.links()[f.link].name && f.placement.value == Pose::IDENTITY)
 }
 
-/// Link names as body names, renamed (`NAME_link`, ...) where a site has the name.
+/// Link names as body names, renamed (`NAME_link`, ...) where a site has the
+/// name or where a link other than the root is called `world`.
 fn body_names(model: &Model) -> Vec<String> {
     let mut taken: std::collections::HashSet<String> = model
         .frames()
@@ -152,12 +153,15 @@ fn body_names(model: &Model) -> Vec<String> {
     }
     names
         .iter()
-        .map(|n| {
-            if !model
+        .enumerate()
+        .map(|(i, n)| {
+            // MuJoCo reserves `world` for its world body (the root here when so named).
+            let reserved = n == "world" && i != 0;
+            let site = model
                 .frames()
                 .iter()
-                .any(|f| &f.name == n && is_site(model, f))
-            {
+                .any(|f| &f.name == n && is_site(model, f));
+            if !reserved && !site {
                 return n.clone();
             }
             let mut k = 1;
