@@ -37,6 +37,7 @@ pub mod frontend;
 pub mod interop;
 pub mod jacobian;
 pub mod model;
+pub mod opspace;
 pub mod orientation;
 pub mod package;
 pub mod plan;

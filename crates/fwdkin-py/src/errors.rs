@@ -1,0 +1,72 @@
+//! How library errors and warnings reach Python: `fwdkin.Error` (a
+//! `ValueError`) with the library's one-line message, the `OSError`
+//! subclasses for files, and `warnings.warn` for load and limit warnings.
+
+use pyo3::exceptions::{
+    PyFileNotFoundError, PyIsADirectoryError, PyPermissionError, PyUserWarning, PyValueError,
+};
+use pyo3::prelude::*;
+use std::ffi::CString;
+
+pyo3::create_exception!(
+    fwdkin,
+    Error,
+    PyValueError,
+    "A fwdkin error: bad model text (with file:line:column), an unknown frame or joint, \
+     non-finite joint values, ... The message is the library's one line."
+);
+pyo3::create_exception!(
+    fwdkin,
+    LoadWarning,
+    PyUserWarning,
+    "A warning from a front end while loading a model (e.g. a URDF joint without <limit>)."
+);
+pyo3::create_exception!(
+    fwdkin,
+    LimitWarning,
+    PyUserWarning,
+    "Joint values outside their limits (an error instead with strict=True)."
+);
+
+/// A library error as a Python exception: files that are missing, not
+/// readable or folders as the matching `OSError`, everything else as `fwdkin.Error`.
+pub fn to_py(e: fwdkin::Error) -> PyErr {
+    let text = e.to_string();
+    if let fwdkin::Error::Io { message, .. } = &e {
+        if message.contains("os error 2)") {
+            return PyFileNotFoundError::new_err(text);
+        }
+        if message.contains("os error 13)") {
+            return PyPermissionError::new_err(text);
+        }
+        if message.contains("os error 21)") {
+            return PyIsADirectoryError::new_err(text);
+        }
+    }
+    Error::new_err(text)
+}
+
+/// A `fwdkin.Error` with a message of our own (about the Python arguments).
+pub fn error(message: impl Into<String>) -> PyErr {
+    Error::new_err(message.into())
+}
+
+/// A plain `ValueError` (a wrong shape or argument value).
+pub fn value_error(message: impl Into<String>) -> PyErr {
+    PyValueError::new_err(message.into())
+}
+
+/// `warnings.warn(message, category)`, attributed to the caller's line.
+pub fn warn(py: Python<'_>, category: &Bound<'_, PyAny>, message: &str) -> PyResult<()> {
+    let message = CString::new(message.replace('\0', " ")).unwrap_or_default();
+    PyErr::warn(py, category, &message, 1)
+}
+
+/// Issues the front end's load warnings as `fwdkin.LoadWarning`s.
+pub fn warn_load(py: Python<'_>, warnings: &[String]) -> PyResult<()> {
+    let category = py.get_type::<LoadWarning>();
+    for w in warnings {
+        warn(py, category.as_any(), w)?;
+    }
+    Ok(())
+}
