@@ -26,7 +26,7 @@ fn par_rows<S, F>(
 where
     F: Fn(&mut S, &[f64], &mut [f64], usize) -> Result<()> + Sync + Send,
 {
-    let count = if per == 0 { 0 } else { out.len() / per };
+    let count = out.len().checked_div(per).unwrap_or(0);
     if count <= CHUNK || dof == 0 || per == 0 {
         return f(&mut init(), q, out, count);
     }

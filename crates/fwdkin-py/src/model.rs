@@ -67,7 +67,7 @@ impl PyModel {
         let model = &self.model;
         let values: &[f64] = &configs.values;
         let single = configs.batch.is_empty();
-        output::write(&arr, out.is_none(), |dst| {
+        output::write(&arr, out.is_none() || single, |dst| {
             if single {
                 kernel(model, values, dst)
             } else {
@@ -393,9 +393,7 @@ impl PyModel {
                 }
             };
             adapter::forward_kinematics(&self.model, &configs.values, data).map_err(to_py)?;
-            output::write(&arr, out.is_none(), |dst| {
-                adapter::write_frames(data, &idx, dst)
-            })?;
+            output::write(&arr, true, |dst| adapter::write_frames(data, &idx, dst))?;
             return Ok(arr.into_any());
         }
         drop(configs);
