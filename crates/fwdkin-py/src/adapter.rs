@@ -190,6 +190,27 @@ pub fn jacobians(
     })
 }
 
+/// The geometric Jacobian of `frame` at one configuration, with reused
+/// scratch (no allocation), into `out` (6 × dof, row-major).
+pub fn jacobian_one(
+    model: &Model,
+    frame: usize,
+    reference: Reference,
+    q: &[f64],
+    data: &mut Data,
+    jac: &mut Jacobian,
+    out: &mut [f64],
+) -> Result<()> {
+    let dof = model.dof();
+    model.jacobian_into(q, frame, reference, data, jac)?;
+    for r in 0..6 {
+        for c in 0..dof {
+            out[r * dof + c] = jac.get(r, c);
+        }
+    }
+    Ok(())
+}
+
 /// Yoshikawa's manipulability `√det(J Jᵀ)` of the Jacobian rows `rows`
 /// (world axes) for every configuration.
 pub fn manipulability(

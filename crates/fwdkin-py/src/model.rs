@@ -4,7 +4,7 @@ use crate::errors::{error, to_py, value_error, warn_load};
 use crate::frames;
 use crate::input;
 use crate::{adapter, output, threads, tools};
-use fwdkin::jacobian::Reference;
+use fwdkin::jacobian::{Jacobian, Reference};
 use fwdkin::opspace::Coordinates;
 use fwdkin::{Data, Model};
 use numpy::{IntoPyArray, PyArrayMethods};
@@ -19,6 +19,8 @@ pub struct PyModel {
     pub(crate) model: Model,
     /// Scratch of the single-configuration path (reused: no allocation per call).
     data: Mutex<Data>,
+    /// The same for single Jacobians.
+    jac: Mutex<(Data, Jacobian)>,
     /// `(constructor, args, kwargs)` that rebuild the model: what pickling stores.
     recipe: Py<PyTuple>,
 }
@@ -42,6 +44,7 @@ impl PyModel {
         )?;
         Ok(PyModel {
             data: Mutex::new(model.data()),
+            jac: Mutex::new((model.data(), Jacobian::zeros(model.dof()))),
             model,
             recipe: recipe.unbind(),
         })
@@ -58,7 +61,7 @@ impl PyModel {
         strict: bool,
         threads: Option<usize>,
         out: Option<&Bound<'py, PyAny>>,
-        kernel: impl Fn(&Model, &[f64], &mut [f64]) -> fwdkin::Result<()> + Send + Sync,
+        kernel: impl FnOnce(&Model, &[f64], &mut [f64]) -> fwdkin::Result<()> + Send,
     ) -> PyResult<Bound<'py, PyAny>> {
         let pool = threads::pool(threads)?;
         let configs = input::read(&self.model, q)?;
@@ -511,6 +514,16 @@ impl PyModel {
         };
         let f = frames::one(&self.model, frame)?;
         let n = self.model.dof();
+        if let Ok(mut scratch) = self.jac.try_lock() {
+            let (data, jac) = &mut *scratch;
+            return self.batch(py, q, &[6, n], strict, threads, out, |m, q, o| {
+                if q.len() == n {
+                    adapter::jacobian_one(m, f, reference, q, data, jac, o)
+                } else {
+                    adapter::jacobians(m, f, reference, q, o)
+                }
+            });
+        }
         self.batch(py, q, &[6, n], strict, threads, out, |m, q, o| {
             adapter::jacobians(m, f, reference, q, o)
         })
