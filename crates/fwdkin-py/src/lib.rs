@@ -22,7 +22,8 @@ use pyo3::types::{PyDict, PyTuple};
 ///
 /// A model from `builtin:NAME` or a file: URDF, xacro (`*.xacro`), MJCF or a
 /// fwdkin TOML model file (the formats of the `fwdkin` command). `spec` may
-/// be a str or os.PathLike. Load warnings are issued as `fwdkin.LoadWarning`;
+/// be a str or os.PathLike; `xacro_args` {name: value} override `<xacro:arg>`
+/// defaults; `package_paths` are searched for `package://` and `$(find PKG)`. Load warnings are issued as `fwdkin.LoadWarning`;
 /// a missing file raises FileNotFoundError, a bad one `fwdkin.Error` with
 /// file:line:column.
 #[pyfunction]
@@ -30,7 +31,7 @@ use pyo3::types::{PyDict, PyTuple};
 fn load(
     py: Python<'_>,
     spec: &Bound<'_, PyAny>,
-    xacro_args: Option<Vec<(String, String)>>,
+    xacro_args: Option<std::collections::BTreeMap<String, String>>,
     package_paths: Option<Vec<std::path::PathBuf>>,
 ) -> PyResult<PyModel> {
     let spec: String = match spec.extract::<String>() {
@@ -40,7 +41,7 @@ fn load(
             .call_method1("fspath", (spec,))?
             .extract()?,
     };
-    let xacro_args = xacro_args.unwrap_or_default();
+    let xacro_args: Vec<(String, String)> = xacro_args.unwrap_or_default().into_iter().collect();
     let package_paths: Vec<String> = package_paths
         .unwrap_or_default()
         .into_iter()
@@ -65,7 +66,12 @@ fn load(
             .unwrap_or(spec.clone())
     };
     let kwargs = PyDict::new(py);
-    kwargs.set_item("xacro_args", xacro_args)?;
+    kwargs.set_item(
+        "xacro_args",
+        xacro_args
+            .into_iter()
+            .collect::<std::collections::BTreeMap<_, _>>(),
+    )?;
     kwargs.set_item("package_paths", package_paths)?;
     PyModel::new(py, model, "load", PyTuple::new(py, [spec_abs])?, kwargs)
 }

@@ -27,7 +27,7 @@ class LimitWarning(UserWarning):
 def load(
     spec: Union[str, PathLike[str]],
     *,
-    xacro_args: Sequence[tuple[str, str]] | None = None,
+    xacro_args: Mapping[str, str] | None = None,
     package_paths: Sequence[Union[str, PathLike[str]]] | None = None,
 ) -> Model:
     """A model from ``builtin:NAME`` or a URDF, xacro, MJCF or TOML model file."""
