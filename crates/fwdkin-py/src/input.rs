@@ -32,6 +32,16 @@ impl Configs<'_> {
 
 static ASARRAY: GILOnceCell<Py<PyAny>> = GILOnceCell::new();
 
+/// `numpy.NAME(array)` as a float64 array.
+fn numpy_call<'py>(
+    py: Python<'py>,
+    name: &str,
+    array: &Bound<'py, PyArrayDyn<f64>>,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let a = py.import("numpy")?.getattr(name)?.call1((array,))?;
+    Ok(a.downcast_into::<PyArrayDyn<f64>>()?)
+}
+
 /// `numpy.asarray(obj, dtype=numpy.float64)`, without a copy for a float64 array.
 fn as_f64_array<'py>(obj: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     if let Ok(a) = obj.downcast::<PyArrayDyn<f64>>() {
@@ -109,16 +119,20 @@ pub fn read<'py>(model: &Model, q: &Bound<'py, PyAny>) -> PyResult<Configs<'py>>
             )));
         }
     }
+    // Fortran order and strided views become a C-order copy (numpy's, so
+    // that an impossible size is a MemoryError, not an abort).
+    let array = if array.is_c_contiguous() {
+        array
+    } else {
+        numpy_call(q.py(), "ascontiguousarray", &array)?
+    };
     if shape.len() == 1 {
         // One configuration: copied (a few numbers) while the GIL is held,
         // so that no borrow needs tracking.
-        // (`as_slice` also accepts Fortran order: only C order is row-major.)
-        let values = match array.is_c_contiguous() {
-            true => unsafe { array.as_slice() }.map(<[f64]>::to_vec).ok(),
-            false => None,
-        };
-        let values =
-            values.unwrap_or_else(|| array.readonly().as_array().iter().copied().collect());
+        // SAFETY: C-contiguous (made so above) and not written while the GIL is held.
+        let values = unsafe { array.as_slice() }
+            .map(<[f64]>::to_vec)
+            .map_err(|e| value_error(format!("q: {e}")))?;
         return Ok(Configs {
             _array: None,
             values: Cow::Owned(values),
@@ -127,14 +141,13 @@ pub fn read<'py>(model: &Model, q: &Bound<'py, PyAny>) -> PyResult<Configs<'py>>
     }
     let array = array.readonly();
     let batch = shape[..shape.len() - 1].to_vec();
-    let c_order = array.as_array().is_standard_layout();
-    let values: Cow<'py, [f64]> = match array.as_slice().ok().filter(|_| c_order) {
+    let values: Cow<'py, [f64]> = match array.as_slice() {
         // SAFETY: the slice points into the array's buffer, which the readonly
         // borrow in `_array` keeps alive and unwritten for as long as `values`
         // exists (both are fields of the returned struct; moving the borrow
         // does not move the buffer).
-        Some(s) => Cow::Borrowed(unsafe { std::slice::from_raw_parts(s.as_ptr(), s.len()) }),
-        None => Cow::Owned(array.as_array().iter().copied().collect()),
+        Ok(s) => Cow::Borrowed(unsafe { std::slice::from_raw_parts(s.as_ptr(), s.len()) }),
+        Err(e) => return Err(value_error(format!("q: {e}"))),
     };
     Ok(Configs {
         _array: Some(array),

@@ -14,8 +14,17 @@ pub fn array<'py>(
     shape: &[usize],
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     let Some(out) = out else {
-        // SAFETY: every caller writes every element before the array is returned.
-        return Ok(unsafe { PyArrayDyn::<f64>::new(py, shape, false) });
+        let size = shape.iter().try_fold(1usize, |a, &b| a.checked_mul(b));
+        if size.is_some_and(|n| n <= 4096) {
+            // SAFETY: every caller writes every element before the array is returned.
+            return Ok(unsafe { PyArrayDyn::<f64>::new(py, shape, false) });
+        }
+        // Large: numpy's own `empty`, so that an impossible size is a MemoryError.
+        let a = py
+            .import("numpy")?
+            .getattr("empty")?
+            .call1((shape.to_vec(),))?;
+        return Ok(a.downcast_into::<PyArrayDyn<f64>>()?);
     };
     let arr = out.downcast::<PyArrayDyn<f64>>().map_err(|_| {
         value_error(format!(

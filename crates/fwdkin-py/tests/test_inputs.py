@@ -165,6 +165,13 @@ def test_a_read_only_out_is_refused(puma, qs):
         puma.fk(qs, out=out)
 
 
+def test_an_impossible_batch_is_a_memory_error_not_a_crash(puma):
+    # A stride-0 view of 6·10^12 values: the C-order copy cannot be made.
+    q = np.broadcast_to(np.zeros(6), (10**12, 6))
+    with pytest.raises(MemoryError):
+        puma.fk(q)
+
+
 def test_threads_must_be_positive(puma, qs):
     with pytest.raises(ValueError, match="threads"):
         puma.fk(qs, threads=0)
