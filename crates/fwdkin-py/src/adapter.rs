@@ -231,11 +231,12 @@ pub fn manipulability(
     })
 }
 
-/// The task rows of `task` (`None`: `planar` for a planar chain, else `pose`).
+/// The task rows of `task` (`None`: as `fwdkin jacobian`, `planar-position`
+/// for a planar chain, else `pose`).
 pub fn task_rows(model: &Model, frame: usize, task: Option<&str>) -> Result<Vec<usize>> {
     let name = match task {
         Some(t) => t,
-        None if fwdkin::analysis::check_planar(model, Some(frame)).is_ok() => "planar",
+        None if fwdkin::analysis::check_planar(model, Some(frame)).is_ok() => "planar-position",
         None => "pose",
     };
     Ok(fwdkin::analysis::Task::parse(name)?.rows)

@@ -533,8 +533,8 @@ impl PyModel {
     ///
     /// Yoshikawa's w = √det(J Jᵀ) of the task rows of the world Jacobian
     /// (`task`: "pose", "position", "orientation", "planar", "planar-position"
-    /// or components "x,y,yaw"; default "planar" for a planar chain, else
-    /// "pose"). A float for q of shape (n,), else an array of the batch shape.
+    /// or components "x,y,yaw"; default as `fwdkin jacobian`: "planar-position"
+    /// for a planar chain, else "pose"). A float for q of shape (n,), else an array of the batch shape.
     #[pyo3(signature = (q, frame=None, task=None, *, out=None, strict=false, threads=None))]
     #[allow(clippy::too_many_arguments)]
     fn manipulability<'py>(

@@ -315,6 +315,8 @@ def test_planar_two_link_manipulability_is_a1_a2_abs_sin_q2():
     q = np.array([[0.1, 0.3], [0.2, -1.2], [0.0, 0.0]])
     # Siciliano (3.56): w = a1 a2 |sin θ2| with a1 = a2 = 1 (task x, y).
     np.testing.assert_allclose(m.manipulability(q, task="planar-position"), np.abs(np.sin(q[:, 1])), atol=1e-15)
+    # The default for a planar chain is its position task, as on the command line.
+    np.testing.assert_array_equal(m.manipulability(q), m.manipulability(q, task="planar-position"))
 
 
 # ---- whole-model tools -----------------------------------------------------------
