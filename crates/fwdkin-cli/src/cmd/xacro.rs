@@ -1,15 +1,41 @@
-//! `fwdkin xacro`: not implemented yet.
+//! `fwdkin xacro FILE [NAME:=VALUE ...]`: the URDF a xacro file expands to,
+//! on stdout (no ROS or Python needed).
 
-use crate::common::CmdResult;
+use crate::common::{self, CmdResult};
 
 /// Arguments of `fwdkin xacro`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// The file or model.
-    pub model: String,
+    /// The xacro file (e.g. robot.urdf.xacro).
+    pub file: String,
+    /// xacro arguments `NAME:=VALUE` (as `xacro` takes them; same as --xacro-arg).
+    #[arg(value_name = "NAME:=VALUE")]
+    pub args: Vec<String>,
 }
 
 /// Runs `fwdkin xacro`.
-pub fn run(_args: Args) -> CmdResult {
-    Err("`fwdkin xacro` is not implemented yet".to_string())
+pub fn run(args: Args) -> CmdResult {
+    let mut options = common::load_options().clone();
+    for a in &args.args {
+        let Some((name, value)) = a.split_once(":=") else {
+            return Err(format!("xacro argument '{a}': expected NAME:=VALUE"));
+        };
+        options
+            .xacro_args
+            .push((name.to_string(), value.to_string()));
+    }
+    let expansion =
+        fwdkin::frontend::xacro::expand_file(&args.file, &options).map_err(|e| e.to_string())?;
+    for w in &expansion.warnings {
+        eprintln!("fwdkin: {w}");
+    }
+    write(&expansion.urdf)
+}
+
+fn write(text: &str) -> CmdResult {
+    use std::io::Write;
+    std::io::stdout()
+        .lock()
+        .write_all(text.as_bytes())
+        .map_err(common::write_error)
 }

@@ -1,14 +1,189 @@
-//! xacro: ROS's XML macro language, expanded into URDF.
+//! xacro, ROS's XML macro language, expanded into URDF here — no ROS or
+//! Python needed.
 //!
-//! Not implemented yet: a `*.xacro` file is refused with a message saying so.
+//! The expansion follows Python xacro 2 (`xacro` on PyPI) in its in-order
+//! mode, and its output equals that program's after canonicalisation (same
+//! elements, attributes and values; the tests compare real packages). What
+//! is read:
+//! - `<xacro:property name value|default [scope="parent|global"]
+//!   [lazy_eval]>` — values are evaluated on first use, so a property may
+//!   use one defined later; block properties (children, no `value`) are
+//!   inserted with `<xacro:insert_block>`; `remove="true"`.
+//! - `${...}` expressions: a safe subset of Python ([`expr`] module docs):
+//!   arithmetic, comparisons, `and`/`or`/`not`, `x if c else y`, `pi`,
+//!   `radians()`, `degrees()`, the `math` functions, strings, lists, dict
+//!   and YAML indexing (`cfg['a']`, `cfg.a`), `xacro.load_yaml(file)` /
+//!   `load_yaml(file)` (the YAML subset of [`yaml`]). Nothing is executed.
+//!   A text that is one `${...}` alone keeps its type; otherwise the parts are
+//!   joined as Python's `str()` writes them (`0.5`, `1e-05`, `True`).
+//! - `$(arg NAME)` (from `--xacro-arg NAME:=VALUE`, else `<xacro:arg name
+//!   default>`), `$(find PKG)` (through [`crate::package::PackageResolver`]),
+//!   `$(env VAR)`, `$(optenv VAR default)`, `$(dirname)`, `$(eval expr)`,
+//!   `$(cwd)`; `$${` and `$$(` write a literal `${` and `$(`.
+//! - `<xacro:macro name params>` with `p:=default`, `p:=^` / `p:=^|default`
+//!   (the caller's property), `*block` and `**block` parameters,
+//!   `<xacro:insert_block name>`, calls `<xacro:NAME .../>` and
+//!   `<xacro:call macro="..."/>`, nested and recursive macros (at most
+//!   [`MAX_MACRO_DEPTH`] deep), scoping as in Python xacro (a call sees the
+//!   caller's properties; properties set in a macro stay in it).
+//! - `<xacro:if value>` / `<xacro:unless value>` (`true`, `1`, `false`, `0`
+//!   or a typed value), `<xacro:include filename [ns] [optional]>` relative
+//!   to the including file (namespaced macros and properties as
+//!   `ns.name`), `<xacro:element xacro:name>`, `<xacro:attribute name
+//!   value>`.
+//!
+//! Not supported (a located error says so): glob patterns in includes,
+//! `$(anon)`, `%` string formatting, lambdas and comprehensions, YAML
+//! anchors and block scalars. Every error names the xacro file, line and
+//! column, then the macro-call and include stack (`...; in macro 'arm'
+//! called at robot.urdf.xacro:12:3; included from robot.urdf.xacro:4:3`).
+//! An error the URDF reader finds in the expanded text is reported at the
+//! xacro element it came from.
+//!
+//! ```
+//! let dir = std::env::temp_dir().join("fwdkin-doc-xacro");
+//! std::fs::create_dir_all(&dir).unwrap();
+//! let path = dir.join("arm.urdf.xacro");
+//! std::fs::write(&path, r#"<robot name="arm" xmlns:xacro="http://www.ros.org/wiki/xacro">
+//!   <xacro:property name="l" value="0.5"/>
+//!   <xacro:macro name="seg" params="n parent">
+//!     <link name="l${n}"/>
+//!     <joint name="j${n}" type="continuous">
+//!       <parent link="${parent}"/> <child link="l${n}"/>
+//!       <origin xyz="0 0 ${l * n}"/> <axis xyz="0 0 1"/>
+//!     </joint>
+//!   </xacro:macro>
+//!   <link name="base"/>
+//!   <xacro:seg n="1" parent="base"/>
+//! </robot>"#).unwrap();
+//! let model = fwdkin::load(path.to_str().unwrap()).unwrap();
+//! let p = model.frame_pose_by_name(&[0.0], "l1").unwrap();
+//! assert_eq!(p.translation, [0.0, 0.0, 0.5]);
+//! ```
 
-use crate::error::{Error, Result};
+mod expand;
+pub mod expr;
+mod scope;
+mod suggest;
+mod value;
+mod xml;
+pub mod yaml;
+
+pub use expand::{MAX_ELEMENTS, MAX_INCLUDE_DEPTH, MAX_MACRO_DEPTH};
+pub use suggest::suggest;
+
+use crate::error::{Error, Location, Result};
 use crate::{LoadOptions, Model};
+use std::path::{Path, PathBuf};
+use std::rc::Rc;
 
-/// Loads a xacro file (expanded into URDF); returns the model and the warnings.
-pub fn load_file_with_options(path: &str, _options: &LoadOptions) -> Result<(Model, Vec<String>)> {
-    Err(Error::Unsupported(format!(
-        "{path}: xacro files are not supported yet; expand it first \
-         (`xacro robot.urdf.xacro > robot.urdf`) and load the result"
-    )))
+/// A xacro file expanded into URDF text.
+#[derive(Clone, Debug)]
+pub struct Expansion {
+    /// The URDF text.
+    pub urdf: String,
+    /// Every file read: the entry point, its includes and YAML files.
+    pub files: Vec<PathBuf>,
+    /// Warnings of the expansion (`file:line:column: warning: ...`).
+    pub warnings: Vec<String>,
+    /// For each element of `urdf`: its byte offset there and its xacro source.
+    origins: Vec<(usize, Rc<Location>)>,
+}
+
+impl Expansion {
+    /// The xacro source of the element at (or before) `line:column` of the expanded text.
+    pub fn source_of(&self, line: usize, column: usize) -> Option<Location> {
+        let mut offset = 0;
+        for (i, l) in self.urdf.split_inclusive('\n').enumerate() {
+            if i + 1 == line {
+                offset += l
+                    .char_indices()
+                    .nth(column.saturating_sub(1))
+                    .map_or(l.len(), |(b, _)| b);
+                break;
+            }
+            offset += l.len();
+        }
+        let i = self.origins.partition_point(|(o, _)| *o <= offset);
+        i.checked_sub(1).map(|i| (*self.origins[i].1).clone())
+    }
+
+    /// Rewrites `file:line:column` of the expanded text (named `name`) at the
+    /// start of `message` into the xacro source's location.
+    pub fn map_message(&self, name: &str, message: &str) -> String {
+        let Some(rest) = message.strip_prefix(name).and_then(|r| r.strip_prefix(':')) else {
+            return message.to_string();
+        };
+        let mut parts = rest.splitn(3, ':');
+        let (Some(l), Some(c), Some(tail)) = (parts.next(), parts.next(), parts.next()) else {
+            return message.to_string();
+        };
+        match (l.parse(), c.parse()) {
+            (Ok(line), Ok(column)) => match self.source_of(line, column) {
+                Some(src) => format!("{src}:{tail} (in the URDF expanded from {name})"),
+                None => message.to_string(),
+            },
+            _ => message.to_string(),
+        }
+    }
+}
+
+/// Expands the xacro file `path` into URDF text.
+pub fn expand_file(path: &str, options: &LoadOptions) -> Result<Expansion> {
+    let text = crate::read_text(path)?;
+    expand_str(&text, path, options)
+}
+
+/// Expands xacro `text`, read from `path` (relative includes, `$(dirname)`
+/// and `$(find)` start from its folder).
+pub fn expand_str(text: &str, path: &str, options: &LoadOptions) -> Result<Expansion> {
+    let mut x = expand::Expander::new(options);
+    let root = x.expand_document(Path::new(path), text)?;
+    let mut origins = Vec::new();
+    let banner = format!(
+        "This file was generated by fwdkin from {} — edit that file, not this one.",
+        path.replace("--", "- -")
+    );
+    let urdf = xml::write(&root, &banner, &mut origins);
+    Ok(Expansion {
+        urdf,
+        files: x.read,
+        warnings: x.warnings,
+        origins,
+    })
+}
+
+/// Loads a xacro file (expanded into URDF); returns the model and the
+/// warnings of the expansion and of the URDF reader. A problem in the
+/// expanded URDF is reported at the xacro element that made it.
+pub fn load_file_with_options(path: &str, options: &LoadOptions) -> Result<(Model, Vec<String>)> {
+    let expansion = expand_file(path, options)?;
+    let (model, warnings) = load_expansion(&expansion, path)?;
+    Ok((model, warnings))
+}
+
+/// Reads an expansion's URDF, with locations mapped back to the xacro source.
+pub fn load_expansion(expansion: &Expansion, path: &str) -> Result<(Model, Vec<String>)> {
+    let name = format!("{path} (expanded)");
+    match crate::frontend::urdf::load_str_with_warnings(&expansion.urdf, Some(&name)) {
+        Ok((model, urdf_warnings)) => {
+            let mut warnings = expansion.warnings.clone();
+            warnings.extend(
+                urdf_warnings
+                    .iter()
+                    .map(|w| expansion.map_message(&name, w)),
+            );
+            Ok((model, warnings))
+        }
+        Err(Error::Parse { location, message }) => {
+            let location = expansion
+                .source_of(location.line, location.column)
+                .unwrap_or(location);
+            Err(Error::Parse {
+                location,
+                message: format!("{message} (in the URDF expanded from {path})"),
+            })
+        }
+        Err(other) => Err(other),
+    }
 }

@@ -1,0 +1,65 @@
+//! "Did you mean ...?": the closest known name to a misspelt one.
+
+/// The name in `known` closest to `name` by edit distance (case differences
+/// count half), if it is close enough to be a likely typo: at most a third
+/// of the name's length, and at least one edit allowed.
+pub fn suggest<'a, S: AsRef<str> + 'a>(
+    name: &str,
+    known: impl Iterator<Item = &'a S>,
+) -> Option<String> {
+    let limit = (name.chars().count() / 3).max(1) * 2;
+    let mut best: Option<(usize, String)> = None;
+    for k in known {
+        let k = k.as_ref();
+        if k == name {
+            continue;
+        }
+        let d = distance(name, k);
+        if d <= limit && best.as_ref().is_none_or(|(bd, _)| d < *bd) {
+            best = Some((d, k.to_string()));
+        }
+    }
+    best.map(|(_, k)| k)
+}
+
+/// Levenshtein distance in half-steps: a change of case only costs 1, any other edit 2.
+fn distance(a: &str, b: &str) -> usize {
+    let a: Vec<char> = a.chars().collect();
+    let b: Vec<char> = b.chars().collect();
+    let mut prev: Vec<usize> = (0..=b.len()).map(|j| 2 * j).collect();
+    let mut cur = vec![0; b.len() + 1];
+    for i in 1..=a.len() {
+        cur[0] = 2 * i;
+        for j in 1..=b.len() {
+            let sub = if a[i - 1] == b[j - 1] {
+                0
+            } else if a[i - 1].to_lowercase().eq(b[j - 1].to_lowercase()) {
+                1
+            } else {
+                2
+            };
+            cur[j] = (prev[j - 1] + sub).min(prev[j] + 2).min(cur[j - 1] + 2);
+        }
+        std::mem::swap(&mut prev, &mut cur);
+    }
+    prev[b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn finds_the_intended_joint_name() {
+        let known = ["Left_index_q1", "Left_index_q2", "Right_index_q1"];
+        assert_eq!(
+            suggest("left_index_q1", known.iter()).as_deref(),
+            Some("Left_index_q1")
+        );
+        assert_eq!(
+            suggest("Left_indx_q2", known.iter()).as_deref(),
+            Some("Left_index_q2")
+        );
+        assert_eq!(suggest("shoulder", known.iter()), None);
+    }
+}
