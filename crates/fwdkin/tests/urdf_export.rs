@@ -20,17 +20,19 @@ fn round_trip(model: &Model, tol: f64) -> Model {
         .unwrap_or_else(|e| panic!("{}: {e}\n{text}", model.name()));
     assert_eq!(back.name(), model.name());
     assert_eq!(back.variable_names(), model.variable_names(), "{text}");
-    // Only joints without limits in the model may warn.
-    let unlimited = model
-        .joints()
-        .iter()
-        .filter(|j| {
-            j.mimic.is_none()
-                && j.limits.is_none()
-                && matches!(j.joint_type, JointType::Revolute | JointType::Prismatic)
-        })
-        .count();
-    assert_eq!(warnings.len(), unlimited, "{warnings:?}");
+    // fwdkin's own output loads without a single warning (issue #16).
+    assert!(warnings.is_empty(), "{warnings:?}\n{text}");
+    // Every <limit> carries effort and velocity; no revolute joint lacks one.
+    let doc = roxmltree::Document::parse(&text).unwrap();
+    for j in doc.descendants().filter(|n| n.has_tag_name("joint")) {
+        let limit = j.children().find(|c| c.has_tag_name("limit"));
+        if let Some(l) = limit {
+            assert!(l.has_attribute("effort") && l.has_attribute("velocity"), "{text}");
+        }
+        if matches!(j.attribute("type"), Some("revolute" | "prismatic")) {
+            assert!(limit.is_some(), "{text}");
+        }
+    }
     let mut rng = support::Rng::new(7);
     let (mut da, mut db) = (model.data(), back.data());
     for case in 0..21 {
@@ -277,7 +279,10 @@ fn every_joint_type_offset_flip_mimic_and_frame_exports_to_the_same_fk() {
     assert_eq!(j(&back, "float").joint_type, JointType::Floating);
     assert_eq!(j(&back, "plane").joint_type, JointType::Planar);
     assert_eq!(j(&back, "hinge").limits, j(&model, "hinge").limits);
-    assert_eq!(j(&back, "hinge").extras, j(&model, "hinge").extras);
+    // The unknown velocity is written as 0 (URDF tools require it).
+    let mut hinge = j(&model, "hinge").extras;
+    hinge.velocity = Some(0.0);
+    assert_eq!(j(&back, "hinge").extras, hinge);
     let f = j(&back, "follower").mimic.unwrap();
     assert_eq!(back.joints()[f.joint].name, "hinge");
     assert_eq!((f.multiplier, f.offset), (-1.5, 0.25));
@@ -304,10 +309,22 @@ fn every_robot_round_trips_to_an_equivalent_urdf() {
         };
         for a in model.joints() {
             let b = &back.joints()[back.joint_index(&a.name).unwrap()];
-            assert_eq!(a.joint_type, b.joint_type, "{file} {}", a.name);
+            // A revolute joint without limits is written as continuous.
+            let expected_type = match (a.joint_type, a.limits) {
+                (JointType::Revolute, None) => JointType::Continuous,
+                (t, _) => t,
+            };
+            assert_eq!(expected_type, b.joint_type, "{file} {}", a.name);
             assert_eq!(a.limits, b.limits, "{file} {}", a.name);
             assert_eq!(followed(&model, a), followed(&back, b), "{file} {}", a.name);
-            assert_eq!(a.extras, b.extras, "{file} {}", a.name);
+            // Unknown effort and velocity are written as 0 (URDF tools require both).
+            let mut extras = a.extras.clone();
+            let has_limit = b.extras.effort.is_some() || b.extras.velocity.is_some();
+            if has_limit {
+                extras.effort = extras.effort.or(Some(0.0));
+                extras.velocity = extras.velocity.or(Some(0.0));
+            }
+            assert_eq!(extras, b.extras, "{file} {}", a.name);
             assert_eq!(
                 a.origin, b.origin,
                 "{file} {}: origins keep their numbers",

@@ -47,17 +47,19 @@ pub fn convert(
 ) -> Result<String> {
     let chain = SerialChain::extract(model, end)?;
     let joints = chain.joints.len();
+    // Names come from the user's file: quoted and escaped as TOML basic
+    // strings, so no newline or other control character ends the comment.
     let origin = format!(
-        "# {} of '{}', the chain of {joints} joint{} from the root to '{}', written by fwdkin convert\n",
+        "# {} of {}, the chain of {joints} joint{} from the root to {}, written by fwdkin convert\n",
         match target {
             Target::Dh => "Standard DH table",
             Target::Mdh => "Modified DH table",
             Target::Poe => "Product of exponentials",
             Target::Ets => "ETS string",
         },
-        model.name(),
+        numbers::toml_string(model.name()),
         if joints == 1 { "" } else { "s" },
-        chain.end
+        numbers::toml_string(&chain.end)
     );
     let root = &model.links()[0].name;
     let chain_line = format!(
@@ -162,4 +164,25 @@ fn poe_text(chain: &SerialChain) -> String {
     out.push_str("tool rotation R_e:\n");
     out.push_str(&dh::pose_text(&p.tool.value));
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn model_name_with_a_newline_cannot_end_the_toml_comment() {
+        let urdf = "<robot name=\"evil&#10;[injected]&#10;x = 1\"><link name=\"a\"/><link name=\"b\"/>\
+            <joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/>\
+            <origin xyz=\"0 0 1\"/><axis xyz=\"0 0 1\"/></joint></robot>";
+        let model = crate::frontend::urdf::load_str(urdf, None).unwrap();
+        for target in [Target::Dh, Target::Mdh, Target::Poe, Target::Ets] {
+            let text = convert(&model, target, None, Output::Toml, &DeriveOptions::default()).unwrap();
+            let first = text.lines().next().unwrap();
+            assert!(first.starts_with('#') && first.contains(r#""evil\n[injected]\nx = 1""#), "{first}");
+            // The rest parses as TOML without the injected table.
+            let value: toml::Value = toml::from_str(&text).unwrap();
+            assert!(value.get("injected").is_none());
+        }
+    }
 }

@@ -23,9 +23,16 @@
 //! Rz Ry Rx`, any of them left out, numeric) is written with its own numbers,
 //! so a URDF round-trips exactly; any other origin is written from its value
 //! (`xyz` and the `rpy` of its rotation, accurate to a few 1e-16).
-//! A revolute or prismatic joint without limits is written without `<limit>`
-//! (fwdkin loads it with a warning; urdfdom asks for one).
-//! Links keep their `<inertial>`, `<visual>` and `<collision>` data.
+//! So that every URDF tool accepts the file (urdfdom's `check_urdf`,
+//! roboticstoolbox, ...): a `<limit>` always carries `effort` and `velocity`
+//! (the model's values, else 0 with a comment saying they are unknown); a
+//! revolute (or helical) joint without position limits is written as
+//! `continuous`; a prismatic joint without position limits gets
+//! `lower="-1.7976931348623157e308" upper="1.7976931348623157e308"`
+//! (URDF has no unlimited prismatic joint; fwdkin reads these back as no
+//! limits).
+//! Links keep their `<inertial>`, `<visual>` and `<collision>` data, and
+//! visuals their `<material>`.
 
 use crate::elementary::{Axis, ConstTransform, Elementary};
 use crate::error::Result;
@@ -356,7 +363,28 @@ impl<'m> Writer<'m> {
             }
         };
         let _ = writeln!(self.out, "      <geometry>{shape}</geometry>");
+        if let Some(m) = &g.material {
+            self.material(m);
+        }
         let _ = writeln!(self.out, "    </{kind}>");
+    }
+
+    /// A visual's `<material>`: its name, colour and texture as the model has them.
+    fn material(&mut self, m: &crate::model::Material) {
+        // urdfdom wants a name on every material.
+        let name = m.name.as_deref().unwrap_or("");
+        if m.rgba.is_none() && m.texture.is_none() {
+            let _ = writeln!(self.out, "      <material name=\"{}\"/>", esc(name));
+            return;
+        }
+        let _ = writeln!(self.out, "      <material name=\"{}\">", esc(name));
+        if let Some(c) = &m.rgba {
+            let _ = writeln!(self.out, "        <color rgba=\"{}\"/>", nums(c));
+        }
+        if let Some(t) = &m.texture {
+            let _ = writeln!(self.out, "        <texture filename=\"{}\"/>", esc(t));
+        }
+        self.out.push_str("      </material>\n");
     }
 
     fn fixed_joint(&mut self, name: &str, parent: &str, child: &str, xyz: Vec3, rpy: Vec3) {
@@ -391,7 +419,10 @@ impl<'m> Writer<'m> {
             joint.axis
         };
         let (kind, helix) = match joint.joint_type {
+            JointType::Helical { pitch } if joint.limits.is_none() => ("continuous", Some(pitch)),
             JointType::Helical { pitch } => ("revolute", Some(pitch)),
+            // URDF tools require <limit> on a revolute joint: without limits it is continuous.
+            JointType::Revolute if joint.limits.is_none() => ("continuous", None),
             t => (t.name(), None),
         };
         // A helical joint turns here and slides in a second joint after an internal link.
@@ -442,6 +473,13 @@ impl<'m> Writer<'m> {
                 num(pitch * sign),
                 num(pitch * joint.offset)
             );
+            // URDF tools require <limit> on a prismatic joint, mimic or not.
+            let _ = writeln!(
+                self.out,
+                "    <limit lower=\"{}\" upper=\"{}\" effort=\"0\" velocity=\"0\"/>",
+                num(-f64::MAX),
+                num(f64::MAX)
+            );
             self.out.push_str("  </joint>\n");
         }
     }
@@ -449,31 +487,38 @@ impl<'m> Writer<'m> {
     fn limit(&mut self, joint: &Joint) {
         let x = &joint.extras;
         let mut attrs = String::new();
-        let positional = matches!(
-            joint.joint_type,
-            JointType::Revolute | JointType::Prismatic | JointType::Helical { .. }
-        );
-        if positional {
-            // Without position limits, no <limit> at all: an empty one would mean [0, 0].
-            let Some(l) = joint.limits else {
-                return;
-            };
-            let _ = write!(
-                attrs,
-                " lower=\"{}\" upper=\"{}\"",
-                num(l.lower),
-                num(l.upper)
-            );
+        let (lower, upper) = match (joint.joint_type, joint.limits) {
+            (JointType::Revolute | JointType::Prismatic | JointType::Helical { .. }, Some(l)) => {
+                (Some(l.lower), Some(l.upper))
+            }
+            // URDF has no unlimited prismatic joint: the widest limits stand for none.
+            (JointType::Prismatic, None) => (Some(-f64::MAX), Some(f64::MAX)),
+            _ => (None, None),
+        };
+        let continuous = matches!(joint.joint_type, JointType::Continuous)
+            || (matches!(joint.joint_type, JointType::Revolute | JointType::Helical { .. })
+                && joint.limits.is_none());
+        if lower.is_none() && !continuous && x.effort.is_none() && x.velocity.is_none() {
+            return; // fixed, floating and planar joints need no <limit>
         }
-        if let Some(e) = x.effort {
-            let _ = write!(attrs, " effort=\"{}\"", num(e));
+        if continuous && x.effort.is_none() && x.velocity.is_none() {
+            return; // optional on a continuous joint
         }
-        if let Some(v) = x.velocity {
-            let _ = write!(attrs, " velocity=\"{}\"", num(v));
+        if let (Some(lo), Some(hi)) = (lower, upper) {
+            let _ = write!(attrs, " lower=\"{}\" upper=\"{}\"", num(lo), num(hi));
         }
-        if !attrs.is_empty() {
-            let _ = writeln!(self.out, "    <limit{attrs}/>");
+        // urdfdom and roboticstoolbox require effort and velocity on every <limit>.
+        let _ = write!(attrs, " effort=\"{}\"", num(x.effort.unwrap_or(0.0)));
+        let _ = write!(attrs, " velocity=\"{}\"", num(x.velocity.unwrap_or(0.0)));
+        if x.effort.is_none() || x.velocity.is_none() {
+            self.out
+                .push_str("    <!-- effort/velocity not in the model: 0 stands for unknown -->\n");
         }
+        if joint.joint_type == JointType::Prismatic && joint.limits.is_none() {
+            self.out
+                .push_str("    <!-- no position limits in the model: the widest numbers stand for none -->\n");
+        }
+        let _ = writeln!(self.out, "    <limit{attrs}/>");
     }
 
     fn extras(&mut self, x: &JointExtras) {

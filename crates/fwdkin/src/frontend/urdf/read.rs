@@ -591,7 +591,10 @@ fn read_joint(src: &mut Source, node: Node) -> Result<RawJoint> {
                         format!("{w}: lower {lower} is above upper {upper}"),
                     ));
                 }
-                limits = Some(Limits { lower, upper });
+                // The widest numbers stand for no limits (fwdkin's export of an
+                // unlimited prismatic joint, which URDF cannot express).
+                let unlimited = lower == -f64::MAX && upper == f64::MAX;
+                limits = (!unlimited).then_some(Limits { lower, upper });
             }
         }
         None => {
