@@ -4,9 +4,9 @@
 //! Grammar (whitespace is free between tokens):
 //!
 //! ```text
-//! ets      := term (('*')? term)*          terms separated by spaces, '*' or nothing
+//! ets      := term (('*' | '⊕')? term)*    terms separated by spaces, '*', '⊕' or nothing
 //! term     := op '(' argument ')'
-//! op       := Rx | Ry | Rz | Tx | Ty | Tz
+//! op       := Rx | Ry | Rz | Tx | Ty | Tz  (either letter in either case: tx, rz, RZ)
 //! argument := q<N> | -q<N>                 joint variable N (negated: the joint's flip)
 //!           | expression                   a constant, see crate::expr::Expr::parse
 //! ```
@@ -16,8 +16,15 @@
 //! `+ - * /` and parentheses. Names `q<N>` are joint variables and may only
 //! appear alone or negated.
 //!
+//! A number followed by `°` is in degrees (`Rx(-90°)`, rotations only).
+//! This reads what Corke's Python toolbox prints, e.g.
+//! `tz(0.333) ⊕ Rz(q0) ⊕ Rx(-90°) ⊕ Rz(q1)`, as it is.
+//!
 //! Joint variables are numbered by `N`: `q1 … qn` must each appear exactly
 //! once, and `N` decides the variable's place in `q` (joint names `q<N>`).
+//! A string that uses `q0` is numbered from zero, as Corke's toolbox prints
+//! it: `q0 … q(n-1)` must each appear once and are read as `q1 … qn` (the
+//! joint names are `q1 … qn`). A string uses one numbering or the other.
 //! The constant transforms between two joints form the next joint's origin,
 //! those before the first joint the first joint's origin, and those after the
 //! last joint the tool transform (composed before any extra tool).
@@ -76,11 +83,18 @@ pub fn parse(text: &str) -> std::result::Result<Vec<EtsTerm>, ParseError> {
         if pos >= bytes.len() {
             break;
         }
-        if bytes[pos] == b'*' {
+        let separator = if bytes[pos] == b'*' {
+            Some(1)
+        } else if text[pos..].starts_with('⊕') {
+            Some('⊕'.len_utf8())
+        } else {
+            None
+        };
+        if let Some(len) = separator {
             if terms.is_empty() {
-                return Err((pos, "'*' before the first term".into()));
+                return Err((pos, "'*' or '⊕' before the first term".into()));
             }
-            pos += 1;
+            pos += len;
             skip(&mut pos);
             if pos >= bytes.len() {
                 return Err((pos, "expected a term after '*'".into()));
@@ -88,13 +102,16 @@ pub fn parse(text: &str) -> std::result::Result<Vec<EtsTerm>, ParseError> {
         }
         let start = pos;
         let (rotation, axis) = match (bytes.get(pos), bytes.get(pos + 1)) {
-            (Some(&k @ (b'R' | b'T')), Some(&a @ (b'x' | b'y' | b'z'))) => {
-                let axis = match a {
+            (
+                Some(&k @ (b'R' | b'T' | b'r' | b't')),
+                Some(&a @ (b'x' | b'y' | b'z' | b'X' | b'Y' | b'Z')),
+            ) => {
+                let axis = match a.to_ascii_lowercase() {
                     b'x' => Axis::X,
                     b'y' => Axis::Y,
                     _ => Axis::Z,
                 };
-                (k == b'R', axis)
+                (k.eq_ignore_ascii_case(&b'R'), axis)
             }
             _ => {
                 let end = token_end(text, start);
@@ -148,12 +165,6 @@ pub fn parse(text: &str) -> std::result::Result<Vec<EtsTerm>, ParseError> {
         pos = close + 1;
         let term = match joint_variable(arg) {
             Some((negated, index, at)) => {
-                if index == 0 {
-                    return Err((
-                        arg_start + at,
-                        "joint variables are numbered from q1".into(),
-                    ));
-                }
                 if let Some(&(_, first)) = seen.iter().find(|(i, _)| *i == index) {
                     return Err((
                         arg_start + at,
@@ -173,7 +184,18 @@ pub fn parse(text: &str) -> std::result::Result<Vec<EtsTerm>, ParseError> {
                 }
             }
             None => {
-                let e = Expr::parse(arg).map_err(|(at, m)| (arg_start + at, m))?;
+                let converted;
+                let arg = if arg.contains('°') {
+                    if !rotation {
+                        let at = arg.find('°').unwrap_or(0);
+                        return Err((arg_start + at, "'°' (degrees) on a translation".into()));
+                    }
+                    converted = degrees_to_radians(arg).map_err(|(at, m)| (arg_start + at, m))?;
+                    converted.as_str()
+                } else {
+                    arg
+                };
+                let e = Expr::parse(arg).map_err(|(at, m)| (arg_start + at.min(close - arg_start), m))?;
                 if let Some(q) = e.param_names().into_iter().find(|n| is_joint_name(n)) {
                     let at = find_name(arg, q).unwrap_or(0);
                     return Err((
@@ -199,6 +221,18 @@ pub fn parse(text: &str) -> std::result::Result<Vec<EtsTerm>, ParseError> {
             "empty ETS string: expected terms such as Rz(q1) Tx(0.5)".into(),
         ));
     }
+    // Zero-based (Corke's toolbox prints q0 …): read q0 … q(n-1) as q1 … qn.
+    let zero_based = seen.iter().any(|(i, _)| *i == 0);
+    if zero_based {
+        for (i, _) in seen.iter_mut() {
+            *i += 1;
+        }
+        for t in terms.iter_mut() {
+            if let EtsTerm::Joint { index, .. } = t {
+                *index += 1;
+            }
+        }
+    }
     // q1 … qn, no gaps.
     let n = seen.len();
     for k in 1..=n {
@@ -209,15 +243,42 @@ pub fn parse(text: &str) -> std::result::Result<Vec<EtsTerm>, ParseError> {
                 .filter(|(i, _)| *i > n)
                 .min()
                 .expect("some index exceeds n when one is missing");
+            let z = usize::from(zero_based);
             return Err((
                 at,
                 format!(
-                    "joint variable q{big} but no q{k}: the {n} joint variables must be q1 … q{n}"
+                    "joint variable q{} but no q{}: the {n} joint variables must be q{} … q{}",
+                    big - z,
+                    k - z,
+                    1 - z,
+                    n - z
                 ),
             ));
         }
     }
     Ok(terms)
+}
+
+/// `arg` with each `NUMBER°` written as `(NUMBER*pi/180)`.
+fn degrees_to_radians(arg: &str) -> std::result::Result<String, ParseError> {
+    let mut out = String::with_capacity(arg.len() + 16);
+    for (at, c) in arg.char_indices() {
+        if c != '°' {
+            out.push(c);
+            continue;
+        }
+        let digits = out
+            .trim_end()
+            .rfind(|ch: char| !(ch.is_ascii_digit() || ch == '.' || ch == 'e' || ch == 'E'))
+            .map_or(0, |i| i + 1);
+        let number = out[digits..].trim_end().to_string();
+        if number.is_empty() || number.parse::<f64>().is_err() {
+            return Err((at, "'°' must follow a number (as in 90°)".into()));
+        }
+        out.truncate(digits);
+        out.push_str(&format!("({number}*pi/180)"));
+    }
+    Ok(out)
 }
 
 /// End of the token starting at `start` (letters, digits, `_`; at least one character).
@@ -428,6 +489,29 @@ mod tests {
     }
 
     #[test]
+    fn corke_toolbox_strings_load_as_printed() {
+        // Printed by roboticstoolbox-python for a 2-link planar arm and the
+        // start of the Panda: lower-case tx, '⊕', '°' and zero-based q0.
+        let c = EtsChain::parse("corke", "Rz(q0) ⊕ tx(1) ⊕ Rz(q1) ⊕ tx(1)").unwrap();
+        let m = c.to_model().unwrap();
+        assert_eq!(m.variable_names(), ["q1", "q2"]);
+        let p = m.frame_pose_by_name(&[std::f64::consts::FRAC_PI_2, 0.0], "tool").unwrap();
+        assert!(p.translation[0].abs() < 1e-15 && (p.translation[1] - 2.0).abs() < 1e-15);
+        let panda = EtsChain::parse("p", "tz(0.333) ⊕ Rz(q0) ⊕ Rx(-90°) ⊕ Rz(q1) ⊕ Rx(90°) ⊕ tz(0.316)")
+            .unwrap()
+            .to_model()
+            .unwrap();
+        // At q = 0: z up 0.333, Rx(-90°) then Rx(90°) cancel, then 0.316 more along z.
+        let t = panda.frame_pose_by_name(&[0.0, 0.0], "tool").unwrap();
+        assert!((t.translation[2] - 0.649).abs() < 1e-15, "{:?}", t.translation);
+        // q1 = 90°: after Rx(-90°), Rz(q1) turns about the old -y... the 0.316 leaves the z axis.
+        let t = panda.frame_pose_by_name(&[0.0, std::f64::consts::FRAC_PI_2], "tool").unwrap();
+        assert!((t.translation[2] - 0.333).abs() < 1e-12, "{:?}", t.translation);
+        assert!(parse("Tx(90°)").unwrap_err().1.contains("translation"));
+        assert!(parse("Rx(°)").unwrap_err().1.contains("must follow a number"));
+    }
+
+    #[test]
     fn errors_point_at_the_offending_character() {
         let cases: [(&str, usize, &str); 11] = [
             ("Rz(q1) Qx(2)", 7, "unknown token 'Qx'"),
@@ -437,7 +521,7 @@ mod tests {
             ("Rz(q1) Tx(0.5 $)", 14, "unexpected '$'"),
             ("Rz(q1) Rz(q1)", 10, "appears twice"),
             ("Rz(q1) Rz(q3)", 10, "no q2"),
-            ("Rz(q0)", 3, "from q1"),
+            ("Rz(q0) Rz(q2)", 10, "no q1: the 2 joint variables must be q0 … q1"),
             ("Rz(q1) Tx(q1 + 1)", 10, "must stand alone"),
             ("", 0, "empty"),
             ("Rz(q1) *", 8, "after '*'"),
