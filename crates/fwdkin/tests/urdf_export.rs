@@ -27,7 +27,10 @@ fn round_trip(model: &Model, tol: f64) -> Model {
     for j in doc.descendants().filter(|n| n.has_tag_name("joint")) {
         let limit = j.children().find(|c| c.has_tag_name("limit"));
         if let Some(l) = limit {
-            assert!(l.has_attribute("effort") && l.has_attribute("velocity"), "{text}");
+            assert!(
+                l.has_attribute("effort") && l.has_attribute("velocity"),
+                "{text}"
+            );
         }
         if matches!(j.attribute("type"), Some("revolute" | "prismatic")) {
             assert!(limit.is_some(), "{text}");

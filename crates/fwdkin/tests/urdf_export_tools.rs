@@ -22,7 +22,11 @@ fn every_model() -> Vec<Model> {
     {
         models.push(r.model);
     }
-    for f in support::urdf_files(&["urdf/joint_types.urdf", "urdf/mimic_chain.urdf", "urdf/axes.urdf"]) {
+    for f in support::urdf_files(&[
+        "urdf/joint_types.urdf",
+        "urdf/mimic_chain.urdf",
+        "urdf/axes.urdf",
+    ]) {
         models.push(support::load(&f));
     }
     models
@@ -62,7 +66,11 @@ fn check_urdf_accepts_every_export() {
             ));
         }
     }
-    assert!(failures.is_empty(), "check_urdf refused:\n{}", failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "check_urdf refused:\n{}",
+        failures.join("\n")
+    );
     assert!(models.len() > 15, "only {} models checked", models.len());
     let _ = std::fs::remove_dir_all(&dir);
 }

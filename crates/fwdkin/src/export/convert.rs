@@ -172,14 +172,25 @@ mod tests {
 
     #[test]
     fn model_name_with_a_newline_cannot_end_the_toml_comment() {
-        let urdf = "<robot name=\"evil&#10;[injected]&#10;x = 1\"><link name=\"a\"/><link name=\"b\"/>\
+        let urdf =
+            "<robot name=\"evil&#10;[injected]&#10;x = 1\"><link name=\"a\"/><link name=\"b\"/>\
             <joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/>\
             <origin xyz=\"0 0 1\"/><axis xyz=\"0 0 1\"/></joint></robot>";
         let model = crate::frontend::urdf::load_str(urdf, None).unwrap();
         for target in [Target::Dh, Target::Mdh, Target::Poe, Target::Ets] {
-            let text = convert(&model, target, None, Output::Toml, &DeriveOptions::default()).unwrap();
+            let text = convert(
+                &model,
+                target,
+                None,
+                Output::Toml,
+                &DeriveOptions::default(),
+            )
+            .unwrap();
             let first = text.lines().next().unwrap();
-            assert!(first.starts_with('#') && first.contains(r#""evil\n[injected]\nx = 1""#), "{first}");
+            assert!(
+                first.starts_with('#') && first.contains(r#""evil\n[injected]\nx = 1""#),
+                "{first}"
+            );
             // The rest parses as TOML without the injected table.
             let value: toml::Value = toml::from_str(&text).unwrap();
             assert!(value.get("injected").is_none());

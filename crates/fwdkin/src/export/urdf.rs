@@ -496,8 +496,10 @@ impl<'m> Writer<'m> {
             _ => (None, None),
         };
         let continuous = matches!(joint.joint_type, JointType::Continuous)
-            || (matches!(joint.joint_type, JointType::Revolute | JointType::Helical { .. })
-                && joint.limits.is_none());
+            || (matches!(
+                joint.joint_type,
+                JointType::Revolute | JointType::Helical { .. }
+            ) && joint.limits.is_none());
         if lower.is_none() && !continuous && x.effort.is_none() && x.velocity.is_none() {
             return; // fixed, floating and planar joints need no <limit>
         }
@@ -515,8 +517,9 @@ impl<'m> Writer<'m> {
                 .push_str("    <!-- effort/velocity not in the model: 0 stands for unknown -->\n");
         }
         if joint.joint_type == JointType::Prismatic && joint.limits.is_none() {
-            self.out
-                .push_str("    <!-- no position limits in the model: the widest numbers stand for none -->\n");
+            self.out.push_str(
+                "    <!-- no position limits in the model: the widest numbers stand for none -->\n",
+            );
         }
         let _ = writeln!(self.out, "    <limit{attrs}/>");
     }

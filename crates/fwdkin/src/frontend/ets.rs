@@ -195,7 +195,8 @@ pub fn parse(text: &str) -> std::result::Result<Vec<EtsTerm>, ParseError> {
                 } else {
                     arg
                 };
-                let e = Expr::parse(arg).map_err(|(at, m)| (arg_start + at.min(close - arg_start), m))?;
+                let e = Expr::parse(arg)
+                    .map_err(|(at, m)| (arg_start + at.min(close - arg_start), m))?;
                 if let Some(q) = e.param_names().into_iter().find(|n| is_joint_name(n)) {
                     let at = find_name(arg, q).unwrap_or(0);
                     return Err((
@@ -495,20 +496,38 @@ mod tests {
         let c = EtsChain::parse("corke", "Rz(q0) ⊕ tx(1) ⊕ Rz(q1) ⊕ tx(1)").unwrap();
         let m = c.to_model().unwrap();
         assert_eq!(m.variable_names(), ["q1", "q2"]);
-        let p = m.frame_pose_by_name(&[std::f64::consts::FRAC_PI_2, 0.0], "tool").unwrap();
-        assert!(p.translation[0].abs() < 1e-15 && (p.translation[1] - 2.0).abs() < 1e-15);
-        let panda = EtsChain::parse("p", "tz(0.333) ⊕ Rz(q0) ⊕ Rx(-90°) ⊕ Rz(q1) ⊕ Rx(90°) ⊕ tz(0.316)")
-            .unwrap()
-            .to_model()
+        let p = m
+            .frame_pose_by_name(&[std::f64::consts::FRAC_PI_2, 0.0], "tool")
             .unwrap();
+        assert!(p.translation[0].abs() < 1e-15 && (p.translation[1] - 2.0).abs() < 1e-15);
+        let panda = EtsChain::parse(
+            "p",
+            "tz(0.333) ⊕ Rz(q0) ⊕ Rx(-90°) ⊕ Rz(q1) ⊕ Rx(90°) ⊕ tz(0.316)",
+        )
+        .unwrap()
+        .to_model()
+        .unwrap();
         // At q = 0: z up 0.333, Rx(-90°) then Rx(90°) cancel, then 0.316 more along z.
         let t = panda.frame_pose_by_name(&[0.0, 0.0], "tool").unwrap();
-        assert!((t.translation[2] - 0.649).abs() < 1e-15, "{:?}", t.translation);
+        assert!(
+            (t.translation[2] - 0.649).abs() < 1e-15,
+            "{:?}",
+            t.translation
+        );
         // q1 = 90°: after Rx(-90°), Rz(q1) turns about the old -y... the 0.316 leaves the z axis.
-        let t = panda.frame_pose_by_name(&[0.0, std::f64::consts::FRAC_PI_2], "tool").unwrap();
-        assert!((t.translation[2] - 0.333).abs() < 1e-12, "{:?}", t.translation);
+        let t = panda
+            .frame_pose_by_name(&[0.0, std::f64::consts::FRAC_PI_2], "tool")
+            .unwrap();
+        assert!(
+            (t.translation[2] - 0.333).abs() < 1e-12,
+            "{:?}",
+            t.translation
+        );
         assert!(parse("Tx(90°)").unwrap_err().1.contains("translation"));
-        assert!(parse("Rx(°)").unwrap_err().1.contains("must follow a number"));
+        assert!(parse("Rx(°)")
+            .unwrap_err()
+            .1
+            .contains("must follow a number"));
     }
 
     #[test]
@@ -521,7 +540,11 @@ mod tests {
             ("Rz(q1) Tx(0.5 $)", 14, "unexpected '$'"),
             ("Rz(q1) Rz(q1)", 10, "appears twice"),
             ("Rz(q1) Rz(q3)", 10, "no q2"),
-            ("Rz(q0) Rz(q2)", 10, "no q1: the 2 joint variables must be q0 … q1"),
+            (
+                "Rz(q0) Rz(q2)",
+                10,
+                "no q1: the 2 joint variables must be q0 … q1",
+            ),
             ("Rz(q1) Tx(q1 + 1)", 10, "must stand alone"),
             ("", 0, "empty"),
             ("Rz(q1) *", 8, "after '*'"),

@@ -82,6 +82,7 @@
 //! assert_eq!(p.translation, [0.0, 0.0, 0.5]);
 //! ```
 
+pub mod check;
 mod nesting;
 mod number;
 mod read;
@@ -122,9 +123,29 @@ pub fn load_str(text: &str, file_name: Option<&str>) -> Result<Model> {
 }
 
 /// Loads a URDF from a string; returns the model and the warnings.
+/// Loading stops at the first error; the message says how many more
+/// [`check::check_str`] (`fwdkin check`) would list.
 pub fn load_str_with_warnings(text: &str, file_name: Option<&str>) -> Result<(Model, Vec<String>)> {
     let mut src = read::Source::new(text, file_name);
-    let robot = read::read_robot(&mut src)?;
-    let model = tree::build(&src, robot)?;
-    Ok((model, src.warnings))
+    let loaded = read::read_robot(&mut src).and_then(|robot| tree::build(&src, robot));
+    match loaded {
+        Ok(model) => Ok((model, src.warnings)),
+        Err(Error::Parse { location, message }) => {
+            let errors = check::check_str(text, file_name)
+                .iter()
+                .filter(|p| p.severity == check::Severity::Error)
+                .count();
+            let message = if errors > 1 {
+                let more = errors - 1;
+                format!(
+                    "{message} (and {more} more error{}: `fwdkin check` lists them all)",
+                    if more == 1 { "" } else { "s" }
+                )
+            } else {
+                message
+            };
+            Err(Error::Parse { location, message })
+        }
+        Err(other) => Err(other),
+    }
 }

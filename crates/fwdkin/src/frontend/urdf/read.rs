@@ -19,6 +19,12 @@ pub(super) struct Source<'a> {
     /// warnings stay linear in the file size).
     line_starts: OnceCell<Vec<usize>>,
     pub warnings: Vec<String>,
+    /// In check mode, every error found (reading goes on after each);
+    /// `None` when loading (the first error ends it).
+    pub collected: Option<std::cell::RefCell<Vec<Error>>>,
+    /// In check mode, the joints left out for an error (a mimic of one is no
+    /// second problem).
+    pub dropped_joints: Vec<String>,
 }
 
 impl<'a> Source<'a> {
@@ -28,6 +34,27 @@ impl<'a> Source<'a> {
             file,
             line_starts: OnceCell::new(),
             warnings: Vec::new(),
+            collected: None,
+            dropped_joints: Vec::new(),
+        }
+    }
+
+    /// A source read in check mode: errors are collected, not returned.
+    pub fn for_check(text: &'a str, file: Option<&'a str>) -> Self {
+        let mut s = Self::new(text, file);
+        s.collected = Some(Default::default());
+        s
+    }
+
+    /// In check mode records `e` and returns `Ok` (the caller goes on with
+    /// what it has); when loading returns `Err(e)`.
+    pub fn report(&self, e: Error) -> Result<()> {
+        match &self.collected {
+            Some(c) => {
+                c.borrow_mut().push(e);
+                Ok(())
+            }
+            None => Err(e),
         }
     }
 
@@ -143,8 +170,32 @@ pub(super) fn read_robot(src: &mut Source) -> Result<RawRobot> {
     let mut materials = std::collections::HashMap::new();
     for node in root.children().filter(Node::is_element) {
         match node.tag_name().name() {
-            "link" => links.push(read_link(src, node)?),
-            "joint" => joints.push(read_joint(src, node)?),
+            "link" => match read_link(src, node) {
+                Ok(l) => links.push(l),
+                Err(e) => {
+                    src.report(e)?;
+                    // Keep its name, so that joints naming it are no second problem.
+                    if let Some(name) = node.attribute("name") {
+                        let link = Link {
+                            name: name.to_string(),
+                            ..Link::default()
+                        };
+                        links.push(RawLink {
+                            link,
+                            at: node.range().start,
+                        });
+                    }
+                }
+            },
+            "joint" => match read_joint(src, node) {
+                Ok(j) => joints.push(j),
+                Err(e) => {
+                    src.report(e)?;
+                    if let Some(name) = node.attribute("name") {
+                        src.dropped_joints.push(name.to_string());
+                    }
+                }
+            },
             "material" => {
                 let m = read_material(src, node, "<robot> <material>")?;
                 if let Some(name) = m.name.clone() {
@@ -171,6 +222,9 @@ pub(super) fn read_robot(src: &mut Source) -> Result<RawRobot> {
     }
     if links.is_empty() {
         return Err(src.error(at, "<robot> has no <link>"));
+    }
+    if src.collected.is_some() {
+        check_only(src, root);
     }
     Ok(RawRobot {
         name,
@@ -515,7 +569,21 @@ fn joint_type(src: &Source, node: Node, name: &str) -> Result<JointType> {
                 a.range_value().start,
                 format!(
                     "joint '{name}': unknown joint type '{other}' (expected revolute, \
-                     continuous, prismatic, fixed, floating or planar)"
+                     continuous, prismatic, fixed, floating or planar){}",
+                    crate::frontend::xacro::suggest(
+                        other,
+                        [
+                            "revolute",
+                            "continuous",
+                            "prismatic",
+                            "fixed",
+                            "floating",
+                            "planar"
+                        ]
+                        .iter()
+                    )
+                    .map(|s| format!("; did you mean '{s}'?"))
+                    .unwrap_or_default()
                 ),
             ))
         }
@@ -656,4 +724,59 @@ fn read_joint(src: &mut Source, node: Node) -> Result<RawJoint> {
         child_at,
         mimic_at,
     })
+}
+
+/// What only `fwdkin check` reports (loading does not need it): `<limit>`
+/// without `effort` or `velocity` (urdfdom refuses the file) and mesh files
+/// that do not exist (resolved as `package://`, `file://` or relative paths).
+fn check_only(src: &mut Source, root: Node) {
+    let resolver = crate::package::PackageResolver::new(&[]);
+    let base = src
+        .file
+        .and_then(|f| std::path::Path::new(f).parent().map(|p| p.to_path_buf()))
+        .unwrap_or_else(|| std::path::PathBuf::from("."));
+    for node in root.descendants().filter(Node::is_element) {
+        match node.tag_name().name() {
+            "limit"
+                if node
+                    .parent_element()
+                    .is_some_and(|p| p.has_tag_name("joint")) =>
+            {
+                let missing: Vec<&str> = ["effort", "velocity"]
+                    .into_iter()
+                    .filter(|a| node.attribute(*a).is_none())
+                    .collect();
+                if !missing.is_empty() {
+                    let joint = node
+                        .parent_element()
+                        .and_then(|p| p.attribute("name"))
+                        .unwrap_or("?");
+                    src.warn(
+                        node.range().start,
+                        format!(
+                            "joint '{joint}' <limit> has no {}: urdfdom and other URDF tools refuse it",
+                            missing.join(" and ")
+                        ),
+                    );
+                }
+            }
+            "mesh" => {
+                let Some(file) = node.attribute("filename") else {
+                    continue;
+                };
+                match resolver.resolve(file, &base) {
+                    Ok(path) if path.is_file() => {}
+                    Ok(path) => src.warn(
+                        node.range().start,
+                        format!(
+                            "mesh file '{file}' does not exist (looked at {})",
+                            path.display()
+                        ),
+                    ),
+                    Err(e) => src.warn(node.range().start, format!("mesh file '{file}': {e}")),
+                }
+            }
+            _ => {}
+        }
+    }
 }

@@ -65,14 +65,15 @@ pub(super) fn build(src: &Source, robot: RawRobot) -> Result<Model> {
     let mut link_by_name: HashMap<&str, usize> = HashMap::with_capacity(robot.links.len());
     for (i, l) in robot.links.iter().enumerate() {
         if let Some(&first) = link_by_name.get(l.link.name.as_str()) {
-            return Err(src.error(
+            src.report(src.error(
                 l.at,
                 format!(
                     "duplicate link name '{}' (first defined on line {})",
                     l.link.name,
                     line(robot.links[first].at)
                 ),
-            ));
+            ))?;
+            continue;
         }
         link_by_name.insert(&l.link.name, i);
     }
@@ -81,37 +82,47 @@ pub(super) fn build(src: &Source, robot: RawRobot) -> Result<Model> {
     let mut parent_link: Vec<Option<usize>> = vec![None; robot.links.len()];
     for (j, js) in robot.joints.iter().enumerate() {
         if let Some(&first) = joint_by_name.get(js.spec.name.as_str()) {
-            return Err(src.error(
+            src.report(src.error(
                 js.at,
                 format!(
                     "duplicate joint name '{}' (first defined on line {})",
                     js.spec.name,
                     line(robot.joints[first].at)
                 ),
-            ));
+            ))?;
+            continue;
         }
         joint_by_name.insert(&js.spec.name, j);
-        let Some(&p) = link_by_name.get(js.spec.parent.as_str()) else {
-            return Err(src.error(
+        let parent = link_by_name.get(js.spec.parent.as_str()).copied();
+        let child = link_by_name.get(js.spec.child.as_str()).copied();
+        if parent.is_none() {
+            src.report(src.error(
                 js.parent_at,
                 format!(
-                    "joint '{}': parent link '{}' does not exist",
-                    js.spec.name, js.spec.parent
+                    "joint '{}': parent link '{}' does not exist{}",
+                    js.spec.name,
+                    js.spec.parent,
+                    did_you_mean(&js.spec.parent, link_by_name.keys())
                 ),
-            ));
-        };
-        let Some(&c) = link_by_name.get(js.spec.child.as_str()) else {
-            return Err(src.error(
+            ))?;
+        }
+        if child.is_none() {
+            src.report(src.error(
                 js.child_at,
                 format!(
-                    "joint '{}': child link '{}' does not exist",
-                    js.spec.name, js.spec.child
+                    "joint '{}': child link '{}' does not exist{}",
+                    js.spec.name,
+                    js.spec.child,
+                    did_you_mean(&js.spec.child, link_by_name.keys())
                 ),
-            ));
+            ))?;
+        }
+        let (Some(p), Some(c)) = (parent, child) else {
+            continue;
         };
         if let Some(other) = parent_joint[c] {
             let o = &robot.joints[other];
-            return Err(src.error(
+            src.report(src.error(
                 js.child_at,
                 format!(
                     "link '{}' is the child of two joints, '{}' (line {}) and '{}'",
@@ -120,7 +131,8 @@ pub(super) fn build(src: &Source, robot: RawRobot) -> Result<Model> {
                     line(o.at),
                     js.spec.name
                 ),
-            ));
+            ))?;
+            continue;
         }
         parent_joint[c] = Some(j);
         parent_link[c] = Some(p);
@@ -139,29 +151,40 @@ pub(super) fn build(src: &Source, robot: RawRobot) -> Result<Model> {
             .map(|&l| parent_joint[l].expect("links on a cycle have parents"))
             .collect();
         let last = *joints.iter().max().expect("a cycle has joints");
-        return Err(src.error(
+        src.report(src.error(
             robot.joints[last].at,
             format!(
                 "the joints {} form a cycle ({}); a URDF must be a tree",
                 quoted_list(joints.iter().map(|&j| robot.joints[j].spec.name.as_str())),
                 links.join(" -> ")
             ),
-        ));
+        ))?;
     }
     let roots: Vec<usize> = (0..robot.links.len())
         .filter(|&l| parent_joint[l].is_none())
         .collect();
-    if roots.len() > 1 {
-        return Err(src.error(
+    // In check mode, a joint left out for an error of its own would make its
+    // child look like a second root: the roots are checked only on a whole tree.
+    let whole = src.collected.as_ref().is_none_or(|c| c.borrow().is_empty());
+    if roots.len() > 1 && whole {
+        src.report(src.error(
             robot.links[roots[1]].at,
             format!(
                 "{} root links (links that are no joint's child): {}; a URDF has exactly one",
                 if roots.len() == 2 { "two" } else { "several" },
                 quoted_list(roots.iter().map(|&l| robot.links[l].link.name.as_str()))
             ),
-        ));
+        ))?;
     }
     check_mimics(src, &robot.joints, &joint_by_name)?;
+    // In check mode, stop here when anything was wrong: the tree is not whole.
+    if let Some(first) = src
+        .collected
+        .as_ref()
+        .and_then(|c| c.borrow().first().cloned())
+    {
+        return Err(first);
+    }
 
     let mut b = ModelBuilder::new(robot.name.clone());
     for l in robot.links {
@@ -186,34 +209,41 @@ fn check_mimics(src: &Source, joints: &[RawJoint], by_name: &HashMap<&str, usize
             continue;
         };
         let Some(&f) = by_name.get(name.as_str()) else {
-            return Err(src.error(
+            if src.dropped_joints.contains(name) {
+                continue; // already reported
+            }
+            src.report(src.error(
                 js.mimic_at,
                 format!(
-                    "joint '{}' mimics joint '{name}', which does not exist",
-                    js.spec.name
+                    "joint '{}' mimics joint '{name}', which does not exist{}",
+                    js.spec.name,
+                    did_you_mean(name, by_name.keys())
                 ),
-            ));
+            ))?;
+            continue;
         };
         let ft = joints[f].spec.joint_type;
         if ft.dof() != 1 {
-            return Err(src.error(
+            src.report(src.error(
                 js.mimic_at,
                 format!(
                     "joint '{}' mimics '{name}', a {} joint, which has no single variable to follow",
                     js.spec.name,
                     ft.name()
                 ),
-            ));
+            ))?;
+            continue;
         }
         if js.spec.joint_type.dof() != 1 {
-            return Err(src.error(
+            src.report(src.error(
                 js.mimic_at,
                 format!(
                     "joint '{}' is {} and cannot mimic another joint",
                     js.spec.name,
                     js.spec.joint_type.name()
                 ),
-            ));
+            ))?;
+            continue;
         }
         follows[j] = Some(f);
     }
@@ -223,15 +253,22 @@ fn check_mimics(src: &Source, joints: &[RawJoint], by_name: &HashMap<&str, usize
             .map(|&j| joints[j].spec.name.as_str())
             .collect();
         names.push(names[0]);
-        return Err(src.error(
+        src.report(src.error(
             joints[cycle[0]].mimic_at,
             format!(
                 "mimic cycle: {} (each follows the next); one of them must be a free joint",
                 names.join(" -> ")
             ),
-        ));
+        ))?;
     }
     Ok(())
+}
+
+/// ` (did you mean 'NAME'?)` for the closest of `known`, or nothing.
+fn did_you_mean<'a>(name: &str, known: impl Iterator<Item = &'a &'a str>) -> String {
+    crate::frontend::xacro::suggest(name, known)
+        .map(|s| format!(" (did you mean '{s}'?)"))
+        .unwrap_or_default()
 }
 
 #[cfg(test)]

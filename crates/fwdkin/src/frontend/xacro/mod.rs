@@ -187,3 +187,32 @@ pub fn load_expansion(expansion: &Expansion, path: &str) -> Result<(Model, Vec<S
         Err(other) => Err(other),
     }
 }
+
+/// Every problem of a xacro file for `fwdkin check`: an expansion error, or
+/// every problem of the expanded URDF at the xacro element that made it.
+pub fn check_file(path: &str, options: &LoadOptions) -> Vec<crate::frontend::urdf::check::Problem> {
+    use crate::frontend::urdf::check::{check_str, Problem};
+    let expansion = match expand_file(path, options) {
+        Ok(x) => x,
+        Err(e) => return vec![Problem::from_error(e)],
+    };
+    let name = format!("{path} (expanded)");
+    let mut problems: Vec<Problem> = expansion
+        .warnings
+        .iter()
+        .map(|w| Problem::from_warning(w))
+        .collect();
+    for mut p in check_str(&expansion.urdf, Some(&name)) {
+        if let Some(l) = &p.location {
+            if l.file.as_deref() == Some(name.as_str()) {
+                if let Some(src) = expansion.source_of(l.line, l.column) {
+                    p.location = Some(src);
+                    p.message
+                        .push_str(&format!(" (in the URDF expanded from {path})"));
+                }
+            }
+        }
+        problems.push(p);
+    }
+    problems
+}

@@ -22,14 +22,19 @@ pub fn suggest<'a, S: AsRef<str> + 'a>(
     best.map(|(_, k)| k)
 }
 
-/// Levenshtein distance in half-steps: a change of case only costs 1, any other edit 2.
+/// Edit distance (with swaps of neighbours) in half-steps: a change of case
+/// only costs 1, any other edit 2.
 fn distance(a: &str, b: &str) -> usize {
     let a: Vec<char> = a.chars().collect();
     let b: Vec<char> = b.chars().collect();
-    let mut prev: Vec<usize> = (0..=b.len()).map(|j| 2 * j).collect();
-    let mut cur = vec![0; b.len() + 1];
+    let mut d = vec![vec![0usize; b.len() + 1]; a.len() + 1];
+    for (i, row) in d.iter_mut().enumerate() {
+        row[0] = 2 * i;
+    }
+    for j in 0..=b.len() {
+        d[0][j] = 2 * j;
+    }
     for i in 1..=a.len() {
-        cur[0] = 2 * i;
         for j in 1..=b.len() {
             let sub = if a[i - 1] == b[j - 1] {
                 0
@@ -38,11 +43,16 @@ fn distance(a: &str, b: &str) -> usize {
             } else {
                 2
             };
-            cur[j] = (prev[j - 1] + sub).min(prev[j] + 2).min(cur[j - 1] + 2);
+            let mut best = (d[i - 1][j - 1] + sub)
+                .min(d[i - 1][j] + 2)
+                .min(d[i][j - 1] + 2);
+            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
+                best = best.min(d[i - 2][j - 2] + 2);
+            }
+            d[i][j] = best;
         }
-        std::mem::swap(&mut prev, &mut cur);
     }
-    prev[b.len()]
+    d[a.len()][b.len()]
 }
 
 #[cfg(test)]
@@ -61,5 +71,9 @@ mod tests {
             Some("Left_index_q2")
         );
         assert_eq!(suggest("shoulder", known.iter()), None);
+        assert_eq!(
+            suggest("plam", ["palm", "arm"].iter()).as_deref(),
+            Some("palm")
+        );
     }
 }

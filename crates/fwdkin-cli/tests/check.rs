@@ -1,0 +1,110 @@
+//! `fwdkin check`: every problem in one run, errors and warnings apart,
+//! did-you-mean names, exit status 1 on any error, `--format json`; and
+//! `fwdkin xacro`.
+
+use std::process::Command;
+
+fn fwdkin(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_fwdkin"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn data(p: &str) -> String {
+    format!("{}/../fwdkin/tests/data/{p}", env!("CARGO_MANIFEST_DIR"))
+}
+
+#[test]
+fn check_lists_every_problem_of_a_file_in_one_run() {
+    let file = data("check/many_problems.urdf");
+    let out = fwdkin(&["check", &file]);
+    assert_eq!(out.status.code(), Some(1));
+    let text = String::from_utf8(out.stdout).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    let expect = [
+        ":4:3: error: duplicate link name 'upper'",
+        ":7:19: error: joint 'shoulder': parent link 'bse' does not exist (did you mean 'base'?)",
+        ":12:5: error: joint 'elbow' <axis>: xyz=\"0 0 0\" is a zero axis",
+        ":14:29: error: joint 'wrist': unknown joint type 'revolutee'",
+        ":19:25: error: joint 'slide' <limit>: lower 0.5 is above upper -0.5",
+        ":22:23: warning: mesh file 'package://no_such_package/meshes/tool.stl': package 'no_such_package' not found",
+    ];
+    assert_eq!(lines.len(), expect.len() + 1, "{text}");
+    for (line, want) in lines.iter().zip(expect) {
+        assert!(
+            line.starts_with(&format!("{file}{want}")),
+            "{line}\nwanted {want}"
+        );
+    }
+    assert!(text.contains("did you mean 'revolute'?"), "{text}");
+    assert!(lines.last().unwrap().ends_with("5 errors, 1 warning"));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(err.trim(), "fwdkin: error: 5 errors in 1 file");
+}
+
+#[test]
+fn check_suggests_the_intended_mimic_names_and_writes_json() {
+    let file = data("check/hand_bad_mimics.urdf");
+    let out = fwdkin(&["check", &file, "--format", "json"]);
+    assert_eq!(out.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["ok"], false);
+    let errors = v["files"][0]["errors"].as_array().unwrap();
+    assert_eq!(errors.len(), 4);
+    for (e, finger) in errors.iter().zip(["index", "middle", "ring", "pinky"]) {
+        let msg = e["message"].as_str().unwrap();
+        assert!(
+            msg.ends_with(&format!("(did you mean 'Left_{finger}_q1'?)")),
+            "{msg}"
+        );
+        assert!(e["line"].as_u64().unwrap() > 1);
+    }
+    // Loading stops at the first and says how many more `check` shows.
+    let out = fwdkin(&["info", &file]);
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.contains("(and 3 more errors: `fwdkin check` lists them all)"),
+        "{err}"
+    );
+}
+
+#[test]
+fn check_passes_good_files_and_builtins_with_status_0() {
+    let out = fwdkin(&["check", &data("robots/ur5.urdf"), "builtin:puma560"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("ur5.urdf: 0 errors"), "{text}");
+}
+
+#[test]
+fn xacro_command_prints_the_expansion_with_args() {
+    let file = data("xacro/demo_description/urdf/demo.urdf.xacro");
+    let out = fwdkin(&[
+        "--package-path",
+        &data("xacro"),
+        "xacro",
+        &file,
+        "prefix:=r_",
+        "with_gripper:=false",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("<link name=\"r_tool0\"/>"), "{text}");
+    assert!(!text.contains("r_finger"), "{text}");
+    // fk of the xacro file itself, no ROS or Python installed.
+    let out = fwdkin(&["--package-path", &data("xacro"), "check", &file]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+}
