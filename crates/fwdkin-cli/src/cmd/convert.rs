@@ -5,7 +5,7 @@
 
 use crate::common::{self, CmdResult};
 use fwdkin::derive::DeriveOptions;
-use fwdkin::export::convert::{convert, Output, Target};
+use fwdkin::export::convert::{convert_with_warnings, Output, Target};
 
 /// The description to write (`--to`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -74,8 +74,12 @@ pub fn run(args: Args) -> CmdResult {
     let options = DeriveOptions {
         tolerance: args.tolerance,
     };
-    let text = convert(&model, target, args.frame.as_deref(), output, &options)
-        .map_err(|e| e.to_string())?;
+    let (text, warnings) =
+        convert_with_warnings(&model, target, args.frame.as_deref(), output, &options)
+            .map_err(|e| e.to_string())?;
+    for w in warnings {
+        eprintln!("fwdkin: warning: {w}");
+    }
     write(&text)
 }
 

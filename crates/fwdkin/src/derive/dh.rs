@@ -67,6 +67,9 @@ pub struct DhDerivation {
     pub relations: Vec<AxisRelation>,
     /// The axis lines used, in world coordinates at q = 0 (prismatic ones placed).
     pub axes: Vec<Line>,
+    /// Ill-conditioning found in the table ([`super::conditioning`]): one
+    /// line each, naming the joints; empty for a well-conditioned table.
+    pub warnings: Vec<String>,
 }
 
 impl SerialChain {
@@ -174,11 +177,14 @@ impl SerialChain {
         let mut table = DhTable::new(self.name.clone(), convention, rows);
         table.base = ConstTransform::from_pose(clean_pose(base));
         table.tool = ConstTransform::from_pose(clean_pose(tool));
-        Ok(DhDerivation {
+        let mut derived = DhDerivation {
             table,
             relations: steps.iter().map(|s| s.relation).collect(),
             axes,
-        })
+            warnings: Vec::new(),
+        };
+        derived.warnings = super::conditioning::warnings(self, &derived);
+        Ok(derived)
     }
 }
 

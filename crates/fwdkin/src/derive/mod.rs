@@ -8,6 +8,7 @@
 //! transforms that make the table's tool pose equal the chain's end pose.
 
 pub mod chain;
+pub mod conditioning;
 pub mod dh;
 pub mod line;
 

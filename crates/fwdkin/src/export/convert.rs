@@ -45,6 +45,19 @@ pub fn convert(
     output: Output,
     options: &DeriveOptions,
 ) -> Result<String> {
+    convert_with_warnings(model, target, end, output, options).map(|(text, _)| text)
+}
+
+/// As [`convert`], with the warnings of the conversion: an ill-conditioned
+/// DH table ([`crate::derive::conditioning`]), naming the joints.
+pub fn convert_with_warnings(
+    model: &Model,
+    target: Target,
+    end: Option<&str>,
+    output: Output,
+    options: &DeriveOptions,
+) -> Result<(String, Vec<String>)> {
+    let mut warnings = Vec::new();
     let chain = SerialChain::extract(model, end)?;
     let joints = chain.joints.len();
     // Names come from the user's file: quoted and escaped as TOML basic
@@ -67,7 +80,7 @@ pub fn convert(
         if joints == 1 { "" } else { "s" },
         chain.end
     );
-    Ok(match (target, output) {
+    let text = match (target, output) {
         (Target::Dh | Target::Mdh, _) => {
             let conv = if target == Target::Dh {
                 Convention::Standard
@@ -75,6 +88,7 @@ pub fn convert(
                 Convention::Modified
             };
             let derived = chain.dh(conv, options)?;
+            warnings.extend(derived.warnings.iter().cloned());
             match output {
                 Output::Toml => origin + &dh::to_toml(&derived.table),
                 Output::Text => {
@@ -101,7 +115,8 @@ pub fn convert(
         (Target::Poe, Output::Text) => chain_line + &poe_text(&chain),
         (Target::Ets, Output::Toml) => origin + &ets::to_toml(&chain),
         (Target::Ets, Output::Text) => ets::to_ets(&chain) + "\n",
-    })
+    };
+    Ok((text, warnings))
 }
 
 /// The POE form as an aligned table: joint, type, h, p_{i-1,i}.
