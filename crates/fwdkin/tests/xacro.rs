@@ -117,6 +117,31 @@ fn demo_package_expands_as_python_xacro_does() {
 }
 
 #[test]
+fn abb_irb2400_expands_as_python_xacro_does() {
+    // ROS-Industrial's package: $(find) of itself and of a sibling package
+    // (abb_resources), macros without parameters, properties in a third file.
+    assert_same_as_python_xacro(
+        "abb/abb_irb2400_support/urdf/irb2400_12_155.xacro",
+        "expected/abb_irb2400_12_155.urdf",
+    );
+}
+
+#[test]
+fn abb_irb2400_finds_its_sibling_package_without_a_package_path() {
+    // The search up from the file finds abb_resources beside abb_irb2400_support.
+    let path = data("abb/abb_irb2400_support/urdf/irb2400_12_155.xacro");
+    let (model, warnings) = fwdkin::load_with_options(&path, &LoadOptions::default()).unwrap();
+    assert!(warnings.is_empty(), "{warnings:?}");
+    assert_eq!(model.dof(), 6);
+    // tool0 at q = 0: x = 0.1 + 0.755 + 0.085, z = 0.615 + 0.705 + 0.135.
+    let t = model.frame_pose_by_name(&[0.0; 6], "tool0").unwrap();
+    let want = [0.94, 0.0, 1.455];
+    for k in 0..3 {
+        assert!((t.translation[k] - want[k]).abs() < 1e-12, "{:?}", t.translation);
+    }
+}
+
+#[test]
 fn demo_package_loads_through_fwdkin_load_with_args() {
     let mut o = options();
     o.xacro_args.push(("prefix".into(), "right_".into()));
