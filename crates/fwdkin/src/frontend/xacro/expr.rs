@@ -132,9 +132,6 @@ fn tokenize(src: &str) -> Result<Vec<Tok>, String> {
                 let ch = rest.chars().next().unwrap_or('?');
                 return Err(format!("unexpected character '{ch}'"));
             };
-            if *op == "=" {
-                return Err("assignment ('=') is not an expression; did you mean '=='?".into());
-            }
             out.push(Tok::Op(op));
             i += op.len();
         }
@@ -151,7 +148,8 @@ enum Ast {
     Attr(Box<Ast>, String),
     Index(Box<Ast>, Box<Ast>),
     Slice(Box<Ast>, Option<Box<Ast>>, Option<Box<Ast>>),
-    Call(Box<Ast>, Vec<Ast>),
+    /// A call: the function, its arguments and its keyword arguments.
+    Call(Box<Ast>, Vec<Ast>, Vec<(String, Ast)>),
     Unary(&'static str, Box<Ast>),
     Binary(&'static str, Box<Ast>, Box<Ast>),
     Compare(Box<Ast>, Vec<(&'static str, Ast)>),
@@ -203,6 +201,7 @@ impl Parser {
             Some(Tok::Int(i)) => format!("'{i}'"),
             Some(Tok::Float(f)) => format!("'{}'", float_repr(*f)),
             Some(Tok::Str(s)) => format!("'{s}'"),
+            Some(Tok::Op("=")) => "'=' (assignment is not an expression; did you mean '=='?)".into(),
             Some(Tok::Op(o)) => format!("'{o}'"),
         }
     }
@@ -317,8 +316,8 @@ impl Parser {
         let mut e = self.atom()?;
         loop {
             if self.eat_op("(") {
-                let args = self.items(")")?;
-                e = Ast::Call(Box::new(e), args);
+                let (args, kwargs) = self.call_args()?;
+                e = Ast::Call(Box::new(e), args, kwargs);
             } else if self.eat_op("[") {
                 let lo = if self.is_op(":") {
                     None
@@ -352,6 +351,35 @@ impl Parser {
             }
         }
     }
+    /// A call's arguments up to `)`: positional, then `name=value` ones.
+    #[allow(clippy::type_complexity)]
+    fn call_args(&mut self) -> Result<(Vec<Ast>, Vec<(String, Ast)>), String> {
+        let mut args = Vec::new();
+        let mut kwargs = Vec::new();
+        while !self.eat_op(")") {
+            let keyword = match (self.peek(), self.toks.get(self.pos + 1)) {
+                (Some(Tok::Name(n)), Some(Tok::Op("="))) => Some(n.clone()),
+                _ => None,
+            };
+            if let Some(name) = keyword {
+                self.pos += 2;
+                kwargs.push((name, self.expr()?));
+            } else if !kwargs.is_empty() {
+                return Err("a positional argument after a keyword argument".into());
+            } else {
+                args.push(self.expr()?);
+            }
+            if self.is_kw("for") {
+                return Err("comprehensions are not supported in xacro expressions".into());
+            }
+            if !self.eat_op(",") {
+                self.expect_op(")")?;
+                break;
+            }
+        }
+        Ok((args, kwargs))
+    }
+
     /// Comma-separated expressions up to `close` (a trailing comma allowed).
     fn items(&mut self, close: &str) -> Result<Vec<Ast>, String> {
         let mut items = Vec::new();
@@ -404,6 +432,10 @@ impl Parser {
                 }
             }
             Tok::Op("[") => Ast::List(self.items("]")?),
+            Tok::Op("=") => {
+                self.pos -= 1;
+                return Err("assignment ('=') is not an expression; did you mean '=='?".into());
+            }
             Tok::Op(o) => {
                 self.pos -= 1;
                 return Err(format!("unexpected '{o}'"));
@@ -805,11 +837,24 @@ impl Evaluator<'_> {
                     other => Err(format!("{} cannot be sliced", other.type_name())),
                 }
             }
-            Ast::Call(func, args) => {
+            Ast::Call(func, args, kwargs) => {
                 let args: Vec<Value> = args
                     .iter()
                     .map(|a| self.eval(a))
                     .collect::<Result<_, _>>()?;
+                if !kwargs.is_empty() {
+                    // Only dict(a=1, b=2) takes keyword arguments (UR's macros use it).
+                    let is_dict = matches!(&**func, Ast::Name(n) if n == "dict")
+                        || matches!(&**func, Ast::Attr(m, n) if n == "dict" && matches!(&**m, Ast::Name(p) if p == "python"));
+                    if !is_dict || !args.is_empty() {
+                        return Err("keyword arguments are supported only in dict(name=value, ...)".into());
+                    }
+                    let mut entries = Vec::new();
+                    for (k, v) in kwargs {
+                        entries.push((Value::str(k), self.eval(v)?));
+                    }
+                    return Ok(Value::Dict(Rc::new(entries)));
+                }
                 if let Ast::Attr(obj, method) = &**func {
                     let obj = self.eval(obj)?;
                     if let Value::Str(_) | Value::List(_) | Value::Dict(_) = &obj {
@@ -1354,5 +1399,8 @@ mod tests {
         assert!(ev("[x for x in s]").starts_with("error: comprehensions"));
         assert!(ev("y").contains("name 'y' is not defined"));
         assert!(ev("x = 1").contains("did you mean '=='"));
+        assert!(ev("(x = 1)").contains("did you mean '=='"));
+        assert!(ev("len(x=1)").contains("only in dict"));
+        assert_eq!(ev("dict(a=1, b=x)['b']"), "0.5");
     }
 }
