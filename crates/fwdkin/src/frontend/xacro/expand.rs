@@ -16,7 +16,7 @@ pub const MAX_MACRO_DEPTH: usize = 100;
 /// How deep includes may nest.
 pub const MAX_INCLUDE_DEPTH: usize = 50;
 /// The most elements an expansion may make (a guard against macro bombs).
-pub const MAX_ELEMENTS: usize = 2_000_000;
+pub const MAX_ELEMENTS: usize = 500_000;
 
 pub(crate) struct Expander {
     resolver: PackageResolver,
