@@ -99,12 +99,7 @@ fn assert_same_as_python_xacro(entry: &str, expected: &str) {
     for frame in m2.frames().iter().map(|f| f.name.clone()) {
         let p1 = m1.frame_pose_by_name(&q, &frame).unwrap();
         let p2 = m2.frame_pose_by_name(&q, &frame).unwrap();
-        for k in 0..3 {
-            assert!(
-                (p1.translation[k] - p2.translation[k]).abs() < 1e-12,
-                "{frame}"
-            );
-        }
+        assert!(p1.max_abs_diff(&p2) < 1e-12, "{frame}");
     }
 }
 
@@ -136,8 +131,8 @@ fn abb_irb2400_finds_its_sibling_package_without_a_package_path() {
     // tool0 at q = 0: x = 0.1 + 0.755 + 0.085, z = 0.615 + 0.705 + 0.135.
     let t = model.frame_pose_by_name(&[0.0; 6], "tool0").unwrap();
     let want = [0.94, 0.0, 1.455];
-    for k in 0..3 {
-        assert!((t.translation[k] - want[k]).abs() < 1e-12, "{:?}", t.translation);
+    for (got, want) in t.translation.iter().zip(want) {
+        assert!((got - want).abs() < 1e-12, "{:?}", t.translation);
     }
 }
 

@@ -26,7 +26,10 @@ fn an_undefined_property_in_a_macro_names_the_call_stack() {
     let e = err(&format!(
         "{HEAD}\n<xacro:macro name=\"leg\" params=\"n\">\n  <link name=\"${{prefx}}_${{n}}\"/>\n</xacro:macro>\n<xacro:leg n=\"1\"/>\n</robot>"
     ));
-    assert!(e.starts_with("t.xacro:3:3: name 'prefx' is not defined"), "{e}");
+    assert!(
+        e.starts_with("t.xacro:3:3: name 'prefx' is not defined"),
+        "{e}"
+    );
     assert!(e.ends_with("; in macro 'leg' called at t.xacro:5:1"), "{e}");
 }
 
@@ -35,14 +38,25 @@ fn unknown_macros_parameters_and_args_suggest_the_intended_name() {
     let e = err(&format!(
         "{HEAD}<xacro:macro name=\"arm_link\" params=\"length\"/><xacro:arm_lnk length=\"1\"/></robot>"
     ));
-    assert!(e.contains("unknown macro name: xacro:arm_lnk (did you mean 'xacro:arm_link'?)"), "{e}");
+    assert!(
+        e.contains("unknown macro name: xacro:arm_lnk (did you mean 'xacro:arm_link'?)"),
+        "{e}"
+    );
     let e = err(&format!(
         "{HEAD}<xacro:macro name=\"m\" params=\"length\"/><xacro:m lenght=\"1\"/></robot>"
     ));
-    assert!(e.contains("invalid parameter \"lenght\" (did you mean 'length'?)"), "{e}");
+    assert!(
+        e.contains("invalid parameter \"lenght\" (did you mean 'length'?)"),
+        "{e}"
+    );
     let e = err(&format!("{HEAD}<link name=\"$(arg nme)\"/></robot>"));
-    assert!(e.contains("undefined substitution argument 'nme'") && e.contains("--xacro-arg nme:=VALUE"), "{e}");
-    let e = err(&format!("{HEAD}<xacro:macro name=\"m\" params=\"a b\"/><xacro:m a=\"1\"/></robot>"));
+    assert!(
+        e.contains("undefined substitution argument 'nme'") && e.contains("--xacro-arg nme:=VALUE"),
+        "{e}"
+    );
+    let e = err(&format!(
+        "{HEAD}<xacro:macro name=\"m\" params=\"a b\"/><xacro:m a=\"1\"/></robot>"
+    ));
     assert!(e.contains("macro 'm': undefined parameters [b]"), "{e}");
 }
 
@@ -51,7 +65,11 @@ fn recursion_without_end_stops_at_the_depth_limit() {
     let e = err(&format!(
         "{HEAD}<xacro:macro name=\"down\" params=\"n\"><xacro:down n=\"${{n + 1}}\"/></xacro:macro><xacro:down n=\"0\"/></robot>"
     ));
-    assert!(e.contains("macro calls nest more than 100 deep"), "{}", &e[..200.min(e.len())]);
+    assert!(
+        e.contains("macro calls nest more than 100 deep"),
+        "{}",
+        &e[..200.min(e.len())]
+    );
 }
 
 #[test]
@@ -65,24 +83,45 @@ fn exponential_macros_stop_at_the_element_limit() {
     }
     text.push_str("<xacro:m29/></robot>");
     let e = err(&text);
-    assert!(e.contains("more than 500000 elements"), "{}", &e[..200.min(e.len())]);
+    assert!(
+        e.contains("more than 500000 elements"),
+        "{}",
+        &e[..200.min(e.len())]
+    );
 }
 
 #[test]
 fn bad_expressions_circular_properties_and_missing_packages_are_located() {
     let e = err(&format!("{HEAD}\n<link name=\"${{1 +}}\"/></robot>"));
-    assert!(e.starts_with("t.xacro:2:1: unexpected end of the expression (in '${1 +}')"), "{e}");
+    assert!(
+        e.starts_with("t.xacro:2:1: unexpected end of the expression (in '${1 +}')"),
+        "{e}"
+    );
     let e = err(&format!(
         "{HEAD}<xacro:property name=\"a\" value=\"${{b}}\"/><xacro:property name=\"b\" value=\"${{a}}\"/><link name=\"${{a}}\"/></robot>"
     ));
     assert!(e.contains("circular property definition"), "{e}");
-    let e = err(&format!("{HEAD}<xacro:include filename=\"$(find no_such_pkg)/x.xacro\"/></robot>"));
-    assert!(e.contains("$(find no_such_pkg): package 'no_such_pkg' not found (searched: "), "{e}");
-    let e = err(&format!("{HEAD}<xacro:include filename=\"missing.xacro\"/></robot>"));
-    assert!(e.contains("cannot read") && e.contains("missing.xacro"), "{e}");
-    let e = err(&format!("{HEAD}<link name=\"${{__import__('os')}}\"/></robot>"));
+    let e = err(&format!(
+        "{HEAD}<xacro:include filename=\"$(find no_such_pkg)/x.xacro\"/></robot>"
+    ));
+    assert!(
+        e.contains("$(find no_such_pkg): package 'no_such_pkg' not found (searched: "),
+        "{e}"
+    );
+    let e = err(&format!(
+        "{HEAD}<xacro:include filename=\"missing.xacro\"/></robot>"
+    ));
+    assert!(
+        e.contains("cannot read") && e.contains("missing.xacro"),
+        "{e}"
+    );
+    let e = err(&format!(
+        "{HEAD}<link name=\"${{__import__('os')}}\"/></robot>"
+    ));
     assert!(e.contains("use of invalid name '__import__'"), "{e}");
-    let e = err(&format!("{HEAD}<xacro:if value=\"maybe\"><link name=\"a\"/></xacro:if></robot>"));
+    let e = err(&format!(
+        "{HEAD}<xacro:if value=\"maybe\"><link name=\"a\"/></xacro:if></robot>"
+    ));
     assert!(e.contains("which is not a boolean"), "{e}");
     let e = err("<robot><link></robot>");
     assert!(e.starts_with("t.xacro:1:"), "{e}");
@@ -96,8 +135,13 @@ fn an_error_in_an_included_file_names_the_include() {
         format!("{HEAD}\n  <link name=\"${{missing}}\"/>\n</robot>"),
     )
     .unwrap();
-    let e = err(&format!("{HEAD}\n<xacro:include filename=\"inner.xacro\"/></robot>"));
-    assert!(e.contains("inner.xacro:2:3: name 'missing' is not defined"), "{e}");
+    let e = err(&format!(
+        "{HEAD}\n<xacro:include filename=\"inner.xacro\"/></robot>"
+    ));
+    assert!(
+        e.contains("inner.xacro:2:3: name 'missing' is not defined"),
+        "{e}"
+    );
     assert!(e.ends_with("; included from t.xacro:2:1"), "{e}");
 }
 
@@ -110,7 +154,12 @@ fn urdf_errors_in_the_expansion_point_at_the_xacro_source() {
         format!("{HEAD}\n<link name=\"a\"/>\n<xacro:macro name=\"j\" params=\"p\">\n  <joint name=\"j\" type=\"fixed\"><parent link=\"${{p}}\"/><child link=\"a\"/></joint>\n</xacro:macro>\n<xacro:j p=\"nope\"/>\n</robot>"),
     )
     .unwrap();
-    let e = fwdkin::load(path.to_str().unwrap()).unwrap_err().to_string();
+    let e = fwdkin::load(path.to_str().unwrap())
+        .unwrap_err()
+        .to_string();
     let shown = e.replace(path.to_str().unwrap(), "bad_urdf.xacro");
-    assert!(shown.starts_with("bad_urdf.xacro:4:32: joint 'j': parent link 'nope' does not exist"), "{shown}");
+    assert!(
+        shown.starts_with("bad_urdf.xacro:4:32: joint 'j': parent link 'nope' does not exist"),
+        "{shown}"
+    );
 }

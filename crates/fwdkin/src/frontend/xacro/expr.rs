@@ -201,7 +201,9 @@ impl Parser {
             Some(Tok::Int(i)) => format!("'{i}'"),
             Some(Tok::Float(f)) => format!("'{}'", float_repr(*f)),
             Some(Tok::Str(s)) => format!("'{s}'"),
-            Some(Tok::Op("=")) => "'=' (assignment is not an expression; did you mean '=='?)".into(),
+            Some(Tok::Op("=")) => {
+                "'=' (assignment is not an expression; did you mean '=='?)".into()
+            }
             Some(Tok::Op(o)) => format!("'{o}'"),
         }
     }
@@ -847,7 +849,9 @@ impl Evaluator<'_> {
                     let is_dict = matches!(&**func, Ast::Name(n) if n == "dict")
                         || matches!(&**func, Ast::Attr(m, n) if n == "dict" && matches!(&**m, Ast::Name(p) if p == "python"));
                     if !is_dict || !args.is_empty() {
-                        return Err("keyword arguments are supported only in dict(name=value, ...)".into());
+                        return Err(
+                            "keyword arguments are supported only in dict(name=value, ...)".into(),
+                        );
                     }
                     let mut entries = Vec::new();
                     for (k, v) in kwargs {

@@ -99,12 +99,15 @@ pub(crate) struct Param {
     pub default: Option<String>,
 }
 
+/// An include namespace: its macros and its properties.
+pub(crate) type Namespace = (Rc<Macros>, Rc<Scope>);
+
 /// A table of macros, with the include namespaces defined in it.
 #[derive(Debug, Default)]
 pub(crate) struct Macros {
     pub parent: Option<Rc<Macros>>,
     pub defs: RefCell<HashMap<String, Rc<Macro>>>,
-    pub namespaces: RefCell<HashMap<String, (Rc<Macros>, Rc<Scope>)>>,
+    pub namespaces: RefCell<HashMap<String, Namespace>>,
 }
 
 impl Macros {
@@ -126,7 +129,7 @@ impl Macros {
         None
     }
 
-    pub fn namespace(self: &Rc<Self>, name: &str) -> Option<(Rc<Macros>, Rc<Scope>)> {
+    pub fn namespace(self: &Rc<Self>, name: &str) -> Option<Namespace> {
         let mut s = Some(self.clone());
         while let Some(m) = s {
             if let Some(found) = m.namespaces.borrow().get(name) {
