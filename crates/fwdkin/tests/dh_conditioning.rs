@@ -47,16 +47,12 @@ fn nearly_parallel_axes_give_a_warning_naming_the_joints() {
         );
     }
     // A tolerance above the tilt treats them as parallel: sane lengths, and
-    // the price (the 1e-8 tilt over the 0.4 m link, ~4e-9 m) is reported.
+    // the price (the 1e-8 tilt over the 0.4 m link, ~4e-9 m) is within what
+    // that tolerance asks for.
     let d = chain
         .dh(Convention::Standard, &DeriveOptions { tolerance: 1e-7 })
         .unwrap();
-    assert_eq!(d.warnings.len(), 1, "{:?}", d.warnings);
-    assert!(
-        d.warnings[0].contains("FK round trip is off by"),
-        "{:?}",
-        d.warnings
-    );
+    assert!(d.warnings.is_empty(), "{:?}", d.warnings);
     // Exactly parallel axes: nothing to say.
     let chain = SerialChain::extract(&two_axes(0.0), Some("tool")).unwrap();
     let d = chain
@@ -67,12 +63,21 @@ fn nearly_parallel_axes_give_a_warning_naming_the_joints() {
 
 #[test]
 fn textbook_robots_convert_without_warnings() {
-    for name in ["puma560", "stanford", "planar2r"] {
+    for name in ["puma560", "stanford", "planar2r", "ur5", "panda-mdh"] {
         let m = fwdkin::builtin::load(name).unwrap();
         let chain = SerialChain::extract(&m, None).unwrap();
         for conv in [Convention::Standard, Convention::Modified] {
             let d = chain.dh(conv, &DeriveOptions::default()).unwrap();
             assert!(d.warnings.is_empty(), "{name} {conv:?}: {:?}", d.warnings);
         }
+    }
+    // The UR5 URDF's 1.57079632679 is snapped to a right angle on purpose:
+    // the 1e-12-level FK difference that makes is no warning.
+    let path = format!("{}/tests/data/robots/ur5.urdf", env!("CARGO_MANIFEST_DIR"));
+    let m = fwdkin::load(&path).unwrap();
+    let chain = SerialChain::extract(&m, Some("tool0")).unwrap();
+    for conv in [Convention::Standard, Convention::Modified] {
+        let d = chain.dh(conv, &DeriveOptions::default()).unwrap();
+        assert!(d.warnings.is_empty(), "ur5.urdf {conv:?}: {:?}", d.warnings);
     }
 }

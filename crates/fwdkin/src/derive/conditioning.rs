@@ -6,7 +6,9 @@
 //! eight digits. The derivation cannot avoid that (it is the geometry), but
 //! it can say so: a length in the table far beyond the chain's own size, or
 //! an FK round trip (the table's model against the chain's screw motions)
-//! worse than 1e-12 relative to that size, is reported naming the joints.
+//! worse than 1e-12 plus the derivation's tolerance (which snaps nearly
+//! right angles on purpose), relative to that size, is reported naming the
+//! joints.
 
 use super::chain::SerialChain;
 use super::dh::DhDerivation;
@@ -14,7 +16,7 @@ use crate::pose::{cross, norm, Pose};
 
 /// A table length beyond this many times the chain's size is ill-conditioned.
 pub const LENGTH_RATIO: f64 = 1e3;
-/// The largest FK round-trip error accepted, relative to the chain's size.
+/// The largest FK round-trip error accepted beyond the tolerance, relative to the chain's size.
 pub const ROUND_TRIP: f64 = 1e-12;
 
 /// The chain's size: the length of the polyline through the world origin,
@@ -48,7 +50,7 @@ fn chain_fk(chain: &SerialChain, q: &[f64]) -> Pose {
 }
 
 /// The warnings for `derived`, a table of `chain` (none when it is well conditioned).
-pub fn warnings(chain: &SerialChain, derived: &DhDerivation) -> Vec<String> {
+pub fn warnings(chain: &SerialChain, derived: &DhDerivation, tolerance: f64) -> Vec<String> {
     let size = size(chain);
     let mut out = Vec::new();
     let n = chain.joints.len();
@@ -109,10 +111,11 @@ pub fn warnings(chain: &SerialChain, derived: &DhDerivation) -> Vec<String> {
                 worst = worst.max(d);
             }
         }
-        if worst > ROUND_TRIP * size.max(1.0) {
+        let limit = (ROUND_TRIP + tolerance) * size.max(1.0);
+        if worst > limit {
             out.push(format!(
-                "DH table FK round trip is off by {worst:.1e} (above {ROUND_TRIP:e} of the chain's size): \
-                 the table does not reproduce the chain to full precision"
+                "DH table FK round trip is off by {worst:.1e} (above {limit:.1e}, 1e-12 plus the tolerance \
+                 times the chain's size): the table does not reproduce the chain to full precision"
             ));
         }
     }

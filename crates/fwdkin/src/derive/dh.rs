@@ -183,7 +183,7 @@ impl SerialChain {
             axes,
             warnings: Vec::new(),
         };
-        derived.warnings = super::conditioning::warnings(self, &derived);
+        derived.warnings = super::conditioning::warnings(self, &derived, tol);
         Ok(derived)
     }
 }
