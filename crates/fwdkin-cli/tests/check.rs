@@ -108,3 +108,37 @@ fn xacro_command_prints_the_expansion_with_args() {
         String::from_utf8_lossy(&out.stdout)
     );
 }
+
+#[test]
+fn fk_reads_a_xacro_file_with_global_xacro_args() {
+    let file = data("xacro/demo_description/urdf/demo.urdf.xacro");
+    let pkgs = data("xacro");
+    let out = fwdkin(&[
+        "--package-path",
+        &pkgs,
+        "--xacro-arg",
+        "prefix:=right_",
+        "fk",
+        &file,
+        "--frames",
+        "all",
+        "--format",
+        "json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    // The right arm stands at y = +0.25 (the xacro's `if prefix == 'left_'`).
+    assert!(text.contains("right_base_link"), "{text}");
+    let v: serde_json::Value = serde_json::from_str(text.lines().next().unwrap()).unwrap();
+    let base = &v["frames"]["right_base_link"];
+    let y = base[1][3].as_f64().unwrap();
+    let z = base[2][3].as_f64().unwrap();
+    assert!(
+        (y - 0.25).abs() < 1e-12 && (z - 0.75).abs() < 1e-12,
+        "{base}"
+    );
+}

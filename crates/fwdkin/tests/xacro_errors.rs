@@ -163,3 +163,39 @@ fn urdf_errors_in_the_expansion_point_at_the_xacro_source() {
         "{shown}"
     );
 }
+
+#[test]
+fn truncated_and_mutated_xacro_files_never_panic() {
+    // Every truncation and thousands of byte mutations of a real package's
+    // entry file: an error or a model, never a panic.
+    let root = format!("{}/tests/data/xacro", env!("CARGO_MANIFEST_DIR"));
+    let path = format!("{root}/demo_description/urdf/demo.urdf.xacro");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let options = LoadOptions {
+        xacro_args: Vec::new(),
+        package_paths: vec![root.into()],
+    };
+    let try_one = |t: &str| {
+        if let Ok(x) = expand_str(t, &path, &options) {
+            let _ = fwdkin::frontend::xacro::load_expansion(&x, &path);
+        }
+    };
+    for end in (0..text.len()).step_by(7) {
+        if text.is_char_boundary(end) {
+            try_one(&text[..end]);
+        }
+    }
+    let mut state = 0x2545_f491_4f6c_dd1du64;
+    let specials = b"${}()<>\"'=:*^|.[]-+/ 0a_\n";
+    for _ in 0..3000 {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        let mut bytes = text.clone().into_bytes();
+        let at = (state % bytes.len() as u64) as usize;
+        bytes[at] = specials[((state >> 32) % specials.len() as u64) as usize];
+        if let Ok(t) = String::from_utf8(bytes) {
+            try_one(&t);
+        }
+    }
+}
