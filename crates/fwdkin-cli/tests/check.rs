@@ -27,6 +27,7 @@ fn check_lists_every_problem_of_a_file_in_one_run() {
         ":7:19: error: joint 'shoulder': parent link 'bse' does not exist (did you mean 'base'?)",
         ":12:5: error: joint 'elbow' <axis>: xyz=\"0 0 0\" is a zero axis",
         ":14:29: error: joint 'wrist': unknown joint type 'revolutee'",
+        ":15:40: error: joint 'wrist': child link 'hand' does not exist",
         ":19:25: error: joint 'slide' <limit>: lower 0.5 is above upper -0.5",
         ":22:23: warning: mesh file 'package://no_such_package/meshes/tool.stl': package 'no_such_package' not found",
     ];
@@ -38,9 +39,9 @@ fn check_lists_every_problem_of_a_file_in_one_run() {
         );
     }
     assert!(text.contains("did you mean 'revolute'?"), "{text}");
-    assert!(lines.last().unwrap().ends_with("5 errors, 1 warning"));
+    assert!(lines.last().unwrap().ends_with("6 errors, 1 warning"));
     let err = String::from_utf8(out.stderr).unwrap();
-    assert_eq!(err.trim(), "fwdkin: error: 5 errors in 1 file");
+    assert_eq!(err.trim(), "fwdkin: error: 6 errors in 1 file");
 }
 
 #[test]

@@ -131,6 +131,7 @@ mod tests {
             .collect();
         let expected = [
             "hand.urdf:7:5: error: joint 'Left_index_q2' mimics joint 'left_index_q1', which does not exist (did you mean 'Left_index_q1'?)",
+            "hand.urdf:8:70: error: joint 'j3': child link 'c' does not exist",
             "hand.urdf:9:5: error: joint 'j3' <axis>: xyz=\"0 0 0\" is a zero axis",
             "hand.urdf:11:5: error: joint 'j4' <limit>: lower 1 is above upper -1",
             "hand.urdf:12:47: error: joint 'j5': parent link 'plam' does not exist (did you mean 'palm'?)",
@@ -144,7 +145,7 @@ mod tests {
         let e = crate::frontend::urdf::load_str(urdf, Some("hand.urdf")).unwrap_err();
         assert!(
             e.to_string()
-                .ends_with("(and 4 more errors: `fwdkin check` lists them all)"),
+                .ends_with("(and 5 more errors: `fwdkin check` lists them all)"),
             "{e}"
         );
     }

@@ -25,6 +25,9 @@ pub(super) struct Source<'a> {
     /// In check mode, the joints left out for an error (a mimic of one is no
     /// second problem).
     pub dropped_joints: Vec<String>,
+    /// In check mode, the links such a joint names: `(joint, parent or
+    /// child, link, offset)`, checked once every link is known.
+    pub dropped_joint_links: Vec<(String, &'static str, String, usize)>,
 }
 
 impl<'a> Source<'a> {
@@ -36,6 +39,7 @@ impl<'a> Source<'a> {
             warnings: Vec::new(),
             collected: None,
             dropped_joints: Vec::new(),
+            dropped_joint_links: Vec::new(),
         }
     }
 
@@ -193,6 +197,12 @@ pub(super) fn read_robot(src: &mut Source) -> Result<RawRobot> {
                     src.report(e)?;
                     if let Some(name) = node.attribute("name") {
                         src.dropped_joints.push(name.to_string());
+                        for which in ["parent", "child"] {
+                            if let Ok((link, at)) = end_link(src, node, which, "") {
+                                src.dropped_joint_links
+                                    .push((name.to_string(), which, link, at));
+                            }
+                        }
                     }
                 }
             },

@@ -137,6 +137,18 @@ pub(super) fn build(src: &Source, robot: RawRobot) -> Result<Model> {
         parent_joint[c] = Some(j);
         parent_link[c] = Some(p);
     }
+    // A joint left out for an error of its own may name missing links too.
+    for (joint, which, link, at) in &src.dropped_joint_links {
+        if !link_by_name.contains_key(link.as_str()) {
+            src.report(src.error(
+                *at,
+                format!(
+                    "joint '{joint}': {which} link '{link}' does not exist{}",
+                    did_you_mean(link, link_by_name.keys())
+                ),
+            ))?;
+        }
+    }
     if let Some(cycle) = find_cycle(&parent_link) {
         // The walk went child to parent; show it parent to child.
         let mut links: Vec<&str> = cycle

@@ -2,12 +2,15 @@
 
 /// The name in `known` closest to `name` by edit distance (case differences
 /// count half), if it is close enough to be a likely typo: at most a third
-/// of the name's length, and at least one edit allowed.
+/// of the name's length, at least one edit (only a change of case for
+/// names shorter than 3 characters).
 pub fn suggest<'a, S: AsRef<str> + 'a>(
     name: &str,
     known: impl Iterator<Item = &'a S>,
 ) -> Option<String> {
-    let limit = (name.chars().count() / 3).max(1) * 2;
+    // One edit turns any short name into any other: for them only case counts.
+    let len = name.chars().count();
+    let limit = if len < 3 { 1 } else { (len / 3).max(1) * 2 };
     let mut best: Option<(usize, String)> = None;
     for k in known {
         let k = k.as_ref();
