@@ -92,7 +92,10 @@ fn assert_same_as_python_xacro(entry: &str, expected: &str) {
 
     // FK of fwdkin's expansion equals FK of Python xacro's output.
     let (m1, _) = fwdkin::frontend::xacro::load_expansion(&mine, entry).unwrap();
-    let m2 = fwdkin::frontend::urdf::load_str(&theirs, Some(expected)).unwrap();
+    // A literal `${` (written `$${`) would read as an unexpanded xacro file
+    // to the plain URDF reader; it sits in no kinematic element.
+    let plain = theirs.replace("${", "{");
+    let m2 = fwdkin::frontend::urdf::load_str(&plain, Some(expected)).unwrap();
     assert_eq!(m1.dof(), m2.dof());
     let q: Vec<f64> = (0..m1.dof()).map(|i| 0.3 - 0.17 * i as f64).collect();
     assert_eq!(m1.frames().len(), m2.frames().len());
@@ -109,6 +112,13 @@ fn demo_package_expands_as_python_xacro_does() {
         "demo_description/urdf/demo.urdf.xacro",
         "expected/demo.urdf",
     );
+}
+
+#[test]
+fn every_feature_expands_as_python_xacro_does() {
+    // Number and bool formatting, lazy and scoped properties, defaults,
+    // remove, blocks, xacro:call, if/unless, string methods, math.
+    assert_same_as_python_xacro("features/features.urdf.xacro", "expected/features.urdf");
 }
 
 #[test]

@@ -85,7 +85,17 @@ impl Problem {
 /// Every problem of the URDF `text` (`file_name` is named in locations),
 /// errors first in file order, then warnings.
 pub fn check_str(text: &str, file_name: Option<&str>) -> Vec<Problem> {
+    check_source(read::Source::for_check(text, file_name))
+}
+
+/// As [`check_str`] for xacro's output (a literal `${` is no problem).
+pub(crate) fn check_expanded_str(text: &str, file_name: Option<&str>) -> Vec<Problem> {
     let mut src = read::Source::for_check(text, file_name);
+    src.expanded = true;
+    check_source(src)
+}
+
+fn check_source(mut src: read::Source) -> Vec<Problem> {
     let result = read::read_robot(&mut src).and_then(|robot| super::tree::build(&src, robot));
     let mut errors: Vec<Error> = src
         .collected

@@ -126,12 +126,32 @@ pub fn load_str(text: &str, file_name: Option<&str>) -> Result<Model> {
 /// Loading stops at the first error; the message says how many more
 /// [`check::check_str`] (`fwdkin check`) would list.
 pub fn load_str_with_warnings(text: &str, file_name: Option<&str>) -> Result<(Model, Vec<String>)> {
+    load_source(read::Source::new(text, file_name))
+}
+
+/// As [`load_str_with_warnings`] for xacro's output, where a `${` or `$(`
+/// in an attribute is literal text (written `$${` in the xacro file).
+pub(crate) fn load_expanded_str(
+    text: &str,
+    file_name: Option<&str>,
+) -> Result<(Model, Vec<String>)> {
     let mut src = read::Source::new(text, file_name);
+    src.expanded = true;
+    load_source(src)
+}
+
+fn load_source(mut src: read::Source) -> Result<(Model, Vec<String>)> {
+    let (text, file_name, expanded) = (src.text, src.file, src.expanded);
     let loaded = read::read_robot(&mut src).and_then(|robot| tree::build(&src, robot));
     match loaded {
         Ok(model) => Ok((model, src.warnings)),
         Err(Error::Parse { location, message }) => {
-            let errors = check::check_str(text, file_name)
+            let problems = if expanded {
+                check::check_expanded_str(text, file_name)
+            } else {
+                check::check_str(text, file_name)
+            };
+            let errors = problems
                 .iter()
                 .filter(|p| p.severity == check::Severity::Error)
                 .count();

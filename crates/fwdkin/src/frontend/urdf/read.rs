@@ -13,8 +13,8 @@ use std::cell::OnceCell;
 
 /// The text being read, its file name, and the warnings collected so far.
 pub(super) struct Source<'a> {
-    text: &'a str,
-    file: Option<&'a str>,
+    pub(super) text: &'a str,
+    pub(super) file: Option<&'a str>,
     /// Byte offsets of line starts, built on the first warning (so many
     /// warnings stay linear in the file size).
     line_starts: OnceCell<Vec<usize>>,
@@ -28,6 +28,9 @@ pub(super) struct Source<'a> {
     /// In check mode, the links such a joint names: `(joint, parent or
     /// child, link, offset)`, checked once every link is known.
     pub dropped_joint_links: Vec<(String, &'static str, String, usize)>,
+    /// The text is xacro's output: a `${` or `$(` in it is literal (written
+    /// as `$${` in the xacro file), not an unexpanded substitution.
+    pub expanded: bool,
 }
 
 impl<'a> Source<'a> {
@@ -40,6 +43,7 @@ impl<'a> Source<'a> {
             collected: None,
             dropped_joints: Vec::new(),
             dropped_joint_links: Vec::new(),
+            expanded: false,
         }
     }
 
@@ -302,7 +306,7 @@ fn reject_xacro(src: &Source, doc: &Document) -> Result<()> {
                 xacro_message(&format!("<xacro:{}> element", node.tag_name().name())),
             ));
         }
-        for a in node.attributes() {
+        for a in node.attributes().filter(|_| !src.expanded) {
             let v = a.value();
             if v.contains("${") || v.contains("$(") {
                 return Err(src.error(

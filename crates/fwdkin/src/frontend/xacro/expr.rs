@@ -2,7 +2,8 @@
 //! evaluated here (nothing is executed).
 //!
 //! Literals (`1`, `2.5`, `1e-3`, `'text'`, `"text"`, `True`, `False`,
-//! `None`, lists `[a, b]`, tuples `(a, b)`); names (properties, macro
+//! `None`, lists `[a, b]`, tuples `(a, b)`, which are lists here and print
+//! as `[a, b]`, where Python prints `(a, b)`); names (properties, macro
 //! parameters, `pi`, `e`, `inf`, the `math`, `xacro` and `python`
 //! namespaces); `a.b` (namespaces, YAML dicts); `a[i]`, `a[i:j]`; calls of
 //! the built-in functions below; `+ - * / // % **`, unary `- + not`,

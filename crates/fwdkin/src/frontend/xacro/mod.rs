@@ -165,7 +165,7 @@ pub fn load_file_with_options(path: &str, options: &LoadOptions) -> Result<(Mode
 /// Reads an expansion's URDF, with locations mapped back to the xacro source.
 pub fn load_expansion(expansion: &Expansion, path: &str) -> Result<(Model, Vec<String>)> {
     let name = format!("{path} (expanded)");
-    match crate::frontend::urdf::load_str_with_warnings(&expansion.urdf, Some(&name)) {
+    match crate::frontend::urdf::load_expanded_str(&expansion.urdf, Some(&name)) {
         Ok((model, urdf_warnings)) => {
             let mut warnings = expansion.warnings.clone();
             warnings.extend(
@@ -191,7 +191,7 @@ pub fn load_expansion(expansion: &Expansion, path: &str) -> Result<(Model, Vec<S
 /// Every problem of a xacro file for `fwdkin check`: an expansion error, or
 /// every problem of the expanded URDF at the xacro element that made it.
 pub fn check_file(path: &str, options: &LoadOptions) -> Vec<crate::frontend::urdf::check::Problem> {
-    use crate::frontend::urdf::check::{check_str, Problem};
+    use crate::frontend::urdf::check::{check_expanded_str, Problem};
     let expansion = match expand_file(path, options) {
         Ok(x) => x,
         Err(e) => return vec![Problem::from_error(e)],
@@ -202,7 +202,7 @@ pub fn check_file(path: &str, options: &LoadOptions) -> Vec<crate::frontend::urd
         .iter()
         .map(|w| Problem::from_warning(w))
         .collect();
-    for mut p in check_str(&expansion.urdf, Some(&name)) {
+    for mut p in check_expanded_str(&expansion.urdf, Some(&name)) {
         if let Some(l) = &p.location {
             if l.file.as_deref() == Some(name.as_str()) {
                 if let Some(src) = expansion.source_of(l.line, l.column) {
