@@ -45,19 +45,34 @@ pub fn convert(
     output: Output,
     options: &DeriveOptions,
 ) -> Result<String> {
+    convert_with_warnings(model, target, end, output, options).map(|(text, _)| text)
+}
+
+/// As [`convert`], with the warnings of the conversion: an ill-conditioned
+/// DH table ([`crate::derive::conditioning`]), naming the joints.
+pub fn convert_with_warnings(
+    model: &Model,
+    target: Target,
+    end: Option<&str>,
+    output: Output,
+    options: &DeriveOptions,
+) -> Result<(String, Vec<String>)> {
+    let mut warnings = Vec::new();
     let chain = SerialChain::extract(model, end)?;
     let joints = chain.joints.len();
+    // Names come from the user's file: quoted and escaped as TOML basic
+    // strings, so no newline or other control character ends the comment.
     let origin = format!(
-        "# {} of '{}', the chain of {joints} joint{} from the root to '{}', written by fwdkin convert\n",
+        "# {} of {}, the chain of {joints} joint{} from the root to {}, written by fwdkin convert\n",
         match target {
             Target::Dh => "Standard DH table",
             Target::Mdh => "Modified DH table",
             Target::Poe => "Product of exponentials",
             Target::Ets => "ETS string",
         },
-        model.name(),
+        numbers::toml_string(model.name()),
         if joints == 1 { "" } else { "s" },
-        chain.end
+        numbers::toml_string(&chain.end)
     );
     let root = &model.links()[0].name;
     let chain_line = format!(
@@ -65,7 +80,7 @@ pub fn convert(
         if joints == 1 { "" } else { "s" },
         chain.end
     );
-    Ok(match (target, output) {
+    let text = match (target, output) {
         (Target::Dh | Target::Mdh, _) => {
             let conv = if target == Target::Dh {
                 Convention::Standard
@@ -73,6 +88,7 @@ pub fn convert(
                 Convention::Modified
             };
             let derived = chain.dh(conv, options)?;
+            warnings.extend(derived.warnings.iter().cloned());
             match output {
                 Output::Toml => origin + &dh::to_toml(&derived.table),
                 Output::Text => {
@@ -99,7 +115,8 @@ pub fn convert(
         (Target::Poe, Output::Text) => chain_line + &poe_text(&chain),
         (Target::Ets, Output::Toml) => origin + &ets::to_toml(&chain),
         (Target::Ets, Output::Text) => ets::to_ets(&chain) + "\n",
-    })
+    };
+    Ok((text, warnings))
 }
 
 /// The POE form as an aligned table: joint, type, h, p_{i-1,i}.
@@ -162,4 +179,36 @@ fn poe_text(chain: &SerialChain) -> String {
     out.push_str("tool rotation R_e:\n");
     out.push_str(&dh::pose_text(&p.tool.value));
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn model_name_with_a_newline_cannot_end_the_toml_comment() {
+        let urdf =
+            "<robot name=\"evil&#10;[injected]&#10;x = 1\"><link name=\"a\"/><link name=\"b\"/>\
+            <joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/>\
+            <origin xyz=\"0 0 1\"/><axis xyz=\"0 0 1\"/></joint></robot>";
+        let model = crate::frontend::urdf::load_str(urdf, None).unwrap();
+        for target in [Target::Dh, Target::Mdh, Target::Poe, Target::Ets] {
+            let text = convert(
+                &model,
+                target,
+                None,
+                Output::Toml,
+                &DeriveOptions::default(),
+            )
+            .unwrap();
+            let first = text.lines().next().unwrap();
+            assert!(
+                first.starts_with('#') && first.contains(r#""evil\n[injected]\nx = 1""#),
+                "{first}"
+            );
+            // The rest parses as TOML without the injected table.
+            let value: toml::Value = toml::from_str(&text).unwrap();
+            assert!(value.get("injected").is_none());
+        }
+    }
 }
