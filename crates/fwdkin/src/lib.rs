@@ -35,6 +35,7 @@ pub mod expr;
 pub mod fk;
 pub mod frontend;
 pub mod interop;
+pub mod joint_placement;
 pub mod jacobian;
 pub mod model;
 pub mod orientation;
