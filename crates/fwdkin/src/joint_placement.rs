@@ -19,10 +19,10 @@ use crate::pose::{Pose, Vec3};
 
 /// One joint's placement in the world at the configuration of a [`Data`].
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[allow(non_snake_case)] // poses are named by their frames: world_T_joint
 pub struct JointPlacement {
     /// `world_T_joint`: the joint frame before the joint's own motion
     /// (`world_T_parent_link · parent_T_joint`).
-    #[allow(non_snake_case)]
     pub world_T_joint: Pose,
     /// The joint's unit axis in world coordinates (`None` for fixed and
     /// floating joints, which have none).
