@@ -289,9 +289,9 @@ mod tests {
 
     #[test]
     fn pose_readout_matches_the_planar2r_closed_form() {
-        // Siciliano planar 2R (a1 = a2 = 1): p = (c1 + c12, s1 + s12, 0), yaw = q1 + q2.
+        // Siciliano planar 2R (a1 = a2 = 1): link 2 at p = (c1 + c12, s1 + s12, 0), yaw = q1 + q2.
         let model = fwdkin::load("builtin:planar2r").unwrap();
-        let (status, body) = pose(&model, Some("0.3,0.4"), Some("tool"), None);
+        let (status, body) = pose(&model, Some("0.3,0.4"), Some("link2"), None);
         assert_eq!(status, 200, "{body}");
         let r = &body["readout"];
         let p: Vec<f64> = serde_json::from_value(r["p"].clone()).unwrap();

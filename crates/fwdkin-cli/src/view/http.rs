@@ -228,6 +228,11 @@ where
             };
             if let Some(r) = response {
                 write_response(&stream, &r, false);
+                // Read what the client still sends (briefly, boundedly), so
+                // closing does not reset the connection before it reads the error.
+                let _ = stream.shutdown(std::net::Shutdown::Write);
+                let _ = stream.set_read_timeout(Some(Duration::from_millis(500)));
+                let _ = std::io::copy(&mut (&stream).take(1 << 20), &mut std::io::sink());
             }
             active.fetch_sub(1, Ordering::SeqCst);
         });
