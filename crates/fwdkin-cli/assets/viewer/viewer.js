@@ -19,6 +19,7 @@ const state = {
   triads: new Set(),
   pose: null,
   size: 1,
+  floor: 0,
   pending: 0,
   requestId: 0,
 };
@@ -33,8 +34,28 @@ async function getJson(url) {
   return body;
 }
 
+// Warnings: the first few in view, the rest folded (a robot may miss dozens of meshes).
 function addWarning(text) {
-  $('warnings').appendChild(el('li', text));
+  const list = $('warnings');
+  const shown = list.querySelectorAll(':scope > li').length;
+  if (shown < 3) {
+    list.appendChild(el('li', text));
+    return;
+  }
+  let more = $('more-warnings');
+  if (!more) {
+    more = el('details');
+    more.id = 'more-warnings';
+    more.appendChild(el('summary'));
+    more.appendChild(el('ul'));
+    const item = el('li');
+    item.className = 'more';
+    item.appendChild(more);
+    list.appendChild(item);
+  }
+  more.querySelector('ul').appendChild(el('li', text));
+  const n = more.querySelectorAll('ul > li').length;
+  more.querySelector('summary').textContent = `${n} more warning${n > 1 ? 's' : ''}`;
 }
 
 function readUrl(model) {
@@ -83,7 +104,8 @@ function buildSliders() {
     row.className = 'slider';
     const [lo, hi] = v.slider;
     const unit = v.angular ? (state.deg ? '°' : 'rad') : 'm';
-    const label = el('label', `${v.name} [${round(toUser(i, lo))}, ${round(toUser(i, hi))}] ${unit}`);
+    const short = (x) => Number(toUser(i, x).toFixed(4));
+    const label = el('label', `${v.name} [${short(lo)}, ${short(hi)}] ${unit}`);
     label.htmlFor = `q${i}`;
     const range = el('input');
     Object.assign(range, { type: 'range', id: `q${i}` });
@@ -119,6 +141,7 @@ function buildFrameControls() {
   const frames = state.model.frames;
   const sel = $('frame');
   const rel = $('relative');
+  const list = $('frames');
   sel.replaceChildren();
   rel.replaceChildren();
   const world = el('option', 'world');
@@ -134,6 +157,11 @@ function buildFrameControls() {
   rel.value = String(state.relative);
   sel.addEventListener('change', () => {
     state.frame = Number(sel.value);
+    // The frame read out is drawn.
+    state.triads.add(state.frame);
+    const box = list.querySelector(`input[data-frame="${state.frame}"]`);
+    if (box) box.checked = true;
+    syncTriads();
     update();
   });
   rel.addEventListener('change', () => {
@@ -141,7 +169,6 @@ function buildFrameControls() {
     update();
   });
 
-  const list = $('frames');
   list.replaceChildren();
   frames.forEach((f, i) => {
     const label = el('label');
@@ -314,6 +341,8 @@ class Scene3d {
     const cells = Math.max(10, Math.ceil((size * 3) / step / 2) * 2);
     const grid = new THREE.GridHelper(cells * step, cells, 0xb0b0b0, 0xd6d6d6);
     grid.rotation.x = Math.PI / 2;
+    // On the ground: under the lowest frame at q = 0 (a humanoid's soles), else at z = 0.
+    grid.position.z = Math.min(0, state.floor);
     this.scene.add(grid);
     $('grid-step').textContent = `${step} m cells`;
 
@@ -515,7 +544,16 @@ class Scene3d {
   }
 
   fit() {
-    const box = new THREE.Box3().setFromObject(this.robot);
+    // The box of what is drawn: Box3.setFromObject would count hidden parts too.
+    this.scene.updateMatrixWorld();
+    const box = new THREE.Box3();
+    for (const group of [this.robot, this.skeleton, this.axes]) {
+      group.traverseVisible((o) => {
+        if (!o.geometry || o.name === 'placeholder') return;
+        if (!o.geometry.boundingBox) o.geometry.computeBoundingBox();
+        box.union(o.geometry.boundingBox.clone().applyMatrix4(o.matrixWorld));
+      });
+    }
     if (state.pose) {
       state.pose.frames.forEach((m) => box.expandByPoint(new THREE.Vector3(m[3], m[7], m[11])));
     }
@@ -525,7 +563,7 @@ class Scene3d {
     const dist = r / Math.sin((this.camera.fov * Math.PI) / 360);
     const dir = new THREE.Vector3(1.1, 1.0, 0.65).normalize();
     this.controls.target.copy(sphere.center);
-    this.camera.position.copy(sphere.center).addScaledVector(dir, dist * 1.05);
+    this.camera.position.copy(sphere.center).addScaledVector(dir, dist * 1.15);
     this.camera.near = dist / 100;
     this.camera.far = dist * 100;
     this.camera.updateProjectionMatrix();
@@ -574,9 +612,13 @@ class Scene3d {
     const show = $('names').checked;
     const w = this.canvas.clientWidth;
     const h = this.canvas.clientHeight;
+    // Frames at one point (link6 and tool) share one label: "link6, tool".
+    const at = new Map();
     this.triads.forEach((t, i) => {
       const label = this.labels[i];
-      if (!show || !t.visible || !state.pose) {
+      label.textContent = state.model.frames[i].name;
+      // The selected frame keeps its name even with names off.
+      if (!(show || i === state.frame) || !t.visible || !state.pose) {
         label.style.display = 'none';
         return;
       }
@@ -586,9 +628,19 @@ class Scene3d {
         label.style.display = 'none';
         return;
       }
+      const x = ((p.x + 1) / 2) * w;
+      const y = ((1 - p.y) / 2) * h;
+      const key = `${Math.round(x / 4)},${Math.round(y / 4)}`;
+      const first = at.get(key);
+      if (first) {
+        first.textContent += `, ${state.model.frames[i].name}`;
+        label.style.display = 'none';
+        return;
+      }
+      at.set(key, label);
       label.style.display = '';
-      label.style.left = `${((p.x + 1) / 2) * w}px`;
-      label.style.top = `${((1 - p.y) / 2) * h}px`;
+      label.style.left = `${x}px`;
+      label.style.top = `${y}px`;
     });
   }
 }
@@ -686,6 +738,7 @@ function robotSize(pose) {
   const box = new THREE.Box3();
   pose.frames.forEach((m) => box.expandByPoint(new THREE.Vector3(m[3], m[7], m[11])));
   pose.joints.forEach((j) => box.expandByPoint(new THREE.Vector3(...j.origin)));
+  state.floor = box.isEmpty() ? 0 : box.min.z;
   const d = box.isEmpty() ? 1 : box.getSize(new THREE.Vector3()).length();
   return Math.min(Math.max(d, 0.2), 50);
 }
@@ -700,7 +753,10 @@ async function main() {
   $('deg').checked = state.deg;
   // Triads: every frame on a small robot; the end effectors on a big tree.
   const all = model.frames.map((_, i) => i);
-  state.triads = new Set(model.frames.length <= 30 ? all : [0, ...model.end_effectors]);
+  const big = model.frames.length > 30;
+  state.triads = new Set(big ? [0, ...model.end_effectors, state.frame] : all);
+  // On a big tree names would pile up: only the selected frame's, until asked.
+  $('names').checked = !big;
   state.size = robotSize(await getJson('api/pose'));
 
   const canvas = $('canvas');
