@@ -5,7 +5,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 if ! command -v chromium >/dev/null; then
-  apt-get install -y --no-install-recommends chromium >/dev/null
+  apt-get install -y --no-install-recommends chromium >/dev/null \
+    || { apt-get update >/dev/null && apt-get install -y --no-install-recommends chromium >/dev/null; }
 fi
 cargo build -p fwdkin-cli --bin fwdkin
 cd crates/fwdkin-cli/tests/browser

@@ -525,7 +525,7 @@ class Scene3d {
       const dir = pose.joints[i].axis;
       if (axis && dir) {
         const d = new THREE.Vector3(...dir);
-        const len = state.size * 0.12;
+        const len = state.size * (model.joints.length > 20 ? 0.05 : 0.12);
         if (axis.kind === 'arrow') {
           axis.obj.position.copy(o);
           axis.obj.setDirection(d);
