@@ -660,7 +660,11 @@ class Scene2d {
     document.body.dataset.renderer = '2d';
     new ResizeObserver(() => this.draw()).observe(canvas.parentElement);
   }
-  build() {}
+  build() {
+    // The 2-D view always draws the skeleton.
+    $('skeleton').checked = true;
+    $('skeleton').disabled = true;
+  }
   fit() {
     this.draw();
   }
@@ -703,12 +707,19 @@ class Scene2d {
     });
     ctx.fillStyle = '#222';
     ctx.font = '11px sans-serif';
+    // Frames at one point share one label, as in 3-D.
+    const labels = new Map();
     pose.frames.forEach((m, i) => {
       ctx.beginPath();
       ctx.arc(sx(m[3]), sz(m[11]), 3, 0, 2 * Math.PI);
       ctx.fill();
-      if (state.triads.has(i) && $('names').checked) ctx.fillText(state.model.frames[i].name, sx(m[3]) + 5, sz(m[11]) - 5);
+      if (!state.triads.has(i) || !($('names').checked || i === state.frame)) return;
+      const key = `${Math.round(sx(m[3]) / 4)},${Math.round(sz(m[11]) / 4)}`;
+      const names = labels.get(key) || { x: sx(m[3]), y: sz(m[11]), names: [] };
+      names.names.push(state.model.frames[i].name);
+      labels.set(key, names);
     });
+    labels.forEach((l) => ctx.fillText(l.names.join(', '), l.x + 5, l.y - 5));
     if (this.points) {
       ctx.fillStyle = 'rgba(123,31,162,0.3)';
       for (let i = 0; i < this.points.length; i += 3) ctx.fillRect(sx(this.points[i]), sz(this.points[i + 2]), 1, 1);
