@@ -111,6 +111,30 @@ test('the mesh robot loads without console errors and draws STL, OBJ and DAE mes
   for (const k of ['red', 'green', 'yellow', 'blue']) assert.ok(c[k].pixels > 300, `${k} mesh pixels: ${JSON.stringify(c)}`);
   // The chain stands upright: binary STL (red) below ASCII STL (green) below OBJ below DAE (blue).
   assert.ok(c.red.row > c.green.row && c.green.row > c.yellow.row && c.yellow.row > c.blue.row, JSON.stringify(c));
+  // The other frame controls: skeleton, one triad with its name, names, fit.
+  const canvas = () => page.evaluate(() => document.getElementById('canvas').toDataURL());
+  const plain = await canvas();
+  await page.check('#skeleton');
+  await settle(page);
+  assert.notEqual(await canvas(), plain, 'the skeleton box draws nothing');
+  await page.uncheck('#skeleton');
+  await page.check('#frames input[data-frame="2"]');
+  await settle(page);
+  const visibleLabels = () =>
+    page.$$eval('#labels-layer div', (ls) => ls.filter((l) => l.style.display !== 'none').map((l) => l.textContent));
+  assert.ok((await visibleLabels()).includes('stl_ascii'), String(await visibleLabels()));
+  await page.uncheck('#names');
+  await settle(page);
+  assert.ok(!(await visibleLabels()).includes('stl_ascii'));
+  await page.uncheck('#frames input[data-frame="2"]');
+  await page.mouse.move(800, 400);
+  await page.mouse.wheel(0, 2000); // zoom out
+  await settle(page);
+  const zoomed = await canvas();
+  await page.click('#fit');
+  await settle(page);
+  assert.notEqual(await canvas(), zoomed, 'fit does not move the camera');
+  assert.equal(await canvas(), plain, 'fit does not return to the fitted view');
   assert.deepEqual(errors, []);
   // The missing mesh is listed in the page.
   const warnings = await page.textContent('#warnings');
