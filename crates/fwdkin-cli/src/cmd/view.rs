@@ -58,8 +58,14 @@ pub fn run(args: Args) -> CmdResult {
         None => model.name().to_string(),
     };
 
-    let listener = TcpListener::bind((args.host.as_str(), args.port))
-        .map_err(|e| format!("cannot listen on {}:{}: {e}", args.host, args.port))?;
+    let listener = TcpListener::bind((args.host.as_str(), args.port)).map_err(|e| {
+        let hint = if e.kind() == std::io::ErrorKind::AddrInUse {
+            " (--port 0 picks a free port)"
+        } else {
+            ""
+        };
+        format!("cannot listen on {}:{}: {e}{hint}", args.host, args.port)
+    })?;
     let address = listener.local_addr().map_err(|e| e.to_string())?;
     let host = if address.ip().is_unspecified() {
         "127.0.0.1".to_string()
