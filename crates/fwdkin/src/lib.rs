@@ -36,6 +36,7 @@ pub mod fk;
 pub mod frontend;
 pub mod interop;
 pub mod jacobian;
+pub mod joint_placement;
 pub mod model;
 pub mod opspace;
 pub mod orientation;
