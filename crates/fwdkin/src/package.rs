@@ -99,6 +99,20 @@ impl PackageResolver {
     /// The root folder of package `package`; `near` is the file (or folder)
     /// that refers to it, whose ancestors are searched last.
     pub fn find(&self, package: &str, near: Option<&Path>) -> Result<PathBuf, PackageNotFound> {
+        // Exact first (a `package.xml` naming the package wins); then, as ROS
+        // users expect of installed trees such as example-robot-data (folder
+        // `example-robot-data`, package.xml `example_robot_descriptions`), a
+        // folder of the package's name whatever its package.xml says.
+        self.find_matching(package, near, Match::Exact)
+            .or_else(|_| self.find_matching(package, near, Match::FolderName))
+    }
+
+    fn find_matching(
+        &self,
+        package: &str,
+        near: Option<&Path>,
+        how: Match,
+    ) -> Result<PathBuf, PackageNotFound> {
         let mut searched = Vec::new();
         let valid = !package.is_empty()
             && !package.contains(['/', '\\'])
@@ -107,7 +121,7 @@ impl PackageResolver {
         if valid {
             for root in self.package_paths.iter().chain(&self.ros_package_path) {
                 searched.push(root.clone());
-                if let Some(found) = search_below(root, package, SEARCH_DEPTH) {
+                if let Some(found) = search_below(root, package, SEARCH_DEPTH, how) {
                     return Ok(found);
                 }
             }
@@ -131,7 +145,7 @@ impl PackageResolver {
                         dir
                     };
                     searched.push(dir.to_path_buf());
-                    if is_package(dir, package) {
+                    if is_package(dir, package, how) {
                         return Ok(dir.to_path_buf());
                     }
                     let sibling = dir.join(package);
@@ -151,6 +165,13 @@ impl PackageResolver {
     /// through [`find`](Self::find), `file:///abs/path` as is, and any other
     /// path relative to `base_dir` (the referring file's folder).
     pub fn resolve(&self, url: &str, base_dir: &Path) -> Result<PathBuf, PackageNotFound> {
+        // `package:///PKG/...` (an empty authority, as some installed URDFs
+        // write it) means `package://PKG/...`.
+        let url = match url.strip_prefix("package:///") {
+            Some(rest) => format!("package://{rest}"),
+            None => url.to_string(),
+        };
+        let url = url.as_str();
         if let Some(rest) = url.strip_prefix("package://") {
             let (package, path) = rest.split_once('/').unwrap_or((rest, ""));
             let root = self.find(package, Some(base_dir))?;
@@ -172,22 +193,31 @@ impl PackageResolver {
     }
 }
 
-/// Whether `dir` is package `package`: its `package.xml` names it, or it has
-/// no `package.xml` and its folder name is the package's.
-fn is_package(dir: &Path, package: &str) -> bool {
-    match package_xml_name(&dir.join("package.xml")) {
-        Some(name) => name == package,
-        None => dir.file_name().is_some_and(|n| n == package) && dir.is_dir(),
+/// How a folder is matched to a package name.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Match {
+    /// Its `package.xml` names the package, or it has none and its folder name is the package's.
+    Exact,
+    /// Its folder name is the package's, whatever its `package.xml` says.
+    FolderName,
+}
+
+/// Whether `dir` is package `package` (see [`Match`]).
+fn is_package(dir: &Path, package: &str, how: Match) -> bool {
+    let named = dir.file_name().is_some_and(|n| n == package) && dir.is_dir();
+    match (how, package_xml_name(&dir.join("package.xml"))) {
+        (Match::Exact, Some(name)) => name == package,
+        _ => named,
     }
 }
 
 /// Breadth-first search below `root` for package `package`, `depth` levels deep.
-fn search_below(root: &Path, package: &str, depth: usize) -> Option<PathBuf> {
+fn search_below(root: &Path, package: &str, depth: usize, how: Match) -> Option<PathBuf> {
     let mut level = vec![root.to_path_buf()];
     for _ in 0..=depth {
         let mut next = Vec::new();
         for dir in &level {
-            if is_package(dir, package) {
+            if is_package(dir, package, how) {
                 return Some(dir.clone());
             }
             let Ok(entries) = std::fs::read_dir(dir) else {
@@ -252,8 +282,42 @@ mod tests {
             r.find("arm_description", None).unwrap(),
             dir.join("src/arm_description_pkg")
         );
-        // The folder's own name does not count once its package.xml says otherwise.
-        assert!(r.find("arm_description_pkg", None).is_err());
+        // The folder's own name counts only when no package.xml names the package.
+        assert_eq!(
+            r.find("arm_description_pkg", None).unwrap(),
+            dir.join("src/arm_description_pkg")
+        );
+    }
+
+    #[test]
+    fn an_exact_package_xml_beats_a_folder_of_the_same_name() {
+        let dir = scratch("exact");
+        std::fs::create_dir_all(dir.join("a/robot")).unwrap();
+        std::fs::write(
+            dir.join("a/robot/package.xml"),
+            "<package><name>other</name></package>",
+        )
+        .unwrap();
+        std::fs::create_dir_all(dir.join("b/real")).unwrap();
+        std::fs::write(
+            dir.join("b/real/package.xml"),
+            "<package><name>robot</name></package>",
+        )
+        .unwrap();
+        let r = PackageResolver::from_parts(std::slice::from_ref(&dir), None, None);
+        assert_eq!(r.find("robot", None).unwrap(), dir.join("b/real"));
+    }
+
+    #[test]
+    fn triple_slash_package_urls_name_the_package() {
+        let dir = scratch("triple");
+        std::fs::create_dir_all(dir.join("talos_data/meshes")).unwrap();
+        let r = PackageResolver::from_parts(std::slice::from_ref(&dir), None, None);
+        assert_eq!(
+            r.resolve("package:///talos_data/meshes/a.stl", &dir)
+                .unwrap(),
+            dir.join("talos_data/meshes/a.stl")
+        );
     }
 
     #[test]

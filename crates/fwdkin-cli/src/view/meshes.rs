@@ -56,15 +56,8 @@ pub fn resolve_meshes(
             if meshes.iter().any(|m| &m.url == filename) {
                 continue;
             }
-            // `package:///PKG/...` (an empty authority, as in some installed
-            // URDFs such as example-robot-data's Talos) means `package://PKG/...`.
-            let url = match filename.strip_prefix("package:///") {
-                Some(rest) => format!("package://{rest}"),
-                None => filename.clone(),
-            };
-            let mut mesh = resolve_one(&url, base_dir, resolver);
-            mesh.url = filename.clone();
-            meshes.push(mesh);
+            // `package:///PKG/...` is resolved as `package://PKG/...` by the resolver.
+            meshes.push(resolve_one(filename, base_dir, resolver));
         }
     }
     meshes
