@@ -149,3 +149,33 @@ fn converted_model_files_load_back_and_give_the_same_pose() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn mjcf_export_loads_back_with_the_same_pose_of_every_link() {
+    let dir = support::tmp_dir("convert-mjcf");
+    let ur5 = robot("ur5");
+    let q = "0.3,-1.1,0.7,2.0,-0.4,1.3";
+    let text = ok(fwdkin(&["convert", &ur5, "--to", "mjcf"]));
+    assert!(text.starts_with("<mujoco model=\"ur5\">"), "{text}");
+    // No extension: the `<mujoco>` root decides the format.
+    let path = dir.join("ur5-exported");
+    std::fs::write(&path, text).unwrap();
+    for frame in ["shoulder_link", "wrist_3_link", "tool0"] {
+        let want = fk_matrix(&ur5, q, frame);
+        let got = fk_matrix(path.to_str().unwrap(), q, frame);
+        let d = got
+            .iter()
+            .zip(&want)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(d < 1e-9, "{frame}: differs by {d:e}");
+    }
+    let e = err(fwdkin(&[
+        "convert", &ur5, "--to", "mjcf", "--frame", "tool0",
+    ]));
+    assert!(
+        e.contains("--to mjcf writes the whole model as MJCF"),
+        "{e}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -20,6 +20,8 @@ pub enum To {
     Poe,
     /// Elementary transform string with numeric constants.
     Ets,
+    /// MuJoCo MJCF: bodies per link, joints with anchors, axes and limits, sites, mimics as equalities.
+    Mjcf,
 }
 
 /// Output format (`--format`).
@@ -60,7 +62,7 @@ pub fn run(args: Args) -> CmdResult {
         ));
     }
     let target = match args.to {
-        To::Urdf => return urdf(&args),
+        To::Urdf | To::Mjcf => return whole_model(&args),
         To::Dh => Target::Dh,
         To::Mdh => Target::Mdh,
         To::Poe => Target::Poe,
@@ -83,15 +85,23 @@ pub fn run(args: Args) -> CmdResult {
     write(&text)
 }
 
-/// `--to urdf`: the whole model (a URDF holds trees, so no chain is picked).
-fn urdf(args: &Args) -> CmdResult {
+/// `--to urdf` and `--to mjcf`: the whole model (both hold trees, so no chain is picked).
+fn whole_model(args: &Args) -> CmdResult {
+    let format = if args.to == To::Mjcf { "MJCF" } else { "URDF" };
     if args.frame.is_some() || args.format.is_some() {
-        return Err("--frame and --format apply to --to dh, mdh, poe and ets; \
-                    --to urdf writes the whole model as URDF"
-            .into());
+        return Err(format!(
+            "--frame and --format apply to --to dh, mdh, poe and ets; \
+             --to {} writes the whole model as {format}",
+            format.to_ascii_lowercase()
+        ));
     }
     let model = common::load_model(&args.model)?;
-    write(&fwdkin::export::urdf::to_urdf(&model).map_err(|e| e.to_string())?)
+    let text = if args.to == To::Mjcf {
+        fwdkin::export::mjcf::to_mjcf(&model)
+    } else {
+        fwdkin::export::urdf::to_urdf(&model)
+    };
+    write(&text.map_err(|e| e.to_string())?)
 }
 
 fn write(text: &str) -> CmdResult {
