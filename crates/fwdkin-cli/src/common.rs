@@ -24,7 +24,7 @@ pub fn load_options() -> &'static fwdkin::LoadOptions {
 pub fn load_model(spec: &str) -> Result<fwdkin::Model, String> {
     let loaded = fwdkin::load_with_options(spec, load_options()).map(|(model, warnings)| {
         for w in warnings {
-            eprintln!("fwdkin: {w}");
+            eprintln!("fwdkin: {}", fwdkin::escape::terminal_text(&w));
         }
         model
     });
@@ -162,12 +162,58 @@ pub fn operational_coordinates(pose: &Pose, repr: Repr, deg: bool) -> Result<Coo
 }
 
 /// A write error as a command error. A closed pipe (`fwdkin ... | head`)
-/// is no error: the reader has what it wanted, so the command ends quietly.
+/// is no error: the reader has what it wanted, so the command ends quietly
+/// with status 0.
 pub fn write_error(e: io::Error) -> String {
     if e.kind() == io::ErrorKind::BrokenPipe {
         std::process::exit(0);
     }
     format!("cannot write the output: {e}")
+}
+
+// ---------------------------------------------------------------------------
+// Output: the one checked path for everything the CLI writes.
+
+/// Writes `text` to stdout, checked (see [`write_error`]). Everything a
+/// command prints goes through here or [`outln!`](crate::outln), and `main`
+/// ends with [`finish_stdout`], so no write error is lost in a buffer.
+pub fn out_str(text: &str) -> CmdResult {
+    io::stdout()
+        .lock()
+        .write_all(text.as_bytes())
+        .map_err(write_error)
+}
+
+/// Flushes stdout at the end of a command: a write that failed in the
+/// buffer (`> /dev/full`) is reported, a closed pipe ends quietly.
+pub fn finish_stdout() -> CmdResult {
+    io::stdout().flush().map_err(write_error)
+}
+
+/// Writes a whole file, flushed and checked, with an error naming the file.
+pub fn write_file(path: &str, bytes: &[u8]) -> CmdResult {
+    std::fs::write(path, bytes).map_err(|e| format!("cannot write {path}: {e}"))
+}
+
+/// `print!` through [`out_str`]: returns the command error from the
+/// enclosing function when the write fails.
+#[macro_export]
+macro_rules! out {
+    ($($arg:tt)*) => {
+        $crate::common::out_str(&format!($($arg)*))?
+    };
+}
+
+/// `println!` through [`out_str`]: returns the command error from the
+/// enclosing function when the write fails.
+#[macro_export]
+macro_rules! outln {
+    () => {
+        $crate::common::out_str("\n")?
+    };
+    ($($arg:tt)*) => {
+        $crate::common::out_str(&format!("{}\n", format_args!($($arg)*)))?
+    };
 }
 
 // ---------------------------------------------------------------------------

@@ -90,11 +90,15 @@ fn main() -> ExitCode {
         Command::Xacro(a) => cmd::xacro::run(a),
         Command::View(a) => cmd::view::run(a),
     };
+    // Whatever is still buffered is written now, checked: `> /dev/full` fails here.
+    let result = result.and_then(|()| common::finish_stdout());
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            // One line, whatever the error says.
-            eprintln!("fwdkin: error: {}", e.replace('\n', " "));
+            // One line, whatever the error says, with no control character
+            // from a hostile name reaching the terminal.
+            let line = e.replace('\n', " ");
+            eprintln!("fwdkin: error: {}", fwdkin::escape::terminal_text(&line));
             ExitCode::FAILURE
         }
     }

@@ -29,6 +29,7 @@ pub mod builtin;
 pub mod derive;
 pub mod elementary;
 pub mod error;
+pub mod escape;
 pub mod explain;
 pub mod export;
 pub mod expr;

@@ -81,34 +81,34 @@ pub fn run(args: Args) -> CmdResult {
                     })
                     .collect();
             }
-            println!("{out}");
+            crate::outln!("{out}");
         }
         Format::Text => {
-            println!(
+            crate::outln!(
                 "model {}, frame {}, task {} ({})",
                 model.name(),
                 a.frame,
                 a.task.name,
                 a.task.component_names().join(", ")
             );
-            println!("planar chain: {}", if a.planar { "yes" } else { "no" });
-            println!(
+            crate::outln!("planar chain: {}", if a.planar { "yes" } else { "no" });
+            crate::outln!(
                 "degrees of mobility  n = {} ({})",
                 a.n,
                 a.variables.join(", ")
             );
-            println!("task DOF             m = {}", a.m);
+            crate::outln!("task DOF             m = {}", a.m);
             if a.redundant {
-                println!(
+                crate::outln!(
                     "kinematically redundant: yes, degree of redundancy n - m = {}",
                     a.degree
                 );
             } else if a.m > a.n {
-                println!(
+                crate::outln!(
                     "kinematically redundant: no (m > n: the joints cannot produce every task motion)"
                 );
             } else {
-                println!("kinematically redundant: no (n = m)");
+                crate::outln!("kinematically redundant: no (n = m)");
             }
             let note = if a.jacobian_rank < a.m {
                 format!(
@@ -118,15 +118,16 @@ pub fn run(args: Args) -> CmdResult {
             } else {
                 String::new()
             };
-            println!(
+            crate::outln!(
                 "generic rank of the task Jacobian: {} (max over {} sampled configurations){note}",
-                a.jacobian_rank, a.samples
+                a.jacobian_rank,
+                a.samples
             );
             if args.singularities {
                 if a.singularities.is_empty() {
-                    println!("singular configurations: none found");
+                    crate::outln!("singular configurations: none found");
                 } else {
-                    println!(
+                    crate::outln!(
                         "singular configurations found (rank < {}):",
                         a.jacobian_rank
                     );
@@ -136,7 +137,7 @@ pub fn run(args: Args) -> CmdResult {
                             Some(k) => format!("met sweeping {}", model.variables()[k].name),
                             None => "the zero configuration".to_string(),
                         };
-                        println!("  q = [{}]  rank {}  ({how})", q.join(", "), s.rank);
+                        crate::outln!("  q = [{}]  rank {}  ({how})", q.join(", "), s.rank);
                     }
                 }
             }

@@ -157,16 +157,16 @@ pub fn run(args: Args) -> CmdResult {
                 "batch_ee_ns_per_config_all_threads": round2(all_threads),
                 "threads": threads,
             });
-            println!("{v}");
+            crate::outln!("{v}");
         }
         Format::Text => {
-            println!(
+            crate::outln!(
                 "model {}: {dof} joint variables, {} links, {} frames",
                 model.name(),
                 model.links().len(),
                 model.frames().len()
             );
-            println!(
+            crate::outln!(
                 "{n} random configurations within the limits, {} of {} runs",
                 if args.statistic == Statistic::Min {
                     "minimum"
@@ -177,7 +177,7 @@ pub fn run(args: Args) -> CmdResult {
             );
             let shown: Vec<&str> = ee_names.iter().take(4).copied().collect();
             let more = ee_names.len().saturating_sub(shown.len());
-            println!(
+            crate::outln!(
                 "end-effector (leaf) frames: {}{}",
                 shown.join(", "),
                 if more > 0 {
@@ -186,11 +186,11 @@ pub fn run(args: Args) -> CmdResult {
                     String::new()
                 }
             );
-            println!("single configuration, all frames:      {single:9.1} ns");
-            println!(
+            crate::outln!("single configuration, all frames:      {single:9.1} ns");
+            crate::outln!(
                 "batch, end-effector poses, 1 thread:   {one_thread:9.1} ns per configuration"
             );
-            println!(
+            crate::outln!(
                 "batch, end-effector poses, {threads} thread{}: {all_threads:9.1} ns per configuration",
                 if threads == 1 { " " } else { "s" }
             );

@@ -132,7 +132,7 @@ pub fn run(args: Args) -> CmdResult {
             if let (Some(r), Some(p)) = (repr, phi) {
                 out[r.key()] = json!(p);
             }
-            println!("{out}");
+            crate::outln!("{out}");
         }
         Format::Text => {
             let axes = if reference == Reference::World {
@@ -144,12 +144,12 @@ pub fn run(args: Args) -> CmdResult {
                 None => "geometric Jacobian".to_string(),
                 Some(r) => format!("analytical Jacobian ({})", r.name()),
             };
-            println!(
+            crate::outln!(
                 "{}: {}",
                 model.name(),
                 common::q_text(&model, &q_user, args.deg)
             );
-            println!("{what} of frame {frame_name} ({axes}), linear rows first");
+            crate::outln!("{what} of frame {frame_name} ({axes}), linear rows first");
             if let (Some(r), Some(p)) = (repr, phi) {
                 let parts: Vec<String> = r
                     .labels()
@@ -157,22 +157,22 @@ pub fn run(args: Args) -> CmdResult {
                     .zip(p)
                     .map(|(l, v)| format!("{l} = {}", common::fixed6(v)))
                     .collect();
-                println!("at {}", parts.join(", "));
+                crate::outln!("at {}", parts.join(", "));
             }
             let width = names.iter().map(|n| n.len()).max().unwrap_or(0).max(10);
-            print!("{:>8}", "");
+            crate::out!("{:>8}", "");
             for n in &names {
-                print!(" {n:>width$}");
+                crate::out!(" {n:>width$}");
             }
-            println!();
+            crate::outln!();
             for (r, label) in labels.iter().enumerate() {
-                print!("{label:>8}");
+                crate::out!("{label:>8}");
                 for v in jac.row(r) {
-                    print!(" {:>width$}", common::fixed6(v));
+                    crate::out!(" {:>width$}", common::fixed6(v));
                 }
-                println!();
+                crate::outln!();
             }
-            println!(
+            crate::outln!(
                 "manipulability sqrt(det(J J^T)) of the geometric Jacobian over {} ({}): {}",
                 task.name,
                 task.component_names().join(", "),

@@ -26,7 +26,7 @@ pub struct Args {
 pub fn run(args: Args) -> CmdResult {
     ImageFormat::of(&args.out)?;
     let (model, q, _) = args.at.load(args.deg, false)?;
-    let scene = scene(&model, &q, &args.at.model)?;
+    let scene = scene(&model, &q, model.name())?;
     render::draw_robot(&args.out, &scene, args.view)
 }
 
@@ -70,26 +70,35 @@ pub fn scene(model: &Model, q: &[f64], title: &str) -> Result<Scene, String> {
             s.links.push((l, o));
         }
     }
-    // One triad per distinct pose, named after all its frames.
-    let mut triads: Vec<(fwdkin::Pose, Vec<String>)> = Vec::new();
+    // One triad per distinct pose, named after all its frames; the end
+    // effectors and the base are the labels a crowded picture keeps.
+    let mut ends = model.end_effector_frames();
+    let parents: Vec<usize> = model.joints().iter().map(|j| j.parent).collect();
+    ends.extend((0..model.frames().len()).filter(|&f| !parents.contains(&model.frames()[f].link)));
+    let mut triads: Vec<(fwdkin::Pose, Vec<String>, bool)> = Vec::new();
     for (f, frame) in model.frames().iter().enumerate() {
         let pose = data.o_m_frame[f];
+        let important = f == 0 || ends.contains(&f);
         match triads
             .iter_mut()
-            .find(|(p, _)| p.max_abs_diff(&pose) < 1e-9)
+            .find(|(p, _, _)| p.max_abs_diff(&pose) < 1e-9)
         {
-            Some((_, names)) => names.push(frame.name.clone()),
-            None => triads.push((pose, vec![frame.name.clone()])),
+            Some((_, names, imp)) => {
+                names.push(frame.name.clone());
+                *imp |= important;
+            }
+            None => triads.push((pose, vec![frame.name.clone()], important)),
         }
     }
     s.triads = triads
         .into_iter()
-        .map(|(p, names)| {
+        .map(|(p, names, important)| {
             let r = p.rotation;
             Triad {
                 origin: p.translation,
                 axes: [0, 1, 2].map(|c| [r[0][c], r[1][c], r[2][c]]),
                 label: names.join(", "),
+                important,
             }
         })
         .collect();

@@ -61,29 +61,21 @@ pub fn run(args: Args) -> CmdResult {
         None => default_frame(&model)?,
     };
     let fk = forward_kinematics(&model, &frame, &options).map_err(|e| e.to_string())?;
-    let valid_name = args
-        .name
-        .chars()
-        .next()
-        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
-        && args
-            .name
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || c == '_');
-    if !valid_name {
+    if !fwdkin::escape::is_identifier(&args.name) {
         return Err(format!(
-            "--name '{}' is not an identifier (letters, digits and '_', not starting with a digit)",
+            "--name '{}' is not an identifier (letters, digits and '_', not starting with a digit or '__', no keyword of Rust, C or Python)",
             args.name
         ));
     }
     let out = match args.format {
-        Format::Text => fk.to_text(),
+        // Text is for a terminal: no control character of a name reaches it.
+        Format::Text => fwdkin::escape::terminal_lines(&fk.to_text()),
         Format::Latex => fk.to_latex(),
         Format::Rust => fk.to_code(Language::Rust, &args.name),
         Format::C => fk.to_code(Language::C, &args.name),
         Format::Python => fk.to_code(Language::Python, &args.name),
     };
-    print!("{out}");
+    crate::out!("{out}");
     Ok(())
 }
 

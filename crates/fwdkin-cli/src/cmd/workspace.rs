@@ -169,7 +169,7 @@ pub fn run(args: Args) -> CmdResult {
         kept.sort_by_key(|k| k.0);
         plot(
             path,
-            &args.model,
+            model.name(),
             &result,
             &kept,
             model.base().value.translation,
@@ -216,8 +216,8 @@ fn write_points(
             out,
             "ply\nformat ascii 1.0\ncomment fwdkin workspace of {}, frame {}, {} samples ({}, seed {})\n\
              element vertex {}\nproperty double x\nproperty double y\nproperty double z\nend_header\n",
-            model.name(),
-            w.frame,
+            fwdkin::escape::comment_text(model.name()),
+            fwdkin::escape::comment_text(&w.frame),
             w.samples,
             w.method,
             w.seed,

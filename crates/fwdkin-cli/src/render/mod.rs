@@ -57,6 +57,13 @@ impl ImageFormat {
     }
 }
 
+/// Text for a picture (a title, a frame's name): control and layout
+/// characters shown as `\u{HEX}` (XML 1.0 forbids most controls even
+/// escaped; plotters escapes `& < > " '` itself).
+pub fn label(text: &str) -> String {
+    fwdkin::escape::terminal_text(text)
+}
+
 /// A drawing error as a command error.
 pub fn err<E: std::fmt::Display>(e: E) -> String {
     format!("cannot draw the picture: {e}")
@@ -74,9 +81,16 @@ macro_rules! with_backend {
                 $root.present().map_err($crate::render::err)
             }
             $crate::render::ImageFormat::Svg => {
-                let $root = plotters::prelude::SVGBackend::new(path, $size).into_drawing_area();
-                $body?;
-                $root.present().map_err($crate::render::err)
+                // Drawn into memory and written once, checked: plotters' own
+                // SVG file writer drops the error of its final flush.
+                let mut svg = String::new();
+                {
+                    let $root = plotters::prelude::SVGBackend::with_string(&mut svg, $size)
+                        .into_drawing_area();
+                    $body?;
+                    $root.present().map_err($crate::render::err)?;
+                }
+                $crate::common::write_file(path, svg.as_bytes())
             }
         }
     }};

@@ -38,7 +38,13 @@ pub struct Triad {
     pub axes: [[f64; 3]; 3],
     /// Names of the frames at this pose.
     pub label: String,
+    /// Whether the label must be shown on a crowded tree (an end effector, the base).
+    pub important: bool,
 }
+
+/// More triads than this and the picture thins them: shorter axes, a
+/// smaller font, and labels only where they do not crowd each other.
+const MANY_TRIADS: usize = 12;
 
 /// Everything the robot picture shows.
 #[derive(Clone, Debug, Default)]
@@ -72,7 +78,8 @@ fn draw<DB: DrawingBackend>(
     all.extend(scene.triads.iter().map(|t| t.origin));
     let (lo, hi) = bounds(&all);
     let span = (0..3).map(|a| hi[a] - lo[a]).fold(0.0, f64::max).max(0.2);
-    let len = 0.12 * span;
+    let many = scene.triads.len() > MANY_TRIADS;
+    let len = if many { 0.05 } else { 0.12 } * span;
     // Include the triads' tips in the window.
     for t in &scene.triads {
         for ax in t.axes {
@@ -82,7 +89,10 @@ fn draw<DB: DrawingBackend>(
     let window = square_window(all.iter().map(|&p| view.project(p)), 0.12);
     let (xt, yt) = view.axis_titles();
     let mut chart = ChartBuilder::on(root)
-        .caption(format!("{} — {}", scene.title, view.title()), (FONT, 28))
+        .caption(
+            format!("{} — {}", super::label(&scene.title), view.title()),
+            (FONT, 28),
+        )
         .margin(18)
         .margin_bottom(64)
         .x_label_area_size(if view == View::Iso { 0 } else { 52 })
@@ -167,9 +177,38 @@ fn draw<DB: DrawingBackend>(
         RGBColor(20, 160, 40),
         RGBColor(30, 70, 230),
     ];
-    let label = (FONT, 18).into_font();
-    let mut labelled: Vec<(f64, f64)> = Vec::new();
-    for t in &scene.triads {
+    let label = (FONT, if many { 13 } else { 18 }).into_font();
+    // Which triads get a label: the important ones first; on a crowded tree
+    // only where no other label is within 6% of the window, and only the
+    // labelled triads are drawn, so the picture stays readable.
+    let width = window.0 .1 - window.0 .0;
+    let mut order: Vec<&Triad> = scene.triads.iter().collect();
+    order.sort_by_key(|t| !t.important);
+    let mut shown: Vec<(&Triad, i32)> = Vec::new();
+    for t in order {
+        let at = p(t.origin);
+        let near = |tol: f64| {
+            shown
+                .iter()
+                .filter(|(l, _)| {
+                    let l = p(l.origin);
+                    (l.0 - at.0).abs() < tol && (l.1 - at.1).abs() < tol
+                })
+                .count()
+        };
+        if many && near(0.06 * width) > 0 {
+            continue;
+        }
+        // Frames at one origin but turned differently: stack their names.
+        let below = near(1e-6 * width) as i32;
+        shown.push((t, below));
+    }
+    let drawn: Vec<&Triad> = if many {
+        shown.iter().map(|(t, _)| *t).collect()
+    } else {
+        scene.triads.iter().collect()
+    };
+    for t in drawn {
         // Draw the axis pointing away from the viewer first.
         let mut order = [0, 1, 2];
         order.sort_by(|&a, &b| view.depth(t.axes[a]).total_cmp(&view.depth(t.axes[b])));
@@ -178,22 +217,16 @@ fn draw<DB: DrawingBackend>(
             chart
                 .draw_series(std::iter::once(PathElement::new(
                     vec![p(t.origin), p(tip)],
-                    rgb[k].stroke_width(3),
+                    rgb[k].stroke_width(if many { 2 } else { 3 }),
                 )))
                 .map_err(err)?;
         }
-        // Frames at one origin but turned differently: stack their names.
-        let at = p(t.origin);
-        let tol = 1e-6 * (window.0 .1 - window.0 .0);
-        let below = labelled
-            .iter()
-            .filter(|l| (l.0 - at.0).abs() < tol && (l.1 - at.1).abs() < tol)
-            .count();
-        labelled.push(at);
+    }
+    for (t, below) in shown {
         chart
             .draw_series(std::iter::once(
-                EmptyElement::at(at)
-                    + Text::new(t.label.clone(), (8, 6 + 20 * below as i32), label.clone()),
+                EmptyElement::at(p(t.origin))
+                    + Text::new(super::label(&t.label), (8, 6 + 20 * below), label.clone()),
             ))
             .map_err(err)?;
     }

@@ -69,14 +69,14 @@ fn draw<DB: DrawingBackend>(
     let (header, body) = root.split_vertically(HEADER);
     header
         .draw(&Text::new(
-            cloud.title.clone(),
+            super::label(&cloud.title),
             (20, 14),
             (FONT, 32).into_font(),
         ))
         .map_err(err)?;
     header
         .draw(&Text::new(
-            cloud.subtitle.clone(),
+            super::label(&cloud.subtitle),
             (20, 58),
             (FONT, 24).into_font().color(&RGBColor(60, 60, 60)),
         ))

@@ -89,7 +89,7 @@ pub fn to_toml(chain: &SerialChain) -> String {
             .joints
             .iter()
             .enumerate()
-            .map(|(i, j)| format!("q{} = {}", i + 1, j.name))
+            .map(|(i, j)| format!("q{} = {}", i + 1, crate::escape::comment_text(&j.name)))
             .collect::<Vec<_>>()
             .join(", "),
         toml_string(&to_ets(chain))

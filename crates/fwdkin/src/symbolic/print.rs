@@ -23,20 +23,7 @@ const GREEK: &[&str] = &[
 
 /// Escapes text for LaTeX text mode (and `\mathrm`).
 pub fn tex_escape(s: &str) -> String {
-    let mut out = String::new();
-    for c in s.chars() {
-        match c {
-            '_' | '#' | '%' | '&' | '$' | '{' | '}' => {
-                out.push('\\');
-                out.push(c);
-            }
-            '~' => out.push_str("\\textasciitilde{}"),
-            '^' => out.push_str("\\textasciicircum{}"),
-            '\\' => out.push_str("\\textbackslash{}"),
-            c => out.push(c),
-        }
-    }
-    out
+    crate::escape::latex_text(s)
 }
 
 /// A parameter name in LaTeX: `l1` → `l_{1}`, `alpha2` → `\alpha_{2}`.
