@@ -151,7 +151,7 @@ impl<'m> BatchFk<'m> {
         let n = self.count(qs, out.len())?;
         let mut scratch = vec![ZERO_POSE; self.slots];
         self.run(qs, n, 0, out, &mut scratch, write_poses);
-        Ok(())
+        self.check_finite(qs, n, out)
     }
 
     /// The world position of every chosen frame for every configuration,
@@ -160,7 +160,7 @@ impl<'m> BatchFk<'m> {
         let n = self.count(qs, out.len())?;
         let mut scratch = vec![ZERO_POSE; self.slots];
         self.run(qs, n, 0, out, &mut scratch, write_positions);
-        Ok(())
+        self.check_finite(qs, n, out)
     }
 
     /// [`BatchFk::poses`] on all of rayon's threads (same result for any
@@ -169,7 +169,7 @@ impl<'m> BatchFk<'m> {
     pub fn par_poses(&self, qs: &[f64], out: &mut [Pose]) -> Result<()> {
         let n = self.count(qs, out.len())?;
         self.par_run(qs, n, out, write_poses);
-        Ok(())
+        self.check_finite(qs, n, out)
     }
 
     /// [`BatchFk::positions`] on all of rayon's threads.
@@ -177,7 +177,7 @@ impl<'m> BatchFk<'m> {
     pub fn par_positions(&self, qs: &[f64], out: &mut [[f64; 3]]) -> Result<()> {
         let n = self.count(qs, out.len())?;
         self.par_run(qs, n, out, write_positions);
-        Ok(())
+        self.check_finite(qs, n, out)
     }
 
     #[cfg(feature = "parallel")]
@@ -197,6 +197,35 @@ impl<'m> BatchFk<'m> {
     }
 
     /// Checks the layout and values; returns the number of configurations.
+    /// An error for the first configuration with a result that is not
+    /// finite, naming the configuration and (by the checked single FK) the
+    /// joint where it overflowed. One branch-free pass over the output.
+    fn check_finite<T: Finite>(&self, qs: &[f64], n: usize, out: &[T]) -> Result<()> {
+        let mut acc = 0.0;
+        for x in out {
+            acc += x.zero_or_nan();
+        }
+        if acc == 0.0 {
+            return Ok(());
+        }
+        let nf = self.frames.len().max(1);
+        let Some(bad) = out.iter().position(|x| x.zero_or_nan() != 0.0) else {
+            return Ok(());
+        };
+        let (i, k) = (bad / nf, bad % nf);
+        let q: Vec<f64> = (0..self.model.dof()).map(|v| qs[v * n + i]).collect();
+        let mut data = self.model.data();
+        let why = match self.model.forward_kinematics(&q, &mut data) {
+            Err(e) => e.to_string(),
+            Ok(()) => "it overflowed".to_string(),
+        };
+        Err(Error::NotFinite(format!(
+            "configuration {}: the pose of frame '{}' is not finite ({why})",
+            i + 1,
+            self.model.frames()[self.frames[k]].name
+        )))
+    }
+
     fn count(&self, qs: &[f64], out_len: usize) -> Result<usize> {
         let nf = self.frames.len();
         if nf == 0 {
@@ -651,6 +680,30 @@ pub fn positions(model: &Model, frame: usize, qs: &[f64], out: &mut [[f64; 3]]) 
 #[cfg(feature = "parallel")]
 pub fn par_positions(model: &Model, frame: usize, qs: &[f64], out: &mut [[f64; 3]]) -> Result<()> {
     BatchFk::new(model, &[frame])?.par_positions(qs, out)
+}
+
+/// Batch outputs checked for finiteness without a branch per value.
+trait Finite {
+    /// 0 for a finite value, NaN otherwise (`x · 0`).
+    fn zero_or_nan(&self) -> f64;
+}
+
+impl Finite for [f64; 3] {
+    #[inline]
+    fn zero_or_nan(&self) -> f64 {
+        self[0] * 0.0 + self[1] * 0.0 + self[2] * 0.0
+    }
+}
+
+impl Finite for Pose {
+    #[inline]
+    fn zero_or_nan(&self) -> f64 {
+        let r = &self.rotation;
+        r[0].zero_or_nan()
+            + r[1].zero_or_nan()
+            + r[2].zero_or_nan()
+            + self.translation.zero_or_nan()
+    }
 }
 
 /// Configurations (one joint vector each) in the structure-of-arrays layout

@@ -129,9 +129,62 @@ pub enum Error {
         /// The parameters without a value.
         params: Vec<String>,
     },
+    /// A result (a pose, a Jacobian, a workspace measure) or a composed
+    /// constant that is NaN or infinite: says where it overflowed.
+    NotFinite(String),
     /// An operation that the model does not support (e.g. a planar
     /// representation of a non-planar chain), with the reason.
     Unsupported(String),
+}
+
+/// A number for a message: at most 12 significant digits, in exponent form
+/// outside `[1e-4, 1e15)`, so `1e308` prints as `1e308`, not 309 digits.
+///
+/// ```
+/// use fwdkin::error::number;
+/// assert_eq!(number(1e308), "1e308");
+/// assert_eq!(number(1e-320), "1e-320");
+/// assert_eq!(number(0.1 + 0.2), "0.3");
+/// assert_eq!(number(-2.5), "-2.5");
+/// assert_eq!(number(f64::NAN), "NaN");
+/// ```
+pub fn number(x: f64) -> String {
+    if !x.is_finite() || x == 0.0 {
+        return format!("{x}");
+    }
+    let plain = (1e-4..1e15).contains(&x.abs());
+    // The shortest text that reads back as x, when it is short enough.
+    let shortest = if plain {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    };
+    let digits = shortest
+        .split('e')
+        .next()
+        .unwrap_or("")
+        .chars()
+        .filter(char::is_ascii_digit)
+        .collect::<String>();
+    if digits.trim_start_matches('0').len() <= 12 {
+        return shortest;
+    }
+    let trim = |m: &str| {
+        if m.contains('.') {
+            m.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            m.to_string()
+        }
+    };
+    if plain {
+        let decimals = (11 - x.abs().log10().floor() as i32).max(0) as usize;
+        return trim(&format!("{x:.decimals$}"));
+    }
+    let s = format!("{x:.11e}");
+    match s.split_once('e') {
+        Some((m, e)) => format!("{}e{e}", trim(m)),
+        None => s,
+    }
 }
 
 /// fwdkin's result type.
@@ -162,7 +215,7 @@ impl fmt::Display for Error {
                 list(names)
             ),
             Error::NonFinite { joint, value } => {
-                write!(f, "joint {joint}: value {value} is not finite")
+                write!(f, "joint {joint}: value {} is not finite", number(*value))
             }
             Error::OutOfLimits {
                 joint,
@@ -171,7 +224,10 @@ impl fmt::Display for Error {
                 upper,
             } => write!(
                 f,
-                "joint {joint}: value {value} is outside its limits [{lower}, {upper}]"
+                "joint {joint}: value {} is outside its limits [{}, {}]",
+                number(*value),
+                number(*lower),
+                number(*upper)
             ),
             Error::UnknownJoint { name, known } => {
                 write!(f, "unknown joint '{name}' (joints: {})", list(known))
@@ -193,6 +249,7 @@ impl fmt::Display for Error {
                 "parameters without a value: {} (give them values in [params], or use symbolic FK)",
                 list(params)
             ),
+            Error::NotFinite(m) => write!(f, "{m}"),
             Error::Unsupported(m) => write!(f, "{m}"),
         }
     }
@@ -210,6 +267,23 @@ mod tests {
         let at = text.find('x').unwrap();
         let loc = Location::from_offset(Some("m.toml"), text, at);
         assert_eq!(loc.to_string(), "m.toml:2:6");
+    }
+
+    #[test]
+    fn messages_show_bounded_numbers() {
+        let e = Error::OutOfLimits {
+            joint: "j".into(),
+            value: 1e308,
+            lower: -1e-320,
+            upper: 1.0,
+        };
+        assert_eq!(
+            e.to_string(),
+            "joint j: value 1e308 is outside its limits [-1e-320, 1]"
+        );
+        assert_eq!(number(123456.789), "123456.789");
+        assert_eq!(number(1.0 / 3.0), "0.333333333333");
+        assert_eq!(number(2e15), "2e15");
     }
 
     #[test]

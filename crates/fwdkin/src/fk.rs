@@ -4,7 +4,7 @@
 //! model/data split), so the hot path allocates nothing and threads share a
 //! model, each with its own `Data`.
 
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::model::Model;
 use crate::pose::Pose;
 
@@ -38,11 +38,43 @@ impl Model {
     }
 
     /// Computes `world_T_link` of every link (into `data.o_m_link`), checking `q`.
+    /// A pose that is not finite (an overflow) is an error naming the joint.
     pub fn link_poses(&self, q: &[f64], data: &mut Data) -> Result<()> {
         self.require_numeric()?;
         self.check_q(q)?;
         self.link_poses_unchecked(q, data);
-        Ok(())
+        self.check_finite_links(q, &data.o_m_link)
+    }
+
+    /// An error for the first link whose pose is not finite, naming the
+    /// joint that moved it there and its value; `Ok` when all are finite.
+    /// One branch-free pass (`x · 0` is 0 for every finite `x`, NaN
+    /// otherwise): the checked entry points pay this, the `_unchecked` ones do not.
+    pub fn check_finite_links(&self, q: &[f64], o_m_link: &[Pose]) -> Result<()> {
+        if all_finite(o_m_link) {
+            return Ok(());
+        }
+        let Some(l) = o_m_link.iter().position(|p| !p.is_finite()) else {
+            return Ok(());
+        };
+        let link = &self.links()[l];
+        let Some(j) = link.parent_joint else {
+            return Err(Error::NotFinite("the base transform is not finite".into()));
+        };
+        let joint = &self.joints()[j];
+        let mut values = vec![0.0; self.joints().len()];
+        self.joint_values(q, &mut values);
+        Err(Error::NotFinite(format!(
+            "the pose of link '{}' is not finite: it overflowed at joint '{}' (value {}{})",
+            link.name,
+            joint.name,
+            crate::error::number(values[j]),
+            if joint.mimic.is_some() {
+                ", from its mimic multiplier"
+            } else {
+                ""
+            }
+        )))
     }
 
     /// As [`Model::link_poses`], without checking `q` (length and finiteness
@@ -79,8 +111,9 @@ impl Model {
         self.require_numeric()?;
         self.check_q(q)?;
         self.link_poses_reference_unchecked(q, data);
+        self.check_finite_links(q, &data.o_m_link)?;
         self.update_frames(data);
-        Ok(())
+        self.check_finite_frames(&data.o_m_frame)
     }
 
     /// Computes every link and every frame (`data.o_m_frame`), checking `q`.
@@ -92,11 +125,29 @@ impl Model {
     /// let tool = model.frame_index("tool").unwrap();
     /// assert!((data.o_m_frame[tool].translation[0] - 2.0).abs() < 1e-12);
     /// ```
+    ///
+    /// A pose that is not finite (an overflow) is an error naming the joint.
     pub fn forward_kinematics(&self, q: &[f64], data: &mut Data) -> Result<()> {
         self.require_numeric()?;
         self.check_q(q)?;
         self.forward_kinematics_unchecked(q, data);
-        Ok(())
+        self.check_finite_links(q, &data.o_m_link)?;
+        self.check_finite_frames(&data.o_m_frame)
+    }
+
+    /// An error for the first frame whose pose is not finite (its placement
+    /// overflowed); `Ok` when all are finite.
+    pub fn check_finite_frames(&self, o_m_frame: &[Pose]) -> Result<()> {
+        if all_finite(o_m_frame) {
+            return Ok(());
+        }
+        match o_m_frame.iter().position(|p| !p.is_finite()) {
+            Some(f) => Err(Error::NotFinite(format!(
+                "the pose of frame '{}' is not finite: its placement overflowed",
+                self.frames()[f].name
+            ))),
+            None => Ok(()),
+        }
     }
 
     /// As [`Model::forward_kinematics`], without checking `q` (the caller's promise).
@@ -125,7 +176,15 @@ impl Model {
         let mut data = self.data();
         self.link_poses(q, &mut data)?;
         let f = &self.frames[frame];
-        Ok(data.o_m_link[f.link] * f.placement.value)
+        let pose = data.o_m_link[f.link] * f.placement.value;
+        self.check_finite_frames(std::slice::from_ref(&pose))
+            .map_err(|_| {
+                Error::NotFinite(format!(
+                    "the pose of frame '{}' is not finite: its placement overflowed",
+                    f.name
+                ))
+            })?;
+        Ok(pose)
     }
 
     /// `world_T_frame` of the frame called `name`.
@@ -133,4 +192,17 @@ impl Model {
         let f = self.frame_index(name)?;
         self.frame_pose(q, f)
     }
+}
+
+/// Whether every entry of every pose is finite, in one branch-free pass:
+/// `x · 0` is 0 for finite `x` and NaN for an infinity or a NaN.
+pub fn all_finite(poses: &[Pose]) -> bool {
+    let mut acc = 0.0f64;
+    for p in poses {
+        for row in &p.rotation {
+            acc += row[0] * 0.0 + row[1] * 0.0 + row[2] * 0.0;
+        }
+        acc += p.translation[0] * 0.0 + p.translation[1] * 0.0 + p.translation[2] * 0.0;
+    }
+    acc == 0.0
 }

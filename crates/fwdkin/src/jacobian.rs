@@ -273,7 +273,15 @@ impl Model {
             )));
         }
         self.link_poses_unchecked(q, data);
+        self.check_finite_links(q, &data.o_m_link)?;
         let o_m_f = data.o_m_link[f.link] * f.placement.value;
+        self.check_finite_frames(std::slice::from_ref(&o_m_f))
+            .map_err(|_| {
+                Error::NotFinite(format!(
+                    "the pose of frame '{}' is not finite: its placement overflowed",
+                    f.name
+                ))
+            })?;
         let pe = o_m_f.translation;
         jac.cols.iter_mut().for_each(|c| *c = [0.0; 6]);
         let mut link = f.link;
@@ -343,6 +351,19 @@ impl Model {
                 let a = mat_vec(&rt, [c[3], c[4], c[5]]);
                 *c = [l[0], l[1], l[2], a[0], a[1], a[2]];
             }
+        }
+        // A finite pose can still give an infinite column (a lever arm near
+        // the range of f64, a huge mimic multiplier): an error, never a NaN.
+        if let Some(v) = jac
+            .cols
+            .iter()
+            .position(|c| c.iter().any(|x| !x.is_finite()))
+        {
+            return Err(Error::NotFinite(format!(
+                "the Jacobian column of variable '{}' (frame '{}') is not finite",
+                self.variables()[v].name,
+                f.name
+            )));
         }
         Ok(o_m_f)
     }

@@ -990,6 +990,7 @@ impl ModelBuilder {
                 }
             }
         }
+        check_mimic_compositions(&joints)?;
         // Variables in declaration order.
         let mut variables = Vec::new();
         for (j, js) in self.joints.iter().enumerate() {
@@ -1065,13 +1066,36 @@ impl ModelBuilder {
                 return invalid(format!("duplicate frame name '{}'", f.name));
             }
         }
+        // A generated variable name (`float/x`) must not be another joint's.
         let mut variable_index = HashMap::new();
         for (i, v) in variables.iter().enumerate() {
-            variable_index.insert(v.name.clone(), i);
+            if let Some(other) = variable_index.insert(v.name.clone(), i) {
+                let (a, b) = (&variables[other], v);
+                let generated = |w: &Variable| joints[w.joint].name != w.name;
+                let (gen, own) = if generated(a) { (a, b) } else { (b, a) };
+                return invalid(format!(
+                    "joint '{}' has the name of variable '{}' of {} joint '{}'; rename one of them",
+                    joints[own.joint].name,
+                    gen.name,
+                    joints[gen.joint].joint_type.name(),
+                    joints[gen.joint].name
+                ));
+            }
+        }
+        for j in &joints {
+            if j.variable.is_none() && j.mimic.is_some() {
+                if let Some(&i) = variable_index.get(&j.name) {
+                    return invalid(format!(
+                        "mimic joint '{}' has the name of variable '{}' of joint '{}'; rename one of them",
+                        j.name, variables[i].name, joints[variables[i].joint].name
+                    ));
+                }
+            }
         }
         if !self.base.value.is_finite() {
             return invalid("base transform is not finite".into());
         }
+        check_reach(&self.base.value, &joints, &links, &frames)?;
         let mut model = Model {
             name: self.name.clone(),
             links,
@@ -1088,6 +1112,108 @@ impl ModelBuilder {
         model.plan = crate::plan::Plan::compile(&model);
         Ok(model)
     }
+}
+
+/// A mimic chain is composed into one `a·q + b` (as the plan does): a
+/// product of multipliers, or an offset, that overflows can give no finite
+/// pose, whatever q. The error names the joint and the chain.
+fn check_mimic_compositions(joints: &[Joint]) -> Result<()> {
+    use crate::error::number;
+    for joint in joints {
+        let (mut a, mut b) = (1.0f64, 0.0f64);
+        let mut chain = vec![joint.name.as_str()];
+        let mut factors = Vec::new();
+        let mut m = joint.mimic;
+        while let Some(mm) = m {
+            b = a.mul_add(mm.offset, b);
+            a *= mm.multiplier;
+            factors.push(number(mm.multiplier));
+            chain.push(joints[mm.joint].name.as_str());
+            m = joints[mm.joint].mimic;
+        }
+        if !(a.is_finite() && b.is_finite()) {
+            return Err(Error::NotFinite(format!(
+                "invalid model: joint '{}' follows the mimic chain {} with multipliers {}, \
+                 whose product ({}) or offset ({}) is not finite",
+                joint.name,
+                chain.join(" → "),
+                factors.join(" · "),
+                number(a),
+                number(b)
+            )));
+        }
+        if let (Some(last), true) = (chain.last(), chain.len() > 1) {
+            let root = joints.iter().find(|j| j.name == *last);
+            if let Some(l) = root.and_then(|r| r.limits) {
+                let reach = a.abs() * l.lower.abs().max(l.upper.abs()) + b.abs();
+                if !reach.is_finite() {
+                    return Err(Error::NotFinite(format!(
+                        "invalid model: joint '{}' follows '{}' with multiplier {}: \
+                         within the limits [{}, {}] its value is not finite",
+                        joint.name,
+                        last,
+                        number(a),
+                        number(l.lower),
+                        number(l.upper)
+                    )));
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The length of `v`, without overflow in the squares.
+fn safe_norm(v: Vec3) -> f64 {
+    let m = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if m == 0.0 || !m.is_finite() {
+        return m;
+    }
+    m * norm([v[0] / m, v[1] / m, v[2] / m])
+}
+
+/// Origins (and prismatic travel within limits) that add up past the range
+/// of f64 give no finite pose: a bound on each link's distance from the
+/// world origin, `|base| + Σ |origin| + Σ travel`, must stay finite. The
+/// error names the first joint (or frame) where it overflows.
+fn check_reach(base: &Pose, joints: &[Joint], links: &[Link], frames: &[Frame]) -> Result<()> {
+    use crate::error::number;
+    let mut reach = vec![0.0f64; links.len()];
+    reach[0] = safe_norm(base.translation);
+    for j in joints {
+        let origin = safe_norm(j.origin.value.translation);
+        let travel = match (j.joint_type, j.limits) {
+            (JointType::Prismatic, Some(l)) => l.lower.abs().max(l.upper.abs()),
+            _ => 0.0,
+        };
+        let r = reach[j.parent] + origin + travel;
+        if !r.is_finite() {
+            return Err(Error::NotFinite(format!(
+                "invalid model: joint '{}': its origin ({} m from its parent{}) puts link '{}' \
+                 out of the range of f64 ({} m from the world origin before it)",
+                j.name,
+                number(origin),
+                if travel > 0.0 {
+                    format!(", plus {} m of travel", number(travel))
+                } else {
+                    String::new()
+                },
+                links[j.child].name,
+                number(reach[j.parent])
+            )));
+        }
+        reach[j.child] = r;
+    }
+    for f in frames {
+        let r = reach[f.link] + safe_norm(f.placement.value.translation);
+        if !r.is_finite() {
+            return Err(Error::NotFinite(format!(
+                "invalid model: frame '{}': its placement puts it out of the range of f64",
+                f.name
+            )));
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]

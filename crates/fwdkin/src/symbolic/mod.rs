@@ -158,6 +158,19 @@ pub struct SymbolicFk {
     pub omega: Vec<[SymExpr; 3]>,
 }
 
+/// Whether every coefficient of `e`, and of every angle in it, is finite.
+fn finite_expr(e: &SymExpr) -> bool {
+    e.terms().all(|(m, k)| {
+        k.is_finite()
+            && m.factors().iter().all(|(f, _)| match f {
+                poly::Factor::Symbol(_) => true,
+                poly::Factor::Trig(a, _) => {
+                    a.offset().is_finite() && a.terms().all(|(_, k)| k.is_finite())
+                }
+            })
+    })
+}
+
 /// The symbolic pose of frame `frame` of `model`.
 ///
 /// Errors for an unknown frame, and for constant transforms that have no
@@ -166,12 +179,42 @@ pub struct SymbolicFk {
 pub fn forward_kinematics(model: &Model, frame: &str, options: &Options) -> Result<SymbolicFk> {
     let f = model.frame(frame)?;
     let mut chain = chain::Chain::new(model.params(), options);
+    // After each step every coefficient must be finite: an overflow is an
+    // error naming the joint, never an `inf θ1` in the result.
+    let check = |chain: &chain::Chain, what: &dyn Fn() -> String| -> Result<()> {
+        let finite = chain
+            .r
+            .iter()
+            .flatten()
+            .chain(chain.p.iter())
+            .all(finite_expr)
+            && chain.omega.values().all(|w| w.iter().all(finite_expr));
+        if finite {
+            Ok(())
+        } else {
+            Err(Error::NotFinite(format!(
+                "symbolic pose of frame '{frame}': a coefficient is not finite after {}",
+                what()
+            )))
+        }
+    };
     chain.apply_const(model.base())?;
+    check(&chain, &|| "the base transform".into())?;
     for j in model.chain_to_link(f.link) {
-        chain.apply_const(&model.joints()[j].origin)?;
+        let joint = &model.joints()[j];
+        chain.apply_const(&joint.origin)?;
+        check(&chain, &|| format!("the origin of joint '{}'", joint.name))?;
         chain.apply_motion(model, j)?;
+        check(&chain, &|| {
+            if joint.mimic.is_some() {
+                format!("joint '{}' (its mimic multiplier)", joint.name)
+            } else {
+                format!("the motion of joint '{}'", joint.name)
+            }
+        })?;
     }
     chain.apply_const(&f.placement)?;
+    check(&chain, &|| format!("the placement of frame '{frame}'"))?;
     let mut matrix: [[SymExpr; 4]; 4] = Default::default();
     for (i, row) in matrix.iter_mut().take(3).enumerate() {
         for (j, e) in row.iter_mut().take(3).enumerate() {
@@ -242,10 +285,22 @@ impl SymbolicFk {
     /// The 4×4 matrix at `q` (parameters from `params`, else the model's).
     pub fn eval(&self, q: &[f64], params: &Params) -> Result<[[f64; 4]; 4]> {
         let v = self.symbol_values(q, params)?;
-        Ok(self
+        let m = self
             .matrix
             .each_ref()
-            .map(|row| row.each_ref().map(|e| e.eval(&v))))
+            .map(|row| row.each_ref().map(|e| e.eval(&v)));
+        if let Some((i, j)) = (0..16)
+            .map(|k| (k / 4, k % 4))
+            .find(|&(i, j)| !m[i][j].is_finite())
+        {
+            return Err(Error::NotFinite(format!(
+                "symbolic pose of frame '{}': entry ({}, {}) is not finite at these values",
+                self.frame,
+                i + 1,
+                j + 1
+            )));
+        }
+        Ok(m)
     }
 
     /// The pose at `q`, as [`SymbolicFk::eval`].
@@ -300,11 +355,18 @@ impl SymbolicFk {
     /// The geometric Jacobian at `q`, column by column (see [`SymbolicFk::jacobian`]).
     pub fn eval_jacobian(&self, q: &[f64], params: &Params) -> Result<Vec<[f64; 6]>> {
         let v = self.symbol_values(q, params)?;
-        Ok(self
+        let cols: Vec<[f64; 6]> = self
             .jacobian()
             .iter()
             .map(|col| col.each_ref().map(|e| e.eval(&v)))
-            .collect())
+            .collect();
+        if let Some(c) = cols.iter().position(|c| c.iter().any(|x| !x.is_finite())) {
+            return Err(Error::NotFinite(format!(
+                "symbolic Jacobian of frame '{}': the column of variable '{}' is not finite",
+                self.frame, self.variables[c]
+            )));
+        }
+        Ok(cols)
     }
 
     /// Entry `(row, col)` as text (`"−l1s1 − l2s12"`).

@@ -185,15 +185,16 @@ impl PositionKernel<'_> {
 
     /// Computes samples `chunk·CHUNK ..` of `sampler` into the scratch
     /// (`q` in structure-of-arrays layout); returns the first index and count.
-    fn run(&self, sampler: &Sampler, chunk: u64, s: &mut Scratch) -> (u64, usize) {
+    /// A position that is not finite is an error naming the sample.
+    fn run(&self, sampler: &Sampler, chunk: u64, s: &mut Scratch) -> Result<(u64, usize)> {
         let first = chunk * CHUNK as u64;
         let n = (sampler.count - first).min(CHUNK as u64) as usize;
         let dof = sampler.dof();
         sampler.fill(chunk, first, n, &mut s.q);
         self.batch
             .positions(&s.q[..n * dof], &mut s.positions[..n])
-            .expect("sampled joint values are finite and sized for the model");
-        (first, n)
+            .map_err(|e| Error::NotFinite(format!("workspace sample in chunk {chunk}: {e}")))?;
+        Ok((first, n))
     }
 }
 
@@ -268,14 +269,19 @@ pub fn sample(
         pilot.count.div_ceil(CHUNK as u64),
         || kernel.scratch(dof),
         |s, c| {
-            let (_, n) = kernel.run(&pilot, c, s);
-            s.positions[..n].to_vec()
+            let (_, n) = kernel.run(&pilot, c, s)?;
+            Ok(s.positions[..n].to_vec())
         },
     )
+    .into_iter()
+    .collect::<Result<Vec<_>>>()?
     .concat();
     let plane = plane::fit(&pilot_points);
     let (lo, hi) = bbox(&pilot_points);
     let diag = dist(lo, hi);
+    if !diag.is_finite() {
+        return Err(too_large(&frame.name, lo, hi));
+    }
     let tolerance = 1e-9 * diag + 1e-12;
     let mut planar = plane.max_distance <= tolerance;
 
@@ -294,7 +300,7 @@ pub fn sample(
             sampler.count.div_ceil(CHUNK as u64),
             || kernel.scratch(dof),
             |s, c| {
-                let (first, n) = kernel.run(&sampler, c, s);
+                let (first, n) = kernel.run(&sampler, c, s)?;
                 let positions = &s.positions[..n];
                 if let Some(obs) = observer {
                     obs(&Chunk {
@@ -332,9 +338,11 @@ pub fn sample(
                         st.outside.push(p);
                     }
                 }
-                st
+                Ok(st)
             },
-        );
+        )
+        .into_iter()
+        .collect::<Result<Vec<_>>>()?;
         let plane_distance = stats.iter().map(|s| s.plane_distance).fold(0.0, f64::max);
         if planar && plane_distance > 10.0 * tolerance {
             // The pilot looked planar, the samples are not: measure a volume.
@@ -370,6 +378,14 @@ pub fn sample(
         } else {
             (m.value, m.error)
         };
+        let max_reach = reach2.sqrt();
+        if !(dist(bbox_min, bbox_max).is_finite()
+            && max_reach.is_finite()
+            && value.is_finite()
+            && error.is_finite())
+        {
+            return Err(too_large(&frame.name, bbox_min, bbox_max));
+        }
         let size = if planar {
             Size::Area {
                 m2: value,
@@ -387,13 +403,28 @@ pub fn sample(
             ranges,
             bbox_min,
             bbox_max,
-            max_reach: reach2.sqrt(),
+            max_reach,
             size,
             cell: lattice.h,
             occupied_cells: m.occupied,
             boundary_faces: m.faces,
         });
     }
+}
+
+/// The error for a workspace whose extent, reach or measure does not fit in an f64.
+fn too_large(frame: &str, lo: Vec3, hi: Vec3) -> Error {
+    let n = crate::error::number;
+    Error::NotFinite(format!(
+        "the workspace of frame '{frame}' is too large to measure in f64 (from [{}, {}, {}] \
+         to [{}, {}, {}] m); narrow the joint ranges with --range",
+        n(lo[0]),
+        n(lo[1]),
+        n(lo[2]),
+        n(hi[0]),
+        n(hi[1]),
+        n(hi[2])
+    ))
 }
 
 /// The grid for `samples` samples: in the pilot's plane if planar, with

@@ -157,7 +157,18 @@ pub struct JointRange {
 pub fn joint_ranges(model: &Model, overrides: &[RangeOverride]) -> Result<Vec<JointRange>> {
     let mut given: Vec<Option<&RangeOverride>> = vec![None; model.dof()];
     for o in overrides {
-        given[model.variable_index(&o.joint)?] = Some(o);
+        let v = model.variable_index(&o.joint)?;
+        if let Some(first) = given[v] {
+            return Err(Error::Unsupported(format!(
+                "joint '{}' has two ranges ({}:{} and {}:{}); give one",
+                model.variables()[v].name,
+                crate::error::number(first.lower),
+                crate::error::number(first.upper),
+                crate::error::number(o.lower),
+                crate::error::number(o.upper)
+            )));
+        }
+        given[v] = Some(o);
     }
     model
         .variables()
@@ -254,6 +265,17 @@ impl Sampler {
                     }
                     while k > 1 && k.checked_pow(dof as u32).is_none_or(|n| n > samples) {
                         k -= 1;
+                    }
+                    // One value per joint is no grid: it would measure
+                    // a single configuration and call it the workspace.
+                    if k < 2 {
+                        return Err(Error::Unsupported(format!(
+                            "a grid over {dof} joints needs at least 2^{dof} = {} samples \
+                             (2 values per joint), got {samples}; raise --samples or use \
+                             random or sobol sampling",
+                            2u64.checked_pow(dof as u32)
+                                .map_or_else(|| "more than 2^64".to_string(), |n| n.to_string())
+                        )));
                     }
                     per_joint = k;
                     k.pow(dof as u32)
