@@ -1,5 +1,7 @@
 //! Shared by the subcommands: loading models, reading joint values, printing.
 
+use fwdkin::error::number;
+use fwdkin::escape::terminal_text;
 use fwdkin::{Model, Pose};
 use serde_json::{json, Map, Value};
 use std::io::{self, Write};
@@ -177,10 +179,13 @@ pub fn write_error(e: io::Error) -> String {
 /// Writes `text` to stdout, checked (see [`write_error`]). Everything a
 /// command prints goes through here or [`outln!`](crate::outln), and `main`
 /// ends with [`finish_stdout`], so no write error is lost in a buffer.
+///
+/// No control character of a hostile name reaches the terminal: the text
+/// passes [`fwdkin::escape::stdout_text`], which leaves JSON the same JSON.
 pub fn out_str(text: &str) -> CmdResult {
     io::stdout()
         .lock()
-        .write_all(text.as_bytes())
+        .write_all(fwdkin::escape::stdout_text(text).as_bytes())
         .map_err(write_error)
 }
 
@@ -367,13 +372,14 @@ pub fn check_limits(
                 short(l.upper.to_degrees())
             )
         } else {
-            format!("[{}, {}]", l.lower, l.upper)
+            format!("[{}, {}]", number(l.lower), number(l.upper))
         };
         let unit = if deg && v.angular { "°" } else { "" };
         let message = format!(
-            "{}joint {}: value {shown}{unit} is outside its limits {limits}",
+            "{}joint {}: value {}{unit} is outside its limits {limits}",
             context.map(|c| format!("{c}: ")).unwrap_or_default(),
             v.name,
+            number(shown),
         );
         if strict {
             return Err(format!("{message} (--strict)"));
@@ -402,7 +408,7 @@ pub fn q_text(model: &Model, user: &[f64], deg: bool) -> String {
         .zip(user)
         .map(|(v, &x)| {
             let unit = if deg && v.angular { "°" } else { "" };
-            format!("{} = {x}{unit}", v.name)
+            format!("{} = {}{unit}", terminal_text(&v.name), number(x))
         })
         .collect::<Vec<_>>()
         .join(", ")
@@ -536,7 +542,8 @@ pub fn print_frames(out: &mut impl Write, r: &FramesOutput, format: Format) -> C
                 "q": q_json(r.model, r.q_user),
                 "frames": Value::Object(frames),
             });
-            writeln!(out, "{obj}").map_err(write_error)
+            let obj = obj.to_string();
+            writeln!(out, "{}", fwdkin::escape::stdout_text(&obj)).map_err(write_error)
         }
         Format::Text => {
             let q = if r.model.dof() == 0 {
@@ -544,12 +551,13 @@ pub fn print_frames(out: &mut impl Write, r: &FramesOutput, format: Format) -> C
             } else {
                 q_text(r.model, r.q_user, r.deg)
             };
-            let mut text = format!("{}: {q}\n", r.model.name());
+            let mut text = format!("{}: {q}\n", terminal_text(r.model.name()));
             for (name, pose) in r.frames {
                 text.push('\n');
-                text += &pose_text(&format!("{}_T_{name}", r.reference), pose, r.repr, r.deg)?;
+                let title = format!("{}_T_{name}", r.reference);
+                text += &pose_text(&terminal_text(&title), pose, r.repr, r.deg)?;
             }
-            writeln!(out, "{text}").map_err(write_error)
+            writeln!(out, "{}", fwdkin::escape::stdout_text(&text)).map_err(write_error)
         }
     }
 }

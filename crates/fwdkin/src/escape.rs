@@ -240,6 +240,33 @@ pub fn terminal_text(s: &str) -> String {
     out
 }
 
+/// Text for standard output, which may be a terminal and may be JSON: line
+/// breaks and tabs kept, every other control character and layout control
+/// written as `\uXXXX` — which is also JSON's escape for the same character,
+/// so a JSON document stays the same document (serde_json leaves U+2028 and
+/// the bidirectional controls raw in strings; JSON has no raw controls).
+///
+/// ```
+/// use fwdkin::escape::stdout_text;
+/// assert_eq!(stdout_text("a\x1b[2J\tb\n"), "a\\u001b[2J\tb\n");
+/// assert_eq!(stdout_text("{\"n\": \"x\u{2028}\"}"), "{\"n\": \"x\\u2028\"}");
+/// ```
+pub fn stdout_text(s: &str) -> std::borrow::Cow<'_, str> {
+    let bad = |c: char| (c.is_control() && c != '\n' && c != '\t') || is_layout_control(c);
+    if !s.chars().any(bad) {
+        return std::borrow::Cow::Borrowed(s);
+    }
+    let mut out = String::with_capacity(s.len() + 8);
+    for c in s.chars() {
+        if bad(c) {
+            out.push_str(&format!("\\u{:04x}", c as u32));
+        } else {
+            out.push(c);
+        }
+    }
+    std::borrow::Cow::Owned(out)
+}
+
 /// [`terminal_text`] for a multi-line message: each line escaped, the line
 /// breaks kept.
 pub fn terminal_lines(s: &str) -> String {

@@ -88,6 +88,9 @@ fn time_ns(stat: Statistic, reps: usize, items: usize, mut f: impl FnMut()) -> f
     }
 }
 
+/// The most worker threads `--threads` accepts.
+const MAX_THREADS: usize = 1024;
+
 /// Runs `fwdkin bench`.
 pub fn run(args: Args) -> CmdResult {
     let model = crate::common::load_model(&args.model)?;
@@ -97,6 +100,9 @@ pub fn run(args: Args) -> CmdResult {
     }
     let threads = match args.threads {
         Some(0) => return Err("--threads must be at least 1".into()),
+        // Checked before any work: starting a million threads takes
+        // seconds before it fails.
+        Some(t) if t > MAX_THREADS => return Err(format!("--threads {t}: at most {MAX_THREADS}")),
         Some(t) => t,
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };

@@ -23,11 +23,7 @@ pub fn run(args: Args) -> CmdResult {
         Format::Text => text(&model),
         Format::Json => serde_json::to_string(&json(&model)).expect("JSON values print") + "\n",
     };
-    use std::io::Write;
-    std::io::stdout()
-        .lock()
-        .write_all(text.as_bytes())
-        .map_err(common::write_error)
+    common::out_str(&text)
 }
 
 /// A joint type for people (`revolute`, `helical (pitch 0.1)`).

@@ -58,9 +58,5 @@ pub fn run(args: Args) -> CmdResult {
             out
         }
     };
-    use std::io::Write;
-    std::io::stdout()
-        .lock()
-        .write_all(text.as_bytes())
-        .map_err(common::write_error)
+    common::out_str(&text)
 }

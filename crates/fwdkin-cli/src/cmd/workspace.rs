@@ -329,7 +329,6 @@ fn vec_text(v: [f64; 3]) -> String {
 }
 
 fn print_result(args: &Args, model: &fwdkin::Model, w: &Workspace) -> CmdResult {
-    let mut out = io::stdout().lock();
     match args.format {
         Format::Json => {
             let mut v = json!({
@@ -356,7 +355,7 @@ fn print_result(args: &Args, model: &fwdkin::Model, w: &Workspace) -> CmdResult 
             }
             m.insert("cell_m".into(), json!(w.cell));
             m.insert("occupied_cells".into(), json!(w.occupied_cells));
-            writeln!(out, "{v}").map_err(common::write_error)
+            common::out_str(&format!("{v}\n"))
         }
         Format::Text => {
             let (name, value, error, unit) = match &w.size {
@@ -384,7 +383,7 @@ fn print_result(args: &Args, model: &fwdkin::Model, w: &Workspace) -> CmdResult 
                 w.occupied_cells,
                 w.cell[0],
             );
-            out.write_all(text.as_bytes()).map_err(common::write_error)
+            common::out_str(&text)
         }
     }
 }

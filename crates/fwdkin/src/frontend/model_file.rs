@@ -240,12 +240,26 @@ impl Cx<'_> {
                 self.err(v.span(), format!("{x} is not a finite number"))
             }
             NumOrExpr::Num(x) => Ok(Expr::Num(*x)),
-            NumOrExpr::Text(t) => Expr::parse(t).map_err(|(at, m)| {
-                self.error(
-                    self.inside_string(&v.span(), t, at),
-                    format!("in expression \"{t}\": {m}"),
-                )
-            }),
+            NumOrExpr::Text(t) => {
+                let e = Expr::parse(t).map_err(|(at, m)| {
+                    self.error(
+                        self.inside_string(&v.span(), t, at),
+                        format!("in expression \"{t}\": {m}"),
+                    )
+                })?;
+                // A value known now (`"1/0"`) must be finite, said here
+                // with its location, not later about the model.
+                match e.eval(&self.params) {
+                    Ok(x) if !x.is_finite() => self.err(
+                        v.span(),
+                        format!(
+                            "expression \"{t}\" evaluates to {}, not a finite number",
+                            crate::error::number(x)
+                        ),
+                    ),
+                    _ => Ok(e),
+                }
+            }
         }
     }
 

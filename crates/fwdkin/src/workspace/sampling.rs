@@ -205,6 +205,21 @@ pub fn joint_ranges(model: &Model, overrides: &[RangeOverride]) -> Result<Vec<Jo
                 ))),
             }
         })
+        .map(|r: Result<JointRange>| {
+            let r = r?;
+            // Samples are lower + u·(upper − lower): the width must be an f64.
+            if !(r.upper - r.lower).is_finite() {
+                return Err(Error::NotFinite(format!(
+                    "joint '{}': its range [{}, {}] is wider than f64 can sample; \
+                     narrow it with --range {}=LO:HI",
+                    r.name,
+                    crate::error::number(r.lower),
+                    crate::error::number(r.upper),
+                    r.name
+                )));
+            }
+            Ok(r)
+        })
         .collect()
 }
 
