@@ -58,13 +58,13 @@ pub fn comment_text(s: &str) -> String {
 }
 
 /// [`comment_text`] that also cannot end or nest a C block comment
-/// (`*/` becomes `* /`, `/*` becomes `/ *`).
+/// (`*/` becomes `* /`, `/*` becomes `/ *`) nor form a trigraph (`??` becomes `? ?`).
 pub fn c_comment_text(s: &str) -> String {
     let text = comment_text(s);
     let mut out = String::with_capacity(text.len());
     let mut prev = '\0';
     for c in text.chars() {
-        if (prev == '*' && c == '/') || (prev == '/' && c == '*') {
+        if (prev == '*' && c == '/') || (prev == '/' && c == '*') || (prev == '?' && c == '?') {
             out.push(' ');
         }
         out.push(c);
@@ -469,6 +469,7 @@ mod tests {
         "é∑😀",
         "'''",
         "\r\n\t\x1b[31m",
+        "??/ trigraph",
     ];
 
     #[test]
@@ -478,6 +479,7 @@ mod tests {
             assert!(c.chars().all(|c| c == ' ' || c.is_ascii_graphic()), "{c}");
             assert!(!c_comment_text(h).contains("*/"));
             assert!(!c_comment_text(h).contains("/*"));
+            assert!(!c_comment_text(h).contains("??"));
             let d = python_docstring_text(h);
             assert!(!d.contains("\"\"\""), "{d}");
             assert!(!d.replace("\\\\", "").replace("\\\"", "").contains('"'));
