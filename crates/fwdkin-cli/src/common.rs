@@ -471,8 +471,12 @@ pub fn pose_text(title: &str, pose: &Pose, repr: Repr, deg: bool) -> Result<Stri
     }
 }
 
-/// `x` with 6 decimals, never `-0.000000`.
+/// `x` with 6 decimals, never `-0.000000`; from 1e15 on in exponent form (`1.000000e308`).
 pub fn fixed6(x: f64) -> String {
+    // Beyond 1e15 fixed digits are noise: exponent form, never 309 digits.
+    if x.abs() >= 1e15 && x.is_finite() {
+        return format!("{x:.6e}");
+    }
     let s = format!("{x:.6}");
     if s.trim_start_matches('-')
         .bytes()

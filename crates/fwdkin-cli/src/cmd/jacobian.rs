@@ -109,6 +109,12 @@ pub fn run(args: Args) -> CmdResult {
             .map_err(|e| e.to_string())?
             .manipulability(&task.rows)
     };
+    if !w.is_finite() {
+        return Err(format!(
+            "the manipulability of frame '{}' is not finite (det(J J^T) overflows f64 at this q)",
+            model.frames()[frame].name
+        ));
+    }
     let mut labels: Vec<String> = ROW_LABELS.iter().map(|s| s.to_string()).collect();
     if let Some(r) = repr {
         for (i, l) in r.labels().iter().enumerate() {
