@@ -201,15 +201,15 @@ impl<'m> BatchFk<'m> {
     /// finite, naming the configuration and (by the checked single FK) the
     /// joint where it overflowed. One branch-free pass over the output.
     fn check_finite<T: Finite>(&self, qs: &[f64], n: usize, out: &[T]) -> Result<()> {
-        let mut acc = 0.0;
+        let mut ok = true;
         for x in out {
-            acc += x.zero_or_nan();
+            ok &= x.finite();
         }
-        if acc == 0.0 {
+        if ok {
             return Ok(());
         }
         let nf = self.frames.len().max(1);
-        let Some(bad) = out.iter().position(|x| x.zero_or_nan() != 0.0) else {
+        let Some(bad) = out.iter().position(|x| !x.finite()) else {
             return Ok(());
         };
         let (i, k) = (bad / nf, bad % nf);
@@ -684,25 +684,22 @@ pub fn par_positions(model: &Model, frame: usize, qs: &[f64], out: &mut [[f64; 3
 
 /// Batch outputs checked for finiteness without a branch per value.
 trait Finite {
-    /// 0 for a finite value, NaN otherwise (`x · 0`).
-    fn zero_or_nan(&self) -> f64;
+    /// Whether every entry is finite (`&` of `is_finite`, no early exit).
+    fn finite(&self) -> bool;
 }
 
 impl Finite for [f64; 3] {
     #[inline]
-    fn zero_or_nan(&self) -> f64 {
-        self[0] * 0.0 + self[1] * 0.0 + self[2] * 0.0
+    fn finite(&self) -> bool {
+        self[0].is_finite() & self[1].is_finite() & self[2].is_finite()
     }
 }
 
 impl Finite for Pose {
     #[inline]
-    fn zero_or_nan(&self) -> f64 {
+    fn finite(&self) -> bool {
         let r = &self.rotation;
-        r[0].zero_or_nan()
-            + r[1].zero_or_nan()
-            + r[2].zero_or_nan()
-            + self.translation.zero_or_nan()
+        r[0].finite() & r[1].finite() & r[2].finite() & self.translation.finite()
     }
 }
 

@@ -48,8 +48,8 @@ impl Model {
 
     /// An error for the first link whose pose is not finite, naming the
     /// joint that moved it there and its value; `Ok` when all are finite.
-    /// One branch-free pass (`x · 0` is 0 for every finite `x`, NaN
-    /// otherwise): the checked entry points pay this, the `_unchecked` ones do not.
+    /// One branch-free pass over the poses: the checked entry points pay
+    /// it, the `_unchecked` ones do not.
     pub fn check_finite_links(&self, q: &[f64], o_m_link: &[Pose]) -> Result<()> {
         if all_finite(o_m_link) {
             return Ok(());
@@ -194,15 +194,16 @@ impl Model {
     }
 }
 
-/// Whether every entry of every pose is finite, in one branch-free pass:
-/// `x · 0` is 0 for finite `x` and NaN for an infinity or a NaN.
+/// Whether every entry of every pose is finite, in one branch-free pass
+/// (`&=` of `is_finite`, no early exit, so it vectorises).
 pub fn all_finite(poses: &[Pose]) -> bool {
-    let mut acc = 0.0f64;
+    let mut ok = true;
     for p in poses {
         for row in &p.rotation {
-            acc += row[0] * 0.0 + row[1] * 0.0 + row[2] * 0.0;
+            ok &= row[0].is_finite() & row[1].is_finite() & row[2].is_finite();
         }
-        acc += p.translation[0] * 0.0 + p.translation[1] * 0.0 + p.translation[2] * 0.0;
+        let t = &p.translation;
+        ok &= t[0].is_finite() & t[1].is_finite() & t[2].is_finite();
     }
-    acc == 0.0
+    ok
 }
