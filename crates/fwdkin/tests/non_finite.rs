@@ -91,8 +91,12 @@ fn fk_overflow_at_run_time_is_not_finite_error_in_every_checked_path() {
         m.forward_kinematics(&q, &mut d).unwrap_err(),
         m.forward_kinematics_reference(&q, &mut d).unwrap_err(),
         m.frame_pose_by_name(&q, "tool").unwrap_err(),
-        m.jacobian(&q, m.frame_index("tool").unwrap(), fwdkin::jacobian::Reference::World)
-            .unwrap_err(),
+        m.jacobian(
+            &q,
+            m.frame_index("tool").unwrap(),
+            fwdkin::jacobian::Reference::World,
+        )
+        .unwrap_err(),
     ] {
         assert!(matches!(e, Error::NotFinite(_)), "{e:?}");
         assert!(e.to_string().contains("'tool'"), "{e}");
@@ -111,7 +115,10 @@ fn link_pose_overflow_names_the_joint_and_its_value() {
     let mut d = m.data();
     let e = m.forward_kinematics(&[1e308, 1e308], &mut d).unwrap_err();
     let text = e.to_string();
-    assert!(text.contains("joint 'q2'") && text.contains("value 1e308"), "{text}");
+    assert!(
+        text.contains("joint 'q2'") && text.contains("value 1e308"),
+        "{text}"
+    );
 }
 
 #[test]
