@@ -201,6 +201,11 @@ impl<'m> BatchFk<'m> {
     /// finite, naming the configuration and (by the checked single FK) the
     /// joint where it overflowed. One branch-free pass over the output.
     fn check_finite<T: Finite>(&self, qs: &[f64], n: usize, out: &[T]) -> Result<()> {
+        // Joint values far from the range of f64 give finite poses (see
+        // the plan's bound): one pass over q, often shorter than the output.
+        if self.model.plan().surely_finite(qs) {
+            return Ok(());
+        }
         let mut ok = true;
         for x in out {
             ok &= x.finite();

@@ -51,7 +51,7 @@ impl Model {
     /// One branch-free pass over the poses: the checked entry points pay
     /// it, the `_unchecked` ones do not.
     pub fn check_finite_links(&self, q: &[f64], o_m_link: &[Pose]) -> Result<()> {
-        if all_finite(o_m_link) {
+        if self.plan.surely_finite(q) || all_finite(o_m_link) {
             return Ok(());
         }
         let Some(l) = o_m_link.iter().position(|p| !p.is_finite()) else {
@@ -131,6 +131,9 @@ impl Model {
         self.require_numeric()?;
         self.check_q(q)?;
         self.forward_kinematics_unchecked(q, data);
+        if self.plan.surely_finite(q) {
+            return Ok(());
+        }
         self.check_finite_links(q, &data.o_m_link)?;
         self.check_finite_frames(&data.o_m_frame)
     }

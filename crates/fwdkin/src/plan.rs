@@ -146,6 +146,62 @@ pub struct Plan {
     /// placing a humanoid's hundred frames is a tight loop of copies.
     links_placed: Placements,
     frames_placed: Placements,
+    /// Every output is finite when every `|q|` is at most this (see
+    /// [`finite_q_bound`]): the checked entry points then skip the output check.
+    pub(crate) finite_q: f64,
+}
+
+/// A bound `Q` such that `max |q| ≤ Q` guarantees finite poses: with every
+/// joint value `|a·q + b + offset| ≤ |a|·Q + |b| + |offset|`, rotations stay
+/// finite while angles are finite, and the translations stay below
+/// `|base| + Σ |origin| + max |placement| + Σ travel < 1e300` (far from the
+/// f64 limit, so rotated sums of components cannot overflow either). 0 when
+/// the constants alone come near the limit: every call is then checked exactly.
+fn finite_q_bound(model: &Model, affine: &[Option<(usize, f64, f64)>]) -> f64 {
+    const LIMIT: f64 = 1e300;
+    let norm = |t: [f64; 3]| t[0].abs() + t[1].abs() + t[2].abs();
+    let mut reach = norm(model.base.value.translation);
+    let (mut k, mut b_sum, mut a_max, mut b_max) = (0.0f64, 0.0f64, 1.0f64, 0.0f64);
+    for (joint, aff) in model.joints.iter().zip(affine) {
+        reach += norm(joint.origin.value.translation);
+        let (a, b) = aff.map_or((0.0, 0.0), |(_, a, b)| {
+            (a.abs(), b.abs() + joint.offset.abs())
+        });
+        match joint.joint_type {
+            JointType::Fixed => {}
+            JointType::Revolute | JointType::Continuous => {
+                a_max = a_max.max(a);
+                b_max = b_max.max(b);
+            }
+            JointType::Prismatic => {
+                k += a;
+                b_sum += b;
+            }
+            JointType::Helical { pitch } => {
+                a_max = a_max.max(a);
+                b_max = b_max.max(b);
+                k += a * pitch.abs();
+                b_sum += b * pitch.abs();
+            }
+            JointType::Floating => k += 3.0,
+            JointType::Planar => k += 2.0,
+        }
+    }
+    let placement = model
+        .frames
+        .iter()
+        .map(|f| norm(f.placement.value.translation))
+        .fold(0.0, f64::max);
+    let fixed = reach + placement + b_sum;
+    if !(fixed < LIMIT && b_max < LIMIT && k.is_finite() && a_max.is_finite()) {
+        return 0.0;
+    }
+    let by_reach = if k > 0.0 {
+        (LIMIT - fixed) / k
+    } else {
+        f64::INFINITY
+    };
+    by_reach.min((LIMIT - b_max) / a_max)
 }
 
 /// Outputs placed on bodies, by kind: `(output, body[, offset])`.
@@ -265,6 +321,7 @@ impl Plan {
         // Each joint's value as `a · q[var] + b` before flip and offset.
         let affine: Vec<Option<(usize, f64, f64)>> =
             (0..model.joints.len()).map(|j| resolve(model, j)).collect();
+        let finite_q = finite_q_bound(model, &affine);
         for (j, joint) in model.joints.iter().enumerate() {
             let (body, b_t_p) = link_body[joint.parent];
             let m = b_t_p * joint.origin.value;
@@ -379,7 +436,21 @@ impl Plan {
             link_body,
             links_placed,
             frames_placed,
+            finite_q,
         }
+    }
+
+    /// Whether FK at `q` (finite, checked) surely gives finite poses, by
+    /// [`finite_q_bound`]: O(dof), so the checked paths check outputs only
+    /// for joint values near the range of f64.
+    #[inline]
+    pub(crate) fn surely_finite(&self, q: &[f64]) -> bool {
+        let mut m = 0.0f64;
+        for &x in q {
+            let a = x.abs();
+            m = if a > m { a } else { m };
+        }
+        m <= self.finite_q
     }
 
     /// Number of moving-joint steps.
