@@ -233,44 +233,53 @@ impl Cx<'_> {
         span.start
     }
 
-    /// The expression a number-or-string stands for.
+    /// The expression a number-or-string stands for; one whose value is
+    /// known now must be finite.
     fn expr(&self, v: &Num) -> Result<Expr> {
+        let e = self.parse_expr(v)?;
+        // A value known now (`"1/0"`) must be finite, said here with its
+        // location, not later about the model.
+        if let (NumOrExpr::Text(t), Ok(x)) = (v.get_ref(), e.eval(&self.params)) {
+            if !x.is_finite() {
+                return self.err(
+                    v.span(),
+                    format!(
+                        "expression \"{t}\" evaluates to {}, not a finite number",
+                        crate::error::number(x)
+                    ),
+                );
+            }
+        }
+        Ok(e)
+    }
+
+    /// The expression a number-or-string stands for, unevaluated.
+    fn parse_expr(&self, v: &Num) -> Result<Expr> {
         match v.get_ref() {
             NumOrExpr::Num(x) if !x.is_finite() => {
                 self.err(v.span(), format!("{x} is not a finite number"))
             }
             NumOrExpr::Num(x) => Ok(Expr::Num(*x)),
-            NumOrExpr::Text(t) => {
-                let e = Expr::parse(t).map_err(|(at, m)| {
-                    self.error(
-                        self.inside_string(&v.span(), t, at),
-                        format!("in expression \"{t}\": {m}"),
-                    )
-                })?;
-                // A value known now (`"1/0"`) must be finite, said here
-                // with its location, not later about the model.
-                match e.eval(&self.params) {
-                    Ok(x) if !x.is_finite() => self.err(
-                        v.span(),
-                        format!(
-                            "expression \"{t}\" evaluates to {}, not a finite number",
-                            crate::error::number(x)
-                        ),
-                    ),
-                    _ => Ok(e),
-                }
-            }
+            NumOrExpr::Text(t) => Expr::parse(t).map_err(|(at, m)| {
+                self.error(
+                    self.inside_string(&v.span(), t, at),
+                    format!("in expression \"{t}\": {m}"),
+                )
+            }),
         }
     }
 
     /// A number-or-string that must have a value now.
     fn number(&self, v: &Num, what: &str) -> Result<f64> {
-        let e = self.expr(v)?;
+        let e = self.parse_expr(v)?;
         match e.eval(&self.params) {
             Ok(x) if x.is_finite() => Ok(x),
             Ok(x) => self.err(
                 v.span(),
-                format!("{what} evaluates to {x}, not a finite number"),
+                format!(
+                    "{what} evaluates to {}, not a finite number",
+                    crate::error::number(x)
+                ),
             ),
             Err(p) => self.err(
                 v.span(),
@@ -478,7 +487,7 @@ impl Cx<'_> {
                     // No progress: report the first one's own error (an unknown
                     // parameter, or a cycle).
                     let (name, v) = &pending[0];
-                    let e = self.expr(v)?;
+                    let e = self.parse_expr(v)?;
                     let missing = match e.eval(&self.params) {
                         Err(p) => p,
                         // Valued but refused (not finite): number() says why.
