@@ -571,7 +571,15 @@ pub fn print_frames(out: &mut impl Write, r: &FramesOutput, format: Format) -> C
 
 /// Rows of cells as aligned columns (left-aligned, two spaces apart, no
 /// trailing blanks), each line indented by `indent`.
+///
+/// Cells are one line each: a name's control characters are escaped
+/// ([`terminal_text`]), so no name can break the table.
 pub fn table(rows: &[Vec<String>], indent: &str) -> String {
+    let rows: Vec<Vec<String>> = rows
+        .iter()
+        .map(|r| r.iter().map(|c| terminal_text(c)).collect())
+        .collect();
+    let rows = &rows;
     let ncol = rows.iter().map(Vec::len).max().unwrap_or(0);
     let mut width = vec![0; ncol];
     for r in rows {

@@ -2,6 +2,7 @@
 //! and its tree of links and joints.
 
 use crate::common::{self, short, table, CmdResult, Format};
+use fwdkin::escape::terminal_text;
 use fwdkin::pose::IDENTITY_ROTATION;
 use fwdkin::{Joint, JointType, Limits, Model};
 use serde_json::{json, Value};
@@ -70,7 +71,7 @@ fn has_axis(j: &Joint) -> bool {
 
 fn text(model: &Model) -> String {
     let joints = model.joints();
-    let mut out = format!("model: {}\n", model.name());
+    let mut out = format!("model: {}\n", terminal_text(model.name()));
     out += &format!(
         "degrees of mobility: {} ({} joints, {} links)\n",
         model.dof(),
@@ -181,7 +182,10 @@ fn text(model: &Model) -> String {
         .iter()
         .map(|&f| model.frames()[f].name.as_str())
         .collect();
-    out += &format!("end effector (fk --frames ee): {}\n", ee.join(", "));
+    out += &format!(
+        "end effector (fk --frames ee): {}\n",
+        terminal_text(&ee.join(", "))
+    );
 
     out += "\ntree:\n";
     out += &tree(model, "  ");
@@ -205,11 +209,11 @@ fn tree(model: &Model, indent: &str) -> String {
         }
     }
     let link_text = |l: usize| {
-        if extra_frames[l].is_empty() {
+        terminal_text(&if extra_frames[l].is_empty() {
             links[l].name.clone()
         } else {
             format!("{}  [{}]", links[l].name, extra_frames[l].join(", "))
-        }
+        })
     };
     let mut out = format!("{indent}{}\n", link_text(0));
     // Iterative depth-first walk (deep chains must not overflow the stack):
@@ -233,7 +237,7 @@ fn tree(model: &Model, indent: &str) -> String {
             label += &format!(" {}", axis_text(joint.axis));
         }
         if let Some(m) = joint.mimic {
-            label += &format!(", mimics {}", joints[m.joint].name);
+            label += &format!(", mimics {}", terminal_text(&joints[m.joint].name));
         }
         let deep = if depth > MAX_INDENT {
             format!("[depth {depth}] ")
@@ -243,7 +247,7 @@ fn tree(model: &Model, indent: &str) -> String {
         out += &format!(
             "{indent}{prefix}{}{deep}{} ({label}) → {}\n",
             if last { "└─ " } else { "├─ " },
-            joint.name,
+            terminal_text(&joint.name),
             link_text(joint.child)
         );
         let child_prefix = if depth < MAX_INDENT {
