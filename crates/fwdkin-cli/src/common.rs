@@ -1,5 +1,7 @@
 //! Shared by the subcommands: loading models, reading joint values, printing.
 
+use fwdkin::error::number;
+use fwdkin::escape::terminal_text;
 use fwdkin::{Model, Pose};
 use serde_json::{json, Map, Value};
 use std::io::{self, Write};
@@ -24,7 +26,7 @@ pub fn load_options() -> &'static fwdkin::LoadOptions {
 pub fn load_model(spec: &str) -> Result<fwdkin::Model, String> {
     let loaded = fwdkin::load_with_options(spec, load_options()).map(|(model, warnings)| {
         for w in warnings {
-            eprintln!("fwdkin: {w}");
+            eprintln!("fwdkin: {}", fwdkin::escape::terminal_text(&w));
         }
         model
     });
@@ -162,12 +164,61 @@ pub fn operational_coordinates(pose: &Pose, repr: Repr, deg: bool) -> Result<Coo
 }
 
 /// A write error as a command error. A closed pipe (`fwdkin ... | head`)
-/// is no error: the reader has what it wanted, so the command ends quietly.
+/// is no error: the reader has what it wanted, so the command ends quietly
+/// with status 0.
 pub fn write_error(e: io::Error) -> String {
     if e.kind() == io::ErrorKind::BrokenPipe {
         std::process::exit(0);
     }
     format!("cannot write the output: {e}")
+}
+
+// ---------------------------------------------------------------------------
+// Output: the one checked path for everything the CLI writes.
+
+/// Writes `text` to stdout, checked (see [`write_error`]). Everything a
+/// command prints goes through here or [`outln!`](crate::outln), and `main`
+/// ends with [`finish_stdout`], so no write error is lost in a buffer.
+///
+/// No control character of a hostile name reaches the terminal: the text
+/// passes [`fwdkin::escape::stdout_text`], which leaves JSON the same JSON.
+pub fn out_str(text: &str) -> CmdResult {
+    io::stdout()
+        .lock()
+        .write_all(fwdkin::escape::stdout_text(text).as_bytes())
+        .map_err(write_error)
+}
+
+/// Flushes stdout at the end of a command: a write that failed in the
+/// buffer (`> /dev/full`) is reported, a closed pipe ends quietly.
+pub fn finish_stdout() -> CmdResult {
+    io::stdout().flush().map_err(write_error)
+}
+
+/// Writes a whole file, flushed and checked, with an error naming the file.
+pub fn write_file(path: &str, bytes: &[u8]) -> CmdResult {
+    std::fs::write(path, bytes).map_err(|e| format!("cannot write {path}: {e}"))
+}
+
+/// `print!` through [`out_str`]: returns the command error from the
+/// enclosing function when the write fails.
+#[macro_export]
+macro_rules! out {
+    ($($arg:tt)*) => {
+        $crate::common::out_str(&format!($($arg)*))?
+    };
+}
+
+/// `println!` through [`out_str`]: returns the command error from the
+/// enclosing function when the write fails.
+#[macro_export]
+macro_rules! outln {
+    () => {
+        $crate::common::out_str("\n")?
+    };
+    ($($arg:tt)*) => {
+        $crate::common::out_str(&format!("{}\n", format_args!($($arg)*)))?
+    };
 }
 
 // ---------------------------------------------------------------------------
@@ -321,13 +372,14 @@ pub fn check_limits(
                 short(l.upper.to_degrees())
             )
         } else {
-            format!("[{}, {}]", l.lower, l.upper)
+            format!("[{}, {}]", number(l.lower), number(l.upper))
         };
         let unit = if deg && v.angular { "°" } else { "" };
         let message = format!(
-            "{}joint {}: value {shown}{unit} is outside its limits {limits}",
+            "{}joint {}: value {}{unit} is outside its limits {limits}",
             context.map(|c| format!("{c}: ")).unwrap_or_default(),
             v.name,
+            number(shown),
         );
         if strict {
             return Err(format!("{message} (--strict)"));
@@ -356,7 +408,7 @@ pub fn q_text(model: &Model, user: &[f64], deg: bool) -> String {
         .zip(user)
         .map(|(v, &x)| {
             let unit = if deg && v.angular { "°" } else { "" };
-            format!("{} = {x}{unit}", v.name)
+            format!("{} = {}{unit}", terminal_text(&v.name), number(x))
         })
         .collect::<Vec<_>>()
         .join(", ")
@@ -419,8 +471,12 @@ pub fn pose_text(title: &str, pose: &Pose, repr: Repr, deg: bool) -> Result<Stri
     }
 }
 
-/// `x` with 6 decimals, never `-0.000000`.
+/// `x` with 6 decimals, never `-0.000000`; from 1e15 on in exponent form (`1.000000e308`).
 pub fn fixed6(x: f64) -> String {
+    // Beyond 1e15 fixed digits are noise: exponent form, never 309 digits.
+    if x.abs() >= 1e15 && x.is_finite() {
+        return format!("{x:.6e}");
+    }
     let s = format!("{x:.6}");
     if s.trim_start_matches('-')
         .bytes()
@@ -490,7 +546,8 @@ pub fn print_frames(out: &mut impl Write, r: &FramesOutput, format: Format) -> C
                 "q": q_json(r.model, r.q_user),
                 "frames": Value::Object(frames),
             });
-            writeln!(out, "{obj}").map_err(write_error)
+            let obj = obj.to_string();
+            writeln!(out, "{}", fwdkin::escape::stdout_text(&obj)).map_err(write_error)
         }
         Format::Text => {
             let q = if r.model.dof() == 0 {
@@ -498,12 +555,13 @@ pub fn print_frames(out: &mut impl Write, r: &FramesOutput, format: Format) -> C
             } else {
                 q_text(r.model, r.q_user, r.deg)
             };
-            let mut text = format!("{}: {q}\n", r.model.name());
+            let mut text = format!("{}: {q}\n", terminal_text(r.model.name()));
             for (name, pose) in r.frames {
                 text.push('\n');
-                text += &pose_text(&format!("{}_T_{name}", r.reference), pose, r.repr, r.deg)?;
+                let title = format!("{}_T_{name}", r.reference);
+                text += &pose_text(&terminal_text(&title), pose, r.repr, r.deg)?;
             }
-            writeln!(out, "{text}").map_err(write_error)
+            writeln!(out, "{}", fwdkin::escape::stdout_text(&text)).map_err(write_error)
         }
     }
 }
@@ -513,7 +571,15 @@ pub fn print_frames(out: &mut impl Write, r: &FramesOutput, format: Format) -> C
 
 /// Rows of cells as aligned columns (left-aligned, two spaces apart, no
 /// trailing blanks), each line indented by `indent`.
+///
+/// Cells are one line each: a name's control characters are escaped
+/// ([`terminal_text`]), so no name can break the table.
 pub fn table(rows: &[Vec<String>], indent: &str) -> String {
+    let rows: Vec<Vec<String>> = rows
+        .iter()
+        .map(|r| r.iter().map(|c| terminal_text(c)).collect())
+        .collect();
+    let rows = &rows;
     let ncol = rows.iter().map(Vec::len).max().unwrap_or(0);
     let mut width = vec![0; ncol];
     for r in rows {

@@ -151,7 +151,7 @@ impl<'m> BatchFk<'m> {
         let n = self.count(qs, out.len())?;
         let mut scratch = vec![ZERO_POSE; self.slots];
         self.run(qs, n, 0, out, &mut scratch, write_poses);
-        Ok(())
+        self.check_finite(qs, n, out)
     }
 
     /// The world position of every chosen frame for every configuration,
@@ -160,7 +160,7 @@ impl<'m> BatchFk<'m> {
         let n = self.count(qs, out.len())?;
         let mut scratch = vec![ZERO_POSE; self.slots];
         self.run(qs, n, 0, out, &mut scratch, write_positions);
-        Ok(())
+        self.check_finite(qs, n, out)
     }
 
     /// [`BatchFk::poses`] on all of rayon's threads (same result for any
@@ -169,7 +169,7 @@ impl<'m> BatchFk<'m> {
     pub fn par_poses(&self, qs: &[f64], out: &mut [Pose]) -> Result<()> {
         let n = self.count(qs, out.len())?;
         self.par_run(qs, n, out, write_poses);
-        Ok(())
+        self.check_finite(qs, n, out)
     }
 
     /// [`BatchFk::positions`] on all of rayon's threads.
@@ -177,7 +177,7 @@ impl<'m> BatchFk<'m> {
     pub fn par_positions(&self, qs: &[f64], out: &mut [[f64; 3]]) -> Result<()> {
         let n = self.count(qs, out.len())?;
         self.par_run(qs, n, out, write_positions);
-        Ok(())
+        self.check_finite(qs, n, out)
     }
 
     #[cfg(feature = "parallel")]
@@ -197,6 +197,40 @@ impl<'m> BatchFk<'m> {
     }
 
     /// Checks the layout and values; returns the number of configurations.
+    /// An error for the first configuration with a result that is not
+    /// finite, naming the configuration and (by the checked single FK) the
+    /// joint where it overflowed. One branch-free pass over the output.
+    fn check_finite<T: Finite>(&self, qs: &[f64], n: usize, out: &[T]) -> Result<()> {
+        // Joint values far from the range of f64 give finite poses (see
+        // the plan's bound): one pass over q, often shorter than the output.
+        if self.model.plan().surely_finite(qs) {
+            return Ok(());
+        }
+        let mut ok = true;
+        for x in out {
+            ok &= x.finite();
+        }
+        if ok {
+            return Ok(());
+        }
+        let nf = self.frames.len().max(1);
+        let Some(bad) = out.iter().position(|x| !x.finite()) else {
+            return Ok(());
+        };
+        let (i, k) = (bad / nf, bad % nf);
+        let q: Vec<f64> = (0..self.model.dof()).map(|v| qs[v * n + i]).collect();
+        let mut data = self.model.data();
+        let why = match self.model.forward_kinematics(&q, &mut data) {
+            Err(e) => e.to_string(),
+            Ok(()) => "it overflowed".to_string(),
+        };
+        Err(Error::NotFinite(format!(
+            "configuration {}: the pose of frame '{}' is not finite ({why})",
+            i + 1,
+            self.model.frames()[self.frames[k]].name
+        )))
+    }
+
     fn count(&self, qs: &[f64], out_len: usize) -> Result<usize> {
         let nf = self.frames.len();
         if nf == 0 {
@@ -651,6 +685,27 @@ pub fn positions(model: &Model, frame: usize, qs: &[f64], out: &mut [[f64; 3]]) 
 #[cfg(feature = "parallel")]
 pub fn par_positions(model: &Model, frame: usize, qs: &[f64], out: &mut [[f64; 3]]) -> Result<()> {
     BatchFk::new(model, &[frame])?.par_positions(qs, out)
+}
+
+/// Batch outputs checked for finiteness without a branch per value.
+trait Finite {
+    /// Whether every entry is finite (`&` of `is_finite`, no early exit).
+    fn finite(&self) -> bool;
+}
+
+impl Finite for [f64; 3] {
+    #[inline]
+    fn finite(&self) -> bool {
+        self[0].is_finite() & self[1].is_finite() & self[2].is_finite()
+    }
+}
+
+impl Finite for Pose {
+    #[inline]
+    fn finite(&self) -> bool {
+        let r = &self.rotation;
+        r[0].finite() & r[1].finite() & r[2].finite() & self.translation.finite()
+    }
 }
 
 /// Configurations (one joint vector each) in the structure-of-arrays layout

@@ -88,6 +88,9 @@ fn time_ns(stat: Statistic, reps: usize, items: usize, mut f: impl FnMut()) -> f
     }
 }
 
+/// The most worker threads `--threads` accepts.
+const MAX_THREADS: usize = 1024;
+
 /// Runs `fwdkin bench`.
 pub fn run(args: Args) -> CmdResult {
     let model = crate::common::load_model(&args.model)?;
@@ -97,6 +100,9 @@ pub fn run(args: Args) -> CmdResult {
     }
     let threads = match args.threads {
         Some(0) => return Err("--threads must be at least 1".into()),
+        // Checked before any work: starting a million threads takes
+        // seconds before it fails.
+        Some(t) if t > MAX_THREADS => return Err(format!("--threads {t}: at most {MAX_THREADS}")),
         Some(t) => t,
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
@@ -157,16 +163,16 @@ pub fn run(args: Args) -> CmdResult {
                 "batch_ee_ns_per_config_all_threads": round2(all_threads),
                 "threads": threads,
             });
-            println!("{v}");
+            crate::outln!("{v}");
         }
         Format::Text => {
-            println!(
+            crate::outln!(
                 "model {}: {dof} joint variables, {} links, {} frames",
                 model.name(),
                 model.links().len(),
                 model.frames().len()
             );
-            println!(
+            crate::outln!(
                 "{n} random configurations within the limits, {} of {} runs",
                 if args.statistic == Statistic::Min {
                     "minimum"
@@ -177,7 +183,7 @@ pub fn run(args: Args) -> CmdResult {
             );
             let shown: Vec<&str> = ee_names.iter().take(4).copied().collect();
             let more = ee_names.len().saturating_sub(shown.len());
-            println!(
+            crate::outln!(
                 "end-effector (leaf) frames: {}{}",
                 shown.join(", "),
                 if more > 0 {
@@ -186,11 +192,11 @@ pub fn run(args: Args) -> CmdResult {
                     String::new()
                 }
             );
-            println!("single configuration, all frames:      {single:9.1} ns");
-            println!(
+            crate::outln!("single configuration, all frames:      {single:9.1} ns");
+            crate::outln!(
                 "batch, end-effector poses, 1 thread:   {one_thread:9.1} ns per configuration"
             );
-            println!(
+            crate::outln!(
                 "batch, end-effector poses, {threads} thread{}: {all_threads:9.1} ns per configuration",
                 if threads == 1 { " " } else { "s" }
             );

@@ -169,7 +169,7 @@ pub fn run(args: Args) -> CmdResult {
         kept.sort_by_key(|k| k.0);
         plot(
             path,
-            &args.model,
+            model.name(),
             &result,
             &kept,
             model.base().value.translation,
@@ -216,8 +216,8 @@ fn write_points(
             out,
             "ply\nformat ascii 1.0\ncomment fwdkin workspace of {}, frame {}, {} samples ({}, seed {})\n\
              element vertex {}\nproperty double x\nproperty double y\nproperty double z\nend_header\n",
-            model.name(),
-            w.frame,
+            fwdkin::escape::comment_text(model.name()),
+            fwdkin::escape::comment_text(&w.frame),
             w.samples,
             w.method,
             w.seed,
@@ -329,7 +329,6 @@ fn vec_text(v: [f64; 3]) -> String {
 }
 
 fn print_result(args: &Args, model: &fwdkin::Model, w: &Workspace) -> CmdResult {
-    let mut out = io::stdout().lock();
     match args.format {
         Format::Json => {
             let mut v = json!({
@@ -356,7 +355,7 @@ fn print_result(args: &Args, model: &fwdkin::Model, w: &Workspace) -> CmdResult 
             }
             m.insert("cell_m".into(), json!(w.cell));
             m.insert("occupied_cells".into(), json!(w.occupied_cells));
-            writeln!(out, "{v}").map_err(common::write_error)
+            common::out_str(&format!("{v}\n"))
         }
         Format::Text => {
             let (name, value, error, unit) = match &w.size {
@@ -384,7 +383,7 @@ fn print_result(args: &Args, model: &fwdkin::Model, w: &Workspace) -> CmdResult 
                 w.occupied_cells,
                 w.cell[0],
             );
-            out.write_all(text.as_bytes()).map_err(common::write_error)
+            common::out_str(&text)
         }
     }
 }
