@@ -56,6 +56,11 @@ pub struct Args {
     /// products go through named intermediate transforms (T_03, T_36).
     #[arg(long, value_name = "N", default_value_t = 4)]
     pub max_terms: usize,
+    /// The notation of the derivation: auto (the one the model was written
+    /// in), dh, mdh, poe, screw (Lynch & Park's space form; the body form
+    /// for a body-form model), screw-space, screw-body, general.
+    #[arg(long, default_value = "auto")]
+    pub notation: String,
 }
 
 /// Writes the command's output (one checked path; a closed pipe ends quietly).
@@ -99,6 +104,7 @@ pub fn run(args: Args) -> CmdResult {
         symbolic,
         q,
         max_terms: args.max_terms.max(1),
+        notation: notation(&args, &model)?,
     };
     let ex = explain::explain(&model, &frame, &options).map_err(|e| e.to_string())?;
     let format = match args.format {
@@ -114,6 +120,42 @@ pub fn run(args: Args) -> CmdResult {
         }
     };
     emit(&ex.render(format))
+}
+
+/// The notation asked for; `auto` takes the screw form for a `[screw]` model
+/// file, whose space form the compiled model cannot tell from POE.
+fn notation(args: &Args, model: &fwdkin::Model) -> Result<Option<explain::Notation>, String> {
+    let body = explain::Notation::ScrewBody;
+    let choice =
+        explain::Notation::parse(&args.notation).map_err(|e| format!("--notation: {e}"))?;
+    Ok(match (args.notation.as_str(), choice) {
+        ("screw", _) if explain::looks_like_body_form(model, &frame_of(args, model)) => Some(body),
+        ("auto", None) if is_screw_file(&args.model) => {
+            match explain::looks_like_body_form(model, &frame_of(args, model)) {
+                true => Some(body),
+                false => Some(explain::Notation::Screw),
+            }
+        }
+        (_, c) => c,
+    })
+}
+
+fn frame_of(args: &Args, model: &fwdkin::Model) -> String {
+    args.frame
+        .clone()
+        .or_else(|| fwdkin::derive::default_end(model).ok())
+        .unwrap_or_else(|| "tool".into())
+}
+
+/// Whether `path` is a TOML model file with a `[screw]` table.
+fn is_screw_file(path: &str) -> bool {
+    path.ends_with(".toml")
+        && std::fs::read_to_string(path).is_ok_and(|text| {
+            text.lines().any(|l| {
+                let l = l.split('#').next().unwrap_or("").trim();
+                l == "[screw]" || l.starts_with("screw =") || l.starts_with("screw=")
+            })
+        })
 }
 
 fn q_user(model: &fwdkin::Model, q: &[f64], deg: bool) -> Vec<f64> {

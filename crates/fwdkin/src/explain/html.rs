@@ -200,7 +200,9 @@ const STYLE: &str =
     "body{font-family:serif;max-width:60em;margin:2em auto;padding:0 1em;line-height:1.4}\
 h1{font-size:1.5em}h2{font-size:1.2em;border-bottom:1px solid #ccc}\
 math[display=block]{margin:0.6em 0;overflow-x:auto}.at{color:#555;margin-left:2em}\
-code{background:#f3f3f3;padding:0 0.2em}";
+code{background:#f3f3f3;padding:0 0.2em}\
+table.dh{border-collapse:collapse;margin:0.6em 2em}table.dh th{border-bottom:1px solid #999}\
+table.dh td,table.dh th{padding:0.1em 0.8em;text-align:center}";
 
 /// The whole derivation as an HTML page.
 pub fn document(ex: &Explanation) -> String {
@@ -226,6 +228,21 @@ pub fn document(ex: &Explanation) -> String {
             match item {
                 Item::Para(p) => out.push_str(&format!("<p>{}</p>\n", prose(p, symbols))),
                 Item::Eq(e) => out.push_str(&equation(e, symbols)),
+                Item::Table { header, rows } => {
+                    let row = |r: &[super::math::Math], tag: &str| {
+                        let cells: String = r
+                            .iter()
+                            .map(|m| format!("<{tag}><math>{}</math></{tag}>", math(m, symbols)))
+                            .collect();
+                        format!("<tr>{cells}</tr>\n")
+                    };
+                    out.push_str("<table class=\"dh\">\n");
+                    out.push_str(&row(header, "th"));
+                    for r in rows {
+                        out.push_str(&row(r, "td"));
+                    }
+                    out.push_str("</table>\n");
+                }
             }
         }
     }

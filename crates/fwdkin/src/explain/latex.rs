@@ -147,6 +147,8 @@ pub fn math(m: &Math, symbols: &Symbols) -> String {
             "⋯" => "\\cdots".into(),
             "−" => "-".into(),
             "(" | ")" => o.clone(),
+            "[" => "\\lbrack ".into(),
+            "]" => "\\rbrack ".into(),
             o => format!(" {} ", latex_text(o)),
         },
         Math::Row(parts) => parts
@@ -222,6 +224,27 @@ pub fn equation(e: &Equation, symbols: &Symbols) -> String {
     s
 }
 
+/// A table as a centred `tabular`, one `$…$` formula per cell.
+pub fn table(header: &[Math], rows: &[Vec<Math>], symbols: &Symbols) -> String {
+    let row = |r: &[Math]| {
+        r.iter()
+            .map(|m| format!("${}$", math(m, symbols)))
+            .collect::<Vec<_>>()
+            .join(" & ")
+    };
+    let mut out = format!(
+        "\\begin{{center}}\n\\begin{{tabular}}{{{}}}\n{} \\\\ \\hline\n",
+        "c".repeat(header.len()),
+        row(header)
+    );
+    for r in rows {
+        out.push_str(&row(r));
+        out.push_str(" \\\\\n");
+    }
+    out.push_str("\\end{tabular}\n\\end{center}\n");
+    out
+}
+
 /// The whole derivation as a LaTeX document.
 pub fn document(ex: &Explanation) -> String {
     let symbols = &ex.fk.symbols;
@@ -241,6 +264,7 @@ pub fn document(ex: &Explanation) -> String {
                     out.push_str(&prose(p, symbols));
                     out.push_str("\n\n");
                 }
+                Item::Table { header, rows } => out.push_str(&table(header, rows, symbols)),
                 Item::Eq(e) => {
                     out.push_str("\\begin{align*}\n  ");
                     out.push_str(&equation(e, symbols));

@@ -32,6 +32,21 @@ pub fn document(ex: &Explanation) -> String {
                     out.push_str(&prose(p, ex));
                     out.push_str("\n\n");
                 }
+                Item::Table { header, rows } => {
+                    let row = |r: &[super::math::Math]| {
+                        let cells: Vec<String> = r
+                            .iter()
+                            .map(|m| format!("${}$", latex::math(m, &ex.fk.symbols)))
+                            .collect();
+                        format!("| {} |\n", cells.join(" | "))
+                    };
+                    out.push_str(&row(header));
+                    out.push_str(&format!("|{}\n", "---|".repeat(header.len())));
+                    for r in rows {
+                        out.push_str(&row(r));
+                    }
+                    out.push('\n');
+                }
                 Item::Eq(e) => {
                     out.push_str("$$\n\\begin{aligned}\n");
                     out.push_str(&latex::equation(e, &ex.fk.symbols));

@@ -25,12 +25,14 @@ mod latex;
 mod markdown;
 pub mod math;
 mod notation;
+pub mod screw;
 mod steps;
 mod text;
 
 pub use check::{check, Check, Comparison, Difference, Verdict};
 pub use escape::{html_escape, latex_text, markdown_text};
 pub use notation::Notation;
+pub use screw::looks_like_body_form;
 pub use steps::{Equation, Inline, Item, Section};
 
 use crate::error::Result;
@@ -61,6 +63,10 @@ pub struct Options {
     /// cumulative product is shown through named intermediate transforms
     /// (`T_06 = T_03 T_36`) and the final pose entry by entry.
     pub max_terms: usize,
+    /// The notation to derive in (`None`: the one the model's transforms
+    /// record; [`Notation::Screw`] shows any simple chain in Lynch & Park's
+    /// screw form).
+    pub notation: Option<Notation>,
 }
 
 impl Default for Options {
@@ -69,6 +75,7 @@ impl Default for Options {
             symbolic: Default::default(),
             q: None,
             max_terms: 4,
+            notation: None,
         }
     }
 }

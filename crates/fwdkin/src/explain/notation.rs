@@ -23,6 +23,10 @@ pub enum Notation {
     /// all frames in the base orientation at q = 0 (POE, screw in space
     /// form, an ETS or URDF chain whose origins are pure translations).
     Poe,
+    /// Screw axes in the space form (Lynch & Park): `T = e^{[S1]θ1} ⋯ e^{[Sn]θn} M`.
+    Screw,
+    /// Screw axes in the body form (Lynch & Park): `T = M e^{[B1]θ1} ⋯ e^{[Bn]θn}`.
+    ScrewBody,
     /// Any other chain (ETS, URDF): `T_{i-1,i}` = the joint's origin, as its
     /// elementary transforms, times its motion.
     General,
@@ -37,8 +41,38 @@ impl Notation {
                 "a modified DH table: A_i = Rx(α_{i−1}) Tx(a_{i−1}) Rz(θ_i) Tz(d_i)"
             }
             Notation::Poe => "product of exponentials: joint axes h_i and offsets p_{i−1,i}",
+            Notation::Screw => {
+                "screw axes, space form: T = e^[S1]θ1 ⋯ e^[Sn]θn M, S_i = (ω_i, v_i) in frame 0"
+            }
+            Notation::ScrewBody => {
+                "screw axes, body form: T = M e^[B1]θ1 ⋯ e^[Bn]θn, B_i = Ad_M⁻¹ S_i in the end-effector frame"
+            }
             Notation::General => "elementary transforms: T_{i−1,i} = origin · joint motion",
         }
+    }
+
+    /// The notation named `name` (`dh`, `mdh`, `poe`, `screw`, `screw-space`,
+    /// `screw-body`, `general`); `None` for `auto`.
+    pub fn parse(name: &str) -> Result<Option<Notation>> {
+        Ok(Some(match name {
+            "auto" => return Ok(None),
+            "dh" => Notation::StandardDh,
+            "mdh" => Notation::ModifiedDh,
+            "poe" => Notation::Poe,
+            "screw" | "screw-space" => Notation::Screw,
+            "screw-body" => Notation::ScrewBody,
+            "general" => Notation::General,
+            other => {
+                return Err(Error::InvalidModel(format!(
+                    "notation '{other}': expected auto, dh, mdh, poe, screw, screw-space, screw-body or general"
+                )))
+            }
+        }))
+    }
+
+    /// Whether this is a screw-axis form (space or body).
+    pub fn is_screw(self) -> bool {
+        matches!(self, Notation::Screw | Notation::ScrewBody)
     }
 }
 
@@ -53,6 +87,11 @@ pub struct Link {
     pub prismatic: bool,
     /// What the step is made of, as the model wrote it (`Tz(d1) Rx(pi/2)`).
     pub description: Vec<Inline>,
+    /// In a DH table, the row's `[θ_i, d_i, a_i, α_i]` as the model wrote
+    /// them (modified DH: `α_{i−1}` and `a_{i−1}` in the α and a places).
+    pub dh_row: Option<[String; 4]>,
+    /// The joint's offset (added to its variable).
+    pub offset: f64,
 }
 
 /// The chain to one frame in its notation.
@@ -68,15 +107,15 @@ pub struct Grouped {
     pub tool: SymbolicFk,
 }
 
-/// An elementary transform as the model wrote it, numbers tidied
-/// (`Tz(0.67183)`, `Rx(π/2)`).
-fn elementary_text(e: &Elementary) -> String {
+/// An elementary transform's argument as the model wrote it, numbers tidied
+/// (`0.67183`, `π/2`, a parameter's name).
+fn arg_text(x: &crate::expr::Expr, angle: bool) -> String {
     use std::f64::consts::FRAC_PI_2;
-    let constant = |x: &crate::expr::Expr| match x.param_names().is_empty() {
+    let constant = match x.param_names().is_empty() {
         true => x.eval(&Default::default()).ok(),
         false => None,
     };
-    let arg = |x: &crate::expr::Expr, angle: bool| match constant(x) {
+    match constant {
         Some(v) if angle && v != 0.0 && (v / FRAC_PI_2 - (v / FRAC_PI_2).round()).abs() < 1e-12 => {
             match (v / FRAC_PI_2).round() as i64 {
                 1 => "π/2".to_string(),
@@ -88,12 +127,47 @@ fn elementary_text(e: &Elementary) -> String {
         }
         Some(v) => super::math::number(v).replace('-', "−"),
         None => x.to_string().replace("pi", "π").replace("-", "−"),
-    };
+    }
+}
+
+/// An elementary transform as the model wrote it (`Tz(0.67183)`, `Rx(π/2)`).
+fn elementary_text(e: &Elementary) -> String {
     match e {
-        Elementary::Rot(a, x) => format!("R{}({})", a.name(), arg(x, true)),
-        Elementary::Trans(a, x) => format!("T{}({})", a.name(), arg(x, false)),
+        Elementary::Rot(a, x) => format!("R{}({})", a.name(), arg_text(x, true)),
+        Elementary::Trans(a, x) => format!("T{}({})", a.name(), arg_text(x, false)),
         Elementary::Pose(_) => e.to_string(),
     }
+}
+
+/// One row of a DH table: `[θ_i, d_i, a_i, α_i]` (modified DH:
+/// `[α_{i−1}, a_{i−1}, θ_i, d_i]`'s values in the same order θ, d, a, α),
+/// from the row's elementary transforms and the joint's variable.
+fn dh_row<'a>(model: &Model, j: usize, seq: impl Iterator<Item = &'a Elementary>) -> [String; 4] {
+    use crate::elementary::Axis;
+    let mut cells: [Vec<String>; 4] = Default::default();
+    for e in seq {
+        let (slot, text) = match e {
+            Elementary::Rot(Axis::Z, x) => (0, arg_text(x, true)),
+            Elementary::Trans(Axis::Z, x) => (1, arg_text(x, false)),
+            Elementary::Trans(Axis::X, x) => (2, arg_text(x, false)),
+            Elementary::Rot(Axis::X, x) => (3, arg_text(x, true)),
+            _ => continue,
+        };
+        cells[slot].push(text);
+    }
+    let joint = &model.joints()[j];
+    let var = joint.variable.map_or("q".into(), |v| format!("θ{}", v + 1));
+    let var = if joint.flip { format!("−{var}") } else { var };
+    let slot = if joint.joint_type == JointType::Prismatic {
+        1
+    } else {
+        0
+    };
+    cells[slot].insert(0, var);
+    cells.map(|c| match c.is_empty() {
+        true => "0".to_string(),
+        false => c.join(" + ").replace("+ −", "− "),
+    })
 }
 
 fn seq_text(seq: &[Elementary]) -> String {
@@ -167,7 +241,14 @@ fn starts_with(t: &ConstTransform, prefix: &ConstTransform) -> bool {
 }
 
 /// Groups the chain to `frame` in the notation its transforms were written in.
-pub fn group(model: &Model, frame: &str, options: &Options) -> Result<Grouped> {
+/// `choice` forces a notation (an error where the chain is not written in
+/// it); `None` takes the one the model's transforms record.
+pub fn group(
+    model: &Model,
+    frame: &str,
+    options: &Options,
+    choice: Option<Notation>,
+) -> Result<Grouped> {
     let chain = model.chain_to_link(model.frame(frame)?.link);
     let factors = SymbolicFk::chain_factors(model, frame, options)?;
     let n = chain.len();
@@ -238,15 +319,28 @@ pub fn group(model: &Model, frame: &str, options: &Options) -> Result<Grouped> {
         && chain
             .iter()
             .all(|&j| model.joints()[j].origin.sequence.iter().all(is_trans));
-    let notation = if standard {
-        Notation::StandardDh
-    } else if modified {
-        Notation::ModifiedDh
-    } else if poe {
-        Notation::Poe
-    } else {
-        Notation::General
+    let notation = match choice {
+        None if super::screw::looks_like_body_form(model, frame) && single => Notation::ScrewBody,
+        None if standard => Notation::StandardDh,
+        None if modified => Notation::ModifiedDh,
+        None if poe => Notation::Poe,
+        None => Notation::General,
+        Some(Notation::StandardDh) if !standard => {
+            return Err(Error::InvalidModel(format!(
+                "--notation dh: the chain to '{frame}' is not a standard DH table"
+            )))
+        }
+        Some(Notation::ModifiedDh) if !modified => {
+            return Err(Error::InvalidModel(format!(
+                "--notation mdh: the chain to '{frame}' is not a modified DH table"
+            )))
+        }
+        Some(Notation::Poe) if !poe => return Err(Error::InvalidModel(format!(
+            "--notation poe: the chain to '{frame}' has an origin that is not a pure translation"
+        ))),
+        Some(n) => n,
     };
+    let standard = notation == Notation::StandardDh;
     let base = factors[0].clone();
     let mut links = Vec::with_capacity(n);
     let mut tool = factors[2 * n + 1].clone();
@@ -276,6 +370,7 @@ pub fn group(model: &Model, frame: &str, options: &Options) -> Result<Grouped> {
             Inline::Text("): ".into()),
         ];
         let origin_seq = &joint.origin.sequence;
+        let mut dh_row_cells = None;
         let transform = if standard {
             let own = if k == 0 {
                 origin.clone()
@@ -304,8 +399,16 @@ pub fn group(model: &Model, frame: &str, options: &Options) -> Result<Grouped> {
                 .filter(|p| !p.is_empty())
                 .collect();
             description.push(Inline::Text(format!(" = {}", parts.join(" "))));
+            dh_row_cells = Some(dh_row(
+                model,
+                j,
+                own_seq.iter().chain(placement.sequence.iter()),
+            ));
             own.then(motion).then(&placements[k])
         } else {
+            if notation == Notation::ModifiedDh {
+                dh_row_cells = Some(dh_row(model, j, origin_seq.iter()));
+            }
             let label = match notation {
                 Notation::ModifiedDh => super::math::Math::name("A", (k + 1).to_string()),
                 _ => super::math::Math::name("T", super::steps::sub(k, k + 1)),
@@ -331,6 +434,8 @@ pub fn group(model: &Model, frame: &str, options: &Options) -> Result<Grouped> {
             axis,
             prismatic,
             description,
+            dh_row: dh_row_cells,
+            offset: joint.offset,
         });
     }
     if standard {

@@ -39,6 +39,13 @@ pub enum Item {
     Para(Vec<Inline>),
     /// An equation.
     Eq(Equation),
+    /// A table (a DH table): a header row and rows of formulas.
+    Table {
+        /// The column heads (`θ_i`, `d_i`, …).
+        header: Vec<Math>,
+        /// The rows, one formula per cell.
+        rows: Vec<Vec<Math>>,
+    },
 }
 
 /// A section of the derivation.
@@ -182,7 +189,7 @@ fn vector_math(v: [f64; 3]) -> Math {
 /// The derivation (see [`super::explain`]).
 pub fn derive(model: &Model, frame: &str, options: &Options) -> Result<Explanation> {
     let fk = forward_kinematics(model, frame, &options.symbolic)?;
-    let grouped = group(model, frame, &options.symbolic)?;
+    let grouped = group(model, frame, &options.symbolic, options.notation)?;
     let values = match &options.q {
         Some(q) => {
             model.check_q(q)?;
@@ -208,9 +215,16 @@ pub fn derive(model: &Model, frame: &str, options: &Options) -> Result<Explanati
         let _ = k;
         cumulative.push(t);
     }
-    sections.push(rotational(&ctx, &cumulative));
-    sections.push(translational(&ctx, &cumulative));
-    sections.push(homogeneous(&ctx, &cumulative, &fk));
+    if ctx.notation.is_screw() {
+        let body = ctx.notation == Notation::ScrewBody;
+        let form = super::screw::screw_form(model, frame, body, &options.symbolic)?;
+        sections.push(screw_axes(&ctx, &form));
+        sections.push(screw_product(&ctx, &form, &fk));
+    } else {
+        sections.push(rotational(&ctx, &cumulative));
+        sections.push(translational(&ctx, &cumulative));
+        sections.push(homogeneous(&ctx, &cumulative, &fk));
+    }
     if let Some(s) = operational(&ctx, &fk) {
         sections.push(s);
     }
@@ -236,7 +250,13 @@ fn model_section(model: &Model, frame: &str, ctx: &Ctx, fk: &SymbolicFk) -> Sect
             ctx.notation.describe()
         )),
     ])];
+    if let Some(table) = dh_table(ctx) {
+        items.push(table);
+    }
     for (k, l) in g.links.iter().enumerate() {
+        if ctx.notation.is_screw() {
+            break; // the screw axes have their own section
+        }
         let mut p = l.description.clone();
         if ctx.notation == Notation::Poe {
             p.push(text(", "));
@@ -673,4 +693,264 @@ fn operational(ctx: &Ctx, fk: &SymbolicFk) -> Option<Section> {
             ),
         ],
     })
+}
+
+/// The DH table as Spong (standard) or Craig (modified) print it, parameters
+/// as the model wrote them.
+fn dh_table(ctx: &Ctx) -> Option<Item> {
+    let modified = match ctx.notation {
+        Notation::StandardDh => false,
+        Notation::ModifiedDh => true,
+        _ => return None,
+    };
+    let head = |b: &str, s: &str| Math::name(b, s);
+    let header = if modified {
+        vec![
+            head("i", ""),
+            head("α", "i−1"),
+            head("a", "i−1"),
+            head("θ", "i"),
+            head("d", "i"),
+            Math::Text("type".into()),
+            Math::Text("offset".into()),
+        ]
+    } else {
+        vec![
+            head("i", ""),
+            head("θ", "i"),
+            head("d", "i"),
+            head("a", "i"),
+            head("α", "i"),
+            Math::Text("type".into()),
+            Math::Text("offset".into()),
+        ]
+    };
+    let cell = |s: &str| Math::Num(s.to_string());
+    let rows = ctx
+        .grouped
+        .links
+        .iter()
+        .enumerate()
+        .map(|(k, l)| {
+            let [theta, d, a, alpha] = l.dh_row.clone().unwrap_or_default();
+            let mut row = vec![cell(&(k + 1).to_string())];
+            let order = if modified {
+                [alpha, a, theta, d]
+            } else {
+                [theta, d, a, alpha]
+            };
+            row.extend(order.iter().map(|s| cell(s)));
+            row.push(Math::Text(if l.prismatic { "P" } else { "R" }.into()));
+            row.push(cell(&super::math::number(l.offset).replace('-', "−")));
+            row
+        })
+        .collect();
+    Some(Item::Table { header, rows })
+}
+
+/// `e^{[S_i]θ_i}` (or `[B_i]`).
+fn exp_name(letter: &str, i: impl ToString) -> Math {
+    let i = i.to_string();
+    Math::Power(
+        Box::new(Math::name("e", "")),
+        Box::new(Math::row(vec![
+            Math::op("["),
+            Math::name(letter, i.clone()),
+            Math::op("]"),
+            Math::name("θ", i),
+        ])),
+    )
+}
+
+fn bracket(letter: &str, i: &str) -> Math {
+    Math::row(vec![Math::op("["), Math::name(letter, i), Math::op("]")])
+}
+
+fn screw_axes(ctx: &Ctx, form: &super::screw::ScrewForm) -> Section {
+    let letter = if form.body { "B" } else { "S" };
+    let mut items = vec![para(vec![
+        text(if form.body {
+            "Each joint's screw axis B_i = (ω_i, v_i) = Ad_M⁻¹ S_i, in the end-effector frame at home (q = 0): "
+        } else {
+            "Each joint's screw axis S_i = (ω_i, v_i) at home (q = 0), in frame 0: "
+        }),
+        text("a revolute joint turns about the unit axis ω_i through a point q_i, so v_i = −ω_i × q_i; a prismatic one has ω_i = 0 and v_i its unit direction."),
+    ])];
+    for (k, a) in form.axes.iter().enumerate() {
+        let i = k + 1;
+        let six: Vec<SymExpr> = a.w.iter().chain(a.v.iter()).cloned().collect();
+        items.push(eq(
+            Math::row(vec![
+                Math::name(letter, i.to_string()),
+                Math::op("="),
+                Math::Matrix(vec![
+                    vec![Math::name("ω", i.to_string())],
+                    vec![Math::name("v", i.to_string())],
+                ]),
+            ]),
+            vec![column(&six)],
+            ctx.at_vec(&six),
+        ));
+    }
+    items.push(para(vec![text(
+        "The home pose M: the frame in frame 0 when every joint is at zero.",
+    )]));
+    items.push(eq(
+        Math::name("M", ""),
+        vec![hom(&form.home)],
+        ctx.at(&form.home, 4, 0..4),
+    ));
+    Section {
+        title: "Screw axes".into(),
+        items,
+    }
+}
+
+fn screw_product(ctx: &Ctx, form: &super::screw::ScrewForm, fk: &SymbolicFk) -> Section {
+    let letter = if form.body { "B" } else { "S" };
+    let n = form.axes.len();
+    let i_ = "i";
+    let general = Math::Matrix(vec![
+        vec![
+            Math::Power(
+                Box::new(Math::name("e", "")),
+                Box::new(Math::row(vec![bracket("ω", i_), Math::name("θ", i_)])),
+            ),
+            Math::row(vec![
+                Math::op("("),
+                Math::name("I", ""),
+                Math::name("θ", i_),
+                Math::op("+"),
+                Math::op("("),
+                Math::Num("1".into()),
+                Math::op("−"),
+                Math::Apply("cos".into(), Box::new(Math::name("θ", i_))),
+                Math::op(")"),
+                bracket("ω", i_),
+                Math::op("+"),
+                Math::op("("),
+                Math::name("θ", i_),
+                Math::op("−"),
+                Math::Apply("sin".into(), Box::new(Math::name("θ", i_))),
+                Math::op(")"),
+                Math::Power(Box::new(bracket("ω", i_)), Box::new(Math::Num("2".into()))),
+                Math::op(")"),
+                Math::name("v", i_),
+            ]),
+        ],
+        vec![Math::Num("0".into()), Math::Num("1".into())],
+    ]);
+    let rodrigues = Math::row(vec![
+        Math::Power(
+            Box::new(Math::name("e", "")),
+            Box::new(Math::row(vec![bracket("ω", i_), Math::name("θ", i_)])),
+        ),
+        Math::op("="),
+        Math::name("I", ""),
+        Math::op("+"),
+        Math::Apply("sin".into(), Box::new(Math::name("θ", i_))),
+        bracket("ω", i_),
+        Math::op("+"),
+        Math::op("("),
+        Math::Num("1".into()),
+        Math::op("−"),
+        Math::Apply("cos".into(), Box::new(Math::name("θ", i_))),
+        Math::op(")"),
+        Math::Power(Box::new(bracket("ω", i_)), Box::new(Math::Num("2".into()))),
+    ]);
+    let mut items = vec![para(vec![
+        text("Each joint's exponential, a revolute joint's "),
+        Inline::Math(Math::row(vec![
+            exp_name(letter, i_),
+            Math::op("="),
+            general,
+        ])),
+        text(" with "),
+        Inline::Math(rodrigues),
+        text(" (Rodrigues); a prismatic joint's "),
+        Inline::Math(Math::row(vec![
+            exp_name(letter, i_),
+            Math::op("="),
+            Math::Matrix(vec![
+                vec![
+                    Math::name("I", ""),
+                    Math::row(vec![Math::name("v", i_), Math::name("θ", i_)]),
+                ],
+                vec![Math::Num("0".into()), Math::Num("1".into())],
+            ]),
+        ])),
+        text("."),
+    ])];
+    for (k, a) in form.axes.iter().enumerate() {
+        items.push(eq(
+            exp_name(letter, k + 1),
+            vec![hom(&a.exp)],
+            ctx.at(&a.exp, 4, 0..4),
+        ));
+    }
+    // The running product, as Lynch & Park multiply it: from the left in the
+    // space form (… then M), from M in the body form.
+    let names = |upto: usize| -> Vec<Math> {
+        let mut v: Vec<Math> = (1..=upto).map(|i| exp_name(letter, i)).collect();
+        if form.body {
+            v.insert(0, Math::name("M", ""));
+        }
+        v
+    };
+    let mut running = if form.body {
+        form.home.clone()
+    } else {
+        identity_like(&form.home)
+    };
+    for (k, a) in form.axes.iter().enumerate() {
+        running = running.then(&a.exp);
+        let last = k + 1 == n;
+        if k == 0 && !form.body || last {
+            continue;
+        }
+        let rhs = match ctx.long(&running, 3, 4) {
+            true => vec![],
+            false => vec![hom(&running)],
+        };
+        items.push(eq(Math::row(names(k + 1)), rhs, ctx.at(&running, 4, 0..4)));
+    }
+    let total = if form.body {
+        running
+    } else {
+        running.then(&form.home)
+    };
+    let mut product = names(n);
+    if !form.body {
+        product.push(Math::name("M", ""));
+    }
+    let t = Math::row(vec![
+        Math::name("T", ""),
+        Math::op("("),
+        Math::name("θ", ""),
+        Math::op(")"),
+    ]);
+    let mut rhs = vec![Math::row(product)];
+    rhs.extend(entries_or_matrix(ctx, &total));
+    items.push(eq(t.clone(), rhs, ctx.at(&total, 4, 0..4)));
+    if ctx.long(&total, 3, 4) {
+        items.push(para(vec![text("Entry by entry, with T = [r p; 0 1]:")]));
+        items.extend(entries(ctx, t.clone(), &total));
+    }
+    if !is_identity(&form.base) {
+        items.push(eq(
+            Math::name("T", "b0"),
+            entries_or_matrix(ctx, &form.base),
+            ctx.at(&form.base, 4, 0..4),
+        ));
+        let mut rhs = vec![Math::row(vec![Math::name("T", "b0"), t])];
+        rhs.extend(entries_or_matrix(ctx, fk));
+        items.push(eq(Math::name("T", "be"), rhs, ctx.at(fk, 4, 0..4)));
+        if ctx.long(fk, 3, 4) {
+            items.extend(entries(ctx, Math::name("T", "be"), fk));
+        }
+    }
+    Section {
+        title: "Product of exponentials".into(),
+        items,
+    }
 }

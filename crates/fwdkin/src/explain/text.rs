@@ -114,7 +114,7 @@ fn block(m: &Math, fk: &SymbolicFk) -> Block {
         }
         Math::Num(n) => Block::line(n.replace('-', "−")),
         Math::Op(o) => Block::line(match o.as_str() {
-            "(" | ")" => o.clone(),
+            "(" | ")" | "[" | "]" => o.clone(),
             _ => format!(" {o} "),
         }),
         Math::Text(t) => Block::line(clean(t)),
@@ -205,6 +205,42 @@ fn equation(e: &Equation, fk: &SymbolicFk) -> Vec<String> {
     lines
 }
 
+/// A table with columns padded to their widest cell and a rule under the head.
+fn table(header: &[Math], rows: &[Vec<Math>], fk: &SymbolicFk) -> Vec<String> {
+    let cells: Vec<Vec<String>> = std::iter::once(header)
+        .chain(rows.iter().map(Vec::as_slice))
+        .map(|r| r.iter().map(|m| inline(m, fk)).collect())
+        .collect();
+    let widths: Vec<usize> = (0..header.len())
+        .map(|c| {
+            cells
+                .iter()
+                .map(|r| r.get(c).map_or(0, |s| width(s)))
+                .max()
+                .unwrap_or(0)
+        })
+        .collect();
+    let line = |r: &[String]| {
+        let padded: Vec<String> = r
+            .iter()
+            .zip(&widths)
+            .map(|(s, w)| format!("{s}{}", " ".repeat(w - width(s))))
+            .collect();
+        format!("  {}", padded.join("  "))
+    };
+    let mut out = vec![line(&cells[0])];
+    out.push(format!(
+        "  {}",
+        widths
+            .iter()
+            .map(|w| "─".repeat(*w))
+            .collect::<Vec<_>>()
+            .join("  ")
+    ));
+    out.extend(cells[1..].iter().map(|r| line(r)));
+    out
+}
+
 /// The whole derivation as text.
 pub fn document(ex: &Explanation) -> String {
     let mut out = format!(
@@ -223,6 +259,13 @@ pub fn document(ex: &Explanation) -> String {
                 Item::Para(p) => {
                     out.push_str(&prose(p, &ex.fk));
                     out.push('\n');
+                }
+                Item::Table { header, rows } => {
+                    out.push('\n');
+                    for l in table(header, rows, &ex.fk) {
+                        out.push_str(l.trim_end());
+                        out.push('\n');
+                    }
                 }
                 Item::Eq(e) => {
                     out.push('\n');
