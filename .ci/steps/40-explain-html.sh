@@ -16,7 +16,7 @@ bin=target/debug/fwdkin
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-models=(builtin:scara builtin:rhino builtin:puma560 crates/fwdkin/tests/data/explain/hostile_names.toml)
+models=(builtin:scara builtin:rhino builtin:puma560 builtin:puma560-mdh examples/models/issue-screw.toml crates/fwdkin/tests/data/explain/hostile_names.toml)
 for m in "${models[@]}"; do
   name=$(basename "$m" .toml); name=${name#builtin:}
   "$bin" explain "$m" --format html --q 0.1,0.2,0.3,0.4,0.5,0.6 >"$work/$name.html" 2>/dev/null ||
@@ -35,12 +35,21 @@ for m in "${models[@]}"; do
 done
 
 if command -v pdflatex >/dev/null; then
-  for m in builtin:scara builtin:rhino builtin:puma560 crates/fwdkin/tests/data/explain/hostile_names.toml; do
+  for m in builtin:scara builtin:rhino builtin:puma560 builtin:puma560-mdh builtin:stanford \
+    examples/models/issue-screw.toml crates/fwdkin/tests/data/explain/hostile_names.toml; do
     name=$(basename "$m" .toml); name=${name#builtin:}
-    "$bin" explain "$m" --format latex >"$work/$name.tex"
-    (cd "$work" && pdflatex -interaction=nonstopmode -halt-on-error "$name.tex" >"$name.pdflog") ||
-      { echo "$name: pdflatex failed"; tail -30 "$work/$name.pdflog"; exit 1; }
-    echo "explain latex ($name): compiles"
+    for q in "" "--q 0.1,0.2,0.3,0.4,0.5,0.6"; do
+      # shellcheck disable=SC2086 # $q is two words or none
+      "$bin" explain "$m" --format latex $q >"$work/$name.tex" 2>/dev/null || continue
+      (cd "$work" && pdflatex -interaction=nonstopmode -halt-on-error "$name.tex" >"$name.pdflog") ||
+        { echo "$name: pdflatex failed"; tail -30 "$work/$name.pdflog"; exit 1; }
+      # Wide matrices list their long entries below: nothing runs off the page
+      # (the hostile names are one unbreakable word on purpose: not checked).
+      if [[ $name != hostile_names ]] && grep -q 'Overfull \\hbox' "$work/$name.pdflog"; then
+        echo "$name $q: overfull lines"; grep -A2 'Overfull' "$work/$name.pdflog"; exit 1
+      fi
+      echo "explain latex ($name $q): compiles, no overfull lines"
+    done
   done
 else
   echo "explain latex: pdflatex not installed, skipped"

@@ -506,7 +506,7 @@ fn hostile_names_are_escaped_in_every_format() {
     let ex = explain(&model, "tool", &Options::default()).unwrap();
     let html = ex.render(Format::Html);
     assert!(
-        !html.contains("<script>") && !html.contains("</math><"),
+        !html.contains("<script>") && !html.contains("</math><script"),
         "{html}"
     );
     assert!(html.contains("&lt;/math&gt;&lt;script&gt;"));

@@ -212,14 +212,11 @@ fn a_dh_notation_forced_on_a_screw_model_is_an_error() {
 }
 
 fn cell_value(m: &Math) -> f64 {
-    let Math::Num(s) = m else {
-        panic!("cell {m:?}")
-    };
-    let s = s.replace('−', "-");
+    let s = m.plain().replace('−', "-");
     match s.as_str() {
         "π/2" => std::f64::consts::FRAC_PI_2,
         "-π/2" => -std::f64::consts::FRAC_PI_2,
-        "π" => std::f64::consts::PI,
+        "π_" | "π" => std::f64::consts::PI,
         s if s.starts_with("θ") => 0.0, // the joint variable itself
         s => s.parse().unwrap_or_else(|_| panic!("cell {s}")),
     }
@@ -244,7 +241,7 @@ fn puma560_dh_table_rows_are_the_textbook_table() {
     let links = r["links"].as_array().unwrap();
     assert_eq!(table.len(), links.len());
     for (k, (row, link)) in table.iter().zip(links).enumerate() {
-        assert_eq!(row[1].plain(), format!("θ{}", k + 1), "row {}", k + 1);
+        assert_eq!(row[1].plain(), format!("θ_{}", k + 1), "row {}", k + 1);
         for (c, key) in [(2, "d"), (3, "a"), (4, "alpha"), (6, "offset")] {
             let want = link[key].as_f64().unwrap();
             let got = cell_value(&row[c]);
@@ -256,4 +253,34 @@ fn puma560_dh_table_rows_are_the_textbook_table() {
         }
         assert_eq!(row[5].plain(), "R");
     }
+}
+
+/// Regression: the Puma 560's T_05 ran 112 pt past the right margin.
+#[test]
+fn puma560_latex_has_no_overfull_lines() {
+    let model = fwdkin::builtin::load("puma560").unwrap();
+    let ex = explain(&model, "tool", &Options::default()).unwrap();
+    let tex = ex.render(fwdkin::explain::Format::Latex);
+    // The wide T_05 keeps its grid, with its long entries named and listed.
+    assert!(tex.contains("\\text{where}"), "{tex}");
+    assert!(
+        tex.contains("p_{x} &= 0.15005 s_{1} + 0.4318 c_{1} c_{2}"),
+        "{tex}"
+    );
+    let dir = std::env::temp_dir().join(format!("fwdkin-explain-tex-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("puma.tex"), tex).unwrap();
+    match std::process::Command::new("pdflatex")
+        .args(["-interaction=nonstopmode", "-halt-on-error", "puma.tex"])
+        .current_dir(&dir)
+        .output()
+    {
+        Ok(out) => {
+            let log = String::from_utf8_lossy(&out.stdout);
+            assert!(out.status.success(), "pdflatex failed: {log}");
+            assert!(!log.contains("Overfull \\hbox"), "{log}");
+        }
+        Err(_) => eprintln!("note: pdflatex not found; the LaTeX was not compiled"),
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }

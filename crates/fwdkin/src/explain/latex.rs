@@ -44,6 +44,8 @@ fn letter(base: &str) -> String {
         "θ" => "\\theta".into(),
         "φ" => "\\varphi".into(),
         "α" => "\\alpha".into(),
+        "ω" => "\\omega".into(),
+        "π" => "\\pi".into(),
         "ĥ" => "\\hat{h}".into(),
         "" => "{}".into(),
         b if b.chars().all(|c| c.is_ascii_alphabetic()) => b.into(),
@@ -207,15 +209,125 @@ fn text_mode(t: &str) -> String {
     out
 }
 
-/// One equation as align* lines: `lhs &= rhs_1 \\ &= rhs_2`.
+/// About how many characters of formula fit on a line of the page (18 cm
+/// at 10 pt): a wider matrix has its longest entries named and listed under it.
+const LINE_CHARS: usize = 95;
+
+/// How wide `latex` prints, in characters: a command (`\theta`) counts as
+/// one, braces and sub/superscript marks as none, a binary operator as three.
+fn visible_width(latex: &str) -> usize {
+    let mut n = 0;
+    let mut chars = latex.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            '\\' => {
+                while chars.peek().is_some_and(|c| c.is_ascii_alphabetic()) {
+                    chars.next();
+                }
+                n += 1;
+            }
+            '{' | '}' | '_' | '^' | ' ' => {}
+            '+' | '-' | '=' => n += 3,
+            _ => n += 1,
+        }
+    }
+    n
+}
+
+/// A matrix that fits the line: its longest entries replaced by their names
+/// (`r_{11}`, `p_{x}` in a pose, else `m_{ij}`), pushed to `listed` as
+/// `name = entry`, until the rest is narrow enough.
+fn fitted_matrix(
+    rows: &[Vec<Math>],
+    symbols: &Symbols,
+    indent: usize,
+    listed: &mut Vec<(usize, String)>,
+) -> String {
+    let mut cells: Vec<Vec<String>> = rows
+        .iter()
+        .map(|r| r.iter().map(|c| math(c, symbols)).collect())
+        .collect();
+    let cols = cells.first().map_or(0, Vec::len);
+    let pose = (rows.len() == 3 || rows.len() == 4) && cols == 4;
+    let width = |cells: &[Vec<String>]| -> usize {
+        (0..cols)
+            .map(|j| {
+                cells
+                    .iter()
+                    .map(|r| visible_width(&r[j]))
+                    .max()
+                    .unwrap_or(0)
+                    + 3
+            })
+            .sum::<usize>()
+            + indent
+    };
+    let mut named = vec![vec![false; cols]; cells.len()];
+    while width(&cells) > LINE_CHARS {
+        let widest = (0..cells.len())
+            .flat_map(|i| (0..cols).map(move |j| (i, j)))
+            .filter(|&(i, j)| !named[i][j])
+            .max_by_key(|&(i, j)| visible_width(&cells[i][j]));
+        let Some((i, j)) = widest else { break };
+        let name = match (pose, j) {
+            (true, 3) => format!("p_{{{}}}", ["x", "y", "z", "w"][i]),
+            (true, _) => format!("r_{{{}{}}}", i + 1, j + 1),
+            _ => format!("m_{{{}{}}}", i + 1, j + 1),
+        };
+        if visible_width(&cells[i][j]) <= visible_width(&name) {
+            break;
+        }
+        named[i][j] = true;
+        let entry = std::mem::replace(&mut cells[i][j], name.clone());
+        // Listed as Spong does: r_11 … r_33, then p_x … p_z.
+        let key = if pose && j == 3 { 100 + i } else { 10 * i + j };
+        listed.push((key, format!("{name} &= {entry}")));
+    }
+    let body: Vec<String> = cells.iter().map(|r| r.join(" & ")).collect();
+    format!(
+        "\\begin{{bmatrix}} {} \\end{{bmatrix}}",
+        body.join(" \\\\ ")
+    )
+}
+
+/// `m` in math mode, a matrix fitted to the line ([`fitted_matrix`]).
+fn fitted(m: &Math, symbols: &Symbols, indent: usize, listed: &mut Vec<(usize, String)>) -> String {
+    match m {
+        Math::Matrix(rows) => fitted_matrix(rows, symbols, indent, listed),
+        Math::Row(parts) if parts.iter().any(|p| matches!(p, Math::Matrix(_))) => {
+            let mut used = indent;
+            let mut out = Vec::new();
+            for p in parts {
+                let s = fitted(p, symbols, used, listed);
+                used += visible_width(&s);
+                out.push(s);
+            }
+            out.join(" ")
+        }
+        m => math(m, symbols),
+    }
+}
+
+/// One equation as align* lines: `lhs &= rhs_1 \\ &= rhs_2`; the entries
+/// of a matrix too wide for the page follow it, one per line.
 pub fn equation(e: &Equation, symbols: &Symbols) -> String {
     let mut s = math(&e.lhs, symbols);
+    let indent = visible_width(&s) + 3;
+    let mut listed = Vec::new();
     for (i, r) in e.rhs.iter().enumerate() {
         if i > 0 {
             s.push_str(" \\\\\n  ");
         }
         s.push_str(" &= ");
-        s.push_str(&math(r, symbols));
+        s.push_str(&fitted(r, symbols, indent, &mut listed));
+    }
+    if !listed.is_empty() {
+        listed.sort();
+        s.push_str(" \\\\\n  &\\phantom{=}\\ \\text{where}");
+        for (_, l) in listed {
+            s.push_str(" \\\\\n  ");
+            s.push_str(&l);
+        }
     }
     if let Some(v) = &e.value {
         s.push_str(" \\\\\n  &\\phantom{=}\\ \\text{at } q\\text{: } ");

@@ -6,6 +6,7 @@
 //! `T_{i-1,i} = [e^{ĥ_i θ_i}, p_{i-1,i}; 0 1]`, any other chain's
 //! `T_{i-1,i} = origin · motion`.
 
+use super::math::Math;
 use super::steps::Inline;
 use crate::elementary::{ConstTransform, Elementary};
 use crate::error::{Error, Result};
@@ -89,7 +90,7 @@ pub struct Link {
     pub description: Vec<Inline>,
     /// In a DH table, the row's `[θ_i, d_i, a_i, α_i]` as the model wrote
     /// them (modified DH: `α_{i−1}` and `a_{i−1}` in the α and a places).
-    pub dh_row: Option<[String; 4]>,
+    pub dh_row: Option<[Math; 4]>,
     /// The joint's offset (added to its variable).
     pub offset: f64,
 }
@@ -139,34 +140,82 @@ fn elementary_text(e: &Elementary) -> String {
     }
 }
 
-/// One row of a DH table: `[θ_i, d_i, a_i, α_i]` (modified DH:
-/// `[α_{i−1}, a_{i−1}, θ_i, d_i]`'s values in the same order θ, d, a, α),
-/// from the row's elementary transforms and the joint's variable.
-fn dh_row<'a>(model: &Model, j: usize, seq: impl Iterator<Item = &'a Elementary>) -> [String; 4] {
+/// An elementary transform's argument as a formula: a multiple of π/2, a
+/// number, a parameter's name, or the expression's text.
+fn arg_math(x: &crate::expr::Expr, angle: bool) -> Math {
+    use std::f64::consts::FRAC_PI_2;
+    let names = x.param_names();
+    let constant = match names.is_empty() {
+        true => x.eval(&Default::default()).ok(),
+        false => None,
+    };
+    let pi = || Math::name("π", "");
+    match constant {
+        Some(v) if angle && v != 0.0 && (v / FRAC_PI_2 - (v / FRAC_PI_2).round()).abs() < 1e-12 => {
+            let k = (v / FRAC_PI_2).round() as i64;
+            let sign = if k < 0 { vec![Math::op("−")] } else { vec![] };
+            let body = match k.abs() {
+                1 => vec![pi(), Math::op("/"), Math::Num("2".into())],
+                2 => vec![pi()],
+                k => vec![
+                    Math::Num(k.to_string()),
+                    pi(),
+                    Math::op("/"),
+                    Math::Num("2".into()),
+                ],
+            };
+            Math::row(sign.into_iter().chain(body).collect())
+        }
+        Some(v) => Math::Num(super::math::number(v)),
+        None if names.len() == 1 && x.to_string() == names[0] => Math::name(&names[0], ""),
+        None => Math::Text(x.to_string()),
+    }
+}
+
+/// One row of a DH table: `[θ_i, d_i, a_i, α_i]` (modified DH: `α_{i−1}`
+/// and `a_{i−1}` in the α and a places), from the row's elementary
+/// transforms and the joint's variable.
+fn dh_row<'a>(model: &Model, j: usize, seq: impl Iterator<Item = &'a Elementary>) -> [Math; 4] {
     use crate::elementary::Axis;
-    let mut cells: [Vec<String>; 4] = Default::default();
+    let mut cells: [Vec<Math>; 4] = Default::default();
     for e in seq {
-        let (slot, text) = match e {
-            Elementary::Rot(Axis::Z, x) => (0, arg_text(x, true)),
-            Elementary::Trans(Axis::Z, x) => (1, arg_text(x, false)),
-            Elementary::Trans(Axis::X, x) => (2, arg_text(x, false)),
-            Elementary::Rot(Axis::X, x) => (3, arg_text(x, true)),
+        let (slot, m) = match e {
+            Elementary::Rot(Axis::Z, x) => (0, arg_math(x, true)),
+            Elementary::Trans(Axis::Z, x) => (1, arg_math(x, false)),
+            Elementary::Trans(Axis::X, x) => (2, arg_math(x, false)),
+            Elementary::Rot(Axis::X, x) => (3, arg_math(x, true)),
             _ => continue,
         };
-        cells[slot].push(text);
+        cells[slot].push(m);
     }
     let joint = &model.joints()[j];
-    let var = joint.variable.map_or("q".into(), |v| format!("θ{}", v + 1));
-    let var = if joint.flip { format!("−{var}") } else { var };
+    let var = Math::name(
+        "θ",
+        joint.variable.map_or("?".into(), |v| (v + 1).to_string()),
+    );
+    let var = match joint.flip {
+        true => Math::row(vec![Math::op("−"), var]),
+        false => var,
+    };
     let slot = if joint.joint_type == JointType::Prismatic {
         1
     } else {
         0
     };
     cells[slot].insert(0, var);
-    cells.map(|c| match c.is_empty() {
-        true => "0".to_string(),
-        false => c.join(" + ").replace("+ −", "− "),
+    cells.map(|c| match c.len() {
+        0 => Math::Num("0".into()),
+        1 => c.into_iter().next().unwrap_or(Math::Num("0".into())),
+        _ => {
+            let mut parts = Vec::new();
+            for (k, m) in c.into_iter().enumerate() {
+                if k > 0 {
+                    parts.push(Math::op("+"));
+                }
+                parts.push(m);
+            }
+            Math::row(parts)
+        }
     })
 }
 
@@ -335,9 +384,11 @@ pub fn group(
                 "--notation mdh: the chain to '{frame}' is not a modified DH table"
             )))
         }
-        Some(Notation::Poe) if !poe => return Err(Error::InvalidModel(format!(
+        Some(Notation::Poe) if !poe => {
+            return Err(Error::InvalidModel(format!(
             "--notation poe: the chain to '{frame}' has an origin that is not a pure translation"
-        ))),
+        )))
+        }
         Some(n) => n,
     };
     let standard = notation == Notation::StandardDh;

@@ -732,14 +732,18 @@ fn dh_table(ctx: &Ctx) -> Option<Item> {
         .iter()
         .enumerate()
         .map(|(k, l)| {
-            let [theta, d, a, alpha] = l.dh_row.clone().unwrap_or_default();
+            let zero = || Math::Num("0".into());
+            let [theta, d, a, alpha] = l
+                .dh_row
+                .clone()
+                .unwrap_or_else(|| [zero(), zero(), zero(), zero()]);
             let mut row = vec![cell(&(k + 1).to_string())];
             let order = if modified {
                 [alpha, a, theta, d]
             } else {
                 [theta, d, a, alpha]
             };
-            row.extend(order.iter().map(|s| cell(s)));
+            row.extend(order);
             row.push(Math::Text(if l.prismatic { "P" } else { "R" }.into()));
             row.push(cell(&super::math::number(l.offset).replace('-', "−")));
             row

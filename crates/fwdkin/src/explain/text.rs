@@ -143,7 +143,7 @@ fn clean(s: &str) -> String {
 fn matrix(rows: &[Vec<Math>], fk: &SymbolicFk) -> Block {
     let cells: Vec<Vec<String>> = rows
         .iter()
-        .map(|r| r.iter().map(|m| inline(m, fk)).collect())
+        .map(|r| r.iter().map(|m| cell(&inline(m, fk))).collect())
         .collect();
     let cols = cells.iter().map(Vec::len).max().unwrap_or(0);
     let widths: Vec<usize> = (0..cols)
@@ -205,11 +205,20 @@ fn equation(e: &Equation, fk: &SymbolicFk) -> Vec<String> {
     lines
 }
 
+/// A table cell written tight: `−π/2`, not ` − π / 2`.
+fn cell(s: &str) -> String {
+    let s = s.trim().replace(" / ", "/");
+    match s.strip_prefix("− ") {
+        Some(rest) => format!("−{rest}"),
+        None => s,
+    }
+}
+
 /// A table with columns padded to their widest cell and a rule under the head.
 fn table(header: &[Math], rows: &[Vec<Math>], fk: &SymbolicFk) -> Vec<String> {
     let cells: Vec<Vec<String>> = std::iter::once(header)
         .chain(rows.iter().map(Vec::as_slice))
-        .map(|r| r.iter().map(|m| inline(m, fk)).collect())
+        .map(|r| r.iter().map(|m| cell(&inline(m, fk))).collect())
         .collect();
     let widths: Vec<usize> = (0..header.len())
         .map(|c| {
