@@ -143,3 +143,57 @@ fn bad_input_is_one_line_and_non_zero() {
         assert!(e.contains(want), "{args:?}: {e}");
     }
 }
+
+fn data(name: &str) -> String {
+    format!(
+        "{}/../fwdkin/tests/data/explain/{name}",
+        env!("CARGO_MANIFEST_DIR")
+    )
+}
+
+#[test]
+fn a_screw_model_file_is_explained_in_screw_form() {
+    let out = fwdkin(&[
+        "explain",
+        &data("ur5_space.toml"),
+        "--q",
+        "0.1,0.2,0.3,0.4,0.5,0.6",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("screw axes, space form"), "{text}");
+    assert!(text.contains("e^([S₁]θ₁)"), "{text}");
+    // S2 = (0, 1, 0, −H1, 0, 0) with H1 = 0.089, as Lynch & Park list it.
+    assert!(text.contains("−0.089"), "{text}");
+    let body = fwdkin(&["explain", &data("ur5_body.toml")]);
+    let body = String::from_utf8_lossy(&body.stdout);
+    assert!(
+        body.contains("screw axes, body form") && body.contains("e^([B₆]θ₆)"),
+        "{body}"
+    );
+}
+
+#[test]
+fn notation_option_forces_screw_and_rejects_what_the_model_is_not() {
+    let out = fwdkin(&["explain", "builtin:planar2r", "--notation", "screw"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(String::from_utf8_lossy(&out.stdout).contains("T(θ) = e^([S₁]θ₁)e^([S₂]θ₂)M"));
+    let bad = fwdkin(&["explain", &data("ur5_space.toml"), "--notation", "dh"]);
+    assert!(!bad.status.success());
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(
+        err.contains("not a standard DH table") && err.lines().count() == 1,
+        "{err}"
+    );
+    let unknown = fwdkin(&["explain", "builtin:scara", "--notation", "craig"]);
+    assert!(!unknown.status.success());
+    assert!(String::from_utf8_lossy(&unknown.stderr).contains("notation 'craig'"));
+}

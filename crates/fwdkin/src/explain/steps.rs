@@ -913,6 +913,7 @@ fn screw_product(ctx: &Ctx, form: &super::screw::ScrewForm, fk: &SymbolicFk) -> 
             continue;
         }
         let rhs = match ctx.long(&running, 3, 4) {
+            true if ctx.values.is_none() => continue, // nothing to show but its name
             true => vec![],
             false => vec![hom(&running)],
         };
