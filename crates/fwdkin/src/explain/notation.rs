@@ -167,7 +167,7 @@ fn arg_math(x: &crate::expr::Expr, angle: bool) -> Math {
             Math::row(sign.into_iter().chain(body).collect())
         }
         Some(v) => Math::Num(super::math::number(v)),
-        None if names.len() == 1 && x.to_string() == names[0] => Math::name(&names[0], ""),
+        None if names.len() == 1 && x.to_string() == names[0] => Math::name(names[0], ""),
         None => Math::Text(x.to_string()),
     }
 }

@@ -60,6 +60,7 @@ fn rotate(t: &SymbolicFk, v: [f64; 3]) -> [SymExpr; 3] {
 
 /// `e^{[S]θ}` of joint variable `variable` in closed form (Lynch & Park
 /// (3.51), (3.88)), over the symbols of `like`.
+#[allow(clippy::needless_range_loop)] // (i, j) index the matrix as the book writes it
 fn exponential(
     like: &SymbolicFk,
     variable: usize,
