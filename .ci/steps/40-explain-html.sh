@@ -48,7 +48,7 @@ if command -v pdflatex >/dev/null; then
       if [[ $name != hostile_names ]] && grep -q 'Overfull \\hbox' "$work/$name.pdflog"; then
         echo "$name $q: overfull lines"; grep -A2 'Overfull' "$work/$name.pdflog"; exit 1
       fi
-      echo "explain latex ($name $q): compiles, no overfull lines"
+      echo "explain latex ($name $q): compiles"
     done
   done
 else

@@ -793,16 +793,28 @@ fn screw_axes(ctx: &Ctx, form: &super::screw::ScrewForm) -> Section {
                 ]),
             ]),
             vec![column(&six)],
-            ctx.at_vec(&six),
+            // Numbers already, unless the model's parameters are kept as symbols.
+            match six.iter().all(|e| e.is_zero() || e.as_constant().is_some()) {
+                true => None,
+                false => ctx.at_vec(&six),
+            },
         ));
     }
     items.push(para(vec![text(
         "The home pose M: the frame in frame 0 when every joint is at zero.",
     )]));
+    let numeric = form.home.matrix.iter().flatten();
+    let numeric = numeric
+        .clone()
+        .all(|e| e.is_zero() || e.as_constant().is_some());
     items.push(eq(
         Math::name("M", ""),
         vec![hom(&form.home)],
-        ctx.at(&form.home, 4, 0..4),
+        if numeric {
+            None
+        } else {
+            ctx.at(&form.home, 4, 0..4)
+        },
     ));
     Section {
         title: "Screw axes".into(),
