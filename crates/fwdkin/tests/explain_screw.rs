@@ -284,3 +284,105 @@ fn puma560_latex_has_no_overfull_lines() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A screw joint of pitch h = ω·v: its exponential has the hθω term of
+/// (Iθ + (1 − cos θ)[ω] + (θ − sin θ)[ω]²) v.
+#[test]
+fn screw_joint_with_pitch_exponential_is_the_closed_form() {
+    let axes = vec![
+        [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
+        [0.6, 0.0, 0.8, 0.1, 0.5, -0.2], // pitch 0.6·0.1 − 0.8·0.2 = −0.1
+        [0.0, 0.0, 0.0, 0.0, 1.0, 0.0],
+    ];
+    let home = Pose::trans(0.4, -0.1, 1.0) * Pose::rot_y(0.3);
+    for (frame, notation) in [
+        (ScrewFrame::Space, Notation::Screw),
+        (ScrewFrame::Body, Notation::ScrewBody),
+    ] {
+        let model = ScrewChain::new("helix", frame, axes.clone(), home)
+            .to_model()
+            .unwrap();
+        let options = Options {
+            notation: Some(notation),
+            ..Default::default()
+        };
+        let ex = explain(&model, "tool", &options).unwrap();
+        let letter = if frame == ScrewFrame::Body { "B" } else { "S" };
+        for q in [[0.3, -0.7, 0.2], [1.9, 2.4, -0.5]] {
+            for (k, s) in axes.iter().enumerate() {
+                let label = format!("e^([{letter}_{}]θ_{})", k + 1, k + 1);
+                let want: Vec<Vec<f64>> = closed_form(s, q[k]).iter().map(|r| r.to_vec()).collect();
+                assert_close(&eval(&ex, &label, &q), &want, &label);
+            }
+            // T = e^[S1]θ1 ⋯ M (space) or M e^[B1]θ1 ⋯ (body), from the closed forms.
+            let mut product = [[0.0; 4]; 4];
+            for i in 0..4 {
+                product[i][i] = 1.0;
+            }
+            let mul = |a: &[[f64; 4]; 4], b: &[[f64; 4]; 4]| {
+                let mut c = [[0.0; 4]; 4];
+                for i in 0..4 {
+                    for j in 0..4 {
+                        c[i][j] = (0..4).map(|k| a[i][k] * b[k][j]).sum();
+                    }
+                }
+                c
+            };
+            let m = home.to_matrix();
+            if frame == ScrewFrame::Body {
+                product = m;
+            }
+            for (k, s) in axes.iter().enumerate() {
+                product = mul(&product, &closed_form(s, q[k]));
+            }
+            if frame == ScrewFrame::Space {
+                product = mul(&product, &m);
+            }
+            let want: Vec<Vec<f64>> = product.iter().map(|r| r.to_vec()).collect();
+            assert_close(&eval(&ex, "T(θ)", &q), &want, "T(θ)");
+        }
+    }
+}
+
+/// Craig's table of the same arm: row i has α_{i−1}, a_{i−1} of Spong's row
+/// i − 1 (zero for the first) and the same d_i.
+#[test]
+fn puma560_modified_dh_table_is_craigs_shift_of_the_textbook_table() {
+    let model = fwdkin::builtin::load("puma560-mdh").unwrap();
+    let ex = explain(&model, "tool", &Options::default()).unwrap();
+    let (header, table) = ex
+        .sections
+        .iter()
+        .flat_map(|s| &s.items)
+        .find_map(|i| match i {
+            Item::Table { header, rows } => Some((header, rows)),
+            _ => None,
+        })
+        .expect("a DH table");
+    let heads: Vec<String> = header.iter().map(Math::plain).collect();
+    assert_eq!(
+        heads,
+        ["i", "α_i−1", "a_i−1", "θ_i", "d_i", "type", "offset"]
+    );
+    let r = reference("dh/puma560.json");
+    let links = r["links"].as_array().unwrap();
+    for (k, row) in table.iter().enumerate() {
+        let prev = |key: &str| match k {
+            0 => 0.0,
+            _ => links[k - 1][key].as_f64().unwrap(),
+        };
+        assert!(
+            (cell_value(&row[1]) - prev("alpha")).abs() < 1e-9,
+            "row {}",
+            k + 1
+        );
+        assert!(
+            (cell_value(&row[2]) - prev("a")).abs() < 1e-9,
+            "row {}",
+            k + 1
+        );
+        assert_eq!(row[3].plain(), format!("θ_{}", k + 1));
+        let d = links[k]["d"].as_f64().unwrap();
+        assert!((cell_value(&row[4]) - d).abs() < 1e-9, "row {} d", k + 1);
+    }
+}

@@ -137,8 +137,9 @@ fn exponential(
 }
 
 /// The screw form of the chain to `frame`: the space form, or with `body`
-/// the body form. Errors for a joint that is not a single revolute or
-/// prismatic one, or has an offset (Lynch & Park's θ_i is the joint value).
+/// the body form. Errors for a joint that is not a single revolute,
+/// prismatic or screw (helical) one, or has an offset (Lynch & Park's θ_i is
+/// the joint value).
 pub fn screw_form(model: &Model, frame: &str, body: bool, options: &Options) -> Result<ScrewForm> {
     let chain = model.chain_to_link(model.frame(frame)?.link);
     let factors = SymbolicFk::chain_factors(model, frame, options)?;
@@ -154,12 +155,15 @@ pub fn screw_form(model: &Model, frame: &str, body: bool, options: &Options) -> 
         let joint = &model.joints()[j];
         let simple = matches!(
             joint.joint_type,
-            JointType::Revolute | JointType::Continuous | JointType::Prismatic
+            JointType::Revolute
+                | JointType::Continuous
+                | JointType::Prismatic
+                | JointType::Helical { .. }
         ) && joint.mimic.is_none()
             && joint.variable.is_some();
         if !simple || joint.offset != 0.0 {
             return Err(Error::InvalidModel(format!(
-                "joint '{}' is not a plain revolute or prismatic joint without offset: no screw form",
+                "joint '{}' is not a plain revolute, prismatic or screw joint without offset: no screw form",
                 joint.name
             )));
         }
@@ -183,8 +187,13 @@ pub fn screw_form(model: &Model, frame: &str, body: bool, options: &Options) -> 
         let (w, v) = if prismatic {
             ([SymExpr::zero(), SymExpr::zero(), SymExpr::zero()], axis)
         } else {
-            // v = −ω × q = q × ω
-            let v = cross(&point, &axis);
+            // v = −ω × q + hω = q × ω + hω (pitch h: 0 for a revolute joint)
+            let mut v = cross(&point, &axis);
+            if let JointType::Helical { pitch } = joint.joint_type {
+                for (vi, wi) in v.iter_mut().zip(&axis) {
+                    vi.add_scaled(pitch, wi);
+                }
+            }
             (axis, v)
         };
         let variable = joint.variable.unwrap_or_default();
