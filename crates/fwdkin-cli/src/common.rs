@@ -189,6 +189,12 @@ pub fn out_str(text: &str) -> CmdResult {
         .map_err(write_error)
 }
 
+/// Prints `fwdkin: warning: MESSAGE` on stderr, with control and
+/// bidirectional characters escaped (messages quote names from model files).
+pub fn warn(message: &str) {
+    eprintln!("fwdkin: warning: {}", terminal_text(message));
+}
+
 /// Flushes stdout at the end of a command: a write that failed in the
 /// buffer (`> /dev/full`) is reported, a closed pipe ends quietly.
 pub fn finish_stdout() -> CmdResult {

@@ -170,8 +170,11 @@ pub fn toml_string(s: &str) -> String {
 }
 
 /// Text for LaTeX text mode (and `\mathrm{}`): the special characters
-/// escaped, and characters LaTeX cannot typeset safely (controls, layout
-/// controls) written as `\textbackslash{}u\{HEX\}`, so no name can run a command.
+/// escaped, `<` and `>` as commands (OT1 fonts print them as ¡ and ¿), and
+/// characters pdflatex cannot typeset with its default fonts (controls,
+/// layout controls, anything outside ASCII) written as
+/// `\textbackslash{}u\{HEX\}`, so no name can run a command or stop the
+/// document from compiling.
 pub fn latex_text(s: &str) -> String {
     let mut out = String::new();
     for c in s.chars() {
@@ -183,8 +186,34 @@ pub fn latex_text(s: &str) -> String {
             '~' => out.push_str("\\textasciitilde{}"),
             '^' => out.push_str("\\textasciicircum{}"),
             '\\' => out.push_str("\\textbackslash{}"),
-            c if c.is_control() || is_layout_control(c) => {
+            '<' => out.push_str("\\textless{}"),
+            '>' => out.push_str("\\textgreater{}"),
+            c if c.is_control() || is_layout_control(c) || !c.is_ascii() => {
                 out.push_str(&format!("\\textbackslash{{}}u\\{{{:x}\\}}", c as u32))
+            }
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// Text for Markdown prose (never at the start of a line): the punctuation
+/// that Markdown or its math gives meaning anywhere in a line (emphasis,
+/// code, links, tables, `$`) backslash-escaped, `<`, `>` and `&` as
+/// entities, controls and layout controls as visible `\u{HEX}`.
+pub fn markdown_text(s: &str) -> String {
+    let mut out = String::new();
+    for c in s.chars() {
+        match c {
+            '\\' | '`' | '*' | '_' | '[' | ']' | '|' | '$' | '~' => {
+                out.push('\\');
+                out.push(c);
+            }
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '&' => out.push_str("&amp;"),
+            c if c.is_control() || is_layout_control(c) => {
+                out.push_str(&format!("\\\\u{{{:x}}}", c as u32))
             }
             c => out.push(c),
         }

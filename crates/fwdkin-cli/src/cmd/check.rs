@@ -111,7 +111,7 @@ pub fn run(args: Args) -> CmdResult {
             serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())?
         );
     }
-    write(&out)?;
+    common::out_str(&out)?;
     if total_errors > 0 {
         return Err(format!(
             "{} in {}",
@@ -124,12 +124,4 @@ pub fn run(args: Args) -> CmdResult {
 
 fn plural(n: usize, what: &str) -> String {
     format!("{n} {what}{}", if n == 1 { "" } else { "s" })
-}
-
-fn write(text: &str) -> CmdResult {
-    use std::io::Write;
-    std::io::stdout()
-        .lock()
-        .write_all(text.as_bytes())
-        .map_err(common::write_error)
 }

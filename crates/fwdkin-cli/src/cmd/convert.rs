@@ -80,9 +80,9 @@ pub fn run(args: Args) -> CmdResult {
         convert_with_warnings(&model, target, args.frame.as_deref(), output, &options)
             .map_err(|e| e.to_string())?;
     for w in warnings {
-        eprintln!("fwdkin: warning: {w}");
+        common::warn(&w);
     }
-    write(&text)
+    common::out_str(&text)
 }
 
 /// `--to urdf` and `--to mjcf`: the whole model (both hold trees, so no chain is picked).
@@ -101,13 +101,5 @@ fn whole_model(args: &Args) -> CmdResult {
     } else {
         fwdkin::export::urdf::to_urdf(&model)
     };
-    write(&text.map_err(|e| e.to_string())?)
-}
-
-fn write(text: &str) -> CmdResult {
-    use std::io::Write;
-    std::io::stdout()
-        .lock()
-        .write_all(text.as_bytes())
-        .map_err(common::write_error)
+    common::out_str(&text.map_err(|e| e.to_string())?)
 }

@@ -4,7 +4,6 @@
 use crate::common::{self, load_model, CmdResult};
 use fwdkin::explain::{self, Check, Comparison, Verdict};
 use serde_json::{json, Value};
-use std::io::Write;
 
 /// Output formats of `fwdkin explain`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -63,12 +62,9 @@ pub struct Args {
     pub notation: String,
 }
 
-/// Writes the command's output (one checked path; a closed pipe ends quietly).
+/// Writes the command's output through the CLI's one checked path.
 fn emit(text: &str) -> CmdResult {
-    let mut out = std::io::stdout().lock();
-    out.write_all(text.as_bytes())
-        .and_then(|_| out.flush())
-        .map_err(common::write_error)
+    common::out_str(text)
 }
 
 /// Runs `fwdkin explain`.

@@ -6,7 +6,6 @@
 mod server;
 
 use crate::common::{self, CmdResult};
-use std::io::Write;
 use std::net::TcpListener;
 use std::path::{Path, PathBuf};
 
@@ -87,19 +86,22 @@ pub fn run(args: Args) -> CmdResult {
         url = format!("{url}?{}", params.join("&"));
     }
     // The URL first, on its own line: scripts and tests read it.
-    println!("{url}");
-    let _ = std::io::stdout().flush();
+    common::out_str(&format!("{url}\n"))?;
+    common::finish_stdout()?;
     if !address.ip().is_loopback() {
-        eprintln!(
-            "fwdkin: warning: listening on {address}: other machines can see this model and its mesh files"
-        );
+        common::warn(&format!(
+            "listening on {address}: other machines can see this model and its mesh files"
+        ));
     }
     for m in &meshes {
         if let Some(w) = &m.warning {
-            eprintln!("fwdkin: warning: {w}");
+            common::warn(w);
         }
     }
-    eprintln!("fwdkin: serving {} (Ctrl-C stops)", model.name());
+    eprintln!(
+        "fwdkin: serving {} (Ctrl-C stops)",
+        fwdkin::escape::terminal_text(model.name())
+    );
     if !args.no_open {
         open_browser(&url);
     }

@@ -27,15 +27,7 @@ pub fn run(args: Args) -> CmdResult {
     let expansion =
         fwdkin::frontend::xacro::expand_file(&args.file, &options).map_err(|e| e.to_string())?;
     for w in &expansion.warnings {
-        eprintln!("fwdkin: {w}");
+        eprintln!("fwdkin: {}", fwdkin::escape::terminal_text(&w));
     }
-    write(&expansion.urdf)
-}
-
-fn write(text: &str) -> CmdResult {
-    use std::io::Write;
-    std::io::stdout()
-        .lock()
-        .write_all(text.as_bytes())
-        .map_err(common::write_error)
+    common::out_str(&expansion.urdf)
 }

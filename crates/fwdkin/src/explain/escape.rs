@@ -1,70 +1,13 @@
 //! Escaping of names (which come from downloaded files) for each format
-//! explain writes: LaTeX text, HTML/MathML, Markdown.
+//! explain writes: the crate's one escaping function per language
+//! ([`crate::escape`]), named as explain's renderers use them.
 
-/// Escapes text for LaTeX text mode (`\text{…}`): every special character
-/// becomes a command, a line break a space.
-pub fn latex_text(s: &str) -> String {
-    let mut out = String::new();
-    for c in s.chars() {
-        match c {
-            '_' | '#' | '%' | '&' | '$' | '{' | '}' => {
-                out.push('\\');
-                out.push(c);
-            }
-            '~' => out.push_str("\\textasciitilde{}"),
-            '^' => out.push_str("\\textasciicircum{}"),
-            '\\' => out.push_str("\\textbackslash{}"),
-            '<' => out.push_str("\\textless{}"),
-            '>' => out.push_str("\\textgreater{}"),
-            '\n' | '\r' | '\t' => out.push(' '),
-            c if c.is_control() => {}
-            // pdflatex has no glyphs for most of Unicode: keep ASCII only.
-            c if !c.is_ascii() => out.push('?'),
-            c => out.push(c),
-        }
-    }
-    out
-}
+pub use crate::escape::{latex_text, markdown_text};
 
-/// Escapes text for HTML and MathML element content and attribute values.
+/// Text for HTML and MathML element content and attribute values
+/// ([`crate::escape::html_text`]).
 pub fn html_escape(s: &str) -> String {
-    let mut out = String::new();
-    for c in s.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&#39;"),
-            '\n' | '\r' | '\t' => out.push(' '),
-            c if c.is_control() => {}
-            c => out.push(c),
-        }
-    }
-    out
-}
-
-/// Escapes text for Markdown prose (never at the start of a line): the
-/// punctuation that Markdown or its math gives meaning anywhere in a line
-/// (emphasis, code, links, tables, `$`) is backslash-escaped, `<`, `>` and
-/// `&` become entities, a line break a space.
-pub fn markdown_text(s: &str) -> String {
-    let mut out = String::new();
-    for c in s.chars() {
-        match c {
-            '\\' | '`' | '*' | '_' | '[' | ']' | '|' | '$' | '~' => {
-                out.push('\\');
-                out.push(c);
-            }
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '&' => out.push_str("&amp;"),
-            '\n' | '\r' | '\t' => out.push(' '),
-            c if c.is_control() => {}
-            c => out.push(c),
-        }
-    }
-    out
+    crate::escape::html_text(s)
 }
 
 #[cfg(test)]
@@ -78,7 +21,7 @@ mod tests {
         let h = html_escape(HOSTILE);
         assert_eq!(
             h,
-            "&lt;/math&gt;&lt;script&gt;alert(1)&lt;/script&gt;}\\input{/etc/passwd} $x$ *b*"
+            "&lt;/math&gt;&lt;script&gt;alert(1)&lt;/script&gt;}\\input{/etc/passwd}&#10;$x$ *b*"
         );
     }
 
@@ -87,9 +30,9 @@ mod tests {
         let l = latex_text(HOSTILE);
         assert_eq!(
             l,
-            "\\textless{}/math\\textgreater{}\\textless{}script\\textgreater{}alert(1)\\textless{}/script\\textgreater{}\\}\\textbackslash{}input\\{/etc/passwd\\} \\$x\\$ *b*"
+            "\\textless{}/math\\textgreater{}\\textless{}script\\textgreater{}alert(1)\\textless{}/script\\textgreater{}\\}\\textbackslash{}input\\{/etc/passwd\\}\\textbackslash{}u\\{a\\}\\$x\\$ *b*"
         );
-        assert_eq!(latex_text("θ"), "?");
+        assert_eq!(latex_text("θ"), "\\textbackslash{}u\\{3b8\\}");
     }
 
     #[test]
