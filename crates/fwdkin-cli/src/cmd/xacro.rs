@@ -27,7 +27,7 @@ pub fn run(args: Args) -> CmdResult {
     let expansion =
         fwdkin::frontend::xacro::expand_file(&args.file, &options).map_err(|e| e.to_string())?;
     for w in &expansion.warnings {
-        eprintln!("fwdkin: {}", fwdkin::escape::terminal_text(&w));
+        eprintln!("fwdkin: {}", fwdkin::escape::terminal_text(w));
     }
     common::out_str(&expansion.urdf)
 }
