@@ -35,6 +35,7 @@ pub mod export;
 pub mod expr;
 pub mod fk;
 pub mod frontend;
+mod input;
 pub mod interop;
 pub mod jacobian;
 pub mod joint_placement;
@@ -48,6 +49,7 @@ pub mod sincos;
 pub mod symbolic;
 pub mod workspace;
 
+pub(crate) use input::read_text;
 pub use error::{Error, Location, Result};
 pub use fk::Data;
 pub use model::{Frame, Joint, JointType, Limits, Link, Model, ModelBuilder, Variable};
@@ -153,19 +155,4 @@ pub fn load_with_options(spec: &str, options: &LoadOptions) -> Result<(Model, Ve
         FileFormat::Mjcf => frontend::mjcf::load_file_with_warnings(spec),
         FileFormat::Toml => frontend::model_file::load_file_with_warnings(spec),
     }
-}
-
-/// Reads a whole text file, with an [`Error::Io`] that names it.
-pub(crate) fn read_text(path: &str) -> Result<String> {
-    let bytes = std::fs::read(path).map_err(|e| Error::Io {
-        path: path.to_string(),
-        message: e.to_string(),
-    })?;
-    String::from_utf8(bytes).map_err(|e| Error::Io {
-        path: path.to_string(),
-        message: format!(
-            "not UTF-8 (invalid byte at offset {})",
-            e.utf8_error().valid_up_to()
-        ),
-    })
 }

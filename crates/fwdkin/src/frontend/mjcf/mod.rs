@@ -95,10 +95,7 @@ pub fn load_str(text: &str, file_name: Option<&str>) -> Result<Model> {
 
 /// Reads an MJCF file with its keyframes and equalities.
 pub fn read_file(path: &str) -> Result<Mjcf> {
-    let bytes = std::fs::read(path).map_err(|e| Error::Io {
-        path: path.to_string(),
-        message: e.to_string(),
-    })?;
+    let bytes = crate::input::read_bytes(path)?;
     let text = String::from_utf8(bytes).map_err(|e| Error::Parse {
         location: crate::error::Location::from_offset(Some(path), "", 0),
         message: format!(

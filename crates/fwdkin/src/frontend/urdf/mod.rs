@@ -99,10 +99,7 @@ pub fn load_file(path: &str) -> Result<Model> {
 /// Loads a URDF file; returns the model and the warnings (each one line,
 /// `file:line:column: warning: ...`), e.g. a revolute joint without `<limit>`.
 pub fn load_file_with_warnings(path: &str) -> Result<(Model, Vec<String>)> {
-    let bytes = std::fs::read(path).map_err(|e| Error::Io {
-        path: path.to_string(),
-        message: e.to_string(),
-    })?;
+    let bytes = crate::input::read_bytes(path)?;
     let text = match std::str::from_utf8(&bytes) {
         Ok(t) => t,
         Err(e) => {
