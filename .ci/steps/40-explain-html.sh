@@ -16,7 +16,7 @@ bin=target/debug/fwdkin
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-models=(builtin:scara builtin:rhino builtin:puma560 builtin:puma560-mdh examples/models/issue-screw.toml crates/fwdkin/tests/data/explain/hostile_names.toml)
+models=(builtin:scara builtin:rhino builtin:puma560 builtin:puma560-mdh examples/models/screw-planar2r.toml crates/fwdkin/tests/data/explain/hostile_names.toml)
 for m in "${models[@]}"; do
   name=$(basename "$m" .toml); name=${name#builtin:}
   "$bin" explain "$m" --format html --q 0.1,0.2,0.3,0.4,0.5,0.6 >"$work/$name.html" 2>/dev/null ||
@@ -36,7 +36,7 @@ done
 
 if command -v pdflatex >/dev/null; then
   for m in builtin:scara builtin:rhino builtin:puma560 builtin:puma560-mdh builtin:stanford \
-    examples/models/issue-screw.toml crates/fwdkin/tests/data/explain/hostile_names.toml; do
+    examples/models/screw-planar2r.toml crates/fwdkin/tests/data/explain/hostile_names.toml; do
     name=$(basename "$m" .toml); name=${name#builtin:}
     for q in "" "--q 0.1,0.2,0.3,0.4,0.5,0.6"; do
       # shellcheck disable=SC2086 # $q is two words or none

@@ -24,7 +24,7 @@ fn tool(m: &fwdkin::Model, q: &[f64]) -> Pose {
 }
 
 /// The issue's `[base]`: `xyz = [0, 0, 0.5]`, `rpy = [0, 0, 1.5708]`.
-fn issue_base() -> Pose {
+fn example_base() -> Pose {
     Pose::trans(0.0, 0.0, 0.5) * Pose::rot_z(1.5708)
 }
 
@@ -37,10 +37,10 @@ fn a_mod(theta: f64, d: f64, a: f64, alpha: f64) -> Pose {
 }
 
 #[test]
-fn issue_example_dh_and_mdh_load_as_written() {
+fn example_dh_and_mdh_tables_load_as_written() {
     for (file, a) in [
-        ("issue-dh.toml", a_std as fn(f64, f64, f64, f64) -> Pose),
-        ("issue-mdh.toml", a_mod),
+        ("dh-columns.toml", a_std as fn(f64, f64, f64, f64) -> Pose),
+        ("mdh-columns.toml", a_mod),
     ] {
         let m = load_example(file);
         assert_eq!(m.name(), "scara");
@@ -62,7 +62,7 @@ fn issue_example_dh_and_mdh_load_as_written() {
             let a1 = a(q[0], 0.0, 1.0, 0.0);
             let a2 = a(0.0, q[1] + 0.1, 0.0, 0.0);
             let a3 = a(-q[2] + 0.5, 0.2, 0.0, 3.14159);
-            let b = issue_base();
+            let b = example_base();
             for (name, want) in [
                 ("link0", b),
                 ("link1", b * a1),
@@ -78,8 +78,8 @@ fn issue_example_dh_and_mdh_load_as_written() {
 }
 
 #[test]
-fn issue_example_poe_is_the_scara_poe_builtin_on_the_base() {
-    let m = load_example("issue-poe.toml");
+fn example_poe_is_the_scara_poe_builtin_on_the_base() {
+    let m = load_example("poe-scara.toml");
     let b = builtin::load("scara-poe").unwrap();
     assert_eq!(m.variable_names(), ["q1", "q2", "q3", "q4"]);
     assert_eq!(m.variables()[2].limits.unwrap().upper, 0.3);
@@ -92,22 +92,22 @@ fn issue_example_poe_is_the_scara_poe_builtin_on_the_base() {
             rng.uniform(-3.0, 3.0),
         ];
         for f in ["link1", "link2", "link3", "link4", "tool"] {
-            let want = issue_base() * b.frame_pose_by_name(&q, f).unwrap();
+            let want = example_base() * b.frame_pose_by_name(&q, f).unwrap();
             assert_pose(&m.frame_pose_by_name(&q, f).unwrap(), &want, 1e-14, f);
         }
     }
 }
 
 #[test]
-fn issue_example_screw_is_a_planar_2r_arm() {
-    let m = load_example("issue-screw.toml");
+fn example_screw_is_a_planar_2r_arm() {
+    let m = load_example("screw-planar2r.toml");
     assert_eq!(m.frames().len(), 2);
     let mut rng = Rng::new(13);
     for _ in 0..20 {
         let q = [rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0)];
         // Axis 1 about z through 0, axis 2 about z through (1, 0, 0); M = Trans(2, 0, 0).
         let (t1, t12) = (q[0], q[0] + q[1]);
-        let want = issue_base()
+        let want = example_base()
             * Pose::trans(t1.cos() + t12.cos(), t1.sin() + t12.sin(), 0.0)
             * Pose::rot_z(t12);
         assert_pose(&tool(&m, &q), &want, 1e-14, "screw");
@@ -115,8 +115,8 @@ fn issue_example_screw_is_a_planar_2r_arm() {
 }
 
 #[test]
-fn issue_example_ets_with_params_limits_and_matrix_base() {
-    let m = load_example("issue-ets.toml");
+fn example_ets_with_params_limits_and_matrix_base() {
+    let m = load_example("ets-planar2r.toml");
     assert_eq!(m.variable_names(), ["q1", "q2"]);
     assert_eq!(m.variables()[1].limits.unwrap().lower, -2.0);
     assert_eq!(m.params().get("l2"), Some(&0.8));
@@ -262,9 +262,9 @@ limits = [[-3, 3], [-2, 2]]
     let m = load_str(text, "s.toml").unwrap();
     assert_eq!(m.variable_names(), ["shoulder", "elbow"]);
     // B_i = Ad(M⁻¹) S_i of the issue's space-form arm: the same robot.
-    let s = load_example("issue-screw.toml");
+    let s = load_example("screw-planar2r.toml");
     let q = [0.7, -1.2];
-    let want = issue_base().inverse() * tool(&s, &q);
+    let want = example_base().inverse() * tool(&s, &q);
     assert_pose(&tool(&m, &q), &want, 1e-14, "body = space");
 }
 
@@ -538,10 +538,10 @@ fn urdf_wrapper_tool_needs_one_leaf_link() {
 #[test]
 fn mangled_model_files_give_errors_not_panics() {
     let sources: Vec<String> = [
-        "issue-dh.toml",
-        "issue-poe.toml",
-        "issue-screw.toml",
-        "issue-ets.toml",
+        "dh-columns.toml",
+        "poe-scara.toml",
+        "screw-planar2r.toml",
+        "ets-planar2r.toml",
         "scara.toml",
     ]
     .iter()
