@@ -197,7 +197,8 @@ fn normalise(lines: &[String], mode: Mode) -> Vec<String> {
         .map(|l| {
             let l = l.trim_end();
             if mode == Mode::Timing {
-                mask_numbers(l)
+                // Numbers of other widths shift the columns: spaces collapse too.
+                mask_numbers(l).split_whitespace().collect::<Vec<_>>().join(" ")
             } else {
                 l.to_string()
             }
