@@ -85,12 +85,10 @@ fn parse(page: &str, text: &str) -> Result<Vec<Block>, String> {
             (Some("console"), None) => Mode::Exact,
             (Some("console"), Some("timing")) => Mode::Timing,
             (Some("console"), Some("not-executed")) => Mode::NotExecuted,
-            (Some("console"), Some(other)) => {
-                return Err(format!(
-                    "{page}:{}: unknown console block tag '{other}' (expected timing or not-executed)",
-                    start + 1
-                ))
-            }
+            (Some("console"), Some(other)) => return Err(format!(
+                "{page}:{}: unknown console block tag '{other}' (expected timing or not-executed)",
+                start + 1
+            )),
             _ => {
                 if let Some(k) = body.iter().position(|l| l.starts_with("$ fwdkin")) {
                     return Err(format!(
@@ -198,7 +196,10 @@ fn normalise(lines: &[String], mode: Mode) -> Vec<String> {
             let l = l.trim_end();
             if mode == Mode::Timing {
                 // Numbers of other widths shift the columns: spaces collapse too.
-                mask_numbers(l).split_whitespace().collect::<Vec<_>>().join(" ")
+                mask_numbers(l)
+                    .split_whitespace()
+                    .collect::<Vec<_>>()
+                    .join(" ")
             } else {
                 l.to_string()
             }
@@ -244,8 +245,8 @@ fn run_block(block: &Block) -> Vec<(Vec<String>, i32)> {
         .env_remove("RUSTFLAGS")
         .output()
         .expect("bash runs");
-    let text = String::from_utf8_lossy(&out.stdout).into_owned()
-        + &String::from_utf8_lossy(&out.stderr);
+    let text =
+        String::from_utf8_lossy(&out.stdout).into_owned() + &String::from_utf8_lossy(&out.stderr);
     let mut results = Vec::new();
     let mut current = Vec::new();
     for line in text.lines() {
@@ -403,7 +404,10 @@ fn every_guide_page_is_tested() {
 #[test]
 fn wildcards_match_lines_and_text() {
     let e = |v: &[&str]| v.iter().map(|s| s.to_string()).collect::<Vec<_>>();
-    assert!(lines_match(&e(&["a", "...", "d"]), &e(&["a", "b", "c", "d"])));
+    assert!(lines_match(
+        &e(&["a", "...", "d"]),
+        &e(&["a", "b", "c", "d"])
+    ));
     assert!(lines_match(&e(&["a", "...", "d"]), &e(&["a", "d"])));
     assert!(!lines_match(&e(&["a", "...", "d"]), &e(&["a", "b"])));
     assert!(lines_match(&e(&["took [..] ms"]), &e(&["took 12.5 ms"])));

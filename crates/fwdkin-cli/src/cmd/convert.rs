@@ -31,6 +31,9 @@ pub enum ConvertFormat {
     Toml,
     /// Aligned text (the DH table with its base and tool transforms).
     Text,
+    /// One JSON object for scripts: the file (`"file"`, what `--format toml`,
+    /// or `--to urdf|mjcf`, writes), the warnings, and for a DH table its rows.
+    Json,
 }
 
 /// Arguments of `fwdkin convert`.
@@ -45,7 +48,8 @@ pub struct Args {
     /// default: `tool`, or the one leaf link reached through a moving joint).
     #[arg(long)]
     pub frame: Option<String>,
-    /// Output format for dh, mdh, poe and ets (default: toml).
+    /// Output format (default: toml for dh, mdh, poe and ets; --to urdf and
+    /// mjcf take only json).
     #[arg(long, value_enum)]
     pub format: Option<ConvertFormat>,
     /// Axes closer than this to parallel or to meeting count as such.
@@ -69,12 +73,13 @@ pub fn run(args: Args) -> CmdResult {
         To::Ets => Target::Ets,
     };
     let model = common::load_model(&args.model)?;
+    let options = DeriveOptions {
+        tolerance: args.tolerance,
+    };
     let output = match args.format.unwrap_or(ConvertFormat::Toml) {
         ConvertFormat::Toml => Output::Toml,
         ConvertFormat::Text => Output::Text,
-    };
-    let options = DeriveOptions {
-        tolerance: args.tolerance,
+        ConvertFormat::Json => return chain_json(&args, &model, target, &options),
     };
     let (text, warnings) =
         convert_with_warnings(&model, target, args.frame.as_deref(), output, &options)
@@ -88,10 +93,11 @@ pub fn run(args: Args) -> CmdResult {
 /// `--to urdf` and `--to mjcf`: the whole model (both hold trees, so no chain is picked).
 fn whole_model(args: &Args) -> CmdResult {
     let format = if args.to == To::Mjcf { "MJCF" } else { "URDF" };
-    if args.frame.is_some() || args.format.is_some() {
+    let json = args.format == Some(ConvertFormat::Json);
+    if args.frame.is_some() || (args.format.is_some() && !json) {
         return Err(format!(
-            "--frame and --format apply to --to dh, mdh, poe and ets; \
-             --to {} writes the whole model as {format}",
+            "--frame and --format toml|text apply to --to dh, mdh, poe and ets; \
+             --to {} writes the whole model as {format} (or --format json)",
             format.to_ascii_lowercase()
         ));
     }
@@ -101,5 +107,76 @@ fn whole_model(args: &Args) -> CmdResult {
     } else {
         fwdkin::export::urdf::to_urdf(&model)
     };
-    common::out_str(&text.map_err(|e| e.to_string())?)
+    let text = text.map_err(|e| e.to_string())?;
+    if json {
+        let to = format.to_ascii_lowercase();
+        let out =
+            serde_json::json!({"model": model.name(), "to": to, "file": text, "warnings": []});
+        return common::out_str(&format!("{out}\n"));
+    }
+    common::out_str(&text)
+}
+
+/// `--format json` for a serial chain: `{"model", "to", "frame", "file" (the
+/// TOML model file), "text" (the aligned text form), "warnings"}`, plus
+/// `"joints"` (the rows) for a DH table.
+fn chain_json(
+    args: &Args,
+    model: &fwdkin::Model,
+    target: Target,
+    options: &DeriveOptions,
+) -> CmdResult {
+    use serde_json::{json, Value};
+    let frame = args.frame.as_deref();
+    let (file, warnings) = convert_with_warnings(model, target, frame, Output::Toml, options)
+        .map_err(|e| e.to_string())?;
+    let (text, _) = convert_with_warnings(model, target, frame, Output::Text, options)
+        .map_err(|e| e.to_string())?;
+    for w in &warnings {
+        common::warn(w);
+    }
+    let chain = fwdkin::derive::SerialChain::extract(model, frame).map_err(|e| e.to_string())?;
+    let to = match target {
+        Target::Dh => "dh",
+        Target::Mdh => "mdh",
+        Target::Poe => "poe",
+        Target::Ets => "ets",
+    };
+    let mut out = json!({
+        "model": model.name(),
+        "to": to,
+        "frame": chain.end,
+        "file": file,
+        "text": text,
+        "warnings": warnings,
+    });
+    if let Target::Dh | Target::Mdh = target {
+        let convention = if target == Target::Dh {
+            fwdkin::frontend::dh::Convention::Standard
+        } else {
+            fwdkin::frontend::dh::Convention::Modified
+        };
+        let derived = chain.dh(convention, options).map_err(|e| e.to_string())?;
+        let number = |e: &fwdkin::expr::Expr| e.as_number().map_or(Value::Null, |x| json!(x));
+        let rows: Vec<Value> = derived
+            .table
+            .rows
+            .iter()
+            .map(|r| {
+                json!({
+                    "name": r.name,
+                    "type": r.joint_type.name(),
+                    "theta": number(&r.theta),
+                    "d": number(&r.d),
+                    "a": number(&r.a),
+                    "alpha": number(&r.alpha),
+                    "offset": r.offset,
+                    "flip": r.flip,
+                    "limits": r.limits.map(|l| [l.lower, l.upper]),
+                })
+            })
+            .collect();
+        out["joints"] = json!(rows);
+    }
+    common::out_str(&format!("{out}\n"))
 }

@@ -16,6 +16,8 @@ pub enum Format {
     C,
     /// A Python module with `def fk(q, **params)`, using only `math`.
     Python,
+    /// One JSON object: the entries as text and LaTeX, the symbols they use.
+    Json,
 }
 
 /// Arguments of `fwdkin symbolic`.
@@ -74,6 +76,7 @@ pub fn run(args: Args) -> CmdResult {
         Format::Rust => fk.to_code(Language::Rust, &args.name),
         Format::C => fk.to_code(Language::C, &args.name),
         Format::Python => fk.to_code(Language::Python, &args.name),
+        Format::Json => json(&fk) + "\n",
     };
     crate::out!("{out}");
     Ok(())
@@ -94,4 +97,47 @@ fn default_frame(model: &fwdkin::Model) -> Result<String, String> {
             several.join(", ")
         )),
     }
+}
+
+/// `--format json`: `{"model", "frame", "variables", "symbols": [{"name",
+/// "kind": "joint"|"param", "variable" | "value"}], "matrix": 4×4 entries as
+/// text, "latex": the same as LaTeX}`.
+fn json(fk: &fwdkin::symbolic::SymbolicFk) -> String {
+    use fwdkin::symbolic::SymbolKind;
+    use serde_json::json;
+    let symbols: Vec<serde_json::Value> = fk
+        .symbols
+        .list()
+        .iter()
+        .map(|s| match s.kind {
+            SymbolKind::Joint { variable, angular } => json!({
+                "name": s.name, "kind": "joint", "variable": variable, "angular": angular,
+            }),
+            SymbolKind::Param => json!({"name": s.name, "kind": "param", "value": s.value}),
+        })
+        .collect();
+    let entries = |latex: bool| -> Vec<Vec<String>> {
+        (0..4)
+            .map(|r| {
+                (0..4)
+                    .map(|c| {
+                        if latex {
+                            fk.entry_latex(r, c)
+                        } else {
+                            fk.entry_text(r, c)
+                        }
+                    })
+                    .collect()
+            })
+            .collect()
+    };
+    json!({
+        "model": fk.model,
+        "frame": fk.frame,
+        "variables": fk.variables,
+        "symbols": symbols,
+        "matrix": entries(false),
+        "latex": entries(true),
+    })
+    .to_string()
 }
