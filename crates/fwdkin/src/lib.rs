@@ -4,10 +4,20 @@
 //! link frame and of the end effector, `T_be(θ) = T_b0 · T_01(θ1) ⋯ T_{n-1,n}(θn) · T_ne`.
 //!
 //! It works like a compiler: every front end ([`frontend::dh`], modified DH,
-//! POE, screw axes, ETS strings, URDF) compiles a description into one
-//! [`Model`], a tree of links and joints with named frames; every back end
-//! (numeric FK, batches, Jacobians, workspaces, symbolic FK, export) reads only
-//! that model.
+//! [`frontend::poe`], [`frontend::screw`], [`frontend::ets`] strings,
+//! [`frontend::urdf`], [`frontend::xacro`], [`frontend::mjcf`], TOML
+//! [`frontend::model_file`]s) compiles a description into one [`Model`], a
+//! tree of links and joints with named frames; every back end (numeric FK,
+//! [`batch`], [`jacobian`], [`workspace`], [`symbolic`], [`explain`],
+//! [`derive`](mod@derive), [`export`]) reads only that model.
+//!
+//! ## First steps: a model, its data, a pose
+//!
+//! [`load`] takes what the `fwdkin` command takes: `builtin:NAME` (see
+//! [`builtin`]), or a URDF, xacro, MJCF or TOML model file. A [`Model`] is
+//! immutable and `Send + Sync`; the scratch space of an evaluation is a
+//! [`Data`], made once per thread and reused, so FK allocates nothing per call
+//! (Pinocchio's model/data split).
 //!
 //! ```
 //! let model = fwdkin::load("builtin:planar2r").unwrap();
@@ -18,10 +28,76 @@
 //! assert!(o_m_tool.translation[2].abs() < 1e-15);
 //! ```
 //!
+//! ## Frames, links and joint variables by name
+//!
+//! Frames and links are looked up once by name and then used by index
+//! ([`Model::frame_index`], [`Model::link_index`]); the joint variables are in
+//! `q` order ([`Model::variable_names`]). [`Model::frame_pose`] is the
+//! one-call form for a single frame. The planar 2R of unit links:
+//! `px = c1 + c12`, `py = s1 + s12`.
+//!
+//! ```
+//! let m = fwdkin::load("builtin:planar2r").unwrap();
+//! assert_eq!(m.variable_names(), ["q1", "q2"]);
+//! let tool = m.frame_index("tool").unwrap();
+//! let (q1, q2) = (0.3_f64, 0.4_f64);
+//! let world_t_tool = m.frame_pose(&[q1, q2], tool).unwrap();
+//! let p = world_t_tool.translation;
+//! assert!((p[0] - (q1.cos() + (q1 + q2).cos())).abs() < 1e-12);
+//! assert!((p[1] - (q1.sin() + (q1 + q2).sin())).abs() < 1e-12);
+//! ```
+//!
 //! Poses are fwdkin's own [`Pose`] (`a_T_b`: maps coordinates in frame b to
-//! frame a); conversions to `nalgebra` and `glam` types sit behind the cargo
-//! features of the same names.
-#![warn(missing_docs)]
+//! frame a; rotation and translation in f64).
+//!
+//! ## Errors
+//!
+//! One error type, [`Error`], for every front and back end; each prints as one
+//! line that names the file, line and column ([`Location`]) or the offending
+//! joint, frame or token. Nothing a user writes panics.
+//!
+//! ```
+//! let m = fwdkin::load("builtin:planar2r").unwrap();
+//! let e = m.frame_pose(&[0.3], 0).unwrap_err();
+//! assert!(matches!(e, fwdkin::Error::JointCount { expected: 2, got: 1, .. }));
+//! let e = fwdkin::frontend::urdf::load_str("<robot name='r'><link name='a'/>", None).unwrap_err();
+//! assert!(e.to_string().starts_with("1:33: not well-formed XML"), "{e}"); // line:column
+//! assert!(fwdkin::load("builtin:kuka").unwrap_err().to_string().contains("kuka"));
+//! ```
+//!
+//! ## Many configurations
+//!
+//! [`batch`] evaluates configurations in a structure-of-arrays layout
+//! ([`batch::to_soa`]), in SIMD lanes, on all cores with the `parallel`
+//! feature ([`batch::par_positions`]); results equal the one-configuration path.
+//!
+//! ```
+//! let m = fwdkin::load("builtin:planar2r").unwrap();
+//! let tool = m.frame_index("tool").unwrap();
+//! let qs = fwdkin::batch::to_soa(&m, &[vec![0.0, 0.0], vec![0.5, 1.0]]).unwrap();
+//! let mut out = vec![[0.0; 3]; 2];
+//! fwdkin::batch::positions(&m, tool, &qs, &mut out).unwrap();
+//! assert!((out[0][0] - 2.0).abs() < 1e-12); // stretched out along x
+//! ```
+//!
+//! ## Cargo features
+//!
+//! | feature | default | what it enables |
+//! |---|---|---|
+//! | `parallel` | yes | [`batch::par_positions`], [`batch::BatchFk`]'s `par_*` methods and the workspace sampler on all cores (rayon) |
+//! | `nalgebra` | no | [`interop`]: `Pose` to and from `nalgebra::Isometry3<f64>`, to `Matrix4<f64>` |
+//! | `glam` | no | [`interop`]: `Pose` to and from `glam::DAffine3` |
+//!
+//! On docs.rs every feature is documented, each item marked with the feature
+//! it needs.
+//!
+//! ## More
+//!
+//! The repository's README is the front page of the command and the library;
+//! `docs/guide/` holds a user guide per audience (the student, the engineer,
+//! the converter, the library user), whose examples are run by the tests.
+#![cfg_attr(docsrs, feature(doc_cfg))]
+#![deny(missing_docs)]
 
 pub mod analysis;
 pub mod batch;
@@ -156,3 +232,10 @@ pub fn load_with_options(spec: &str, options: &LoadOptions) -> Result<(Model, Ve
         FileFormat::Toml => frontend::model_file::load_file_with_warnings(spec),
     }
 }
+
+/// The README's Rust examples, compiled and run as doc tests
+/// (`cargo test -p fwdkin --doc`), so the front page cannot drift from the
+/// library.
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+pub struct ReadmeDoctests;
