@@ -85,10 +85,12 @@ fn parse(page: &str, text: &str) -> Result<Vec<Block>, String> {
             (Some("console"), None) => Mode::Exact,
             (Some("console"), Some("timing")) => Mode::Timing,
             (Some("console"), Some("not-executed")) => Mode::NotExecuted,
-            (Some("console"), Some(other)) => return Err(format!(
+            (Some("console"), Some(other)) => {
+                return Err(format!(
                 "{page}:{}: unknown console block tag '{other}' (expected timing or not-executed)",
                 start + 1
-            )),
+            ))
+            }
             _ => {
                 if let Some(k) = body.iter().position(|l| l.starts_with("$ fwdkin")) {
                     return Err(format!(
