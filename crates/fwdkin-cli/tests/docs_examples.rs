@@ -431,3 +431,30 @@ fn an_untagged_fwdkin_example_is_refused() {
     assert_eq!(blocks[0].examples[0].expected, ["out"]);
     assert_eq!(blocks[0].examples[1].line, 5);
 }
+
+// Regression: `docs/make-images.sh`, and the README's commands beside the
+// pictures, wrote over the committed, quantised pictures with larger files.
+#[test]
+fn no_documented_command_writes_over_the_committed_pictures() {
+    let script = std::fs::read_to_string(repo_root().join("docs/make-images.sh")).unwrap();
+    for (i, line) in script.lines().enumerate() {
+        let code = line.split('#').next().unwrap_or("");
+        assert!(
+            !code.contains("docs/img") && !code.contains("docs/images"),
+            "docs/make-images.sh:{}: writes into the committed pictures: {line}",
+            i + 1
+        );
+    }
+    for page in ["README.md", "docs/guide/student.md", "docs/guide/engineer.md"] {
+        let text = std::fs::read_to_string(repo_root().join(page)).unwrap();
+        for (i, line) in text.lines().enumerate() {
+            for opt in ["--plot docs/", "--out docs/", "> docs/"] {
+                assert!(
+                    !line.contains(opt),
+                    "{page}:{}: a documented command writes into docs/: {line}",
+                    i + 1
+                );
+            }
+        }
+    }
+}
