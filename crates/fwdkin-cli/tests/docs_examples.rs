@@ -438,7 +438,9 @@ fn an_untagged_fwdkin_example_is_refused() {
 fn no_documented_command_writes_over_the_committed_pictures() {
     let script = std::fs::read_to_string(repo_root().join("docs/make-images.sh")).unwrap();
     for (i, line) in script.lines().enumerate() {
+        // Comments and messages may name the folder; commands may not.
         let code = line.split('#').next().unwrap_or("");
+        let code = if code.trim_start().starts_with("echo ") { "" } else { code };
         assert!(
             !code.contains("docs/img") && !code.contains("docs/images"),
             "docs/make-images.sh:{}: writes into the committed pictures: {line}",
