@@ -239,3 +239,9 @@ pub fn load_with_options(spec: &str, options: &LoadOptions) -> Result<(Model, Ve
 #[cfg(doctest)]
 #[doc = include_str!("../../../README.md")]
 pub struct ReadmeDoctests;
+
+/// The Rust examples of the user guide's library and engineer pages, as doc tests.
+#[cfg(doctest)]
+#[doc = include_str!("../../../docs/guide/library.md")]
+#[doc = include_str!("../../../docs/guide/engineer.md")]
+pub struct GuideDoctests;
