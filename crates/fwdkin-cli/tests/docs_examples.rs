@@ -440,14 +440,22 @@ fn no_documented_command_writes_over_the_committed_pictures() {
     for (i, line) in script.lines().enumerate() {
         // Comments and messages may name the folder; commands may not.
         let code = line.split('#').next().unwrap_or("");
-        let code = if code.trim_start().starts_with("echo ") { "" } else { code };
+        let code = if code.trim_start().starts_with("echo ") {
+            ""
+        } else {
+            code
+        };
         assert!(
             !code.contains("docs/img") && !code.contains("docs/images"),
             "docs/make-images.sh:{}: writes into the committed pictures: {line}",
             i + 1
         );
     }
-    for page in ["README.md", "docs/guide/student.md", "docs/guide/engineer.md"] {
+    for page in [
+        "README.md",
+        "docs/guide/student.md",
+        "docs/guide/engineer.md",
+    ] {
         let text = std::fs::read_to_string(repo_root().join(page)).unwrap();
         for (i, line) in text.lines().enumerate() {
             for opt in ["--plot docs/", "--out docs/", "> docs/"] {
@@ -459,4 +467,107 @@ fn no_documented_command_writes_over_the_committed_pictures() {
             }
         }
     }
+}
+
+/// Pages another piece of work writes; the link is allowed to dangle until
+/// it is merged (then this list is emptied).
+const PENDING_PAGES: [&str; 1] = ["docs/limits.md"];
+
+/// GitHub's anchor of a heading: lower case, punctuation dropped, spaces to '-'.
+fn slug(heading: &str) -> String {
+    heading
+        .trim()
+        .to_lowercase()
+        .chars()
+        .filter_map(|c| match c {
+            ' ' => Some('-'),
+            c if c.is_alphanumeric() || c == '-' || c == '_' => Some(c),
+            _ => None,
+        })
+        .collect()
+}
+
+fn anchors(text: &str) -> Vec<String> {
+    let mut in_code = false;
+    let mut out = Vec::new();
+    for line in text.lines() {
+        if line.trim_start().starts_with("```") {
+            in_code = !in_code;
+        } else if !in_code && line.starts_with('#') {
+            out.push(slug(line.trim_start_matches('#')));
+        }
+    }
+    out
+}
+
+#[test]
+fn every_relative_link_of_the_readme_and_the_guide_resolves() {
+    let mut pages = vec!["README.md".to_string(), "THIRD-PARTY.md".to_string()];
+    for e in std::fs::read_dir(repo_root().join("docs/guide")).unwrap() {
+        let name = e.unwrap().file_name().to_string_lossy().into_owned();
+        if name.ends_with(".md") {
+            pages.push(format!("docs/guide/{name}"));
+        }
+    }
+    let mut broken = Vec::new();
+    for page in &pages {
+        let text = std::fs::read_to_string(repo_root().join(page)).unwrap();
+        let dir = Path::new(page).parent().unwrap().to_path_buf();
+        for (i, line) in text.lines().enumerate() {
+            let mut rest = line;
+            while let Some(p) = rest.find("](") {
+                rest = &rest[p + 2..];
+                let Some(end) = rest.find(')') else { break };
+                let target = &rest[..end];
+                rest = &rest[end..];
+                if target.contains("://") || target.starts_with("mailto:") {
+                    continue;
+                }
+                let (file, anchor) = match target.split_once('#') {
+                    Some((f, a)) => (f, Some(a)),
+                    None => (target, None),
+                };
+                let path = if file.is_empty() {
+                    PathBuf::from(page)
+                } else {
+                    normalise_path(&dir.join(file))
+                };
+                let shown = path.to_string_lossy().replace('\\', "/");
+                if PENDING_PAGES.contains(&shown.as_str()) && !repo_root().join(&path).exists() {
+                    continue;
+                }
+                if !repo_root().join(&path).exists() {
+                    broken.push(format!("{page}:{}: {target} (no file {shown})", i + 1));
+                    continue;
+                }
+                if let Some(a) = anchor {
+                    if shown.ends_with(".md") {
+                        let t = std::fs::read_to_string(repo_root().join(&path)).unwrap();
+                        if !anchors(&t).iter().any(|x| x == a) {
+                            broken.push(format!(
+                                "{page}:{}: {target} (no heading #{a} in {shown})",
+                                i + 1
+                            ));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(broken.is_empty(), "broken links:\n{}", broken.join("\n"));
+}
+
+/// `a/b/../c` → `a/c`, without touching the file system.
+fn normalise_path(p: &Path) -> PathBuf {
+    let mut out = PathBuf::new();
+    for c in p.components() {
+        match c {
+            std::path::Component::ParentDir => {
+                out.pop();
+            }
+            std::path::Component::CurDir => {}
+            c => out.push(c),
+        }
+    }
+    out
 }
