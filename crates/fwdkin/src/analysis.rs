@@ -156,6 +156,8 @@ pub fn check_planar(model: &Model, frame: Option<usize>) -> Result<()> {
                 )
             }),
             JointType::Floating => Some("a floating joint moves in 3-D".to_string()),
+            JointType::Ball => Some("a ball joint rotates in 3-D".to_string()),
+            JointType::Free => Some("a free joint moves in 3-D".to_string()),
         };
         if let Some(why) = why {
             return Err(Error::Unsupported(format!(
@@ -226,7 +228,8 @@ pub struct Singularity {
     pub q: Vec<f64>,
     /// The task Jacobian's rank there.
     pub rank: usize,
-    /// The variable whose sweep met it (`None` for the all-zero configuration).
+    /// The variable (index in `q`) whose sweep met it (`None` for the all-zero
+    /// configuration). Quaternion entries are never swept.
     pub swept: Option<usize>,
 }
 
@@ -239,9 +242,10 @@ pub struct Analysis {
     pub task: Task,
     /// Whether the frame's chain is planar (see [`check_planar`]).
     pub planar: bool,
-    /// Degrees of mobility: joint variables that move the frame.
+    /// Degrees of mobility: velocity DOF (Jacobian columns) that move the
+    /// frame (3 for a ball joint, 6 for a free one).
     pub n: usize,
-    /// The names of those variables.
+    /// The names of those DOF ([`Model::velocity_names`]).
     pub variables: Vec<String>,
     /// Task degrees of freedom.
     pub m: usize,
@@ -276,8 +280,32 @@ impl SplitMix64 {
     }
 }
 
+/// The most configurations [`analyze`] samples (each costs a Jacobian and a
+/// rank; the singularity search sweeps at most 12 of them): a bound on its
+/// time, whatever number is asked for.
+pub const MAX_SAMPLES: usize = 1_000_000;
+
+/// A random configuration: each variable uniform in its range, and each ball
+/// or free joint's quaternion a uniform random rotation
+/// ([`crate::workspace::rng::uniform_quaternion`]).
+pub fn random_q(model: &Model, ranges: &[(f64, f64)], rng: &mut SplitMix64) -> Vec<f64> {
+    let mut q: Vec<f64> = ranges
+        .iter()
+        .map(|&(lo, hi)| lo + (hi - lo) * rng.next_f64())
+        .collect();
+    for joint in model.joints() {
+        if let (Some(v), true) = (joint.variable, joint.joint_type.has_quaternion()) {
+            let at = if joint.joint_type == JointType::Free { v + 3 } else { v };
+            let u = [rng.next_f64(), rng.next_f64(), rng.next_f64()];
+            q[at..at + 4].copy_from_slice(&crate::workspace::rng::uniform_quaternion(u));
+        }
+    }
+    q
+}
+
 /// The range each variable is sampled over: its limits, else [−π, π] for
-/// angles and [−1, 1] m for lengths.
+/// angles and [−1, 1] m for lengths (a quaternion's components: [−1, 1],
+/// though [`random_q`] draws quaternions as uniform rotations).
 pub fn sample_ranges(model: &Model) -> Vec<(f64, f64)> {
     model
         .variables()
@@ -324,6 +352,13 @@ fn minor_det(j: &Jacobian, rows: &[usize], cols: &[usize]) -> f64 {
 /// ```
 pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
     model.require_numeric()?;
+    if opts.samples > MAX_SAMPLES {
+        return Err(Error::Unsupported(format!(
+            "{} samples is more than the analysis takes (at most {MAX_SAMPLES}; \
+             the generic rank needs far fewer, e.g. the default 64)",
+            opts.samples
+        )));
+    }
     let frame = match opts.frame {
         Some(f) => f,
         None => *model.end_effector_frames().first().ok_or_else(|| {
@@ -335,39 +370,51 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
         Some(t) => t.clone(),
         None => Task::parse(if planar { "planar" } else { "pose" })?,
     };
-    // Variables that move the frame: those of its chain's joints (mimics
-    // resolved to the variable they follow).
-    let mut moving = vec![false; model.dof()];
+    // Velocity DOF (Jacobian columns) that move the frame: those of its
+    // chain's joints (mimics resolved to the variable they follow); and the
+    // scalar variables (q entries, no quaternion) the singularity search sweeps.
+    let mut moving = vec![false; model.nv()];
+    let mut sweep_of_col: Vec<Option<usize>> = vec![None; model.nv()];
     for j in chain_of(model, frame) {
         let mut root = j;
         while let Some(m) = model.joints()[root].mimic {
             root = m.joint;
         }
         let joint = &model.joints()[root];
-        if let Some(v) = joint.variable {
-            for k in 0..joint.joint_type.dof() {
-                moving[v + k] = true;
+        if let (Some(v), Some(c)) = (joint.variable, joint.velocity) {
+            for k in 0..joint.joint_type.nv() {
+                moving[c + k] = true;
+                if !joint.joint_type.has_quaternion() {
+                    sweep_of_col[c + k] = Some(v + k);
+                }
             }
         }
     }
-    let cols: Vec<usize> = (0..model.dof()).filter(|&v| moving[v]).collect();
+    let cols: Vec<usize> = (0..model.nv()).filter(|&v| moving[v]).collect();
+    let velocity_names = model.velocity_names();
     let n = cols.len();
     let m = task.m();
     let ranges = sample_ranges(model);
     let mut rng = SplitMix64::new(opts.seed);
     let mut data = model.data();
-    let mut jac = Jacobian::zeros(model.dof());
+    let mut jac = Jacobian::zeros(model.nv());
+    // Only the starts the singularity search sweeps are kept (at most 12 of
+    // full rank): memory does not grow with the number of samples.
+    const STARTS: usize = 12;
     let mut starts: Vec<(Vec<f64>, usize)> = Vec::new();
     let mut jacobian_rank = 0;
-    for _ in 0..opts.samples.max(1) {
-        let q: Vec<f64> = ranges
-            .iter()
-            .map(|&(lo, hi)| lo + (hi - lo) * rng.next_f64())
-            .collect();
+    let samples = opts.samples.max(1);
+    for _ in 0..samples {
+        let q = random_q(model, &ranges, &mut rng);
         model.jacobian_into(&q, frame, Reference::World, &mut data, &mut jac)?;
         let r = jac.rank(&task.rows);
-        jacobian_rank = jacobian_rank.max(r);
-        starts.push((q, r));
+        if r > jacobian_rank {
+            starts.clear();
+            jacobian_rank = r;
+        }
+        if r == jacobian_rank && starts.len() < STARTS && opts.singularities {
+            starts.push((q, r));
+        }
     }
     let mut singularities = Vec::new();
     if opts.singularities && jacobian_rank > 0 {
@@ -380,10 +427,16 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
                     list.push(Singularity { q, rank, swept });
                 }
             };
-        let home: Vec<f64> = ranges
+        let mut home: Vec<f64> = ranges
             .iter()
             .map(|&(lo, hi)| 0.0f64.clamp(lo, hi))
             .collect();
+        for joint in model.joints() {
+            if let (Some(v), true) = (joint.variable, joint.joint_type.has_quaternion()) {
+                let at = if joint.joint_type == JointType::Free { v + 3 } else { v };
+                home[at..at + 4].copy_from_slice(&[1.0, 0.0, 0.0, 0.0]);
+            }
+        }
         model.jacobian_into(&home, frame, Reference::World, &mut data, &mut jac)?;
         let r = jac.rank(&task.rows);
         if r < jacobian_rank {
@@ -391,7 +444,7 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
         }
         const STEPS: usize = 48;
         let mut seen: Vec<(usize, f64)> = Vec::new();
-        for (q0, r0) in starts.iter().filter(|(_, r)| *r == jacobian_rank).take(12) {
+        for (q0, r0) in starts.iter().filter(|(_, r)| *r == jacobian_rank).take(STARTS) {
             debug_assert_eq!(*r0, jacobian_rank);
             model.jacobian_into(q0, frame, Reference::World, &mut data, &mut jac)?;
             let sub: Vec<Vec<f64>> = task
@@ -403,7 +456,7 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
             debug_assert_eq!(pr.len(), jacobian_rank);
             let pc: Vec<usize> = pc.iter().map(|&k| cols[k]).collect();
             let pr: Vec<usize> = pr.iter().map(|&k| task.rows[k]).collect();
-            for &k in &cols {
+            for k in cols.iter().filter_map(|&c| sweep_of_col[c]) {
                 let (lo, hi) = ranges[k];
                 let mut q = q0.clone();
                 // The watched minor along the line, and the task rank there.
@@ -472,15 +525,12 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
         task,
         planar,
         n,
-        variables: cols
-            .iter()
-            .map(|&v| model.variables()[v].name.clone())
-            .collect(),
+        variables: cols.iter().map(|&v| velocity_names[v].clone()).collect(),
         m,
         redundant: m < n,
         degree: n.saturating_sub(m),
         jacobian_rank,
-        samples: starts.len(),
+        samples,
         singularities,
     })
 }

@@ -264,6 +264,31 @@ impl<'m> BatchFk<'m> {
                 value: qs[k],
             });
         }
+        // A zero quaternion of a ball or free joint: the single FK's error,
+        // with the configuration named.
+        if self.model.has_quaternions() {
+            let mut q = vec![0.0; dof];
+            for i in 0..n {
+                let zero = self.model.joints().iter().any(|j| {
+                    let (Some(v), true) = (j.variable, j.joint_type.has_quaternion()) else {
+                        return false;
+                    };
+                    let at = if j.joint_type == crate::model::JointType::Free { v + 3 } else { v };
+                    (at..at + 4).all(|c| qs[c * n + i] == 0.0)
+                });
+                if zero {
+                    for (v, x) in q.iter_mut().enumerate() {
+                        *x = qs[v * n + i];
+                    }
+                    let e = self.model.check_q(&q).err().map(|e| e.to_string());
+                    return Err(Error::NotFinite(format!(
+                        "configuration {}: {}",
+                        i + 1,
+                        e.unwrap_or_default()
+                    )));
+                }
+            }
+        }
         Ok(n)
     }
 

@@ -91,7 +91,7 @@ impl Model {
     pub fn link_poses_reference_unchecked(&self, q: &[f64], data: &mut Data) {
         self.joint_values(q, &mut data.joint_values);
         data.o_m_link[0] = self.base.value;
-        let mut buf = [0.0f64; 6];
+        let mut buf = [0.0f64; 7];
         for (j, joint) in self.joints.iter().enumerate() {
             let dof = joint.joint_type.dof().max(1);
             buf[0] = data.joint_values[j];

@@ -17,6 +17,15 @@
 //! variable (`x, y, z` along the joint frame's axes; roll, pitch, yaw about
 //! `Rz(yaw)Ry(pitch)x`, `Rz(yaw)y`, `z` of the joint frame); planar joints
 //! likewise (`x, y` along the plane's basis, `theta` about the normal).
+//! With a ball or free joint, `q` (4 or 7 numbers, a quaternion `w x y z`)
+//! has more entries than the joint has velocity DOF: the Jacobian has one
+//! column per velocity DOF ([`Model::nv`] columns, named by
+//! [`Model::velocity_names`]), MuJoCo's `qvel` convention: a ball joint's
+//! three columns are the angular velocity about the child frame's own axes
+//! `x, y, z` (`[w × (p_F − p_c); w]` for each axis `w` of the moved child
+//! frame `c`), so that `q ⊗ exp(ω dt / 2)` is the quaternion after a step; a
+//! free joint has first three columns along the joint frame's axes (for an
+//! MJCF free body, the world's) and then those three angular ones.
 //! Joints not between the root and F give zero columns. Everything comes
 //! from one FK pass; nothing is differentiated numerically.
 //!
@@ -243,13 +252,13 @@ impl Model {
     /// ```
     pub fn jacobian(&self, q: &[f64], frame: usize, reference: Reference) -> Result<Jacobian> {
         let mut data = self.data();
-        let mut j = Jacobian::zeros(self.dof());
+        let mut j = Jacobian::zeros(self.nv());
         self.jacobian_into(q, frame, reference, &mut data, &mut j)?;
         Ok(j)
     }
 
     /// As [`Model::jacobian`], writing into reused scratch and output
-    /// (allocation-free: `jac` must have [`Model::dof`] columns). Leaves
+    /// (allocation-free: `jac` must have [`Model::nv`] columns). Leaves
     /// the link poses at `q` in `data.o_m_link`; returns `world_T_frame`.
     pub fn jacobian_into(
         &self,
@@ -265,11 +274,11 @@ impl Model {
             name: format!("#{frame}"),
             known: self.frames.iter().map(|f| f.name.clone()).collect(),
         })?;
-        if jac.ncols() != self.dof() {
+        if jac.ncols() != self.nv() {
             return Err(Error::Unsupported(format!(
-                "Jacobian buffer has {} columns, the model {} variables",
+                "Jacobian buffer has {} columns, the model {} velocity DOF",
                 jac.ncols(),
-                self.dof()
+                self.nv()
             )));
         }
         self.link_poses_unchecked(q, data);
@@ -300,7 +309,8 @@ impl Model {
                 factor *= m.multiplier;
                 root = m.joint;
             }
-            let Some(var) = self.joints[root].variable else {
+            let (Some(var), Some(vel)) = (self.joints[root].variable, self.joints[root].velocity)
+            else {
                 continue;
             };
             let z = mat_vec(&r0, joint.axis);
@@ -308,9 +318,9 @@ impl Model {
             match joint.joint_type {
                 JointType::Fixed => {}
                 JointType::Revolute | JointType::Continuous => {
-                    jac.add(var, factor, cross(z, sub(pe, p)), z);
+                    jac.add(vel, factor, cross(z, sub(pe, p)), z);
                 }
-                JointType::Prismatic => jac.add(var, factor, z, [0.0; 3]),
+                JointType::Prismatic => jac.add(vel, factor, z, [0.0; 3]),
                 JointType::Helical { pitch } => {
                     let l = cross(z, sub(pe, p));
                     let lin = [
@@ -318,13 +328,13 @@ impl Model {
                         l[1] + pitch * z[1],
                         l[2] + pitch * z[2],
                     ];
-                    jac.add(var, factor, lin, z);
+                    jac.add(vel, factor, lin, z);
                 }
                 JointType::Floating => {
                     let pc = data.o_m_link[joint.child].translation;
                     let (pitch, yaw) = (q[var + 4], q[var + 5]);
                     for k in 0..3 {
-                        jac.add(var + k, 1.0, col(&r0, k), [0.0; 3]);
+                        jac.add(vel + k, 1.0, col(&r0, k), [0.0; 3]);
                     }
                     let r_yaw = (o_m_joint * Pose::rot_axis([0.0, 0.0, 1.0], yaw)).rotation;
                     let r_pitch = (Pose::from_rotation(r_yaw)
@@ -332,15 +342,33 @@ impl Model {
                     .rotation;
                     let axes = [col(&r_pitch, 0), col(&r_yaw, 1), col(&r0, 2)];
                     for (k, w) in axes.into_iter().enumerate() {
-                        jac.add(var + 3 + k, 1.0, cross(w, sub(pe, pc)), w);
+                        jac.add(vel + 3 + k, 1.0, cross(w, sub(pe, pc)), w);
+                    }
+                }
+                JointType::Ball | JointType::Free => {
+                    // MuJoCo's qvel: a free joint's linear velocity along the
+                    // joint frame's axes, then (both kinds) the angular
+                    // velocity in the moving (child) frame's axes.
+                    let o_m_c = data.o_m_link[joint.child];
+                    let mut k0 = vel;
+                    if joint.joint_type == JointType::Free {
+                        for k in 0..3 {
+                            jac.add(vel + k, 1.0, col(&r0, k), [0.0; 3]);
+                        }
+                        k0 += 3;
+                    }
+                    let arm = sub(pe, o_m_c.translation);
+                    for k in 0..3 {
+                        let w = col(&o_m_c.rotation, k);
+                        jac.add(k0 + k, 1.0, cross(w, arm), w);
                     }
                 }
                 JointType::Planar => {
                     let pc = data.o_m_link[joint.child].translation;
                     let (u, w) = planar_basis(joint.axis);
-                    jac.add(var, 1.0, mat_vec(&r0, u), [0.0; 3]);
-                    jac.add(var + 1, 1.0, mat_vec(&r0, w), [0.0; 3]);
-                    jac.add(var + 2, 1.0, cross(z, sub(pe, pc)), z);
+                    jac.add(vel, 1.0, mat_vec(&r0, u), [0.0; 3]);
+                    jac.add(vel + 1, 1.0, mat_vec(&r0, w), [0.0; 3]);
+                    jac.add(vel + 2, 1.0, cross(z, sub(pe, pc)), z);
                 }
             }
         }
@@ -361,7 +389,7 @@ impl Model {
         {
             return Err(Error::NotFinite(format!(
                 "the Jacobian column of variable '{}' (frame '{}') is not finite",
-                self.variables()[v].name,
+                self.velocity_names()[v],
                 f.name
             )));
         }
@@ -382,7 +410,7 @@ impl Model {
         repr: Representation,
     ) -> Result<(Jacobian, [f64; 3])> {
         let mut data = self.data();
-        let mut j = Jacobian::zeros(self.dof());
+        let mut j = Jacobian::zeros(self.nv());
         let o_m_f = self.jacobian_into(q, frame, Reference::World, &mut data, &mut j)?;
         let r = &o_m_f.rotation;
         let name = &self.frames[frame].name;

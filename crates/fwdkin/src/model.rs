@@ -43,17 +43,46 @@ pub enum JointType {
     /// Three variables `x, y, theta`: translation in the plane normal to the
     /// axis, then rotation about it (see [`planar_basis`]).
     Planar,
+    /// A ball (spherical) joint, MuJoCo's `ball`: four entries of `q`, a
+    /// quaternion `(w, x, y, z)` (normalised before use; a zero one is an
+    /// error), three velocity DOF (angular velocity in the moving frame, see
+    /// [`crate::jacobian`]). The rotation is about the joint frame's origin.
+    Ball,
+    /// A free joint, MuJoCo's `free`: seven entries of `q`, the position
+    /// `x, y, z` then the quaternion `(w, x, y, z)` of the child in the joint
+    /// frame; six velocity DOF (linear velocity in the joint frame's axes,
+    /// angular velocity in the moving frame, as MuJoCo's `qvel`).
+    Free,
 }
 
 impl JointType {
-    /// How many joint variables this joint has when it is free (not a mimic).
+    /// How many entries of `q` this joint has when it is not a mimic (its
+    /// `nq`: 4 for a ball joint, 7 for a free one; see [`JointType::nv`]).
     pub fn dof(self) -> usize {
         match self {
             JointType::Fixed => 0,
             JointType::Floating => 6,
             JointType::Planar => 3,
+            JointType::Ball => 4,
+            JointType::Free => 7,
             _ => 1,
         }
+    }
+
+    /// How many velocity degrees of freedom (Jacobian columns) this joint
+    /// has: as [`JointType::dof`] except 3 for a ball joint and 6 for a free one.
+    pub fn nv(self) -> usize {
+        match self {
+            JointType::Ball => 3,
+            JointType::Free => 6,
+            t => t.dof(),
+        }
+    }
+
+    /// Whether part of this joint's `q` is a unit quaternion (ball, free),
+    /// so that `q` has more entries than the joint has velocity DOF.
+    pub fn has_quaternion(self) -> bool {
+        matches!(self, JointType::Ball | JointType::Free)
     }
 
     /// The name used in model files and URDF (`revolute`, `prismatic`, ...).
@@ -66,6 +95,8 @@ impl JointType {
             JointType::Helical { .. } => "helical",
             JointType::Floating => "floating",
             JointType::Planar => "planar",
+            JointType::Ball => "ball",
+            JointType::Free => "free",
         }
     }
 
@@ -156,6 +187,10 @@ pub struct Joint {
     pub mimic: Option<Mimic>,
     /// Index in `q` of this joint's first variable (`None` for fixed and mimic joints).
     pub variable: Option<usize>,
+    /// Index of this joint's first velocity DOF, its first Jacobian column
+    /// (`None` for fixed and mimic joints); differs from `variable` after a
+    /// ball or free joint.
+    pub velocity: Option<usize>,
     /// Data kept for other tools.
     pub extras: JointExtras,
 }
@@ -192,6 +227,12 @@ impl Joint {
                 p.translation = [values[0], values[1], values[2]];
                 p
             }
+            JointType::Ball => Pose::from_rotation(quaternion_rotation(&values[0..4])),
+            JointType::Free => {
+                let mut p = Pose::from_rotation(quaternion_rotation(&values[3..7]));
+                p.translation = [values[0], values[1], values[2]];
+                p
+            }
             JointType::Planar => {
                 let (u, w) = planar_basis(a);
                 let (x, y) = (values[0], values[1]);
@@ -205,6 +246,22 @@ impl Joint {
             }
         }
     }
+}
+
+/// The rotation of the quaternion `[w, x, y, z]`, normalised first (as
+/// MuJoCo's `mj_kinematics` does with a ball or free joint's `qpos`).
+/// Scaled by its largest component first, so that tiny or huge (but
+/// non-zero, finite) quaternions normalise exactly; a zero one gives NaN,
+/// which [`Model::check_q`] refuses first.
+pub fn quaternion_rotation(q: &[f64]) -> crate::pose::Rotation {
+    let m = q[..4].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    crate::orientation::Quaternion {
+        w: q[0] / m,
+        x: q[1] / m,
+        y: q[2] / m,
+        z: q[3] / m,
+    }
+    .to_rotation()
 }
 
 /// The in-plane directions `(u, w)` of a planar joint with unit normal `n`:
@@ -347,6 +404,10 @@ pub struct Model {
     pub(crate) unbound: Vec<String>,
     pub(crate) frame_index: HashMap<String, usize>,
     pub(crate) variable_index: HashMap<String, usize>,
+    pub(crate) nv: usize,
+    pub(crate) configurations: Vec<NamedConfiguration>,
+    pub(crate) equalities: Vec<Equality>,
+    pub(crate) frame_aliases: Vec<(String, usize)>,
     /// Compiled FK steps, derived from the fields above by `build`
     /// (code that changes them must call `Plan::compile` again).
     pub(crate) plan: crate::plan::Plan,
@@ -373,9 +434,140 @@ impl Model {
     pub fn variables(&self) -> &[Variable] {
         &self.variables
     }
-    /// Number of joint variables (the degrees of mobility).
+    /// Number of joint variables, the length of `q` (Pinocchio's `nq`,
+    /// MuJoCo's `nq`): a ball joint counts 4, a free joint 7.
     pub fn dof(&self) -> usize {
         self.variables.len()
+    }
+    /// The length of `q`, as [`Model::dof`].
+    pub fn nq(&self) -> usize {
+        self.variables.len()
+    }
+    /// Number of velocity degrees of freedom, the Jacobian's columns
+    /// (Pinocchio's and MuJoCo's `nv`): [`Model::dof`] minus one per ball
+    /// or free joint.
+    pub fn nv(&self) -> usize {
+        self.nv
+    }
+    /// Names of the velocity DOF (the Jacobian's columns): the variable names,
+    /// except `J/wx J/wy J/wz` for a ball joint `J` and `J/vx ... J/wz` for a free one.
+    pub fn velocity_names(&self) -> Vec<String> {
+        let mut out = Vec::with_capacity(self.nv);
+        let mut i = 0;
+        while i < self.variables.len() {
+            let v = &self.variables[i];
+            let joint = &self.joints[v.joint];
+            let names: &[&str] = match joint.joint_type {
+                JointType::Ball => &["wx", "wy", "wz"],
+                JointType::Free => &["vx", "vy", "vz", "wx", "wy", "wz"],
+                _ => {
+                    out.push(v.name.clone());
+                    i += 1;
+                    continue;
+                }
+            };
+            out.extend(names.iter().map(|s| format!("{}/{s}", joint.name)));
+            i += joint.joint_type.dof();
+        }
+        out
+    }
+    /// Whether `q` and the velocities differ in size (a ball or free joint).
+    pub fn has_quaternions(&self) -> bool {
+        self.nv != self.variables.len()
+    }
+    /// The `q` layout: for every joint with variables of its own, in `q`
+    /// order, its index in [`Model::joints`], the range of its entries in
+    /// `q` and the range of its velocity DOF (Jacobian columns).
+    pub fn q_layout(&self) -> Vec<QSlice> {
+        let mut out: Vec<QSlice> = self
+            .joints
+            .iter()
+            .enumerate()
+            .filter_map(|(j, joint)| {
+                let (q, v) = (joint.variable?, joint.velocity?);
+                Some(QSlice {
+                    joint: j,
+                    q: q..q + joint.joint_type.dof(),
+                    v: v..v + joint.joint_type.nv(),
+                })
+            })
+            .collect();
+        out.sort_by_key(|s| s.q.start);
+        out
+    }
+    /// Named configurations (MJCF `<keyframe>` qpos), in file order.
+    pub fn configurations(&self) -> &[NamedConfiguration] {
+        &self.configurations
+    }
+    /// The named configuration called `name`.
+    pub fn configuration(&self, name: &str) -> Result<&[f64]> {
+        self.configurations
+            .iter()
+            .find(|c| c.name == name)
+            .map(|c| c.q.as_slice())
+            .ok_or_else(|| {
+                Error::Unsupported(format!(
+                    "model '{}' has no named configuration '{name}' (it has: {})",
+                    self.name,
+                    if self.configurations.is_empty() {
+                        "none".to_string()
+                    } else {
+                        self.configurations
+                            .iter()
+                            .map(|c| c.name.as_str())
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    }
+                ))
+            })
+    }
+    /// Equality constraints kept from the file (MJCF `<equality>`), not applied.
+    pub fn equalities(&self) -> &[Equality] {
+        &self.equalities
+    }
+    /// The same model with named configurations added (each checked as a `q`).
+    pub fn with_configurations(mut self, configurations: Vec<NamedConfiguration>) -> Result<Model> {
+        for c in &configurations {
+            self.check_q(&c.q).map_err(|e| {
+                Error::InvalidModel(format!("configuration '{}': {e}", c.name))
+            })?;
+        }
+        self.configurations.extend(configurations);
+        Ok(self)
+    }
+    /// The same model with equality constraints kept (they are not applied).
+    pub fn with_equalities(mut self, equalities: Vec<Equality>) -> Model {
+        self.equalities.extend(equalities);
+        self
+    }
+    /// The same model with extra names for frames (`site:NAME` beside `NAME`):
+    /// `frame_index` finds a frame by any of them. An alias that is already a
+    /// frame's name or another alias is an error.
+    pub fn with_frame_aliases(mut self, aliases: Vec<(String, usize)>) -> Result<Model> {
+        for (alias, f) in aliases {
+            if f >= self.frames.len() {
+                return Err(Error::InvalidModel(format!(
+                    "frame alias '{alias}' names frame #{f}, which does not exist"
+                )));
+            }
+            match self.frame_index.get(&alias) {
+                Some(&g) if g == f => continue,
+                Some(_) => {
+                    return Err(Error::InvalidModel(format!(
+                        "frame alias '{alias}' is already another frame's name"
+                    )))
+                }
+                None => {
+                    self.frame_index.insert(alias.clone(), f);
+                    self.frame_aliases.push((alias, f));
+                }
+            }
+        }
+        Ok(self)
+    }
+    /// Extra frame names (`(alias, frame index)`), see [`Model::with_frame_aliases`].
+    pub fn frame_aliases(&self) -> &[(String, usize)] {
+        &self.frame_aliases
     }
     /// Names of the joint variables, in `q` order.
     pub fn variable_names(&self) -> Vec<String> {
@@ -581,6 +773,22 @@ impl Model {
                 });
             }
         }
+        if self.has_quaternions() {
+            for j in &self.joints {
+                if let (Some(v), true) = (j.variable, j.joint_type.has_quaternion()) {
+                    let at = if j.joint_type == JointType::Free { v + 3 } else { v };
+                    if q[at..at + 4].iter().all(|&c| c == 0.0) {
+                        return Err(Error::NotFinite(format!(
+                            "{} joint '{}': its quaternion (q[{at}..{}], w x y z) is zero; \
+                             give a non-zero one, e.g. 1 0 0 0 for no rotation",
+                            j.joint_type.name(),
+                            j.name,
+                            at + 4
+                        )));
+                    }
+                }
+            }
+        }
         Ok(())
     }
 
@@ -637,6 +845,95 @@ impl Model {
             visit(self, j, &mut done, &mut order);
         }
         order
+    }
+}
+
+/// Where one joint's numbers lie in `q` and in the velocities; see [`Model::q_layout`].
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct QSlice {
+    /// The joint (index in [`Model::joints`]).
+    pub joint: usize,
+    /// Its entries of `q`.
+    pub q: std::ops::Range<usize>,
+    /// Its velocity DOF (Jacobian columns).
+    pub v: std::ops::Range<usize>,
+}
+
+/// A named configuration of the model (an MJCF `<keyframe>`'s `qpos`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct NamedConfiguration {
+    /// Its name.
+    pub name: String,
+    /// The joint values, a whole `q`.
+    pub q: Vec<f64>,
+}
+
+/// An equality constraint kept from a model file (MJCF `<equality>`):
+/// stored and listed, never applied by FK (as MuJoCo's `mj_kinematics`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Equality {
+    /// `connect`, `weld`, `joint`, `tendon` or `flex`.
+    pub kind: String,
+    /// Its name, if any.
+    pub name: Option<String>,
+    /// Its attributes as written (`joint1`, `joint2`, `polycoef`, `body1`, ...).
+    pub attributes: Vec<(String, String)>,
+}
+
+impl Equality {
+    /// For a `<joint>` equality that is linear (`polycoef` zero beyond the
+    /// first two): `(joint1, joint2, offset, multiplier)` with
+    /// `q1 = offset + multiplier · q2`; MuJoCo's default polycoef is `0 1 0 0 0`.
+    /// Without `joint2`, joint1 is held at `offset` (returned with an empty joint2).
+    pub fn linear_joint_coupling(&self) -> Option<(String, String, f64, f64)> {
+        if self.kind != "joint" {
+            return None;
+        }
+        let get = |n: &str| {
+            self.attributes
+                .iter()
+                .find(|(k, _)| k == n)
+                .map(|(_, v)| v.clone())
+        };
+        let j1 = get("joint1")?;
+        let j2 = get("joint2").unwrap_or_default();
+        let coef: Vec<f64> = match get("polycoef") {
+            Some(p) => p
+                .split_ascii_whitespace()
+                .map(|t| t.parse().ok())
+                .collect::<Option<_>>()?,
+            None => vec![0.0, 1.0, 0.0, 0.0, 0.0],
+        };
+        if coef.iter().skip(2).any(|c| *c != 0.0) {
+            return None;
+        }
+        Some((
+            j1,
+            j2,
+            coef.first().copied().unwrap_or(0.0),
+            coef.get(1).copied().unwrap_or(0.0),
+        ))
+    }
+
+    /// One line for listings: `joint 'a' = 0 + 1·'b'`, `weld body1=... body2=...`.
+    pub fn describe(&self) -> String {
+        let name = self
+            .name
+            .as_ref()
+            .map(|n| format!(" '{n}'"))
+            .unwrap_or_default();
+        let attrs: Vec<String> = self
+            .attributes
+            .iter()
+            .filter(|(k, _)| {
+                !matches!(
+                    k.as_str(),
+                    "name" | "class" | "solref" | "solimp" | "active"
+                )
+            })
+            .map(|(k, v)| format!("{k}=\"{v}\""))
+            .collect();
+        format!("<equality> {}{name}: {}", self.kind, attrs.join(" "))
     }
 }
 
@@ -908,7 +1205,10 @@ impl ModelBuilder {
         let mut joints: Vec<Joint> = Vec::with_capacity(self.joints.len());
         for &j in &joint_order {
             let js = &self.joints[j];
-            let moving = js.joint_type != JointType::Fixed && js.joint_type != JointType::Floating;
+            let moving = !matches!(
+                js.joint_type,
+                JointType::Fixed | JointType::Floating | JointType::Ball | JointType::Free
+            );
             let axis = if moving {
                 let n = norm(js.axis);
                 if !n.is_finite() || js.axis.iter().any(|v| !v.is_finite()) {
@@ -972,6 +1272,7 @@ impl ModelBuilder {
                 flip: js.flip,
                 mimic,
                 variable: None,
+                velocity: None,
                 extras: js.extras.clone(),
             });
         }
@@ -993,13 +1294,32 @@ impl ModelBuilder {
         check_mimic_compositions(&joints)?;
         // Variables in declaration order.
         let mut variables = Vec::new();
+        let mut nv = 0;
         for (j, js) in self.joints.iter().enumerate() {
             let nj = new_joint[j];
             if js.mimic.is_some() || js.joint_type.dof() == 0 {
                 continue;
             }
             joints[nj].variable = Some(variables.len());
+            joints[nj].velocity = Some(nv);
+            nv += js.joint_type.nv();
             match js.joint_type {
+                JointType::Ball | JointType::Free => {
+                    let names: &[&str] = if js.joint_type == JointType::Ball {
+                        &["qw", "qx", "qy", "qz"]
+                    } else {
+                        &["x", "y", "z", "qw", "qx", "qy", "qz"]
+                    };
+                    for (c, s) in names.iter().enumerate() {
+                        variables.push(Variable {
+                            name: format!("{}/{s}", js.name),
+                            joint: nj,
+                            component: c,
+                            limits: None,
+                            angular: false,
+                        });
+                    }
+                }
                 JointType::Floating => {
                     for (c, s) in ["x", "y", "z", "roll", "pitch", "yaw"].iter().enumerate() {
                         variables.push(Variable {
@@ -1107,6 +1427,10 @@ impl ModelBuilder {
             unbound: self.unbound.clone(),
             frame_index,
             variable_index,
+            nv,
+            configurations: Vec::new(),
+            equalities: Vec::new(),
+            frame_aliases: Vec::new(),
             plan: Default::default(),
         };
         model.plan = crate::plan::Plan::compile(&model);

@@ -13,7 +13,9 @@
 //!   this compilation: about ±x/±y/±z, `U`, `V` and `W` are `M`'s columns,
 //!   permuted and negated, so a joint costs two multiply-adds per entry of `L`
 //!   whatever its axis. Prismatic: `L = W + d·H`; helical: `c·U + s·V + W + t·H`.
-//!   Floating and planar joints call [`crate::Joint::motion`] (rare, general).
+//!   Floating, planar, ball and free joints call [`crate::Joint::motion`]
+//!   (rare, general: a ball joint normalises its quaternion there), so
+//!   revolute and prismatic steps pay no branch for them.
 //! - Flip, offset and mimic chains are resolved into one `v = scale·q[var] + offset`.
 //!
 //! Poses are evaluated as 3×4 row blocks `[R_i0, R_i1, R_i2, t_i]`, so a
@@ -183,8 +185,9 @@ fn finite_q_bound(model: &Model, affine: &[Option<(usize, f64, f64)>]) -> f64 {
                 k += a * pitch.abs();
                 b_sum += b * pitch.abs();
             }
-            JointType::Floating => k += 3.0,
+            JointType::Floating | JointType::Free => k += 3.0,
             JointType::Planar => k += 2.0,
+            JointType::Ball => {}
         }
     }
     let placement = model
@@ -338,7 +341,9 @@ impl Plan {
             link_body[c] = (c, Pose::IDENTITY);
             let a = joint.axis;
             let (var, scale, offset) = match joint.joint_type {
-                JointType::Floating | JointType::Planar => (joint.variable.unwrap_or(0), 1.0, 0.0),
+                JointType::Floating | JointType::Planar | JointType::Ball | JointType::Free => {
+                    (joint.variable.unwrap_or(0), 1.0, 0.0)
+                }
                 _ => {
                     let (var, ma, mb) = affine[j].unwrap_or((0, 0.0, 0.0));
                     let sign = if joint.flip { -1.0 } else { 1.0 };
@@ -390,7 +395,7 @@ impl Plan {
                     w: rows_of(&m),
                     h: along(1.0),
                 },
-                JointType::Floating | JointType::Planar => Step {
+                JointType::Floating | JointType::Planar | JointType::Ball | JointType::Free => Step {
                     parent: body,
                     child: c,
                     kind: StepKind::General {

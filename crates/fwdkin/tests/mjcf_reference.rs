@@ -72,7 +72,6 @@ fn leap_hand_with_eight_joint_classes_matches_mujoco() {
 }
 
 #[test]
-#[ignore = "free joints are not in the kinematic model yet (issue #15, later phase); the reference data is ready"]
 fn go1_quadruped_with_a_free_joint_matches_mujoco() {
     assert_eq!(check("go1"), 20 * 9);
 }
@@ -85,7 +84,6 @@ fn mujoco_humanoid_with_its_root_welded_matches_mujoco() {
 }
 
 #[test]
-#[ignore = "free joints are not in the kinematic model yet (issue #15, later phase); the reference data is ready"]
 fn mujoco_humanoid_with_its_free_root_matches_mujoco() {
     assert_eq!(check("humanoid"), 18 * 9);
 }
@@ -113,7 +111,6 @@ fn included_files_match_mujoco() {
 }
 
 #[test]
-#[ignore = "ball and free joints are not in the kinematic model yet (issue #15, later phase); the reference data is ready"]
 fn humanoid_with_ball_and_free_joints_matches_mujoco() {
     assert_eq!(check("humanoid_ball"), 9 * 9);
 }

@@ -12,6 +12,10 @@
 //! - A fixed joint welds its child body (no `<joint>`). A floating joint is
 //!   slides `J/x J/y J/z` and hinges `J/yaw J/pitch J/roll` about z, y, x in one
 //!   body; a planar joint two slides `J/x J/y` in its plane and a hinge `J/theta`.
+//!   A ball joint is `type="ball"` (its q is MuJoCo's qpos); a free joint is
+//!   `type="free"` on a body right under the world at the identity (MuJoCo
+//!   ignores such a body's `pos` and `quat`), elsewhere slides `J/x J/y J/z`
+//!   and a ball `J/rotation` (the same 7 qpos numbers and motion).
 //! - A mimic joint is a joint of its own tied by a joint `<equality>`
 //!   (`polycoef="offset multiplier 0 0 0"`); MuJoCo's `mj_kinematics`, like
 //!   fwdkin's MJCF reader, does not apply equalities, so its qpos entry must
@@ -400,6 +404,35 @@ impl Writer<'_> {
                     );
                     self.sources.push(Source::Component(j, k));
                 }
+            }
+            JointType::Ball => {
+                let _ = writeln!(self.out, "{pad}<joint name=\"{name}\" type=\"ball\"/>");
+                (0..4).for_each(|k| self.sources.push(Source::Component(j, k)));
+            }
+            JointType::Free => {
+                // MuJoCo's free joint sets the body's world pose from qpos,
+                // ignoring its pos and quat: exact only for a body on the
+                // world at the identity; elsewhere three slides along the
+                // joint frame's axes and a ball give the same motion and qpos.
+                let top = joint.parent == 0
+                    && self.model.links()[0].name == "world"
+                    && self.model.base().value == Pose::IDENTITY
+                    && joint.origin.value == Pose::IDENTITY;
+                if top {
+                    let _ = writeln!(self.out, "{pad}<joint name=\"{name}\" type=\"free\"/>");
+                } else {
+                    for (k, suffix) in ["x", "y", "z"].iter().enumerate() {
+                        let mut axis = [0.0; 3];
+                        axis[k] = 1.0;
+                        let _ = writeln!(
+                            self.out,
+                            "{pad}<joint name=\"{name}/{suffix}\" type=\"slide\" axis=\"{}\"/>",
+                            nums(&axis)
+                        );
+                    }
+                    let _ = writeln!(self.out, "{pad}<joint name=\"{name}/rotation\" type=\"ball\"/>");
+                }
+                (0..7).for_each(|k| self.sources.push(Source::Component(j, k)));
             }
             JointType::Fixed | JointType::Helical { .. } => {}
         }

@@ -336,6 +336,16 @@ impl<'a> Chain<'a> {
         if joint.joint_type == JointType::Fixed {
             return Ok(());
         }
+        if joint.joint_type.has_quaternion() {
+            // Its rotation is a rational function of the quaternion (it is
+            // normalised first): no closed form in the joint-variable algebra.
+            return Err(Error::Unsupported(format!(
+                "symbolic FK does not support {} joint '{}' (its q is a quaternion); \
+                 use numeric FK, or replace it by three revolute joints",
+                joint.joint_type.name(),
+                joint.name
+            )));
+        }
         if matches!(joint.joint_type, JointType::Floating | JointType::Planar) {
             let v0 = joint.variable.expect("multi-variable joints are free");
             let s: Vec<SymExpr> = (0..joint.joint_type.dof())
@@ -385,7 +395,11 @@ impl<'a> Chain<'a> {
                 self.rotate(axis, &angle);
                 self.translate_along(axis, &value.scale(pitch));
             }
-            JointType::Fixed | JointType::Floating | JointType::Planar => unreachable!(),
+            JointType::Fixed
+            | JointType::Floating
+            | JointType::Planar
+            | JointType::Ball
+            | JointType::Free => unreachable!("handled above"),
         }
         Ok(())
     }

@@ -19,6 +19,19 @@ pub fn derive_seed(seed: u64, index: u64) -> u64 {
     splitmix64(&mut s)
 }
 
+/// A uniformly distributed random rotation as a unit quaternion `[w, x, y, z]`
+/// from three numbers uniform in [0, 1) (Shoemake, "Uniform random rotations",
+/// Graphics Gems III, 1992): with `r1 = √(1 − u1)`, `r2 = √u1`, `θ1 = 2π u2`,
+/// `θ2 = 2π u3`, `q = (r2 cos θ2, r1 sin θ1, r1 cos θ1, r2 sin θ2)` is uniform
+/// on the unit 3-sphere, hence its rotation uniform (Haar) on SO(3).
+pub fn uniform_quaternion(u: [f64; 3]) -> [f64; 4] {
+    let tau = std::f64::consts::TAU;
+    let (r1, r2) = ((1.0 - u[0]).sqrt(), u[0].sqrt());
+    let (s1, c1) = (tau * u[1]).sin_cos();
+    let (s2, c2) = (tau * u[2]).sin_cos();
+    [r2 * c2, r1 * s1, r1 * c1, r2 * s2]
+}
+
 /// xoshiro256**: fast, 256 bits of state, period 2^256 − 1.
 #[derive(Clone, Debug)]
 pub struct Xoshiro256 {

@@ -8,6 +8,10 @@
 //! fixed joint `T(−pn)` ends on the body's link (left out when `pn = 0`).
 //! A body without joints is welded to its parent by a fixed joint, its frame
 //! kept. A hinge's variable is MuJoCo's qpos: the motion is `qpos − ref`.
+//! A ball joint is the model's [`JointType::Ball`] at its anchor (its qpos a
+//! quaternion); a free joint, only on a body of the world, is
+//! [`JointType::Free`] with an identity origin: its qpos is the body's world
+//! pose, the body's own `pos` and `quat` are only qpos0, as in MuJoCo.
 
 use super::bodies::{JointKind, RawBody, RawJoint};
 use super::source::Files;
@@ -136,6 +140,30 @@ pub(super) fn build(files: &Files, name: &str, world: &RawBody) -> Result<(Model
         let Some(parent) = *parent else { continue };
         let mut prev = link_names[parent].clone();
         let mut pending = b.parent_t_body;
+        if let Some(free) = b.joints.iter().find(|j| j.kind == JointKind::Free) {
+            // MuJoCo: a free joint only on a body of the world, alone; its
+            // qpos is the body's world pose (the body's pos and quat only
+            // give qpos0).
+            if parent != 0 {
+                return Err(files.error(
+                    free.at,
+                    format!(
+                        "free joint in body '{}', which is not a child of the world (MuJoCo allows free joints only in top-level bodies)",
+                        link_names[i]
+                    ),
+                ));
+            }
+            if b.joints.len() > 1 {
+                return Err(files.error(
+                    free.at,
+                    format!(
+                        "body '{}' has a free joint and other joints (MuJoCo allows a free joint only alone)",
+                        link_names[i]
+                    ),
+                ));
+            }
+            pending = Pose::IDENTITY;
+        }
         for (k, j) in b.joints.iter().enumerate() {
             let jname = match &j.name {
                 Some(n) => n.clone(),
@@ -143,7 +171,7 @@ pub(super) fn build(files: &Files, name: &str, world: &RawBody) -> Result<(Model
             };
             joint_id += 1;
             let last = k + 1 == b.joints.len();
-            let anchor = if j.kind == JointKind::Slide {
+            let anchor = if matches!(j.kind, JointKind::Slide | JointKind::Free) {
                 [0.0; 3]
             } else {
                 j.pos
@@ -162,7 +190,7 @@ pub(super) fn build(files: &Files, name: &str, world: &RawBody) -> Result<(Model
                 l
             };
             let origin = pending * Pose::from_translation(anchor);
-            let spec = joint_spec(files, j, jname, &prev, &child, origin, &mut qpos0)?;
+            let spec = joint_spec(j, jname, &prev, &child, origin, &b.parent_t_body, &mut qpos0);
             builder.add_joint(spec);
             pending = Pose::from_translation(anchor.map(|v| -v));
             prev = child;
@@ -198,39 +226,41 @@ fn collect<'a>(b: &'a RawBody, parent: Option<usize>, out: &mut Vec<(&'a RawBody
     }
 }
 
+/// The model joint of one MuJoCo joint, and its qpos0 entries.
 fn joint_spec(
-    files: &Files,
     j: &RawJoint,
     name: String,
     parent: &str,
     child: &str,
     origin: Pose,
+    parent_t_body: &Pose,
     qpos0: &mut Vec<f64>,
-) -> Result<JointSpec> {
+) -> JointSpec {
     let origin = ConstTransform::from_pose(origin);
     let joint_type = match j.kind {
         JointKind::Hinge if j.limits.is_some() => JointType::Revolute,
         JointKind::Hinge => JointType::Continuous,
         JointKind::Slide => JointType::Prismatic,
-        JointKind::Ball | JointKind::Free => return ball_or_free(files, j, &name),
+        JointKind::Ball => JointType::Ball,
+        JointKind::Free => JointType::Free,
     };
     let mut spec = JointSpec::new(name, joint_type, parent, child, origin, j.axis);
-    if let Some([lo, hi]) = j.limits {
-        spec = spec.with_limits(lo, hi);
+    match joint_type {
+        // qpos0: no rotation (ball); the body's declared pose (free).
+        JointType::Ball => qpos0.extend([1.0, 0.0, 0.0, 0.0]),
+        JointType::Free => {
+            let q = crate::orientation::Quaternion::from_rotation(&parent_t_body.rotation);
+            qpos0.extend(parent_t_body.translation);
+            qpos0.extend([q.w, q.x, q.y, q.z]);
+        }
+        _ => {
+            if let Some([lo, hi]) = j.limits {
+                spec = spec.with_limits(lo, hi);
+            }
+            // MuJoCo moves the body by qpos − ref (qpos0 = ref).
+            spec.offset = -j.reference;
+            qpos0.push(j.reference);
+        }
     }
-    // MuJoCo moves the body by qpos − ref (qpos0 = ref).
-    spec.offset = -j.reference;
-    qpos0.push(j.reference);
-    Ok(spec)
-}
-
-/// The one place that turns a ball or free joint into the model's joints.
-/// The model has no such joints yet, so this refuses them by name.
-fn ball_or_free(files: &Files, j: &RawJoint, name: &str) -> Result<JointSpec> {
-    let kind = if j.kind == JointKind::Ball {
-        "ball"
-    } else {
-        "free"
-    };
-    Err(files.error(j.at, format!("{kind} joint '{name}' is not supported yet")))
+    spec
 }

@@ -5,6 +5,7 @@
 use super::numbers::numbers;
 use super::source::{El, Files};
 use crate::error::Result;
+pub use crate::model::Equality;
 
 /// One `<key>`: a named configuration in MuJoCo's qpos layout.
 #[derive(Clone, Debug, PartialEq)]
@@ -13,74 +14,6 @@ pub struct Keyframe {
     pub name: String,
     /// qpos (MuJoCo's `qpos0`, the joints' `ref`, where the key gives none).
     pub qpos: Vec<f64>,
-}
-
-/// One constraint of `<equality>`.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Equality {
-    /// `connect`, `weld`, `joint`, `tendon` or `flex`.
-    pub kind: String,
-    /// Its name, if any.
-    pub name: Option<String>,
-    /// Its attributes as written (`joint1`, `joint2`, `polycoef`, `body1`, ...).
-    pub attributes: Vec<(String, String)>,
-}
-
-impl Equality {
-    /// For a `<joint>` equality that is linear (`polycoef` zero beyond the
-    /// first two): `(joint1, joint2, offset, multiplier)` with
-    /// `q1 = offset + multiplier · q2`; MuJoCo's default polycoef is `0 1 0 0 0`.
-    /// Without `joint2`, joint1 is held at `offset` (returned with an empty joint2).
-    pub fn linear_joint_coupling(&self) -> Option<(String, String, f64, f64)> {
-        if self.kind != "joint" {
-            return None;
-        }
-        let get = |n: &str| {
-            self.attributes
-                .iter()
-                .find(|(k, _)| k == n)
-                .map(|(_, v)| v.clone())
-        };
-        let j1 = get("joint1")?;
-        let j2 = get("joint2").unwrap_or_default();
-        let coef: Vec<f64> = match get("polycoef") {
-            Some(p) => p
-                .split_ascii_whitespace()
-                .map(|t| t.parse().ok())
-                .collect::<Option<_>>()?,
-            None => vec![0.0, 1.0, 0.0, 0.0, 0.0],
-        };
-        if coef.iter().skip(2).any(|c| *c != 0.0) {
-            return None;
-        }
-        Some((
-            j1,
-            j2,
-            coef.first().copied().unwrap_or(0.0),
-            coef.get(1).copied().unwrap_or(0.0),
-        ))
-    }
-
-    /// One line for listings: `joint 'a' = 0 + 1·'b'`, `weld body1=... body2=...`.
-    pub fn describe(&self) -> String {
-        let name = self
-            .name
-            .as_ref()
-            .map(|n| format!(" '{n}'"))
-            .unwrap_or_default();
-        let attrs: Vec<String> = self
-            .attributes
-            .iter()
-            .filter(|(k, _)| {
-                !matches!(
-                    k.as_str(),
-                    "name" | "class" | "solref" | "solimp" | "active"
-                )
-            })
-            .map(|(k, v)| format!("{k}=\"{v}\""))
-            .collect();
-        format!("<equality> {}{name}: {}", self.kind, attrs.join(" "))
-    }
 }
 
 /// Every `<equality>` child of the root.
