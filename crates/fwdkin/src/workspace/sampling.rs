@@ -18,7 +18,9 @@ pub enum Method {
     Random,
     /// Sobol low-discrepancy points (Joe–Kuo directions, digitally shifted by the seed).
     Sobol,
-    /// A regular grid with `k` values per joint, `k^dof ≤ N`, limits included.
+    /// A regular grid with `k` values per joint, `k^dof ≤ N`, limits included
+    /// (a ball joint's rotation: a `k × k × k` grid of Shoemake's coordinates,
+    /// its quaternion's fourth coordinate repeating each).
     Grid,
 }
 
@@ -148,6 +150,11 @@ pub struct JointRange {
     /// A continuous joint's full turn, whose ends are the same configuration
     /// (a grid then leaves out the upper end).
     pub full_turn: bool,
+    /// Which component (0..4: w, x, y, z) of a ball or free joint's
+    /// quaternion this variable is: the four are drawn together as a uniform
+    /// random rotation ([`super::rng::uniform_quaternion`] of the sample's
+    /// first three coordinates in the group), the range `[−1, 1]` is only shown.
+    pub quaternion: Option<u8>,
 }
 
 /// The range of every joint variable of `model`, in `q` order: an override
@@ -175,13 +182,38 @@ pub fn joint_ranges(model: &Model, overrides: &[RangeOverride]) -> Result<Vec<Jo
         .iter()
         .zip(given)
         .map(|(v, o)| {
-            let continuous = model.joints()[v.joint].joint_type == JointType::Continuous;
+            let joint = &model.joints()[v.joint];
+            let continuous = joint.joint_type == JointType::Continuous;
+            let quat_start = match joint.joint_type {
+                JointType::Ball => Some(0),
+                JointType::Free => Some(3),
+                _ => None,
+            };
+            if let Some(c) = quat_start.and_then(|k| v.component.checked_sub(k)) {
+                if o.is_some() {
+                    return Err(Error::Unsupported(format!(
+                        "'{}' is a component of {} joint '{}''s quaternion: it takes no range \
+                         (its rotations are sampled uniformly)",
+                        v.name,
+                        joint.joint_type.name(),
+                        joint.name
+                    )));
+                }
+                return Ok(JointRange {
+                    name: v.name.clone(),
+                    lower: -1.0,
+                    upper: 1.0,
+                    full_turn: false,
+                    quaternion: Some(c as u8),
+                });
+            }
             if let Some(o) = o {
                 return Ok(JointRange {
                     name: v.name.clone(),
                     lower: o.lower,
                     upper: o.upper,
                     full_turn: false,
+                    quaternion: None,
                 });
             }
             match v.limits {
@@ -190,12 +222,14 @@ pub fn joint_ranges(model: &Model, overrides: &[RangeOverride]) -> Result<Vec<Jo
                     lower: l.lower,
                     upper: l.upper,
                     full_turn: false,
+                    quaternion: None,
                 }),
                 None if continuous => Ok(JointRange {
                     name: v.name.clone(),
                     lower: -PI,
                     upper: PI,
                     full_turn: true,
+                    quaternion: None,
                 }),
                 None => Err(Error::Unsupported(format!(
                     "joint '{}' ({}) has no limits: give it a range, e.g. --range {}=LO:HI",
@@ -329,7 +363,17 @@ impl Sampler {
         let row = &mut row[..dof];
         let mut put = |i: usize, row: &mut [f64]| {
             for (v, (x, r)) in row.iter().zip(&self.ranges).enumerate() {
-                q[v * n + i] = r.lower + x * (r.upper - r.lower);
+                match r.quaternion {
+                    None => q[v * n + i] = r.lower + x * (r.upper - r.lower),
+                    Some(0) => {
+                        let u = [row[v], row[v + 1], row[v + 2]];
+                        let quat = super::rng::uniform_quaternion(u);
+                        for (c, value) in quat.iter().enumerate() {
+                            q[(v + c) * n + i] = *value;
+                        }
+                    }
+                    Some(_) => {}
+                }
             }
         };
         match self.method {
@@ -399,6 +443,7 @@ mod tests {
                 lower: -1.0,
                 upper: 3.0,
                 full_turn: false,
+                quaternion: None,
             })
             .collect()
     }
@@ -515,6 +560,7 @@ mod tests {
             lower: -PI,
             upper: PI,
             full_turn: true,
+            quaternion: None,
         }];
         let s = Sampler::new(Method::Grid, 4, 0, r).unwrap();
         let mut q = vec![0.0; 4];
@@ -531,5 +577,73 @@ mod tests {
         s.fill(1, 50, 50, &mut tail);
         assert_eq!(&all[50..100], &tail[..50]);
         assert_eq!(&all[150..], &tail[50..]);
+    }
+
+    fn ball_model() -> Model {
+        use crate::elementary::ConstTransform;
+        use crate::model::{JointSpec, ModelBuilder};
+        let mut b = ModelBuilder::new("ball");
+        b.add_named_link("base").add_named_link("arm");
+        b.add_joint(JointSpec::new(
+            "shoulder",
+            JointType::Ball,
+            "base",
+            "arm",
+            ConstTransform::identity(),
+            [0.0, 0.0, 1.0],
+        ));
+        b.build().unwrap()
+    }
+
+    #[test]
+    fn ball_joint_rotations_are_uniform_on_so3() {
+        // For a Haar-uniform rotation R: R·e_z is uniform on the sphere, so its
+        // z component is uniform on [−1, 1] (Archimedes), and the rotation
+        // angle θ has P(θ ≤ π/2) = (π/2 − sin(π/2))/π = 0.18169.
+        let model = ball_model();
+        let ranges = joint_ranges(&model, &[]).unwrap();
+        assert_eq!(
+            ranges.iter().map(|r| r.quaternion).collect::<Vec<_>>(),
+            [Some(0), Some(1), Some(2), Some(3)]
+        );
+        const N: usize = 20_000;
+        let s = Sampler::new(Method::Random, N as u64, 11, ranges).unwrap();
+        let mut q = vec![0.0; 4 * N];
+        s.fill(0, 0, N, &mut q);
+        let mut bins = [0usize; 10];
+        let mut small = 0usize;
+        for i in 0..N {
+            let quat = [q[i], q[N + i], q[2 * N + i], q[3 * N + i]];
+            let n2: f64 = quat.iter().map(|c| c * c).sum();
+            assert!((n2 - 1.0).abs() < 1e-12, "not a unit quaternion: {quat:?}");
+            let r = crate::model::quaternion_rotation(&quat);
+            let z = r[2][2]; // (R e_z)_z
+            bins[(((z + 1.0) / 2.0 * 10.0) as usize).min(9)] += 1;
+            let angle = 2.0 * quat[0].abs().min(1.0).acos();
+            if angle <= PI / 2.0 {
+                small += 1;
+            }
+        }
+        // χ² with 9 degrees of freedom: 27.9 is its 99.9 % quantile (the seed
+        // is fixed, so this is a fixed check that a biased sampler fails:
+        // normalised uniform-cube quaternions give χ² ≈ 2200 and P ≈ 0.133 here).
+        let e = N as f64 / 10.0;
+        let chi2: f64 = bins.iter().map(|&b| (b as f64 - e).powi(2) / e).sum();
+        assert!(chi2 < 27.9, "χ² = {chi2}, bins {bins:?}");
+        // Binomial standard deviation √(p(1−p)/N) = 0.0027; 5σ.
+        let p = small as f64 / N as f64;
+        assert!((p - (PI / 2.0 - 1.0) / PI).abs() < 5.0 * 0.00273, "{p}");
+    }
+
+    #[test]
+    fn a_quaternion_component_takes_no_range() {
+        let model = ball_model();
+        let o = RangeOverride {
+            joint: "shoulder/qx".into(),
+            lower: 0.0,
+            upper: 1.0,
+        };
+        let e = joint_ranges(&model, &[o]).unwrap_err().to_string();
+        assert!(e.contains("'shoulder/qx'") && e.contains("ball joint 'shoulder'"), "{e}");
     }
 }
