@@ -116,7 +116,7 @@ pub fn check_planar(model: &Model, frame: Option<usize>) -> Result<()> {
         None => (0..model.joints().len()).collect(),
     };
     let mut data = model.data();
-    model.link_poses_unchecked(&vec![0.0; model.dof()], &mut data);
+    model.link_poses_unchecked(&model.neutral_q(), &mut data);
     const TOL: f64 = 1e-9;
     for j in joints {
         let joint = &model.joints()[j];
@@ -427,14 +427,11 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
                     list.push(Singularity { q, rank, swept });
                 }
             };
-        let mut home: Vec<f64> = ranges
-            .iter()
-            .map(|&(lo, hi)| 0.0f64.clamp(lo, hi))
-            .collect();
-        for joint in model.joints() {
-            if let (Some(v), true) = (joint.variable, joint.joint_type.has_quaternion()) {
-                let at = if joint.joint_type == JointType::Free { v + 3 } else { v };
-                home[at..at + 4].copy_from_slice(&[1.0, 0.0, 0.0, 0.0]);
+        // The neutral configuration (quaternions 1 0 0 0), clamped into the limits.
+        let mut home = model.neutral_q();
+        for (x, (v, &(lo, hi))) in home.iter_mut().zip(model.variables().iter().zip(&ranges)) {
+            if v.limits.is_some() || !model.joints()[v.joint].joint_type.has_quaternion() {
+                *x = x.clamp(lo, hi);
             }
         }
         model.jacobian_into(&home, frame, Reference::World, &mut data, &mut jac)?;

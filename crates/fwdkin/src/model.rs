@@ -449,6 +449,19 @@ impl Model {
     pub fn nv(&self) -> usize {
         self.nv
     }
+    /// The neutral configuration (Pinocchio's `neutral`): every variable 0,
+    /// every ball or free joint's quaternion `1 0 0 0` (no rotation). The `q`
+    /// to use where a model's "zero" configuration is meant.
+    pub fn neutral_q(&self) -> Vec<f64> {
+        let mut q = vec![0.0; self.variables.len()];
+        for j in &self.joints {
+            if let (Some(v), true) = (j.variable, j.joint_type.has_quaternion()) {
+                let at = if j.joint_type == JointType::Free { v + 3 } else { v };
+                q[at] = 1.0;
+            }
+        }
+        q
+    }
     /// Names of the velocity DOF (the Jacobian's columns): the variable names,
     /// except `J/wx J/wy J/wz` for a ball joint `J` and `J/vx ... J/wz` for a free one.
     pub fn velocity_names(&self) -> Vec<String> {

@@ -66,18 +66,120 @@ fn limits_text(l: Option<Limits>, angular: bool) -> String {
 
 /// Whether a joint has an axis worth showing.
 fn has_axis(j: &Joint) -> bool {
-    !matches!(j.joint_type, JointType::Fixed | JointType::Floating)
+    !matches!(
+        j.joint_type,
+        JointType::Fixed | JointType::Floating | JointType::Ball | JointType::Free
+    )
+}
+
+/// What a joint's `q` entries are, by component: `angle`, `length`, `quaternion`.
+fn component_text(j: &Joint, v: &fwdkin::Variable) -> &'static str {
+    let quat_from = match j.joint_type {
+        JointType::Ball => 0,
+        JointType::Free => 3,
+        _ => usize::MAX,
+    };
+    if v.component >= quat_from {
+        "quaternion"
+    } else if v.angular {
+        "angle"
+    } else {
+        "length"
+    }
+}
+
+/// `q[a..b]` for people (`q[3]` for one entry, `q[3..7]` for several), 0-based.
+fn range_text(r: &std::ops::Range<usize>) -> String {
+    if r.len() == 1 {
+        format!("q[{}]", r.start)
+    } else {
+        format!("q[{}..{}]", r.start, r.end)
+    }
+}
+
+/// The `q` layout, keyframes, equalities and frame aliases (models from MJCF
+/// have them): the text sections after the frames, each only when non-empty.
+fn extras_text(model: &Model) -> String {
+    let joints = model.joints();
+    let mut out = String::new();
+    if model.has_quaternions() {
+        out += "\nq layout (0-based; quaternions w x y z, normalised before use):\n";
+        let mut rows = vec![vec![
+            "joint".to_string(),
+            "type".into(),
+            "q entries".into(),
+            "velocity DOF (Jacobian columns)".into(),
+        ]];
+        for s in model.q_layout() {
+            let v = if s.v.len() == 1 {
+                format!("{}", s.v.start)
+            } else {
+                format!("{}..{}", s.v.start, s.v.end)
+            };
+            rows.push(vec![
+                terminal_text(&joints[s.joint].name),
+                type_text(joints[s.joint].joint_type),
+                range_text(&s.q),
+                v,
+            ]);
+        }
+        out += &table(&rows, "  ");
+    }
+    if !model.configurations().is_empty() {
+        out += "
+named configurations (MJCF keyframes; use their q with --q):
+";
+        for c in model.configurations() {
+            let q: Vec<String> = c.q.iter().map(|&x| short(x)).collect();
+            out += &format!("  {}: {}
+", terminal_text(&c.name), q.join(" "));
+        }
+    }
+    if !model.equalities().is_empty() {
+        out += "
+equality constraints (kept, not applied by FK):
+";
+        for e in model.equalities() {
+            out += &format!("  {}
+", terminal_text(&e.describe()));
+        }
+    }
+    if !model.frame_aliases().is_empty() {
+        out += "
+frame aliases:
+";
+        let mut rows = Vec::new();
+        for (alias, f) in model.frame_aliases() {
+            rows.push(vec![
+                terminal_text(alias),
+                format!("= {}", terminal_text(&model.frames()[*f].name)),
+            ]);
+        }
+        out += &table(&rows, "  ");
+    }
+    out
 }
 
 fn text(model: &Model) -> String {
     let joints = model.joints();
     let mut out = format!("model: {}\n", terminal_text(model.name()));
-    out += &format!(
-        "degrees of mobility: {} ({} joints, {} links)\n",
-        model.dof(),
-        joints.len(),
-        model.links().len()
-    );
+    if model.has_quaternions() {
+        out += &format!(
+            "degrees of mobility: {} ({} joints, {} links); q has {} entries (ball and free \
+             joints take a quaternion)\n",
+            model.nv(),
+            joints.len(),
+            model.links().len(),
+            model.nq()
+        );
+    } else {
+        out += &format!(
+            "degrees of mobility: {} ({} joints, {} links)\n",
+            model.dof(),
+            joints.len(),
+            model.links().len()
+        );
+    }
     if !model.unbound_params().is_empty() {
         out += &format!(
             "symbolic parameters without a value: {}\n",
@@ -98,7 +200,7 @@ fn text(model: &Model) -> String {
         let j = of_joint(v);
         let mut t = type_text(j.joint_type);
         if j.joint_type.dof() > 1 {
-            t += &format!(" ({})", if v.angular { "angle" } else { "length" });
+            t += &format!(" ({})", component_text(j, v));
         }
         let axis = if has_axis(j) {
             axis_text(j.axis)
@@ -187,6 +289,7 @@ fn text(model: &Model) -> String {
         terminal_text(&ee.join(", "))
     );
 
+    out += &extras_text(model);
     out += "\ntree:\n";
     out += &tree(model, "  ");
     out
@@ -333,9 +436,48 @@ fn json(model: &Model) -> Value {
         .iter()
         .map(|&f| model.frames()[f].name.as_str())
         .collect();
+    let layout: Vec<Value> = model
+        .q_layout()
+        .iter()
+        .map(|s| {
+            json!({
+                "joint": joints[s.joint].name,
+                "type": joints[s.joint].joint_type.name(),
+                "q": [s.q.start, s.q.end],
+                "v": [s.v.start, s.v.end],
+            })
+        })
+        .collect();
+    let configurations: Vec<Value> = model
+        .configurations()
+        .iter()
+        .map(|c| json!({"name": c.name, "q": c.q}))
+        .collect();
+    let equalities: Vec<Value> = model
+        .equalities()
+        .iter()
+        .map(|e| {
+            json!({
+                "kind": e.kind,
+                "name": e.name,
+                "attributes": e.attributes.iter().map(|(k, v)| (k.clone(), json!(v))).collect::<serde_json::Map<String, Value>>(),
+            })
+        })
+        .collect();
+    let aliases: serde_json::Map<String, Value> = model
+        .frame_aliases()
+        .iter()
+        .map(|(a, f)| (a.clone(), json!(model.frames()[*f].name)))
+        .collect();
     json!({
         "model": model.name(),
         "dof": model.dof(),
+        "nq": model.nq(),
+        "nv": model.nv(),
+        "q_layout": layout,
+        "configurations": configurations,
+        "equalities": equalities,
+        "frame_aliases": aliases,
         "variables": variables,
         "joints": joints_json,
         "links": links_json,

@@ -81,7 +81,7 @@ impl SerialChain {
             None => default_end(model)?,
         };
         let frame = model.frame(&end)?;
-        let zeros = vec![0.0; model.dof()];
+        let zeros = model.neutral_q();
         let mut data = model.data();
         model.link_poses(&zeros, &mut data)?;
         let mut joints = Vec::new();
@@ -103,6 +103,15 @@ impl SerialChain {
                         "joint '{}' on the chain to '{end}' is helical (pitch {pitch}): a DH table \
                          cannot express a screw motion (rotation and translation by one variable)",
                         joint.name
+                    )))
+                }
+                JointType::Ball | JointType::Free => {
+                    return Err(Error::Unsupported(format!(
+                        "joint '{}' on the chain to '{end}' is a {} joint: a DH table (like POE and \
+                         ETS chains here) has one variable per joint and no quaternion; replace it \
+                         by three revolute joints to convert",
+                        joint.name,
+                        joint.joint_type.name()
                     )))
                 }
                 t => {

@@ -15,7 +15,8 @@
 //!   flip into its axis (URDF has neither); floating and planar joints are
 //!   written as such; a helical joint (no URDF type) becomes a revolute joint
 //!   of the same name followed by a prismatic joint that mimics it with the
-//!   pitch as multiplier;
+//!   pitch as multiplier; a ball or free joint (a quaternion in q) has no
+//!   URDF form and is refused by name;
 //! - the free joints come first, in the order of the model's variables, so
 //!   that the file order (URDF's variable order) is the model's.
 //!
@@ -58,6 +59,17 @@ use std::fmt::Write;
 pub fn to_urdf(model: &Model) -> Result<String> {
     model.require_numeric()?;
     check_names(model)?;
+    // URDF has no joint whose q is a quaternion: three revolute joints (or
+    // `floating`'s roll-pitch-yaw) would change q and meet gimbal lock, so
+    // the file would not be this model; refused by name instead.
+    if let Some(j) = model.joints().iter().find(|j| j.joint_type.has_quaternion()) {
+        return Err(crate::Error::Unsupported(format!(
+            "joint '{}' is a {} joint: URDF has no joint with a quaternion (its q would change), \
+             so the model cannot be written as URDF; write it as MJCF (--to mjcf) instead",
+            j.name,
+            j.joint_type.name()
+        )));
+    }
     Writer::new(model).write()
 }
 

@@ -100,16 +100,32 @@ pub(super) fn build(files: &Files, name: &str, world: &RawBody) -> Result<(Model
         .enumerate()
         .map(|(i, (b, _))| frame_name("body", &b.name, i))
         .collect();
+    // `body:NAME`, `site:NAME`, `camera:NAME` always address the frame, also
+    // where the bare name does (added to the model after it is built).
+    let mut aliases: Vec<(String, String)> = Vec::new();
+    for (i, (b, _)) in bodies.iter().enumerate() {
+        if let Some(n) = &b.name {
+            aliases.push((format!("body:{n}"), link_names[i].clone()));
+        }
+    }
     let mut site_id = 0;
     let mut camera_id = 0;
     let mut frames = Vec::new();
     for (i, (b, _)) in bodies.iter().enumerate() {
         for s in &b.sites {
-            frames.push((frame_name("site", &s.name, site_id), i, s.body_t_frame));
+            let f = frame_name("site", &s.name, site_id);
+            if let Some(n) = &s.name {
+                aliases.push((format!("site:{n}"), f.clone()));
+            }
+            frames.push((f, i, s.body_t_frame));
             site_id += 1;
         }
         for c in &b.cameras {
-            frames.push((frame_name("camera", &c.name, camera_id), i, c.body_t_frame));
+            let f = frame_name("camera", &c.name, camera_id);
+            if let Some(n) = &c.name {
+                aliases.push((format!("camera:{n}"), f.clone()));
+            }
+            frames.push((f, i, c.body_t_frame));
             camera_id += 1;
         }
     }
@@ -215,6 +231,14 @@ pub(super) fn build(files: &Files, name: &str, world: &RawBody) -> Result<(Model
         );
     }
     let model = builder.build()?;
+    // An alias that is the frame's own name, or (a body called `site:x`)
+    // another frame's, is left out: the real name wins.
+    let aliases: Vec<(String, usize)> = aliases
+        .into_iter()
+        .filter(|(alias, _)| model.frame_index(alias).is_err())
+        .filter_map(|(alias, f)| model.frame_index(&f).ok().map(|i| (alias, i)))
+        .collect();
+    let model = model.with_frame_aliases(aliases)?;
     Ok((model, qpos0))
 }
 

@@ -142,6 +142,27 @@ pub fn read_str(text: &str, file_name: Option<&str>) -> Result<Mjcf> {
             ),
         );
     }
+    for (k, el) in keyframes.iter().zip(
+        root.children_named("keyframe")
+            .flat_map(|e| e.children_named("key")),
+    ) {
+        if let Err(e) = model.check_q(&k.qpos) {
+            let at = el.attr("qpos").map_or(el.at, |a| a.at);
+            return Err(files.error(at, format!("<key '{}'>: qpos: {e}", k.name)));
+        }
+    }
+    // The model keeps the keyframes as named configurations and the
+    // equalities (listed by `fwdkin info`, written back by the exporters).
+    let configurations = keyframes
+        .iter()
+        .map(|k| crate::model::NamedConfiguration {
+            name: k.name.clone(),
+            q: k.qpos.clone(),
+        })
+        .collect();
+    let model = model
+        .with_configurations(configurations)?
+        .with_equalities(equalities.clone());
     Ok(Mjcf {
         model,
         warnings: files.warnings,
