@@ -113,6 +113,15 @@ fn esc(s: &str) -> String {
     out
 }
 
+/// The `ref` a single-variable joint is written with (its qpos0).
+fn mjcf_ref(joint: &Joint) -> f64 {
+    if joint.flip {
+        joint.offset
+    } else {
+        -joint.offset
+    }
+}
+
 /// ` pos="..." quat="..."` of a pose, identity parts left out.
 fn placement(p: &Pose) -> String {
     let mut s = String::new();
@@ -235,6 +244,16 @@ fn write(model: &Model) -> Result<(String, Vec<Source>)> {
     doc.push_str("  <worldbody>\n");
     doc.push_str(&w.out);
     doc.push_str("  </worldbody>\n");
+    // Equality constraints kept from an MJCF file, as they were written.
+    for e in model.equalities() {
+        let mut line = format!("    <{}", esc(&e.kind));
+        // Default classes are not written: a `class` would name none.
+        for (k, v) in e.attributes.iter().filter(|(k, _)| k != "class") {
+            let _ = write!(line, " {}=\"{}\"", esc(k), esc(v));
+        }
+        line.push_str("/>\n");
+        w.equalities.push(line);
+    }
     if !w.equalities.is_empty() {
         doc.push_str("  <equality>\n");
         for e in &w.equalities {
@@ -363,10 +382,14 @@ impl Writer<'_> {
                 self.out.push_str(&s);
                 self.sources.push(Source::Value(j));
                 if let Some(m) = joint.mimic {
+                    // q1 = k·q2 + b, and MuJoCo's y − y0 = a0 + a1 (x − x0)
+                    // with y0, x0 the refs written here: a1 = k, a0 = b + k·x0 − y0.
+                    let followed = &self.model.joints()[m.joint];
+                    let a0 = m.offset + m.multiplier * mjcf_ref(followed) - reference;
                     self.equalities.push(format!(
                         "    <joint joint1=\"{name}\" joint2=\"{}\" polycoef=\"{} {} 0 0 0\"/>\n",
-                        esc(&self.model.joints()[m.joint].name),
-                        num(m.offset),
+                        esc(&followed.name),
+                        num(a0),
                         num(m.multiplier)
                     ));
                 }

@@ -57,6 +57,15 @@ use std::fmt::Write;
 /// assert!(a.max_abs_diff(&b) < 1e-12);
 /// ```
 pub fn to_urdf(model: &Model) -> Result<String> {
+    to_urdf_with_warnings(model).map(|(text, _)| text)
+}
+
+/// [`to_urdf`], with a warning for each kept equality constraint (MJCF
+/// `<equality>`) that URDF cannot hold: a linear `<joint>` equality
+/// `q1 − q1₀ = a0 + a1 (q2 − q2₀)` becomes a `<mimic>` on joint1 (which then
+/// has no variable of its own in the URDF); any other equality is left out,
+/// with a warning naming it.
+pub fn to_urdf_with_warnings(model: &Model) -> Result<(String, Vec<String>)> {
     model.require_numeric()?;
     check_names(model)?;
     // URDF has no joint whose q is a quaternion: three revolute joints (or
@@ -70,7 +79,69 @@ pub fn to_urdf(model: &Model) -> Result<String> {
             j.joint_type.name()
         )));
     }
-    Writer::new(model).write()
+    let (mimics, warnings) = equality_mimics(model);
+    let mut w = Writer::new(model);
+    w.equality_mimics = mimics;
+    Ok((w.write()?, warnings))
+}
+
+/// MuJoCo's qpos0 of a joint's variable as the MJCF exporter writes it
+/// (`ref`): the q at which the joint is at its origin.
+fn reference(joint: &Joint) -> f64 {
+    if joint.flip {
+        joint.offset
+    } else {
+        -joint.offset
+    }
+}
+
+/// `<mimic>`s from the model's linear joint equalities, by joint1's name:
+/// `(joint2, multiplier, offset)` with `q1 = multiplier · q2 + offset`
+/// (MuJoCo's `y − y0 = a0 + a1 (x − x0)`, `y0`, `x0` the joints' qpos0), and
+/// warnings for the equalities that are not written.
+fn equality_mimics(
+    model: &Model,
+) -> (
+    std::collections::HashMap<String, (String, f64, f64)>,
+    Vec<String>,
+) {
+    let mut out: std::collections::HashMap<String, (String, f64, f64)> = Default::default();
+    let mut warnings = Vec::new();
+    let single = |name: &str| {
+        model
+            .joint_index(name)
+            .map(|j| &model.joints()[j])
+            .filter(|j| j.joint_type.dof() == 1 && j.mimic.is_none() && j.variable.is_some())
+    };
+    for e in model.equalities() {
+        let skip = |why: &str| format!("{} is not written to URDF: {why}", e.describe());
+        let Some((j1, j2, a0, a1)) = e.linear_joint_coupling() else {
+            warnings.push(skip("URDF holds only linear joint couplings (as <mimic>)"));
+            continue;
+        };
+        if j2.is_empty() {
+            warnings.push(skip("a joint held at a value has no URDF form"));
+            continue;
+        }
+        let (Some(y), Some(x)) = (single(&j1), single(&j2)) else {
+            warnings.push(skip("both joints must be single-variable joints of the model"));
+            continue;
+        };
+        // A joint mimics one joint; following mimics must not come back to it.
+        let mut at = j2.clone();
+        let mut cycle = at == j1;
+        while let Some((next, _, _)) = out.get(&at) {
+            at = next.clone();
+            cycle |= at == j1;
+        }
+        if out.contains_key(&j1) || cycle {
+            warnings.push(skip("joint1 already follows another joint, or the couplings form a cycle"));
+            continue;
+        }
+        let offset = reference(y) + a0 - a1 * reference(x);
+        out.insert(j1, (j2, a1, offset));
+    }
+    (out, warnings)
 }
 
 /// XML 1.0 cannot hold most control characters, not even as `&#...;`.
@@ -224,12 +295,15 @@ struct Writer<'m> {
     out: String,
     link_names: Names,
     joint_names: Names,
+    /// `<mimic>`s from equality constraints, by joint name (see [`equality_mimics`]).
+    equality_mimics: std::collections::HashMap<String, (String, f64, f64)>,
 }
 
 impl<'m> Writer<'m> {
     fn new(model: &'m Model) -> Self {
         Writer {
             model,
+            equality_mimics: Default::default(),
             out: String::new(),
             link_names: Names {
                 used: model.frames().iter().map(|f| f.name.clone()).collect(),
@@ -461,6 +535,14 @@ impl<'m> Writer<'m> {
                 esc(&m.joints()[mm.joint].name),
                 num(mm.multiplier),
                 num(mm.offset)
+            );
+        } else if let Some((followed, multiplier, offset)) = self.equality_mimics.get(&joint.name) {
+            let _ = writeln!(
+                self.out,
+                "    <mimic joint=\"{}\" multiplier=\"{}\" offset=\"{}\"/>",
+                esc(followed),
+                num(*multiplier),
+                num(*offset)
             );
         }
         self.extras(&joint.extras);
