@@ -259,6 +259,9 @@ pub struct Analysis {
     pub samples: usize,
     /// Singular configurations found (empty unless asked for).
     pub singularities: Vec<Singularity>,
+    /// False when the singularity search stopped at its work budget
+    /// ([`MAX_WORK`]) before sweeping every variable from every start.
+    pub search_complete: bool,
 }
 
 /// A small deterministic generator (SplitMix64), so that analyses repeat.
@@ -284,6 +287,13 @@ impl SplitMix64 {
 /// rank; the singularity search sweeps at most 12 of them): a bound on its
 /// time, whatever number is asked for.
 pub const MAX_SAMPLES: usize = 1_000_000;
+
+/// The work [`analyze`] does at most, in joint-steps (a Jacobian of a model
+/// with J joints and nv velocity DOF, and its rank, count `J + 36·nv`):
+/// about ten seconds. The sampling phase refuses more (the error says how
+/// many samples the model allows); the singularity search stops there and
+/// says so ([`Analysis::search_complete`]).
+pub const MAX_WORK: u64 = 2_000_000_000;
 
 /// A random configuration: each variable uniform in its range, and each ball
 /// or free joint's quaternion a uniform random rotation
@@ -351,12 +361,28 @@ fn minor_det(j: &Jacobian, rows: &[usize], cols: &[usize]) -> f64 {
 /// assert!(a.singularities.iter().all(|s| s.q[1].sin().abs() < 1e-9));
 /// ```
 pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
+    analyze_within(model, opts, MAX_WORK)
+}
+
+/// [`analyze`] with a work budget other than [`MAX_WORK`] (joint-steps).
+pub fn analyze_within(model: &Model, opts: &AnalysisOptions, max_work: u64) -> Result<Analysis> {
     model.require_numeric()?;
     if opts.samples > MAX_SAMPLES {
         return Err(Error::Unsupported(format!(
             "{} samples is more than the analysis takes (at most {MAX_SAMPLES}; \
              the generic rank needs far fewer, e.g. the default 64)",
             opts.samples
+        )));
+    }
+    let cost = (model.joints().len() + 36 * model.nv()).max(1) as u64;
+    if (opts.samples as u64).saturating_mul(cost) > max_work {
+        return Err(Error::Unsupported(format!(
+            "{} samples of this model ({} joints, {} velocity DOF) is more work than the \
+             analysis does: at most {} samples for it",
+            opts.samples,
+            model.joints().len(),
+            model.nv(),
+            max_work / cost
         )));
     }
     let frame = match opts.frame {
@@ -417,6 +443,9 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
         }
     }
     let mut singularities = Vec::new();
+    // Jacobians evaluated by the search, against MAX_WORK / cost.
+    let mut evals: u64 = 0;
+    let mut search_complete = true;
     if opts.singularities && jacobian_rank > 0 {
         let found =
             |q: Vec<f64>, rank: usize, swept: Option<usize>, list: &mut Vec<Singularity>| {
@@ -443,6 +472,9 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
         let mut seen: Vec<(usize, f64)> = Vec::new();
         for (q0, r0) in starts.iter().filter(|(_, r)| *r == jacobian_rank).take(STARTS) {
             debug_assert_eq!(*r0, jacobian_rank);
+            if !search_complete {
+                break;
+            }
             model.jacobian_into(q0, frame, Reference::World, &mut data, &mut jac)?;
             let sub: Vec<Vec<f64>> = task
                 .rows
@@ -454,10 +486,16 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
             let pc: Vec<usize> = pc.iter().map(|&k| cols[k]).collect();
             let pr: Vec<usize> = pr.iter().map(|&k| task.rows[k]).collect();
             for k in cols.iter().filter_map(|&c| sweep_of_col[c]) {
+                // One sweep costs at most STEPS + 1 + 60 per crossing Jacobians.
+                if evals.saturating_add(4 * STEPS as u64).saturating_mul(cost) > max_work {
+                    search_complete = false;
+                    break;
+                }
                 let (lo, hi) = ranges[k];
                 let mut q = q0.clone();
                 // The watched minor along the line, and the task rank there.
                 let mut g = |t: f64, q: &mut Vec<f64>, with_rank: bool| -> Result<(f64, usize)> {
+                    evals += 1;
                     q[k] = t;
                     model.jacobian_into(q, frame, Reference::World, &mut data, &mut jac)?;
                     let rank = if with_rank { jac.rank(&task.rows) } else { 0 };
@@ -529,6 +567,7 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
         jacobian_rank,
         samples,
         singularities,
+        search_complete,
     })
 }
 
@@ -574,5 +613,68 @@ mod tests {
             assert!((0.0..1.0).contains(&x));
             assert_eq!(x, b.next_f64());
         }
+    }
+
+    /// A serial chain of `n` revolute joints about alternating z and y.
+    fn long_chain(n: usize) -> Model {
+        use crate::elementary::ConstTransform;
+        use crate::model::{JointSpec, ModelBuilder};
+        let mut b = ModelBuilder::new("long");
+        b.add_named_link("l0");
+        for i in 1..=n {
+            b.add_named_link(format!("l{i}"));
+            b.add_joint(JointSpec::new(
+                format!("j{i}"),
+                JointType::Revolute,
+                format!("l{}", i - 1),
+                format!("l{i}"),
+                ConstTransform::from_pose(Pose::trans(0.0, 0.0, 0.01)),
+                if i % 2 == 0 { [0.0, 1.0, 0.0] } else { [0.0, 0.0, 1.0] },
+            ).with_limits(-1.0, 1.0));
+        }
+        b.build().unwrap()
+    }
+
+    #[test]
+    fn analyze_samples_1000000000_is_refused_saying_the_limit() {
+        // Issue #17: `fwdkin analyze MODEL --samples 1000000000` aborted at 3 GB.
+        let m = crate::builtin::load("puma560").unwrap();
+        let opts = AnalysisOptions {
+            samples: 1_000_000_000,
+            ..Default::default()
+        };
+        let e = analyze(&m, &opts).unwrap_err().to_string();
+        assert!(e.contains("1000000000 samples") && e.contains("at most 1000000"), "{e}");
+        // The limit itself is accepted (memory does not grow with it: only
+        // the search's starts are kept); the work bound scales with the model.
+        let big = long_chain(20_000);
+        let opts = AnalysisOptions {
+            samples: MAX_SAMPLES,
+            ..Default::default()
+        };
+        let e = analyze(&big, &opts).unwrap_err().to_string();
+        assert!(e.contains("at most 2702 samples for it"), "{e}");
+    }
+
+    #[test]
+    fn analyze_singularities_on_10000_joints_stops_at_its_work_budget_scaled_to_2000() {
+        // Issue #17: `analyze --singularities` on 10⁴ joints gave no answer in 60 s.
+        let m = long_chain(2_000);
+        let opts = AnalysisOptions {
+            samples: 2,
+            singularities: true,
+            ..Default::default()
+        };
+        // The default budget's stop, scaled down (as the suite must stay fast):
+        // 4·10⁷ joint-steps instead of 2·10⁹.
+        let t = std::time::Instant::now();
+        let a = analyze_within(&m, &opts, 40_000_000).unwrap();
+        assert!(!a.search_complete);
+        assert_eq!((a.n, a.jacobian_rank), (2_000, 6));
+        assert!(t.elapsed().as_secs() < 60, "{:?}", t.elapsed());
+        // A small arm's search is complete.
+        let m = crate::builtin::load("puma560").unwrap();
+        let a = analyze(&m, &AnalysisOptions { singularities: true, ..Default::default() }).unwrap();
+        assert!(a.search_complete && !a.singularities.is_empty());
     }
 }

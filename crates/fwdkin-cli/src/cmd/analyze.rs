@@ -80,6 +80,7 @@ pub fn run(args: Args) -> CmdResult {
                         json!({"q": s.q, "rank": s.rank, "swept": swept})
                     })
                     .collect();
+                out["search_complete"] = json!(a.search_complete);
             }
             crate::outln!("{out}");
         }
@@ -139,6 +140,13 @@ pub fn run(args: Args) -> CmdResult {
                         };
                         crate::outln!("  q = [{}]  rank {}  ({how})", q.join(", "), s.rank);
                     }
+                }
+                if !a.search_complete {
+                    crate::outln!(
+                        "(the search stopped at its work budget of {} joint-steps before sweeping \
+                         every variable: a long chain; more singularities may exist)",
+                        fwdkin::analysis::MAX_WORK
+                    );
                 }
             }
         }
