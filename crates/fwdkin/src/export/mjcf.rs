@@ -94,23 +94,10 @@ fn nums(v: &[f64]) -> String {
     v.iter().map(|&x| num(x)).collect::<Vec<_>>().join(" ")
 }
 
-/// Text escaped for an XML attribute value.
+/// Text escaped for XML content or an attribute value: the one escaper
+/// ([`crate::escape::xml_text`]).
 fn esc(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&apos;"),
-            '\n' => out.push_str("&#10;"),
-            '\r' => out.push_str("&#13;"),
-            '\t' => out.push_str("&#9;"),
-            c => out.push(c),
-        }
-    }
-    out
+    crate::escape::xml_text(s)
 }
 
 /// The `ref` a single-variable joint is written with (its qpos0).

@@ -245,22 +245,10 @@ fn urdf_form(t: &ConstTransform, model: &Model) -> Option<([f64; 3], [f64; 3])> 
     ))
 }
 
+/// Text escaped for XML content or an attribute value: the one escaper
+/// ([`crate::escape::xml_text`]).
 fn esc(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&apos;"),
-            '\n' => out.push_str("&#10;"),
-            '\r' => out.push_str("&#13;"),
-            '\t' => out.push_str("&#9;"),
-            c => out.push(c),
-        }
-    }
-    out
+    crate::escape::xml_text(s)
 }
 
 /// Numbers print in Rust's shortest round-trip form (`0.1`, `1e-8`).

@@ -8,3 +8,4 @@ pub mod poe;
 pub mod screw;
 pub mod urdf;
 pub mod xacro;
+pub(crate) mod xml;

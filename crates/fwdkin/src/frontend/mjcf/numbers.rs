@@ -4,6 +4,7 @@
 
 use super::source::{At, Attr, Files};
 use crate::error::Result;
+use crate::frontend::xml::{parse_number, tokens};
 
 /// The attribute's numbers; exactly `count` of them, or `min..=count` when
 /// `min < count` (MuJoCo's `size`, for instance, takes 1 to 3).
@@ -15,30 +16,12 @@ pub(super) fn numbers(
     count: usize,
 ) -> Result<Vec<f64>> {
     let mut out = Vec::with_capacity(count.min(16));
-    let mut offset = 0;
-    for tok in a.value.split_ascii_whitespace() {
-        // Offset of this token in the value (for the error's column).
-        let start = a.value[offset..]
-            .find(tok)
-            .map(|i| offset + i)
-            .unwrap_or(offset);
-        offset = start + tok.len();
+    for (start, tok) in tokens(&a.value) {
         let at = At {
             file: a.at.file,
             offset: a.at.offset + start,
         };
-        let v = match tok.parse::<f64>() {
-            Ok(v) if v.is_finite() => v,
-            Ok(_) => {
-                return Err(files.error(
-                    at,
-                    format!("{what}: {}: '{tok}' is not a finite number", a.name),
-                ))
-            }
-            Err(_) => {
-                return Err(files.error(at, format!("{what}: {}: '{tok}' is not a number", a.name)))
-            }
-        };
+        let v = parse_number(tok).map_err(|m| files.error(at, format!("{what}: {}: {m}", a.name)))?;
         out.push(v);
     }
     if out.len() < min || out.len() > count {

@@ -149,7 +149,7 @@ pub(super) fn read(text: &str, name: &str) -> Result<(Files, El)> {
 /// Parses file `index` into an owned tree, expanding its includes.
 fn parse_file(files: &mut Files, index: usize) -> Result<El> {
     let text = files.files[index].text.clone();
-    if let Some(offset) = too_deep(&text) {
+    if let Some(offset) = crate::frontend::xml::too_deep(&text, MAX_DEPTH) {
         return Err(files.error(
             At {
                 file: index,
@@ -286,51 +286,3 @@ fn include(files: &mut Files, file: usize, node: roxmltree::Node) -> Result<Vec<
     Ok(root.children)
 }
 
-/// Offset of the first element opened more than [`MAX_DEPTH`] deep, by a
-/// linear scan that ignores comments, CDATA, processing instructions and
-/// attribute values.
-fn too_deep(text: &str) -> Option<usize> {
-    let b = text.as_bytes();
-    let mut depth = 0usize;
-    let mut i = 0;
-    while i < b.len() {
-        if b[i] != b'<' {
-            i += 1;
-            continue;
-        }
-        let rest = &text[i..];
-        let skip_to = |end: &str| rest.find(end).map(|e| i + e + end.len()).unwrap_or(b.len());
-        if rest.starts_with("<!--") {
-            i = skip_to("-->");
-        } else if rest.starts_with("<![CDATA[") {
-            i = skip_to("]]>");
-        } else if rest.starts_with("<?") || rest.starts_with("<!") {
-            i = skip_to(">");
-        } else if rest.starts_with("</") {
-            depth = depth.saturating_sub(1);
-            i = skip_to(">");
-        } else {
-            let start = i;
-            let mut quote = None;
-            i += 1;
-            while i < b.len() {
-                match (quote, b[i]) {
-                    (None, b'"') | (None, b'\'') => quote = Some(b[i]),
-                    (Some(q), c) if c == q => quote = None,
-                    (None, b'>') => break,
-                    _ => {}
-                }
-                i += 1;
-            }
-            let self_closing = i > 0 && i < b.len() && b[i - 1] == b'/';
-            if !self_closing {
-                depth += 1;
-                if depth > MAX_DEPTH {
-                    return Some(start);
-                }
-            }
-            i += 1;
-        }
-    }
-    None
-}
