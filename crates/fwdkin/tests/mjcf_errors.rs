@@ -68,12 +68,12 @@ fn each_error_names_file_line_column_and_the_token() {
             "t.xml:4:15: <site>: xyaxes: the axes are zero or parallel",
         ),
         (
-            "<joint ball=\"1\" type=\"ball\" name=\"sh\"/>",
-            "t.xml:4:1: ball joint 'sh' is not supported yet",
+            "<body name=\"c\"><freejoint name=\"f\"/></body>",
+            "t.xml:4:16: free joint in body 'c', which is not a child of the world",
         ),
         (
-            "<freejoint name=\"root\"/>",
-            "t.xml:4:1: free joint 'root' is not supported yet",
+            "<joint name=\"h\"/><freejoint name=\"root\"/>",
+            "t.xml:4:18: body 'b' has a free joint and other joints",
         ),
     ];
     for (inner, want) in cases {
