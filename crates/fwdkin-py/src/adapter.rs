@@ -162,7 +162,7 @@ pub fn write_frames(data: &Data, frames: &[usize], out: &mut [f64]) {
     }
 }
 
-/// The geometric Jacobian of `frame` (6 × dof, row-major, linear rows first)
+/// The geometric Jacobian of `frame` (6 × nv, row-major, linear rows first)
 /// for every configuration.
 pub fn jacobians(
     model: &Model,
@@ -171,18 +171,20 @@ pub fn jacobians(
     q: &[f64],
     out: &mut [f64],
 ) -> Result<()> {
-    let dof = model.dof();
-    let init = || (model.data(), Jacobian::zeros(dof));
-    par_rows(q, dof, out, 6 * dof, init, |(data, jac), q, out, count| {
+    // q rows have nq entries, the Jacobian nv columns (they differ with a
+    // ball or free joint's quaternion).
+    let (nq, nv) = (model.dof(), model.nv());
+    let init = || (model.data(), Jacobian::zeros(nv));
+    par_rows(q, nq, out, 6 * nv, init, |(data, jac), q, out, count| {
         for (row, dst) in q
-            .chunks_exact(dof.max(1))
-            .zip(out.chunks_exact_mut(6 * dof))
+            .chunks_exact(nq.max(1))
+            .zip(out.chunks_exact_mut((6 * nv).max(1)))
             .take(count)
         {
             model.jacobian_into(row, frame, reference, data, jac)?;
             for r in 0..6 {
-                for c in 0..dof {
-                    dst[r * dof + c] = jac.get(r, c);
+                for c in 0..nv {
+                    dst[r * nv + c] = jac.get(r, c);
                 }
             }
         }
@@ -191,7 +193,7 @@ pub fn jacobians(
 }
 
 /// The geometric Jacobian of `frame` at one configuration, with reused
-/// scratch (no allocation), into `out` (6 × dof, row-major).
+/// scratch (no allocation), into `out` (6 × nv, row-major).
 pub fn jacobian_one(
     model: &Model,
     frame: usize,
@@ -201,11 +203,11 @@ pub fn jacobian_one(
     jac: &mut Jacobian,
     out: &mut [f64],
 ) -> Result<()> {
-    let dof = model.dof();
+    let nv = model.nv();
     model.jacobian_into(q, frame, reference, data, jac)?;
     for r in 0..6 {
-        for c in 0..dof {
-            out[r * dof + c] = jac.get(r, c);
+        for c in 0..nv {
+            out[r * nv + c] = jac.get(r, c);
         }
     }
     Ok(())
@@ -221,7 +223,7 @@ pub fn manipulability(
     out: &mut [f64],
 ) -> Result<()> {
     let dof = model.dof();
-    let init = || (model.data(), Jacobian::zeros(dof));
+    let init = || (model.data(), Jacobian::zeros(model.nv()));
     par_rows(q, dof, out, 1, init, |(data, jac), q, out, count| {
         for (row, dst) in q.chunks_exact(dof.max(1)).zip(out.iter_mut()).take(count) {
             model.jacobian_into(row, frame, Reference::World, data, jac)?;

@@ -69,10 +69,11 @@ pub fn expected_shape(model: &Model) -> String {
 }
 
 /// Reads `q`: an array-like of shape `(dof,)` or `(..., dof)`, or a dict
-/// from joint name to value (missing joints 0, as on the command line).
+/// from joint name to value (missing joints at the neutral configuration: 0, quaternions 1 0 0 0).
 pub fn read<'py>(model: &Model, q: &Bound<'py, PyAny>) -> PyResult<Configs<'py>> {
     if let Ok(d) = q.downcast::<PyDict>() {
-        let mut values = vec![0.0; model.dof()];
+        // Missing joints at the neutral configuration (quaternions 1 0 0 0).
+        let mut values = model.neutral_q();
         for (k, v) in d.iter() {
             let name: String = k.extract().map_err(|_| {
                 value_error(format!(

@@ -44,7 +44,7 @@ impl PyModel {
         )?;
         Ok(PyModel {
             data: Mutex::new(model.data()),
-            jac: Mutex::new((model.data(), Jacobian::zeros(model.dof()))),
+            jac: Mutex::new((model.data(), Jacobian::zeros(model.nv()))),
             model,
             recipe: recipe.unbind(),
         })
@@ -513,11 +513,12 @@ impl PyModel {
             }
         };
         let f = frames::one(&self.model, frame)?;
-        let n = self.model.dof();
+        // 6 × nv per configuration of nq numbers (nq > nv with quaternions).
+        let (n, nq) = (self.model.nv(), self.model.dof());
         if let Ok(mut scratch) = self.jac.try_lock() {
             let (data, jac) = &mut *scratch;
             return self.batch(py, q, &[6, n], strict, threads, out, |m, q, o| {
-                if q.len() == n {
+                if q.len() == nq {
                     adapter::jacobian_one(m, f, reference, q, data, jac, o)
                 } else {
                     adapter::jacobians(m, f, reference, q, o)
