@@ -39,6 +39,11 @@ fn models() -> Vec<(String, Model)> {
         "features",
         "orientations",
         "include_main",
+        // Ball and free joints (a quaternion in q), last so that the
+        // models above keep their random q.
+        "humanoid_ball",
+        "go1",
+        "humanoid",
     ] {
         out.push((
             format!("mjcf_{r}"),
@@ -48,8 +53,10 @@ fn models() -> Vec<(String, Model)> {
     out
 }
 
+/// Random q; a ball or free joint's quaternion components in [−1, 1],
+/// normalised (MuJoCo normalises too, but a stored qpos is compared exactly).
 fn random_q(model: &Model, rng: &mut Rng) -> Vec<f64> {
-    model
+    let mut q: Vec<f64> = model
         .variables()
         .iter()
         .map(|v| match v.limits {
@@ -57,7 +64,15 @@ fn random_q(model: &Model, rng: &mut Rng) -> Vec<f64> {
             None if v.angular => rng.uniform(-3.0, 3.0),
             None => rng.uniform(-1.0, 1.0),
         })
-        .collect()
+        .collect();
+    for j in model.joints() {
+        if let (Some(v), true) = (j.variable, j.joint_type.has_quaternion()) {
+            let at = if j.joint_type == fwdkin::JointType::Free { v + 3 } else { v };
+            let n = q[at..at + 4].iter().map(|x| x * x).sum::<f64>().sqrt();
+            q[at..at + 4].iter_mut().for_each(|x| *x /= n);
+        }
+    }
+    q
 }
 
 fn diff(a: &Pose, b: &Pose) -> f64 {
