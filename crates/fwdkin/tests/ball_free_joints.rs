@@ -355,3 +355,47 @@ fn mjcf_keyframe_with_a_zero_quaternion_is_a_located_error() {
         .to_string();
     assert!(e.starts_with("m.xml:2:") && e.contains("<key 'k'>") && e.contains("zero"), "{e}");
 }
+
+/// Two hinges tied by a linear joint equality (MuJoCo: `y − y0 = a0 + a1 (x − x0)`,
+/// y0 and x0 the joints' qpos0, i.e. their `ref`), and a weld.
+const COUPLED: &str = r#"<mujoco><compiler angle="radian"/><worldbody>
+<body name="a" pos="0 0 1"><joint name="j2" axis="0 0 1" ref="0.2"/>
+  <body name="b" pos="1 0 0"><joint name="j1" axis="0 1 0" ref="0.1"/>
+    <site name="tip" pos="0 0 0.5"/></body></body>
+<body name="c"/></worldbody>
+<equality><joint name="tie" joint1="j1" joint2="j2" polycoef="0.05 2 0 0 0"/>
+<weld body1="c" body2="a"/></equality></mujoco>"#;
+
+#[test]
+fn a_linear_joint_equality_becomes_a_urdf_mimic() {
+    let m = fwdkin::frontend::mjcf::load_str(COUPLED, None).unwrap();
+    assert_eq!(m.equalities().len(), 2);
+    let (urdf, warnings) = fwdkin::export::urdf::to_urdf_with_warnings(&m).unwrap();
+    assert!(
+        warnings.len() == 1 && warnings[0].contains("weld"),
+        "{warnings:?}"
+    );
+    let back = fwdkin::frontend::urdf::load_str(&urdf, None).unwrap();
+    assert_eq!(back.variable_names(), ["j2"]);
+    for x in [-0.7, 0.0, 0.4] {
+        // MuJoCo's constraint, by hand: qpos1 = 0.1 + 0.05 + 2 (x − 0.2).
+        let y = 0.1 + 0.05 + 2.0 * (x - 0.2);
+        close(
+            &m.frame_pose_by_name(&[x, y], "tip").unwrap(),
+            &back.frame_pose_by_name(&[x], "tip").unwrap(),
+            1e-12,
+        );
+    }
+}
+
+#[test]
+fn mjcf_export_writes_equalities_back() {
+    let m = fwdkin::frontend::mjcf::load_str(COUPLED, None).unwrap();
+    let xml = fwdkin::export::mjcf::to_mjcf(&m).unwrap();
+    let back = fwdkin::frontend::mjcf::read_str(&xml, None).unwrap();
+    assert_eq!(back.equalities, m.equalities(), "{xml}");
+    assert_eq!(
+        back.equalities[0].linear_joint_coupling(),
+        Some(("j1".into(), "j2".into(), 0.05, 2.0))
+    );
+}
