@@ -145,17 +145,29 @@ equality constraints (kept, not applied by FK):
         }
     }
     if !model.frame_aliases().is_empty() {
-        out += "
-frame aliases:
-";
-        let mut rows = Vec::new();
-        for (alias, f) in model.frame_aliases() {
-            rows.push(vec![
-                terminal_text(alias),
-                format!("= {}", terminal_text(&model.frames()[*f].name)),
-            ]);
+        // `site:hand` for frame `hand` goes without saying; others are listed.
+        let (plain, other): (Vec<_>, Vec<_>) =
+            model.frame_aliases().iter().partition(|(alias, f)| {
+                alias
+                    .split_once(':')
+                    .is_some_and(|(_, bare)| bare == model.frames()[*f].name)
+            });
+        out += &format!(
+            "\nframe aliases: {} frames also answer to body:NAME, site:NAME or camera:NAME\n",
+            plain.len()
+        );
+        let rows: Vec<Vec<String>> = other
+            .iter()
+            .map(|(alias, f)| {
+                vec![
+                    terminal_text(alias),
+                    format!("= {}", terminal_text(&model.frames()[*f].name)),
+                ]
+            })
+            .collect();
+        if !rows.is_empty() {
+            out += &table(&rows, "  ");
         }
-        out += &table(&rows, "  ");
     }
     out
 }
