@@ -305,7 +305,11 @@ pub fn random_q(model: &Model, ranges: &[(f64, f64)], rng: &mut SplitMix64) -> V
         .collect();
     for joint in model.joints() {
         if let (Some(v), true) = (joint.variable, joint.joint_type.has_quaternion()) {
-            let at = if joint.joint_type == JointType::Free { v + 3 } else { v };
+            let at = if joint.joint_type == JointType::Free {
+                v + 3
+            } else {
+                v
+            };
             let u = [rng.next_f64(), rng.next_f64(), rng.next_f64()];
             q[at..at + 4].copy_from_slice(&crate::workspace::rng::uniform_quaternion(u));
         }
@@ -470,7 +474,11 @@ pub fn analyze_within(model: &Model, opts: &AnalysisOptions, max_work: u64) -> R
         }
         const STEPS: usize = 48;
         let mut seen: Vec<(usize, f64)> = Vec::new();
-        for (q0, r0) in starts.iter().filter(|(_, r)| *r == jacobian_rank).take(STARTS) {
+        for (q0, r0) in starts
+            .iter()
+            .filter(|(_, r)| *r == jacobian_rank)
+            .take(STARTS)
+        {
             debug_assert_eq!(*r0, jacobian_rank);
             if !search_complete {
                 break;
@@ -623,14 +631,21 @@ mod tests {
         b.add_named_link("l0");
         for i in 1..=n {
             b.add_named_link(format!("l{i}"));
-            b.add_joint(JointSpec::new(
-                format!("j{i}"),
-                JointType::Revolute,
-                format!("l{}", i - 1),
-                format!("l{i}"),
-                ConstTransform::from_pose(Pose::trans(0.0, 0.0, 0.01)),
-                if i % 2 == 0 { [0.0, 1.0, 0.0] } else { [0.0, 0.0, 1.0] },
-            ).with_limits(-1.0, 1.0));
+            b.add_joint(
+                JointSpec::new(
+                    format!("j{i}"),
+                    JointType::Revolute,
+                    format!("l{}", i - 1),
+                    format!("l{i}"),
+                    ConstTransform::from_pose(Pose::trans(0.0, 0.0, 0.01)),
+                    if i % 2 == 0 {
+                        [0.0, 1.0, 0.0]
+                    } else {
+                        [0.0, 0.0, 1.0]
+                    },
+                )
+                .with_limits(-1.0, 1.0),
+            );
         }
         b.build().unwrap()
     }
@@ -644,7 +659,10 @@ mod tests {
             ..Default::default()
         };
         let e = analyze(&m, &opts).unwrap_err().to_string();
-        assert!(e.contains("1000000000 samples") && e.contains("at most 1000000"), "{e}");
+        assert!(
+            e.contains("1000000000 samples") && e.contains("at most 1000000"),
+            "{e}"
+        );
         // The limit itself is accepted (memory does not grow with it: only
         // the search's starts are kept); the work bound scales with the model.
         let big = long_chain(20_000);
@@ -674,7 +692,14 @@ mod tests {
         assert!(t.elapsed().as_secs() < 60, "{:?}", t.elapsed());
         // A small arm's search is complete.
         let m = crate::builtin::load("puma560").unwrap();
-        let a = analyze(&m, &AnalysisOptions { singularities: true, ..Default::default() }).unwrap();
+        let a = analyze(
+            &m,
+            &AnalysisOptions {
+                singularities: true,
+                ..Default::default()
+            },
+        )
+        .unwrap();
         assert!(a.search_complete && !a.singularities.is_empty());
     }
 }

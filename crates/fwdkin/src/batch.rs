@@ -273,7 +273,11 @@ impl<'m> BatchFk<'m> {
                     let (Some(v), true) = (j.variable, j.joint_type.has_quaternion()) else {
                         return false;
                     };
-                    let at = if j.joint_type == crate::model::JointType::Free { v + 3 } else { v };
+                    let at = if j.joint_type == crate::model::JointType::Free {
+                        v + 3
+                    } else {
+                        v
+                    };
                     (at..at + 4).all(|c| qs[c * n + i] == 0.0)
                 });
                 if zero {

@@ -456,7 +456,11 @@ impl Model {
         let mut q = vec![0.0; self.variables.len()];
         for j in &self.joints {
             if let (Some(v), true) = (j.variable, j.joint_type.has_quaternion()) {
-                let at = if j.joint_type == JointType::Free { v + 3 } else { v };
+                let at = if j.joint_type == JointType::Free {
+                    v + 3
+                } else {
+                    v
+                };
                 q[at] = 1.0;
             }
         }
@@ -541,9 +545,8 @@ impl Model {
     /// The same model with named configurations added (each checked as a `q`).
     pub fn with_configurations(mut self, configurations: Vec<NamedConfiguration>) -> Result<Model> {
         for c in &configurations {
-            self.check_q(&c.q).map_err(|e| {
-                Error::InvalidModel(format!("configuration '{}': {e}", c.name))
-            })?;
+            self.check_q(&c.q)
+                .map_err(|e| Error::InvalidModel(format!("configuration '{}': {e}", c.name)))?;
         }
         self.configurations.extend(configurations);
         Ok(self)
@@ -789,7 +792,11 @@ impl Model {
         if self.has_quaternions() {
             for j in &self.joints {
                 if let (Some(v), true) = (j.variable, j.joint_type.has_quaternion()) {
-                    let at = if j.joint_type == JointType::Free { v + 3 } else { v };
+                    let at = if j.joint_type == JointType::Free {
+                        v + 3
+                    } else {
+                        v
+                    };
                     if q[at..at + 4].iter().all(|&c| c == 0.0) {
                         return Err(Error::NotFinite(format!(
                             "{} joint '{}': its quaternion (q[{at}..{}], w x y z) is zero; \

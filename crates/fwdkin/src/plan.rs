@@ -395,21 +395,23 @@ impl Plan {
                     w: rows_of(&m),
                     h: along(1.0),
                 },
-                JointType::Floating | JointType::Planar | JointType::Ball | JointType::Free => Step {
-                    parent: body,
-                    child: c,
-                    kind: StepKind::General {
-                        joint: j,
-                        dof: joint.joint_type.dof(),
-                    },
-                    var,
-                    scale,
-                    offset,
-                    u: zero,
-                    v: zero,
-                    w: rows_of(&m),
-                    h: zero,
-                },
+                JointType::Floating | JointType::Planar | JointType::Ball | JointType::Free => {
+                    Step {
+                        parent: body,
+                        child: c,
+                        kind: StepKind::General {
+                            joint: j,
+                            dof: joint.joint_type.dof(),
+                        },
+                        var,
+                        scale,
+                        offset,
+                        u: zero,
+                        v: zero,
+                        w: rows_of(&m),
+                        h: zero,
+                    }
+                }
                 JointType::Fixed => unreachable!("fixed joints are folded above"),
             };
             steps.push(step);

@@ -4,6 +4,9 @@
 //! `q ⊗ exp(h e_k / 2)`, MuJoCo's qvel convention), batch = single, and the
 //! back ends that refuse them by name.
 
+// Index loops over the 3 components read like the vector algebra.
+#![allow(clippy::needless_range_loop)]
+
 use fwdkin::elementary::ConstTransform;
 use fwdkin::jacobian::Reference;
 use fwdkin::model::{JointSpec, ModelBuilder};
@@ -99,7 +102,10 @@ fn zero_quaternion_is_an_error_naming_the_joint() {
     let e = fwdkin::batch::fk_batch(&m, &[tip], &qs, &mut out)
         .unwrap_err()
         .to_string();
-    assert!(e.contains("configuration 2") && e.contains("'shoulder'"), "{e}");
+    assert!(
+        e.contains("configuration 2") && e.contains("'shoulder'"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -111,7 +117,11 @@ fn free_joint_q_is_position_then_quaternion() {
     let h = std::f64::consts::FRAC_PI_4;
     q[..7].copy_from_slice(&[1.0, 2.0, 3.0, h.cos(), h.sin(), 0.0, 0.0]);
     let torso = m.frame_pose_by_name(&q, "torso").unwrap();
-    close(&torso, &(Pose::trans(1.0, 2.0, 3.0) * Pose::rot_x(2.0 * h)), 1e-15);
+    close(
+        &torso,
+        &(Pose::trans(1.0, 2.0, 3.0) * Pose::rot_x(2.0 * h)),
+        1e-15,
+    );
     // The chest site 0.2 up the torso's z, now along world −y.
     let chest = m.frame_pose_by_name(&q, "chest").unwrap();
     assert!((chest.translation[1] - 1.8).abs() < 1e-15, "{chest:?}");
@@ -200,7 +210,11 @@ fn jacobian_columns_match_finite_differences_along_each_velocity_dof() {
                 let col = jac.column(k);
                 for i in 0..3 {
                     let v = (plus.translation[i] - minus.translation[i]) / (2.0 * h);
-                    assert!((v - col[i]).abs() < 1e-7, "{frame} v{i} col {k}: {v} vs {}", col[i]);
+                    assert!(
+                        (v - col[i]).abs() < 1e-7,
+                        "{frame} v{i} col {k}: {v} vs {}",
+                        col[i]
+                    );
                 }
                 // ω from R(+h) R(−h)ᵀ ≈ I + 2h [ω]×.
                 let d = mat_mul(&plus.rotation, &transpose(&minus.rotation));
@@ -232,7 +246,11 @@ fn batch_equals_single_fk_with_quaternions() {
     fwdkin::batch::fk_batch(&m, &frames, &qs, &mut out).unwrap();
     for (i, q) in configs.iter().enumerate() {
         for (k, &f) in frames.iter().enumerate() {
-            close(&out[i * frames.len() + k], &m.frame_pose(q, f).unwrap(), 1e-12);
+            close(
+                &out[i * frames.len() + k],
+                &m.frame_pose(q, f).unwrap(),
+                1e-12,
+            );
         }
     }
 }
@@ -262,7 +280,10 @@ fn symbolic_dh_and_urdf_refuse_a_ball_joint_by_name() {
     let e = fwdkin::derive::SerialChain::extract(&m, Some("tip"))
         .unwrap_err()
         .to_string();
-    assert!(e.contains("joint 'shoulder'") && e.contains("ball joint"), "{e}");
+    assert!(
+        e.contains("joint 'shoulder'") && e.contains("ball joint"),
+        "{e}"
+    );
     let e = fwdkin::export::urdf::to_urdf(&m).unwrap_err().to_string();
     assert!(e.contains("joint 'shoulder' is a ball joint"), "{e}");
 }
@@ -271,8 +292,14 @@ fn symbolic_dh_and_urdf_refuse_a_ball_joint_by_name() {
 fn mjcf_export_writes_ball_and_free_joints_back() {
     let m = humanoid_ball();
     let xml = fwdkin::export::mjcf::to_mjcf(&m).unwrap();
-    assert!(xml.contains("<joint name=\"root\" type=\"free\"/>"), "{xml}");
-    assert!(xml.contains("<joint name=\"shoulder\" type=\"ball\"/>"), "{xml}");
+    assert!(
+        xml.contains("<joint name=\"root\" type=\"free\"/>"),
+        "{xml}"
+    );
+    assert!(
+        xml.contains("<joint name=\"shoulder\" type=\"ball\"/>"),
+        "{xml}"
+    );
     let back = fwdkin::frontend::mjcf::load_str(&xml, None).unwrap();
     for q in random_configurations(&m, 10, 9) {
         let qpos = fwdkin::export::mjcf::qpos_from_q(&m, &q);
@@ -317,7 +344,10 @@ fn mjcf_free_joint_off_the_world_is_a_located_error() {
     let e = fwdkin::frontend::mjcf::load_str(xml, Some("m.xml"))
         .unwrap_err()
         .to_string();
-    assert!(e.starts_with("m.xml:2:") && e.contains("free joint in body 'b'"), "{e}");
+    assert!(
+        e.starts_with("m.xml:2:") && e.contains("free joint in body 'b'"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -353,7 +383,10 @@ fn mjcf_keyframe_with_a_zero_quaternion_is_a_located_error() {
     let e = fwdkin::frontend::mjcf::load_str(xml, Some("m.xml"))
         .unwrap_err()
         .to_string();
-    assert!(e.starts_with("m.xml:2:") && e.contains("<key 'k'>") && e.contains("zero"), "{e}");
+    assert!(
+        e.starts_with("m.xml:2:") && e.contains("<key 'k'>") && e.contains("zero"),
+        "{e}"
+    );
 }
 
 /// Two hinges tied by a linear joint equality (MuJoCo: `y − y0 = a0 + a1 (x − x0)`,

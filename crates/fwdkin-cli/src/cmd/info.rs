@@ -131,8 +131,12 @@ named configurations (MJCF keyframes; use their q with --q):
 ";
         for c in model.configurations() {
             let q: Vec<String> = c.q.iter().map(|&x| short(x)).collect();
-            out += &format!("  {}: {}
-", terminal_text(&c.name), q.join(" "));
+            out += &format!(
+                "  {}: {}
+",
+                terminal_text(&c.name),
+                q.join(" ")
+            );
         }
     }
     if !model.equalities().is_empty() {
@@ -140,8 +144,11 @@ named configurations (MJCF keyframes; use their q with --q):
 equality constraints (kept, not applied by FK):
 ";
         for e in model.equalities() {
-            out += &format!("  {}
-", terminal_text(&e.describe()));
+            out += &format!(
+                "  {}
+",
+                terminal_text(&e.describe())
+            );
         }
     }
     if !model.frame_aliases().is_empty() {

@@ -107,12 +107,12 @@ impl SerialChain {
                 }
                 JointType::Ball | JointType::Free => {
                     return Err(Error::Unsupported(format!(
-                        "joint '{}' on the chain to '{end}' is a {} joint: a DH table (like POE and \
+                    "joint '{}' on the chain to '{end}' is a {} joint: a DH table (like POE and \
                          ETS chains here) has one variable per joint and no quaternion; replace it \
                          by three revolute joints to convert",
-                        joint.name,
-                        joint.joint_type.name()
-                    )))
+                    joint.name,
+                    joint.joint_type.name()
+                )))
                 }
                 t => {
                     return Err(Error::Unsupported(format!(

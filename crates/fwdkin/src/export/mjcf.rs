@@ -440,7 +440,10 @@ impl Writer<'_> {
                             nums(&axis)
                         );
                     }
-                    let _ = writeln!(self.out, "{pad}<joint name=\"{name}/rotation\" type=\"ball\"/>");
+                    let _ = writeln!(
+                        self.out,
+                        "{pad}<joint name=\"{name}/rotation\" type=\"ball\"/>"
+                    );
                 }
                 (0..7).for_each(|k| self.sources.push(Source::Component(j, k)));
             }

@@ -71,7 +71,11 @@ pub fn to_urdf_with_warnings(model: &Model) -> Result<(String, Vec<String>)> {
     // URDF has no joint whose q is a quaternion: three revolute joints (or
     // `floating`'s roll-pitch-yaw) would change q and meet gimbal lock, so
     // the file would not be this model; refused by name instead.
-    if let Some(j) = model.joints().iter().find(|j| j.joint_type.has_quaternion()) {
+    if let Some(j) = model
+        .joints()
+        .iter()
+        .find(|j| j.joint_type.has_quaternion())
+    {
         return Err(crate::Error::Unsupported(format!(
             "joint '{}' is a {} joint: URDF has no joint with a quaternion (its q would change), \
              so the model cannot be written as URDF; write it as MJCF (--to mjcf) instead",
@@ -95,17 +99,15 @@ fn reference(joint: &Joint) -> f64 {
     }
 }
 
+/// `joint1 name → (joint2 name, multiplier, offset)`.
+type Mimics = std::collections::HashMap<String, (String, f64, f64)>;
+
 /// `<mimic>`s from the model's linear joint equalities, by joint1's name:
 /// `(joint2, multiplier, offset)` with `q1 = multiplier · q2 + offset`
 /// (MuJoCo's `y − y0 = a0 + a1 (x − x0)`, `y0`, `x0` the joints' qpos0), and
 /// warnings for the equalities that are not written.
-fn equality_mimics(
-    model: &Model,
-) -> (
-    std::collections::HashMap<String, (String, f64, f64)>,
-    Vec<String>,
-) {
-    let mut out: std::collections::HashMap<String, (String, f64, f64)> = Default::default();
+fn equality_mimics(model: &Model) -> (Mimics, Vec<String>) {
+    let mut out = Mimics::default();
     let mut warnings = Vec::new();
     let single = |name: &str| {
         model
@@ -124,7 +126,9 @@ fn equality_mimics(
             continue;
         }
         let (Some(y), Some(x)) = (single(&j1), single(&j2)) else {
-            warnings.push(skip("both joints must be single-variable joints of the model"));
+            warnings.push(skip(
+                "both joints must be single-variable joints of the model",
+            ));
             continue;
         };
         // A joint mimics one joint; following mimics must not come back to it.
@@ -135,7 +139,9 @@ fn equality_mimics(
             cycle |= at == j1;
         }
         if out.contains_key(&j1) || cycle {
-            warnings.push(skip("joint1 already follows another joint, or the couplings form a cycle"));
+            warnings.push(skip(
+                "joint1 already follows another joint, or the couplings form a cycle",
+            ));
             continue;
         }
         let offset = reference(y) + a0 - a1 * reference(x);
@@ -284,7 +290,7 @@ struct Writer<'m> {
     link_names: Names,
     joint_names: Names,
     /// `<mimic>`s from equality constraints, by joint name (see [`equality_mimics`]).
-    equality_mimics: std::collections::HashMap<String, (String, f64, f64)>,
+    equality_mimics: Mimics,
 }
 
 impl<'m> Writer<'m> {

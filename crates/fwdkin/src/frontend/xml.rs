@@ -45,7 +45,6 @@ pub(crate) fn parse_number(token: &str) -> Result<f64, String> {
     }
 }
 
-
 /// The byte offset of the first element nested deeper than `max`, if any.
 pub(crate) fn too_deep(text: &str, max: usize) -> Option<usize> {
     let b = text.as_bytes();

@@ -644,6 +644,9 @@ mod tests {
             upper: 1.0,
         };
         let e = joint_ranges(&model, &[o]).unwrap_err().to_string();
-        assert!(e.contains("'shoulder/qx'") && e.contains("ball joint 'shoulder'"), "{e}");
+        assert!(
+            e.contains("'shoulder/qx'") && e.contains("ball joint 'shoulder'"),
+            "{e}"
+        );
     }
 }

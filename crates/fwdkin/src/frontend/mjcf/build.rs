@@ -206,7 +206,15 @@ pub(super) fn build(files: &Files, name: &str, world: &RawBody) -> Result<(Model
                 l
             };
             let origin = pending * Pose::from_translation(anchor);
-            let spec = joint_spec(j, jname, &prev, &child, origin, &b.parent_t_body, &mut qpos0);
+            let spec = joint_spec(
+                j,
+                jname,
+                &prev,
+                &child,
+                origin,
+                &b.parent_t_body,
+                &mut qpos0,
+            );
             builder.add_joint(spec);
             pending = Pose::from_translation(anchor.map(|v| -v));
             prev = child;

@@ -21,7 +21,8 @@ pub(super) fn numbers(
             file: a.at.file,
             offset: a.at.offset + start,
         };
-        let v = parse_number(tok).map_err(|m| files.error(at, format!("{what}: {}: {m}", a.name)))?;
+        let v =
+            parse_number(tok).map_err(|m| files.error(at, format!("{what}: {}: {m}", a.name)))?;
         out.push(v);
     }
     if out.len() < min || out.len() > count {

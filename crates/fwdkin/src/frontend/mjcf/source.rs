@@ -285,4 +285,3 @@ fn include(files: &mut Files, file: usize, node: roxmltree::Node) -> Result<Vec<
     }
     Ok(root.children)
 }
-
