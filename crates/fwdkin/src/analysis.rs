@@ -304,12 +304,7 @@ pub fn random_q(model: &Model, ranges: &[(f64, f64)], rng: &mut SplitMix64) -> V
         .map(|&(lo, hi)| lo + (hi - lo) * rng.next_f64())
         .collect();
     for joint in model.joints() {
-        if let (Some(v), true) = (joint.variable, joint.joint_type.has_quaternion()) {
-            let at = if joint.joint_type == JointType::Free {
-                v + 3
-            } else {
-                v
-            };
+        if let Some(at) = joint.quaternion_at() {
             let u = [rng.next_f64(), rng.next_f64(), rng.next_f64()];
             q[at..at + 4].copy_from_slice(&crate::workspace::rng::uniform_quaternion(u));
         }

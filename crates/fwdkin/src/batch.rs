@@ -270,13 +270,8 @@ impl<'m> BatchFk<'m> {
             let mut q = vec![0.0; dof];
             for i in 0..n {
                 let zero = self.model.joints().iter().any(|j| {
-                    let (Some(v), true) = (j.variable, j.joint_type.has_quaternion()) else {
+                    let Some(at) = j.quaternion_at() else {
                         return false;
-                    };
-                    let at = if j.joint_type == crate::model::JointType::Free {
-                        v + 3
-                    } else {
-                        v
                     };
                     (at..at + 4).all(|c| qs[c * n + i] == 0.0)
                 });

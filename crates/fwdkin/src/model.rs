@@ -196,6 +196,18 @@ pub struct Joint {
 }
 
 impl Joint {
+    /// Index in `q` of this joint's quaternion (its `w`; `x, y, z` follow):
+    /// the first variable of a ball joint, the fourth of a free one. `None`
+    /// for other joints and for a joint without variables.
+    pub fn quaternion_at(&self) -> Option<usize> {
+        let v = self.variable?;
+        match self.joint_type {
+            JointType::Ball => Some(v),
+            JointType::Free => Some(v + 3),
+            _ => None,
+        }
+    }
+
     /// The joint's motion for its (already resolved) variable values.
     ///
     /// `values` holds [`JointType::dof`] numbers, before flip and offset.
@@ -455,12 +467,7 @@ impl Model {
     pub fn neutral_q(&self) -> Vec<f64> {
         let mut q = vec![0.0; self.variables.len()];
         for j in &self.joints {
-            if let (Some(v), true) = (j.variable, j.joint_type.has_quaternion()) {
-                let at = if j.joint_type == JointType::Free {
-                    v + 3
-                } else {
-                    v
-                };
+            if let Some(at) = j.quaternion_at() {
                 q[at] = 1.0;
             }
         }
@@ -791,12 +798,7 @@ impl Model {
         }
         if self.has_quaternions() {
             for j in &self.joints {
-                if let (Some(v), true) = (j.variable, j.joint_type.has_quaternion()) {
-                    let at = if j.joint_type == JointType::Free {
-                        v + 3
-                    } else {
-                        v
-                    };
+                if let Some(at) = j.quaternion_at() {
                     if q[at..at + 4].iter().all(|&c| c == 0.0) {
                         return Err(Error::NotFinite(format!(
                             "{} joint '{}': its quaternion (q[{at}..{}], w x y z) is zero; \

@@ -66,12 +66,7 @@ fn random_q(model: &Model, rng: &mut Rng) -> Vec<f64> {
         })
         .collect();
     for j in model.joints() {
-        if let (Some(v), true) = (j.variable, j.joint_type.has_quaternion()) {
-            let at = if j.joint_type == fwdkin::JointType::Free {
-                v + 3
-            } else {
-                v
-            };
+        if let Some(at) = j.quaternion_at() {
             let n = q[at..at + 4].iter().map(|x| x * x).sum::<f64>().sqrt();
             q[at..at + 4].iter_mut().for_each(|x| *x /= n);
         }
