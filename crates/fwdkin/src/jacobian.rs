@@ -73,7 +73,7 @@ impl Jacobian {
         }
     }
 
-    /// Number of columns (joint variables).
+    /// Number of columns: the velocity DOF ([`Model::nv`]; the joint variables unless a ball or free joint takes a quaternion).
     pub fn ncols(&self) -> usize {
         self.cols.len()
     }
@@ -83,7 +83,7 @@ impl Jacobian {
         self.cols[col][row]
     }
 
-    /// Column `k`: `[vx, vy, vz, ωx, ωy, ωz]` per unit rate of variable `k`.
+    /// Column `k`: `[vx, vy, vz, ωx, ωy, ωz]` per unit rate of velocity DOF `k` ([`Model::velocity_names`]).
     pub fn column(&self, k: usize) -> [f64; 6] {
         self.cols[k]
     }
