@@ -800,4 +800,32 @@ pub(crate) mod tests {
             );
         }
     }
+
+    #[test]
+    fn ball_and_free_joints_are_general_steps_and_arms_have_none() {
+        use super::StepKind;
+        // Revolute and prismatic steps keep their specialised kinds (no branch
+        // for quaternions on the hot path); only ball and free joints take
+        // the general step, with their 4 and 7 variables.
+        let arm = crate::builtin::load("puma560").unwrap();
+        assert!(arm
+            .plan()
+            .steps
+            .iter()
+            .all(|s| s.kind == StepKind::Revolute));
+        let xml = r#"<mujoco><worldbody><body name="a"><freejoint name="f"/>
+            <body name="b"><joint name="s" type="ball"/><body name="c"><joint name="h"/>
+            </body></body></body></worldbody></mujoco>"#;
+        let m = crate::frontend::mjcf::load_str(xml, None).unwrap();
+        let kinds: Vec<StepKind> = m.plan().steps.iter().map(|s| s.kind).collect();
+        assert_eq!(
+            kinds,
+            [
+                StepKind::General { joint: 0, dof: 7 },
+                StepKind::General { joint: 1, dof: 4 },
+                StepKind::Revolute
+            ]
+        );
+        assert_eq!(m.plan().steps[2].var, 11);
+    }
 }
