@@ -116,7 +116,7 @@ pub fn check_planar(model: &Model, frame: Option<usize>) -> Result<()> {
         None => (0..model.joints().len()).collect(),
     };
     let mut data = model.data();
-    model.link_poses_unchecked(&vec![0.0; model.dof()], &mut data);
+    model.link_poses_unchecked(&model.neutral_q(), &mut data);
     const TOL: f64 = 1e-9;
     for j in joints {
         let joint = &model.joints()[j];
@@ -156,6 +156,8 @@ pub fn check_planar(model: &Model, frame: Option<usize>) -> Result<()> {
                 )
             }),
             JointType::Floating => Some("a floating joint moves in 3-D".to_string()),
+            JointType::Ball => Some("a ball joint rotates in 3-D".to_string()),
+            JointType::Free => Some("a free joint moves in 3-D".to_string()),
         };
         if let Some(why) = why {
             return Err(Error::Unsupported(format!(
@@ -226,7 +228,8 @@ pub struct Singularity {
     pub q: Vec<f64>,
     /// The task Jacobian's rank there.
     pub rank: usize,
-    /// The variable whose sweep met it (`None` for the all-zero configuration).
+    /// The variable (index in `q`) whose sweep met it (`None` for the all-zero
+    /// configuration). Quaternion entries are never swept.
     pub swept: Option<usize>,
 }
 
@@ -239,9 +242,10 @@ pub struct Analysis {
     pub task: Task,
     /// Whether the frame's chain is planar (see [`check_planar`]).
     pub planar: bool,
-    /// Degrees of mobility: joint variables that move the frame.
+    /// Degrees of mobility: velocity DOF (Jacobian columns) that move the
+    /// frame (3 for a ball joint, 6 for a free one).
     pub n: usize,
-    /// The names of those variables.
+    /// The names of those DOF ([`Model::velocity_names`]).
     pub variables: Vec<String>,
     /// Task degrees of freedom.
     pub m: usize,
@@ -255,6 +259,9 @@ pub struct Analysis {
     pub samples: usize,
     /// Singular configurations found (empty unless asked for).
     pub singularities: Vec<Singularity>,
+    /// False when the singularity search stopped at its work budget
+    /// ([`MAX_WORK`]) before sweeping every variable from every start.
+    pub search_complete: bool,
 }
 
 /// A small deterministic generator (SplitMix64), so that analyses repeat.
@@ -276,8 +283,38 @@ impl SplitMix64 {
     }
 }
 
+/// The most configurations [`analyze`] samples (each costs a Jacobian and a
+/// rank; the singularity search sweeps at most 12 of them): a bound on its
+/// time, whatever number is asked for.
+pub const MAX_SAMPLES: usize = 1_000_000;
+
+/// The work [`analyze`] does at most, in joint-steps (a Jacobian of a model
+/// with J joints and nv velocity DOF, and its rank, count `J + 36·nv`):
+/// about ten seconds. The sampling phase refuses more (the error says how
+/// many samples the model allows); the singularity search stops there and
+/// says so ([`Analysis::search_complete`]).
+pub const MAX_WORK: u64 = 2_000_000_000;
+
+/// A random configuration: each variable uniform in its range, and each ball
+/// or free joint's quaternion a uniform random rotation
+/// ([`crate::workspace::rng::uniform_quaternion`]).
+pub fn random_q(model: &Model, ranges: &[(f64, f64)], rng: &mut SplitMix64) -> Vec<f64> {
+    let mut q: Vec<f64> = ranges
+        .iter()
+        .map(|&(lo, hi)| lo + (hi - lo) * rng.next_f64())
+        .collect();
+    for joint in model.joints() {
+        if let Some(at) = joint.quaternion_at() {
+            let u = [rng.next_f64(), rng.next_f64(), rng.next_f64()];
+            q[at..at + 4].copy_from_slice(&crate::workspace::rng::uniform_quaternion(u));
+        }
+    }
+    q
+}
+
 /// The range each variable is sampled over: its limits, else [−π, π] for
-/// angles and [−1, 1] m for lengths.
+/// angles and [−1, 1] m for lengths (a quaternion's components: [−1, 1],
+/// though [`random_q`] draws quaternions as uniform rotations).
 pub fn sample_ranges(model: &Model) -> Vec<(f64, f64)> {
     model
         .variables()
@@ -323,7 +360,30 @@ fn minor_det(j: &Jacobian, rows: &[usize], cols: &[usize]) -> f64 {
 /// assert!(a.singularities.iter().all(|s| s.q[1].sin().abs() < 1e-9));
 /// ```
 pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
+    analyze_within(model, opts, MAX_WORK)
+}
+
+/// [`analyze`] with a work budget other than [`MAX_WORK`] (joint-steps).
+pub fn analyze_within(model: &Model, opts: &AnalysisOptions, max_work: u64) -> Result<Analysis> {
     model.require_numeric()?;
+    if opts.samples > MAX_SAMPLES {
+        return Err(Error::Unsupported(format!(
+            "{} samples is more than the analysis takes (at most {MAX_SAMPLES}; \
+             the generic rank needs far fewer, e.g. the default 64)",
+            opts.samples
+        )));
+    }
+    let cost = (model.joints().len() + 36 * model.nv()).max(1) as u64;
+    if (opts.samples as u64).saturating_mul(cost) > max_work {
+        return Err(Error::Unsupported(format!(
+            "{} samples of this model ({} joints, {} velocity DOF) is more work than the \
+             analysis does: at most {} samples for it",
+            opts.samples,
+            model.joints().len(),
+            model.nv(),
+            max_work / cost
+        )));
+    }
     let frame = match opts.frame {
         Some(f) => f,
         None => *model.end_effector_frames().first().ok_or_else(|| {
@@ -335,41 +395,56 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
         Some(t) => t.clone(),
         None => Task::parse(if planar { "planar" } else { "pose" })?,
     };
-    // Variables that move the frame: those of its chain's joints (mimics
-    // resolved to the variable they follow).
-    let mut moving = vec![false; model.dof()];
+    // Velocity DOF (Jacobian columns) that move the frame: those of its
+    // chain's joints (mimics resolved to the variable they follow); and the
+    // scalar variables (q entries, no quaternion) the singularity search sweeps.
+    let mut moving = vec![false; model.nv()];
+    let mut sweep_of_col: Vec<Option<usize>> = vec![None; model.nv()];
     for j in chain_of(model, frame) {
         let mut root = j;
         while let Some(m) = model.joints()[root].mimic {
             root = m.joint;
         }
         let joint = &model.joints()[root];
-        if let Some(v) = joint.variable {
-            for k in 0..joint.joint_type.dof() {
-                moving[v + k] = true;
+        if let (Some(v), Some(c)) = (joint.variable, joint.velocity) {
+            for k in 0..joint.joint_type.nv() {
+                moving[c + k] = true;
+                if !joint.joint_type.has_quaternion() {
+                    sweep_of_col[c + k] = Some(v + k);
+                }
             }
         }
     }
-    let cols: Vec<usize> = (0..model.dof()).filter(|&v| moving[v]).collect();
+    let cols: Vec<usize> = (0..model.nv()).filter(|&v| moving[v]).collect();
+    let velocity_names = model.velocity_names();
     let n = cols.len();
     let m = task.m();
     let ranges = sample_ranges(model);
     let mut rng = SplitMix64::new(opts.seed);
     let mut data = model.data();
-    let mut jac = Jacobian::zeros(model.dof());
+    let mut jac = Jacobian::zeros(model.nv());
+    // Only the starts the singularity search sweeps are kept (at most 12 of
+    // full rank): memory does not grow with the number of samples.
+    const STARTS: usize = 12;
     let mut starts: Vec<(Vec<f64>, usize)> = Vec::new();
     let mut jacobian_rank = 0;
-    for _ in 0..opts.samples.max(1) {
-        let q: Vec<f64> = ranges
-            .iter()
-            .map(|&(lo, hi)| lo + (hi - lo) * rng.next_f64())
-            .collect();
+    let samples = opts.samples.max(1);
+    for _ in 0..samples {
+        let q = random_q(model, &ranges, &mut rng);
         model.jacobian_into(&q, frame, Reference::World, &mut data, &mut jac)?;
         let r = jac.rank(&task.rows);
-        jacobian_rank = jacobian_rank.max(r);
-        starts.push((q, r));
+        if r > jacobian_rank {
+            starts.clear();
+            jacobian_rank = r;
+        }
+        if r == jacobian_rank && starts.len() < STARTS && opts.singularities {
+            starts.push((q, r));
+        }
     }
     let mut singularities = Vec::new();
+    // Jacobians evaluated by the search, against MAX_WORK / cost.
+    let mut evals: u64 = 0;
+    let mut search_complete = true;
     if opts.singularities && jacobian_rank > 0 {
         let found =
             |q: Vec<f64>, rank: usize, swept: Option<usize>, list: &mut Vec<Singularity>| {
@@ -380,10 +455,13 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
                     list.push(Singularity { q, rank, swept });
                 }
             };
-        let home: Vec<f64> = ranges
-            .iter()
-            .map(|&(lo, hi)| 0.0f64.clamp(lo, hi))
-            .collect();
+        // The neutral configuration (quaternions 1 0 0 0), clamped into the limits.
+        let mut home = model.neutral_q();
+        for (x, (v, &(lo, hi))) in home.iter_mut().zip(model.variables().iter().zip(&ranges)) {
+            if v.limits.is_some() || !model.joints()[v.joint].joint_type.has_quaternion() {
+                *x = x.clamp(lo, hi);
+            }
+        }
         model.jacobian_into(&home, frame, Reference::World, &mut data, &mut jac)?;
         let r = jac.rank(&task.rows);
         if r < jacobian_rank {
@@ -391,8 +469,15 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
         }
         const STEPS: usize = 48;
         let mut seen: Vec<(usize, f64)> = Vec::new();
-        for (q0, r0) in starts.iter().filter(|(_, r)| *r == jacobian_rank).take(12) {
+        for (q0, r0) in starts
+            .iter()
+            .filter(|(_, r)| *r == jacobian_rank)
+            .take(STARTS)
+        {
             debug_assert_eq!(*r0, jacobian_rank);
+            if !search_complete {
+                break;
+            }
             model.jacobian_into(q0, frame, Reference::World, &mut data, &mut jac)?;
             let sub: Vec<Vec<f64>> = task
                 .rows
@@ -403,11 +488,17 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
             debug_assert_eq!(pr.len(), jacobian_rank);
             let pc: Vec<usize> = pc.iter().map(|&k| cols[k]).collect();
             let pr: Vec<usize> = pr.iter().map(|&k| task.rows[k]).collect();
-            for &k in &cols {
+            for k in cols.iter().filter_map(|&c| sweep_of_col[c]) {
+                // One sweep costs at most STEPS + 1 + 60 per crossing Jacobians.
+                if evals.saturating_add(4 * STEPS as u64).saturating_mul(cost) > max_work {
+                    search_complete = false;
+                    break;
+                }
                 let (lo, hi) = ranges[k];
                 let mut q = q0.clone();
                 // The watched minor along the line, and the task rank there.
                 let mut g = |t: f64, q: &mut Vec<f64>, with_rank: bool| -> Result<(f64, usize)> {
+                    evals += 1;
                     q[k] = t;
                     model.jacobian_into(q, frame, Reference::World, &mut data, &mut jac)?;
                     let rank = if with_rank { jac.rank(&task.rows) } else { 0 };
@@ -472,16 +563,14 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
         task,
         planar,
         n,
-        variables: cols
-            .iter()
-            .map(|&v| model.variables()[v].name.clone())
-            .collect(),
+        variables: cols.iter().map(|&v| velocity_names[v].clone()).collect(),
         m,
         redundant: m < n,
         degree: n.saturating_sub(m),
         jacobian_rank,
-        samples: starts.len(),
+        samples,
         singularities,
+        search_complete,
     })
 }
 
@@ -527,5 +616,85 @@ mod tests {
             assert!((0.0..1.0).contains(&x));
             assert_eq!(x, b.next_f64());
         }
+    }
+
+    /// A serial chain of `n` revolute joints about alternating z and y.
+    fn long_chain(n: usize) -> Model {
+        use crate::elementary::ConstTransform;
+        use crate::model::{JointSpec, ModelBuilder};
+        let mut b = ModelBuilder::new("long");
+        b.add_named_link("l0");
+        for i in 1..=n {
+            b.add_named_link(format!("l{i}"));
+            b.add_joint(
+                JointSpec::new(
+                    format!("j{i}"),
+                    JointType::Revolute,
+                    format!("l{}", i - 1),
+                    format!("l{i}"),
+                    ConstTransform::from_pose(Pose::trans(0.0, 0.0, 0.01)),
+                    if i % 2 == 0 {
+                        [0.0, 1.0, 0.0]
+                    } else {
+                        [0.0, 0.0, 1.0]
+                    },
+                )
+                .with_limits(-1.0, 1.0),
+            );
+        }
+        b.build().unwrap()
+    }
+
+    #[test]
+    fn analyze_samples_1000000000_is_refused_saying_the_limit() {
+        // Issue #17: `fwdkin analyze MODEL --samples 1000000000` aborted at 3 GB.
+        let m = crate::builtin::load("puma560").unwrap();
+        let opts = AnalysisOptions {
+            samples: 1_000_000_000,
+            ..Default::default()
+        };
+        let e = analyze(&m, &opts).unwrap_err().to_string();
+        assert!(
+            e.contains("1000000000 samples") && e.contains("at most 1000000"),
+            "{e}"
+        );
+        // The limit itself is accepted (memory does not grow with it: only
+        // the search's starts are kept); the work bound scales with the model.
+        let big = long_chain(20_000);
+        let opts = AnalysisOptions {
+            samples: MAX_SAMPLES,
+            ..Default::default()
+        };
+        let e = analyze(&big, &opts).unwrap_err().to_string();
+        assert!(e.contains("at most 2702 samples for it"), "{e}");
+    }
+
+    #[test]
+    fn analyze_singularities_on_10000_joints_stops_at_its_work_budget_scaled_to_2000() {
+        // Issue #17: `analyze --singularities` on 10⁴ joints gave no answer in 60 s.
+        let m = long_chain(2_000);
+        let opts = AnalysisOptions {
+            samples: 2,
+            singularities: true,
+            ..Default::default()
+        };
+        // The default budget's stop, scaled down (as the suite must stay fast):
+        // 4·10⁷ joint-steps instead of 2·10⁹.
+        let t = std::time::Instant::now();
+        let a = analyze_within(&m, &opts, 40_000_000).unwrap();
+        assert!(!a.search_complete);
+        assert_eq!((a.n, a.jacobian_rank), (2_000, 6));
+        assert!(t.elapsed().as_secs() < 60, "{:?}", t.elapsed());
+        // A small arm's search is complete.
+        let m = crate::builtin::load("puma560").unwrap();
+        let a = analyze(
+            &m,
+            &AnalysisOptions {
+                singularities: true,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        assert!(a.search_complete && !a.singularities.is_empty());
     }
 }

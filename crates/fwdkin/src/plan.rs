@@ -13,7 +13,9 @@
 //!   this compilation: about ±x/±y/±z, `U`, `V` and `W` are `M`'s columns,
 //!   permuted and negated, so a joint costs two multiply-adds per entry of `L`
 //!   whatever its axis. Prismatic: `L = W + d·H`; helical: `c·U + s·V + W + t·H`.
-//!   Floating and planar joints call [`crate::Joint::motion`] (rare, general).
+//!   Floating, planar, ball and free joints call [`crate::Joint::motion`]
+//!   (rare, general: a ball joint normalises its quaternion there), so
+//!   revolute and prismatic steps pay no branch for them.
 //! - Flip, offset and mimic chains are resolved into one `v = scale·q[var] + offset`.
 //!
 //! Poses are evaluated as 3×4 row blocks `[R_i0, R_i1, R_i2, t_i]`, so a
@@ -183,8 +185,9 @@ fn finite_q_bound(model: &Model, affine: &[Option<(usize, f64, f64)>]) -> f64 {
                 k += a * pitch.abs();
                 b_sum += b * pitch.abs();
             }
-            JointType::Floating => k += 3.0,
+            JointType::Floating | JointType::Free => k += 3.0,
             JointType::Planar => k += 2.0,
+            JointType::Ball => {}
         }
     }
     let placement = model
@@ -338,7 +341,9 @@ impl Plan {
             link_body[c] = (c, Pose::IDENTITY);
             let a = joint.axis;
             let (var, scale, offset) = match joint.joint_type {
-                JointType::Floating | JointType::Planar => (joint.variable.unwrap_or(0), 1.0, 0.0),
+                JointType::Floating | JointType::Planar | JointType::Ball | JointType::Free => {
+                    (joint.variable.unwrap_or(0), 1.0, 0.0)
+                }
                 _ => {
                     let (var, ma, mb) = affine[j].unwrap_or((0, 0.0, 0.0));
                     let sign = if joint.flip { -1.0 } else { 1.0 };
@@ -390,21 +395,23 @@ impl Plan {
                     w: rows_of(&m),
                     h: along(1.0),
                 },
-                JointType::Floating | JointType::Planar => Step {
-                    parent: body,
-                    child: c,
-                    kind: StepKind::General {
-                        joint: j,
-                        dof: joint.joint_type.dof(),
-                    },
-                    var,
-                    scale,
-                    offset,
-                    u: zero,
-                    v: zero,
-                    w: rows_of(&m),
-                    h: zero,
-                },
+                JointType::Floating | JointType::Planar | JointType::Ball | JointType::Free => {
+                    Step {
+                        parent: body,
+                        child: c,
+                        kind: StepKind::General {
+                            joint: j,
+                            dof: joint.joint_type.dof(),
+                        },
+                        var,
+                        scale,
+                        offset,
+                        u: zero,
+                        v: zero,
+                        w: rows_of(&m),
+                        h: zero,
+                    }
+                }
                 JointType::Fixed => unreachable!("fixed joints are folded above"),
             };
             steps.push(step);
@@ -792,5 +799,33 @@ pub(crate) mod tests {
                 "{t:?}"
             );
         }
+    }
+
+    #[test]
+    fn ball_and_free_joints_are_general_steps_and_arms_have_none() {
+        use super::StepKind;
+        // Revolute and prismatic steps keep their specialised kinds (no branch
+        // for quaternions on the hot path); only ball and free joints take
+        // the general step, with their 4 and 7 variables.
+        let arm = crate::builtin::load("puma560").unwrap();
+        assert!(arm
+            .plan()
+            .steps
+            .iter()
+            .all(|s| s.kind == StepKind::Revolute));
+        let xml = r#"<mujoco><worldbody><body name="a"><freejoint name="f"/>
+            <body name="b"><joint name="s" type="ball"/><body name="c"><joint name="h"/>
+            </body></body></body></worldbody></mujoco>"#;
+        let m = crate::frontend::mjcf::load_str(xml, None).unwrap();
+        let kinds: Vec<StepKind> = m.plan().steps.iter().map(|s| s.kind).collect();
+        assert_eq!(
+            kinds,
+            [
+                StepKind::General { joint: 0, dof: 7 },
+                StepKind::General { joint: 1, dof: 4 },
+                StepKind::Revolute
+            ]
+        );
+        assert_eq!(m.plan().steps[2].var, 11);
     }
 }

@@ -12,6 +12,10 @@
 //! - A fixed joint welds its child body (no `<joint>`). A floating joint is
 //!   slides `J/x J/y J/z` and hinges `J/yaw J/pitch J/roll` about z, y, x in one
 //!   body; a planar joint two slides `J/x J/y` in its plane and a hinge `J/theta`.
+//!   A ball joint is `type="ball"` (its q is MuJoCo's qpos); a free joint is
+//!   `type="free"` on a body right under the world at the identity (MuJoCo
+//!   ignores such a body's `pos` and `quat`), elsewhere slides `J/x J/y J/z`
+//!   and a ball `J/rotation` (the same 7 qpos numbers and motion).
 //! - A mimic joint is a joint of its own tied by a joint `<equality>`
 //!   (`polycoef="offset multiplier 0 0 0"`); MuJoCo's `mj_kinematics`, like
 //!   fwdkin's MJCF reader, does not apply equalities, so its qpos entry must
@@ -90,23 +94,19 @@ fn nums(v: &[f64]) -> String {
     v.iter().map(|&x| num(x)).collect::<Vec<_>>().join(" ")
 }
 
-/// Text escaped for an XML attribute value.
+/// Text escaped for XML content or an attribute value: the one escaper
+/// ([`crate::escape::xml_text`]).
 fn esc(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&apos;"),
-            '\n' => out.push_str("&#10;"),
-            '\r' => out.push_str("&#13;"),
-            '\t' => out.push_str("&#9;"),
-            c => out.push(c),
-        }
+    crate::escape::xml_text(s)
+}
+
+/// The `ref` a single-variable joint is written with (its qpos0).
+fn mjcf_ref(joint: &Joint) -> f64 {
+    if joint.flip {
+        joint.offset
+    } else {
+        -joint.offset
     }
-    out
 }
 
 /// ` pos="..." quat="..."` of a pose, identity parts left out.
@@ -231,6 +231,16 @@ fn write(model: &Model) -> Result<(String, Vec<Source>)> {
     doc.push_str("  <worldbody>\n");
     doc.push_str(&w.out);
     doc.push_str("  </worldbody>\n");
+    // Equality constraints kept from an MJCF file, as they were written.
+    for e in model.equalities() {
+        let mut line = format!("    <{}", esc(&e.kind));
+        // Default classes are not written: a `class` would name none.
+        for (k, v) in e.attributes.iter().filter(|(k, _)| k != "class") {
+            let _ = write!(line, " {}=\"{}\"", esc(k), esc(v));
+        }
+        line.push_str("/>\n");
+        w.equalities.push(line);
+    }
     if !w.equalities.is_empty() {
         doc.push_str("  <equality>\n");
         for e in &w.equalities {
@@ -359,10 +369,14 @@ impl Writer<'_> {
                 self.out.push_str(&s);
                 self.sources.push(Source::Value(j));
                 if let Some(m) = joint.mimic {
+                    // q1 = k·q2 + b, and MuJoCo's y − y0 = a0 + a1 (x − x0)
+                    // with y0, x0 the refs written here: a1 = k, a0 = b + k·x0 − y0.
+                    let followed = &self.model.joints()[m.joint];
+                    let a0 = m.offset + m.multiplier * mjcf_ref(followed) - reference;
                     self.equalities.push(format!(
                         "    <joint joint1=\"{name}\" joint2=\"{}\" polycoef=\"{} {} 0 0 0\"/>\n",
-                        esc(&self.model.joints()[m.joint].name),
-                        num(m.offset),
+                        esc(&followed.name),
+                        num(a0),
                         num(m.multiplier)
                     ));
                 }
@@ -400,6 +414,38 @@ impl Writer<'_> {
                     );
                     self.sources.push(Source::Component(j, k));
                 }
+            }
+            JointType::Ball => {
+                let _ = writeln!(self.out, "{pad}<joint name=\"{name}\" type=\"ball\"/>");
+                (0..4).for_each(|k| self.sources.push(Source::Component(j, k)));
+            }
+            JointType::Free => {
+                // MuJoCo's free joint sets the body's world pose from qpos,
+                // ignoring its pos and quat: exact only for a body on the
+                // world at the identity; elsewhere three slides along the
+                // joint frame's axes and a ball give the same motion and qpos.
+                let top = joint.parent == 0
+                    && self.model.links()[0].name == "world"
+                    && self.model.base().value == Pose::IDENTITY
+                    && joint.origin.value == Pose::IDENTITY;
+                if top {
+                    let _ = writeln!(self.out, "{pad}<joint name=\"{name}\" type=\"free\"/>");
+                } else {
+                    for (k, suffix) in ["x", "y", "z"].iter().enumerate() {
+                        let mut axis = [0.0; 3];
+                        axis[k] = 1.0;
+                        let _ = writeln!(
+                            self.out,
+                            "{pad}<joint name=\"{name}/{suffix}\" type=\"slide\" axis=\"{}\"/>",
+                            nums(&axis)
+                        );
+                    }
+                    let _ = writeln!(
+                        self.out,
+                        "{pad}<joint name=\"{name}/rotation\" type=\"ball\"/>"
+                    );
+                }
+                (0..7).for_each(|k| self.sources.push(Source::Component(j, k)));
             }
             JointType::Fixed | JointType::Helical { .. } => {}
         }

@@ -15,7 +15,8 @@
 //!   flip into its axis (URDF has neither); floating and planar joints are
 //!   written as such; a helical joint (no URDF type) becomes a revolute joint
 //!   of the same name followed by a prismatic joint that mimics it with the
-//!   pitch as multiplier;
+//!   pitch as multiplier; a ball or free joint (a quaternion in q) has no
+//!   URDF form and is refused by name;
 //! - the free joints come first, in the order of the model's variables, so
 //!   that the file order (URDF's variable order) is the model's.
 //!
@@ -56,9 +57,97 @@ use std::fmt::Write;
 /// assert!(a.max_abs_diff(&b) < 1e-12);
 /// ```
 pub fn to_urdf(model: &Model) -> Result<String> {
+    to_urdf_with_warnings(model).map(|(text, _)| text)
+}
+
+/// [`to_urdf`], with a warning for each kept equality constraint (MJCF
+/// `<equality>`) that URDF cannot hold: a linear `<joint>` equality
+/// `q1 − q1₀ = a0 + a1 (q2 − q2₀)` becomes a `<mimic>` on joint1 (which then
+/// has no variable of its own in the URDF); any other equality is left out,
+/// with a warning naming it.
+pub fn to_urdf_with_warnings(model: &Model) -> Result<(String, Vec<String>)> {
     model.require_numeric()?;
     check_names(model)?;
-    Writer::new(model).write()
+    // URDF has no joint whose q is a quaternion: three revolute joints (or
+    // `floating`'s roll-pitch-yaw) would change q and meet gimbal lock, so
+    // the file would not be this model; refused by name instead.
+    if let Some(j) = model
+        .joints()
+        .iter()
+        .find(|j| j.joint_type.has_quaternion())
+    {
+        return Err(crate::Error::Unsupported(format!(
+            "joint '{}' is a {} joint: URDF has no joint with a quaternion (its q would change), \
+             so the model cannot be written as URDF; write it as MJCF (--to mjcf) instead",
+            j.name,
+            j.joint_type.name()
+        )));
+    }
+    let (mimics, warnings) = equality_mimics(model);
+    let mut w = Writer::new(model);
+    w.equality_mimics = mimics;
+    Ok((w.write()?, warnings))
+}
+
+/// MuJoCo's qpos0 of a joint's variable as the MJCF exporter writes it
+/// (`ref`): the q at which the joint is at its origin.
+fn reference(joint: &Joint) -> f64 {
+    if joint.flip {
+        joint.offset
+    } else {
+        -joint.offset
+    }
+}
+
+/// `joint1 name → (joint2 name, multiplier, offset)`.
+type Mimics = std::collections::HashMap<String, (String, f64, f64)>;
+
+/// `<mimic>`s from the model's linear joint equalities, by joint1's name:
+/// `(joint2, multiplier, offset)` with `q1 = multiplier · q2 + offset`
+/// (MuJoCo's `y − y0 = a0 + a1 (x − x0)`, `y0`, `x0` the joints' qpos0), and
+/// warnings for the equalities that are not written.
+fn equality_mimics(model: &Model) -> (Mimics, Vec<String>) {
+    let mut out = Mimics::default();
+    let mut warnings = Vec::new();
+    let single = |name: &str| {
+        model
+            .joint_index(name)
+            .map(|j| &model.joints()[j])
+            .filter(|j| j.joint_type.dof() == 1 && j.mimic.is_none() && j.variable.is_some())
+    };
+    for e in model.equalities() {
+        let skip = |why: &str| format!("{} is not written to URDF: {why}", e.describe());
+        let Some((j1, j2, a0, a1)) = e.linear_joint_coupling() else {
+            warnings.push(skip("URDF holds only linear joint couplings (as <mimic>)"));
+            continue;
+        };
+        if j2.is_empty() {
+            warnings.push(skip("a joint held at a value has no URDF form"));
+            continue;
+        }
+        let (Some(y), Some(x)) = (single(&j1), single(&j2)) else {
+            warnings.push(skip(
+                "both joints must be single-variable joints of the model",
+            ));
+            continue;
+        };
+        // A joint mimics one joint; following mimics must not come back to it.
+        let mut at = j2.clone();
+        let mut cycle = at == j1;
+        while let Some((next, _, _)) = out.get(&at) {
+            at = next.clone();
+            cycle |= at == j1;
+        }
+        if out.contains_key(&j1) || cycle {
+            warnings.push(skip(
+                "joint1 already follows another joint, or the couplings form a cycle",
+            ));
+            continue;
+        }
+        let offset = reference(y) + a0 - a1 * reference(x);
+        out.insert(j1, (j2, a1, offset));
+    }
+    (out, warnings)
 }
 
 /// XML 1.0 cannot hold most control characters, not even as `&#...;`.
@@ -162,22 +251,10 @@ fn urdf_form(t: &ConstTransform, model: &Model) -> Option<([f64; 3], [f64; 3])> 
     ))
 }
 
+/// Text escaped for XML content or an attribute value: the one escaper
+/// ([`crate::escape::xml_text`]).
 fn esc(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&apos;"),
-            '\n' => out.push_str("&#10;"),
-            '\r' => out.push_str("&#13;"),
-            '\t' => out.push_str("&#9;"),
-            c => out.push(c),
-        }
-    }
-    out
+    crate::escape::xml_text(s)
 }
 
 /// Numbers print in Rust's shortest round-trip form (`0.1`, `1e-8`).
@@ -212,12 +289,15 @@ struct Writer<'m> {
     out: String,
     link_names: Names,
     joint_names: Names,
+    /// `<mimic>`s from equality constraints, by joint name (see [`equality_mimics`]).
+    equality_mimics: Mimics,
 }
 
 impl<'m> Writer<'m> {
     fn new(model: &'m Model) -> Self {
         Writer {
             model,
+            equality_mimics: Default::default(),
             out: String::new(),
             link_names: Names {
                 used: model.frames().iter().map(|f| f.name.clone()).collect(),
@@ -449,6 +529,14 @@ impl<'m> Writer<'m> {
                 esc(&m.joints()[mm.joint].name),
                 num(mm.multiplier),
                 num(mm.offset)
+            );
+        } else if let Some((followed, multiplier, offset)) = self.equality_mimics.get(&joint.name) {
+            let _ = writeln!(
+                self.out,
+                "    <mimic joint=\"{}\" multiplier=\"{}\" offset=\"{}\"/>",
+                esc(followed),
+                num(*multiplier),
+                num(*offset)
             );
         }
         self.extras(&joint.extras);
