@@ -39,7 +39,8 @@ pub fn joint_placements(model: &Model, data: &Data) -> Vec<JointPlacement> {
         .map(|joint| {
             let world_t_joint = data.o_m_link[joint.parent] * joint.origin.value;
             let world_axis = match joint.joint_type {
-                JointType::Fixed | JointType::Floating => None,
+                // A ball or free joint turns about no single axis.
+                JointType::Fixed | JointType::Floating | JointType::Ball | JointType::Free => None,
                 _ => Some(world_t_joint.transform_vector(joint.axis)),
             };
             JointPlacement {

@@ -103,17 +103,22 @@ fn whole_model(args: &Args) -> CmdResult {
         ));
     }
     let model = common::load_model(&args.model)?;
-    let text = if args.to == To::Mjcf {
-        fwdkin::export::mjcf::to_mjcf(&model)
+    let (text, warnings) = if args.to == To::Mjcf {
+        (fwdkin::export::mjcf::to_mjcf(&model), Vec::new())
     } else {
-        fwdkin::export::urdf::to_urdf(&model)
+        match fwdkin::export::urdf::to_urdf_with_warnings(&model) {
+            Ok((text, warnings)) => (Ok(text), warnings),
+            Err(e) => (Err(e), Vec::new()),
+        }
     };
     let text = text.map_err(|e| e.to_string())?;
     if json {
         let to = format.to_ascii_lowercase();
-        let out =
-            serde_json::json!({"model": model.name(), "to": to, "file": text, "warnings": []});
+        let out = serde_json::json!({"model": model.name(), "to": to, "file": text, "warnings": warnings});
         return common::out_str(&format!("{out}\n"));
+    }
+    for w in &warnings {
+        common::warn(w);
     }
     common::out_str(&text)
 }

@@ -121,7 +121,8 @@ pub fn run(args: Args) -> CmdResult {
             labels[3 + i] = format!("d{l}");
         }
     }
-    let names = model.variable_names();
+    // One column per velocity DOF (a ball joint has 3, a free joint 6).
+    let names = model.velocity_names();
     match args.format {
         Format::Json => {
             let mut out = json!({

@@ -38,7 +38,7 @@ pub fn run(args: Args) -> CmdResult {
     model.require_numeric().map_err(|e| e.to_string())?;
     let q_user = match &args.q {
         Some(text) => common::parse_q(&model, text).map_err(|e| format!("--q: {e}"))?,
-        None => vec![0.0; model.dof()],
+        None => model.neutral_q(),
     };
     let q = common::to_si(&model, &q_user, args.deg);
     model.check_q(&q).map_err(|e| format!("--q: {e}"))?;

@@ -148,10 +148,11 @@ fn bad(message: impl Into<String>) -> (u16, Value) {
     (400, json!({"error": message.into()}))
 }
 
-/// Reads `q` (comma-separated, rad and m; absent: zeros) and checks it.
+/// Reads `q` (comma-separated, rad and m; absent: the neutral configuration —
+/// zeros, unit quaternions for ball and free joints) and checks it.
 fn read_q(model: &Model, text: Option<&str>) -> Result<Vec<f64>, (u16, Value)> {
     let q = match text {
-        None | Some("") => vec![0.0; model.dof()],
+        None | Some("") => model.neutral_q(),
         Some(t) => common::parse_q(model, t).map_err(|e| bad(format!("q: {e}")))?,
     };
     model.check_q(&q).map_err(|e| bad(e.to_string()))?;
