@@ -134,8 +134,15 @@ fn analyze_planar_2r() {
         ),
         (&2.into(), &2.into(), &false.into(), &0.into(), &2.into())
     );
-    // Default task for a planar chain: planar (x, y, yaw), m = 3 > n.
-    let v = json(&["analyze", "builtin:planar2r", "--format", "json"]);
+    // --task planar adds the angle: (x, y, yaw), m = 3 > n.
+    let v = json(&[
+        "analyze",
+        "builtin:planar2r",
+        "--task",
+        "planar",
+        "--format",
+        "json",
+    ]);
     assert_eq!(v["task"], "planar");
     assert_eq!((&v["m"], &v["jacobian_rank"]), (&3.into(), &2.into()));
     // x alone: redundant of degree 1.
@@ -287,4 +294,23 @@ fn manipulability_is_of_the_geometric_jacobian_whatever_is_printed() {
     assert!(base > 0.01);
     assert!((w(&["--kind", "zyz"]) - base).abs() < 1e-15);
     assert!((w(&["--in", "frame"]) - base).abs() < 1e-15);
+}
+
+/// Regression: `jacobian` defaulted to planar-position and `analyze` to
+/// planar (m = 3), so `analyze builtin:planar2r` reported a rank deficiency
+/// the arm does not have for its default task.
+#[test]
+fn jacobian_and_analyze_share_one_default_task() {
+    for (model, m, redundant) in [
+        ("builtin:planar2r", 2, false),
+        ("builtin:planar3r", 2, true),
+        ("builtin:puma560", 6, false),
+    ] {
+        let a = json(&["analyze", model, "--format", "json"]);
+        let j = json(&["jacobian", model, "--format", "json"]);
+        assert_eq!(a["task"], j["task"], "{model}");
+        assert_eq!(a["m"], m, "{model}");
+        assert_eq!(a["redundant"], redundant, "{model}");
+        assert_eq!(a["full_rank"], true, "{model}");
+    }
 }

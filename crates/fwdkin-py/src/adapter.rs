@@ -236,12 +236,10 @@ pub fn manipulability(
 /// The task rows of `task` (`None`: as `fwdkin jacobian`, `planar-position`
 /// for a planar chain, else `pose`).
 pub fn task_rows(model: &Model, frame: usize, task: Option<&str>) -> Result<Vec<usize>> {
-    let name = match task {
-        Some(t) => t,
-        None if fwdkin::analysis::check_planar(model, Some(frame)).is_ok() => "planar-position",
-        None => "pose",
-    };
-    Ok(fwdkin::analysis::Task::parse(name)?.rows)
+    Ok(match task {
+        Some(t) => fwdkin::analysis::Task::parse(t)?.rows,
+        None => fwdkin::analysis::default_task(model, frame).rows,
+    })
 }
 
 /// What checking the rows of `q` found: the first non-finite joint value

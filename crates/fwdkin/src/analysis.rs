@@ -96,6 +96,27 @@ fn chain_of(model: &Model, frame: usize) -> Vec<usize> {
     model.chain_to_link(model.frames()[frame].link)
 }
 
+/// The task a frame is analysed for when none is named, the one default of
+/// `fwdkin jacobian`, `fwdkin analyze` and the Python package: the position
+/// in the plane (`planar-position`, m = 2) for a frame that moves in a plane
+/// (so a planar 2R arm is not redundant and a planar 3R arm is, by one, for
+/// positioning, as Siciliano et al. count it), else the full pose (m = 6).
+///
+/// ```
+/// use fwdkin::analysis::default_task;
+/// let m = fwdkin::load("builtin:planar3r").unwrap();
+/// let tool = m.frame_index("tool").unwrap();
+/// assert_eq!(default_task(&m, tool).m(), 2);
+/// ```
+pub fn default_task(model: &Model, frame: usize) -> Task {
+    let name = if check_planar(model, Some(frame)).is_ok() {
+        "planar-position"
+    } else {
+        "pose"
+    };
+    Task::parse(name).expect("the built-in task names parse")
+}
+
 /// Checks that the chain from the root to `frame` (every joint, if `None`)
 /// moves in the world x-y plane: every revolute, continuous and zero-pitch
 /// helical axis parallel to the world z axis, every prismatic axis
@@ -393,7 +414,7 @@ pub fn analyze_within(model: &Model, opts: &AnalysisOptions, max_work: u64) -> R
     let planar = check_planar(model, Some(frame)).is_ok();
     let task = match &opts.task {
         Some(t) => t.clone(),
-        None => Task::parse(if planar { "planar" } else { "pose" })?,
+        None => default_task(model, frame),
     };
     // Velocity DOF (Jacobian columns) that move the frame: those of its
     // chain's joints (mimics resolved to the variable they follow); and the

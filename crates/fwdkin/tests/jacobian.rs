@@ -379,11 +379,13 @@ fn six_axis_arms_have_n_6_m_6_rank_6() {
 #[test]
 fn planar_3r_arm_is_redundant_for_a_planar_position_task() {
     let m = planar3([1.0, 1.0, 1.0]);
-    let a = analyze(&m, &AnalysisOptions::default()).unwrap();
+    let a = analyze(&m, &opts("planar")).unwrap();
     assert!(a.planar);
     assert_eq!(a.task.name, "planar");
     assert_eq!((a.n, a.m, a.redundant, a.jacobian_rank), (3, 3, false, 3));
-    let a = analyze(&m, &opts("planar-position")).unwrap();
+    // The default task of a planar chain is the position in the plane.
+    let a = analyze(&m, &AnalysisOptions::default()).unwrap();
+    assert_eq!(a.task.name, "planar-position");
     assert_eq!(
         (a.n, a.m, a.redundant, a.degree, a.jacobian_rank),
         (3, 2, true, 1, 2)
@@ -429,10 +431,8 @@ fn two_parallel_prismatic_joints_lose_rank() {
         ConstTransform::from_pose(Pose::trans(0.5, 0.0, 0.0)),
     );
     let m = b.build().unwrap();
-    let o = AnalysisOptions {
-        singularities: true,
-        ..Default::default()
-    };
+    let mut o = opts("planar");
+    o.singularities = true;
     let a = analyze(&m, &o).unwrap();
     assert!(a.planar);
     assert_eq!((a.n, a.m, a.redundant, a.jacobian_rank), (3, 3, false, 2));
@@ -610,13 +610,13 @@ fn builtin_arms_n_m_and_rank() {
             "{name} {task}"
         );
     }
-    // The default task follows the chain: planar for planar3r, pose for puma560.
+    // The default task follows the chain: planar-position for planar3r, pose for puma560.
     let a = analyze(
         &fwdkin::builtin::load("planar3r").unwrap(),
         &AnalysisOptions::default(),
     )
     .unwrap();
-    assert!(a.planar && a.task.name == "planar");
+    assert!(a.planar && a.task.name == "planar-position");
     let a = analyze(
         &fwdkin::builtin::load("puma560").unwrap(),
         &AnalysisOptions::default(),

@@ -11,7 +11,7 @@ pub struct Args {
     /// The model: a .toml or .urdf file, or builtin:NAME.
     pub model: String,
     /// The task: position, orientation, pose, planar, planar-position, or
-    /// components such as x,y,z,yaw (default: planar for a planar chain, else pose).
+    /// components such as x,y,z,yaw (default: planar-position for a planar chain, else pose).
     #[arg(long)]
     pub task: Option<String>,
     /// The frame (default: the end effector).

@@ -2,7 +2,7 @@
 //! the manipulability measure.
 
 use crate::common::{self, CmdResult, Format, ModelAtQ};
-use fwdkin::analysis::{check_planar, Task};
+use fwdkin::analysis::Task;
 use fwdkin::jacobian::{Reference, ROW_LABELS};
 use fwdkin::orientation::Representation;
 use serde_json::json;
@@ -94,11 +94,9 @@ pub fn run(args: Args) -> CmdResult {
             (j, Some(phi))
         }
     };
-    let planar = check_planar(&model, Some(frame)).is_ok();
     let task = match &args.task {
         Some(t) => Task::parse(t).map_err(|e| e.to_string())?,
-        None => Task::parse(if planar { "planar-position" } else { "pose" })
-            .map_err(|e| e.to_string())?,
+        None => fwdkin::analysis::default_task(&model, frame),
     };
     // Yoshikawa's measure is of the geometric Jacobian in base axes, whatever is printed.
     let w = if reference == Reference::World && repr.is_none() {
