@@ -1,19 +1,21 @@
 // The README's pictures of `fwdkin view`, taken in headless Chromium:
 //
-//   AMENT_PREFIX_PATH=/path/to/prefix npm run screenshots      # from this folder
+//   AMENT_PREFIX_PATH=/path/to/prefix npm run screenshots [OUT]  # from this folder
 //
 // AMENT_PREFIX_PATH: a prefix holding `share/example-robot-data/` (e.g.
 // `cmeel.prefix` of the example-robot-data wheel on PyPI, or a ROS 2
 // install), for the Panda's and Talos's meshes; without it the Panda's
 // meshes are placeholders and the humanoid is the synthetic humanoid32 skeleton.
-// Writes docs/images/view-*.png (pngquant-compressed when pngquant is installed).
+// Writes OUT/view-*.png (default: target/images at the repository root;
+// pngquant-compressed when pngquant is installed), never over the committed
+// pictures: to update those, `cp target/images/view-*.png docs/images/`.
 import { execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, statSync } from 'node:fs';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
 import { startViewer, launchBrowser, repoRoot } from './harness.mjs';
 
-const out = path.join(repoRoot, 'docs/images');
+const out = path.resolve(process.argv[2] ?? path.join(repoRoot, 'target/images'));
 mkdirSync(out, { recursive: true });
 const share = process.env.AMENT_PREFIX_PATH && `${process.env.AMENT_PREFIX_PATH.split(':')[0]}/share`;
 const talos = share && `${share}/example-robot-data/robots/talos_data/robots/talos_full_v2.urdf`;
@@ -53,6 +55,7 @@ try {
     await page.close();
     v.stop();
   }
+  console.log(`to update the committed pictures: cp ${out}/view-*.png docs/images/`);
 } finally {
   await browser.close();
 }
