@@ -175,10 +175,12 @@ pub fn detect_format(path: &str) -> FileFormat {
 /// does not start like XML.
 fn sniff_root_element(path: &str) -> Option<String> {
     use std::io::Read;
-    let file = std::fs::File::open(path).ok()?;
-    if !file.metadata().ok()?.is_file() {
+    // Only a regular file is sniffed: opening a FIFO would block, and reading
+    // from it would take the bytes the loader needs.
+    if !std::fs::metadata(path).ok()?.is_file() {
         return None;
     }
+    let file = std::fs::File::open(path).ok()?;
     let mut head = Vec::new();
     file.take(64 * 1024).read_to_end(&mut head).ok()?;
     let text = String::from_utf8_lossy(&head);
