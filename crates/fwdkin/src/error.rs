@@ -187,6 +187,22 @@ pub fn number(x: f64) -> String {
     }
 }
 
+/// The reason of an I/O error as one clean line: the system's message
+/// without the `(os error N)` tail, e.g. `No such file or directory`.
+///
+/// ```
+/// let e = std::io::Error::from_raw_os_error(2);
+/// assert_eq!(fwdkin::error::io_reason(&e), "No such file or directory");
+/// ```
+pub fn io_reason(e: &std::io::Error) -> String {
+    let text = e.to_string();
+    let clean = match text.rfind(" (os error ") {
+        Some(i) if text.ends_with(')') => &text[..i],
+        _ => &text,
+    };
+    clean.replace(['\n', '\r'], " ")
+}
+
 /// fwdkin's result type.
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 

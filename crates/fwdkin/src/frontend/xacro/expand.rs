@@ -66,8 +66,13 @@ impl Expander {
 
     fn read_file(&mut self, path: &Path, at: Option<&Location>) -> Res<String> {
         let shown = path.display().to_string();
-        let text = std::fs::read(path)
-            .map_err(|e| e.to_string())
+        // Through the one bounded reader: regular files (or FIFOs) up to the
+        // model-file size limit, so an include of /dev/zero cannot exhaust memory.
+        let text = crate::input::read_bytes(&shown)
+            .map_err(|e| match e {
+                Error::Io { message, .. } => message,
+                other => other.to_string(),
+            })
             .and_then(|b| String::from_utf8(b).map_err(|_| "not UTF-8".to_string()));
         match text {
             Ok(t) => {
