@@ -39,6 +39,7 @@ use crate::model::Model;
 use crate::pose::Vec3;
 use occupancy::{Lattice, SharedGrid};
 use sampling::Sampler;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Samples per chunk: the unit of parallel work and of random streams.
 pub const CHUNK: usize = 4096;
@@ -198,24 +199,29 @@ impl PositionKernel<'_> {
     }
 }
 
-/// Maps `f` over chunk indices `0..n` (on all cores with feature
+/// Maps `f` over chunk indices `range` (on all cores with feature
 /// `parallel`), results in chunk order.
 fn map_chunks<S, T: Send>(
-    n: u64,
+    range: std::ops::Range<u64>,
     init: impl Fn() -> S + Sync + Send,
     f: impl Fn(&mut S, u64) -> T + Sync + Send,
 ) -> Vec<T> {
     #[cfg(feature = "parallel")]
     {
         use rayon::prelude::*;
-        (0..n).into_par_iter().map_init(init, f).collect()
+        range.into_par_iter().map_init(init, f).collect()
     }
     #[cfg(not(feature = "parallel"))]
     {
         let mut s = init();
-        (0..n).map(|c| f(&mut s, c)).collect()
+        range.map(|c| f(&mut s, c)).collect()
     }
 }
+
+/// Chunks computed together before their statistics are merged: memory is
+/// bounded by one wave (not by the number of samples), and an observer that
+/// writes chunks in order needs to hold at most one wave of them.
+pub const WAVE_CHUNKS: u64 = 256;
 
 /// What a chunk of the main pass reports.
 struct ChunkStats {
@@ -227,8 +233,26 @@ struct ChunkStats {
     coarse_outside: Vec<Vec3>,
 }
 
+impl ChunkStats {
+    /// Adds a later chunk's statistics to these.
+    fn merge(&mut self, s: ChunkStats) {
+        for a in 0..3 {
+            self.min[a] = self.min[a].min(s.min[a]);
+            self.max[a] = self.max[a].max(s.max[a]);
+        }
+        self.reach2 = self.reach2.max(s.reach2);
+        self.plane_distance = self.plane_distance.max(s.plane_distance);
+        self.outside.extend(s.outside);
+        self.coarse_outside.extend(s.coarse_outside);
+    }
+}
+
 /// Samples the workspace of `model` and measures it; `observer`, if any,
 /// sees every chunk of samples (to keep positions, draw a progress bar).
+///
+/// Memory does not follow `options.samples`: chunks are computed in waves of
+/// [`WAVE_CHUNKS`] and merged as they finish, and the occupancy grid has at
+/// most [`occupancy::MAX_CELLS`] cells.
 ///
 /// Errors: unbound parameters, an unknown frame or joint in the options, a
 /// joint without limits or range, zero samples, too many joints for Sobol.
@@ -236,6 +260,18 @@ pub fn sample(
     model: &Model,
     options: &Options,
     observer: Option<Observer<'_>>,
+) -> Result<Workspace> {
+    sample_until(model, options, observer, &AtomicBool::new(false))
+}
+
+/// [`sample`] that stops between waves once `stop` is set (by a Ctrl-C
+/// handler, a deadline), with [`Error::Unsupported`] `"interrupted after N
+/// of M samples"`: the observer has then seen exactly the first N samples.
+pub fn sample_until(
+    model: &Model,
+    options: &Options,
+    observer: Option<Observer<'_>>,
+    stop: &AtomicBool,
 ) -> Result<Workspace> {
     model.require_numeric()?;
     let frame_index = match &options.frame {
@@ -266,7 +302,7 @@ pub fn sample(
     let pilot = sampling::pilot_sampler(&ranges, PILOT_SAMPLES, options.seed);
     let dof = sampler.dof();
     let pilot_points: Vec<Vec3> = map_chunks(
-        pilot.count.div_ceil(CHUNK as u64),
+        0..pilot.count.div_ceil(CHUNK as u64),
         || kernel.scratch(dof),
         |s, c| {
             let (_, n) = kernel.run(&pilot, c, s)?;
@@ -296,8 +332,8 @@ pub fn sample(
         };
         let coarse = (subset >= 64)
             .then(|| SharedGrid::new(plan_lattice(&pilot_points, &plane, planar, subset)));
-        let stats = map_chunks(
-            sampler.count.div_ceil(CHUNK as u64),
+        let wave_stats = |range| map_chunks(
+            range,
             || kernel.scratch(dof),
             |s, c| {
                 let (first, n) = kernel.run(&sampler, c, s)?;
@@ -340,29 +376,44 @@ pub fn sample(
                 }
                 Ok(st)
             },
-        )
-        .into_iter()
-        .collect::<Result<Vec<_>>>()?;
-        let plane_distance = stats.iter().map(|s| s.plane_distance).fold(0.0, f64::max);
-        if planar && plane_distance > 10.0 * tolerance {
+        );
+        let total_chunks = sampler.count.div_ceil(CHUNK as u64);
+        let mut merged = ChunkStats {
+            min: [f64::INFINITY; 3],
+            max: [f64::NEG_INFINITY; 3],
+            reach2: 0.0,
+            plane_distance: 0.0,
+            outside: Vec::new(),
+            coarse_outside: Vec::new(),
+        };
+        let mut wave = 0;
+        while wave < total_chunks {
+            if stop.load(Ordering::Relaxed) {
+                return Err(Error::Unsupported(format!(
+                    "interrupted after {} of {} samples",
+                    (wave * CHUNK as u64).min(sampler.count),
+                    sampler.count
+                )));
+            }
+            let end = (wave + WAVE_CHUNKS).min(total_chunks);
+            for st in wave_stats(wave..end) {
+                merged.merge(st?);
+            }
+            wave = end;
+        }
+        if planar && merged.plane_distance > 10.0 * tolerance {
             // The pilot looked planar, the samples are not: measure a volume.
             planar = false;
             continue;
         }
-        let mut bbox_min = [f64::INFINITY; 3];
-        let mut bbox_max = [f64::NEG_INFINITY; 3];
-        let mut reach2: f64 = 0.0;
-        let mut outside = Vec::new();
-        let mut coarse_outside = Vec::new();
-        for s in stats {
-            for a in 0..3 {
-                bbox_min[a] = bbox_min[a].min(s.min[a]);
-                bbox_max[a] = bbox_max[a].max(s.max[a]);
-            }
-            reach2 = reach2.max(s.reach2);
-            outside.extend(s.outside);
-            coarse_outside.extend(s.coarse_outside);
-        }
+        let ChunkStats {
+            min: bbox_min,
+            max: bbox_max,
+            reach2,
+            outside,
+            coarse_outside,
+            ..
+        } = merged;
         let (lattice, bits) = grid.finish(&outside);
         let m = match coarse {
             Some(cg) => {
