@@ -5,6 +5,7 @@
 
 mod cmd;
 mod common;
+mod limits;
 mod render;
 
 use clap::{Parser, Subcommand};
@@ -95,11 +96,17 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
+            let interrupted = limits::interrupted();
             // One line, whatever the error says, with no control character
             // from a hostile name reaching the terminal.
             let line = e.replace('\n', " ");
             eprintln!("fwdkin: error: {}", fwdkin::escape::terminal_text(&line));
-            ExitCode::FAILURE
+            // 128 + SIGINT, as a shell reports a command Ctrl-C stopped.
+            if interrupted {
+                ExitCode::from(130)
+            } else {
+                ExitCode::FAILURE
+            }
         }
     }
 }

@@ -72,7 +72,9 @@ fn time_ns(stat: Statistic, reps: usize, items: usize, mut f: impl FnMut()) -> f
     f();
     let once = start.elapsed().as_secs_f64().max(1e-9);
     let passes = ((2e-3 / once).ceil() as usize).max(1);
+    // Ctrl-C ends the repetitions early; `run` then reports the interruption.
     let mut samples: Vec<f64> = (0..reps.max(1))
+        .take_while(|&i| i == 0 || !crate::limits::interrupted())
         .map(|_| {
             let t = Instant::now();
             for _ in 0..passes {
@@ -86,6 +88,30 @@ fn time_ns(stat: Statistic, reps: usize, items: usize, mut f: impl FnMut()) -> f
         Statistic::Median => samples[samples.len() / 2],
         Statistic::Min => samples[0],
     }
+}
+
+/// Checks `--configs` and `--reps` against their limits, and the memory the
+/// configurations and poses take, before anything is allocated.
+fn check_sizes(args: &Args, dof: usize, frames: usize) -> CmdResult {
+    use crate::limits::{CONFIGS, MEMORY, REPS};
+    CONFIGS.check(args.configs as u64)?;
+    REPS.check(args.reps as u64)?;
+    // Per configuration: q twice (batch and one Vec each), a Vec header, the poses.
+    let per_config = (2 * dof * size_of::<f64>() + size_of::<Vec<f64>>())
+        .saturating_add(frames.saturating_mul(size_of::<Pose>()));
+    let bytes = (args.configs as u64).saturating_mul(per_config as u64);
+    let max = MEMORY.max()?;
+    if bytes > max {
+        return Err(format!(
+            "--configs {} needs about {} MB for this model, over the limit of {} MB \
+             (set {}={bytes} to allow it)",
+            args.configs,
+            bytes >> 20,
+            max >> 20,
+            MEMORY.env
+        ));
+    }
+    Ok(())
 }
 
 /// The most worker threads `--threads` accepts.
@@ -108,6 +134,9 @@ pub fn run(args: Args) -> CmdResult {
     };
     let n = args.configs;
     let dof = model.dof();
+    let ee = leaf_frames(&model);
+    check_sizes(&args, dof, ee.len())?;
+    crate::limits::watch_ctrl_c();
     let qs = random_configs(&model, n);
     let configs: Vec<Vec<f64>> = (0..n)
         .map(|i| (0..dof).map(|v| qs[v * n + i]).collect())
@@ -123,7 +152,6 @@ pub fn run(args: Args) -> CmdResult {
         black_box(&data.o_m_frame);
     });
 
-    let ee = leaf_frames(&model);
     let batch = BatchFk::new(&model, &ee).map_err(|e| e.to_string())?;
     let mut out = vec![Pose::IDENTITY; n * ee.len()];
     let one_thread = time_ns(args.statistic, args.reps, n, || {
@@ -143,6 +171,9 @@ pub fn run(args: Args) -> CmdResult {
         })
     });
 
+    if crate::limits::interrupted() {
+        return Err("interrupted (Ctrl-C) before the measurements were complete".into());
+    }
     let ee_names: Vec<&str> = ee
         .iter()
         .map(|&f| model.frames()[f].name.as_str())

@@ -2,7 +2,8 @@
 
 use crate::common::{self, CmdResult, Format, FramesOutput, Repr};
 use fwdkin::{Data, Model, Pose};
-use std::io::{self, BufRead, Write};
+use crate::limits::LINE;
+use std::io::{self, BufRead, Read, Write};
 
 /// Which frames `--frames` prints.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -88,10 +89,20 @@ pub fn run(args: Args) -> CmdResult {
             };
             fk.print(&mut out, &q, None)
         }
-        Some(path) if path == "-" => fk.stream(io::stdin().lock(), "<stdin>", &mut out),
         Some(path) => {
-            let file = std::fs::File::open(path).map_err(|e| format!("cannot read {path}: {e}"))?;
-            fk.stream(io::BufReader::new(file), path, &mut out)
+            // Buffered: a line-buffered stdout costs a system call per pose.
+            // `stream` flushes whenever it waits for input.
+            let mut out = io::BufWriter::with_capacity(1 << 16, out);
+            if path == "-" {
+                fk.stream(io::stdin().lock(), "<stdin>", &mut out)
+            } else {
+                let reason = |e: io::Error| format!("cannot read {path}: {}", fwdkin::error::io_reason(&e));
+                let file = std::fs::File::open(path).map_err(reason)?;
+                if file.metadata().map_err(reason)?.is_dir() {
+                    return Err(format!("cannot read {path}: is a directory"));
+                }
+                fk.stream(file, path, &mut out)
+            }
         }
     }
 }
@@ -178,10 +189,57 @@ impl Fk<'_> {
 
     /// Evaluates one configuration per line of `input` (named `name` in
     /// errors), printing each result as soon as it is computed.
-    fn stream(&mut self, input: impl BufRead, name: &str, out: &mut impl Write) -> CmdResult {
-        for (i, line) in input.lines().enumerate() {
-            let context = format!("{name}:{}", i + 1);
-            let line = line.map_err(|e| format!("{context}: cannot read: {e}"))?;
+    ///
+    /// Memory is one line at most: a line longer than [`LINE`] is an error
+    /// at that line (so `/dev/zero` ends at once). Ctrl-C stops between two
+    /// lines, after the output so far is flushed: every line written is whole.
+    fn stream(&mut self, input: impl Read, name: &str, out: &mut impl Write) -> CmdResult {
+        let max = LINE.max()?;
+        crate::limits::watch_ctrl_c();
+        let mut input = io::BufReader::with_capacity(1 << 16, input);
+        let mut bytes = Vec::new();
+        let mut number = 0u64;
+        loop {
+            // About to wait for input: whoever sent the last lines gets their poses now.
+            if input.buffer().is_empty() {
+                out.flush().map_err(common::write_error)?;
+            }
+            if crate::limits::interrupted() {
+                out.flush().map_err(common::write_error)?;
+                return Err(format!(
+                    "interrupted (Ctrl-C) after {name}:{number}; the output so far is complete"
+                ));
+            }
+            bytes.clear();
+            let read = (&mut input)
+                .take(max.saturating_add(1))
+                .read_until(b'\n', &mut bytes)
+                .map_err(|e| {
+                    format!(
+                        "{name}:{}: cannot read: {}",
+                        number + 1,
+                        fwdkin::error::io_reason(&e)
+                    )
+                })?;
+            if read == 0 {
+                break;
+            }
+            number += 1;
+            let context = format!("{name}:{number}");
+            let body = bytes.strip_suffix(b"\n").unwrap_or(&bytes);
+            if body.len() as u64 > max {
+                return Err(format!(
+                    "{context}: line longer than the limit of {max} bytes (set {}={} to allow longer lines)",
+                    LINE.env,
+                    max.saturating_mul(16)
+                ));
+            }
+            let line = std::str::from_utf8(body).map_err(|e| {
+                format!(
+                    "{context}:{}: not UTF-8",
+                    String::from_utf8_lossy(&body[..e.valid_up_to()]).chars().count() + 1
+                )
+            })?;
             let text = line.trim();
             // A JSON object may hold '#' in a joint name; other lines end at a comment.
             let text = if text.starts_with('{') {
