@@ -103,11 +103,6 @@ pub fn watch_ctrl_c() {
     });
 }
 
-/// The flag Ctrl-C sets once [`watch_ctrl_c`] is on.
-pub fn interrupt_flag() -> &'static AtomicBool {
-    &INTERRUPTED
-}
-
 /// Whether Ctrl-C was pressed since [`watch_ctrl_c`].
 pub fn interrupted() -> bool {
     INTERRUPTED.load(Ordering::Relaxed)

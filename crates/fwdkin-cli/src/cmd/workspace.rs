@@ -103,28 +103,39 @@ pub fn run(args: Args) -> CmdResult {
     // Checks the options (frame, ranges) before any work or file is made.
     workspace::joint_ranges(&model, &options.ranges).map_err(|e| e.to_string())?;
 
+    crate::limits::SAMPLES.check(args.samples)?;
+
     let dof = model.dof();
     let most = match args.plot.as_deref().map(ImageFormat::of) {
         Some(Ok(ImageFormat::Svg)) => PLOT_POINTS_SVG,
         _ => PLOT_POINTS_PNG,
     };
     let stride = args.samples.div_ceil(most).max(1);
-    // One slot per chunk, only when --out needs the positions.
-    let slots = if out_kind.is_some() {
-        args.samples.div_ceil(CHUNK as u64) as usize
-    } else {
-        0
+    // --out streams: chunks are written in sample order as they finish,
+    // holding at most one wave of them.
+    let points_out = match (out_kind, &args.out) {
+        (Some(kind), Some(path)) => Some(Mutex::new(PointsFile::create(
+            path,
+            kind,
+            &model,
+            &options,
+        )?)),
+        _ => None,
     };
-    let kept_for_out: Mutex<Vec<Option<Vec<[f64; 3]>>>> = Mutex::new(vec![None; slots]);
     let kept_for_plot: Mutex<Vec<Kept>> = Mutex::new(Vec::new());
     let done = AtomicU64::new(0);
+    let stop = AtomicBool::new(false);
+    crate::limits::watch_ctrl_c();
     let observer = |c: &Chunk<'_>| {
         let n = c.positions.len();
-        if out_kind.is_some() {
-            let mut keep = kept_for_out.lock().expect("no panics while held");
-            let slot = (c.first / CHUNK as u64) as usize;
-            if slot < keep.len() {
-                keep[slot] = Some(c.positions.to_vec());
+        if crate::limits::interrupted() {
+            stop.store(true, Ordering::Relaxed);
+        }
+        if let Some(file) = &points_out {
+            let mut file = file.lock().expect("no panics while held");
+            file.add(c.first / CHUNK as u64, c.positions);
+            if file.error.is_some() {
+                stop.store(true, Ordering::Relaxed);
             }
         }
         if args.plot.is_some() {
@@ -154,16 +165,25 @@ pub fn run(args: Args) -> CmdResult {
         if show_progress {
             s.spawn(|| progress(&done, &finished, args.samples));
         }
-        let r = workspace::sample(&model, &options, Some(&observer));
+        let r = workspace::sample_until(&model, &options, Some(&observer), &stop);
         finished.store(true, Ordering::Relaxed);
         r
-    })
-    .map_err(|e| e.to_string())?;
+    });
+    let written = match points_out {
+        Some(file) => Some(file.into_inner().expect("no panics while held").finish()?),
+        None => None,
+    };
+    let result = result.map_err(|e| {
+        if !crate::limits::interrupted() {
+            return e.to_string();
+        }
+        let kept = match (&args.out, written) {
+            (Some(path), Some(n)) => format!("; {path} holds the first {n} points"),
+            _ => String::new(),
+        };
+        format!("{e} (Ctrl-C){kept}; no measure was made")
+    })?;
 
-    if let (Some(kind), Some(path)) = (out_kind, &args.out) {
-        let chunks = kept_for_out.into_inner().expect("no panics while held");
-        write_points(path, kind, &chunks, &model, &result)?;
-    }
     if let Some(path) = &args.plot {
         let mut kept = kept_for_plot.into_inner().expect("no panics while held");
         kept.sort_by_key(|k| k.0);
@@ -200,38 +220,116 @@ fn progress(done: &AtomicU64, finished: &AtomicBool, total: u64) {
     let _ = err.flush();
 }
 
-fn write_points(
-    path: &str,
+/// A `--out` file written while the samples are computed: chunks arrive in
+/// any order within a wave and are written in sample order.
+struct PointsFile {
+    path: String,
     kind: OutKind,
-    chunks: &[Option<Vec<[f64; 3]>>],
-    model: &fwdkin::Model,
-    w: &Workspace,
-) -> CmdResult {
-    let file = std::fs::File::create(path).map_err(|e| format!("cannot create {path}: {e}"))?;
-    let mut out = io::BufWriter::new(file);
-    let werr = |e: io::Error| format!("cannot write {path}: {e}");
-    match kind {
-        OutKind::Csv => writeln!(out, "x,y,z").map_err(werr)?,
-        OutKind::Ply => write!(
+    out: io::BufWriter<std::fs::File>,
+    /// Where the PLY vertex count is, and the planned count written there:
+    /// a run stopped early writes its own count over it.
+    count_at: u64,
+    planned: u64,
+    /// The next chunk to write, and the later ones that came first.
+    next: u64,
+    pending: std::collections::BTreeMap<u64, Vec<[f64; 3]>>,
+    written: u64,
+    error: Option<String>,
+}
+
+impl PointsFile {
+    fn create(
+        path: &str,
+        kind: OutKind,
+        model: &fwdkin::Model,
+        options: &Options,
+    ) -> Result<PointsFile, String> {
+        let file = std::fs::File::create(path)
+            .map_err(|e| format!("cannot create {path}: {}", fwdkin::error::io_reason(&e)))?;
+        let mut out = io::BufWriter::new(file);
+        let frame = match &options.frame {
+            Some(name) => name.clone(),
+            None => model
+                .end_effector_frames()
+                .first()
+                .map_or_else(String::new, |&f| model.frames()[f].name.clone()),
+        };
+        let header = match kind {
+            OutKind::Csv => "x,y,z\n".to_string(),
+            OutKind::Ply => format!(
+                "ply\nformat ascii 1.0\ncomment fwdkin workspace of {}, frame {} ({}, seed {})\n\
+                 element vertex ",
+                fwdkin::escape::comment_text(model.name()),
+                fwdkin::escape::comment_text(&frame),
+                options.method,
+                options.seed,
+            ),
+        };
+        let count_at = header.len() as u64;
+        let planned = workspace::planned_samples(model, options).map_err(|e| e.to_string())?;
+        let mut text = header;
+        if kind == OutKind::Ply {
+            text.push_str(&format!(
+                "{planned}\nproperty double x\nproperty double y\nproperty double z\nend_header\n"
+            ));
+        }
+        out.write_all(text.as_bytes())
+            .map_err(|e| format!("cannot write {path}: {}", fwdkin::error::io_reason(&e)))?;
+        Ok(PointsFile {
+            path: path.to_string(),
+            kind,
             out,
-            "ply\nformat ascii 1.0\ncomment fwdkin workspace of {}, frame {}, {} samples ({}, seed {})\n\
-             element vertex {}\nproperty double x\nproperty double y\nproperty double z\nend_header\n",
-            fwdkin::escape::comment_text(model.name()),
-            fwdkin::escape::comment_text(&w.frame),
-            w.samples,
-            w.method,
-            w.seed,
-            w.samples
-        )
-        .map_err(werr)?,
+            count_at,
+            planned,
+            next: 0,
+            pending: Default::default(),
+            written: 0,
+            error: None,
+        })
     }
-    let sep = if kind == OutKind::Csv { ',' } else { ' ' };
-    for chunk in chunks.iter().flatten() {
-        for p in chunk {
-            writeln!(out, "{}{sep}{}{sep}{}", p[0], p[1], p[2]).map_err(werr)?;
+
+    /// Takes chunk number `chunk`; writes it and every waiting chunk after it
+    /// once all before it are written.
+    fn add(&mut self, chunk: u64, positions: &[[f64; 3]]) {
+        if self.error.is_some() {
+            return;
+        }
+        self.pending.insert(chunk, positions.to_vec());
+        while let Some(points) = self.pending.remove(&self.next) {
+            self.next += 1;
+            let sep = if self.kind == OutKind::Csv { ',' } else { ' ' };
+            for p in &points {
+                if let Err(e) = writeln!(self.out, "{}{sep}{}{sep}{}", p[0], p[1], p[2]) {
+                    self.error = Some(format!(
+                        "cannot write {}: {}",
+                        self.path,
+                        fwdkin::error::io_reason(&e)
+                    ));
+                    return;
+                }
+            }
+            self.written += points.len() as u64;
         }
     }
-    out.flush().map_err(werr)
+
+    /// Flushes the file and writes the PLY vertex count; the points written.
+    fn finish(mut self) -> Result<u64, String> {
+        use std::io::{Seek, SeekFrom};
+        if let Some(e) = self.error {
+            return Err(e);
+        }
+        let werr = |e: io::Error| format!("cannot write {}: {}", self.path, fwdkin::error::io_reason(&e));
+        self.out.flush().map_err(werr)?;
+        if self.kind == OutKind::Ply && self.written != self.planned {
+            // Stopped early: the real count over the planned one, padded with
+            // spaces (PLY header words are whitespace-separated).
+            let width = self.planned.to_string().len();
+            let file = self.out.get_mut();
+            file.seek(SeekFrom::Start(self.count_at)).map_err(werr)?;
+            write!(file, "{:<width$}", self.written).map_err(werr)?;
+        }
+        Ok(self.written)
+    }
 }
 
 fn plot(path: &str, spec: &str, w: &Workspace, kept: &[Kept], base: [f64; 3]) -> CmdResult {

@@ -247,6 +247,14 @@ impl ChunkStats {
     }
 }
 
+/// The number of samples [`sample`] computes for `options`: `options.samples`,
+/// or for a grid the `k^dof` it rounds down to; errors as [`sample`]'s for
+/// the ranges and the method.
+pub fn planned_samples(model: &Model, options: &Options) -> Result<u64> {
+    let ranges = joint_ranges(model, &options.ranges)?;
+    Ok(Sampler::new(options.method, options.samples, options.seed, ranges)?.count)
+}
+
 /// Samples the workspace of `model` and measures it; `observer`, if any,
 /// sees every chunk of samples (to keep positions, draw a progress bar).
 ///
