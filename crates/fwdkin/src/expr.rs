@@ -72,18 +72,18 @@ impl Expr {
 
     /// Names of the parameters this expression uses, in order of appearance.
     pub fn param_names(&self) -> Vec<&str> {
-        let mut out = Vec::new();
-        self.collect_params(&mut out);
-        out
+        let mut all = Vec::new();
+        self.collect_params(&mut all);
+        // Each name once, first appearance kept: a set, so a 10⁵-term sum
+        // of distinct parameters is not quadratic.
+        let mut seen = std::collections::HashSet::new();
+        all.retain(|n| seen.insert(*n));
+        all
     }
 
     fn collect_params<'a>(&'a self, out: &mut Vec<&'a str>) {
         match self {
-            Expr::Param(n) => {
-                if !out.contains(&n.as_str()) {
-                    out.push(n)
-                }
-            }
+            Expr::Param(n) => out.push(n),
             Expr::Neg(a) => a.collect_params(out),
             Expr::Add(a, b) | Expr::Sub(a, b) | Expr::Mul(a, b) | Expr::Div(a, b) => {
                 a.collect_params(out);

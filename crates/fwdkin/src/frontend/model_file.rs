@@ -233,6 +233,62 @@ impl Cx<'_> {
         span.start
     }
 
+    /// Values the parameters in dependency order (each one once: linear in
+    /// their number, however long a chain `p2 = "p1"`, `p3 = "p2"`, ... is);
+    /// returns those that could not be valued (an unknown name, a cycle, an
+    /// error), in their given order.
+    fn value_params<'v>(&mut self, pending: Vec<(String, &'v Num)>) -> Vec<(String, &'v Num)> {
+        use std::collections::HashMap;
+        let index: HashMap<&str, usize> = pending
+            .iter()
+            .enumerate()
+            .map(|(i, (n, _))| (n.as_str(), i))
+            .collect();
+        // waiting[i]: parameters of the file that i uses and that have no value yet;
+        // blocked: i uses a name that is not a parameter, or does not parse.
+        let mut waiting = vec![0usize; pending.len()];
+        let mut blocked = vec![false; pending.len()];
+        let mut users: Vec<Vec<usize>> = vec![Vec::new(); pending.len()];
+        for (i, (_, v)) in pending.iter().enumerate() {
+            match self.parse_expr(v) {
+                Ok(e) => {
+                    for dep in e.param_names() {
+                        match index.get(dep) {
+                            Some(&d) => {
+                                waiting[i] += 1;
+                                users[d].push(i);
+                            }
+                            None => blocked[i] = true,
+                        }
+                    }
+                }
+                Err(_) => blocked[i] = true,
+            }
+        }
+        let mut ready: Vec<usize> = (0..pending.len())
+            .filter(|&i| waiting[i] == 0 && !blocked[i])
+            .collect();
+        let mut valued = vec![false; pending.len()];
+        while let Some(i) = ready.pop() {
+            let (name, v) = &pending[i];
+            if let Ok(x) = self.number(v, &format!("parameter {name}")) {
+                self.params.insert(name.clone(), x);
+                valued[i] = true;
+                for &u in &users[i] {
+                    waiting[u] -= 1;
+                    if waiting[u] == 0 && !blocked[u] {
+                        ready.push(u);
+                    }
+                }
+            }
+        }
+        pending
+            .into_iter()
+            .zip(valued)
+            .filter_map(|(p, done)| (!done).then_some(p))
+            .collect()
+    }
+
     /// The expression a number-or-string stands for; one whose value is
     /// known now must be finite.
     fn expr(&self, v: &Num) -> Result<Expr> {
@@ -452,7 +508,7 @@ impl Cx<'_> {
 
     fn build(mut self, spec: FileSpec) -> Result<Model> {
         // Parameters first: every other value may use them. A parameter may
-        // be an expression of others, in any order (resolved in passes).
+        // be an expression of others, in any order (valued in dependency order).
         if let Some(params) = &spec.params {
             let mut pending = Vec::new();
             for (k, v) in params {
@@ -468,22 +524,9 @@ impl Cx<'_> {
                 }
                 pending.push((name.clone(), v));
             }
-            loop {
-                let before = pending.len();
-                let mut left = Vec::new();
-                for (name, v) in pending {
-                    match self.number(v, &format!("parameter {name}")) {
-                        Ok(x) => {
-                            self.params.insert(name, x);
-                        }
-                        Err(_) => left.push((name, v)),
-                    }
-                }
-                pending = left;
-                if pending.is_empty() {
-                    break;
-                }
-                if pending.len() == before {
+            pending = self.value_params(pending);
+            {
+                if !pending.is_empty() {
                     // No progress: report the first one's own error (an unknown
                     // parameter, or a cycle).
                     let (name, v) = &pending[0];
@@ -855,11 +898,57 @@ impl Cx<'_> {
             if model.frame_index(name).is_ok() {
                 return self.err(s.name.span(), format!("frame '{name}' already exists"));
             }
+            let (parent, placement) = collapse_chain(&model, s.parent.get_ref(), placement, unbound);
             // What is left to go wrong is the parent.
             model = model
-                .with_frame(name.clone(), s.parent.get_ref(), placement)
+                .with_frame(name.clone(), &parent, placement)
                 .map_err(|e| self.located(s.parent.span(), e))?;
         }
         Ok(model)
     }
+}
+
+/// Elementary transforms a frame's placement keeps before a chain of frames
+/// (`[[frames]]` whose parent is another frame) is folded into one pose.
+const MAX_FRAME_SEQUENCE: usize = 64;
+
+/// The parent and placement to add a frame with. A frame on a frame gets
+/// its parent's sequence in front of its own, so a chain of n frames would
+/// hold n² elementary transforms; past [`MAX_FRAME_SEQUENCE`] the placement
+/// is folded into its pose on the parent's link (exact: every value is a
+/// number when no parameter is unbound; otherwise the sequence is kept).
+fn collapse_chain(
+    model: &Model,
+    parent: &str,
+    placement: ConstTransform,
+    unbound: &[String],
+) -> (String, ConstTransform) {
+    let keep = (parent.to_string(), placement.clone());
+    let Ok(f) = model.frame_index(parent) else {
+        return keep;
+    };
+    let pf = &model.frames()[f];
+    if !unbound.is_empty()
+        || pf.placement.sequence.len() + placement.sequence.len() <= MAX_FRAME_SEQUENCE
+    {
+        return keep;
+    }
+    // The link by name, unless a frame of that name would be taken instead
+    // (with_frame looks for a frame first): then only if that frame sits at
+    // the link's origin.
+    let link = &model.links()[pf.link].name;
+    let link_is_safe = match model.frame_index(link) {
+        Ok(lf) => {
+            let lf = &model.frames()[lf];
+            lf.link == pf.link && lf.placement.is_identity()
+        }
+        Err(_) => true,
+    };
+    if !link_is_safe {
+        return keep;
+    }
+    (
+        link.clone(),
+        ConstTransform::from_pose(pf.placement.value * placement.value),
+    )
 }
