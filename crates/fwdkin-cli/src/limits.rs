@@ -49,6 +49,13 @@ pub const LINE: Limit = Limit {
     default: 1 << 20,
 };
 
+/// `symbolic`: terms of the expanded closed form before the nested form is printed instead.
+pub const SYMBOLIC_TERMS: Limit = Limit {
+    what: "the expanded closed form's terms",
+    env: "FWDKIN_MAX_SYMBOLIC_TERMS",
+    default: fwdkin::symbolic::MAX_TERMS as u64,
+};
+
 /// The most memory a command may plan to hold for the sizes asked of it, in bytes.
 pub const MEMORY: Limit = Limit {
     what: "the memory needed",

@@ -1,7 +1,7 @@
 //! `fwdkin symbolic`: the closed-form pose of a frame as text, LaTeX or code.
 
 use crate::common::{load_model, CmdResult};
-use fwdkin::symbolic::{forward_kinematics, Language, Options};
+use fwdkin::symbolic::{forward_kinematics_bounded, nested_forward_kinematics, Language, Options};
 
 /// Output formats of `fwdkin symbolic`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -38,6 +38,11 @@ pub struct Args {
     /// into π/2, changing the result by up to about that much).
     #[arg(long, value_name = "TOL", default_value_t = 1e-12)]
     pub snap_angles: f64,
+    /// Print the nested form: the chain as a product of per-joint matrices
+    /// (linear in the joints; text only). Chosen by itself, with a warning,
+    /// when the expanded form would exceed FWDKIN_MAX_SYMBOLIC_TERMS terms.
+    #[arg(long)]
+    pub nested: bool,
     /// Name of the generated function (rust, c, python).
     #[arg(long, default_value = "fk")]
     pub name: String,
@@ -60,13 +65,46 @@ pub fn run(args: Args) -> CmdResult {
         Some(f) => f.clone(),
         None => default_frame(&model)?,
     };
-    let fk = forward_kinematics(&model, &frame, &options).map_err(|e| e.to_string())?;
     if !fwdkin::escape::is_identifier(&args.name) {
         return Err(format!(
             "--name '{}' is not an identifier (letters, digits and '_', not starting with a digit or '__', no keyword of Rust, C or Python)",
             args.name
         ));
     }
+    let nested_text = |why: Option<String>| -> CmdResult {
+        if args.format != Format::Text {
+            let why = why.map_or(String::new(), |w| format!("{w}; "));
+            return Err(format!(
+                "{why}the nested form is printed as text only (--format text)"
+            ));
+        }
+        let nested = nested_forward_kinematics(&model, &frame, &options).map_err(|e| e.to_string())?;
+        if let Some(why) = why {
+            crate::common::warn(&format!("{why}; printing the nested form instead"));
+        }
+        crate::out!("{}", fwdkin::escape::terminal_lines(&nested.to_text()));
+        Ok(())
+    };
+    if args.nested {
+        return nested_text(None);
+    }
+    let max_terms = crate::limits::SYMBOLIC_TERMS.max()? as usize;
+    let fk = match forward_kinematics_bounded(&model, &frame, &options, max_terms) {
+        Ok(fk) => fk,
+        // Too large to expand: the nested form, said so on stderr.
+        Err(fwdkin::Error::Unsupported(why)) if why.starts_with("the expanded closed form") => {
+            let why = why
+                .split("; use the nested form")
+                .next()
+                .unwrap_or(&why)
+                .to_string();
+            return nested_text(Some(format!(
+                "{why} (set {} to raise the bound)",
+                crate::limits::SYMBOLIC_TERMS.env
+            )));
+        }
+        Err(e) => return Err(e.to_string()),
+    };
     let out = match args.format {
         // Text is for a terminal: no control character of a name reaches it.
         Format::Text => fwdkin::escape::terminal_lines(&fk.to_text()),

@@ -177,7 +177,40 @@ fn finite_expr(e: &SymExpr) -> bool {
 /// polynomial form (an angle that is not linear in its parameters, a division
 /// by a parameter).
 pub fn forward_kinematics(model: &Model, frame: &str, options: &Options) -> Result<SymbolicFk> {
+    forward_kinematics_bounded(model, frame, options, MAX_TERMS)
+}
+
+/// Terms the twelve entries of an expanded closed form may hold in all
+/// before [`forward_kinematics`] stops: the expansion of a general chain
+/// grows about fivefold every two joints, and this bound (about a 10-joint
+/// general chain, a second or two of work) keeps the wait short.
+/// [`nested_forward_kinematics`] has no such growth.
+pub const MAX_TERMS: usize = 6_000;
+
+/// The terms of the rotation and position entries so far.
+fn chain_terms(chain: &chain::Chain) -> usize {
+    chain
+        .r
+        .iter()
+        .flatten()
+        .chain(chain.p.iter())
+        .map(SymExpr::len)
+        .sum()
+}
+
+/// [`forward_kinematics`] with its own bound on the terms of the expanded
+/// form: past `max_terms` it stops, after the joint that crossed it (each
+/// joint at most multiplies the size by a small constant), with an
+/// [`Error::Unsupported`] that says where expansion stopped and points to
+/// [`nested_forward_kinematics`].
+pub fn forward_kinematics_bounded(
+    model: &Model,
+    frame: &str,
+    options: &Options,
+    max_terms: usize,
+) -> Result<SymbolicFk> {
     let f = model.frame(frame)?;
+    let joints_on_path = model.chain_to_link(f.link).len();
     let mut chain = chain::Chain::new(model.params(), options);
     // After each step every coefficient must be finite: an overflow is an
     // error naming the joint, never an `inf θ1` in the result.
@@ -200,8 +233,17 @@ pub fn forward_kinematics(model: &Model, frame: &str, options: &Options) -> Resu
     };
     chain.apply_const(model.base())?;
     check(&chain, &|| "the base transform".into())?;
-    for j in model.chain_to_link(f.link) {
+    for (k, j) in model.chain_to_link(f.link).into_iter().enumerate() {
         let joint = &model.joints()[j];
+        let terms = chain_terms(&chain);
+        if terms > max_terms {
+            return Err(Error::Unsupported(format!(
+                "the expanded closed form of frame '{frame}' has {terms} terms after {k} of \
+                 {joints_on_path} joints, over the bound of {max_terms} (it grows exponentially \
+                 with the joints); use the nested form (`fwdkin symbolic --nested`), a product \
+                 of per-joint matrices"
+            )));
+        }
         chain.apply_const(&joint.origin)?;
         check(&chain, &|| format!("the origin of joint '{}'", joint.name))?;
         chain.apply_motion(model, j)?;
@@ -417,6 +459,110 @@ impl SymbolicFk {
     /// textbook results down in tests.
     pub fn parse(&self, text: &str) -> Result<SymExpr> {
         parse::parse(text, &self.symbols)
+    }
+}
+
+/// The nested form of symbolic FK: `world_T_frame` as the product of one
+/// small matrix per joint, `T0 = base`, `Tk = Tk−1 · Ak`, `world_T_frame =
+/// Tn · placement`, each `Tk` an intermediate symbol shared by the next.
+/// Its size is linear in the joints, where the expanded closed form grows
+/// exponentially.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NestedFk {
+    /// The model's name.
+    pub model: String,
+    /// The frame's name.
+    pub frame: String,
+    /// The model's joint variable names, in `q` order.
+    pub variables: Vec<String>,
+    /// The base transform, then per joint on the path (`joints[k]`) its origin
+    /// times its motion, then the frame's placement; over one symbol table.
+    pub factors: Vec<SymbolicFk>,
+    /// The joint of each factor after the base (`None` for base and placement).
+    pub joints: Vec<Option<String>>,
+}
+
+/// Joints on the path the nested form takes at most: each factor carries
+/// its own copy of the symbol table, so its size is quadratic past this.
+pub const MAX_NESTED_JOINTS: usize = 1_000;
+
+/// The nested form of the pose of `frame` (see [`NestedFk`]): the chain as a
+/// product of per-joint matrices, in time and size linear in the joints.
+///
+/// ```
+/// use fwdkin::symbolic::{nested_forward_kinematics, Options};
+/// let model = fwdkin::builtin::load("planar2r").unwrap();
+/// let n = nested_forward_kinematics(&model, "tool", &Options::default()).unwrap();
+/// let numeric = model.frame_pose_by_name(&[0.3, -0.5], "tool").unwrap();
+/// let t = n.eval(&[0.3, -0.5], &Default::default()).unwrap();
+/// assert!((t[0][3] - numeric.translation[0]).abs() < 1e-15);
+/// assert_eq!(n.factors.len(), 4); // base, two joints, placement
+/// ```
+pub fn nested_forward_kinematics(
+    model: &Model,
+    frame: &str,
+    options: &Options,
+) -> Result<NestedFk> {
+    let f = model.frame(frame)?;
+    let joints_on_path = model.chain_to_link(f.link).len();
+    if joints_on_path > MAX_NESTED_JOINTS {
+        return Err(Error::Unsupported(format!(
+            "the nested form of frame '{frame}' supports up to {MAX_NESTED_JOINTS} joints on the path, it has {joints_on_path}"
+        )));
+    }
+    let mut raw = SymbolicFk::chain_factors(model, frame, options)?.into_iter();
+    let mut factors = Vec::new();
+    let mut joints = Vec::new();
+    if let Some(base) = raw.next() {
+        factors.push(base);
+        joints.push(None);
+    }
+    for j in model.chain_to_link(f.link) {
+        let (Some(origin), Some(motion)) = (raw.next(), raw.next()) else {
+            break;
+        };
+        let name = model.joints()[j].name.clone();
+        let mut a = origin.then(&motion);
+        a.frame = format!("joint {name}");
+        factors.push(a);
+        joints.push(Some(name));
+    }
+    if let Some(placement) = raw.next() {
+        factors.push(placement);
+        joints.push(None);
+    }
+    Ok(NestedFk {
+        model: model.name().to_string(),
+        frame: frame.to_string(),
+        variables: model.variable_names(),
+        factors,
+        joints,
+    })
+}
+
+impl NestedFk {
+    /// The 4×4 matrix at `q`: the factors evaluated and multiplied in order.
+    pub fn eval(&self, q: &[f64], params: &Params) -> Result<[[f64; 4]; 4]> {
+        let mut t = [[0.0; 4]; 4];
+        for (i, row) in t.iter_mut().enumerate() {
+            row[i] = 1.0;
+        }
+        for factor in &self.factors {
+            let a = factor.eval(q, params)?;
+            let mut next = [[0.0; 4]; 4];
+            for i in 0..4 {
+                for j in 0..4 {
+                    next[i][j] = (0..4).map(|k| t[i][k] * a[k][j]).sum();
+                }
+            }
+            t = next;
+        }
+        Ok(t)
+    }
+
+    /// The nested form as text: the product, then each factor entry by entry.
+    pub fn to_text(&self) -> String {
+        print::nested_text(self)
     }
 }
 

@@ -472,6 +472,77 @@ pub fn text(fk: &SymbolicFk) -> String {
     out
 }
 
+/// The text of a nested result: the product of the factors with the
+/// intermediate symbols `Tk`, then each factor that is not the identity.
+pub fn nested_text(n: &super::NestedFk) -> String {
+    let mut out = String::new();
+    let dof = n.variables.len();
+    writeln!(
+        out,
+        "world_T_{} of '{}' ({dof} joint variables), nested form: a product of per-joint matrices A = [r p; 0 0 0 1]",
+        n.frame, n.model
+    )
+    .unwrap();
+    out.push('\n');
+    let last = n.factors.len().saturating_sub(1);
+    let label = |k: usize| match &n.joints[k] {
+        Some(_) => format!("A{k}"),
+        None if k == 0 => "B".to_string(),
+        None => "F".to_string(),
+    };
+    for k in 0..n.factors.len() {
+        let lhs = if k == last {
+            format!("world_T_{}", n.frame)
+        } else {
+            format!("T{k}")
+        };
+        let rhs = if k == 0 {
+            label(0)
+        } else {
+            format!("T{} · {}", k - 1, label(k))
+        };
+        let what = match &n.joints[k] {
+            Some(j) => format!("   (joint {j})"),
+            None if k == 0 => "   (base)".into(),
+            None => format!("   (placement of {})", n.frame),
+        };
+        writeln!(out, "  {lhs} = {rhs}{what}").unwrap();
+    }
+    for (k, f) in n.factors.iter().enumerate() {
+        if (0..3).all(|i| (0..4).all(|j| f.matrix[i][j].as_constant() == Some((i == j) as u8 as f64))) {
+            writeln!(out, "\n{} = identity", label(k)).unwrap();
+            continue;
+        }
+        writeln!(out, "\n{} =", label(k)).unwrap();
+        for i in 0..3 {
+            for j in 0..4 {
+                let e = f.entry_text(i, j);
+                if e != "0" {
+                    writeln!(out, "  {:<3} = {e}", entry_name(i, j, Style::Text)).unwrap();
+                }
+            }
+        }
+    }
+    let mut legend_lines: Vec<String> = Vec::new();
+    let mut seen = std::collections::HashSet::new();
+    for f in &n.factors {
+        for l in legend(f, Style::Text) {
+            if seen.insert(l.clone()) {
+                legend_lines.push(l);
+            }
+        }
+    }
+    if !legend_lines.is_empty() {
+        out.push_str("\nwhere (entries not shown are 0)\n");
+        for l in legend_lines {
+            writeln!(out, "  {l}").unwrap();
+        }
+    } else {
+        out.push_str("\n(entries not shown are 0)\n");
+    }
+    out
+}
+
 /// Entries longer than this (in text characters) make the LaTeX matrix
 /// show names, with the entries listed below it.
 const LATEX_INLINE_MAX: usize = 48;
