@@ -5,6 +5,7 @@
 use crate::common::{CmdResult, ModelAtQ};
 use crate::render::{self, ImageFormat, JointKind, JointMark, Scene, Triad, View};
 use fwdkin::{JointType, Model};
+use std::collections::{HashMap, HashSet};
 
 /// Arguments of `fwdkin plot`.
 #[derive(clap::Args)]
@@ -72,22 +73,32 @@ pub fn scene(model: &Model, q: &[f64], title: &str) -> Result<Scene, String> {
     }
     // One triad per distinct pose, named after all its frames; the end
     // effectors and the base are the labels a crowded picture keeps.
-    let mut ends = model.end_effector_frames();
-    let parents: Vec<usize> = model.joints().iter().map(|j| j.parent).collect();
+    // Sets and a hash of positions, not searches of lists: a 10⁵-link chain
+    // draws in linear time.
+    let mut ends: HashSet<usize> = model.end_effector_frames().into_iter().collect();
+    let parents: HashSet<usize> = model.joints().iter().map(|j| j.parent).collect();
     ends.extend((0..model.frames().len()).filter(|&f| !parents.contains(&model.frames()[f].link)));
     let mut triads: Vec<(fwdkin::Pose, Vec<String>, bool)> = Vec::new();
+    // Triads by their position rounded to 1e-7 m: equal poses share a bucket.
+    let mut at: HashMap<[i64; 3], Vec<usize>> = HashMap::new();
     for (f, frame) in model.frames().iter().enumerate() {
         let pose = data.o_m_frame[f];
         let important = f == 0 || ends.contains(&f);
-        match triads
-            .iter_mut()
-            .find(|(p, _, _)| p.max_abs_diff(&pose) < 1e-9)
+        let key = pose.translation.map(|x| (x * 1e7).round() as i64);
+        let bucket = at.entry(key).or_default();
+        match bucket
+            .iter()
+            .copied()
+            .find(|&t| triads[t].0.max_abs_diff(&pose) < 1e-9)
         {
-            Some((_, names, imp)) => {
-                names.push(frame.name.clone());
-                *imp |= important;
+            Some(t) => {
+                triads[t].1.push(frame.name.clone());
+                triads[t].2 |= important;
             }
-            None => triads.push((pose, vec![frame.name.clone()], important)),
+            None => {
+                bucket.push(triads.len());
+                triads.push((pose, vec![frame.name.clone()], important));
+            }
         }
     }
     s.triads = triads
@@ -97,12 +108,35 @@ pub fn scene(model: &Model, q: &[f64], title: &str) -> Result<Scene, String> {
             Triad {
                 origin: p.translation,
                 axes: [0, 1, 2].map(|c| [r[0][c], r[1][c], r[2][c]]),
-                label: names.join(", "),
+                label: triad_label(&names),
                 important,
             }
         })
         .collect();
     Ok(s)
+}
+
+/// Names shown beside one triad at most; the rest are counted.
+const MAX_NAMES_PER_LABEL: usize = 3;
+/// Characters of one name shown at most in a label.
+const MAX_NAME_CHARS: usize = 40;
+
+/// The label of a triad: its frames' names, a few of them, each cut to a
+/// readable length (a picture is no place for a 1 MB name).
+fn triad_label(names: &[String]) -> String {
+    let cut = |n: &String| -> String {
+        if n.chars().count() > MAX_NAME_CHARS {
+            let head: String = n.chars().take(MAX_NAME_CHARS - 1).collect();
+            format!("{head}…")
+        } else {
+            n.clone()
+        }
+    };
+    let mut label: Vec<String> = names.iter().take(MAX_NAMES_PER_LABEL).map(cut).collect();
+    if names.len() > MAX_NAMES_PER_LABEL {
+        label.push(format!("+{} more", names.len() - MAX_NAMES_PER_LABEL));
+    }
+    label.join(", ")
 }
 
 fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {

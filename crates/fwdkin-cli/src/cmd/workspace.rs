@@ -82,6 +82,8 @@ pub fn run(args: Args) -> CmdResult {
     };
     if let Some(p) = &args.plot {
         ImageFormat::of(p)?;
+        // Said now, not after minutes of sampling.
+        render::check_writable(p)?;
     }
     let model = common::load_model(&args.model)?;
     let ranges = args

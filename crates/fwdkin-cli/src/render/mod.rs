@@ -64,6 +64,22 @@ pub fn label(text: &str) -> String {
     fwdkin::escape::terminal_text(text)
 }
 
+/// Fails with one clean line (`cannot write out/: is a directory`) when the
+/// picture cannot be written to `path`, before any drawing: plotters would
+/// report it only at the end, as a nested backend error.
+pub fn check_writable(path: &str) -> Result<(), String> {
+    if std::path::Path::new(path).is_dir() {
+        return Err(format!("cannot write {path}: is a directory"));
+    }
+    std::fs::OpenOptions::new()
+        .write(true)
+        .create(true)
+        .truncate(false)
+        .open(path)
+        .map(drop)
+        .map_err(|e| format!("cannot write {path}: {}", fwdkin::error::io_reason(&e)))
+}
+
 /// A drawing error as a command error.
 pub fn err<E: std::fmt::Display>(e: E) -> String {
     format!("cannot draw the picture: {e}")
@@ -73,6 +89,7 @@ pub fn err<E: std::fmt::Display>(e: E) -> String {
 macro_rules! with_backend {
     ($path:expr, $size:expr, |$root:ident| $body:expr) => {{
         let path: &str = $path;
+        $crate::render::check_writable(path)?;
         $crate::render::init_font();
         match $crate::render::ImageFormat::of(path)? {
             $crate::render::ImageFormat::Png => {
