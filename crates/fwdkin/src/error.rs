@@ -203,6 +203,41 @@ pub fn io_reason(e: &std::io::Error) -> String {
     clean.replace(['\n', '\r'], " ")
 }
 
+/// Characters of quoted input a message shows at most.
+pub const QUOTE_MAX: usize = 60;
+
+/// `text` as a message quotes it: whole when short, else a window of about
+/// [`QUOTE_MAX`] characters around byte offset `at` (the place the message
+/// is about; its location keeps the real column), cut with `…`.
+///
+/// ```
+/// use fwdkin::error::quote;
+/// assert_eq!(quote("l1 + 2", 0), "l1 + 2");
+/// let long = format!("{}+ )", "1 ".repeat(100_000));
+/// let q = quote(&long, long.len() - 1);
+/// assert!(q.starts_with('…') && q.ends_with("+ )") && q.chars().count() <= 61);
+/// ```
+pub fn quote(text: &str, at: usize) -> String {
+    let n = text.chars().count();
+    if n <= QUOTE_MAX {
+        return text.to_string();
+    }
+    let at_char = text[..floor_char_boundary(text, at.min(text.len()))]
+        .chars()
+        .count();
+    let start = at_char.saturating_sub(QUOTE_MAX / 2).min(n - QUOTE_MAX);
+    let end = start + QUOTE_MAX;
+    let mut out = String::new();
+    if start > 0 {
+        out.push('…');
+    }
+    out.extend(text.chars().skip(start).take(end - start));
+    if end < n {
+        out.push('…');
+    }
+    out
+}
+
 /// fwdkin's result type.
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 

@@ -300,7 +300,8 @@ impl Cx<'_> {
                 return self.err(
                     v.span(),
                     format!(
-                        "expression \"{t}\" evaluates to {}, not a finite number",
+                        "expression \"{}\" evaluates to {}, not a finite number",
+                        crate::error::quote(t, 0),
                         crate::error::number(x)
                     ),
                 );
@@ -319,7 +320,7 @@ impl Cx<'_> {
             NumOrExpr::Text(t) => Expr::parse(t).map_err(|(at, m)| {
                 self.error(
                     self.inside_string(&v.span(), t, at),
-                    format!("in expression \"{t}\": {m}"),
+                    format!("in expression \"{}\": {m}", crate::error::quote(t, at)),
                 )
             }),
         }
