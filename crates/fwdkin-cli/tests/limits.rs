@@ -371,8 +371,8 @@ fn symbolic_of_a_20_joint_dh_chain_ends_with_the_nested_form() {
     assert!(out.status.success());
     let stderr = String::from_utf8(out.stderr).unwrap();
     assert_eq!(stderr.lines().count(), 1, "{stderr}");
-    assert!(stderr.starts_with("fwdkin: warning: the expanded closed form of frame 'tool' has "), "{stderr}");
-    assert!(stderr.contains("over the bound of 6000") && stderr.ends_with("printing the nested form instead\n"), "{stderr}");
+    assert!(stderr.starts_with("fwdkin: warning: the expanded closed form of frame 'tool' reaches size "), "{stderr}");
+    assert!(stderr.contains("over the bound of 60000") && stderr.ends_with("printing the nested form instead\n"), "{stderr}");
     let text = String::from_utf8(out.stdout).unwrap();
     assert!(text.contains("nested form"), "{text}");
     assert!(text.contains("T20 = T19 · A20   (joint q20)"), "{text}");

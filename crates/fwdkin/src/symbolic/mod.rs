@@ -180,21 +180,39 @@ pub fn forward_kinematics(model: &Model, frame: &str, options: &Options) -> Resu
     forward_kinematics_bounded(model, frame, options, MAX_TERMS)
 }
 
-/// Terms the twelve entries of an expanded closed form may hold in all
-/// before [`forward_kinematics`] stops: the expansion of a general chain
-/// grows about fivefold every two joints, and this bound (about a 10-joint
-/// general chain, a second or two of work) keeps the wait short.
-/// [`nested_forward_kinematics`] has no such growth.
-pub const MAX_TERMS: usize = 6_000;
+/// The size the twelve entries of an expanded closed form may reach before
+/// [`forward_kinematics`] stops. The size counts every term with its factors
+/// and the joints in each factor's angle (so `l1·c123` is 1 + 1 + 3 + 1): the
+/// work of the next joint follows it. The expansion of a general chain grows
+/// about fivefold every two joints, a long planar one quadratically; this
+/// bound (about a 10-joint general chain, 100 planar joints, a second or two
+/// of work) keeps the wait short. [`nested_forward_kinematics`] has no such growth.
+pub const MAX_TERMS: usize = 60_000;
 
-/// The terms of the rotation and position entries so far.
+/// The size of the rotation and position entries so far (see [`MAX_TERMS`]).
 fn chain_terms(chain: &chain::Chain) -> usize {
     chain
         .r
         .iter()
         .flatten()
         .chain(chain.p.iter())
-        .map(SymExpr::len)
+        .map(expr_size)
+        .sum()
+}
+
+/// A term counts 1, each factor 1, each joint in a factor's angle 1.
+fn expr_size(e: &SymExpr) -> usize {
+    e.terms()
+        .map(|(m, _)| {
+            1 + m
+                .factors()
+                .iter()
+                .map(|(f, _)| match f {
+                    poly::Factor::Symbol(_) => 1,
+                    poly::Factor::Trig(a, _) => 1 + a.terms().count(),
+                })
+                .sum::<usize>()
+        })
         .sum()
 }
 
@@ -238,9 +256,9 @@ pub fn forward_kinematics_bounded(
         let terms = chain_terms(&chain);
         if terms > max_terms {
             return Err(Error::Unsupported(format!(
-                "the expanded closed form of frame '{frame}' has {terms} terms after {k} of \
-                 {joints_on_path} joints, over the bound of {max_terms} (it grows exponentially \
-                 with the joints); use the nested form (`fwdkin symbolic --nested`), a product \
+                "the expanded closed form of frame '{frame}' reaches size {terms} after {k} of \
+                 {joints_on_path} joints, over the bound of {max_terms} (terms with their factors; \
+                 it grows exponentially with the joints); use the nested form (`fwdkin symbolic --nested`), a product \
                  of per-joint matrices"
             )));
         }
