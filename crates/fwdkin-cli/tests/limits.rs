@@ -8,7 +8,7 @@ mod support;
 
 use std::io::{BufRead, BufReader, Read, Write};
 use std::process::{Command, Output, Stdio};
-use support::{err, err_alone, ok, tmp_dir};
+use support::{err_alone, ok, tmp_dir};
 
 fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_fwdkin"))
@@ -96,7 +96,14 @@ fn workspace_samples_of_a_trillion_is_refused_before_allocating() {
 
 #[test]
 fn workspace_samples_limit_is_raisable_and_checked_exactly() {
-    let args = ["workspace", "builtin:planar2r", "--samples", "5000", "--format", "json"];
+    let args = [
+        "workspace",
+        "builtin:planar2r",
+        "--samples",
+        "5000",
+        "--format",
+        "json",
+    ];
     let e = err_alone(run(&args, &[("FWDKIN_MAX_SAMPLES", "4999")]));
     assert!(e.contains("over the limit of 4999"), "{e}");
     let out = ok(run(&args, &[("FWDKIN_MAX_SAMPLES", "5000")]));
@@ -112,10 +119,22 @@ fn workspace_out_points_csv_streams_in_flat_memory() {
     let small = tmp("flat-small.csv");
     let large = tmp("flat-large.csv");
     let (o1, m1) = run_measured(&[
-        "workspace", "builtin:planar2r", "--samples", "250000", "--out", &small, "--quiet",
+        "workspace",
+        "builtin:planar2r",
+        "--samples",
+        "250000",
+        "--out",
+        &small,
+        "--quiet",
     ]);
     let (o2, m2) = run_measured(&[
-        "workspace", "builtin:planar2r", "--samples", "1000000", "--out", &large, "--quiet",
+        "workspace",
+        "builtin:planar2r",
+        "--samples",
+        "1000000",
+        "--out",
+        &large,
+        "--quiet",
     ]);
     ok(o1);
     ok(o2);
@@ -123,7 +142,10 @@ fn workspace_out_points_csv_streams_in_flat_memory() {
         .lines()
         .count();
     assert_eq!(lines, 1_000_001, "header and every point");
-    assert!(m2 - m1 < 12.0, "peak {m1:.1} MiB for 250k samples, {m2:.1} MiB for 1M");
+    assert!(
+        m2 - m1 < 12.0,
+        "peak {m1:.1} MiB for 250k samples, {m2:.1} MiB for 1M"
+    );
     for p in [small, large] {
         std::fs::remove_file(p).unwrap();
     }
@@ -134,7 +156,13 @@ fn workspace_ctrl_c_stops_cleanly_with_a_well_formed_points_file() {
     let ply = tmp("interrupted.ply");
     let mut child = bin()
         .args([
-            "workspace", "builtin:puma560", "--samples", "200000000", "--out", &ply, "--quiet",
+            "workspace",
+            "builtin:puma560",
+            "--samples",
+            "200000000",
+            "--out",
+            &ply,
+            "--quiet",
         ])
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -152,11 +180,19 @@ fn workspace_ctrl_c_stops_cleanly_with_a_well_formed_points_file() {
         .unwrap();
     assert!(status.success());
     let mut stderr = String::new();
-    child.stderr.take().unwrap().read_to_string(&mut stderr).unwrap();
+    child
+        .stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut stderr)
+        .unwrap();
     let status = child.wait().unwrap();
     assert_eq!(status.code(), Some(130), "{stderr}");
     assert_eq!(stderr.lines().count(), 1, "{stderr}");
-    assert!(stderr.starts_with("fwdkin: error: interrupted after "), "{stderr}");
+    assert!(
+        stderr.starts_with("fwdkin: error: interrupted after "),
+        "{stderr}"
+    );
     let n: u64 = stderr["fwdkin: error: interrupted after ".len()..]
         .split(' ')
         .next()
@@ -187,21 +223,35 @@ fn workspace_ctrl_c_stops_cleanly_with_a_well_formed_points_file() {
 fn bench_configs_and_reps_near_usize_max_are_limit_errors_not_panics() {
     let max = usize::MAX.to_string();
     let e = err_alone(run(&["bench", "builtin:puma560", "--configs", &max], &[]));
-    assert!(e.starts_with(&format!("--configs {max} is over the limit of 1000000 (set FWDKIN_MAX_CONFIGS=")), "{e}");
+    assert!(
+        e.starts_with(&format!(
+            "--configs {max} is over the limit of 1000000 (set FWDKIN_MAX_CONFIGS="
+        )),
+        "{e}"
+    );
     let e = err_alone(run(&["bench", "builtin:puma560", "--reps", &max], &[]));
-    assert!(e.starts_with(&format!("--reps {max} is over the limit of 10000")), "{e}");
+    assert!(
+        e.starts_with(&format!("--reps {max} is over the limit of 10000")),
+        "{e}"
+    );
     // Raised past the count limit, the memory it would take is still checked.
     let e = err_alone(run(
         &["bench", "builtin:puma560", "--configs", "10000000000"],
         &[("FWDKIN_MAX_CONFIGS", "100000000000")],
     ));
-    assert!(e.contains("needs about") && e.contains("FWDKIN_MAX_MEMORY="), "{e}");
+    assert!(
+        e.contains("needs about") && e.contains("FWDKIN_MAX_MEMORY="),
+        "{e}"
+    );
 }
 
 #[test]
 fn fk_q_file_dev_zero_is_a_line_length_error_at_once() {
     let start = std::time::Instant::now();
-    let e = err_alone(run(&["fk", "builtin:puma560", "--q-file", "/dev/zero"], &[]));
+    let e = err_alone(run(
+        &["fk", "builtin:puma560", "--q-file", "/dev/zero"],
+        &[],
+    ));
     assert_eq!(
         e,
         "/dev/zero:1: line longer than the limit of 1048576 bytes \
@@ -216,9 +266,19 @@ fn fk_q_file_line_limit_is_exact_and_raisable() {
     // A valid line padded with spaces to 100 bytes, then a short one.
     let line = format!("{:<100}", "0,0");
     std::fs::write(&path, format!("{line}\n0.5,0\n")).unwrap();
-    let args = ["fk", "builtin:planar2r", "--q-file", &path, "--format", "json"];
+    let args = [
+        "fk",
+        "builtin:planar2r",
+        "--q-file",
+        &path,
+        "--format",
+        "json",
+    ];
     let e = err_alone(run(&args, &[("FWDKIN_MAX_LINE_LENGTH", "99")]));
-    assert!(e.starts_with(&format!("{path}:1: line longer than the limit of 99 bytes")), "{e}");
+    assert!(
+        e.starts_with(&format!("{path}:1: line longer than the limit of 99 bytes")),
+        "{e}"
+    );
     let out = ok(run(&args, &[("FWDKIN_MAX_LINE_LENGTH", "100")]));
     assert_eq!(out.lines().count(), 2);
     std::fs::remove_file(&path).unwrap();
@@ -230,7 +290,10 @@ fn fk_q_file_that_is_a_directory_is_one_clean_line() {
     let d = dir.to_string_lossy();
     let e = err_alone(run(&["fk", "builtin:planar2r", "--q-file", &d], &[]));
     assert_eq!(e, format!("cannot read {d}: is a directory"));
-    let e = err_alone(run(&["fk", "builtin:planar2r", "--q-file", "/no/such/q.txt"], &[]));
+    let e = err_alone(run(
+        &["fk", "builtin:planar2r", "--q-file", "/no/such/q.txt"],
+        &[],
+    ));
     assert_eq!(e, "cannot read /no/such/q.txt: No such file or directory");
 }
 
@@ -238,13 +301,19 @@ fn fk_q_file_that_is_a_directory_is_one_clean_line() {
 fn fk_model_path_dev_zero_or_urandom_is_refused_not_read() {
     for dev in ["/dev/zero", "/dev/urandom"] {
         let e = err_alone(run(&["fk", dev], &[]));
-        assert!(e.starts_with(&format!("cannot read {dev}: not a regular file")), "{e}");
+        assert!(
+            e.starts_with(&format!("cannot read {dev}: not a regular file")),
+            "{e}"
+        );
     }
     // Through a TOML model that wraps a URDF.
     let toml = tmp("wraps-dev-zero.toml");
     std::fs::write(&toml, "urdf = \"/dev/zero\"\n").unwrap();
     let e = err_alone(run(&["fk", &toml], &[]));
-    assert!(e.contains("/dev/zero") && e.contains("not a regular file"), "{e}");
+    assert!(
+        e.contains("/dev/zero") && e.contains("not a regular file"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -309,7 +378,9 @@ fn toml_model_with_thousands_of_chained_frames_loads_in_linear_memory() {
     let path = tmp("chained-frames.toml");
     std::fs::write(&path, text).unwrap();
     let last = format!("f{}", n - 1);
-    let (out, peak) = run_measured(&["fk", &path, "--frame", &last, "--q", "0.5", "--format", "json"]);
+    let (out, peak) = run_measured(&[
+        "fk", &path, "--frame", &last, "--q", "0.5", "--format", "json",
+    ]);
     let v: serde_json::Value = serde_json::from_str(&ok(out)).unwrap();
     let p = &v["frames"][last.as_str()];
     let reach = 1.0 + 0.001 * n as f64;
@@ -336,17 +407,24 @@ fn params_chain_of_twenty_thousand_loads_in_linear_time() {
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["frames"]["tool"][0][3], 0.75);
     // A cycle in a long chain is still found and named.
-    let cyclic = format!("ets = \"Rz(q1) Tx(a)\"\n[params]\na = \"b\"\nb = \"c\"\nc = \"a\"\n");
+    let cyclic = "ets = \"Rz(q1) Tx(a)\"\n[params]\na = \"b\"\nb = \"c\"\nc = \"a\"\n";
     std::fs::write(&path, cyclic).unwrap();
     let e = err_alone(run(&["fk", &path], &[]));
-    assert!(e.contains("parameter a uses parameter 'b', which depends on it in turn (a cycle)"), "{e}");
+    assert!(
+        e.contains("parameter a uses parameter 'b', which depends on it in turn (a cycle)"),
+        "{e}"
+    );
 }
 
 #[test]
 fn huge_expression_in_a_model_file_gives_a_short_error_with_the_column() {
     let path = tmp("huge-expr.toml");
     let expr = format!("{}2 + )", "1 + ".repeat(500));
-    std::fs::write(&path, format!("ets = \"Rz(q1) Tx(l)\"\n[params]\nl = \"{expr}\"\n")).unwrap();
+    std::fs::write(
+        &path,
+        format!("ets = \"Rz(q1) Tx(l)\"\n[params]\nl = \"{expr}\"\n"),
+    )
+    .unwrap();
     let e = err_alone(run(&["fk", &path], &[]));
     assert!(e.len() < 300, "{} bytes: {e}", e.len());
     assert!(e.contains('…'), "{e}");
@@ -359,29 +437,51 @@ fn huge_expression_in_a_model_file_gives_a_short_error_with_the_column() {
 fn symbolic_of_a_20_joint_dh_chain_ends_with_the_nested_form() {
     let rows: Vec<String> = (0..20)
         .map(|i| {
-            let alpha = if i % 2 == 1 { "1.5707963267948966" } else { "0.7" };
+            let alpha = if i % 2 == 1 {
+                "1.5707963267948966"
+            } else {
+                "0.7"
+            };
             format!("  {{ type = \"revolute\", theta = 0.0, d = 0.1, a = 0.3, alpha = {alpha} }}")
         })
         .collect();
     let path = tmp("dh20.toml");
-    std::fs::write(&path, format!("[dh]\njoints = [\n{}\n]\n", rows.join(",\n"))).unwrap();
+    std::fs::write(
+        &path,
+        format!("[dh]\njoints = [\n{}\n]\n", rows.join(",\n")),
+    )
+    .unwrap();
     let start = std::time::Instant::now();
     let out = run(&["symbolic", &path], &[]);
     assert!(start.elapsed().as_secs() < 30, "{:?}", start.elapsed());
     assert!(out.status.success());
     let stderr = String::from_utf8(out.stderr).unwrap();
     assert_eq!(stderr.lines().count(), 1, "{stderr}");
-    assert!(stderr.starts_with("fwdkin: warning: the expanded closed form of frame 'tool' reaches size "), "{stderr}");
-    assert!(stderr.contains("over the bound of 60000") && stderr.ends_with("printing the nested form instead\n"), "{stderr}");
+    assert!(
+        stderr
+            .starts_with("fwdkin: warning: the expanded closed form of frame 'tool' reaches size "),
+        "{stderr}"
+    );
+    assert!(
+        stderr.contains("over the bound of 60000")
+            && stderr.ends_with("printing the nested form instead\n"),
+        "{stderr}"
+    );
     let text = String::from_utf8(out.stdout).unwrap();
     assert!(text.contains("nested form"), "{text}");
     assert!(text.contains("T20 = T19 · A20   (joint q20)"), "{text}");
     assert!(text.contains("world_T_tool = T20 · F"), "{text}");
     // A code format cannot fall back: one line that says so.
     let e = err_alone(run(&["symbolic", &path, "--format", "rust"], &[]));
-    assert!(e.ends_with("the nested form is printed as text only (--format text)"), "{e}");
+    assert!(
+        e.ends_with("the nested form is printed as text only (--format text)"),
+        "{e}"
+    );
     // Raised, the bound lets a 12-term-ish chain of 4 joints expand (a tiny bound refuses it).
-    let e = run(&["symbolic", "builtin:puma560"], &[("FWDKIN_MAX_SYMBOLIC_TERMS", "10")]);
+    let e = run(
+        &["symbolic", "builtin:puma560"],
+        &[("FWDKIN_MAX_SYMBOLIC_TERMS", "10")],
+    );
     assert!(String::from_utf8_lossy(&e.stderr).contains("over the bound of 10"));
 }
 
@@ -468,7 +568,10 @@ fn fk_q_file_stdin_streams_json_lines_in_flat_memory() {
     let (n1, m1, _) = stream_configs(5_000);
     let (n2, m2, _) = stream_configs(40_000);
     assert_eq!((n1, n2), (5_000, 40_000));
-    assert!(m2 < 40.0 && m2 - m1 < 4.0, "peak {m1:.1} MiB then {m2:.1} MiB");
+    assert!(
+        m2 < 40.0 && m2 - m1 < 4.0,
+        "peak {m1:.1} MiB then {m2:.1} MiB"
+    );
 }
 
 /// The soak test: 10⁷ configurations through `fk --q-file - --format json`,
@@ -520,11 +623,17 @@ fn interrupted_fk_stream_keeps_whole_lines() {
     let mut tail = String::new();
     stdout.read_to_string(&mut tail).unwrap();
     let status = child.wait().unwrap();
-    for l in std::iter::once(&first).chain(&rest).chain(tail.lines().map(|_| &first)) {
+    // Every line written, before and after Ctrl-C, is a whole JSON object.
+    let lines: Vec<&str> = std::iter::once(first.as_str())
+        .chain(rest.iter().map(String::as_str))
+        .chain(tail.lines())
+        .collect();
+    assert!(lines.len() >= 100 && lines.len() <= 101, "{}", lines.len());
+    for l in lines {
         let v: serde_json::Value = serde_json::from_str(l.trim_end()).unwrap();
         assert!(v["frames"]["tool"].is_array());
     }
     assert!(tail.is_empty() || tail.ends_with('\n'));
+    // Stopped by Ctrl-C (130), or, had the handler not run yet, at the end of input.
     assert!(matches!(status.code(), Some(130) | Some(0)), "{status:?}");
-    let _ = err; // (helpers shared with the other test binaries)
 }

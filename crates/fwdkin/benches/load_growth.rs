@@ -114,9 +114,15 @@ fn main() {
                 .output()
                 .unwrap();
             let line = String::from_utf8_lossy(&out.stdout);
-            let v: Vec<f64> = line.split_whitespace().filter_map(|x| x.parse().ok()).collect();
+            let v: Vec<f64> = line
+                .split_whitespace()
+                .filter_map(|x| x.parse().ok())
+                .collect();
             if !out.status.success() || v.len() < 2 {
-                println!("{name:<12} {n:>9}  failed: {}", String::from_utf8_lossy(&out.stderr).trim());
+                println!(
+                    "{name:<12} {n:>9}  failed: {}",
+                    String::from_utf8_lossy(&out.stderr).trim()
+                );
             } else {
                 let peak_over_file = (v[1] - text.len() as f64).max(0.0);
                 println!(

@@ -121,7 +121,11 @@ pub(crate) fn read_bytes_limited(path: &str, limit: u64) -> Result<Vec<u8>> {
     }
     // The file may grow while it is read, and a FIFO has no length: read at
     // most one byte past the limit, so the limit holds either way.
-    let mut bytes = Vec::with_capacity(if kind.is_file() { meta.len() as usize } else { 0 });
+    let mut bytes = Vec::with_capacity(if kind.is_file() {
+        meta.len() as usize
+    } else {
+        0
+    });
     file.take(limit.saturating_add(1))
         .read_to_end(&mut bytes)
         .map_err(io)?;
@@ -169,8 +173,13 @@ mod tests {
 
     #[test]
     fn dev_zero_is_refused_as_not_a_regular_file() {
-        let e = read_bytes_limited("/dev/zero", 1024).unwrap_err().to_string();
-        assert!(e.starts_with("cannot read /dev/zero: not a regular file"), "{e}");
+        let e = read_bytes_limited("/dev/zero", 1024)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("cannot read /dev/zero: not a regular file"),
+            "{e}"
+        );
         assert!(!e.contains('\n'));
     }
 

@@ -49,9 +49,9 @@ pub mod sincos;
 pub mod symbolic;
 pub mod workspace;
 
-pub(crate) use input::read_text;
 pub use error::{Error, Location, Result};
 pub use fk::Data;
+pub(crate) use input::read_text;
 pub use model::{Frame, Joint, JointType, Limits, Link, Model, ModelBuilder, Variable};
 pub use pose::Pose;
 

@@ -12,19 +12,36 @@ use std::sync::atomic::AtomicBool;
 fn dh_chain(n: usize) -> fwdkin::Model {
     let rows: Vec<String> = (0..n)
         .map(|i| {
-            let alpha = if i % 2 == 1 { "1.5707963267948966" } else { "0.7" };
+            let alpha = if i % 2 == 1 {
+                "1.5707963267948966"
+            } else {
+                "0.7"
+            };
             format!("  {{ type = \"revolute\", theta = 0.0, d = 0.1, a = 0.3, alpha = {alpha} }}")
         })
         .collect();
-    load_str(&format!("[dh]\njoints = [\n{}\n]\n", rows.join(",\n")), "chain.toml").unwrap()
+    load_str(
+        &format!("[dh]\njoints = [\n{}\n]\n", rows.join(",\n")),
+        "chain.toml",
+    )
+    .unwrap()
 }
 
 /// The textbook DH product `Π Rz(θi) Tz(d) Tx(a) Rx(αi)`, written out here
 /// independently of fwdkin.
 fn dh_product(q: &[f64]) -> [[f64; 4]; 4] {
-    let mut t = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
+    let mut t = [
+        [1.0, 0.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ];
     for (i, &th) in q.iter().enumerate() {
-        let al: f64 = if i % 2 == 1 { std::f64::consts::FRAC_PI_2 } else { 0.7 };
+        let al: f64 = if i % 2 == 1 {
+            std::f64::consts::FRAC_PI_2
+        } else {
+            0.7
+        };
         let (st, ct, sa, ca) = (th.sin(), th.cos(), al.sin(), al.cos());
         let a = [
             [ct, -st * ca, st * sa, 0.3 * ct],
@@ -65,18 +82,29 @@ fn nested_form_of_a_20_joint_chain_matches_the_textbook_product() {
     let nested = nested_forward_kinematics(&model, "tool", &Options::default()).unwrap();
     assert_eq!(nested.factors.len(), 22, "base, 20 joints, placement");
     for k in 0..5 {
-        let q: Vec<f64> = (0..20).map(|i| ((i * 7 + k * 13) % 17) as f64 * 0.37 - 2.9).collect();
+        let q: Vec<f64> = (0..20)
+            .map(|i| ((i * 7 + k * 13) % 17) as f64 * 0.37 - 2.9)
+            .collect();
         let got = nested.eval(&q, &Default::default()).unwrap();
         let want = dh_product(&q);
         for r in 0..4 {
             for c in 0..4 {
-                assert!((got[r][c] - want[r][c]).abs() < 1e-12, "({r},{c}) {} vs {}", got[r][c], want[r][c]);
+                assert!(
+                    (got[r][c] - want[r][c]).abs() < 1e-12,
+                    "({r},{c}) {} vs {}",
+                    got[r][c],
+                    want[r][c]
+                );
             }
         }
     }
     let text = nested.to_text();
     assert!(text.contains("T1 = T0 · A1   (joint q1)"), "{text}");
-    assert!(text.len() < 20_000, "linear in the joints: {} bytes", text.len());
+    assert!(
+        text.len() < 20_000,
+        "linear in the joints: {} bytes",
+        text.len()
+    );
 }
 
 #[test]
@@ -153,8 +181,16 @@ fn chained_frames_past_the_fold_are_where_the_chain_puts_them() {
         y += 0.01 * heading.sin();
         heading += 0.01;
     }
-    assert!((p.translation[0] - x).abs() < 1e-12, "{} vs {x}", p.translation[0]);
-    assert!((p.translation[1] - y).abs() < 1e-12, "{} vs {y}", p.translation[1]);
+    assert!(
+        (p.translation[0] - x).abs() < 1e-12,
+        "{} vs {x}",
+        p.translation[0]
+    );
+    assert!(
+        (p.translation[1] - y).abs() < 1e-12,
+        "{} vs {y}",
+        p.translation[1]
+    );
     assert!((p.rotation[1][0] - heading.sin()).abs() < 1e-12);
 }
 
@@ -169,5 +205,9 @@ fn params_chain_is_valued_in_dependency_order() {
     text.push_str(&format!("{} = 1\n", names[names.len() - 1]));
     let model = load_str(&text, "params.toml").unwrap();
     let p = model.frame_pose_by_name(&[0.0], "tool").unwrap();
-    assert!((p.translation[0] - 2.0).abs() < 1e-12, "{}", p.translation[0]);
+    assert!(
+        (p.translation[0] - 2.0).abs() < 1e-12,
+        "{}",
+        p.translation[0]
+    );
 }

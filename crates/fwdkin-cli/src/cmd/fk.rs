@@ -1,8 +1,8 @@
 //! `fwdkin fk`: the pose of the end effector, or of chosen frames, for joint values q.
 
 use crate::common::{self, CmdResult, Format, FramesOutput, Repr};
-use fwdkin::{Data, Model, Pose};
 use crate::limits::LINE;
+use fwdkin::{Data, Model, Pose};
 use std::io::{self, BufRead, Read, Write};
 
 /// Which frames `--frames` prints.
@@ -96,7 +96,8 @@ pub fn run(args: Args) -> CmdResult {
             if path == "-" {
                 fk.stream(io::stdin().lock(), "<stdin>", &mut out)
             } else {
-                let reason = |e: io::Error| format!("cannot read {path}: {}", fwdkin::error::io_reason(&e));
+                let reason =
+                    |e: io::Error| format!("cannot read {path}: {}", fwdkin::error::io_reason(&e));
                 let file = std::fs::File::open(path).map_err(reason)?;
                 if file.metadata().map_err(reason)?.is_dir() {
                     return Err(format!("cannot read {path}: is a directory"));
@@ -237,7 +238,10 @@ impl Fk<'_> {
             let line = std::str::from_utf8(body).map_err(|e| {
                 format!(
                     "{context}:{}: not UTF-8",
-                    String::from_utf8_lossy(&body[..e.valid_up_to()]).chars().count() + 1
+                    String::from_utf8_lossy(&body[..e.valid_up_to()])
+                        .chars()
+                        .count()
+                        + 1
                 )
             })?;
             let text = line.trim();

@@ -78,10 +78,11 @@ pub fn run(args: Args) -> CmdResult {
                 "{why}the nested form is printed as text only (--format text)"
             ));
         }
-        let nested = nested_forward_kinematics(&model, &frame, &options).map_err(|e| match &why {
-            Some(why) => format!("{why}; {e}"),
-            None => e.to_string(),
-        })?;
+        let nested =
+            nested_forward_kinematics(&model, &frame, &options).map_err(|e| match &why {
+                Some(why) => format!("{why}; {e}"),
+                None => e.to_string(),
+            })?;
         if let Some(why) = why {
             crate::common::warn(&format!("{why}; printing the nested form instead"));
         }

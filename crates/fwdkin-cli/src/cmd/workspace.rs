@@ -117,10 +117,7 @@ pub fn run(args: Args) -> CmdResult {
     // holding at most one wave of them.
     let points_out = match (out_kind, &args.out) {
         (Some(kind), Some(path)) => Some(Mutex::new(PointsFile::create(
-            path,
-            kind,
-            &model,
-            &options,
+            path, kind, &model, &options,
         )?)),
         _ => None,
     };
@@ -320,7 +317,13 @@ impl PointsFile {
         if let Some(e) = self.error {
             return Err(e);
         }
-        let werr = |e: io::Error| format!("cannot write {}: {}", self.path, fwdkin::error::io_reason(&e));
+        let werr = |e: io::Error| {
+            format!(
+                "cannot write {}: {}",
+                self.path,
+                fwdkin::error::io_reason(&e)
+            )
+        };
         self.out.flush().map_err(werr)?;
         if self.kind == OutKind::Ply && self.written != self.planned {
             // Stopped early: the real count over the planned one, padded with

@@ -899,7 +899,8 @@ impl Cx<'_> {
             if model.frame_index(name).is_ok() {
                 return self.err(s.name.span(), format!("frame '{name}' already exists"));
             }
-            let (parent, placement) = collapse_chain(&model, s.parent.get_ref(), placement, unbound);
+            let (parent, placement) =
+                collapse_chain(&model, s.parent.get_ref(), placement, unbound);
             // What is left to go wrong is the parent.
             model = model
                 .with_frame(name.clone(), &parent, placement)

@@ -509,7 +509,9 @@ pub fn nested_text(n: &super::NestedFk) -> String {
         writeln!(out, "  {lhs} = {rhs}{what}").unwrap();
     }
     for (k, f) in n.factors.iter().enumerate() {
-        if (0..3).all(|i| (0..4).all(|j| f.matrix[i][j].as_constant() == Some((i == j) as u8 as f64))) {
+        if (0..3)
+            .all(|i| (0..4).all(|j| f.matrix[i][j].as_constant() == Some((i == j) as u8 as f64)))
+        {
             writeln!(out, "\n{} = identity", label(k)).unwrap();
             continue;
         }

@@ -340,51 +340,53 @@ pub fn sample_until(
         };
         let coarse = (subset >= 64)
             .then(|| SharedGrid::new(plan_lattice(&pilot_points, &plane, planar, subset)));
-        let wave_stats = |range| map_chunks(
-            range,
-            || kernel.scratch(dof),
-            |s, c| {
-                let (first, n) = kernel.run(&sampler, c, s)?;
-                let positions = &s.positions[..n];
-                if let Some(obs) = observer {
-                    obs(&Chunk {
-                        first,
-                        q: &s.q[..n * dof],
-                        dof,
-                        positions,
-                    });
-                }
-                let (min, max) = bbox(positions);
-                let mut st = ChunkStats {
-                    min,
-                    max,
-                    reach2: 0.0,
-                    plane_distance: 0.0,
-                    outside: Vec::new(),
-                    coarse_outside: Vec::new(),
-                };
-                if let Some(cg) = &coarse {
-                    let k = subset.saturating_sub(first).min(n as u64) as usize;
-                    for &p in &positions[..k] {
-                        if !cg.insert(p) {
-                            st.coarse_outside.push(p);
+        let wave_stats = |range| {
+            map_chunks(
+                range,
+                || kernel.scratch(dof),
+                |s, c| {
+                    let (first, n) = kernel.run(&sampler, c, s)?;
+                    let positions = &s.positions[..n];
+                    if let Some(obs) = observer {
+                        obs(&Chunk {
+                            first,
+                            q: &s.q[..n * dof],
+                            dof,
+                            positions,
+                        });
+                    }
+                    let (min, max) = bbox(positions);
+                    let mut st = ChunkStats {
+                        min,
+                        max,
+                        reach2: 0.0,
+                        plane_distance: 0.0,
+                        outside: Vec::new(),
+                        coarse_outside: Vec::new(),
+                    };
+                    if let Some(cg) = &coarse {
+                        let k = subset.saturating_sub(first).min(n as u64) as usize;
+                        for &p in &positions[..k] {
+                            if !cg.insert(p) {
+                                st.coarse_outside.push(p);
+                            }
                         }
                     }
-                }
-                for &p in positions {
-                    let d = [p[0] - base[0], p[1] - base[1], p[2] - base[2]];
-                    st.reach2 = st.reach2.max(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-                    if planar {
-                        let l = grid.lattice.local(p);
-                        st.plane_distance = st.plane_distance.max(l[2].abs());
+                    for &p in positions {
+                        let d = [p[0] - base[0], p[1] - base[1], p[2] - base[2]];
+                        st.reach2 = st.reach2.max(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+                        if planar {
+                            let l = grid.lattice.local(p);
+                            st.plane_distance = st.plane_distance.max(l[2].abs());
+                        }
+                        if !grid.insert(p) {
+                            st.outside.push(p);
+                        }
                     }
-                    if !grid.insert(p) {
-                        st.outside.push(p);
-                    }
-                }
-                Ok(st)
-            },
-        );
+                    Ok(st)
+                },
+            )
+        };
         let total_chunks = sampler.count.div_ceil(CHUNK as u64);
         let mut merged = ChunkStats {
             min: [f64::INFINITY; 3],
