@@ -335,33 +335,6 @@ fn model_file_over_the_size_limit_names_the_limit_and_how_to_raise_it() {
 }
 
 #[test]
-fn model_read_from_a_fifo_is_read_as_a_stream() {
-    let fifo = tmp("model.urdf");
-    let _ = std::fs::remove_file(&fifo);
-    let made = Command::new("mkfifo").arg(&fifo).status();
-    if !made.is_ok_and(|s| s.success()) {
-        return; // no mkfifo here: nothing to test
-    }
-    let writer = {
-        let fifo = fifo.clone();
-        std::thread::spawn(move || {
-            // One writer: the loader reads to its end (the format comes from the name).
-            let mut f = std::fs::OpenOptions::new().write(true).open(&fifo).unwrap();
-            let _ = f.write_all(
-                b"<robot name=\"fifo\"><link name=\"a\"/><link name=\"b\"/>\
-                  <joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/>\
-                  <origin xyz=\"0.25 0 0\"/></joint></robot>\n",
-            );
-        })
-    };
-    let out = ok(run(&["fk", &fifo, "--format", "json"], &[]));
-    writer.join().unwrap();
-    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-    assert_eq!(v["frames"]["b"][0][3], 0.25);
-    std::fs::remove_file(&fifo).unwrap();
-}
-
-#[test]
 fn toml_model_with_thousands_of_chained_frames_loads_in_linear_memory() {
     // 2 000 frames, each 1 mm along x from the previous, from the tool 1 m
     // out: the last one is 3 m out along the arm (was quadratic: every frame

@@ -198,6 +198,37 @@ mod tests {
     }
 
     #[test]
+    fn a_fifo_is_read_as_a_stream_up_to_the_limit() {
+        let dir = std::env::temp_dir().join(format!("fwdkin-fifo-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let fifo = dir.join("model.urdf");
+        let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+        if !made.is_ok_and(|s| s.success()) {
+            return; // no mkfifo here: nothing to test
+        }
+        let p = fifo.to_str().unwrap().to_string();
+        for (len, limit, ok) in [(3000usize, 4096u64, true), (5000, 4096, false)] {
+            let writer = {
+                let p = p.clone();
+                std::thread::spawn(move || {
+                    let mut f = std::fs::OpenOptions::new().write(true).open(&p).unwrap();
+                    let _ = std::io::Write::write_all(&mut f, &vec![b'x'; len]);
+                })
+            };
+            let r = read_bytes_limited(&p, limit);
+            writer.join().unwrap();
+            match r {
+                Ok(bytes) => assert!(ok && bytes.len() == len),
+                Err(e) => assert!(
+                    !ok && e.to_string().contains("larger than the 4 KB limit"),
+                    "{e}"
+                ),
+            }
+        }
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
     fn a_directory_is_refused() {
         let e = read_bytes_limited("/", 1024).unwrap_err().to_string();
         assert_eq!(e, "cannot read /: is a directory, not a model file");
