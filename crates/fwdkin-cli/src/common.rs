@@ -61,7 +61,7 @@ impl ModelAtQ {
         let model = load_model(&self.model)?;
         let q_user = match &self.q {
             Some(text) => parse_q(&model, text).map_err(|e| format!("--q: {e}"))?,
-            None => vec![0.0; model.dof()],
+            None => model.neutral_q(),
         };
         let q = to_si(&model, &q_user, deg);
         model.check_q(&q).map_err(|e| e.to_string())?;
@@ -301,7 +301,8 @@ fn clip(text: &str) -> String {
 fn parse_q_object(model: &Model, text: &str) -> Result<Vec<f64>, String> {
     let entries: Entries =
         serde_json::from_str(text).map_err(|e| format!("joint values '{}': {e}", clip(text)))?;
-    let mut q = vec![0.0; model.dof()];
+    // Joints left out keep their neutral value (0, unit quaternions).
+    let mut q = model.neutral_q();
     let mut seen = vec![false; model.dof()];
     for (name, value) in entries.0 {
         let i = model.variable_index(&name).map_err(|e| e.to_string())?;

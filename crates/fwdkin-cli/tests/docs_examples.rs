@@ -471,7 +471,7 @@ fn no_documented_command_writes_over_the_committed_pictures() {
 
 /// Pages another piece of work writes; the link is allowed to dangle until
 /// it is merged (then this list is emptied).
-const PENDING_PAGES: [&str; 1] = ["docs/limits.md"];
+const PENDING_PAGES: [&str; 0] = [];
 
 /// GitHub's anchor of a heading: lower case, punctuation dropped, spaces to '-'.
 fn slug(heading: &str) -> String {

@@ -85,7 +85,7 @@ pub fn run(args: Args) -> CmdResult {
         None => {
             let q = match &args.q {
                 Some(text) => common::parse_q(&model, text).map_err(|e| format!("--q: {e}"))?,
-                None => vec![0.0; model.dof()],
+                None => model.neutral_q(),
             };
             fk.print(&mut out, &q, None)
         }

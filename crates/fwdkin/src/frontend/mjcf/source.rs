@@ -259,8 +259,9 @@ fn include(files: &mut Files, file: usize, node: roxmltree::Node) -> Result<Vec<
         }
         f = files.files[i].included_from.map(|a| a.file);
     }
-    let bytes = std::fs::read(&path)
-        .map_err(|e| files.error(here, format!("<include file=\"{name}\">: {path_name}: {e}")))?;
+    // Through the one bounded reader (regular files and FIFOs, size limit).
+    let bytes = crate::input::read_bytes(&path.to_string_lossy())
+        .map_err(|e| files.error(here, format!("<include file=\"{name}\">: {e}")))?;
     let text = String::from_utf8(bytes).map_err(|_| {
         files.error(
             here,
