@@ -156,7 +156,7 @@ fn include_errors_name_the_chain() {
     .unwrap_err()
     .to_string();
     assert!(
-        e.starts_with("t.xml:1:9: <include file=\"missing.xml\">: missing.xml:"),
+        e.starts_with("t.xml:1:9: <include file=\"missing.xml\">: cannot read missing.xml: "),
         "{e}"
     );
 }
