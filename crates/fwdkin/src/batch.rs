@@ -28,6 +28,7 @@
 // Index loops over fixed-size arrays read like the matrix algebra and vectorise.
 #![allow(clippy::needless_range_loop)]
 
+use crate::dispatch::isa_dispatch;
 use crate::error::{Error, Result};
 use crate::model::Model;
 use crate::plan::{
@@ -40,6 +41,43 @@ use crate::sincos::{fmadd, sin_cos_lanes};
 /// measured faster than 8 or 32 here: more independent work per instruction
 /// stream, still a small working set).
 pub const LANES: usize = 16;
+
+/// A dispatched batch run: `(fk, qs, n, start, out, scratch)`, see [`BatchFk::run`].
+#[cfg(feature = "parallel")]
+type Runner<T> = fn(&BatchFk, &[f64], usize, usize, &mut [T], &mut [BlockPose]);
+
+/// [`BatchFk::run`] writing poses.
+#[inline(always)]
+fn run_poses_body(
+    fk: &BatchFk,
+    qs: &[f64],
+    n: usize,
+    start: usize,
+    out: &mut [Pose],
+    scratch: &mut [BlockPose],
+) {
+    fk.run(qs, n, start, out, scratch, write_poses)
+}
+
+/// [`BatchFk::run`] writing positions.
+#[inline(always)]
+fn run_positions_body(
+    fk: &BatchFk,
+    qs: &[f64],
+    n: usize,
+    start: usize,
+    out: &mut [[f64; 3]],
+    scratch: &mut [BlockPose],
+) {
+    fk.run(qs, n, start, out, scratch, write_positions)
+}
+
+isa_dispatch! {
+    fn run_poses(fk: &BatchFk, qs: &[f64], n: usize, start: usize, out: &mut [Pose], scratch: &mut [BlockPose]) = run_poses_body;
+}
+isa_dispatch! {
+    fn run_positions(fk: &BatchFk, qs: &[f64], n: usize, start: usize, out: &mut [[f64; 3]], scratch: &mut [BlockPose]) = run_positions_body;
+}
 
 /// Configurations per parallel work item (a multiple of [`LANES`]).
 #[cfg(feature = "parallel")]
@@ -150,7 +188,7 @@ impl<'m> BatchFk<'m> {
     pub fn poses(&self, qs: &[f64], out: &mut [Pose]) -> Result<()> {
         let n = self.count(qs, out.len())?;
         let mut scratch = vec![ZERO_POSE; self.slots];
-        self.run(qs, n, 0, out, &mut scratch, write_poses);
+        run_poses(self, qs, n, 0, out, &mut scratch);
         self.check_finite(qs, n, out)
     }
 
@@ -159,7 +197,7 @@ impl<'m> BatchFk<'m> {
     pub fn positions(&self, qs: &[f64], out: &mut [[f64; 3]]) -> Result<()> {
         let n = self.count(qs, out.len())?;
         let mut scratch = vec![ZERO_POSE; self.slots];
-        self.run(qs, n, 0, out, &mut scratch, write_positions);
+        run_positions(self, qs, n, 0, out, &mut scratch);
         self.check_finite(qs, n, out)
     }
 
@@ -168,7 +206,7 @@ impl<'m> BatchFk<'m> {
     #[cfg(feature = "parallel")]
     pub fn par_poses(&self, qs: &[f64], out: &mut [Pose]) -> Result<()> {
         let n = self.count(qs, out.len())?;
-        self.par_run(qs, n, out, write_poses);
+        self.par_run(qs, n, out, run_poses);
         self.check_finite(qs, n, out)
     }
 
@@ -176,23 +214,17 @@ impl<'m> BatchFk<'m> {
     #[cfg(feature = "parallel")]
     pub fn par_positions(&self, qs: &[f64], out: &mut [[f64; 3]]) -> Result<()> {
         let n = self.count(qs, out.len())?;
-        self.par_run(qs, n, out, write_positions);
+        self.par_run(qs, n, out, run_positions);
         self.check_finite(qs, n, out)
     }
 
     #[cfg(feature = "parallel")]
-    fn par_run<T: Send>(
-        &self,
-        qs: &[f64],
-        n: usize,
-        out: &mut [T],
-        write: fn(&BatchFk, &[BlockPose], usize, &mut [T]),
-    ) {
+    fn par_run<T: Send>(&self, qs: &[f64], n: usize, out: &mut [T], run: Runner<T>) {
         use rayon::prelude::*;
         let nf = self.frames.len().max(1);
         out.par_chunks_mut(CHUNK * nf).enumerate().for_each_init(
             || vec![ZERO_POSE; self.slots],
-            |scratch, (c, chunk)| self.run(qs, n, c * CHUNK, chunk, scratch, write),
+            |scratch, (c, chunk)| run(self, qs, n, c * CHUNK, chunk, scratch),
         );
     }
 
@@ -291,7 +323,10 @@ impl<'m> BatchFk<'m> {
         Ok(n)
     }
 
-    /// Configurations `start..` (as many as `out` holds) into `out`.
+    /// Configurations `start..` (as many as `out` holds) into `out`
+    /// (inlined into [`run_poses`] and [`run_positions`], one copy per
+    /// instruction-set path).
+    #[inline(always)]
     fn run<T>(
         &self,
         qs: &[f64],
@@ -321,7 +356,7 @@ impl<'m> BatchFk<'m> {
 
     /// Runs the steps for configurations `i0 .. i0 + valid` (`valid ≤ LANES`;
     /// the other lanes repeat the first configuration).
-    #[inline]
+    #[inline(always)]
     fn block(&self, qs: &[f64], n: usize, i0: usize, valid: usize, scratch: &mut [BlockPose]) {
         let plan = self.model.plan();
         let load = |var: usize| -> Lane {
@@ -607,6 +642,7 @@ fn compose_block(p: &BlockPose, l: &BlockPose, c: &mut BlockPose) {
     }
 }
 
+#[inline(always)]
 fn write_poses(fk: &BatchFk, scratch: &[BlockPose], valid: usize, out: &mut [Pose]) {
     let nf = fk.frames.len();
     let mut placed = ZERO_POSE;
@@ -653,6 +689,7 @@ fn translate(p: &BlockPose, x: &[f64; 3], out: &mut BlockPose) {
     }
 }
 
+#[inline(always)]
 fn write_positions(fk: &BatchFk, scratch: &[BlockPose], valid: usize, out: &mut [[f64; 3]]) {
     let nf = fk.frames.len();
     let mut placed = ZERO_POSE;

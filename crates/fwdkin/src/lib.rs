@@ -103,6 +103,7 @@ pub mod analysis;
 pub mod batch;
 pub mod builtin;
 pub mod derive;
+pub mod dispatch;
 pub mod elementary;
 pub mod error;
 pub mod escape;
@@ -125,6 +126,7 @@ pub mod sincos;
 pub mod symbolic;
 pub mod workspace;
 
+pub use dispatch::isa;
 pub use error::{Error, Location, Result};
 pub use fk::Data;
 pub(crate) use input::read_text;
