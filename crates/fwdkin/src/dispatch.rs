@@ -1,13 +1,19 @@
-//! Run-time instruction-set dispatch for the FK hot paths.
+//! Run-time instruction-set dispatch for the batch FK hot paths.
 //!
-//! A plain `cargo build --release` targets baseline x86-64 (SSE2). The hot
-//! paths — plan evaluation ([`crate::Model::forward_kinematics`] and the link
-//! poses under [`crate::Model::jacobian_into`]), batches ([`crate::batch`])
-//! and the sine/cosine lanes inlined into both — are therefore compiled a
-//! second and third time from the same source, for x86-64-v3 (AVX2, FMA,
-//! BMI) and for AVX-512, and the best one the CPU supports is chosen once,
-//! at the first call, with `is_x86_feature_detected!`. Other architectures
-//! (aarch64: NEON is its baseline) run their baseline build.
+//! A plain `cargo build --release` targets baseline x86-64 (SSE2). The batch
+//! paths ([`crate::batch`], with the sine/cosine lanes and the pose algebra
+//! inlined into them) are therefore compiled a second and third time from the
+//! same source, for x86-64-v3 (AVX2, FMA, BMI) and for AVX-512, and the best
+//! one the CPU supports is chosen once, at the first call, with
+//! `is_x86_feature_detected!`. Other architectures (aarch64: NEON is its
+//! baseline) run their baseline build.
+//!
+//! The single-configuration plan ([`crate::Model::forward_kinematics`], and
+//! the link poses under [`crate::Model::jacobian_into`]) is not dispatched:
+//! it is one dependency chain of 3×4 products, and measured here (criterion,
+//! Panda and UR5, same session) its v3 copy was no faster while the dispatch
+//! wrapper made it 5–15 % slower (the body no longer inlined into its caller).
+//! Without fused multiply-adds (below) wider registers do not shorten a chain.
 //!
 //! How: each entry point is a small wrapper ([`isa_dispatch!`]) around an
 //! `#[inline(always)]` body; the wrapper holds two `#[target_feature]` copies

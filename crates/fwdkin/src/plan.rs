@@ -26,7 +26,6 @@
 // Index loops over fixed-size arrays read like the matrix algebra and vectorise.
 #![allow(clippy::needless_range_loop)]
 
-use crate::dispatch::isa_dispatch;
 use crate::model::{JointType, Model};
 use crate::pose::{mat_mul, mat_vec, Pose, Rotation, Vec3};
 use crate::sincos::{fmadd, sin_cos, sin_cos_lanes};
@@ -471,16 +470,9 @@ impl Plan {
         self.folded.len()
     }
 
-    /// `world_T_link` for every link, into `o_m_link` (checked `q`), on the
-    /// chosen instruction-set path ([`crate::dispatch`]).
+    /// `world_T_link` for every link, into `o_m_link` (checked `q`).
     #[inline]
     pub(crate) fn link_poses(&self, model: &Model, q: &[f64], o_m_link: &mut [Pose]) {
-        link_poses_dispatched(self, model, q, o_m_link)
-    }
-
-    /// [`Plan::link_poses`]'s body, compiled into every dispatched path.
-    #[inline(always)]
-    fn link_poses_body(&self, model: &Model, q: &[f64], o_m_link: &mut [Pose]) {
         o_m_link[0] = self.base;
         let mut prev_link = 0;
         let mut prev = rows_of(&self.base);
@@ -540,20 +532,8 @@ impl Plan {
     /// `world_T_frame` for every frame, from the body poses in `o_m_link`.
     #[inline]
     pub(crate) fn frame_poses(&self, o_m_link: &[Pose], o_m_frame: &mut [Pose]) {
-        frame_poses_dispatched(self, o_m_link, o_m_frame)
-    }
-
-    #[inline(always)]
-    fn frame_poses_body(&self, o_m_link: &[Pose], o_m_frame: &mut [Pose]) {
         self.frames_placed.run(o_m_link, o_m_frame);
     }
-}
-
-isa_dispatch! {
-    fn link_poses_dispatched(plan: &Plan, model: &Model, q: &[f64], o_m_link: &mut [Pose]) = Plan::link_poses_body;
-}
-isa_dispatch! {
-    fn frame_poses_dispatched(plan: &Plan, o_m_link: &[Pose], o_m_frame: &mut [Pose]) = Plan::frame_poses_body;
 }
 
 impl Step {

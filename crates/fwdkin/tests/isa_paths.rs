@@ -1,8 +1,8 @@
 //! Every instruction-set path this CPU can run ([`fwdkin::dispatch`]),
 //! forced one after another, against the reference tree walk (an
 //! independent, unoptimised composition of every joint's transform) to
-//! 1e-12, joint values of ±1000 rad included; single FK, batches and the
-//! Jacobian. One test function: forcing a path is process-wide.
+//! 1e-12, joint values of ±1000 rad included; batches (dispatched), and
+//! single FK and the Jacobian (one path today, checked on each setting). One test function: forcing a path is process-wide.
 
 mod support;
 
