@@ -30,11 +30,12 @@
 
 use crate::dispatch::isa_dispatch;
 use crate::error::{Error, Result};
-use crate::model::Model;
+use crate::jacobian::Reference;
+use crate::model::{JointType, Model};
 use crate::plan::{
     compose_entry, helical_entry, revolute_entry, rows_of, Placement, Step, StepKind,
 };
-use crate::pose::Pose;
+use crate::pose::{mat_vec, Pose};
 use crate::sincos::{fmadd, sin_cos_lanes};
 
 /// Configurations per block (the SIMD width across configurations; 16
@@ -77,6 +78,226 @@ isa_dispatch! {
 }
 isa_dispatch! {
     fn run_positions(fk: &BatchFk, qs: &[f64], n: usize, start: usize, out: &mut [[f64; 3]], scratch: &mut [BlockPose]) = run_positions_body;
+}
+
+/// Geometric Jacobians of one frame, world axes ([`Reference::World`]), for
+/// many configurations: the batch FK of the frame's chain in SIMD lanes,
+/// then every column `[z × (p_e − p); z]` (revolute; `[z; 0]` prismatic,
+/// helical adds `pitch · z`) across the lanes. Within 1e-12 of
+/// [`Model::jacobian_into`] (tested); a chain with a floating, planar, ball
+/// or free joint runs [`Model::jacobian_into`] per configuration.
+///
+/// ```
+/// use fwdkin::jacobian::Reference;
+/// let m = fwdkin::builtin::load("planar2r").unwrap();
+/// let tool = m.frame_index("tool").unwrap();
+/// let bj = fwdkin::batch::BatchJacobian::new(&m, tool).unwrap();
+/// let qs = fwdkin::batch::to_soa(&m, &[vec![0.0, 0.0], vec![0.3, 0.4]]).unwrap();
+/// let mut out = vec![0.0; 2 * 6 * m.nv()];
+/// bj.jacobians(&qs, &mut out).unwrap();
+/// // Stretched out along x: ∂py/∂q1 = a1 + a2 = 2 (row vy, column q1).
+/// assert!((out[m.nv()] - 2.0).abs() < 1e-12);
+/// let single = m.jacobian(&[0.3, 0.4], tool, Reference::World).unwrap();
+/// assert!((out[6 * 2 + 1] - single.get(0, 1)).abs() < 1e-12);
+/// ```
+#[derive(Clone, Debug)]
+pub struct BatchJacobian<'m> {
+    fk: BatchFk<'m>,
+    frame: usize,
+    /// One entry per moving joint of the chain; `None`: the per-configuration path.
+    columns: Option<Vec<Column>>,
+}
+
+/// A joint's contribution to velocity column `vel`, in its parent body's frame.
+#[derive(Clone, Copy, Debug)]
+struct Column {
+    /// Slot of the parent body in the batch scratch.
+    slot: usize,
+    vel: usize,
+    /// dv/dq (flip and mimic multipliers).
+    factor: f64,
+    /// The joint axis and origin in the parent body's frame.
+    axis: [f64; 3],
+    origin: [f64; 3],
+    /// 0 for prismatic; `Some(pitch)` for revolute (0) and helical.
+    rotary: Option<f64>,
+}
+
+impl<'m> BatchJacobian<'m> {
+    /// The batch Jacobian of frame `frame` (an index in [`Model::frames`]).
+    ///
+    /// Errors: a symbolic model with unbound parameters, a frame index out of range.
+    pub fn new(model: &'m Model, frame: usize) -> Result<BatchJacobian<'m>> {
+        let fk = BatchFk::new(model, &[frame])?;
+        let plan = model.plan();
+        let mut columns = Some(Vec::new());
+        for &(si, ps, _) in &fk.steps {
+            let step = &plan.steps[si];
+            let Some(j) = model.links()[step.child].parent_joint else {
+                continue;
+            };
+            let joint = &model.joints()[j];
+            let rotary = match joint.joint_type {
+                JointType::Revolute | JointType::Continuous => Some(0.0),
+                JointType::Helical { pitch } => Some(pitch),
+                JointType::Prismatic => None,
+                _ => {
+                    columns = None;
+                    break;
+                }
+            };
+            // As `jacobian_into`: the variable the value derives from, dv/dq.
+            let mut factor = if joint.flip { -1.0 } else { 1.0 };
+            let mut root = j;
+            while let Some(m) = model.joints()[root].mimic {
+                factor *= m.multiplier;
+                root = m.joint;
+            }
+            let Some(vel) = model.joints()[root].velocity else {
+                continue;
+            };
+            let b_m_joint = plan.link_body[joint.parent].1 * joint.origin.value;
+            if let Some(c) = columns.as_mut() {
+                c.push(Column {
+                    slot: ps,
+                    vel,
+                    factor,
+                    axis: mat_vec(&b_m_joint.rotation, joint.axis),
+                    origin: b_m_joint.translation,
+                    rotary,
+                });
+            }
+        }
+        Ok(BatchJacobian { fk, frame, columns })
+    }
+
+    /// The Jacobian of every configuration of `qs` (structure of arrays, see
+    /// [`to_soa`]) into `out`: `6 × nv` row-major per configuration (linear
+    /// rows first, as [`crate::jacobian::Jacobian::get`]), configuration `i` at
+    /// `out[i * 6 * nv ..]`; the number of configurations is `out.len() / (6 · nv)`.
+    pub fn jacobians(&self, qs: &[f64], out: &mut [f64]) -> Result<()> {
+        let model = self.fk.model;
+        let nv = model.nv();
+        let size = 6 * nv;
+        if size == 0 {
+            return Ok(());
+        }
+        if out.len() % size != 0 {
+            return Err(Error::Unsupported(format!(
+                "Jacobian output of {} values is not a multiple of 6 × {nv}",
+                out.len()
+            )));
+        }
+        let n = self.fk.count(qs, out.len() / size)?;
+        match &self.columns {
+            Some(columns) => {
+                let mut scratch = vec![ZERO_POSE; self.fk.slots];
+                run_jacobians(self, columns, qs, n, out, &mut scratch);
+                if !model.plan().surely_finite(qs) && !out.iter().all(|x| x.is_finite()) {
+                    let bad = out.iter().position(|x| !x.is_finite()).unwrap_or(0) / size;
+                    return Err(Error::NotFinite(format!(
+                        "configuration {}: the Jacobian of frame '{}' is not finite",
+                        bad + 1,
+                        model.frames()[self.frame].name
+                    )));
+                }
+                Ok(())
+            }
+            None => {
+                let mut data = model.data();
+                let mut jac = crate::jacobian::Jacobian::zeros(nv);
+                let mut q = vec![0.0; model.dof()];
+                for (i, dst) in out.chunks_exact_mut(size).enumerate() {
+                    for (v, x) in q.iter_mut().enumerate() {
+                        *x = qs[v * n + i];
+                    }
+                    model.jacobian_into(&q, self.frame, Reference::World, &mut data, &mut jac)?;
+                    for r in 0..6 {
+                        for c in 0..nv {
+                            dst[r * nv + c] = jac.get(r, c);
+                        }
+                    }
+                }
+                Ok(())
+            }
+        }
+    }
+}
+
+/// [`BatchJacobian::jacobians`]' SIMD loop, block by block.
+#[inline(always)]
+fn run_jacobians_body(
+    bj: &BatchJacobian,
+    columns: &[Column],
+    qs: &[f64],
+    n: usize,
+    out: &mut [f64],
+    scratch: &mut [BlockPose],
+) {
+    let fk = &bj.fk;
+    let nv = fk.model.nv();
+    let size = 6 * nv;
+    let base = rows_of(&fk.model.plan().base);
+    for k in 0..3 {
+        for j in 0..4 {
+            scratch[0][k][j] = [base[k][j]; LANES];
+        }
+    }
+    let target = &fk.targets[0];
+    let x = match target.x {
+        Placement::Identity => [0.0; 3],
+        Placement::Translation(t) => t,
+        Placement::General(r) => [r[0][3], r[1][3], r[2][3]],
+    };
+    for (b, block) in out.chunks_mut(LANES * size).enumerate() {
+        let i0 = b * LANES;
+        let valid = block.len() / size;
+        fk.block(qs, n, i0, valid, scratch);
+        // The frame's origin p_e, per lane.
+        let mut pe = [[0.0; LANES]; 3];
+        let body = &scratch[target.slot];
+        for r in 0..3 {
+            for i in 0..LANES {
+                let pr = [body[r][0][i], body[r][1][i], body[r][2][i], body[r][3][i]];
+                pe[r][i] = compose_entry(pr, x[0], x[1], x[2], true);
+            }
+        }
+        block.iter_mut().for_each(|v| *v = 0.0);
+        for c in columns {
+            let p = &scratch[c.slot];
+            let mut z = [[0.0; LANES]; 3];
+            let mut arm = [[0.0; LANES]; 3];
+            for r in 0..3 {
+                for i in 0..LANES {
+                    let pr = [p[r][0][i], p[r][1][i], p[r][2][i], p[r][3][i]];
+                    z[r][i] = compose_entry(pr, c.axis[0], c.axis[1], c.axis[2], false);
+                    arm[r][i] =
+                        pe[r][i] - compose_entry(pr, c.origin[0], c.origin[1], c.origin[2], true);
+                }
+            }
+            let mut col = [[0.0; LANES]; 6];
+            match c.rotary {
+                Some(pitch) => {
+                    for i in 0..LANES {
+                        col[0][i] = z[1][i] * arm[2][i] - z[2][i] * arm[1][i] + pitch * z[0][i];
+                        col[1][i] = z[2][i] * arm[0][i] - z[0][i] * arm[2][i] + pitch * z[1][i];
+                        col[2][i] = z[0][i] * arm[1][i] - z[1][i] * arm[0][i] + pitch * z[2][i];
+                    }
+                    col[3..6].copy_from_slice(&z);
+                }
+                None => col[0..3].copy_from_slice(&z),
+            }
+            for (i, dst) in block.chunks_exact_mut(size).enumerate() {
+                for r in 0..6 {
+                    dst[r * nv + c.vel] += c.factor * col[r][i];
+                }
+            }
+        }
+    }
+}
+
+isa_dispatch! {
+    fn run_jacobians(bj: &BatchJacobian, columns: &[Column], qs: &[f64], n: usize, out: &mut [f64], scratch: &mut [BlockPose]) = run_jacobians_body;
 }
 
 /// Configurations per parallel work item (a multiple of [`LANES`]).
