@@ -4,7 +4,7 @@
 //! batches are cut into chunks and spread over the current rayon pool, each
 //! configuration computed the same way whatever the number of threads.
 
-use fwdkin::batch::BatchFk;
+use fwdkin::batch::{BatchFk, BatchJacobian};
 use fwdkin::jacobian::{Jacobian, Reference};
 use fwdkin::opspace::{self, Coordinates};
 use fwdkin::{Data, Error, Model, Pose, Result};
@@ -174,6 +174,19 @@ pub fn jacobians(
     // q rows have nq entries, the Jacobian nv columns (they differ with a
     // ball or free joint's quaternion).
     let (nq, nv) = (model.dof(), model.nv());
+    if reference == Reference::World {
+        // The library's batch Jacobian: SIMD across configurations.
+        let batch = BatchJacobian::new(model, frame)?;
+        return par_rows(q, nq, out, 6 * nv, Vec::new, |soa, q, out, count| {
+            soa.resize(count * nq, 0.0);
+            for (i, row) in q.chunks_exact(nq.max(1)).take(count).enumerate() {
+                for (v, &x) in row.iter().enumerate() {
+                    soa[v * count + i] = x;
+                }
+            }
+            batch.jacobians(soa, &mut out[..count * 6 * nv])
+        });
+    }
     let init = || (model.data(), Jacobian::zeros(nv));
     par_rows(q, nq, out, 6 * nv, init, |(data, jac), q, out, count| {
         for (row, dst) in q
