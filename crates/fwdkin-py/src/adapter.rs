@@ -67,6 +67,17 @@ fn chunk_poses(
     batch.poses(&s.soa, &mut s.poses)
 }
 
+/// The first `count` rows of `q` (`dof` values each) in the library's
+/// structure-of-arrays layout ([`fwdkin::batch::to_soa`]), into `soa`.
+fn rows_to_soa(q: &[f64], dof: usize, count: usize, soa: &mut Vec<f64>) {
+    soa.resize(count * dof, 0.0);
+    for (i, row) in q.chunks_exact(dof.max(1)).take(count).enumerate() {
+        for (v, &x) in row.iter().enumerate() {
+            soa[v * count + i] = x;
+        }
+    }
+}
+
 fn pose_scratch() -> PoseScratch {
     PoseScratch {
         soa: Vec::new(),
@@ -178,12 +189,7 @@ pub fn jacobians(
         // The library's batch Jacobian: SIMD across configurations.
         let batch = BatchJacobian::new(model, frame)?;
         return par_rows(q, nq, out, 6 * nv, Vec::new, |soa, q, out, count| {
-            soa.resize(count * nq, 0.0);
-            for (i, row) in q.chunks_exact(nq.max(1)).take(count).enumerate() {
-                for (v, &x) in row.iter().enumerate() {
-                    soa[v * count + i] = x;
-                }
-            }
+            rows_to_soa(q, nq, count, soa);
             batch.jacobians(soa, &mut out[..count * 6 * nv])
         });
     }
@@ -235,11 +241,17 @@ pub fn manipulability(
     q: &[f64],
     out: &mut [f64],
 ) -> Result<()> {
-    let dof = model.dof();
-    let init = || (model.data(), Jacobian::zeros(model.nv()));
-    par_rows(q, dof, out, 1, init, |(data, jac), q, out, count| {
-        for (row, dst) in q.chunks_exact(dof.max(1)).zip(out.iter_mut()).take(count) {
-            model.jacobian_into(row, frame, Reference::World, data, jac)?;
+    // The library's batch Jacobian (SIMD across configurations), then each
+    // configuration's manipulability.
+    let (dof, nv) = (model.dof(), model.nv());
+    let batch = BatchJacobian::new(model, frame)?;
+    let init = || (Vec::new(), Vec::new(), Jacobian::zeros(nv));
+    par_rows(q, dof, out, 1, init, |(soa, js, jac), q, out, count| {
+        rows_to_soa(q, dof, count, soa);
+        js.resize(count * 6 * nv, 0.0);
+        batch.jacobians(soa, js)?;
+        for (m, dst) in js.chunks_exact((6 * nv).max(1)).zip(out.iter_mut()) {
+            jac.copy_from_row_major(m);
             *dst = jac.manipulability(rows);
         }
         Ok(())

@@ -73,6 +73,18 @@ impl Jacobian {
         }
     }
 
+    /// Overwrites the entries with `m`, a 6 × [`Jacobian::ncols`] row-major
+    /// block (as [`crate::batch::BatchJacobian::jacobians`] writes one per
+    /// configuration); `m` must hold `6 · ncols` values.
+    pub fn copy_from_row_major(&mut self, m: &[f64]) {
+        let n = self.cols.len();
+        for (c, col) in self.cols.iter_mut().enumerate() {
+            for (r, x) in col.iter_mut().enumerate() {
+                *x = m[r * n + c];
+            }
+        }
+    }
+
     /// Number of columns: the velocity DOF ([`Model::nv`]; the joint variables unless a ball or free joint takes a quaternion).
     pub fn ncols(&self) -> usize {
         self.cols.len()

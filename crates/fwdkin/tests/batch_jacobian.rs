@@ -230,3 +230,30 @@ fn batch_jacobian_handles_helical_flipped_prismatic_and_mimic_joints() {
         }
     }
 }
+
+#[test]
+fn copy_from_row_major_gives_back_the_single_jacobian_and_its_manipulability() {
+    let m = support::load("robots/panda.urdf");
+    let frame = m.frames().len() - 1;
+    let qs = configs(&m);
+    let soa = batch::to_soa(&m, &qs).unwrap();
+    let nv = m.nv();
+    let mut out = vec![0.0; qs.len() * 6 * nv];
+    BatchJacobian::new(&m, frame)
+        .unwrap()
+        .jacobians(&soa, &mut out)
+        .unwrap();
+    let mut copied = Jacobian::zeros(nv);
+    for (q, block) in qs.iter().zip(out.chunks_exact(6 * nv)) {
+        copied.copy_from_row_major(block);
+        let single = m.jacobian(q, frame, Reference::World).unwrap();
+        for k in 0..nv {
+            for (a, b) in copied.column(k).iter().zip(single.column(k)) {
+                assert!((a - b).abs() < 1e-12);
+            }
+        }
+        let rows = [0, 1, 2, 3, 4, 5];
+        let (a, b) = (copied.manipulability(&rows), single.manipulability(&rows));
+        assert!((a - b).abs() < 1e-12 * b.max(1.0), "{a} vs {b}");
+    }
+}
