@@ -1,8 +1,99 @@
 //! What a geometric Jacobian and the orientation conversions cost.
+//!
+//! On the URDF robots of the FK benches (`panda`, `ur5`, `humanoid32`, the
+//! same 1024 random configurations): the end effector's geometric Jacobian
+//! in world axes at one configuration (`jacobian_into`, reused buffers; the
+//! counterpart of Pinocchio's `computeFrameJacobian`, LOCAL_WORLD_ALIGNED),
+//! FK of every frame then that Jacobian (`computeJointJacobians` +
+//! `getFrameJacobian`), and the batched Jacobian ([`BatchJacobian`], per batch
+//! of 1024: criterion's `thrpt` gives configurations per second).
+//! `FWDKIN_ISA=baseline|v3|avx512` picks the batch path ([`fwdkin::dispatch`]).
 
-use criterion::{black_box, criterion_group, criterion_main, Criterion};
+#[path = "../tests/support/mod.rs"]
+mod support;
+
+use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use fwdkin::batch::{self, BatchJacobian};
 use fwdkin::jacobian::{Jacobian, Reference};
 use fwdkin::orientation::{Quaternion, Rpy};
+use fwdkin::Model;
+use std::time::Duration;
+
+const CONFIGS: usize = 1024;
+
+/// The leaf frame with the most moving joints above it (as the FK benches).
+fn end_effector(model: &Model) -> usize {
+    let depth = |f: usize| {
+        let mut link = model.frames()[f].link;
+        let mut n = 0;
+        while let Some(j) = model.links()[link].parent_joint {
+            n += usize::from(model.joints()[j].joint_type != fwdkin::JointType::Fixed);
+            link = model.joints()[j].parent;
+        }
+        n
+    };
+    batch::leaf_frames(model)
+        .into_iter()
+        .max_by_key(|&f| depth(f))
+        .unwrap()
+}
+
+fn urdf_jacobians(c: &mut Criterion) {
+    let robots = [
+        ("panda", "robots/panda.urdf"),
+        ("ur5", "robots/ur5.urdf"),
+        ("humanoid32", "urdf/humanoid32.urdf"),
+    ];
+    for (name, rel) in robots {
+        let model = support::load(rel);
+        let ee = end_effector(&model);
+        let qs = support::random_soa(&model, CONFIGS, 42);
+        let configs: Vec<Vec<f64>> = (0..CONFIGS)
+            .map(|i| support::soa_config(&qs, model.dof(), i))
+            .collect();
+        let mut g = c.benchmark_group(format!("{name} jacobian"));
+        g.warm_up_time(Duration::from_millis(500))
+            .measurement_time(Duration::from_secs(2))
+            .sample_size(30);
+        let mut data = model.data();
+        let mut jac = Jacobian::zeros(model.nv());
+        let mut i = 0;
+        g.bench_function("jacobian_into ee world", |b| {
+            b.iter(|| {
+                i = (i + 1) & (CONFIGS - 1);
+                model
+                    .jacobian_into(
+                        black_box(&configs[i]),
+                        ee,
+                        Reference::World,
+                        &mut data,
+                        &mut jac,
+                    )
+                    .unwrap();
+                black_box(jac.get(0, 0))
+            })
+        });
+        g.bench_function("fk all frames + jacobian_into ee world", |b| {
+            b.iter(|| {
+                i = (i + 1) & (CONFIGS - 1);
+                model
+                    .forward_kinematics(black_box(&configs[i]), &mut data)
+                    .unwrap();
+                model
+                    .jacobian_into(&configs[i], ee, Reference::World, &mut data, &mut jac)
+                    .unwrap();
+                black_box(data.o_m_frame[0].translation[0] + jac.get(0, 0))
+            })
+        });
+        let bj = BatchJacobian::new(&model, ee).unwrap();
+        let mut out = vec![0.0; CONFIGS * 6 * model.nv()];
+        g.throughput(Throughput::Elements(CONFIGS as u64));
+        g.bench_function(BenchmarkId::new("batch jacobian ee world", CONFIGS), |b| {
+            b.iter(|| bj.jacobians(black_box(&qs), &mut out).unwrap())
+        });
+        g.finish();
+    }
+}
 
 fn jacobian(c: &mut Criterion) {
     for name in ["puma560", "panda-mdh"] {
@@ -31,5 +122,5 @@ fn orientation(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, jacobian, orientation);
+criterion_group!(benches, jacobian, urdf_jacobians, orientation);
 criterion_main!(benches);
