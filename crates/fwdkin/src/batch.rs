@@ -30,12 +30,12 @@
 
 use crate::dispatch::isa_dispatch;
 use crate::error::{Error, Result};
-use crate::jacobian::Reference;
+use crate::jacobian::{one_dof_column, Reference};
 use crate::model::{JointType, Model};
 use crate::plan::{
     compose_entry, helical_entry, revolute_entry, rows_of, Placement, Step, StepKind,
 };
-use crate::pose::{mat_vec, Pose};
+use crate::pose::Pose;
 use crate::sincos::{fmadd, sin_cos_lanes};
 
 /// Configurations per block (the SIMD width across configurations; 16
@@ -81,11 +81,12 @@ isa_dispatch! {
 }
 
 /// Geometric Jacobians of one frame, world axes ([`Reference::World`]), for
-/// many configurations: the batch FK of the frame's chain in SIMD lanes,
-/// then every column `[z × (p_e − p); z]` (revolute; `[z; 0]` prismatic,
-/// helical adds `pitch · z`) across the lanes. Within 1e-12 of
-/// [`Model::jacobian_into`] (tested); a chain with a floating, planar, ball
-/// or free joint runs [`Model::jacobian_into`] per configuration.
+/// many configurations: the batch FK of the frame's chain in SIMD lanes (the
+/// dispatched batch path, [`crate::dispatch`]), then each configuration's
+/// columns `[z × (p_e − p); z]` (revolute; `[z; 0]` prismatic, helical adds
+/// `pitch · z`) with [`Model::jacobian_into`]'s own formula, so the result
+/// equals it bit for bit (tested). A chain with a floating, planar, ball or
+/// free joint runs [`Model::jacobian_into`] per configuration.
 ///
 /// ```
 /// use fwdkin::jacobian::Reference;
@@ -104,23 +105,33 @@ isa_dispatch! {
 pub struct BatchJacobian<'m> {
     fk: BatchFk<'m>,
     frame: usize,
+    target: FrameOnBody,
     /// One entry per moving joint of the chain; `None`: the per-configuration path.
     columns: Option<Vec<Column>>,
 }
 
-/// A joint's contribution to velocity column `vel`, in its parent body's frame.
+/// A joint's contribution to velocity column `vel`.
 #[derive(Clone, Copy, Debug)]
 struct Column {
     /// Slot of the parent body in the batch scratch.
     slot: usize,
+    /// `body_T_parent_link` (the plan's placement of a folded link).
+    parent_link: Placement,
+    /// The joint's origin `parent_link_T_joint`, type and axis.
+    origin: Pose,
+    kind: JointType,
+    axis: [f64; 3],
     vel: usize,
     /// dv/dq (flip and mimic multipliers).
     factor: f64,
-    /// The joint axis and origin in the parent body's frame.
-    axis: [f64; 3],
-    origin: [f64; 3],
-    /// 0 for prismatic; `Some(pitch)` for revolute (0) and helical.
-    rotary: Option<f64>,
+}
+
+/// The frame: its body's slot, `body_T_link` and `link_T_frame`.
+#[derive(Clone, Copy, Debug)]
+struct FrameOnBody {
+    slot: usize,
+    link: Placement,
+    placement: Pose,
 }
 
 impl<'m> BatchJacobian<'m> {
@@ -131,21 +142,23 @@ impl<'m> BatchJacobian<'m> {
         let fk = BatchFk::new(model, &[frame])?;
         let plan = model.plan();
         let mut columns = Some(Vec::new());
-        for &(si, ps, _) in &fk.steps {
+        // From the frame to the root, as `jacobian_into` adds them.
+        for &(si, ps, _) in fk.steps.iter().rev() {
             let step = &plan.steps[si];
             let Some(j) = model.links()[step.child].parent_joint else {
                 continue;
             };
             let joint = &model.joints()[j];
-            let rotary = match joint.joint_type {
-                JointType::Revolute | JointType::Continuous => Some(0.0),
-                JointType::Helical { pitch } => Some(pitch),
-                JointType::Prismatic => None,
-                _ => {
-                    columns = None;
-                    break;
-                }
-            };
+            if !matches!(
+                joint.joint_type,
+                JointType::Revolute
+                    | JointType::Continuous
+                    | JointType::Prismatic
+                    | JointType::Helical { .. }
+            ) {
+                columns = None;
+                break;
+            }
             // As `jacobian_into`: the variable the value derives from, dv/dq.
             let mut factor = if joint.flip { -1.0 } else { 1.0 };
             let mut root = j;
@@ -156,19 +169,30 @@ impl<'m> BatchJacobian<'m> {
             let Some(vel) = model.joints()[root].velocity else {
                 continue;
             };
-            let b_m_joint = plan.link_body[joint.parent].1 * joint.origin.value;
             if let Some(c) = columns.as_mut() {
                 c.push(Column {
                     slot: ps,
+                    parent_link: Placement::of(&plan.link_body[joint.parent].1),
+                    origin: joint.origin.value,
+                    kind: joint.joint_type,
+                    axis: joint.axis,
                     vel,
                     factor,
-                    axis: mat_vec(&b_m_joint.rotation, joint.axis),
-                    origin: b_m_joint.translation,
-                    rotary,
                 });
             }
         }
-        Ok(BatchJacobian { fk, frame, columns })
+        let f = &model.frames()[frame];
+        let target = FrameOnBody {
+            slot: fk.targets[0].slot,
+            link: Placement::of(&plan.link_body[f.link].1),
+            placement: f.placement.value,
+        };
+        Ok(BatchJacobian {
+            fk,
+            frame,
+            target,
+            columns,
+        })
     }
 
     /// The Jacobian of every configuration of `qs` (structure of arrays, see
@@ -224,7 +248,7 @@ impl<'m> BatchJacobian<'m> {
     }
 }
 
-/// [`BatchJacobian::jacobians`]' SIMD loop, block by block.
+/// [`BatchJacobian::jacobians`]' loop, block by block.
 #[inline(always)]
 fn run_jacobians_body(
     bj: &BatchJacobian,
@@ -243,57 +267,39 @@ fn run_jacobians_body(
             scratch[0][k][j] = [base[k][j]; LANES];
         }
     }
-    let target = &fk.targets[0];
-    let x = match target.x {
-        Placement::Identity => [0.0; 3],
-        Placement::Translation(t) => t,
-        Placement::General(r) => [r[0][3], r[1][3], r[2][3]],
-    };
+    let t = &bj.target;
     for (b, block) in out.chunks_mut(LANES * size).enumerate() {
         let i0 = b * LANES;
         let valid = block.len() / size;
         fk.block(qs, n, i0, valid, scratch);
-        // The frame's origin p_e, per lane.
-        let mut pe = [[0.0; LANES]; 3];
-        let body = &scratch[target.slot];
-        for r in 0..3 {
-            for i in 0..LANES {
-                let pr = [body[r][0][i], body[r][1][i], body[r][2][i], body[r][3][i]];
-                pe[r][i] = compose_entry(pr, x[0], x[1], x[2], true);
-            }
-        }
         block.iter_mut().for_each(|v| *v = 0.0);
-        for c in columns {
-            let p = &scratch[c.slot];
-            let mut z = [[0.0; LANES]; 3];
-            let mut arm = [[0.0; LANES]; 3];
-            for r in 0..3 {
-                for i in 0..LANES {
-                    let pr = [p[r][0][i], p[r][1][i], p[r][2][i], p[r][3][i]];
-                    z[r][i] = compose_entry(pr, c.axis[0], c.axis[1], c.axis[2], false);
-                    arm[r][i] =
-                        pe[r][i] - compose_entry(pr, c.origin[0], c.origin[1], c.origin[2], true);
-                }
-            }
-            let mut col = [[0.0; LANES]; 6];
-            match c.rotary {
-                Some(pitch) => {
-                    for i in 0..LANES {
-                        col[0][i] = z[1][i] * arm[2][i] - z[2][i] * arm[1][i] + pitch * z[0][i];
-                        col[1][i] = z[2][i] * arm[0][i] - z[0][i] * arm[2][i] + pitch * z[1][i];
-                        col[2][i] = z[0][i] * arm[1][i] - z[1][i] * arm[0][i] + pitch * z[2][i];
-                    }
-                    col[3..6].copy_from_slice(&z);
-                }
-                None => col[0..3].copy_from_slice(&z),
-            }
-            for (i, dst) in block.chunks_exact_mut(size).enumerate() {
-                for r in 0..6 {
-                    dst[r * nv + c.vel] += c.factor * col[r][i];
+        // Per configuration, the scalar path's own formulas on the batch's
+        // body poses (equal to the plan's): results equal `jacobian_into`'s.
+        for (i, dst) in block.chunks_exact_mut(size).enumerate() {
+            let o_m_link = t.link.place(&lane_pose(&scratch[t.slot], i));
+            let pe = (o_m_link * t.placement).translation;
+            for c in columns {
+                let o_m_parent = c.parent_link.place(&lane_pose(&scratch[c.slot], i));
+                let (lin, ang) = one_dof_column(c.kind, c.axis, &(o_m_parent * c.origin), pe);
+                for r in 0..3 {
+                    dst[r * nv + c.vel] += c.factor * lin[r];
+                    dst[(r + 3) * nv + c.vel] += c.factor * ang[r];
                 }
             }
         }
     }
+}
+
+/// Lane `i` of a block pose.
+#[inline(always)]
+fn lane_pose(p: &BlockPose, i: usize) -> Pose {
+    let mut rows = [[0.0; 4]; 3];
+    for r in 0..3 {
+        for c in 0..4 {
+            rows[r][c] = p[r][c][i];
+        }
+    }
+    crate::plan::pose_of(&rows)
 }
 
 isa_dispatch! {

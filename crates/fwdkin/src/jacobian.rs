@@ -241,6 +241,37 @@ pub fn det(mut a: Vec<Vec<f64>>) -> f64 {
     d
 }
 
+/// The column `(linear, angular)` of a revolute, prismatic or helical joint
+/// with unit `axis`, joint frame `world_T_joint` and the frame's origin `pe`
+/// (world axes), per unit joint value: `[z × (pe − p); z]`, `[z; 0]`, or
+/// `[z × (pe − p) + pitch · z; z]`. One formula for [`Model::jacobian_into`]
+/// and [`crate::batch::BatchJacobian`], so that they agree bit for bit.
+#[inline(always)]
+pub(crate) fn one_dof_column(
+    kind: JointType,
+    axis: Vec3,
+    o_m_joint: &Pose,
+    pe: Vec3,
+) -> (Vec3, Vec3) {
+    let z = mat_vec(&o_m_joint.rotation, axis);
+    let p = o_m_joint.translation;
+    match kind {
+        JointType::Prismatic => (z, [0.0; 3]),
+        JointType::Helical { pitch } => {
+            let l = cross(z, sub(pe, p));
+            (
+                [
+                    l[0] + pitch * z[0],
+                    l[1] + pitch * z[1],
+                    l[2] + pitch * z[2],
+                ],
+                z,
+            )
+        }
+        _ => (cross(z, sub(pe, p)), z),
+    }
+}
+
 fn col(r: &Rotation, k: usize) -> Vec3 {
     [r[0][k], r[1][k], r[2][k]]
 }
@@ -325,22 +356,14 @@ impl Model {
             else {
                 continue;
             };
-            let z = mat_vec(&r0, joint.axis);
-            let p = o_m_joint.translation;
             match joint.joint_type {
                 JointType::Fixed => {}
-                JointType::Revolute | JointType::Continuous => {
-                    jac.add(vel, factor, cross(z, sub(pe, p)), z);
-                }
-                JointType::Prismatic => jac.add(vel, factor, z, [0.0; 3]),
-                JointType::Helical { pitch } => {
-                    let l = cross(z, sub(pe, p));
-                    let lin = [
-                        l[0] + pitch * z[0],
-                        l[1] + pitch * z[1],
-                        l[2] + pitch * z[2],
-                    ];
-                    jac.add(vel, factor, lin, z);
+                JointType::Revolute
+                | JointType::Continuous
+                | JointType::Prismatic
+                | JointType::Helical { .. } => {
+                    let (lin, ang) = one_dof_column(joint.joint_type, joint.axis, &o_m_joint, pe);
+                    jac.add(vel, factor, lin, ang);
                 }
                 JointType::Floating => {
                     let pc = data.o_m_link[joint.child].translation;
@@ -380,6 +403,7 @@ impl Model {
                     let (u, w) = planar_basis(joint.axis);
                     jac.add(vel, 1.0, mat_vec(&r0, u), [0.0; 3]);
                     jac.add(vel + 1, 1.0, mat_vec(&r0, w), [0.0; 3]);
+                    let z = mat_vec(&r0, joint.axis);
                     jac.add(vel + 2, 1.0, cross(z, sub(pe, pc)), z);
                 }
             }

@@ -91,7 +91,7 @@ pub(crate) enum Placement {
 }
 
 impl Placement {
-    fn of(x: &Pose) -> Placement {
+    pub(crate) fn of(x: &Pose) -> Placement {
         if *x == Pose::IDENTITY {
             Placement::Identity
         } else if x.rotation == crate::pose::IDENTITY_ROTATION {

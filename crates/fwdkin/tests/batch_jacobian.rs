@@ -59,8 +59,9 @@ fn batch_jacobian_equals_jacobian_into_on_every_isa_path() {
                     for r in 0..6 {
                         for c in 0..nv {
                             let (got, want) = (out[i * 6 * nv + r * nv + c], single.get(r, c));
+                            // Bit for bit (the Python package promises it); 1e-12 is the contract.
                             assert!(
-                                (got - want).abs() < 1e-12,
+                                got == want,
                                 "{rel} frame {frame} {} config {i} J[{r}][{c}]: {got} vs {want}",
                                 isa.name()
                             );
