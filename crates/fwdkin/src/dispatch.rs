@@ -15,7 +15,7 @@
 //! wrapper made it 5–15 % slower (the body no longer inlined into its caller).
 //! Without fused multiply-adds (below) wider registers do not shorten a chain.
 //!
-//! How: each entry point is a small wrapper ([`isa_dispatch!`]) around an
+//! How: each entry point is a small wrapper (`isa_dispatch!`) around an
 //! `#[inline(always)]` body; the wrapper holds two `#[target_feature]` copies
 //! of the body and one `match` on the chosen path (one relaxed atomic load
 //! per call, nothing per joint). Hand-written rather than the `multiversion`
