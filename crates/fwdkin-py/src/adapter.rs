@@ -4,7 +4,7 @@
 //! batches are cut into chunks and spread over the current rayon pool, each
 //! configuration computed the same way whatever the number of threads.
 
-use fwdkin::batch::BatchFk;
+use fwdkin::batch::{BatchFk, BatchJacobian};
 use fwdkin::jacobian::{Jacobian, Reference};
 use fwdkin::opspace::{self, Coordinates};
 use fwdkin::{Data, Error, Model, Pose, Result};
@@ -65,6 +65,17 @@ fn chunk_poses(
     }
     s.poses.resize(count * batch.frames().len(), Pose::IDENTITY);
     batch.poses(&s.soa, &mut s.poses)
+}
+
+/// The first `count` rows of `q` (`dof` values each) in the library's
+/// structure-of-arrays layout ([`fwdkin::batch::to_soa`]), into `soa`.
+fn rows_to_soa(q: &[f64], dof: usize, count: usize, soa: &mut Vec<f64>) {
+    soa.resize(count * dof, 0.0);
+    for (i, row) in q.chunks_exact(dof.max(1)).take(count).enumerate() {
+        for (v, &x) in row.iter().enumerate() {
+            soa[v * count + i] = x;
+        }
+    }
 }
 
 fn pose_scratch() -> PoseScratch {
@@ -174,6 +185,14 @@ pub fn jacobians(
     // q rows have nq entries, the Jacobian nv columns (they differ with a
     // ball or free joint's quaternion).
     let (nq, nv) = (model.dof(), model.nv());
+    if reference == Reference::World {
+        // The library's batch Jacobian: SIMD across configurations.
+        let batch = BatchJacobian::new(model, frame)?;
+        return par_rows(q, nq, out, 6 * nv, Vec::new, |soa, q, out, count| {
+            rows_to_soa(q, nq, count, soa);
+            batch.jacobians(soa, &mut out[..count * 6 * nv])
+        });
+    }
     let init = || (model.data(), Jacobian::zeros(nv));
     par_rows(q, nq, out, 6 * nv, init, |(data, jac), q, out, count| {
         for (row, dst) in q
@@ -222,11 +241,17 @@ pub fn manipulability(
     q: &[f64],
     out: &mut [f64],
 ) -> Result<()> {
-    let dof = model.dof();
-    let init = || (model.data(), Jacobian::zeros(model.nv()));
-    par_rows(q, dof, out, 1, init, |(data, jac), q, out, count| {
-        for (row, dst) in q.chunks_exact(dof.max(1)).zip(out.iter_mut()).take(count) {
-            model.jacobian_into(row, frame, Reference::World, data, jac)?;
+    // The library's batch Jacobian (SIMD across configurations), then each
+    // configuration's manipulability.
+    let (dof, nv) = (model.dof(), model.nv());
+    let batch = BatchJacobian::new(model, frame)?;
+    let init = || (Vec::new(), Vec::new(), Jacobian::zeros(nv));
+    par_rows(q, dof, out, 1, init, |(soa, js, jac), q, out, count| {
+        rows_to_soa(q, dof, count, soa);
+        js.resize(count * 6 * nv, 0.0);
+        batch.jacobians(soa, js)?;
+        for (m, dst) in js.chunks_exact((6 * nv).max(1)).zip(out.iter_mut()) {
+            jac.copy_from_row_major(m);
             *dst = jac.manipulability(rows);
         }
         Ok(())

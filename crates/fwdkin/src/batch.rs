@@ -28,8 +28,10 @@
 // Index loops over fixed-size arrays read like the matrix algebra and vectorise.
 #![allow(clippy::needless_range_loop)]
 
+use crate::dispatch::isa_dispatch;
 use crate::error::{Error, Result};
-use crate::model::Model;
+use crate::jacobian::{one_dof_column, Reference};
+use crate::model::{JointType, Model};
 use crate::plan::{
     compose_entry, helical_entry, revolute_entry, rows_of, Placement, Step, StepKind,
 };
@@ -40,6 +42,269 @@ use crate::sincos::{fmadd, sin_cos_lanes};
 /// measured faster than 8 or 32 here: more independent work per instruction
 /// stream, still a small working set).
 pub const LANES: usize = 16;
+
+/// A dispatched batch run: `(fk, qs, n, start, out, scratch)`, see [`BatchFk::run`].
+#[cfg(feature = "parallel")]
+type Runner<T> = fn(&BatchFk, &[f64], usize, usize, &mut [T], &mut [BlockPose]);
+
+/// [`BatchFk::run`] writing poses.
+#[inline(always)]
+fn run_poses_body(
+    fk: &BatchFk,
+    qs: &[f64],
+    n: usize,
+    start: usize,
+    out: &mut [Pose],
+    scratch: &mut [BlockPose],
+) {
+    fk.run(qs, n, start, out, scratch, write_poses)
+}
+
+/// [`BatchFk::run`] writing positions.
+#[inline(always)]
+fn run_positions_body(
+    fk: &BatchFk,
+    qs: &[f64],
+    n: usize,
+    start: usize,
+    out: &mut [[f64; 3]],
+    scratch: &mut [BlockPose],
+) {
+    fk.run(qs, n, start, out, scratch, write_positions)
+}
+
+isa_dispatch! {
+    fn run_poses(fk: &BatchFk, qs: &[f64], n: usize, start: usize, out: &mut [Pose], scratch: &mut [BlockPose]) = run_poses_body;
+}
+isa_dispatch! {
+    fn run_positions(fk: &BatchFk, qs: &[f64], n: usize, start: usize, out: &mut [[f64; 3]], scratch: &mut [BlockPose]) = run_positions_body;
+}
+
+/// Geometric Jacobians of one frame, world axes ([`Reference::World`]), for
+/// many configurations: the batch FK of the frame's chain in SIMD lanes (the
+/// dispatched batch path, [`crate::dispatch`]), then each configuration's
+/// columns `[z × (p_e − p); z]` (revolute; `[z; 0]` prismatic, helical adds
+/// `pitch · z`) with [`Model::jacobian_into`]'s own formula, so the result
+/// equals it bit for bit (tested). A chain with a floating, planar, ball or
+/// free joint runs [`Model::jacobian_into`] per configuration.
+///
+/// ```
+/// use fwdkin::jacobian::Reference;
+/// let m = fwdkin::builtin::load("planar2r").unwrap();
+/// let tool = m.frame_index("tool").unwrap();
+/// let bj = fwdkin::batch::BatchJacobian::new(&m, tool).unwrap();
+/// let qs = fwdkin::batch::to_soa(&m, &[vec![0.0, 0.0], vec![0.3, 0.4]]).unwrap();
+/// let mut out = vec![0.0; 2 * 6 * m.nv()];
+/// bj.jacobians(&qs, &mut out).unwrap();
+/// // Stretched out along x: ∂py/∂q1 = a1 + a2 = 2 (row vy, column q1).
+/// assert!((out[m.nv()] - 2.0).abs() < 1e-12);
+/// let single = m.jacobian(&[0.3, 0.4], tool, Reference::World).unwrap();
+/// assert!((out[6 * 2 + 1] - single.get(0, 1)).abs() < 1e-12);
+/// ```
+#[derive(Clone, Debug)]
+pub struct BatchJacobian<'m> {
+    fk: BatchFk<'m>,
+    frame: usize,
+    target: FrameOnBody,
+    /// One entry per moving joint of the chain; `None`: the per-configuration path.
+    columns: Option<Vec<Column>>,
+}
+
+/// A joint's contribution to velocity column `vel`.
+#[derive(Clone, Copy, Debug)]
+struct Column {
+    /// Slot of the parent body in the batch scratch.
+    slot: usize,
+    /// `body_T_parent_link` (the plan's placement of a folded link).
+    parent_link: Placement,
+    /// The joint's origin `parent_link_T_joint`, type and axis.
+    origin: Pose,
+    kind: JointType,
+    axis: [f64; 3],
+    vel: usize,
+    /// dv/dq (flip and mimic multipliers).
+    factor: f64,
+}
+
+/// The frame: its body's slot, `body_T_link` and `link_T_frame`.
+#[derive(Clone, Copy, Debug)]
+struct FrameOnBody {
+    slot: usize,
+    link: Placement,
+    placement: Pose,
+}
+
+impl<'m> BatchJacobian<'m> {
+    /// The batch Jacobian of frame `frame` (an index in [`Model::frames`]).
+    ///
+    /// Errors: a symbolic model with unbound parameters, a frame index out of range.
+    pub fn new(model: &'m Model, frame: usize) -> Result<BatchJacobian<'m>> {
+        let fk = BatchFk::new(model, &[frame])?;
+        let plan = model.plan();
+        let mut columns = Some(Vec::new());
+        // From the frame to the root, as `jacobian_into` adds them.
+        for &(si, ps, _) in fk.steps.iter().rev() {
+            let step = &plan.steps[si];
+            let Some(j) = model.links()[step.child].parent_joint else {
+                continue;
+            };
+            let joint = &model.joints()[j];
+            if !matches!(
+                joint.joint_type,
+                JointType::Revolute
+                    | JointType::Continuous
+                    | JointType::Prismatic
+                    | JointType::Helical { .. }
+            ) {
+                columns = None;
+                break;
+            }
+            // As `jacobian_into`: the variable the value derives from, dv/dq.
+            let mut factor = if joint.flip { -1.0 } else { 1.0 };
+            let mut root = j;
+            while let Some(m) = model.joints()[root].mimic {
+                factor *= m.multiplier;
+                root = m.joint;
+            }
+            let Some(vel) = model.joints()[root].velocity else {
+                continue;
+            };
+            if let Some(c) = columns.as_mut() {
+                c.push(Column {
+                    slot: ps,
+                    parent_link: Placement::of(&plan.link_body[joint.parent].1),
+                    origin: joint.origin.value,
+                    kind: joint.joint_type,
+                    axis: joint.axis,
+                    vel,
+                    factor,
+                });
+            }
+        }
+        let f = &model.frames()[frame];
+        let target = FrameOnBody {
+            slot: fk.targets[0].slot,
+            link: Placement::of(&plan.link_body[f.link].1),
+            placement: f.placement.value,
+        };
+        Ok(BatchJacobian {
+            fk,
+            frame,
+            target,
+            columns,
+        })
+    }
+
+    /// The Jacobian of every configuration of `qs` (structure of arrays, see
+    /// [`to_soa`]) into `out`: `6 × nv` row-major per configuration (linear
+    /// rows first, as [`crate::jacobian::Jacobian::get`]), configuration `i` at
+    /// `out[i * 6 * nv ..]`; the number of configurations is `out.len() / (6 · nv)`.
+    pub fn jacobians(&self, qs: &[f64], out: &mut [f64]) -> Result<()> {
+        let model = self.fk.model;
+        let nv = model.nv();
+        let size = 6 * nv;
+        if size == 0 {
+            return Ok(());
+        }
+        if out.len() % size != 0 {
+            return Err(Error::Unsupported(format!(
+                "Jacobian output of {} values is not a multiple of 6 × {nv}",
+                out.len()
+            )));
+        }
+        let n = self.fk.count(qs, out.len() / size)?;
+        match &self.columns {
+            Some(columns) => {
+                let mut scratch = vec![ZERO_POSE; self.fk.slots];
+                run_jacobians(self, columns, qs, n, out, &mut scratch);
+                if !model.plan().surely_finite(qs) && !out.iter().all(|x| x.is_finite()) {
+                    let bad = out.iter().position(|x| !x.is_finite()).unwrap_or(0) / size;
+                    return Err(Error::NotFinite(format!(
+                        "configuration {}: the Jacobian of frame '{}' is not finite",
+                        bad + 1,
+                        model.frames()[self.frame].name
+                    )));
+                }
+                Ok(())
+            }
+            None => {
+                let mut data = model.data();
+                let mut jac = crate::jacobian::Jacobian::zeros(nv);
+                let mut q = vec![0.0; model.dof()];
+                for (i, dst) in out.chunks_exact_mut(size).enumerate() {
+                    for (v, x) in q.iter_mut().enumerate() {
+                        *x = qs[v * n + i];
+                    }
+                    model.jacobian_into(&q, self.frame, Reference::World, &mut data, &mut jac)?;
+                    for r in 0..6 {
+                        for c in 0..nv {
+                            dst[r * nv + c] = jac.get(r, c);
+                        }
+                    }
+                }
+                Ok(())
+            }
+        }
+    }
+}
+
+/// [`BatchJacobian::jacobians`]' loop, block by block.
+#[inline(always)]
+fn run_jacobians_body(
+    bj: &BatchJacobian,
+    columns: &[Column],
+    qs: &[f64],
+    n: usize,
+    out: &mut [f64],
+    scratch: &mut [BlockPose],
+) {
+    let fk = &bj.fk;
+    let nv = fk.model.nv();
+    let size = 6 * nv;
+    let base = rows_of(&fk.model.plan().base);
+    for k in 0..3 {
+        for j in 0..4 {
+            scratch[0][k][j] = [base[k][j]; LANES];
+        }
+    }
+    let t = &bj.target;
+    for (b, block) in out.chunks_mut(LANES * size).enumerate() {
+        let i0 = b * LANES;
+        let valid = block.len() / size;
+        fk.block(qs, n, i0, valid, scratch);
+        block.iter_mut().for_each(|v| *v = 0.0);
+        // Per configuration, the scalar path's own formulas on the batch's
+        // body poses (equal to the plan's): results equal `jacobian_into`'s.
+        for (i, dst) in block.chunks_exact_mut(size).enumerate() {
+            let o_m_link = t.link.place(&lane_pose(&scratch[t.slot], i));
+            let pe = (o_m_link * t.placement).translation;
+            for c in columns {
+                let o_m_parent = c.parent_link.place(&lane_pose(&scratch[c.slot], i));
+                let (lin, ang) = one_dof_column(c.kind, c.axis, &(o_m_parent * c.origin), pe);
+                for r in 0..3 {
+                    dst[r * nv + c.vel] += c.factor * lin[r];
+                    dst[(r + 3) * nv + c.vel] += c.factor * ang[r];
+                }
+            }
+        }
+    }
+}
+
+/// Lane `i` of a block pose.
+#[inline(always)]
+fn lane_pose(p: &BlockPose, i: usize) -> Pose {
+    let mut rows = [[0.0; 4]; 3];
+    for r in 0..3 {
+        for c in 0..4 {
+            rows[r][c] = p[r][c][i];
+        }
+    }
+    crate::plan::pose_of(&rows)
+}
+
+isa_dispatch! {
+    fn run_jacobians(bj: &BatchJacobian, columns: &[Column], qs: &[f64], n: usize, out: &mut [f64], scratch: &mut [BlockPose]) = run_jacobians_body;
+}
 
 /// Configurations per parallel work item (a multiple of [`LANES`]).
 #[cfg(feature = "parallel")]
@@ -150,7 +415,7 @@ impl<'m> BatchFk<'m> {
     pub fn poses(&self, qs: &[f64], out: &mut [Pose]) -> Result<()> {
         let n = self.count(qs, out.len())?;
         let mut scratch = vec![ZERO_POSE; self.slots];
-        self.run(qs, n, 0, out, &mut scratch, write_poses);
+        run_poses(self, qs, n, 0, out, &mut scratch);
         self.check_finite(qs, n, out)
     }
 
@@ -159,7 +424,7 @@ impl<'m> BatchFk<'m> {
     pub fn positions(&self, qs: &[f64], out: &mut [[f64; 3]]) -> Result<()> {
         let n = self.count(qs, out.len())?;
         let mut scratch = vec![ZERO_POSE; self.slots];
-        self.run(qs, n, 0, out, &mut scratch, write_positions);
+        run_positions(self, qs, n, 0, out, &mut scratch);
         self.check_finite(qs, n, out)
     }
 
@@ -168,7 +433,7 @@ impl<'m> BatchFk<'m> {
     #[cfg(feature = "parallel")]
     pub fn par_poses(&self, qs: &[f64], out: &mut [Pose]) -> Result<()> {
         let n = self.count(qs, out.len())?;
-        self.par_run(qs, n, out, write_poses);
+        self.par_run(qs, n, out, run_poses);
         self.check_finite(qs, n, out)
     }
 
@@ -176,23 +441,17 @@ impl<'m> BatchFk<'m> {
     #[cfg(feature = "parallel")]
     pub fn par_positions(&self, qs: &[f64], out: &mut [[f64; 3]]) -> Result<()> {
         let n = self.count(qs, out.len())?;
-        self.par_run(qs, n, out, write_positions);
+        self.par_run(qs, n, out, run_positions);
         self.check_finite(qs, n, out)
     }
 
     #[cfg(feature = "parallel")]
-    fn par_run<T: Send>(
-        &self,
-        qs: &[f64],
-        n: usize,
-        out: &mut [T],
-        write: fn(&BatchFk, &[BlockPose], usize, &mut [T]),
-    ) {
+    fn par_run<T: Send>(&self, qs: &[f64], n: usize, out: &mut [T], run: Runner<T>) {
         use rayon::prelude::*;
         let nf = self.frames.len().max(1);
         out.par_chunks_mut(CHUNK * nf).enumerate().for_each_init(
             || vec![ZERO_POSE; self.slots],
-            |scratch, (c, chunk)| self.run(qs, n, c * CHUNK, chunk, scratch, write),
+            |scratch, (c, chunk)| run(self, qs, n, c * CHUNK, chunk, scratch),
         );
     }
 
@@ -291,7 +550,10 @@ impl<'m> BatchFk<'m> {
         Ok(n)
     }
 
-    /// Configurations `start..` (as many as `out` holds) into `out`.
+    /// Configurations `start..` (as many as `out` holds) into `out`
+    /// (inlined into [`run_poses`] and [`run_positions`], one copy per
+    /// instruction-set path).
+    #[inline(always)]
     fn run<T>(
         &self,
         qs: &[f64],
@@ -321,7 +583,7 @@ impl<'m> BatchFk<'m> {
 
     /// Runs the steps for configurations `i0 .. i0 + valid` (`valid ≤ LANES`;
     /// the other lanes repeat the first configuration).
-    #[inline]
+    #[inline(always)]
     fn block(&self, qs: &[f64], n: usize, i0: usize, valid: usize, scratch: &mut [BlockPose]) {
         let plan = self.model.plan();
         let load = |var: usize| -> Lane {
@@ -607,6 +869,7 @@ fn compose_block(p: &BlockPose, l: &BlockPose, c: &mut BlockPose) {
     }
 }
 
+#[inline(always)]
 fn write_poses(fk: &BatchFk, scratch: &[BlockPose], valid: usize, out: &mut [Pose]) {
     let nf = fk.frames.len();
     let mut placed = ZERO_POSE;
@@ -653,6 +916,7 @@ fn translate(p: &BlockPose, x: &[f64; 3], out: &mut BlockPose) {
     }
 }
 
+#[inline(always)]
 fn write_positions(fk: &BatchFk, scratch: &[BlockPose], valid: usize, out: &mut [[f64; 3]]) {
     let nf = fk.frames.len();
     let mut placed = ZERO_POSE;
