@@ -37,6 +37,9 @@ fn bench_json_has_the_documented_keys() {
         "single_all_frames_ns",
         "batch_ee_ns_per_config",
         "batch_ee_ns_per_config_all_threads",
+        "jacobian_ns",
+        "fk_jacobian_ns",
+        "batch_jacobian_ns_per_config",
     ] {
         let ns = v[key]
             .as_f64()
@@ -44,6 +47,10 @@ fn bench_json_has_the_documented_keys() {
         assert!(ns > 0.0 && ns < 1e6, "{key} = {ns}");
     }
     assert_eq!(v["threads"], 2);
+    assert!(
+        ["baseline", "x86-64-v3", "avx512", "aarch64"].contains(&v["isa"].as_str().unwrap_or("")),
+        "{v}"
+    );
     assert_eq!(v["dof"], 8);
     assert_eq!(
         v["ee_frames"],

@@ -8,7 +8,8 @@
 //! thread and on `--threads` threads.
 
 use crate::common::{CmdResult, Format};
-use fwdkin::batch::{leaf_frames, BatchFk};
+use fwdkin::batch::{leaf_frames, BatchFk, BatchJacobian};
+use fwdkin::jacobian::{Jacobian, Reference};
 use fwdkin::{Model, Pose};
 use serde_json::json;
 use std::hint::black_box;
@@ -171,6 +172,47 @@ pub fn run(args: Args) -> CmdResult {
         })
     });
 
+    // The geometric Jacobian (base axes) of the first end-effector frame:
+    // alone, after FK (as a controller calls both), and batched across
+    // configurations (at most JACOBIAN_BATCH of them: 6·nv numbers each).
+    let jac_frame = *ee.first().ok_or("the model has no end-effector frame")?;
+    let mut jac = Jacobian::zeros(model.nv());
+    let jacobian = time_ns(args.statistic, args.reps, n, || {
+        for q in &configs {
+            model
+                .jacobian_into(
+                    black_box(q),
+                    jac_frame,
+                    Reference::World,
+                    &mut data,
+                    &mut jac,
+                )
+                .expect("configurations are valid");
+        }
+        black_box(&jac);
+    });
+    let fk_jacobian = time_ns(args.statistic, args.reps, n, || {
+        for q in &configs {
+            model
+                .forward_kinematics(black_box(q), &mut data)
+                .expect("configurations are valid");
+            model
+                .jacobian_into(q, jac_frame, Reference::World, &mut data, &mut jac)
+                .expect("configurations are valid");
+        }
+        black_box(&jac);
+    });
+    let m = n.min(JACOBIAN_BATCH);
+    let batch_jac = BatchJacobian::new(&model, jac_frame).map_err(|e| e.to_string())?;
+    let jac_qs = fwdkin::batch::to_soa(&model, &configs[..m]).map_err(|e| e.to_string())?;
+    let mut jac_out = vec![0.0; m * 6 * model.nv()];
+    let batch_jacobian = time_ns(args.statistic, args.reps, m, || {
+        batch_jac
+            .jacobians(black_box(&jac_qs), &mut jac_out)
+            .expect("valid batch");
+        black_box(&jac_out);
+    });
+
     if crate::limits::interrupted() {
         return Err("interrupted (Ctrl-C) before the measurements were complete".into());
     }
@@ -193,6 +235,11 @@ pub fn run(args: Args) -> CmdResult {
                 "batch_ee_ns_per_config": round2(one_thread),
                 "batch_ee_ns_per_config_all_threads": round2(all_threads),
                 "threads": threads,
+                "isa": fwdkin::isa(),
+                "jacobian_frame": model.frames()[jac_frame].name,
+                "jacobian_ns": round2(jacobian),
+                "fk_jacobian_ns": round2(fk_jacobian),
+                "batch_jacobian_ns_per_config": round2(batch_jacobian),
             });
             crate::outln!("{v}");
         }
@@ -223,6 +270,7 @@ pub fn run(args: Args) -> CmdResult {
                     String::new()
                 }
             );
+            crate::outln!("instruction set (batches):             {}", fwdkin::isa());
             crate::outln!("single configuration, all frames:      {single:9.1} ns");
             crate::outln!(
                 "batch, end-effector poses, 1 thread:   {one_thread:9.1} ns per configuration"
@@ -231,10 +279,22 @@ pub fn run(args: Args) -> CmdResult {
                 "batch, end-effector poses, {threads} thread{}: {all_threads:9.1} ns per configuration",
                 if threads == 1 { " " } else { "s" }
             );
+            crate::outln!(
+                "Jacobian of {} (base axes):        {jacobian:9.1} ns",
+                model.frames()[jac_frame].name
+            );
+            crate::outln!("FK + Jacobian:                         {fk_jacobian:9.1} ns");
+            crate::outln!(
+                "batch Jacobian, 1 thread:              {batch_jacobian:9.1} ns per configuration"
+            );
         }
     }
     Ok(())
 }
+
+/// How many configurations the batched Jacobian is timed on (its output is
+/// 6·nv numbers per configuration).
+const JACOBIAN_BATCH: usize = 4096;
 
 fn round2(x: f64) -> f64 {
     (x * 100.0).round() / 100.0
