@@ -32,15 +32,23 @@ pyo3::create_exception!(
 /// readable or folders as the matching `OSError`, everything else as `fwdkin.Error`.
 pub fn to_py(e: fwdkin::Error) -> PyErr {
     let text = e.to_string();
-    if let fwdkin::Error::Io { message, .. } = &e {
-        if message.contains("os error 2)") {
-            return PyFileNotFoundError::new_err(text);
-        }
-        if message.contains("os error 13)") {
-            return PyPermissionError::new_err(text);
-        }
-        if message.contains("os error 21)") {
-            return PyIsADirectoryError::new_err(text);
+    if let fwdkin::Error::Io { path, .. } = &e {
+        // The library's message is for people; the kind is read off the path.
+        match std::fs::metadata(path) {
+            Err(m) if m.kind() == std::io::ErrorKind::NotFound => {
+                return PyFileNotFoundError::new_err(text)
+            }
+            Err(m) if m.kind() == std::io::ErrorKind::PermissionDenied => {
+                return PyPermissionError::new_err(text)
+            }
+            Ok(m) if m.is_dir() => return PyIsADirectoryError::new_err(text),
+            Ok(_)
+                if std::fs::File::open(path)
+                    .is_err_and(|o| o.kind() == std::io::ErrorKind::PermissionDenied) =>
+            {
+                return PyPermissionError::new_err(text)
+            }
+            _ => {}
         }
     }
     Error::new_err(text)
