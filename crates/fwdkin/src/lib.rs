@@ -103,6 +103,7 @@ pub mod analysis;
 pub mod batch;
 pub mod builtin;
 pub mod derive;
+pub mod description;
 pub mod dispatch;
 pub mod elementary;
 pub mod error;

@@ -36,10 +36,10 @@
 
 use super::chain::SerialChain;
 use super::line::{dh_step, snap_angle, snap_length, AxisRelation, DhStep, Line};
+use crate::description::{Convention, DhRow, DhTable};
 use crate::elementary::ConstTransform;
 use crate::error::Result;
 use crate::expr::Expr;
-use crate::frontend::dh::{Convention, DhRow, DhTable};
 use crate::model::{planar_basis, JointType};
 use crate::pose::{cross, dot, norm, Pose};
 
@@ -77,7 +77,7 @@ impl SerialChain {
     ///
     /// ```
     /// use fwdkin::derive::{DeriveOptions, SerialChain};
-    /// use fwdkin::frontend::dh::Convention;
+    /// use fwdkin::description::Convention;
     /// let m = fwdkin::builtin::load("planar2r").unwrap();
     /// let chain = SerialChain::extract(&m, None).unwrap();
     /// let dh = chain.dh(Convention::Standard, &DeriveOptions::default()).unwrap();

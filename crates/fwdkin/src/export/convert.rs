@@ -4,8 +4,8 @@
 
 use super::{dh, ets, numbers, poe};
 use crate::derive::{DeriveOptions, SerialChain};
+use crate::description::Convention;
 use crate::error::Result;
-use crate::frontend::dh::Convention;
 use crate::model::Model;
 
 /// The description to write.

@@ -4,8 +4,8 @@
 use super::numbers::{
     text_angle, text_number, toml_number, toml_pose_table, toml_string, toml_tidy,
 };
+use crate::description::{Convention, DhTable};
 use crate::expr::Expr;
-use crate::frontend::dh::{Convention, DhTable};
 use crate::model::JointType;
 use crate::pose::Pose;
 
@@ -19,7 +19,7 @@ fn value(e: &Expr, table: &DhTable) -> f64 {
 /// `[base]` and `[tool]` follow when they are not the identity.
 ///
 /// ```
-/// use fwdkin::frontend::dh::{Convention, DhRow, DhTable};
+/// use fwdkin::description::{Convention, DhRow, DhTable};
 /// let t = DhTable::new("2r", Convention::Standard,
 ///     vec![DhRow::revolute(0.0, 1.0, 0.0), DhRow::revolute(0.0, 1.0, 0.0)]);
 /// let text = fwdkin::export::dh::to_toml(&t);
@@ -181,7 +181,7 @@ pub fn pose_text(p: &Pose) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::frontend::dh::DhRow;
+    use crate::description::DhRow;
     use std::f64::consts::FRAC_PI_2;
 
     #[test]

@@ -13,7 +13,7 @@
 
 use super::numbers::{ets_angle, plain_number, rpy, toml_number, toml_string};
 use crate::derive::SerialChain;
-use crate::frontend::ets::EtsChain;
+use crate::description::EtsChain;
 use crate::model::Limits;
 use crate::pose::Pose;
 

@@ -12,9 +12,9 @@
 
 use super::numbers::{toml_number, toml_pose_table, toml_string, toml_tidy};
 use crate::derive::SerialChain;
+use crate::description::PoeChain;
 use crate::elementary::ConstTransform;
 use crate::expr::Expr;
-use crate::frontend::poe::PoeChain;
 use crate::model::{JointType, Limits};
 use crate::pose::{Pose, Vec3};
 

@@ -1,6 +1,6 @@
 //! Writing any model as URDF.
 //!
-//! The URDF loads back (with [`crate::frontend::urdf`]) to the same forward
+//! The URDF loads back (with the URDF front end) to the same forward
 //! kinematics for every frame of the model, with the same joint variables in
 //! the same order:
 //! - every named frame of the model becomes a URDF link of the same name: a

@@ -15,42 +15,11 @@
 //! (z along its axis); for the standard convention the DH frame `i` is a
 //! named frame on it placed at `Tx(a_i) · Rx(α_i)`.
 
+pub use crate::description::{Convention, DhRow, DhTable};
 use crate::elementary::{ConstTransform, Elementary};
 use crate::error::Result;
 use crate::expr::{Expr, Params};
 use crate::model::{JointSpec, JointType, Limits, Link, Model, ModelBuilder};
-
-/// Which DH convention a table uses.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Convention {
-    /// Siciliano / Spong: `Rz(θ) Tz(d) Tx(a) Rx(α)`.
-    Standard,
-    /// Craig: `Rx(α_{i-1}) Tx(a_{i-1}) Rz(θ) Tz(d)`.
-    Modified,
-}
-
-/// One row of a DH table.
-#[derive(Clone, Debug, PartialEq)]
-pub struct DhRow {
-    /// Joint name (default `q<i>`).
-    pub name: Option<String>,
-    /// Revolute or prismatic (other types are rejected).
-    pub joint_type: JointType,
-    /// θ (constant for prismatic joints, an offset for revolute ones).
-    pub theta: Expr,
-    /// d (constant for revolute joints, an offset for prismatic ones).
-    pub d: Expr,
-    /// a (for the modified convention, Craig's `a_{i-1}`).
-    pub a: Expr,
-    /// α (for the modified convention, Craig's `α_{i-1}`).
-    pub alpha: Expr,
-    /// Added to the (possibly flipped) joint variable.
-    pub offset: f64,
-    /// Limits on the joint variable.
-    pub limits: Option<Limits>,
-    /// Negate the joint variable.
-    pub flip: bool,
-}
 
 impl DhRow {
     /// A revolute row with numeric `d, a, α` and θ = 0.
@@ -89,23 +58,6 @@ impl DhRow {
         self.offset = offset;
         self
     }
-}
-
-/// A DH table with its base and tool transforms.
-#[derive(Clone, Debug, PartialEq)]
-pub struct DhTable {
-    /// Model name.
-    pub name: String,
-    /// Convention of the rows.
-    pub convention: Convention,
-    /// One row per joint.
-    pub rows: Vec<DhRow>,
-    /// `T_b0`.
-    pub base: ConstTransform,
-    /// `T_ne`.
-    pub tool: ConstTransform,
-    /// Values of named parameters used in the rows.
-    pub params: Params,
 }
 
 impl DhTable {

@@ -31,30 +31,11 @@
 //! Frames: `link0` (the base), `link<i>` (right after the motion of the
 //! `i`-th joint along the chain), and `tool`.
 
+pub use crate::description::{EtsChain, EtsTerm};
 use crate::elementary::{Axis, ConstTransform, Elementary};
 use crate::error::{Error, Location, Result};
 use crate::expr::{is_ident_char, Expr, Params, ParseError};
-use crate::model::{JointSpec, JointType, Limits, Model, ModelBuilder};
-
-/// One term of an ETS string.
-#[derive(Clone, Debug, PartialEq)]
-pub enum EtsTerm {
-    /// A constant elementary transform.
-    Const(Elementary),
-    /// A joint: `Rx(qN)` … `Tz(-qN)`.
-    Joint {
-        /// Rotation (revolute) or translation (prismatic).
-        rotation: bool,
-        /// The coordinate axis.
-        axis: Axis,
-        /// `N` of `qN` (1-based).
-        index: usize,
-        /// Written `-qN`: the joint variable is negated (the joint's flip).
-        negated: bool,
-        /// Byte offset of the term in the string.
-        offset: usize,
-    },
-}
+use crate::model::{JointSpec, JointType, Model, ModelBuilder};
 
 /// Parses an ETS string into its terms, checking that the joint variables
 /// are `q1 … qn`, each exactly once.
@@ -332,23 +313,6 @@ fn find_name(text: &str, name: &str) -> Option<usize> {
     None
 }
 
-/// An ETS chain with what a model file adds to it.
-#[derive(Clone, Debug, PartialEq)]
-pub struct EtsChain {
-    /// Model name.
-    pub name: String,
-    /// The parsed terms.
-    pub terms: Vec<EtsTerm>,
-    /// Parameter values (names absent here stay symbolic).
-    pub params: Params,
-    /// Limits in variable order (`q1 … qn`), if given.
-    pub limits: Option<Vec<Limits>>,
-    /// `T_b0`.
-    pub base: ConstTransform,
-    /// An extra tool transform, composed after the string's trailing constants.
-    pub tool: ConstTransform,
-}
-
 impl EtsChain {
     /// Parses `text`; errors are located in the string (column = character).
     pub fn parse(name: impl Into<String>, text: &str) -> Result<EtsChain> {
@@ -457,6 +421,7 @@ impl EtsChain {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::Limits;
     use crate::pose::Pose;
 
     #[test]

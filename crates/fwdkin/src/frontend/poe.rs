@@ -9,6 +9,7 @@
 //! In the model, joint `i`'s origin is `Trans(p_{i-1,i})` and its axis `h_i`;
 //! frames `link0` (the base), `link<i>` = `A_1 ⋯ A_i` and `tool`.
 
+pub use crate::description::PoeChain;
 use crate::elementary::{Axis, ConstTransform, Elementary};
 use crate::error::{Error, Result};
 use crate::expr::{Expr, Params};
@@ -18,29 +19,6 @@ use crate::pose::{norm, Vec3};
 /// How far from 1 the length of an axis may be (typed values such as
 /// `0.7071` for √½ are refused: write them to full precision).
 pub const UNIT_TOLERANCE: f64 = 1e-9;
-
-/// A POE chain in `fwdkin(theta, type, H, P, n)` form.
-#[derive(Clone, Debug, PartialEq)]
-pub struct PoeChain {
-    /// Model name.
-    pub name: String,
-    /// Unit joint axes `h_1 … h_n`.
-    pub axes: Vec<Vec3>,
-    /// `p_{0,1} … p_{n-1,n}`, and optionally `p_{n,e}` (n + 1 entries).
-    pub offsets: Vec<[Expr; 3]>,
-    /// Revolute, continuous or prismatic, per joint.
-    pub types: Vec<JointType>,
-    /// Joint names (default `q<i>`).
-    pub names: Option<Vec<String>>,
-    /// Limits per joint.
-    pub limits: Option<Vec<Limits>>,
-    /// Parameter values for the offsets.
-    pub params: Params,
-    /// `T_b0`.
-    pub base: ConstTransform,
-    /// Extra tool transform, after `p_{n,e}`.
-    pub tool: ConstTransform,
-}
 
 impl PoeChain {
     /// A chain from numeric axes, offsets and types, with no names or limits.
