@@ -610,3 +610,107 @@ fn check_reach(base: &Pose, joints: &[Joint], links: &[Link], frames: &[Frame]) 
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn two_link_tree() -> ModelBuilder {
+        let mut b = ModelBuilder::new("t");
+        b.add_named_link("tip")
+            .add_named_link("base")
+            .add_named_link("mid");
+        // Declared child-first, to check the topological ordering.
+        b.add_joint(JointSpec::new(
+            "j2",
+            JointType::Prismatic,
+            "mid",
+            "tip",
+            ConstTransform::from_pose(Pose::trans(1.0, 0.0, 0.0)),
+            [0.0, 0.0, 2.0],
+        ));
+        b.add_joint(JointSpec::new(
+            "j1",
+            JointType::Revolute,
+            "base",
+            "mid",
+            ConstTransform::identity(),
+            [0.0, 0.0, 1.0],
+        ));
+        b
+    }
+
+    #[test]
+    fn orders_links_topologically_and_variables_by_declaration() {
+        let m = two_link_tree().build().unwrap();
+        let names: Vec<&str> = m.links().iter().map(|l| l.name.as_str()).collect();
+        assert_eq!(names, ["base", "mid", "tip"]);
+        assert_eq!(m.joints()[0].name, "j1");
+        assert_eq!(m.variable_names(), ["j2", "j1"]);
+        assert_eq!(m.joints()[1].axis, [0.0, 0.0, 1.0], "axis normalised");
+        for (j, joint) in m.joints().iter().enumerate() {
+            assert_eq!(joint.child, j + 1);
+        }
+    }
+
+    #[test]
+    fn rejects_broken_trees() {
+        let mut b = two_link_tree();
+        b.add_joint(JointSpec::new(
+            "j3",
+            JointType::Fixed,
+            "tip",
+            "mid",
+            ConstTransform::identity(),
+            [0.0; 3],
+        ));
+        let e = b.build().unwrap_err().to_string();
+        assert!(e.contains("child of two joints"), "{e}");
+
+        let mut b = two_link_tree();
+        b.add_named_link("orphan");
+        let e = b.build().unwrap_err().to_string();
+        assert!(e.contains("several root links"), "{e}");
+
+        let mut b = ModelBuilder::new("z");
+        b.add_named_link("a").add_named_link("b");
+        b.add_joint(JointSpec::new(
+            "j",
+            JointType::Revolute,
+            "a",
+            "b",
+            ConstTransform::identity(),
+            [0.0; 3],
+        ));
+        let e = b.build().unwrap_err().to_string();
+        assert!(e.contains("zero axis"), "{e}");
+    }
+
+    #[test]
+    fn mimic_joint_is_no_variable_and_cycles_are_errors() {
+        let mut b = two_link_tree();
+        b.joints[0].mimic = Some(("j1".into(), 2.0, 0.5));
+        let m = b.build().unwrap();
+        assert_eq!(m.variable_names(), ["j1"]);
+        let e = m.variable_index("j2").unwrap_err().to_string();
+        assert!(e.contains("mimics 'j1'"), "{e}");
+        let mut vals = [0.0; 2];
+        m.joint_values(&[0.25], &mut vals);
+        assert_eq!(vals, [0.25, 1.0]);
+
+        let mut b = two_link_tree();
+        b.joints[0].mimic = Some(("j1".into(), 1.0, 0.0));
+        b.joints[1].mimic = Some(("j2".into(), 1.0, 0.0));
+        let e = b.build().unwrap_err().to_string();
+        assert!(e.contains("mimic cycle"), "{e}");
+    }
+
+    #[test]
+    fn planar_basis_is_right_handed() {
+        let (u, w) = planar_basis([0.0, 0.0, 1.0]);
+        assert_eq!((u, w), ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0]));
+        let n = [0.0, 0.6, 0.8];
+        let (u, w) = planar_basis(n);
+        assert!((crate::pose::dot(crate::pose::cross(u, w), n) - 1.0).abs() < 1e-15);
+    }
+}
