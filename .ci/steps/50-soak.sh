@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Soak test (issue #17): 10^7 configurations streamed through
+# Soak test: 10^7 configurations streamed through
 # `fwdkin fk --q-file - --format json` in a release build, with flat memory
 # (peak RSS checked via /proc) and the throughput printed.
 set -euo pipefail

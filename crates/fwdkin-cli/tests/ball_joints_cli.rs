@@ -1,5 +1,5 @@
 //! `fwdkin info` and `fwdkin analyze` on models with ball and free joints,
-//! and `analyze`'s bounds (issue #17).
+//! and `analyze`'s bounds.
 
 mod support;
 
@@ -47,7 +47,7 @@ fn analyze_counts_velocity_dof_of_a_ball_joint_model() {
 
 #[test]
 fn analyze_samples_1000000000_is_a_one_line_error_saying_the_limit() {
-    // Issue #17: `fwdkin analyze MODEL --samples 1000000000` aborted at 3 GB.
+    // `fwdkin analyze MODEL --samples 1000000000` once aborted at 3 GB.
     let e = err_alone(fwdkin(&[
         "analyze",
         "builtin:puma560",

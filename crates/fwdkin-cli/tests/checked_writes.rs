@@ -1,4 +1,4 @@
-//! Issue #20: every write is checked. Output onto a full device (`/dev/full`)
+//! Every write is checked. Output onto a full device (`/dev/full`)
 //! fails with a non-zero status and one line naming the problem; a reader
 //! that closes the pipe early (`| head -1`) ends the command quietly, status 0.
 

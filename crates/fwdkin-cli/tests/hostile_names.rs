@@ -1,5 +1,5 @@
-//! Issue #20: names from a downloaded robot file reach generated code, model
-//! files, SVG and the terminal only as data. Each reproduction of the issue
+//! Names from a downloaded robot file reach generated code, model
+//! files, SVG and the terminal only as data. Each way a name can escape
 //! is a test named after it; the generated code is compiled or imported and
 //! shown to compute the pose (against closed forms written out here) and
 //! nothing else.

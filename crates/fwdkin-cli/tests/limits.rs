@@ -1,7 +1,7 @@
-//! Hostile and huge inputs (issue #17): every size that comes from the input
+//! Hostile and huge inputs: every size that comes from the input
 //! either runs in memory independent of it or is refused before anything is
 //! allocated, with one line that says the limit and how to raise it. Each
-//! test is named after a reproduction of the issue, at a size scaled so the
+//! test is named after the hostile input it reproduces, at a size scaled so the
 //! suite stays fast; the limits themselves are tested by lowering them.
 
 mod support;

@@ -1,4 +1,4 @@
-//! Issue #20: no non-finite or wrong result leaves with status 0, and
+//! No non-finite or wrong result leaves with status 0, and
 //! messages show honest numbers. Each reproduction is a test named after it.
 
 mod support;

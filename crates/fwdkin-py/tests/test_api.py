@@ -47,7 +47,7 @@ def rodrigues(axis, angle):
 # ---- loading and introspection -------------------------------------------------
 
 
-def test_the_issue_example_prints_the_puma_tool_pose():
+def test_puma560_tool_pose_at_zero_is_the_toolbox_one():
     T = fwdkin.load("builtin:puma560").fk([0] * 6)
     assert T.shape == (4, 4)
     np.testing.assert_allclose(T[3], [0, 0, 0, 1])

@@ -1,4 +1,4 @@
-//! Load time and peak memory against model size (issue #17): serial URDF
+//! Load time and peak memory against model size: serial URDF
 //! chains of 10³ … 10⁶ links, and TOML model files with 10³ … 10⁵ chained
 //! `[[frames]]` and `[params]`.
 //!

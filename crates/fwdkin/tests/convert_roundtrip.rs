@@ -320,7 +320,7 @@ fn screw_models_convert_and_match_modern_robotics() {
 
 #[test]
 fn flips_and_offsets_survive_every_conversion() {
-    // The issue's example table: a flipped joint with an offset, a prismatic
+    // The table of `examples/models/dh-columns.toml`: a flipped joint with an offset, a prismatic
     // joint with an offset, alpha = 3.14159 (not quite π).
     let text = r#"
 name = "scara"
@@ -332,7 +332,7 @@ joints = [
 ]
 "#;
     let m = load_str(text, "scara.toml").unwrap();
-    check_all_conversions(&m, None, "issue scara");
+    check_all_conversions(&m, None, "dh-columns scara");
     let chain = SerialChain::extract(&m, None).unwrap();
     let t = chain
         .dh(Convention::Standard, &DeriveOptions::default())

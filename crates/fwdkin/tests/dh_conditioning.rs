@@ -1,6 +1,6 @@
 //! `convert --to dh|mdh` says when a derived table is ill-conditioned
-//! (issue #16): two axes tilted by 1e-8 rad give d = ±1e8 m, exact in theory
-//! and 1e-8 wrong in floating point.
+//! (two axes tilted by 1e-8 rad give d = ±1e8 m, exact in theory
+//! and 1e-8 wrong in floating point).
 
 use fwdkin::derive::{DeriveOptions, SerialChain};
 use fwdkin::frontend::dh::Convention;

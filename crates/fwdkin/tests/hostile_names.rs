@@ -1,4 +1,4 @@
-//! Issue #20: random hostile names (quotes, triple quotes, `*/`, newlines,
+//! Random hostile names (quotes, triple quotes, `*/`, newlines,
 //! backslashes, NUL, Unicode line separators, bidirectional controls) fed
 //! through every writer of fwdkin::escape and the model-file exports; what
 //! was written parses back to the same names, by the TOML parser, Python,

@@ -1,4 +1,4 @@
-//! Hostile and huge inputs (issue #17), in the library: symbolic expansion
+//! Hostile and huge inputs, in the library: symbolic expansion
 //! stops at its bound and the nested form is right; workspace sampling stops
 //! when asked; long chains of frames and parameters load right.
 

@@ -1,6 +1,6 @@
-//! The TOML model file: the issue's example in each of its forms, the files in
-//! `examples/models/`, and one test per kind of bad input.
-#![allow(clippy::approx_constant)] // the issue's example writes 1.5708 and 3.14159, not π/2 and π
+//! The TOML model file: the files in `examples/models/` (one scara-like arm in
+//! each description, on the same `[base]`), and one test per kind of bad input.
+#![allow(clippy::approx_constant)] // the example models write 1.5708 and 3.14159, not π/2 and π
 
 mod support;
 
@@ -23,7 +23,7 @@ fn tool(m: &fwdkin::Model, q: &[f64]) -> Pose {
     m.frame_pose_by_name(q, "tool").unwrap()
 }
 
-/// The issue's `[base]`: `xyz = [0, 0, 0.5]`, `rpy = [0, 0, 1.5708]`.
+/// The example models' `[base]`: `xyz = [0, 0, 0.5]`, `rpy = [0, 0, 1.5708]`.
 fn example_base() -> Pose {
     Pose::trans(0.0, 0.0, 0.5) * Pose::rot_z(1.5708)
 }
@@ -261,7 +261,7 @@ limits = [[-3, 3], [-2, 2]]
 "#;
     let m = load_str(text, "s.toml").unwrap();
     assert_eq!(m.variable_names(), ["shoulder", "elbow"]);
-    // B_i = Ad(M⁻¹) S_i of the issue's space-form arm: the same robot.
+    // B_i = Ad(M⁻¹) S_i of `screw-planar2r.toml`'s space-form arm: the same robot.
     let s = load_example("screw-planar2r.toml");
     let q = [0.7, -1.2];
     let want = example_base().inverse() * tool(&s, &q);

@@ -1,4 +1,4 @@
-//! Issue #20 at the library's API: a result that is not finite is an
+//! At the library's API: a result that is not finite is an
 //! `Error::NotFinite` naming where it overflowed, in fk, batch, Jacobian,
 //! workspace and symbolic evaluation; loading refuses constants whose
 //! composition cannot be finite; generated variable names never collide.

@@ -20,7 +20,7 @@ fn round_trip(model: &Model, tol: f64) -> Model {
         .unwrap_or_else(|e| panic!("{}: {e}\n{text}", model.name()));
     assert_eq!(back.name(), model.name());
     assert_eq!(back.variable_names(), model.variable_names(), "{text}");
-    // fwdkin's own output loads without a single warning (issue #16).
+    // fwdkin's own output loads without a single warning.
     assert!(warnings.is_empty(), "{warnings:?}\n{text}");
     // Every <limit> carries effort and velocity; no revolute joint lacks one.
     let doc = roxmltree::Document::parse(&text).unwrap();

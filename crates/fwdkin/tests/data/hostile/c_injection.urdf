@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- The model name closes the C comment and adds a constructor that runs
-     before main (issue #20). -->
+     before main. -->
 <robot name="*/ __attribute__((constructor)) static void pwn(void) { puts(&quot;PWNED&quot;); } /*">
   <link name="base"/> <link name="l1"/> <link name="tool"/>
   <joint name="*/ int pwned = 1; /*" type="revolute">

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- A joint name that, written raw into a TOML comment, adds a limits line
-     the original does not have (issue #20). -->
+     the original does not have. -->
 <robot name="inject">
   <link name="base"/> <link name="l1"/> <link name="tool"/>
   <joint name="j1&#10;limits = [[-0.01, 0.01]]&#10;#" type="revolute">

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- A joint named float/x beside a floating joint float, whose generated
-     variables are float/x, float/y, ... (issue #20). -->
+     variables are float/x, float/y, ... -->
 <robot name="collision">
   <link name="world"/> <link name="body"/> <link name="arm"/>
   <joint name="float" type="floating">

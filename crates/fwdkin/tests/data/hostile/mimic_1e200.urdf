@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- A mimic chain with multipliers 1e200 · 1e200 (product 1e400, not an
-     f64): at q = 0 the exact pose is Rz(0.5), composed it is NaN (issue #20). -->
+     f64): at q = 0 the exact pose is Rz(0.5), composed it is NaN. -->
 <robot name="mimic_overflow">
   <link name="base"/> <link name="l1"/> <link name="l2"/> <link name="tool"/>
   <joint name="j1" type="revolute">

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Two origins of 1e308 in a row: each finite, their sum not (issue #20). -->
+<!-- Two origins of 1e308 in a row: each finite, their sum not. -->
 <robot name="overflow">
   <link name="base"/> <link name="l1"/> <link name="tool"/>
   <joint name="j1" type="revolute">

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
-<!-- The model name closes a Python docstring and runs a command on import
-     (issue #20); the joint names add triple quotes, a backslash and U+2028. -->
+<!-- The model name closes a Python docstring and runs a command on import;
+     the joint names add triple quotes, a backslash and U+2028. -->
 <robot name="r&quot;&quot;&quot;&#10;import os; os.system(&quot;echo PWNED&quot;)&#10;x = &quot;&quot;&quot;">
   <link name="base"/> <link name="l1"/> <link name="tool"/>
   <joint name="j&quot;&quot;&quot;1\" type="revolute">

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- The model name ends the Rust doc comment and adds a function (issue #20);
+<!-- The model name ends the Rust doc comment and adds a function;
      a carriage return and a right-to-left override (rejected by rustc in
      comments) are in the joint names. -->
 <robot name="x&#10;pub fn injected() -> i32 { 42 }&#10;///">
