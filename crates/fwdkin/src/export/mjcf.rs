@@ -35,7 +35,10 @@
 //! ```
 //! let model = fwdkin::builtin::load("planar2r").unwrap();
 //! let xml = fwdkin::export::mjcf::to_mjcf(&model).unwrap();
-//! let back = fwdkin::frontend::mjcf::load_str(&xml, None).unwrap();
+//! let path = std::env::temp_dir().join(format!("planar2r-{}.xml", std::process::id()));
+//! std::fs::write(&path, &xml).unwrap();
+//! let back = fwdkin::load(path.to_str().unwrap()).unwrap(); // read back as any MJCF
+//! # std::fs::remove_file(&path).unwrap();
 //! let q = [0.3, -0.7];
 //! let qpos = fwdkin::export::mjcf::qpos_from_q(&model, &q);
 //! let a = model.frame_pose_by_name(&q, "link2").unwrap();

@@ -50,7 +50,10 @@ use std::fmt::Write;
 /// ```
 /// let model = fwdkin::load("builtin:planar2r").unwrap();
 /// let text = fwdkin::export::urdf::to_urdf(&model).unwrap();
-/// let back = fwdkin::frontend::urdf::load_str(&text, None).unwrap();
+/// let path = std::env::temp_dir().join(format!("planar2r-{}.urdf", std::process::id()));
+/// std::fs::write(&path, &text).unwrap();
+/// let back = fwdkin::load(path.to_str().unwrap()).unwrap(); // read back as any URDF
+/// # std::fs::remove_file(&path).unwrap();
 /// let q = [0.3, -0.5];
 /// let a = model.frame_pose_by_name(&q, "tool").unwrap();
 /// let b = back.frame_pose_by_name(&q, "tool").unwrap();
