@@ -732,6 +732,103 @@ fn the_library_does_not_depend_on_the_cli() {
     assert_none("the library depends on the CLI", &bad);
 }
 
+// ---- the README draws the layers as they are ------------------------------------
+
+/// The rows of the README's module table (in the architecture section):
+/// the modules each row names, and its layer column.
+fn readme_module_table() -> (usize, Vec<(usize, Vec<String>, String)>) {
+    let readme = fs::read_to_string(repo_root().join("README.md")).expect("README.md");
+    let marker = "<!-- section: architecture -->";
+    let start = readme
+        .find(marker)
+        .expect("README.md has an architecture section");
+    let section = &readme[start..];
+    let section = section[marker.len()..]
+        .split("<!-- section:")
+        .next()
+        .unwrap_or("");
+    // README line of the section's line 0 (the marker's).
+    let first_line = readme[..start].lines().count() + usize::from(readme[..start].ends_with('\n'));
+    let mut separators = 0;
+    let mut rows = Vec::new();
+    for (n, line) in section.lines().enumerate() {
+        let Some(cells) = line.strip_prefix('|') else {
+            continue;
+        };
+        let cells: Vec<&str> = cells.split('|').map(str::trim).collect();
+        if cells
+            .iter()
+            .all(|c| c.is_empty() || c.chars().all(|ch| ch == '-' || ch == ':'))
+        {
+            separators += 1;
+            continue;
+        }
+        if cells.first() == Some(&"module") {
+            continue;
+        }
+        // `frontend::{dh, poe}`, `fk`, `plan`: the top-level module of each.
+        let modules = cells[0]
+            .split('`')
+            .skip(1)
+            .step_by(2)
+            .map(|m| m.split("::").next().unwrap_or(m).to_string())
+            .collect();
+        rows.push((
+            first_line + n,
+            modules,
+            cells.get(1).copied().unwrap_or("").to_string(),
+        ));
+    }
+    (separators, rows)
+}
+
+#[test]
+fn the_readme_module_table_lists_every_module_in_its_layer() {
+    let (separators, rows) = readme_module_table();
+    assert_eq!(separators, 1, "README.md's module table has one header row");
+    let root = read_root(&library());
+    let mut bad = Vec::new();
+    for (line, modules, layer) in &rows {
+        for m in modules {
+            let Some(want) =
+                layer_of_module(m).filter(|_| root.modules.iter().any(|(x, _)| x == m))
+            else {
+                bad.push(format!(
+                    "README.md:{line}: `{m}` is not a module of the library"
+                ));
+                continue;
+            };
+            let said = match layer.as_str() {
+                "core" => Some(Core),
+                "model" => Some(Model),
+                "description" => Some(Description),
+                "front end" => Some(FrontEnd),
+                "back end" => Some(BackEnd),
+                _ => None,
+            };
+            if said != Some(want) {
+                bad.push(format!(
+                    "README.md:{line}: `{m}` is in layer {want:?}, the table says `{layer}`"
+                ));
+            }
+        }
+    }
+    let lib_rs = library()
+        .into_iter()
+        .find(|s| s.module.is_empty())
+        .expect("lib.rs");
+    for (m, line) in &root.modules {
+        // Public modules only: `mod input;` is nobody's business.
+        let public = lib_rs.lines[line - 1].trim_start().starts_with("pub mod");
+        if public && !rows.iter().any(|(_, ms, _)| ms.contains(m)) {
+            bad.push(format!(
+                "crates/fwdkin/src/lib.rs:{line}: `{m}` is not in README.md's module table"
+            ));
+        }
+    }
+    assert_none("README.md's module table and the code disagree", &bad);
+}
+
 // ---- the CLI does no kinematics -------------------------------------------------
 
 /// Code in the CLI that may do the arithmetic the rule looks for, because it
