@@ -24,7 +24,7 @@ import json, re, sys
 # The crates.io category slugs fwdkin may use (https://crates.io/category_slugs).
 SLUGS = {"science::robotics", "science", "mathematics", "simulation", "parser-implementations",
          "command-line-utilities", "visualization", "graphics", "rendering", "encoding",
-         "development-tools", "no-std", "algorithms"}
+         "development-tools", "no-std", "algorithms", "hardware-support", "concurrency"}
 meta = json.load(sys.stdin)
 for p in meta["packages"]:
     if p["publish"] == []:
