@@ -2,24 +2,26 @@
 //!
 //! ```text
 //! fwdkin-fuzz urdf|mjcf|xacro|model-file|ets|expr|all --inputs N --seed S
-//!             [--corpus DIR] [--crashes DIR] [--jobs J]
+//!             [--corpus DIR] [--crashes DIR] [--jobs J] [--max-nesting D]
 //! fwdkin-fuzz TARGET --seed S --index I      run (and save) one input again
 //! fwdkin-fuzz TARGET --replay FILE           run a saved input
 //! ```
 //!
-//! Input `I` of a run depends only on the target, the seed `S` and the seed
-//! files, so a crash is reproduced from the two numbers it prints. The run is
-//! split into chunks, each run by a worker process (this program with
-//! `--worker`): a panic is caught in the worker, and an abort that no
-//! `catch_unwind` can catch (a stack overflow) kills only the worker, whose
-//! chunk is then bisected down to the input that did it. Either way the
-//! input is written to `--crashes DIR` (default `fuzz-crashes`) and the exit
-//! status is 1. See docs/fuzzing.md.
+//! Input `I` of a run depends only on the target, the seed `S`, the seed
+//! files and `--max-nesting`, so a crash is reproduced from the numbers it
+//! prints. The inputs run in worker processes (this program with
+//! `--worker`), which announce each input before running it: a panic is
+//! caught in the worker, and an abort that no `catch_unwind` can catch (a
+//! stack overflow) kills only the worker, which the supervisor restarts after
+//! the input it last announced. Either way the input is written to
+//! `--crashes DIR` (default `fuzz-crashes`; the first few of each kind of
+//! failure) and the exit status is 1. See docs/fuzzing.md.
 
 mod mutate;
 mod seeds;
 mod targets;
 
+use std::collections::BTreeMap;
 use std::io::{BufRead, BufReader, Write};
 use std::panic::{self, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
@@ -29,8 +31,11 @@ use std::sync::Mutex;
 use std::time::{Duration, Instant};
 use targets::{Outcome, Target};
 
-/// An input slower than this is reported (a parser must stay linear-ish).
+/// An input slower than this is reported (a parser must stay about linear).
 const SLOW: Duration = Duration::from_secs(2);
+
+/// Inputs saved per kind of failure (a kind: its message without numbers).
+const SAVED_PER_KIND: usize = 3;
 
 /// The command line.
 #[derive(Clone, Debug)]
@@ -41,14 +46,33 @@ struct Args {
     corpus: Option<PathBuf>,
     crashes: PathBuf,
     jobs: usize,
+    max_nesting: usize,
     index: Option<u64>,
     replay: Option<PathBuf>,
-    /// Worker mode: run inputs `from..to` in this process.
-    worker: Option<(u64, u64)>,
+    /// Worker mode: run inputs `from..inputs` in this process.
+    worker: bool,
+    from: u64,
 }
 
 const USAGE: &str = "usage: fwdkin-fuzz urdf|mjcf|xacro|model-file|ets|expr|all \
-[--inputs N] [--seed S] [--corpus DIR] [--crashes DIR] [--jobs J] [--index I] [--replay FILE]";
+[--inputs N] [--seed S] [--corpus DIR] [--crashes DIR] [--jobs J] [--max-nesting D] \
+[--index I] [--replay FILE]";
+
+/// A count or seed: decimal, `0x` hexadecimal, `1e7`, `10_000`.
+fn number(flag: &str, value: &str) -> Result<u64, String> {
+    let v = value.replace('_', "");
+    let parsed = if let Some(h) = v.strip_prefix("0x") {
+        u64::from_str_radix(h, 16).ok()
+    } else if let Some((m, e)) = v.split_once(['e', 'E']) {
+        match (m.parse::<u64>(), e.parse::<u32>()) {
+            (Ok(m), Ok(e)) => 10u64.checked_pow(e).and_then(|p| m.checked_mul(p)),
+            _ => None,
+        }
+    } else {
+        v.parse().ok()
+    };
+    parsed.ok_or_else(|| format!("{flag}: not a number: '{value}'"))
+}
 
 fn parse_args() -> Result<Args, String> {
     let mut it = std::env::args().skip(1);
@@ -66,50 +90,32 @@ fn parse_args() -> Result<Args, String> {
         corpus: None,
         crashes: PathBuf::from("fuzz-crashes"),
         jobs: 1,
+        max_nesting: mutate::MAX_NESTING,
         index: None,
         replay: None,
-        worker: None,
+        worker: false,
+        from: 0,
     };
-    let mut from = None;
     while let Some(flag) = it.next() {
         if flag == "--worker" {
-            args.worker = Some((from.unwrap_or(0), args.inputs));
+            args.worker = true;
             continue;
         }
         let value = it
             .next()
             .ok_or_else(|| format!("{flag} needs a value\n{USAGE}"))?;
-        let number = |v: &str| -> Result<u64, String> {
-            let v = v.replace('_', "");
-            // 1e7 is easier to type than 10000000.
-            if let Some((m, e)) = v.split_once(['e', 'E']) {
-                let (m, e): (u64, u32) = (m.parse().ok().unwrap_or(0), e.parse().unwrap_or(99));
-                return m
-                    .checked_mul(10u64.checked_pow(e).unwrap_or(0))
-                    .filter(|&n| n > 0)
-                    .ok_or_else(|| format!("{flag}: not a count: '{value}'"));
-            }
-            let hex = v.strip_prefix("0x");
-            match hex {
-                Some(h) => u64::from_str_radix(h, 16),
-                None => v.parse(),
-            }
-            .map_err(|_| format!("{flag}: not a number: '{value}'"))
-        };
         match flag.as_str() {
-            "--inputs" => args.inputs = number(&value)?,
-            "--seed" => args.seed = number(&value)?,
+            "--inputs" => args.inputs = number(&flag, &value)?,
+            "--seed" => args.seed = number(&flag, &value)?,
             "--corpus" => args.corpus = Some(value.into()),
             "--crashes" => args.crashes = value.into(),
-            "--jobs" => args.jobs = (number(&value)? as usize).max(1),
-            "--index" => args.index = Some(number(&value)?),
+            "--jobs" => args.jobs = (number(&flag, &value)? as usize).max(1),
+            "--max-nesting" => args.max_nesting = number(&flag, &value)? as usize,
+            "--index" => args.index = Some(number(&flag, &value)?),
             "--replay" => args.replay = Some(value.into()),
-            "--from" => from = Some(number(&value)?),
+            "--from" => args.from = number(&flag, &value)?,
             _ => return Err(format!("unknown option '{flag}'\n{USAGE}")),
         }
-    }
-    if let Some((from, _)) = args.worker {
-        args.worker = Some((from, args.inputs));
     }
     Ok(args)
 }
@@ -126,16 +132,10 @@ fn main() -> ExitCode {
     let ok = if let Some(file) = &args.replay {
         replay(&args, file)
     } else if let Some(index) = args.index {
-        args.targets
-            .iter()
-            .all(|&t| worker(&args, t, index, index + 1, true).bad == 0)
-    } else if let Some((from, to)) = args.worker {
-        let stats = worker(&args, args.targets[0], from, to, false);
-        println!(
-            "stats {} {} {} {}",
-            stats.loaded, stats.rejected, stats.bad, stats.slow
-        );
-        stats.bad == 0
+        args.targets.iter().all(|&t| reproduce(&args, t, index))
+    } else if args.worker {
+        worker(&args, args.targets[0]);
+        true
     } else {
         let mut ok = true;
         for &t in &args.targets {
@@ -172,32 +172,54 @@ fn install_panic_hook() {
     }));
 }
 
-/// What a run of inputs did.
-#[derive(Clone, Copy, Debug, Default)]
-struct Stats {
-    loaded: u64,
-    rejected: u64,
-    /// Panics and findings.
-    bad: u64,
-    /// Inputs slower than [`SLOW`] (reported, and counted in `bad`).
-    slow: u64,
-}
-
-impl Stats {
-    fn add(&mut self, o: Stats) {
-        self.loaded += o.loaded;
-        self.rejected += o.rejected;
-        self.bad += o.bad;
-        self.slow += o.slow;
+/// Runs one input, catching a panic: `None` when it is fine, else what went wrong.
+fn check_one(target: Target, input: &str, seed_path: &str) -> (Option<String>, Outcome, Duration) {
+    let start = Instant::now();
+    let r = panic::catch_unwind(AssertUnwindSafe(|| targets::run(target, input, seed_path)));
+    let took = start.elapsed();
+    match r {
+        Ok(Outcome::Finding(f)) => (Some(format!("finding: {f}")), Outcome::Rejected, took),
+        Ok(o) if took > SLOW => (Some(format!("slow: {:.1} s", took.as_secs_f64())), o, took),
+        Ok(o) => (None, o, took),
+        Err(_) => (
+            Some(LAST_PANIC.with(|p| p.borrow().clone())),
+            Outcome::Rejected,
+            took,
+        ),
     }
 }
 
+/// Worker mode: runs inputs `from..inputs`. Each input is announced
+/// (`@I`, flushed: if it aborts the process, the supervisor knows which it
+/// was), and its outcome follows: `L` loaded and `R` rejected, written
+/// before the next announcement on the same line (one write per input), or a
+/// line `BAD I message`; `done` at the end.
+fn worker(args: &Args, target: Target) {
+    let seeds = seeds::seeds(target, args.corpus.as_deref());
+    let out = std::io::stdout();
+    let mut out = out.lock();
+    for index in args.from..args.inputs {
+        let (input, which) = mutate::input(target, &seeds, args.seed, index, args.max_nesting);
+        let _ = writeln!(out, "@{index}");
+        let (problem, outcome, _) = check_one(target, &input, &seeds[which].path);
+        let _ = match (problem, outcome) {
+            (Some(p), _) => writeln!(out, "BAD {index} {}", p.replace('\n', " ")),
+            (None, Outcome::Loaded) => write!(out, "L"),
+            (None, _) => write!(out, "R"),
+        };
+    }
+    let _ = writeln!(out, "done");
+}
+
 /// Writes a bad input to the crash folder; returns its path.
-fn save(args: &Args, target: Target, index: Option<u64>, input: &str) -> String {
-    let name = match index {
-        Some(i) => format!("{}-seed{}-index{}.{}", target.name(), args.seed, i, target.extension()),
-        None => format!("{}-replay.{}", target.name(), target.extension()),
-    };
+fn save(args: &Args, target: Target, index: u64, input: &str) -> String {
+    let name = format!(
+        "{}-seed{}-index{}.{}",
+        target.name(),
+        args.seed,
+        index,
+        target.extension()
+    );
     let path = args.crashes.join(name);
     let written = std::fs::create_dir_all(&args.crashes).and_then(|_| std::fs::write(&path, input));
     match written {
@@ -206,72 +228,26 @@ fn save(args: &Args, target: Target, index: Option<u64>, input: &str) -> String 
     }
 }
 
-/// Runs one input, catching a panic; the outcome and how long it took.
-fn run_one(target: Target, input: &str, seed_path: &str) -> (Result<Outcome, String>, Duration) {
-    let start = Instant::now();
-    let r = panic::catch_unwind(AssertUnwindSafe(|| targets::run(target, input, seed_path)));
-    let took = start.elapsed();
-    (r.map_err(|_| LAST_PANIC.with(|p| p.borrow().clone())), took)
-}
-
-/// Runs inputs `from..to` in this process and reports every bad one.
-fn worker(args: &Args, target: Target, from: u64, to: u64, verbose: bool) -> Stats {
+/// Runs input `index` again in this process, prints what it did and saves it.
+fn reproduce(args: &Args, target: Target, index: u64) -> bool {
     let seeds = seeds::seeds(target, args.corpus.as_deref());
-    let mut stats = Stats::default();
     if seeds.is_empty() {
-        println!("BAD {}: no seed inputs found", target.name());
-        stats.bad += 1;
-        return stats;
+        eprintln!("fwdkin-fuzz: no seed inputs for {}", target.name());
+        return false;
     }
-    let out = std::io::stdout();
-    for index in from..to {
-        let (input, which) = mutate::input(target, &seeds, args.seed, index);
-        let (result, took) = run_one(target, &input, &seeds[which].path);
-        let problem = match result {
-            Ok(Outcome::Loaded) => {
-                stats.loaded += 1;
-                None
-            }
-            Ok(Outcome::Rejected) => {
-                stats.rejected += 1;
-                None
-            }
-            Ok(Outcome::Finding(f)) => Some(format!("finding: {f}")),
-            Err(p) => Some(p),
-        };
-        if verbose {
-            println!(
-                "{} seed {} index {}: {} ({} bytes, from {}, {:.3} s)",
-                target.name(),
-                args.seed,
-                index,
-                problem.as_deref().unwrap_or("ok"),
-                input.len(),
-                seeds[which].path,
-                took.as_secs_f64()
-            );
-        }
-        let problem = problem.or_else(|| {
-            (took > SLOW).then(|| {
-                stats.slow += 1;
-                format!("slow: {:.1} s", took.as_secs_f64())
-            })
-        });
-        if let Some(p) = problem {
-            stats.bad += 1;
-            let file = save(args, target, Some(index), &input);
-            let mut out = out.lock();
-            let _ = writeln!(
-                out,
-                "BAD {} --seed {} --index {}: {p} (input: {file})",
-                target.name(),
-                args.seed,
-                index
-            );
-            let _ = out.flush();
-        }
-    }
-    stats
+    let (input, which) = mutate::input(target, &seeds, args.seed, index, args.max_nesting);
+    let file = save(args, target, index, &input);
+    println!(
+        "{} --seed {} --index {index}: {} bytes from {}, saved as {file}",
+        target.name(),
+        args.seed,
+        input.len(),
+        seeds[which].path
+    );
+    let (problem, outcome, took) = check_one(target, &input, &seeds[which].path);
+    let what = problem.clone().unwrap_or_else(|| format!("{outcome:?}"));
+    println!("{what} ({:.3} s)", took.as_secs_f64());
+    problem.is_none()
 }
 
 /// Runs a saved input.
@@ -284,128 +260,165 @@ fn replay(args: &Args, file: &Path) -> bool {
     let path = file.to_string_lossy();
     let mut ok = true;
     for &t in &args.targets {
-        let (r, took) = run_one(t, &input, &path);
-        let line = match &r {
-            Ok(Outcome::Finding(f)) => format!("finding: {f}"),
-            Ok(o) => format!("{o:?}"),
-            Err(p) => p.clone(),
-        };
-        ok &= matches!(r, Ok(Outcome::Loaded | Outcome::Rejected));
-        println!("{} {}: {line} ({:.3} s)", t.name(), path, took.as_secs_f64());
+        let (problem, outcome, took) = check_one(t, &input, &path);
+        ok &= problem.is_none();
+        let what = problem.unwrap_or_else(|| format!("{outcome:?}"));
+        println!("{} {path}: {what} ({:.3} s)", t.name(), took.as_secs_f64());
     }
     ok
 }
 
-/// How one worker process ended.
-enum Ended {
-    /// It ran every input: its counts (bad inputs already reported).
-    Ran(Stats),
-    /// It died without reporting (an abort: a stack overflow, an allocation failure).
-    Died(String),
+/// The figures of a target's run, shared by its worker threads.
+#[derive(Default)]
+struct Tally {
+    loaded: u64,
+    rejected: u64,
+    bad: u64,
+    /// Bad inputs by kind (message without digits): how many, and one message.
+    kinds: BTreeMap<String, (u64, String)>,
 }
 
-/// Runs inputs `from..to` of `target` in a worker process.
-fn spawn_worker(args: &Args, target: Target, from: u64, to: u64) -> Ended {
-    let exe = match std::env::current_exe() {
-        Ok(e) => e,
-        Err(e) => return Ended::Died(format!("cannot find this program: {e}")),
-    };
-    let mut cmd = Command::new(exe);
-    cmd.arg(target.name())
-        .args(["--seed", &args.seed.to_string()])
-        .args(["--inputs", &to.to_string()])
-        .args(["--from", &from.to_string()])
-        .arg("--crashes")
-        .arg(&args.crashes)
-        .arg("--worker")
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped());
-    if let Some(c) = &args.corpus {
-        cmd.arg("--corpus").arg(c);
+/// The kind of a failure: its message without numbers or quoted text.
+fn kind_of(message: &str) -> String {
+    let mut k: String = message.chars().filter(|c| !c.is_ascii_digit()).collect();
+    k.truncate(160);
+    k
+}
+
+/// The worker's report of a bad input: counts it and saves the first few of its kind.
+fn bad_input(
+    args: &Args,
+    target: Target,
+    seeds: &[seeds::Seed],
+    tally: &Mutex<Tally>,
+    index: u64,
+    message: &str,
+) {
+    let mut t = tally.lock().unwrap_or_else(|e| e.into_inner());
+    t.bad += 1;
+    let entry = t
+        .kinds
+        .entry(kind_of(message))
+        .or_insert_with(|| (0, message.to_string()));
+    entry.0 += 1;
+    if entry.0 as usize <= SAVED_PER_KIND {
+        let (input, _) = mutate::input(target, seeds, args.seed, index, args.max_nesting);
+        let file = save(args, target, index, &input);
+        println!(
+            "BAD {} --seed {} --index {index}{}: {message} (input: {file})",
+            target.name(),
+            args.seed,
+            nesting_flag(args)
+        );
     }
-    let mut child = match cmd.spawn() {
-        Ok(c) => c,
-        Err(e) => return Ended::Died(format!("cannot start a worker: {e}")),
-    };
-    let mut stats = None;
-    if let Some(stdout) = child.stdout.take() {
-        for line in BufReader::new(stdout).lines().map_while(Result::ok) {
-            if let Some(rest) = line.strip_prefix("stats ") {
-                let n: Vec<u64> = rest.split(' ').filter_map(|x| x.parse().ok()).collect();
-                if let [loaded, rejected, bad, slow] = n[..] {
-                    stats = Some(Stats {
-                        loaded,
-                        rejected,
-                        bad,
-                        slow,
-                    });
+}
+
+/// `--max-nesting D` when the run used a bound other than the default.
+fn nesting_flag(args: &Args) -> String {
+    if args.max_nesting == mutate::MAX_NESTING {
+        String::new()
+    } else {
+        format!(" --max-nesting {}", args.max_nesting)
+    }
+}
+
+/// Runs inputs `from..to` in worker processes, restarting after an input
+/// that kills one; every bad input goes to the tally.
+fn run_range(
+    args: &Args,
+    target: Target,
+    seeds: &[seeds::Seed],
+    tally: &Mutex<Tally>,
+    mut from: u64,
+    to: u64,
+) -> Result<(), String> {
+    let exe = std::env::current_exe().map_err(|e| format!("cannot find this program: {e}"))?;
+    while from < to {
+        let mut cmd = Command::new(&exe);
+        cmd.arg(target.name())
+            .args(["--seed", &args.seed.to_string()])
+            .args(["--from", &from.to_string()])
+            .args(["--inputs", &to.to_string()])
+            .args(["--max-nesting", &args.max_nesting.to_string()])
+            .arg("--worker")
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped());
+        if let Some(c) = &args.corpus {
+            cmd.arg("--corpus").arg(c);
+        }
+        let mut child = cmd
+            .spawn()
+            .map_err(|e| format!("cannot start a worker: {e}"))?;
+        let (mut current, mut finished) = (None, false);
+        if let Some(stdout) = child.stdout.take() {
+            for line in BufReader::new(stdout).lines().map_while(Result::ok) {
+                let rest = line.trim_start_matches(['L', 'R']);
+                let outcomes = &line[..line.len() - rest.len()];
+                if !outcomes.is_empty() {
+                    let loaded = outcomes.bytes().filter(|&b| b == b'L').count() as u64;
+                    let mut t = tally.lock().unwrap_or_else(|e| e.into_inner());
+                    t.loaded += loaded;
+                    t.rejected += outcomes.len() as u64 - loaded;
                 }
-            } else {
-                println!("{line}");
+                if let Some(i) = rest.strip_prefix('@') {
+                    current = i.parse::<u64>().ok();
+                } else if let Some(rest) = rest.strip_prefix("BAD ") {
+                    let (i, message) = rest.split_once(' ').unwrap_or((rest, ""));
+                    let i = i.parse().unwrap_or(from);
+                    bad_input(args, target, seeds, tally, i, message);
+                } else if rest == "done" {
+                    finished = true;
+                }
             }
         }
-    }
-    let mut stderr = String::new();
-    if let Some(mut e) = child.stderr.take() {
-        let _ = std::io::Read::read_to_string(&mut e, &mut stderr);
-    }
-    let status = child.wait();
-    match (stats, status) {
-        (Some(s), Ok(st)) if st.code().is_some_and(|c| c <= 1) => Ended::Ran(s),
-        (_, st) => {
-            let last = stderr.lines().rev().find(|l| !l.trim().is_empty());
-            Ended::Died(format!(
-                "worker died ({}): {}",
-                st.map(|s| s.to_string()).unwrap_or_else(|e| e.to_string()),
-                last.unwrap_or("no message")
-            ))
+        let mut stderr = String::new();
+        if let Some(mut e) = child.stderr.take() {
+            let _ = std::io::Read::read_to_string(&mut e, &mut stderr);
         }
-    }
-}
-
-/// Runs `from..to` in workers; a range whose worker dies is halved until the
-/// input that kills it is found, which is then saved and reported.
-fn run_range(args: &Args, target: Target, from: u64, to: u64) -> Stats {
-    match spawn_worker(args, target, from, to) {
-        Ended::Ran(s) => s,
-        Ended::Died(why) if to - from == 1 => {
-            let seeds = seeds::seeds(target, args.corpus.as_deref());
-            let (input, _) = mutate::input(target, &seeds, args.seed, from);
-            let file = save(args, target, Some(from), &input);
-            println!(
-                "BAD {} --seed {} --index {from}: {why} (input: {file})",
-                target.name(),
-                args.seed
-            );
-            Stats {
-                bad: 1,
-                ..Stats::default()
-            }
+        let status = child.wait().map_err(|e| format!("worker: {e}"))?;
+        if finished {
+            return Ok(());
         }
-        Ended::Died(_) => {
-            let mid = from + (to - from) / 2;
-            let mut s = run_range(args, target, from, mid);
-            s.add(run_range(args, target, mid, to));
-            s
-        }
+        let Some(i) = current else {
+            return Err(format!(
+                "a worker died before its first input ({status}): {stderr}"
+            ));
+        };
+        let last = stderr
+            .lines()
+            .rev()
+            .find(|l| !l.trim().is_empty())
+            .unwrap_or("no message");
+        bad_input(
+            args,
+            target,
+            seeds,
+            tally,
+            i,
+            &format!("the process died ({status}): {last}"),
+        );
+        from = i + 1;
     }
+    Ok(())
 }
 
 /// Runs `args.inputs` inputs of `target` on `args.jobs` worker processes and
 /// prints the figures.
 fn supervise(args: &Args, target: Target) -> bool {
     let n = args.inputs;
-    let chunk = (n / (args.jobs as u64 * 16)).clamp(1_000, 200_000);
+    let chunk = (n / (args.jobs as u64 * 16)).clamp(1_000, 500_000);
     let next = AtomicU64::new(0);
-    let total = Mutex::new(Stats::default());
+    let tally = Mutex::new(Tally::default());
     let start = Instant::now();
-    let seeds = seeds::seeds(target, args.corpus.as_deref()).len();
+    let seeds = seeds::seeds(target, args.corpus.as_deref());
     eprintln!(
-        "{}: {n} inputs from {seeds} seeds, seed {}, {} job(s)",
+        "{}: {n} inputs from {} seeds, seed {}, {} job(s)",
         target.name(),
+        seeds.len(),
         args.seed,
         args.jobs
     );
+    let errors = Mutex::new(Vec::new());
     std::thread::scope(|s| {
         for _ in 0..args.jobs {
             s.spawn(|| loop {
@@ -414,9 +427,11 @@ fn supervise(args: &Args, target: Target) -> bool {
                     break;
                 }
                 let to = (from + chunk).min(n);
-                let st = run_range(args, target, from, to);
-                let mut t = total.lock().unwrap_or_else(|e| e.into_inner());
-                t.add(st);
+                if let Err(e) = run_range(args, target, &seeds, &tally, from, to) {
+                    errors.lock().unwrap_or_else(|e| e.into_inner()).push(e);
+                    break;
+                }
+                let t = tally.lock().unwrap_or_else(|e| e.into_inner());
                 let done = t.loaded + t.rejected + t.bad;
                 eprintln!(
                     "  {}: {done}/{n} ({:.0}/s)",
@@ -426,18 +441,25 @@ fn supervise(args: &Args, target: Target) -> bool {
             });
         }
     });
-    let t = *total.lock().unwrap_or_else(|e| e.into_inner());
+    let errors = errors.into_inner().unwrap_or_else(|e| e.into_inner());
+    for e in &errors {
+        eprintln!("fwdkin-fuzz: {}: {e}", target.name());
+    }
+    let t = tally.into_inner().unwrap_or_else(|e| e.into_inner());
     let secs = start.elapsed().as_secs_f64();
     println!(
-        "{}: {n} inputs in {secs:.1} s ({:.0} inputs/s, {} job(s)), seed {}: {} loaded, {} rejected, {} bad ({} slow)",
+        "{}: {n} inputs in {secs:.1} s ({:.0} inputs/s, {} job(s)), seed {}{}: {} loaded, {} rejected, {} bad",
         target.name(),
         n as f64 / secs.max(1e-9),
         args.jobs,
         args.seed,
+        nesting_flag(args),
         t.loaded,
         t.rejected,
-        t.bad,
-        t.slow
+        t.bad
     );
-    t.bad == 0
+    for (count, message) in t.kinds.values() {
+        println!("  {count} × {message}");
+    }
+    t.bad == 0 && errors.is_empty()
 }

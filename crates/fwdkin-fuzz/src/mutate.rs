@@ -23,89 +23,264 @@ fn below(rng: &mut SplitMix64, n: usize) -> usize {
 
 /// Fragments shared by the XML formats.
 const XML: &[&str] = &[
-    "<", ">", "/>", "</", "\"", "'", "=", " ", "\n", "&", "&amp;", "&#0;", "&#x10FFFF;", "&lt;",
-    "<!--", "-->", "<![CDATA[", "]]>", "<?xml version=\"1.0\"?>", "<!DOCTYPE r>",
-    "<!ENTITY a \"aaaa\">", "xmlns:x=\"u\"", "é", "\u{feff}", "\u{0}",
+    "<",
+    ">",
+    "/>",
+    "</",
+    "\"",
+    "'",
+    "=",
+    " ",
+    "\n",
+    "&",
+    "&amp;",
+    "&#0;",
+    "&#x10FFFF;",
+    "&lt;",
+    "<!--",
+    "-->",
+    "<![CDATA[",
+    "]]>",
+    "<?xml version=\"1.0\"?>",
+    "<!DOCTYPE r>",
+    "<!ENTITY a \"aaaa\">",
+    "xmlns:x=\"u\"",
+    "é",
+    "\u{feff}",
+    "\u{0}",
 ];
 
 /// URDF elements and attribute values.
 const URDF: &[&str] = &[
-    "<robot name=\"x\">", "</robot>", "<link name=\"a\"/>", "<link name=\"base\"/>",
-    "<joint name=\"j\" type=\"fixed\">", "<joint name=\"j\" type=\"revolute\">", "</joint>",
-    "<parent link=\"", "<child link=\"", "<origin xyz=\"0 0 1\" rpy=\"0 0 0\"/>",
-    "<axis xyz=\"0 0 0\"/>", "<axis xyz=\"1 0 0\"/>", "<limit lower=\"1\" upper=\"-1\"/>",
+    "<robot name=\"x\">",
+    "</robot>",
+    "<link name=\"a\"/>",
+    "<link name=\"base\"/>",
+    "<joint name=\"j\" type=\"fixed\">",
+    "<joint name=\"j\" type=\"revolute\">",
+    "</joint>",
+    "<parent link=\"",
+    "<child link=\"",
+    "<origin xyz=\"0 0 1\" rpy=\"0 0 0\"/>",
+    "<axis xyz=\"0 0 0\"/>",
+    "<axis xyz=\"1 0 0\"/>",
+    "<limit lower=\"1\" upper=\"-1\"/>",
     "<limit lower=\"-1e308\" upper=\"1e308\" effort=\"1\" velocity=\"1\"/>",
-    "<mimic joint=\"j\" multiplier=\"1e200\" offset=\"0\"/>", "type=\"planar\"",
-    "type=\"floating\"", "type=\"continuous\"", "type=\"prismatic\"", "type=\"bogus\"",
+    "<mimic joint=\"j\" multiplier=\"1e200\" offset=\"0\"/>",
+    "type=\"planar\"",
+    "type=\"floating\"",
+    "type=\"continuous\"",
+    "type=\"prismatic\"",
+    "type=\"bogus\"",
     "<visual><geometry><box size=\"1 1 1\"/></geometry></visual>",
-    "<inertial><mass value=\"1\"/></inertial>", "<material name=\"m\"/>",
-    "package://p/m.stl", "$(find p)", "${x}",
+    "<inertial><mass value=\"1\"/></inertial>",
+    "<material name=\"m\"/>",
+    "package://p/m.stl",
+    "$(find p)",
+    "${x}",
 ];
 
 /// MJCF elements and attributes.
 const MJCF: &[&str] = &[
-    "<mujoco model=\"m\">", "</mujoco>", "<worldbody>", "</worldbody>", "<body name=\"b\">",
-    "<body name=\"b\" pos=\"0 0 1\" quat=\"0 0 0 0\">", "</body>",
-    "<joint name=\"j\" type=\"hinge\" axis=\"0 0 1\"/>", "<joint type=\"slide\"/>",
-    "<joint type=\"ball\"/>", "<freejoint/>", "<joint range=\"-1e308 1e308\"/>",
-    "<compiler angle=\"degree\" eulerseq=\"xyz\"/>", "<compiler angle=\"radian\"/>",
-    "<default>", "</default>", "<default class=\"c\">", "childclass=\"c\"", "class=\"c\"",
-    "<include file=\"include_leaf.xml\"/>", "<site name=\"s\"/>", "euler=\"90 0 0\"",
-    "axisangle=\"0 0 1 90\"", "xyaxes=\"1 0 0 0 1 0\"", "zaxis=\"0 0 0\"",
+    "<mujoco model=\"m\">",
+    "</mujoco>",
+    "<worldbody>",
+    "</worldbody>",
+    "<body name=\"b\">",
+    "<body name=\"b\" pos=\"0 0 1\" quat=\"0 0 0 0\">",
+    "</body>",
+    "<joint name=\"j\" type=\"hinge\" axis=\"0 0 1\"/>",
+    "<joint type=\"slide\"/>",
+    "<joint type=\"ball\"/>",
+    "<freejoint/>",
+    "<joint range=\"-1e308 1e308\"/>",
+    "<compiler angle=\"degree\" eulerseq=\"xyz\"/>",
+    "<compiler angle=\"radian\"/>",
+    "<default>",
+    "</default>",
+    "<default class=\"c\">",
+    "childclass=\"c\"",
+    "class=\"c\"",
+    "<include file=\"include_leaf.xml\"/>",
+    "<site name=\"s\"/>",
+    "euler=\"90 0 0\"",
+    "axisangle=\"0 0 1 90\"",
+    "xyaxes=\"1 0 0 0 1 0\"",
+    "zaxis=\"0 0 0\"",
     "<equality><joint joint1=\"j\" joint2=\"k\"/></equality>",
     "<geom type=\"box\" size=\"1 1 1\"/>",
 ];
 
 /// xacro directives.
 const XACRO: &[&str] = &[
-    "<xacro:property name=\"p\" value=\"1\"/>", "${p}", "${p*2}", "${pi/2}", "${1/0}",
-    "${p ** 1000}", "${[1,2][5]}", "<xacro:macro name=\"m\" params=\"a b:=1 *blk\">",
-    "</xacro:macro>", "<xacro:m a=\"1\"/>", "<xacro:insert_block name=\"blk\"/>",
-    "<xacro:if value=\"${p}\">", "</xacro:if>", "<xacro:unless value=\"0\">",
-    "</xacro:unless>", "<xacro:arg name=\"a\" default=\"1\"/>", "$(arg a)", "$(find p)",
-    "$(dirname)", "$(eval 1+1)", "<xacro:include filename=\"missing.xacro\"/>",
-    "xmlns:xacro=\"http://www.ros.org/wiki/xacro\"", "<xacro:element xacro:name=\"link\"/>",
+    "<xacro:property name=\"p\" value=\"1\"/>",
+    "${p}",
+    "${p*2}",
+    "${pi/2}",
+    "${1/0}",
+    "${p ** 1000}",
+    "${[1,2][5]}",
+    "<xacro:macro name=\"m\" params=\"a b:=1 *blk\">",
+    "</xacro:macro>",
+    "<xacro:m a=\"1\"/>",
+    "<xacro:insert_block name=\"blk\"/>",
+    "<xacro:if value=\"${p}\">",
+    "</xacro:if>",
+    "<xacro:unless value=\"0\">",
+    "</xacro:unless>",
+    "<xacro:arg name=\"a\" default=\"1\"/>",
+    "$(arg a)",
+    "$(find p)",
+    "$(dirname)",
+    "$(eval 1+1)",
+    "<xacro:include filename=\"missing.xacro\"/>",
+    "xmlns:xacro=\"http://www.ros.org/wiki/xacro\"",
+    "<xacro:element xacro:name=\"link\"/>",
     "<xacro:attribute name=\"n\" value=\"v\"/>",
 ];
 
 /// TOML model-file syntax and keys.
 const TOML: &[&str] = &[
-    "[", "]", "[[", "]]", "{", "}", "=", ",", "\"", "'''", "\n", "#", "name = \"x\"\n",
-    "[params]\n", "[dh]\n", "[mdh]\n", "[poe]\n", "[screw]\n", "[tool]\n", "[base]\n",
-    "joints = [", "ets = \"Rz(q1)\"\n", "type = \"revolute\"", "type = \"prismatic\"",
-    "theta = 0.0", "d = \"l1\"", "a = 1e308", "alpha = \"pi/2\"", "limits = [-1, 1]",
-    "limits = [\"-pi\", \"pi\"]", "offset = nan", "inf", "-inf", "nan", "1e999",
-    "0x10", "1_000", "true", "\"1/0\"", "l1 = 0.4\n", "xyz = [0, 0, 1]", "rpy = [0, 0, 0]",
-    "axis = [0, 0, 0]", "[[configurations]]\n",
+    "[",
+    "]",
+    "[[",
+    "]]",
+    "{",
+    "}",
+    "=",
+    ",",
+    "\"",
+    "'''",
+    "\n",
+    "#",
+    "name = \"x\"\n",
+    "[params]\n",
+    "[dh]\n",
+    "[mdh]\n",
+    "[poe]\n",
+    "[screw]\n",
+    "[tool]\n",
+    "[base]\n",
+    "joints = [",
+    "ets = \"Rz(q1)\"\n",
+    "type = \"revolute\"",
+    "type = \"prismatic\"",
+    "theta = 0.0",
+    "d = \"l1\"",
+    "a = 1e308",
+    "alpha = \"pi/2\"",
+    "limits = [-1, 1]",
+    "limits = [\"-pi\", \"pi\"]",
+    "offset = nan",
+    "inf",
+    "-inf",
+    "nan",
+    "1e999",
+    "0x10",
+    "1_000",
+    "true",
+    "\"1/0\"",
+    "l1 = 0.4\n",
+    "xyz = [0, 0, 1]",
+    "rpy = [0, 0, 0]",
+    "axis = [0, 0, 0]",
+    "[[configurations]]\n",
 ];
 
 /// ETS terms and operators.
 const ETS: &[&str] = &[
-    "Rz(q1)", "Rx(q2)", "Ty(q3)", "tz(-q1)", "Rz(q0)", "Tx(l1)", "Rx(-90°)", "Ry(pi/2)",
-    "Tz(1e308)", "Tx(1e999)", "Rz(nan)", "Tx(-(l1))", "(", ")", "*", "⊕", " ", "q", "°", "-",
-    "+", "/", "pi", "Qx(", "RZ(", "q18446744073709551616", "q99999999999",
+    "Rz(q1)",
+    "Rx(q2)",
+    "Ty(q3)",
+    "tz(-q1)",
+    "Rz(q0)",
+    "Tx(l1)",
+    "Rx(-90°)",
+    "Ry(pi/2)",
+    "Tz(1e308)",
+    "Tx(1e999)",
+    "Rz(nan)",
+    "Tx(-(l1))",
+    "(",
+    ")",
+    "*",
+    "⊕",
+    " ",
+    "q",
+    "°",
+    "-",
+    "+",
+    "/",
+    "pi",
+    "Qx(",
+    "RZ(",
+    "q18446744073709551616",
+    "q99999999999",
 ];
 
 /// Expression operators and atoms.
 const EXPR: &[&str] = &[
-    "(", ")", "+", "-", "*", "/", "^", "^2", "²", "·", "pi", "l1", "d_3", "θ1", "q1", "q2",
-    "cos(", "sin(", "sqrt(", "c1", "s12", "°", "1e308", "1e-320", ".", "e", "0", "-0",
-    "1e999", " ", "_", "é",
+    "(", ")", "+", "-", "*", "/", "^", "^2", "²", "·", "pi", "l1", "d_3", "θ1", "q1", "q2", "cos(",
+    "sin(", "sqrt(", "c1", "s12", "°", "1e308", "1e-320", ".", "e", "0", "-0", "1e999", " ", "_",
+    "é",
 ];
 
 /// Names a model file should not be able to trip on.
 const HOSTILE_NAMES: &[&str] = &[
-    "", " ", "a\"b", "a'b", "a<b>", "a&b", "--", "a\nb", "a\u{0}b", "é", "名前", "\u{202e}x",
-    "${x}", "$(find p)", "../../x", "tool", "world", "link0", "q1", "base", "fn", "\\", "#",
-    "a]]b", "=", "{{", "*/", "\"\"\"",
+    "",
+    " ",
+    "a\"b",
+    "a'b",
+    "a<b>",
+    "a&b",
+    "--",
+    "a\nb",
+    "a\u{0}b",
+    "é",
+    "名前",
+    "\u{202e}x",
+    "${x}",
+    "$(find p)",
+    "../../x",
+    "tool",
+    "world",
+    "link0",
+    "q1",
+    "base",
+    "fn",
+    "\\",
+    "#",
+    "a]]b",
+    "=",
+    "{{",
+    "*/",
+    "\"\"\"",
 ];
 
 /// Numbers at the edges of f64 and of the parsers.
 const HUGE_NUMBERS: &[&str] = &[
-    "1e308", "-1e308", "1.7976931348623157e308", "1e309", "-1e309", "1e-320", "5e-324",
-    "nan", "NaN", "inf", "-inf", "infinity", "18446744073709551616",
-    "99999999999999999999999999999999", "0.000000000000000000000000000001", "-0", "+0",
-    "1e+", "0x1p3", "1_0", "1..2", "١",
+    "1e308",
+    "-1e308",
+    "1.7976931348623157e308",
+    "1e309",
+    "-1e309",
+    "1e-320",
+    "5e-324",
+    "nan",
+    "NaN",
+    "inf",
+    "-inf",
+    "infinity",
+    "18446744073709551616",
+    "99999999999999999999999999999999",
+    "0.000000000000000000000000000001",
+    "-0",
+    "+0",
+    "1e+",
+    "0x1p3",
+    "1_0",
+    "1..2",
+    "١",
 ];
 
 /// The dictionary of a target.
@@ -167,16 +342,26 @@ fn number_span(v: &[u8], at: usize) -> (usize, usize) {
     (a, b)
 }
 
+/// The deepest nesting a mutation makes by default.
+pub const MAX_NESTING: usize = 100_000;
+
 /// Input `index` of the run: a seed chosen by the generator, mutated one to
-/// eight times. Returns the input and the seed's index.
-pub fn input(target: Target, seeds: &[Seed], seed: u64, index: u64) -> (String, usize) {
+/// eight times, nesting at most `max_nesting` levels deep in one mutation.
+/// Returns the input and the seed's index.
+pub fn input(
+    target: Target,
+    seeds: &[Seed],
+    seed: u64,
+    index: u64,
+    max_nesting: usize,
+) -> (String, usize) {
     let mut rng = rng_for(seed, index);
     let which = below(&mut rng, seeds.len());
     let mut v = seeds[which].text.as_bytes().to_vec();
     let dict = dictionary(target);
     let rounds = 1 + below(&mut rng, 4) * (1 + below(&mut rng, 2));
     for _ in 0..rounds {
-        mutate_once(target, &dict, seeds, &mut rng, &mut v);
+        mutate_once(target, &dict, seeds, &mut rng, &mut v, max_nesting);
     }
     // Every parser takes text: invalid UTF-8 is replaced (the file readers
     // refuse it before a parser sees it).
@@ -190,6 +375,7 @@ fn mutate_once(
     seeds: &[Seed],
     rng: &mut SplitMix64,
     v: &mut Vec<u8>,
+    max_nesting: usize,
 ) {
     let n = v.len();
     match below(rng, 12) {
@@ -233,9 +419,9 @@ fn mutate_once(
             let at = below(rng, n + 1);
             v.splice(at..at, other[a..b].iter().copied());
         }
-        // Deep nesting, up to 10⁵ levels.
+        // Deep nesting, up to 10⁵ levels (or `max_nesting`).
         7 => {
-            let depth = [10, 200, 5_000, 100_000][below(rng, 4)];
+            let depth = [10, 200, 5_000, MAX_NESTING][below(rng, 4)].min(max_nesting);
             let (open, close) = nesting(target, rng);
             let a = below(rng, n + 1);
             let b = a + below(rng, (n - a).min(64) + 1);
@@ -298,8 +484,13 @@ mod tests {
     #[test]
     fn an_input_is_made_again_from_seed_and_index_alone() {
         let s = seeds();
-        let a: Vec<_> = (0..50).map(|i| input(Target::Ets, &s, 7, i)).collect();
-        let b: Vec<_> = (0..50).rev().map(|i| input(Target::Ets, &s, 7, i)).collect();
+        let a: Vec<_> = (0..50)
+            .map(|i| input(Target::Ets, &s, 7, i, MAX_NESTING))
+            .collect();
+        let b: Vec<_> = (0..50)
+            .rev()
+            .map(|i| input(Target::Ets, &s, 7, i, MAX_NESTING))
+            .collect();
         assert!(a.iter().eq(b.iter().rev()));
         // And the inputs differ from each other and from the seeds.
         let distinct: std::collections::BTreeSet<_> = a.iter().map(|x| &x.0).collect();

@@ -16,7 +16,8 @@ pub struct Seed {
 
 /// The repository root (two folders above this crate).
 fn repo_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    root.canonicalize().unwrap_or(root)
 }
 
 /// Every file under `dir` (recursively), sorted, so the seed list and the
@@ -57,7 +58,11 @@ fn is_seed_for(target: Target, path: &Path, text: &str) -> bool {
 fn ets_strings(text: &str) -> Vec<String> {
     text.lines()
         .filter_map(|l| {
-            let rest = l.trim().strip_prefix("ets")?.trim_start().strip_prefix('=')?;
+            let rest = l
+                .trim()
+                .strip_prefix("ets")?
+                .trim_start()
+                .strip_prefix('=')?;
             let rest = rest.trim().strip_prefix('"')?;
             Some(rest.split('"').next()?.to_string())
         })

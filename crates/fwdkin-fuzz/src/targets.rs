@@ -130,16 +130,18 @@ fn check_model(model: &Model) -> Outcome {
     if let Some(finding) = check_batch(model, &q, &data) {
         return finding;
     }
-    // What loads can be written out and read again.
+    // What loads can be written out and read again. The export may turn
+    // variables into mimics (an MJCF joint equality becomes a URDF <mimic>),
+    // so the variables read back are some of the model's, none new.
     if let Ok(text) = fwdkin::export::urdf::to_urdf(model) {
         match urdf::load_str(&text, Some("exported.urdf")) {
-            Ok(back) if back.variable_names() == model.variable_names() => {}
             Ok(back) => {
-                return Outcome::Finding(format!(
-                    "exported URDF loads back with variables {:?}, not {:?}",
-                    back.variable_names(),
-                    model.variable_names()
-                ))
+                let names = model.variable_names();
+                if let Some(v) = back.variable_names().iter().find(|v| !names.contains(v)) {
+                    return Outcome::Finding(format!(
+                        "exported URDF loads back with a variable '{v}' the model does not have ({names:?})"
+                    ));
+                }
             }
             Err(e) => return Outcome::Finding(format!("exported URDF does not load back: {e}")),
         }
