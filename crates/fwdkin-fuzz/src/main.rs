@@ -31,8 +31,9 @@ use std::sync::Mutex;
 use std::time::{Duration, Instant};
 use targets::{Outcome, Target};
 
-/// An input slower than this is reported (a parser must stay about linear).
-const SLOW: Duration = Duration::from_secs(2);
+/// An input slower than this (wall clock, `--slow SECONDS` to change) is
+/// reported: a parser must stay about linear.
+const SLOW_SECONDS: u64 = 2;
 
 /// Inputs saved per kind of failure (a kind: its message without numbers).
 const SAVED_PER_KIND: usize = 3;
@@ -44,9 +45,12 @@ struct Args {
     inputs: u64,
     seed: u64,
     corpus: Option<PathBuf>,
+    /// Failures already reported, `TARGET<tab>text of the message` per line: counted, not failing.
+    known: Vec<(String, String)>,
     crashes: PathBuf,
     jobs: usize,
     max_nesting: usize,
+    slow: Duration,
     index: Option<u64>,
     replay: Option<PathBuf>,
     /// Worker mode: run inputs `from..inputs` in this process.
@@ -56,7 +60,26 @@ struct Args {
 
 const USAGE: &str = "usage: fwdkin-fuzz urdf|mjcf|xacro|model-file|ets|expr|all \
 [--inputs N] [--seed S] [--corpus DIR] [--crashes DIR] [--jobs J] [--max-nesting D] \
-[--index I] [--replay FILE]";
+[--known FILE] [--slow SECONDS] [--index I] [--replay FILE]";
+
+/// The known failures of `path`: lines `TARGET<tab>text of the message`; `#` comments.
+fn read_known(path: &str) -> Result<Vec<(String, String)>, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("--known: {path}: {e}"))?;
+    let mut out = Vec::new();
+    for (n, line) in text.lines().enumerate() {
+        if line.trim().is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let (t, m) = line
+            .split_once('\t')
+            .ok_or_else(|| format!("{path}:{}: expected TARGET<tab>message", n + 1))?;
+        if Target::from_name(t).is_none() {
+            return Err(format!("{path}:{}: unknown target '{t}'", n + 1));
+        }
+        out.push((t.to_string(), m.to_string()));
+    }
+    Ok(out)
+}
 
 /// A count or seed: decimal, `0x` hexadecimal, `1e7`, `10_000`.
 fn number(flag: &str, value: &str) -> Result<u64, String> {
@@ -88,9 +111,11 @@ fn parse_args() -> Result<Args, String> {
         inputs: 10_000,
         seed: 1,
         corpus: None,
+        known: Vec::new(),
         crashes: PathBuf::from("fuzz-crashes"),
         jobs: 1,
         max_nesting: mutate::MAX_NESTING,
+        slow: Duration::from_secs(SLOW_SECONDS),
         index: None,
         replay: None,
         worker: false,
@@ -108,9 +133,11 @@ fn parse_args() -> Result<Args, String> {
             "--inputs" => args.inputs = number(&flag, &value)?,
             "--seed" => args.seed = number(&flag, &value)?,
             "--corpus" => args.corpus = Some(value.into()),
+            "--known" => args.known = read_known(&value)?,
             "--crashes" => args.crashes = value.into(),
             "--jobs" => args.jobs = (number(&flag, &value)? as usize).max(1),
             "--max-nesting" => args.max_nesting = number(&flag, &value)? as usize,
+            "--slow" => args.slow = Duration::from_secs(number(&flag, &value)?),
             "--index" => args.index = Some(number(&flag, &value)?),
             "--replay" => args.replay = Some(value.into()),
             "--from" => args.from = number(&flag, &value)?,
@@ -153,11 +180,18 @@ fn main() -> ExitCode {
 thread_local! {
     /// The message and place of the last panic on this thread.
     static LAST_PANIC: std::cell::RefCell<String> = const { std::cell::RefCell::new(String::new()) };
+    /// Whether this thread is running an input (whose panic is caught and reported).
+    static IN_INPUT: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
 }
 
-/// Panics are caught and reported by the worker: the hook only records them.
+/// A panic of an input is caught and reported by the worker: the hook only
+/// records it. A panic of the harness itself is printed as usual.
 fn install_panic_hook() {
-    panic::set_hook(Box::new(|info| {
+    let default = panic::take_hook();
+    panic::set_hook(Box::new(move |info| {
+        if !IN_INPUT.with(|f| f.get()) {
+            return default(info);
+        }
         let message = info
             .payload()
             .downcast_ref::<&str>()
@@ -173,13 +207,20 @@ fn install_panic_hook() {
 }
 
 /// Runs one input, catching a panic: `None` when it is fine, else what went wrong.
-fn check_one(target: Target, input: &str, seed_path: &str) -> (Option<String>, Outcome, Duration) {
+fn check_one(
+    args: &Args,
+    target: Target,
+    input: &str,
+    seed_path: &str,
+) -> (Option<String>, Outcome, Duration) {
     let start = Instant::now();
+    IN_INPUT.with(|f| f.set(true));
     let r = panic::catch_unwind(AssertUnwindSafe(|| targets::run(target, input, seed_path)));
+    IN_INPUT.with(|f| f.set(false));
     let took = start.elapsed();
     match r {
         Ok(Outcome::Finding(f)) => (Some(format!("finding: {f}")), Outcome::Rejected, took),
-        Ok(o) if took > SLOW => (Some(format!("slow: {:.1} s", took.as_secs_f64())), o, took),
+        Ok(o) if took > args.slow => (Some(format!("slow: {:.1} s", took.as_secs_f64())), o, took),
         Ok(o) => (None, o, took),
         Err(_) => (
             Some(LAST_PANIC.with(|p| p.borrow().clone())),
@@ -201,7 +242,7 @@ fn worker(args: &Args, target: Target) {
     for index in args.from..args.inputs {
         let (input, which) = mutate::input(target, &seeds, args.seed, index, args.max_nesting);
         let _ = writeln!(out, "@{index}");
-        let (problem, outcome, _) = check_one(target, &input, &seeds[which].path);
+        let (problem, outcome, _) = check_one(args, target, &input, &seeds[which].path);
         let _ = match (problem, outcome) {
             (Some(p), _) => writeln!(out, "BAD {index} {}", p.replace('\n', " ")),
             (None, Outcome::Loaded) => write!(out, "L"),
@@ -244,7 +285,7 @@ fn reproduce(args: &Args, target: Target, index: u64) -> bool {
         input.len(),
         seeds[which].path
     );
-    let (problem, outcome, took) = check_one(target, &input, &seeds[which].path);
+    let (problem, outcome, took) = check_one(args, target, &input, &seeds[which].path);
     let what = problem.clone().unwrap_or_else(|| format!("{outcome:?}"));
     println!("{what} ({:.3} s)", took.as_secs_f64());
     problem.is_none()
@@ -260,7 +301,7 @@ fn replay(args: &Args, file: &Path) -> bool {
     let path = file.to_string_lossy();
     let mut ok = true;
     for &t in &args.targets {
-        let (problem, outcome, took) = check_one(t, &input, &path);
+        let (problem, outcome, took) = check_one(args, t, &input, &path);
         ok &= problem.is_none();
         let what = problem.unwrap_or_else(|| format!("{outcome:?}"));
         println!("{} {path}: {what} ({:.3} s)", t.name(), took.as_secs_f64());
@@ -274,15 +315,32 @@ struct Tally {
     loaded: u64,
     rejected: u64,
     bad: u64,
+    /// Bad inputs of a known kind (`--known`), among `bad`.
+    known: u64,
     /// Bad inputs by kind (message without digits): how many, and one message.
     kinds: BTreeMap<String, (u64, String)>,
 }
 
-/// The kind of a failure: its message without numbers or quoted text.
+/// The kind of a failure: a panic's place (`panicked at FILE:LINE:COL`),
+/// else its message up to the first quoted text, without numbers.
 fn kind_of(message: &str) -> String {
-    let mut k: String = message.chars().filter(|c| !c.is_ascii_digit()).collect();
+    if let Some(rest) = message.strip_prefix("panicked at ") {
+        if let Some(end) = rest.find(": ") {
+            return format!("panicked at {}", &rest[..end]);
+        }
+    }
+    let head = message.split(['\'', '"', '`']).next().unwrap_or(message);
+    let mut k: String = head.chars().filter(|c| !c.is_ascii_digit()).collect();
     k.truncate(160);
     k
+}
+
+/// `message`, cut to 300 characters (an error may quote a megabyte of input).
+fn shorten(message: &str) -> String {
+    match message.char_indices().nth(300) {
+        Some((at, _)) => format!("{}… ({} bytes)", &message[..at], message.len()),
+        None => message.to_string(),
+    }
 }
 
 /// The worker's report of a bad input: counts it and saves the first few of its kind.
@@ -296,21 +354,32 @@ fn bad_input(
 ) {
     let mut t = tally.lock().unwrap_or_else(|e| e.into_inner());
     t.bad += 1;
+    if is_known(args, target, message) {
+        t.known += 1;
+    }
     let entry = t
         .kinds
         .entry(kind_of(message))
-        .or_insert_with(|| (0, message.to_string()));
+        .or_insert_with(|| (0, shorten(message)));
     entry.0 += 1;
     if entry.0 as usize <= SAVED_PER_KIND {
         let (input, _) = mutate::input(target, seeds, args.seed, index, args.max_nesting);
         let file = save(args, target, index, &input);
         println!(
-            "BAD {} --seed {} --index {index}{}: {message} (input: {file})",
+            "BAD {} --seed {} --index {index}{}: {} (input: {file})",
             target.name(),
             args.seed,
-            nesting_flag(args)
+            nesting_flag(args),
+            shorten(message)
         );
     }
+}
+
+/// Whether `message` is a failure of `target` listed with `--known`.
+fn is_known(args: &Args, target: Target, message: &str) -> bool {
+    args.known
+        .iter()
+        .any(|(t, m)| t == target.name() && message.contains(m.as_str()))
 }
 
 /// `--max-nesting D` when the run used a bound other than the default.
@@ -340,6 +409,7 @@ fn run_range(
             .args(["--from", &from.to_string()])
             .args(["--inputs", &to.to_string()])
             .args(["--max-nesting", &args.max_nesting.to_string()])
+            .args(["--slow", &args.slow.as_secs().to_string()])
             .arg("--worker")
             .stdout(Stdio::piped())
             .stderr(Stdio::piped());
@@ -406,14 +476,15 @@ fn run_range(
 /// prints the figures.
 fn supervise(args: &Args, target: Target) -> bool {
     let n = args.inputs;
-    let chunk = (n / (args.jobs as u64 * 16)).clamp(1_000, 500_000);
-    let next = AtomicU64::new(0);
+    let chunk = (n.saturating_sub(args.from) / (args.jobs as u64 * 16)).clamp(1_000, 500_000);
+    let next = AtomicU64::new(args.from);
     let tally = Mutex::new(Tally::default());
     let start = Instant::now();
     let seeds = seeds::seeds(target, args.corpus.as_deref());
     eprintln!(
-        "{}: {n} inputs from {} seeds, seed {}, {} job(s)",
+        "{}: inputs {}..{n} from {} seeds, seed {}, {} job(s)",
         target.name(),
+        args.from,
         seeds.len(),
         args.seed,
         args.jobs
@@ -447,19 +518,55 @@ fn supervise(args: &Args, target: Target) -> bool {
     }
     let t = tally.into_inner().unwrap_or_else(|e| e.into_inner());
     let secs = start.elapsed().as_secs_f64();
+    let count = n.saturating_sub(args.from);
     println!(
-        "{}: {n} inputs in {secs:.1} s ({:.0} inputs/s, {} job(s)), seed {}{}: {} loaded, {} rejected, {} bad",
+        "{}: {count} inputs ({}..{n}) in {secs:.1} s ({:.0} inputs/s, {} job(s)), seed {}{}: {} loaded, {} rejected, {} bad ({} of a known kind)",
         target.name(),
-        n as f64 / secs.max(1e-9),
+        args.from,
+        count as f64 / secs.max(1e-9),
         args.jobs,
         args.seed,
         nesting_flag(args),
         t.loaded,
         t.rejected,
-        t.bad
+        t.bad,
+        t.known
     );
     for (count, message) in t.kinds.values() {
-        println!("  {count} × {message}");
+        let known = if is_known(args, target, message) {
+            "known: "
+        } else {
+            ""
+        };
+        println!("  {count} × {known}{message}");
     }
-    t.bad == 0 && errors.is_empty()
+    t.bad == t.known && errors.is_empty()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn failures_of_one_kind_share_a_kind() {
+        let a = "panicked at crates/fwdkin/src/frontend/ets.rs:256:25: start byte index 1 is not a char boundary; it is inside 'é'";
+        let b = "panicked at crates/fwdkin/src/frontend/ets.rs:256:25: start byte index 12 is not a char boundary; it is inside '²'";
+        assert_eq!(kind_of(a), kind_of(b));
+        assert_eq!(
+            kind_of(a),
+            "panicked at crates/fwdkin/src/frontend/ets.rs:256:25"
+        );
+        let c = "finding: exported URDF does not load back: exported.urdf:8:49: link 'b'";
+        let d = "finding: exported URDF does not load back: exported.urdf:83:50: link 'foot'";
+        assert_eq!(kind_of(c), kind_of(d));
+    }
+
+    #[test]
+    fn counts_are_read_in_every_notation() {
+        assert_eq!(number("--inputs", "1e7"), Ok(10_000_000));
+        assert_eq!(number("--inputs", "10_000"), Ok(10_000));
+        assert_eq!(number("--seed", "0x10"), Ok(16));
+        assert!(number("--inputs", "1e99").is_err());
+        assert!(number("--inputs", "ten").is_err());
+    }
 }

@@ -251,8 +251,16 @@ fn pose() -> impl Strategy<Value = Pose> {
     (vec3(2.0), vec3(PI)).prop_map(|(t, r)| pose_of(t, r))
 }
 
+/// `default` cases, or `PROPTEST_CASES` when it is set (for a longer run).
+fn cases(default: u32) -> u32 {
+    std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(256))]
+    #![proptest_config(ProptestConfig::with_cases(cases(256)))]
 
     #[test]
     fn compiled_fk_equals_the_reference_walk(c in chain(7, 4)) {
@@ -324,7 +332,7 @@ proptest! {
 
 proptest! {
     // Each case derives DH, modified DH, POE and ETS forms: fewer cases.
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    #![proptest_config(ProptestConfig::with_cases(cases(64)))]
 
     #[test]
     fn export_and_load_again_gives_the_same_poses(c in chain(6, 3)) {
