@@ -3,6 +3,8 @@
 //! independent, unoptimised composition of every joint's transform) to
 //! 1e-12, joint values of ±1000 rad included; batches (dispatched), and
 //! single FK and the Jacobian (one path today, checked on each setting). One test function: forcing a path is process-wide.
+//! And the library holds no `unsafe` code: the dispatch's one `unsafe`
+//! call lives in the `fwdkin-isa` crate.
 
 mod support;
 
@@ -119,19 +121,21 @@ fn every_supported_isa_path_matches_the_reference_walk_to_1e_12() {
                 }
             }
             // Paths differ only in instruction selection, not in arithmetic:
-            // the results equal the baseline's to 1e-12 (in fact bit for bit).
+            // the results equal the baseline's bit for bit (no fused
+            // multiply-adds in a default build; with `target-cpu=native`
+            // every path fuses alike).
             match &baseline {
                 None => baseline = Some(got),
                 Some(b) => {
                     for (x, y) in b.jacobians.iter().zip(&got.jacobians) {
                         for k in 0..x.ncols() {
                             for (u, v) in x.column(k).iter().zip(y.column(k)) {
-                                assert!((u - v).abs() < 1e-12, "{rel} {}", isa.name());
+                                assert_eq!(u.to_bits(), v.to_bits(), "{rel} {}", isa.name());
                             }
                         }
                     }
                     for (x, y) in b.batch.iter().zip(&got.batch) {
-                        assert!(x.max_abs_diff(y) < 1e-12, "{rel} {}", isa.name());
+                        assert_eq!(x.max_abs_diff(y), 0.0, "{rel} {}", isa.name());
                     }
                 }
             }
@@ -139,4 +143,64 @@ fn every_supported_isa_path_matches_the_reference_walk_to_1e_12() {
     }
     // Back to what the environment asked for (or the best path).
     dispatch::force(Isa::best()).unwrap();
+}
+
+/// `unsafe` as a keyword (a block, `unsafe fn`, `impl`, `trait`, `extern`),
+/// outside comments, in a line of Rust; words such as `unsafe_name` or the
+/// string `"unsafe"` do not count.
+fn uses_unsafe(line: &str) -> bool {
+    let code = line.split("//").next().unwrap_or("");
+    let mut rest = code;
+    while let Some(at) = rest.find("unsafe") {
+        let before = rest[..at].chars().next_back();
+        let after = rest[at + 6..].trim_start();
+        let word_start = !before.is_some_and(|c| c.is_alphanumeric() || c == '_' || c == '"');
+        let keyword_use = after.starts_with('{')
+            || ["fn ", "impl", "trait ", "extern "]
+                .iter()
+                .any(|k| after.starts_with(k));
+        if word_start && keyword_use {
+            return true;
+        }
+        rest = &rest[at + 6..];
+    }
+    false
+}
+
+#[test]
+fn the_library_holds_no_unsafe_code() {
+    assert!(uses_unsafe("    return unsafe { v3(k) };"));
+    assert!(uses_unsafe("pub unsafe fn f() {}"));
+    assert!(uses_unsafe("unsafe impl Send for X {}"));
+    assert!(!uses_unsafe(
+        "fn unsafe_or_unsupported_python_is_refused() {"
+    ));
+    assert!(!uses_unsafe("    \"unsafe\", \"use\","));
+    assert!(!uses_unsafe("// calls `unsafe { }` elsewhere"));
+    let src = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut dirs = vec![src];
+    let mut found = vec![];
+    let mut files = 0;
+    while let Some(dir) = dirs.pop() {
+        for entry in std::fs::read_dir(&dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                dirs.push(path);
+            } else if path.extension().is_some_and(|e| e == "rs") {
+                files += 1;
+                let text = std::fs::read_to_string(&path).unwrap();
+                for (n, line) in text.lines().enumerate() {
+                    if uses_unsafe(line) {
+                        found.push(format!("{}:{}: {}", path.display(), n + 1, line.trim()));
+                    }
+                }
+            }
+        }
+    }
+    assert!(files > 20, "read only {files} source files");
+    assert!(
+        found.is_empty(),
+        "unsafe code in the library:\n{}",
+        found.join("\n")
+    );
 }
