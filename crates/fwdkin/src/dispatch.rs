@@ -28,6 +28,13 @@
 //! crate: its macros expand their `unsafe` into the calling crate, and the
 //! environment override below and [`force`] for tests stay plain code.
 //!
+//! Only code inlined into a wrapper gets its features: a function of the
+//! hot loop marked plain `#[inline]` may stay out of line and then runs its
+//! baseline build on every path (correct, slower). To check a release
+//! build: `objdump -dC target/release/fwdkin | grep 'call.*<fwdkin::'`
+//! inside the `<fwdkin_isa::v3>` bodies lists what was not inlined, and
+//! those bodies should be full of `ymm` registers.
+//!
 //! The arithmetic is the same on every path: the formulas are written with
 //! separate multiplies and adds (Rust never contracts them), so the dispatched
 //! copies gain wider vectors and VEX encoding, and their results equal the
