@@ -103,7 +103,10 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 
 /// `(sin, cos)` of `N` angles at once: the lanes vectorise (one AVX-512
 /// register holds 8), and lane `l` equals [`sin_cos`]`(x[l])` bit for bit.
-#[inline]
+/// `inline(always)`: a plain `#[inline]` left it out of line in the
+/// dispatched x86-64-v3/AVX-512 copies of the batch paths, so their sines and
+/// cosines ran the baseline SSE2 build (measured: Panda batch 77 → 54 ns).
+#[inline(always)]
 pub fn sin_cos_lanes<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
     let mut s = [0.0; N];
     let mut c = [0.0; N];
