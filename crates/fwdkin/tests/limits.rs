@@ -131,10 +131,10 @@ fn workspace_sampling_stops_between_waves_when_asked() {
         ..Default::default()
     };
     let stop = AtomicBool::new(true);
-    let start = std::time::Instant::now();
+    // "after 0 of": no wave ran. (No wall-clock bound here: on a loaded
+    // 2-core machine the model load alone passed 10 s; time is the benches'.)
     let e = fwdkin::workspace::sample_until(&model, &options, None, &stop).unwrap_err();
     assert_eq!(e.to_string(), "interrupted after 0 of 1000000000 samples");
-    assert!(start.elapsed().as_secs() < 10);
 }
 
 #[test]
