@@ -136,10 +136,10 @@ pub fn pose_vectors(
     if coords == Coordinates::Planar {
         for &f in frames {
             fwdkin::analysis::check_planar(model, Some(f)).map_err(|e| {
-                Error::Unsupported(format!(
-                    "repr='planar': frame '{}': {e}",
-                    model.frames()[f].name
-                ))
+                Error::unsupported(
+                    format!("repr='planar': frame '{}'", model.frames()[f].name),
+                    e.to_string(),
+                )
             })?;
         }
     }

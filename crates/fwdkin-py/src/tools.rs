@@ -99,7 +99,7 @@ pub fn from_ets(name: &str, text: &str, params: Vec<(String, f64)>) -> Result<Mo
 
 /// A pose from a row-major 4×4 matrix (checked to be rigid).
 pub fn pose_from_matrix(m: &[[f64; 4]; 4]) -> Result<Pose> {
-    Pose::from_matrix(m).map_err(Error::Unsupported)
+    Pose::from_matrix(m).map_err(|e| Error::unsupported("matrix", e.to_string()))
 }
 
 /// The name of a joint type (`revolute`, `prismatic`, ...).
@@ -192,9 +192,13 @@ pub fn symbolic(
         "rust" => fk.to_code(Language::Rust, name),
         "c" => fk.to_code(Language::C, name),
         other => {
-            return Err(Error::Unsupported(format!(
-                "unknown symbolic format '{other}': expected text, latex, python, rust or c"
-            )))
+            return Err(Error::UnknownName {
+                kind: "symbolic format",
+                name: other.to_string(),
+                expected: ["text", "latex", "python", "rust", "c"]
+                    .map(String::from)
+                    .to_vec(),
+            })
         }
     })
 }
@@ -211,9 +215,11 @@ pub fn convert(
     let target = match to {
         "urdf" => {
             if frame.is_some() || text {
-                return Err(Error::Unsupported(
-                    "frame and format apply to dh, mdh, poe and ets; to='urdf' writes the whole model".into(),
-                ));
+                return Err(Error::InvalidArgument {
+                    argument: "frame and format".into(),
+                    reason: "they apply to dh, mdh, poe and ets; to='urdf' writes the whole model"
+                        .into(),
+                });
             }
             return fwdkin::export::urdf::to_urdf(model);
         }
@@ -222,9 +228,11 @@ pub fn convert(
         "poe" => Target::Poe,
         "ets" => Target::Ets,
         other => {
-            return Err(Error::Unsupported(format!(
-                "unknown target '{other}': expected dh, mdh, poe, ets or urdf"
-            )))
+            return Err(Error::UnknownName {
+                kind: "target",
+                name: other.to_string(),
+                expected: ["dh", "mdh", "poe", "ets", "urdf"].map(String::from).to_vec(),
+            })
         }
     };
     let output = if text { Output::Text } else { Output::Toml };

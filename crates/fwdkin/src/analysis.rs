@@ -50,17 +50,21 @@ impl Task {
                         "wy" => 4,
                         "wz" => 5,
                         t => COMPONENTS.iter().position(|c| *c == t).ok_or_else(|| {
-                            Error::Unsupported(format!(
-                                "unknown task '{s}': component '{tok}' is none of {} \
-                                 (or a task position, orientation, pose, planar, planar-position)",
-                                COMPONENTS.join(", ")
-                            ))
+                            Error::InvalidArgument {
+                                argument: format!("task '{s}'"),
+                                reason: format!(
+                                    "component '{tok}' is none of {} \
+                                     (or a task position, orientation, pose, planar, planar-position)",
+                                    COMPONENTS.join(", ")
+                                ),
+                            }
                         })?,
                     };
                     if rows.contains(&r) {
-                        return Err(Error::Unsupported(format!(
-                            "task '{s}': component '{tok}' is given twice"
-                        )));
+                        return Err(Error::InvalidArgument {
+                            argument: format!("task '{s}'"),
+                            reason: format!("component '{tok}' is given twice"),
+                        });
                     }
                     rows.push(r);
                 }
@@ -181,11 +185,11 @@ pub fn check_planar(model: &Model, frame: Option<usize>) -> Result<()> {
             JointType::Free => Some("a free joint moves in 3-D".to_string()),
         };
         if let Some(why) = why {
-            return Err(Error::Unsupported(format!(
-                "not a planar chain: joint '{}' ({}): {why}",
-                joint.name,
-                joint.joint_type.name()
-            )));
+            return Err(Error::NotPlanar {
+                joint: joint.name.clone(),
+                joint_type: joint.joint_type,
+                reason: why,
+            });
         }
     }
     Ok(())
@@ -388,28 +392,32 @@ pub fn analyze(model: &Model, opts: &AnalysisOptions) -> Result<Analysis> {
 pub fn analyze_within(model: &Model, opts: &AnalysisOptions, max_work: u64) -> Result<Analysis> {
     model.require_numeric()?;
     if opts.samples > MAX_SAMPLES {
-        return Err(Error::Unsupported(format!(
-            "{} samples is more than the analysis takes (at most {MAX_SAMPLES}; \
-             the generic rank needs far fewer, e.g. the default 64)",
-            opts.samples
-        )));
+        return Err(Error::TooLarge {
+            what: "samples for the analysis".into(),
+            got: opts.samples as u64,
+            max: MAX_SAMPLES as u64,
+            hint: "the generic rank needs far fewer, e.g. the default 64".into(),
+        });
     }
     let cost = (model.joints().len() + 36 * model.nv()).max(1) as u64;
     if (opts.samples as u64).saturating_mul(cost) > max_work {
-        return Err(Error::Unsupported(format!(
-            "{} samples of this model ({} joints, {} velocity DOF) is more work than the \
-             analysis does: at most {} samples for it",
-            opts.samples,
-            model.joints().len(),
-            model.nv(),
-            max_work / cost
-        )));
+        return Err(Error::TooLarge {
+            what: format!(
+                "samples of this model ({} joints, {} velocity DOF) for the analysis",
+                model.joints().len(),
+                model.nv()
+            ),
+            got: opts.samples as u64,
+            max: max_work / cost,
+            hint: String::new(),
+        });
     }
     let frame = match opts.frame {
         Some(f) => f,
-        None => *model.end_effector_frames().first().ok_or_else(|| {
-            Error::Unsupported("the model has no end-effector frame; name one".into())
-        })?,
+        None => *model
+            .end_effector_frames()
+            .first()
+            .ok_or_else(|| Error::NoEndEffector)?,
     };
     let planar = check_planar(model, Some(frame)).is_ok();
     let task = match &opts.task {
@@ -687,7 +695,7 @@ mod tests {
             ..Default::default()
         };
         let e = analyze(&big, &opts).unwrap_err().to_string();
-        assert!(e.contains("at most 2702 samples for it"), "{e}");
+        assert!(e.contains("for the analysis: at most 2702"), "{e}");
     }
 
     #[test]

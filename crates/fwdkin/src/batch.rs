@@ -207,10 +207,11 @@ impl<'m> BatchJacobian<'m> {
             return Ok(());
         }
         if out.len() % size != 0 {
-            return Err(Error::Unsupported(format!(
-                "Jacobian output of {} values is not a multiple of 6 × {nv}",
-                out.len()
-            )));
+            return Err(Error::BufferSize {
+                buffer: "Jacobian output",
+                expected: format!("not a multiple of 6 × {nv}"),
+                got: out.len(),
+            });
         }
         let n = self.fk.count(qs, out.len() / size)?;
         match &self.columns {
@@ -496,19 +497,24 @@ impl<'m> BatchFk<'m> {
             return Ok(0);
         }
         if out_len % nf != 0 {
-            return Err(Error::Unsupported(format!(
-                "batch output holds {out_len} entries, not a multiple of the {nf} frames"
-            )));
+            return Err(Error::BufferSize {
+                buffer: "batch output",
+                expected: format!("not a multiple of the {nf} frames"),
+                got: out_len,
+            });
         }
         let n = out_len / nf;
         let dof = self.model.dof();
         if qs.len() != dof * n {
-            return Err(Error::Unsupported(format!(
-                "a batch of {n} configurations of {dof} joint variables needs {} values \
-                 (structure of arrays), got {}",
-                dof * n,
-                qs.len()
-            )));
+            return Err(Error::BufferSize {
+                buffer: "batch input",
+                expected: format!(
+                    "a batch of {n} configurations of {dof} joint variables needs {} values \
+                     (structure of arrays)",
+                    dof * n
+                ),
+                got: qs.len(),
+            });
         }
         // Branch-free per chunk (it vectorises); find the culprit only on failure.
         let finite = qs

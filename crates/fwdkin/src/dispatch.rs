@@ -155,15 +155,17 @@ pub fn isa() -> &'static str {
 /// a one-line message when this CPU cannot run it.
 pub fn force(isa: Isa) -> crate::Result<()> {
     if !isa.is_supported() {
-        return Err(crate::Error::Unsupported(format!(
-            "instruction-set path '{}' is not supported by this CPU (supported: {})",
-            isa.name(),
-            Isa::supported()
-                .iter()
-                .map(|i| i.name())
-                .collect::<Vec<_>>()
-                .join(", ")
-        )));
+        return Err(crate::Error::unsupported(
+            format!("instruction-set path '{}'", isa.name()),
+            format!(
+                "not supported by this CPU (supported: {})",
+                Isa::supported()
+                    .iter()
+                    .map(|i| i.name())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        ));
     }
     CHOSEN.store(isa.code(), Ordering::Relaxed);
     Ok(())

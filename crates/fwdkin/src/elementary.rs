@@ -80,7 +80,7 @@ impl Elementary {
     }
 
     /// The numeric value. Right angles are exact (see [`crate::pose::exact_sin_cos`]).
-    pub fn eval(&self, params: &Params) -> Result<Pose, String> {
+    pub fn eval(&self, params: &Params) -> Result<Pose, crate::expr::UnboundParam> {
         Ok(match self {
             Elementary::Rot(axis, e) => {
                 let a = e.eval(params)?;

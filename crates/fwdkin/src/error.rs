@@ -5,6 +5,10 @@
 //! names expected.
 
 use std::fmt;
+use std::sync::Arc;
+
+mod model;
+pub use model::{AxisProblem, Decl, JointEnd, ModelError, Subject};
 
 /// A place in a source text: file (if any), 1-based line and column.
 #[derive(Clone, Debug, PartialEq, Eq, Default)]
@@ -49,8 +53,39 @@ impl fmt::Display for Location {
     }
 }
 
+/// The `std::io::Error` behind an [`Error::Io`], shared so that errors stay
+/// `Clone`; two compare equal when their kinds do.
+#[derive(Clone, Debug)]
+pub struct IoSource(pub Arc<std::io::Error>);
+
+impl IoSource {
+    /// An I/O error of `kind` with a message of fwdkin's own (a folder, a
+    /// file over the size limit, text that is not UTF-8).
+    pub fn new(kind: std::io::ErrorKind, message: impl Into<String>) -> IoSource {
+        IoSource(Arc::new(std::io::Error::new(kind, message.into())))
+    }
+
+    /// The error's kind.
+    pub fn kind(&self) -> std::io::ErrorKind {
+        self.0.kind()
+    }
+}
+
+impl From<std::io::Error> for IoSource {
+    fn from(e: std::io::Error) -> IoSource {
+        IoSource(Arc::new(e))
+    }
+}
+
+impl PartialEq for IoSource {
+    fn eq(&self, other: &IoSource) -> bool {
+        self.kind() == other.kind()
+    }
+}
+
 /// Everything that can go wrong in fwdkin.
 #[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum Error {
     /// A syntax or schema error in a model file or string, at a location.
     Parse {
@@ -60,14 +95,21 @@ pub enum Error {
         message: String,
     },
     /// A model that is well-formed text but not a valid robot (a zero axis,
-    /// a cycle, a duplicate name, ...).
-    InvalidModel(String),
+    /// a cycle, a duplicate name, ...), at the element's place in its source
+    /// where the front end knows it.
+    Model {
+        /// Where, if known.
+        location: Option<Location>,
+        /// What is wrong, naming the elements at fault (boxed: errors travel
+        /// up deep recursions, and stay small).
+        error: Box<ModelError>,
+    },
     /// A file that could not be read.
     Io {
         /// The path as given.
         path: String,
-        /// The system's reason.
-        message: String,
+        /// The system's error (its kind tells a missing file from a folder).
+        source: IoSource,
     },
     /// The wrong number of joint values.
     JointCount {
@@ -132,9 +174,113 @@ pub enum Error {
     /// A result (a pose, a Jacobian, a workspace measure) or a composed
     /// constant that is NaN or infinite: says where it overflowed.
     NotFinite(String),
-    /// An operation that the model does not support (e.g. a planar
-    /// representation of a non-planar chain), with the reason.
-    Unsupported(String),
+    /// A name of an option's value that fwdkin does not know (a sampling
+    /// method, a representation, a notation, ...).
+    UnknownName {
+        /// What kind of name (`sampling method`, `representation`).
+        kind: &'static str,
+        /// The name given.
+        name: String,
+        /// The names known.
+        expected: Vec<String>,
+    },
+    /// An argument that is well-formed but not acceptable.
+    InvalidArgument {
+        /// The argument (`task 'x y'`, `samples`).
+        argument: String,
+        /// Why, and what is expected.
+        reason: String,
+    },
+    /// An output buffer of the wrong size.
+    BufferSize {
+        /// The buffer (`batch output`).
+        buffer: &'static str,
+        /// What it must hold, in words.
+        expected: String,
+        /// How many values it holds.
+        got: usize,
+    },
+    /// A request over one of fwdkin's bounds (samples, joints, terms).
+    TooLarge {
+        /// What is too large.
+        what: String,
+        /// How much was asked.
+        got: u64,
+        /// The bound.
+        max: u64,
+        /// What to do instead (may be empty).
+        hint: String,
+    },
+    /// A symbolic closed form that grows past its bound while it is expanded.
+    ClosedFormTooLarge {
+        /// The frame.
+        frame: String,
+        /// Its size (terms with their factors) when it passed the bound.
+        terms: usize,
+        /// After how many joints of the path.
+        after: usize,
+        /// The joints on the path.
+        joints: usize,
+        /// The bound.
+        max_terms: usize,
+    },
+    /// Work stopped by an interrupt.
+    Interrupted {
+        /// Units done.
+        done: u64,
+        /// Units asked for.
+        total: u64,
+    },
+    /// A model without an end-effector frame, where one is needed.
+    NoEndEffector,
+    /// A chain that is not planar where a planar one is needed.
+    NotPlanar {
+        /// The joint that leaves the plane.
+        joint: String,
+        /// Its type.
+        joint_type: crate::model::JointType,
+        /// How it leaves the plane.
+        reason: String,
+    },
+    /// An operation that a model, frame or joint does not support.
+    Unsupported {
+        /// What it is asked of (`joint 'q1'`, `frame 'tool'`, `symbolic FK`).
+        subject: String,
+        /// Why it is not supported, and what to do instead.
+        reason: String,
+    },
+}
+
+impl Error {
+    /// A builder error without a location.
+    pub fn model(error: ModelError) -> Error {
+        Error::Model {
+            location: None,
+            error: Box::new(error),
+        }
+    }
+
+    /// An error for `path` from the system's `error`.
+    pub fn io(path: impl Into<String>, error: std::io::Error) -> Error {
+        Error::Io {
+            path: path.into(),
+            source: error.into(),
+        }
+    }
+
+    /// An [`Error::Unsupported`].
+    pub fn unsupported(subject: impl Into<String>, reason: impl Into<String>) -> Error {
+        Error::Unsupported {
+            subject: subject.into(),
+            reason: reason.into(),
+        }
+    }
+}
+
+impl From<ModelError> for Error {
+    fn from(error: ModelError) -> Error {
+        Error::model(error)
+    }
 }
 
 /// A number for a message: at most 12 significant digits, in exponent form
@@ -241,7 +387,7 @@ pub fn quote(text: &str, at: usize) -> String {
 /// fwdkin's result type.
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
-fn list(names: &[String]) -> String {
+pub(crate) fn list(names: &[String]) -> String {
     const MAX: usize = 40;
     if names.len() <= MAX {
         names.join(", ")
@@ -254,8 +400,17 @@ impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Error::Parse { location, message } => write!(f, "{location}: {message}"),
-            Error::InvalidModel(m) => write!(f, "invalid model: {m}"),
-            Error::Io { path, message } => write!(f, "cannot read {path}: {message}"),
+            Error::Model {
+                location: Some(location),
+                error,
+            } => write!(f, "{location}: {error}"),
+            Error::Model {
+                location: None,
+                error,
+            } => write!(f, "invalid model: {error}"),
+            Error::Io { path, source } => {
+                write!(f, "cannot read {path}: {}", io_reason(&source.0))
+            }
             Error::JointCount {
                 expected,
                 got,
@@ -301,12 +456,86 @@ impl fmt::Display for Error {
                 list(params)
             ),
             Error::NotFinite(m) => write!(f, "{m}"),
-            Error::Unsupported(m) => write!(f, "{m}"),
+            Error::UnknownName {
+                kind,
+                name,
+                expected,
+            } if expected.is_empty() => write!(f, "unknown {kind} '{name}' (there are none)"),
+            Error::UnknownName {
+                kind,
+                name,
+                expected,
+            } => write!(f, "unknown {kind} '{name}' (expected {})", one_of(expected)),
+            Error::InvalidArgument { argument, reason } => write!(f, "{argument}: {reason}"),
+            Error::BufferSize {
+                buffer,
+                expected,
+                got,
+            } => write!(f, "{buffer} holds {got} values, {expected}"),
+            Error::TooLarge {
+                what,
+                got,
+                max,
+                hint,
+            } => {
+                write!(f, "{got} {what}: at most {max}")?;
+                if !hint.is_empty() {
+                    write!(f, "; {hint}")?;
+                }
+                Ok(())
+            }
+            Error::ClosedFormTooLarge {
+                frame,
+                terms,
+                after,
+                joints,
+                max_terms,
+            } => write!(
+                f,
+                "the expanded closed form of frame '{frame}' reaches size {terms} after {after} of \
+                 {joints} joints, over the bound of {max_terms} (terms with their factors; \
+                 it grows exponentially with the joints); use the nested form (`fwdkin symbolic --nested`), a product \
+                 of per-joint matrices"
+            ),
+            Error::Interrupted { done, total } => {
+                write!(f, "interrupted after {done} of {total} samples")
+            }
+            Error::NoEndEffector => write!(f, "the model has no end-effector frame; name one"),
+            Error::NotPlanar {
+                joint,
+                joint_type,
+                reason,
+            } => write!(
+                f,
+                "not a planar chain: joint '{joint}' ({}): {reason}",
+                joint_type.name()
+            ),
+            Error::Unsupported { subject, reason } => write!(f, "{subject}: {reason}"),
         }
     }
 }
 
-impl std::error::Error for Error {}
+/// `a, b or c`.
+fn one_of(names: &[String]) -> String {
+    match names {
+        [] => String::new(),
+        [one] => one.clone(),
+        [init @ .., last] => format!("{} or {last}", init.join(", ")),
+    }
+}
+
+impl std::error::Error for Error {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            Error::Io { source, .. } => Some(&*source.0),
+            Error::Model { error, .. } => match &**error {
+                ModelError::Configuration { reason, .. } => Some(&**reason),
+                _ => None,
+            },
+            _ => None,
+        }
+    }
+}
 
 #[cfg(test)]
 mod tests {

@@ -39,6 +39,21 @@ impl From<f64> for Expr {
     }
 }
 
+/// A parameter that an expression uses and that has no value.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct UnboundParam {
+    /// The parameter.
+    pub name: String,
+}
+
+impl fmt::Display for UnboundParam {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "parameter '{}' has no value", self.name)
+    }
+}
+
+impl std::error::Error for UnboundParam {}
+
 impl Expr {
     /// A named parameter.
     pub fn param(name: impl Into<String>) -> Expr {
@@ -48,11 +63,13 @@ impl Expr {
     /// The value, with parameters looked up in `params`.
     ///
     /// Errors with the name of the first parameter that has no value.
-    pub fn eval(&self, params: &Params) -> Result<f64, String> {
+    pub fn eval(&self, params: &Params) -> Result<f64, UnboundParam> {
         Ok(match self {
             Expr::Num(v) => *v,
             Expr::Pi => std::f64::consts::PI,
-            Expr::Param(name) => *params.get(name).ok_or_else(|| name.clone())?,
+            Expr::Param(name) => *params
+                .get(name)
+                .ok_or_else(|| UnboundParam { name: name.clone() })?,
             Expr::Neg(a) => -a.eval(params)?,
             Expr::Add(a, b) => a.eval(params)? + b.eval(params)?,
             Expr::Sub(a, b) => a.eval(params)? - b.eval(params)?,
@@ -405,7 +422,7 @@ mod tests {
             Box::new(Expr::Div(Box::new(Expr::Pi), Box::new(Expr::Num(2.0)))),
         );
         let mut p = Params::new();
-        assert_eq!(e.eval(&p), Err("l1".to_string()));
+        assert_eq!(e.eval(&p), Err(UnboundParam { name: "l1".into() }));
         p.insert("l1".into(), 2.0);
         assert_eq!(e.eval(&p).unwrap(), -1.0 + std::f64::consts::FRAC_PI_2);
         assert_eq!(e.to_string(), "-0.5*l1 + pi/2.0");

@@ -8,7 +8,7 @@
 
 use std::io::Read;
 
-use crate::error::{Error, Result};
+use crate::error::{Error, IoSource, Result};
 
 /// The largest model file read when [`MAX_FILE_SIZE_VAR`] is not set: 256 MB.
 pub const DEFAULT_MAX_FILE_SIZE: u64 = 256 * 1024 * 1024;
@@ -21,11 +21,12 @@ pub const MAX_FILE_SIZE_VAR: &str = "FWDKIN_MAX_FILE_SIZE";
 /// valid size, otherwise [`DEFAULT_MAX_FILE_SIZE`].
 pub fn max_file_size() -> Result<u64> {
     match std::env::var(MAX_FILE_SIZE_VAR) {
-        Ok(text) => parse_size(&text).ok_or_else(|| {
-            Error::Unsupported(format!(
-                "{MAX_FILE_SIZE_VAR}={}: not a size (bytes, or a number with K, M or G)",
+        Ok(text) => parse_size(&text).ok_or_else(|| Error::InvalidArgument {
+            argument: format!(
+                "{MAX_FILE_SIZE_VAR}={}",
                 crate::escape::terminal_text(&text)
-            ))
+            ),
+            reason: "not a size (bytes, or a number with K, M or G)".into(),
         }),
         Err(_) => Ok(DEFAULT_MAX_FILE_SIZE),
     }
@@ -71,9 +72,12 @@ pub fn human_size(bytes: u64) -> String {
 fn too_large(path: &str, limit: u64) -> Error {
     Error::Io {
         path: path.to_string(),
-        message: format!(
-            "larger than the {} limit for a model file (set {MAX_FILE_SIZE_VAR}, e.g. {MAX_FILE_SIZE_VAR}=2G, to raise it)",
-            human_size(limit)
+        source: IoSource::new(
+            std::io::ErrorKind::FileTooLarge,
+            format!(
+                "larger than the {} limit for a model file (set {MAX_FILE_SIZE_VAR}, e.g. {MAX_FILE_SIZE_VAR}=2G, to raise it)",
+                human_size(limit)
+            ),
         ),
     }
 }
@@ -86,10 +90,7 @@ pub(crate) fn read_bytes(path: &str) -> Result<Vec<u8>> {
 
 /// [`read_bytes`] with an explicit limit in bytes.
 pub(crate) fn read_bytes_limited(path: &str, limit: u64) -> Result<Vec<u8>> {
-    let io = |e: std::io::Error| Error::Io {
-        path: path.to_string(),
-        message: crate::error::io_reason(&e),
-    };
+    let io = |e: std::io::Error| Error::io(path, e);
     let file = std::fs::File::open(path).map_err(io)?;
     let meta = file.metadata().map_err(io)?;
     let kind = meta.file_type();
@@ -107,13 +108,19 @@ pub(crate) fn read_bytes_limited(path: &str, limit: u64) -> Result<Vec<u8>> {
     if kind.is_dir() {
         return Err(Error::Io {
             path: path.to_string(),
-            message: "is a directory, not a model file".into(),
+            source: IoSource::new(
+                std::io::ErrorKind::IsADirectory,
+                "is a directory, not a model file",
+            ),
         });
     }
     if !kind.is_file() && !is_fifo {
         return Err(Error::Io {
             path: path.to_string(),
-            message: "not a regular file (a device or socket is not read as a model)".into(),
+            source: IoSource::new(
+                std::io::ErrorKind::InvalidInput,
+                "not a regular file (a device or socket is not read as a model)",
+            ),
         });
     }
     if kind.is_file() && meta.len() > limit {
@@ -139,9 +146,12 @@ pub(crate) fn read_bytes_limited(path: &str, limit: u64) -> Result<Vec<u8>> {
 pub(crate) fn read_text(path: &str) -> Result<String> {
     String::from_utf8(read_bytes(path)?).map_err(|e| Error::Io {
         path: path.to_string(),
-        message: format!(
-            "not UTF-8 (invalid byte at offset {})",
-            e.utf8_error().valid_up_to()
+        source: IoSource::new(
+            std::io::ErrorKind::InvalidData,
+            format!(
+                "not UTF-8 (invalid byte at offset {})",
+                e.utf8_error().valid_up_to()
+            ),
         ),
     })
 }

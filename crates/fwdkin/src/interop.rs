@@ -54,7 +54,7 @@ mod nalgebra_impl {
 
     impl Pose {
         /// A pose from a homogeneous `nalgebra::Matrix4`, checked as [`Pose::from_matrix`].
-        pub fn try_from_matrix4(m: &Matrix4<f64>) -> Result<Pose, String> {
+        pub fn try_from_matrix4(m: &Matrix4<f64>) -> Result<Pose, crate::pose::MatrixError> {
             let mut a = [[0.0; 4]; 4];
             for (i, row) in a.iter_mut().enumerate() {
                 for (j, v) in row.iter_mut().enumerate() {
@@ -69,7 +69,7 @@ mod nalgebra_impl {
 /// A pose from a `glam::DAffine3`, checked: the linear part must be a proper
 /// rotation (no scale, shear or reflection), to 1e-6.
 #[cfg(feature = "glam")]
-pub fn pose_from_daffine3(a: &glam::DAffine3) -> Result<Pose, String> {
+pub fn pose_from_daffine3(a: &glam::DAffine3) -> Result<Pose, crate::pose::MatrixError> {
     let m = a.matrix3;
     // glam is column-major: x_axis is the first column.
     let rotation = [

@@ -318,11 +318,11 @@ impl Model {
             known: self.frames.iter().map(|f| f.name.clone()).collect(),
         })?;
         if jac.ncols() != self.nv() {
-            return Err(Error::Unsupported(format!(
-                "Jacobian buffer has {} columns, the model {} velocity DOF",
-                jac.ncols(),
-                self.nv()
-            )));
+            return Err(Error::BufferSize {
+                buffer: "Jacobian buffer (columns)",
+                expected: format!("the model has {} velocity DOF", self.nv()),
+                got: jac.ncols(),
+            });
         }
         self.link_poses_unchecked(q, data);
         self.check_finite_links(q, &data.o_m_link)?;
@@ -460,19 +460,22 @@ impl Model {
                 (a.rate_matrix(), a.to_array(), a.singular)
             }
             other => {
-                return Err(Error::Unsupported(format!(
-                    "the analytical Jacobian is defined here for rpy and zyz, not {}",
-                    other.name()
-                )))
+                return Err(Error::unsupported(
+                    "the analytical Jacobian",
+                    format!("defined here for rpy and zyz, not {}", other.name()),
+                ))
             }
         };
         let inv = inverse3(&t).filter(|_| !singular).ok_or_else(|| {
-            Error::Unsupported(format!(
-                "frame '{name}' is at a representation singularity of {} ({:?}): T(φ) is not \
-                 invertible, so the analytical Jacobian does not exist there",
-                repr.name(),
-                phi
-            ))
+            Error::unsupported(
+                format!("frame '{name}'"),
+                format!(
+                    "at a representation singularity of {} ({:?}): T(φ) is not \
+                     invertible, so the analytical Jacobian does not exist there",
+                    repr.name(),
+                    phi
+                ),
+            )
         })?;
         for c in j.cols.iter_mut() {
             let a = mat_vec(&inv, [c[3], c[4], c[5]]);

@@ -120,11 +120,10 @@ impl FromStr for Coordinates {
                 Coordinates::Spatial(r) => r.name() == s || r.key() == s,
                 Coordinates::Planar => s == "planar",
             })
-            .ok_or_else(|| {
-                Error::Unsupported(format!(
-                    "unknown representation '{s}': expected one of {}",
-                    Coordinates::ALL.map(|c| c.name()).join(", ")
-                ))
+            .ok_or_else(|| Error::UnknownName {
+                kind: "representation",
+                name: s.to_string(),
+                expected: Coordinates::ALL.map(|c| c.name().to_string()).to_vec(),
             })
     }
 }

@@ -496,21 +496,24 @@ impl Representation {
     pub fn to_rotation(self, c: &[f64]) -> Result<Rotation> {
         let want = self.labels().len();
         if c.len() != want || c.iter().any(|v| !v.is_finite()) {
-            return Err(Error::Unsupported(format!(
-                "{} needs {want} finite numbers ({}), got {:?}",
-                self.name(),
-                self.labels().join(", "),
-                c
-            )));
+            return Err(Error::InvalidArgument {
+                argument: format!(
+                    "{} needs {want} finite numbers ({})",
+                    self.name(),
+                    self.labels().join(", ")
+                ),
+                reason: format!("got {c:?}"),
+            });
         }
         Ok(match self {
             Representation::Matrix => {
                 let r = [[c[0], c[1], c[2]], [c[3], c[4], c[5]], [c[6], c[7], c[8]]];
                 let e = crate::pose::orthonormality_error(&r);
                 if e > 1e-6 {
-                    return Err(Error::Unsupported(format!(
-                        "matrix is not a rotation (orthonormal, det +1): error {e:.1e}"
-                    )));
+                    return Err(Error::InvalidArgument {
+                        argument: "matrix".into(),
+                        reason: format!("not a rotation (orthonormal, det +1): error {e:.1e}"),
+                    });
                 }
                 r
             }
@@ -557,11 +560,10 @@ impl FromStr for Representation {
             .iter()
             .copied()
             .find(|r| r.name() == s || r.key() == s)
-            .ok_or_else(|| {
-                Error::Unsupported(format!(
-                    "unknown orientation representation '{s}' (expected one of: {})",
-                    Representation::ALL.map(|r| r.name()).join(", ")
-                ))
+            .ok_or_else(|| Error::UnknownName {
+                kind: "orientation representation",
+                name: s.to_string(),
+                expected: Representation::ALL.map(|r| r.name().to_string()).to_vec(),
             })
     }
 }

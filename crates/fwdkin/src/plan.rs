@@ -322,8 +322,7 @@ impl Plan {
         let mut steps = Vec::new();
         let mut folded = Vec::new();
         // Each joint's value as `a · q[var] + b` before flip and offset.
-        let affine: Vec<Option<(usize, f64, f64)>> =
-            (0..model.joints.len()).map(|j| resolve(model, j)).collect();
+        let affine: Vec<Option<(usize, f64, f64)>> = crate::model::mimic_affine(model);
         let finite_q = finite_q_bound(model, &affine);
         for (j, joint) in model.joints.iter().enumerate() {
             let (body, b_t_p) = link_body[joint.parent];
@@ -595,18 +594,6 @@ impl Step {
         }
         l
     }
-}
-
-/// Joint `j`'s value before flip and offset as `a · q[var] + b`, following
-/// mimic chains (`None` for fixed joints).
-fn resolve(model: &Model, j: usize) -> Option<(usize, f64, f64)> {
-    let joint = &model.joints[j];
-    if let Some(v) = joint.variable {
-        return Some((v, 1.0, 0.0));
-    }
-    let m = joint.mimic?;
-    let (v, a, b) = resolve(model, m.joint)?;
-    Some((v, m.multiplier * a, fmadd(m.multiplier, b, m.offset)))
 }
 
 #[cfg(test)]

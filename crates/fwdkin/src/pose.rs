@@ -115,15 +115,13 @@ impl Pose {
 
     /// A pose from a 4×4 homogeneous matrix, row-major, checked: every entry
     /// finite, last row `[0, 0, 0, 1]`, rotation orthonormal with det +1 (to `1e-6`).
-    pub fn from_matrix(m: &[[f64; 4]; 4]) -> Result<Pose, String> {
+    pub fn from_matrix(m: &[[f64; 4]; 4]) -> Result<Pose, MatrixError> {
         if m.iter().flatten().any(|v| !v.is_finite()) {
-            return Err("matrix has a non-finite entry".into());
+            return Err(MatrixError::NotFinite);
         }
         let last = m[3];
         if last != [0.0, 0.0, 0.0, 1.0] {
-            return Err(format!(
-                "last row of a homogeneous matrix must be [0, 0, 0, 1], got {last:?}"
-            ));
+            return Err(MatrixError::LastRow(last));
         }
         let rotation = [
             [m[0][0], m[0][1], m[0][2]],
@@ -132,9 +130,7 @@ impl Pose {
         ];
         let err = orthonormality_error(&rotation);
         if err > 1e-6 {
-            return Err(format!(
-                "rotation part is not orthonormal with det +1 (error {err:.1e})"
-            ));
+            return Err(MatrixError::NotRotation { error: err });
         }
         Ok(Pose::new(rotation, [m[0][3], m[1][3], m[2][3]]))
     }
@@ -315,6 +311,48 @@ pub fn exact_sin_cos(angle: f64) -> (f64, f64) {
         }
     } else {
         angle.sin_cos()
+    }
+}
+
+/// Why a 4×4 matrix is not a pose (see [`Pose::from_matrix`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum MatrixError {
+    /// An entry is NaN or infinite.
+    NotFinite,
+    /// The last row is not `[0, 0, 0, 1]`; it holds this.
+    LastRow([f64; 4]),
+    /// The rotation part is not orthonormal with det +1.
+    NotRotation {
+        /// `max |RᵀR − I|` or `|det R − 1|`, whichever is larger.
+        error: f64,
+    },
+}
+
+impl std::fmt::Display for MatrixError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            MatrixError::NotFinite => write!(f, "matrix has a non-finite entry"),
+            MatrixError::LastRow(last) => write!(
+                f,
+                "last row of a homogeneous matrix must be [0, 0, 0, 1], got {last:?}"
+            ),
+            MatrixError::NotRotation { error } => write!(
+                f,
+                "rotation part is not orthonormal with det +1 (error {error:.1e})"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for MatrixError {}
+
+impl From<MatrixError> for crate::Error {
+    fn from(e: MatrixError) -> crate::Error {
+        crate::Error::InvalidArgument {
+            argument: "homogeneous matrix".into(),
+            reason: e.to_string(),
+        }
     }
 }
 

@@ -40,7 +40,11 @@ fn mimic_chain(a: f64, b: f64) -> Result<fwdkin::Model, Error> {
 #[test]
 fn mimic_multipliers_1e200_times_1e200_are_refused_at_load() {
     let e = mimic_chain(1e200, 1e200).unwrap_err();
-    assert!(matches!(e, Error::NotFinite(_)), "{e:?}");
+    assert!(
+        matches!(&e, Error::Model { error, .. }
+            if matches!(**error, fwdkin::error::ModelError::MimicOverflow { .. })),
+        "{e:?}"
+    );
     let text = e.to_string();
     assert!(
         text.contains("joint 'm1'") && text.contains("m1 → m0 → j1"),

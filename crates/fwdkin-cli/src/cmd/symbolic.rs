@@ -98,12 +98,9 @@ pub fn run(args: Args) -> CmdResult {
     let fk = match forward_kinematics_bounded(&model, &frame, &options, max_terms) {
         Ok(fk) => fk,
         // Too large to expand: the nested form, said so on stderr.
-        Err(fwdkin::Error::Unsupported(why)) if why.starts_with("the expanded closed form") => {
-            let why = why
-                .split("; use the nested form")
-                .next()
-                .unwrap_or(&why)
-                .to_string();
+        Err(e @ fwdkin::Error::ClosedFormTooLarge { .. }) => {
+            let why = e.to_string();
+            let why = why.split("; use the nested form").next().unwrap_or(&why);
             return nested_text(Some(format!(
                 "{why} (set {} to raise the bound)",
                 crate::limits::SYMBOLIC_TERMS.env

@@ -88,39 +88,47 @@ impl SerialChain {
         for j in model.chain_to_link(frame.link) {
             let joint = &model.joints()[j];
             if let Some(m) = joint.mimic {
-                return Err(Error::Unsupported(format!(
-                    "joint '{}' on the chain to '{end}' mimics '{}': a DH, POE or ETS chain has one \
-                     independent variable per joint, so a chain with a mimic joint cannot be converted",
-                    joint.name,
-                    model.joints()[m.joint].name
-                )));
+                return Err(Error::unsupported(
+                    format!("joint '{}' on the chain to '{end}'", joint.name),
+                    format!(
+                        "it mimics '{}': a DH, POE or ETS chain has one independent variable \
+                         per joint, so a chain with a mimic joint cannot be converted",
+                        model.joints()[m.joint].name
+                    ),
+                ));
             }
             match joint.joint_type {
                 JointType::Fixed => continue,
                 JointType::Revolute | JointType::Continuous | JointType::Prismatic => {}
                 JointType::Helical { pitch } => {
-                    return Err(Error::Unsupported(format!(
-                        "joint '{}' on the chain to '{end}' is helical (pitch {pitch}): a DH table \
-                         cannot express a screw motion (rotation and translation by one variable)",
-                        joint.name
-                    )))
+                    return Err(Error::unsupported(
+                        format!("joint '{}' on the chain to '{end}'", joint.name),
+                        format!(
+                            "it is helical (pitch {pitch}): a DH table cannot express a screw \
+                             motion (rotation and translation by one variable)"
+                        ),
+                    ))
                 }
                 JointType::Ball | JointType::Free => {
-                    return Err(Error::Unsupported(format!(
-                    "joint '{}' on the chain to '{end}' is a {} joint: a DH table (like POE and \
-                         ETS chains here) has one variable per joint and no quaternion; replace it \
-                         by three revolute joints to convert",
-                    joint.name,
-                    joint.joint_type.name()
-                )))
+                    return Err(Error::unsupported(
+                        format!("joint '{}' on the chain to '{end}'", joint.name),
+                        format!(
+                            "it is a {} joint: a DH table (like POE and ETS chains here) has one \
+                             variable per joint and no quaternion; replace it by three revolute \
+                             joints to convert",
+                            joint.joint_type.name()
+                        ),
+                    ))
                 }
                 t => {
-                    return Err(Error::Unsupported(format!(
-                        "joint '{}' on the chain to '{end}' is {}: only revolute, continuous, \
-                         prismatic and fixed joints form a serial chain",
-                        joint.name,
-                        t.name()
-                    )))
+                    return Err(Error::unsupported(
+                        format!("joint '{}' on the chain to '{end}'", joint.name),
+                        format!(
+                            "it is {}: only revolute, continuous, prismatic and fixed joints \
+                             form a serial chain",
+                            t.name()
+                        ),
+                    ))
                 }
             }
             let o_m_joint = data.o_m_link[joint.parent] * joint.origin.value;
@@ -138,9 +146,10 @@ impl SerialChain {
             });
         }
         if joints.is_empty() {
-            return Err(Error::Unsupported(format!(
-                "the chain to '{end}' has no moving joint"
-            )));
+            return Err(Error::unsupported(
+                format!("the chain to '{end}'"),
+                "it has no moving joint",
+            ));
         }
         Ok(SerialChain {
             name: model.name().to_string(),
@@ -170,18 +179,21 @@ pub fn default_end(model: &Model) -> Result<String> {
         .collect();
     match leaves.as_slice() {
         [l] => Ok(model.links()[*l].name.clone()),
-        [] => Err(Error::Unsupported(format!(
-            "model '{}' has no moving joint to convert",
-            model.name()
-        ))),
-        _ => Err(Error::Unsupported(format!(
-            "the model branches into several end links ({}); name the chain's end frame",
-            leaves
-                .iter()
-                .map(|&l| model.links()[l].name.as_str())
-                .collect::<Vec<_>>()
-                .join(", ")
-        ))),
+        [] => Err(Error::unsupported(
+            format!("model '{}'", model.name()),
+            "it has no moving joint to convert",
+        )),
+        _ => Err(Error::unsupported(
+            format!("model '{}'", model.name()),
+            format!(
+                "it branches into several end links ({}); name the chain's end frame",
+                leaves
+                    .iter()
+                    .map(|&l| model.links()[l].name.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        )),
     }
 }
 

@@ -87,9 +87,10 @@ impl SerialChain {
     pub fn dh(&self, convention: Convention, options: &DeriveOptions) -> Result<DhDerivation> {
         let tol = options.tolerance;
         if !(tol.is_finite() && tol >= 0.0) {
-            return Err(crate::Error::Unsupported(format!(
-                "derivation tolerance {tol}: expected a finite number ≥ 0"
-            )));
+            return Err(crate::Error::InvalidArgument {
+                argument: format!("derivation tolerance {tol}"),
+                reason: "expected a finite number ≥ 0".into(),
+            });
         }
         let axes = place_axes(self, tol);
         let n = axes.len();

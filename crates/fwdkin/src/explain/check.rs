@@ -110,9 +110,10 @@ fn target(fk: &SymbolicFk, entry: &str) -> Result<SymExpr> {
     }
     if matches!(e.as_str(), "x" | "y" | "phi" | "φ") {
         let Some(planar) = fk.planar() else {
-            return Err(Error::Unsupported(format!(
-                "'{entry}': the frame does not move in a plane, so there is no operational vector x = [p; φ]; check r11…r33, px, py, pz"
-            )));
+            return Err(Error::unsupported(
+                format!("'{entry}'"),
+                "the frame does not move in a plane, so there is no operational vector x = [p; φ]; check r11…r33, px, py, pz",
+            ));
         };
         return Ok(match e.as_str() {
             "x" => planar.position[0].clone(),
@@ -129,9 +130,13 @@ fn target(fk: &SymbolicFk, entry: &str) -> Result<SymExpr> {
             }
         });
     }
-    Err(Error::Unsupported(format!(
-        "unknown entry '{entry}': expected r11…r33, px, py, pz, or x, y, phi of a planar chain"
-    )))
+    Err(Error::UnknownName {
+        kind: "entry",
+        name: entry.to_string(),
+        expected: ["r11…r33", "px", "py", "pz", "x, y, phi of a planar chain"]
+            .map(String::from)
+            .to_vec(),
+    })
 }
 
 /// Swaps every sine for a cosine and back.
@@ -270,9 +275,10 @@ fn sample(model: &Model, fk: &SymbolicFk, rng: &mut Xoshiro256) -> (Vec<f64>, Ve
 /// not parse (the error names the column).
 pub fn check(model: &Model, fk: &SymbolicFk, spec: &str) -> Result<Check> {
     let Some((entry, answer)) = spec.split_once('=') else {
-        return Err(Error::Unsupported(format!(
-            "--check '{spec}': expected ENTRY = EXPRESSION, e.g. 'px = l1*c1 + l2*c12'"
-        )));
+        return Err(Error::InvalidArgument {
+            argument: format!("--check '{spec}'"),
+            reason: "expected ENTRY = EXPRESSION, e.g. 'px = l1*c1 + l2*c12'".into(),
+        });
     };
     let want = target(fk, entry)?;
     let lead = answer.len() - answer.trim_start().len();
@@ -280,10 +286,10 @@ pub fn check(model: &Model, fk: &SymbolicFk, spec: &str) -> Result<Check> {
     let answer = answer.trim();
     // Columns count in the whole spec, as the user typed it.
     let at = |e: Error| match e {
-        Error::Parse { location, message } => Error::Unsupported(format!(
-            "--check '{spec}': column {}: {message}",
-            location.column + before
-        )),
+        Error::Parse { location, message } => Error::InvalidArgument {
+            argument: format!("--check '{spec}'"),
+            reason: format!("column {}: {message}", location.column + before),
+        },
         e => e,
     };
     let exact = fk.parse(answer);

@@ -64,9 +64,22 @@ impl Notation {
             "screw-body" => Notation::ScrewBody,
             "general" => Notation::General,
             other => {
-                return Err(Error::InvalidModel(format!(
-                    "notation '{other}': expected auto, dh, mdh, poe, screw, screw-space, screw-body or general"
-                )))
+                return Err(Error::UnknownName {
+                    kind: "notation",
+                    name: other.to_string(),
+                    expected: [
+                        "auto",
+                        "dh",
+                        "mdh",
+                        "poe",
+                        "screw",
+                        "screw-space",
+                        "screw-body",
+                        "general",
+                    ]
+                    .map(String::from)
+                    .to_vec(),
+                })
             }
         }))
     }
@@ -309,9 +322,10 @@ pub fn group(
         ) && model.joints()[j].mimic.is_none()
     });
     if n == 0 {
-        return Err(Error::InvalidModel(format!(
-            "frame '{frame}' moves with no joint: there is nothing to derive"
-        )));
+        return Err(Error::unsupported(
+            format!("frame '{frame}'"),
+            "it moves with no joint: there is nothing to derive",
+        ));
     }
     let z_axes = chain
         .iter()
@@ -375,19 +389,22 @@ pub fn group(
         None if poe => Notation::Poe,
         None => Notation::General,
         Some(Notation::StandardDh) if !standard => {
-            return Err(Error::InvalidModel(format!(
-                "--notation dh: the chain to '{frame}' is not a standard DH table"
-            )))
+            return Err(Error::unsupported(
+                "--notation dh",
+                format!("the chain to '{frame}' is not a standard DH table"),
+            ))
         }
         Some(Notation::ModifiedDh) if !modified => {
-            return Err(Error::InvalidModel(format!(
-                "--notation mdh: the chain to '{frame}' is not a modified DH table"
-            )))
+            return Err(Error::unsupported(
+                "--notation mdh",
+                format!("the chain to '{frame}' is not a modified DH table"),
+            ))
         }
         Some(Notation::Poe) if !poe => {
-            return Err(Error::InvalidModel(format!(
-            "--notation poe: the chain to '{frame}' has an origin that is not a pure translation"
-        )))
+            return Err(Error::unsupported(
+                "--notation poe",
+                format!("the chain to '{frame}' has an origin that is not a pure translation"),
+            ))
         }
         Some(n) => n,
     };

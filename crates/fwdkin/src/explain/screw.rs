@@ -69,7 +69,10 @@ fn exponential(
     prismatic: bool,
 ) -> Result<SymbolicFk> {
     let theta = like.symbols.joint(variable).ok_or_else(|| {
-        Error::InvalidModel(format!("joint variable {} has no symbol", variable + 1))
+        Error::unsupported(
+            format!("joint variable {}", variable + 1),
+            "it has no symbol",
+        )
     })?;
     let mut out = like.clone();
     let one = SymExpr::constant(1.0);
@@ -162,10 +165,10 @@ pub fn screw_form(model: &Model, frame: &str, body: bool, options: &Options) -> 
         ) && joint.mimic.is_none()
             && joint.variable.is_some();
         if !simple || joint.offset != 0.0 {
-            return Err(Error::InvalidModel(format!(
-                "joint '{}' is not a plain revolute, prismatic or screw joint without offset: no screw form",
-                joint.name
-            )));
+            return Err(Error::unsupported(
+                format!("joint '{}'", joint.name),
+                "not a plain revolute, prismatic or screw joint without offset: no screw form",
+            ));
         }
         zero = zero.then(&factors[2 * k + 1]);
         frames.push(zero.clone());

@@ -180,10 +180,10 @@ fn write(model: &Model) -> Result<(String, Vec<Source>)> {
     let mut children = vec![Vec::new(); model.links().len()];
     for (j, joint) in model.joints().iter().enumerate() {
         if let JointType::Helical { .. } = joint.joint_type {
-            return Err(Error::Unsupported(format!(
-                "joint '{}' is helical: MJCF has no screw joint",
-                joint.name
-            )));
+            return Err(Error::unsupported(
+                format!("joint '{}' is helical", joint.name),
+                "MJCF has no screw joint",
+            ));
         }
         children[joint.parent].push(j);
     }

@@ -76,12 +76,11 @@ pub fn to_urdf_with_warnings(model: &Model) -> Result<(String, Vec<String>)> {
         .iter()
         .find(|j| j.joint_type.has_quaternion())
     {
-        return Err(crate::Error::Unsupported(format!(
-            "joint '{}' is a {} joint: URDF has no joint with a quaternion (its q would change), \
+        return Err(crate::Error::unsupported(
+            format!("joint '{}' is a {} joint", j.name, j.joint_type.name()),
+            "URDF has no joint with a quaternion (its q would change), \
              so the model cannot be written as URDF; write it as MJCF (--to mjcf) instead",
-            j.name,
-            j.joint_type.name()
-        )));
+        ));
     }
     let (mimics, warnings) = equality_mimics(model);
     let mut w = Writer::new(model);
@@ -173,9 +172,10 @@ fn check_names(model: &Model) -> Result<()> {
         }));
     for n in names {
         if bad(n) {
-            return Err(crate::Error::Unsupported(format!(
-                "cannot write {n:?} as URDF: XML cannot hold its control characters"
-            )));
+            return Err(crate::Error::unsupported(
+                format!("cannot write {n:?} as URDF"),
+                "XML cannot hold its control characters",
+            ));
         }
     }
     Ok(())

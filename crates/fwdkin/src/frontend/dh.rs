@@ -101,10 +101,12 @@ impl DhTable {
                 JointType::Revolute => false,
                 JointType::Prismatic => true,
                 other => {
-                    return Err(crate::Error::InvalidModel(format!(
-                        "DH row {i}: joint type must be revolute or prismatic, not {}",
-                        other.name()
-                    )))
+                    return Err(crate::error::ModelError::JointTypeNotAllowed {
+                        subject: format!("DH row {i}"),
+                        joint_type: other,
+                        allowed: "revolute or prismatic",
+                    }
+                    .into())
                 }
             };
             // The column that the joint variable replaces adds to the offset

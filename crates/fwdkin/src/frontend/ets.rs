@@ -352,10 +352,14 @@ impl EtsChain {
         let n = self.joint_count();
         if let Some(l) = &self.limits {
             if l.len() != n {
-                return Err(Error::InvalidModel(format!(
-                    "{} limits given for the {n} joints of the ETS string",
-                    l.len()
-                )));
+                return Err(crate::error::ModelError::Count {
+                    description: "ETS string",
+                    items: "limits",
+                    got: l.len(),
+                    expected: n,
+                    of: "joints",
+                }
+                .into());
             }
         }
         let mut b = ModelBuilder::new(self.name.clone());

@@ -340,7 +340,10 @@ impl Cx<'_> {
             ),
             Err(p) => self.err(
                 v.span(),
-                format!("{what} must be a number, but parameter '{p}' has no value in [params]"),
+                format!(
+                    "{what} must be a number, but parameter '{}' has no value in [params]",
+                    p.name
+                ),
             ),
         }
     }
@@ -444,7 +447,7 @@ impl Cx<'_> {
         for (i, row) in m.iter().enumerate() {
             a[i].copy_from_slice(row);
         }
-        Pose::from_matrix(&a).or_else(|e| self.err(v.span(), e))
+        Pose::from_matrix(&a).or_else(|e| self.err(v.span(), e.to_string()))
     }
 
     /// `xyz` + `rpy` (`Trans(xyz) · Rz(yaw) · Ry(pitch) · Rx(roll)`) or `matrix`.
@@ -533,7 +536,7 @@ impl Cx<'_> {
                     let (name, v) = &pending[0];
                     let e = self.parse_expr(v)?;
                     let missing = match e.eval(&self.params) {
-                        Err(p) => p,
+                        Err(p) => p.name,
                         // Valued but refused (not finite): number() says why.
                         Ok(_) => {
                             let what = format!("parameter {name}");
@@ -826,11 +829,20 @@ impl Cx<'_> {
 
     /// An error from the model layer, placed at `span`.
     fn located(&self, span: Range<usize>, e: Error) -> Error {
-        let message = match e {
-            Error::InvalidModel(m) => m,
-            other => other.to_string(),
-        };
-        self.error(span.start, message)
+        match e {
+            Error::Model {
+                location: None,
+                error,
+            } => Error::Model {
+                location: Some(Location::from_offset(
+                    Some(self.file),
+                    self.text,
+                    span.start,
+                )),
+                error,
+            },
+            other => self.error(span.start, other.to_string()),
+        }
     }
 
     fn urdf(
@@ -848,7 +860,10 @@ impl Cx<'_> {
         let path = path.to_string_lossy();
         let (mut model, warnings) =
             crate::frontend::urdf::load_file_with_warnings(&path).map_err(|e| match e {
-                e @ Error::Parse { .. } => e,
+                e @ (Error::Parse { .. }
+                | Error::Model {
+                    location: Some(_), ..
+                }) => e,
                 other => self.located(u.span(), other),
             })?;
         self.warnings.borrow_mut().extend(warnings);

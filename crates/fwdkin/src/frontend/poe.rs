@@ -11,7 +11,7 @@
 
 pub use crate::description::PoeChain;
 use crate::elementary::{Axis, ConstTransform, Elementary};
-use crate::error::{Error, Result};
+use crate::error::{AxisProblem, ModelError, Result};
 use crate::expr::{Expr, Params};
 use crate::model::{JointSpec, JointType, Limits, Model, ModelBuilder};
 use crate::pose::{norm, Vec3};
@@ -60,28 +60,34 @@ impl PoeChain {
     /// ```
     pub fn to_model(&self) -> Result<Model> {
         let n = self.axes.len();
-        let invalid = |m: String| Err(Error::InvalidModel(m));
+        let count = |items, got, of| {
+            Err(ModelError::Count {
+                description: "POE",
+                items,
+                got,
+                expected: n,
+                of,
+            }
+            .into())
+        };
         if self.types.len() != n {
-            return invalid(format!(
-                "POE: {} joint types for {n} axes",
-                self.types.len()
-            ));
+            return count("joint types", self.types.len(), "axes");
         }
         if self.offsets.len() != n && self.offsets.len() != n + 1 {
-            return invalid(format!(
-                "POE: {} offsets for {n} axes: give n = {n} (p_01 … p_{{n-1,n}}) or n + 1 = {} (with the tool offset p_ne)",
-                self.offsets.len(),
-                n + 1
-            ));
+            return Err(ModelError::PoeOffsets {
+                got: self.offsets.len(),
+                axes: n,
+            }
+            .into());
         }
         if let Some(names) = &self.names {
             if names.len() != n {
-                return invalid(format!("POE: {} names for {n} joints", names.len()));
+                return count("names", names.len(), "joints");
             }
         }
         if let Some(limits) = &self.limits {
             if limits.len() != n {
-                return invalid(format!("POE: {} limits for {n} joints", limits.len()));
+                return count("limits", limits.len(), "joints");
             }
         }
         let mut b = ModelBuilder::new(self.name.clone());
@@ -105,10 +111,12 @@ impl PoeChain {
                 t,
                 JointType::Revolute | JointType::Continuous | JointType::Prismatic
             ) {
-                return invalid(format!(
-                    "POE joint {i}: type must be revolute, continuous or prismatic, not {}",
-                    t.name()
-                ));
+                return Err(ModelError::JointTypeNotAllowed {
+                    subject: format!("POE joint {i}"),
+                    joint_type: t,
+                    allowed: "revolute, continuous or prismatic",
+                }
+                .into());
             }
             let link = format!("link{i}");
             b.add_named_link(link.clone());
@@ -139,16 +147,22 @@ impl PoeChain {
 /// Errors unless `v` is finite and of unit length (to [`UNIT_TOLERANCE`]).
 pub(crate) fn check_unit_axis(v: Vec3, what: &str) -> Result<()> {
     let n = norm(v);
+    let bad = |problem| {
+        Err(ModelError::BadAxis {
+            subject: what.to_string(),
+            axis: v.to_vec(),
+            problem,
+        }
+        .into())
+    };
     if !n.is_finite() {
-        return Err(Error::InvalidModel(format!("{what} {v:?} is not finite")));
+        return bad(AxisProblem::NotFinite);
     }
     if n < UNIT_TOLERANCE {
-        return Err(Error::InvalidModel(format!("{what} is a zero axis")));
+        return bad(AxisProblem::Zero);
     }
     if (n - 1.0).abs() > UNIT_TOLERANCE {
-        return Err(Error::InvalidModel(format!(
-            "{what} {v:?} has length {n}, not 1 (give a unit vector)"
-        )));
+        return bad(AxisProblem::NotUnit { length: n });
     }
     Ok(())
 }

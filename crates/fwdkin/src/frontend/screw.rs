@@ -19,7 +19,7 @@
 //! internal, since the description does not define their frames.
 
 use crate::elementary::{ConstTransform, Elementary};
-use crate::error::{Error, Result};
+use crate::error::{AxisProblem, ModelError, Result, Subject};
 use crate::model::{JointSpec, JointType, Limits, Link, Model, ModelBuilder};
 use crate::pose::{cross, dot, norm, Pose, Vec3};
 
@@ -90,19 +90,32 @@ impl ScrewChain {
     /// ```
     pub fn to_model(&self) -> Result<Model> {
         let n = self.axes.len();
-        let invalid = |m: String| Err(Error::InvalidModel(m));
+        let count = |items, got| {
+            Err(ModelError::Count {
+                description: "screw",
+                items,
+                got,
+                expected: n,
+                of: "joints",
+            }
+            .into())
+        };
         if let Some(names) = &self.names {
             if names.len() != n {
-                return invalid(format!("screw: {} names for {n} joints", names.len()));
+                return count("names", names.len());
             }
         }
         if let Some(limits) = &self.limits {
             if limits.len() != n {
-                return invalid(format!("screw: {} limits for {n} joints", limits.len()));
+                return count("limits", limits.len());
             }
         }
         if !self.home.is_finite() {
-            return invalid("screw: home pose M is not finite".into());
+            return Err(ModelError::NotFinite {
+                subject: Subject::Description("screw"),
+                what: "home pose M",
+            }
+            .into());
         }
         let mut b = ModelBuilder::new(self.name.clone());
         b.set_base(self.base.clone());
@@ -158,9 +171,16 @@ pub(crate) fn check_axis(s: &[f64; 6], i: usize) -> Result<()> {
 
 /// `(type, unit axis, point on the axis)` of screw axis `s` of joint `i`.
 fn classify(s: &[f64; 6], i: usize, q_prev: Vec3) -> Result<(JointType, Vec3, Vec3)> {
-    let invalid = |m: String| Err(Error::InvalidModel(m));
+    let invalid = |problem| {
+        Err(ModelError::BadAxis {
+            subject: format!("screw axis {i}"),
+            axis: s.to_vec(),
+            problem,
+        }
+        .into())
+    };
     if s.iter().any(|x| !x.is_finite()) {
-        return invalid(format!("screw axis {i} {s:?} is not finite"));
+        return invalid(AxisProblem::NotFinite);
     }
     let w = [s[0], s[1], s[2]];
     let v = [s[3], s[4], s[5]];
@@ -168,19 +188,15 @@ fn classify(s: &[f64; 6], i: usize, q_prev: Vec3) -> Result<(JointType, Vec3, Ve
     if nw <= TOLERANCE {
         let nv = norm(v);
         if nv <= TOLERANCE {
-            return invalid(format!("screw axis {i} is a zero axis"));
+            return invalid(AxisProblem::Zero);
         }
         if (nv - 1.0).abs() > TOLERANCE {
-            return invalid(format!(
-                "screw axis {i} {s:?}: a prismatic axis (ω = 0) needs |v| = 1, got |v| = {nv}"
-            ));
+            return invalid(AxisProblem::PrismaticNotUnit { length: nv });
         }
         return Ok((JointType::Prismatic, v, q_prev));
     }
     if (nw - 1.0).abs() > TOLERANCE {
-        return invalid(format!(
-            "screw axis {i} {s:?}: |ω| = {nw}; a revolute or screw joint needs |ω| = 1, a prismatic one ω = 0"
-        ));
+        return invalid(AxisProblem::AngularNotUnit { length: nw });
     }
     let w = [w[0] / nw, w[1] / nw, w[2] / nw];
     let q = cross(w, v);

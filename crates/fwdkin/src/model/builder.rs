@@ -3,9 +3,10 @@
 
 use super::*;
 use crate::elementary::ConstTransform;
-use crate::error::{Error, Result};
+use crate::error::{Decl, Error, JointEnd, ModelError, Result, Subject};
 use crate::expr::Params;
-use crate::pose::{norm, Pose, Vec3};
+use crate::pose::{norm, Vec3};
+use crate::sincos::fmadd;
 use std::collections::HashMap;
 
 /// What a front end says about one joint; see [`ModelBuilder::add_joint`].
@@ -64,6 +65,121 @@ impl JointSpec {
     pub fn with_limits(mut self, lower: f64, upper: f64) -> JointSpec {
         self.limits = Some(Limits { lower, upper });
         self
+    }
+
+    /// A revolute joint called `name`; [`JointStart::between`] names its
+    /// links, parent first, and the named methods set the rest:
+    ///
+    /// ```
+    /// use fwdkin::model::{JointSpec, JointType, ModelBuilder};
+    /// use fwdkin::pose::Pose;
+    /// let mut b = ModelBuilder::new("arm");
+    /// b.add_named_link("base").add_named_link("upper");
+    /// b.add_joint(
+    ///     JointSpec::revolute("shoulder")
+    ///         .between("base", "upper")
+    ///         .origin_pose(Pose::trans(0.0, 0.0, 0.3))
+    ///         .axis([0.0, 1.0, 0.0])
+    ///         .limits(-2.0, 2.0),
+    /// );
+    /// let m = b.build().unwrap();
+    /// assert_eq!(m.joints()[0].joint_type, JointType::Revolute);
+    /// assert_eq!(m.links()[m.joints()[0].parent].name, "base");
+    /// ```
+    pub fn revolute(name: impl Into<String>) -> JointStart {
+        JointSpec::of_type(name, JointType::Revolute)
+    }
+
+    /// A prismatic joint called `name` (see [`JointSpec::revolute`]).
+    pub fn prismatic(name: impl Into<String>) -> JointStart {
+        JointSpec::of_type(name, JointType::Prismatic)
+    }
+
+    /// A continuous (unlimited revolute) joint called `name`.
+    pub fn continuous(name: impl Into<String>) -> JointStart {
+        JointSpec::of_type(name, JointType::Continuous)
+    }
+
+    /// A fixed joint called `name`.
+    pub fn fixed(name: impl Into<String>) -> JointStart {
+        JointSpec::of_type(name, JointType::Fixed)
+    }
+
+    /// A joint of any type called `name`.
+    pub fn of_type(name: impl Into<String>, joint_type: JointType) -> JointStart {
+        JointStart {
+            name: name.into(),
+            joint_type,
+        }
+    }
+
+    /// The same joint with `parent_T_joint` at zero motion.
+    pub fn origin(mut self, origin: ConstTransform) -> JointSpec {
+        self.origin = origin;
+        self
+    }
+
+    /// The same joint with a numeric `parent_T_joint`.
+    pub fn origin_pose(self, origin: crate::pose::Pose) -> JointSpec {
+        self.origin(ConstTransform::from_pose(origin))
+    }
+
+    /// The same joint with its axis (in the joint frame; normalised by the builder).
+    pub fn axis(mut self, axis: Vec3) -> JointSpec {
+        self.axis = axis;
+        self
+    }
+
+    /// The same joint with limits on its (first) variable.
+    pub fn limits(self, lower: f64, upper: f64) -> JointSpec {
+        self.with_limits(lower, upper)
+    }
+
+    /// The same joint following `joint`: `value = multiplier · q_joint + offset`.
+    pub fn mimic(mut self, joint: impl Into<String>, multiplier: f64, offset: f64) -> JointSpec {
+        self.mimic = Some((joint.into(), multiplier, offset));
+        self
+    }
+
+    /// The same joint with an offset added to its variable.
+    pub fn offset(mut self, offset: f64) -> JointSpec {
+        self.offset = offset;
+        self
+    }
+
+    /// The same joint with its variable negated (or not).
+    pub fn flip(mut self, flip: bool) -> JointSpec {
+        self.flip = flip;
+        self
+    }
+}
+
+/// A joint with a name and a type and no links yet: [`JointStart::between`]
+/// gives them, so parent and child are named where they are read.
+#[derive(Clone, Debug, PartialEq)]
+#[must_use = "a joint needs its links: call .between(parent, child)"]
+pub struct JointStart {
+    name: String,
+    joint_type: JointType,
+}
+
+impl JointStart {
+    /// The joint from link `parent` to link `child`, at the identity origin,
+    /// with axis z, no limits, offset, flip or mimic.
+    pub fn between(self, parent: impl Into<String>, child: impl Into<String>) -> JointSpec {
+        JointSpec {
+            name: self.name,
+            joint_type: self.joint_type,
+            parent: parent.into(),
+            child: child.into(),
+            origin: ConstTransform::identity(),
+            axis: [0.0, 0.0, 1.0],
+            limits: None,
+            offset: 0.0,
+            flip: false,
+            mimic: None,
+            extras: JointExtras::default(),
+        }
     }
 }
 
@@ -154,343 +270,86 @@ impl ModelBuilder {
 
     /// Checks the tree and builds the model.
     ///
-    /// Errors: duplicate link, joint or frame names; a joint whose parent or
-    /// child link does not exist; a link that is the child of two joints; no
-    /// root or several roots; a cycle; a zero or non-finite axis on a moving
-    /// joint; non-finite numbers; limits with `lower > upper`; a mimic of a
-    /// missing joint, of a joint with several variables, or a mimic cycle.
+    /// Errors ([`ModelError`], in [`Error::Model`]): duplicate link, joint or
+    /// frame names; a joint whose parent or child link does not exist; a link
+    /// that is the child of two joints; several roots; a cycle; a zero or
+    /// non-finite axis on a moving joint; non-finite numbers; limits with
+    /// `lower > upper`; a mimic of a missing joint, of a joint with several
+    /// variables, or a mimic cycle; a mimic chain or origins that overflow.
+    /// Each names the links and joints at fault, with their positions in the
+    /// order they were added, so that a front end can place the error in its
+    /// source.
     pub fn build(&self) -> Result<Model> {
-        let invalid = |m: String| Err(Error::InvalidModel(m));
-        // Links by name.
-        let mut link_by_name: HashMap<&str, usize> = HashMap::new();
-        for (i, l) in self.links.iter().enumerate() {
-            if link_by_name.insert(l.name.as_str(), i).is_some() {
-                return invalid(format!("duplicate link name '{}'", l.name));
+        self.build_reporting(&mut |e| Err(Error::model(e)))
+    }
+
+    /// [`ModelBuilder::build`], passing every problem to `report`: an `Err`
+    /// from it stops the build with that error; `Ok` goes on, leaving the
+    /// element at fault out, so that one run finds as many problems as it can
+    /// (as `fwdkin check` lists them). A build that went on past a problem
+    /// fails with the first one, unlocated.
+    ///
+    /// Every pass is linear in the model's size and none recurses, so
+    /// 10⁵-link chains and 10⁵-long mimic chains build in bounded stack.
+    pub fn build_reporting(
+        &self,
+        report: &mut dyn FnMut(ModelError) -> Result<()>,
+    ) -> Result<Model> {
+        let mut problems = Problems {
+            report,
+            first: None,
+        };
+        let links = self.link_table(&mut problems)?;
+        let joints = self.joint_table(&links, &mut problems)?;
+        self.check_numbers(&mut problems)?;
+        self.check_cycle(&joints, &mut problems)?;
+        let follows = self.mimic_table(&joints, &mut problems)?;
+        problems.stop()?;
+        let order = self.tree_order(&joints, &mut problems)?;
+        problems.stop()?;
+        let mut model_joints = self.ordered_joints(&joints, &follows, &order, &mut problems)?;
+        problems.stop()?;
+        match self.finish(&joints, &order, &links, &mut model_joints) {
+            // The later passes stop at their first problem; it goes to the
+            // reporter too, so the front end places it.
+            Err(Error::Model {
+                location: None,
+                error,
+            }) => {
+                let unlocated = Error::model((*error).clone());
+                problems.found(*error)?;
+                Err(unlocated)
             }
+            other => other,
         }
-        if self.links.is_empty() {
-            return invalid("the model has no links".into());
-        }
-        // Joints: names, parent/child, axes.
-        let mut joint_by_name: HashMap<&str, usize> = HashMap::new();
-        let mut parent_joint_of: Vec<Option<usize>> = vec![None; self.links.len()];
-        let mut ends = Vec::with_capacity(self.joints.len());
-        for (j, js) in self.joints.iter().enumerate() {
-            if joint_by_name.insert(js.name.as_str(), j).is_some() {
-                return invalid(format!("duplicate joint name '{}'", js.name));
-            }
-            let Some(&p) = link_by_name.get(js.parent.as_str()) else {
-                return invalid(format!(
-                    "joint '{}': parent link '{}' does not exist",
-                    js.name, js.parent
-                ));
-            };
-            let Some(&c) = link_by_name.get(js.child.as_str()) else {
-                return invalid(format!(
-                    "joint '{}': child link '{}' does not exist",
-                    js.name, js.child
-                ));
-            };
-            if let Some(other) = parent_joint_of[c] {
-                return invalid(format!(
-                    "link '{}' is the child of two joints, '{}' and '{}'",
-                    js.child, self.joints[other].name, js.name
-                ));
-            }
-            parent_joint_of[c] = Some(j);
-            if !js.origin.value.is_finite() {
-                return invalid(format!("joint '{}': origin is not finite", js.name));
-            }
-            if !js.offset.is_finite() {
-                return invalid(format!("joint '{}': offset is not finite", js.name));
-            }
-            if let Some(l) = js.limits {
-                if !l.lower.is_finite() || !l.upper.is_finite() || l.lower > l.upper {
-                    return invalid(format!(
-                        "joint '{}': limits [{}, {}] are not an interval",
-                        js.name, l.lower, l.upper
-                    ));
-                }
-            }
-            if let JointType::Helical { pitch } = js.joint_type {
-                if !pitch.is_finite() {
-                    return invalid(format!("joint '{}': pitch is not finite", js.name));
-                }
-            }
-            ends.push((p, c));
-        }
-        // Root: the one link that is no joint's child.
-        let roots: Vec<usize> = (0..self.links.len())
-            .filter(|&l| parent_joint_of[l].is_none())
-            .collect();
-        if roots.len() != 1 {
-            return if roots.is_empty() {
-                invalid("no root link: every link is a joint's child (a cycle)".into())
-            } else {
-                invalid(format!(
-                    "several root links (links that are no joint's child): {}",
-                    roots
-                        .iter()
-                        .map(|&l| self.links[l].name.as_str())
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                ))
-            };
-        }
-        // Topological order: depth-first from the root, children in joint order.
-        let mut children: Vec<Vec<usize>> = vec![Vec::new(); self.links.len()];
-        for (j, &(p, _)) in ends.iter().enumerate() {
-            children[p].push(j);
-        }
-        let mut link_order = Vec::with_capacity(self.links.len());
-        let mut joint_order = Vec::with_capacity(self.joints.len());
-        let mut stack = vec![(roots[0], None::<usize>)];
-        while let Some((l, via)) = stack.pop() {
-            link_order.push(l);
-            if let Some(j) = via {
-                joint_order.push(j);
-            }
-            for &j in children[l].iter().rev() {
-                stack.push((ends[j].1, Some(j)));
-            }
-        }
-        if link_order.len() != self.links.len() {
-            let reached: std::collections::HashSet<usize> = link_order.iter().copied().collect();
-            let lost = (0..self.links.len())
-                .find(|l| !reached.contains(l))
-                .expect("some link was not reached");
-            return invalid(format!(
-                "link '{}' is on a cycle of joints, not connected to the root '{}'",
-                self.links[lost].name, self.links[roots[0]].name
-            ));
-        }
-        let mut new_link = vec![0; self.links.len()];
-        for (n, &l) in link_order.iter().enumerate() {
-            new_link[l] = n;
-        }
-        let mut new_joint = vec![0; self.joints.len()];
-        for (n, &j) in joint_order.iter().enumerate() {
-            new_joint[j] = n;
-        }
-        // Joints in topological order, variables in declaration order.
-        let mut joints: Vec<Joint> = Vec::with_capacity(self.joints.len());
-        for &j in &joint_order {
-            let js = &self.joints[j];
-            let moving = !matches!(
-                js.joint_type,
-                JointType::Fixed | JointType::Floating | JointType::Ball | JointType::Free
-            );
-            let axis = if moving {
-                let n = norm(js.axis);
-                if !n.is_finite() || js.axis.iter().any(|v| !v.is_finite()) {
-                    return invalid(format!("joint '{}': axis is not finite", js.name));
-                }
-                if n < 1e-12 {
-                    return invalid(format!("joint '{}': zero axis on a moving joint", js.name));
-                }
-                [js.axis[0] / n, js.axis[1] / n, js.axis[2] / n]
-            } else {
-                [1.0, 0.0, 0.0]
-            };
-            let mimic = match &js.mimic {
-                None => None,
-                Some((name, multiplier, offset)) => {
-                    let Some(&f) = joint_by_name.get(name.as_str()) else {
-                        return invalid(format!(
-                            "joint '{}' mimics joint '{}', which does not exist",
-                            js.name, name
-                        ));
-                    };
-                    if self.joints[f].joint_type.dof() != 1 {
-                        return invalid(format!(
-                            "joint '{}' mimics joint '{}', which has no single variable",
-                            js.name, name
-                        ));
-                    }
-                    if js.joint_type.dof() != 1 {
-                        return invalid(format!(
-                            "joint '{}' is {} and cannot mimic another joint",
-                            js.name,
-                            js.joint_type.name()
-                        ));
-                    }
-                    if !multiplier.is_finite() || !offset.is_finite() {
-                        return invalid(format!(
-                            "joint '{}': mimic multiplier or offset is not finite",
-                            js.name
-                        ));
-                    }
-                    Some(Mimic {
-                        joint: new_joint[f],
-                        multiplier: *multiplier,
-                        offset: *offset,
-                    })
-                }
-            };
-            joints.push(Joint {
-                name: js.name.clone(),
-                joint_type: js.joint_type,
-                parent: new_link[ends[j].0],
-                child: new_link[ends[j].1],
-                origin: js.origin.clone(),
-                axis,
-                limits: if js.joint_type == JointType::Continuous {
-                    None
-                } else {
-                    js.limits
-                },
-                offset: js.offset,
-                flip: js.flip,
-                mimic,
-                variable: None,
-                velocity: None,
-                extras: js.extras.clone(),
-            });
-        }
-        // Mimic cycles.
-        for start in 0..joints.len() {
-            let mut j = start;
-            let mut steps = 0;
-            while let Some(m) = joints[j].mimic {
-                j = m.joint;
-                steps += 1;
-                if steps > joints.len() {
-                    return invalid(format!(
-                        "mimic cycle through joint '{}'",
-                        joints[start].name
-                    ));
-                }
-            }
-        }
-        check_mimic_compositions(&joints)?;
-        // Variables in declaration order.
-        let mut variables = Vec::new();
-        let mut nv = 0;
-        for (j, js) in self.joints.iter().enumerate() {
-            let nj = new_joint[j];
-            if js.mimic.is_some() || js.joint_type.dof() == 0 {
-                continue;
-            }
-            joints[nj].variable = Some(variables.len());
-            joints[nj].velocity = Some(nv);
-            nv += js.joint_type.nv();
-            match js.joint_type {
-                JointType::Ball | JointType::Free => {
-                    let names: &[&str] = if js.joint_type == JointType::Ball {
-                        &["qw", "qx", "qy", "qz"]
-                    } else {
-                        &["x", "y", "z", "qw", "qx", "qy", "qz"]
-                    };
-                    for (c, s) in names.iter().enumerate() {
-                        variables.push(Variable {
-                            name: format!("{}/{s}", js.name),
-                            joint: nj,
-                            component: c,
-                            limits: None,
-                            angular: false,
-                        });
-                    }
-                }
-                JointType::Floating => {
-                    for (c, s) in ["x", "y", "z", "roll", "pitch", "yaw"].iter().enumerate() {
-                        variables.push(Variable {
-                            name: format!("{}/{s}", js.name),
-                            joint: nj,
-                            component: c,
-                            limits: None,
-                            angular: c >= 3,
-                        });
-                    }
-                }
-                JointType::Planar => {
-                    for (c, s) in ["x", "y", "theta"].iter().enumerate() {
-                        variables.push(Variable {
-                            name: format!("{}/{s}", js.name),
-                            joint: nj,
-                            component: c,
-                            limits: None,
-                            angular: c == 2,
-                        });
-                    }
-                }
-                t => variables.push(Variable {
-                    name: js.name.clone(),
-                    joint: nj,
-                    component: 0,
-                    limits: joints[nj].limits,
-                    angular: t.is_angular(),
-                }),
-            }
-        }
-        // Links.
-        let mut links: Vec<Link> = link_order.iter().map(|&l| self.links[l].clone()).collect();
-        for (n, link) in links.iter_mut().enumerate() {
-            link.parent_joint = parent_joint_of[link_order[n]].map(|j| new_joint[j]);
-        }
-        // Frames: link frames first (topological order), then the named ones.
-        let mut frames = Vec::new();
-        for (n, &l) in link_order.iter().enumerate() {
-            if self.link_frames[l] {
-                frames.push(Frame {
-                    name: self.links[l].name.clone(),
-                    link: n,
-                    placement: ConstTransform::identity(),
-                });
-            }
-        }
-        for (name, link, placement) in &self.frames {
-            let Some(&l) = link_by_name.get(link.as_str()) else {
-                return invalid(format!("frame '{name}': link '{link}' does not exist"));
-            };
-            if !placement.value.is_finite() {
-                return invalid(format!("frame '{name}': placement is not finite"));
-            }
-            frames.push(Frame {
-                name: name.clone(),
-                link: new_link[l],
-                placement: placement.clone(),
-            });
-        }
-        let mut frame_index = HashMap::new();
-        for (i, f) in frames.iter().enumerate() {
-            if frame_index.insert(f.name.clone(), i).is_some() {
-                return invalid(format!("duplicate frame name '{}'", f.name));
-            }
-        }
-        // A generated variable name (`float/x`) must not be another joint's.
-        let mut variable_index = HashMap::new();
-        for (i, v) in variables.iter().enumerate() {
-            if let Some(other) = variable_index.insert(v.name.clone(), i) {
-                let (a, b) = (&variables[other], v);
-                let generated = |w: &Variable| joints[w.joint].name != w.name;
-                let (gen, own) = if generated(a) { (a, b) } else { (b, a) };
-                return invalid(format!(
-                    "joint '{}' has the name of variable '{}' of {} joint '{}'; rename one of them",
-                    joints[own.joint].name,
-                    gen.name,
-                    joints[gen.joint].joint_type.name(),
-                    joints[gen.joint].name
-                ));
-            }
-        }
-        for j in &joints {
-            if j.variable.is_none() && j.mimic.is_some() {
-                if let Some(&i) = variable_index.get(&j.name) {
-                    return invalid(format!(
-                        "mimic joint '{}' has the name of variable '{}' of joint '{}'; rename one of them",
-                        j.name, variables[i].name, joints[variables[i].joint].name
-                    ));
-                }
-            }
-        }
+    }
+
+    /// Passes 8 to 12, on a tree without problems.
+    fn finish(
+        &self,
+        joints: &JointTable<'_>,
+        order: &Order,
+        links: &HashMap<&str, usize>,
+        model_joints: &mut Vec<Joint>,
+    ) -> Result<Model> {
+        let mut model_joints = std::mem::take(model_joints);
+        self.check_mimic_compositions(&model_joints, order)?;
+        let (variables, nv) = self.variables(order, &mut model_joints);
+        let model_links = self.ordered_links(joints, order);
+        let frames = self.frames(links, order)?;
+        let (frame_index, variable_index) = name_indexes(&frames, &variables, &model_joints)?;
         if !self.base.value.is_finite() {
-            return invalid("base transform is not finite".into());
+            return Err(ModelError::NotFinite {
+                subject: Subject::Model,
+                what: "base transform",
+            }
+            .into());
         }
-        check_reach(&self.base.value, &joints, &links, &frames)?;
+        self.check_reach(&model_joints, &model_links, &frames)?;
         let mut model = Model {
             name: self.name.clone(),
-            links,
-            joints,
+            links: model_links,
+            joints: model_joints,
             frames,
             variables,
             base: self.base.clone(),
@@ -507,55 +366,672 @@ impl ModelBuilder {
         model.plan = crate::plan::Plan::compile(&model);
         Ok(model)
     }
-}
 
-/// A mimic chain is composed into one `a·q + b` (as the plan does): a
-/// product of multipliers, or an offset, that overflows can give no finite
-/// pose, whatever q. The error names the joint and the chain.
-fn check_mimic_compositions(joints: &[Joint]) -> Result<()> {
-    use crate::error::number;
-    for joint in joints {
-        let (mut a, mut b) = (1.0f64, 0.0f64);
-        let mut chain = vec![joint.name.as_str()];
-        let mut factors = Vec::new();
-        let mut m = joint.mimic;
-        while let Some(mm) = m {
-            b = a.mul_add(mm.offset, b);
-            a *= mm.multiplier;
-            factors.push(number(mm.multiplier));
-            chain.push(joints[mm.joint].name.as_str());
-            m = joints[mm.joint].mimic;
+    /// Pass 1: links by name (a duplicate is left out).
+    fn link_table(&self, problems: &mut Problems<'_>) -> Result<HashMap<&str, usize>> {
+        if self.links.is_empty() {
+            problems.found(ModelError::NoLinks)?;
         }
-        if !(a.is_finite() && b.is_finite()) {
-            return Err(Error::NotFinite(format!(
-                "invalid model: joint '{}' follows the mimic chain {} with multipliers {}, \
-                 whose product ({}) or offset ({}) is not finite",
-                joint.name,
-                chain.join(" → "),
-                factors.join(" · "),
-                number(a),
-                number(b)
-            )));
+        let mut by_name: HashMap<&str, usize> = HashMap::with_capacity(self.links.len());
+        for (i, l) in self.links.iter().enumerate() {
+            if let Some(&first) = by_name.get(l.name.as_str()) {
+                problems.found(ModelError::DuplicateLink {
+                    name: l.name.clone(),
+                    first,
+                    second: i,
+                })?;
+                continue;
+            }
+            by_name.insert(&l.name, i);
         }
-        if let (Some(last), true) = (chain.last(), chain.len() > 1) {
-            let root = joints.iter().find(|j| j.name == *last);
-            if let Some(l) = root.and_then(|r| r.limits) {
-                let reach = a.abs() * l.lower.abs().max(l.upper.abs()) + b.abs();
-                if !reach.is_finite() {
-                    return Err(Error::NotFinite(format!(
-                        "invalid model: joint '{}' follows '{}' with multiplier {}: \
-                         within the limits [{}, {}] its value is not finite",
-                        joint.name,
-                        last,
-                        number(a),
-                        number(l.lower),
-                        number(l.upper)
-                    )));
+        Ok(by_name)
+    }
+
+    /// Pass 2: joints by name, their links, each link's parent joint (a
+    /// joint with a duplicate name or a missing link is left out).
+    fn joint_table<'a>(
+        &'a self,
+        links: &HashMap<&str, usize>,
+        problems: &mut Problems<'_>,
+    ) -> Result<JointTable<'a>> {
+        let mut t = JointTable {
+            by_name: HashMap::with_capacity(self.joints.len()),
+            ends: vec![None; self.joints.len()],
+            parent_joint: vec![None; self.links.len()],
+        };
+        for (j, js) in self.joints.iter().enumerate() {
+            if let Some(&first) = t.by_name.get(js.name.as_str()) {
+                problems.found(ModelError::DuplicateJoint {
+                    name: js.name.clone(),
+                    first,
+                    second: j,
+                })?;
+                continue;
+            }
+            t.by_name.insert(&js.name, j);
+            let mut end = |end: JointEnd, link: &str| -> Result<Option<usize>> {
+                match links.get(link) {
+                    Some(&l) => Ok(Some(l)),
+                    None => {
+                        problems.found(ModelError::MissingLink {
+                            joint: Decl::new(j, &js.name),
+                            end,
+                            link: link.to_string(),
+                        })?;
+                        Ok(None)
+                    }
+                }
+            };
+            let parent = end(JointEnd::Parent, &js.parent)?;
+            let child = end(JointEnd::Child, &js.child)?;
+            let (Some(p), Some(c)) = (parent, child) else {
+                continue;
+            };
+            if let Some(other) = t.parent_joint[c] {
+                problems.found(ModelError::ChildOfTwoJoints {
+                    link: js.child.clone(),
+                    first: Decl::new(other, &self.joints[other].name),
+                    second: Decl::new(j, &js.name),
+                })?;
+                continue;
+            }
+            t.parent_joint[c] = Some(j);
+            t.ends[j] = Some((p, c));
+        }
+        Ok(t)
+    }
+
+    /// Pass 3: the numbers of every joint are finite, its limits an interval.
+    fn check_numbers(&self, problems: &mut Problems<'_>) -> Result<()> {
+        for (j, js) in self.joints.iter().enumerate() {
+            let not_finite = |what| ModelError::NotFinite {
+                subject: Subject::Joint(Decl::new(j, &js.name)),
+                what,
+            };
+            if !js.origin.value.is_finite() {
+                problems.found(not_finite("origin"))?;
+            }
+            if !js.offset.is_finite() {
+                problems.found(not_finite("offset"))?;
+            }
+            if let JointType::Helical { pitch } = js.joint_type {
+                if !pitch.is_finite() {
+                    problems.found(not_finite("pitch"))?;
+                }
+            }
+            if let Some(l) = js.limits {
+                if !l.lower.is_finite() || !l.upper.is_finite() || l.lower > l.upper {
+                    problems.found(ModelError::BadLimits {
+                        joint: Decl::new(j, &js.name),
+                        lower: l.lower,
+                        upper: l.upper,
+                    })?;
+                }
+            }
+            if let Some((_, multiplier, offset)) = &js.mimic {
+                if !multiplier.is_finite() || !offset.is_finite() {
+                    problems.found(not_finite("mimic multiplier or offset"))?;
                 }
             }
         }
+        Ok(())
     }
-    Ok(())
+
+    /// Pass 5: the joint each mimic follows (by declaration position), and
+    /// no mimic cycle.
+    fn mimic_table(
+        &self,
+        joints: &JointTable<'_>,
+        problems: &mut Problems<'_>,
+    ) -> Result<Vec<Option<usize>>> {
+        let mut follows = vec![None; self.joints.len()];
+        for (j, js) in self.joints.iter().enumerate() {
+            let Some((name, _, _)) = &js.mimic else {
+                continue;
+            };
+            let joint = || Decl::new(j, &js.name);
+            let Some(&f) = joints.by_name.get(name.as_str()) else {
+                problems.found(ModelError::MimicOfUnknown {
+                    joint: joint(),
+                    follows: name.clone(),
+                })?;
+                continue;
+            };
+            let ft = self.joints[f].joint_type;
+            if ft.dof() != 1 {
+                problems.found(ModelError::MimicOfMultiDof {
+                    joint: joint(),
+                    follows: name.clone(),
+                    follows_type: ft,
+                })?;
+                continue;
+            }
+            if js.joint_type.dof() != 1 {
+                problems.found(ModelError::MimicByMultiDof {
+                    joint: joint(),
+                    joint_type: js.joint_type,
+                })?;
+                continue;
+            }
+            follows[j] = Some(f);
+        }
+        if let Some(cycle) = find_cycle(&follows) {
+            problems.found(ModelError::MimicCycle {
+                joints: cycle
+                    .iter()
+                    .map(|&j| Decl::new(j, &self.joints[j].name))
+                    .collect(),
+            })?;
+        }
+        Ok(follows)
+    }
+
+    /// Pass 4: no cycle of joints.
+    fn check_cycle(&self, joints: &JointTable<'_>, problems: &mut Problems<'_>) -> Result<()> {
+        let parent_link: Vec<Option<usize>> = joints
+            .parent_joint
+            .iter()
+            .map(|pj| pj.and_then(|j| joints.ends[j]).map(|(p, _)| p))
+            .collect();
+        if let Some(cycle) = find_cycle(&parent_link) {
+            // The walk went child to parent; show it parent to child.
+            let mut links: Vec<String> = cycle
+                .iter()
+                .rev()
+                .map(|&l| self.links[l].name.clone())
+                .collect();
+            links.push(links[0].clone());
+            let cycle_joints = cycle
+                .iter()
+                .rev()
+                .filter_map(|&l| joints.parent_joint[l])
+                .map(|j| Decl::new(j, &self.joints[j].name))
+                .collect();
+            problems.found(ModelError::Cycle {
+                joints: cycle_joints,
+                links,
+            })?;
+        }
+        Ok(())
+    }
+
+    /// Pass 6: one root, and links and joints in topological order
+    /// (depth-first from the root, children in joint order; iterative).
+    fn tree_order(&self, joints: &JointTable<'_>, problems: &mut Problems<'_>) -> Result<Order> {
+        let roots: Vec<usize> = (0..self.links.len())
+            .filter(|&l| joints.parent_joint[l].is_none())
+            .collect();
+        if roots.len() > 1 {
+            problems.found(ModelError::SeveralRoots {
+                links: roots
+                    .iter()
+                    .map(|&l| Decl::new(l, &self.links[l].name))
+                    .collect(),
+            })?;
+            return problems.stop().map(|_| Order::default());
+        }
+        let Some(&root) = roots.first() else {
+            return problems.stop().map(|_| Order::default());
+        };
+        let mut children: Vec<Vec<usize>> = vec![Vec::new(); self.links.len()];
+        for (j, e) in joints.ends.iter().enumerate() {
+            if let Some((p, _)) = e {
+                children[*p].push(j);
+            }
+        }
+        let mut order = Order {
+            links: Vec::with_capacity(self.links.len()),
+            joints: Vec::with_capacity(self.joints.len()),
+            new_link: vec![0; self.links.len()],
+            new_joint: vec![0; self.joints.len()],
+        };
+        let mut stack = vec![(root, None::<usize>)];
+        while let Some((l, via)) = stack.pop() {
+            order.new_link[l] = order.links.len();
+            order.links.push(l);
+            if let Some(j) = via {
+                order.new_joint[j] = order.joints.len();
+                order.joints.push(j);
+            }
+            for &j in children[l].iter().rev() {
+                if let Some((_, c)) = joints.ends[j] {
+                    stack.push((c, Some(j)));
+                }
+            }
+        }
+        Ok(order)
+    }
+
+    /// Pass 7: the model's joints in topological order, axes normalised,
+    /// mimics pointing at model joints.
+    fn ordered_joints(
+        &self,
+        joints: &JointTable<'_>,
+        follows: &[Option<usize>],
+        order: &Order,
+        problems: &mut Problems<'_>,
+    ) -> Result<Vec<Joint>> {
+        let mut out: Vec<Joint> = Vec::with_capacity(self.joints.len());
+        for &j in &order.joints {
+            let js = &self.joints[j];
+            let moving = !matches!(
+                js.joint_type,
+                JointType::Fixed | JointType::Floating | JointType::Ball | JointType::Free
+            );
+            let axis = if moving {
+                let n = norm(js.axis);
+                if !n.is_finite() || js.axis.iter().any(|v| !v.is_finite()) {
+                    problems.found(ModelError::NotFinite {
+                        subject: Subject::Joint(Decl::new(j, &js.name)),
+                        what: "axis",
+                    })?;
+                    [1.0, 0.0, 0.0]
+                } else if n < 1e-12 {
+                    problems.found(ModelError::ZeroAxis {
+                        joint: Decl::new(j, &js.name),
+                    })?;
+                    [1.0, 0.0, 0.0]
+                } else {
+                    [js.axis[0] / n, js.axis[1] / n, js.axis[2] / n]
+                }
+            } else {
+                [1.0, 0.0, 0.0]
+            };
+            let mimic = match (&js.mimic, follows[j]) {
+                (Some((_, multiplier, offset)), Some(f)) => Some(Mimic {
+                    joint: order.new_joint[f],
+                    multiplier: *multiplier,
+                    offset: *offset,
+                }),
+                _ => None,
+            };
+            let (p, c) = joints.ends[j].unwrap_or_default();
+            out.push(Joint {
+                name: js.name.clone(),
+                joint_type: js.joint_type,
+                parent: order.new_link[p],
+                child: order.new_link[c],
+                origin: js.origin.clone(),
+                axis,
+                limits: if js.joint_type == JointType::Continuous {
+                    None
+                } else {
+                    js.limits
+                },
+                offset: js.offset,
+                flip: js.flip,
+                mimic,
+                variable: None,
+                velocity: None,
+                extras: js.extras.clone(),
+            });
+        }
+        Ok(out)
+    }
+
+    /// Pass 8: a mimic chain is composed into one `a·q + b` (as the plan
+    /// does): a product of multipliers, or an offset, that overflows can give
+    /// no finite pose, whatever q. Each joint's composition is computed once,
+    /// from the joint it follows, in an order where that one comes first.
+    fn check_mimic_compositions(&self, joints: &[Joint], order: &Order) -> Result<()> {
+        let resolved = resolve_mimics(joints);
+        for (j, joint) in joints.iter().enumerate() {
+            let Some((root, a, b)) = resolved[j] else {
+                continue;
+            };
+            let decl = || Decl::new(order.joints[j], &joint.name);
+            if !(a.is_finite() && b.is_finite()) {
+                let mut chain = vec![joint.name.clone()];
+                let mut multipliers = Vec::new();
+                let mut m = joint.mimic;
+                while let Some(mm) = m {
+                    multipliers.push(mm.multiplier);
+                    chain.push(joints[mm.joint].name.clone());
+                    m = joints[mm.joint].mimic;
+                }
+                return Err(ModelError::MimicOverflow {
+                    joint: decl(),
+                    chain,
+                    multipliers,
+                    product: a,
+                    offset: b,
+                }
+                .into());
+            }
+            if root == j {
+                continue;
+            }
+            if let Some(l) = joints[root].limits {
+                let reach = a.abs() * l.lower.abs().max(l.upper.abs()) + b.abs();
+                if !reach.is_finite() {
+                    return Err(ModelError::MimicRangeOverflow {
+                        joint: decl(),
+                        follows: joints[root].name.clone(),
+                        multiplier: a,
+                        lower: l.lower,
+                        upper: l.upper,
+                    }
+                    .into());
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Pass 9: variables in declaration order.
+    fn variables(&self, order: &Order, joints: &mut [Joint]) -> (Vec<Variable>, usize) {
+        let mut variables = Vec::new();
+        let mut nv = 0;
+        for (j, js) in self.joints.iter().enumerate() {
+            let nj = order.new_joint[j];
+            if js.mimic.is_some() || js.joint_type.dof() == 0 {
+                continue;
+            }
+            joints[nj].variable = Some(variables.len());
+            joints[nj].velocity = Some(nv);
+            nv += js.joint_type.nv();
+            let mut push = |suffix: Option<&str>, component, limits, angular| {
+                variables.push(Variable {
+                    name: match suffix {
+                        Some(s) => format!("{}/{s}", js.name),
+                        None => js.name.clone(),
+                    },
+                    joint: nj,
+                    component,
+                    limits,
+                    angular,
+                })
+            };
+            match js.joint_type {
+                JointType::Ball => {
+                    for (c, s) in ["qw", "qx", "qy", "qz"].iter().enumerate() {
+                        push(Some(s), c, None, false);
+                    }
+                }
+                JointType::Free => {
+                    for (c, s) in ["x", "y", "z", "qw", "qx", "qy", "qz"].iter().enumerate() {
+                        push(Some(s), c, None, false);
+                    }
+                }
+                JointType::Floating => {
+                    for (c, s) in ["x", "y", "z", "roll", "pitch", "yaw"].iter().enumerate() {
+                        push(Some(s), c, None, c >= 3);
+                    }
+                }
+                JointType::Planar => {
+                    for (c, s) in ["x", "y", "theta"].iter().enumerate() {
+                        push(Some(s), c, None, c == 2);
+                    }
+                }
+                t => push(None, 0, joints[nj].limits, t.is_angular()),
+            }
+        }
+        (variables, nv)
+    }
+
+    /// Pass 10: links in topological order, with their parent joints.
+    fn ordered_links(&self, joints: &JointTable<'_>, order: &Order) -> Vec<Link> {
+        order
+            .links
+            .iter()
+            .map(|&l| {
+                let mut link = self.links[l].clone();
+                link.parent_joint = joints.parent_joint[l].map(|j| order.new_joint[j]);
+                link
+            })
+            .collect()
+    }
+
+    /// Pass 11: frames, link frames first (topological order), then the named ones.
+    fn frames(&self, links: &HashMap<&str, usize>, order: &Order) -> Result<Vec<Frame>> {
+        let mut frames = Vec::with_capacity(self.links.len() + self.frames.len());
+        for (n, &l) in order.links.iter().enumerate() {
+            if self.link_frames[l] {
+                frames.push(Frame {
+                    name: self.links[l].name.clone(),
+                    link: n,
+                    placement: ConstTransform::identity(),
+                });
+            }
+        }
+        for (name, link, placement) in &self.frames {
+            let Some(&l) = links.get(link.as_str()) else {
+                return Err(ModelError::UnknownFrameLink {
+                    frame: name.clone(),
+                    link: link.clone(),
+                }
+                .into());
+            };
+            if !placement.value.is_finite() {
+                return Err(ModelError::NotFinite {
+                    subject: Subject::Frame(name.clone()),
+                    what: "placement",
+                }
+                .into());
+            }
+            frames.push(Frame {
+                name: name.clone(),
+                link: order.new_link[l],
+                placement: placement.clone(),
+            });
+        }
+        Ok(frames)
+    }
+
+    /// Pass 12: origins (and prismatic travel within limits) that add up past
+    /// the range of f64 give no finite pose: a bound on each link's distance
+    /// from the world origin, `|base| + Σ |origin| + Σ travel`, must stay
+    /// finite. The error names the first joint (or frame) where it overflows.
+    fn check_reach(&self, joints: &[Joint], links: &[Link], frames: &[Frame]) -> Result<()> {
+        let mut reach = vec![0.0f64; links.len()];
+        reach[0] = safe_norm(self.base.value.translation);
+        let mut declared = HashMap::with_capacity(self.joints.len());
+        for (i, js) in self.joints.iter().enumerate() {
+            declared.entry(js.name.as_str()).or_insert(i);
+        }
+        for j in joints {
+            let origin = safe_norm(j.origin.value.translation);
+            let travel = match (j.joint_type, j.limits) {
+                (JointType::Prismatic, Some(l)) => l.lower.abs().max(l.upper.abs()),
+                _ => 0.0,
+            };
+            let r = reach[j.parent] + origin + travel;
+            if !r.is_finite() {
+                return Err(ModelError::ReachOverflow {
+                    joint: Decl::new(
+                        declared.get(j.name.as_str()).copied().unwrap_or_default(),
+                        &j.name,
+                    ),
+                    origin,
+                    travel,
+                    link: links[j.child].name.clone(),
+                    before: reach[j.parent],
+                }
+                .into());
+            }
+            reach[j.child] = r;
+        }
+        for f in frames {
+            let r = reach[f.link] + safe_norm(f.placement.value.translation);
+            if !r.is_finite() {
+                return Err(ModelError::FrameReachOverflow {
+                    frame: f.name.clone(),
+                }
+                .into());
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The problems found so far, and where they go.
+struct Problems<'r> {
+    report: &'r mut dyn FnMut(ModelError) -> Result<()>,
+    first: Option<ModelError>,
+}
+
+impl Problems<'_> {
+    /// Reports `e`; `Err` when the reporter stops the build.
+    fn found(&mut self, e: ModelError) -> Result<()> {
+        if self.first.is_none() {
+            self.first = Some(e.clone());
+        }
+        (self.report)(e)
+    }
+
+    /// `Err` (the first problem) when any was reported.
+    fn stop(&self) -> Result<()> {
+        match &self.first {
+            Some(e) => Err(Error::model(e.clone())),
+            None => Ok(()),
+        }
+    }
+}
+
+/// Joints by name and the links they connect, by declaration position.
+struct JointTable<'a> {
+    by_name: HashMap<&'a str, usize>,
+    /// `(parent, child)` of each joint; `None` for one left out.
+    ends: Vec<Option<(usize, usize)>>,
+    /// Each link's parent joint.
+    parent_joint: Vec<Option<usize>>,
+}
+
+/// The topological order: declaration positions in model order, and back.
+#[derive(Default)]
+struct Order {
+    links: Vec<usize>,
+    joints: Vec<usize>,
+    new_link: Vec<usize>,
+    new_joint: Vec<usize>,
+}
+
+/// Frame and variable indexes by name; a name used twice is an error.
+#[allow(clippy::type_complexity)]
+fn name_indexes(
+    frames: &[Frame],
+    variables: &[Variable],
+    joints: &[Joint],
+) -> Result<(HashMap<String, usize>, HashMap<String, usize>)> {
+    let mut frame_index = HashMap::with_capacity(frames.len());
+    for (i, f) in frames.iter().enumerate() {
+        if frame_index.insert(f.name.clone(), i).is_some() {
+            return Err(ModelError::DuplicateFrame {
+                name: f.name.clone(),
+            }
+            .into());
+        }
+    }
+    // A generated variable name (`float/x`) must not be another joint's.
+    let mut variable_index = HashMap::with_capacity(variables.len());
+    for (i, v) in variables.iter().enumerate() {
+        if let Some(other) = variable_index.insert(v.name.clone(), i) {
+            let (a, b) = (&variables[other], v);
+            let generated = |w: &Variable| joints[w.joint].name != w.name;
+            let (gen, own) = if generated(a) { (a, b) } else { (b, a) };
+            return Err(ModelError::VariableNameClash {
+                joint: joints[own.joint].name.clone(),
+                variable: gen.name.clone(),
+                owner_type: joints[gen.joint].joint_type,
+                owner: joints[gen.joint].name.clone(),
+                mimic: false,
+            }
+            .into());
+        }
+    }
+    for j in joints {
+        if j.variable.is_none() && j.mimic.is_some() {
+            if let Some(&i) = variable_index.get(&j.name) {
+                let owner = &joints[variables[i].joint];
+                return Err(ModelError::VariableNameClash {
+                    joint: j.name.clone(),
+                    variable: variables[i].name.clone(),
+                    owner_type: owner.joint_type,
+                    owner: owner.name.clone(),
+                    mimic: true,
+                }
+                .into());
+            }
+        }
+    }
+    Ok((frame_index, variable_index))
+}
+
+/// Each joint's value as `a · q[root's variable] + b` with the joint `root`
+/// at the end of its mimic chain (itself for a joint that mimics nothing);
+/// `None` for a joint on a mimic cycle. Linear and iterative: each joint is
+/// composed once, from the joint it follows.
+pub(crate) fn resolve_mimics(joints: &[Joint]) -> Vec<Option<(usize, f64, f64)>> {
+    // 0: not seen, 1: on the current walk, 2: done.
+    let mut state = vec![0u8; joints.len()];
+    let mut out: Vec<Option<(usize, f64, f64)>> = vec![None; joints.len()];
+    let mut walk = Vec::new();
+    for start in 0..joints.len() {
+        let mut j = start;
+        walk.clear();
+        // Up the chain to a joint already composed, or to its root.
+        while state[j] == 0 {
+            state[j] = 1;
+            walk.push(j);
+            match joints[j].mimic {
+                Some(m) => j = m.joint,
+                None => break,
+            }
+        }
+        // Down again, composing each from the one it follows.
+        while let Some(k) = walk.pop() {
+            out[k] = match joints[k].mimic {
+                None => Some((k, 1.0, 0.0)),
+                Some(m) if state[m.joint] == 2 => out[m.joint]
+                    .map(|(r, a, b)| (r, m.multiplier * a, fmadd(m.multiplier, b, m.offset))),
+                Some(_) => None, // a cycle
+            };
+            state[k] = 2;
+        }
+    }
+    out
+}
+
+/// Each joint's value before flip and offset as `a · q[var] + b`, mimic
+/// chains followed (`None` for fixed joints and joints on a mimic cycle): what
+/// the plan compiles. Linear in the number of joints.
+pub(crate) fn mimic_affine(model: &Model) -> Vec<Option<(usize, f64, f64)>> {
+    resolve_mimics(&model.joints)
+        .into_iter()
+        .map(|r| r.and_then(|(root, a, b)| Some((model.joints[root].variable?, a, b))))
+        .collect()
+}
+
+/// Follows `next` pointers from every node; returns a cycle (its nodes in
+/// pointer order) if there is one. Linear: each node is walked once.
+pub(crate) fn find_cycle(next: &[Option<usize>]) -> Option<Vec<usize>> {
+    // 0: not seen, 1: on the current walk, 2: known to end outside any cycle.
+    let mut state = vec![0u8; next.len()];
+    let mut on_walk = vec![usize::MAX; next.len()];
+    let mut path = Vec::new();
+    for start in 0..next.len() {
+        path.clear();
+        let mut n = start;
+        loop {
+            match state[n] {
+                2 => break,
+                1 => return Some(path[on_walk[n]..].to_vec()),
+                _ => {
+                    state[n] = 1;
+                    on_walk[n] = path.len();
+                    path.push(n);
+                    match next[n] {
+                        Some(m) => n = m,
+                        None => break,
+                    }
+                }
+            }
+        }
+        for &p in &path {
+            state[p] = 2;
+        }
+    }
+    None
 }
 
 /// The length of `v`, without overflow in the squares.
@@ -565,50 +1041,6 @@ fn safe_norm(v: Vec3) -> f64 {
         return m;
     }
     m * norm([v[0] / m, v[1] / m, v[2] / m])
-}
-
-/// Origins (and prismatic travel within limits) that add up past the range
-/// of f64 give no finite pose: a bound on each link's distance from the
-/// world origin, `|base| + Σ |origin| + Σ travel`, must stay finite. The
-/// error names the first joint (or frame) where it overflows.
-fn check_reach(base: &Pose, joints: &[Joint], links: &[Link], frames: &[Frame]) -> Result<()> {
-    use crate::error::number;
-    let mut reach = vec![0.0f64; links.len()];
-    reach[0] = safe_norm(base.translation);
-    for j in joints {
-        let origin = safe_norm(j.origin.value.translation);
-        let travel = match (j.joint_type, j.limits) {
-            (JointType::Prismatic, Some(l)) => l.lower.abs().max(l.upper.abs()),
-            _ => 0.0,
-        };
-        let r = reach[j.parent] + origin + travel;
-        if !r.is_finite() {
-            return Err(Error::NotFinite(format!(
-                "invalid model: joint '{}': its origin ({} m from its parent{}) puts link '{}' \
-                 out of the range of f64 ({} m from the world origin before it)",
-                j.name,
-                number(origin),
-                if travel > 0.0 {
-                    format!(", plus {} m of travel", number(travel))
-                } else {
-                    String::new()
-                },
-                links[j.child].name,
-                number(reach[j.parent])
-            )));
-        }
-        reach[j.child] = r;
-    }
-    for f in frames {
-        let r = reach[f.link] + safe_norm(f.placement.value.translation);
-        if !r.is_finite() {
-            return Err(Error::NotFinite(format!(
-                "invalid model: frame '{}': its placement puts it out of the range of f64",
-                f.name
-            )));
-        }
-    }
-    Ok(())
 }
 
 #[cfg(test)]
@@ -670,7 +1102,7 @@ mod tests {
         let mut b = two_link_tree();
         b.add_named_link("orphan");
         let e = b.build().unwrap_err().to_string();
-        assert!(e.contains("several root links"), "{e}");
+        assert!(e.contains("two root links"), "{e}");
 
         let mut b = ModelBuilder::new("z");
         b.add_named_link("a").add_named_link("b");

@@ -16,13 +16,14 @@
 //!   topological order.
 
 use crate::elementary::ConstTransform;
-use crate::error::{Error, Result};
+use crate::error::{Error, ModelError, Result};
 use crate::expr::Params;
 use crate::pose::{norm, Pose, Vec3};
 use std::collections::HashMap;
 
 mod builder;
-pub use builder::{JointSpec, ModelBuilder};
+pub(crate) use builder::mimic_affine;
+pub use builder::{JointSpec, JointStart, ModelBuilder};
 
 /// The kind of motion a joint allows.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -532,20 +533,10 @@ impl Model {
             .iter()
             .find(|c| c.name == name)
             .map(|c| c.q.as_slice())
-            .ok_or_else(|| {
-                Error::Unsupported(format!(
-                    "model '{}' has no named configuration '{name}' (it has: {})",
-                    self.name,
-                    if self.configurations.is_empty() {
-                        "none".to_string()
-                    } else {
-                        self.configurations
-                            .iter()
-                            .map(|c| c.name.as_str())
-                            .collect::<Vec<_>>()
-                            .join(", ")
-                    }
-                ))
+            .ok_or_else(|| Error::UnknownName {
+                kind: "named configuration",
+                name: name.to_string(),
+                expected: self.configurations.iter().map(|c| c.name.clone()).collect(),
             })
     }
     /// Equality constraints kept from the file (MJCF `<equality>`), not applied.
@@ -555,8 +546,10 @@ impl Model {
     /// The same model with named configurations added (each checked as a `q`).
     pub fn with_configurations(mut self, configurations: Vec<NamedConfiguration>) -> Result<Model> {
         for c in &configurations {
-            self.check_q(&c.q)
-                .map_err(|e| Error::InvalidModel(format!("configuration '{}': {e}", c.name)))?;
+            self.check_q(&c.q).map_err(|e| ModelError::Configuration {
+                name: c.name.clone(),
+                reason: Box::new(e),
+            })?;
         }
         self.configurations.extend(configurations);
         Ok(self)
@@ -572,17 +565,11 @@ impl Model {
     pub fn with_frame_aliases(mut self, aliases: Vec<(String, usize)>) -> Result<Model> {
         for (alias, f) in aliases {
             if f >= self.frames.len() {
-                return Err(Error::InvalidModel(format!(
-                    "frame alias '{alias}' names frame #{f}, which does not exist"
-                )));
+                return Err(ModelError::AliasOfMissingFrame { alias, frame: f }.into());
             }
             match self.frame_index.get(&alias) {
                 Some(&g) if g == f => continue,
-                Some(_) => {
-                    return Err(Error::InvalidModel(format!(
-                        "frame alias '{alias}' is already another frame's name"
-                    )))
-                }
+                Some(_) => return Err(ModelError::AliasTaken { alias }.into()),
                 None => {
                     self.frame_index.insert(alias.clone(), f);
                     self.frame_aliases.push((alias, f));
@@ -734,14 +721,14 @@ impl Model {
     ) -> Result<Model> {
         let name = name.into();
         if self.frame_index.contains_key(&name) {
-            return Err(Error::InvalidModel(format!(
-                "frame '{name}' already exists"
-            )));
+            return Err(ModelError::DuplicateFrame { name }.into());
         }
         if !placement.value.is_finite() {
-            return Err(Error::InvalidModel(format!(
-                "frame '{name}': placement is not finite"
-            )));
+            return Err(ModelError::NotFinite {
+                subject: crate::error::Subject::Frame(name),
+                what: "placement",
+            }
+            .into());
         }
         let (link, placement) = if let Some(&f) = self.frame_index.get(parent) {
             let pf = &self.frames[f];
@@ -755,10 +742,12 @@ impl Model {
                     known.push(l.name.clone());
                 }
             }
-            return Err(Error::InvalidModel(format!(
-                "frame '{name}': parent '{parent}' is neither a frame nor a link of the model (known: {})",
-                known.join(", ")
-            )));
+            return Err(ModelError::UnknownFrameParent {
+                frame: name,
+                parent: parent.to_string(),
+                known,
+            }
+            .into());
         };
         self.frame_index.insert(name.clone(), self.frames.len());
         self.frames.push(Frame {
@@ -854,20 +843,26 @@ impl Model {
 
     /// Mimic joints ordered so that each comes after the joint it follows.
     pub fn mimic_order(&self) -> Vec<usize> {
+        // Iterative (a mimic chain may be 10⁵ long): walk up to a joint
+        // already placed, then place the walk from the top down.
         let mut order = Vec::new();
         let mut done = vec![false; self.joints.len()];
-        fn visit(m: &Model, j: usize, done: &mut [bool], order: &mut Vec<usize>) {
-            if done[j] {
-                return;
+        let mut walk = Vec::new();
+        for start in 0..self.joints.len() {
+            let mut j = start;
+            while !done[j] {
+                done[j] = true;
+                walk.push(j);
+                match self.joints[j].mimic {
+                    Some(mm) => j = mm.joint,
+                    None => break,
+                }
             }
-            done[j] = true;
-            if let Some(mm) = m.joints[j].mimic {
-                visit(m, mm.joint, done, order);
-                order.push(j);
+            while let Some(k) = walk.pop() {
+                if self.joints[k].mimic.is_some() {
+                    order.push(k);
+                }
             }
-        }
-        for j in 0..self.joints.len() {
-            visit(self, j, &mut done, &mut order);
         }
         order
     }

@@ -114,9 +114,10 @@ impl<'a> Chain<'a> {
                 match d.as_constant() {
                     Some(v) if v != 0.0 => self.poly(a)?.scale(1.0 / v),
                     _ => {
-                        return Err(Error::Unsupported(format!(
-                            "symbolic FK: cannot divide by '{b}' in '{e}' (give its parameters values and use --subs)"
-                        )))
+                        return Err(Error::unsupported(
+                            "symbolic FK",
+                            format!("cannot divide by '{b}' in '{e}' (give its parameters values and use --subs)"),
+                        ))
                     }
                 }
             }
@@ -145,9 +146,10 @@ impl<'a> Chain<'a> {
                 [] => offset += k,
                 [(super::poly::Factor::Symbol(s), 1)] => terms.push((*s, k)),
                 _ => {
-                    return Err(Error::Unsupported(format!(
-                        "symbolic FK: the angle '{e}' is not linear in its parameters"
-                    )))
+                    return Err(Error::unsupported(
+                        "symbolic FK",
+                        format!("the angle '{e}' is not linear in its parameters"),
+                    ))
                 }
             }
         }
@@ -339,12 +341,15 @@ impl<'a> Chain<'a> {
         if joint.joint_type.has_quaternion() {
             // Its rotation is a rational function of the quaternion (it is
             // normalised first): no closed form in the joint-variable algebra.
-            return Err(Error::Unsupported(format!(
-                "symbolic FK does not support {} joint '{}' (its q is a quaternion); \
-                 use numeric FK, or replace it by three revolute joints",
-                joint.joint_type.name(),
-                joint.name
-            )));
+            return Err(Error::unsupported(
+                "symbolic FK",
+                format!(
+                    "no {} joint '{}' (its q is a quaternion); \
+                     use numeric FK, or replace it by three revolute joints",
+                    joint.joint_type.name(),
+                    joint.name
+                ),
+            ));
         }
         if matches!(joint.joint_type, JointType::Floating | JointType::Planar) {
             let v0 = joint.variable.expect("multi-variable joints are free");
@@ -375,10 +380,10 @@ impl<'a> Chain<'a> {
             return Ok(());
         }
         let Some((v, k, c)) = Chain::raw_value(model, j) else {
-            return Err(Error::InvalidModel(format!(
-                "joint '{}' has neither a variable nor a mimic",
-                joint.name
-            )));
+            return Err(Error::unsupported(
+                format!("joint '{}'", joint.name),
+                "it has neither a variable nor a mimic",
+            ));
         };
         let sign = if joint.flip { -1.0 } else { 1.0 };
         let (k, c) = (sign * k, sign * c + joint.offset);

@@ -255,12 +255,13 @@ pub fn forward_kinematics_bounded(
         let joint = &model.joints()[j];
         let terms = chain_terms(&chain);
         if terms > max_terms {
-            return Err(Error::Unsupported(format!(
-                "the expanded closed form of frame '{frame}' reaches size {terms} after {k} of \
-                 {joints_on_path} joints, over the bound of {max_terms} (terms with their factors; \
-                 it grows exponentially with the joints); use the nested form (`fwdkin symbolic --nested`), a product \
-                 of per-joint matrices"
-            )));
+            return Err(Error::ClosedFormTooLarge {
+                frame: frame.to_string(),
+                terms,
+                after: k,
+                joints: joints_on_path,
+                max_terms,
+            });
         }
         chain.apply_const(&joint.origin)?;
         check(&chain, &|| format!("the origin of joint '{}'", joint.name))?;
@@ -524,9 +525,12 @@ pub fn nested_forward_kinematics(
     let f = model.frame(frame)?;
     let joints_on_path = model.chain_to_link(f.link).len();
     if joints_on_path > MAX_NESTED_JOINTS {
-        return Err(Error::Unsupported(format!(
-            "the nested form of frame '{frame}' supports up to {MAX_NESTED_JOINTS} joints on the path, it has {joints_on_path}"
-        )));
+        return Err(Error::unsupported(
+            format!("the nested form of frame '{frame}'"),
+            format!(
+                "it supports up to {MAX_NESTED_JOINTS} joints on the path, it has {joints_on_path}"
+            ),
+        ));
     }
     let mut raw = SymbolicFk::chain_factors(model, frame, options)?.into_iter();
     let mut factors = Vec::new();

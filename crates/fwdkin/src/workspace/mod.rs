@@ -284,9 +284,10 @@ pub fn sample_until(
     model.require_numeric()?;
     let frame_index = match &options.frame {
         Some(name) => model.frame_index(name)?,
-        None => *model.end_effector_frames().first().ok_or_else(|| {
-            Error::Unsupported("the model has no end-effector frame: name one".into())
-        })?,
+        None => *model
+            .end_effector_frames()
+            .first()
+            .ok_or_else(|| Error::NoEndEffector)?,
     };
     let frame = &model.frames()[frame_index];
     let ranges = joint_ranges(model, &options.ranges)?;
@@ -297,9 +298,10 @@ pub fn sample_until(
         ranges.clone(),
     )?;
     if sampler.count == 0 {
-        return Err(Error::Unsupported(
-            "the number of samples must be at least 1".into(),
-        ));
+        return Err(Error::InvalidArgument {
+            argument: "the number of samples".into(),
+            reason: "it must be at least 1".into(),
+        });
     }
     let kernel = PositionKernel {
         batch: BatchFk::new(model, &[frame_index])?,
@@ -383,7 +385,7 @@ pub fn sample_until(
                             st.outside.push(p);
                         }
                     }
-                    Ok(st)
+                    Ok::<_, Error>(st)
                 },
             )
         };
@@ -399,11 +401,10 @@ pub fn sample_until(
         let mut wave = 0;
         while wave < total_chunks {
             if stop.load(Ordering::Relaxed) {
-                return Err(Error::Unsupported(format!(
-                    "interrupted after {} of {} samples",
-                    (wave * CHUNK as u64).min(sampler.count),
-                    sampler.count
-                )));
+                return Err(Error::Interrupted {
+                    done: (wave * CHUNK as u64).min(sampler.count),
+                    total: sampler.count,
+                });
             }
             let end = (wave + WAVE_CHUNKS).min(total_chunks);
             for st in wave_stats(wave..end) {

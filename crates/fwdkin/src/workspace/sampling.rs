@@ -48,9 +48,11 @@ impl FromStr for Method {
             "random" => Ok(Method::Random),
             "sobol" => Ok(Method::Sobol),
             "grid" => Ok(Method::Grid),
-            _ => Err(Error::Unsupported(format!(
-                "unknown sampling method '{s}' (expected random, sobol or grid)"
-            ))),
+            _ => Err(Error::UnknownName {
+                kind: "sampling method",
+                name: s.to_string(),
+                expected: ["random", "sobol", "grid"].map(String::from).to_vec(),
+            }),
         }
     }
 }
@@ -166,14 +168,17 @@ pub fn joint_ranges(model: &Model, overrides: &[RangeOverride]) -> Result<Vec<Jo
     for o in overrides {
         let v = model.variable_index(&o.joint)?;
         if let Some(first) = given[v] {
-            return Err(Error::Unsupported(format!(
-                "joint '{}' has two ranges ({}:{} and {}:{}); give one",
-                model.variables()[v].name,
-                crate::error::number(first.lower),
-                crate::error::number(first.upper),
-                crate::error::number(o.lower),
-                crate::error::number(o.upper)
-            )));
+            return Err(Error::InvalidArgument {
+                argument: format!(
+                    "joint '{}' has two ranges ({}:{} and {}:{})",
+                    model.variables()[v].name,
+                    crate::error::number(first.lower),
+                    crate::error::number(first.upper),
+                    crate::error::number(o.lower),
+                    crate::error::number(o.upper)
+                ),
+                reason: "give one".into(),
+            });
         }
         given[v] = Some(o);
     }
@@ -191,13 +196,15 @@ pub fn joint_ranges(model: &Model, overrides: &[RangeOverride]) -> Result<Vec<Jo
             };
             if let Some(c) = quat_start.and_then(|k| v.component.checked_sub(k)) {
                 if o.is_some() {
-                    return Err(Error::Unsupported(format!(
-                        "'{}' is a component of {} joint '{}''s quaternion: it takes no range \
-                         (its rotations are sampled uniformly)",
-                        v.name,
-                        joint.joint_type.name(),
-                        joint.name
-                    )));
+                    return Err(Error::InvalidArgument {
+                        argument: format!(
+                            "'{}' is a component of {} joint '{}''s quaternion",
+                            v.name,
+                            joint.joint_type.name(),
+                            joint.name
+                        ),
+                        reason: "it takes no range (its rotations are sampled uniformly)".into(),
+                    });
                 }
                 return Ok(JointRange {
                     name: v.name.clone(),
@@ -231,12 +238,14 @@ pub fn joint_ranges(model: &Model, overrides: &[RangeOverride]) -> Result<Vec<Jo
                     full_turn: true,
                     quaternion: None,
                 }),
-                None => Err(Error::Unsupported(format!(
-                    "joint '{}' ({}) has no limits: give it a range, e.g. --range {}=LO:HI",
-                    v.name,
-                    model.joints()[v.joint].joint_type.name(),
-                    v.name
-                ))),
+                None => Err(Error::unsupported(
+                    format!(
+                        "joint '{}' ({}) has no limits",
+                        v.name,
+                        model.joints()[v.joint].joint_type.name()
+                    ),
+                    format!("give it a range, e.g. --range {}=LO:HI", v.name),
+                )),
             }
         })
         .map(|r: Result<JointRange>| {
@@ -280,23 +289,32 @@ impl Sampler {
     ) -> Result<Sampler> {
         let dof = ranges.len();
         if dof > MAX_ROW {
-            return Err(Error::Unsupported(format!(
-                "workspace sampling supports up to {MAX_ROW} joint variables, the model has {dof}"
-            )));
+            return Err(Error::TooLarge {
+                what: "joint variables for workspace sampling".into(),
+                got: dof as u64,
+                max: MAX_ROW as u64,
+                hint: String::new(),
+            });
         }
         let mut per_joint = 0;
         let count = match method {
             Method::Random => samples,
             Method::Sobol => {
                 if dof > MAX_DIMS {
-                    return Err(Error::Unsupported(format!(
-                        "Sobol sampling supports up to {MAX_DIMS} joint variables, the model has {dof}"
-                    )));
+                    return Err(Error::TooLarge {
+                        what: "joint variables for Sobol sampling".into(),
+                        got: dof as u64,
+                        max: MAX_DIMS as u64,
+                        hint: String::new(),
+                    });
                 }
                 if samples > 1 << 32 {
-                    return Err(Error::Unsupported(
-                        "Sobol sampling supports up to 2^32 samples".into(),
-                    ));
+                    return Err(Error::TooLarge {
+                        what: "samples for Sobol sampling".into(),
+                        got: samples,
+                        max: 1 << 32,
+                        hint: String::new(),
+                    });
                 }
                 samples
             }
@@ -318,13 +336,18 @@ impl Sampler {
                     // One value per joint is no grid: it would measure
                     // a single configuration and call it the workspace.
                     if k < 2 {
-                        return Err(Error::Unsupported(format!(
-                            "a grid over {dof} joints needs at least 2^{dof} = {} samples \
-                             (2 values per joint), got {samples}; raise --samples or use \
-                             random or sobol sampling",
-                            2u64.checked_pow(dof as u32)
-                                .map_or_else(|| "more than 2^64".to_string(), |n| n.to_string())
-                        )));
+                        return Err(Error::InvalidArgument {
+                            argument: format!("a grid over {dof} joints"),
+                            reason: format!(
+                                "it needs at least 2^{dof} = {} samples \
+                                 (2 values per joint), got {samples}; raise --samples or use \
+                                 random or sobol sampling",
+                                2u64.checked_pow(dof as u32).map_or_else(
+                                    || "more than 2^64".to_string(),
+                                    |n| n.to_string()
+                                )
+                            ),
+                        });
                     }
                     per_joint = k;
                     k.pow(dof as u32)

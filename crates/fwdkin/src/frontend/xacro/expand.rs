@@ -68,24 +68,26 @@ impl Expander {
         let shown = path.display().to_string();
         // Through the one bounded reader: regular files (or FIFOs) up to the
         // model-file size limit, so an include of /dev/zero cannot exhaust memory.
-        let text = crate::input::read_bytes(&shown)
-            .map_err(|e| match e {
-                Error::Io { message, .. } => message,
-                other => other.to_string(),
+        let text = crate::input::read_bytes(&shown).and_then(|b| {
+            String::from_utf8(b).map_err(|_| Error::Io {
+                path: shown.clone(),
+                source: crate::error::IoSource::new(std::io::ErrorKind::InvalidData, "not UTF-8"),
             })
-            .and_then(|b| String::from_utf8(b).map_err(|_| "not UTF-8".to_string()));
-        match text {
-            Ok(t) => {
+        });
+        match (text, at) {
+            (Ok(t), _) => {
                 self.read.push(path.to_path_buf());
                 Ok(t)
             }
-            Err(e) => Err(match at {
-                Some(at) => self.error(at, format!("cannot read {shown}: {e}")),
-                None => Error::Io {
-                    path: shown,
-                    message: e,
-                },
-            }),
+            // The system's error stays the source of the unlocated one.
+            (Err(e), None) => Err(e),
+            (Err(e), Some(at)) => {
+                let reason = match &e {
+                    Error::Io { source, .. } => crate::error::io_reason(&source.0),
+                    other => other.to_string(),
+                };
+                Err(self.error(at, format!("cannot read {shown}: {reason}")))
+            }
         }
     }
 
