@@ -417,7 +417,7 @@ pub fn analyze_within(model: &Model, opts: &AnalysisOptions, max_work: u64) -> R
         None => *model
             .end_effector_frames()
             .first()
-            .ok_or_else(|| Error::NoEndEffector)?,
+            .ok_or(Error::NoEndEffector)?,
     };
     let planar = check_planar(model, Some(frame)).is_ok();
     let task = match &opts.task {

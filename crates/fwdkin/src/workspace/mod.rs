@@ -287,7 +287,7 @@ pub fn sample_until(
         None => *model
             .end_effector_frames()
             .first()
-            .ok_or_else(|| Error::NoEndEffector)?,
+            .ok_or(Error::NoEndEffector)?,
     };
     let frame = &model.frames()[frame_index];
     let ranges = joint_ranges(model, &options.ranges)?;
