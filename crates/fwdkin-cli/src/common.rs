@@ -639,38 +639,31 @@ pub fn test_tree() -> Model {
         b.add_named_link(l);
     }
     let hip = |name: &str, child: &str, y: f64| {
-        JointSpec::new(name, Revolute, "body", child, at(0.0, y), [0.0, 1.0, 0.0])
+        JointSpec::of_type(name, Revolute)
+            .between("body", child)
+            .origin(at(0.0, y))
+            .axis([0.0, 1.0, 0.0])
             .with_limits(-1.0, 1.0)
     };
     b.add_joint(hip("l_hip", "l_thigh", 0.2));
     b.add_joint(
-        JointSpec::new(
-            "l_knee",
-            Prismatic,
-            "l_thigh",
-            "l_shin",
-            at(0.0, 0.0),
-            [0.0, 0.0, -1.0],
-        )
-        .with_limits(0.0, 0.5),
+        JointSpec::of_type("l_knee", Prismatic)
+            .between("l_thigh", "l_shin")
+            .origin(at(0.0, 0.0))
+            .axis([0.0, 0.0, -1.0])
+            .with_limits(0.0, 0.5),
     );
-    b.add_joint(JointSpec::new(
-        "l_ankle",
-        Fixed,
-        "l_shin",
-        "l_foot",
-        at(0.1, 0.0),
-        [0.0; 3],
-    ));
+    b.add_joint(
+        JointSpec::of_type("l_ankle", Fixed)
+            .between("l_shin", "l_foot")
+            .origin(at(0.1, 0.0))
+            .axis([0.0; 3]),
+    );
     b.add_joint(hip("r_hip", "r_thigh", -0.2));
-    let mut knee = JointSpec::new(
-        "r_knee",
-        Prismatic,
-        "r_thigh",
-        "r_shin",
-        at(0.0, 0.0),
-        [0.0, 0.0, -1.0],
-    );
+    let mut knee = JointSpec::of_type("r_knee", Prismatic)
+        .between("r_thigh", "r_shin")
+        .origin(at(0.0, 0.0))
+        .axis([0.0, 0.0, -1.0]);
     knee.mimic = Some(("l_knee".into(), 2.0, 0.1));
     b.add_joint(knee);
     b.add_frame("tcp", "l_foot", at(0.05, 0.0));

@@ -64,16 +64,25 @@ fn workspace_of_prismatic_ets_with_limits_near_1e308_is_an_error_not_null_reach_
         e.contains("joint 'q1'") && e.contains("[-1e308, 1e308]"),
         "{e}"
     );
+    // Limits ±1e308 are refused at load (their width overflows); ±8e307 load,
+    // and the workspace they span is still too large to measure.
+    let narrower = std::env::temp_dir().join(format!("fwdkin-8e307-{}.toml", std::process::id()));
+    std::fs::write(
+        &narrower,
+        std::fs::read_to_string(&model)
+            .unwrap()
+            .replace("[-1e308, 1e308]", "[-8e307, 8e307]"),
+    )
+    .unwrap();
     let e = err_alone(fwdkin(&[
         "workspace",
-        &model,
+        narrower.to_str().unwrap(),
         "--samples",
         "2000",
-        "--range",
-        "q1=-1e307:1e307",
         "--format",
         "json",
     ]));
+    let _ = std::fs::remove_file(&narrower);
     assert!(e.contains("too large to measure"), "{e}");
 }
 

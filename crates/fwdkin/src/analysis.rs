@@ -656,19 +656,15 @@ mod tests {
         for i in 1..=n {
             b.add_named_link(format!("l{i}"));
             b.add_joint(
-                JointSpec::new(
-                    format!("j{i}"),
-                    JointType::Revolute,
-                    format!("l{}", i - 1),
-                    format!("l{i}"),
-                    ConstTransform::from_pose(Pose::trans(0.0, 0.0, 0.01)),
-                    if i % 2 == 0 {
+                JointSpec::of_type(format!("j{i}"), JointType::Revolute)
+                    .between(format!("l{}", i - 1), format!("l{i}"))
+                    .origin(ConstTransform::from_pose(Pose::trans(0.0, 0.0, 0.01)))
+                    .axis(if i % 2 == 0 {
                         [0.0, 1.0, 0.0]
                     } else {
                         [0.0, 0.0, 1.0]
-                    },
-                )
-                .with_limits(-1.0, 1.0),
+                    })
+                    .with_limits(-1.0, 1.0),
             );
         }
         b.build().unwrap()

@@ -616,7 +616,10 @@ pub(crate) mod tests {
             ConstTransform::from_pose(t)
         };
         let j = |name: &str, t: JointType, p: &str, c: &str, org, axis| {
-            JointSpec::new(name, t, p, c, org, axis)
+            JointSpec::of_type(name, t)
+                .between(p, c)
+                .origin(org)
+                .axis(axis)
         };
         let mut r1 = j(
             "r1",

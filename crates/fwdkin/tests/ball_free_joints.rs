@@ -24,14 +24,12 @@ fn humanoid_ball() -> Model {
 fn one_ball() -> Model {
     let mut b = ModelBuilder::new("ball");
     b.add_named_link("base").add_named_link("arm");
-    b.add_joint(JointSpec::new(
-        "shoulder",
-        JointType::Ball,
-        "base",
-        "arm",
-        ConstTransform::from_pose(Pose::trans(0.0, 0.0, 1.0)),
-        [0.0, 0.0, 1.0],
-    ));
+    b.add_joint(
+        JointSpec::of_type("shoulder", JointType::Ball)
+            .between("base", "arm")
+            .origin(ConstTransform::from_pose(Pose::trans(0.0, 0.0, 1.0)))
+            .axis([0.0, 0.0, 1.0]),
+    );
     b.add_frame(
         "tip",
         "arm",
@@ -316,14 +314,12 @@ fn mjcf_export_writes_ball_and_free_joints_back() {
     let mut b = ModelBuilder::new("offset_free");
     b.add_named_link("base").add_named_link("box");
     b.set_base(ConstTransform::from_pose(Pose::trans(0.0, 0.0, 0.5)));
-    b.add_joint(JointSpec::new(
-        "float",
-        JointType::Free,
-        "base",
-        "box",
-        ConstTransform::from_pose(Pose::rot_z(0.3)),
-        [0.0, 0.0, 1.0],
-    ));
+    b.add_joint(
+        JointSpec::of_type("float", JointType::Free)
+            .between("base", "box")
+            .origin(ConstTransform::from_pose(Pose::rot_z(0.3)))
+            .axis([0.0, 0.0, 1.0]),
+    );
     let m = b.build().unwrap();
     let xml = fwdkin::export::mjcf::to_mjcf(&m).unwrap();
     assert!(xml.contains("\"float/rotation\" type=\"ball\""), "{xml}");

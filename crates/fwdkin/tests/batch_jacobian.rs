@@ -143,40 +143,24 @@ fn helical_chain() -> Model {
         t.translation = [x, y, z];
         ConstTransform::from_pose(t)
     };
-    let mut r1 = JointSpec::new(
-        "r1",
-        JointType::Revolute,
-        "base",
-        "a",
-        o(0.1, 0.0, 0.3, 0.0),
-        [0.0, 0.6, 0.8],
-    );
+    let mut r1 = JointSpec::of_type("r1", JointType::Revolute)
+        .between("base", "a")
+        .origin(o(0.1, 0.0, 0.3, 0.0))
+        .axis([0.0, 0.6, 0.8]);
     r1.offset = 0.3;
-    let h = JointSpec::new(
-        "h",
-        JointType::Helical { pitch: 0.05 },
-        "a",
-        "b",
-        o(0.0, 0.2, 0.1, 0.4),
-        [1.0, 0.0, 0.0],
-    );
-    let mut p = JointSpec::new(
-        "p",
-        JointType::Prismatic,
-        "b",
-        "c",
-        o(0.3, 0.0, 0.0, -0.3),
-        [0.0, 0.0, 1.0],
-    );
+    let h = JointSpec::of_type("h", JointType::Helical { pitch: 0.05 })
+        .between("a", "b")
+        .origin(o(0.0, 0.2, 0.1, 0.4))
+        .axis([1.0, 0.0, 0.0]);
+    let mut p = JointSpec::of_type("p", JointType::Prismatic)
+        .between("b", "c")
+        .origin(o(0.3, 0.0, 0.0, -0.3))
+        .axis([0.0, 0.0, 1.0]);
     p.flip = true;
-    let mut m = JointSpec::new(
-        "m",
-        JointType::Revolute,
-        "c",
-        "d",
-        o(0.0, 0.0, 0.2, 0.7),
-        [0.0, 1.0, 0.0],
-    );
+    let mut m = JointSpec::of_type("m", JointType::Revolute)
+        .between("c", "d")
+        .origin(o(0.0, 0.0, 0.2, 0.7))
+        .axis([0.0, 1.0, 0.0]);
     m.mimic = Some(("r1".into(), -1.5, 0.2));
     for s in [r1, h, p, m] {
         b.add_joint(s);

@@ -137,14 +137,12 @@ fn hand_chain(joints: &[(JointType, Pose, [f64; 3])], tool: Pose) -> Model {
     b.add_named_link("l0");
     for (i, (t, origin, axis)) in joints.iter().enumerate() {
         b.add_named_link(format!("l{}", i + 1));
-        b.add_joint(JointSpec::new(
-            format!("j{}", i + 1),
-            *t,
-            format!("l{i}"),
-            format!("l{}", i + 1),
-            ConstTransform::from_pose(*origin),
-            *axis,
-        ));
+        b.add_joint(
+            JointSpec::of_type(format!("j{}", i + 1), *t)
+                .between(format!("l{i}"), format!("l{}", i + 1))
+                .origin(ConstTransform::from_pose(*origin))
+                .axis(*axis),
+        );
     }
     b.add_frame(
         "tool",
@@ -207,14 +205,10 @@ fn general_axes_and_flips_and_offsets_reproduce_fk() {
     b.add_named_link("l0");
     for (i, j) in m.joints().iter().enumerate() {
         b.add_named_link(format!("l{}", i + 1));
-        let mut s = JointSpec::new(
-            j.name.clone(),
-            j.joint_type,
-            format!("l{i}"),
-            format!("l{}", i + 1),
-            j.origin.clone(),
-            j.axis,
-        );
+        let mut s = JointSpec::of_type(j.name.clone(), j.joint_type)
+            .between(format!("l{i}"), format!("l{}", i + 1))
+            .origin(j.origin.clone())
+            .axis(j.axis);
         s.flip = i % 2 == 0;
         s.offset = 0.3 * (i as f64 + 1.0);
         b.add_joint(s.with_limits(-1.0, 1.0));

@@ -126,3 +126,29 @@ fn model_errors_are_matched_by_kind_not_by_wording() {
 }
 
 use fwdkin::Pose;
+
+const WIDE_LIMITS: &str = r#"<robot name="r">
+  <link name="base"/><link name="a"/>
+  <joint name="slide" type="prismatic">
+    <parent link="base"/><child link="a"/><axis xyz="1 0 0"/>
+    <limit lower="-1e308" upper="1e308"/>
+  </joint>
+</robot>
+"#;
+
+#[test]
+fn urdf_limits_whose_width_overflows_are_a_located_error() {
+    // Each end is finite, the width 2e308 is not: workspace and bench would
+    // compute with it, so the model is refused at load, at the joint.
+    let e = fwdkin::frontend::urdf::load_str(WIDE_LIMITS, Some("w.urdf")).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "w.urdf:3:3: joint 'slide': limits [-1e308, 1e308] are wider than the range of f64 \
+         (upper − lower overflows); give a narrower range"
+    );
+    // The widest finite range still loads.
+    let ok = WIDE_LIMITS
+        .replace("-1e308", "-8e307")
+        .replace("\"1e308", "\"8e307");
+    assert!(fwdkin::frontend::urdf::load_str(&ok, None).is_ok());
+}

@@ -57,68 +57,50 @@ fn every_joint_type() -> Model {
     let at = |x: f64, y: f64, z: f64, r: f64, p: f64, yw: f64| {
         ConstTransform::from_pose(Pose::trans(x, y, z) * Pose::from_rpy(r, p, yw))
     };
-    b.add_joint(JointSpec::new(
-        "j1",
-        JointType::Revolute,
-        "base",
-        "l1",
-        at(0.0, 0.0, 0.3, 0.2, 0.0, 0.0),
-        [0.3, 0.4, 1.0],
-    ));
-    b.add_joint(JointSpec::new(
-        "j2",
-        JointType::Helical { pitch: 0.05 },
-        "l1",
-        "l2",
-        at(0.2, 0.1, 0.0, 0.0, 0.7, 0.0),
-        [0.0, 1.0, 0.0],
-    ));
-    let mut j3 = JointSpec::new(
-        "j3",
-        JointType::Prismatic,
-        "l2",
-        "l3",
-        at(0.0, 0.3, 0.1, 0.1, 0.2, 0.3),
-        [1.0, 0.0, 1.0],
+    b.add_joint(
+        JointSpec::of_type("j1", JointType::Revolute)
+            .between("base", "l1")
+            .origin(at(0.0, 0.0, 0.3, 0.2, 0.0, 0.0))
+            .axis([0.3, 0.4, 1.0]),
     );
+    b.add_joint(
+        JointSpec::of_type("j2", JointType::Helical { pitch: 0.05 })
+            .between("l1", "l2")
+            .origin(at(0.2, 0.1, 0.0, 0.0, 0.7, 0.0))
+            .axis([0.0, 1.0, 0.0]),
+    );
+    let mut j3 = JointSpec::of_type("j3", JointType::Prismatic)
+        .between("l2", "l3")
+        .origin(at(0.0, 0.3, 0.1, 0.1, 0.2, 0.3))
+        .axis([1.0, 0.0, 1.0]);
     j3.flip = true;
     j3.offset = 0.1;
     b.add_joint(j3);
-    b.add_joint(JointSpec::new(
-        "j4",
-        JointType::Floating,
-        "l3",
-        "l4",
-        at(0.1, 0.0, 0.0, 0.0, 0.0, 0.4),
-        [0.0; 3],
-    ));
-    b.add_joint(JointSpec::new(
-        "j5",
-        JointType::Planar,
-        "l4",
-        "l5",
-        at(0.0, 0.0, 0.2, 0.3, 0.0, 0.0),
-        [0.0, 0.6, 0.8],
-    ));
-    let mut j6 = JointSpec::new(
-        "j6",
-        JointType::Revolute,
-        "l5",
-        "l6",
-        at(0.25, 0.0, 0.0, 0.0, 0.0, 0.0),
-        [0.0, 0.0, 1.0],
+    b.add_joint(
+        JointSpec::of_type("j4", JointType::Floating)
+            .between("l3", "l4")
+            .origin(at(0.1, 0.0, 0.0, 0.0, 0.0, 0.4))
+            .axis([0.0; 3]),
     );
+    b.add_joint(
+        JointSpec::of_type("j5", JointType::Planar)
+            .between("l4", "l5")
+            .origin(at(0.0, 0.0, 0.2, 0.3, 0.0, 0.0))
+            .axis([0.0, 0.6, 0.8]),
+    );
+    let mut j6 = JointSpec::of_type("j6", JointType::Revolute)
+        .between("l5", "l6")
+        .origin(at(0.25, 0.0, 0.0, 0.0, 0.0, 0.0))
+        .axis([0.0, 0.0, 1.0]);
     j6.mimic = Some(("j1".into(), -1.5, 0.2));
     j6.flip = true;
     b.add_joint(j6);
-    b.add_joint(JointSpec::new(
-        "js",
-        JointType::Continuous,
-        "l1",
-        "side",
-        at(0.0, 0.5, 0.0, 0.0, 0.0, 0.0),
-        [1.0, 0.0, 0.0],
-    ));
+    b.add_joint(
+        JointSpec::of_type("js", JointType::Continuous)
+            .between("l1", "side")
+            .origin(at(0.0, 0.5, 0.0, 0.0, 0.0, 0.0))
+            .axis([1.0, 0.0, 0.0]),
+    );
     b.add_frame("tool", "l6", at(0.1, 0.05, 0.2, 0.5, -0.3, 0.8));
     b.build().unwrap()
 }
@@ -401,30 +383,24 @@ fn two_parallel_prismatic_joints_lose_rank() {
         b.add_named_link(l);
     }
     let id = ConstTransform::identity;
-    b.add_joint(JointSpec::new(
-        "p1",
-        JointType::Prismatic,
-        "base",
-        "a",
-        id(),
-        [1.0, 0.0, 0.0],
-    ));
-    b.add_joint(JointSpec::new(
-        "p2",
-        JointType::Prismatic,
-        "a",
-        "b",
-        ConstTransform::from_pose(Pose::trans(0.0, 0.3, 0.0)),
-        [1.0, 0.0, 0.0],
-    ));
-    b.add_joint(JointSpec::new(
-        "r3",
-        JointType::Revolute,
-        "b",
-        "c",
-        id(),
-        [0.0, 0.0, 1.0],
-    ));
+    b.add_joint(
+        JointSpec::of_type("p1", JointType::Prismatic)
+            .between("base", "a")
+            .origin(id())
+            .axis([1.0, 0.0, 0.0]),
+    );
+    b.add_joint(
+        JointSpec::of_type("p2", JointType::Prismatic)
+            .between("a", "b")
+            .origin(ConstTransform::from_pose(Pose::trans(0.0, 0.3, 0.0)))
+            .axis([1.0, 0.0, 0.0]),
+    );
+    b.add_joint(
+        JointSpec::of_type("r3", JointType::Revolute)
+            .between("b", "c")
+            .origin(id())
+            .axis([0.0, 0.0, 1.0]),
+    );
     b.add_frame(
         "tool",
         "c",

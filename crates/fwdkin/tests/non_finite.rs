@@ -18,14 +18,10 @@ fn mimic_chain(a: f64, b: f64) -> Result<fwdkin::Model, Error> {
         builder.add_named_link(l);
     }
     let rev = |name: &str, parent: &str, child: &str| {
-        JointSpec::new(
-            name,
-            JointType::Revolute,
-            parent,
-            child,
-            ConstTransform::identity(),
-            [0.0, 0.0, 1.0],
-        )
+        JointSpec::of_type(name, JointType::Revolute)
+            .between(parent, child)
+            .origin(ConstTransform::identity())
+            .axis([0.0, 0.0, 1.0])
     };
     builder.add_joint(rev("j1", "base", "l1"));
     let mut m0 = rev("m0", "l1", "l2");
@@ -157,11 +153,22 @@ fn symbolic_evaluation_that_overflows_is_an_error() {
 
 #[test]
 fn workspace_whose_extent_overflows_is_an_error_not_a_planar_nan() {
-    let m = fwdkin::load(&data("prismatic_1e308.toml")).unwrap();
+    // Limits ±1e308 are refused at load: their width overflows.
+    let e = fwdkin::load(&data("prismatic_1e308.toml")).unwrap_err();
+    assert!(
+        e.to_string()
+            .contains("joint 'q1': limits [-1e308, 1e308] are wider than the range of f64"),
+        "{e}"
+    );
+    // ±8e307 load, and the workspace they span overflows when measured.
+    let text = std::fs::read_to_string(data("prismatic_1e308.toml"))
+        .unwrap()
+        .replace("[-1e308, 1e308]", "[-8e307, 8e307]");
+    let m = fwdkin::frontend::model_file::load_str(&text, "narrower.toml").unwrap();
     let options = fwdkin::workspace::Options {
         samples: 2000,
         ..Default::default()
     };
     let e = fwdkin::workspace::sample(&m, &options, None).unwrap_err();
-    assert!(e.to_string().contains("joint 'q1'"), "{e}");
+    assert!(e.to_string().contains("too large to measure"), "{e}");
 }

@@ -424,62 +424,40 @@ fn every_joint_kind_flip_offset_mimic_and_general_axes() {
     let mut j = |spec: JointSpec| {
         b.add_joint(spec);
     };
-    j(JointSpec::new(
-        "float",
-        JointType::Floating,
-        "base",
-        "body",
-        seq(vec![]),
-        [0.0; 3],
-    ));
-    j(JointSpec::new(
-        "plane",
-        JointType::Planar,
-        "body",
-        "slider",
-        seq(vec![Elementary::rx(Expr::param("alpha"))]),
-        [0.0, 0.6, 0.8],
-    ));
-    let mut arm = JointSpec::new(
-        "arm",
-        JointType::Revolute,
-        "slider",
-        "arm",
-        seq(vec![
+    j(JointSpec::of_type("float", JointType::Floating)
+        .between("base", "body")
+        .origin(seq(vec![]))
+        .axis([0.0; 3]));
+    j(JointSpec::of_type("plane", JointType::Planar)
+        .between("body", "slider")
+        .origin(seq(vec![Elementary::rx(Expr::param("alpha"))]))
+        .axis([0.0, 0.6, 0.8]));
+    let mut arm = JointSpec::revolute("arm")
+        .between("slider", "arm")
+        .origin(seq(vec![
             Elementary::tx(Expr::param("l")),
             Elementary::Pose(fwdkin::Pose::rot_y(0.4)),
-        ]),
-        [1.0, 2.0, 2.0], // a general axis: numeric Rodrigues coefficients
-    );
+        ]))
+        .axis([1.0, 2.0, 2.0]); // a general axis: numeric Rodrigues coefficients
     arm.flip = true;
     arm.offset = 0.3;
     j(arm);
-    let mut twin = JointSpec::new(
-        "twin",
-        JointType::Revolute,
-        "arm",
-        "twin",
-        seq(vec![Elementary::ty(0.2)]),
-        [0.0, -1.0, 0.0],
-    );
+    let mut twin = JointSpec::of_type("twin", JointType::Revolute)
+        .between("arm", "twin")
+        .origin(seq(vec![Elementary::ty(0.2)]))
+        .axis([0.0, -1.0, 0.0]);
     twin.mimic = Some(("arm".into(), -2.0, 0.1));
     j(twin);
-    j(JointSpec::new(
-        "screw",
-        JointType::Helical { pitch: 0.05 },
-        "twin",
-        "screw",
-        seq(vec![Elementary::tz(0.1)]),
-        [0.0, 0.0, 1.0],
-    ));
-    let mut slide = JointSpec::new(
-        "slide",
-        JointType::Prismatic,
-        "screw",
-        "tip",
-        seq(vec![Elementary::rz(Expr::Pi)]),
-        [1.0, 0.0, 0.0],
+    j(
+        JointSpec::of_type("screw", JointType::Helical { pitch: 0.05 })
+            .between("twin", "screw")
+            .origin(seq(vec![Elementary::tz(0.1)]))
+            .axis([0.0, 0.0, 1.0]),
     );
+    let mut slide = JointSpec::of_type("slide", JointType::Prismatic)
+        .between("screw", "tip")
+        .origin(seq(vec![Elementary::rz(Expr::Pi)]))
+        .axis([1.0, 0.0, 0.0]);
     slide.offset = -0.2;
     j(slide);
     b.add_frame("tool", "tip", seq(vec![Elementary::tz(Expr::param("l"))]));

@@ -153,14 +153,10 @@ fn everything() -> Model {
         ],
         &Params::new(),
     );
-    let mut screw = JointSpec::new(
-        "screw",
-        JointType::Helical { pitch: 0.05 },
-        "hidden",
-        "spun",
-        origin.clone(),
-        [0.0, 0.6, 0.8],
-    );
+    let mut screw = JointSpec::of_type("screw", JointType::Helical { pitch: 0.05 })
+        .between("hidden", "spun")
+        .origin(origin.clone())
+        .axis([0.0, 0.6, 0.8]);
     screw.offset = 0.3;
     screw.flip = true;
     screw.limits = Some(fwdkin::Limits {
@@ -169,65 +165,51 @@ fn everything() -> Model {
     });
     // Declared before the joint that carries its parent (variable order ≠ tree order).
     b.add_joint(screw);
-    let mut hinge = JointSpec::new(
-        "hinge",
-        JointType::Revolute,
-        "root",
-        "hidden",
-        ConstTransform::from_pose(Pose::trans(0.0, 0.1, 0.2) * Pose::rot_x(0.5)),
-        [1.0, 1.0, 0.0],
-    )
-    .with_limits(-1.0, 1.0);
+    let mut hinge = JointSpec::of_type("hinge", JointType::Revolute)
+        .between("root", "hidden")
+        .origin(ConstTransform::from_pose(
+            Pose::trans(0.0, 0.1, 0.2) * Pose::rot_x(0.5),
+        ))
+        .axis([1.0, 1.0, 0.0])
+        .with_limits(-1.0, 1.0);
     hinge.offset = -0.7;
     hinge.extras.effort = Some(12.0);
     hinge.extras.damping = Some(0.1);
     b.add_joint(hinge);
-    b.add_joint(JointSpec::new(
-        "float",
-        JointType::Floating,
-        "root",
-        "free",
-        ConstTransform::from_pose(Pose::trans(1.0, 0.0, 0.0)),
-        [0.0; 3],
-    ));
-    b.add_joint(JointSpec::new(
-        "plane",
-        JointType::Planar,
-        "free",
-        "flat",
-        origin,
-        [0.0, 0.6, 0.8],
-    ));
-    let mut follower = JointSpec::new(
-        "follower",
-        JointType::Continuous,
-        "spun",
-        "follower",
-        ConstTransform::from_pose(Pose::trans(0.0, 0.0, 0.3)),
-        [0.0, 0.0, 1.0],
+    b.add_joint(
+        JointSpec::of_type("float", JointType::Floating)
+            .between("root", "free")
+            .origin(ConstTransform::from_pose(Pose::trans(1.0, 0.0, 0.0)))
+            .axis([0.0; 3]),
     );
+    b.add_joint(
+        JointSpec::of_type("plane", JointType::Planar)
+            .between("free", "flat")
+            .origin(origin)
+            .axis([0.0, 0.6, 0.8]),
+    );
+    let mut follower = JointSpec::of_type("follower", JointType::Continuous)
+        .between("spun", "follower")
+        .origin(ConstTransform::from_pose(Pose::trans(0.0, 0.0, 0.3)))
+        .axis([0.0, 0.0, 1.0]);
     follower.mimic = Some(("hinge".into(), -1.5, 0.25));
     follower.flip = true;
     follower.offset = 0.1;
     b.add_joint(follower);
-    let mut slider = JointSpec::new(
-        "slider",
-        JointType::Prismatic,
-        "follower",
-        "slider",
-        ConstTransform::identity(),
-        [0.0, 0.0, -2.0],
-    );
+    let mut slider = JointSpec::of_type("slider", JointType::Prismatic)
+        .between("follower", "slider")
+        .origin(ConstTransform::identity())
+        .axis([0.0, 0.0, -2.0]);
     slider.offset = 0.05;
     b.add_joint(slider);
-    b.add_joint(JointSpec::new(
-        "to_hidden_body",
-        JointType::Fixed,
-        "slider",
-        "hidden_body",
-        ConstTransform::from_pose(Pose::rot_y(std::f64::consts::FRAC_PI_2)),
-        [0.0; 3],
-    ));
+    b.add_joint(
+        JointSpec::of_type("to_hidden_body", JointType::Fixed)
+            .between("slider", "hidden_body")
+            .origin(ConstTransform::from_pose(Pose::rot_y(
+                std::f64::consts::FRAC_PI_2,
+            )))
+            .axis([0.0; 3]),
+    );
     b.add_frame(
         "tcp",
         "slider",
@@ -378,14 +360,12 @@ fn every_robot_round_trips_to_an_equivalent_urdf() {
 fn names_with_markup_and_dashes_survive_and_control_characters_are_refused() {
     let mut b = ModelBuilder::new("a---b <&> \"q\" 'x'");
     b.add_named_link("l--0").add_named_link("l&1");
-    b.add_joint(JointSpec::new(
-        "j<1>",
-        JointType::Continuous,
-        "l--0",
-        "l&1",
-        ConstTransform::identity(),
-        [0.0, 0.0, 1.0],
-    ));
+    b.add_joint(
+        JointSpec::of_type("j<1>", JointType::Continuous)
+            .between("l--0", "l&1")
+            .origin(ConstTransform::identity())
+            .axis([0.0, 0.0, 1.0]),
+    );
     let model = b.build().unwrap();
     let back = round_trip(&model, 1e-15);
     assert_eq!(back.name(), "a---b <&> \"q\" 'x'");

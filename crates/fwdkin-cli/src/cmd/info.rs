@@ -560,14 +560,12 @@ mod tests {
         b.add_named_link("l0");
         for i in 1..=20_000 {
             b.add_named_link(format!("l{i}"));
-            b.add_joint(JointSpec::new(
-                format!("j{i}"),
-                JointType::Revolute,
-                format!("l{}", i - 1),
-                format!("l{i}"),
-                ConstTransform::identity(),
-                [0.0, 0.0, 1.0],
-            ));
+            b.add_joint(
+                JointSpec::of_type(format!("j{i}"), JointType::Revolute)
+                    .between(format!("l{}", i - 1), format!("l{i}"))
+                    .origin(ConstTransform::identity())
+                    .axis([0.0, 0.0, 1.0]),
+            );
         }
         let t = tree(&b.build().unwrap(), "");
         assert_eq!(t.lines().count(), 20_001);

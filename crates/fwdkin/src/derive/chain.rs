@@ -229,14 +229,12 @@ mod tests {
         ];
         for (i, (t, origin, axis)) in joints.into_iter().enumerate() {
             let origin = ConstTransform::from_pose(origin);
-            b.add_joint(JointSpec::new(
-                format!("j{}", i + 1),
-                t,
-                links[i],
-                links[i + 1],
-                origin,
-                axis,
-            ));
+            b.add_joint(
+                JointSpec::of_type(format!("j{}", i + 1), t)
+                    .between(links[i], links[i + 1])
+                    .origin(origin)
+                    .axis(axis),
+            );
         }
         b
     }
@@ -258,14 +256,10 @@ mod tests {
     #[test]
     fn mimic_and_helical_joints_on_the_chain_are_errors() {
         let mut b = tree(JointType::Revolute);
-        let mut j = JointSpec::new(
-            "j4",
-            JointType::Revolute,
-            "c",
-            "d",
-            ConstTransform::identity(),
-            [0.0, 0.0, 1.0],
-        );
+        let mut j = JointSpec::of_type("j4", JointType::Revolute)
+            .between("c", "d")
+            .origin(ConstTransform::identity())
+            .axis([0.0, 0.0, 1.0]);
         j.mimic = Some(("j1".into(), 1.0, 0.0));
         b.add_named_link("d").add_joint(j);
         let m = b.build().unwrap();
@@ -300,14 +294,12 @@ mod tests {
     #[test]
     fn several_leaves_need_a_named_end() {
         let mut b = tree(JointType::Revolute);
-        b.add_named_link("other").add_joint(JointSpec::new(
-            "j5",
-            JointType::Revolute,
-            "a",
-            "other",
-            ConstTransform::identity(),
-            [0.0, 0.0, 1.0],
-        ));
+        b.add_named_link("other").add_joint(
+            JointSpec::of_type("j5", JointType::Revolute)
+                .between("a", "other")
+                .origin(ConstTransform::identity())
+                .axis([0.0, 0.0, 1.0]),
+        );
         let m = b.build().unwrap();
         let e = SerialChain::extract(&m, None).unwrap_err().to_string();
         assert!(e.contains("c, other"), "{e}");

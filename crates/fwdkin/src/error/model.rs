@@ -179,6 +179,16 @@ pub enum ModelError {
         /// Upper limit as given.
         upper: f64,
     },
+    /// Limits whose width `upper − lower` overflows f64: no range can be
+    /// sampled or measured over them (each end is finite).
+    LimitsTooWide {
+        /// The joint.
+        joint: Decl,
+        /// Lower limit.
+        lower: f64,
+        /// Upper limit.
+        upper: f64,
+    },
     /// A moving joint with a zero axis.
     ZeroAxis {
         /// The joint.
@@ -353,6 +363,7 @@ impl ModelError {
         match self {
             MissingLink { joint, .. }
             | BadLimits { joint, .. }
+            | LimitsTooWide { joint, .. }
             | ZeroAxis { joint }
             | MimicOfUnknown { joint, .. }
             | MimicOfMultiDof { joint, .. }
@@ -445,6 +456,16 @@ impl fmt::Display for ModelError {
             } => write!(
                 f,
                 "joint '{joint}': limits [{}, {}] are not an interval",
+                number(*lower),
+                number(*upper)
+            ),
+            LimitsTooWide {
+                joint,
+                lower,
+                upper,
+            } => write!(
+                f,
+                "joint '{joint}': limits [{}, {}] are wider than the range of f64 (upper − lower overflows); give a narrower range",
                 number(*lower),
                 number(*upper)
             ),

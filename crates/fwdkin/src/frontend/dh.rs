@@ -142,14 +142,13 @@ impl DhTable {
                 },
                 !standard,
             );
-            let mut joint = JointSpec::new(
+            let mut joint = JointSpec::of_type(
                 row.name.clone().unwrap_or_else(|| format!("q{i}")),
                 row.joint_type,
-                format!("link{}", i - 1),
-                link.clone(),
-                value(origin, &mut unbound),
-                [0.0, 0.0, 1.0],
-            );
+            )
+            .between(format!("link{}", i - 1), link.clone())
+            .origin(value(origin, &mut unbound))
+            .axis([0.0, 0.0, 1.0]);
             joint.limits = row.limits;
             joint.offset = offset;
             joint.flip = row.flip;

@@ -389,18 +389,17 @@ impl EtsChain {
                     chain_pos += 1;
                     let link = format!("link{chain_pos}");
                     b.add_named_link(link.clone());
-                    let mut j = JointSpec::new(
+                    let mut j = JointSpec::of_type(
                         format!("q{index}"),
                         if *rotation {
                             JointType::Revolute
                         } else {
                             JointType::Prismatic
                         },
-                        format!("link{}", chain_pos - 1),
-                        link,
-                        value(std::mem::take(&mut pending)),
-                        axis.unit(),
-                    );
+                    )
+                    .between(format!("link{}", chain_pos - 1), link)
+                    .origin(value(std::mem::take(&mut pending)))
+                    .axis(axis.unit());
                     j.flip = *negated;
                     j.limits = self.limits.as_ref().map(|l| l[index - 1]);
                     joints.push((*index, j));

@@ -120,17 +120,16 @@ impl PoeChain {
             }
             let link = format!("link{i}");
             b.add_named_link(link.clone());
-            let mut j = JointSpec::new(
+            let mut j = JointSpec::of_type(
                 self.names
                     .as_ref()
                     .map(|n| n[k].clone())
                     .unwrap_or_else(|| format!("q{i}")),
                 t,
-                format!("link{k}"),
-                link,
-                trans(&self.offsets[k]),
-                h,
-            );
+            )
+            .between(format!("link{k}"), link)
+            .origin(trans(&self.offsets[k]))
+            .axis(h);
             j.limits = self.limits.as_ref().map(|l| l[k]);
             b.add_joint(j);
         }

@@ -138,17 +138,16 @@ impl ScrewChain {
                 },
                 false,
             );
-            let mut j = JointSpec::new(
+            let mut j = JointSpec::of_type(
                 self.names
                     .as_ref()
                     .map(|nm| nm[k].clone())
                     .unwrap_or_else(|| format!("q{i}")),
                 joint_type,
-                format!("link{k}"),
-                link,
-                origin,
-                axis,
-            );
+            )
+            .between(format!("link{k}"), link)
+            .origin(origin)
+            .axis(axis);
             j.limits = self.limits.as_ref().map(|l| l[k]);
             b.add_joint(j);
             q_prev = q;

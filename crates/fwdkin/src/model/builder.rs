@@ -37,30 +37,6 @@ pub struct JointSpec {
 }
 
 impl JointSpec {
-    /// A joint with no limits, offset, flip or mimic.
-    pub fn new(
-        name: impl Into<String>,
-        joint_type: JointType,
-        parent: impl Into<String>,
-        child: impl Into<String>,
-        origin: ConstTransform,
-        axis: Vec3,
-    ) -> JointSpec {
-        JointSpec {
-            name: name.into(),
-            joint_type,
-            parent: parent.into(),
-            child: child.into(),
-            origin,
-            axis,
-            limits: None,
-            offset: 0.0,
-            flip: false,
-            mimic: None,
-            extras: JointExtras::default(),
-        }
-    }
-
     /// The same joint with limits.
     pub fn with_limits(mut self, lower: f64, upper: f64) -> JointSpec {
         self.limits = Some(Limits { lower, upper });
@@ -462,6 +438,14 @@ impl ModelBuilder {
             if let Some(l) = js.limits {
                 if !l.lower.is_finite() || !l.upper.is_finite() || l.lower > l.upper {
                     problems.found(ModelError::BadLimits {
+                        joint: Decl::new(j, &js.name),
+                        lower: l.lower,
+                        upper: l.upper,
+                    })?;
+                } else if !(l.upper - l.lower).is_finite() {
+                    // Refused at the door: a sampler or a random q over
+                    // this range would compute with an infinite width.
+                    problems.found(ModelError::LimitsTooWide {
                         joint: Decl::new(j, &js.name),
                         lower: l.lower,
                         upper: l.upper,
@@ -1053,22 +1037,18 @@ mod tests {
             .add_named_link("base")
             .add_named_link("mid");
         // Declared child-first, to check the topological ordering.
-        b.add_joint(JointSpec::new(
-            "j2",
-            JointType::Prismatic,
-            "mid",
-            "tip",
-            ConstTransform::from_pose(Pose::trans(1.0, 0.0, 0.0)),
-            [0.0, 0.0, 2.0],
-        ));
-        b.add_joint(JointSpec::new(
-            "j1",
-            JointType::Revolute,
-            "base",
-            "mid",
-            ConstTransform::identity(),
-            [0.0, 0.0, 1.0],
-        ));
+        b.add_joint(
+            JointSpec::of_type("j2", JointType::Prismatic)
+                .between("mid", "tip")
+                .origin(ConstTransform::from_pose(Pose::trans(1.0, 0.0, 0.0)))
+                .axis([0.0, 0.0, 2.0]),
+        );
+        b.add_joint(
+            JointSpec::of_type("j1", JointType::Revolute)
+                .between("base", "mid")
+                .origin(ConstTransform::identity())
+                .axis([0.0, 0.0, 1.0]),
+        );
         b
     }
 
@@ -1088,14 +1068,12 @@ mod tests {
     #[test]
     fn rejects_broken_trees() {
         let mut b = two_link_tree();
-        b.add_joint(JointSpec::new(
-            "j3",
-            JointType::Fixed,
-            "tip",
-            "mid",
-            ConstTransform::identity(),
-            [0.0; 3],
-        ));
+        b.add_joint(
+            JointSpec::of_type("j3", JointType::Fixed)
+                .between("tip", "mid")
+                .origin(ConstTransform::identity())
+                .axis([0.0; 3]),
+        );
         let e = b.build().unwrap_err().to_string();
         assert!(e.contains("child of two joints"), "{e}");
 
@@ -1106,14 +1084,12 @@ mod tests {
 
         let mut b = ModelBuilder::new("z");
         b.add_named_link("a").add_named_link("b");
-        b.add_joint(JointSpec::new(
-            "j",
-            JointType::Revolute,
-            "a",
-            "b",
-            ConstTransform::identity(),
-            [0.0; 3],
-        ));
+        b.add_joint(
+            JointSpec::of_type("j", JointType::Revolute)
+                .between("a", "b")
+                .origin(ConstTransform::identity())
+                .axis([0.0; 3]),
+        );
         let e = b.build().unwrap_err().to_string();
         assert!(e.contains("zero axis"), "{e}");
     }

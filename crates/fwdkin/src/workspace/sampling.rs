@@ -535,14 +535,12 @@ mod tests {
         use crate::model::{JointSpec, ModelBuilder};
         let mut b = ModelBuilder::new("wheel");
         b.add_named_link("base").add_named_link("wheel");
-        b.add_joint(JointSpec::new(
-            "spin",
-            JointType::Continuous,
-            "base",
-            "wheel",
-            ConstTransform::identity(),
-            [0.0, 0.0, 1.0],
-        ));
+        b.add_joint(
+            JointSpec::of_type("spin", JointType::Continuous)
+                .between("base", "wheel")
+                .origin(ConstTransform::identity())
+                .axis([0.0, 0.0, 1.0]),
+        );
         let m = b.build().unwrap();
         let r = joint_ranges(&m, &[]).unwrap();
         assert_eq!((r[0].lower, r[0].upper, r[0].full_turn), (-PI, PI, true));
@@ -607,14 +605,12 @@ mod tests {
         use crate::model::{JointSpec, ModelBuilder};
         let mut b = ModelBuilder::new("ball");
         b.add_named_link("base").add_named_link("arm");
-        b.add_joint(JointSpec::new(
-            "shoulder",
-            JointType::Ball,
-            "base",
-            "arm",
-            ConstTransform::identity(),
-            [0.0, 0.0, 1.0],
-        ));
+        b.add_joint(
+            JointSpec::of_type("shoulder", JointType::Ball)
+                .between("base", "arm")
+                .origin(ConstTransform::identity())
+                .axis([0.0, 0.0, 1.0]),
+        );
         b.build().unwrap()
     }
 

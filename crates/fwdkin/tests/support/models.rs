@@ -175,14 +175,12 @@ pub fn serial(
     b.add_named_link("link0");
     for (i, (t, origin, axis)) in joints.into_iter().enumerate() {
         b.add_named_link(format!("link{}", i + 1));
-        b.add_joint(JointSpec::new(
-            format!("q{}", i + 1),
-            t,
-            format!("link{i}"),
-            format!("link{}", i + 1),
-            origin,
-            axis,
-        ));
+        b.add_joint(
+            JointSpec::of_type(format!("q{}", i + 1), t)
+                .between(format!("link{i}"), format!("link{}", i + 1))
+                .origin(origin)
+                .axis(axis),
+        );
     }
     b.add_frame("tool", format!("link{n}"), tool);
     b.set_params(params, unbound);

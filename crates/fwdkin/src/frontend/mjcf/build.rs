@@ -221,14 +221,12 @@ pub(super) fn build(files: &Files, name: &str, world: &RawBody) -> Result<(Model
         }
         if prev != link_names[i] {
             let weld = joint_names.fresh(&format!("{}_fixed", link_names[i]));
-            builder.add_joint(JointSpec::new(
-                weld,
-                JointType::Fixed,
-                prev,
-                link_names[i].clone(),
-                ConstTransform::from_pose(pending),
-                [1.0, 0.0, 0.0],
-            ));
+            builder.add_joint(
+                JointSpec::of_type(weld, JointType::Fixed)
+                    .between(prev, link_names[i].clone())
+                    .origin(ConstTransform::from_pose(pending))
+                    .axis([1.0, 0.0, 0.0]),
+            );
         }
     }
     for (n, link, placement) in frames {
@@ -276,7 +274,10 @@ fn joint_spec(
         JointKind::Ball => JointType::Ball,
         JointKind::Free => JointType::Free,
     };
-    let mut spec = JointSpec::new(name, joint_type, parent, child, origin, j.axis);
+    let mut spec = JointSpec::of_type(name, joint_type)
+        .between(parent, child)
+        .origin(origin)
+        .axis(j.axis);
     match joint_type {
         // qpos0: no rotation (ball); the body's declared pose (free).
         JointType::Ball => qpos0.extend([1.0, 0.0, 0.0, 0.0]),

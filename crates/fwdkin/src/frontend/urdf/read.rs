@@ -727,7 +727,10 @@ fn read_joint(src: &mut Source, node: Node) -> Result<RawJoint> {
         extras.k_position = number(src, s, "k_position", &w)?;
         extras.k_velocity = number(src, s, "k_velocity", &w)?;
     }
-    let mut spec = JointSpec::new(name, joint_type, parent, child_name, origin, axis);
+    let mut spec = JointSpec::of_type(name, joint_type)
+        .between(parent, child_name)
+        .origin(origin)
+        .axis(axis);
     spec.limits = limits;
     spec.mimic = mimic;
     spec.extras = extras;
