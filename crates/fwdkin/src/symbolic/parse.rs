@@ -117,7 +117,14 @@ struct Parser<'a, A: Algebra> {
     pos: usize,
     symbols: &'a Symbols,
     alg: A,
+    /// How many atoms (groups, function arguments, signs) are open.
+    depth: usize,
 }
+
+/// How deep groups, function calls and signs may nest: the parser recurses
+/// on them, so a bound keeps `((((…))))` of any length from overflowing the
+/// stack; hand-written closed forms stay far below it.
+pub(crate) const MAX_DEPTH: usize = 64;
 
 /// Parses `text` over `symbols` (see [`super::SymbolicFk::parse`]).
 pub fn parse(text: &str, symbols: &Symbols) -> Result<SymExpr> {
@@ -138,6 +145,7 @@ fn run<A: Algebra>(text: &str, symbols: &Symbols, alg: A) -> Result<A::V> {
         pos: 0,
         symbols,
         alg,
+        depth: 0,
     };
     let e = p.sum()?;
     p.skip_space();
@@ -290,6 +298,19 @@ impl<A: Algebra> Parser<'_, A> {
 
     fn atom(&mut self) -> Result<A::V> {
         self.skip_space();
+        if self.depth >= MAX_DEPTH {
+            return Err(self.error(&format!(
+                "expression nested too deeply (more than {MAX_DEPTH} levels of parentheses, \
+                 functions or signs)"
+            )));
+        }
+        self.depth += 1;
+        let e = self.atom_within_depth();
+        self.depth -= 1;
+        e
+    }
+
+    fn atom_within_depth(&mut self) -> Result<A::V> {
         let Some(c) = self.peek() else {
             return Err(self.error("expected a term"));
         };
@@ -435,6 +456,40 @@ mod tests {
             value: None,
         });
         s
+    }
+
+    #[test]
+    fn parse_of_100k_nested_parentheses_is_a_located_error_not_a_stack_overflow() {
+        let text = format!("{}l1{}", "(".repeat(100_000), ")".repeat(100_000));
+        let e = std::thread::Builder::new()
+            .stack_size(1024 * 1024)
+            .spawn(move || parse(&text, &symbols()).unwrap_err().to_string())
+            .unwrap()
+            .join()
+            .expect("no stack overflow");
+        // The error sits at the first '(' past the bound.
+        assert_eq!(
+            e,
+            format!(
+                "1:{}: expression nested too deeply (more than {MAX_DEPTH} levels of \
+                 parentheses, functions or signs), found '('",
+                MAX_DEPTH + 1
+            )
+        );
+        // Signs nest the same way; the bound itself parses.
+        let e = parse(&"-".repeat(100_000), &symbols())
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("nested too deeply"), "{e}");
+        let ok = format!(
+            "{}l1{}",
+            "(".repeat(MAX_DEPTH - 1),
+            ")".repeat(MAX_DEPTH - 1)
+        );
+        assert_eq!(
+            parse(&ok, &symbols()).unwrap(),
+            parse("l1", &symbols()).unwrap()
+        );
     }
 
     #[test]
