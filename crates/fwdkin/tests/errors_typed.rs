@@ -152,3 +152,21 @@ fn urdf_limits_whose_width_overflows_are_a_located_error() {
         .replace("\"1e308", "\"8e307");
     assert!(fwdkin::frontend::urdf::load_str(&ok, None).is_ok());
 }
+
+#[test]
+fn mjcf_builder_errors_are_placed_at_the_joint_element() {
+    let xml = "<mujoco>\n<worldbody>\n<body name=\"a\">\n<joint name=\"s\" type=\"slide\" axis=\"1 0 0\" limited=\"true\" range=\"-1e308 1e308\"/>\n</body>\n</worldbody>\n</mujoco>\n";
+    let e = fwdkin::frontend::mjcf::load_str(xml, Some("t.xml")).unwrap_err();
+    let Error::Model {
+        location: Some(at),
+        error,
+    } = &e
+    else {
+        panic!("{e:?}")
+    };
+    assert_eq!((at.line, at.column), (4, 1), "{e}");
+    assert!(
+        matches!(**error, ModelError::LimitsTooWide { ref joint, .. } if joint.name == "s"),
+        "{e:?}"
+    );
+}

@@ -14,9 +14,9 @@
 //! pose, the body's own `pos` and `quat` are only qpos0, as in MuJoCo.
 
 use super::bodies::{JointKind, RawBody, RawJoint};
-use super::source::Files;
+use super::source::{At, Files};
 use crate::elementary::ConstTransform;
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::model::{JointSpec, JointType, Link, ModelBuilder};
 use crate::pose::Pose;
 use crate::Model;
@@ -144,6 +144,8 @@ pub(super) fn build(files: &Files, name: &str, world: &RawBody) -> Result<(Model
     let mut internal = Names(link_names.iter().cloned().collect());
     let mut qpos0 = Vec::new();
     let mut joint_id = 0;
+    // Each builder joint's element (a weld's: its body), to place builder errors.
+    let mut joint_at: Vec<At> = Vec::new();
     for (i, (b, parent)) in bodies.iter().enumerate() {
         builder.add_link(
             Link {
@@ -216,6 +218,7 @@ pub(super) fn build(files: &Files, name: &str, world: &RawBody) -> Result<(Model
                 &mut qpos0,
             );
             builder.add_joint(spec);
+            joint_at.push(j.at);
             pending = Pose::from_translation(anchor.map(|v| -v));
             prev = child;
         }
@@ -227,6 +230,7 @@ pub(super) fn build(files: &Files, name: &str, world: &RawBody) -> Result<(Model
                     .origin(ConstTransform::from_pose(pending))
                     .axis([1.0, 0.0, 0.0]),
             );
+            joint_at.push(b.at);
         }
     }
     for (n, link, placement) in frames {
@@ -236,7 +240,19 @@ pub(super) fn build(files: &Files, name: &str, world: &RawBody) -> Result<(Model
             ConstTransform::from_pose(placement),
         );
     }
-    let model = builder.build()?;
+    let model = builder.build().map_err(|e| match e {
+        Error::Model {
+            location: None,
+            error,
+        } => Error::Model {
+            location: error
+                .joint()
+                .and_then(|j| joint_at.get(j.index))
+                .map(|&at| files.location(at)),
+            error,
+        },
+        other => other,
+    })?;
     // An alias that is the frame's own name, or (a body called `site:x`)
     // another frame's, is left out: the real name wins.
     let aliases: Vec<(String, usize)> = aliases
