@@ -70,7 +70,19 @@ pub fn isa() -> &'static str {
 /// results agree with every other path, see the module docs). Errors with
 /// a one-line message when this CPU cannot run it.
 pub fn force(isa: Isa) -> crate::Result<()> {
-    fwdkin_isa::force(isa).map_err(|e| crate::Error::Unsupported(e.to_string()))
+    fwdkin_isa::force(isa).map_err(|_| {
+        crate::Error::unsupported(
+            format!("instruction-set path '{}'", isa.name()),
+            format!(
+                "not supported by this CPU (supported: {})",
+                Isa::supported()
+                    .iter()
+                    .map(|i| i.name())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        )
+    })
 }
 
 /// Defines `fn NAME(args) -> R` that runs the `#[inline(always)]` function

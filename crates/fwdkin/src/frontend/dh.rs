@@ -101,10 +101,12 @@ impl DhTable {
                 JointType::Revolute => false,
                 JointType::Prismatic => true,
                 other => {
-                    return Err(crate::Error::InvalidModel(format!(
-                        "DH row {i}: joint type must be revolute or prismatic, not {}",
-                        other.name()
-                    )))
+                    return Err(crate::error::ModelError::JointTypeNotAllowed {
+                        subject: format!("DH row {i}"),
+                        joint_type: other,
+                        allowed: "revolute or prismatic",
+                    }
+                    .into())
                 }
             };
             // The column that the joint variable replaces adds to the offset
@@ -140,14 +142,13 @@ impl DhTable {
                 },
                 !standard,
             );
-            let mut joint = JointSpec::new(
+            let mut joint = JointSpec::of_type(
                 row.name.clone().unwrap_or_else(|| format!("q{i}")),
                 row.joint_type,
-                format!("link{}", i - 1),
-                link.clone(),
-                value(origin, &mut unbound),
-                [0.0, 0.0, 1.0],
-            );
+            )
+            .between(format!("link{}", i - 1), link.clone())
+            .origin(value(origin, &mut unbound))
+            .axis([0.0, 0.0, 1.0]);
             joint.limits = row.limits;
             joint.offset = offset;
             joint.flip = row.flip;
