@@ -125,41 +125,25 @@ pub struct Coordinates {
 }
 
 /// The operational-space coordinates x = [p; φ] of a pose (angles in
-/// degrees with `deg`). Not for [`Repr::Matrix`].
+/// degrees with `deg`), from [`fwdkin::opspace::Coordinates`]. Not for
+/// [`Repr::Matrix`].
 pub fn operational_coordinates(pose: &Pose, repr: Repr, deg: bool) -> Result<Coordinates, String> {
-    use fwdkin::orientation::Representation as R;
-    let angle = |x: f64| if deg { x.to_degrees() } else { x };
-    if repr == Repr::Planar {
-        let x = fwdkin::analysis::planar_coordinates(pose);
-        return Ok(Coordinates {
-            labels: vec!["px", "py", "phi"],
-            values: vec![x[0], x[1], angle(x[2])],
-            note: None,
-        });
-    }
-    let o = repr
-        .orientation()
-        .ok_or("the matrix representation has no coordinates")?;
-    let (mut phi, singular) = o.components(&pose.rotation);
-    match o {
-        R::Quaternion | R::Matrix => {}
-        R::AxisAngle => phi[3] = angle(phi[3]),
-        _ => phi.iter_mut().for_each(|v| *v = angle(*v)),
-    }
-    let note = singular.then_some(match o {
-        R::Rpy => "pitch = ±π/2: the angles are not unique (only yaw ∓ roll is); roll set to 0",
-        R::Zyz => "β = 0 or π: the angles are not unique (only α ± γ is); γ set to 0",
-        R::AxisAngle => "angle 0 or π: the axis is not unique",
-        _ => "angle π: r and −r are the same rotation",
-    });
-    let mut labels = vec!["x", "y", "z"];
-    labels.extend_from_slice(o.labels());
-    let mut values = pose.translation.to_vec();
-    values.extend(phi);
+    let c = match repr {
+        Repr::Planar => fwdkin::opspace::Coordinates::Planar,
+        _ => fwdkin::opspace::Coordinates::Spatial(
+            repr.orientation()
+                .ok_or("the matrix representation has no coordinates")?,
+        ),
+    };
+    let x = if deg {
+        c.of_in_degrees(pose)
+    } else {
+        c.of(pose)
+    };
     Ok(Coordinates {
-        labels,
-        values,
-        note,
+        labels: c.labels(),
+        values: x.values,
+        note: if x.singular { c.singularity() } else { None },
     })
 }
 
@@ -367,11 +351,18 @@ pub fn check_limits(
     strict: bool,
     context: Option<&str>,
 ) -> CmdResult {
-    for ((v, &x), &shown) in model.variables().iter().zip(q).zip(q_user) {
+    // Which values are outside is the library's call; how they are shown
+    // (the user's units, the context, --strict) is the CLI's.
+    for violation in model.limit_violations(q) {
+        let fwdkin::Error::OutOfLimits { joint, .. } = &violation else {
+            return Err(violation.to_string());
+        };
+        let Ok(i) = model.variable_index(joint) else {
+            return Err(violation.to_string());
+        };
+        let v = &model.variables()[i];
         let Some(l) = v.limits else { continue };
-        if l.contains(x) {
-            continue;
-        }
+        let shown = q_user.get(i).copied().unwrap_or(q[i]);
         let limits = if deg && v.angular {
             format!(
                 "[{}°, {}°]",

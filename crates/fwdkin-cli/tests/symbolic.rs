@@ -114,7 +114,7 @@ fn symbolic_bad_input_is_a_one_line_error() {
                 "--name",
                 "1x",
             ][..],
-            "--name '1x' is not an identifier",
+            "--name: '1x' is not a Rust identifier",
         ),
         (
             &["symbolic", "builtin:nope"][..],

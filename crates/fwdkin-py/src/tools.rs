@@ -188,9 +188,9 @@ pub fn symbolic(
     Ok(match format {
         "text" => fk.to_text(),
         "latex" => fk.to_latex(),
-        "python" => fk.to_code(Language::Python, name),
-        "rust" => fk.to_code(Language::Rust, name),
-        "c" => fk.to_code(Language::C, name),
+        "python" => fk.to_code(Language::Python, name)?,
+        "rust" => fk.to_code(Language::Rust, name)?,
+        "c" => fk.to_code(Language::C, name)?,
         other => {
             return Err(Error::Unsupported(format!(
                 "unknown symbolic format '{other}': expected text, latex, python, rust or c"

@@ -13,15 +13,7 @@ use std::time::Duration;
 const ARMS: [&str; 2] = ["puma560", "panda-mdh"];
 
 fn random_configs(model: &fwdkin::Model, n: usize) -> Vec<f64> {
-    let ranges = workspace::joint_ranges(model, &[]).unwrap();
-    let mut rng = workspace::rng::Xoshiro256::seed_from(1);
-    let mut qs = vec![0.0; n * ranges.len()];
-    for (v, r) in ranges.iter().enumerate() {
-        for x in &mut qs[v * n..(v + 1) * n] {
-            *x = r.lower + rng.next_f64() * (r.upper - r.lower);
-        }
-    }
-    qs
+    fwdkin::random::random_configurations_soa(model, n, &mut fwdkin::random::Rng::new(1))
 }
 
 fn positions(c: &mut Criterion) {

@@ -285,25 +285,6 @@ pub struct Analysis {
     pub search_complete: bool,
 }
 
-/// A small deterministic generator (SplitMix64), so that analyses repeat.
-#[derive(Clone, Debug)]
-pub struct SplitMix64(u64);
-
-impl SplitMix64 {
-    /// A generator from a seed.
-    pub fn new(seed: u64) -> Self {
-        SplitMix64(seed)
-    }
-    /// The next 64 random bits.
-    pub fn next_u64(&mut self) -> u64 {
-        crate::workspace::rng::splitmix64(&mut self.0)
-    }
-    /// Uniform in [0, 1).
-    pub fn next_f64(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
 /// The most configurations [`analyze`] samples (each costs a Jacobian and a
 /// rank; the singularity search sweeps at most 12 of them): a bound on its
 /// time, whatever number is asked for.
@@ -315,38 +296,6 @@ pub const MAX_SAMPLES: usize = 1_000_000;
 /// many samples the model allows); the singularity search stops there and
 /// says so ([`Analysis::search_complete`]).
 pub const MAX_WORK: u64 = 2_000_000_000;
-
-/// A random configuration: each variable uniform in its range, and each ball
-/// or free joint's quaternion a uniform random rotation
-/// ([`crate::workspace::rng::uniform_quaternion`]).
-pub fn random_q(model: &Model, ranges: &[(f64, f64)], rng: &mut SplitMix64) -> Vec<f64> {
-    let mut q: Vec<f64> = ranges
-        .iter()
-        .map(|&(lo, hi)| lo + (hi - lo) * rng.next_f64())
-        .collect();
-    for joint in model.joints() {
-        if let Some(at) = joint.quaternion_at() {
-            let u = [rng.next_f64(), rng.next_f64(), rng.next_f64()];
-            q[at..at + 4].copy_from_slice(&crate::workspace::rng::uniform_quaternion(u));
-        }
-    }
-    q
-}
-
-/// The range each variable is sampled over: its limits, else [−π, π] for
-/// angles and [−1, 1] m for lengths (a quaternion's components: [−1, 1],
-/// though [`random_q`] draws quaternions as uniform rotations).
-pub fn sample_ranges(model: &Model) -> Vec<(f64, f64)> {
-    model
-        .variables()
-        .iter()
-        .map(|v| match v.limits {
-            Some(l) => (l.lower, l.upper),
-            None if v.angular => (-std::f64::consts::PI, std::f64::consts::PI),
-            None => (-1.0, 1.0),
-        })
-        .collect()
-}
 
 /// Determinant of the minor `rows × cols` of a Jacobian.
 fn minor_det(j: &Jacobian, rows: &[usize], cols: &[usize]) -> f64 {
@@ -440,8 +389,8 @@ pub fn analyze_within(model: &Model, opts: &AnalysisOptions, max_work: u64) -> R
     let velocity_names = model.velocity_names();
     let n = cols.len();
     let m = task.m();
-    let ranges = sample_ranges(model);
-    let mut rng = SplitMix64::new(opts.seed);
+    let ranges = crate::random::configuration_ranges(model);
+    let mut rng = crate::random::Rng::new(opts.seed);
     let mut data = model.data();
     let mut jac = Jacobian::zeros(model.nv());
     // Only the starts the singularity search sweeps are kept (at most 12 of
@@ -451,7 +400,7 @@ pub fn analyze_within(model: &Model, opts: &AnalysisOptions, max_work: u64) -> R
     let mut jacobian_rank = 0;
     let samples = opts.samples.max(1);
     for _ in 0..samples {
-        let q = random_q(model, &ranges, &mut rng);
+        let q = crate::random::random_configuration_in(model, &ranges, &mut rng);
         model.jacobian_into(&q, frame, Reference::World, &mut data, &mut jac)?;
         let r = jac.rank(&task.rows);
         if r > jacobian_rank {
@@ -626,17 +575,6 @@ mod tests {
         // x along z: the approach axis gives the angle (Siciliano's tool frame).
         let p = Pose::rot_z(0.7) * Pose::rot_y(std::f64::consts::FRAC_PI_2);
         assert!((planar_coordinates(&p)[2] - 0.7).abs() < 1e-15);
-    }
-
-    #[test]
-    fn splitmix_is_deterministic_and_in_range() {
-        let mut a = SplitMix64::new(7);
-        let mut b = SplitMix64::new(7);
-        for _ in 0..100 {
-            let x = a.next_f64();
-            assert!((0.0..1.0).contains(&x));
-            assert_eq!(x, b.next_f64());
-        }
     }
 
     /// A serial chain of `n` revolute joints about alternating z and y.

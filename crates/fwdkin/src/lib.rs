@@ -123,8 +123,10 @@ pub mod orientation;
 pub mod package;
 pub mod plan;
 pub mod pose;
+pub mod random;
 pub mod sincos;
 pub mod symbolic;
+mod tree;
 pub mod workspace;
 
 pub use dispatch::isa;

@@ -100,6 +100,49 @@ impl Coordinates {
         }
     }
 
+    /// Whether component `i` is an angle (radians; shown in degrees on
+    /// request): the planar φ, and every orientation component except a
+    /// quaternion's and an axis-angle's axis.
+    pub fn is_angle(self, i: usize) -> bool {
+        match self {
+            Coordinates::Planar => i == 2,
+            Coordinates::Spatial(Representation::Quaternion | Representation::Matrix) => false,
+            Coordinates::Spatial(Representation::AxisAngle) => i == 6,
+            Coordinates::Spatial(_) => (3..self.len()).contains(&i),
+        }
+    }
+
+    /// The coordinates of `pose` with every angle ([`Coordinates::is_angle`])
+    /// in degrees.
+    pub fn of_in_degrees(self, pose: &Pose) -> Vector {
+        let mut x = self.of(pose);
+        for (i, v) in x.values.iter_mut().enumerate() {
+            if self.is_angle(i) {
+                *v = v.to_degrees();
+            }
+        }
+        x
+    }
+
+    /// What is not unique where [`Vector::singular`] is set, in words, and
+    /// which value fwdkin then sets (`None` for the planar coordinates,
+    /// which have no singularity).
+    pub fn singularity(self) -> Option<&'static str> {
+        match self {
+            Coordinates::Planar => None,
+            Coordinates::Spatial(r) => Some(match r {
+                Representation::Rpy => {
+                    "pitch = ±π/2: the angles are not unique (only yaw ∓ roll is); roll set to 0"
+                }
+                Representation::Zyz => {
+                    "β = 0 or π: the angles are not unique (only α ± γ is); γ set to 0"
+                }
+                Representation::AxisAngle => "angle 0 or π: the axis is not unique",
+                _ => "angle π: r and −r are the same rotation",
+            }),
+        }
+    }
+
     /// As [`Coordinates::of`], into `out` (of length [`Coordinates::len`]);
     /// returns whether the set is not unique.
     pub fn write(self, pose: &Pose, out: &mut [f64]) -> bool {
@@ -137,6 +180,36 @@ pub fn relative(world_t_a: &Pose, world_t_b: &Pose) -> Pose {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn degrees_convert_only_the_angles() {
+        let pose = Pose::trans(0.5, -1.0, 2.0) * Pose::rot_z(std::f64::consts::FRAC_PI_2);
+        let aa = Coordinates::Spatial(Representation::AxisAngle).of_in_degrees(&pose);
+        // Axis z, angle 90°: the position and the axis stay as they are.
+        let want = [0.5, -1.0, 2.0, 0.0, 0.0, 1.0, 90.0];
+        for (g, w) in aa.values.iter().zip(want) {
+            assert!((g - w).abs() < 1e-12, "{:?}", aa.values);
+        }
+        let q = Coordinates::Spatial(Representation::Quaternion).of_in_degrees(&pose);
+        assert!(
+            (q.values[3] - 0.5f64.sqrt()).abs() < 1e-15,
+            "{:?}",
+            q.values
+        );
+        let p = Coordinates::Planar.of_in_degrees(&pose);
+        assert!((p.values[2] - 90.0).abs() < 1e-12 && p.values[0] == 0.5);
+        let rpy = Coordinates::Spatial(Representation::Rpy).of_in_degrees(&pose);
+        assert!((rpy.values[5] - 90.0).abs() < 1e-12 && rpy.values[2] == 2.0);
+    }
+
+    #[test]
+    fn gimbal_lock_is_flagged_and_explained() {
+        let c = Coordinates::Spatial(Representation::Rpy);
+        let x = c.of(&Pose::rot_y(std::f64::consts::FRAC_PI_2));
+        assert!(x.singular);
+        assert!(c.singularity().unwrap().contains("roll set to 0"));
+        assert_eq!(Coordinates::Planar.singularity(), None);
+    }
 
     /// The numbers of a rotation about z by 90° and a shift, worked by hand.
     #[test]

@@ -144,7 +144,7 @@ fn reference_walk_and_compiled_plan_agree() {
 /// Random q: positions and angles in [−1, 1], quaternions not normalised
 /// (components in [−1, 1]), so the normalisation is exercised too.
 fn random_configurations(m: &Model, n: usize, seed: u64) -> Vec<Vec<f64>> {
-    let mut rng = fwdkin::analysis::SplitMix64::new(seed);
+    let mut rng = fwdkin::random::Rng::new(seed);
     (0..n)
         .map(|_| {
             (0..m.nq())

@@ -6,7 +6,7 @@
 
 use fwdkin::escape::{c_string, python_string, rust_string, toml_string, xml_text};
 use fwdkin::frontend::dh::{Convention, DhRow, DhTable};
-use fwdkin::workspace::rng::Xoshiro256;
+use fwdkin::random::Rng;
 use std::process::Command;
 
 const PIECES: &[&str] = &[
@@ -48,7 +48,7 @@ const PIECES: &[&str] = &[
 
 /// `n` random names, each of 1 to 6 hostile pieces.
 fn hostile_names(seed: u64, n: usize) -> Vec<String> {
-    let mut rng = Xoshiro256::seed_from(seed);
+    let mut rng = Rng::new(seed);
     let mut names: Vec<String> = Vec::new();
     while names.len() < n {
         let k = 1 + (rng.next_u64() % 6) as usize;

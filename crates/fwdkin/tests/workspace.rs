@@ -223,10 +223,7 @@ fn unlimited_joint_without_range_is_an_error() {
     let e = workspace::sample(&planar2r(1.0, 1.0), &o, None)
         .unwrap_err()
         .to_string();
-    assert_eq!(
-        e,
-        "joint 'q1' (revolute) has no limits: give it a range, e.g. --range q1=LO:HI"
-    );
+    assert_eq!(e, "joint 'q1' (revolute) has no limits: give it a range");
 }
 
 #[test]

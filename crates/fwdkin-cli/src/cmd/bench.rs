@@ -1,7 +1,7 @@
 //! `fwdkin bench`: what FK costs for a model on this machine.
 //!
-//! On random configurations within the joint limits (±π where there are
-//! none; fixed seed) it times, as medians over repeated runs:
+//! On random configurations within the joint limits (±π rad or ±1 m where
+//! there are none; fixed seed) it times, as medians over repeated runs:
 //! single-configuration FK of every link and frame
 //! ([`fwdkin::Model::forward_kinematics`]), and batched FK of the
 //! end-effector (leaf) frames' poses ([`fwdkin::batch::BatchFk`]) on one
@@ -47,30 +47,28 @@ pub enum Statistic {
     Min,
 }
 
-/// Random configurations within the limits, structure of arrays (`qs[v * n + i]`).
+/// Random configurations within the limits ([`fwdkin::random`]: ±π for
+/// angles and ±1 m for lengths without limits), structure of arrays
+/// (`qs[v * n + i]`), from a fixed seed: the same configurations every run.
 fn random_configs(model: &Model, n: usize) -> Vec<f64> {
-    // The workspace sampler's generator, from a fixed seed: the same configurations every run.
-    let mut rng = fwdkin::workspace::rng::Xoshiro256::seed_from(0x9E37_79B9_7F4A_7C15);
-    let mut qs = vec![0.0; model.dof() * n];
-    for (v, var) in model.variables().iter().enumerate() {
-        let (lo, hi) = var
-            .limits
-            .map_or((-std::f64::consts::PI, std::f64::consts::PI), |l| {
-                (l.lower, l.upper)
-            });
-        for i in 0..n {
-            qs[v * n + i] = lo + rng.next_f64() * (hi - lo);
-        }
-    }
-    qs
+    let mut rng = fwdkin::random::Rng::new(0x9E37_79B9_7F4A_7C15);
+    fwdkin::random::random_configurations_soa(model, n, &mut rng)
 }
 
 /// Median (or minimum) over `reps` runs of `f` of the time per item, in ns;
 /// each run repeats `f` (which handles `items` items) for at least 2 ms.
-fn time_ns(stat: Statistic, reps: usize, items: usize, mut f: impl FnMut()) -> f64 {
-    f(); // warm-up
+/// The warm-up run's error (a configuration whose FK overflows) is returned
+/// before anything is timed.
+fn time_ns(
+    stat: Statistic,
+    reps: usize,
+    items: usize,
+    mut f: impl FnMut() -> fwdkin::Result<()>,
+) -> Result<f64, String> {
+    // Warm-up, and the check that every configuration evaluates.
+    f().map_err(|e| format!("a random configuration within the limits: {e}"))?;
     let start = Instant::now();
-    f();
+    let _ = f();
     let once = start.elapsed().as_secs_f64().max(1e-9);
     let passes = ((2e-3 / once).ceil() as usize).max(1);
     // Ctrl-C ends the repetitions early; `run` then reports the interruption.
@@ -79,16 +77,17 @@ fn time_ns(stat: Statistic, reps: usize, items: usize, mut f: impl FnMut()) -> f
         .map(|_| {
             let t = Instant::now();
             for _ in 0..passes {
-                f();
+                // Same inputs as the checked warm-up: no error here.
+                let _ = f();
             }
             t.elapsed().as_secs_f64() * 1e9 / (passes * items) as f64
         })
         .collect();
     samples.sort_by(f64::total_cmp);
-    match stat {
+    Ok(match stat {
         Statistic::Median => samples[samples.len() / 2],
         Statistic::Min => samples[0],
-    }
+    })
 }
 
 /// Checks `--configs` and `--reps` against their limits, and the memory the
@@ -146,31 +145,30 @@ pub fn run(args: Args) -> CmdResult {
     let mut data = model.data();
     let single = time_ns(args.statistic, args.reps, n, || {
         for q in &configs {
-            model
-                .forward_kinematics(black_box(q), &mut data)
-                .expect("configurations are valid");
+            model.forward_kinematics(black_box(q), &mut data)?;
         }
         black_box(&data.o_m_frame);
-    });
+        Ok(())
+    })?;
 
     let batch = BatchFk::new(&model, &ee).map_err(|e| e.to_string())?;
     let mut out = vec![Pose::IDENTITY; n * ee.len()];
     let one_thread = time_ns(args.statistic, args.reps, n, || {
-        batch.poses(black_box(&qs), &mut out).expect("valid batch");
+        batch.poses(black_box(&qs), &mut out)?;
         black_box(&out);
-    });
+        Ok(())
+    })?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .map_err(|e| format!("cannot start {threads} threads: {e}"))?;
     let all_threads = pool.install(|| {
         time_ns(args.statistic, args.reps, n, || {
-            batch
-                .par_poses(black_box(&qs), &mut out)
-                .expect("valid batch");
+            batch.par_poses(black_box(&qs), &mut out)?;
             black_box(&out);
+            Ok(())
         })
-    });
+    })?;
 
     // The geometric Jacobian (base axes) of the first end-effector frame:
     // alone, after FK (as a controller calls both), and batched across
@@ -179,39 +177,34 @@ pub fn run(args: Args) -> CmdResult {
     let mut jac = Jacobian::zeros(model.nv());
     let jacobian = time_ns(args.statistic, args.reps, n, || {
         for q in &configs {
-            model
-                .jacobian_into(
-                    black_box(q),
-                    jac_frame,
-                    Reference::World,
-                    &mut data,
-                    &mut jac,
-                )
-                .expect("configurations are valid");
+            model.jacobian_into(
+                black_box(q),
+                jac_frame,
+                Reference::World,
+                &mut data,
+                &mut jac,
+            )?;
         }
         black_box(&jac);
-    });
+        Ok(())
+    })?;
     let fk_jacobian = time_ns(args.statistic, args.reps, n, || {
         for q in &configs {
-            model
-                .forward_kinematics(black_box(q), &mut data)
-                .expect("configurations are valid");
-            model
-                .jacobian_into(q, jac_frame, Reference::World, &mut data, &mut jac)
-                .expect("configurations are valid");
+            model.forward_kinematics(black_box(q), &mut data)?;
+            model.jacobian_into(q, jac_frame, Reference::World, &mut data, &mut jac)?;
         }
         black_box(&jac);
-    });
+        Ok(())
+    })?;
     let m = n.min(JACOBIAN_BATCH);
     let batch_jac = BatchJacobian::new(&model, jac_frame).map_err(|e| e.to_string())?;
     let jac_qs = fwdkin::batch::to_soa(&model, &configs[..m]).map_err(|e| e.to_string())?;
     let mut jac_out = vec![0.0; m * 6 * model.nv()];
     let batch_jacobian = time_ns(args.statistic, args.reps, m, || {
-        batch_jac
-            .jacobians(black_box(&jac_qs), &mut jac_out)
-            .expect("valid batch");
+        batch_jac.jacobians(black_box(&jac_qs), &mut jac_out)?;
         black_box(&jac_out);
-    });
+        Ok(())
+    })?;
 
     if crate::limits::interrupted() {
         return Err("interrupted (Ctrl-C) before the measurements were complete".into());

@@ -22,7 +22,7 @@ pub fn run(args: Args) -> CmdResult {
     let model = common::load_model(&args.model)?;
     let text = match args.format {
         Format::Text => text(&model),
-        Format::Json => serde_json::to_string(&json(&model)).expect("JSON values print") + "\n",
+        Format::Json => format!("{}\n", json(&model)),
     };
     common::out_str(&text)
 }
@@ -249,13 +249,13 @@ fn text(model: &Model) -> String {
         out += &table(&rows, "  ");
     }
 
-    let mimics: Vec<&Joint> = joints.iter().filter(|j| j.mimic.is_some()).collect();
+    let mimics: Vec<(&Joint, fwdkin::model::Mimic)> =
+        joints.iter().filter_map(|j| Some((j, j.mimic?))).collect();
     if !mimics.is_empty() {
         out += "\nmimic joints (no variable of their own):\n";
         let rows: Vec<Vec<String>> = mimics
             .iter()
-            .map(|j| {
-                let m = j.mimic.expect("filtered");
+            .map(|&(j, m)| {
                 vec![
                     j.name.clone(),
                     format!(
@@ -319,10 +319,7 @@ fn text(model: &Model) -> String {
 fn tree(model: &Model, indent: &str) -> String {
     let links = model.links();
     let joints = model.joints();
-    let mut children: Vec<Vec<usize>> = vec![Vec::new(); links.len()];
-    for (j, joint) in joints.iter().enumerate() {
-        children[joint.parent].push(j);
-    }
+    let children = model.child_joints();
     // Frames other than the link's own, shown beside the link.
     let mut extra_frames: Vec<Vec<&str>> = vec![Vec::new(); links.len()];
     for f in model.frames() {

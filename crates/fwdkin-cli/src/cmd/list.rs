@@ -35,7 +35,7 @@ pub fn run(args: Args) -> CmdResult {
                     })
                 })
                 .collect();
-            serde_json::to_string(&json!({ "builtins": list })).expect("JSON values print") + "\n"
+            format!("{}\n", json!({ "builtins": list }))
         }
         Format::Text => {
             let mut rows = vec![vec![

@@ -67,11 +67,16 @@ pub fn run(args: Args) -> CmdResult {
         Some(f) => f.clone(),
         None => default_frame(&model)?,
     };
-    if !fwdkin::escape::is_identifier(&args.name) {
-        return Err(format!(
-            "--name '{}' is not an identifier (letters, digits and '_', not starting with a digit or '__', no keyword of Rust, C or Python)",
-            args.name
-        ));
+    // Checked before the expansion: the library says why a name is refused.
+    let language = match args.format {
+        Format::Rust => Some(Language::Rust),
+        Format::C => Some(Language::C),
+        Format::Python => Some(Language::Python),
+        _ => None,
+    };
+    if let Some(lang) = language {
+        lang.check_function_name(&args.name)
+            .map_err(|e| format!("--name: {e}"))?;
     }
     let nested_text = |why: Option<String>| -> CmdResult {
         if args.format != Format::Text {
@@ -109,15 +114,26 @@ pub fn run(args: Args) -> CmdResult {
                 crate::limits::SYMBOLIC_TERMS.env
             )));
         }
-        Err(e) => return Err(e.to_string()),
+        // The library names its option; the CLI names its flag.
+        Err(e) => {
+            return Err(e
+                .to_string()
+                .replace("Options::substitute_params", "--subs"))
+        }
     };
     let out = match args.format {
         // Text is for a terminal: no control character of a name reaches it.
         Format::Text => fwdkin::escape::terminal_lines(&fk.to_text()),
         Format::Latex => fk.to_latex(),
-        Format::Rust => fk.to_code(Language::Rust, &args.name),
-        Format::C => fk.to_code(Language::C, &args.name),
-        Format::Python => fk.to_code(Language::Python, &args.name),
+        Format::Rust => fk
+            .to_code(Language::Rust, &args.name)
+            .map_err(|e| e.to_string())?,
+        Format::C => fk
+            .to_code(Language::C, &args.name)
+            .map_err(|e| e.to_string())?,
+        Format::Python => fk
+            .to_code(Language::Python, &args.name)
+            .map_err(|e| e.to_string())?,
         Format::Json => json(&fk) + "\n",
     };
     crate::out!("{out}");

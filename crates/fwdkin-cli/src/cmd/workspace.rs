@@ -89,7 +89,8 @@ pub fn run(args: Args) -> CmdResult {
     let ranges = args
         .range
         .iter()
-        .map(|r| RangeOverride::parse(r).map_err(|e| e.to_string()))
+        // The library's location is within the spec; the flag is ours to name.
+        .map(|r| RangeOverride::parse(r).map_err(|e| format!("--range:{e}")))
         .collect::<Result<Vec<_>, _>>()?;
     let options = Options {
         frame: args.frame.clone(),
@@ -103,7 +104,8 @@ pub fn run(args: Args) -> CmdResult {
         ranges,
     };
     // Checks the options (frame, ranges) before any work or file is made.
-    workspace::joint_ranges(&model, &options.ranges).map_err(|e| e.to_string())?;
+    workspace::joint_ranges(&model, &options.ranges)
+        .map_err(|e| with_range_hint(&e, &model, &options.ranges))?;
 
     crate::limits::SAMPLES.check(args.samples)?;
 
@@ -131,7 +133,7 @@ pub fn run(args: Args) -> CmdResult {
             stop.store(true, Ordering::Relaxed);
         }
         if let Some(file) = &points_out {
-            let mut file = file.lock().expect("no panics while held");
+            let mut file = file.lock().unwrap_or_else(|p| p.into_inner());
             file.add(c.first / CHUNK as u64, c.positions);
             if file.error.is_some() {
                 stop.store(true, Ordering::Relaxed);
@@ -152,7 +154,7 @@ pub fn run(args: Args) -> CmdResult {
             }
             kept_for_plot
                 .lock()
-                .expect("no panics while held")
+                .unwrap_or_else(|p| p.into_inner())
                 .extend(mine);
         }
         done.fetch_add(n as u64, Ordering::Relaxed);
@@ -169,12 +171,16 @@ pub fn run(args: Args) -> CmdResult {
         r
     });
     let written = match points_out {
-        Some(file) => Some(file.into_inner().expect("no panics while held").finish()?),
+        Some(file) => Some(
+            file.into_inner()
+                .unwrap_or_else(|p| p.into_inner())
+                .finish()?,
+        ),
         None => None,
     };
     let result = result.map_err(|e| {
         if !crate::limits::interrupted() {
-            return e.to_string();
+            return with_range_hint(&e, &model, &options.ranges);
         }
         let kept = match (&args.out, written) {
             (Some(path), Some(n)) => format!("; {path} holds the first {n} points"),
@@ -184,7 +190,9 @@ pub fn run(args: Args) -> CmdResult {
     })?;
 
     if let Some(path) = &args.plot {
-        let mut kept = kept_for_plot.into_inner().expect("no panics while held");
+        let mut kept = kept_for_plot
+            .into_inner()
+            .unwrap_or_else(|p| p.into_inner());
         kept.sort_by_key(|k| k.0);
         plot(
             path,
@@ -195,6 +203,18 @@ pub fn run(args: Args) -> CmdResult {
         )?;
     }
     print_result(&args, &model, &result)
+}
+
+/// `e` with how to give a range on this command line: the library says which
+/// range is missing or unusable, the CLI names its `--range` flag.
+fn with_range_hint(e: &fwdkin::Error, model: &fwdkin::Model, ranges: &[RangeOverride]) -> String {
+    match workspace::range_needed(model, ranges) {
+        Some(name) => format!("{e}, e.g. --range {name}=LO:HI"),
+        None if matches!(e, fwdkin::Error::NotFinite(_)) => {
+            format!("{e} (with --range JOINT=LO:HI)")
+        }
+        None => e.to_string(),
+    }
 }
 
 /// A progress bar on stderr, redrawn until `finished`.
@@ -351,7 +371,7 @@ fn plot(path: &str, spec: &str, w: &Workspace, kept: &[Kept], base: [f64; 3]) ->
     match &w.size {
         Size::Area { normal, .. } => {
             let values: Vec<f64> = points.iter().map(|p| dist(*p, base)).collect();
-            let (u, v, names) = plane_axes(*normal);
+            let (u, v, names) = workspace::plane::drawing_axes(*normal);
             let cloud = Cloud {
                 points: &points,
                 values: &values,
@@ -388,22 +408,6 @@ fn plot(path: &str, spec: &str, w: &Workspace, kept: &[Kept], base: [f64; 3]) ->
             };
             render::draw_workspace(path, &cloud, None)
         }
-    }
-}
-
-/// In-plane axes for a plane of normal `n`: the world's own when the plane
-/// is a coordinate plane, else two orthonormal ones named u and w.
-fn plane_axes(n: [f64; 3]) -> ([f64; 3], [f64; 3], [&'static str; 2]) {
-    let tol = 1e-9;
-    if (n[2].abs() - 1.0).abs() < tol {
-        ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], ["x", "y"])
-    } else if (n[1].abs() - 1.0).abs() < tol {
-        ([1.0, 0.0, 0.0], [0.0, 0.0, 1.0], ["x", "z"])
-    } else if (n[0].abs() - 1.0).abs() < tol {
-        ([0.0, 1.0, 0.0], [0.0, 0.0, 1.0], ["y", "z"])
-    } else {
-        let (u, w) = fwdkin::model::planar_basis(n);
-        (u, w, ["u", "w"])
     }
 }
 

@@ -7,8 +7,8 @@
 
 use crate::error::{Error, Result};
 use crate::model::Model;
+use crate::random::Rng;
 use crate::symbolic::{Factor, Monomial, SymExpr, SymbolKind, SymbolicFk, Trig};
-use crate::workspace::rng::Xoshiro256;
 
 /// How the answer was compared.
 #[derive(Clone, Debug, PartialEq)]
@@ -223,7 +223,7 @@ fn diagnose(fk: &SymbolicFk, model: &SymExpr, answer: &SymExpr) -> Option<Differ
 
 /// Random symbol values: joints within their limits (or ±π, ±1 m), parameters
 /// at their model values (a parameter without one in [0.5, 1.5]).
-fn sample(model: &Model, fk: &SymbolicFk, rng: &mut Xoshiro256) -> (Vec<f64>, Vec<f64>) {
+fn sample(model: &Model, fk: &SymbolicFk, rng: &mut Rng) -> (Vec<f64>, Vec<f64>) {
     let q: Vec<f64> = model
         .variables()
         .iter()
@@ -288,9 +288,9 @@ pub fn check(model: &Model, fk: &SymbolicFk, spec: &str) -> Result<Check> {
     };
     let exact = fk.parse(answer);
     let model_text = fk.expr_text(&want);
-    let mut rng = Xoshiro256::seed_from(0x5eed_f00d);
+    let mut rng = Rng::new(0x5eed_f00d);
     // Numerically: the first random configuration where the values differ.
-    let numeric = |rng: &mut Xoshiro256| -> Result<Option<(Vec<f64>, f64, f64)>> {
+    let numeric = |rng: &mut Rng| -> Result<Option<(Vec<f64>, f64, f64)>> {
         for _ in 0..SAMPLES {
             let (q, values) = sample(model, fk, rng);
             let expected = want.eval(&values);

@@ -115,7 +115,7 @@ impl<'a> Chain<'a> {
                     Some(v) if v != 0.0 => self.poly(a)?.scale(1.0 / v),
                     _ => {
                         return Err(Error::Unsupported(format!(
-                            "symbolic FK: cannot divide by '{b}' in '{e}' (give its parameters values and use --subs)"
+                            "symbolic FK: cannot divide by '{b}' in '{e}' (give its parameters values and substitute them, Options::substitute_params)"
                         )))
                     }
                 }

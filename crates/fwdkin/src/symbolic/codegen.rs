@@ -9,8 +9,9 @@
 use super::poly::{Angle, Factor, Real, SymExpr, SymbolId, Trig};
 use super::print::abbreviation;
 use super::{SymbolKind, SymbolicFk};
+use crate::error::{Error, Result};
 use crate::escape::{
-    c_comment_text, comment_text, is_identifier, python_docstring_text, python_string, Identifiers,
+    c_comment_text, comment_text, python_docstring_text, python_string, Identifiers,
 };
 use std::collections::{BTreeMap, HashMap};
 use std::fmt::Write;
@@ -24,6 +25,153 @@ pub enum Language {
     C,
     /// A module with `def NAME(q, **params)` returning nested lists, using only `math`.
     Python,
+}
+
+/// Rust's keywords, strict and reserved (the Reference, 2024 edition).
+const RUST_KEYWORDS: &[&str] = &[
+    "as", "break", "const", "continue", "crate", "else", "enum", "extern", "false", "fn", "for",
+    "if", "impl", "in", "let", "loop", "match", "mod", "move", "mut", "pub", "ref", "return",
+    "self", "Self", "static", "struct", "super", "trait", "true", "type", "unsafe", "use", "where",
+    "while", "async", "await", "dyn", "abstract", "become", "box", "do", "final", "macro",
+    "override", "priv", "typeof", "unsized", "virtual", "yield", "try", "gen",
+];
+
+/// C's keywords (C23, with C99/C11's spellings) and the `<math.h>` functions
+/// the generated code calls, which a function of that name would redeclare.
+const C_KEYWORDS: &[&str] = &[
+    "auto",
+    "break",
+    "case",
+    "char",
+    "const",
+    "continue",
+    "default",
+    "do",
+    "double",
+    "else",
+    "enum",
+    "extern",
+    "float",
+    "for",
+    "goto",
+    "if",
+    "inline",
+    "int",
+    "long",
+    "register",
+    "restrict",
+    "return",
+    "short",
+    "signed",
+    "sizeof",
+    "static",
+    "struct",
+    "switch",
+    "typedef",
+    "union",
+    "unsigned",
+    "void",
+    "volatile",
+    "while",
+    "alignas",
+    "alignof",
+    "bool",
+    "constexpr",
+    "false",
+    "nullptr",
+    "static_assert",
+    "thread_local",
+    "true",
+    "typeof",
+    "typeof_unqual",
+    "_Alignas",
+    "_Alignof",
+    "_Atomic",
+    "_BitInt",
+    "_Bool",
+    "_Complex",
+    "_Decimal128",
+    "_Decimal32",
+    "_Decimal64",
+    "_Generic",
+    "_Imaginary",
+    "_Noreturn",
+    "_Static_assert",
+    "_Thread_local",
+    "sin",
+    "cos",
+    "sqrt",
+    "main",
+];
+
+/// Python's keywords (3.12, soft keywords included) and the module-level
+/// names the generated module defines or imports.
+const PYTHON_KEYWORDS: &[&str] = &[
+    "False", "None", "True", "and", "as", "assert", "async", "await", "break", "class", "continue",
+    "def", "del", "elif", "else", "except", "finally", "for", "from", "global", "if", "import",
+    "in", "is", "lambda", "nonlocal", "not", "or", "pass", "raise", "return", "try", "while",
+    "with", "yield", "match", "case", "type", "_", "math", "PARAMS",
+];
+
+impl Language {
+    /// `Rust`, `C` or `Python`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Language::Rust => "Rust",
+            Language::C => "C",
+            Language::Python => "Python",
+        }
+    }
+
+    /// Checks that `name` can name the generated function in this language:
+    /// ASCII letters, digits and `_`, not starting with a digit, and no
+    /// keyword of the language (nor a name the generated code itself uses,
+    /// such as C's `sin` or Python's `math`). C's reserved identifiers
+    /// (`__x`, `_X`) and `_` alone are refused too.
+    ///
+    /// ```
+    /// use fwdkin::symbolic::Language;
+    /// assert!(Language::Rust.check_function_name("fk").is_ok());
+    /// let e = Language::Rust.check_function_name("fn").unwrap_err().to_string();
+    /// assert!(e.contains("'fn' is a Rust keyword"), "{e}");
+    /// assert!(Language::C.check_function_name("fn").is_ok()); // no keyword of C
+    /// assert!(Language::Python.check_function_name("lambda").is_err());
+    /// ```
+    pub fn check_function_name(self, name: &str) -> Result<()> {
+        let shaped = name
+            .chars()
+            .next()
+            .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+            && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+        let lang = self.name();
+        if !shaped {
+            return Err(Error::Unsupported(format!(
+                "'{}' is not a {lang} identifier (ASCII letters, digits and '_', not starting \
+                 with a digit): it cannot name the generated function",
+                crate::escape::terminal_text(name)
+            )));
+        }
+        let keywords = match self {
+            Language::Rust => RUST_KEYWORDS,
+            Language::C => C_KEYWORDS,
+            Language::Python => PYTHON_KEYWORDS,
+        };
+        if keywords.contains(&name) || name == "_" {
+            return Err(Error::Unsupported(format!(
+                "'{name}' is a {lang} keyword or a name the generated code uses: it cannot name \
+                 the generated function"
+            )));
+        }
+        let c_reserved = name.starts_with("__")
+            || (name.starts_with('_') && name[1..].starts_with(|c: char| c.is_ascii_uppercase()));
+        if self == Language::C && c_reserved {
+            return Err(Error::Unsupported(format!(
+                "'{name}' is reserved in C (identifiers starting with '__' or '_' and a capital): \
+                 it cannot name the generated function"
+            )));
+        }
+        Ok(())
+    }
 }
 
 #[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -341,19 +489,16 @@ impl Emitter<'_> {
     }
 }
 
-/// Generates the code of `fk` in `lang`, the function called `name`.
+/// Generates the code of `fk` in `lang`, the function called `name`; a
+/// `name` that cannot name a function in `lang` is refused
+/// ([`Language::check_function_name`]), never silently renamed.
 ///
-/// Every user name reaches the code escaped (see [`crate::escape`]): as an
-/// identifier sanitised and made unique, as comment or docstring text that
-/// cannot close it, as a string literal that evaluates to the name. A `name`
-/// that is no identifier in all three languages is sanitised the same way.
-pub fn generate(fk: &SymbolicFk, lang: Language, name: &str) -> String {
-    let name = if is_identifier(name) {
-        name.to_string()
-    } else {
-        Identifiers::new([]).make(name, local_shaped)
-    };
-    let name = name.as_str();
+/// Every name from the model reaches the code escaped (see
+/// [`crate::escape`]): as an identifier sanitised and made unique, as comment
+/// or docstring text that cannot close it, as a string literal that
+/// evaluates to the name.
+pub fn generate(fk: &SymbolicFk, lang: Language, name: &str) -> Result<String> {
+    lang.check_function_name(name)?;
     // Comment text per language: nothing a name holds can end the comment.
     let doc_text = |s: &str| match lang {
         Language::Rust => comment_text(s),
@@ -590,7 +735,7 @@ pub fn generate(fk: &SymbolicFk, lang: Language, name: &str) -> String {
             writeln!(out, "{ind}]").unwrap();
         }
     }
-    out
+    Ok(out)
 }
 
 #[cfg(test)]

@@ -457,8 +457,10 @@ impl SymbolicFk {
 
     /// Source code of one dependency-free function (Rust or C) or a Python
     /// module computing the 4×4 matrix; each sine and cosine is computed once
-    /// and common subexpressions are shared. `name` is the function's name.
-    pub fn to_code(&self, language: Language, name: &str) -> String {
+    /// and common subexpressions are shared. `name` is the function's name:
+    /// an error if it is no identifier or a keyword of `language`
+    /// ([`Language::check_function_name`]).
+    pub fn to_code(&self, language: Language, name: &str) -> crate::error::Result<String> {
         codegen::generate(self, language, name)
     }
 

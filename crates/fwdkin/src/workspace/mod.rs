@@ -27,11 +27,10 @@
 
 pub mod occupancy;
 pub mod plane;
-pub mod rng;
 mod sampling;
 pub mod sobol;
 
-pub use sampling::{joint_ranges, JointRange, Method, RangeOverride};
+pub use sampling::{joint_ranges, range_needed, JointRange, Method, RangeOverride};
 
 use crate::batch::BatchFk;
 use crate::error::{Error, Result};
@@ -307,7 +306,7 @@ pub fn sample_until(
     let base = model.base().value.translation;
 
     // Pilot pass: a few random samples fix the grid's frame, extent and cell size.
-    let pilot = sampling::pilot_sampler(&ranges, PILOT_SAMPLES, options.seed);
+    let pilot = sampling::pilot_sampler(&ranges, PILOT_SAMPLES, options.seed)?;
     let dof = sampler.dof();
     let pilot_points: Vec<Vec3> = map_chunks(
         0..pilot.count.div_ceil(CHUNK as u64),
@@ -478,7 +477,7 @@ fn too_large(frame: &str, lo: Vec3, hi: Vec3) -> Error {
     let n = crate::error::number;
     Error::NotFinite(format!(
         "the workspace of frame '{frame}' is too large to measure in f64 (from [{}, {}, {}] \
-         to [{}, {}, {}] m); narrow the joint ranges with --range",
+         to [{}, {}, {}] m); narrow the joint ranges",
         n(lo[0]),
         n(lo[1]),
         n(lo[2]),

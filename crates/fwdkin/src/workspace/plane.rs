@@ -104,9 +104,46 @@ pub fn fit(points: &[Vec3]) -> Plane {
     }
 }
 
+/// Two in-plane axes `(u, w)` for drawing a planar workspace of plane normal
+/// `normal`, and their names: the world's own axes when the plane is a
+/// coordinate plane (`x, y` for normal ±z, `x, z` for ±y, `y, z` for ±x),
+/// else the orthonormal [`crate::model::planar_basis`] named `u, w`.
+pub fn drawing_axes(normal: Vec3) -> (Vec3, Vec3, [&'static str; 2]) {
+    let tol = 1e-9;
+    let n = normal;
+    if (n[2].abs() - 1.0).abs() < tol {
+        ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], ["x", "y"])
+    } else if (n[1].abs() - 1.0).abs() < tol {
+        ([1.0, 0.0, 0.0], [0.0, 0.0, 1.0], ["x", "z"])
+    } else if (n[0].abs() - 1.0).abs() < tol {
+        ([0.0, 1.0, 0.0], [0.0, 0.0, 1.0], ["y", "z"])
+    } else {
+        let (u, w) = crate::model::planar_basis(n);
+        (u, w, ["u", "w"])
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn drawing_axes_are_the_world_axes_of_coordinate_planes_else_orthonormal() {
+        assert_eq!(drawing_axes([0.0, 0.0, -1.0]).2, ["x", "y"]);
+        assert_eq!(drawing_axes([0.0, 1.0, 0.0]).1, [0.0, 0.0, 1.0]);
+        assert_eq!(drawing_axes([1.0, 0.0, 0.0]).2, ["y", "z"]);
+        let n = [0.0, -(0.5f64.sqrt()), 0.5f64.sqrt()];
+        let (u, w, names) = drawing_axes(n);
+        assert_eq!(names, ["u", "w"]);
+        let dot = |a: Vec3, b: Vec3| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+        for (a, b) in [(u, n), (w, n), (u, w)] {
+            assert!(dot(a, b).abs() < 1e-15);
+        }
+        assert!((norm(u) - 1.0).abs() < 1e-15 && (norm(w) - 1.0).abs() < 1e-15);
+        // Right-handed: u × w = n.
+        let c = cross(u, w);
+        assert!((0..3).all(|i| (c[i] - n[i]).abs() < 1e-15), "{c:?}");
+    }
 
     #[test]
     fn eigen_of_a_rotated_diagonal_matrix() {

@@ -3,10 +3,10 @@
 //! sample depends only on its index and the seed, never on the thread that
 //! computes it.
 
-use super::rng::{derive_seed, Xoshiro256};
 use super::sobol::{Sobol, MAX_DIMS};
 use crate::error::{Error, Location, Result};
 use crate::model::{JointType, Model};
+use crate::random::{derive_seed, lerp, uniform_quaternion, Rng};
 use std::f64::consts::PI;
 use std::fmt;
 use std::str::FromStr;
@@ -81,7 +81,7 @@ impl RangeOverride {
     pub fn parse(spec: &str) -> Result<RangeOverride> {
         let err = |offset: usize, message: String| Error::Parse {
             location: Location {
-                file: Some("--range".into()),
+                file: None,
                 line: 1,
                 column: spec[..offset].chars().count() + 1,
             },
@@ -152,7 +152,7 @@ pub struct JointRange {
     pub full_turn: bool,
     /// Which component (0..4: w, x, y, z) of a ball or free joint's
     /// quaternion this variable is: the four are drawn together as a uniform
-    /// random rotation ([`super::rng::uniform_quaternion`] of the sample's
+    /// random rotation ([`crate::random::uniform_quaternion`] of the sample's
     /// first three coordinates in the group), the range `[−1, 1]` is only shown.
     pub quaternion: Option<u8>,
 }
@@ -232,29 +232,52 @@ pub fn joint_ranges(model: &Model, overrides: &[RangeOverride]) -> Result<Vec<Jo
                     quaternion: None,
                 }),
                 None => Err(Error::Unsupported(format!(
-                    "joint '{}' ({}) has no limits: give it a range, e.g. --range {}=LO:HI",
+                    "joint '{}' ({}) has no limits: give it a range",
                     v.name,
                     model.joints()[v.joint].joint_type.name(),
-                    v.name
                 ))),
             }
         })
         .map(|r: Result<JointRange>| {
             let r = r?;
-            // Samples are lower + u·(upper − lower): the width must be an f64.
+            // Samples are finite for any finite range (`lerp`), but a range
+            // wider than f64 has no measurable extent: refused, naming it.
             if !(r.upper - r.lower).is_finite() {
                 return Err(Error::NotFinite(format!(
-                    "joint '{}': its range [{}, {}] is wider than f64 can sample; \
-                     narrow it with --range {}=LO:HI",
+                    "joint '{}': its range [{}, {}] is wider than f64 can sample; narrow it",
                     r.name,
                     crate::error::number(r.lower),
                     crate::error::number(r.upper),
-                    r.name
                 )));
             }
             Ok(r)
         })
         .collect()
+}
+
+/// The first joint variable of `model` that [`joint_ranges`] refuses for
+/// want of a usable range (no limits and no override, or a range wider than
+/// f64), by name: what a caller names when it tells the user how to give one.
+pub fn range_needed(model: &Model, overrides: &[RangeOverride]) -> Option<String> {
+    model.variables().iter().enumerate().find_map(|(v, var)| {
+        let joint = &model.joints()[var.joint];
+        if joint
+            .quaternion_at()
+            .is_some_and(|at| (at..at + 4).contains(&v))
+        {
+            return None;
+        }
+        let range = overrides
+            .iter()
+            .find(|o| model.variable_index(&o.joint).ok() == Some(v))
+            .map(|o| (o.lower, o.upper))
+            .or(var.limits.map(|l| (l.lower, l.upper)));
+        let usable = match range {
+            Some((lo, hi)) => (hi - lo).is_finite(),
+            None => joint.joint_type == JointType::Continuous,
+        };
+        (!usable).then(|| var.name.clone())
+    })
 }
 
 /// Generates the joint values of samples by index.
@@ -333,7 +356,7 @@ impl Sampler {
         };
         let mut s = derive_seed(seed, u64::MAX);
         let sobol_shift = (0..dof)
-            .map(|_| (super::rng::splitmix64(&mut s) >> 32) as u32)
+            .map(|_| (crate::random::splitmix64(&mut s) >> 32) as u32)
             .collect();
         Ok(Sampler {
             method,
@@ -364,10 +387,10 @@ impl Sampler {
         let mut put = |i: usize, row: &mut [f64]| {
             for (v, (x, r)) in row.iter().zip(&self.ranges).enumerate() {
                 match r.quaternion {
-                    None => q[v * n + i] = r.lower + x * (r.upper - r.lower),
+                    None => q[v * n + i] = lerp(r.lower, r.upper, *x),
                     Some(0) => {
                         let u = [row[v], row[v + 1], row[v + 2]];
-                        let quat = super::rng::uniform_quaternion(u);
+                        let quat = uniform_quaternion(u);
                         for (c, value) in quat.iter().enumerate() {
                             q[(v + c) * n + i] = *value;
                         }
@@ -378,7 +401,7 @@ impl Sampler {
         };
         match self.method {
             Method::Random => {
-                let mut rng = Xoshiro256::seed_from(derive_seed(self.seed, chunk));
+                let mut rng = Rng::stream(self.seed, chunk);
                 for i in 0..n {
                     for x in row.iter_mut() {
                         *x = rng.next_f64();
@@ -421,14 +444,13 @@ impl Sampler {
 pub const MAX_ROW: usize = 256;
 
 /// Random samples for the pilot pass (geometry of the occupancy grid).
-pub(crate) fn pilot_sampler(ranges: &[JointRange], samples: u64, seed: u64) -> Sampler {
+pub(crate) fn pilot_sampler(ranges: &[JointRange], samples: u64, seed: u64) -> Result<Sampler> {
     Sampler::new(
         Method::Random,
         samples,
         derive_seed(seed, u64::MAX - 1),
         ranges.to_vec(),
     )
-    .expect("random sampling has no limits")
 }
 
 #[cfg(test)]
@@ -480,7 +502,8 @@ mod tests {
             assert!(e.contains(want) && e.contains(spec), "{spec}: {e}");
         }
         let e = RangeOverride::parse("q1=0:zz").unwrap_err().to_string();
-        assert!(e.starts_with("--range:1:6: bad number 'zz'"), "{e}");
+        // No flag named: the caller (the CLI's `--range`) adds its own.
+        assert!(e.starts_with("1:6: bad number 'zz'"), "{e}");
     }
 
     #[test]

@@ -109,26 +109,23 @@ pub fn assert_pose(got: &Pose, want: &Pose, tol: f64, what: &str) {
     );
 }
 
-/// A tiny deterministic random-number generator (SplitMix64), kept here so
-/// the tests need no extra crates and do not depend on the code under test.
-pub struct Rng(u64);
+/// The tests' seeded random numbers: fwdkin's one generator
+/// ([`fwdkin::random::Rng`], xoshiro256** checked against its reference
+/// vectors in the library), with the helpers the tests use.
+pub struct Rng(fwdkin::random::Rng);
 
 impl Rng {
     /// Seeded generator.
     pub fn new(seed: u64) -> Rng {
-        Rng(seed)
+        Rng(fwdkin::random::Rng::new(seed))
     }
     /// The next 64 random bits.
     pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
     /// Uniform in [0, 1).
     pub fn next_f64(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+        self.0.next_f64()
     }
     /// Uniform in 0..n (0 when n is 0).
     pub fn below(&mut self, n: usize) -> usize {
@@ -157,23 +154,11 @@ impl Rng {
     }
 }
 
-/// `n` random configurations within the limits (±π where there are none),
-/// structure of arrays (`qs[v * n + i]` = variable v of configuration i),
-/// from a fixed seed.
+/// `n` random configurations within the limits
+/// ([`fwdkin::random::random_configurations_soa`]), structure of arrays
+/// (`qs[v * n + i]` = variable v of configuration i), from a fixed seed.
 pub fn random_soa(model: &Model, n: usize, seed: u64) -> Vec<f64> {
-    let mut rng = Rng::new(seed);
-    let mut qs = vec![0.0; model.dof() * n];
-    for (v, var) in model.variables().iter().enumerate() {
-        let (lo, hi) = var
-            .limits
-            .map_or((-std::f64::consts::PI, std::f64::consts::PI), |l| {
-                (l.lower, l.upper)
-            });
-        for i in 0..n {
-            qs[v * n + i] = rng.uniform(lo, hi);
-        }
-    }
-    qs
+    fwdkin::random::random_configurations_soa(model, n, &mut fwdkin::random::Rng::new(seed))
 }
 
 /// Configuration `i` of a structure-of-arrays batch.

@@ -1,0 +1,58 @@
+//! The model's tree read downwards: the joints leaving each link.
+//!
+//! (An inherent `impl Model` kept beside the model's own file, which another
+//! change owns; it belongs with the model's queries in `model/mod.rs`.)
+
+use crate::model::Model;
+
+impl Model {
+    /// The joints whose parent is each link, indexed by link (`[l]` lists
+    /// link `l`'s child joints in [`Model::joints`] order): the tree walked
+    /// from the root down, as `fwdkin info` draws it.
+    ///
+    /// ```
+    /// let m = fwdkin::load("builtin:planar2r").unwrap();
+    /// let children = m.child_joints();
+    /// assert_eq!(children.len(), m.links().len());
+    /// // A serial chain: every link but the last has one child joint.
+    /// let root = &children[0];
+    /// assert_eq!(root.len(), 1);
+    /// assert_eq!(m.joints()[root[0]].parent, 0);
+    /// ```
+    pub fn child_joints(&self) -> Vec<Vec<usize>> {
+        let mut children: Vec<Vec<usize>> = vec![Vec::new(); self.links().len()];
+        for (j, joint) in self.joints().iter().enumerate() {
+            children[joint.parent].push(j);
+        }
+        children
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn a_branching_tree_lists_both_branches_under_their_parent() {
+        let urdf = r#"<robot name="y">
+            <link name="base"/><link name="left"/><link name="right"/><link name="tip"/>
+            <joint name="l" type="fixed"><parent link="base"/><child link="left"/></joint>
+            <joint name="r" type="fixed"><parent link="base"/><child link="right"/></joint>
+            <joint name="t" type="fixed"><parent link="right"/><child link="tip"/></joint>
+        </robot>"#;
+        let m = crate::frontend::urdf::load_str(urdf, None).unwrap();
+        let c = m.child_joints();
+        let name = |j: usize| m.joints()[j].name.as_str();
+        let link = |n: &str| m.link_index(n).unwrap();
+        assert_eq!(
+            c[link("base")].iter().map(|&j| name(j)).collect::<Vec<_>>(),
+            ["l", "r"]
+        );
+        assert_eq!(
+            c[link("right")]
+                .iter()
+                .map(|&j| name(j))
+                .collect::<Vec<_>>(),
+            ["t"]
+        );
+        assert!(c[link("left")].is_empty() && c[link("tip")].is_empty());
+    }
+}
