@@ -147,6 +147,19 @@ pub fn operational_coordinates(pose: &Pose, repr: Repr, deg: bool) -> Result<Coo
     })
 }
 
+/// `{"model": NAME, …}`: a library result's JSON (its `Serialize`, feature
+/// `serde` of the library) headed by the model's name, on one line.
+pub fn json_with_model<T: serde::Serialize>(model: &str, result: &T) -> Result<String, String> {
+    #[derive(serde::Serialize)]
+    struct WithModel<'a, T> {
+        model: &'a str,
+        #[serde(flatten)]
+        result: &'a T,
+    }
+    serde_json::to_string(&WithModel { model, result })
+        .map_err(|e| format!("cannot write the result as JSON: {e}"))
+}
+
 /// A write error as a command error. A closed pipe (`fwdkin ... | head`)
 /// is no error: the reader has what it wanted, so the command ends quietly
 /// with status 0.
@@ -419,7 +432,7 @@ pub fn q_text(model: &Model, user: &[f64], deg: bool) -> String {
 /// representations that have angles).
 pub fn pose_json(pose: &Pose, repr: Repr, deg: bool) -> Result<Value, String> {
     match repr {
-        Repr::Matrix => Ok(json!(pose.to_matrix())),
+        Repr::Matrix => Ok(json!(pose)),
         Repr::Planar => {
             let x = operational_coordinates(pose, repr, deg)?.values;
             Ok(json!({ "planar": x }))

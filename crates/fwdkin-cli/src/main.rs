@@ -7,6 +7,7 @@ mod cmd;
 mod common;
 mod limits;
 mod render;
+mod values;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;

@@ -164,6 +164,7 @@ fn bench_threads_1000000_fails_before_any_work() {
         "--threads",
         "1000000",
     ]));
-    assert!(e.contains("--threads 1000000"), "{e}");
+    // clap's value parser refuses it as a usage error, naming the option.
+    assert!(e.contains("'1000000'") && e.contains("'--threads"), "{e}");
     assert!(start.elapsed().as_secs_f64() < 5.0, "{:?}", start.elapsed());
 }

@@ -122,7 +122,7 @@ fn symbolic_bad_input_is_a_one_line_error() {
         ),
         (
             &["symbolic", "builtin:scara", "--snap-angles", "1"][..],
-            "--snap-angles 1: expected a tolerance in [0, 0.5) rad",
+            "invalid value '1' for '--snap-angles <TOL>': expected a tolerance in [0, 0.5) rad",
         ),
         (
             &["symbolic", &ur5][..],
@@ -130,7 +130,14 @@ fn symbolic_bad_input_is_a_one_line_error() {
         ),
     ] {
         let out = fwdkin(args);
-        assert_eq!(out.status.code(), Some(1), "{args:?}");
+        // A numeric option out of its domain is a usage error (status 2,
+        // clap's value parser); the others are errors of the command (1).
+        let want = if args.contains(&"--snap-angles") {
+            2
+        } else {
+            1
+        };
+        assert_eq!(out.status.code(), Some(want), "{args:?}");
         let e = err(out);
         assert!(e.contains(message), "{e}");
     }

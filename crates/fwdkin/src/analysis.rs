@@ -252,6 +252,8 @@ pub struct Singularity {
     /// The variable (index in `q`) whose sweep met it (`None` for the all-zero
     /// configuration). Quaternion entries are never swept.
     pub swept: Option<usize>,
+    /// That variable's name (`None` for the all-zero configuration).
+    pub swept_variable: Option<String>,
 }
 
 /// The result of [`analyze`].
@@ -278,6 +280,10 @@ pub struct Analysis {
     pub jacobian_rank: usize,
     /// Configurations sampled.
     pub samples: usize,
+    /// The seed they were drawn with ([`crate::random::Rng::new`]).
+    pub seed: u64,
+    /// Whether the singularity search ran ([`AnalysisOptions::singularities`]).
+    pub searched: bool,
     /// Singular configurations found (empty unless asked for).
     pub singularities: Vec<Singularity>,
     /// False when the singularity search stopped at its work budget
@@ -422,7 +428,13 @@ pub fn analyze_within(model: &Model, opts: &AnalysisOptions, max_work: u64) -> R
                     .iter()
                     .any(|s: &Singularity| s.q.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-6));
                 if !dup && list.len() < 20 {
-                    list.push(Singularity { q, rank, swept });
+                    let swept_variable = swept.map(|k| model.variables()[k].name.clone());
+                    list.push(Singularity {
+                        q,
+                        rank,
+                        swept,
+                        swept_variable,
+                    });
                 }
             };
         // The neutral configuration (quaternions 1 0 0 0), clamped into the limits.
@@ -539,6 +551,8 @@ pub fn analyze_within(model: &Model, opts: &AnalysisOptions, max_work: u64) -> R
         degree: n.saturating_sub(m),
         jacobian_rank,
         samples,
+        seed: opts.seed,
+        searched: opts.singularities,
         singularities,
         search_complete,
     })

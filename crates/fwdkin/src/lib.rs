@@ -87,6 +87,7 @@
 //! | `parallel` | yes | [`batch::par_positions`], [`batch::BatchFk`]'s `par_*` methods and the workspace sampler on all cores (rayon) |
 //! | `nalgebra` | no | [`interop`]: `Pose` to and from `nalgebra::Isometry3<f64>`, to `Matrix4<f64>` |
 //! | `glam` | no | [`interop`]: `Pose` to and from `glam::DAffine3` |
+//! | `serde` | no | `serialize`: `serde::Serialize` for `Pose`, `Jacobian`, the workspace and analysis results and a model summary, in the shapes `--format json` prints |
 //!
 //! On docs.rs every feature is documented, each item marked with the feature
 //! it needs.
@@ -124,6 +125,9 @@ pub mod package;
 pub mod plan;
 pub mod pose;
 pub mod random;
+#[cfg(feature = "serde")]
+#[cfg_attr(docsrs, doc(cfg(feature = "serde")))]
+pub mod serialize;
 pub mod sincos;
 pub mod symbolic;
 mod tree;

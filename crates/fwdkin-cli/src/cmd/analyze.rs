@@ -3,7 +3,6 @@
 
 use crate::common::{fixed6, load_model, CmdResult, Format};
 use fwdkin::analysis::{analyze, AnalysisOptions, Task};
-use serde_json::json;
 
 /// Arguments of `fwdkin analyze`.
 #[derive(clap::Args)]
@@ -21,7 +20,7 @@ pub struct Args {
     #[arg(long)]
     pub singularities: bool,
     /// Configurations sampled for the generic rank.
-    #[arg(long, default_value_t = 64)]
+    #[arg(long, default_value_t = 64, value_parser = crate::values::at_least_one)]
     pub samples: usize,
     /// Seed of the sampler.
     #[arg(long, default_value_t = AnalysisOptions::default().seed)]
@@ -42,9 +41,6 @@ pub fn run(args: Args) -> CmdResult {
         Some(t) => Some(Task::parse(t).map_err(|e| e.to_string())?),
         None => None,
     };
-    if args.samples == 0 {
-        return Err("--samples must be at least 1".into());
-    }
     let opts = AnalysisOptions {
         task,
         frame,
@@ -55,33 +51,7 @@ pub fn run(args: Args) -> CmdResult {
     let a = analyze(&model, &opts).map_err(|e| e.to_string())?;
     match args.format {
         Format::Json => {
-            let mut out = json!({
-                "model": model.name(),
-                "frame": a.frame,
-                "task": a.task.name,
-                "components": a.task.component_names(),
-                "planar": a.planar,
-                "n": a.n,
-                "m": a.m,
-                "redundant": a.redundant,
-                "degree": a.degree,
-                "jacobian_rank": a.jacobian_rank,
-                "full_rank": a.jacobian_rank == a.m,
-                "variables": a.variables,
-                "samples": a.samples,
-                "seed": args.seed,
-            });
-            if args.singularities {
-                out["singularities"] = a
-                    .singularities
-                    .iter()
-                    .map(|s| {
-                        let swept = s.swept.map(|k| model.variables()[k].name.clone());
-                        json!({"q": s.q, "rank": s.rank, "swept": swept})
-                    })
-                    .collect();
-                out["search_complete"] = json!(a.search_complete);
-            }
+            let out = crate::common::json_with_model(model.name(), &a)?;
             crate::outln!("{out}");
         }
         Format::Text => {

@@ -21,13 +21,13 @@ pub struct Args {
     /// The model: a .toml or .urdf file, or builtin:NAME.
     pub model: String,
     /// Number of random configurations (one batch).
-    #[arg(long, default_value_t = 4096)]
+    #[arg(long, default_value_t = 4096, value_parser = crate::values::at_least_one)]
     pub configs: usize,
     /// Threads for the parallel batch (default: all cores).
-    #[arg(long)]
+    #[arg(long, value_parser = crate::values::threads)]
     pub threads: Option<usize>,
     /// Timed repetitions per measurement (the median is reported).
-    #[arg(long, default_value_t = 15)]
+    #[arg(long, default_value_t = 15, value_parser = crate::values::at_least_one)]
     pub reps: usize,
     /// Which statistic of the repetitions to report: the median (default),
     /// or the minimum (closer to the true cost on a busy, shared machine).
@@ -114,24 +114,14 @@ fn check_sizes(args: &Args, dof: usize, frames: usize) -> CmdResult {
     Ok(())
 }
 
-/// The most worker threads `--threads` accepts.
-const MAX_THREADS: usize = 1024;
-
 /// Runs `fwdkin bench`.
 pub fn run(args: Args) -> CmdResult {
     let model = crate::common::load_model(&args.model)?;
     model.require_numeric().map_err(|e| e.to_string())?;
-    if args.configs == 0 {
-        return Err("--configs must be at least 1".into());
-    }
-    let threads = match args.threads {
-        Some(0) => return Err("--threads must be at least 1".into()),
-        // Checked before any work: starting a million threads takes
-        // seconds before it fails.
-        Some(t) if t > MAX_THREADS => return Err(format!("--threads {t}: at most {MAX_THREADS}")),
-        Some(t) => t,
-        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
-    };
+    // --configs, --reps and --threads are checked by their value parsers.
+    let threads = args
+        .threads
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let n = args.configs;
     let dof = model.dof();
     let ee = leaf_frames(&model);

@@ -53,18 +53,13 @@ pub struct Args {
     #[arg(long, value_enum)]
     pub format: Option<ConvertFormat>,
     /// Axes closer than this to parallel or to meeting count as such.
-    #[arg(long, default_value_t = 1e-9, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 1e-9, allow_hyphen_values = true,
+          value_parser = crate::values::non_negative)]
     pub tolerance: f64,
 }
 
 /// Runs `fwdkin convert`.
 pub fn run(args: Args) -> CmdResult {
-    if !(args.tolerance.is_finite() && args.tolerance >= 0.0) {
-        return Err(format!(
-            "--tolerance {}: expected a finite number ≥ 0",
-            args.tolerance
-        ));
-    }
     let target = match args.to {
         To::Urdf | To::Mjcf => return whole_model(&args),
         To::Dh => Target::Dh,

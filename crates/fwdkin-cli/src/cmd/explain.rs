@@ -49,11 +49,12 @@ pub struct Args {
     #[arg(long, value_name = "ENTRY = EXPRESSION")]
     pub check: Vec<String>,
     /// Take constant angles within this of a multiple of π/2 as exact.
-    #[arg(long, value_name = "TOL", default_value_t = 1e-12)]
+    #[arg(long, value_name = "TOL", default_value_t = 1e-12,
+          value_parser = crate::values::snap_tolerance)]
     pub snap_angles: f64,
     /// An entry with more terms than this is not shown in a matrix grid: long
     /// products go through named intermediate transforms (T_03, T_36).
-    #[arg(long, value_name = "N", default_value_t = 4)]
+    #[arg(long, value_name = "N", default_value_t = 4, value_parser = crate::values::at_least_one)]
     pub max_terms: usize,
     /// The notation of the derivation: auto (the one the model was written
     /// in), dh, mdh, poe, screw (Lynch & Park's space form; the body form
@@ -70,12 +71,6 @@ fn emit(text: &str) -> CmdResult {
 /// Runs `fwdkin explain`.
 pub fn run(args: Args) -> CmdResult {
     let model = load_model(&args.model)?;
-    if !(args.snap_angles.is_finite() && (0.0..0.5).contains(&args.snap_angles)) {
-        return Err(format!(
-            "--snap-angles {}: expected a tolerance in [0, 0.5) rad",
-            args.snap_angles
-        ));
-    }
     let frame = match &args.frame {
         Some(f) => f.clone(),
         None => fwdkin::derive::default_end(&model).map_err(|e| e.to_string())?,

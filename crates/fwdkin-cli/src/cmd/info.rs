@@ -5,7 +5,6 @@ use crate::common::{self, short, table, CmdResult, Format};
 use fwdkin::escape::terminal_text;
 use fwdkin::pose::IDENTITY_ROTATION;
 use fwdkin::{Joint, JointType, Limits, Model};
-use serde_json::{json, Value};
 
 /// Arguments of `fwdkin info`.
 #[derive(clap::Args)]
@@ -22,7 +21,12 @@ pub fn run(args: Args) -> CmdResult {
     let model = common::load_model(&args.model)?;
     let text = match args.format {
         Format::Text => text(&model),
-        Format::Json => format!("{}\n", json(&model)),
+        // The library's model summary (feature `serde`), on one line.
+        Format::Json => {
+            serde_json::to_string(&fwdkin::serialize::ModelSummary(&model))
+                .map_err(|e| format!("cannot write the model as JSON: {e}"))?
+                + "\n"
+        }
     };
     common::out_str(&text)
 }
@@ -377,131 +381,6 @@ fn tree(model: &Model, indent: &str) -> String {
         push_children(&mut stack, joint.child, &child_prefix, depth + 1);
     }
     out
-}
-
-fn limits_json(l: Option<Limits>) -> Value {
-    match l {
-        Some(l) => json!([l.lower, l.upper]),
-        None => Value::Null,
-    }
-}
-
-fn json(model: &Model) -> Value {
-    let joints = model.joints();
-    let links = model.links();
-    let variables: Vec<Value> = model
-        .variables()
-        .iter()
-        .map(|v| {
-            json!({
-                "name": v.name,
-                "joint": joints[v.joint].name,
-                "type": joints[v.joint].joint_type.name(),
-                "angular": v.angular,
-                "limits": limits_json(v.limits),
-            })
-        })
-        .collect();
-    let joints_json: Vec<Value> = joints
-        .iter()
-        .map(|j| {
-            let mut o = json!({
-                "name": j.name,
-                "type": j.joint_type.name(),
-                "parent": links[j.parent].name,
-                "child": links[j.child].name,
-                "axis": if has_axis(j) { json!(j.axis) } else { Value::Null },
-                "limits": limits_json(j.limits),
-                "offset": j.offset,
-                "flip": j.flip,
-                "mimic": j.mimic.map(|m| json!({
-                    "joint": joints[m.joint].name,
-                    "multiplier": m.multiplier,
-                    "offset": m.offset,
-                })),
-                "origin": j.origin.value.to_matrix(),
-            });
-            if let JointType::Helical { pitch } = j.joint_type {
-                o["pitch"] = json!(pitch);
-            }
-            o
-        })
-        .collect();
-    let links_json: Vec<Value> = links
-        .iter()
-        .map(|l| {
-            json!({
-                "name": l.name,
-                "parent_joint": l.parent_joint.map(|j| joints[j].name.clone()),
-            })
-        })
-        .collect();
-    let frames: Vec<Value> = model
-        .frames()
-        .iter()
-        .map(|f| {
-            json!({
-                "name": f.name,
-                "link": links[f.link].name,
-                "placement": f.placement.value.to_matrix(),
-            })
-        })
-        .collect();
-    let ee: Vec<&str> = model
-        .end_effector_frames()
-        .iter()
-        .map(|&f| model.frames()[f].name.as_str())
-        .collect();
-    let layout: Vec<Value> = model
-        .q_layout()
-        .iter()
-        .map(|s| {
-            json!({
-                "joint": joints[s.joint].name,
-                "type": joints[s.joint].joint_type.name(),
-                "q": [s.q.start, s.q.end],
-                "v": [s.v.start, s.v.end],
-            })
-        })
-        .collect();
-    let configurations: Vec<Value> = model
-        .configurations()
-        .iter()
-        .map(|c| json!({"name": c.name, "q": c.q}))
-        .collect();
-    let equalities: Vec<Value> = model
-        .equalities()
-        .iter()
-        .map(|e| {
-            json!({
-                "kind": e.kind,
-                "name": e.name,
-                "attributes": e.attributes.iter().map(|(k, v)| (k.clone(), json!(v))).collect::<serde_json::Map<String, Value>>(),
-            })
-        })
-        .collect();
-    let aliases: serde_json::Map<String, Value> = model
-        .frame_aliases()
-        .iter()
-        .map(|(a, f)| (a.clone(), json!(model.frames()[*f].name)))
-        .collect();
-    json!({
-        "model": model.name(),
-        "dof": model.dof(),
-        "nq": model.nq(),
-        "nv": model.nv(),
-        "q_layout": layout,
-        "configurations": configurations,
-        "equalities": equalities,
-        "frame_aliases": aliases,
-        "variables": variables,
-        "joints": joints_json,
-        "links": links_json,
-        "frames": frames,
-        "end_effector_frames": ee,
-        "base": model.base().value.to_matrix(),
-        "unbound_params": model.unbound_params(),
-    })
 }
 
 #[cfg(test)]

@@ -130,7 +130,7 @@ pub fn run(args: Args) -> CmdResult {
                 "q": common::q_json(&model, &q_user),
                 "variables": names,
                 "rows": labels,
-                "jacobian": jac.rows(),
+                "jacobian": jac,
                 "manipulability": w,
                 "task": task.name,
             });

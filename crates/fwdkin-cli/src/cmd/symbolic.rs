@@ -38,7 +38,8 @@ pub struct Args {
     /// Take constant angles within this of a multiple of π/2 as exact (the
     /// default 1e-12 removes rounding only; 1e-6 turns a URDF's 1.570796325
     /// into π/2, changing the result by up to about that much).
-    #[arg(long, value_name = "TOL", default_value_t = 1e-12)]
+    #[arg(long, value_name = "TOL", default_value_t = 1e-12,
+          value_parser = crate::values::snap_tolerance)]
     pub snap_angles: f64,
     /// Print the nested form: the chain as a product of per-joint matrices
     /// (linear in the joints; text only). Chosen by itself, with a warning,
@@ -53,12 +54,6 @@ pub struct Args {
 /// Runs `fwdkin symbolic`.
 pub fn run(args: Args) -> CmdResult {
     let model = load_model(&args.model)?;
-    if !(args.snap_angles.is_finite() && (0.0..0.5).contains(&args.snap_angles)) {
-        return Err(format!(
-            "--snap-angles {}: expected a tolerance in [0, 0.5) rad",
-            args.snap_angles
-        ));
-    }
     let options = Options {
         substitute_params: args.subs,
         right_angle_tolerance: args.snap_angles,

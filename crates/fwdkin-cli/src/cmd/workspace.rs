@@ -6,7 +6,6 @@
 use crate::common::{self, CmdResult, Format};
 use crate::render::{self, Cloud, ImageFormat, JointSpace, PlaneAxes};
 use fwdkin::workspace::{self, Chunk, Method, Options, RangeOverride, Size, Workspace, CHUNK};
-use serde_json::json;
 use std::io::{self, IsTerminal, Write};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::Mutex;
@@ -31,7 +30,8 @@ pub struct Args {
     #[arg(long, value_name = "NAME")]
     pub frame: Option<String>,
     /// Number of joint-space samples.
-    #[arg(long, value_name = "N", default_value_t = 1_000_000)]
+    #[arg(long, value_name = "N", default_value_t = 1_000_000,
+          value_parser = crate::values::at_least_one_u64)]
     pub samples: u64,
     /// Seed of random and Sobol sampling (same seed, same output, any thread count).
     #[arg(long, value_name = "S", default_value_t = 0)]
@@ -437,33 +437,7 @@ fn vec_text(v: [f64; 3]) -> String {
 
 fn print_result(args: &Args, model: &fwdkin::Model, w: &Workspace) -> CmdResult {
     match args.format {
-        Format::Json => {
-            let mut v = json!({
-                "model": model.name(),
-                "frame": w.frame,
-                "samples": w.samples,
-                "method": w.method.name(),
-                "seed": w.seed,
-                "bbox_min": w.bbox_min,
-                "bbox_max": w.bbox_max,
-                "max_reach": w.max_reach,
-            });
-            let m = v.as_object_mut().expect("an object");
-            match &w.size {
-                Size::Volume { m3, error } => {
-                    m.insert("volume_m3".into(), json!(m3));
-                    m.insert("volume_error".into(), json!(error));
-                }
-                Size::Area { m2, error, normal } => {
-                    m.insert("area_m2".into(), json!(m2));
-                    m.insert("area_error".into(), json!(error));
-                    m.insert("plane_normal".into(), json!(normal));
-                }
-            }
-            m.insert("cell_m".into(), json!(w.cell));
-            m.insert("occupied_cells".into(), json!(w.occupied_cells));
-            common::out_str(&format!("{v}\n"))
-        }
+        Format::Json => common::out_str(&(common::json_with_model(model.name(), w)? + "\n")),
         Format::Text => {
             let (name, value, error, unit) = match &w.size {
                 Size::Volume { m3, error } => ("volume", *m3, *error, "m³"),
