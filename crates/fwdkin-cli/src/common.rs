@@ -438,7 +438,9 @@ pub fn pose_json(pose: &Pose, repr: Repr, deg: bool) -> Result<Value, String> {
             Ok(json!({ "planar": x }))
         }
         _ => {
-            let o = repr.orientation().expect("not matrix or planar");
+            let o = repr
+                .orientation()
+                .ok_or("the matrix representation has no coordinates")?;
             let c = operational_coordinates(pose, repr, deg)?;
             let mut obj = json!({ "p": &c.values[..3], o.key(): &c.values[3..] });
             if o != fwdkin::orientation::Representation::Quaternion {

@@ -56,7 +56,12 @@ fn latex_name(name: &str) -> String {
 pub fn number(v: f64, style: Style) -> String {
     // 15 significant digits: a sum such as 0.672 − 0.00017 shows as 0.67183,
     // not 0.6718299999999999 (the generated code keeps every digit).
-    let v: f64 = format!("{v:.14e}").parse().expect("a formatted f64 parses");
+    if !v.is_finite() {
+        // Never reached from a loaded model (non-finite input is refused at
+        // load), but a printer must not panic on it.
+        return format!("{v}");
+    }
+    let v: f64 = format!("{v:.14e}").parse().unwrap_or(v);
     let a = v.abs();
     if a == a.trunc() && a < 1e15 || (1e-4..1e15).contains(&a) {
         format!("{v}")
@@ -64,10 +69,10 @@ pub fn number(v: f64, style: Style) -> String {
         let s = format!("{v:e}");
         match style {
             Style::Text => s,
-            Style::Latex => {
-                let (m, e) = s.split_once('e').expect("exponent form");
-                format!("{m} \\cdot 10^{{{e}}}")
-            }
+            Style::Latex => match s.split_once('e') {
+                Some((m, e)) => format!("{m} \\cdot 10^{{{e}}}"),
+                None => s,
+            },
         }
     }
 }
@@ -689,5 +694,21 @@ mod tests {
         let e = &SymExpr::symbol(5) * &(&SymExpr::cos(&th(1)) * &SymExpr::cos(&th(1)));
         assert_eq!(expr(&e, &s, Style::Text), "upper_arm·c2²");
         assert_eq!(expr(&SymExpr::zero(), &s, Style::Text), "0");
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn non_finite_numbers_print_without_panicking() {
+        for style in [Style::Text, Style::Latex] {
+            assert_eq!(number(f64::NAN, style), "NaN");
+            assert_eq!(number(f64::INFINITY, style), "inf");
+            assert_eq!(number(-f64::INFINITY, style), "-inf");
+        }
+        assert_eq!(number(1e-7, Style::Latex), "1 \\cdot 10^{-7}");
+        assert_eq!(number(0.5, Style::Text), "0.5");
     }
 }
