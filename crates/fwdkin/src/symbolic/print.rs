@@ -633,6 +633,17 @@ mod tests {
     use super::super::{Symbol, SymbolKind, Symbols};
     use super::*;
 
+    #[test]
+    fn non_finite_numbers_print_without_panicking() {
+        for style in [Style::Text, Style::Latex] {
+            assert_eq!(number(f64::NAN, style), "NaN");
+            assert_eq!(number(f64::INFINITY, style), "inf");
+            assert_eq!(number(-f64::INFINITY, style), "-inf");
+        }
+        assert_eq!(number(1e-7, Style::Latex), "1 \\cdot 10^{-7}");
+        assert_eq!(number(0.5, Style::Text), "0.5");
+    }
+
     fn symbols() -> Symbols {
         let mut s = Symbols::default();
         for v in 0..3 {
@@ -694,21 +705,5 @@ mod tests {
         let e = &SymExpr::symbol(5) * &(&SymExpr::cos(&th(1)) * &SymExpr::cos(&th(1)));
         assert_eq!(expr(&e, &s, Style::Text), "upper_arm·c2²");
         assert_eq!(expr(&SymExpr::zero(), &s, Style::Text), "0");
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn non_finite_numbers_print_without_panicking() {
-        for style in [Style::Text, Style::Latex] {
-            assert_eq!(number(f64::NAN, style), "NaN");
-            assert_eq!(number(f64::INFINITY, style), "inf");
-            assert_eq!(number(-f64::INFINITY, style), "-inf");
-        }
-        assert_eq!(number(1e-7, Style::Latex), "1 \\cdot 10^{-7}");
-        assert_eq!(number(0.5, Style::Text), "0.5");
     }
 }
