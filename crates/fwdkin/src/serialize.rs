@@ -22,7 +22,9 @@
 //! let tool = model.frame_index("tool").unwrap();
 //! let world_t_tool = model.frame_pose(&[0.0, 0.0], tool).unwrap();
 //! let json = serde_json::to_string(&world_t_tool).unwrap();
-//! assert_eq!(json, "[[1.0,0.0,0.0,2.0],[0.0,1.0,0.0,0.0],[0.0,0.0,1.0,0.0],[0.0,0.0,0.0,1.0]]");
+//! // Stretched out along x; the tool frame's z axis along x (as `fwdkin fk
+//! // builtin:planar2r --q 0,0 --format json` prints it).
+//! assert_eq!(json, "[[0.0,0.0,1.0,2.0],[0.0,-1.0,0.0,0.0],[1.0,0.0,0.0,0.0],[0.0,0.0,0.0,1.0]]");
 //! # }
 //! ```
 
