@@ -530,6 +530,30 @@ mod tests {
     }
 
     #[test]
+    fn range_needed_names_the_joint_without_a_usable_range() {
+        let m = DhTable::new(
+            "2r",
+            Convention::Standard,
+            vec![
+                DhRow::revolute(0.0, 1.0, 0.0).with_limits(-1e308, 1e308),
+                DhRow::revolute(0.0, 1.0, 0.0),
+            ],
+        )
+        .to_model()
+        .unwrap();
+        // q1's width overflows f64 and q2 has no limits: q1 comes first.
+        assert_eq!(range_needed(&m, &[]).as_deref(), Some("q1"));
+        let q1 = RangeOverride::parse("q1=-1:1").unwrap();
+        assert_eq!(range_needed(&m, &[q1.clone()]).as_deref(), Some("q2"));
+        let q2 = RangeOverride::parse("q2=0:2").unwrap();
+        assert_eq!(range_needed(&m, &[q1.clone(), q2.clone()]), None);
+        assert!(joint_ranges(&m, &[q1, q2]).is_ok());
+        // The library's message names no command-line flag.
+        let e = joint_ranges(&m, &[]).unwrap_err().to_string();
+        assert!(e.contains("joint 'q1'") && !e.contains("--"), "{e}");
+    }
+
+    #[test]
     fn continuous_joint_turns_fully() {
         use crate::elementary::ConstTransform;
         use crate::model::{JointSpec, ModelBuilder};
