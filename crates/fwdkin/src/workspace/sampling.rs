@@ -544,7 +544,10 @@ mod tests {
         // q1's width overflows f64 and q2 has no limits: q1 comes first.
         assert_eq!(range_needed(&m, &[]).as_deref(), Some("q1"));
         let q1 = RangeOverride::parse("q1=-1:1").unwrap();
-        assert_eq!(range_needed(&m, &[q1.clone()]).as_deref(), Some("q2"));
+        assert_eq!(
+            range_needed(&m, std::slice::from_ref(&q1)).as_deref(),
+            Some("q2")
+        );
         let q2 = RangeOverride::parse("q2=0:2").unwrap();
         assert_eq!(range_needed(&m, &[q1.clone(), q2.clone()]), None);
         assert!(joint_ranges(&m, &[q1, q2]).is_ok());
