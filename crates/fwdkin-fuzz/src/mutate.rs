@@ -5,19 +5,17 @@
 
 use crate::seeds::Seed;
 use crate::targets::Target;
-use fwdkin::analysis::SplitMix64;
+use fwdkin::random::Rng;
 
-/// The generator of input `index` of the run seeded with `seed`: the two are
-/// hashed, so neighbouring indices give unrelated streams (plain SplitMix64
-/// states `seed + index·γ` would be one stream shifted).
-pub fn rng_for(seed: u64, index: u64) -> SplitMix64 {
-    let mut h = SplitMix64::new(seed ^ index.wrapping_mul(0xD1B5_4A32_D192_ED03));
-    let a = h.next_u64();
-    SplitMix64::new(a ^ index.rotate_left(32))
+/// The generator of input `index` of the run seeded with `seed`: the
+/// library's one generator, on the stream it derives from the two (so
+/// neighbouring indices give unrelated streams).
+pub fn rng_for(seed: u64, index: u64) -> Rng {
+    Rng::stream(seed, index)
 }
 
 /// Uniform in `0..n` (0 when `n` is 0).
-fn below(rng: &mut SplitMix64, n: usize) -> usize {
+fn below(rng: &mut Rng, n: usize) -> usize {
     (rng.next_u64() % n.max(1) as u64) as usize
 }
 
@@ -307,7 +305,7 @@ fn dictionary(target: Target) -> Vec<&'static str> {
 }
 
 /// The opening and closing text of one level of nesting in the target's syntax.
-fn nesting(target: Target, rng: &mut SplitMix64) -> (&'static str, &'static str) {
+fn nesting(target: Target, rng: &mut Rng) -> (&'static str, &'static str) {
     const XML_LEVELS: [(&str, &str); 3] = [
         ("<a>", "</a>"),
         ("<body>", "</body>"),
@@ -321,7 +319,7 @@ fn nesting(target: Target, rng: &mut SplitMix64) -> (&'static str, &'static str)
 }
 
 /// A position in `v` of one of `bytes`, tried a few times.
-fn find_byte(rng: &mut SplitMix64, v: &[u8], pred: impl Fn(u8) -> bool) -> Option<usize> {
+fn find_byte(rng: &mut Rng, v: &[u8], pred: impl Fn(u8) -> bool) -> Option<usize> {
     if v.is_empty() {
         return None;
     }
@@ -373,7 +371,7 @@ fn mutate_once(
     target: Target,
     dict: &[&str],
     seeds: &[Seed],
-    rng: &mut SplitMix64,
+    rng: &mut Rng,
     v: &mut Vec<u8>,
     max_nesting: usize,
 ) {

@@ -38,7 +38,8 @@ pub struct Args {
     /// Take constant angles within this of a multiple of π/2 as exact (the
     /// default 1e-12 removes rounding only; 1e-6 turns a URDF's 1.570796325
     /// into π/2, changing the result by up to about that much).
-    #[arg(long, value_name = "TOL", default_value_t = 1e-12)]
+    #[arg(long, value_name = "TOL", default_value_t = 1e-12,
+          value_parser = crate::values::snap_tolerance)]
     pub snap_angles: f64,
     /// Print the nested form: the chain as a product of per-joint matrices
     /// (linear in the joints; text only). Chosen by itself, with a warning,
@@ -53,12 +54,6 @@ pub struct Args {
 /// Runs `fwdkin symbolic`.
 pub fn run(args: Args) -> CmdResult {
     let model = load_model(&args.model)?;
-    if !(args.snap_angles.is_finite() && (0.0..0.5).contains(&args.snap_angles)) {
-        return Err(format!(
-            "--snap-angles {}: expected a tolerance in [0, 0.5) rad",
-            args.snap_angles
-        ));
-    }
     let options = Options {
         substitute_params: args.subs,
         right_angle_tolerance: args.snap_angles,
@@ -67,11 +62,16 @@ pub fn run(args: Args) -> CmdResult {
         Some(f) => f.clone(),
         None => default_frame(&model)?,
     };
-    if !fwdkin::escape::is_identifier(&args.name) {
-        return Err(format!(
-            "--name '{}' is not an identifier (letters, digits and '_', not starting with a digit or '__', no keyword of Rust, C or Python)",
-            args.name
-        ));
+    // Checked before the expansion: the library says why a name is refused.
+    let language = match args.format {
+        Format::Rust => Some(Language::Rust),
+        Format::C => Some(Language::C),
+        Format::Python => Some(Language::Python),
+        _ => None,
+    };
+    if let Some(lang) = language {
+        lang.check_function_name(&args.name)
+            .map_err(|e| format!("--name: {e}"))?;
     }
     let nested_text = |why: Option<String>| -> CmdResult {
         if args.format != Format::Text {
@@ -106,15 +106,26 @@ pub fn run(args: Args) -> CmdResult {
                 crate::limits::SYMBOLIC_TERMS.env
             )));
         }
-        Err(e) => return Err(e.to_string()),
+        // The library names its option; the CLI names its flag.
+        Err(e) => {
+            return Err(e
+                .to_string()
+                .replace("Options::substitute_params", "--subs"))
+        }
     };
     let out = match args.format {
         // Text is for a terminal: no control character of a name reaches it.
         Format::Text => fwdkin::escape::terminal_lines(&fk.to_text()),
         Format::Latex => fk.to_latex(),
-        Format::Rust => fk.to_code(Language::Rust, &args.name),
-        Format::C => fk.to_code(Language::C, &args.name),
-        Format::Python => fk.to_code(Language::Python, &args.name),
+        Format::Rust => fk
+            .to_code(Language::Rust, &args.name)
+            .map_err(|e| e.to_string())?,
+        Format::C => fk
+            .to_code(Language::C, &args.name)
+            .map_err(|e| e.to_string())?,
+        Format::Python => fk
+            .to_code(Language::Python, &args.name)
+            .map_err(|e| e.to_string())?,
         Format::Json => json(&fk) + "\n",
     };
     crate::out!("{out}");

@@ -6,7 +6,6 @@
 use crate::common::{self, CmdResult, Format};
 use crate::render::{self, Cloud, ImageFormat, JointSpace, PlaneAxes};
 use fwdkin::workspace::{self, Chunk, Method, Options, RangeOverride, Size, Workspace, CHUNK};
-use serde_json::json;
 use std::io::{self, IsTerminal, Write};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::Mutex;
@@ -31,7 +30,8 @@ pub struct Args {
     #[arg(long, value_name = "NAME")]
     pub frame: Option<String>,
     /// Number of joint-space samples.
-    #[arg(long, value_name = "N", default_value_t = 1_000_000)]
+    #[arg(long, value_name = "N", default_value_t = 1_000_000,
+          value_parser = crate::values::at_least_one_u64)]
     pub samples: u64,
     /// Seed of random and Sobol sampling (same seed, same output, any thread count).
     #[arg(long, value_name = "S", default_value_t = 0)]
@@ -89,7 +89,8 @@ pub fn run(args: Args) -> CmdResult {
     let ranges = args
         .range
         .iter()
-        .map(|r| RangeOverride::parse(r).map_err(|e| e.to_string()))
+        // The library's location is within the spec; the flag is ours to name.
+        .map(|r| RangeOverride::parse(r).map_err(|e| format!("--range:{e}")))
         .collect::<Result<Vec<_>, _>>()?;
     let options = Options {
         frame: args.frame.clone(),
@@ -103,7 +104,8 @@ pub fn run(args: Args) -> CmdResult {
         ranges,
     };
     // Checks the options (frame, ranges) before any work or file is made.
-    workspace::joint_ranges(&model, &options.ranges).map_err(|e| e.to_string())?;
+    workspace::joint_ranges(&model, &options.ranges)
+        .map_err(|e| with_range_hint(&e, &model, &options.ranges))?;
 
     crate::limits::SAMPLES.check(args.samples)?;
 
@@ -131,7 +133,7 @@ pub fn run(args: Args) -> CmdResult {
             stop.store(true, Ordering::Relaxed);
         }
         if let Some(file) = &points_out {
-            let mut file = file.lock().expect("no panics while held");
+            let mut file = file.lock().unwrap_or_else(|p| p.into_inner());
             file.add(c.first / CHUNK as u64, c.positions);
             if file.error.is_some() {
                 stop.store(true, Ordering::Relaxed);
@@ -152,7 +154,7 @@ pub fn run(args: Args) -> CmdResult {
             }
             kept_for_plot
                 .lock()
-                .expect("no panics while held")
+                .unwrap_or_else(|p| p.into_inner())
                 .extend(mine);
         }
         done.fetch_add(n as u64, Ordering::Relaxed);
@@ -169,12 +171,16 @@ pub fn run(args: Args) -> CmdResult {
         r
     });
     let written = match points_out {
-        Some(file) => Some(file.into_inner().expect("no panics while held").finish()?),
+        Some(file) => Some(
+            file.into_inner()
+                .unwrap_or_else(|p| p.into_inner())
+                .finish()?,
+        ),
         None => None,
     };
     let result = result.map_err(|e| {
         if !crate::limits::interrupted() {
-            return e.to_string();
+            return with_range_hint(&e, &model, &options.ranges);
         }
         let kept = match (&args.out, written) {
             (Some(path), Some(n)) => format!("; {path} holds the first {n} points"),
@@ -184,7 +190,9 @@ pub fn run(args: Args) -> CmdResult {
     })?;
 
     if let Some(path) = &args.plot {
-        let mut kept = kept_for_plot.into_inner().expect("no panics while held");
+        let mut kept = kept_for_plot
+            .into_inner()
+            .unwrap_or_else(|p| p.into_inner());
         kept.sort_by_key(|k| k.0);
         plot(
             path,
@@ -195,6 +203,18 @@ pub fn run(args: Args) -> CmdResult {
         )?;
     }
     print_result(&args, &model, &result)
+}
+
+/// `e` with how to give a range on this command line: the library says which
+/// range is missing or unusable, the CLI names its `--range` flag.
+fn with_range_hint(e: &fwdkin::Error, model: &fwdkin::Model, ranges: &[RangeOverride]) -> String {
+    match workspace::range_needed(model, ranges) {
+        Some(name) => format!("{e}, e.g. --range {name}=LO:HI"),
+        None if matches!(e, fwdkin::Error::NotFinite(_)) => {
+            format!("{e} (with --range JOINT=LO:HI)")
+        }
+        None => e.to_string(),
+    }
 }
 
 /// A progress bar on stderr, redrawn until `finished`.
@@ -351,7 +371,7 @@ fn plot(path: &str, spec: &str, w: &Workspace, kept: &[Kept], base: [f64; 3]) ->
     match &w.size {
         Size::Area { normal, .. } => {
             let values: Vec<f64> = points.iter().map(|p| dist(*p, base)).collect();
-            let (u, v, names) = plane_axes(*normal);
+            let (u, v, names) = workspace::plane::drawing_axes(*normal);
             let cloud = Cloud {
                 points: &points,
                 values: &values,
@@ -391,22 +411,6 @@ fn plot(path: &str, spec: &str, w: &Workspace, kept: &[Kept], base: [f64; 3]) ->
     }
 }
 
-/// In-plane axes for a plane of normal `n`: the world's own when the plane
-/// is a coordinate plane, else two orthonormal ones named u and w.
-fn plane_axes(n: [f64; 3]) -> ([f64; 3], [f64; 3], [&'static str; 2]) {
-    let tol = 1e-9;
-    if (n[2].abs() - 1.0).abs() < tol {
-        ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], ["x", "y"])
-    } else if (n[1].abs() - 1.0).abs() < tol {
-        ([1.0, 0.0, 0.0], [0.0, 0.0, 1.0], ["x", "z"])
-    } else if (n[0].abs() - 1.0).abs() < tol {
-        ([0.0, 1.0, 0.0], [0.0, 0.0, 1.0], ["y", "z"])
-    } else {
-        let (u, w) = fwdkin::model::planar_basis(n);
-        (u, w, ["u", "w"])
-    }
-}
-
 fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
 }
@@ -433,33 +437,7 @@ fn vec_text(v: [f64; 3]) -> String {
 
 fn print_result(args: &Args, model: &fwdkin::Model, w: &Workspace) -> CmdResult {
     match args.format {
-        Format::Json => {
-            let mut v = json!({
-                "model": model.name(),
-                "frame": w.frame,
-                "samples": w.samples,
-                "method": w.method.name(),
-                "seed": w.seed,
-                "bbox_min": w.bbox_min,
-                "bbox_max": w.bbox_max,
-                "max_reach": w.max_reach,
-            });
-            let m = v.as_object_mut().expect("an object");
-            match &w.size {
-                Size::Volume { m3, error } => {
-                    m.insert("volume_m3".into(), json!(m3));
-                    m.insert("volume_error".into(), json!(error));
-                }
-                Size::Area { m2, error, normal } => {
-                    m.insert("area_m2".into(), json!(m2));
-                    m.insert("area_error".into(), json!(error));
-                    m.insert("plane_normal".into(), json!(normal));
-                }
-            }
-            m.insert("cell_m".into(), json!(w.cell));
-            m.insert("occupied_cells".into(), json!(w.occupied_cells));
-            common::out_str(&format!("{v}\n"))
-        }
+        Format::Json => common::out_str(&(common::json_with_model(model.name(), w)? + "\n")),
         Format::Text => {
             let (name, value, error, unit) = match &w.size {
                 Size::Volume { m3, error } => ("volume", *m3, *error, "m³"),

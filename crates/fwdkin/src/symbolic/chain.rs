@@ -116,7 +116,7 @@ impl<'a> Chain<'a> {
                     _ => {
                         return Err(Error::unsupported(
                             "symbolic FK",
-                            format!("cannot divide by '{b}' in '{e}' (give its parameters values and use --subs)"),
+                            format!("cannot divide by '{b}' in '{e}' (give its parameters values and substitute them, Options::substitute_params)"),
                         ))
                     }
                 }
