@@ -48,34 +48,25 @@ fn workspace_range_q1_minus_1e308_to_1e308_is_an_error_not_a_panic() {
 
 #[test]
 fn workspace_of_urdf_limits_of_1e308_is_an_error_not_a_panic() {
+    // The library refuses a limit range whose width overflows f64 when it
+    // loads the model, at the joint's line: no command gets that far.
     let model = urdf_with_limits_of_1e308();
     let e = err_alone(fwdkin(&["workspace", &model, "--samples", "1000"]));
     no_panic("workspace", &e);
     assert!(
-        e.contains("joint 's1'") && e.contains("wider than f64"),
+        e.contains("slide_1e308.urdf:1:") && e.contains("joint 's1'") && e.contains("overflows"),
         "{e}"
     );
 }
 
 #[test]
-fn bench_of_urdf_limits_of_1e308_measures_instead_of_panicking() {
+fn bench_of_urdf_limits_of_1e308_is_an_error_not_a_panic() {
     // The old bench drew `lo + u·(hi − lo)` = ±inf and `expect`ed FK to
-    // succeed; the library's draws stay finite within any finite limits.
+    // succeed; now the load refuses the range, naming the joint.
     let model = urdf_with_limits_of_1e308();
-    let out = fwdkin(&[
-        "bench",
-        &model,
-        "--configs",
-        "64",
-        "--reps",
-        "1",
-        "--format",
-        "json",
-    ]);
-    let e = String::from_utf8_lossy(&out.stderr).to_string();
+    let e = err_alone(fwdkin(&["bench", &model, "--configs", "64", "--reps", "1"]));
     no_panic("bench", &e);
-    let v = json(&ok(out));
-    assert!(v["single_all_frames_ns"].as_f64().unwrap() > 0.0, "{v}");
+    assert!(e.contains("joint 's1'") && e.contains("overflows"), "{e}");
 }
 
 /// Runs fwdkin, reads the first line of its output as `head -1` does, then

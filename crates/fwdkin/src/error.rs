@@ -397,8 +397,23 @@ pub(crate) fn list(names: &[String]) -> String {
 }
 
 impl fmt::Display for Error {
+    /// One line, whatever the input held: a control character that reached
+    /// a message (a newline inside a quoted token, an escape sequence in a
+    /// name) is written as `\u{HEX}` ([`crate::escape::terminal_text`]), so
+    /// no front end has to remember to escape what it quotes.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
+        let raw = Raw(self).to_string();
+        f.write_str(&crate::escape::terminal_text(&raw))
+    }
+}
+
+/// The message as the variants compose it, before [`Error`]'s `Display`
+/// makes it one line.
+struct Raw<'a>(&'a Error);
+
+impl fmt::Display for Raw<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.0 {
             Error::Parse { location, message } => write!(f, "{location}: {message}"),
             Error::Model {
                 location: Some(location),

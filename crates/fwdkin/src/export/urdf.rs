@@ -152,7 +152,8 @@ fn equality_mimics(model: &Model) -> (Mimics, Vec<String>) {
     (out, warnings)
 }
 
-/// XML 1.0 cannot hold most control characters, not even as `&#...;`.
+/// XML 1.0 cannot hold most control characters, not even as `&#...;`, and
+/// `${`/`$(` would make the file read as xacro.
 fn check_names(model: &Model) -> Result<()> {
     let bad = |s: &str| {
         s.chars().any(|c| {
@@ -178,6 +179,14 @@ fn check_names(model: &Model) -> Result<()> {
             return Err(crate::Error::unsupported(
                 format!("cannot write {n:?} as URDF"),
                 "XML cannot hold its control characters",
+            ));
+        }
+        // Plain URDF has no escape for these: fwdkin's reader (and a user's
+        // tools) would take the written file for unexpanded xacro.
+        if n.contains("${") || n.contains("$(") {
+            return Err(crate::Error::unsupported(
+                format!("cannot write {n:?} as URDF"),
+                "'${' and '$(' in a URDF attribute read as a xacro expression",
             ));
         }
     }

@@ -249,10 +249,14 @@ fn degrees_to_radians(arg: &str) -> std::result::Result<String, ParseError> {
             out.push(c);
             continue;
         }
+        // The byte after the last character that is not part of a number
+        // (that character may be several bytes long: `Rx(é°)`).
         let digits = out
             .trim_end()
-            .rfind(|ch: char| !(ch.is_ascii_digit() || ch == '.' || ch == 'e' || ch == 'E'))
-            .map_or(0, |i| i + 1);
+            .char_indices()
+            .rev()
+            .find(|&(_, ch)| !(ch.is_ascii_digit() || ch == '.' || ch == 'e' || ch == 'E'))
+            .map_or(0, |(i, ch)| i + ch.len_utf8());
         let number = out[digits..].trim_end().to_string();
         if number.is_empty() || number.parse::<f64>().is_err() {
             return Err((at, "'°' must follow a number (as in 90°)".into()));

@@ -147,12 +147,11 @@ impl Language {
         if !shaped {
             return Err(Error::unsupported(
                 format!(
-                    "'{}' as the generated function's name",
+                    "'{}' is not a {lang} identifier (ASCII letters, digits and '_', not starting \
+                     with a digit)",
                     crate::escape::terminal_text(name)
                 ),
-                format!(
-                    "not a {lang} identifier (ASCII letters, digits and '_', not starting with a digit)"
-                ),
+                "it cannot name the generated function",
             ));
         }
         let keywords = match self {
@@ -162,16 +161,16 @@ impl Language {
         };
         if keywords.contains(&name) || name == "_" {
             return Err(Error::unsupported(
-                format!("'{name}' as the generated function's name"),
-                format!("a {lang} keyword or a name the generated code uses"),
+                format!("'{name}' is a {lang} keyword or a name the generated code uses"),
+                "it cannot name the generated function",
             ));
         }
         let c_reserved = name.starts_with("__")
             || (name.starts_with('_') && name[1..].starts_with(|c: char| c.is_ascii_uppercase()));
         if self == Language::C && c_reserved {
             return Err(Error::unsupported(
-                format!("'{name}' as the generated function's name"),
-                "reserved in C (identifiers starting with '__' or '_' and a capital)",
+                format!("'{name}' is reserved in C (identifiers starting with '__' or '_' and a capital)"),
+                "it cannot name the generated function",
             ));
         }
         Ok(())

@@ -559,13 +559,14 @@ mod tests {
             "2r",
             Convention::Standard,
             vec![
-                DhRow::revolute(0.0, 1.0, 0.0).with_limits(-1e308, 1e308),
+                DhRow::revolute(0.0, 1.0, 0.0),
                 DhRow::revolute(0.0, 1.0, 0.0),
             ],
         )
         .to_model()
         .unwrap();
-        // q1's width overflows f64 and q2 has no limits: q1 comes first.
+        // Neither has limits (a width that overflows f64 is refused when the
+        // model is built): q1 comes first.
         assert_eq!(range_needed(&m, &[]).as_deref(), Some("q1"));
         let q1 = RangeOverride::parse("q1=-1:1").unwrap();
         assert_eq!(

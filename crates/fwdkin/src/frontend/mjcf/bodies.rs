@@ -393,6 +393,27 @@ fn read_geom(cx: &Context, el: &El, class: &[Attr]) -> Result<Option<Geometry>> 
         }
         _ => return Ok(None),
     };
+    // Finite numbers can make infinite sizes (a fromto 1e308 long, a size
+    // of 1e308 doubled): refused here, at the attribute, not in an export.
+    let dims: Vec<f64> = match &shape {
+        Shape::Sphere { radius } => vec![*radius],
+        Shape::Cylinder { radius, length } => vec![*radius, *length],
+        Shape::Box { size } => size.to_vec(),
+        _ => vec![],
+    };
+    if dims
+        .iter()
+        .chain(&origin.translation)
+        .any(|x| !x.is_finite())
+    {
+        let attr = get("fromto").or(get("size"));
+        let at = attr.map(|a| a.at).unwrap_or(el.at);
+        let name = attr.map(|a| a.name.as_str()).unwrap_or("size");
+        return Err(files.error(
+            at,
+            format!("{what}: {name}: the geom's size or centre overflows (not a finite number)"),
+        ));
+    }
     let rgba = match get("rgba") {
         Some(a) => Some(fixed::<4>(files, a, &what)?),
         None => get("material").and_then(|a| cx.materials.get(&a.value).copied()),

@@ -17,6 +17,9 @@ pub const MAX_MACRO_DEPTH: usize = 100;
 pub const MAX_INCLUDE_DEPTH: usize = 50;
 /// The most elements an expansion may make (a guard against macro bombs).
 pub const MAX_ELEMENTS: usize = 500_000;
+/// How deep elements may nest (real robot files nest about ten deep; the
+/// expansion recurses once per level, so this bounds its stack).
+pub const MAX_ELEMENT_NESTING: usize = 256;
 
 pub(crate) struct Expander {
     resolver: PackageResolver,
@@ -26,6 +29,8 @@ pub(crate) struct Expander {
     /// The include and macro-call stack, for error messages.
     frames: Vec<String>,
     depth: usize,
+    /// How many elements enclose the one being expanded.
+    nesting: usize,
     elements: usize,
     /// Every file read (the entry point, includes, YAML files).
     pub read: Vec<PathBuf>,
@@ -44,6 +49,7 @@ impl Expander {
             files: Vec::new(),
             frames: Vec::new(),
             depth: 0,
+            nesting: 0,
             elements: 0,
             read: Vec::new(),
             warnings: Vec::new(),
@@ -121,8 +127,17 @@ impl Expander {
             let v = self.text(v, scope, &e.at)?.to_text();
             attrs.push((n.clone(), v));
         }
+        if self.nesting >= MAX_ELEMENT_NESTING {
+            return Err(self.error(
+                &e.at,
+                format!("elements nest more than {MAX_ELEMENT_NESTING} deep"),
+            ));
+        }
         let mut children = Vec::new();
-        self.children(&e.children, scope, macros, &mut children, &mut attrs, &e.at)?;
+        self.nesting += 1;
+        let expanded = self.children(&e.children, scope, macros, &mut children, &mut attrs, &e.at);
+        self.nesting -= 1;
+        expanded?;
         Ok(Elem {
             name: e.name.clone(),
             attrs,

@@ -69,7 +69,7 @@ mod value;
 mod xml;
 pub mod yaml;
 
-pub use expand::{MAX_ELEMENTS, MAX_INCLUDE_DEPTH, MAX_MACRO_DEPTH};
+pub use expand::{MAX_ELEMENTS, MAX_ELEMENT_NESTING, MAX_INCLUDE_DEPTH, MAX_MACRO_DEPTH};
 pub use suggest::suggest;
 
 use crate::error::{Error, Location, Result};
