@@ -305,7 +305,7 @@ fn parse_q_object(model: &Model, text: &str) -> Result<Vec<f64>, String> {
     let mut q = model.neutral_q();
     let mut seen = vec![false; model.dof()];
     for (name, value) in entries.0 {
-        let i = model.variable_index(&name).map_err(|e| e.to_string())?;
+        let i = model.variable_id(&name).map_err(|e| e.to_string())?.index();
         if std::mem::replace(&mut seen[i], true) {
             return Err(format!("joint '{name}' is given twice in '{}'", clip(text)));
         }

@@ -284,7 +284,7 @@ fn json_numbers_parse_back_to_the_same_f64() {
     let arg = format!("{},{}", q[0], q[1]);
     let v = json_of(&["fk", "builtin:planar2r", "--q", &arg, "--format", "json"]);
     let model = fwdkin::load("builtin:planar2r").unwrap();
-    let expected = model.frame_pose_by_name(&q, "tool").unwrap().to_matrix();
+    let expected = model.frame_pose(&q, "tool").unwrap().to_matrix();
     let got = matrix(&v["frames"]["tool"]);
     for i in 0..4 {
         for j in 0..4 {

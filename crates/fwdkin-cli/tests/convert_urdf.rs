@@ -15,8 +15,8 @@ fn converted(model: &str) -> fwdkin::Model {
 fn same_fk(a: &fwdkin::Model, b: &fwdkin::Model, q: &[f64]) {
     assert_eq!(a.variable_names(), b.variable_names());
     for f in a.frames() {
-        let pa = a.frame_pose_by_name(q, &f.name).unwrap();
-        let pb = b.frame_pose_by_name(q, &f.name).unwrap();
+        let pa = a.frame_pose(q, &f.name).unwrap();
+        let pb = b.frame_pose(q, &f.name).unwrap();
         let d = pa.max_abs_diff(&pb);
         assert!(d < 1e-12, "{}: off by {d:e}", f.name);
     }
@@ -27,7 +27,7 @@ fn a_builtin_converts_to_urdf_with_the_same_fk() {
     let back = converted("builtin:planar2r");
     let model = fwdkin::load("builtin:planar2r").unwrap();
     same_fk(&model, &back, &[0.3, -0.5]);
-    assert!(back.frame_index("tool").is_ok() && back.frame_index("link0").is_ok());
+    assert!(back.frame_id("tool").is_ok() && back.frame_id("link0").is_ok());
 }
 
 #[test]

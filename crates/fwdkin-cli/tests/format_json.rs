@@ -100,7 +100,7 @@ fn convert_format_json_gives_the_dh_rows_and_a_file_that_loads_back() {
     }
     let file = v["file"].as_str().unwrap();
     let m = fwdkin::frontend::model_file::load_str(file, "planar2r.toml").unwrap();
-    let tool = m.frame_index("tool").unwrap();
+    let tool = m.frame_id("tool").unwrap();
     let p = m.frame_pose(&[0.3, 0.4], tool).unwrap().translation;
     assert!(
         (p[0] - (0.3f64.cos() + 0.7f64.cos())).abs() < 1e-12,

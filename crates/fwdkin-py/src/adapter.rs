@@ -185,7 +185,7 @@ pub fn jacobians(
     // q rows have nq entries, the Jacobian nv columns (they differ with a
     // ball or free joint's quaternion).
     let (nq, nv) = (model.dof(), model.nv());
-    if reference == Reference::World {
+    if reference == Reference::WorldAligned {
         // The library's batch Jacobian: SIMD across configurations.
         let batch = BatchJacobian::new(model, frame)?;
         return par_rows(q, nq, out, 6 * nv, Vec::new, |soa, q, out, count| {

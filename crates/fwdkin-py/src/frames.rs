@@ -54,7 +54,7 @@ pub fn default_frame(model: &Model) -> PyResult<usize> {
 /// A frame by name, or the default end effector.
 pub fn one(model: &Model, frame: Option<&str>) -> PyResult<usize> {
     match frame {
-        Some(name) => model.frame_index(name).map_err(to_py),
+        Some(name) => model.frame_id(name).map_err(to_py),
         None => default_frame(model),
     }
 }
@@ -91,7 +91,7 @@ pub fn select(
         .map_err(|_| value_error("frames: expected 'all', 'ee' or a list of frame names"))?;
     let indices = names
         .iter()
-        .map(|n| model.frame_index(n).map_err(to_py))
+        .map(|n| model.frame_id(n).map_err(to_py))
         .collect::<PyResult<Vec<_>>>()?;
     Ok(Selection::Many(indices))
 }

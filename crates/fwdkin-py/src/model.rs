@@ -479,8 +479,8 @@ impl PyModel {
         strict: bool,
         threads: Option<usize>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let a = self.model.frame_index(a).map_err(to_py)?;
-        let b = self.model.frame_index(b).map_err(to_py)?;
+        let a = self.model.frame_id(a).map_err(to_py)?;
+        let b = self.model.frame_id(b).map_err(to_py)?;
         self.batch(py, q, &[4, 4], strict, threads, out, |m, q, o| {
             adapter::relative(m, a, b, q, o)
         })
@@ -504,8 +504,8 @@ impl PyModel {
         threads: Option<usize>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let reference = match reference {
-            "world" => Reference::World,
-            "frame" | "local" => Reference::Frame,
+            "world" => Reference::WorldAligned,
+            "frame" | "local" => Reference::Local,
             other => {
                 return Err(value_error(format!(
                     "reference='{other}': expected 'world' or 'frame'"
@@ -684,7 +684,7 @@ impl PyModel {
         singularities: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
         let f = match frame {
-            Some(name) => Some(self.model.frame_index(name).map_err(to_py)?),
+            Some(name) => Some(self.model.frame_id(name).map_err(to_py)?),
             None => None,
         };
         let a =

@@ -11,7 +11,7 @@
 mod support;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use fwdkin::batch::{self, BatchFk};
+use fwdkin::batch::BatchFk;
 use fwdkin::Pose;
 use std::hint::black_box;
 use std::time::Duration;
@@ -57,10 +57,10 @@ fn fk(c: &mut Criterion) {
             })
         });
 
-        let leaves = BatchFk::leaves(&model).unwrap();
+        let leaves = BatchFk::end_effectors(&model).unwrap();
         // The end effector: the leaf frame with the most moving joints above it.
-        let depth = |f: usize| {
-            let mut link = model.frames()[f].link;
+        let depth = |f: fwdkin::FrameId| {
+            let mut link = model.frames()[f.index()].link;
             let mut n = 0;
             while let Some(j) = model.links()[link].parent_joint {
                 n += usize::from(model.joints()[j].joint_type != fwdkin::JointType::Fixed);
@@ -68,7 +68,8 @@ fn fk(c: &mut Criterion) {
             }
             n
         };
-        let ee = batch::leaf_frames(&model)
+        let ee = model
+            .end_effector_frames()
             .into_iter()
             .max_by_key(|&f| depth(f))
             .unwrap();

@@ -13,7 +13,7 @@
 mod support;
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use fwdkin::batch::{self, BatchJacobian};
+use fwdkin::batch::BatchJacobian;
 use fwdkin::jacobian::{Jacobian, Reference};
 use fwdkin::orientation::{Quaternion, Rpy};
 use fwdkin::Model;
@@ -22,9 +22,9 @@ use std::time::Duration;
 const CONFIGS: usize = 1024;
 
 /// The leaf frame with the most moving joints above it (as the FK benches).
-fn end_effector(model: &Model) -> usize {
-    let depth = |f: usize| {
-        let mut link = model.frames()[f].link;
+fn end_effector(model: &Model) -> fwdkin::FrameId {
+    let depth = |f: fwdkin::FrameId| {
+        let mut link = model.frames()[f.index()].link;
         let mut n = 0;
         while let Some(j) = model.links()[link].parent_joint {
             n += usize::from(model.joints()[j].joint_type != fwdkin::JointType::Fixed);
@@ -32,7 +32,8 @@ fn end_effector(model: &Model) -> usize {
         }
         n
     };
-    batch::leaf_frames(model)
+    model
+        .end_effector_frames()
         .into_iter()
         .max_by_key(|&f| depth(f))
         .unwrap()
@@ -65,7 +66,7 @@ fn urdf_jacobians(c: &mut Criterion) {
                     .jacobian_into(
                         black_box(&configs[i]),
                         ee,
-                        Reference::World,
+                        Reference::WorldAligned,
                         &mut data,
                         &mut jac,
                     )
@@ -80,7 +81,13 @@ fn urdf_jacobians(c: &mut Criterion) {
                     .forward_kinematics(black_box(&configs[i]), &mut data)
                     .unwrap();
                 model
-                    .jacobian_into(&configs[i], ee, Reference::World, &mut data, &mut jac)
+                    .jacobian_into(
+                        &configs[i],
+                        ee,
+                        Reference::WorldAligned,
+                        &mut data,
+                        &mut jac,
+                    )
                     .unwrap();
                 black_box(data.o_m_frame[0].translation[0] + jac.get(0, 0))
             })
@@ -98,14 +105,20 @@ fn urdf_jacobians(c: &mut Criterion) {
 fn jacobian(c: &mut Criterion) {
     for name in ["puma560", "panda-mdh"] {
         let m = fwdkin::builtin::load(name).unwrap();
-        let tool = m.frame_index("tool").unwrap();
+        let tool = m.frame_id("tool").unwrap();
         let mut data = m.data();
         let mut j = Jacobian::zeros(m.dof());
         let q: Vec<f64> = (0..m.dof()).map(|i| 0.1 * i as f64 - 0.3).collect();
         c.bench_function(&format!("jacobian_into {name}"), |b| {
             b.iter(|| {
-                m.jacobian_into(black_box(&q), tool, Reference::World, &mut data, &mut j)
-                    .unwrap();
+                m.jacobian_into(
+                    black_box(&q),
+                    tool,
+                    Reference::WorldAligned,
+                    &mut data,
+                    &mut j,
+                )
+                .unwrap();
                 black_box(j.get(0, 0))
             })
         });

@@ -19,7 +19,7 @@ fn fk(c: &mut Criterion) {
         let q = [0.3, -0.7, 1.1, 0.4, -0.9, 2.0];
         // Same answer, or the comparison means nothing.
         let tool = model.frame("tool").unwrap().clone();
-        let want = model.frame_pose_by_name(&q, "tool").unwrap().to_matrix();
+        let want = model.frame_pose(&q, "tool").unwrap().to_matrix();
         let got = generated(&q);
         for i in 0..4 {
             for j in 0..4 {

@@ -30,7 +30,7 @@ fn positions(c: &mut Criterion) {
     let n = 1_000_000;
     for arm in ARMS {
         let model = fwdkin::builtin::load(arm).unwrap();
-        let tool = model.frame_index("tool").unwrap();
+        let tool = model.frame_id("tool").unwrap();
         let qs = random_configs(&model, n);
         let mut out = vec![[0.0; 3]; n];
         g.throughput(Throughput::Elements(n as u64));

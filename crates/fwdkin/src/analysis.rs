@@ -17,7 +17,9 @@
 //! motions shows a rank below m.
 
 use crate::error::{Error, Result};
+use crate::ids::{FrameId, IntoFrameId};
 use crate::jacobian::{det, pivot_minor, Jacobian, Reference};
+use crate::joint_placement::JointPlacement;
 use crate::model::{JointType, Model};
 use crate::pose::{cross, mat_vec, norm, Pose};
 
@@ -105,10 +107,10 @@ fn chain_of(model: &Model, frame: usize) -> Vec<usize> {
 /// ```
 /// use fwdkin::analysis::default_task;
 /// let m = fwdkin::load("builtin:planar3r").unwrap();
-/// let tool = m.frame_index("tool").unwrap();
+/// let tool = m.frame_id("tool").unwrap();
 /// assert_eq!(default_task(&m, tool).m(), 2);
 /// ```
-pub fn default_task(model: &Model, frame: usize) -> Task {
+pub fn default_task(model: &Model, frame: FrameId) -> Task {
     let name = if check_planar(model, Some(frame)).is_ok() {
         "planar-position"
     } else {
@@ -130,10 +132,10 @@ pub fn default_task(model: &Model, frame: usize) -> Task {
 /// along the chain the conditions hold at every q.
 ///
 /// The error names the first offending joint and why.
-pub fn check_planar(model: &Model, frame: Option<usize>) -> Result<()> {
+pub fn check_planar(model: &Model, frame: Option<FrameId>) -> Result<()> {
     model.require_numeric()?;
     let joints: Vec<usize> = match frame {
-        Some(f) => chain_of(model, f),
+        Some(f) => chain_of(model, f.into_frame_id(model)?.index()),
         None => (0..model.joints().len()).collect(),
     };
     let mut data = model.data();
@@ -141,7 +143,7 @@ pub fn check_planar(model: &Model, frame: Option<usize>) -> Result<()> {
     const TOL: f64 = 1e-9;
     for j in joints {
         let joint = &model.joints()[j];
-        let o_m_joint = data.o_m_link[joint.parent] * joint.origin.value;
+        let o_m_joint = JointPlacement::of(joint, &data.o_m_link).world_T_joint;
         let a = mat_vec(&o_m_joint.rotation, joint.axis);
         let parallel = norm(cross(a, [0.0, 0.0, 1.0])) < TOL;
         let fmt = |v: [f64; 3]| format!("[{:.6}, {:.6}, {:.6}]", v[0], v[1], v[2]);
@@ -220,8 +222,8 @@ pub fn planar_coordinates(pose: &Pose) -> [f64; 3] {
 pub struct AnalysisOptions {
     /// The task; `None`: `planar` for a planar chain, else `pose`.
     pub task: Option<Task>,
-    /// The frame (index into [`Model::frames`]); `None`: the first end-effector frame.
-    pub frame: Option<usize>,
+    /// The frame; `None`: the first end-effector frame.
+    pub frame: Option<FrameId>,
     /// Random configurations for the generic rank.
     pub samples: usize,
     /// Seed of the sampler (the same seed gives the same samples).
@@ -406,7 +408,7 @@ pub fn analyze_within(model: &Model, opts: &AnalysisOptions, max_work: u64) -> R
         )));
     }
     let frame = match opts.frame {
-        Some(f) => f,
+        Some(f) => f.into_frame_id(model)?,
         None => *model.end_effector_frames().first().ok_or_else(|| {
             Error::Unsupported("the model has no end-effector frame; name one".into())
         })?,
@@ -421,7 +423,7 @@ pub fn analyze_within(model: &Model, opts: &AnalysisOptions, max_work: u64) -> R
     // scalar variables (q entries, no quaternion) the singularity search sweeps.
     let mut moving = vec![false; model.nv()];
     let mut sweep_of_col: Vec<Option<usize>> = vec![None; model.nv()];
-    for j in chain_of(model, frame) {
+    for j in chain_of(model, frame.index()) {
         let mut root = j;
         while let Some(m) = model.joints()[root].mimic {
             root = m.joint;
@@ -452,7 +454,7 @@ pub fn analyze_within(model: &Model, opts: &AnalysisOptions, max_work: u64) -> R
     let samples = opts.samples.max(1);
     for _ in 0..samples {
         let q = random_q(model, &ranges, &mut rng);
-        model.jacobian_into(&q, frame, Reference::World, &mut data, &mut jac)?;
+        model.jacobian_into(&q, frame, Reference::WorldAligned, &mut data, &mut jac)?;
         let r = jac.rank(&task.rows);
         if r > jacobian_rank {
             starts.clear();
@@ -483,7 +485,7 @@ pub fn analyze_within(model: &Model, opts: &AnalysisOptions, max_work: u64) -> R
                 *x = x.clamp(lo, hi);
             }
         }
-        model.jacobian_into(&home, frame, Reference::World, &mut data, &mut jac)?;
+        model.jacobian_into(&home, frame, Reference::WorldAligned, &mut data, &mut jac)?;
         let r = jac.rank(&task.rows);
         if r < jacobian_rank {
             found(home, r, None, &mut singularities);
@@ -499,7 +501,7 @@ pub fn analyze_within(model: &Model, opts: &AnalysisOptions, max_work: u64) -> R
             if !search_complete {
                 break;
             }
-            model.jacobian_into(q0, frame, Reference::World, &mut data, &mut jac)?;
+            model.jacobian_into(q0, frame, Reference::WorldAligned, &mut data, &mut jac)?;
             let sub: Vec<Vec<f64>> = task
                 .rows
                 .iter()
@@ -521,7 +523,7 @@ pub fn analyze_within(model: &Model, opts: &AnalysisOptions, max_work: u64) -> R
                 let mut g = |t: f64, q: &mut Vec<f64>, with_rank: bool| -> Result<(f64, usize)> {
                     evals += 1;
                     q[k] = t;
-                    model.jacobian_into(q, frame, Reference::World, &mut data, &mut jac)?;
+                    model.jacobian_into(q, frame, Reference::WorldAligned, &mut data, &mut jac)?;
                     let rank = if with_rank { jac.rank(&task.rows) } else { 0 };
                     Ok((minor_det(&jac, &pr, &pc), rank))
                 };
@@ -580,7 +582,7 @@ pub fn analyze_within(model: &Model, opts: &AnalysisOptions, max_work: u64) -> R
         }
     }
     Ok(Analysis {
-        frame: model.frames()[frame].name.clone(),
+        frame: model.frames()[frame.index()].name.clone(),
         task,
         planar,
         n,

@@ -2,7 +2,7 @@
 //!
 //! Joint values come in structure-of-arrays layout: for `n` configurations,
 //! variable `v` of configuration `i` is `qs[v * n + i]` (see [`to_soa`]). The
-//! compiled [`crate::plan::Plan`] runs on blocks of [`LANES`] configurations
+//! [`crate::plan::Plan`], compiled by [`BatchFk::new`], runs on blocks of [`LANES`] configurations
 //! held in fixed arrays, so every arithmetic line is a loop over lanes that
 //! LLVM turns into vector instructions (four AVX2 / two AVX-512 registers per line with
 //! `-C target-cpu=native`; SSE2 pairs in a portable build), sine and cosine
@@ -17,7 +17,7 @@
 //!
 //! ```
 //! let model = fwdkin::builtin::load("planar2r").unwrap();
-//! let tool = model.frame_index("tool").unwrap();
+//! let tool = model.frame_id("tool").unwrap();
 //! let configs = [vec![0.0, 0.0], vec![std::f64::consts::FRAC_PI_2, 0.0]];
 //! let qs = fwdkin::batch::to_soa(&model, &configs).unwrap();
 //! let mut out = vec![[0.0; 3]; 2];
@@ -30,13 +30,15 @@
 
 use crate::dispatch::isa_dispatch;
 use crate::error::{Error, Result};
+use crate::ids::{FrameId, IntoFrameId};
 use crate::jacobian::{one_dof_column, Reference};
 use crate::model::{JointType, Model};
 use crate::plan::{
-    compose_entry, helical_entry, revolute_entry, rows_of, Placement, Step, StepKind,
+    compose_entry, helical_entry, revolute_entry, rows_of, Placement, Plan, Step, StepKind,
 };
 use crate::pose::Pose;
 use crate::sincos::{fmadd, sin_cos_lanes};
+use std::sync::Arc;
 
 /// Configurations per block (the SIMD width across configurations; 16
 /// measured faster than 8 or 32 here: more independent work per instruction
@@ -80,7 +82,7 @@ isa_dispatch! {
     fn run_positions(fk: &BatchFk, qs: &[f64], n: usize, start: usize, out: &mut [[f64; 3]], scratch: &mut [BlockPose]) = run_positions_body;
 }
 
-/// Geometric Jacobians of one frame, world axes ([`Reference::World`]), for
+/// Geometric Jacobians of one frame, world axes ([`Reference::WorldAligned`]), for
 /// many configurations: the batch FK of the frame's chain in SIMD lanes (the
 /// dispatched batch path, [`crate::dispatch`]), then each configuration's
 /// columns `[z × (p_e − p); z]` (revolute; `[z; 0]` prismatic, helical adds
@@ -91,20 +93,20 @@ isa_dispatch! {
 /// ```
 /// use fwdkin::jacobian::Reference;
 /// let m = fwdkin::builtin::load("planar2r").unwrap();
-/// let tool = m.frame_index("tool").unwrap();
+/// let tool = m.frame_id("tool").unwrap();
 /// let bj = fwdkin::batch::BatchJacobian::new(&m, tool).unwrap();
 /// let qs = fwdkin::batch::to_soa(&m, &[vec![0.0, 0.0], vec![0.3, 0.4]]).unwrap();
 /// let mut out = vec![0.0; 2 * 6 * m.nv()];
 /// bj.jacobians(&qs, &mut out).unwrap();
 /// // Stretched out along x: ∂py/∂q1 = a1 + a2 = 2 (row vy, column q1).
 /// assert!((out[m.nv()] - 2.0).abs() < 1e-12);
-/// let single = m.jacobian(&[0.3, 0.4], tool, Reference::World).unwrap();
+/// let single = m.jacobian(&[0.3, 0.4], tool, Reference::WorldAligned).unwrap();
 /// assert!((out[6 * 2 + 1] - single.get(0, 1)).abs() < 1e-12);
 /// ```
 #[derive(Clone, Debug)]
 pub struct BatchJacobian<'m> {
     fk: BatchFk<'m>,
-    frame: usize,
+    frame: FrameId,
     target: FrameOnBody,
     /// One entry per moving joint of the chain; `None`: the per-configuration path.
     columns: Option<Vec<Column>>,
@@ -135,12 +137,13 @@ struct FrameOnBody {
 }
 
 impl<'m> BatchJacobian<'m> {
-    /// The batch Jacobian of frame `frame` (an index in [`Model::frames`]).
+    /// The batch Jacobian of frame `frame` (an id or a name).
     ///
-    /// Errors: a symbolic model with unbound parameters, a frame index out of range.
-    pub fn new(model: &'m Model, frame: usize) -> Result<BatchJacobian<'m>> {
+    /// Errors: a symbolic model with unbound parameters, an unknown frame.
+    pub fn new(model: &'m Model, frame: impl IntoFrameId) -> Result<BatchJacobian<'m>> {
+        let frame = frame.into_frame_id(model)?;
         let fk = BatchFk::new(model, &[frame])?;
-        let plan = model.plan();
+        let plan = Arc::clone(&fk.plan);
         let mut columns = Some(Vec::new());
         // From the frame to the root, as `jacobian_into` adds them.
         for &(si, ps, _) in fk.steps.iter().rev() {
@@ -181,7 +184,7 @@ impl<'m> BatchJacobian<'m> {
                 });
             }
         }
-        let f = &model.frames()[frame];
+        let f = &model.frames()[frame.index()];
         let target = FrameOnBody {
             slot: fk.targets[0].slot,
             link: Placement::of(&plan.link_body[f.link].1),
@@ -217,12 +220,12 @@ impl<'m> BatchJacobian<'m> {
             Some(columns) => {
                 let mut scratch = vec![ZERO_POSE; self.fk.slots];
                 run_jacobians(self, columns, qs, n, out, &mut scratch);
-                if !model.plan().surely_finite(qs) && !out.iter().all(|x| x.is_finite()) {
+                if !self.fk.plan.surely_finite(qs) && !out.iter().all(|x| x.is_finite()) {
                     let bad = out.iter().position(|x| !x.is_finite()).unwrap_or(0) / size;
                     return Err(Error::NotFinite(format!(
                         "configuration {}: the Jacobian of frame '{}' is not finite",
                         bad + 1,
-                        model.frames()[self.frame].name
+                        model.frames()[self.frame.index()].name
                     )));
                 }
                 Ok(())
@@ -235,7 +238,13 @@ impl<'m> BatchJacobian<'m> {
                     for (v, x) in q.iter_mut().enumerate() {
                         *x = qs[v * n + i];
                     }
-                    model.jacobian_into(&q, self.frame, Reference::World, &mut data, &mut jac)?;
+                    model.jacobian_into(
+                        &q,
+                        self.frame,
+                        Reference::WorldAligned,
+                        &mut data,
+                        &mut jac,
+                    )?;
                     for r in 0..6 {
                         for c in 0..nv {
                             dst[r * nv + c] = jac.get(r, c);
@@ -261,7 +270,7 @@ fn run_jacobians_body(
     let fk = &bj.fk;
     let nv = fk.model.nv();
     let size = 6 * nv;
-    let base = rows_of(&fk.model.plan().base);
+    let base = rows_of(&fk.plan.base);
     for k in 0..3 {
         for j in 0..4 {
             scratch[0][k][j] = [base[k][j]; LANES];
@@ -327,7 +336,9 @@ struct Target {
 #[derive(Clone, Debug)]
 pub struct BatchFk<'m> {
     model: &'m Model,
-    frames: Vec<usize>,
+    /// The model's FK, compiled for this batch.
+    plan: Arc<Plan>,
+    frames: Vec<FrameId>,
     /// `(step index, parent slot, child slot)`, in plan order.
     steps: Vec<(usize, usize, usize)>,
     /// Per step, the work its local transform `L` needs (see [`Program`]).
@@ -337,20 +348,18 @@ pub struct BatchFk<'m> {
 }
 
 impl<'m> BatchFk<'m> {
-    /// A batch evaluation of the frames `frames` (indices in [`Model::frames`]).
+    /// A batch evaluation of the frames `frames`, with the model's FK
+    /// compiled for it (make it once, run it on many batches).
     ///
-    /// Errors: a symbolic model with unbound parameters, a frame index out of range.
-    pub fn new(model: &'m Model, frames: &[usize]) -> Result<BatchFk<'m>> {
+    /// Errors: a symbolic model with unbound parameters, a frame id of another model.
+    pub fn new(model: &'m Model, frames: &[FrameId]) -> Result<BatchFk<'m>> {
         model.require_numeric()?;
-        let plan = model.plan();
         for &f in frames {
-            if f >= model.frames().len() {
-                return Err(Error::UnknownFrame {
-                    name: format!("#{f}"),
-                    known: model.frames().iter().map(|f| f.name.clone()).collect(),
-                });
-            }
+            model.frame_slot(f)?;
         }
+        let frames: Vec<usize> = frames.iter().map(|f| f.index()).collect();
+        let frames = &frames[..];
+        let plan = Arc::new(Plan::compile(model));
         // Bodies the frames hang from, and all their ancestors.
         let nlinks = model.links().len();
         let mut needed = vec![false; nlinks];
@@ -389,9 +398,14 @@ impl<'m> BatchFk<'m> {
                 x: plan.frames[f].x,
             })
             .collect();
+        let frames = frames
+            .iter()
+            .map(|&f| FrameId::new(f, model.revision()))
+            .collect();
         Ok(BatchFk {
             model,
-            frames: frames.to_vec(),
+            plan,
+            frames,
             steps,
             programs,
             slots,
@@ -399,13 +413,14 @@ impl<'m> BatchFk<'m> {
         })
     }
 
-    /// A batch evaluation of the model's end-effector frames ([`leaf_frames`]).
-    pub fn leaves(model: &'m Model) -> Result<BatchFk<'m>> {
-        BatchFk::new(model, &leaf_frames(model))
+    /// A batch evaluation of the model's end-effector frames
+    /// ([`Model::end_effector_frames`]).
+    pub fn end_effectors(model: &'m Model) -> Result<BatchFk<'m>> {
+        BatchFk::new(model, &model.end_effector_frames())
     }
 
     /// The frames evaluated, in output order.
-    pub fn frames(&self) -> &[usize] {
+    pub fn frames(&self) -> &[FrameId] {
         &self.frames
     }
 
@@ -462,7 +477,7 @@ impl<'m> BatchFk<'m> {
     fn check_finite<T: Finite>(&self, qs: &[f64], n: usize, out: &[T]) -> Result<()> {
         // Joint values far from the range of f64 give finite poses (see
         // the plan's bound): one pass over q, often shorter than the output.
-        if self.model.plan().surely_finite(qs) {
+        if self.plan.surely_finite(qs) {
             return Ok(());
         }
         let mut ok = true;
@@ -486,7 +501,7 @@ impl<'m> BatchFk<'m> {
         Err(Error::NotFinite(format!(
             "configuration {}: the pose of frame '{}' is not finite ({why})",
             i + 1,
-            self.model.frames()[self.frames[k]].name
+            self.model.frames()[self.frames[k].index()].name
         )))
     }
 
@@ -567,7 +582,7 @@ impl<'m> BatchFk<'m> {
         if nf == 0 {
             return;
         }
-        let base = rows_of(&self.model.plan().base);
+        let base = rows_of(&self.plan.base);
         for k in 0..3 {
             for j in 0..4 {
                 scratch[0][k][j] = [base[k][j]; LANES];
@@ -585,7 +600,7 @@ impl<'m> BatchFk<'m> {
     /// the other lanes repeat the first configuration).
     #[inline(always)]
     fn block(&self, qs: &[f64], n: usize, i0: usize, valid: usize, scratch: &mut [BlockPose]) {
-        let plan = self.model.plan();
+        let plan = &*self.plan;
         let load = |var: usize| -> Lane {
             let at = var * n + i0;
             if valid == LANES {
@@ -940,39 +955,32 @@ fn write_positions(fk: &BatchFk, scratch: &[BlockPose], valid: usize, out: &mut 
     }
 }
 
-/// The end-effector frames: on each leaf link (a link that is no joint's
-/// parent), the last frame declared on it (a DH model's `tool`, a URDF's leaf link).
-pub fn leaf_frames(model: &Model) -> Vec<usize> {
-    let mut is_parent = vec![false; model.links().len()];
-    for j in model.joints() {
-        is_parent[j.parent] = true;
-    }
-    let mut last = vec![None; model.links().len()];
-    for (f, frame) in model.frames().iter().enumerate() {
-        last[frame.link] = Some(f);
-    }
-    (0..model.links().len())
-        .filter(|&l| !is_parent[l])
-        .filter_map(|l| last[l])
-        .collect()
-}
-
 /// `world_T_frame` of the frames `frames` for every configuration in `qs`
 /// (structure of arrays), into `out[i * frames.len() + k]`.
-pub fn fk_batch(model: &Model, frames: &[usize], qs: &[f64], out: &mut [Pose]) -> Result<()> {
+pub fn fk_batch(model: &Model, frames: &[FrameId], qs: &[f64], out: &mut [Pose]) -> Result<()> {
     BatchFk::new(model, frames)?.poses(qs, out)
 }
 
 /// The world position of one frame for `out.len()` configurations (`qs` in
 /// structure of arrays: `qs[v * out.len() + i]`), on the calling thread.
-pub fn positions(model: &Model, frame: usize, qs: &[f64], out: &mut [[f64; 3]]) -> Result<()> {
-    BatchFk::new(model, &[frame])?.positions(qs, out)
+pub fn positions(
+    model: &Model,
+    frame: impl IntoFrameId,
+    qs: &[f64],
+    out: &mut [[f64; 3]],
+) -> Result<()> {
+    BatchFk::new(model, &[frame.into_frame_id(model)?])?.positions(qs, out)
 }
 
 /// [`positions`] on all of rayon's threads (same result for any number of threads).
 #[cfg(feature = "parallel")]
-pub fn par_positions(model: &Model, frame: usize, qs: &[f64], out: &mut [[f64; 3]]) -> Result<()> {
-    BatchFk::new(model, &[frame])?.par_positions(qs, out)
+pub fn par_positions(
+    model: &Model,
+    frame: impl IntoFrameId,
+    qs: &[f64],
+    out: &mut [[f64; 3]],
+) -> Result<()> {
+    BatchFk::new(model, &[frame.into_frame_id(model)?])?.par_positions(qs, out)
 }
 
 /// Batch outputs checked for finiteness without a branch per value.
@@ -1040,7 +1048,7 @@ mod tests {
     #[test]
     fn batch_equals_single_on_every_joint_type() {
         let m = crate::plan::tests::zoo();
-        let frames: Vec<usize> = (0..m.frames().len()).collect();
+        let frames: Vec<FrameId> = m.frame_ids().collect();
         let fk = BatchFk::new(&m, &frames).unwrap();
         let mut data = m.data();
         for scale in [1.0, 1000.0] {
@@ -1054,7 +1062,7 @@ mod tests {
             for (i, q) in configs.iter().enumerate() {
                 m.forward_kinematics_reference(q, &mut data).unwrap();
                 for (k, &f) in frames.iter().enumerate() {
-                    let want = data.o_m_frame[f];
+                    let want = data.o_m_frame[f.index()];
                     let got = poses[i * frames.len() + k];
                     assert!(got.max_abs_diff(&want) < 1e-12, "config {i} frame {f}");
                     for r in 0..3 {
@@ -1068,14 +1076,14 @@ mod tests {
     #[test]
     fn batch_prunes_steps_the_frames_do_not_need() {
         let m = crate::plan::tests::zoo();
-        let tcp = m.frame_index("tcp").unwrap();
+        let tcp = m.frame_id("tcp").unwrap();
         assert_eq!(BatchFk::new(&m, &[tcp]).unwrap().steps.len(), 2);
     }
 
     #[test]
     fn batch_rejects_bad_layout_and_non_finite_values() {
         let m = crate::builtin::load("planar2r").unwrap();
-        let tool = m.frame_index("tool").unwrap();
+        let tool = m.frame_id("tool").unwrap();
         let mut out = vec![[0.0; 3]; 2];
         let e = positions(&m, tool, &[0.0; 3], &mut out)
             .unwrap_err()
@@ -1086,13 +1094,18 @@ mod tests {
             matches!(e, Error::NonFinite { ref joint, .. } if joint == "q2"),
             "{e}"
         );
-        assert!(positions(&m, 99, &[0.0; 4], &mut out).is_err());
+        let other = crate::builtin::load("planar2r").unwrap();
+        let foreign = other.frame_id("tool").unwrap();
+        assert!(matches!(
+            positions(&m, foreign, &[0.0; 4], &mut out),
+            Err(Error::ForeignId { .. })
+        ));
     }
 
     #[test]
     fn batch_with_no_frames_or_no_configurations_does_not_panic() {
         let m = crate::builtin::load("planar2r").unwrap();
-        let tool = m.frame_index("tool").unwrap();
+        let tool = m.frame_id("tool").unwrap();
         let none = BatchFk::new(&m, &[]).unwrap();
         none.poses(&[], &mut []).unwrap();
         none.positions(&[], &mut []).unwrap();
@@ -1103,7 +1116,7 @@ mod tests {
     #[test]
     fn parallel_result_is_independent_of_thread_count() {
         let m = crate::plan::tests::zoo();
-        let f = m.frame_index("cam").unwrap();
+        let f = m.frame_id("cam").unwrap();
         let configs = random_configs(&m, 2 * CHUNK + 37, 3.0, 11);
         let qs = to_soa(&m, &configs).unwrap();
         let mut serial = vec![[0.0; 3]; configs.len()];

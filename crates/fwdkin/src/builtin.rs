@@ -408,7 +408,7 @@ mod tests {
         for (name, description) in BUILTINS {
             let m = load(name).unwrap_or_else(|e| panic!("{name}: {e}"));
             assert_eq!(m.name(), *name);
-            assert!(m.frame_index("tool").is_ok(), "{name} has a tool frame");
+            assert!(m.frame_id("tool").is_ok(), "{name} has a tool frame");
             assert!(!description.is_empty());
             let no_limits = m.variables().iter().any(|v| v.limits.is_none());
             assert_eq!(

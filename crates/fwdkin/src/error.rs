@@ -135,6 +135,24 @@ pub enum Error {
     /// An operation that the model does not support (e.g. a planar
     /// representation of a non-planar chain), with the reason.
     Unsupported(String),
+    /// A link name that the model does not have.
+    UnknownLink {
+        /// The name asked for.
+        name: String,
+        /// The model's links.
+        known: Vec<String>,
+    },
+    /// A typed id ([`crate::FrameId`], [`crate::LinkId`], ...) that was looked
+    /// up in another model (or a later revision of this one).
+    ForeignId {
+        /// `frame`, `link`, `joint` or `variable`.
+        kind: &'static str,
+        /// Its index in the model it came from.
+        index: usize,
+    },
+    /// A [`crate::Data`] made by another model, or by this model before
+    /// `with_frame`/`with_base` changed it.
+    DataMismatch,
 }
 
 /// A number for a message: at most 12 significant digits, in exponent form
@@ -302,6 +320,18 @@ impl fmt::Display for Error {
             ),
             Error::NotFinite(m) => write!(f, "{m}"),
             Error::Unsupported(m) => write!(f, "{m}"),
+            Error::UnknownLink { name, known } => {
+                write!(f, "unknown link '{name}' (links: {})", list(known))
+            }
+            Error::ForeignId { kind, index } => write!(
+                f,
+                "{kind} #{index} is an id from another model: look it up in this one by name"
+            ),
+            Error::DataMismatch => write!(
+                f,
+                "this Data was made for another model (or before with_frame/with_base): \
+                 make it with model.data()"
+            ),
         }
     }
 }

@@ -3,9 +3,17 @@
 //!
 //! For a frame F with world pose `(R_F, p_F)`, the geometric Jacobian maps
 //! joint rates to F's twist: `[ṗ_F; ω_F] = J(q) q̇`, 6 × n, **linear rows
-//! first** (`vx, vy, vz, ωx, ωy, ωz`), in the world (base) frame by default;
-//! [`Reference::Frame`] gives both parts in F's own axes (`diag(R_Fᵀ, R_Fᵀ) J`,
-//! still for the velocity of F's origin).
+//! first** (`vx, vy, vz, ωx, ωy, ωz`). Which velocity, in which axes, is the
+//! [`Reference`], named after what it is, with Pinocchio's names beside:
+//!
+//! | fwdkin | Pinocchio | linear part | axes |
+//! |---|---|---|---|
+//! | [`Reference::WorldAligned`] | `LOCAL_WORLD_ALIGNED` | velocity of F's origin | world |
+//! | [`Reference::Local`] | `LOCAL` | velocity of F's origin (`diag(R_Fᵀ, R_Fᵀ) J`) | F's own |
+//! | [`Reference::Spatial`] | `WORLD` | velocity of the body point at the world origin (`ṗ_F − ω × p_F`) | world |
+//!
+//! The first is the textbook geometric Jacobian (Siciliano's, Corke's
+//! `jacob0`; `fwdkin jacobian` prints it by default).
 //!
 //! Column of a joint with world axis `z` through the point `p` (Siciliano
 //! eq. 3.30), for the rate of its value `v`:
@@ -33,9 +41,9 @@
 //! use fwdkin::jacobian::Reference;
 //! use fwdkin::orientation::Quaternion;
 //! let m = fwdkin::load("builtin:puma560").unwrap();
-//! let tool = m.frame_index("tool").unwrap();
+//! let tool = m.frame_id("tool").unwrap();
 //! let q = [0.0, 0.5, -0.5, 0.0, 0.3, 0.0];
-//! let j = m.jacobian(&q, tool, Reference::World).unwrap(); // 6×n, linear rows first
+//! let j = m.jacobian(&q, tool, Reference::WorldAligned).unwrap(); // 6×n, linear rows first
 //! let w = j.manipulability(&[0, 1, 2, 3, 4, 5]);          // √det(J Jᵀ)
 //! let quat = Quaternion::from_rotation(&m.frame_pose(&q, tool).unwrap().rotation);
 //! assert!((w - 0.018809).abs() < 1e-6 && quat.w > 0.0);
@@ -43,17 +51,45 @@
 
 use crate::error::{Error, Result};
 use crate::fk::Data;
+use crate::ids::IntoFrameId;
+use crate::joint_placement::JointPlacement;
 use crate::model::{planar_basis, JointType, Model};
 use crate::orientation::{Representation, Rpy, Zyz};
 use crate::pose::{cross, mat_vec, transpose, Pose, Rotation, Vec3};
 
-/// The frame whose axes the Jacobian's rows are written in.
+/// Which velocity the Jacobian's rows give, in which axes (see the
+/// [module docs](crate::jacobian) for Pinocchio's names).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Reference {
-    /// World (base) axes.
-    World,
-    /// The frame's own axes.
-    Frame,
+    /// The velocity of the frame's origin and its angular velocity, in
+    /// world (base) axes: Pinocchio's `LOCAL_WORLD_ALIGNED`, the textbook
+    /// geometric Jacobian.
+    WorldAligned,
+    /// The same velocities in the frame's own axes: Pinocchio's `LOCAL`.
+    Local,
+    /// The spatial velocity (twist) in world axes: the linear part is the
+    /// velocity of the body point at the world origin, `ṗ_F − ω × p_F`;
+    /// Pinocchio's `WORLD`.
+    Spatial,
+}
+
+impl Reference {
+    /// Every reference, in the order of the table in the module docs.
+    pub const ALL: [Reference; 3] = [
+        Reference::WorldAligned,
+        Reference::Local,
+        Reference::Spatial,
+    ];
+
+    /// Pinocchio's name for it (`LOCAL_WORLD_ALIGNED`, `LOCAL`, `WORLD`).
+    #[must_use]
+    pub fn pinocchio_name(self) -> &'static str {
+        match self {
+            Reference::WorldAligned => "LOCAL_WORLD_ALIGNED",
+            Reference::Local => "LOCAL",
+            Reference::Spatial => "WORLD",
+        }
+    }
 }
 
 /// Row labels of a 6 × n Jacobian, in order.
@@ -281,19 +317,24 @@ fn sub(a: Vec3, b: Vec3) -> Vec3 {
 }
 
 impl Model {
-    /// The geometric Jacobian of frame `frame` (an index into
-    /// [`Model::frames`]) at `q`; see the [module docs](crate::jacobian).
+    /// The geometric Jacobian of frame `frame` (an id or a name) at `q`; see
+    /// the [module docs](crate::jacobian).
     ///
     /// ```
     /// use fwdkin::jacobian::Reference;
     /// let m = fwdkin::load("builtin:planar2r").unwrap();
-    /// let tool = m.frame_index("tool").unwrap();
-    /// let j = m.jacobian(&[0.0, std::f64::consts::FRAC_PI_2], tool, Reference::World).unwrap();
+    /// let tool = m.frame_id("tool").unwrap();
+    /// let j = m.jacobian(&[0.0, std::f64::consts::FRAC_PI_2], tool, Reference::WorldAligned).unwrap();
     /// // Siciliano (3.41): ∂x/∂θ1 = −a1 s1 − a2 s12 = −1, ∂y/∂θ2 = a2 c12 = 0.
     /// assert!((j.get(0, 0) + 1.0).abs() < 1e-15 && j.get(1, 1).abs() < 1e-15);
     /// assert_eq!(j.get(5, 0), 1.0);
     /// ```
-    pub fn jacobian(&self, q: &[f64], frame: usize, reference: Reference) -> Result<Jacobian> {
+    pub fn jacobian(
+        &self,
+        q: &[f64],
+        frame: impl IntoFrameId,
+        reference: Reference,
+    ) -> Result<Jacobian> {
         let mut data = self.data();
         let mut j = Jacobian::zeros(self.nv());
         self.jacobian_into(q, frame, reference, &mut data, &mut j)?;
@@ -303,20 +344,20 @@ impl Model {
     /// As [`Model::jacobian`], writing into reused scratch and output
     /// (allocation-free: `jac` must have [`Model::nv`] columns). Leaves
     /// the link poses at `q` in `data.o_m_link`; returns `world_T_frame`.
+    /// A `data` or frame id of another model is an error.
     pub fn jacobian_into(
         &self,
         q: &[f64],
-        frame: usize,
+        frame: impl IntoFrameId,
         reference: Reference,
         data: &mut Data,
         jac: &mut Jacobian,
     ) -> Result<Pose> {
+        let frame = frame.into_frame_id(self)?;
+        self.check_data(data)?;
         self.require_numeric()?;
         self.check_q(q)?;
-        let f = self.frames.get(frame).ok_or_else(|| Error::UnknownFrame {
-            name: format!("#{frame}"),
-            known: self.frames.iter().map(|f| f.name.clone()).collect(),
-        })?;
+        let f = &self.frames[frame.index()];
         if jac.ncols() != self.nv() {
             return Err(Error::Unsupported(format!(
                 "Jacobian buffer has {} columns, the model {} velocity DOF",
@@ -325,8 +366,8 @@ impl Model {
             )));
         }
         self.link_poses_unchecked(q, data);
-        self.check_finite_links(q, &data.o_m_link)?;
-        let o_m_f = data.o_m_link[f.link] * f.placement.value;
+        self.check_finite_links(q, data)?;
+        let o_m_f = data.frame(frame)?;
         self.check_finite_frames(std::slice::from_ref(&o_m_f))
             .map_err(|_| {
                 Error::NotFinite(format!(
@@ -343,7 +384,7 @@ impl Model {
             if joint.joint_type == JointType::Fixed {
                 continue;
             }
-            let o_m_joint = data.o_m_link[joint.parent] * joint.origin.value;
+            let o_m_joint = JointPlacement::of(joint, &data.o_m_link).world_T_joint;
             let r0 = o_m_joint.rotation;
             // The variable this joint's value derives from, and dv/dq.
             let mut factor = if joint.flip { -1.0 } else { 1.0 };
@@ -408,12 +449,24 @@ impl Model {
                 }
             }
         }
-        if reference == Reference::Frame {
-            let rt = transpose(&o_m_f.rotation);
-            for c in jac.cols.iter_mut() {
-                let l = mat_vec(&rt, [c[0], c[1], c[2]]);
-                let a = mat_vec(&rt, [c[3], c[4], c[5]]);
-                *c = [l[0], l[1], l[2], a[0], a[1], a[2]];
+        match reference {
+            Reference::WorldAligned => {}
+            Reference::Local => {
+                let rt = transpose(&o_m_f.rotation);
+                for c in jac.cols.iter_mut() {
+                    let l = mat_vec(&rt, [c[0], c[1], c[2]]);
+                    let a = mat_vec(&rt, [c[3], c[4], c[5]]);
+                    *c = [l[0], l[1], l[2], a[0], a[1], a[2]];
+                }
+            }
+            Reference::Spatial => {
+                // v_O = v_F + ω × (O − p_F) = v_F − ω × p_F.
+                for c in jac.cols.iter_mut() {
+                    let w = cross([c[3], c[4], c[5]], pe);
+                    c[0] -= w[0];
+                    c[1] -= w[1];
+                    c[2] -= w[2];
+                }
             }
         }
         // A finite pose can still give an infinite column (a lever arm near
@@ -442,14 +495,15 @@ impl Model {
     pub fn analytical_jacobian(
         &self,
         q: &[f64],
-        frame: usize,
+        frame: impl IntoFrameId,
         repr: Representation,
     ) -> Result<(Jacobian, [f64; 3])> {
+        let frame = frame.into_frame_id(self)?;
         let mut data = self.data();
         let mut j = Jacobian::zeros(self.nv());
-        let o_m_f = self.jacobian_into(q, frame, Reference::World, &mut data, &mut j)?;
+        let o_m_f = self.jacobian_into(q, frame, Reference::WorldAligned, &mut data, &mut j)?;
         let r = &o_m_f.rotation;
-        let name = &self.frames[frame].name;
+        let name = &self.frames[frame.index()].name;
         let (t, phi, singular) = match repr {
             Representation::Rpy => {
                 let a = Rpy::from_rotation(r);
@@ -534,18 +588,49 @@ mod tests {
         // so w would be off by ~3e-8); the orthogonalised rows keep w to the
         // ~1e-16 absolute accuracy of J's entries.
         let m = crate::load("builtin:planar2r").unwrap();
-        let tool = m.frame_index("tool").unwrap();
-        let j = m.jacobian(&[0.7, 1e-10], tool, Reference::World).unwrap();
+        let tool = m.frame_id("tool").unwrap();
+        let j = m
+            .jacobian(&[0.7, 1e-10], tool, Reference::WorldAligned)
+            .unwrap();
         let w = j.manipulability(&[0, 1]);
         assert!((w - 1e-10).abs() < 1e-15, "{w:e}");
+    }
+
+    /// Pinocchio's WORLD (spatial) Jacobian of the planar 2R, a1 = a2 = 1,
+    /// worked by hand: joint 1 turns about z through the origin, so its
+    /// column has no linear part; joint 2 turns about z through
+    /// p2 = (c1, s1, 0), so its linear part is −z × p2 = (s1, −c1, 0).
+    #[test]
+    fn spatial_jacobian_of_planar_2r_is_the_closed_form() {
+        let m = crate::load("builtin:planar2r").unwrap();
+        let (q1, q2) = (0.7f64, -0.4f64);
+        let j = m.jacobian(&[q1, q2], "tool", Reference::Spatial).unwrap();
+        let want = [
+            [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+            [q1.sin(), -q1.cos(), 0.0, 0.0, 0.0, 1.0],
+        ];
+        for (k, w) in want.iter().enumerate() {
+            for r in 0..6 {
+                assert!((j.get(r, k) - w[r]).abs() < 1e-15, "{:?}", j.column(k));
+            }
+        }
+        // LOCAL: DH frame 2's x axis is along the last link, so joint 2's
+        // linear velocity (a2 = 1 m arm) is 1 m/s along its y, ω along its z.
+        let l = m.jacobian(&[q1, q2], "link2", Reference::Local).unwrap();
+        for (got, want) in l.column(1).iter().zip([0.0, 1.0, 0.0, 0.0, 0.0, 1.0]) {
+            assert!((got - want).abs() < 1e-12, "{:?}", l.column(1));
+        }
+        assert_eq!(Reference::Spatial.pinocchio_name(), "WORLD");
     }
 
     #[test]
     fn planar_2r_manipulability_is_a1_a2_abs_sin_theta2() {
         let m = crate::load("builtin:planar2r").unwrap();
-        let tool = m.frame_index("tool").unwrap();
+        let tool = m.frame_id("tool").unwrap();
         for q2 in [0.3, -1.2, 2.5] {
-            let j = m.jacobian(&[0.7, q2], tool, Reference::World).unwrap();
+            let j = m
+                .jacobian(&[0.7, q2], tool, Reference::WorldAligned)
+                .unwrap();
             let w = j.manipulability(&[0, 1]);
             assert!(
                 (w - q2.sin().abs()).abs() < 1e-14,

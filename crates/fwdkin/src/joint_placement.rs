@@ -7,14 +7,22 @@
 //! let model = fwdkin::load("builtin:planar2r").unwrap();
 //! let mut data = model.data();
 //! model.forward_kinematics(&[0.5, 0.0], &mut data).unwrap();
-//! let joints = fwdkin::joint_placement::joint_placements(&model, &data);
+//! let joints = model.joint_placements(&data).unwrap();
 //! // The second joint sits at the end of the 1 m first link.
 //! let p = joints[1].world_T_joint.translation;
 //! assert!((p[0] - 0.5f64.cos()).abs() < 1e-12 && (p[1] - 0.5f64.sin()).abs() < 1e-12);
+//! let q2 = model.joint_id("q2").unwrap();
+//! assert_eq!(model.joint_placement(&data, q2).unwrap(), joints[1]);
 //! ```
+//!
+//! This module is the one implementation of a joint's world placement and
+//! axis (the Jacobian, the analysis and the CLI's plots call it) and of
+//! `a_T_b` ([`relative_pose`]).
 
+use crate::error::Result;
 use crate::fk::Data;
-use crate::model::{JointType, Model};
+use crate::ids::JointId;
+use crate::model::{Joint, JointType, Model};
 use crate::pose::{Pose, Vec3};
 
 /// One joint's placement in the world at the configuration of a [`Data`].
@@ -29,30 +37,51 @@ pub struct JointPlacement {
     pub world_axis: Option<Vec3>,
 }
 
-/// Every joint's [`JointPlacement`], in the model's joint order, from the
-/// link poses in `data` (computed by [`Model::forward_kinematics`] or
-/// [`Model::link_poses`] for the same model).
-pub fn joint_placements(model: &Model, data: &Data) -> Vec<JointPlacement> {
-    model
-        .joints()
-        .iter()
-        .map(|joint| {
-            let world_t_joint = data.o_m_link[joint.parent] * joint.origin.value;
-            let world_axis = match joint.joint_type {
-                // A ball or free joint turns about no single axis.
-                JointType::Fixed | JointType::Floating | JointType::Ball | JointType::Free => None,
-                _ => Some(world_t_joint.transform_vector(joint.axis)),
-            };
-            JointPlacement {
-                world_T_joint: world_t_joint,
-                world_axis,
-            }
-        })
-        .collect()
+impl JointPlacement {
+    /// The placement of `joint` from the link poses `o_m_link` of its model
+    /// (the unchecked form, for loops that already hold a checked `Data`).
+    #[inline]
+    #[must_use]
+    pub fn of(joint: &Joint, o_m_link: &[Pose]) -> JointPlacement {
+        let world_t_joint = o_m_link[joint.parent] * joint.origin.value;
+        let world_axis = match joint.joint_type {
+            // A ball or free joint turns about no single axis.
+            JointType::Fixed | JointType::Floating | JointType::Ball | JointType::Free => None,
+            _ => Some(world_t_joint.transform_vector(joint.axis)),
+        };
+        JointPlacement {
+            world_T_joint: world_t_joint,
+            world_axis,
+        }
+    }
+}
+
+impl Model {
+    /// One joint's [`JointPlacement`] at the configuration of `data` (filled
+    /// by [`Model::forward_kinematics`] or [`Model::link_poses`]). A `data`
+    /// or joint id of another model is an error.
+    pub fn joint_placement(&self, data: &Data, joint: JointId) -> Result<JointPlacement> {
+        self.check_data(data)?;
+        let j = self.joint_slot(joint)?;
+        Ok(JointPlacement::of(&self.joints()[j], &data.o_m_link))
+    }
+
+    /// Every joint's [`JointPlacement`], in the model's joint order, at the
+    /// configuration of `data`.
+    pub fn joint_placements(&self, data: &Data) -> Result<Vec<JointPlacement>> {
+        self.check_data(data)?;
+        Ok(self
+            .joints()
+            .iter()
+            .map(|joint| JointPlacement::of(joint, &data.o_m_link))
+            .collect())
+    }
 }
 
 /// `a_T_b = (world_T_a)⁻¹ · world_T_b`: frame b's pose expressed in frame a.
 #[allow(non_snake_case)]
+#[inline]
+#[must_use]
 pub fn relative_pose(world_T_a: &Pose, world_T_b: &Pose) -> Pose {
     world_T_a.inverse() * *world_T_b
 }
@@ -68,7 +97,7 @@ mod tests {
         let mut data = model.data();
         let (q1, q2) = (0.7, -1.1);
         model.forward_kinematics(&[q1, q2], &mut data).unwrap();
-        let j = joint_placements(&model, &data);
+        let j = model.joint_placements(&data).unwrap();
         assert_eq!(j.len(), 2);
         let p0 = j[0].world_T_joint.translation;
         let p1 = j[1].world_T_joint.translation;
@@ -90,8 +119,14 @@ mod tests {
         let model = crate::frontend::urdf::load_str(urdf, None).unwrap();
         let mut data = model.data();
         model.forward_kinematics(&[0.3], &mut data).unwrap();
-        let j = joint_placements(&model, &data);
+        let j = model.joint_placements(&data).unwrap();
         assert_eq!(j[0].world_T_joint.translation, [1.0, 2.0, 3.0]);
+        let other = model
+            .clone()
+            .with_base(&crate::elementary::ConstTransform::from_pose(
+                Pose::IDENTITY,
+            ));
+        assert!(other.joint_placements(&data).is_err());
         let a = j[0].world_axis.unwrap();
         assert!(a[0].abs() < 1e-12 && (a[1] - 1.0).abs() < 1e-12 && a[2].abs() < 1e-12);
     }

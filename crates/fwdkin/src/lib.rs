@@ -23,23 +23,25 @@
 //! let model = fwdkin::load("builtin:planar2r").unwrap();
 //! let mut data = model.data();
 //! model.forward_kinematics(&[0.3, -0.5], &mut data).unwrap();
-//! let tool = model.frame_index("tool").unwrap();
-//! let o_m_tool = data.o_m_frame[tool]; // world_T_tool
+//! let tool = model.frame_id("tool").unwrap();
+//! let o_m_tool = data.frame(tool).unwrap(); // world_T_tool
 //! assert!(o_m_tool.translation[2].abs() < 1e-15);
 //! ```
 //!
 //! ## Frames, links and joint variables by name
 //!
-//! Frames and links are looked up once by name and then used by index
-//! ([`Model::frame_index`], [`Model::link_index`]); the joint variables are in
-//! `q` order ([`Model::variable_names`]). [`Model::frame_pose`] is the
-//! one-call form for a single frame. The planar 2R of unit links:
+//! Frames, links, joints and variables are looked up once by name into typed
+//! ids ([`Model::frame_id`], [`Model::link_id`], [`Model::joint_id`],
+//! [`Model::variable_id`]; see [`ids`]); where a frame is asked for, its id
+//! and its name are accepted alike. The joint variables are in `q` order
+//! ([`Model::variable_names`]). [`Model::frame_pose`] is the one-call form
+//! for a single frame, [`Model::relative_pose`] for `a_T_b`. The planar 2R of unit links:
 //! `px = c1 + c12`, `py = s1 + s12`.
 //!
 //! ```
 //! let m = fwdkin::load("builtin:planar2r").unwrap();
 //! assert_eq!(m.variable_names(), ["q1", "q2"]);
-//! let tool = m.frame_index("tool").unwrap();
+//! let tool = m.frame_id("tool").unwrap();
 //! let (q1, q2) = (0.3_f64, 0.4_f64);
 //! let world_t_tool = m.frame_pose(&[q1, q2], tool).unwrap();
 //! let p = world_t_tool.translation;
@@ -58,7 +60,7 @@
 //!
 //! ```
 //! let m = fwdkin::load("builtin:planar2r").unwrap();
-//! let e = m.frame_pose(&[0.3], 0).unwrap_err();
+//! let e = m.frame_pose(&[0.3], "tool").unwrap_err();
 //! assert!(matches!(e, fwdkin::Error::JointCount { expected: 2, got: 1, .. }));
 //! let e = fwdkin::frontend::urdf::load_str("<robot name='r'><link name='a'/>", None).unwrap_err();
 //! assert!(e.to_string().starts_with("1:33: not well-formed XML"), "{e}"); // line:column
@@ -73,7 +75,7 @@
 //!
 //! ```
 //! let m = fwdkin::load("builtin:planar2r").unwrap();
-//! let tool = m.frame_index("tool").unwrap();
+//! let tool = m.frame_id("tool").unwrap();
 //! let qs = fwdkin::batch::to_soa(&m, &[vec![0.0, 0.0], vec![0.5, 1.0]]).unwrap();
 //! let mut out = vec![[0.0; 3]; 2];
 //! fwdkin::batch::positions(&m, tool, &qs, &mut out).unwrap();
@@ -113,6 +115,7 @@ pub mod export;
 pub mod expr;
 pub mod fk;
 pub mod frontend;
+pub mod ids;
 mod input;
 pub mod interop;
 pub mod jacobian;
@@ -130,9 +133,18 @@ pub mod workspace;
 pub use dispatch::isa;
 pub use error::{Error, Location, Result};
 pub use fk::Data;
+pub use ids::{FrameId, IntoFrameId, JointId, LinkId, VarId};
 pub(crate) use input::read_text;
 pub use model::{Frame, Joint, JointType, Limits, Link, Model, ModelBuilder, Variable};
 pub use pose::Pose;
+
+// A model is shared by threads and a Data moves to one: checked at compile time.
+const _: () = {
+    const fn send_sync<T: Send + Sync>() {}
+    send_sync::<Model>();
+    send_sync::<Data>();
+    send_sync::<batch::BatchFk<'static>>();
+};
 
 /// Loads a model from a specification: `builtin:NAME`, or a file — a URDF,
 /// a xacro file (`*.xacro`), an MJCF file or a TOML model file.

@@ -131,7 +131,7 @@ impl FromStr for Coordinates {
 
 /// `a_T_b = (world_T_a)⁻¹ · world_T_b`: frame b's pose in frame a's axes.
 pub fn relative(world_t_a: &Pose, world_t_b: &Pose) -> Pose {
-    world_t_a.inverse() * *world_t_b
+    crate::joint_placement::relative_pose(world_t_a, world_t_b)
 }
 
 #[cfg(test)]

@@ -1,5 +1,7 @@
-//! The compiled FK plan: the model's tree flattened, at load time, into a
-//! flat array of steps that FK runs with no allocation, lock, hash or tree walk.
+//! The compiled FK plan: the model's tree flattened, when a [`crate::Data`]
+//! is made ([`Model::data`]), into a flat array of steps that FK runs with no
+//! allocation, lock, hash or tree walk. The model does not own it (it imports
+//! no back end): the `Data` does, and batch evaluators compile their own.
 //!
 //! - Fixed joints are folded away: every link is fixed to a *body* (the root,
 //!   or the child of a moving joint) by a constant `body_T_link`, and frames
@@ -135,9 +137,11 @@ pub(crate) struct FrameSource {
     pub x: Placement,
 }
 
-/// The compiled FK plan of a [`Model`] (built with it, see the module docs).
+/// The compiled FK plan of a [`Model`] (see the module docs).
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct Plan {
+    /// The lineage of the model compiled (to check frame ids against).
+    pub(crate) lineage: crate::ids::Lineage,
     pub(crate) base: Pose,
     pub(crate) steps: Vec<Step>,
     pub(crate) folded: Vec<Folded>,
@@ -315,6 +319,7 @@ fn skew(a: Vec3) -> Rotation {
 
 impl Plan {
     /// Compiles the plan of a built model.
+    #[must_use]
     pub(crate) fn compile(model: &Model) -> Plan {
         let n = model.links.len();
         // Body of every link and body_T_link; links are topologically ordered.
@@ -436,6 +441,7 @@ impl Plan {
                 .map(|(i, f): (usize, &FrameSource)| (i, f.body, f.x)),
         );
         Plan {
+            lineage: model.lineage.clone(),
             base: model.base.value,
             steps,
             folded,
@@ -758,8 +764,8 @@ pub(crate) mod tests {
     #[test]
     fn plan_folds_fixed_joints_and_has_one_step_per_moving_joint() {
         let m = zoo();
-        assert_eq!(m.plan().steps(), 8);
-        assert_eq!(m.plan().folded_links(), 2);
+        assert_eq!(m.data().plan().steps(), 8);
+        assert_eq!(m.data().plan().folded_links(), 2);
     }
 
     #[test]
@@ -788,11 +794,11 @@ pub(crate) mod tests {
     fn plan_gives_closed_form_planar2r() {
         // x = cos q1 + cos(q1 + q2), y = sin q1 + sin(q1 + q2) for a1 = a2 = 1.
         let m = crate::builtin::load("planar2r").unwrap();
-        let tool = m.frame_index("tool").unwrap();
+        let tool = m.frame_id("tool").unwrap();
         let mut d = m.data();
         for (q1, q2) in [(0.3, -0.5), (1000.0, -1000.0), (2.0, 2.5)] {
             m.forward_kinematics(&[q1, q2], &mut d).unwrap();
-            let t = d.o_m_frame[tool].translation;
+            let t = d.o_m_frame[tool.index()].translation;
             let (x, y) = (q1.cos() + (q1 + q2).cos(), q1.sin() + (q1 + q2).sin());
             assert!(
                 (t[0] - x).abs() < 1e-12 && (t[1] - y).abs() < 1e-12,
@@ -809,6 +815,7 @@ pub(crate) mod tests {
         // the general step, with their 4 and 7 variables.
         let arm = crate::builtin::load("puma560").unwrap();
         assert!(arm
+            .data()
             .plan()
             .steps
             .iter()
@@ -817,7 +824,7 @@ pub(crate) mod tests {
             <body name="b"><joint name="s" type="ball"/><body name="c"><joint name="h"/>
             </body></body></body></worldbody></mujoco>"#;
         let m = crate::frontend::mjcf::load_str(xml, None).unwrap();
-        let kinds: Vec<StepKind> = m.plan().steps.iter().map(|s| s.kind).collect();
+        let kinds: Vec<StepKind> = m.data().plan().steps.iter().map(|s| s.kind).collect();
         assert_eq!(
             kinds,
             [
@@ -826,6 +833,6 @@ pub(crate) mod tests {
                 StepKind::Revolute
             ]
         );
-        assert_eq!(m.plan().steps[2].var, 11);
+        assert_eq!(m.data().plan().steps[2].var, 11);
     }
 }

@@ -65,16 +65,16 @@ fn ball_joint_turns_by_its_quaternion_normalised_first() {
     // 90° about z, scaled by 3 (normalised before use): the tip at (0, 1, 1).
     let h = std::f64::consts::FRAC_PI_4;
     let p = m
-        .frame_pose_by_name(&[3.0 * h.cos(), 0.0, 0.0, 3.0 * h.sin()], "tip")
+        .frame_pose(&[3.0 * h.cos(), 0.0, 0.0, 3.0 * h.sin()], "tip")
         .unwrap();
     assert!((p.translation[0]).abs() < 1e-15 && (p.translation[1] - 1.0).abs() < 1e-15);
     // (1, 1, 1, 1)/2: 120° about (1, 1, 1), x → y → z → x, by hand.
-    let p = m.frame_pose_by_name(&[5.0, 5.0, 5.0, 5.0], "arm").unwrap();
+    let p = m.frame_pose(&[5.0, 5.0, 5.0, 5.0], "arm").unwrap();
     let r: Rotation = [[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
     close(&p, &Pose::new(r, [0.0, 0.0, 1.0]), 1e-15);
     // Tiny and huge quaternions normalise as well (no underflow or overflow).
-    let tiny = m.frame_pose_by_name(&[1e-200, 1e-200, 1e-200, 1e-200], "arm");
-    let huge = m.frame_pose_by_name(&[1e200, 1e200, 1e200, 1e200], "arm");
+    let tiny = m.frame_pose(&[1e-200, 1e-200, 1e-200, 1e-200], "arm");
+    let huge = m.frame_pose(&[1e200, 1e200, 1e200, 1e200], "arm");
     close(&tiny.unwrap(), &p, 1e-15);
     close(&huge.unwrap(), &p, 1e-15);
 }
@@ -83,7 +83,7 @@ fn ball_joint_turns_by_its_quaternion_normalised_first() {
 fn zero_quaternion_is_an_error_naming_the_joint() {
     let m = one_ball();
     let e = m
-        .frame_pose_by_name(&[0.0, 0.0, 0.0, 0.0], "tip")
+        .frame_pose(&[0.0, 0.0, 0.0, 0.0], "tip")
         .unwrap_err()
         .to_string();
     assert!(
@@ -91,12 +91,12 @@ fn zero_quaternion_is_an_error_naming_the_joint() {
         "{e}"
     );
     let e = m
-        .frame_pose_by_name(&[1.0, f64::NAN, 0.0, 0.0], "tip")
+        .frame_pose(&[1.0, f64::NAN, 0.0, 0.0], "tip")
         .unwrap_err()
         .to_string();
     assert!(e.contains("shoulder/qx"), "{e}");
     // The batch path refuses it too, naming the configuration.
-    let tip = m.frame_index("tip").unwrap();
+    let tip = m.frame_id("tip").unwrap();
     let qs = fwdkin::batch::to_soa(&m, &[vec![1.0, 0.0, 0.0, 0.0], vec![0.0; 4]]).unwrap();
     let mut out = vec![Pose::IDENTITY; 2];
     let e = fwdkin::batch::fk_batch(&m, &[tip], &qs, &mut out)
@@ -116,14 +116,14 @@ fn free_joint_q_is_position_then_quaternion() {
     let mut q = m.neutral_q();
     let h = std::f64::consts::FRAC_PI_4;
     q[..7].copy_from_slice(&[1.0, 2.0, 3.0, h.cos(), h.sin(), 0.0, 0.0]);
-    let torso = m.frame_pose_by_name(&q, "torso").unwrap();
+    let torso = m.frame_pose(&q, "torso").unwrap();
     close(
         &torso,
         &(Pose::trans(1.0, 2.0, 3.0) * Pose::rot_x(2.0 * h)),
         1e-15,
     );
     // The chest site 0.2 up the torso's z, now along world −y.
-    let chest = m.frame_pose_by_name(&q, "chest").unwrap();
+    let chest = m.frame_pose(&q, "chest").unwrap();
     assert!((chest.translation[1] - 1.8).abs() < 1e-15, "{chest:?}");
 }
 
@@ -200,9 +200,9 @@ fn jacobian_columns_match_finite_differences_along_each_velocity_dof() {
     let m = humanoid_ball();
     let h = 1e-6;
     for frame in ["hand", "foot", "chest"] {
-        let f = m.frame_index(frame).unwrap();
+        let f = m.frame_id(frame).unwrap();
         for q in random_configurations(&m, 5, 17) {
-            let jac = m.jacobian(&q, f, Reference::World).unwrap();
+            let jac = m.jacobian(&q, f, Reference::WorldAligned).unwrap();
             assert_eq!(jac.ncols(), 14);
             for k in 0..m.nv() {
                 let plus = m.frame_pose(&step(&m, &q, k, h), f).unwrap();
@@ -239,7 +239,7 @@ fn jacobian_columns_match_finite_differences_along_each_velocity_dof() {
 #[test]
 fn batch_equals_single_fk_with_quaternions() {
     let m = humanoid_ball();
-    let frames: Vec<usize> = (0..m.frames().len()).collect();
+    let frames: Vec<fwdkin::FrameId> = m.frame_ids().collect();
     let configs = random_configurations(&m, 37, 5);
     let qs = fwdkin::batch::to_soa(&m, &configs).unwrap();
     let mut out = vec![Pose::IDENTITY; configs.len() * frames.len()];
@@ -260,7 +260,7 @@ fn analysis_counts_velocity_dof() {
     use fwdkin::analysis::{analyze, AnalysisOptions};
     let m = humanoid_ball();
     let opts = AnalysisOptions {
-        frame: Some(m.frame_index("hand").unwrap()),
+        frame: Some(m.frame_id("hand").unwrap()),
         singularities: true,
         ..Default::default()
     };
@@ -306,8 +306,8 @@ fn mjcf_export_writes_ball_and_free_joints_back() {
         assert_eq!(qpos.len(), 17);
         for f in ["hand", "foot", "chest", "shin"] {
             close(
-                &m.frame_pose_by_name(&q, f).unwrap(),
-                &back.frame_pose_by_name(&qpos, f).unwrap(),
+                &m.frame_pose(&q, f).unwrap(),
+                &back.frame_pose(&qpos, f).unwrap(),
                 1e-12,
             );
         }
@@ -331,8 +331,8 @@ fn mjcf_export_writes_ball_and_free_joints_back() {
     let q = [0.1, -0.2, 0.3, 0.5, 0.1, -0.7, 0.2];
     let qpos = fwdkin::export::mjcf::qpos_from_q(&m, &q);
     close(
-        &m.frame_pose_by_name(&q, "box").unwrap(),
-        &back.frame_pose_by_name(&qpos, "box").unwrap(),
+        &m.frame_pose(&q, "box").unwrap(),
+        &back.frame_pose(&qpos, "box").unwrap(),
         1e-12,
     );
 }
@@ -359,9 +359,9 @@ fn mjcf_frames_answer_to_kind_prefixed_names() {
         ("body:torso", "torso"),
         ("body:world", "world"),
     ] {
-        assert_eq!(m.frame_index(alias).unwrap(), m.frame_index(name).unwrap());
+        assert_eq!(m.frame_id(alias).unwrap(), m.frame_id(name).unwrap());
     }
-    assert!(m.frame_index("camera:hand").is_err());
+    assert!(m.frame_id("camera:hand").is_err());
 }
 
 #[test]
@@ -372,7 +372,7 @@ fn mjcf_keyframes_are_named_configurations_of_the_model() {
     assert_eq!(home[..7], [0.0, 0.0, 0.27, 1.0, 0.0, 0.0, 0.0]);
     let e = m.configuration("away").unwrap_err().to_string();
     assert!(e.contains("'away'") && e.contains("home"), "{e}");
-    let trunk = m.frame_pose_by_name(home, "trunk").unwrap();
+    let trunk = m.frame_pose(home, "trunk").unwrap();
     assert!((trunk.translation[2] - 0.27).abs() < 1e-15);
 }
 
@@ -414,8 +414,8 @@ fn a_linear_joint_equality_becomes_a_urdf_mimic() {
         // MuJoCo's constraint, by hand: qpos1 = 0.1 + 0.05 + 2 (x − 0.2).
         let y = 0.1 + 0.05 + 2.0 * (x - 0.2);
         close(
-            &m.frame_pose_by_name(&[x, y], "tip").unwrap(),
-            &back.frame_pose_by_name(&[x], "tip").unwrap(),
+            &m.frame_pose(&[x, y], "tip").unwrap(),
+            &back.frame_pose(&[x], "tip").unwrap(),
             1e-12,
         );
     }

@@ -47,14 +47,17 @@ fn batch_jacobian_equals_jacobian_into_on_every_isa_path() {
         let mut data = m.data();
         let mut single = Jacobian::zeros(nv);
         // The last frame and the first frame on a moving body.
-        for frame in [m.frames().len() - 1, m.frames().len() / 2] {
+        for frame in [
+            m.frame_ids().last().unwrap(),
+            m.frame_ids().nth(m.frames().len() / 2).unwrap(),
+        ] {
             let bj = BatchJacobian::new(&m, frame).unwrap();
             for isa in Isa::supported() {
                 dispatch::force(isa).unwrap();
                 let mut out = vec![f64::NAN; qs.len() * 6 * nv];
                 bj.jacobians(&soa, &mut out).unwrap();
                 for (i, q) in qs.iter().enumerate() {
-                    m.jacobian_into(q, frame, Reference::World, &mut data, &mut single)
+                    m.jacobian_into(q, frame, Reference::WorldAligned, &mut data, &mut single)
                         .unwrap();
                     for r in 0..6 {
                         for c in 0..nv {
@@ -78,7 +81,7 @@ fn batch_jacobian_equals_jacobian_into_on_every_isa_path() {
 fn batch_jacobian_matches_central_differences_of_the_reference_walk() {
     // Independent of jacobian.rs: differences of the reference tree walk.
     let m = support::load("robots/panda.urdf");
-    let frame = m.frames().len() - 1;
+    let frame = m.frame_ids().last().unwrap();
     let mut rng = Rng::new(9);
     let qs: Vec<Vec<f64>> = (0..10).map(|_| rng.config(&m)).collect();
     let soa = batch::to_soa(&m, &qs).unwrap();
@@ -96,7 +99,7 @@ fn batch_jacobian_matches_central_differences_of_the_reference_walk() {
                 let mut x = q.clone();
                 x[k] += d;
                 m.forward_kinematics_reference(&x, &mut reference).unwrap();
-                reference.o_m_frame[frame]
+                reference.o_m_frame[frame.index()]
             };
             let (a, b) = (pose(h), pose(-h));
             for r in 0..3 {
@@ -114,7 +117,7 @@ fn batch_jacobian_matches_central_differences_of_the_reference_walk() {
 #[test]
 fn batch_jacobian_rejects_bad_layout_and_non_finite_joint_values() {
     let m = support::load("robots/ur5.urdf");
-    let frame = m.frames().len() - 1;
+    let frame = m.frame_ids().last().unwrap();
     let bj = BatchJacobian::new(&m, frame).unwrap();
     let nv = m.nv();
     let mut out = vec![0.0; 6 * nv + 1];
@@ -125,7 +128,11 @@ fn batch_jacobian_rejects_bad_layout_and_non_finite_joint_values() {
     let mut out = vec![0.0; 2 * 6 * nv];
     let e = bj.jacobians(&qs, &mut out).unwrap_err().to_string();
     assert!(!e.contains('\n'), "{e}");
-    assert!(BatchJacobian::new(&m, 999).is_err());
+    let other = support::load("robots/ur5.urdf");
+    assert!(matches!(
+        BatchJacobian::new(&other, frame),
+        Err(fwdkin::Error::ForeignId { .. })
+    ));
 }
 
 /// A chain of every joint type the SIMD path takes: revolute (general
@@ -192,7 +199,7 @@ fn helical_chain() -> Model {
 #[test]
 fn batch_jacobian_handles_helical_flipped_prismatic_and_mimic_joints() {
     let m = helical_chain();
-    let frame = m.frame_index("tool").unwrap();
+    let frame = m.frame_id("tool").unwrap();
     let qs = configs(&m);
     let soa = batch::to_soa(&m, &qs).unwrap();
     let nv = m.nv();
@@ -204,7 +211,7 @@ fn batch_jacobian_handles_helical_flipped_prismatic_and_mimic_joints() {
     let mut data = m.data();
     let mut single = Jacobian::zeros(nv);
     for (i, q) in qs.iter().enumerate() {
-        m.jacobian_into(q, frame, Reference::World, &mut data, &mut single)
+        m.jacobian_into(q, frame, Reference::WorldAligned, &mut data, &mut single)
             .unwrap();
         for r in 0..6 {
             for c in 0..nv {
@@ -235,7 +242,7 @@ fn batch_jacobian_handles_helical_flipped_prismatic_and_mimic_joints() {
 #[test]
 fn copy_from_row_major_gives_back_the_single_jacobian_and_its_manipulability() {
     let m = support::load("robots/panda.urdf");
-    let frame = m.frames().len() - 1;
+    let frame = m.frame_ids().last().unwrap();
     let qs = configs(&m);
     let soa = batch::to_soa(&m, &qs).unwrap();
     let nv = m.nv();
@@ -247,7 +254,7 @@ fn copy_from_row_major_gives_back_the_single_jacobian_and_its_manipulability() {
     let mut copied = Jacobian::zeros(nv);
     for (q, block) in qs.iter().zip(out.chunks_exact(6 * nv)) {
         copied.copy_from_row_major(block);
-        let single = m.jacobian(q, frame, Reference::World).unwrap();
+        let single = m.jacobian(q, frame, Reference::WorldAligned).unwrap();
         for k in 0..nv {
             for (a, b) in copied.column(k).iter().zip(single.column(k)) {
                 assert!((a - b).abs() < 1e-12);

@@ -25,10 +25,10 @@ fn max_diff(original: &Model, chain: &SerialChain, converted: &Model) -> f64 {
         let qc: Vec<f64> = chain
             .joints
             .iter()
-            .map(|j| q[original.variable_index(&j.name).unwrap()])
+            .map(|j| q[original.variable_id(&j.name).unwrap().index()])
             .collect();
-        let a = original.frame_pose_by_name(&q, &chain.end).unwrap();
-        let b = converted.frame_pose_by_name(&qc, "tool").unwrap();
+        let a = original.frame_pose(&q, &chain.end).unwrap();
+        let b = converted.frame_pose(&qc, "tool").unwrap();
         worst = worst.max(a.max_abs_diff(&b));
     }
     worst
@@ -158,7 +158,7 @@ fn check_against_reference(robot: &str, end: &str, converted: &Model, what: &str
             .iter()
             .map(|n| case["q"][n.as_str()].as_f64().unwrap())
             .collect();
-        let got = converted.frame_pose_by_name(&q, "tool").unwrap();
+        let got = converted.frame_pose(&q, "tool").unwrap();
         worst = worst.max(got.max_abs_diff(&support::pose(&case["poses"][end])));
     }
     assert!(worst < 1e-9, "{robot} to {end} as {what}: {worst:e}");
@@ -311,7 +311,7 @@ fn screw_models_convert_and_match_modern_robotics() {
         for c in &converted {
             for case in r["cases"].as_array().unwrap() {
                 let q = support::floats(&case["q"]);
-                let got = c.frame_pose_by_name(&q, "tool").unwrap();
+                let got = c.frame_pose(&q, "tool").unwrap();
                 support::assert_pose(&got, &support::pose(&case["T"]), 1e-9, file);
             }
         }

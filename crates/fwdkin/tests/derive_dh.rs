@@ -35,10 +35,10 @@ fn max_fk_diff(original: &Model, end: &str, derived: &Model, cases: usize) -> f6
         let qd: Vec<f64> = derived
             .variable_names()
             .iter()
-            .map(|n| q[original.variable_index(n).unwrap()])
+            .map(|n| q[original.variable_id(n).unwrap().index()])
             .collect();
-        let a = original.frame_pose_by_name(&q, end).unwrap();
-        let b = derived.frame_pose_by_name(&qd, "tool").unwrap();
+        let a = original.frame_pose(&q, end).unwrap();
+        let b = derived.frame_pose(&qd, "tool").unwrap();
         worst = worst.max(a.max_abs_diff(&b));
     }
     worst
@@ -57,7 +57,7 @@ fn dh_references_rederived_in_both_conventions_reproduce_fk() {
         // The front end matches the independent reference first.
         let case = &v["cases"][3];
         let q = support::floats(&case["q"]);
-        let fk = model.frame_pose_by_name(&q, "tool").unwrap();
+        let fk = model.frame_pose(&q, "tool").unwrap();
         assert!(fk.max_abs_diff(&pose4(&case["fkine"])) < 1e-9, "{name}");
         for conv in [Convention::Standard, Convention::Modified] {
             let (derived, table) = derive(&model, None, conv);

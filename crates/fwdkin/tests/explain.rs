@@ -359,7 +359,7 @@ fn every_step_has_its_value_at_q() {
         ..Default::default()
     };
     let ex = explain(&model, "tool", &options).unwrap();
-    let t = model.frame_pose_by_name(&q, "tool").unwrap();
+    let t = model.frame_pose(&q, "tool").unwrap();
     let e = ex.equation("T_04").unwrap();
     let fwdkin::explain::math::Math::Matrix(rows) = e.value.as_ref().unwrap() else {
         panic!("no value")
@@ -468,7 +468,7 @@ fn checks_name_each_kind_of_mistake() {
         q, expected, got, ..
     } = c.verdict
     {
-        let pose = m.frame_pose_by_name(&q, "tool").unwrap();
+        let pose = m.frame_pose(&q, "tool").unwrap();
         assert!((expected - pose.translation[0]).abs() < 1e-12);
         assert!((got - (-q[0].sin())).abs() < 1e-12);
     }
@@ -585,7 +585,7 @@ fn steps_multiply_to_the_pose(model: &Model, frame: &str) {
             if let Some(e) = ex.matrix(&format!("T_{n}e")) {
                 t = matmul(&t, &eval(&ex, &e, &q));
             }
-            let pose = model.frame_pose_by_name(&q, frame).unwrap();
+            let pose = model.frame_pose(&q, frame).unwrap();
             for i in 0..3 {
                 assert!(
                     (t[i][3] - pose.translation[i]).abs() < 1e-9,

@@ -30,8 +30,8 @@ fn fast_fk_matches_reference_poses_of_every_urdf_robot() {
             let q = support::urdf_case_q(&m, case);
             m.forward_kinematics(&q, &mut data).unwrap();
             for (link, pose) in case["poses"].as_object().unwrap() {
-                let f = m.frame_index(link).unwrap();
-                worst = worst.max(data.o_m_frame[f].max_abs_diff(&support::pose(pose)));
+                let f = m.frame_id(link).unwrap();
+                worst = worst.max(data.o_m_frame[f.index()].max_abs_diff(&support::pose(pose)));
             }
         }
         assert!(worst < 1e-9, "{name}: {worst:e}");
@@ -78,11 +78,11 @@ fn batch_equals_single_configuration_fk_on_every_robot() {
     for m in all_models() {
         let n = 37;
         let qs = support::random_soa(&m, n, 5);
-        let all: Vec<usize> = (0..m.frames().len()).collect();
+        let all: Vec<fwdkin::FrameId> = m.frame_ids().collect();
         let fk = BatchFk::new(&m, &all).unwrap();
         let mut poses = vec![Pose::IDENTITY; n * all.len()];
         fk.poses(&qs, &mut poses).unwrap();
-        let leaves = batch::leaf_frames(&m);
+        let leaves = m.end_effector_frames();
         assert!(!leaves.is_empty(), "{}", m.name());
         let mut pos = vec![[0.0; 3]; n];
         batch::positions(&m, leaves[0], &qs, &mut pos).unwrap();
@@ -94,7 +94,7 @@ fn batch_equals_single_configuration_fk_on_every_robot() {
                 let d = poses[i * all.len() + f].max_abs_diff(&data.o_m_frame[f]);
                 assert!(d < 1e-12, "{} config {i} frame {f}: {d:e}", m.name());
             }
-            let t = data.o_m_frame[leaves[0]].translation;
+            let t = data.o_m_frame[leaves[0].index()].translation;
             for r in 0..3 {
                 assert!((pos[i][r] - t[r]).abs() < 1e-12);
             }
@@ -105,15 +105,23 @@ fn batch_equals_single_configuration_fk_on_every_robot() {
 #[test]
 fn benchmark_robots_have_the_documented_size() {
     let h = support::load("urdf/humanoid32.urdf");
-    assert_eq!((h.dof(), h.links().len(), h.plan().steps()), (32, 120, 32));
+    assert_eq!(
+        (h.dof(), h.links().len(), h.data().plan().steps()),
+        (32, 120, 32)
+    );
     let p = support::robot("panda");
     assert_eq!(
-        (p.dof(), p.plan().steps(), p.plan().folded_links()),
+        (
+            p.dof(),
+            p.data().plan().steps(),
+            p.data().plan().folded_links()
+        ),
         (8, 9, 3)
     );
-    let names: Vec<&str> = batch::leaf_frames(&p)
+    let names: Vec<&str> = p
+        .end_effector_frames()
         .iter()
-        .map(|&f| p.frames()[f].name.as_str())
+        .map(|&f| p.frames()[f.index()].name.as_str())
         .collect();
     assert_eq!(
         names,

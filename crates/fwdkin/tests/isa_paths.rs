@@ -49,17 +49,17 @@ struct Results {
 fn run(m: &Model, qs: &[Vec<f64>]) -> Results {
     let mut data = m.data();
     let (mut links, mut frames, mut jacobians) = (vec![], vec![], vec![]);
-    let frame = m.frames().len() - 1;
+    let frame = m.frame_ids().last().unwrap();
     for q in qs {
         m.forward_kinematics(q, &mut data).unwrap();
         links.push(data.o_m_link.clone());
         frames.push(data.o_m_frame.clone());
         let mut j = Jacobian::zeros(m.nv());
-        m.jacobian_into(q, frame, Reference::World, &mut data, &mut j)
+        m.jacobian_into(q, frame, Reference::WorldAligned, &mut data, &mut j)
             .unwrap();
         jacobians.push(j);
     }
-    let fk = BatchFk::leaves(m).unwrap();
+    let fk = BatchFk::end_effectors(m).unwrap();
     let soa = batch::to_soa(m, qs).unwrap();
     let mut out = vec![Pose::IDENTITY; qs.len() * fk.frames().len()];
     fk.poses(&soa, &mut out).unwrap();
@@ -84,7 +84,7 @@ fn every_supported_isa_path_matches_the_reference_walk_to_1e_12() {
             dispatch::force(isa).unwrap();
             assert_eq!(fwdkin::isa(), isa.name());
             let got = run(&m, &qs);
-            let leaves = BatchFk::leaves(&m).unwrap().frames().to_vec();
+            let leaves = BatchFk::end_effectors(&m).unwrap().frames().to_vec();
             for (c, q) in qs.iter().enumerate() {
                 m.forward_kinematics_reference(q, &mut reference).unwrap();
                 let what =
@@ -98,13 +98,14 @@ fn every_supported_isa_path_matches_the_reference_walk_to_1e_12() {
                     assert!(d < 1e-12, "{}: {d:e}", what("frame", f));
                 }
                 for (k, &f) in leaves.iter().enumerate() {
-                    let d = got.batch[c * leaves.len() + k].max_abs_diff(&reference.o_m_frame[f]);
-                    assert!(d < 1e-12, "{}: {d:e}", what("batch frame", f));
+                    let d = got.batch[c * leaves.len() + k]
+                        .max_abs_diff(&reference.o_m_frame[f.index()]);
+                    assert!(d < 1e-12, "{}: {d:e}", what("batch frame", f.index()));
                 }
             }
             // The Jacobian against central differences of the reference
             // walk (an independent derivative), within the limits only.
-            let frame = m.frames().len() - 1;
+            let frame = m.frame_ids().last().unwrap();
             for (c, q) in qs.iter().take(20).enumerate() {
                 if m.nv() != m.dof() {
                     break; // quaternion joints: velocity ≠ position coordinates

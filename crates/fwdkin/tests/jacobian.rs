@@ -16,8 +16,8 @@ use fwdkin::{Model, Pose};
 use support::models::{dh_robot, DH_ROBOTS};
 use support::{fd_jacobian, Rng, URDF_ROBOTS};
 
-fn assert_close_to_fd(m: &Model, q: &[f64], frame: usize, what: &str) {
-    let j = m.jacobian(q, frame, Reference::World).unwrap();
+fn assert_close_to_fd(m: &Model, q: &[f64], frame: fwdkin::FrameId, what: &str) {
+    let j = m.jacobian(q, frame, Reference::WorldAligned).unwrap();
     let fd = fd_jacobian(m, q, frame);
     for (k, c) in fd.iter().enumerate() {
         for r in 0..6 {
@@ -37,10 +37,15 @@ fn jacobian_matches_finite_differences_on_the_dh_reference_robots() {
     let mut rng = Rng::new(11);
     for name in DH_ROBOTS {
         let (m, _) = dh_robot(name);
-        for f in 0..m.frames().len() {
+        for f in m.frame_ids() {
             for _ in 0..10 {
                 let q = rng.config_in(&m, 3.1);
-                assert_close_to_fd(&m, &q, f, &format!("{name} frame {}", m.frames()[f].name));
+                assert_close_to_fd(
+                    &m,
+                    &q,
+                    f,
+                    &format!("{name} frame {}", m.frames()[f.index()].name),
+                );
             }
         }
     }
@@ -130,24 +135,26 @@ fn jacobian_matches_finite_differences_for_every_joint_type_and_mimic() {
     let mut rng = Rng::new(12);
     for _ in 0..30 {
         let q: Vec<f64> = (0..m.dof()).map(|_| rng.uniform(-1.2, 1.2)).collect();
-        for f in 0..m.frames().len() {
-            assert_close_to_fd(&m, &q, f, &format!("frame {}", m.frames()[f].name));
+        for f in m.frame_ids() {
+            assert_close_to_fd(&m, &q, f, &format!("frame {}", m.frames()[f.index()].name));
         }
     }
     // The side branch's variable does not move the tool.
-    let tool = m.frame_index("tool").unwrap();
-    let j = m.jacobian(&[0.3; 13], tool, Reference::World).unwrap();
-    let side = m.variable_index("js").unwrap();
+    let tool = m.frame_id("tool").unwrap();
+    let j = m
+        .jacobian(&[0.3; 13], tool, Reference::WorldAligned)
+        .unwrap();
+    let side = m.variable_id("js").unwrap().index();
     assert_eq!(j.column(side), [0.0; 6]);
 }
 
 #[test]
 fn jacobian_in_the_frame_is_the_world_one_rotated() {
     let (m, _) = dh_robot("puma560");
-    let tool = m.frame_index("tool").unwrap();
+    let tool = m.frame_id("tool").unwrap();
     let q = [0.1, 0.5, -0.7, 0.3, 0.9, -0.4];
-    let jw = m.jacobian(&q, tool, Reference::World).unwrap();
-    let jf = m.jacobian(&q, tool, Reference::Frame).unwrap();
+    let jw = m.jacobian(&q, tool, Reference::WorldAligned).unwrap();
+    let jf = m.jacobian(&q, tool, Reference::Local).unwrap();
     let r = m.frame_pose(&q, tool).unwrap().rotation;
     for k in 0..6 {
         let (w, f) = (jw.column(k), jf.column(k));
@@ -164,26 +171,30 @@ fn jacobian_in_the_frame_is_the_world_one_rotated() {
 #[test]
 fn allocation_free_variant_reuses_buffers_and_checks_them() {
     let (m, _) = dh_robot("stanford");
-    let tool = m.frame_index("tool").unwrap();
+    let tool = m.frame_id("tool").unwrap();
     let mut data = m.data();
     let mut j = Jacobian::zeros(6);
     let q = [0.2, -0.3, 0.4, 0.5, -0.6, 0.7];
     let p = m
-        .jacobian_into(&q, tool, Reference::World, &mut data, &mut j)
+        .jacobian_into(&q, tool, Reference::WorldAligned, &mut data, &mut j)
         .unwrap();
     assert!(p.max_abs_diff(&m.frame_pose(&q, tool).unwrap()) < 1e-15);
-    assert_eq!(j, m.jacobian(&q, tool, Reference::World).unwrap());
+    assert_eq!(j, m.jacobian(&q, tool, Reference::WorldAligned).unwrap());
     let mut wrong = Jacobian::zeros(5);
     assert!(m
-        .jacobian_into(&q, tool, Reference::World, &mut data, &mut wrong)
+        .jacobian_into(&q, tool, Reference::WorldAligned, &mut data, &mut wrong)
         .is_err());
     let e = m
-        .jacobian(&[0.0; 5], tool, Reference::World)
+        .jacobian(&[0.0; 5], tool, Reference::WorldAligned)
         .unwrap_err()
         .to_string();
     assert!(e.contains("expected 6 joint values"), "{e}");
     let e = m
-        .jacobian(&[0.0, 0.0, f64::NAN, 0.0, 0.0, 0.0], tool, Reference::World)
+        .jacobian(
+            &[0.0, 0.0, f64::NAN, 0.0, 0.0, 0.0],
+            tool,
+            Reference::WorldAligned,
+        )
         .unwrap_err();
     assert!(e.to_string().contains("not finite"));
 }
@@ -200,7 +211,7 @@ fn planar_three_link_matches_the_closed_form() {
     let a = [0.5, 0.4, 0.3];
     let m = planar3(a);
     check_planar(&m, None).unwrap();
-    let tool = m.frame_index("tool").unwrap();
+    let tool = m.frame_id("tool").unwrap();
     let mut rng = Rng::new(13);
     for _ in 0..100 {
         let t: Vec<f64> = (0..3).map(|_| rng.uniform(-3.1, 3.1)).collect();
@@ -218,7 +229,7 @@ fn planar_three_link_matches_the_closed_form() {
                 || ((x[2] - phi).abs() - 2.0 * std::f64::consts::PI).abs() < 1e-13
         );
         // Siciliano (3.35)-style planar Jacobian rows x, y, φ.
-        let j = m.jacobian(&t, tool, Reference::World).unwrap();
+        let j = m.jacobian(&t, tool, Reference::WorldAligned).unwrap();
         let jx = [
             -a[0] * t1.sin() - a[1] * t12.sin() - a[2] * t123.sin(),
             -a[1] * t12.sin() - a[2] * t123.sin(),
@@ -272,7 +283,7 @@ fn planar_check_names_the_offending_joint() {
 #[test]
 fn analytical_jacobian_matches_finite_differences_of_the_angles() {
     let (m, _) = dh_robot("puma560");
-    let tool = m.frame_index("tool").unwrap();
+    let tool = m.frame_id("tool").unwrap();
     let mut rng = Rng::new(14);
     let h = 1e-6;
     let angles = |repr: Representation, q: &[f64]| -> [f64; 3] {
@@ -288,7 +299,7 @@ fn analytical_jacobian_matches_finite_differences_of_the_angles() {
             let q = rng.config_in(&m, 3.1);
             let (ja, phi) = m.analytical_jacobian(&q, tool, repr).unwrap();
             assert_eq!(phi, angles(repr, &q));
-            let jg = m.jacobian(&q, tool, Reference::World).unwrap();
+            let jg = m.jacobian(&q, tool, Reference::WorldAligned).unwrap();
             let mut ok = true;
             for k in 0..6 {
                 let mut qp = q.clone();
@@ -319,7 +330,7 @@ fn analytical_jacobian_matches_finite_differences_of_the_angles() {
     }
     // At a representation singularity the analytical Jacobian is an error.
     let m = planar3([1.0, 1.0, 1.0]);
-    let tool = m.frame_index("tool").unwrap();
+    let tool = m.frame_id("tool").unwrap();
     let e = m
         .analytical_jacobian(&[0.1, 0.2, 0.3], tool, Representation::Zyz)
         .unwrap_err();
@@ -462,12 +473,12 @@ fn singularity_search_finds_the_puma_wrist_and_elbow() {
     };
     let a = analyze(&m, &o).unwrap();
     assert!(!a.singularities.is_empty());
-    let tool = m.frame_index("tool").unwrap();
+    let tool = m.frame_id("tool").unwrap();
     let (mut wrist, mut elbow) = (false, false);
     for s in &a.singularities {
         assert!(s.rank < 6);
         // Independent check: the 6×6 Jacobian's determinant vanishes there.
-        let j = m.jacobian(&s.q, tool, Reference::World).unwrap();
+        let j = m.jacobian(&s.q, tool, Reference::WorldAligned).unwrap();
         assert!(j.manipulability(&[0, 1, 2, 3, 4, 5]) < 1e-9, "{s:?}");
         wrist |= s.q[4].sin().abs() < 1e-9;
         // Elbow: the wrist centre on the line of links 2-3, d4 c3 + a3 s3 = 0.
@@ -490,10 +501,15 @@ fn jacobian_matches_finite_differences_on_the_urdf_robots() {
     let mut rng = Rng::new(15);
     for name in URDF_ROBOTS {
         let m = support::robot(name);
-        for f in 0..m.frames().len() {
+        for f in m.frame_ids() {
             for _ in 0..4 {
                 let q = rng.config_in(&m, 3.1);
-                assert_close_to_fd(&m, &q, f, &format!("{name} frame {}", m.frames()[f].name));
+                assert_close_to_fd(
+                    &m,
+                    &q,
+                    f,
+                    &format!("{name} frame {}", m.frames()[f.index()].name),
+                );
             }
         }
     }
@@ -505,12 +521,12 @@ fn panda_mimic_finger_moves_with_the_followed_variable() {
     // right finger's column is that of finger joint 1, along its own axis.
     let m = support::robot("panda");
     assert_eq!(m.dof(), 8);
-    let right = m.frame_index("panda_rightfinger").unwrap();
-    let left = m.frame_index("panda_leftfinger").unwrap();
-    let f1 = m.variable_index("panda_finger_joint1").unwrap();
+    let right = m.frame_id("panda_rightfinger").unwrap();
+    let left = m.frame_id("panda_leftfinger").unwrap();
+    let f1 = m.variable_id("panda_finger_joint1").unwrap().index();
     let q = [0.1, -0.4, 0.2, -2.0, 0.3, 1.6, 0.5, 0.02];
-    let jr = m.jacobian(&q, right, Reference::World).unwrap();
-    let jl = m.jacobian(&q, left, Reference::World).unwrap();
+    let jr = m.jacobian(&q, right, Reference::WorldAligned).unwrap();
+    let jl = m.jacobian(&q, left, Reference::WorldAligned).unwrap();
     let (cr, cl) = (jr.column(f1), jl.column(f1));
     // The fingers open in opposite directions, at unit speed, without turning.
     for i in 0..3 {
@@ -554,7 +570,9 @@ fn solo12_legs_are_separate_chains() {
             "{}",
             a.frame
         );
-        let j = m.jacobian(&[0.3; 12], foot, Reference::World).unwrap();
+        let j = m
+            .jacobian(&[0.3; 12], foot, Reference::WorldAligned)
+            .unwrap();
         let zero_cols = (0..12).filter(|&k| j.column(k) == [0.0; 6]).count();
         assert_eq!(zero_cols, 9, "{}", a.frame);
     }
@@ -565,14 +583,14 @@ fn jacobian_matches_finite_differences_on_every_builtin() {
     let mut rng = Rng::new(16);
     for name in fwdkin::builtin::names() {
         let m = fwdkin::builtin::load(&name).unwrap();
-        for f in 0..m.frames().len() {
+        for f in m.frame_ids() {
             for _ in 0..3 {
                 let q = rng.config_in(&m, 3.1);
                 assert_close_to_fd(
                     &m,
                     &q,
                     f,
-                    &format!("builtin {name} frame {}", m.frames()[f].name),
+                    &format!("builtin {name} frame {}", m.frames()[f.index()].name),
                 );
             }
         }
@@ -633,13 +651,18 @@ fn jacobian_matches_finite_differences_on_the_screw_reference_chains() {
         // The model reproduces the reference (so the Jacobian is of the right arm).
         let case = &r["cases"].as_array().unwrap()[5];
         let q = support::floats(&case["q"]);
-        let tool = m.frame_index("tool").unwrap();
+        let tool = m.frame_id("tool").unwrap();
         let t = m.frame_pose(&q, tool).unwrap();
         assert!(t.max_abs_diff(&support::pose(&case["T"])) < 1e-9, "{file}");
-        for f in 0..m.frames().len() {
+        for f in m.frame_ids() {
             for _ in 0..5 {
                 let q = rng.config_in(&m, 3.1);
-                assert_close_to_fd(&m, &q, f, &format!("{file} frame {}", m.frames()[f].name));
+                assert_close_to_fd(
+                    &m,
+                    &q,
+                    f,
+                    &format!("{file} frame {}", m.frames()[f.index()].name),
+                );
             }
         }
     }

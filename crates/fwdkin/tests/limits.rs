@@ -173,7 +173,7 @@ fn chained_frames_past_the_fold_are_where_the_chain_puts_them() {
     }
     let model = load_str(&text, "frames.toml").unwrap();
     let q1: f64 = 0.3;
-    let p = model.frame_pose_by_name(&[q1], "f499").unwrap();
+    let p = model.frame_pose(&[q1], "f499").unwrap();
     // By hand: the tool at (cos q1, sin q1) heading q1, then 500 × (step 0.01, turn 0.01).
     let (mut x, mut y, mut heading) = (q1.cos(), q1.sin(), q1);
     for _ in 0..500 {
@@ -204,7 +204,7 @@ fn params_chain_is_valued_in_dependency_order() {
     }
     text.push_str(&format!("{} = 1\n", names[names.len() - 1]));
     let model = load_str(&text, "params.toml").unwrap();
-    let p = model.frame_pose_by_name(&[0.0], "tool").unwrap();
+    let p = model.frame_pose(&[0.0], "tool").unwrap();
     assert!(
         (p.translation[0] - 2.0).abs() < 1e-12,
         "{}",

@@ -104,9 +104,9 @@ fn every_builtin_and_urdf_robot_round_trips_through_the_mjcf_reader() {
             let qpos = qpos_from_q(&model, q);
             assert_eq!(qpos.len(), back.dof(), "{name}: qpos length");
             for f in model.frames() {
-                let a = model.frame_pose_by_name(q, &f.name).unwrap();
+                let a = model.frame_pose(q, &f.name).unwrap();
                 let b = back
-                    .frame_pose_by_name(&qpos, &f.name)
+                    .frame_pose(&qpos, &f.name)
                     .unwrap_or_else(|e| panic!("{name}: {e}"));
                 assert!(
                     diff(&a, &b) < 1e-9,
@@ -154,7 +154,7 @@ fn mujoco_loads_every_export_with_the_same_poses() {
                     panic!("{name}: MuJoCo has no body or site '{}'", f.name)
                 };
                 let m = floats(m);
-                let a = model.frame_pose_by_name(&q, &f.name).unwrap();
+                let a = model.frame_pose(&q, &f.name).unwrap();
                 let mut worst: f64 = 0.0;
                 for i in 0..3 {
                     for j in 0..3 {
@@ -193,12 +193,7 @@ fn names_are_escaped_and_a_link_called_world_is_renamed() {
     );
     let back = mjcf::load_str(&xml, None).unwrap();
     assert_eq!(back.variable_names(), ["j&1"]);
-    let p = back.frame_pose_by_name(&[FRAC_PI_2], "x<\"y").unwrap();
-    assert!(
-        diff(
-            &p,
-            &model.frame_pose_by_name(&[FRAC_PI_2], "x<\"y").unwrap()
-        ) < 1e-12
-    );
+    let p = back.frame_pose(&[FRAC_PI_2], "x<\"y").unwrap();
+    assert!(diff(&p, &model.frame_pose(&[FRAC_PI_2], "x<\"y").unwrap()) < 1e-12);
     assert!((p.translation[1] - 1.0).abs() < 1e-12);
 }

@@ -13,7 +13,7 @@ fn load(xml: &str) -> Model {
 }
 
 fn at(m: &Model, q: &[f64], frame: &str) -> [f64; 3] {
-    m.frame_pose_by_name(q, frame)
+    m.frame_pose(q, frame)
         .unwrap_or_else(|e| panic!("{e}"))
         .translation
 }
@@ -64,7 +64,7 @@ fn class_beats_childclass_beats_main_and_nested_classes_inherit() {
              </body>
            </worldbody></mujoco>"#,
     );
-    let axis = |n: &str| m.joints()[m.joint_index(n).unwrap()].axis;
+    let axis = |n: &str| m.joints()[m.joint_id(n).unwrap().index()].axis;
     assert_eq!(axis("j_main"), [1.0, 0.0, 0.0]);
     assert_eq!(axis("j_child"), [0.0, 1.0, 0.0]);
     assert_eq!(axis("j_nested"), [0.0, 1.0, 0.0], "B inherits A's axis");
@@ -173,10 +173,10 @@ fn keyframes_equalities_and_welded_bodies_of_the_panda() {
     );
     // link8 and hand have no joint: welded, their frames kept (MuJoCo would fuse them).
     let m = &p.model;
-    assert!(m.frame_index("link8").is_ok() && m.frame_index("hand").is_ok());
+    assert!(m.frame_id("link8").is_ok() && m.frame_id("hand").is_ok());
     let q = [0.0; 9];
-    let link7 = m.frame_pose_by_name(&q, "link7").unwrap();
-    let link8 = m.frame_pose_by_name(&q, "link8").unwrap();
+    let link7 = m.frame_pose(&q, "link7").unwrap();
+    let link8 = m.frame_pose(&q, "link8").unwrap();
     let d = link7.inverse() * link8;
     assert!(close(d.translation, [0.0, 0.0, 0.107]));
 }
@@ -189,7 +189,7 @@ fn mesh_geoms_are_visuals_resolved_against_meshdir() {
         Some("robots/r.xml"),
     )
     .unwrap();
-    let l = &m.links()[m.link_index("b").unwrap()];
+    let l = &m.links()[m.link_id("b").unwrap().index()];
     assert_eq!(l.visuals.len(), 2);
     match &l.visuals[0].shape {
         Shape::Mesh { filename, scale } => {

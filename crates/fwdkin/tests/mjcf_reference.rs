@@ -36,7 +36,7 @@ fn check(name: &str) -> usize {
                 .map(|v| v.as_f64().unwrap())
                 .collect();
             let p = model
-                .frame_pose_by_name(&q, frame)
+                .frame_pose(&q, frame)
                 .unwrap_or_else(|e| panic!("{name}: frame {frame}: {e}"));
             let mut worst: f64 = 0.0;
             for i in 0..3 {

@@ -20,7 +20,7 @@ fn load_example(name: &str) -> fwdkin::Model {
 }
 
 fn tool(m: &fwdkin::Model, q: &[f64]) -> Pose {
-    m.frame_pose_by_name(q, "tool").unwrap()
+    m.frame_pose(q, "tool").unwrap()
 }
 
 /// The issue's `[base]`: `xyz = [0, 0, 0.5]`, `rpy = [0, 0, 1.5708]`.
@@ -70,7 +70,7 @@ fn example_dh_and_mdh_tables_load_as_written() {
                 ("link3", b * a1 * a2 * a3),
                 ("tool", b * a1 * a2 * a3),
             ] {
-                let got = m.frame_pose_by_name(&q, name).unwrap();
+                let got = m.frame_pose(&q, name).unwrap();
                 assert_pose(&got, &want, 1e-14, &format!("{file} {name}"));
             }
         }
@@ -92,8 +92,8 @@ fn example_poe_is_the_scara_poe_builtin_on_the_base() {
             rng.uniform(-3.0, 3.0),
         ];
         for f in ["link1", "link2", "link3", "link4", "tool"] {
-            let want = example_base() * b.frame_pose_by_name(&q, f).unwrap();
-            assert_pose(&m.frame_pose_by_name(&q, f).unwrap(), &want, 1e-14, f);
+            let want = example_base() * b.frame_pose(&q, f).unwrap();
+            assert_pose(&m.frame_pose(&q, f).unwrap(), &want, 1e-14, f);
         }
     }
 }
@@ -126,12 +126,7 @@ fn example_ets_with_params_limits_and_matrix_base() {
         Pose::trans(t1.cos() + 0.8 * t12.cos(), t1.sin() + 0.8 * t12.sin(), 0.5) * Pose::rot_z(t12);
     assert_pose(&tool(&m, &q), &want, 1e-15, "ets");
     let link1 = Pose::trans(0.0, 0.0, 0.5) * Pose::rot_z(t1);
-    assert_pose(
-        &m.frame_pose_by_name(&q, "link1").unwrap(),
-        &link1,
-        1e-15,
-        "link1",
-    );
+    assert_pose(&m.frame_pose(&q, "link1").unwrap(), &link1, 1e-15, "link1");
 }
 
 #[test]
@@ -147,8 +142,8 @@ fn scara_model_file_equals_the_builtin() {
         let q = rng.config(&b);
         for f in ["link1", "link2", "link3", "link4", "tool"] {
             assert_pose(
-                &m.frame_pose_by_name(&q, f).unwrap(),
-                &b.frame_pose_by_name(&q, f).unwrap(),
+                &m.frame_pose(&q, f).unwrap(),
+                &b.frame_pose(&q, f).unwrap(),
                 0.0,
                 f,
             );
@@ -160,7 +155,7 @@ fn scara_model_file_equals_the_builtin() {
 fn symbolic_lengths_stay_unbound_until_given() {
     let m = load_example("planar2r-symbolic.toml");
     assert_eq!(m.unbound_params(), ["a1", "a2"]);
-    let e = m.frame_pose_by_name(&[0.0, 0.0], "tool").unwrap_err();
+    let e = m.frame_pose(&[0.0, 0.0], "tool").unwrap_err();
     assert!(matches!(e, Error::Unbound { .. }), "{e}");
     // With values, it is the planar2r built-in, tool frame included.
     let text = std::fs::read_to_string(example("planar2r-symbolic.toml")).unwrap()
@@ -203,19 +198,9 @@ xyz = [0.1, 0, 0]
     let t = l2 * Pose::trans(0.25, 0.0, 0.0) * Pose::trans(0.0, 0.0, 0.5);
     assert_pose(&tool(&m, &q), &t, 1e-15, "tool");
     let cam = t * Pose::rot_x(std::f64::consts::FRAC_PI_2);
-    assert_pose(
-        &m.frame_pose_by_name(&q, "camera").unwrap(),
-        &cam,
-        1e-15,
-        "camera",
-    );
+    assert_pose(&m.frame_pose(&q, "camera").unwrap(), &cam, 1e-15, "camera");
     let elbow = l1 * Pose::trans(0.1, 0.0, 0.0);
-    assert_pose(
-        &m.frame_pose_by_name(&q, "elbow").unwrap(),
-        &elbow,
-        1e-15,
-        "elbow",
-    );
+    assert_pose(&m.frame_pose(&q, "elbow").unwrap(), &elbow, 1e-15, "elbow");
     assert!(m.joints()[1].flip, "-q2 is a flipped joint");
     assert_eq!(m.joints()[1].origin.to_string(), "Tx(2.0*l)");
 }
@@ -488,12 +473,7 @@ rpy = [0, 0, "pi/2"]
         "tool",
     );
     let cam = upper * Pose::rot_z(std::f64::consts::FRAC_PI_2);
-    assert_pose(
-        &m.frame_pose_by_name(&q, "camera").unwrap(),
-        &cam,
-        1e-15,
-        "camera",
-    );
+    assert_pose(&m.frame_pose(&q, "camera").unwrap(), &cam, 1e-15, "camera");
     std::fs::remove_dir_all(&dir).ok();
 }
 
@@ -532,7 +512,7 @@ fn urdf_wrapper_tool_needs_one_leaf_link() {
     );
     let text = format!("urdf = {urdf:?}\n[[frames]]\nname = \"tool\"\nparent = \"panda_hand\"\nxyz = [0, 0, 0.1]\n");
     let m = load_str(&text, "panda.toml").unwrap();
-    assert!(m.frame_index("tool").is_ok());
+    assert!(m.frame_id("tool").is_ok());
 }
 
 #[test]
@@ -572,7 +552,7 @@ fn mangled_model_files_give_errors_not_panics() {
         if let Ok(m) = load_str(&text, "m.toml") {
             // Whatever loads, computes finite poses (or reports unbound parameters).
             let q = vec![0.1; m.dof()];
-            if let Ok(p) = m.frame_pose_by_name(&q, "tool") {
+            if let Ok(p) = m.frame_pose(&q, "tool") {
                 assert!(p.is_finite(), "{text}");
             }
         }
@@ -616,20 +596,20 @@ fn with_base_and_with_frame_recompile_the_fk_plan() {
     m.forward_kinematics(&q, &mut data).unwrap();
     let want = Pose::trans(0.0, 0.0, 1.0) * tool(&b, &q);
     assert_pose(
-        &data.o_m_frame[m.frame_index("tool").unwrap()],
+        &data.o_m_frame[m.frame_id("tool").unwrap().index()],
         &want,
         1e-15,
         "tool",
     );
     let tcp = want * Pose::trans(0.0, 0.0, 1.0);
     assert_pose(
-        &data.o_m_frame[m.frame_index("tcp").unwrap()],
+        &data.o_m_frame[m.frame_id("tcp").unwrap().index()],
         &tcp,
         1e-15,
         "tcp",
     );
     assert_pose(
-        &m.frame_pose_by_name(&q, "tcp").unwrap(),
+        &m.frame_pose(&q, "tcp").unwrap(),
         &tcp,
         1e-15,
         "tcp by name",

@@ -52,7 +52,7 @@ fn mimic_multipliers_1e200_times_1e200_are_refused_at_load() {
 fn mimic_chain_with_a_finite_product_keeps_the_exact_pose_rz_half() {
     // 1e100 · 1e100 = 1e200 is an f64: at q = 0 the pose is exactly Rz(0.5).
     let m = mimic_chain(1e100, 1e100).unwrap();
-    let tool = m.frame_index("tool").unwrap();
+    let tool = m.frame_id("tool").unwrap();
     let pose = m.frame_pose(&[0.0], tool).unwrap();
     let want = Pose::rot_axis([0.0, 0.0, 1.0], 0.5);
     assert!(pose.max_abs_diff(&want) < 1e-15, "{pose:?}");
@@ -90,11 +90,11 @@ fn fk_overflow_at_run_time_is_not_finite_error_in_every_checked_path() {
     for e in [
         m.forward_kinematics(&q, &mut d).unwrap_err(),
         m.forward_kinematics_reference(&q, &mut d).unwrap_err(),
-        m.frame_pose_by_name(&q, "tool").unwrap_err(),
+        m.frame_pose(&q, "tool").unwrap_err(),
         m.jacobian(
             &q,
-            m.frame_index("tool").unwrap(),
-            fwdkin::jacobian::Reference::World,
+            m.frame_id("tool").unwrap(),
+            fwdkin::jacobian::Reference::WorldAligned,
         )
         .unwrap_err(),
     ] {
@@ -124,7 +124,7 @@ fn link_pose_overflow_names_the_joint_and_its_value() {
 #[test]
 fn batch_positions_overflow_names_the_configuration() {
     let m = slide();
-    let tool = m.frame_index("tool").unwrap();
+    let tool = m.frame_id("tool").unwrap();
     let qs = fwdkin::batch::to_soa(&m, &[vec![0.0, 0.0], vec![1e308, 0.0]]).unwrap();
     let mut out = vec![[0.0; 3]; 2];
     let e = fwdkin::batch::positions(&m, tool, &qs, &mut out).unwrap_err();

@@ -67,12 +67,12 @@ fn check_dh_cases(m: &Model, r: &Value, what: &str) {
     let cases = r["cases"].as_array().unwrap();
     assert_eq!(cases.len(), 31);
     let mut data = m.data();
-    let tool = m.frame_index("tool").unwrap();
+    let tool = m.frame_id("tool").unwrap();
     for (c, case) in cases.iter().enumerate() {
         let q = floats(&case["q"]);
         m.forward_kinematics(&q, &mut data).unwrap();
         assert_pose(
-            &data.o_m_frame[tool],
+            &data.o_m_frame[tool.index()],
             &pose(&case["fkine"]),
             TOL,
             &format!("{what} case {c} fkine"),
@@ -80,9 +80,9 @@ fn check_dh_cases(m: &Model, r: &Value, what: &str) {
         let all = case["fkine_all"].as_array().unwrap();
         assert_eq!(all.len(), m.dof() + 1);
         for (i, want) in all.iter().enumerate() {
-            let f = m.frame_index(&format!("link{i}")).unwrap();
+            let f = m.frame_id(&format!("link{i}")).unwrap();
             assert_pose(
-                &data.o_m_frame[f],
+                &data.o_m_frame[f.index()],
                 &pose(want),
                 TOL,
                 &format!("{what} case {c} fkine_all[{i}]"),
@@ -147,24 +147,29 @@ fn poe_chain(r: &Value) -> PoeChain {
 
 fn check_poe_cases(m: &Model, r: &Value, what: &str) {
     let mut data = m.data();
-    let tool = m.frame_index("tool").unwrap();
+    let tool = m.frame_id("tool").unwrap();
     let cases = r["cases"].as_array().unwrap();
     assert_eq!(cases.len(), 31);
     for (c, case) in cases.iter().enumerate() {
         let q = floats(&case["q"]);
         m.forward_kinematics(&q, &mut data).unwrap();
         assert_pose(
-            &data.o_m_frame[tool],
+            &data.o_m_frame[tool.index()],
             &pose(&case["T"]),
             TOL,
             &format!("{what} {c} T"),
         );
-        let link0 = m.frame_index("link0").unwrap();
-        assert_pose(&data.o_m_frame[link0], &fwdkin::Pose::IDENTITY, 0.0, what);
+        let link0 = m.frame_id("link0").unwrap();
+        assert_pose(
+            &data.o_m_frame[link0.index()],
+            &fwdkin::Pose::IDENTITY,
+            0.0,
+            what,
+        );
         for (k, want) in case["frames"].as_array().unwrap().iter().enumerate() {
-            let f = m.frame_index(&format!("link{}", k + 1)).unwrap();
+            let f = m.frame_id(&format!("link{}", k + 1)).unwrap();
             assert_pose(
-                &data.o_m_frame[f],
+                &data.o_m_frame[f.index()],
                 &pose(want),
                 TOL,
                 &format!("{what} {c} frame {k}"),
@@ -208,12 +213,12 @@ fn screw_chains_match_every_case() {
             assert_eq!(j.joint_type.name(), t.as_str().unwrap(), "{file}");
         }
         let mut data = m.data();
-        let tool = m.frame_index("tool").unwrap();
+        let tool = m.frame_id("tool").unwrap();
         for (c, case) in r["cases"].as_array().unwrap().iter().enumerate() {
             m.forward_kinematics(&floats(&case["q"]), &mut data)
                 .unwrap();
             assert_pose(
-                &data.o_m_frame[tool],
+                &data.o_m_frame[tool.index()],
                 &pose(&case["T"]),
                 TOL,
                 &format!("{file} {c}"),

@@ -41,7 +41,7 @@ fn assert_matrix(fk: &SymbolicFk, rows: [[&str; 4]; 3]) {
 
 /// The symbolic result equals the model's numeric FK at random configurations.
 fn assert_numeric(fk: &SymbolicFk, m: &Model, params: &Params, seed: u64) {
-    let frame = m.frame_index(&fk.frame).unwrap();
+    let frame = m.frame_id(&fk.frame).unwrap();
     for q in random_q(m, seed, 20) {
         let got = fk.eval(&q, params).unwrap();
         let want = m.frame_pose(&q, frame).unwrap().to_matrix();
@@ -233,7 +233,7 @@ fn every_frame_of_every_model_evaluates_to_the_numeric_fk() {
     for (name, m, _) in all_models() {
         for frame in m.frames() {
             let fk = forward_kinematics(&m, &frame.name, &Options::default()).unwrap();
-            let f = m.frame_index(&frame.name).unwrap();
+            let f = m.frame_id(&frame.name).unwrap();
             for q in random_q(&m, 7, 5) {
                 let got = fk.eval(&q, &Params::new()).unwrap();
                 let want = m.frame_pose(&q, f).unwrap().to_matrix();
@@ -497,11 +497,11 @@ fn every_joint_kind_flip_offset_mimic_and_general_axes() {
         )
         .unwrap();
         assert_numeric(&fk, &m, &Params::new(), 9);
-        let tool = m.frame_index("tool").unwrap();
+        let tool = m.frame_id("tool").unwrap();
         for q in random_q(&m, 10, 5) {
             let got = fk.eval_jacobian(&q, &Params::new()).unwrap();
             let want = m
-                .jacobian(&q, tool, fwdkin::jacobian::Reference::World)
+                .jacobian(&q, tool, fwdkin::jacobian::Reference::WorldAligned)
                 .unwrap();
             for (k, col) in got.iter().enumerate() {
                 for (r, g) in col.iter().enumerate() {
@@ -599,11 +599,13 @@ fn closed_form_jacobian_equals_the_numeric_one() {
     );
     // Every frame of every model, against the library's numeric Jacobian.
     for (name, m, _) in all_models() {
-        for (f, frame) in m.frames().iter().enumerate() {
+        for frame in m.frames() {
             let fk = forward_kinematics(&m, &frame.name, &Options::default()).unwrap();
             for q in random_q(&m, 13, 3) {
                 let got = fk.eval_jacobian(&q, &Params::new()).unwrap();
-                let want = m.jacobian(&q, f, Reference::World).unwrap();
+                let want = m
+                    .jacobian(&q, &frame.name, Reference::WorldAligned)
+                    .unwrap();
                 for (k, col) in got.iter().enumerate() {
                     for (r, g) in col.iter().enumerate() {
                         let d = (g - want.get(r, k)).abs();
@@ -637,7 +639,7 @@ fn a_looser_right_angle_tolerance_gives_the_textbook_form_of_a_urdf() {
     .unwrap();
     assert_eq!(snapped.entry_text(2, 2), "−s234s5");
     assert_eq!(snapped.entry_text(2, 0), "c234s6 + s234c5c6");
-    let f = m.frame_index("tool0").unwrap();
+    let f = m.frame_id("tool0").unwrap();
     for q in random_q(&m, 21, 10) {
         let want = m.frame_pose(&q, f).unwrap().to_matrix();
         assert!(max_diff(&exact.eval(&q, &Params::new()).unwrap(), &want) < 1e-12);

@@ -72,7 +72,7 @@ fn cases() -> Vec<Case> {
     for (name, m, frames) in models {
         for frame in frames {
             let fk = forward_kinematics(&m, &frame, &Options::default()).unwrap();
-            let f = m.frame_index(&frame).unwrap();
+            let f = m.frame_id(&frame).unwrap();
             let runs = random_q(&m, 17 + out.len() as u64, 3)
                 .into_iter()
                 .map(|q| {

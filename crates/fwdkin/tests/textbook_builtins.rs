@@ -8,7 +8,7 @@ use fwdkin::{builtin, Pose};
 use support::{assert_pose, Rng};
 
 fn tool(model: &fwdkin::Model, q: &[f64]) -> Pose {
-    model.frame_pose_by_name(q, "tool").unwrap()
+    model.frame_pose(q, "tool").unwrap()
 }
 
 fn pose4(m: [[f64; 4]; 4]) -> Pose {

@@ -36,7 +36,7 @@ fn assert_pose(got: &Pose, rotation: [[f64; 3]; 3], translation: [f64; 3], tol: 
 }
 
 fn pose(m: &Model, q: &[f64], frame: &str) -> Pose {
-    m.frame_pose_by_name(q, frame).unwrap()
+    m.frame_pose(q, frame).unwrap()
 }
 
 #[test]
@@ -122,26 +122,26 @@ fn each_joint_type_moves_as_urdf_says() {
         1e-15,
         "planar, normal x",
     );
-    let limits = |n: &str| m.variables()[m.variable_index(n).unwrap()].limits;
+    let limits = |n: &str| m.variables()[m.variable_id(n).unwrap().index()].limits;
     let l = limits("rev").unwrap();
     assert_eq!((l.lower, l.upper), (-1.5, 1.5));
     let l = limits("pri").unwrap();
     assert_eq!((l.lower, l.upper), (0.0, 0.5));
     assert!(limits("cont").is_none() && limits("float/x").is_none());
-    assert!(!m.variables()[m.variable_index("float/x").unwrap()].angular);
-    assert!(m.variables()[m.variable_index("planar/theta").unwrap()].angular);
+    assert!(!m.variables()[m.variable_id("float/x").unwrap().index()].angular);
+    assert!(m.variables()[m.variable_id("planar/theta").unwrap().index()].angular);
     // The origin keeps its elementary transforms, numbers and all.
-    let fixed = &m.joints()[m.joint_index("fixed").unwrap()];
+    let fixed = &m.joints()[m.joint_id("fixed").unwrap().index()];
     assert_eq!(
         fixed.origin.to_string(),
         "Tx(0.5) Ty(-0.25) Tz(2.0) Rz(0.3) Ry(0.2) Rx(0.1)"
     );
-    let rev = &m.joints()[m.joint_index("rev").unwrap()];
+    let rev = &m.joints()[m.joint_id("rev").unwrap().index()];
     assert_eq!(rev.origin.to_string(), "Tx(0.1) Ty(0.2) Tz(0.3)");
     // Every link is a frame named after it; the root is the one link that is no child.
     assert_eq!(m.links()[0].name, "base");
     for l in m.links() {
-        assert!(m.frame_index(&l.name).is_ok(), "{}", l.name);
+        assert!(m.frame_id(&l.name).is_ok(), "{}", l.name);
     }
 }
 
@@ -157,7 +157,7 @@ fn non_unit_and_slightly_off_axes_are_normalised() {
         1e-15,
         "axis 0 0 -2",
     );
-    let b = &m.joints()[m.joint_index("off_by_1e-7").unwrap()];
+    let b = &m.joints()[m.joint_id("off_by_1e-7").unwrap().index()];
     let n = (1.0f64 + 1e-14).sqrt();
     assert!((b.axis[0] - 1e-7 / n).abs() < 1e-22 && (b.axis[2] - 1.0 / n).abs() < 1e-16);
     let (s, c) = 0.5f64.sin_cos();
@@ -205,7 +205,7 @@ fn mimic_chains_resolve_in_any_file_order() {
         1e-15,
         "j1 + j2 + j3, then the free joint",
     );
-    let e = m.variable_index("j3").unwrap_err().to_string();
+    let e = m.variable_id("j3").unwrap_err().to_string();
     assert_eq!(
         e,
         "joint 'j3' mimics 'j2' and cannot be set; set 'j2' instead"
@@ -222,7 +222,7 @@ fn numbers_as_real_files_write_them() {
         0.0,
         "origin",
     );
-    let tip = &m.links()[m.link_index("tip").unwrap()];
+    let tip = &m.links()[m.link_id("tip").unwrap().index()];
     let i = tip.inertial.as_ref().unwrap();
     assert_eq!(i.mass, 0.5);
     assert_eq!(i.inertia, [1e-8, 0.0, 0.0, 1e-8, 0.0, 0.649]);

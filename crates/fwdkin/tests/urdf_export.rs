@@ -51,8 +51,8 @@ fn round_trip(model: &Model, tol: f64) -> Model {
         model.forward_kinematics(&q, &mut da).unwrap();
         back.forward_kinematics(&q, &mut db).unwrap();
         for (f, frame) in model.frames().iter().enumerate() {
-            let g = back.frame_index(&frame.name).unwrap();
-            let d = da.o_m_frame[f].max_abs_diff(&db.o_m_frame[g]);
+            let g = back.frame_id(&frame.name).unwrap();
+            let d = da.o_m_frame[f].max_abs_diff(&db.o_m_frame[g.index()]);
             assert!(
                 d < tol,
                 "{} frame {}: off by {d:e} at {q:?}\n{text}",
@@ -77,11 +77,11 @@ fn planar2r_exports_its_dh_frames_and_tool() {
     let model = fwdkin::load("builtin:planar2r").unwrap();
     let back = round_trip(&model, 1e-12);
     for f in model.frames() {
-        assert!(back.frame_index(&f.name).is_ok(), "{}", f.name);
+        assert!(back.frame_id(&f.name).is_ok(), "{}", f.name);
     }
     // The tool frame of the lecture: n = z0, a along the last link.
     let p = back
-        .frame_pose_by_name(&[std::f64::consts::FRAC_PI_2, 0.0], "tool")
+        .frame_pose(&[std::f64::consts::FRAC_PI_2, 0.0], "tool")
         .unwrap();
     assert!((p.translation[1] - 2.0).abs() < 1e-15, "{p:?}");
 }
@@ -273,10 +273,10 @@ fn every_joint_type_offset_flip_mimic_and_frame_exports_to_the_same_fk() {
     );
     // The internal link gets a generated name that does not take "hidden_body".
     assert!(text.contains("<link name=\"hidden_body_2\"/>"), "{text}");
-    assert!(back.frame_index("hidden_body").is_ok());
+    assert!(back.frame_id("hidden_body").is_ok());
     // Types, limits and extras survive; the helical joint is a revolute one
     // followed by a prismatic mimic.
-    let j = |m: &Model, n: &str| m.joints()[m.joint_index(n).unwrap()].clone();
+    let j = |m: &Model, n: &str| m.joints()[m.joint_id(n).unwrap().index()].clone();
     assert_eq!(j(&back, "screw").joint_type, JointType::Revolute);
     assert_eq!(j(&back, "screw_pitch").joint_type, JointType::Prismatic);
     assert_eq!(j(&back, "float").joint_type, JointType::Floating);
@@ -289,7 +289,7 @@ fn every_joint_type_offset_flip_mimic_and_frame_exports_to_the_same_fk() {
     let f = j(&back, "follower").mimic.unwrap();
     assert_eq!(back.joints()[f.joint].name, "hinge");
     assert_eq!((f.multiplier, f.offset), (-1.5, 0.25));
-    assert!(back.variable_index("follower").is_err());
+    assert!(back.variable_id("follower").is_err());
 }
 
 #[test]
@@ -311,7 +311,7 @@ fn every_robot_round_trips_to_an_equivalent_urdf() {
                 .map(|mm| (m.joints()[mm.joint].name.clone(), mm.multiplier, mm.offset))
         };
         for a in model.joints() {
-            let b = &back.joints()[back.joint_index(&a.name).unwrap()];
+            let b = &back.joints()[back.joint_id(&a.name).unwrap().index()];
             // A revolute joint without limits is written as continuous.
             let expected_type = match (a.joint_type, a.limits) {
                 (JointType::Revolute, None) => JointType::Continuous,
@@ -345,7 +345,7 @@ fn every_robot_round_trips_to_an_equivalent_urdf() {
             assert!(d < 1e-15, "{file} {}", a.name);
         }
         for a in model.links() {
-            let b = &back.links()[back.link_index(&a.name).unwrap()];
+            let b = &back.links()[back.link_id(&a.name).unwrap().index()];
             assert_eq!(a.visuals.len(), b.visuals.len());
             assert_eq!(a.collisions.len(), b.collisions.len());
             for (ga, gb) in a

@@ -40,9 +40,9 @@ fn every_link_of_every_robot_matches_the_reference_at_all_50_configurations() {
                 .collect();
             model.forward_kinematics(&q, &mut data).unwrap();
             for link in &links {
-                let f = model.frame_index(link).unwrap();
+                let f = model.frame_id(link).unwrap();
                 let expect = support::pose(&case["poses"][link]);
-                let d = data.o_m_frame[f].max_abs_diff(&expect);
+                let d = data.o_m_frame[f.index()].max_abs_diff(&expect);
                 worst = worst.max(d);
                 assert!(d < 1e-9, "{robot} case {k} link {link}: off by {d:e}");
             }
@@ -50,7 +50,7 @@ fn every_link_of_every_robot_matches_the_reference_at_all_50_configurations() {
             let mut joint_values = vec![0.0; model.joints().len()];
             model.joint_values(&q, &mut joint_values);
             for (name, v) in case["mimic_values"].as_object().unwrap() {
-                let j = model.joint_index(name).unwrap();
+                let j = model.joint_id(name).unwrap().index();
                 let got = joint_values[j];
                 assert!((got - v.as_f64().unwrap()).abs() < 1e-12, "{robot} {name}");
             }
@@ -62,7 +62,7 @@ fn every_link_of_every_robot_matches_the_reference_at_all_50_configurations() {
 #[test]
 fn panda_finger_joint2_mimics_joint1_and_cannot_be_set() {
     let model = urdf::load_file(&support::data("robots/panda.urdf")).unwrap();
-    let e = model.variable_index("panda_finger_joint2").unwrap_err();
+    let e = model.variable_id("panda_finger_joint2").unwrap_err();
     assert_eq!(
         e.to_string(),
         "joint 'panda_finger_joint2' mimics 'panda_finger_joint1' and cannot be set; \
@@ -73,7 +73,7 @@ fn panda_finger_joint2_mimics_joint1_and_cannot_be_set() {
 #[test]
 fn real_files_keep_extras_inertials_and_meshes() {
     let model = urdf::load_file(&support::data("robots/panda.urdf")).unwrap();
-    let j1 = &model.joints()[model.joint_index("panda_joint1").unwrap()];
+    let j1 = &model.joints()[model.joint_id("panda_joint1").unwrap().index()];
     assert_eq!(j1.extras.effort, Some(87.0));
     assert_eq!(j1.extras.velocity, Some(2.175));
     assert_eq!(j1.extras.k_position, Some(100.0));
@@ -81,13 +81,13 @@ fn real_files_keep_extras_inertials_and_meshes() {
     assert_eq!(j1.extras.soft_lower_limit, Some(-2.8973));
     let l = &j1.limits.unwrap();
     assert_eq!((l.lower, l.upper), (-2.8973, 2.8973));
-    let f1 = &model.joints()[model.joint_index("panda_finger_joint1").unwrap()];
+    let f1 = &model.joints()[model.joint_id("panda_finger_joint1").unwrap().index()];
     assert_eq!(f1.extras.damping, Some(0.3));
-    let hand = &model.links()[model.link_index("panda_leftfinger").unwrap()];
+    let hand = &model.links()[model.link_id("panda_leftfinger").unwrap().index()];
     assert_eq!(hand.inertial.as_ref().unwrap().mass, 0.015);
     assert!(!hand.visuals.is_empty());
     let kinova = urdf::load_file(&support::data("robots/kinova_j2s6s200.urdf")).unwrap();
-    let l1 = &kinova.links()[kinova.link_index("j2s6s200_link_1").unwrap()];
+    let l1 = &kinova.links()[kinova.link_id("j2s6s200_link_1").unwrap().index()];
     match &l1.visuals[0].shape {
         fwdkin::model::Shape::Mesh { filename, .. } => assert_eq!(
             filename,

@@ -100,8 +100,8 @@ fn assert_same_as_python_xacro(entry: &str, expected: &str) {
     let q: Vec<f64> = (0..m1.dof()).map(|i| 0.3 - 0.17 * i as f64).collect();
     assert_eq!(m1.frames().len(), m2.frames().len());
     for frame in m2.frames().iter().map(|f| f.name.clone()) {
-        let p1 = m1.frame_pose_by_name(&q, &frame).unwrap();
-        let p2 = m2.frame_pose_by_name(&q, &frame).unwrap();
+        let p1 = m1.frame_pose(&q, &frame).unwrap();
+        let p2 = m2.frame_pose(&q, &frame).unwrap();
         assert!(p1.max_abs_diff(&p2) < 1e-12, "{frame}");
     }
 }
@@ -139,7 +139,7 @@ fn abb_irb2400_finds_its_sibling_package_without_a_package_path() {
     assert!(warnings.is_empty(), "{warnings:?}");
     assert_eq!(model.dof(), 6);
     // tool0 at q = 0: x = 0.1 + 0.755 + 0.085, z = 0.615 + 0.705 + 0.135.
-    let t = model.frame_pose_by_name(&[0.0; 6], "tool0").unwrap();
+    let t = model.frame_pose(&[0.0; 6], "tool0").unwrap();
     let want = [0.94, 0.0, 1.455];
     for (got, want) in t.translation.iter().zip(want) {
         assert!((got - want).abs() < 1e-12, "{:?}", t.translation);
@@ -153,11 +153,11 @@ fn demo_package_loads_through_fwdkin_load_with_args() {
     o.xacro_args.push(("with_gripper".into(), "false".into()));
     let (model, _) =
         fwdkin::load_with_options(&data("demo_description/urdf/demo.urdf.xacro"), &o).unwrap();
-    assert!(model.frame_index("right_tool0").is_ok());
-    assert!(model.frame_index("right_finger_1").is_err());
+    assert!(model.frame_id("right_tool0").is_ok());
+    assert!(model.frame_id("right_finger_1").is_err());
     // The prefix is not 'left_', so the arm stands at y = +0.25.
     let base = model
-        .frame_pose_by_name(&vec![0.0; model.dof()], "right_base_link")
+        .frame_pose(&vec![0.0; model.dof()], "right_base_link")
         .unwrap();
     assert!((base.translation[1] - 0.25).abs() < 1e-15);
 }

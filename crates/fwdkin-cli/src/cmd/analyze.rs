@@ -35,7 +35,7 @@ pub struct Args {
 pub fn run(args: Args) -> CmdResult {
     let model = load_model(&args.model)?;
     let frame = match &args.frame {
-        Some(f) => Some(model.frame_index(f).map_err(|e| e.to_string())?),
+        Some(f) => Some(model.frame_id(f).map_err(|e| e.to_string())?),
         None => None,
     };
     let task = match &args.task {

@@ -8,7 +8,7 @@
 //! thread and on `--threads` threads.
 
 use crate::common::{CmdResult, Format};
-use fwdkin::batch::{leaf_frames, BatchFk, BatchJacobian};
+use fwdkin::batch::{BatchFk, BatchJacobian};
 use fwdkin::jacobian::{Jacobian, Reference};
 use fwdkin::{Model, Pose};
 use serde_json::json;
@@ -135,7 +135,7 @@ pub fn run(args: Args) -> CmdResult {
     };
     let n = args.configs;
     let dof = model.dof();
-    let ee = leaf_frames(&model);
+    let ee = model.end_effector_frames();
     check_sizes(&args, dof, ee.len())?;
     crate::limits::watch_ctrl_c();
     let qs = random_configs(&model, n);
@@ -183,7 +183,7 @@ pub fn run(args: Args) -> CmdResult {
                 .jacobian_into(
                     black_box(q),
                     jac_frame,
-                    Reference::World,
+                    Reference::WorldAligned,
                     &mut data,
                     &mut jac,
                 )
@@ -197,7 +197,7 @@ pub fn run(args: Args) -> CmdResult {
                 .forward_kinematics(black_box(q), &mut data)
                 .expect("configurations are valid");
             model
-                .jacobian_into(q, jac_frame, Reference::World, &mut data, &mut jac)
+                .jacobian_into(q, jac_frame, Reference::WorldAligned, &mut data, &mut jac)
                 .expect("configurations are valid");
         }
         black_box(&jac);
@@ -218,7 +218,7 @@ pub fn run(args: Args) -> CmdResult {
     }
     let ee_names: Vec<&str> = ee
         .iter()
-        .map(|&f| model.frames()[f].name.as_str())
+        .map(|&f| model.frames()[f.index()].name.as_str())
         .collect();
     match args.format {
         Format::Json => {
@@ -236,7 +236,7 @@ pub fn run(args: Args) -> CmdResult {
                 "batch_ee_ns_per_config_all_threads": round2(all_threads),
                 "threads": threads,
                 "isa": fwdkin::isa(),
-                "jacobian_frame": model.frames()[jac_frame].name,
+                "jacobian_frame": model.frames()[jac_frame.index()].name,
                 "jacobian_ns": round2(jacobian),
                 "fk_jacobian_ns": round2(fk_jacobian),
                 "batch_jacobian_ns_per_config": round2(batch_jacobian),
@@ -281,7 +281,7 @@ pub fn run(args: Args) -> CmdResult {
             );
             crate::outln!(
                 "Jacobian of {} (base axes):        {jacobian:9.1} ns",
-                model.frames()[jac_frame].name
+                model.frames()[jac_frame.index()].name
             );
             crate::outln!("FK + Jacobian:                         {fk_jacobian:9.1} ns");
             crate::outln!(

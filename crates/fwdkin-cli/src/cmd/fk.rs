@@ -2,7 +2,7 @@
 
 use crate::common::{self, CmdResult, Format, FramesOutput, Repr};
 use crate::limits::LINE;
-use fwdkin::{Data, Model, Pose};
+use fwdkin::{Data, FrameId, Model, Pose};
 use std::io::{self, BufRead, Read, Write};
 
 /// Which frames `--frames` prints.
@@ -62,14 +62,18 @@ pub fn run(args: Args) -> CmdResult {
     model.require_numeric().map_err(|e| e.to_string())?;
     let frames = selected_frames(&model, &args)?;
     let reference = match &args.relative_to {
-        Some(name) => Some(model.frame_index(name).map_err(|e| e.to_string())?),
+        Some(name) => Some(model.frame_id(name).map_err(|e| e.to_string())?),
         None => None,
     };
     if args.repr == Repr::Planar {
         // x = [px, py, φ] only means something for a chain moving in the x-y plane.
         for &f in frames.iter().chain(&reference) {
-            fwdkin::analysis::check_planar(&model, Some(f))
-                .map_err(|e| format!("--repr planar: frame '{}': {e}", model.frames()[f].name))?;
+            fwdkin::analysis::check_planar(&model, Some(f)).map_err(|e| {
+                format!(
+                    "--repr planar: frame '{}': {e}",
+                    model.frames()[f.index()].name
+                )
+            })?;
         }
     }
     let mut fk = Fk {
@@ -109,16 +113,16 @@ pub fn run(args: Args) -> CmdResult {
 }
 
 /// The frames to print, in output order, without repeats.
-fn selected_frames(model: &Model, args: &Args) -> Result<Vec<usize>, String> {
-    let mut frames: Vec<usize> = Vec::new();
+fn selected_frames(model: &Model, args: &Args) -> Result<Vec<FrameId>, String> {
+    let mut frames: Vec<FrameId> = Vec::new();
     if args.frame.is_empty() {
         frames = match args.frames {
             FrameSet::Ee => model.end_effector_frames(),
-            FrameSet::All => (0..model.frames().len()).collect(),
+            FrameSet::All => model.frame_ids().collect(),
         };
     } else {
         for name in &args.frame {
-            let f = model.frame_index(name).map_err(|e| e.to_string())?;
+            let f = model.frame_id(name).map_err(|e| e.to_string())?;
             if !frames.contains(&f) {
                 frames.push(f);
             }
@@ -138,8 +142,8 @@ fn selected_frames(model: &Model, args: &Args) -> Result<Vec<usize>, String> {
 struct Fk<'a> {
     model: &'a Model,
     args: &'a Args,
-    frames: Vec<usize>,
-    reference: Option<usize>,
+    frames: Vec<FrameId>,
+    reference: Option<FrameId>,
     data: Data,
 }
 
@@ -158,23 +162,22 @@ impl Fk<'_> {
         model
             .forward_kinematics(&q, &mut self.data)
             .map_err(|e| prefix(e.to_string()))?;
-        let o_m_frame = &self.data.o_m_frame;
-        // reference_T_frame = (world_T_reference)^-1 · world_T_frame
-        let ref_m_o = self.reference.map(|r| o_m_frame[r].inverse());
+        let data = &self.data;
+        // reference_T_frame, or world_T_frame: the library's placements.
         let poses: Vec<(&str, Pose)> = self
             .frames
             .iter()
             .map(|&f| {
-                let o_m_f = o_m_frame[f];
-                let pose = match &ref_m_o {
-                    Some(ref_m_o) => *ref_m_o * o_m_f,
-                    None => o_m_f,
+                let pose = match self.reference {
+                    Some(r) => data.relative_pose(r, f),
+                    None => data.frame(f),
                 };
-                (model.frames()[f].name.as_str(), pose)
+                pose.map(|p| (model.frames()[f.index()].name.as_str(), p))
             })
-            .collect();
+            .collect::<fwdkin::Result<_>>()
+            .map_err(|e| prefix(e.to_string()))?;
         let reference = match self.reference {
-            Some(r) => model.frames()[r].name.as_str(),
+            Some(r) => model.frames()[r.index()].name.as_str(),
             None => "world",
         };
         let result = FramesOutput {

@@ -301,7 +301,7 @@ fn text(model: &Model) -> String {
     let ee: Vec<&str> = model
         .end_effector_frames()
         .iter()
-        .map(|&f| model.frames()[f].name.as_str())
+        .map(|&f| model.frames()[f.index()].name.as_str())
         .collect();
     out += &format!(
         "end effector (fk --frames ee): {}\n",
@@ -453,7 +453,7 @@ fn json(model: &Model) -> Value {
     let ee: Vec<&str> = model
         .end_effector_frames()
         .iter()
-        .map(|&f| model.frames()[f].name.as_str())
+        .map(|&f| model.frames()[f.index()].name.as_str())
         .collect();
     let layout: Vec<Value> = model
         .q_layout()

@@ -61,16 +61,16 @@ pub struct Args {
 pub fn run(args: Args) -> CmdResult {
     let (model, q, q_user) = args.at.load(args.deg, args.strict)?;
     let frame = match &args.frame {
-        Some(f) => model.frame_index(f).map_err(|e| e.to_string())?,
+        Some(f) => model.frame_id(f).map_err(|e| e.to_string())?,
         None => *model
             .end_effector_frames()
             .first()
             .ok_or("the model has no end-effector frame; choose one with --frame")?,
     };
-    let frame_name = &model.frames()[frame].name;
+    let frame_name = &model.frames()[frame.index()].name;
     let reference = match args.reference {
-        In::Base => Reference::World,
-        In::Frame => Reference::Frame,
+        In::Base => Reference::WorldAligned,
+        In::Frame => Reference::Local,
     };
     let repr = match args.kind {
         Kind::Geometric => None,
@@ -85,7 +85,7 @@ pub fn run(args: Args) -> CmdResult {
             None,
         ),
         Some(repr) => {
-            if reference == Reference::Frame {
+            if reference == Reference::Local {
                 return Err("--in frame applies to the geometric Jacobian only".into());
             }
             let (j, phi) = model
@@ -99,18 +99,18 @@ pub fn run(args: Args) -> CmdResult {
         None => fwdkin::analysis::default_task(&model, frame),
     };
     // Yoshikawa's measure is of the geometric Jacobian in base axes, whatever is printed.
-    let w = if reference == Reference::World && repr.is_none() {
+    let w = if reference == Reference::WorldAligned && repr.is_none() {
         jac.manipulability(&task.rows)
     } else {
         model
-            .jacobian(&q, frame, Reference::World)
+            .jacobian(&q, frame, Reference::WorldAligned)
             .map_err(|e| e.to_string())?
             .manipulability(&task.rows)
     };
     if !w.is_finite() {
         return Err(format!(
             "the manipulability of frame '{}' is not finite (det(J J^T) overflows f64 at this q)",
-            model.frames()[frame].name
+            model.frames()[frame.index()].name
         ));
     }
     let mut labels: Vec<String> = ROW_LABELS.iter().map(|s| s.to_string()).collect();
@@ -125,7 +125,7 @@ pub fn run(args: Args) -> CmdResult {
         Format::Json => {
             let mut out = json!({
                 "frame": frame_name,
-                "in": if reference == Reference::World { "base" } else { "frame" },
+                "in": if reference == Reference::WorldAligned { "base" } else { "frame" },
                 "kind": repr.map_or("geometric", |r| r.name()),
                 "q": common::q_json(&model, &q_user),
                 "variables": names,
@@ -140,7 +140,7 @@ pub fn run(args: Args) -> CmdResult {
             crate::outln!("{out}");
         }
         Format::Text => {
-            let axes = if reference == Reference::World {
+            let axes = if reference == Reference::WorldAligned {
                 "base axes"
             } else {
                 "frame axes"

@@ -41,10 +41,10 @@ pub fn scene(model: &Model, q: &[f64], title: &str) -> Result<Scene, String> {
         title: title.to_string(),
         ..Scene::default()
     };
-    for joint in model.joints() {
+    let placements = model.joint_placements(&data).map_err(|e| e.to_string())?;
+    for (joint, placement) in model.joints().iter().zip(placements) {
         let o_m_parent = data.o_m_link[joint.parent];
-        let o_m_joint = o_m_parent * joint.origin.value;
-        let at = o_m_joint.translation;
+        let at = placement.world_T_joint.translation;
         let child = data.o_m_link[joint.child].translation;
         s.links.push((o_m_parent.translation, at));
         let kind = match joint.joint_type {
@@ -59,7 +59,8 @@ pub fn scene(model: &Model, q: &[f64], title: &str) -> Result<Scene, String> {
         }
         s.joints.push(JointMark {
             position: at,
-            axis: o_m_joint.transform_vector(joint.axis),
+            // Fixed, floating, ball and free joints have no single axis.
+            axis: placement.world_axis.unwrap_or([0.0; 3]),
             kind,
         });
     }
@@ -75,7 +76,11 @@ pub fn scene(model: &Model, q: &[f64], title: &str) -> Result<Scene, String> {
     // effectors and the base are the labels a crowded picture keeps.
     // Sets and a hash of positions, not searches of lists: a 10⁵-link chain
     // draws in linear time.
-    let mut ends: HashSet<usize> = model.end_effector_frames().into_iter().collect();
+    let mut ends: HashSet<usize> = model
+        .end_effector_frames()
+        .into_iter()
+        .map(|f| f.index())
+        .collect();
     let parents: HashSet<usize> = model.joints().iter().map(|j| j.parent).collect();
     ends.extend((0..model.frames().len()).filter(|&f| !parents.contains(&model.frames()[f].link)));
     let mut triads: Vec<(fwdkin::Pose, Vec<String>, bool)> = Vec::new();

@@ -129,7 +129,7 @@ fn default_frame(model: &fwdkin::Model) -> Result<String, String> {
     let ee: Vec<String> = model
         .end_effector_frames()
         .into_iter()
-        .map(|f| model.frames()[f].name.clone())
+        .map(|f| model.frames()[f.index()].name.clone())
         .collect();
     match ee.as_slice() {
         [one] => Ok(one.clone()),

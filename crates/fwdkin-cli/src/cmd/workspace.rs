@@ -251,7 +251,7 @@ impl PointsFile {
             None => model
                 .end_effector_frames()
                 .first()
-                .map_or_else(String::new, |&f| model.frames()[f].name.clone()),
+                .map_or_else(String::new, |&f| model.frames()[f.index()].name.clone()),
         };
         let header = match kind {
             OutKind::Csv => "x,y,z\n".to_string(),

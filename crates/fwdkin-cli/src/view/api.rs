@@ -15,9 +15,9 @@
 
 use super::meshes::Mesh;
 use crate::common::{self, Repr};
-use fwdkin::joint_placement::{joint_placements, relative_pose};
 use fwdkin::model::Shape;
 use fwdkin::workspace::{self, Chunk, Method, Options, RangeOverride};
+use fwdkin::FrameId;
 use fwdkin::{Model, Pose};
 use serde_json::{json, Value};
 use std::f64::consts::PI;
@@ -140,7 +140,7 @@ pub fn model_json(model: &Model, meshes: &[Mesh], title: &str) -> Value {
         "frames": frames,
         "meshes": mesh_list,
         "has_visuals": model.links().iter().any(|l| !l.visuals.is_empty()),
-        "end_effectors": model.end_effector_frames(),
+        "end_effectors": model.end_effector_frames().iter().map(|f| f.index()).collect::<Vec<_>>(),
     })
 }
 
@@ -159,8 +159,8 @@ fn read_q(model: &Model, text: Option<&str>) -> Result<Vec<f64>, (u16, Value)> {
     Ok(q)
 }
 
-fn frame_index(model: &Model, name: &str) -> Result<usize, (u16, Value)> {
-    model.frame_index(name).map_err(|e| bad(e.to_string()))
+fn frame_index(model: &Model, name: &str) -> Result<FrameId, (u16, Value)> {
+    model.frame_id(name).map_err(|e| bad(e.to_string()))
 }
 
 /// The readout of `reference_T_frame`: matrix, position + quaternion, RPY,
@@ -190,7 +190,9 @@ pub fn pose(
         model
             .forward_kinematics(&q, &mut data)
             .map_err(|e| bad(e.to_string()))?;
-        let joints: Vec<Value> = joint_placements(model, &data)
+        let joints: Vec<Value> = model
+            .joint_placements(&data)
+            .map_err(|e| bad(e.to_string()))?
             .iter()
             .map(|p| json!({"origin": p.world_T_joint.translation, "axis": p.world_axis}))
             .collect();
@@ -205,12 +207,10 @@ pub fn pose(
             let (reference, pose) = match relative_to.filter(|r| !r.is_empty() && *r != "world") {
                 Some(r) => {
                     let r_index = frame_index(model, r)?;
-                    (
-                        r,
-                        relative_pose(&data.o_m_frame[r_index], &data.o_m_frame[f]),
-                    )
+                    let pose = data.relative_pose(r_index, f);
+                    (r, pose.map_err(|e| bad(e.to_string()))?)
                 }
-                None => ("world", data.o_m_frame[f]),
+                None => ("world", data.frame(f).map_err(|e| bad(e.to_string()))?),
             };
             let mut out = readout(&pose).map_err(bad)?;
             out["frame"] = json!(name);

@@ -106,7 +106,7 @@ pub fn warnings(chain: &SerialChain, derived: &DhDerivation, tolerance: f64) -> 
                     }
                 })
                 .collect();
-            if let Ok(p) = model.frame_pose_by_name(&q, "tool") {
+            if let Ok(p) = model.frame_pose(&q, "tool") {
                 let d = p.max_abs_diff(&chain_fk(chain, &q));
                 worst = worst.max(d);
             }

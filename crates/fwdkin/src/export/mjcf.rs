@@ -38,8 +38,8 @@
 //! let back = fwdkin::frontend::mjcf::load_str(&xml, None).unwrap();
 //! let q = [0.3, -0.7];
 //! let qpos = fwdkin::export::mjcf::qpos_from_q(&model, &q);
-//! let a = model.frame_pose_by_name(&q, "link2").unwrap();
-//! let b = back.frame_pose_by_name(&qpos, "link2").unwrap();
+//! let a = model.frame_pose(&q, "link2").unwrap();
+//! let b = back.frame_pose(&qpos, "link2").unwrap();
 //! assert!(a.max_abs_diff(&b) < 1e-12);
 //! ```
 

@@ -52,8 +52,8 @@ use std::fmt::Write;
 /// let text = fwdkin::export::urdf::to_urdf(&model).unwrap();
 /// let back = fwdkin::frontend::urdf::load_str(&text, None).unwrap();
 /// let q = [0.3, -0.5];
-/// let a = model.frame_pose_by_name(&q, "tool").unwrap();
-/// let b = back.frame_pose_by_name(&q, "tool").unwrap();
+/// let a = model.frame_pose(&q, "tool").unwrap();
+/// let b = back.frame_pose(&q, "tool").unwrap();
 /// assert!(a.max_abs_diff(&b) < 1e-12);
 /// ```
 pub fn to_urdf(model: &Model) -> Result<String> {
@@ -111,8 +111,9 @@ fn equality_mimics(model: &Model) -> (Mimics, Vec<String>) {
     let mut warnings = Vec::new();
     let single = |name: &str| {
         model
-            .joint_index(name)
-            .map(|j| &model.joints()[j])
+            .joint_id(name)
+            .ok()
+            .map(|j| &model.joints()[j.index()])
             .filter(|j| j.joint_type.dof() == 1 && j.mimic.is_none() && j.variable.is_some())
     };
     for e in model.equalities() {

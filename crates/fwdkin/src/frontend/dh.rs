@@ -80,7 +80,7 @@ impl DhTable {
     /// let t = DhTable::new("2r", Convention::Standard,
     ///     vec![DhRow::revolute(0.0, 1.0, 0.0), DhRow::revolute(0.0, 1.0, 0.0)]);
     /// let m = t.to_model().unwrap();
-    /// let p = m.frame_pose_by_name(&[std::f64::consts::FRAC_PI_2, 0.0], "tool").unwrap();
+    /// let p = m.frame_pose(&[std::f64::consts::FRAC_PI_2, 0.0], "tool").unwrap();
     /// assert!(p.translation[0].abs() < 1e-15 && (p.translation[1] - 2.0).abs() < 1e-15);
     /// ```
     pub fn to_model(&self) -> Result<Model> {
@@ -217,13 +217,13 @@ mod tests {
             let a3 = a(1.3 + 0.1, 0.0, 0.7, 0.0);
             let expect = [Pose::IDENTITY, a1, a1 * a2, a1 * a2 * a3];
             for (i, e) in expect.iter().enumerate() {
-                let got = m.frame_pose_by_name(&q, &format!("link{i}")).unwrap();
+                let got = m.frame_pose(&q, &format!("link{i}")).unwrap();
                 assert!(
                     got.max_abs_diff(e) < 1e-15,
                     "{conv:?} link{i}: {got:?} vs {e:?}"
                 );
             }
-            let tool = m.frame_pose_by_name(&q, "tool").unwrap();
+            let tool = m.frame_pose(&q, "tool").unwrap();
             assert!(tool.max_abs_diff(&expect[3]) < 1e-15);
         }
     }
@@ -234,15 +234,15 @@ mod tests {
         t.rows[0].a = Expr::param("l1");
         let m = t.to_model().unwrap();
         assert_eq!(m.unbound_params(), ["l1"]);
-        assert!(m.frame_pose_by_name(&[0.0; 3], "tool").is_err());
+        assert!(m.frame_pose(&[0.0; 3], "tool").is_err());
         t.params.insert("l1".into(), 0.1);
         let m = t.to_model().unwrap();
         let base = table(Convention::Standard).to_model().unwrap();
         let q = [0.1, 0.2, 0.3];
         let d = m
-            .frame_pose_by_name(&q, "tool")
+            .frame_pose(&q, "tool")
             .unwrap()
-            .max_abs_diff(&base.frame_pose_by_name(&q, "tool").unwrap());
+            .max_abs_diff(&base.frame_pose(&q, "tool").unwrap());
         assert!(d < 1e-15);
     }
 }

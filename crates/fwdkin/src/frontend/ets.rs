@@ -345,7 +345,7 @@ impl EtsChain {
     /// let mut c = EtsChain::parse("2r", "Rz(q1) Tx(l1) Rz(q2) Tx(0.5)").unwrap();
     /// c.params.insert("l1".into(), 1.0);
     /// let m = c.to_model().unwrap();
-    /// let p = m.frame_pose_by_name(&[0.0, std::f64::consts::FRAC_PI_2], "tool").unwrap();
+    /// let p = m.frame_pose(&[0.0, std::f64::consts::FRAC_PI_2], "tool").unwrap();
     /// assert!((p.translation[0] - 1.0).abs() < 1e-15 && (p.translation[1] - 0.5).abs() < 1e-15);
     /// ```
     pub fn to_model(&self) -> Result<Model> {
@@ -462,7 +462,7 @@ mod tests {
         let m = c.to_model().unwrap();
         assert_eq!(m.variable_names(), ["q1", "q2"]);
         let p = m
-            .frame_pose_by_name(&[std::f64::consts::FRAC_PI_2, 0.0], "tool")
+            .frame_pose(&[std::f64::consts::FRAC_PI_2, 0.0], "tool")
             .unwrap();
         assert!(p.translation[0].abs() < 1e-15 && (p.translation[1] - 2.0).abs() < 1e-15);
         let panda = EtsChain::parse(
@@ -473,7 +473,7 @@ mod tests {
         .to_model()
         .unwrap();
         // At q = 0: z up 0.333, Rx(-90°) then Rx(90°) cancel, then 0.316 more along z.
-        let t = panda.frame_pose_by_name(&[0.0, 0.0], "tool").unwrap();
+        let t = panda.frame_pose(&[0.0, 0.0], "tool").unwrap();
         assert!(
             (t.translation[2] - 0.649).abs() < 1e-15,
             "{:?}",
@@ -481,7 +481,7 @@ mod tests {
         );
         // q1 = 90°: after Rx(-90°), Rz(q1) turns about the old -y... the 0.316 leaves the z axis.
         let t = panda
-            .frame_pose_by_name(&[0.0, std::f64::consts::FRAC_PI_2], "tool")
+            .frame_pose(&[0.0, std::f64::consts::FRAC_PI_2], "tool")
             .unwrap();
         assert!(
             (t.translation[2] - 0.333).abs() < 1e-12,
@@ -563,7 +563,7 @@ mod tests {
             ("link2", l2),
             ("tool", tool),
         ] {
-            let got = m.frame_pose_by_name(&q, name).unwrap();
+            let got = m.frame_pose(&q, name).unwrap();
             assert!(got.max_abs_diff(&want) < 1e-15, "{name}");
         }
         assert_eq!(m.joints()[1].origin.to_string(), "Tx(l1) Ry(pi/2.0)");
@@ -577,7 +577,7 @@ mod tests {
             .unwrap();
         assert_eq!(m.unbound_params(), ["a1"]);
         assert!(matches!(
-            m.frame_pose_by_name(&[0.0], "tool"),
+            m.frame_pose(&[0.0], "tool"),
             Err(Error::Unbound { .. })
         ));
     }

@@ -896,7 +896,7 @@ impl Cx<'_> {
             let s = f.get_ref();
             let placement = self.placement(&s.xyz, &s.rpy, &s.matrix, unbound)?;
             let name = s.name.get_ref();
-            if model.frame_index(name).is_ok() {
+            if model.frame_id(name).is_ok() {
                 return self.err(s.name.span(), format!("frame '{name}' already exists"));
             }
             let (parent, placement) =
@@ -926,10 +926,10 @@ fn collapse_chain(
     unbound: &[String],
 ) -> (String, ConstTransform) {
     let keep = (parent.to_string(), placement.clone());
-    let Ok(f) = model.frame_index(parent) else {
+    let Ok(f) = model.frame_id(parent) else {
         return keep;
     };
-    let pf = &model.frames()[f];
+    let pf = &model.frames()[f.index()];
     if !unbound.is_empty()
         || pf.placement.sequence.len() + placement.sequence.len() <= MAX_FRAME_SEQUENCE
     {
@@ -939,9 +939,9 @@ fn collapse_chain(
     // (with_frame looks for a frame first): then only if that frame sits at
     // the link's origin.
     let link = &model.links()[pf.link].name;
-    let link_is_safe = match model.frame_index(link) {
+    let link_is_safe = match model.frame_id(link) {
         Ok(lf) => {
-            let lf = &model.frames()[lf];
+            let lf = &model.frames()[lf.index()];
             lf.link == pf.link && lf.placement.is_identity()
         }
         Err(_) => true,

@@ -55,7 +55,7 @@ impl PoeChain {
     /// let c = PoeChain::new("1r", vec![[0.0, 0.0, 1.0]],
     ///     vec![[0.0, 0.0, 1.0], [1.0, 0.0, 0.0]], vec![Revolute]);
     /// let m = c.to_model().unwrap();
-    /// let p = m.frame_pose_by_name(&[std::f64::consts::FRAC_PI_2], "tool").unwrap();
+    /// let p = m.frame_pose(&[std::f64::consts::FRAC_PI_2], "tool").unwrap();
     /// assert!(p.translation[0].abs() < 1e-15 && (p.translation[1] - 1.0).abs() < 1e-15);
     /// ```
     pub fn to_model(&self) -> Result<Model> {
@@ -187,7 +187,7 @@ mod tests {
             ("link3", a1 * a2 * a3),
             ("tool", tool),
         ] {
-            let got = m.frame_pose_by_name(&q, name).unwrap();
+            let got = m.frame_pose(&q, name).unwrap();
             assert!(got.max_abs_diff(&want) < 1e-15, "{name}: {got:?}");
         }
     }

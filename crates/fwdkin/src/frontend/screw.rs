@@ -85,7 +85,7 @@ impl ScrewChain {
     /// let c = ScrewChain::new("1r", ScrewFrame::Space,
     ///     vec![[0.0, 0.0, 1.0, 0.0, -1.0, 0.0]], Pose::trans(2.0, 0.0, 0.0));
     /// let m = c.to_model().unwrap();
-    /// let p = m.frame_pose_by_name(&[std::f64::consts::FRAC_PI_2], "tool").unwrap();
+    /// let p = m.frame_pose(&[std::f64::consts::FRAC_PI_2], "tool").unwrap();
     /// assert!((p.translation[0] - 1.0).abs() < 1e-15 && (p.translation[1] - 1.0).abs() < 1e-15);
     /// ```
     pub fn to_model(&self) -> Result<Model> {
@@ -253,13 +253,13 @@ mod tests {
                 ScrewFrame::Space => e * home,
                 ScrewFrame::Body => home * e,
             };
-            let got = m.frame_pose_by_name(&q, "tool").unwrap();
+            let got = m.frame_pose(&q, "tool").unwrap();
             assert!(
                 got.max_abs_diff(&want) < 1e-14,
                 "{frame:?}: {got:?} vs {want:?}"
             );
             assert!(
-                m.frame_index("link1").is_err(),
+                m.frame_id("link1").is_err(),
                 "internal links have no frames"
             );
         }

@@ -487,7 +487,7 @@ impl ModelBuilder {
             return invalid("base transform is not finite".into());
         }
         check_reach(&self.base.value, &joints, &links, &frames)?;
-        let mut model = Model {
+        let model = Model {
             name: self.name.clone(),
             links,
             joints,
@@ -502,9 +502,8 @@ impl ModelBuilder {
             configurations: Vec::new(),
             equalities: Vec::new(),
             frame_aliases: Vec::new(),
-            plan: Default::default(),
+            lineage: Default::default(),
         };
-        model.plan = crate::plan::Plan::compile(&model);
         Ok(model)
     }
 }
@@ -692,7 +691,7 @@ mod tests {
         b.joints[0].mimic = Some(("j1".into(), 2.0, 0.5));
         let m = b.build().unwrap();
         assert_eq!(m.variable_names(), ["j1"]);
-        let e = m.variable_index("j2").unwrap_err().to_string();
+        let e = m.variable_id("j2").unwrap_err().to_string();
         assert!(e.contains("mimics 'j1'"), "{e}");
         let mut vals = [0.0; 2];
         m.joint_values(&[0.25], &mut vals);

@@ -18,6 +18,7 @@
 use crate::elementary::ConstTransform;
 use crate::error::{Error, Result};
 use crate::expr::Params;
+use crate::ids::{FrameId, IntoFrameId, JointId, Lineage, LinkId, VarId};
 use crate::pose::{norm, Pose, Vec3};
 use std::collections::HashMap;
 
@@ -423,9 +424,10 @@ pub struct Model {
     pub(crate) configurations: Vec<NamedConfiguration>,
     pub(crate) equalities: Vec<Equality>,
     pub(crate) frame_aliases: Vec<(String, usize)>,
-    /// Compiled FK steps, derived from the fields above by `build`
-    /// (code that changes them must call `Plan::compile` again).
-    pub(crate) plan: crate::plan::Plan,
+    /// Which model revisions this one descends from: what typed ids and a
+    /// [`crate::Data`] are checked against (the model owns no compiled
+    /// plan: a `Data` does, see [`crate::fk`]).
+    pub(crate) lineage: Lineage,
 }
 
 impl Model {
@@ -567,7 +569,7 @@ impl Model {
         self
     }
     /// The same model with extra names for frames (`site:NAME` beside `NAME`):
-    /// `frame_index` finds a frame by any of them. An alias that is already a
+    /// [`Model::frame_id`] finds a frame by any of them. An alias that is already a
     /// frame's name or another alias is an error.
     pub fn with_frame_aliases(mut self, aliases: Vec<(String, usize)>) -> Result<Model> {
         for (alias, f) in aliases {
@@ -607,10 +609,6 @@ impl Model {
     pub fn params(&self) -> &Params {
         &self.params
     }
-    /// The compiled FK plan (see [`crate::plan`]).
-    pub fn plan(&self) -> &crate::plan::Plan {
-        &self.plan
-    }
     /// Parameters used by the model that have no value (symbolic models).
     pub fn unbound_params(&self) -> &[String] {
         &self.unbound
@@ -626,27 +624,42 @@ impl Model {
         }
     }
 
-    /// Index of the frame called `name`.
-    pub fn frame_index(&self, name: &str) -> Result<usize> {
+    /// The id of the frame called `name` (or one of its aliases, see
+    /// [`Model::with_frame_aliases`]); on a miss, [`Error::UnknownFrame`]
+    /// with the model's frame names.
+    pub fn frame_id(&self, name: &str) -> Result<FrameId> {
         self.frame_index
             .get(name)
-            .copied()
+            .map(|&i| FrameId::new(i, self.lineage.current()))
             .ok_or_else(|| Error::UnknownFrame {
                 name: name.to_string(),
                 known: self.frames.iter().map(|f| f.name.clone()).collect(),
             })
     }
 
-    /// The frame called `name`.
-    pub fn frame(&self, name: &str) -> Result<&Frame> {
-        Ok(&self.frames[self.frame_index(name)?])
+    /// The frame given by id or name.
+    pub fn frame(&self, frame: impl IntoFrameId) -> Result<&Frame> {
+        let f = frame.into_frame_id(self)?;
+        Ok(&self.frames[f.index()])
     }
 
-    /// Index in `q` of the variable called `name`. A mimic joint's name gives
-    /// [`Error::MimicJoint`], naming the joint it follows.
-    pub fn variable_index(&self, name: &str) -> Result<usize> {
+    /// The id of every frame, in [`Model::frames`] order.
+    pub fn frame_ids(&self) -> impl ExactSizeIterator<Item = FrameId> + '_ {
+        let r = self.lineage.current();
+        (0..self.frames.len()).map(move |i| FrameId::new(i, r))
+    }
+
+    /// The index of a frame id, checked to be of this model.
+    #[inline]
+    pub(crate) fn frame_slot(&self, frame: FrameId) -> Result<usize> {
+        frame.checked(&self.lineage, self.frames.len())
+    }
+
+    /// The id of the variable (entry of `q`) called `name`. A mimic joint's
+    /// name gives [`Error::MimicJoint`], naming the joint it follows.
+    pub fn variable_id(&self, name: &str) -> Result<VarId> {
         if let Some(&i) = self.variable_index.get(name) {
-            return Ok(i);
+            return Ok(VarId::new(i, self.lineage.current()));
         }
         if let Some(j) = self.joints.iter().find(|j| j.name == name) {
             if let Some(m) = j.mimic {
@@ -662,14 +675,75 @@ impl Model {
         })
     }
 
-    /// Index of the link called `name`.
-    pub fn link_index(&self, name: &str) -> Option<usize> {
-        self.links.iter().position(|l| l.name == name)
+    /// The variable of an id, checked to be of this model.
+    pub fn variable(&self, var: VarId) -> Result<&Variable> {
+        Ok(&self.variables[var.checked(&self.lineage, self.variables.len())?])
     }
 
-    /// Index of the joint called `name`.
-    pub fn joint_index(&self, name: &str) -> Option<usize> {
-        self.joints.iter().position(|j| j.name == name)
+    /// The id of the link called `name`; on a miss, [`Error::UnknownLink`]
+    /// with the model's link names.
+    pub fn link_id(&self, name: &str) -> Result<LinkId> {
+        self.links
+            .iter()
+            .position(|l| l.name == name)
+            .map(|i| LinkId::new(i, self.lineage.current()))
+            .ok_or_else(|| Error::UnknownLink {
+                name: name.to_string(),
+                known: self.links.iter().map(|l| l.name.clone()).collect(),
+            })
+    }
+
+    /// The link of an id, checked to be of this model.
+    pub fn link(&self, link: LinkId) -> Result<&Link> {
+        Ok(&self.links[self.link_slot(link)?])
+    }
+
+    /// The id of every link, in [`Model::links`] order.
+    pub fn link_ids(&self) -> impl ExactSizeIterator<Item = LinkId> + '_ {
+        let r = self.lineage.current();
+        (0..self.links.len()).map(move |i| LinkId::new(i, r))
+    }
+
+    /// The index of a link id, checked to be of this model.
+    #[inline]
+    pub(crate) fn link_slot(&self, link: LinkId) -> Result<usize> {
+        link.checked(&self.lineage, self.links.len())
+    }
+
+    /// The id of the joint called `name` (moving, fixed or mimic); on a
+    /// miss, [`Error::UnknownJoint`] with the model's joint names.
+    pub fn joint_id(&self, name: &str) -> Result<JointId> {
+        self.joints
+            .iter()
+            .position(|j| j.name == name)
+            .map(|i| JointId::new(i, self.lineage.current()))
+            .ok_or_else(|| Error::UnknownJoint {
+                name: name.to_string(),
+                known: self.joints.iter().map(|j| j.name.clone()).collect(),
+            })
+    }
+
+    /// The joint of an id, checked to be of this model.
+    pub fn joint(&self, joint: JointId) -> Result<&Joint> {
+        Ok(&self.joints[self.joint_slot(joint)?])
+    }
+
+    /// The id of every joint, in [`Model::joints`] order.
+    pub fn joint_ids(&self) -> impl ExactSizeIterator<Item = JointId> + '_ {
+        let r = self.lineage.current();
+        (0..self.joints.len()).map(move |i| JointId::new(i, r))
+    }
+
+    /// The index of a joint id, checked to be of this model.
+    #[inline]
+    pub(crate) fn joint_slot(&self, joint: JointId) -> Result<usize> {
+        joint.checked(&self.lineage, self.joints.len())
+    }
+
+    /// The model's revision, what a [`crate::Data`] is checked against.
+    #[inline]
+    pub(crate) fn revision(&self) -> u64 {
+        self.lineage.current()
     }
 
     /// Links that are no joint's parent (the leaves of the tree).
@@ -681,18 +755,32 @@ impl Model {
         (0..self.links.len()).filter(|&l| !is_parent[l]).collect()
     }
 
-    /// The end-effector frames: the frame `tool` if the model has one, else
-    /// the frames of the leaf links.
-    pub fn end_effector_frames(&self) -> Vec<usize> {
-        if let Some(&t) = self.frame_index.get("tool") {
+    /// The end-effector frames, fwdkin's one definition (what `fwdkin fk`
+    /// prints by default, what `fwdkin bench` and the batch benches time,
+    /// the Python package's `end_effectors`): the frame `tool` if the model
+    /// has one (a DH, POE or ETS model's flange or TCP, a model file's
+    /// `tool`), else the link frame of every leaf link (a link that is no
+    /// joint's parent), in link order — a URDF's or MJCF's tips.
+    ///
+    /// ```
+    /// let arm = fwdkin::load("builtin:puma560").unwrap();
+    /// assert_eq!(arm.end_effector_frames(), [arm.frame_id("tool").unwrap()]);
+    /// ```
+    #[must_use]
+    pub fn end_effector_frames(&self) -> Vec<FrameId> {
+        if let Ok(t) = self.frame_id("tool") {
             return vec![t];
         }
-        let leaves = self.leaf_links();
+        let mut is_leaf = vec![false; self.links.len()];
+        for l in self.leaf_links() {
+            is_leaf[l] = true;
+        }
+        let r = self.lineage.current();
         self.frames
             .iter()
             .enumerate()
-            .filter(|(_, f)| leaves.contains(&f.link) && f.placement.is_identity())
-            .map(|(i, _)| i)
+            .filter(|(_, f)| is_leaf[f.link] && f.placement.is_identity())
+            .map(|(i, _)| FrameId::new(i, r))
             .collect()
     }
 
@@ -700,8 +788,8 @@ impl Model {
     /// `world_T_root = base · (old world_T_root)`.
     pub fn with_base(mut self, base: &ConstTransform) -> Model {
         self.base = base.then(&self.base);
-        // The FK plan folds the base in: recompile it.
-        self.plan = crate::plan::Plan::compile(&self);
+        // A Data's compiled plan folds the base in: refuse Data made before.
+        self.lineage.derive();
         self
     }
 
@@ -723,7 +811,7 @@ impl Model {
     /// use fwdkin::Pose;
     /// let m = fwdkin::builtin::load("planar2r").unwrap();
     /// let m = m.with_frame("tcp", "link2", ConstTransform::from_pose(Pose::trans(0.0, 0.0, 0.1))).unwrap();
-    /// let p = m.frame_pose_by_name(&[0.0, 0.0], "tcp").unwrap();
+    /// let p = m.frame_pose(&[0.0, 0.0], "tcp").unwrap();
     /// assert_eq!(p.translation, [2.0, 0.0, 0.1]);
     /// ```
     pub fn with_frame(
@@ -746,7 +834,7 @@ impl Model {
         let (link, placement) = if let Some(&f) = self.frame_index.get(parent) {
             let pf = &self.frames[f];
             (pf.link, pf.placement.then(&placement))
-        } else if let Some(l) = self.link_index(parent) {
+        } else if let Ok(l) = self.link_id(parent).map(LinkId::index) {
             (l, placement)
         } else {
             let mut known: Vec<String> = self.frames.iter().map(|f| f.name.clone()).collect();
@@ -766,7 +854,8 @@ impl Model {
             link,
             placement,
         });
-        self.plan = crate::plan::Plan::compile(&self);
+        // Ids made so far stay valid; a Data made before has too few frames.
+        self.lineage.derive();
         Ok(self)
     }
 

@@ -16,7 +16,7 @@
 //! assert_eq!(fk.entry_text(0, 3), "c1 + c12");
 //! assert_eq!(fk.entry_text(1, 3), "s1 + s12");
 //! let t = fk.eval(&[0.3, -0.5], &Default::default()).unwrap();
-//! let numeric = model.frame_pose_by_name(&[0.3, -0.5], "tool").unwrap();
+//! let numeric = model.frame_pose(&[0.3, -0.5], "tool").unwrap();
 //! assert!((t[0][3] - numeric.translation[0]).abs() < 1e-15);
 //! ```
 //!
@@ -397,7 +397,7 @@ impl SymbolicFk {
     /// The geometric Jacobian in closed form, in world axes: one column
     /// `[vx, vy, vz, ωx, ωy, ωz]` per joint variable, where `v = ∂p/∂q`
     /// and `ω` is [`SymbolicFk::omega`] (as [`crate::Model::jacobian`] with
-    /// [`crate::jacobian::Reference::World`]).
+    /// [`crate::jacobian::Reference::WorldAligned`]).
     pub fn jacobian(&self) -> Vec<[SymExpr; 6]> {
         (0..self.dof())
             .map(|v| {
@@ -511,7 +511,7 @@ pub const MAX_NESTED_JOINTS: usize = 1_000;
 /// use fwdkin::symbolic::{nested_forward_kinematics, Options};
 /// let model = fwdkin::builtin::load("planar2r").unwrap();
 /// let n = nested_forward_kinematics(&model, "tool", &Options::default()).unwrap();
-/// let numeric = model.frame_pose_by_name(&[0.3, -0.5], "tool").unwrap();
+/// let numeric = model.frame_pose(&[0.3, -0.5], "tool").unwrap();
 /// let t = n.eval(&[0.3, -0.5], &Default::default()).unwrap();
 /// assert!((t[0][3] - numeric.translation[0]).abs() < 1e-15);
 /// assert_eq!(n.factors.len(), 4); // base, two joints, placement

@@ -283,12 +283,12 @@ pub fn sample_until(
 ) -> Result<Workspace> {
     model.require_numeric()?;
     let frame_index = match &options.frame {
-        Some(name) => model.frame_index(name)?,
+        Some(name) => model.frame_id(name)?,
         None => *model.end_effector_frames().first().ok_or_else(|| {
             Error::Unsupported("the model has no end-effector frame: name one".into())
         })?,
     };
-    let frame = &model.frames()[frame_index];
+    let frame = &model.frames()[frame_index.index()];
     let ranges = joint_ranges(model, &options.ranges)?;
     let sampler = Sampler::new(
         options.method,

@@ -164,7 +164,7 @@ pub struct JointRange {
 pub fn joint_ranges(model: &Model, overrides: &[RangeOverride]) -> Result<Vec<JointRange>> {
     let mut given: Vec<Option<&RangeOverride>> = vec![None; model.dof()];
     for o in overrides {
-        let v = model.variable_index(&o.joint)?;
+        let v = model.variable_id(&o.joint)?.index();
         if let Some(first) = given[v] {
             return Err(Error::Unsupported(format!(
                 "joint '{}' has two ranges ({}:{} and {}:{}); give one",

@@ -85,7 +85,7 @@ pub fn vec3(v: &Value) -> [f64; 3] {
 pub fn urdf_case_q(model: &Model, case: &Value) -> Vec<f64> {
     let mut q = vec![0.0; model.dof()];
     for (joint, v) in case["q"].as_object().unwrap() {
-        q[model.variable_index(joint).unwrap()] = v.as_f64().unwrap();
+        q[model.variable_id(joint).unwrap().index()] = v.as_f64().unwrap();
     }
     q
 }
@@ -183,7 +183,7 @@ pub fn soa_config(qs: &[f64], dof: usize, i: usize) -> Vec<f64> {
 }
 
 /// Central differences of FK: column k = [dp/dq_k; ω_k] with [ω_k]× = (dR/dq_k) Rᵀ.
-pub fn fd_jacobian(m: &Model, q: &[f64], frame: usize) -> Vec<[f64; 6]> {
+pub fn fd_jacobian(m: &Model, q: &[f64], frame: fwdkin::FrameId) -> Vec<[f64; 6]> {
     let h = 1e-6;
     let r = m.frame_pose(q, frame).unwrap().rotation;
     (0..q.len())

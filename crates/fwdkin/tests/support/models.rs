@@ -283,7 +283,7 @@ pub fn urdf_references() -> Vec<(String, Result<Vec<Reference>, String>)> {
                     .collect();
                 links
                     .iter()
-                    .filter(|l| model.frame_index(l).is_ok())
+                    .filter(|l| model.frame_id(l).is_ok())
                     .map(|link| {
                         let cases = d["cases"]
                             .as_array()
@@ -449,7 +449,7 @@ pub fn all_models() -> Vec<(String, Model, Vec<String>)> {
 pub fn ee_frames(m: &Model) -> Vec<String> {
     m.end_effector_frames()
         .into_iter()
-        .map(|f| m.frames()[f].name.clone())
+        .map(|f| m.frames()[f.index()].name.clone())
         .collect()
 }
 

@@ -43,7 +43,7 @@
 //!     <site name="tip" pos="1 0 0"/></body>
 //! </worldbody></mujoco>"#;
 //! let model = fwdkin::frontend::mjcf::load_str(xml, None).unwrap();
-//! let p = model.frame_pose_by_name(&[std::f64::consts::FRAC_PI_2], "tip").unwrap();
+//! let p = model.frame_pose(&[std::f64::consts::FRAC_PI_2], "tip").unwrap();
 //! assert!((p.translation[1] - 1.0).abs() < 1e-12 && (p.translation[2] - 1.0).abs() < 1e-12);
 //! ```
 

@@ -78,7 +78,7 @@
 //!   </joint>
 //! </robot>"#;
 //! let model = fwdkin::frontend::urdf::load_str(urdf, None).unwrap();
-//! let p = model.frame_pose_by_name(&[0.3], "arm").unwrap();
+//! let p = model.frame_pose(&[0.3], "arm").unwrap();
 //! assert_eq!(p.translation, [0.0, 0.0, 0.5]);
 //! ```
 

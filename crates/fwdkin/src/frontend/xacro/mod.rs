@@ -57,7 +57,7 @@
 //!   <xacro:seg n="1" parent="base"/>
 //! </robot>"#).unwrap();
 //! let model = fwdkin::load(path.to_str().unwrap()).unwrap();
-//! let p = model.frame_pose_by_name(&[0.0], "l1").unwrap();
+//! let p = model.frame_pose(&[0.0], "l1").unwrap();
 //! assert_eq!(p.translation, [0.0, 0.0, 0.5]);
 //! ```
 

@@ -1,0 +1,236 @@
+//! Typed handles for a model's frames, links, joints and joint variables.
+//!
+//! A handle is looked up once by name ([`Model::frame_id`], [`Model::link_id`],
+//! [`Model::joint_id`], [`Model::variable_id`], each a `Result` that lists the
+//! known names on a miss) and then passed to every back end. It cannot be
+//! confused with another kind of index, and it remembers the model it came
+//! from: a handle of another model is an [`Error::ForeignId`], never a panic
+//! and never another model's frame. Handles stay valid in the models derived
+//! from theirs by `with_frame`, `with_base` and the other `with_*` (those
+//! only add frames).
+//!
+//! Where a user names a frame, a [`FrameId`] and a name (`&str`, `String`)
+//! are accepted alike ([`IntoFrameId`]).
+//!
+//! ```
+//! let m = fwdkin::load("builtin:planar2r").unwrap();
+//! let tool = m.frame_id("tool").unwrap();
+//! assert_eq!(m.frames()[tool.index()].name, "tool");
+//! // A name and its id give the same pose.
+//! let q = [0.3, -0.2];
+//! assert_eq!(m.frame_pose(&q, tool).unwrap(), m.frame_pose(&q, "tool").unwrap());
+//! // Unknown names list the known ones.
+//! let e = m.link_id("elbow").unwrap_err().to_string();
+//! assert!(e.contains("link1"), "{e}");
+//! ```
+
+use crate::error::{Error, Result};
+use crate::model::Model;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// A number unique to one revision of one model (see [`Lineage`]).
+pub(crate) fn fresh_revision() -> u64 {
+    static NEXT: AtomicU64 = AtomicU64::new(1);
+    NEXT.fetch_add(1, Ordering::Relaxed)
+}
+
+/// Which model revisions a model descends from, its own last: a handle made
+/// by any of them is valid in it (derived models only add frames). Identity,
+/// not value: two lineages always compare equal, so equal models compare
+/// equal whichever way they were built.
+#[derive(Clone, Debug)]
+pub(crate) struct Lineage(Vec<u64>);
+
+impl Lineage {
+    /// A new model's lineage.
+    pub(crate) fn new() -> Lineage {
+        Lineage(vec![fresh_revision()])
+    }
+    /// The revision of this model (what a [`crate::Data`] is checked against).
+    #[inline]
+    pub(crate) fn current(&self) -> u64 {
+        *self.0.last().unwrap_or(&0)
+    }
+    /// The lineage of a model derived from this one.
+    pub(crate) fn derive(&mut self) {
+        self.0.push(fresh_revision());
+    }
+    /// Whether a handle made by revision `r` belongs here.
+    #[inline]
+    pub(crate) fn knows(&self, r: u64) -> bool {
+        self.0.contains(&r)
+    }
+}
+
+impl Default for Lineage {
+    fn default() -> Lineage {
+        Lineage::new()
+    }
+}
+
+impl PartialEq for Lineage {
+    fn eq(&self, _: &Lineage) -> bool {
+        true
+    }
+}
+
+macro_rules! handle {
+    ($(#[$doc:meta])* $name:ident, $kind:literal) => {
+        $(#[$doc])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        pub struct $name {
+            index: usize,
+            revision: u64,
+        }
+
+        impl $name {
+            /// A handle of the entry at `index` of a model whose current
+            /// revision is `revision` (the caller checked the index).
+            #[inline]
+            pub(crate) fn new(index: usize, revision: u64) -> $name {
+                $name { index, revision }
+            }
+
+            /// Its position in the model's list (for indexing the model's
+            /// slices and a [`crate::Data`]'s pose vectors).
+            #[inline]
+            #[must_use]
+            pub fn index(self) -> usize {
+                self.index
+            }
+
+            /// The index, checked to belong to a model of `lineage` with `len` entries.
+            #[inline]
+            pub(crate) fn checked(self, lineage: &Lineage, len: usize) -> Result<usize> {
+                if self.index < len && lineage.knows(self.revision) {
+                    Ok(self.index)
+                } else {
+                    Err(Error::ForeignId {
+                        kind: $kind,
+                        index: self.index,
+                    })
+                }
+            }
+        }
+
+        impl std::fmt::Display for $name {
+            fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                write!(f, concat!($kind, " #{}"), self.index)
+            }
+        }
+    };
+}
+
+handle!(
+    /// A frame of a model ([`Model::frames`]), from [`Model::frame_id`].
+    FrameId,
+    "frame"
+);
+handle!(
+    /// A link of a model ([`Model::links`]), from [`Model::link_id`].
+    LinkId,
+    "link"
+);
+handle!(
+    /// A joint of a model ([`Model::joints`]), from [`Model::joint_id`].
+    JointId,
+    "joint"
+);
+handle!(
+    /// A joint variable, an entry of `q` ([`Model::variables`]), from [`Model::variable_id`].
+    VarId,
+    "variable"
+);
+
+/// A frame given by id or by name: what every function that takes a frame
+/// accepts. Implemented for [`FrameId`] and names (`&str`, `&String`,
+/// `String`), not for bare indices.
+pub trait IntoFrameId {
+    /// The frame's id in `model`: an [`Error::UnknownFrame`] for a name the
+    /// model lacks, an [`Error::ForeignId`] for an id of another model.
+    fn into_frame_id(self, model: &Model) -> Result<FrameId>;
+}
+
+impl IntoFrameId for FrameId {
+    #[inline]
+    fn into_frame_id(self, model: &Model) -> Result<FrameId> {
+        self.checked(&model.lineage, model.frames().len())?;
+        Ok(self)
+    }
+}
+
+impl IntoFrameId for &FrameId {
+    #[inline]
+    fn into_frame_id(self, model: &Model) -> Result<FrameId> {
+        (*self).into_frame_id(model)
+    }
+}
+
+impl IntoFrameId for &str {
+    fn into_frame_id(self, model: &Model) -> Result<FrameId> {
+        model.frame_id(self)
+    }
+}
+
+impl IntoFrameId for &String {
+    fn into_frame_id(self, model: &Model) -> Result<FrameId> {
+        model.frame_id(self)
+    }
+}
+
+impl IntoFrameId for String {
+    fn into_frame_id(self, model: &Model) -> Result<FrameId> {
+        model.frame_id(&self)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn frame_id_from_another_model_is_an_error() {
+        let a = crate::load("builtin:planar2r").unwrap();
+        let b = crate::load("builtin:planar2r").unwrap();
+        let tool = a.frame_id("tool").unwrap();
+        assert_eq!(
+            b.frame_pose(&[0.0, 0.0], tool).unwrap_err(),
+            Error::ForeignId {
+                kind: "frame",
+                index: tool.index()
+            }
+        );
+        // Its clone is the same model: the id is valid there.
+        let c = a.clone();
+        assert!(c.frame_pose(&[0.0, 0.0], tool).is_ok());
+    }
+
+    #[test]
+    fn ids_survive_with_frame_but_not_into_a_sibling() {
+        use crate::elementary::ConstTransform;
+        let m = crate::load("builtin:planar2r").unwrap();
+        let tool = m.frame_id("tool").unwrap();
+        let x = ConstTransform::from_pose(crate::Pose::trans(0.0, 0.0, 0.1));
+        let a = m.clone().with_frame("a", "tool", x.clone()).unwrap();
+        let b = m.with_frame("b", "tool", x).unwrap();
+        // The parent's id still names the same frame in the derived model.
+        assert_eq!(a.frames()[tool.index()].name, "tool");
+        assert!(a.frame_pose(&[0.1, 0.2], tool).is_ok());
+        // Frame "a" has the index frame "b" has in the sibling: refused there.
+        let fa = a.frame_id("a").unwrap();
+        assert_eq!(fa.index(), b.frame_id("b").unwrap().index());
+        assert!(matches!(
+            b.frame_pose(&[0.1, 0.2], fa),
+            Err(Error::ForeignId { kind: "frame", .. })
+        ));
+    }
+
+    #[test]
+    fn ids_order_and_print_by_index() {
+        let m = crate::load("builtin:puma560").unwrap();
+        let ids: Vec<FrameId> = m.frame_ids().collect();
+        assert!(ids.windows(2).all(|w| w[0] < w[1]));
+        assert_eq!(ids[2].to_string(), "frame #2");
+        assert_eq!(m.link_id("link1").unwrap().to_string(), "link #1");
+    }
+}
