@@ -7,7 +7,7 @@
 use fwdkin::batch::{BatchFk, BatchJacobian};
 use fwdkin::jacobian::{Jacobian, Reference};
 use fwdkin::opspace::{self, Coordinates};
-use fwdkin::{Data, Error, Model, Pose, Result};
+use fwdkin::{Data, Error, FrameId, Model, Pose, Result};
 use rayon::prelude::*;
 
 /// Configurations per parallel work item (a multiple of the batch module's lanes).
@@ -89,7 +89,7 @@ fn pose_scratch() -> PoseScratch {
 /// outputs per frame, laid out `[config][frame][per]`.
 fn for_each_pose(
     model: &Model,
-    frames: &[usize],
+    frames: &[FrameId],
     q: &[f64],
     out: &mut [f64],
     per: usize,
@@ -114,12 +114,12 @@ fn for_each_pose(
 }
 
 /// `world_T_frame` (row-major 4×4) of `frames` for every configuration: `out[i][k]`.
-pub fn poses(model: &Model, frames: &[usize], q: &[f64], out: &mut [f64]) -> Result<()> {
+pub fn poses(model: &Model, frames: &[FrameId], q: &[f64], out: &mut [f64]) -> Result<()> {
     for_each_pose(model, frames, q, out, 16, write_matrix)
 }
 
 /// The world position of `frames` for every configuration: `out[i][k][3]`.
-pub fn positions(model: &Model, frames: &[usize], q: &[f64], out: &mut [f64]) -> Result<()> {
+pub fn positions(model: &Model, frames: &[FrameId], q: &[f64], out: &mut [f64]) -> Result<()> {
     for_each_pose(model, frames, q, out, 3, |p, dst| {
         dst.copy_from_slice(&p.translation)
     })
@@ -128,7 +128,7 @@ pub fn positions(model: &Model, frames: &[usize], q: &[f64], out: &mut [f64]) ->
 /// The operational-space vector `x = [p; φ]` of `frames`: `out[i][k][len]`.
 pub fn pose_vectors(
     model: &Model,
-    frames: &[usize],
+    frames: &[FrameId],
     coords: Coordinates,
     q: &[f64],
     out: &mut [f64],
@@ -138,7 +138,7 @@ pub fn pose_vectors(
             fwdkin::analysis::check_planar(model, Some(f)).map_err(|e| {
                 Error::Unsupported(format!(
                     "repr='planar': frame '{}': {e}",
-                    model.frames()[f].name
+                    model.frames()[f.index()].name
                 ))
             })?;
         }
@@ -149,7 +149,7 @@ pub fn pose_vectors(
 }
 
 /// `a_T_b` (row-major 4×4) for every configuration.
-pub fn relative(model: &Model, a: usize, b: usize, q: &[f64], out: &mut [f64]) -> Result<()> {
+pub fn relative(model: &Model, a: FrameId, b: FrameId, q: &[f64], out: &mut [f64]) -> Result<()> {
     let batch = BatchFk::new(model, &[a, b])?;
     let dof = model.dof();
     par_rows(q, dof, out, 16, pose_scratch, |s, q, out, count| {
@@ -167,9 +167,9 @@ pub fn forward_kinematics(model: &Model, q: &[f64], data: &mut Data) -> Result<(
 }
 
 /// Writes `world_T_frame` of `frames` from `data` (after [`forward_kinematics`]).
-pub fn write_frames(data: &Data, frames: &[usize], out: &mut [f64]) {
+pub fn write_frames(data: &Data, frames: &[FrameId], out: &mut [f64]) {
     for (&f, dst) in frames.iter().zip(out.chunks_exact_mut(16)) {
-        write_matrix(&data.o_m_frame[f], dst);
+        write_matrix(&data.o_m_frame[f.index()], dst);
     }
 }
 
@@ -177,7 +177,7 @@ pub fn write_frames(data: &Data, frames: &[usize], out: &mut [f64]) {
 /// for every configuration.
 pub fn jacobians(
     model: &Model,
-    frame: usize,
+    frame: FrameId,
     reference: Reference,
     q: &[f64],
     out: &mut [f64],
@@ -215,7 +215,7 @@ pub fn jacobians(
 /// scratch (no allocation), into `out` (6 × nv, row-major).
 pub fn jacobian_one(
     model: &Model,
-    frame: usize,
+    frame: FrameId,
     reference: Reference,
     q: &[f64],
     data: &mut Data,
@@ -236,7 +236,7 @@ pub fn jacobian_one(
 /// (world axes) for every configuration.
 pub fn manipulability(
     model: &Model,
-    frame: usize,
+    frame: FrameId,
     rows: &[usize],
     q: &[f64],
     out: &mut [f64],
@@ -260,7 +260,7 @@ pub fn manipulability(
 
 /// The task rows of `task` (`None`: as `fwdkin jacobian`, `planar-position`
 /// for a planar chain, else `pose`).
-pub fn task_rows(model: &Model, frame: usize, task: Option<&str>) -> Result<Vec<usize>> {
+pub fn task_rows(model: &Model, frame: FrameId, task: Option<&str>) -> Result<Vec<usize>> {
     Ok(match task {
         Some(t) => fwdkin::analysis::Task::parse(t)?.rows,
         None => fwdkin::analysis::default_task(model, frame).rows,

@@ -3,20 +3,20 @@
 //! (the end effectors), or by default the model's one end effector.
 
 use crate::errors::{error, to_py, value_error};
-use fwdkin::Model;
+use fwdkin::{FrameId, Model};
 use pyo3::prelude::*;
 
 /// The frames of a call, and whether the result has a frame axis.
 pub enum Selection {
     /// One frame: results without a frame axis.
-    One(usize),
+    One(FrameId),
     /// Several frames: results with an axis of length `len`.
-    Many(Vec<usize>),
+    Many(Vec<FrameId>),
 }
 
 impl Selection {
-    /// The frame indices.
-    pub fn indices(&self) -> Vec<usize> {
+    /// The frames.
+    pub fn indices(&self) -> Vec<FrameId> {
         match self {
             Selection::One(f) => vec![*f],
             Selection::Many(fs) => fs.clone(),
@@ -35,7 +35,7 @@ impl Selection {
 }
 
 /// The model's one end-effector frame (`tool`, or its one leaf link).
-pub fn default_frame(model: &Model) -> PyResult<usize> {
+pub fn default_frame(model: &Model) -> PyResult<FrameId> {
     let ee = model.end_effector_frames();
     match ee.as_slice() {
         [one] => Ok(*one),
@@ -46,13 +46,13 @@ pub fn default_frame(model: &Model) -> PyResult<usize> {
         several => Err(error(format!(
             "model '{}' has several end-effector frames ({}); choose one with frame=NAME, or frames='ee' for all",
             model.name(),
-            several.iter().map(|&f| model.frames()[f].name.as_str()).collect::<Vec<_>>().join(", ")
+            several.iter().map(|&f| model.frames()[f.index()].name.as_str()).collect::<Vec<_>>().join(", ")
         ))),
     }
 }
 
 /// A frame by name, or the default end effector.
-pub fn one(model: &Model, frame: Option<&str>) -> PyResult<usize> {
+pub fn one(model: &Model, frame: Option<&str>) -> PyResult<FrameId> {
     match frame {
         Some(name) => model.frame_id(name).map_err(to_py),
         None => default_frame(model),
@@ -73,7 +73,7 @@ pub fn select(
     }
     if let Ok(word) = frames.extract::<String>() {
         return match word.as_str() {
-            "all" => Ok(Selection::Many((0..model.frames().len()).collect())),
+            "all" => Ok(Selection::Many(model.frame_ids().collect())),
             "ee" => {
                 let ee = model.end_effector_frames();
                 if ee.is_empty() {

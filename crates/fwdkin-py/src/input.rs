@@ -81,7 +81,7 @@ pub fn read<'py>(model: &Model, q: &Bound<'py, PyAny>) -> PyResult<Configs<'py>>
                     k.repr().map(|r| r.to_string()).unwrap_or_default()
                 ))
             })?;
-            let i = model.variable_index(&name).map_err(to_py)?;
+            let i = model.variable_id(&name).map_err(to_py)?.index();
             values[i] = v.extract().map_err(|_| {
                 value_error(format!(
                     "q['{name}']: expected a number, got {}",

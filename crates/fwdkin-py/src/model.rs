@@ -259,7 +259,7 @@ impl PyModel {
             self.model
                 .end_effector_frames()
                 .into_iter()
-                .map(|f| self.model.frames()[f].name.clone()),
+                .map(|f| self.model.frames()[f.index()].name.clone()),
         )
     }
 
@@ -624,7 +624,7 @@ impl PyModel {
         }
         tools::symbolic(
             &self.model,
-            &self.model.frames()[f].name,
+            &self.model.frames()[f.index()].name,
             format,
             name,
             substitute_params,

@@ -236,7 +236,7 @@ pub fn convert(
 pub fn analyze(
     model: &Model,
     task: Option<&str>,
-    frame: Option<usize>,
+    frame: Option<fwdkin::FrameId>,
     samples: usize,
     seed: u64,
     singularities: bool,

@@ -420,6 +420,7 @@ impl<'m> BatchFk<'m> {
     }
 
     /// The frames evaluated, in output order.
+    #[must_use]
     pub fn frames(&self) -> &[FrameId] {
         &self.frames
     }

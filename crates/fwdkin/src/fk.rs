@@ -295,6 +295,7 @@ impl Model {
 
 /// Whether every entry of every pose is finite, in one branch-free pass
 /// (`&=` of `is_finite`, no early exit, so it vectorises).
+#[must_use]
 pub fn all_finite(poses: &[Pose]) -> bool {
     let mut ok = true;
     for p in poses {

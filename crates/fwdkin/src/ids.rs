@@ -226,6 +226,56 @@ mod tests {
     }
 
     #[test]
+    fn check_planar_with_a_frame_of_another_model_is_an_error() {
+        // Once a panic (analysis.rs: `model.frames()[frame]` out of range).
+        let m = crate::load("builtin:planar2r").unwrap();
+        let puma = crate::load("builtin:puma560").unwrap();
+        let far = puma.frame_ids().last().unwrap();
+        assert!(matches!(
+            crate::analysis::check_planar(&m, Some(far)),
+            Err(Error::ForeignId { kind: "frame", .. })
+        ));
+        let opts = crate::analysis::AnalysisOptions {
+            frame: Some(far),
+            ..Default::default()
+        };
+        assert!(matches!(
+            crate::analysis::analyze(&m, &opts),
+            Err(Error::ForeignId { .. })
+        ));
+        // The model's own frame: planar.
+        let tool = m.frame_id("tool").unwrap();
+        assert!(crate::analysis::check_planar(&m, Some(tool)).is_ok());
+    }
+
+    #[test]
+    fn lookups_are_results_that_list_the_known_names() {
+        let m = crate::load("builtin:planar2r").unwrap();
+        assert_eq!(m.link_id("link2").unwrap().index(), 2);
+        assert_eq!(m.joint_id("q2").unwrap().index(), 1);
+        assert_eq!(m.variable_id("q2").unwrap().index(), 1);
+        assert_eq!(m.variable(m.variable_id("q1").unwrap()).unwrap().name, "q1");
+        match m.joint_id("elbow") {
+            Err(Error::UnknownJoint { known, .. }) => assert_eq!(known, ["q1", "q2"]),
+            other => panic!("{other:?}"),
+        }
+        match m.link_id("elbow") {
+            Err(Error::UnknownLink { known, .. }) => assert!(known.contains(&"link0".into())),
+            other => panic!("{other:?}"),
+        }
+        assert!(matches!(
+            m.frame_id("elbow"),
+            Err(Error::UnknownFrame { .. })
+        ));
+        let puma = crate::load("builtin:puma560").unwrap();
+        let j = puma.joint_ids().last().unwrap();
+        assert!(matches!(
+            m.joint(j),
+            Err(Error::ForeignId { kind: "joint", .. })
+        ));
+    }
+
+    #[test]
     fn ids_order_and_print_by_index() {
         let m = crate::load("builtin:puma560").unwrap();
         let ids: Vec<FrameId> = m.frame_ids().collect();

@@ -103,6 +103,7 @@ pub struct Jacobian {
 
 impl Jacobian {
     /// A zero 6 × n Jacobian.
+    #[must_use]
     pub fn zeros(n: usize) -> Jacobian {
         Jacobian {
             cols: vec![[0.0; 6]; n],
@@ -122,37 +123,44 @@ impl Jacobian {
     }
 
     /// Number of columns: the velocity DOF ([`Model::nv`]; the joint variables unless a ball or free joint takes a quaternion).
+    #[must_use]
     pub fn ncols(&self) -> usize {
         self.cols.len()
     }
 
     /// Entry `(row, col)`.
+    #[must_use]
     pub fn get(&self, row: usize, col: usize) -> f64 {
         self.cols[col][row]
     }
 
     /// Column `k`: `[vx, vy, vz, ωx, ωy, ωz]` per unit rate of velocity DOF `k` ([`Model::velocity_names`]).
+    #[must_use]
     pub fn column(&self, k: usize) -> [f64; 6] {
         self.cols[k]
     }
 
     /// The 6 rows, each of length n.
+    #[must_use]
     pub fn rows(&self) -> Vec<Vec<f64>> {
         (0..6).map(|r| self.row(r)).collect()
     }
 
     /// Row `r` (length n).
+    #[must_use]
     pub fn row(&self, r: usize) -> Vec<f64> {
         self.cols.iter().map(|c| c[r]).collect()
     }
 
     /// The rows `rows` (indices into `vx, vy, vz, ωx, ωy, ωz`), row-major.
+    #[must_use]
     pub fn select(&self, rows: &[usize]) -> Vec<Vec<f64>> {
         rows.iter().map(|&r| self.row(r)).collect()
     }
 
     /// Rank of the sub-Jacobian made of `rows` (Gaussian elimination with
     /// complete pivoting; a pivot below `1e-9 ·` the largest entry counts as zero).
+    #[must_use]
     pub fn rank(&self, rows: &[usize]) -> usize {
         rank(&self.select(rows), 1e-9)
     }
@@ -164,6 +172,7 @@ impl Jacobian {
     /// Computed as the product of the norms of the rows after Gram–Schmidt
     /// orthogonalisation (`J = L Q`, `det(J Jᵀ) = Π l_ii²`), which keeps its
     /// accuracy near singularities, where forming `J Jᵀ` would not.
+    #[must_use]
     pub fn manipulability(&self, rows: &[usize]) -> f64 {
         if rows.len() > self.ncols() {
             return 0.0;
@@ -200,6 +209,7 @@ impl Jacobian {
 
 /// Rank of a row-major matrix, Gaussian elimination with complete pivoting;
 /// pivots below `rel_tol ·` the largest entry count as zero.
+#[must_use]
 pub fn rank(m: &[Vec<f64>], rel_tol: f64) -> usize {
     pivot_minor(m, rel_tol).0.len()
 }
@@ -208,6 +218,7 @@ pub fn rank(m: &[Vec<f64>], rel_tol: f64) -> usize {
 /// pivoting on `m`, as many as its numerical rank (pivots below `rel_tol ·`
 /// the largest entry count as zero): the rows and columns of a
 /// well-conditioned square minor of that size.
+#[must_use]
 pub fn pivot_minor(m: &[Vec<f64>], rel_tol: f64) -> (Vec<usize>, Vec<usize>) {
     let mut a: Vec<Vec<f64>> = m.to_vec();
     let rows = a.len();
@@ -257,6 +268,7 @@ fn eliminate_below(a: &mut [Vec<f64>], k: usize) {
 }
 
 /// Determinant of a square matrix (Gaussian elimination, partial pivoting).
+#[must_use]
 pub fn det(mut a: Vec<Vec<f64>>) -> f64 {
     let n = a.len();
     let mut d = 1.0;

@@ -467,11 +467,13 @@ impl Plan {
     }
 
     /// Number of moving-joint steps.
+    #[must_use]
     pub fn steps(&self) -> usize {
         self.steps.len()
     }
 
     /// Number of links folded onto a body (links on fixed joints).
+    #[must_use]
     pub fn folded_links(&self) -> usize {
         self.folded.len()
     }

@@ -62,6 +62,7 @@ pub enum JointType {
 impl JointType {
     /// How many entries of `q` this joint has when it is not a mimic (its
     /// `nq`: 4 for a ball joint, 7 for a free one; see [`JointType::nv`]).
+    #[must_use]
     pub fn dof(self) -> usize {
         match self {
             JointType::Fixed => 0,
@@ -75,6 +76,7 @@ impl JointType {
 
     /// How many velocity degrees of freedom (Jacobian columns) this joint
     /// has: as [`JointType::dof`] except 3 for a ball joint and 6 for a free one.
+    #[must_use]
     pub fn nv(self) -> usize {
         match self {
             JointType::Ball => 3,
@@ -90,6 +92,7 @@ impl JointType {
     }
 
     /// The name used in model files and URDF (`revolute`, `prismatic`, ...).
+    #[must_use]
     pub fn name(self) -> &'static str {
         match self {
             JointType::Revolute => "revolute",
@@ -105,6 +108,7 @@ impl JointType {
     }
 
     /// Whether the (single) variable is an angle.
+    #[must_use]
     pub fn is_angular(self) -> bool {
         matches!(
             self,
@@ -124,6 +128,7 @@ pub struct Limits {
 
 impl Limits {
     /// Whether `q` lies within the limits (inclusive, with a 1e-12 slack).
+    #[must_use]
     pub fn contains(&self, q: f64) -> bool {
         q >= self.lower - 1e-12 && q <= self.upper + 1e-12
     }
@@ -203,6 +208,7 @@ impl Joint {
     /// Index in `q` of this joint's quaternion (its `w`; `x, y, z` follow):
     /// the first variable of a ball joint, the fourth of a free one. `None`
     /// for other joints and for a joint without variables.
+    #[must_use]
     pub fn quaternion_at(&self) -> Option<usize> {
         let v = self.variable?;
         match self.joint_type {
@@ -215,6 +221,7 @@ impl Joint {
     /// The joint's motion for its (already resolved) variable values.
     ///
     /// `values` holds [`JointType::dof`] numbers, before flip and offset.
+    #[must_use]
     pub fn motion(&self, values: &[f64]) -> Pose {
         let v = |i: usize| {
             let q = values[i];
@@ -269,6 +276,7 @@ impl Joint {
 /// Scaled by its largest component first, so that tiny or huge (but
 /// non-zero, finite) quaternions normalise exactly; a zero one gives NaN,
 /// which [`Model::check_q`] refuses first.
+#[must_use]
 pub fn quaternion_rotation(q: &[f64]) -> crate::pose::Rotation {
     let m = q[..4].iter().fold(0.0f64, |m, v| m.max(v.abs()));
     crate::orientation::Quaternion {
@@ -283,6 +291,7 @@ pub fn quaternion_rotation(q: &[f64]) -> crate::pose::Rotation {
 /// The in-plane directions `(u, w)` of a planar joint with unit normal `n`:
 /// `u` is the coordinate axis least aligned with `n` (x first on a tie), made
 /// orthogonal to `n`; `w = n × u`. For `n = z` this is `(x, y)`.
+#[must_use]
 pub fn planar_basis(n: Vec3) -> (Vec3, Vec3) {
     let mut k = 0;
     for i in 1..3 {
@@ -432,6 +441,7 @@ pub struct Model {
 
 impl Model {
     /// The model's name (TOML `name`, URDF robot name, or the built-in's name).
+    #[must_use]
     pub fn name(&self) -> &str {
         &self.name
     }
@@ -453,22 +463,26 @@ impl Model {
     }
     /// Number of joint variables, the length of `q` (Pinocchio's `nq`,
     /// MuJoCo's `nq`): a ball joint counts 4, a free joint 7.
+    #[must_use]
     pub fn dof(&self) -> usize {
         self.variables.len()
     }
     /// The length of `q`, as [`Model::dof`].
+    #[must_use]
     pub fn nq(&self) -> usize {
         self.variables.len()
     }
     /// Number of velocity degrees of freedom, the Jacobian's columns
     /// (Pinocchio's and MuJoCo's `nv`): [`Model::dof`] minus one per ball
     /// or free joint.
+    #[must_use]
     pub fn nv(&self) -> usize {
         self.nv
     }
     /// The neutral configuration (Pinocchio's `neutral`): every variable 0,
     /// every ball or free joint's quaternion `1 0 0 0` (no rotation). The `q`
     /// to use where a model's "zero" configuration is meant.
+    #[must_use]
     pub fn neutral_q(&self) -> Vec<f64> {
         let mut q = vec![0.0; self.variables.len()];
         for j in &self.joints {
@@ -480,6 +494,7 @@ impl Model {
     }
     /// Names of the velocity DOF (the Jacobian's columns): the variable names,
     /// except `J/wx J/wy J/wz` for a ball joint `J` and `J/vx ... J/wz` for a free one.
+    #[must_use]
     pub fn velocity_names(&self) -> Vec<String> {
         let mut out = Vec::with_capacity(self.nv);
         let mut i = 0;
@@ -501,12 +516,14 @@ impl Model {
         out
     }
     /// Whether `q` and the velocities differ in size (a ball or free joint).
+    #[must_use]
     pub fn has_quaternions(&self) -> bool {
         self.nv != self.variables.len()
     }
     /// The `q` layout: for every joint with variables of its own, in `q`
     /// order, its index in [`Model::joints`], the range of its entries in
     /// `q` and the range of its velocity DOF (Jacobian columns).
+    #[must_use]
     pub fn q_layout(&self) -> Vec<QSlice> {
         let mut out: Vec<QSlice> = self
             .joints
@@ -564,6 +581,7 @@ impl Model {
         Ok(self)
     }
     /// The same model with equality constraints kept (they are not applied).
+    #[must_use]
     pub fn with_equalities(mut self, equalities: Vec<Equality>) -> Model {
         self.equalities.extend(equalities);
         self
@@ -598,6 +616,7 @@ impl Model {
         &self.frame_aliases
     }
     /// Names of the joint variables, in `q` order.
+    #[must_use]
     pub fn variable_names(&self) -> Vec<String> {
         self.variables.iter().map(|v| v.name.clone()).collect()
     }
@@ -644,6 +663,7 @@ impl Model {
     }
 
     /// The id of every frame, in [`Model::frames`] order.
+    #[must_use]
     pub fn frame_ids(&self) -> impl ExactSizeIterator<Item = FrameId> + '_ {
         let r = self.lineage.current();
         (0..self.frames.len()).map(move |i| FrameId::new(i, r))
@@ -699,6 +719,7 @@ impl Model {
     }
 
     /// The id of every link, in [`Model::links`] order.
+    #[must_use]
     pub fn link_ids(&self) -> impl ExactSizeIterator<Item = LinkId> + '_ {
         let r = self.lineage.current();
         (0..self.links.len()).map(move |i| LinkId::new(i, r))
@@ -729,6 +750,7 @@ impl Model {
     }
 
     /// The id of every joint, in [`Model::joints`] order.
+    #[must_use]
     pub fn joint_ids(&self) -> impl ExactSizeIterator<Item = JointId> + '_ {
         let r = self.lineage.current();
         (0..self.joints.len()).map(move |i| JointId::new(i, r))
@@ -747,6 +769,7 @@ impl Model {
     }
 
     /// Links that are no joint's parent (the leaves of the tree).
+    #[must_use]
     pub fn leaf_links(&self) -> Vec<usize> {
         let mut is_parent = vec![false; self.links.len()];
         for j in &self.joints {
@@ -786,6 +809,7 @@ impl Model {
 
     /// The same model with `base` composed in front of its base:
     /// `world_T_root = base · (old world_T_root)`.
+    #[must_use]
     pub fn with_base(mut self, base: &ConstTransform) -> Model {
         self.base = base.then(&self.base);
         // A Data's compiled plan folds the base in: refuse Data made before.
@@ -794,6 +818,7 @@ impl Model {
     }
 
     /// The same model with another name.
+    #[must_use]
     pub fn with_name(mut self, name: impl Into<String>) -> Model {
         self.name = name.into();
         self
@@ -860,6 +885,7 @@ impl Model {
     }
 
     /// The joints on the path from the root to `link`, root first.
+    #[must_use]
     pub fn chain_to_link(&self, link: usize) -> Vec<usize> {
         let mut out = Vec::new();
         let mut l = link;
@@ -907,6 +933,7 @@ impl Model {
     }
 
     /// The variables whose values in `q` lie outside their limits.
+    #[must_use]
     pub fn limit_violations(&self, q: &[f64]) -> Vec<Error> {
         self.variables
             .iter()
@@ -942,6 +969,7 @@ impl Model {
     }
 
     /// Mimic joints ordered so that each comes after the joint it follows.
+    #[must_use]
     pub fn mimic_order(&self) -> Vec<usize> {
         let mut order = Vec::new();
         let mut done = vec![false; self.joints.len()];
@@ -999,6 +1027,7 @@ impl Equality {
     /// first two): `(joint1, joint2, offset, multiplier)` with
     /// `q1 = offset + multiplier · q2`; MuJoCo's default polycoef is `0 1 0 0 0`.
     /// Without `joint2`, joint1 is held at `offset` (returned with an empty joint2).
+    #[must_use]
     pub fn linear_joint_coupling(&self) -> Option<(String, String, f64, f64)> {
         if self.kind != "joint" {
             return None;
@@ -1030,6 +1059,7 @@ impl Equality {
     }
 
     /// One line for listings: `joint 'a' = 0 + 1·'b'`, `weld body1=... body2=...`.
+    #[must_use]
     pub fn describe(&self) -> String {
         let name = self
             .name
