@@ -277,7 +277,7 @@ impl Model {
     /// let m = fwdkin::load("builtin:planar2r").unwrap();
     /// // At q2 = 90° the tool is 1 m along link 1's y axis, whatever q1.
     /// let p = m.relative_pose(&[0.4, std::f64::consts::FRAC_PI_2], "link1", "tool").unwrap();
-    /// assert!((p.translation[0] - 1.0).abs() < 1e-12 || (p.translation[1] - 1.0).abs() < 1e-12);
+    /// assert!(p.translation[0].abs() < 1e-12 && (p.translation[1] - 1.0).abs() < 1e-12);
     /// ```
     pub fn relative_pose(
         &self,
