@@ -622,8 +622,8 @@ mod tests {
             [q1.sin(), -q1.cos(), 0.0, 0.0, 0.0, 1.0],
         ];
         for (k, w) in want.iter().enumerate() {
-            for r in 0..6 {
-                assert!((j.get(r, k) - w[r]).abs() < 1e-15, "{:?}", j.column(k));
+            for (got, want) in j.column(k).iter().zip(w) {
+                assert!((got - want).abs() < 1e-15, "{:?}", j.column(k));
             }
         }
         // LOCAL: DH frame 2's x axis is along the last link, so joint 2's

@@ -217,7 +217,7 @@ mod tests {
             let a3 = a(1.3 + 0.1, 0.0, 0.7, 0.0);
             let expect = [Pose::IDENTITY, a1, a1 * a2, a1 * a2 * a3];
             for (i, e) in expect.iter().enumerate() {
-                let got = m.frame_pose(&q, &format!("link{i}")).unwrap();
+                let got = m.frame_pose(&q, format!("link{i}")).unwrap();
                 assert!(
                     got.max_abs_diff(e) < 1e-15,
                     "{conv:?} link{i}: {got:?} vs {e:?}"
