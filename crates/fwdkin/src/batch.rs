@@ -2,7 +2,7 @@
 //!
 //! Joint values come in structure-of-arrays layout: for `n` configurations,
 //! variable `v` of configuration `i` is `qs[v * n + i]` (see [`to_soa`]). The
-//! [`crate::plan::Plan`], compiled by [`BatchFk::new`], runs on blocks of [`LANES`] configurations
+//! [`Plan`], compiled by [`BatchFk::new`], runs on blocks of [`LANES`] configurations
 //! held in fixed arrays, so every arithmetic line is a loop over lanes that
 //! LLVM turns into vector instructions (four AVX2 / two AVX-512 registers per line with
 //! `-C target-cpu=native`; SSE2 pairs in a portable build), sine and cosine

@@ -60,7 +60,8 @@ impl Data {
         }
     }
 
-    /// The compiled FK plan this data runs (see [`crate::plan`]).
+    /// The compiled FK plan this data runs: how many moving-joint steps
+    /// and folded fixed links FK costs ([`Plan::steps`], [`Plan::folded_links`]).
     pub fn plan(&self) -> &Plan {
         &self.plan
     }

@@ -124,18 +124,24 @@ pub mod model;
 pub mod opspace;
 pub mod orientation;
 pub mod package;
-pub mod plan;
+// The compiled FK plan is an implementation detail of `Data` and the
+// batches; its type is re-exported for `Data::plan`'s statistics.
+mod plan;
 pub mod pose;
 pub mod sincos;
 pub mod symbolic;
 pub mod workspace;
 
+pub use batch::{BatchFk, BatchJacobian};
 pub use dispatch::isa;
 pub use error::{Error, Location, Result};
 pub use fk::Data;
 pub use ids::{FrameId, IntoFrameId, JointId, LinkId, VarId};
 pub(crate) use input::read_text;
+pub use jacobian::{Jacobian, Reference};
+pub use joint_placement::JointPlacement;
 pub use model::{Frame, Joint, JointType, Limits, Link, Model, ModelBuilder, Variable};
+pub use plan::Plan;
 pub use pose::Pose;
 
 // A model is shared by threads and a Data moves to one: checked at compile time.

@@ -137,7 +137,9 @@ pub(crate) struct FrameSource {
     pub x: Placement,
 }
 
-/// The compiled FK plan of a [`Model`] (see the module docs).
+/// The compiled FK plan of a [`Model`], made with each [`crate::Data`] and
+/// [`crate::BatchFk`]: the tree flattened into one step per moving joint,
+/// fixed joints folded away, mimics, flips and offsets resolved.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct Plan {
     /// The lineage of the model compiled (to check frame ids against).
