@@ -55,10 +55,11 @@ impl Lineage {
     pub(crate) fn derive(&mut self) {
         self.0.push(fresh_revision());
     }
-    /// Whether a handle made by revision `r` belongs here.
+    /// Whether a handle made by revision `r` belongs here: one compare for
+    /// a handle of this revision, a scan of the ancestors otherwise.
     #[inline]
     pub(crate) fn knows(&self, r: u64) -> bool {
-        self.0.contains(&r)
+        self.0.last() == Some(&r) || self.0.contains(&r)
     }
 }
 
