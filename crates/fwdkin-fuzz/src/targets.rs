@@ -155,12 +155,12 @@ fn check_batch(model: &Model, q: &[f64], data: &fwdkin::Data) -> Option<Outcome>
     if model.has_quaternions() || model.frames().is_empty() {
         return None;
     }
-    let frame = model.frames().len() - 1;
+    let frame = model.frame_ids().last()?;
     let qs = fwdkin::batch::to_soa(model, &[q.to_vec()]).ok()?;
     let mut out = [[0.0; 3]; 1];
     // The batch evaluator may refuse what it does not support; it must not differ.
     fwdkin::batch::positions(model, frame, &qs, &mut out).ok()?;
-    let want = data.o_m_frame[frame].translation;
+    let want = data.frame(frame).ok()?.translation;
     let scale = want.iter().fold(1.0_f64, |m, x| m.max(x.abs()));
     let differs = (0..3).any(|k| (out[0][k] - want[k]).abs() > 1e-9 * scale);
     differs.then(|| {

@@ -249,6 +249,24 @@ pub enum Error {
         /// Why it is not supported, and what to do instead.
         reason: String,
     },
+    /// A link name that the model does not have.
+    UnknownLink {
+        /// The name asked for.
+        name: String,
+        /// The model's links.
+        known: Vec<String>,
+    },
+    /// A typed id ([`crate::FrameId`], [`crate::LinkId`], ...) that was looked
+    /// up in another model (or a later revision of this one).
+    ForeignId {
+        /// `frame`, `link`, `joint` or `variable`.
+        kind: &'static str,
+        /// Its index in the model it came from.
+        index: usize,
+    },
+    /// A [`crate::Data`] made by another model, or by this model before
+    /// `with_frame`/`with_base` changed it.
+    DataMismatch,
 }
 
 impl Error {
@@ -526,6 +544,18 @@ impl fmt::Display for Raw<'_> {
                 joint_type.name()
             ),
             Error::Unsupported { subject, reason } => write!(f, "{subject}: {reason}"),
+            Error::UnknownLink { name, known } => {
+                write!(f, "unknown link '{name}' (links: {})", list(known))
+            }
+            Error::ForeignId { kind, index } => write!(
+                f,
+                "{kind} #{index} is an id from another model: look it up in this one by name"
+            ),
+            Error::DataMismatch => write!(
+                f,
+                "this Data was made for another model (or before with_frame/with_base): \
+                 make it with model.data()"
+            ),
         }
     }
 }

@@ -3,9 +3,17 @@
 //!
 //! For a frame F with world pose `(R_F, p_F)`, the geometric Jacobian maps
 //! joint rates to F's twist: `[ṗ_F; ω_F] = J(q) q̇`, 6 × n, **linear rows
-//! first** (`vx, vy, vz, ωx, ωy, ωz`), in the world (base) frame by default;
-//! [`Reference::Frame`] gives both parts in F's own axes (`diag(R_Fᵀ, R_Fᵀ) J`,
-//! still for the velocity of F's origin).
+//! first** (`vx, vy, vz, ωx, ωy, ωz`). Which velocity, in which axes, is the
+//! [`Reference`], named after what it is, with Pinocchio's names beside:
+//!
+//! | fwdkin | Pinocchio | linear part | axes |
+//! |---|---|---|---|
+//! | [`Reference::WorldAligned`] | `LOCAL_WORLD_ALIGNED` | velocity of F's origin | world |
+//! | [`Reference::Local`] | `LOCAL` | velocity of F's origin (`diag(R_Fᵀ, R_Fᵀ) J`) | F's own |
+//! | [`Reference::Spatial`] | `WORLD` | velocity of the body point at the world origin (`ṗ_F − ω × p_F`) | world |
+//!
+//! The first is the textbook geometric Jacobian (Siciliano's, Corke's
+//! `jacob0`; `fwdkin jacobian` prints it by default).
 //!
 //! Column of a joint with world axis `z` through the point `p` (Siciliano
 //! eq. 3.30), for the rate of its value `v`:
@@ -33,9 +41,9 @@
 //! use fwdkin::jacobian::Reference;
 //! use fwdkin::orientation::Quaternion;
 //! let m = fwdkin::load("builtin:puma560").unwrap();
-//! let tool = m.frame_index("tool").unwrap();
+//! let tool = m.frame_id("tool").unwrap();
 //! let q = [0.0, 0.5, -0.5, 0.0, 0.3, 0.0];
-//! let j = m.jacobian(&q, tool, Reference::World).unwrap(); // 6×n, linear rows first
+//! let j = m.jacobian(&q, tool, Reference::WorldAligned).unwrap(); // 6×n, linear rows first
 //! let w = j.manipulability(&[0, 1, 2, 3, 4, 5]);          // √det(J Jᵀ)
 //! let quat = Quaternion::from_rotation(&m.frame_pose(&q, tool).unwrap().rotation);
 //! assert!((w - 0.018809).abs() < 1e-6 && quat.w > 0.0);
@@ -43,17 +51,45 @@
 
 use crate::error::{Error, Result};
 use crate::fk::Data;
+use crate::ids::IntoFrameId;
+use crate::joint_placement::JointPlacement;
 use crate::model::{planar_basis, JointType, Model};
 use crate::orientation::{Representation, Rpy, Zyz};
 use crate::pose::{cross, mat_vec, transpose, Pose, Rotation, Vec3};
 
-/// The frame whose axes the Jacobian's rows are written in.
+/// Which velocity the Jacobian's rows give, in which axes (see the
+/// [module docs](crate::jacobian) for Pinocchio's names).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Reference {
-    /// World (base) axes.
-    World,
-    /// The frame's own axes.
-    Frame,
+    /// The velocity of the frame's origin and its angular velocity, in
+    /// world (base) axes: Pinocchio's `LOCAL_WORLD_ALIGNED`, the textbook
+    /// geometric Jacobian.
+    WorldAligned,
+    /// The same velocities in the frame's own axes: Pinocchio's `LOCAL`.
+    Local,
+    /// The spatial velocity (twist) in world axes: the linear part is the
+    /// velocity of the body point at the world origin, `ṗ_F − ω × p_F`;
+    /// Pinocchio's `WORLD`.
+    Spatial,
+}
+
+impl Reference {
+    /// Every reference, in the order of the table in the module docs.
+    pub const ALL: [Reference; 3] = [
+        Reference::WorldAligned,
+        Reference::Local,
+        Reference::Spatial,
+    ];
+
+    /// Pinocchio's name for it (`LOCAL_WORLD_ALIGNED`, `LOCAL`, `WORLD`).
+    #[must_use]
+    pub fn pinocchio_name(self) -> &'static str {
+        match self {
+            Reference::WorldAligned => "LOCAL_WORLD_ALIGNED",
+            Reference::Local => "LOCAL",
+            Reference::Spatial => "WORLD",
+        }
+    }
 }
 
 /// Row labels of a 6 × n Jacobian, in order.
@@ -67,6 +103,7 @@ pub struct Jacobian {
 
 impl Jacobian {
     /// A zero 6 × n Jacobian.
+    #[must_use]
     pub fn zeros(n: usize) -> Jacobian {
         Jacobian {
             cols: vec![[0.0; 6]; n],
@@ -86,37 +123,44 @@ impl Jacobian {
     }
 
     /// Number of columns: the velocity DOF ([`Model::nv`]; the joint variables unless a ball or free joint takes a quaternion).
+    #[must_use]
     pub fn ncols(&self) -> usize {
         self.cols.len()
     }
 
     /// Entry `(row, col)`.
+    #[must_use]
     pub fn get(&self, row: usize, col: usize) -> f64 {
         self.cols[col][row]
     }
 
     /// Column `k`: `[vx, vy, vz, ωx, ωy, ωz]` per unit rate of velocity DOF `k` ([`Model::velocity_names`]).
+    #[must_use]
     pub fn column(&self, k: usize) -> [f64; 6] {
         self.cols[k]
     }
 
     /// The 6 rows, each of length n.
+    #[must_use]
     pub fn rows(&self) -> Vec<Vec<f64>> {
         (0..6).map(|r| self.row(r)).collect()
     }
 
     /// Row `r` (length n).
+    #[must_use]
     pub fn row(&self, r: usize) -> Vec<f64> {
         self.cols.iter().map(|c| c[r]).collect()
     }
 
     /// The rows `rows` (indices into `vx, vy, vz, ωx, ωy, ωz`), row-major.
+    #[must_use]
     pub fn select(&self, rows: &[usize]) -> Vec<Vec<f64>> {
         rows.iter().map(|&r| self.row(r)).collect()
     }
 
     /// Rank of the sub-Jacobian made of `rows` (Gaussian elimination with
     /// complete pivoting; a pivot below `1e-9 ·` the largest entry counts as zero).
+    #[must_use]
     pub fn rank(&self, rows: &[usize]) -> usize {
         rank(&self.select(rows), 1e-9)
     }
@@ -128,6 +172,7 @@ impl Jacobian {
     /// Computed as the product of the norms of the rows after Gram–Schmidt
     /// orthogonalisation (`J = L Q`, `det(J Jᵀ) = Π l_ii²`), which keeps its
     /// accuracy near singularities, where forming `J Jᵀ` would not.
+    #[must_use]
     pub fn manipulability(&self, rows: &[usize]) -> f64 {
         if rows.len() > self.ncols() {
             return 0.0;
@@ -164,6 +209,7 @@ impl Jacobian {
 
 /// Rank of a row-major matrix, Gaussian elimination with complete pivoting;
 /// pivots below `rel_tol ·` the largest entry count as zero.
+#[must_use]
 pub fn rank(m: &[Vec<f64>], rel_tol: f64) -> usize {
     pivot_minor(m, rel_tol).0.len()
 }
@@ -172,6 +218,7 @@ pub fn rank(m: &[Vec<f64>], rel_tol: f64) -> usize {
 /// pivoting on `m`, as many as its numerical rank (pivots below `rel_tol ·`
 /// the largest entry count as zero): the rows and columns of a
 /// well-conditioned square minor of that size.
+#[must_use]
 pub fn pivot_minor(m: &[Vec<f64>], rel_tol: f64) -> (Vec<usize>, Vec<usize>) {
     let mut a: Vec<Vec<f64>> = m.to_vec();
     let rows = a.len();
@@ -221,6 +268,7 @@ fn eliminate_below(a: &mut [Vec<f64>], k: usize) {
 }
 
 /// Determinant of a square matrix (Gaussian elimination, partial pivoting).
+#[must_use]
 pub fn det(mut a: Vec<Vec<f64>>) -> f64 {
     let n = a.len();
     let mut d = 1.0;
@@ -281,19 +329,24 @@ fn sub(a: Vec3, b: Vec3) -> Vec3 {
 }
 
 impl Model {
-    /// The geometric Jacobian of frame `frame` (an index into
-    /// [`Model::frames`]) at `q`; see the [module docs](crate::jacobian).
+    /// The geometric Jacobian of frame `frame` (an id or a name) at `q`; see
+    /// the [module docs](crate::jacobian).
     ///
     /// ```
     /// use fwdkin::jacobian::Reference;
     /// let m = fwdkin::load("builtin:planar2r").unwrap();
-    /// let tool = m.frame_index("tool").unwrap();
-    /// let j = m.jacobian(&[0.0, std::f64::consts::FRAC_PI_2], tool, Reference::World).unwrap();
+    /// let tool = m.frame_id("tool").unwrap();
+    /// let j = m.jacobian(&[0.0, std::f64::consts::FRAC_PI_2], tool, Reference::WorldAligned).unwrap();
     /// // Siciliano (3.41): ∂x/∂θ1 = −a1 s1 − a2 s12 = −1, ∂y/∂θ2 = a2 c12 = 0.
     /// assert!((j.get(0, 0) + 1.0).abs() < 1e-15 && j.get(1, 1).abs() < 1e-15);
     /// assert_eq!(j.get(5, 0), 1.0);
     /// ```
-    pub fn jacobian(&self, q: &[f64], frame: usize, reference: Reference) -> Result<Jacobian> {
+    pub fn jacobian(
+        &self,
+        q: &[f64],
+        frame: impl IntoFrameId,
+        reference: Reference,
+    ) -> Result<Jacobian> {
         let mut data = self.data();
         let mut j = Jacobian::zeros(self.nv());
         self.jacobian_into(q, frame, reference, &mut data, &mut j)?;
@@ -303,20 +356,20 @@ impl Model {
     /// As [`Model::jacobian`], writing into reused scratch and output
     /// (allocation-free: `jac` must have [`Model::nv`] columns). Leaves
     /// the link poses at `q` in `data.o_m_link`; returns `world_T_frame`.
+    /// A `data` or frame id of another model is an error.
     pub fn jacobian_into(
         &self,
         q: &[f64],
-        frame: usize,
+        frame: impl IntoFrameId,
         reference: Reference,
         data: &mut Data,
         jac: &mut Jacobian,
     ) -> Result<Pose> {
+        let frame = frame.into_frame_id(self)?;
+        self.check_data(data)?;
         self.require_numeric()?;
         self.check_q(q)?;
-        let f = self.frames.get(frame).ok_or_else(|| Error::UnknownFrame {
-            name: format!("#{frame}"),
-            known: self.frames.iter().map(|f| f.name.clone()).collect(),
-        })?;
+        let f = &self.frames[frame.index()];
         if jac.ncols() != self.nv() {
             return Err(Error::BufferSize {
                 buffer: "Jacobian buffer (columns)",
@@ -325,8 +378,8 @@ impl Model {
             });
         }
         self.link_poses_unchecked(q, data);
-        self.check_finite_links(q, &data.o_m_link)?;
-        let o_m_f = data.o_m_link[f.link] * f.placement.value;
+        self.check_finite_links(q, data)?;
+        let o_m_f = data.frame(frame)?;
         self.check_finite_frames(std::slice::from_ref(&o_m_f))
             .map_err(|_| {
                 Error::NotFinite(format!(
@@ -343,7 +396,7 @@ impl Model {
             if joint.joint_type == JointType::Fixed {
                 continue;
             }
-            let o_m_joint = data.o_m_link[joint.parent] * joint.origin.value;
+            let o_m_joint = JointPlacement::of(joint, &data.o_m_link).world_T_joint;
             let r0 = o_m_joint.rotation;
             // The variable this joint's value derives from, and dv/dq.
             let mut factor = if joint.flip { -1.0 } else { 1.0 };
@@ -408,12 +461,24 @@ impl Model {
                 }
             }
         }
-        if reference == Reference::Frame {
-            let rt = transpose(&o_m_f.rotation);
-            for c in jac.cols.iter_mut() {
-                let l = mat_vec(&rt, [c[0], c[1], c[2]]);
-                let a = mat_vec(&rt, [c[3], c[4], c[5]]);
-                *c = [l[0], l[1], l[2], a[0], a[1], a[2]];
+        match reference {
+            Reference::WorldAligned => {}
+            Reference::Local => {
+                let rt = transpose(&o_m_f.rotation);
+                for c in jac.cols.iter_mut() {
+                    let l = mat_vec(&rt, [c[0], c[1], c[2]]);
+                    let a = mat_vec(&rt, [c[3], c[4], c[5]]);
+                    *c = [l[0], l[1], l[2], a[0], a[1], a[2]];
+                }
+            }
+            Reference::Spatial => {
+                // v_O = v_F + ω × (O − p_F) = v_F − ω × p_F.
+                for c in jac.cols.iter_mut() {
+                    let w = cross([c[3], c[4], c[5]], pe);
+                    c[0] -= w[0];
+                    c[1] -= w[1];
+                    c[2] -= w[2];
+                }
             }
         }
         // A finite pose can still give an infinite column (a lever arm near
@@ -442,14 +507,15 @@ impl Model {
     pub fn analytical_jacobian(
         &self,
         q: &[f64],
-        frame: usize,
+        frame: impl IntoFrameId,
         repr: Representation,
     ) -> Result<(Jacobian, [f64; 3])> {
+        let frame = frame.into_frame_id(self)?;
         let mut data = self.data();
         let mut j = Jacobian::zeros(self.nv());
-        let o_m_f = self.jacobian_into(q, frame, Reference::World, &mut data, &mut j)?;
+        let o_m_f = self.jacobian_into(q, frame, Reference::WorldAligned, &mut data, &mut j)?;
         let r = &o_m_f.rotation;
-        let name = &self.frames[frame].name;
+        let name = &self.frames[frame.index()].name;
         let (t, phi, singular) = match repr {
             Representation::Rpy => {
                 let a = Rpy::from_rotation(r);
@@ -537,18 +603,49 @@ mod tests {
         // so w would be off by ~3e-8); the orthogonalised rows keep w to the
         // ~1e-16 absolute accuracy of J's entries.
         let m = crate::load("builtin:planar2r").unwrap();
-        let tool = m.frame_index("tool").unwrap();
-        let j = m.jacobian(&[0.7, 1e-10], tool, Reference::World).unwrap();
+        let tool = m.frame_id("tool").unwrap();
+        let j = m
+            .jacobian(&[0.7, 1e-10], tool, Reference::WorldAligned)
+            .unwrap();
         let w = j.manipulability(&[0, 1]);
         assert!((w - 1e-10).abs() < 1e-15, "{w:e}");
+    }
+
+    /// Pinocchio's WORLD (spatial) Jacobian of the planar 2R, a1 = a2 = 1,
+    /// worked by hand: joint 1 turns about z through the origin, so its
+    /// column has no linear part; joint 2 turns about z through
+    /// p2 = (c1, s1, 0), so its linear part is −z × p2 = (s1, −c1, 0).
+    #[test]
+    fn spatial_jacobian_of_planar_2r_is_the_closed_form() {
+        let m = crate::load("builtin:planar2r").unwrap();
+        let (q1, q2) = (0.7f64, -0.4f64);
+        let j = m.jacobian(&[q1, q2], "tool", Reference::Spatial).unwrap();
+        let want = [
+            [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+            [q1.sin(), -q1.cos(), 0.0, 0.0, 0.0, 1.0],
+        ];
+        for (k, w) in want.iter().enumerate() {
+            for (got, want) in j.column(k).iter().zip(w) {
+                assert!((got - want).abs() < 1e-15, "{:?}", j.column(k));
+            }
+        }
+        // LOCAL: DH frame 2's x axis is along the last link, so joint 2's
+        // linear velocity (a2 = 1 m arm) is 1 m/s along its y, ω along its z.
+        let l = m.jacobian(&[q1, q2], "link2", Reference::Local).unwrap();
+        for (got, want) in l.column(1).iter().zip([0.0, 1.0, 0.0, 0.0, 0.0, 1.0]) {
+            assert!((got - want).abs() < 1e-12, "{:?}", l.column(1));
+        }
+        assert_eq!(Reference::Spatial.pinocchio_name(), "WORLD");
     }
 
     #[test]
     fn planar_2r_manipulability_is_a1_a2_abs_sin_theta2() {
         let m = crate::load("builtin:planar2r").unwrap();
-        let tool = m.frame_index("tool").unwrap();
+        let tool = m.frame_id("tool").unwrap();
         for q2 in [0.3, -1.2, 2.5] {
-            let j = m.jacobian(&[0.7, q2], tool, Reference::World).unwrap();
+            let j = m
+                .jacobian(&[0.7, q2], tool, Reference::WorldAligned)
+                .unwrap();
             let w = j.manipulability(&[0, 1]);
             assert!(
                 (w - q2.sin().abs()).abs() < 1e-14,

@@ -344,10 +344,10 @@ mod tests {
     #[test]
     fn random_configurations_respect_limits_and_the_default_ranges() {
         let m = mixed();
-        let slide = m.variable_index("slide").unwrap();
-        let elbow = m.variable_index("elbow").unwrap();
-        let spin = m.variable_index("spin").unwrap();
-        let wrist = m.joints()[m.joint_index("wrist").unwrap()]
+        let slide = m.variable_id("slide").unwrap().index();
+        let elbow = m.variable_id("elbow").unwrap().index();
+        let spin = m.variable_id("spin").unwrap().index();
+        let wrist = m.joints()[m.joint_id("wrist").unwrap().index()]
             .quaternion_at()
             .unwrap();
         assert_eq!(variable_range(&m, slide), DEFAULT_LENGTH_RANGE);

@@ -19,7 +19,7 @@
 //! ```
 //! # #[cfg(feature = "serde")] {
 //! let model = fwdkin::load("builtin:planar2r").unwrap();
-//! let tool = model.frame_index("tool").unwrap();
+//! let tool = model.frame_id("tool").unwrap();
 //! let world_t_tool = model.frame_pose(&[0.0, 0.0], tool).unwrap();
 //! let json = serde_json::to_string(&world_t_tool).unwrap();
 //! // Stretched out along x; the tool frame's z axis along x (as `fwdkin fk
@@ -335,7 +335,7 @@ impl Serialize for ModelSummary<'_> {
         let ee = model.end_effector_frames();
         m.serialize_entry(
             "end_effector_frames",
-            &Seq(|| ee.iter().map(|&f| frames[f].name.as_str())),
+            &Seq(|| ee.iter().map(|&f| frames[f.index()].name.as_str())),
         )?;
         m.serialize_entry("base", &model.base().value)?;
         m.serialize_entry("unbound_params", model.unbound_params())?;
@@ -396,9 +396,9 @@ mod tests {
         // Stretched out along x (q = 0, unit links): ∂px/∂q = 0,
         // ∂py/∂q = [2, 1], ωz = [1, 1].
         let m = crate::builtin::load("planar2r").unwrap();
-        let tool = m.frame_index("tool").unwrap();
+        let tool = m.frame_id("tool").unwrap();
         let j = m
-            .jacobian(&[0.0, 0.0], tool, crate::jacobian::Reference::World)
+            .jacobian(&[0.0, 0.0], tool, crate::jacobian::Reference::WorldAligned)
             .unwrap();
         let v = json(&j);
         assert_eq!(v.as_array().unwrap().len(), 6);

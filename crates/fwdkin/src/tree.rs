@@ -41,7 +41,7 @@ mod tests {
         let m = crate::frontend::urdf::load_str(urdf, None).unwrap();
         let c = m.child_joints();
         let name = |j: usize| m.joints()[j].name.as_str();
-        let link = |n: &str| m.link_index(n).unwrap();
+        let link = |n: &str| m.link_id(n).unwrap().index();
         assert_eq!(
             c[link("base")].iter().map(|&j| name(j)).collect::<Vec<_>>(),
             ["l", "r"]

@@ -41,7 +41,7 @@ fn joint_builder_names_parent_and_child() {
     assert_eq!(m.links()[j.child].name, "upper");
     assert_eq!(j.axis, [1.0, 0.0, 0.0], "axis normalised");
     // q = 0.2 along x, after the origin's 0.5 up z.
-    let p = m.frame_pose_by_name(&[0.2], "upper").unwrap();
+    let p = m.frame_pose(&[0.2], "upper").unwrap();
     assert_eq!(p.translation, [0.2, 0.0, 0.5]);
 }
 

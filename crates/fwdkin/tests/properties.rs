@@ -220,7 +220,7 @@ fn frame_names(c: &Chain) -> Vec<String> {
 fn q_of(model: &Model, c: &Chain, values: &[f64]) -> Vec<f64> {
     let mut q = vec![0.0; model.dof()];
     for (i, v) in values.iter().enumerate().take(c.joints.len()) {
-        let at = model.variable_index(&format!("j{}", i + 1)).unwrap();
+        let at = model.variable_id(&format!("j{}", i + 1)).unwrap().index();
         q[at] = *v;
     }
     q
@@ -239,7 +239,7 @@ fn world_poses(model: &Model, names: &[String], q: &[f64]) -> Vec<Pose> {
     model.forward_kinematics(q, &mut data).unwrap();
     names
         .iter()
-        .map(|n| data.o_m_frame[model.frame_index(n).unwrap()])
+        .map(|n| data.frame(model.frame_id(n).unwrap()).unwrap())
         .collect()
 }
 
@@ -280,7 +280,7 @@ proptest! {
     fn batch_equals_one_configuration_at_a_time(c in chain(7, 9)) {
         let (model, _) = load(&c);
         let names = frame_names(&c);
-        let frames: Vec<usize> = names.iter().map(|n| model.frame_index(n).unwrap()).collect();
+        let frames: Vec<fwdkin::FrameId> = names.iter().map(|n| model.frame_id(n).unwrap()).collect();
         let qs: Vec<Vec<f64>> = c.qs.iter().map(|v| q_of(&model, &c, v)).collect();
         let soa = fwdkin::batch::to_soa(&model, &qs).unwrap();
         let batch = fwdkin::batch::BatchFk::new(&model, &frames).unwrap();
@@ -362,7 +362,7 @@ proptest! {
                 .unwrap_or_else(|e| panic!("{target:?} does not load back: {e}\n{toml}"));
             prop_assert_eq!(back.dof(), c.joints.len());
             for values in &c.qs {
-                let got = back.frame_pose_by_name(values, "tool").unwrap();
+                let got = back.frame_pose(values, "tool").unwrap();
                 let want = reference_walk(&c, values);
                 let d = max_diff(&got, want.last().unwrap());
                 prop_assert!(d < 1e-9, "{target:?} at {values:?}: {d:e}\n{text}\n{toml}");

@@ -305,7 +305,7 @@ fn text(model: &Model) -> String {
     let ee: Vec<&str> = model
         .end_effector_frames()
         .iter()
-        .map(|&f| model.frames()[f].name.as_str())
+        .map(|&f| model.frames()[f.index()].name.as_str())
         .collect();
     out += &format!(
         "end effector (fk --frames ee): {}\n",

@@ -18,6 +18,7 @@
 use crate::elementary::ConstTransform;
 use crate::error::{Error, ModelError, Result};
 use crate::expr::Params;
+use crate::ids::{FrameId, IntoFrameId, JointId, Lineage, LinkId, VarId};
 use crate::pose::{norm, Pose, Vec3};
 use std::collections::HashMap;
 
@@ -62,6 +63,7 @@ pub enum JointType {
 impl JointType {
     /// How many entries of `q` this joint has when it is not a mimic (its
     /// `nq`: 4 for a ball joint, 7 for a free one; see [`JointType::nv`]).
+    #[must_use]
     pub fn dof(self) -> usize {
         match self {
             JointType::Fixed => 0,
@@ -75,6 +77,7 @@ impl JointType {
 
     /// How many velocity degrees of freedom (Jacobian columns) this joint
     /// has: as [`JointType::dof`] except 3 for a ball joint and 6 for a free one.
+    #[must_use]
     pub fn nv(self) -> usize {
         match self {
             JointType::Ball => 3,
@@ -90,6 +93,7 @@ impl JointType {
     }
 
     /// The name used in model files and URDF (`revolute`, `prismatic`, ...).
+    #[must_use]
     pub fn name(self) -> &'static str {
         match self {
             JointType::Revolute => "revolute",
@@ -105,6 +109,7 @@ impl JointType {
     }
 
     /// Whether the (single) variable is an angle.
+    #[must_use]
     pub fn is_angular(self) -> bool {
         matches!(
             self,
@@ -124,6 +129,7 @@ pub struct Limits {
 
 impl Limits {
     /// Whether `q` lies within the limits (inclusive, with a 1e-12 slack).
+    #[must_use]
     pub fn contains(&self, q: f64) -> bool {
         q >= self.lower - 1e-12 && q <= self.upper + 1e-12
     }
@@ -203,6 +209,7 @@ impl Joint {
     /// Index in `q` of this joint's quaternion (its `w`; `x, y, z` follow):
     /// the first variable of a ball joint, the fourth of a free one. `None`
     /// for other joints and for a joint without variables.
+    #[must_use]
     pub fn quaternion_at(&self) -> Option<usize> {
         let v = self.variable?;
         match self.joint_type {
@@ -215,6 +222,7 @@ impl Joint {
     /// The joint's motion for its (already resolved) variable values.
     ///
     /// `values` holds [`JointType::dof`] numbers, before flip and offset.
+    #[must_use]
     pub fn motion(&self, values: &[f64]) -> Pose {
         let v = |i: usize| {
             let q = values[i];
@@ -269,6 +277,7 @@ impl Joint {
 /// Scaled by its largest component first, so that tiny or huge (but
 /// non-zero, finite) quaternions normalise exactly; a zero one gives NaN,
 /// which [`Model::check_q`] refuses first.
+#[must_use]
 pub fn quaternion_rotation(q: &[f64]) -> crate::pose::Rotation {
     let m = q[..4].iter().fold(0.0f64, |m, v| m.max(v.abs()));
     crate::orientation::Quaternion {
@@ -283,6 +292,7 @@ pub fn quaternion_rotation(q: &[f64]) -> crate::pose::Rotation {
 /// The in-plane directions `(u, w)` of a planar joint with unit normal `n`:
 /// `u` is the coordinate axis least aligned with `n` (x first on a tie), made
 /// orthogonal to `n`; `w = n × u`. For `n = z` this is `(x, y)`.
+#[must_use]
 pub fn planar_basis(n: Vec3) -> (Vec3, Vec3) {
     let mut k = 0;
     for i in 1..3 {
@@ -424,13 +434,15 @@ pub struct Model {
     pub(crate) configurations: Vec<NamedConfiguration>,
     pub(crate) equalities: Vec<Equality>,
     pub(crate) frame_aliases: Vec<(String, usize)>,
-    /// Compiled FK steps, derived from the fields above by `build`
-    /// (code that changes them must call `Plan::compile` again).
-    pub(crate) plan: crate::plan::Plan,
+    /// Which model revisions this one descends from: what typed ids and a
+    /// [`crate::Data`] are checked against (the model owns no compiled
+    /// plan: a `Data` does, see [`crate::fk`]).
+    pub(crate) lineage: Lineage,
 }
 
 impl Model {
     /// The model's name (TOML `name`, URDF robot name, or the built-in's name).
+    #[must_use]
     pub fn name(&self) -> &str {
         &self.name
     }
@@ -452,22 +464,26 @@ impl Model {
     }
     /// Number of joint variables, the length of `q` (Pinocchio's `nq`,
     /// MuJoCo's `nq`): a ball joint counts 4, a free joint 7.
+    #[must_use]
     pub fn dof(&self) -> usize {
         self.variables.len()
     }
     /// The length of `q`, as [`Model::dof`].
+    #[must_use]
     pub fn nq(&self) -> usize {
         self.variables.len()
     }
     /// Number of velocity degrees of freedom, the Jacobian's columns
     /// (Pinocchio's and MuJoCo's `nv`): [`Model::dof`] minus one per ball
     /// or free joint.
+    #[must_use]
     pub fn nv(&self) -> usize {
         self.nv
     }
     /// The neutral configuration (Pinocchio's `neutral`): every variable 0,
     /// every ball or free joint's quaternion `1 0 0 0` (no rotation). The `q`
     /// to use where a model's "zero" configuration is meant.
+    #[must_use]
     pub fn neutral_q(&self) -> Vec<f64> {
         let mut q = vec![0.0; self.variables.len()];
         for j in &self.joints {
@@ -479,6 +495,7 @@ impl Model {
     }
     /// Names of the velocity DOF (the Jacobian's columns): the variable names,
     /// except `J/wx J/wy J/wz` for a ball joint `J` and `J/vx ... J/wz` for a free one.
+    #[must_use]
     pub fn velocity_names(&self) -> Vec<String> {
         let mut out = Vec::with_capacity(self.nv);
         let mut i = 0;
@@ -500,12 +517,14 @@ impl Model {
         out
     }
     /// Whether `q` and the velocities differ in size (a ball or free joint).
+    #[must_use]
     pub fn has_quaternions(&self) -> bool {
         self.nv != self.variables.len()
     }
     /// The `q` layout: for every joint with variables of its own, in `q`
     /// order, its index in [`Model::joints`], the range of its entries in
     /// `q` and the range of its velocity DOF (Jacobian columns).
+    #[must_use]
     pub fn q_layout(&self) -> Vec<QSlice> {
         let mut out: Vec<QSlice> = self
             .joints
@@ -555,12 +574,13 @@ impl Model {
         Ok(self)
     }
     /// The same model with equality constraints kept (they are not applied).
+    #[must_use]
     pub fn with_equalities(mut self, equalities: Vec<Equality>) -> Model {
         self.equalities.extend(equalities);
         self
     }
     /// The same model with extra names for frames (`site:NAME` beside `NAME`):
-    /// `frame_index` finds a frame by any of them. An alias that is already a
+    /// [`Model::frame_id`] finds a frame by any of them. An alias that is already a
     /// frame's name or another alias is an error.
     pub fn with_frame_aliases(mut self, aliases: Vec<(String, usize)>) -> Result<Model> {
         for (alias, f) in aliases {
@@ -583,6 +603,7 @@ impl Model {
         &self.frame_aliases
     }
     /// Names of the joint variables, in `q` order.
+    #[must_use]
     pub fn variable_names(&self) -> Vec<String> {
         self.variables.iter().map(|v| v.name.clone()).collect()
     }
@@ -593,10 +614,6 @@ impl Model {
     /// Parameter values the constant transforms were valued with.
     pub fn params(&self) -> &Params {
         &self.params
-    }
-    /// The compiled FK plan (see [`crate::plan`]).
-    pub fn plan(&self) -> &crate::plan::Plan {
-        &self.plan
     }
     /// Parameters used by the model that have no value (symbolic models).
     pub fn unbound_params(&self) -> &[String] {
@@ -613,27 +630,43 @@ impl Model {
         }
     }
 
-    /// Index of the frame called `name`.
-    pub fn frame_index(&self, name: &str) -> Result<usize> {
+    /// The id of the frame called `name` (or one of its aliases, see
+    /// [`Model::with_frame_aliases`]); on a miss, [`Error::UnknownFrame`]
+    /// with the model's frame names.
+    pub fn frame_id(&self, name: &str) -> Result<FrameId> {
         self.frame_index
             .get(name)
-            .copied()
+            .map(|&i| FrameId::new(i, self.lineage.current()))
             .ok_or_else(|| Error::UnknownFrame {
                 name: name.to_string(),
                 known: self.frames.iter().map(|f| f.name.clone()).collect(),
             })
     }
 
-    /// The frame called `name`.
-    pub fn frame(&self, name: &str) -> Result<&Frame> {
-        Ok(&self.frames[self.frame_index(name)?])
+    /// The frame given by id or name.
+    pub fn frame(&self, frame: impl IntoFrameId) -> Result<&Frame> {
+        let f = frame.into_frame_id(self)?;
+        Ok(&self.frames[f.index()])
     }
 
-    /// Index in `q` of the variable called `name`. A mimic joint's name gives
-    /// [`Error::MimicJoint`], naming the joint it follows.
-    pub fn variable_index(&self, name: &str) -> Result<usize> {
+    /// The id of every frame, in [`Model::frames`] order.
+    #[must_use]
+    pub fn frame_ids(&self) -> impl ExactSizeIterator<Item = FrameId> + '_ {
+        let r = self.lineage.current();
+        (0..self.frames.len()).map(move |i| FrameId::new(i, r))
+    }
+
+    /// The index of a frame id, checked to be of this model.
+    #[inline]
+    pub(crate) fn frame_slot(&self, frame: FrameId) -> Result<usize> {
+        frame.checked(&self.lineage, self.frames.len())
+    }
+
+    /// The id of the variable (entry of `q`) called `name`. A mimic joint's
+    /// name gives [`Error::MimicJoint`], naming the joint it follows.
+    pub fn variable_id(&self, name: &str) -> Result<VarId> {
         if let Some(&i) = self.variable_index.get(name) {
-            return Ok(i);
+            return Ok(VarId::new(i, self.lineage.current()));
         }
         if let Some(j) = self.joints.iter().find(|j| j.name == name) {
             if let Some(m) = j.mimic {
@@ -649,17 +682,81 @@ impl Model {
         })
     }
 
-    /// Index of the link called `name`.
-    pub fn link_index(&self, name: &str) -> Option<usize> {
-        self.links.iter().position(|l| l.name == name)
+    /// The variable of an id, checked to be of this model.
+    pub fn variable(&self, var: VarId) -> Result<&Variable> {
+        Ok(&self.variables[var.checked(&self.lineage, self.variables.len())?])
     }
 
-    /// Index of the joint called `name`.
-    pub fn joint_index(&self, name: &str) -> Option<usize> {
-        self.joints.iter().position(|j| j.name == name)
+    /// The id of the link called `name`; on a miss, [`Error::UnknownLink`]
+    /// with the model's link names.
+    pub fn link_id(&self, name: &str) -> Result<LinkId> {
+        self.links
+            .iter()
+            .position(|l| l.name == name)
+            .map(|i| LinkId::new(i, self.lineage.current()))
+            .ok_or_else(|| Error::UnknownLink {
+                name: name.to_string(),
+                known: self.links.iter().map(|l| l.name.clone()).collect(),
+            })
+    }
+
+    /// The link of an id, checked to be of this model.
+    pub fn link(&self, link: LinkId) -> Result<&Link> {
+        Ok(&self.links[self.link_slot(link)?])
+    }
+
+    /// The id of every link, in [`Model::links`] order.
+    #[must_use]
+    pub fn link_ids(&self) -> impl ExactSizeIterator<Item = LinkId> + '_ {
+        let r = self.lineage.current();
+        (0..self.links.len()).map(move |i| LinkId::new(i, r))
+    }
+
+    /// The index of a link id, checked to be of this model.
+    #[inline]
+    pub(crate) fn link_slot(&self, link: LinkId) -> Result<usize> {
+        link.checked(&self.lineage, self.links.len())
+    }
+
+    /// The id of the joint called `name` (moving, fixed or mimic); on a
+    /// miss, [`Error::UnknownJoint`] with the model's joint names.
+    pub fn joint_id(&self, name: &str) -> Result<JointId> {
+        self.joints
+            .iter()
+            .position(|j| j.name == name)
+            .map(|i| JointId::new(i, self.lineage.current()))
+            .ok_or_else(|| Error::UnknownJoint {
+                name: name.to_string(),
+                known: self.joints.iter().map(|j| j.name.clone()).collect(),
+            })
+    }
+
+    /// The joint of an id, checked to be of this model.
+    pub fn joint(&self, joint: JointId) -> Result<&Joint> {
+        Ok(&self.joints[self.joint_slot(joint)?])
+    }
+
+    /// The id of every joint, in [`Model::joints`] order.
+    #[must_use]
+    pub fn joint_ids(&self) -> impl ExactSizeIterator<Item = JointId> + '_ {
+        let r = self.lineage.current();
+        (0..self.joints.len()).map(move |i| JointId::new(i, r))
+    }
+
+    /// The index of a joint id, checked to be of this model.
+    #[inline]
+    pub(crate) fn joint_slot(&self, joint: JointId) -> Result<usize> {
+        joint.checked(&self.lineage, self.joints.len())
+    }
+
+    /// The model's revision, what a [`crate::Data`] is checked against.
+    #[inline]
+    pub(crate) fn revision(&self) -> u64 {
+        self.lineage.current()
     }
 
     /// Links that are no joint's parent (the leaves of the tree).
+    #[must_use]
     pub fn leaf_links(&self) -> Vec<usize> {
         let mut is_parent = vec![false; self.links.len()];
         for j in &self.joints {
@@ -668,31 +765,47 @@ impl Model {
         (0..self.links.len()).filter(|&l| !is_parent[l]).collect()
     }
 
-    /// The end-effector frames: the frame `tool` if the model has one, else
-    /// the frames of the leaf links.
-    pub fn end_effector_frames(&self) -> Vec<usize> {
-        if let Some(&t) = self.frame_index.get("tool") {
+    /// The end-effector frames, fwdkin's one definition (what `fwdkin fk`
+    /// prints by default, what `fwdkin bench` and the batch benches time,
+    /// the Python package's `end_effectors`): the frame `tool` if the model
+    /// has one (a DH, POE or ETS model's flange or TCP, a model file's
+    /// `tool`), else the link frame of every leaf link (a link that is no
+    /// joint's parent), in link order — a URDF's or MJCF's tips.
+    ///
+    /// ```
+    /// let arm = fwdkin::load("builtin:puma560").unwrap();
+    /// assert_eq!(arm.end_effector_frames(), [arm.frame_id("tool").unwrap()]);
+    /// ```
+    #[must_use]
+    pub fn end_effector_frames(&self) -> Vec<FrameId> {
+        if let Ok(t) = self.frame_id("tool") {
             return vec![t];
         }
-        let leaves = self.leaf_links();
+        let mut is_leaf = vec![false; self.links.len()];
+        for l in self.leaf_links() {
+            is_leaf[l] = true;
+        }
+        let r = self.lineage.current();
         self.frames
             .iter()
             .enumerate()
-            .filter(|(_, f)| leaves.contains(&f.link) && f.placement.is_identity())
-            .map(|(i, _)| i)
+            .filter(|(_, f)| is_leaf[f.link] && f.placement.is_identity())
+            .map(|(i, _)| FrameId::new(i, r))
             .collect()
     }
 
     /// The same model with `base` composed in front of its base:
     /// `world_T_root = base · (old world_T_root)`.
+    #[must_use]
     pub fn with_base(mut self, base: &ConstTransform) -> Model {
         self.base = base.then(&self.base);
-        // The FK plan folds the base in: recompile it.
-        self.plan = crate::plan::Plan::compile(&self);
+        // A Data's compiled plan folds the base in: refuse Data made before.
+        self.lineage.derive();
         self
     }
 
     /// The same model with another name.
+    #[must_use]
     pub fn with_name(mut self, name: impl Into<String>) -> Model {
         self.name = name.into();
         self
@@ -710,7 +823,7 @@ impl Model {
     /// use fwdkin::Pose;
     /// let m = fwdkin::builtin::load("planar2r").unwrap();
     /// let m = m.with_frame("tcp", "link2", ConstTransform::from_pose(Pose::trans(0.0, 0.0, 0.1))).unwrap();
-    /// let p = m.frame_pose_by_name(&[0.0, 0.0], "tcp").unwrap();
+    /// let p = m.frame_pose(&[0.0, 0.0], "tcp").unwrap();
     /// assert_eq!(p.translation, [2.0, 0.0, 0.1]);
     /// ```
     pub fn with_frame(
@@ -733,7 +846,7 @@ impl Model {
         let (link, placement) = if let Some(&f) = self.frame_index.get(parent) {
             let pf = &self.frames[f];
             (pf.link, pf.placement.then(&placement))
-        } else if let Some(l) = self.link_index(parent) {
+        } else if let Ok(l) = self.link_id(parent).map(LinkId::index) {
             (l, placement)
         } else {
             let mut known: Vec<String> = self.frames.iter().map(|f| f.name.clone()).collect();
@@ -755,11 +868,13 @@ impl Model {
             link,
             placement,
         });
-        self.plan = crate::plan::Plan::compile(&self);
+        // Ids made so far stay valid; a Data made before has too few frames.
+        self.lineage.derive();
         Ok(self)
     }
 
     /// The joints on the path from the root to `link`, root first.
+    #[must_use]
     pub fn chain_to_link(&self, link: usize) -> Vec<usize> {
         let mut out = Vec::new();
         let mut l = link;
@@ -807,6 +922,7 @@ impl Model {
     }
 
     /// The variables whose values in `q` lie outside their limits.
+    #[must_use]
     pub fn limit_violations(&self, q: &[f64]) -> Vec<Error> {
         self.variables
             .iter()
@@ -842,6 +958,7 @@ impl Model {
     }
 
     /// Mimic joints ordered so that each comes after the joint it follows.
+    #[must_use]
     pub fn mimic_order(&self) -> Vec<usize> {
         // Iterative (a mimic chain may be 10⁵ long): walk up to a joint
         // already placed, then place the walk from the top down.
@@ -905,6 +1022,7 @@ impl Equality {
     /// first two): `(joint1, joint2, offset, multiplier)` with
     /// `q1 = offset + multiplier · q2`; MuJoCo's default polycoef is `0 1 0 0 0`.
     /// Without `joint2`, joint1 is held at `offset` (returned with an empty joint2).
+    #[must_use]
     pub fn linear_joint_coupling(&self) -> Option<(String, String, f64, f64)> {
         if self.kind != "joint" {
             return None;
@@ -936,6 +1054,7 @@ impl Equality {
     }
 
     /// One line for listings: `joint 'a' = 0 + 1·'b'`, `weld body1=... body2=...`.
+    #[must_use]
     pub fn describe(&self) -> String {
         let name = self
             .name

@@ -166,7 +166,7 @@ pub struct JointRange {
 pub fn joint_ranges(model: &Model, overrides: &[RangeOverride]) -> Result<Vec<JointRange>> {
     let mut given: Vec<Option<&RangeOverride>> = vec![None; model.dof()];
     for o in overrides {
-        let v = model.variable_index(&o.joint)?;
+        let v = model.variable_id(&o.joint)?.index();
         if let Some(first) = given[v] {
             return Err(Error::InvalidArgument {
                 argument: format!(
@@ -279,7 +279,7 @@ pub fn range_needed(model: &Model, overrides: &[RangeOverride]) -> Option<String
         }
         let range = overrides
             .iter()
-            .find(|o| model.variable_index(&o.joint).ok() == Some(v))
+            .find(|o| model.variable_id(&o.joint).ok().map(|id| id.index()) == Some(v))
             .map(|o| (o.lower, o.upper))
             .or(var.limits.map(|l| (l.lower, l.upper)));
         let usable = match range {
