@@ -248,4 +248,84 @@ mod tests {
             assert_eq!(Target::from_name(t.name()), Some(t));
         }
     }
+
+    /// A crash file of `crashes/` (the fuzzer's reproducers, kept as
+    /// regression inputs once their bug is fixed).
+    fn crash(name: &str) -> String {
+        let path = format!("{}/crashes/{name}", env!("CARGO_MANIFEST_DIR"));
+        std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
+    }
+
+    fn refused_on_one_line(target: Target, name: &str) {
+        let outcome = run(target, &crash(name), "crashes/x");
+        assert_eq!(outcome, Outcome::Rejected, "{name}");
+    }
+
+    #[test]
+    fn ets_degree_sign_after_a_multibyte_character_is_an_error_not_a_panic() {
+        refused_on_one_line(Target::Ets, "ets_degree_sign_after_multibyte_char.txt");
+        assert_eq!(run(Target::Ets, "Rz(q1) Rx(90²°)", ""), Outcome::Rejected);
+        // Still read: a degree sign after a number.
+        assert_eq!(run(Target::Ets, "Rz(q1) Rx(90°)", ""), Outcome::Loaded);
+    }
+
+    #[test]
+    fn symbolic_parse_of_deep_parentheses_is_an_error_not_a_stack_overflow() {
+        assert_eq!(
+            run(
+                Target::Expr,
+                &crash("symbolic_parse_deep_parentheses.txt"),
+                ""
+            ),
+            Outcome::Rejected
+        );
+    }
+
+    #[test]
+    fn symbolic_parse_error_with_a_newline_in_the_token_is_one_line() {
+        let input = crash("symbolic_parse_error_message_with_newline.txt");
+        assert_eq!(run(Target::Expr, &input, ""), Outcome::Rejected);
+    }
+
+    #[test]
+    fn xacro_deeply_nested_elements_are_an_error_not_a_stack_overflow() {
+        refused_on_one_line(Target::Xacro, "xacro_deeply_nested_elements.xacro");
+    }
+
+    #[test]
+    fn xacro_xml_error_with_a_newline_in_the_token_is_one_line() {
+        refused_on_one_line(Target::Xacro, "xacro_error_message_with_newline.xacro");
+    }
+
+    #[test]
+    fn mjcf_fromto_whose_length_overflows_is_refused_at_load() {
+        refused_on_one_line(Target::Mjcf, "mjcf_fromto_overflow_exports_inf.xml");
+        let e = mjcf::load_str(
+            &crash("mjcf_fromto_overflow_exports_inf.xml"),
+            Some("m.xml"),
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(e.starts_with("m.xml:") && e.contains("fromto"), "{e}");
+    }
+
+    #[test]
+    fn model_file_error_with_a_newline_in_the_token_is_one_line() {
+        refused_on_one_line(
+            Target::ModelFile,
+            "model_file_error_message_with_newline.toml",
+        );
+    }
+
+    #[test]
+    fn model_file_name_with_xacro_syntax_is_refused_by_the_urdf_writer() {
+        let text = crash("model_file_name_with_xacro_syntax_exports_unloadable_urdf.toml");
+        let model = model_file::load_str(&text, "m.toml").unwrap();
+        let e = fwdkin::export::urdf::to_urdf(&model)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("${x}") && e.contains("xacro"), "{e}");
+        // And the fuzzer's contract holds: loaded, or refused — no finding.
+        assert_eq!(run(Target::ModelFile, &text, ""), Outcome::Loaded);
+    }
 }

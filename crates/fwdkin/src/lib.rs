@@ -101,6 +101,8 @@
 //! the converter, the library user), whose examples are run by the tests.
 #![cfg_attr(docsrs, feature(doc_cfg))]
 #![deny(missing_docs)]
+// The one `unsafe` call of the instruction-set dispatch lives in fwdkin-isa.
+#![forbid(unsafe_code)]
 
 pub mod analysis;
 pub mod batch;
@@ -135,7 +137,6 @@ pub mod random;
 pub mod serialize;
 pub mod sincos;
 pub mod symbolic;
-mod tree;
 pub mod workspace;
 
 pub use batch::{BatchFk, BatchJacobian};

@@ -56,8 +56,6 @@ const MODULES: &[(&str, Layer)] = &[
     ("model", Model),
     // Typed handles of a model's frames, links, joints and variables.
     ("ids", Model),
-    // The model's tree read downwards (an `impl Model` beside the model).
-    ("tree", Model),
     ("description", Description),
     ("frontend", FrontEnd),
     ("builtin", FrontEnd),
@@ -77,7 +75,7 @@ const MODULES: &[(&str, Layer)] = &[
     // Random configurations within the model's limits.
     ("random", BackEnd),
     // Serialisation of poses and results.
-    ("serde", BackEnd),
+    ("serialize", BackEnd),
 ];
 
 /// What the code of a module in layer `from` may not use.

@@ -23,6 +23,7 @@ use crate::pose::{norm, Pose, Vec3};
 use std::collections::HashMap;
 
 mod builder;
+mod tree;
 pub(crate) use builder::mimic_affine;
 pub use builder::{JointSpec, JointStart, ModelBuilder};
 

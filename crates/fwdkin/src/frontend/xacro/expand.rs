@@ -127,10 +127,11 @@ impl Expander {
             let v = self.text(v, scope, &e.at)?.to_text();
             attrs.push((n.clone(), v));
         }
+        // Macros can nest what they make deeper than the file is.
         if self.nesting >= MAX_ELEMENT_NESTING {
             return Err(self.error(
                 &e.at,
-                format!("elements nest more than {MAX_ELEMENT_NESTING} deep"),
+                format!("elements nested more than {MAX_ELEMENT_NESTING} deep"),
             ));
         }
         let mut children = Vec::new();

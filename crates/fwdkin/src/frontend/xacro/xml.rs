@@ -63,6 +63,15 @@ impl Lines {
 
 /// Parses `text` (file `file`) into its root element.
 pub(crate) fn parse(text: &str, file: &str) -> Result<Elem> {
+    // roxmltree, `convert` and the expansion all recurse once per level: the
+    // XML readers' linear pre-scan refuses a deeper document before any of them.
+    let max = super::expand::MAX_ELEMENT_NESTING;
+    if let Some(at) = crate::frontend::xml::too_deep(text, max) {
+        return Err(Error::Parse {
+            location: Location::from_offset(Some(file), text, at),
+            message: format!("elements nested more than {max} deep"),
+        });
+    }
     let doc = roxmltree::Document::parse(text).map_err(|e| {
         let p = e.pos();
         Error::Parse {
@@ -75,26 +84,6 @@ pub(crate) fn parse(text: &str, file: &str) -> Result<Elem> {
         }
     })?;
     let lines = Lines::new(text);
-    // `convert` and the expansion recurse once per level: refuse a document
-    // nested deeper than the expansion takes, in one pass, before either.
-    // Document order with a stack of open ancestors: amortised linear.
-    let mut open: Vec<roxmltree::NodeId> = Vec::new();
-    for n in doc.root().descendants().filter(|n| n.is_element()) {
-        let parent = n.parent_element().map(|p| p.id());
-        while open.last().is_some() && open.last().copied() != parent {
-            open.pop();
-        }
-        open.push(n.id());
-        if open.len() > super::expand::MAX_ELEMENT_NESTING {
-            return Err(Error::Parse {
-                location: Location::from_offset(Some(file), text, n.range().start),
-                message: format!(
-                    "elements nest more than {} deep",
-                    super::expand::MAX_ELEMENT_NESTING
-                ),
-            });
-        }
-    }
     Ok(convert(doc.root_element(), None, file, text, &lines))
 }
 

@@ -1,9 +1,6 @@
 //! The model's tree read downwards: the joints leaving each link.
-//!
-//! (An inherent `impl Model` kept beside the model's own file, which another
-//! change owns; it belongs with the model's queries in `model/mod.rs`.)
 
-use crate::model::Model;
+use super::Model;
 
 impl Model {
     /// The joints whose parent is each link, indexed by link (`[l]` lists
