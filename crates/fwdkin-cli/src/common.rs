@@ -189,7 +189,37 @@ pub fn out_str(text: &str) -> CmdResult {
 /// Prints `fwdkin: warning: MESSAGE` on stderr, with control and
 /// bidirectional characters escaped (messages quote names from model files).
 pub fn warn(message: &str) {
-    eprintln!("fwdkin: warning: {}", terminal_text(message));
+    eprintln!("fwdkin: warning: {}", terminal_text(&in_cli_words(message)));
+}
+
+/// The library names its options (`LoadOptions::xacro_args`); the command
+/// line has flags for them. One table, applied to every error and warning
+/// the command prints, so no library message needs to know the CLI.
+const LIBRARY_TO_CLI: &[(&str, &str)] = &[
+    ("the xacro argument ", "--xacro-arg "),
+    (" (LoadOptions::xacro_args)", ""),
+    (
+        "give a package path, LoadOptions::package_paths",
+        "give --package-path DIR",
+    ),
+    ("Options::substitute_params", "--subs"),
+    ("DeriveOptions::tolerance", "--tolerance"),
+    ("as MJCF (export::mjcf)", "as MJCF (--to mjcf)"),
+    ("notation dh:", "--notation dh:"),
+    ("notation mdh:", "--notation mdh:"),
+    ("notation poe:", "--notation poe:"),
+    ("the check '", "--check '"),
+];
+
+/// `message` with the library's option names replaced by the CLI's flags.
+pub fn in_cli_words(message: &str) -> String {
+    let mut out = message.to_string();
+    for (library, cli) in LIBRARY_TO_CLI {
+        if out.contains(library) {
+            out = out.replace(library, cli);
+        }
+    }
+    out
 }
 
 /// Flushes stdout at the end of a command: a write that failed in the

@@ -100,7 +100,7 @@ fn main() -> ExitCode {
             let interrupted = limits::interrupted();
             // One line, whatever the error says, with no control character
             // from a hostile name reaching the terminal.
-            let line = e.replace('\n', " ");
+            let line = common::in_cli_words(&e).replace('\n', " ");
             eprintln!("fwdkin: error: {}", fwdkin::escape::terminal_text(&line));
             // 128 + SIGINT, as a shell reports a command Ctrl-C stopped.
             if interrupted {

@@ -81,7 +81,7 @@ fn bench_text_names_each_measurement() {
         text.contains("batch, end-effector poses, 1 thread:"),
         "{text}"
     );
-    assert!(text.contains("end-effector (leaf) frames: tool"), "{text}");
+    assert!(text.contains("end-effector frames: tool"), "{text}");
 }
 
 #[test]

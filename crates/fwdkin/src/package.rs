@@ -47,7 +47,10 @@ impl fmt::Display for PackageNotFound {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "package '{}' not found (searched: ", self.package)?;
         if self.searched.is_empty() {
-            write!(f, "nowhere: give --package-path DIR")?;
+            write!(
+                f,
+                "nowhere: give a package path, LoadOptions::package_paths"
+            )?;
         }
         for (i, p) in self.searched.iter().take(12).enumerate() {
             if i > 0 {

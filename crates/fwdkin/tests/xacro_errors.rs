@@ -51,7 +51,8 @@ fn unknown_macros_parameters_and_args_suggest_the_intended_name() {
     );
     let e = err(&format!("{HEAD}<link name=\"$(arg nme)\"/></robot>"));
     assert!(
-        e.contains("undefined substitution argument 'nme'") && e.contains("--xacro-arg nme:=VALUE"),
+        e.contains("undefined substitution argument 'nme'")
+            && e.contains("xacro argument nme:=VALUE (LoadOptions::xacro_args)"),
         "{e}"
     );
     let e = err(&format!(

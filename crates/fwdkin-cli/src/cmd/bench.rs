@@ -4,7 +4,7 @@
 //! there are none; fixed seed) it times, as medians over repeated runs:
 //! single-configuration FK of every link and frame
 //! ([`fwdkin::Model::forward_kinematics`]), and batched FK of the
-//! end-effector (leaf) frames' poses ([`fwdkin::batch::BatchFk`]) on one
+//! end-effector frames' poses ([`fwdkin::batch::BatchFk`]) on one
 //! thread and on `--threads` threads.
 
 use crate::common::{CmdResult, Format};
@@ -245,7 +245,7 @@ pub fn run(args: Args) -> CmdResult {
             let shown: Vec<&str> = ee_names.iter().take(4).copied().collect();
             let more = ee_names.len().saturating_sub(shown.len());
             crate::outln!(
-                "end-effector (leaf) frames: {}{}",
+                "end-effector frames: {}{}",
                 shown.join(", "),
                 if more > 0 {
                     format!(" and {more} more")

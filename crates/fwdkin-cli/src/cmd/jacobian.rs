@@ -10,9 +10,10 @@ use serde_json::json;
 /// The axes the Jacobian's rows are written in (`--in`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum In {
-    /// The world (base) frame's axes.
+    /// The world (base) frame's axes, at the frame's origin
+    /// (`Reference::WorldAligned`, Pinocchio's LOCAL_WORLD_ALIGNED).
     Base,
-    /// The frame's own axes.
+    /// The frame's own axes (`Reference::Local`, Pinocchio's LOCAL).
     Frame,
 }
 
@@ -41,7 +42,8 @@ pub struct Args {
     /// The frame (default: the end effector).
     #[arg(long)]
     pub frame: Option<String>,
-    /// Axes of the rows: the base (world) frame's or the frame's own.
+    /// Axes of the rows: the base (world) frame's at the frame's origin
+    /// (Pinocchio's LOCAL_WORLD_ALIGNED) or the frame's own (LOCAL).
     #[arg(long = "in", value_enum, default_value_t = In::Base)]
     pub reference: In,
     /// The geometric Jacobian, or the analytical Jacobian of rpy or zyz angles.

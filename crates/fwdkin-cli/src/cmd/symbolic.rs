@@ -106,12 +106,8 @@ pub fn run(args: Args) -> CmdResult {
                 crate::limits::SYMBOLIC_TERMS.env
             )));
         }
-        // The library names its option; the CLI names its flag.
-        Err(e) => {
-            return Err(e
-                .to_string()
-                .replace("Options::substitute_params", "--subs"))
-        }
+        // The library names its option; the CLI's error path names its flag.
+        Err(e) => return Err(e.to_string()),
     };
     let out = match args.format {
         // Text is for a terminal: no control character of a name reaches it.

@@ -83,7 +83,7 @@ pub fn warnings(chain: &SerialChain, derived: &DhDerivation, tolerance: f64) -> 
                     "ill-conditioned DH table: row {} ({}) has {what} = {v:e} m, {:.0e} times the chain's size ({size:.3} m): \
                      the axes of {} and {} are nearly parallel ({angle:.1e} rad from parallel) or nearly meet; \
                      the table is exact in theory but loses digits in floating point \
-                     (a larger --tolerance treats them as parallel or meeting)",
+                     (a larger DeriveOptions::tolerance treats them as parallel or meeting)",
                     i + 1,
                     name(i),
                     v.abs() / size,

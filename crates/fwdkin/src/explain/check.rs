@@ -276,7 +276,7 @@ fn sample(model: &Model, fk: &SymbolicFk, rng: &mut Rng) -> (Vec<f64>, Vec<f64>)
 pub fn check(model: &Model, fk: &SymbolicFk, spec: &str) -> Result<Check> {
     let Some((entry, answer)) = spec.split_once('=') else {
         return Err(Error::InvalidArgument {
-            argument: format!("--check '{spec}'"),
+            argument: format!("the check '{spec}'"),
             reason: "expected ENTRY = EXPRESSION, e.g. 'px = l1*c1 + l2*c12'".into(),
         });
     };
@@ -287,7 +287,7 @@ pub fn check(model: &Model, fk: &SymbolicFk, spec: &str) -> Result<Check> {
     // Columns count in the whole spec, as the user typed it.
     let at = |e: Error| match e {
         Error::Parse { location, message } => Error::InvalidArgument {
-            argument: format!("--check '{spec}'"),
+            argument: format!("the check '{spec}'"),
             reason: format!("column {}: {message}", location.column + before),
         },
         e => e,

@@ -390,19 +390,19 @@ pub fn group(
         None => Notation::General,
         Some(Notation::StandardDh) if !standard => {
             return Err(Error::unsupported(
-                "--notation dh",
+                "notation dh",
                 format!("the chain to '{frame}' is not a standard DH table"),
             ))
         }
         Some(Notation::ModifiedDh) if !modified => {
             return Err(Error::unsupported(
-                "--notation mdh",
+                "notation mdh",
                 format!("the chain to '{frame}' is not a modified DH table"),
             ))
         }
         Some(Notation::Poe) if !poe => {
             return Err(Error::unsupported(
-                "--notation poe",
+                "notation poe",
                 format!("the chain to '{frame}' has an origin that is not a pure translation"),
             ))
         }

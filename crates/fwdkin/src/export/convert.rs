@@ -63,7 +63,7 @@ pub fn convert_with_warnings(
     // Names come from the user's file: quoted and escaped as TOML basic
     // strings, so no newline or other control character ends the comment.
     let origin = format!(
-        "# {} of {}, the chain of {joints} joint{} from the root to {}, written by fwdkin convert\n",
+        "# {} of {}, the chain of {joints} joint{} from the root to {}, written by fwdkin\n",
         match target {
             Target::Dh => "Standard DH table",
             Target::Mdh => "Modified DH table",

@@ -82,7 +82,7 @@ pub fn to_urdf_with_warnings(model: &Model) -> Result<(String, Vec<String>)> {
         return Err(crate::Error::unsupported(
             format!("joint '{}' is a {} joint", j.name, j.joint_type.name()),
             "URDF has no joint with a quaternion (its q would change), \
-             so the model cannot be written as URDF; write it as MJCF (--to mjcf) instead",
+             so the model cannot be written as URDF; write it as MJCF (export::mjcf) instead",
         ));
     }
     let (mimics, warnings) = equality_mimics(model);

@@ -754,7 +754,7 @@ impl Expander {
             "arg" => self.args.get(rest).cloned().ok_or_else(|| {
                 let known: Vec<&String> = self.args.keys().collect();
                 let hint = super::suggest(rest, known.into_iter()).map(|s| format!(" (did you mean '{s}'?)")).unwrap_or_default();
-                self.error(at, format!("undefined substitution argument '{rest}': give it with --xacro-arg {rest}:=VALUE or declare <xacro:arg name=\"{rest}\" default=\"...\"/>{hint}"))
+                self.error(at, format!("undefined substitution argument '{rest}': give it as the xacro argument {rest}:=VALUE (LoadOptions::xacro_args) or declare <xacro:arg name=\"{rest}\" default=\"...\"/>{hint}"))
             }),
             "find" => {
                 let near = self.files.last().cloned();
