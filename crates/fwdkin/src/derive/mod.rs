@@ -10,7 +10,7 @@
 pub mod chain;
 pub mod conditioning;
 pub mod dh;
-pub mod line;
+mod line;
 
 pub use chain::{default_end, ChainJoint, SerialChain};
 pub use dh::{DeriveOptions, DhDerivation};

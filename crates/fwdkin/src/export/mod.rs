@@ -12,6 +12,6 @@ pub mod convert;
 pub mod dh;
 pub mod ets;
 pub mod mjcf;
-pub mod numbers;
+pub(crate) mod numbers;
 pub mod poe;
 pub mod urdf;

@@ -30,7 +30,7 @@
 mod chain;
 mod codegen;
 mod parse;
-pub mod poly;
+mod poly;
 mod print;
 mod simplify;
 

@@ -25,10 +25,10 @@
 //! assert!((area - 4.0 * std::f64::consts::PI).abs() < 0.05 * 4.0 * std::f64::consts::PI);
 //! ```
 
-pub mod occupancy;
+pub(crate) mod occupancy;
 pub mod plane;
 mod sampling;
-pub mod sobol;
+pub(crate) mod sobol;
 
 pub use sampling::{joint_ranges, range_needed, JointRange, Method, RangeOverride};
 
