@@ -211,3 +211,37 @@ fn params_chain_is_valued_in_dependency_order() {
         p.translation[0]
     );
 }
+
+/// A TOML model with `n` frames, each on the one before.
+fn chained_frames(n: usize) -> String {
+    let mut text = String::from("ets = \"Rz(q1) Tx(1)\"\n");
+    let mut parent = "tool".to_string();
+    for i in 0..n {
+        text.push_str(&format!(
+            "[[frames]]\nname = \"f{i}\"\nparent = \"{parent}\"\nxyz = [0.001, 0, 0]\n"
+        ));
+        parent = format!("f{i}");
+    }
+    text
+}
+
+#[test]
+fn chained_frames_load_in_linear_time_not_quadratic() {
+    // The loader asked `frame_id(name).is_ok()` per frame, and a miss built
+    // the list of every known name: 10⁴ chained frames took 4 s. The ratio
+    // of two sizes 10× apart tells linear (≈10) from quadratic (≈100).
+    let time = |n: usize| {
+        let text = chained_frames(n);
+        let start = std::time::Instant::now();
+        let m = fwdkin::frontend::model_file::load_str(&text, "frames.toml").unwrap();
+        let t = start.elapsed().as_secs_f64();
+        let last = m
+            .frame_pose(&[0.0], format!("f{}", n - 1).as_str())
+            .unwrap();
+        // Every frame 1 mm further along x from the tool at x = 1.
+        assert!((last.translation[0] - (1.0 + 0.001 * n as f64)).abs() < 1e-9);
+        t
+    };
+    let (small, large) = (time(1_000), time(10_000));
+    assert!(large < 40.0 * small.max(1e-4), "{small} s, {large} s");
+}

@@ -911,7 +911,7 @@ impl Cx<'_> {
             let s = f.get_ref();
             let placement = self.placement(&s.xyz, &s.rpy, &s.matrix, unbound)?;
             let name = s.name.get_ref();
-            if model.frame_id(name).is_ok() {
+            if model.has_frame(name) {
                 return self.err(s.name.span(), format!("frame '{name}' already exists"));
             }
             let (parent, placement) =
@@ -941,6 +941,9 @@ fn collapse_chain(
     unbound: &[String],
 ) -> (String, ConstTransform) {
     let keep = (parent.to_string(), placement.clone());
+    if !model.has_frame(parent) {
+        return keep;
+    }
     let Ok(f) = model.frame_id(parent) else {
         return keep;
     };
@@ -954,12 +957,12 @@ fn collapse_chain(
     // (with_frame looks for a frame first): then only if that frame sits at
     // the link's origin.
     let link = &model.links()[pf.link].name;
-    let link_is_safe = match model.frame_id(link) {
-        Ok(lf) => {
+    let link_is_safe = match model.has_frame(link).then(|| model.frame_id(link)) {
+        Some(Ok(lf)) => {
             let lf = &model.frames()[lf.index()];
             lf.link == pf.link && lf.placement.is_identity()
         }
-        Err(_) => true,
+        _ => true,
     };
     if !link_is_safe {
         return keep;

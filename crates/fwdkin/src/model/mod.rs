@@ -644,6 +644,14 @@ impl Model {
             })
     }
 
+    /// Whether the model has a frame called `name` (a hash lookup: unlike a
+    /// failed [`Model::frame_id`], it builds no list of the known names, so
+    /// a loader adding 10⁴ frames stays linear).
+    #[must_use]
+    pub fn has_frame(&self, name: &str) -> bool {
+        self.frame_index.contains_key(name)
+    }
+
     /// The frame given by id or name.
     pub fn frame(&self, frame: impl IntoFrameId) -> Result<&Frame> {
         let f = frame.into_frame_id(self)?;

@@ -257,7 +257,7 @@ pub(super) fn build(files: &Files, name: &str, world: &RawBody) -> Result<(Model
     // another frame's, is left out: the real name wins.
     let aliases: Vec<(String, usize)> = aliases
         .into_iter()
-        .filter(|(alias, _)| model.frame_id(alias).is_err())
+        .filter(|(alias, _)| !model.has_frame(alias))
         .filter_map(|(alias, f)| model.frame_id(&f).ok().map(|i| (alias, i.index())))
         .collect();
     let model = model.with_frame_aliases(aliases)?;
