@@ -24,11 +24,8 @@ pub fn load_options() -> &'static fwdkin::LoadOptions {
 /// Loads `MODEL` (a URDF, xacro, MJCF or `.toml` path, or `builtin:NAME`).
 /// The front end's warnings (a URDF joint without `<limit>`) go to stderr.
 pub fn load_model(spec: &str) -> Result<fwdkin::Model, String> {
-    let loaded = fwdkin::load_with_options(spec, load_options()).map(|(model, warnings)| {
-        for w in warnings {
-            eprintln!("fwdkin: {}", fwdkin::escape::terminal_text(&w));
-        }
-        model
+    let loaded = fwdkin::load_with_options(spec, load_options()).inspect(|model| {
+        model.diagnostics().iter().for_each(print_diagnostic);
     });
     loaded.map_err(|e| {
         // `fwdkin fk scara` most likely means the built-in.
@@ -184,6 +181,12 @@ pub fn out_str(text: &str) -> CmdResult {
         .lock()
         .write_all(fwdkin::escape::stdout_text(text).as_bytes())
         .map_err(write_error)
+}
+
+/// Prints a library diagnostic on stderr, `fwdkin: file:line:column: warning:
+/// MESSAGE` (escaped as [`warn`] does).
+pub fn print_diagnostic(d: &fwdkin::Diagnostic) {
+    eprintln!("fwdkin: {}", terminal_text(&d.to_string()));
 }
 
 /// Prints `fwdkin: warning: MESSAGE` on stderr, with control and

@@ -87,8 +87,7 @@ pub fn run(target: Target, input: &str, seed_path: &str) -> Outcome {
         Target::Urdf => urdf::load_str(input, Some("fuzz.urdf")),
         Target::Mjcf => mjcf::load_str(input, Some("fuzz.xml")),
         Target::Xacro => xacro::expand_str(input, seed_path, &LoadOptions::default())
-            .and_then(|x| xacro::load_expansion(&x, seed_path))
-            .map(|(m, _)| m),
+            .and_then(|x| xacro::load_expansion(&x, seed_path)),
         Target::ModelFile => model_file::load_str(input, "fuzz.toml"),
         Target::Ets => EtsChain::parse("fuzz", input).and_then(|c| c.to_model()),
         Target::Expr => return run_expr(input),
@@ -133,7 +132,7 @@ fn check_model(model: &Model) -> Outcome {
     // What loads can be written out and read again. The export may turn
     // variables into mimics (an MJCF joint equality becomes a URDF <mimic>),
     // so the variables read back are some of the model's, none new.
-    if let Ok(text) = fwdkin::export::urdf::to_urdf(model) {
+    if let Ok(fwdkin::export::Written { text, .. }) = fwdkin::export::urdf::to_urdf(model) {
         match urdf::load_str(&text, Some("exported.urdf")) {
             Ok(back) => {
                 let names = model.variable_names();

@@ -71,10 +71,10 @@ pub fn warn(py: Python<'_>, category: &Bound<'_, PyAny>, message: &str) -> PyRes
 }
 
 /// Issues the front end's load warnings as `fwdkin.LoadWarning`s.
-pub fn warn_load(py: Python<'_>, warnings: &[String]) -> PyResult<()> {
+pub fn warn_load(py: Python<'_>, diagnostics: &[fwdkin::Diagnostic]) -> PyResult<()> {
     let category = py.get_type::<LoadWarning>();
-    for w in warnings {
-        warn(py, category.as_any(), w)?;
+    for d in diagnostics {
+        warn(py, category.as_any(), &d.to_string())?;
     }
     Ok(())
 }

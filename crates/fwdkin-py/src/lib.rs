@@ -47,9 +47,8 @@ fn load(
         .into_iter()
         .map(|p| p.to_string_lossy().into_owned())
         .collect();
-    let (model, warnings) =
-        tools::load(&spec, xacro_args.clone(), package_paths.clone()).map_err(to_py)?;
-    warn_load(py, &warnings)?;
+    let model = tools::load(&spec, xacro_args.clone(), package_paths.clone()).map_err(to_py)?;
+    warn_load(py, model.diagnostics())?;
     // A URDF file pickles as its text (no file needed to unpickle); other
     // files by their absolute path and options.
     if tools::is_urdf_file(&spec) {

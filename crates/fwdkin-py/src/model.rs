@@ -95,8 +95,8 @@ impl PyModel {
     #[staticmethod]
     #[pyo3(signature = (text, file_name=None))]
     fn from_urdf_string(py: Python<'_>, text: &str, file_name: Option<&str>) -> PyResult<PyModel> {
-        let (model, warnings) = tools::from_urdf_string(text, file_name).map_err(to_py)?;
-        warn_load(py, &warnings)?;
+        let model = tools::from_urdf_string(text, file_name).map_err(to_py)?;
+        warn_load(py, model.diagnostics())?;
         let args = PyTuple::new(
             py,
             [
@@ -636,10 +636,13 @@ impl PyModel {
     ///
     /// The model in another description: "dh", "mdh", "poe" or "ets" (the
     /// serial chain to `frame`, as a TOML model file or, with format="text",
-    /// as a table), or "urdf" (the whole model).
+    /// as a table), or "urdf" (the whole model). What the target cannot
+    /// hold (an equality URDF has no form for, an ill-conditioned DH table)
+    /// is issued as a `UserWarning`.
     #[pyo3(signature = (to, frame=None, *, format=None, tolerance=1e-9))]
     fn convert(
         &self,
+        py: Python<'_>,
         to: &str,
         frame: Option<&str>,
         format: Option<&str>,
@@ -665,7 +668,12 @@ impl PyModel {
                 "format applies to dh, mdh, poe and ets; to='urdf' writes the whole model as URDF",
             ));
         }
-        tools::convert(&self.model, to, frame, text, tolerance).map_err(to_py)
+        let written = tools::convert(&self.model, to, frame, text, tolerance).map_err(to_py)?;
+        let category = py.get_type::<pyo3::exceptions::PyUserWarning>();
+        for d in &written.diagnostics {
+            crate::errors::warn(py, category.as_any(), &d.to_string())?;
+        }
+        Ok(written.text)
     }
 
     /// analyze(task=None, frame=None, *, samples=64, seed=0x5EEDC0DE, singularities=False) -> dict

@@ -11,15 +11,13 @@ use fwdkin::symbolic::Language;
 use fwdkin::workspace::{self, Method, RangeOverride};
 use fwdkin::{Error, JointType, LoadOptions, Model, Pose, Result};
 
-/// A model and the front end's warnings.
-pub type Loaded = (Model, Vec<String>);
-
-/// `fwdkin::load_with_options`: `builtin:NAME` or a URDF, xacro, MJCF or TOML file.
+/// `fwdkin::load_with_options`: `builtin:NAME` or a URDF, xacro, MJCF or TOML
+/// file (its warnings in [`Model::diagnostics`]).
 pub fn load(
     spec: &str,
     xacro_args: Vec<(String, String)>,
     package_paths: Vec<String>,
-) -> Result<Loaded> {
+) -> Result<Model> {
     let options = LoadOptions {
         xacro_args,
         package_paths: package_paths.into_iter().map(Into::into).collect(),
@@ -33,8 +31,8 @@ pub fn is_urdf_file(spec: &str) -> bool {
 }
 
 /// A URDF from a string; `file_name` is named in errors.
-pub fn from_urdf_string(text: &str, file_name: Option<&str>) -> Result<Loaded> {
-    fwdkin::frontend::urdf::load_str_with_warnings(text, file_name)
+pub fn from_urdf_string(text: &str, file_name: Option<&str>) -> Result<Model> {
+    fwdkin::frontend::urdf::load_str(text, file_name)
 }
 
 /// One row of a DH table as given: θ, d, a, α, and the joint type.
@@ -204,14 +202,14 @@ pub fn symbolic(
 }
 
 /// The model in another description (`dh`, `mdh`, `poe`, `ets` as TOML or
-/// text; `urdf` for the whole model).
+/// text; `urdf` for the whole model), with what it could not hold.
 pub fn convert(
     model: &Model,
     to: &str,
     frame: Option<&str>,
     text: bool,
     tolerance: f64,
-) -> Result<String> {
+) -> Result<fwdkin::export::Written> {
     let target = match to {
         "urdf" => {
             if frame.is_some() || text {

@@ -107,6 +107,7 @@ pub mod batch;
 pub mod builtin;
 pub mod derive;
 pub mod description;
+pub mod diagnostic;
 pub mod dispatch;
 pub mod elementary;
 pub mod error;
@@ -139,6 +140,7 @@ mod tree;
 pub mod workspace;
 
 pub use batch::{BatchFk, BatchJacobian};
+pub use diagnostic::{Diagnostic, Severity};
 pub use dispatch::isa;
 pub use error::{Error, Location, Result};
 pub use fk::Data;
@@ -159,9 +161,11 @@ const _: () = {
 };
 
 /// Loads a model from a specification: `builtin:NAME`, or a file — a URDF,
-/// a xacro file (`*.xacro`), an MJCF file or a TOML model file.
+/// a xacro file (`*.xacro`), an MJCF file or a TOML model file. What the
+/// front end tolerated (a URDF revolute joint without `<limit>`) is in the
+/// model's [`Model::diagnostics`].
 pub fn load(spec: &str) -> Result<Model> {
-    load_with_warnings(spec).map(|(model, _)| model)
+    load_with_options(spec, &LoadOptions::default())
 }
 
 /// The description formats a model file can be in.
@@ -232,12 +236,6 @@ fn sniff_root_element(path: &str) -> Option<String> {
     (!local.is_empty()).then(|| local.to_string())
 }
 
-/// As [`load`], with the warnings the front end gave (one line each, e.g. a
-/// URDF revolute joint without `<limit>`, `file:line:column: warning: ...`).
-pub fn load_with_warnings(spec: &str) -> Result<(Model, Vec<String>)> {
-    load_with_options(spec, &LoadOptions::default())
-}
-
 /// How model files are read: the arguments of a xacro file and where ROS
 /// packages are (see [`package`]).
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -249,16 +247,16 @@ pub struct LoadOptions {
     pub package_paths: Vec<std::path::PathBuf>,
 }
 
-/// As [`load_with_warnings`], with xacro arguments and package folders.
-pub fn load_with_options(spec: &str, options: &LoadOptions) -> Result<(Model, Vec<String>)> {
+/// As [`load`], with xacro arguments and package folders.
+pub fn load_with_options(spec: &str, options: &LoadOptions) -> Result<Model> {
     if let Some(name) = spec.strip_prefix("builtin:") {
-        return builtin::load(name).map(|m| (m, Vec::new()));
+        return builtin::load(name);
     }
     match detect_format(spec) {
-        FileFormat::Urdf => frontend::urdf::load_file_with_warnings(spec),
+        FileFormat::Urdf => frontend::urdf::load_file(spec),
         FileFormat::Xacro => frontend::xacro::load_file_with_options(spec, options),
-        FileFormat::Mjcf => frontend::mjcf::load_file_with_warnings(spec),
-        FileFormat::Toml => frontend::model_file::load_file_with_warnings(spec),
+        FileFormat::Mjcf => frontend::mjcf::load_file(spec),
+        FileFormat::Toml => frontend::model_file::load_file(spec),
     }
 }
 

@@ -399,9 +399,14 @@ const COUPLED: &str = r#"<mujoco><compiler angle="radian"/><worldbody>
 fn a_linear_joint_equality_becomes_a_urdf_mimic() {
     let m = fwdkin::frontend::mjcf::load_str(COUPLED, None).unwrap();
     assert_eq!(m.equalities().len(), 2);
-    let (urdf, warnings) = fwdkin::export::urdf::to_urdf_with_warnings(&m).unwrap();
+    let written = fwdkin::export::urdf::to_urdf(&m).unwrap();
+    let (urdf, warnings) = (written.text, written.diagnostics);
     assert!(
-        warnings.len() == 1 && warnings[0].contains("weld"),
+        warnings.len() == 1
+            && warnings[0].severity == fwdkin::Severity::Warning
+            && warnings[0].location.is_none()
+            && warnings[0].subject.contains("weld")
+            && warnings[0].message.contains("weld"),
         "{warnings:?}"
     );
     let back = fwdkin::frontend::urdf::load_str(&urdf, None).unwrap();

@@ -95,7 +95,7 @@ fn puma560_from_its_poe_ets_and_urdf_forms_gives_the_textbook_table() {
     let chain = SerialChain::extract(&puma, None).unwrap();
     let from_poe = poe::from_chain(&chain).to_model().unwrap();
     let from_ets = ets::ets_chain(&chain).unwrap().to_model().unwrap();
-    let urdf_text = fwdkin::export::urdf::to_urdf(&puma).unwrap();
+    let urdf_text = fwdkin::export::urdf::to_urdf(&puma).unwrap().text;
     let from_urdf = fwdkin::frontend::urdf::load_str(&urdf_text, None).unwrap();
     for m in [from_poe, from_ets, from_urdf] {
         let t = SerialChain::extract(&m, None)

@@ -47,6 +47,8 @@ const MODULES: &[(&str, Layer)] = &[
     ("expr", Core),
     ("elementary", Core),
     ("error", Core),
+    // Warnings and notes with their locations (imports only error's Location).
+    ("diagnostic", Core),
     ("escape", Core),
     ("interop", Core),
     ("input", Core),

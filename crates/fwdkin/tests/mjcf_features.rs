@@ -165,11 +165,11 @@ fn keyframes_equalities_and_welded_bodies_of_the_panda() {
         Some(("finger_joint1".into(), "finger_joint2".into(), 0.0, 1.0))
     );
     assert!(
-        p.warnings
-            .iter()
-            .any(|w| w.contains("panda.xml:108:5: warning: <equality> joint")),
+        p.model.diagnostics().iter().any(|w| w
+            .to_string()
+            .contains("panda.xml:108:5: warning: <equality> joint")),
         "{:?}",
-        p.warnings
+        p.model.diagnostics()
     );
     // link8 and hand have no joint: welded, their frames kept (MuJoCo would fuse them).
     let m = &p.model;

@@ -634,7 +634,12 @@ fn urdf_wrapper_passes_on_the_urdf_warnings() {
     .unwrap();
     let toml = dir.join("arm.toml");
     std::fs::write(&toml, "urdf = \"arm.urdf\"\n").unwrap();
-    let (model, warnings) = fwdkin::load_with_warnings(toml.to_str().unwrap()).unwrap();
+    let model = fwdkin::load(toml.to_str().unwrap()).unwrap();
+    let warnings: Vec<String> = model
+        .diagnostics()
+        .iter()
+        .map(ToString::to_string)
+        .collect();
     std::fs::remove_dir_all(&dir).ok();
     assert_eq!(model.dof(), 1);
     assert_eq!(warnings.len(), 1, "{warnings:?}");

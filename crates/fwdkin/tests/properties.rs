@@ -339,7 +339,7 @@ proptest! {
         let (model, text) = load(&c);
         let names = frame_names(&c);
         // URDF and MJCF keep the links' names: every frame is compared.
-        let as_urdf = fwdkin::export::urdf::to_urdf(&model).unwrap();
+        let as_urdf = fwdkin::export::urdf::to_urdf(&model).unwrap().text;
         let from_urdf = urdf::load_str(&as_urdf, None).unwrap();
         let as_mjcf = fwdkin::export::mjcf::to_mjcf(&model).unwrap();
         let from_mjcf = mjcf::load_str(&as_mjcf, None)
@@ -357,7 +357,8 @@ proptest! {
         // The convert targets write the chain's end as `tool`, joints in chain order.
         for target in [Target::Dh, Target::Mdh, Target::Poe, Target::Ets] {
             let toml = convert(&model, target, None, Output::Toml, &Default::default())
-                .unwrap_or_else(|e| panic!("{target:?}: {e}\n{text}"));
+                .unwrap_or_else(|e| panic!("{target:?}: {e}\n{text}"))
+                .text;
             let back = model_file::load_str(&toml, "converted.toml")
                 .unwrap_or_else(|e| panic!("{target:?} does not load back: {e}\n{toml}"));
             prop_assert_eq!(back.dof(), c.joints.len());

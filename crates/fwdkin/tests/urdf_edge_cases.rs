@@ -11,7 +11,13 @@ use fwdkin::{Model, Pose};
 fn load(name: &str) -> (Model, Vec<String>) {
     let path = support::data(&format!("urdf/{name}"));
     let text = std::fs::read_to_string(path).unwrap();
-    urdf::load_str_with_warnings(&text, Some(name)).unwrap()
+    let model = urdf::load_str(&text, Some(name)).unwrap();
+    let warnings = model
+        .diagnostics()
+        .iter()
+        .map(ToString::to_string)
+        .collect();
+    (model, warnings)
 }
 
 /// `Rz(yaw)·Ry(pitch)·Rx(roll)` written out entry by entry.

@@ -15,9 +15,10 @@ use fwdkin::{Model, ModelBuilder, Pose};
 /// Exports `model`, loads the text back, and checks every frame's pose at
 /// the zero configuration and 20 random ones. Returns the loaded model.
 fn round_trip(model: &Model, tol: f64) -> Model {
-    let text = to_urdf(model).unwrap();
-    let (back, warnings) = urdf::load_str_with_warnings(&text, Some("exported.urdf"))
+    let text = to_urdf(model).unwrap().text;
+    let back = urdf::load_str(&text, Some("exported.urdf"))
         .unwrap_or_else(|e| panic!("{}: {e}\n{text}", model.name()));
+    let warnings = back.diagnostics();
     assert_eq!(back.name(), model.name());
     assert_eq!(back.variable_names(), model.variable_names(), "{text}");
     // fwdkin's own output loads without a single warning.
@@ -248,7 +249,7 @@ fn every_joint_type_offset_flip_mimic_and_frame_exports_to_the_same_fk() {
         ]
     );
     let back = round_trip(&model, 1e-12);
-    let text = to_urdf(&model).unwrap();
+    let text = to_urdf(&model).unwrap().text;
     assert!(
         text.contains("<robot name=\"every&lt;thing&gt;&amp;\">"),
         "{text}"
@@ -350,7 +351,7 @@ fn every_robot_round_trips_to_an_equivalent_urdf() {
             }
         }
         // And writing the loaded-back model gives the same joints again.
-        let twice = to_urdf(&back).unwrap();
+        let twice = to_urdf(&back).unwrap().text;
         let again = urdf::load_str(&twice, None).unwrap();
         assert_eq!(again.joints(), back.joints(), "{file}");
     }

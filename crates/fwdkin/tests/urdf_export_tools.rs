@@ -35,9 +35,10 @@ fn every_model() -> Vec<Model> {
 #[test]
 fn every_export_loads_back_without_warnings() {
     for model in every_model() {
-        let text = to_urdf(&model).unwrap();
-        let (_, warnings) = fwdkin::frontend::urdf::load_str_with_warnings(&text, Some("out.urdf"))
+        let text = to_urdf(&model).unwrap().text;
+        let back = fwdkin::frontend::urdf::load_str(&text, Some("out.urdf"))
             .unwrap_or_else(|e| panic!("{}: {e}", model.name()));
+        let warnings = back.diagnostics();
         assert!(warnings.is_empty(), "{}: {warnings:?}", model.name());
     }
 }
@@ -51,7 +52,7 @@ fn check_urdf_accepts_every_export() {
     let models = every_model();
     for (i, model) in models.iter().enumerate() {
         let path = dir.join(format!("{i:02}.urdf"));
-        std::fs::write(&path, to_urdf(model).unwrap()).unwrap();
+        std::fs::write(&path, to_urdf(model).unwrap().text).unwrap();
         let out = std::process::Command::new("check_urdf")
             .arg(&path)
             .output()

@@ -136,7 +136,7 @@ fn thousands_of_mutated_robots_never_panic() {
                         .unwrap();
                     assert!(data.o_m_frame.iter().all(|p| p.is_finite()));
                     // What loads can be written and loads again.
-                    let text = fwdkin::export::urdf::to_urdf(&m).unwrap();
+                    let text = fwdkin::export::urdf::to_urdf(&m).unwrap().text;
                     let back = urdf::load_str(&text, None).unwrap();
                     assert_eq!(back.variable_names(), m.variable_names());
                 })

@@ -91,7 +91,7 @@ fn assert_same_as_python_xacro(entry: &str, expected: &str) {
     );
 
     // FK of fwdkin's expansion equals FK of Python xacro's output.
-    let (m1, _) = fwdkin::frontend::xacro::load_expansion(&mine, entry).unwrap();
+    let m1 = fwdkin::frontend::xacro::load_expansion(&mine, entry).unwrap();
     // A literal `${` (written `$${`) would read as an unexpanded xacro file
     // to the plain URDF reader; it sits in no kinematic element.
     let plain = theirs.replace("${", "{");
@@ -135,8 +135,8 @@ fn abb_irb2400_expands_as_python_xacro_does() {
 fn abb_irb2400_finds_its_sibling_package_without_a_package_path() {
     // The search up from the file finds abb_resources beside abb_irb2400_support.
     let path = data("abb/abb_irb2400_support/urdf/irb2400_12_155.xacro");
-    let (model, warnings) = fwdkin::load_with_options(&path, &LoadOptions::default()).unwrap();
-    assert!(warnings.is_empty(), "{warnings:?}");
+    let model = fwdkin::load_with_options(&path, &LoadOptions::default()).unwrap();
+    assert!(model.diagnostics().is_empty(), "{:?}", model.diagnostics());
     assert_eq!(model.dof(), 6);
     // tool0 at q = 0: x = 0.1 + 0.755 + 0.085, z = 0.615 + 0.705 + 0.135.
     let t = model.frame_pose(&[0.0; 6], "tool0").unwrap();
@@ -151,7 +151,7 @@ fn demo_package_loads_through_fwdkin_load_with_args() {
     let mut o = options();
     o.xacro_args.push(("prefix".into(), "right_".into()));
     o.xacro_args.push(("with_gripper".into(), "false".into()));
-    let (model, _) =
+    let model =
         fwdkin::load_with_options(&data("demo_description/urdf/demo.urdf.xacro"), &o).unwrap();
     assert!(model.frame_id("right_tool0").is_ok());
     assert!(model.frame_id("right_finger_1").is_err());

@@ -23,7 +23,11 @@ fn problems(spec: &str) -> Vec<Problem> {
     let options = common::load_options();
     if spec.starts_with("builtin:") {
         return match fwdkin::load_with_options(spec, options) {
-            Ok((_, warnings)) => warnings.iter().map(|w| Problem::from_warning(w)).collect(),
+            Ok(model) => model
+                .diagnostics()
+                .iter()
+                .map(Problem::from_diagnostic)
+                .collect(),
             Err(e) => vec![Problem::from_error(e)],
         };
     }
@@ -44,7 +48,11 @@ fn problems(spec: &str) -> Vec<Problem> {
 
 fn load_problems(spec: &str) -> Vec<Problem> {
     match fwdkin::load_with_options(spec, common::load_options()) {
-        Ok((_, warnings)) => warnings.iter().map(|w| Problem::from_warning(w)).collect(),
+        Ok(model) => model
+            .diagnostics()
+            .iter()
+            .map(Problem::from_diagnostic)
+            .collect(),
         Err(e) => vec![Problem::from_error(e)],
     }
 }

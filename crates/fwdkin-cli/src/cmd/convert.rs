@@ -5,7 +5,7 @@
 
 use crate::common::{self, CmdResult};
 use fwdkin::derive::DeriveOptions;
-use fwdkin::export::convert::{convert_with_warnings, Output, Target};
+use fwdkin::export::convert::{convert, Output, Target};
 
 /// The description to write (`--to`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -76,13 +76,13 @@ pub fn run(args: Args) -> CmdResult {
         ConvertFormat::Text => Output::Text,
         ConvertFormat::Json => return chain_json(&args, &model, target, &options),
     };
-    let (text, warnings) =
-        convert_with_warnings(&model, target, args.frame.as_deref(), output, &options)
-            .map_err(|e| e.to_string())?;
-    for w in warnings {
-        common::warn(&w);
-    }
-    common::out_str(&text)
+    let written = convert(&model, target, args.frame.as_deref(), output, &options)
+        .map_err(|e| e.to_string())?;
+    written
+        .diagnostics
+        .iter()
+        .for_each(common::print_diagnostic);
+    common::out_str(&written.text)
 }
 
 /// `--to urdf` and `--to mjcf`: the whole model (both hold trees, so no chain is picked).
@@ -98,23 +98,23 @@ fn whole_model(args: &Args) -> CmdResult {
         ));
     }
     let model = common::load_model(&args.model)?;
-    let (text, warnings) = if args.to == To::Mjcf {
-        (fwdkin::export::mjcf::to_mjcf(&model), Vec::new())
+    let written = if args.to == To::Mjcf {
+        fwdkin::export::mjcf::to_mjcf(&model).map(|text| fwdkin::export::Written {
+            text,
+            diagnostics: Vec::new(),
+        })
     } else {
-        match fwdkin::export::urdf::to_urdf_with_warnings(&model) {
-            Ok((text, warnings)) => (Ok(text), warnings),
-            Err(e) => (Err(e), Vec::new()),
-        }
+        fwdkin::export::urdf::to_urdf(&model)
     };
-    let text = text.map_err(|e| e.to_string())?;
+    let fwdkin::export::Written { text, diagnostics } = written.map_err(|e| e.to_string())?;
+    // JSON lists the messages (an export's diagnostics have no location).
+    let warnings: Vec<&str> = diagnostics.iter().map(|d| d.message.as_str()).collect();
     if json {
         let to = format.to_ascii_lowercase();
         let out = serde_json::json!({"model": model.name(), "to": to, "file": text, "warnings": warnings});
         return common::out_str(&format!("{out}\n"));
     }
-    for w in &warnings {
-        common::warn(w);
-    }
+    diagnostics.iter().for_each(common::print_diagnostic);
     common::out_str(&text)
 }
 
@@ -129,13 +129,14 @@ fn chain_json(
 ) -> CmdResult {
     use serde_json::{json, Value};
     let frame = args.frame.as_deref();
-    let (file, warnings) = convert_with_warnings(model, target, frame, Output::Toml, options)
-        .map_err(|e| e.to_string())?;
-    let (text, _) = convert_with_warnings(model, target, frame, Output::Text, options)
-        .map_err(|e| e.to_string())?;
-    for w in &warnings {
-        common::warn(w);
-    }
+    let written =
+        convert(model, target, frame, Output::Toml, options).map_err(|e| e.to_string())?;
+    let (file, diagnostics) = (written.text, written.diagnostics);
+    let warnings: Vec<&str> = diagnostics.iter().map(|d| d.message.as_str()).collect();
+    let text = convert(model, target, frame, Output::Text, options)
+        .map_err(|e| e.to_string())?
+        .text;
+    diagnostics.iter().for_each(common::print_diagnostic);
     let chain = fwdkin::derive::SerialChain::extract(model, frame).map_err(|e| e.to_string())?;
     let to = match target {
         Target::Dh => "dh",

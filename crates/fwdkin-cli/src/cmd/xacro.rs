@@ -26,8 +26,6 @@ pub fn run(args: Args) -> CmdResult {
     }
     let expansion =
         fwdkin::frontend::xacro::expand_file(&args.file, &options).map_err(|e| e.to_string())?;
-    for w in &expansion.warnings {
-        eprintln!("fwdkin: {}", fwdkin::escape::terminal_text(w));
-    }
+    expansion.warnings.iter().for_each(common::print_diagnostic);
     common::out_str(&expansion.urdf)
 }

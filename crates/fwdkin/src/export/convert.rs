@@ -2,9 +2,10 @@
 //! serial chain written in another description, as a TOML model file that
 //! fwdkin loads back or as text for people.
 
-use super::{dh, ets, numbers, poe};
+use super::{dh, ets, numbers, poe, Written};
 use crate::derive::{DeriveOptions, SerialChain};
 use crate::description::Convention;
+use crate::diagnostic::Diagnostic;
 use crate::error::Result;
 use crate::model::Model;
 
@@ -30,12 +31,14 @@ pub enum Output {
     Text,
 }
 
-/// Converts the chain from the root to `end` (see [`SerialChain::extract`]).
+/// Converts the chain from the root to `end` (see [`SerialChain::extract`]),
+/// with the warnings of the conversion: an ill-conditioned DH table
+/// ([`crate::derive::conditioning`]), naming the joints.
 ///
 /// ```
 /// use fwdkin::export::convert::{convert, Output, Target};
 /// let m = fwdkin::builtin::load("planar2r").unwrap();
-/// let text = convert(&m, Target::Dh, None, Output::Text, &Default::default()).unwrap();
+/// let text = convert(&m, Target::Dh, None, Output::Text, &Default::default()).unwrap().text;
 /// assert!(text.contains("standard DH table"));
 /// ```
 pub fn convert(
@@ -44,19 +47,7 @@ pub fn convert(
     end: Option<&str>,
     output: Output,
     options: &DeriveOptions,
-) -> Result<String> {
-    convert_with_warnings(model, target, end, output, options).map(|(text, _)| text)
-}
-
-/// As [`convert`], with the warnings of the conversion: an ill-conditioned
-/// DH table ([`crate::derive::conditioning`]), naming the joints.
-pub fn convert_with_warnings(
-    model: &Model,
-    target: Target,
-    end: Option<&str>,
-    output: Output,
-    options: &DeriveOptions,
-) -> Result<(String, Vec<String>)> {
+) -> Result<Written> {
     let mut warnings = Vec::new();
     let chain = SerialChain::extract(model, end)?;
     let joints = chain.joints.len();
@@ -88,7 +79,13 @@ pub fn convert_with_warnings(
                 Convention::Modified
             };
             let derived = chain.dh(conv, options)?;
-            warnings.extend(derived.warnings.iter().cloned());
+            let subject = format!("the chain from '{root}' to '{}'", chain.end);
+            warnings.extend(
+                derived
+                    .warnings
+                    .iter()
+                    .map(|w| Diagnostic::warning(None, subject.clone(), w.clone())),
+            );
             match output {
                 Output::Toml => origin + &dh::to_toml(&derived.table),
                 Output::Text => {
@@ -116,7 +113,10 @@ pub fn convert_with_warnings(
         (Target::Ets, Output::Toml) => origin + &ets::to_toml(&chain),
         (Target::Ets, Output::Text) => ets::to_ets(&chain) + "\n",
     };
-    Ok((text, warnings))
+    Ok(Written {
+        text,
+        diagnostics: warnings,
+    })
 }
 
 /// The POE form as an aligned table: joint, type, h, p_{i-1,i}.
@@ -200,7 +200,8 @@ mod tests {
                 Output::Toml,
                 &DeriveOptions::default(),
             )
-            .unwrap();
+            .unwrap()
+            .text;
             let first = text.lines().next().unwrap();
             assert!(
                 first.starts_with('#') && first.contains(r#""evil\n[injected]\nx = 1""#),

@@ -15,3 +15,17 @@ pub mod mjcf;
 pub mod numbers;
 pub mod poe;
 pub mod urdf;
+
+use crate::diagnostic::Diagnostic;
+
+/// A model written in another format, with what the format could not hold
+/// (a URDF cannot hold an MJCF `<connect>` equality): the diagnostics are
+/// beside the text, not in it.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Written {
+    /// The file's text.
+    pub text: String,
+    /// What was left out or changed, one warning each (no location: they
+    /// are about the model, named in each [`Diagnostic::subject`]).
+    pub diagnostics: Vec<Diagnostic>,
+}

@@ -35,6 +35,8 @@
 //! Links keep their `<inertial>`, `<visual>` and `<collision>` data, and
 //! visuals their `<material>`.
 
+use super::Written;
+use crate::diagnostic::Diagnostic;
 use crate::elementary::{Axis, ConstTransform, Elementary};
 use crate::error::Result;
 use crate::model::{Geometry, Joint, JointExtras, JointType, Model, Shape};
@@ -42,14 +44,18 @@ use crate::pose::{Pose, Rotation, Vec3};
 use std::collections::HashSet;
 use std::fmt::Write;
 
-/// The model as a URDF document.
+/// The model as a URDF document, with a warning for each kept equality
+/// constraint (MJCF `<equality>`) that URDF cannot hold: a linear `<joint>`
+/// equality `q1 − q1₀ = a0 + a1 (q2 − q2₀)` becomes a `<mimic>` on joint1
+/// (which then has no variable of its own in the URDF); any other equality is
+/// left out, with a warning naming it.
 ///
 /// Errors if the model has symbolic parameters without values
 /// ([`crate::Error::Unbound`]): URDF holds numbers only.
 ///
 /// ```
 /// let model = fwdkin::load("builtin:planar2r").unwrap();
-/// let text = fwdkin::export::urdf::to_urdf(&model).unwrap();
+/// let text = fwdkin::export::urdf::to_urdf(&model).unwrap().text;
 /// let path = std::env::temp_dir().join(format!("planar2r-{}.urdf", std::process::id()));
 /// std::fs::write(&path, &text).unwrap();
 /// let back = fwdkin::load(path.to_str().unwrap()).unwrap(); // read back as any URDF
@@ -59,16 +65,7 @@ use std::fmt::Write;
 /// let b = back.frame_pose(&q, "tool").unwrap();
 /// assert!(a.max_abs_diff(&b) < 1e-12);
 /// ```
-pub fn to_urdf(model: &Model) -> Result<String> {
-    to_urdf_with_warnings(model).map(|(text, _)| text)
-}
-
-/// [`to_urdf`], with a warning for each kept equality constraint (MJCF
-/// `<equality>`) that URDF cannot hold: a linear `<joint>` equality
-/// `q1 − q1₀ = a0 + a1 (q2 − q2₀)` becomes a `<mimic>` on joint1 (which then
-/// has no variable of its own in the URDF); any other equality is left out,
-/// with a warning naming it.
-pub fn to_urdf_with_warnings(model: &Model) -> Result<(String, Vec<String>)> {
+pub fn to_urdf(model: &Model) -> Result<Written> {
     model.require_numeric()?;
     check_names(model)?;
     // URDF has no joint whose q is a quaternion: three revolute joints (or
@@ -88,7 +85,10 @@ pub fn to_urdf_with_warnings(model: &Model) -> Result<(String, Vec<String>)> {
     let (mimics, warnings) = equality_mimics(model);
     let mut w = Writer::new(model);
     w.equality_mimics = mimics;
-    Ok((w.write()?, warnings))
+    Ok(Written {
+        text: w.write()?,
+        diagnostics: warnings,
+    })
 }
 
 /// MuJoCo's qpos0 of a joint's variable as the MJCF exporter writes it
@@ -108,7 +108,7 @@ type Mimics = std::collections::HashMap<String, (String, f64, f64)>;
 /// `(joint2, multiplier, offset)` with `q1 = multiplier · q2 + offset`
 /// (MuJoCo's `y − y0 = a0 + a1 (x − x0)`, `y0`, `x0` the joints' qpos0), and
 /// warnings for the equalities that are not written.
-fn equality_mimics(model: &Model) -> (Mimics, Vec<String>) {
+fn equality_mimics(model: &Model) -> (Mimics, Vec<Diagnostic>) {
     let mut out = Mimics::default();
     let mut warnings = Vec::new();
     let single = |name: &str| {
@@ -119,7 +119,11 @@ fn equality_mimics(model: &Model) -> (Mimics, Vec<String>) {
             .filter(|j| j.joint_type.dof() == 1 && j.mimic.is_none() && j.variable.is_some())
     };
     for e in model.equalities() {
-        let skip = |why: &str| format!("{} is not written to URDF: {why}", e.describe());
+        let skip = |why: &str| {
+            let what = e.describe();
+            let message = format!("{what} is not written to URDF: {why}");
+            Diagnostic::warning(None, what, message)
+        };
         let Some((j1, j2, a0, a1)) = e.linear_joint_coupling() else {
             warnings.push(skip("URDF holds only linear joint couplings (as <mimic>)"));
             continue;

@@ -43,15 +43,11 @@ use std::collections::BTreeMap;
 use std::ops::Range;
 use toml::Spanned;
 
-/// Loads a TOML model file.
+/// Loads a TOML model file; the warnings of a wrapped URDF are in the
+/// model's [`Model::diagnostics`].
 pub fn load_file(path: &str) -> Result<Model> {
-    load_file_with_warnings(path).map(|(m, _)| m)
-}
-
-/// As [`load_file`], with the warnings of a wrapped URDF (one line each).
-pub fn load_file_with_warnings(path: &str) -> Result<(Model, Vec<String>)> {
     let text = crate::read_text(path)?;
-    load_str_with_warnings(&text, path)
+    load_str(&text, path)
 }
 
 /// Loads a model file's text; `file_name` names it in error messages and
@@ -65,11 +61,6 @@ pub fn load_file_with_warnings(path: &str) -> Result<(Model, Vec<String>)> {
 /// assert_eq!(e.to_string(), "arm.toml:1:17: in ETS string: this '(' is never closed");
 /// ```
 pub fn load_str(text: &str, file_name: &str) -> Result<Model> {
-    load_str_with_warnings(text, file_name).map(|(m, _)| m)
-}
-
-/// As [`load_str`], with the warnings of a wrapped URDF (one line each).
-pub fn load_str_with_warnings(text: &str, file_name: &str) -> Result<(Model, Vec<String>)> {
     let warnings = std::cell::RefCell::new(Vec::new());
     let cx = Cx {
         text,
@@ -82,7 +73,7 @@ pub fn load_str_with_warnings(text: &str, file_name: &str) -> Result<(Model, Vec
         cx.error(at, e.message().trim_end().to_string())
     })?;
     let model = cx.build(spec)?;
-    Ok((model, warnings.into_inner()))
+    Ok(model.with_diagnostics(warnings.into_inner()))
 }
 
 /// A number, or a string holding a constant expression.
@@ -202,7 +193,7 @@ struct Cx<'a> {
     file: &'a str,
     params: Params,
     /// Warnings of a wrapped URDF, passed on to the caller.
-    warnings: &'a std::cell::RefCell<Vec<String>>,
+    warnings: &'a std::cell::RefCell<Vec<crate::Diagnostic>>,
 }
 
 impl Cx<'_> {
@@ -858,15 +849,16 @@ impl Cx<'_> {
             .unwrap_or(std::path::Path::new(""));
         let path = dir.join(u.get_ref());
         let path = path.to_string_lossy();
-        let (mut model, warnings) =
-            crate::frontend::urdf::load_file_with_warnings(&path).map_err(|e| match e {
-                e @ (Error::Parse { .. }
-                | Error::Model {
-                    location: Some(_), ..
-                }) => e,
-                other => self.located(u.span(), other),
-            })?;
-        self.warnings.borrow_mut().extend(warnings);
+        let mut model = crate::frontend::urdf::load_file(&path).map_err(|e| match e {
+            e @ (Error::Parse { .. }
+            | Error::Model {
+                location: Some(_), ..
+            }) => e,
+            other => self.located(u.span(), other),
+        })?;
+        self.warnings
+            .borrow_mut()
+            .extend(model.diagnostics().iter().cloned());
         if let Some(n) = &spec.name {
             model = model.with_name(n.get_ref().clone());
         }

@@ -15,6 +15,47 @@
 //! descend into: it skips exactly what the parser skips (comments, CDATA,
 //! processing instructions, declarations, quoted attribute values).
 
+/// The element whose start tag holds byte `offset` of `text` (a diagnostic's
+/// subject): `<joint name="j1">`, or `<limit>` for an element without a
+/// name. An attribute value cannot hold a `<`, so the tag starts at the last
+/// `<` at or before `offset`. Empty when `offset` is in no tag.
+pub(crate) fn element_at(text: &str, offset: usize) -> String {
+    let mut end = offset.min(text.len());
+    while !text.is_char_boundary(end) {
+        end -= 1;
+    }
+    let Some(start) = text[..end + usize::from(end < text.len())].rfind('<') else {
+        return String::new();
+    };
+    let tag = &text[start + 1..];
+    let tag = &tag[..tag.find('>').unwrap_or(tag.len())];
+    let name_end = tag
+        .find(|c: char| c.is_whitespace() || c == '/')
+        .unwrap_or(tag.len());
+    let element = &tag[..name_end];
+    if element.is_empty() || !element.chars().next().is_some_and(char::is_alphabetic) {
+        return String::new();
+    }
+    let name = tag[name_end..]
+        .split_once("name=")
+        .and_then(|(before, rest)| {
+            // `name=`, not the end of `joint_name=` or `mesh_name=`.
+            if !before.is_empty() && !before.ends_with(char::is_whitespace) {
+                return None;
+            }
+            let quote = rest.chars().next().filter(|q| *q == '"' || *q == '\'')?;
+            rest[1..].split_once(quote).map(|(n, _)| n)
+        });
+    let subject = match name {
+        Some(n) => format!("<{element} name=\"{n}\">"),
+        None => format!("<{element}>"),
+    };
+    subject
+        .chars()
+        .map(|c| if c.is_control() { ' ' } else { c })
+        .collect()
+}
+
 /// The whitespace-separated tokens of `s`, with their byte offsets in `s`.
 pub(crate) fn tokens(s: &str) -> impl Iterator<Item = (usize, &str)> {
     let bytes = s.as_bytes();
@@ -156,5 +197,25 @@ mod tests {
         for t in ["<", "<a", "<a x='", "<!--", "<![CDATA[", "</", "<?", "<a/"] {
             let _ = too_deep(t, 0);
         }
+    }
+}
+
+#[cfg(test)]
+mod element_at_tests {
+    use super::element_at;
+
+    #[test]
+    fn names_the_element_whose_tag_holds_the_offset() {
+        let text =
+            "<robot name=\"r\">\n  <joint name='j1' type=\"revolute\">\n    <limit lower=\"0\"/>";
+        let joint = text.find("<joint").unwrap();
+        assert_eq!(element_at(text, joint), "<joint name=\"j1\">");
+        assert_eq!(
+            element_at(text, text.find("type").unwrap()),
+            "<joint name=\"j1\">"
+        );
+        assert_eq!(element_at(text, text.find("lower").unwrap()), "<limit>");
+        assert_eq!(element_at(text, 0), "<robot name=\"r\">");
+        assert_eq!(element_at("no tag", 3), "");
     }
 }

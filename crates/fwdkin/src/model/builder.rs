@@ -338,6 +338,7 @@ impl ModelBuilder {
             equalities: Vec::new(),
             frame_aliases: Vec::new(),
             lineage: Default::default(),
+            diagnostics: Default::default(),
         };
         Ok(model)
     }

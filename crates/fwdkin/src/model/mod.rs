@@ -15,6 +15,7 @@
 //!   moving, non-mimic joints (for a URDF, file order), which need not be the
 //!   topological order.
 
+use crate::diagnostic::Diagnostic;
 use crate::elementary::ConstTransform;
 use crate::error::{Error, ModelError, Result};
 use crate::expr::Params;
@@ -438,6 +439,19 @@ pub struct Model {
     /// [`crate::Data`] are checked against (the model owns no compiled
     /// plan: a `Data` does, see [`crate::fk`]).
     pub(crate) lineage: Lineage,
+    /// What the front end tolerated while loading it (compared as equal
+    /// always: equal robots are equal models however they were loaded).
+    pub(crate) diagnostics: LoadDiagnostics,
+}
+
+/// A model's load diagnostics; any two compare equal (see [`Model::diagnostics`]).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct LoadDiagnostics(pub(crate) Vec<Diagnostic>);
+
+impl PartialEq for LoadDiagnostics {
+    fn eq(&self, _: &LoadDiagnostics) -> bool {
+        true
+    }
 }
 
 impl Model {
@@ -572,6 +586,20 @@ impl Model {
         }
         self.configurations.extend(configurations);
         Ok(self)
+    }
+    /// The warnings and notes of loading this model (a URDF revolute joint
+    /// without `<limit>`, an MJCF equality kept but not applied), in source
+    /// order; empty for a model built in code. They do not take part in
+    /// comparing models.
+    pub fn diagnostics(&self) -> &[Diagnostic] {
+        &self.diagnostics.0
+    }
+    /// The same model with `diagnostics` as its load diagnostics (replacing
+    /// any it had): what a front end sets.
+    #[must_use]
+    pub fn with_diagnostics(mut self, diagnostics: Vec<Diagnostic>) -> Model {
+        self.diagnostics = LoadDiagnostics(diagnostics);
+        self
     }
     /// The same model with equality constraints kept (they are not applied).
     #[must_use]

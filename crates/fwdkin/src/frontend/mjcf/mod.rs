@@ -65,10 +65,9 @@ use crate::Model;
 /// A loaded MJCF model with what the model itself does not hold.
 #[derive(Clone, Debug)]
 pub struct Mjcf {
-    /// The kinematic model.
+    /// The kinematic model, with the warnings of loading it in
+    /// [`Model::diagnostics`].
     pub model: Model,
-    /// `file:line:column: warning: ...` lines.
-    pub warnings: Vec<String>,
     /// MuJoCo's `qpos0` (each joint's `ref`).
     pub qpos0: Vec<f64>,
     /// The `<keyframe>` configurations.
@@ -77,14 +76,10 @@ pub struct Mjcf {
     pub equalities: Vec<Equality>,
 }
 
-/// Loads an MJCF file.
+/// Loads an MJCF file; its warnings (an equality kept but not applied) are
+/// in the model's [`Model::diagnostics`].
 pub fn load_file(path: &str) -> Result<Model> {
     read_file(path).map(|m| m.model)
-}
-
-/// Loads an MJCF file; returns the model and the warnings.
-pub fn load_file_with_warnings(path: &str) -> Result<(Model, Vec<String>)> {
-    read_file(path).map(|m| (m.model, m.warnings))
 }
 
 /// Loads an MJCF model from a string; `file_name` is named in errors and
@@ -159,10 +154,10 @@ pub fn read_str(text: &str, file_name: Option<&str>) -> Result<Mjcf> {
         .collect();
     let model = model
         .with_configurations(configurations)?
-        .with_equalities(equalities.clone());
+        .with_equalities(equalities.clone())
+        .with_diagnostics(files.warnings);
     Ok(Mjcf {
         model,
-        warnings: files.warnings,
         qpos0,
         keyframes,
         equalities,

@@ -3,6 +3,7 @@
 //! byte offset, so any later check can say `file:line:column` and through
 //! which `<include>`s the file was reached.
 
+use crate::diagnostic::Diagnostic;
 use crate::error::{Error, Location, Result};
 use std::path::{Path, PathBuf};
 
@@ -56,8 +57,8 @@ struct File {
 /// All files of the model, and the warnings collected while reading it.
 pub(super) struct Files {
     files: Vec<File>,
-    /// `file:line:column: warning: ...` lines.
-    pub warnings: Vec<String>,
+    /// The warnings, each at its element.
+    pub warnings: Vec<Diagnostic>,
 }
 
 impl Files {
@@ -97,12 +98,13 @@ impl Files {
 
     /// Records a located warning.
     pub fn warn(&mut self, at: At, message: impl std::fmt::Display) {
-        let w = format!(
-            "{}: warning: {message}{}",
-            self.location(at),
-            self.chain(at.file)
-        );
-        self.warnings.push(one_line(&w));
+        let message = one_line(&format!("{message}{}", self.chain(at.file)));
+        let subject = crate::frontend::xml::element_at(&self.files[at.file].text, at.offset);
+        self.warnings.push(Diagnostic::warning(
+            Some(self.location(at)),
+            subject,
+            message,
+        ));
     }
 
     /// The directory of the main file (meshdir and includes are relative to it).

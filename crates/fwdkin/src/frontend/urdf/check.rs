@@ -10,6 +10,7 @@
 //! need (mesh files that do not exist).
 
 use super::read;
+use crate::diagnostic::Diagnostic;
 use crate::error::{Error, Location};
 use std::fmt;
 
@@ -63,21 +64,13 @@ impl Problem {
         }
     }
 
-    /// A problem from a warning line `file:line:column: warning: message`.
-    pub fn from_warning(line: &str) -> Problem {
-        let (place, message) = line.split_once(": warning: ").unwrap_or(("", line));
-        let mut parts = place.rsplitn(3, ':');
-        let column = parts.next().and_then(|c| c.parse().ok());
-        let row = parts.next().and_then(|l| l.parse().ok());
-        let file = parts.next().map(str::to_string);
-        let location = match (row, column) {
-            (Some(line), Some(column)) => Some(Location { file, line, column }),
-            _ => None,
-        };
+    /// A problem from a load diagnostic (a note is listed as a warning:
+    /// neither stops the file from loading).
+    pub fn from_diagnostic(d: &Diagnostic) -> Problem {
         Problem {
             severity: Severity::Warning,
-            location,
-            message: message.to_string(),
+            location: d.location.clone(),
+            message: d.message.clone(),
         }
     }
 }
@@ -109,7 +102,7 @@ fn check_source(mut src: read::Source) -> Vec<Problem> {
     }
     let mut problems: Vec<Problem> = errors.into_iter().map(Problem::from_error).collect();
     problems.sort_by_key(|p| p.location.as_ref().map(|l| (l.line, l.column)));
-    problems.extend(src.warnings.iter().map(|w| Problem::from_warning(w)));
+    problems.extend(src.warnings.iter().map(Problem::from_diagnostic));
     problems
 }
 

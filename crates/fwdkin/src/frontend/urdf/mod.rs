@@ -91,14 +91,10 @@ mod tree;
 use crate::error::{Error, Location, Result};
 use crate::Model;
 
-/// Loads a URDF file.
+/// Loads a URDF file; what loading tolerated (a revolute joint without
+/// `<limit>`, a mesh file that does not exist) is in the model's
+/// [`Model::diagnostics`], each at its element's line and column.
 pub fn load_file(path: &str) -> Result<Model> {
-    load_file_with_warnings(path).map(|(m, _)| m)
-}
-
-/// Loads a URDF file; returns the model and the warnings (each one line,
-/// `file:line:column: warning: ...`), e.g. a revolute joint without `<limit>`.
-pub fn load_file_with_warnings(path: &str) -> Result<(Model, Vec<String>)> {
     let bytes = crate::input::read_bytes(path)?;
     let text = match std::str::from_utf8(&bytes) {
         Ok(t) => t,
@@ -111,37 +107,30 @@ pub fn load_file_with_warnings(path: &str) -> Result<(Model, Vec<String>)> {
             });
         }
     };
-    load_str_with_warnings(text, Some(path))
+    load_str(text, Some(path))
 }
 
-/// Loads a URDF from a string; `file_name` (if any) is named in errors.
+/// Loads a URDF from a string; `file_name` (if any) is named in errors and
+/// in the model's [`Model::diagnostics`]. Loading stops at the first error;
+/// the message says how many more [`check::check_str`] (`fwdkin check`)
+/// would list.
 pub fn load_str(text: &str, file_name: Option<&str>) -> Result<Model> {
-    load_str_with_warnings(text, file_name).map(|(m, _)| m)
-}
-
-/// Loads a URDF from a string; returns the model and the warnings.
-/// Loading stops at the first error; the message says how many more
-/// [`check::check_str`] (`fwdkin check`) would list.
-pub fn load_str_with_warnings(text: &str, file_name: Option<&str>) -> Result<(Model, Vec<String>)> {
     load_source(read::Source::new(text, file_name))
 }
 
-/// As [`load_str_with_warnings`] for xacro's output, where a `${` or `$(`
+/// As [`load_str`] for xacro's output, where a `${` or `$(`
 /// in an attribute is literal text (written `$${` in the xacro file).
-pub(crate) fn load_expanded_str(
-    text: &str,
-    file_name: Option<&str>,
-) -> Result<(Model, Vec<String>)> {
+pub(crate) fn load_expanded_str(text: &str, file_name: Option<&str>) -> Result<Model> {
     let mut src = read::Source::new(text, file_name);
     src.expanded = true;
     load_source(src)
 }
 
-fn load_source(mut src: read::Source) -> Result<(Model, Vec<String>)> {
+fn load_source(mut src: read::Source) -> Result<Model> {
     let (text, file_name, expanded) = (src.text, src.file, src.expanded);
     let loaded = read::read_robot(&mut src).and_then(|robot| tree::build(&src, robot));
     match loaded {
-        Ok(model) => Ok((model, src.warnings)),
+        Ok(model) => Ok(model.with_diagnostics(src.warnings)),
         Err(Error::Parse { location, message }) => {
             let problems = if expanded {
                 check::check_expanded_str(text, file_name)

@@ -2,6 +2,7 @@
 //! every element that a later check may have to point at.
 
 use super::number::{parse_number, tokens};
+use crate::diagnostic::Diagnostic;
 use crate::elementary::{ConstTransform, Elementary};
 use crate::error::{Error, Location, Result};
 use crate::model::{
@@ -18,7 +19,7 @@ pub(super) struct Source<'a> {
     /// Byte offsets of line starts, built on the first warning (so many
     /// warnings stay linear in the file size).
     line_starts: OnceCell<Vec<usize>>,
-    pub warnings: Vec<String>,
+    pub warnings: Vec<Diagnostic>,
     /// In check mode, every error found (reading goes on after each);
     /// `None` when loading (the first error ends it).
     pub collected: Option<std::cell::RefCell<Vec<Error>>>,
@@ -99,8 +100,13 @@ impl<'a> Source<'a> {
 
     /// Records a warning at byte `offset`.
     pub fn warn(&mut self, offset: usize, message: impl std::fmt::Display) {
-        let w = format!("{}: warning: {message}", self.location(offset));
-        self.warnings.push(one_line(&w));
+        let subject = crate::frontend::xml::element_at(self.text, offset);
+        let message = one_line(&message.to_string());
+        self.warnings.push(Diagnostic::warning(
+            Some(self.location(offset)),
+            subject,
+            message,
+        ));
     }
 }
 

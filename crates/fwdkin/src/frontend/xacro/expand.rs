@@ -5,6 +5,7 @@ use super::expr::{self, Env};
 use super::scope::{parse_params, Macro, Macros, Scope, Slot};
 use super::value::{literal, Value};
 use super::xml::{self, Elem, Node};
+use crate::diagnostic::Diagnostic;
 use crate::error::{Error, Location, Result};
 use crate::package::PackageResolver;
 use std::collections::HashMap;
@@ -34,7 +35,7 @@ pub(crate) struct Expander {
     elements: usize,
     /// Every file read (the entry point, includes, YAML files).
     pub read: Vec<PathBuf>,
-    pub warnings: Vec<String>,
+    pub warnings: Vec<Diagnostic>,
     /// Where the current evaluation is, for errors raised inside expressions.
     here: Rc<Location>,
 }
@@ -346,9 +347,10 @@ impl Expander {
                         p
                     }
                     None => {
-                        self.warnings.push(format!(
-                            "{}: warning: property '{name}': no parent scope at global scope",
-                            e.at
+                        self.warnings.push(Diagnostic::warning(
+                            Some((*e.at).clone()),
+                            format!("property '{name}'"),
+                            format!("property '{name}': no parent scope at global scope"),
                         ));
                         return Ok(());
                     }
@@ -845,8 +847,11 @@ impl Expander {
                     .collect::<Vec<_>>()
                     .join(" ");
                 if func == "warning" {
-                    self.warnings
-                        .push(format!("{}: warning: {text}", self.here));
+                    self.warnings.push(Diagnostic::warning(
+                        Some((*self.here).clone()),
+                        "xacro.warning",
+                        text,
+                    ));
                 }
                 Ok(Value::str(""))
             }

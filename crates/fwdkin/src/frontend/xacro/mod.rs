@@ -72,6 +72,7 @@ pub mod yaml;
 pub use expand::{MAX_ELEMENTS, MAX_ELEMENT_NESTING, MAX_INCLUDE_DEPTH, MAX_MACRO_DEPTH};
 pub use suggest::suggest;
 
+use crate::diagnostic::Diagnostic;
 use crate::error::{Error, Location, Result};
 use crate::{LoadOptions, Model};
 use std::path::{Path, PathBuf};
@@ -84,8 +85,9 @@ pub struct Expansion {
     pub urdf: String,
     /// Every file read: the entry point, its includes and YAML files.
     pub files: Vec<PathBuf>,
-    /// Warnings of the expansion (`file:line:column: warning: ...`).
-    pub warnings: Vec<String>,
+    /// Warnings of the expansion (`xacro.warning(...)`, a property without
+    /// a parent scope), at their xacro elements.
+    pub warnings: Vec<Diagnostic>,
     /// For each element of `urdf`: its byte offset there and its xacro source.
     origins: Vec<(usize, Rc<Location>)>,
 }
@@ -108,22 +110,23 @@ impl Expansion {
         i.checked_sub(1).map(|i| (*self.origins[i].1).clone())
     }
 
-    /// Rewrites `file:line:column` of the expanded text (named `name`) at the
-    /// start of `message` into the xacro source's location.
-    pub fn map_message(&self, name: &str, message: &str) -> String {
-        let Some(rest) = message.strip_prefix(name).and_then(|r| r.strip_prefix(':')) else {
-            return message.to_string();
+    /// A diagnostic of the expanded text (named `name`) at the xacro
+    /// source's location, its message naming the expansion.
+    pub fn map_diagnostic(&self, name: &str, d: &Diagnostic) -> Diagnostic {
+        let Some(l) = d
+            .location
+            .as_ref()
+            .filter(|l| l.file.as_deref() == Some(name))
+        else {
+            return d.clone();
         };
-        let mut parts = rest.splitn(3, ':');
-        let (Some(l), Some(c), Some(tail)) = (parts.next(), parts.next(), parts.next()) else {
-            return message.to_string();
-        };
-        match (l.parse(), c.parse()) {
-            (Ok(line), Ok(column)) => match self.source_of(line, column) {
-                Some(src) => format!("{src}:{tail} (in the URDF expanded from {name})"),
-                None => message.to_string(),
+        match self.source_of(l.line, l.column) {
+            Some(src) => Diagnostic {
+                location: Some(src),
+                message: format!("{} (in the URDF expanded from {name})", d.message),
+                ..d.clone()
             },
-            _ => message.to_string(),
+            None => d.clone(),
         }
     }
 }
@@ -153,27 +156,28 @@ pub fn expand_str(text: &str, path: &str, options: &LoadOptions) -> Result<Expan
     })
 }
 
-/// Loads a xacro file (expanded into URDF); returns the model and the
-/// warnings of the expansion and of the URDF reader. A problem in the
-/// expanded URDF is reported at the xacro element that made it.
-pub fn load_file_with_options(path: &str, options: &LoadOptions) -> Result<(Model, Vec<String>)> {
+/// Loads a xacro file (expanded into URDF); the model's
+/// [`Model::diagnostics`] are the warnings of the expansion and of the URDF
+/// reader. A problem in the expanded URDF is reported at the xacro element
+/// that made it.
+pub fn load_file_with_options(path: &str, options: &LoadOptions) -> Result<Model> {
     let expansion = expand_file(path, options)?;
-    let (model, warnings) = load_expansion(&expansion, path)?;
-    Ok((model, warnings))
+    load_expansion(&expansion, path)
 }
 
 /// Reads an expansion's URDF, with locations mapped back to the xacro source.
-pub fn load_expansion(expansion: &Expansion, path: &str) -> Result<(Model, Vec<String>)> {
+pub fn load_expansion(expansion: &Expansion, path: &str) -> Result<Model> {
     let name = format!("{path} (expanded)");
     match crate::frontend::urdf::load_expanded_str(&expansion.urdf, Some(&name)) {
-        Ok((model, urdf_warnings)) => {
+        Ok(model) => {
             let mut warnings = expansion.warnings.clone();
             warnings.extend(
-                urdf_warnings
+                model
+                    .diagnostics()
                     .iter()
-                    .map(|w| expansion.map_message(&name, w)),
+                    .map(|d| expansion.map_diagnostic(&name, d)),
             );
-            Ok((model, warnings))
+            Ok(model.with_diagnostics(warnings))
         }
         Err(Error::Parse { location, message }) => {
             let location = expansion
@@ -200,7 +204,7 @@ pub fn check_file(path: &str, options: &LoadOptions) -> Vec<crate::frontend::urd
     let mut problems: Vec<Problem> = expansion
         .warnings
         .iter()
-        .map(|w| Problem::from_warning(w))
+        .map(Problem::from_diagnostic)
         .collect();
     for mut p in check_expanded_str(&expansion.urdf, Some(&name)) {
         if let Some(l) = &p.location {
