@@ -79,7 +79,7 @@ const MODULES: &[(&str, Layer)] = &[
     // Random configurations within the model's limits.
     ("random", BackEnd),
     // Serialisation of poses and results.
-    ("serde", BackEnd),
+    ("serialize", BackEnd),
 ];
 
 /// What the code of a module in layer `from` may not use.
