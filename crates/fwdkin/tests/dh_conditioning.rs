@@ -33,7 +33,8 @@ fn nearly_parallel_axes_give_a_warning_naming_the_joints() {
             .fold(0.0f64, |m, v| m.max(v.abs()));
         assert!(big > 1e7, "{big}");
         assert!(!d.warnings.is_empty(), "{conv:?}");
-        let w = &d.warnings[0];
+        let w = &d.warnings[0].message;
+        assert_eq!(d.warnings[0].subject, "DH row 1 ('j1')");
         assert!(
             w.contains("'j1'") && w.contains("'j2'") && w.contains("nearly parallel"),
             "{w}"
@@ -41,7 +42,9 @@ fn nearly_parallel_axes_give_a_warning_naming_the_joints() {
         assert!(w.contains("(1.0e-8 rad from parallel)"), "{w}");
         // The round trip through the table is measurably off, and says so.
         assert!(
-            d.warnings.iter().any(|w| w.contains("FK round trip")),
+            d.warnings
+                .iter()
+                .any(|w| w.message.contains("FK round trip")),
             "{:?}",
             d.warnings
         );

@@ -12,6 +12,7 @@
 
 use super::chain::SerialChain;
 use super::dh::DhDerivation;
+use crate::diagnostic::Diagnostic;
 use crate::pose::{cross, norm, Pose};
 
 /// A table length beyond this many times the chain's size is ill-conditioned.
@@ -50,7 +51,7 @@ fn chain_fk(chain: &SerialChain, q: &[f64]) -> Pose {
 }
 
 /// The warnings for `derived`, a table of `chain` (none when it is well conditioned).
-pub fn warnings(chain: &SerialChain, derived: &DhDerivation, tolerance: f64) -> Vec<String> {
+pub fn warnings(chain: &SerialChain, derived: &DhDerivation, tolerance: f64) -> Vec<Diagnostic> {
     let size = size(chain);
     let mut out = Vec::new();
     let n = chain.joints.len();
@@ -79,7 +80,7 @@ pub fn warnings(chain: &SerialChain, derived: &DhDerivation, tolerance: f64) -> 
                 let next = derived.axes.get(i + 1).map_or(end_z, |l| l.direction);
                 // The angle from (anti)parallel, from its sine: acos loses it near 0.
                 let angle = norm(cross(derived.axes[i].direction, next)).min(1.0).asin();
-                out.push(format!(
+                let message = format!(
                     "ill-conditioned DH table: row {} ({}) has {what} = {v:e} m, {:.0e} times the chain's size ({size:.3} m): \
                      the axes of {} and {} are nearly parallel ({angle:.1e} rad from parallel) or nearly meet; \
                      the table is exact in theory but loses digits in floating point \
@@ -89,7 +90,9 @@ pub fn warnings(chain: &SerialChain, derived: &DhDerivation, tolerance: f64) -> 
                     v.abs() / size,
                     name(i),
                     name(i + 1),
-                ));
+                );
+                let subject = format!("DH row {} ({})", i + 1, name(i));
+                out.push(Diagnostic::warning(None, subject, message));
             }
         }
     }
@@ -113,10 +116,11 @@ pub fn warnings(chain: &SerialChain, derived: &DhDerivation, tolerance: f64) -> 
         }
         let limit = (ROUND_TRIP + tolerance) * size.max(1.0);
         if worst > limit {
-            out.push(format!(
+            let message = format!(
                 "DH table FK round trip is off by {worst:.1e} (above {limit:.1e}, 1e-12 plus the tolerance \
                  times the chain's size): the table does not reproduce the chain to full precision"
-            ));
+            );
+            out.push(Diagnostic::warning(None, "DH table", message));
         }
     }
     out

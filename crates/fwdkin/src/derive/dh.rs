@@ -68,8 +68,9 @@ pub struct DhDerivation {
     /// The axis lines used, in world coordinates at q = 0 (prismatic ones placed).
     pub axes: Vec<Line>,
     /// Ill-conditioning found in the table ([`super::conditioning`]): one
-    /// line each, naming the joints; empty for a well-conditioned table.
-    pub warnings: Vec<String>,
+    /// warning each, naming the joints (its subject the DH row); empty for a
+    /// well-conditioned table.
+    pub warnings: Vec<crate::Diagnostic>,
 }
 
 impl SerialChain {

@@ -5,7 +5,6 @@
 use super::{dh, ets, numbers, poe, Written};
 use crate::derive::{DeriveOptions, SerialChain};
 use crate::description::Convention;
-use crate::diagnostic::Diagnostic;
 use crate::error::Result;
 use crate::model::Model;
 
@@ -79,13 +78,7 @@ pub fn convert(
                 Convention::Modified
             };
             let derived = chain.dh(conv, options)?;
-            let subject = format!("the chain from '{root}' to '{}'", chain.end);
-            warnings.extend(
-                derived
-                    .warnings
-                    .iter()
-                    .map(|w| Diagnostic::warning(None, subject.clone(), w.clone())),
-            );
+            warnings.extend(derived.warnings.iter().cloned());
             match output {
                 Output::Toml => origin + &dh::to_toml(&derived.table),
                 Output::Text => {
