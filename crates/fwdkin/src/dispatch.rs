@@ -107,17 +107,8 @@ pub(crate) use isa_dispatch;
 mod tests {
     use super::*;
 
-    #[test]
-    fn names_parse_back_and_baseline_is_always_supported() {
-        for i in Isa::ALL {
-            assert_eq!(Isa::parse(i.name()), Some(i));
-        }
-        assert_eq!(Isa::parse(" V3 "), Some(Isa::X86_64V3));
-        assert_eq!(Isa::parse("sse9"), None);
-        assert!(Isa::Baseline.is_supported());
-        assert!(Isa::supported().contains(&Isa::best()));
-    }
-
+    // Isa's names and detection are fwdkin-isa's, tested there; this is the
+    // library's wrapper.
     #[test]
     fn forcing_an_unsupported_path_is_a_one_line_error() {
         for i in Isa::ALL.into_iter().filter(|i| !i.is_supported()) {

@@ -1,7 +1,7 @@
 //! DH tables (standard and modified) derived from a serial chain's joint axes.
 //!
 //! The joint axes at q = 0 are lines in space; the DH frames follow from the
-//! common normals between consecutive axes ([`dh_step`], which documents the
+//! common normals between consecutive axes (`line::dh_step`, which documents the
 //! choices for skew, parallel, intersecting and coincident axes and the sign
 //! of x). Both conventions walk the same frames `K_0 … K_n`, where `K_{i-1}`
 //! has its z on joint `i`'s axis and `K_i = K_{i-1} · Rz(θ_i) Tz(d_i) Tx(a_i) Rx(α_i)`;

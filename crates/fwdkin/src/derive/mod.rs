@@ -4,7 +4,7 @@
 //! any [`crate::Model`] (whatever front end built it), with every joint axis
 //! as a line in space at q = 0; [`SerialChain::dh`] derives the standard or
 //! modified DH table from the common normals between consecutive axes
-//! ([`line::dh_step`] lists the cases and choices), with the base and tool
+//! (the internal `line::dh_step` documents the cases and choices), with the base and tool
 //! transforms that make the table's tool pose equal the chain's end pose.
 
 pub mod chain;

@@ -6,7 +6,7 @@
 //! - [`poe`]: the product-of-exponentials form (`[poe]`);
 //! - [`ets`]: an elementary-transform string (`ets = "..."`);
 //! - [`convert`]: the one entry point of `fwdkin convert` for the serial-chain targets;
-//! - [`numbers`]: the number, angle and pose formatting they share.
+//! - `numbers` (internal): the number, angle and pose formatting they share.
 
 pub mod convert;
 pub mod dh;

@@ -10,7 +10,7 @@
 //!   so the results are byte-identical however many threads run.
 //! - Positions stream into an occupancy grid chunk by chunk; nothing is
 //!   stored unless an observer keeps it. The measure's method and error are
-//!   described in [`occupancy`].
+//!   described in the internal `occupancy` module.
 //!
 //! ```
 //! use fwdkin::workspace::{self, Options};
@@ -26,6 +26,7 @@
 //! ```
 
 pub(crate) mod occupancy;
+pub use occupancy::MAX_CELLS;
 pub mod plane;
 mod sampling;
 pub(crate) mod sobol;
@@ -259,7 +260,7 @@ pub fn planned_samples(model: &Model, options: &Options) -> Result<u64> {
 ///
 /// Memory does not follow `options.samples`: chunks are computed in waves of
 /// [`WAVE_CHUNKS`] and merged as they finish, and the occupancy grid has at
-/// most [`occupancy::MAX_CELLS`] cells.
+/// most [`MAX_CELLS`] cells.
 ///
 /// Errors: unbound parameters, an unknown frame or joint in the options, a
 /// joint without limits or range, zero samples, too many joints for Sobol.
