@@ -229,7 +229,9 @@ pub fn convert(
             return Err(Error::UnknownName {
                 kind: "target",
                 name: other.to_string(),
-                expected: ["dh", "mdh", "poe", "ets", "urdf"].map(String::from).to_vec(),
+                expected: ["dh", "mdh", "poe", "ets", "urdf"]
+                    .map(String::from)
+                    .to_vec(),
             })
         }
     };
