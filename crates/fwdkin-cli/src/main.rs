@@ -67,8 +67,20 @@ enum Command {
     View(cmd::view::Args),
 }
 
+/// The command line, with `--version` naming the instruction-set path this
+/// CPU runs the batch loops on (`fwdkin 0.1.0 (x86-64-v3)`), so a benchmark
+/// figure can be told apart from one of another path.
+fn parse_command_line() -> Result<Cli, clap::Error> {
+    use clap::{CommandFactory, FromArgMatches};
+    // clap takes a `&'static str` here: one short string, leaked once per run.
+    let version: &'static str =
+        Box::leak(format!("{} ({})", env!("CARGO_PKG_VERSION"), fwdkin::isa()).into_boxed_str());
+    let matches = Cli::command().version(version).try_get_matches()?;
+    Cli::from_arg_matches(&matches)
+}
+
 fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    let cli = match parse_command_line() {
         Ok(cli) => cli,
         Err(e) => return usage_error(e),
     };

@@ -909,3 +909,29 @@ fn symbolic_model_has_info_but_no_numeric_fk() {
     let e = err(fwdkin(&["fk", &model, "--q", "0,0"]));
     assert!(e.starts_with("parameters without a value: a1, a2"), "{e}");
 }
+
+#[test]
+fn version_names_the_instruction_set_path_of_the_batch_loops() {
+    let version = |isa: Option<&str>| {
+        let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_fwdkin"));
+        c.arg("--version");
+        match isa {
+            Some(v) => c.env("FWDKIN_ISA", v),
+            None => c.env_remove("FWDKIN_ISA"),
+        };
+        String::from_utf8(c.output().unwrap().stdout).unwrap()
+    };
+    let v = env!("CARGO_PKG_VERSION");
+    // The portable path is on every CPU, so forcing it is always honoured.
+    assert_eq!(
+        version(Some("baseline")),
+        format!("fwdkin {v} (baseline)\n")
+    );
+    let best = version(None);
+    assert!(
+        ["baseline", "x86-64-v3", "avx512"]
+            .iter()
+            .any(|isa| best == format!("fwdkin {v} ({isa})\n")),
+        "{best}"
+    );
+}
