@@ -4,7 +4,6 @@
 
 mod support;
 
-use std::io::Read;
 use std::process::{Command, Stdio};
 use support::*;
 
@@ -97,13 +96,7 @@ fn symbolic_piped_into_head_exits_quietly_when_the_pipe_closes() {
             .unwrap();
         // Closed before the child writes (it is still starting): every write fails.
         drop(child.stdout.take());
-        let mut stderr = String::new();
-        child
-            .stderr
-            .take()
-            .unwrap()
-            .read_to_string(&mut stderr)
-            .unwrap();
+        let stderr = support::read_stderr(&mut child);
         let status = child.wait().unwrap();
         assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
         assert!(status.success(), "{args:?}: {status} {stderr}");

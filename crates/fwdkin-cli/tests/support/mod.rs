@@ -49,6 +49,19 @@ pub fn fwdkin_with_stdin(args: &[&str], input: &str) -> Output {
 /// Stdout of a successful run (stderr must be empty: no warnings, no
 /// progress bar off a terminal).
 #[track_caller]
+/// Everything a running child writes to its (piped) stderr, read to the end.
+pub fn read_stderr(child: &mut std::process::Child) -> String {
+    use std::io::Read;
+    let mut stderr = String::new();
+    child
+        .stderr
+        .take()
+        .expect("stderr is piped")
+        .read_to_string(&mut stderr)
+        .unwrap();
+    stderr
+}
+
 pub fn ok(out: Output) -> String {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "failed: {stderr}");
