@@ -60,11 +60,11 @@ fn fk(c: &mut Criterion) {
         let leaves = BatchFk::end_effectors(&model).unwrap();
         // The end effector: the leaf frame with the most moving joints above it.
         let depth = |f: fwdkin::FrameId| {
-            let mut link = model.frames()[f.index()].link;
+            let mut link = model.frames()[f.index()].link();
             let mut n = 0;
-            while let Some(j) = model.links()[link].parent_joint {
-                n += usize::from(model.joints()[j].joint_type != fwdkin::JointType::Fixed);
-                link = model.joints()[j].parent;
+            while let Some(j) = model.link(link).unwrap().parent_joint() {
+                n += usize::from(model.joints()[j.index()].joint_type != fwdkin::JointType::Fixed);
+                link = model.joints()[j.index()].parent();
             }
             n
         };

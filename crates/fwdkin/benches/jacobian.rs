@@ -24,11 +24,11 @@ const CONFIGS: usize = 1024;
 /// The leaf frame with the most moving joints above it (as the FK benches).
 fn end_effector(model: &Model) -> fwdkin::FrameId {
     let depth = |f: fwdkin::FrameId| {
-        let mut link = model.frames()[f.index()].link;
+        let mut link = model.frames()[f.index()].link();
         let mut n = 0;
-        while let Some(j) = model.links()[link].parent_joint {
-            n += usize::from(model.joints()[j].joint_type != fwdkin::JointType::Fixed);
-            link = model.joints()[j].parent;
+        while let Some(j) = model.link(link).unwrap().parent_joint() {
+            n += usize::from(model.joints()[j.index()].joint_type != fwdkin::JointType::Fixed);
+            link = model.joints()[j.index()].parent();
         }
         n
     };

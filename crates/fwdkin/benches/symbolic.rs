@@ -32,7 +32,7 @@ fn fk(c: &mut Criterion) {
         g.bench_function("numeric_tool", |b| {
             b.iter(|| {
                 model.link_poses_unchecked(black_box(&q), &mut data);
-                data.o_m_link[tool.link] * tool.placement.value
+                data.o_m_link[tool.link().index()] * tool.placement.value
             })
         });
         g.bench_function("numeric_all_frames", |b| {

@@ -99,7 +99,7 @@ impl std::str::FromStr for Task {
 
 /// The joints between the root and `frame`, root first.
 fn chain_of(model: &Model, frame: usize) -> Vec<usize> {
-    model.chain_to_link(model.frames()[frame].link)
+    model.chain_slots(model.frames()[frame].link)
 }
 
 /// The task a frame is analysed for when none is named, the one default of

@@ -551,7 +551,7 @@ impl<'m> BatchFk<'m> {
             let mut q = vec![0.0; dof];
             for i in 0..n {
                 let zero = self.model.joints().iter().any(|j| {
-                    let Some(at) = j.quaternion_at() else {
+                    let Some(at) = j.quaternion_slot() else {
                         return false;
                     };
                     (at..at + 4).all(|c| qs[c * n + i] == 0.0)

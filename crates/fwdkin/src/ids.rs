@@ -75,6 +75,23 @@ impl PartialEq for Lineage {
     }
 }
 
+/// The revision that was current when an item (a link, joint, frame,
+/// variable, mimic) entered its model: what the ids its accessors hand out
+/// ([`crate::Joint::parent`], [`crate::Frame::link`], ...) carry, so that
+/// they are valid in that model and its descendants and refused by a
+/// sibling. As [`Lineage`], identity and not value: any two compare equal,
+/// so equal models built separately still compare equal.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Rev(pub(crate) u64);
+
+impl PartialEq for Rev {
+    fn eq(&self, _: &Rev) -> bool {
+        true
+    }
+}
+
+impl Eq for Rev {}
+
 macro_rules! handle {
     ($(#[$doc:meta])* $name:ident, $kind:literal) => {
         $(#[$doc])*

@@ -174,7 +174,7 @@ pub fn variable_range(model: &Model, v: usize) -> (f64, f64) {
     let var = &model.variables()[v];
     let joint = &model.joints()[var.joint];
     if joint
-        .quaternion_at()
+        .quaternion_slot()
         .is_some_and(|at| (at..at + 4).contains(&v))
     {
         return (-1.0, 1.0);
@@ -209,7 +209,7 @@ pub fn random_configuration_in(model: &Model, ranges: &[(f64, f64)], rng: &mut R
     assert_eq!(ranges.len(), model.dof(), "one range per variable");
     let mut q: Vec<f64> = ranges.iter().map(|&(lo, hi)| rng.uniform(lo, hi)).collect();
     for joint in model.joints() {
-        if let Some(at) = joint.quaternion_at() {
+        if let Some(at) = joint.quaternion_slot() {
             q[at..at + 4].copy_from_slice(&rng.rotation());
         }
     }
@@ -348,7 +348,7 @@ mod tests {
         let elbow = m.variable_id("elbow").unwrap().index();
         let spin = m.variable_id("spin").unwrap().index();
         let wrist = m.joints()[m.joint_id("wrist").unwrap().index()]
-            .quaternion_at()
+            .quaternion_slot()
             .unwrap();
         assert_eq!(variable_range(&m, slide), DEFAULT_LENGTH_RANGE);
         assert_eq!(variable_range(&m, elbow), (-0.5, 0.25));

@@ -274,8 +274,8 @@ impl Serialize for ModelSummary<'_> {
             &Map(|| {
                 model
                     .frame_aliases()
-                    .iter()
-                    .map(|(a, f)| (a.as_str(), frames[*f].name.as_str()))
+                    .into_iter()
+                    .map(|(a, f)| (a, frames[f.index()].name.as_str()))
             }),
         )?;
         m.serialize_entry(

@@ -161,7 +161,7 @@ fn step(m: &Model, q: &[f64], k: usize, h: f64) -> Vec<f64> {
         if !s.v.contains(&k) {
             continue;
         }
-        let joint = &m.joints()[s.joint];
+        let joint = m.joint(s.joint()).unwrap();
         let c = k - s.v.start;
         let rot_at = match joint.joint_type {
             JointType::Ball => Some((s.q.start, c)),

@@ -66,7 +66,7 @@ fn random_q(model: &Model, rng: &mut Rng) -> Vec<f64> {
         })
         .collect();
     for j in model.joints() {
-        if let Some(at) = j.quaternion_at() {
+        if let Some(at) = j.quaternion_at().map(fwdkin::VarId::index) {
             let n = q[at..at + 4].iter().map(|x| x * x).sum::<f64>().sqrt();
             q[at..at + 4].iter_mut().for_each(|x| *x /= n);
         }

@@ -37,8 +37,8 @@ fn joint_builder_names_parent_and_child() {
     );
     let m = b.build().unwrap();
     let j = &m.joints()[0];
-    assert_eq!(m.links()[j.parent].name, "base");
-    assert_eq!(m.links()[j.child].name, "upper");
+    assert_eq!(m.link(j.parent()).unwrap().name, "base");
+    assert_eq!(m.link(j.child()).unwrap().name, "upper");
     assert_eq!(j.axis, [1.0, 0.0, 0.0], "axis normalised");
     // q = 0.2 along x, after the origin's 0.5 up z.
     let p = m.frame_pose(&[0.2], "upper").unwrap();

@@ -209,7 +209,7 @@ fn screw_chains_match_every_case() {
             .to_model()
             .unwrap();
         for (v, t) in m.variables().iter().zip(r["types"].as_array().unwrap()) {
-            let j = &m.joints()[v.joint];
+            let j = m.joint(v.joint()).unwrap();
             assert_eq!(j.joint_type.name(), t.as_str().unwrap(), "{file}");
         }
         let mut data = m.data();

@@ -371,7 +371,7 @@ fn a_wide_binary_tree_keeps_every_leaf() {
     let mut data = m.data();
     m.forward_kinematics(&q, &mut data).unwrap();
     for leaf in m.leaf_links() {
-        let z = data.o_m_link[leaf].translation[2];
+        let z = data.o_m_link[leaf.index()].translation[2];
         assert!((z - depth as f64 * 0.01).abs() < 1e-14, "{z}");
     }
 }

@@ -136,13 +136,7 @@ fn a_model_with_unbound_parameters_cannot_be_written() {
 fn everything() -> Model {
     let mut b = ModelBuilder::new("every<thing>&");
     b.add_named_link("root");
-    b.add_link(
-        Link {
-            name: "hidden".into(),
-            ..Default::default()
-        },
-        false,
-    );
+    b.add_link(Link::new("hidden"), false);
     for n in ["spun", "free", "flat", "follower", "slider", "hidden_body"] {
         b.add_named_link(n);
     }
@@ -270,7 +264,7 @@ fn every_joint_type_offset_flip_mimic_and_frame_exports_to_the_same_fk() {
     hinge.velocity = Some(0.0);
     assert_eq!(j(&back, "hinge").extras, hinge);
     let f = j(&back, "follower").mimic.unwrap();
-    assert_eq!(back.joints()[f.joint].name, "hinge");
+    assert_eq!(back.joint(f.joint()).unwrap().name, "hinge");
     assert_eq!((f.multiplier, f.offset), (-1.5, 0.25));
     assert!(back.variable_id("follower").is_err());
 }
@@ -290,8 +284,13 @@ fn every_robot_round_trips_to_an_equivalent_urdf() {
         // no generated links (every URDF link is a frame).
         assert_eq!(back.links().len(), model.links().len(), "{file}");
         let followed = |m: &Model, j: &fwdkin::Joint| {
-            j.mimic
-                .map(|mm| (m.joints()[mm.joint].name.clone(), mm.multiplier, mm.offset))
+            j.mimic.map(|mm| {
+                (
+                    m.joint(mm.joint()).unwrap().name.clone(),
+                    mm.multiplier,
+                    mm.offset,
+                )
+            })
         };
         for a in model.joints() {
             let b = &back.joints()[back.joint_id(&a.name).unwrap().index()];
@@ -317,8 +316,8 @@ fn every_robot_round_trips_to_an_equivalent_urdf() {
                 a.name
             );
             assert_eq!(
-                model.links()[a.parent].name,
-                back.links()[b.parent].name,
+                model.link(a.parent()).unwrap().name,
+                back.link(b.parent()).unwrap().name,
                 "{file} {}",
                 a.name
             );

@@ -121,8 +121,8 @@ fn extras_text(model: &Model) -> String {
                 format!("{}..{}", s.v.start, s.v.end)
             };
             rows.push(vec![
-                terminal_text(&joints[s.joint].name),
-                type_text(joints[s.joint].joint_type),
+                terminal_text(&joints[s.joint().index()].name),
+                type_text(joints[s.joint().index()].joint_type),
                 range_text(&s.q),
                 v,
             ]);
@@ -158,10 +158,10 @@ equality constraints (kept, not applied by FK):
     if !model.frame_aliases().is_empty() {
         // `site:hand` for frame `hand` goes without saying; others are listed.
         let (plain, other): (Vec<_>, Vec<_>) =
-            model.frame_aliases().iter().partition(|(alias, f)| {
+            model.frame_aliases().into_iter().partition(|(alias, f)| {
                 alias
                     .split_once(':')
-                    .is_some_and(|(_, bare)| bare == model.frames()[*f].name)
+                    .is_some_and(|(_, bare)| bare == model.frames()[f.index()].name)
             });
         out += &format!(
             "\nframe aliases: {} frames also answer to body:NAME, site:NAME or camera:NAME\n",
@@ -172,7 +172,7 @@ equality constraints (kept, not applied by FK):
             .map(|(alias, f)| {
                 vec![
                     terminal_text(alias),
-                    format!("= {}", terminal_text(&model.frames()[*f].name)),
+                    format!("= {}", terminal_text(&model.frames()[f.index()].name)),
                 ]
             })
             .collect();
@@ -212,7 +212,7 @@ fn text(model: &Model) -> String {
 
     // Joint variables, in q order.
     out += "\njoint variables (the order of q):\n";
-    let of_joint = |v: &fwdkin::Variable| &joints[v.joint];
+    let of_joint = |v: &fwdkin::Variable| &joints[v.joint().index()];
     let with_offset = model.variables().iter().any(|v| of_joint(v).offset != 0.0);
     let with_flip = model.variables().iter().any(|v| of_joint(v).flip);
     let mut header = vec!["#", "name", "type", "axis", "limits"];
@@ -265,7 +265,7 @@ fn text(model: &Model) -> String {
                     format!(
                         "= {} · {} + {}",
                         short(m.multiplier),
-                        joints[m.joint].name,
+                        joints[m.joint().index()].name,
                         short(m.offset)
                     ),
                     type_text(j.joint_type),
@@ -297,7 +297,7 @@ fn text(model: &Model) -> String {
         };
         rows.push(vec![
             f.name.clone(),
-            model.links()[f.link].name.clone(),
+            model.links()[f.link().index()].name.clone(),
             placement,
         ]);
     }
@@ -327,8 +327,8 @@ fn tree(model: &Model, indent: &str) -> String {
     // Frames other than the link's own, shown beside the link.
     let mut extra_frames: Vec<Vec<&str>> = vec![Vec::new(); links.len()];
     for f in model.frames() {
-        if f.name != links[f.link].name {
-            extra_frames[f.link].push(&f.name);
+        if f.name != links[f.link().index()].name {
+            extra_frames[f.link().index()].push(&f.name);
         }
     }
     let link_text = |l: usize| {
@@ -349,7 +349,7 @@ fn tree(model: &Model, indent: &str) -> String {
         |stack: &mut Vec<(usize, String, bool, usize)>, l: usize, prefix: &str, depth: usize| {
             let n = children[l].len();
             for (k, &j) in children[l].iter().enumerate().rev() {
-                stack.push((j, prefix.to_string(), k + 1 == n, depth));
+                stack.push((j.index(), prefix.to_string(), k + 1 == n, depth));
             }
         };
     push_children(&mut stack, 0, "", 1);
@@ -360,7 +360,10 @@ fn tree(model: &Model, indent: &str) -> String {
             label += &format!(" {}", axis_text(joint.axis));
         }
         if let Some(m) = joint.mimic {
-            label += &format!(", mimics {}", terminal_text(&joints[m.joint].name));
+            label += &format!(
+                ", mimics {}",
+                terminal_text(&joints[m.joint().index()].name)
+            );
         }
         let deep = if depth > MAX_INDENT {
             format!("[depth {depth}] ")
@@ -371,14 +374,14 @@ fn tree(model: &Model, indent: &str) -> String {
             "{indent}{prefix}{}{deep}{} ({label}) → {}\n",
             if last { "└─ " } else { "├─ " },
             terminal_text(&joint.name),
-            link_text(joint.child)
+            link_text(joint.child().index())
         );
         let child_prefix = if depth < MAX_INDENT {
             format!("{prefix}{}", if last { "   " } else { "│  " })
         } else {
             prefix
         };
-        push_children(&mut stack, joint.child, &child_prefix, depth + 1);
+        push_children(&mut stack, joint.child().index(), &child_prefix, depth + 1);
     }
     out
 }

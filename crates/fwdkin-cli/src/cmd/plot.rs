@@ -43,9 +43,9 @@ pub fn scene(model: &Model, q: &[f64], title: &str) -> Result<Scene, String> {
     };
     let placements = model.joint_placements(&data).map_err(|e| e.to_string())?;
     for (joint, placement) in model.joints().iter().zip(placements) {
-        let o_m_parent = data.o_m_link[joint.parent];
+        let o_m_parent = data.o_m_link[joint.parent().index()];
         let at = placement.world_T_joint.translation;
-        let child = data.o_m_link[joint.child].translation;
+        let child = data.o_m_link[joint.child().index()].translation;
         s.links.push((o_m_parent.translation, at));
         let kind = match joint.joint_type {
             JointType::Revolute | JointType::Continuous | JointType::Helical { .. } => {
@@ -67,7 +67,7 @@ pub fn scene(model: &Model, q: &[f64], title: &str) -> Result<Scene, String> {
     // Frames placed away from their link (DH frames, the tool): a segment too.
     for (f, frame) in model.frames().iter().enumerate() {
         let o = data.o_m_frame[f].translation;
-        let l = data.o_m_link[frame.link].translation;
+        let l = data.o_m_link[frame.link().index()].translation;
         if !frame.placement.is_identity() && dist(o, l) > 1e-9 {
             s.links.push((l, o));
         }
@@ -81,8 +81,10 @@ pub fn scene(model: &Model, q: &[f64], title: &str) -> Result<Scene, String> {
         .into_iter()
         .map(|f| f.index())
         .collect();
-    let parents: HashSet<usize> = model.joints().iter().map(|j| j.parent).collect();
-    ends.extend((0..model.frames().len()).filter(|&f| !parents.contains(&model.frames()[f].link)));
+    let parents: HashSet<usize> = model.joints().iter().map(|j| j.parent().index()).collect();
+    ends.extend(
+        (0..model.frames().len()).filter(|&f| !parents.contains(&model.frames()[f].link().index())),
+    );
     let mut triads: Vec<(fwdkin::Pose, Vec<String>, bool)> = Vec::new();
     // Triads by their position rounded to 1e-7 m: equal poses share a bucket.
     let mut at: HashMap<[i64; 3], Vec<usize>> = HashMap::new();

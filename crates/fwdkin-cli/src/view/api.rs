@@ -68,7 +68,7 @@ pub fn model_json(model: &Model, meshes: &[Mesh], title: &str) -> Value {
             let (lo, hi) = slider_range(model, i);
             json!({
                 "name": v.name,
-                "joint": v.joint,
+                "joint": v.joint().index(),
                 "angular": v.angular,
                 "limits": v.limits.map(|l| [l.lower, l.upper]),
                 "slider": [lo, hi],
@@ -82,11 +82,11 @@ pub fn model_json(model: &Model, meshes: &[Mesh], title: &str) -> Value {
             json!({
                 "name": j.name,
                 "type": j.joint_type.name(),
-                "parent_link": j.parent,
-                "child_link": j.child,
-                "variable": j.variable,
+                "parent_link": j.parent().index(),
+                "child_link": j.child().index(),
+                "variable": j.variable().map(fwdkin::VarId::index),
                 "mimic": j.mimic.map(|m| json!({
-                    "joint": m.joint, "multiplier": m.multiplier, "offset": m.offset
+                    "joint": m.joint().index(), "multiplier": m.multiplier, "offset": m.offset
                 })),
             })
         })
@@ -108,16 +108,16 @@ pub fn model_json(model: &Model, meshes: &[Mesh], title: &str) -> Value {
                     })
                 })
                 .collect();
-            json!({"name": l.name, "parent_joint": l.parent_joint, "visuals": visuals})
+            json!({"name": l.name, "parent_joint": l.parent_joint().map(fwdkin::JointId::index), "visuals": visuals})
         })
         .collect();
     let frames: Vec<Value> = model
         .frames()
         .iter()
         .map(|f| {
-            let is_link = model.links()[f.link].name == f.name
+            let is_link = model.links()[f.link().index()].name == f.name
                 && f.placement.value.max_abs_diff(&Pose::IDENTITY) == 0.0;
-            json!({"name": f.name, "link": f.link, "kind": if is_link { "link" } else { "frame" }})
+            json!({"name": f.name, "link": f.link().index(), "kind": if is_link { "link" } else { "frame" }})
         })
         .collect();
     let mesh_list: Vec<Value> = meshes

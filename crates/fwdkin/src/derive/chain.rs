@@ -85,7 +85,7 @@ impl SerialChain {
         let mut data = model.data();
         model.link_poses(&zeros, &mut data)?;
         let mut joints = Vec::new();
-        for j in model.chain_to_link(frame.link) {
+        for j in model.chain_slots(frame.link) {
             let joint = &model.joints()[j];
             if let Some(m) = joint.mimic {
                 return Err(Error::unsupported(
@@ -168,11 +168,11 @@ pub fn default_end(model: &Model) -> Result<String> {
         return Ok("tool".into());
     }
     let leaves: Vec<usize> = model
-        .leaf_links()
+        .leaf_slots()
         .into_iter()
         .filter(|&l| {
             model
-                .chain_to_link(l)
+                .chain_slots(l)
                 .iter()
                 .any(|&j| model.joints()[j].joint_type != JointType::Fixed)
         })

@@ -311,7 +311,7 @@ pub fn group(
     options: &Options,
     choice: Option<Notation>,
 ) -> Result<Grouped> {
-    let chain = model.chain_to_link(model.frame(frame)?.link);
+    let chain = model.chain_slots(model.frame(frame)?.link);
     let factors = SymbolicFk::chain_factors(model, frame, options)?;
     let n = chain.len();
     let single = chain.iter().all(|&j| {

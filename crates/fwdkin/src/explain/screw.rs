@@ -144,7 +144,7 @@ fn exponential(
 /// prismatic or screw (helical) one, or has an offset (Lynch & Park's θ_i is
 /// the joint value).
 pub fn screw_form(model: &Model, frame: &str, body: bool, options: &Options) -> Result<ScrewForm> {
-    let chain = model.chain_to_link(model.frame(frame)?.link);
+    let chain = model.chain_slots(model.frame(frame)?.link);
     let factors = SymbolicFk::chain_factors(model, frame, options)?;
     let n = chain.len();
     let mut zero = factors[0].clone(); // T_0,i at q = 0, before joint i's motion
@@ -225,7 +225,7 @@ pub fn looks_like_body_form(model: &Model, frame: &str) -> bool {
     let Ok(f) = model.frame(frame) else {
         return false;
     };
-    let chain = model.chain_to_link(f.link);
+    let chain = model.chain_slots(f.link);
     let trans = |s: &[Elementary]| s.iter().all(|e| matches!(e, Elementary::Trans(..)));
     !chain.is_empty()
         && chain.iter().enumerate().all(|(k, &j)| {

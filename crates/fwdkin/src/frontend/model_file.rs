@@ -864,7 +864,7 @@ impl Cx<'_> {
         }
         model = model.with_base(&base);
         if let Some(t) = &spec.tool {
-            let leaves = model.leaf_links();
+            let leaves = model.leaf_slots();
             if leaves.len() != 1 {
                 let names: Vec<&str> = leaves
                     .iter()

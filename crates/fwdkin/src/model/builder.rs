@@ -5,6 +5,7 @@ use super::*;
 use crate::elementary::ConstTransform;
 use crate::error::{Decl, Error, JointEnd, ModelError, Result, Subject};
 use crate::expr::Params;
+use crate::ids::{Lineage, Rev};
 use crate::pose::{norm, Vec3};
 use crate::sincos::fmadd;
 use std::collections::HashMap;
@@ -322,10 +323,13 @@ impl ModelBuilder {
             .into());
         }
         self.check_reach(&model_joints, &model_links, &frames)?;
+        let lineage = Lineage::new();
+        let (links, joints, frames, variables) =
+            stamp(&lineage, model_links, model_joints, frames, variables);
         let model = Model {
             name: self.name.clone(),
-            links: model_links,
-            joints: model_joints,
+            links,
+            joints,
             frames,
             variables,
             base: self.base.clone(),
@@ -337,7 +341,7 @@ impl ModelBuilder {
             configurations: Vec::new(),
             equalities: Vec::new(),
             frame_aliases: Vec::new(),
-            lineage: Default::default(),
+            lineage,
             diagnostics: Default::default(),
         };
         Ok(model)
@@ -626,6 +630,7 @@ impl ModelBuilder {
                     joint: order.new_joint[f],
                     multiplier: *multiplier,
                     offset: *offset,
+                    rev: Rev::default(),
                 }),
                 _ => None,
             };
@@ -648,6 +653,7 @@ impl ModelBuilder {
                 variable: None,
                 velocity: None,
                 extras: js.extras.clone(),
+                rev: Rev::default(),
             });
         }
         Ok(out)
@@ -724,6 +730,7 @@ impl ModelBuilder {
                     component,
                     limits,
                     angular,
+                    rev: Rev::default(),
                 })
             };
             match js.joint_type {
@@ -775,6 +782,7 @@ impl ModelBuilder {
                     name: self.links[l].name.clone(),
                     link: n,
                     placement: ConstTransform::identity(),
+                    rev: Rev::default(),
                 });
             }
         }
@@ -797,6 +805,7 @@ impl ModelBuilder {
                 name: name.clone(),
                 link: order.new_link[l],
                 placement: placement.clone(),
+                rev: Rev::default(),
             });
         }
         Ok(frames)
@@ -888,6 +897,34 @@ struct Order {
     joints: Vec<usize>,
     new_link: Vec<usize>,
     new_joint: Vec<usize>,
+}
+
+/// Every item tagged with the new model's revision, what the ids its
+/// accessors mint carry ([`Joint::parent`], [`Frame::link`], ...).
+fn stamp(
+    lineage: &Lineage,
+    mut links: Vec<Link>,
+    mut joints: Vec<Joint>,
+    mut frames: Vec<Frame>,
+    mut variables: Vec<Variable>,
+) -> (Vec<Link>, Vec<Joint>, Vec<Frame>, Vec<Variable>) {
+    let rev = Rev(lineage.current());
+    for l in &mut links {
+        l.rev = rev;
+    }
+    for j in &mut joints {
+        j.rev = rev;
+        if let Some(m) = &mut j.mimic {
+            m.rev = rev;
+        }
+    }
+    for f in &mut frames {
+        f.rev = rev;
+    }
+    for v in &mut variables {
+        v.rev = rev;
+    }
+    (links, joints, frames, variables)
 }
 
 /// Frame and variable indexes by name; a name used twice is an error.

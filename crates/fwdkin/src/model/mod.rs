@@ -19,7 +19,7 @@ use crate::diagnostic::Diagnostic;
 use crate::elementary::ConstTransform;
 use crate::error::{Error, ModelError, Result};
 use crate::expr::Params;
-use crate::ids::{FrameId, IntoFrameId, JointId, Lineage, LinkId, VarId};
+use crate::ids::{FrameId, IntoFrameId, JointId, Lineage, LinkId, Rev, VarId};
 use crate::pose::{norm, Pose, Vec3};
 use std::collections::HashMap;
 
@@ -140,12 +140,29 @@ impl Limits {
 /// A joint that follows another: `q = multiplier · q_followed + offset`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Mimic {
-    /// Index of the followed joint in [`Model::joints`].
-    pub joint: usize,
+    /// Index of the followed joint in [`Model::joints`] (see [`Mimic::joint`]).
+    pub(crate) joint: usize,
     /// Multiplier.
     pub multiplier: f64,
     /// Offset.
     pub offset: f64,
+    /// The revision it entered the model with (see [`Mimic::joint`]).
+    pub(crate) rev: Rev,
+}
+
+impl Mimic {
+    /// The joint this one follows.
+    ///
+    /// ```
+    /// let m = fwdkin::load("builtin:planar2r").unwrap();
+    /// // planar2r has no mimic joints: every joint moves on its own.
+    /// assert!(m.joints().iter().all(|j| j.mimic.is_none()));
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn joint(&self) -> JointId {
+        JointId::new(self.joint, self.rev.0)
+    }
 }
 
 /// Data that other tools keep on a joint (URDF `<limit>` effort and velocity,
@@ -181,10 +198,10 @@ pub struct Joint {
     pub name: String,
     /// Kind of motion.
     pub joint_type: JointType,
-    /// Parent link index.
-    pub parent: usize,
-    /// Child link index (always `index + 1`, see the module docs).
-    pub child: usize,
+    /// Parent link index (see [`Joint::parent`]).
+    pub(crate) parent: usize,
+    /// Child link index, always `index + 1` (see [`Joint::child`]).
+    pub(crate) child: usize,
     /// `parent_T_joint` at zero motion.
     pub origin: ConstTransform,
     /// Unit axis in the joint frame (ignored for fixed and floating joints).
@@ -197,22 +214,75 @@ pub struct Joint {
     pub flip: bool,
     /// The joint this one follows, if any; a mimic joint has no variable of its own.
     pub mimic: Option<Mimic>,
-    /// Index in `q` of this joint's first variable (`None` for fixed and mimic joints).
-    pub variable: Option<usize>,
-    /// Index of this joint's first velocity DOF, its first Jacobian column
-    /// (`None` for fixed and mimic joints); differs from `variable` after a
-    /// ball or free joint.
-    pub velocity: Option<usize>,
+    /// Index in `q` of this joint's first variable (see [`Joint::variable`]).
+    pub(crate) variable: Option<usize>,
+    /// Index of this joint's first velocity DOF (see [`Joint::velocity`]).
+    pub(crate) velocity: Option<usize>,
     /// Data kept for other tools.
     pub extras: JointExtras,
+    /// The revision it entered the model with: what its ids carry.
+    pub(crate) rev: Rev,
 }
 
 impl Joint {
-    /// Index in `q` of this joint's quaternion (its `w`; `x, y, z` follow):
-    /// the first variable of a ball joint, the fourth of a free one. `None`
+    /// The link this joint hangs from.
+    ///
+    /// ```
+    /// let m = fwdkin::load("builtin:planar2r").unwrap();
+    /// let elbow = m.joint(m.joint_id("q2").unwrap()).unwrap();
+    /// assert_eq!(m.link(elbow.parent()).unwrap().name, "link1");
+    /// assert_eq!(m.link(elbow.child()).unwrap().name, "link2");
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn parent(&self) -> LinkId {
+        LinkId::new(self.parent, self.rev.0)
+    }
+
+    /// The link this joint moves (the next link in [`Model::links`] order).
+    #[inline]
+    #[must_use]
+    pub fn child(&self) -> LinkId {
+        LinkId::new(self.child, self.rev.0)
+    }
+
+    /// This joint's first variable, its first entry of `q` (`None` for
+    /// fixed and mimic joints); a joint with several variables (floating,
+    /// planar, ball, free) has its others right after it.
+    ///
+    /// ```
+    /// let m = fwdkin::load("builtin:planar2r").unwrap();
+    /// let elbow = m.joint(m.joint_id("q2").unwrap()).unwrap();
+    /// let v = elbow.variable().unwrap();
+    /// assert_eq!(m.variable(v).unwrap().name, "q2");
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn variable(&self) -> Option<VarId> {
+        self.variable.map(|v| VarId::new(v, self.rev.0))
+    }
+
+    /// This joint's first velocity DOF, its first Jacobian column (`None`
+    /// for fixed and mimic joints). A column, not an entry of `q`: it
+    /// differs from [`Joint::variable`]'s index after a ball or free joint
+    /// (four and seven entries of `q`, three and six columns).
+    #[inline]
+    #[must_use]
+    pub fn velocity(&self) -> Option<usize> {
+        self.velocity
+    }
+
+    /// This joint's quaternion (its `w`; `x, y, z` follow in `q`): the
+    /// first variable of a ball joint, the fourth of a free one. `None`
     /// for other joints and for a joint without variables.
     #[must_use]
-    pub fn quaternion_at(&self) -> Option<usize> {
+    pub fn quaternion_at(&self) -> Option<VarId> {
+        self.quaternion_slot().map(|v| VarId::new(v, self.rev.0))
+    }
+
+    /// The index in `q` of [`Joint::quaternion_at`].
+    #[must_use]
+    pub(crate) fn quaternion_slot(&self) -> Option<usize> {
         let v = self.variable?;
         match self.joint_type {
             JointType::Ball => Some(v),
@@ -380,14 +450,52 @@ pub struct Geometry {
 pub struct Link {
     /// Unique name.
     pub name: String,
-    /// The joint whose child this link is (`None` for the root).
-    pub parent_joint: Option<usize>,
+    /// The joint whose child this link is (see [`Link::parent_joint`]).
+    pub(crate) parent_joint: Option<usize>,
     /// Mass properties, if known.
     pub inertial: Option<Inertial>,
     /// Visual elements.
     pub visuals: Vec<Geometry>,
     /// Collision elements.
     pub collisions: Vec<Geometry>,
+    /// The revision it entered the model with: what its ids carry.
+    pub(crate) rev: Rev,
+}
+
+impl Link {
+    /// A link called `name` with no mass properties and no geometry (set
+    /// [`Link::inertial`], [`Link::visuals`], [`Link::collisions`] after),
+    /// for [`ModelBuilder::add_link`].
+    ///
+    /// ```
+    /// let base = fwdkin::Link::new("base");
+    /// let mut b = fwdkin::ModelBuilder::new("one");
+    /// b.add_link(base, true);
+    /// let m = b.build().unwrap();
+    /// assert_eq!(m.links()[0].name, "base");
+    /// assert_eq!(m.links()[0].parent_joint(), None);
+    /// ```
+    #[must_use]
+    pub fn new(name: impl Into<String>) -> Link {
+        Link {
+            name: name.into(),
+            ..Default::default()
+        }
+    }
+
+    /// The joint whose child this link is (`None` for the root).
+    ///
+    /// ```
+    /// let m = fwdkin::load("builtin:planar2r").unwrap();
+    /// let link2 = m.link(m.link_id("link2").unwrap()).unwrap();
+    /// let j = link2.parent_joint().unwrap();
+    /// assert_eq!(m.joint(j).unwrap().name, "q2");
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn parent_joint(&self) -> Option<JointId> {
+        self.parent_joint.map(|j| JointId::new(j, self.rev.0))
+    }
 }
 
 /// A named frame fixed to a link: `link_T_frame = placement`.
@@ -398,10 +506,27 @@ pub struct Link {
 pub struct Frame {
     /// Unique name.
     pub name: String,
-    /// The link it is fixed to.
-    pub link: usize,
+    /// The link it is fixed to (see [`Frame::link`]).
+    pub(crate) link: usize,
     /// `link_T_frame`.
     pub placement: ConstTransform,
+    /// The revision it entered the model with: what its ids carry.
+    pub(crate) rev: Rev,
+}
+
+impl Frame {
+    /// The link it is fixed to.
+    ///
+    /// ```
+    /// let m = fwdkin::load("builtin:planar2r").unwrap();
+    /// let tool = m.frame("tool").unwrap();
+    /// assert_eq!(m.link(tool.link()).unwrap().name, "link2");
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn link(&self) -> LinkId {
+        LinkId::new(self.link, self.rev.0)
+    }
 }
 
 /// One joint variable, an entry of `q`.
@@ -409,14 +534,31 @@ pub struct Frame {
 pub struct Variable {
     /// Its name (the joint's name; `JOINT/x`, ... for floating and planar joints).
     pub name: String,
-    /// Index of its joint in [`Model::joints`].
-    pub joint: usize,
+    /// Index of its joint in [`Model::joints`] (see [`Variable::joint`]).
+    pub(crate) joint: usize,
     /// Which of the joint's variables (0 for single-variable joints).
     pub component: usize,
     /// Limits, if any.
     pub limits: Option<Limits>,
     /// Whether it is an angle (rad) rather than a length (m).
     pub angular: bool,
+    /// The revision it entered the model with: what its ids carry.
+    pub(crate) rev: Rev,
+}
+
+impl Variable {
+    /// The joint it moves.
+    ///
+    /// ```
+    /// let m = fwdkin::load("builtin:planar2r").unwrap();
+    /// let q2 = m.variable(m.variable_id("q2").unwrap()).unwrap();
+    /// assert_eq!(m.joint(q2.joint()).unwrap().name, "q2");
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn joint(&self) -> JointId {
+        JointId::new(self.joint, self.rev.0)
+    }
 }
 
 /// A kinematic model: links, joints, frames and joint variables.
@@ -502,7 +644,7 @@ impl Model {
     pub fn neutral_q(&self) -> Vec<f64> {
         let mut q = vec![0.0; self.variables.len()];
         for j in &self.joints {
-            if let Some(at) = j.quaternion_at() {
+            if let Some(at) = j.quaternion_slot() {
                 q[at] = 1.0;
             }
         }
@@ -551,6 +693,7 @@ impl Model {
                     joint: j,
                     q: q..q + joint.joint_type.dof(),
                     v: v..v + joint.joint_type.nv(),
+                    rev: Rev(self.lineage.current()),
                 })
             })
             .collect();
@@ -610,12 +753,28 @@ impl Model {
     }
     /// The same model with extra names for frames (`site:NAME` beside `NAME`):
     /// [`Model::frame_id`] finds a frame by any of them. An alias that is already a
-    /// frame's name or another alias is an error.
-    pub fn with_frame_aliases(mut self, aliases: Vec<(String, usize)>) -> Result<Model> {
-        for (alias, f) in aliases {
-            if f >= self.frames.len() {
-                return Err(ModelError::AliasOfMissingFrame { alias, frame: f }.into());
-            }
+    /// frame's name or another alias is an error, and so is the id of a
+    /// frame of another model.
+    ///
+    /// ```
+    /// let m = fwdkin::load("builtin:planar2r").unwrap();
+    /// let tool = m.frame_id("tool").unwrap();
+    /// let m = m.with_frame_aliases(vec![("tcp".into(), tool)]).unwrap();
+    /// assert_eq!(m.frame_id("tcp").unwrap(), tool);
+    /// assert_eq!(m.frame_aliases(), [("tcp", tool)]);
+    /// ```
+    pub fn with_frame_aliases(mut self, aliases: Vec<(String, FrameId)>) -> Result<Model> {
+        for (alias, id) in aliases {
+            let f = match self.frame_slot(id) {
+                Ok(f) => f,
+                Err(_) => {
+                    return Err(ModelError::AliasOfMissingFrame {
+                        alias,
+                        frame: id.index(),
+                    }
+                    .into())
+                }
+            };
             match self.frame_index.get(&alias) {
                 Some(&g) if g == f => continue,
                 Some(_) => return Err(ModelError::AliasTaken { alias }.into()),
@@ -627,9 +786,15 @@ impl Model {
         }
         Ok(self)
     }
-    /// Extra frame names (`(alias, frame index)`), see [`Model::with_frame_aliases`].
-    pub fn frame_aliases(&self) -> &[(String, usize)] {
-        &self.frame_aliases
+    /// Extra frame names (`(alias, frame)`), in the order they were added;
+    /// see [`Model::with_frame_aliases`].
+    #[must_use]
+    pub fn frame_aliases(&self) -> Vec<(&str, FrameId)> {
+        let r = self.lineage.current();
+        self.frame_aliases
+            .iter()
+            .map(|(a, f)| (a.as_str(), FrameId::new(*f, r)))
+            .collect()
     }
     /// Names of the joint variables, in `q` order.
     #[must_use]
@@ -792,9 +957,25 @@ impl Model {
         self.lineage.current()
     }
 
-    /// Links that are no joint's parent (the leaves of the tree).
+    /// Links that are no joint's parent (the leaves of the tree), in
+    /// [`Model::links`] order.
+    ///
+    /// ```
+    /// let m = fwdkin::load("builtin:planar2r").unwrap();
+    /// let leaves = m.leaf_links();
+    /// assert_eq!(leaves, [m.link_id("link2").unwrap()]);
+    /// ```
     #[must_use]
-    pub fn leaf_links(&self) -> Vec<usize> {
+    pub fn leaf_links(&self) -> Vec<LinkId> {
+        let r = self.lineage.current();
+        self.leaf_slots()
+            .into_iter()
+            .map(|l| LinkId::new(l, r))
+            .collect()
+    }
+
+    /// The indices of [`Model::leaf_links`].
+    pub(crate) fn leaf_slots(&self) -> Vec<usize> {
         let mut is_parent = vec![false; self.links.len()];
         for j in &self.joints {
             is_parent[j.parent] = true;
@@ -819,7 +1000,7 @@ impl Model {
             return vec![t];
         }
         let mut is_leaf = vec![false; self.links.len()];
-        for l in self.leaf_links() {
+        for l in self.leaf_slots() {
             is_leaf[l] = true;
         }
         let r = self.lineage.current();
@@ -899,20 +1080,39 @@ impl Model {
             }
             .into());
         };
+        // Ids made so far stay valid; a Data made before has too few frames.
+        self.lineage.derive();
         self.frame_index.insert(name.clone(), self.frames.len());
         self.frames.push(Frame {
             name,
             link,
             placement,
+            rev: Rev(self.lineage.current()),
         });
-        // Ids made so far stay valid; a Data made before has too few frames.
-        self.lineage.derive();
         Ok(self)
     }
 
-    /// The joints on the path from the root to `link`, root first.
-    #[must_use]
-    pub fn chain_to_link(&self, link: usize) -> Vec<usize> {
+    /// The joints on the path from the root to `link`, root first; an
+    /// [`Error::ForeignId`] for a link of another model.
+    ///
+    /// ```
+    /// let m = fwdkin::load("builtin:planar2r").unwrap();
+    /// let chain = m.chain_to_link(m.link_id("link2").unwrap()).unwrap();
+    /// let names: Vec<&str> = chain.iter().map(|&j| m.joint(j).unwrap().name.as_str()).collect();
+    /// assert_eq!(names, ["q1", "q2"]);
+    /// ```
+    pub fn chain_to_link(&self, link: LinkId) -> Result<Vec<JointId>> {
+        let l = self.link_slot(link)?;
+        let r = self.lineage.current();
+        Ok(self
+            .chain_slots(l)
+            .into_iter()
+            .map(|j| JointId::new(j, r))
+            .collect())
+    }
+
+    /// The indices of [`Model::chain_to_link`], for a link index.
+    pub(crate) fn chain_slots(&self, link: usize) -> Vec<usize> {
         let mut out = Vec::new();
         let mut l = link;
         while let Some(j) = self.links[l].parent_joint {
@@ -942,7 +1142,7 @@ impl Model {
         }
         if self.has_quaternions() {
             for j in &self.joints {
-                if let Some(at) = j.quaternion_at() {
+                if let Some(at) = j.quaternion_slot() {
                     if q[at..at + 4].iter().all(|&c| c == 0.0) {
                         return Err(Error::NotFinite(format!(
                             "{} joint '{}': its quaternion (q[{at}..{}], w x y z) is zero; \
@@ -988,15 +1188,29 @@ impl Model {
                 None => 0.0,
             };
         }
-        for j in self.mimic_order() {
-            let m = self.joints[j].mimic.expect("mimic_order yields mimics");
+        for j in self.mimic_slots() {
+            let m = self.joints[j].mimic.expect("mimic_slots yields mimics");
             out[j] = m.multiplier * out[m.joint] + m.offset;
         }
     }
 
     /// Mimic joints ordered so that each comes after the joint it follows.
+    ///
+    /// ```
+    /// let m = fwdkin::load("builtin:planar2r").unwrap();
+    /// assert!(m.mimic_order().is_empty());
+    /// ```
     #[must_use]
-    pub fn mimic_order(&self) -> Vec<usize> {
+    pub fn mimic_order(&self) -> Vec<JointId> {
+        let r = self.lineage.current();
+        self.mimic_slots()
+            .into_iter()
+            .map(|j| JointId::new(j, r))
+            .collect()
+    }
+
+    /// The indices of [`Model::mimic_order`].
+    pub(crate) fn mimic_slots(&self) -> Vec<usize> {
         // Iterative (a mimic chain may be 10⁵ long): walk up to a joint
         // already placed, then place the walk from the top down.
         let mut order = Vec::new();
@@ -1025,12 +1239,23 @@ impl Model {
 /// Where one joint's numbers lie in `q` and in the velocities; see [`Model::q_layout`].
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct QSlice {
-    /// The joint (index in [`Model::joints`]).
-    pub joint: usize,
+    /// The joint (index in [`Model::joints`], see [`QSlice::joint`]).
+    pub(crate) joint: usize,
     /// Its entries of `q`.
     pub q: std::ops::Range<usize>,
     /// Its velocity DOF (Jacobian columns).
     pub v: std::ops::Range<usize>,
+    /// The revision of the model that listed it.
+    pub(crate) rev: Rev,
+}
+
+impl QSlice {
+    /// The joint.
+    #[inline]
+    #[must_use]
+    pub fn joint(&self) -> JointId {
+        JointId::new(self.joint, self.rev.0)
+    }
 }
 
 /// A named configuration of the model (an MJCF `<keyframe>`'s `qpos`).

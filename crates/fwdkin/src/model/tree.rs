@@ -1,25 +1,28 @@
 //! The model's tree read downwards: the joints leaving each link.
 
 use super::Model;
+use crate::ids::JointId;
 
 impl Model {
-    /// The joints whose parent is each link, indexed by link (`[l]` lists
-    /// link `l`'s child joints in [`Model::joints`] order): the tree walked
-    /// from the root down, as `fwdkin info` draws it.
+    /// The joints whose parent is each link, indexed by link (`[l.index()]`
+    /// lists link `l`'s child joints in [`Model::joints`] order): the tree
+    /// walked from the root down, as `fwdkin info` draws it.
     ///
     /// ```
     /// let m = fwdkin::load("builtin:planar2r").unwrap();
     /// let children = m.child_joints();
     /// assert_eq!(children.len(), m.links().len());
     /// // A serial chain: every link but the last has one child joint.
-    /// let root = &children[0];
-    /// assert_eq!(root.len(), 1);
-    /// assert_eq!(m.joints()[root[0]].parent, 0);
+    /// let root = m.link_id("link0").unwrap();
+    /// let below = &children[root.index()];
+    /// assert_eq!(below.len(), 1);
+    /// assert_eq!(m.joint(below[0]).unwrap().parent(), root);
     /// ```
-    pub fn child_joints(&self) -> Vec<Vec<usize>> {
-        let mut children: Vec<Vec<usize>> = vec![Vec::new(); self.links().len()];
-        for (j, joint) in self.joints().iter().enumerate() {
-            children[joint.parent].push(j);
+    #[must_use]
+    pub fn child_joints(&self) -> Vec<Vec<JointId>> {
+        let mut children: Vec<Vec<JointId>> = vec![Vec::new(); self.links().len()];
+        for (j, id) in self.joint_ids().enumerate() {
+            children[self.joints[j].parent].push(id);
         }
         children
     }
@@ -37,19 +40,13 @@ mod tests {
         </robot>"#;
         let m = crate::frontend::urdf::load_str(urdf, None).unwrap();
         let c = m.child_joints();
-        let name = |j: usize| m.joints()[j].name.as_str();
+        let name = |j: &crate::JointId| m.joint(*j).unwrap().name.as_str();
         let link = |n: &str| m.link_id(n).unwrap().index();
         assert_eq!(
-            c[link("base")].iter().map(|&j| name(j)).collect::<Vec<_>>(),
+            c[link("base")].iter().map(name).collect::<Vec<_>>(),
             ["l", "r"]
         );
-        assert_eq!(
-            c[link("right")]
-                .iter()
-                .map(|&j| name(j))
-                .collect::<Vec<_>>(),
-            ["t"]
-        );
+        assert_eq!(c[link("right")].iter().map(name).collect::<Vec<_>>(), ["t"]);
         assert!(c[link("left")].is_empty() && c[link("tip")].is_empty());
     }
 }

@@ -435,7 +435,7 @@ impl super::SymbolicFk {
         };
         chain.apply_const(model.base())?;
         take(&mut chain, "base".into(), &mut factors);
-        for j in model.chain_to_link(f.link) {
+        for j in model.chain_slots(f.link) {
             let name = &model.joints()[j].name;
             chain.apply_const(&model.joints()[j].origin)?;
             take(&mut chain, format!("origin {name}"), &mut factors);

@@ -228,7 +228,7 @@ pub fn forward_kinematics_bounded(
     max_terms: usize,
 ) -> Result<SymbolicFk> {
     let f = model.frame(frame)?;
-    let joints_on_path = model.chain_to_link(f.link).len();
+    let joints_on_path = model.chain_slots(f.link).len();
     let mut chain = chain::Chain::new(model.params(), options);
     // After each step every coefficient must be finite: an overflow is an
     // error naming the joint, never an `inf θ1` in the result.
@@ -251,7 +251,7 @@ pub fn forward_kinematics_bounded(
     };
     chain.apply_const(model.base())?;
     check(&chain, &|| "the base transform".into())?;
-    for (k, j) in model.chain_to_link(f.link).into_iter().enumerate() {
+    for (k, j) in model.chain_slots(f.link).into_iter().enumerate() {
         let joint = &model.joints()[j];
         let terms = chain_terms(&chain);
         if terms > max_terms {
@@ -525,7 +525,7 @@ pub fn nested_forward_kinematics(
     options: &Options,
 ) -> Result<NestedFk> {
     let f = model.frame(frame)?;
-    let joints_on_path = model.chain_to_link(f.link).len();
+    let joints_on_path = model.chain_slots(f.link).len();
     if joints_on_path > MAX_NESTED_JOINTS {
         return Err(Error::unsupported(
             format!("the nested form of frame '{frame}'"),
@@ -541,7 +541,7 @@ pub fn nested_forward_kinematics(
         factors.push(base);
         joints.push(None);
     }
-    for j in model.chain_to_link(f.link) {
+    for j in model.chain_slots(f.link) {
         let (Some(origin), Some(motion)) = (raw.next(), raw.next()) else {
             break;
         };

@@ -272,7 +272,7 @@ pub fn range_needed(model: &Model, overrides: &[RangeOverride]) -> Option<String
     model.variables().iter().enumerate().find_map(|(v, var)| {
         let joint = &model.joints()[var.joint];
         if joint
-            .quaternion_at()
+            .quaternion_slot()
             .is_some_and(|at| (at..at + 4).contains(&v))
         {
             return None;

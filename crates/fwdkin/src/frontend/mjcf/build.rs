@@ -255,10 +255,10 @@ pub(super) fn build(files: &Files, name: &str, world: &RawBody) -> Result<(Model
     })?;
     // An alias that is the frame's own name, or (a body called `site:x`)
     // another frame's, is left out: the real name wins.
-    let aliases: Vec<(String, usize)> = aliases
+    let aliases: Vec<(String, crate::FrameId)> = aliases
         .into_iter()
         .filter(|(alias, _)| !model.has_frame(alias))
-        .filter_map(|(alias, f)| model.frame_id(&f).ok().map(|i| (alias, i.index())))
+        .filter_map(|(alias, f)| model.frame_id(&f).ok().map(|i| (alias, i)))
         .collect();
     let model = model.with_frame_aliases(aliases)?;
     Ok((model, qpos0))
