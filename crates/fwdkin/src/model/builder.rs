@@ -61,7 +61,7 @@ impl JointSpec {
     /// );
     /// let m = b.build().unwrap();
     /// assert_eq!(m.joints()[0].joint_type, JointType::Revolute);
-    /// assert_eq!(m.links()[m.joints()[0].parent].name, "base");
+    /// assert_eq!(m.link(m.joints()[0].parent()).unwrap().name, "base");
     /// ```
     pub fn revolute(name: impl Into<String>) -> JointStart {
         JointSpec::of_type(name, JointType::Revolute)
