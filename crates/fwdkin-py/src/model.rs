@@ -292,10 +292,10 @@ impl PyModel {
         for v in m.variables() {
             let e = PyDict::new(py);
             e.set_item("name", &v.name)?;
-            e.set_item("joint", &m.joints()[v.joint].name)?;
+            e.set_item("joint", &m.joints()[v.joint().index()].name)?;
             e.set_item(
                 "type",
-                tools::joint_type_name(m.joints()[v.joint].joint_type),
+                tools::joint_type_name(m.joints()[v.joint().index()].joint_type),
             )?;
             e.set_item("lower", v.limits.map(|l| l.lower))?;
             e.set_item("upper", v.limits.map(|l| l.upper))?;
@@ -308,11 +308,11 @@ impl PyModel {
             let e = PyDict::new(py);
             e.set_item("name", &j.name)?;
             e.set_item("type", tools::joint_type_name(j.joint_type))?;
-            e.set_item("parent", &m.links()[j.parent].name)?;
-            e.set_item("child", &m.links()[j.child].name)?;
+            e.set_item("parent", &m.links()[j.parent().index()].name)?;
+            e.set_item("child", &m.links()[j.child().index()].name)?;
             e.set_item(
                 "mimic",
-                j.mimic.as_ref().map(|mm| m.joints()[mm.joint].name.clone()),
+                j.mimic.as_ref().map(|mm| m.joints()[mm.joint().index()].name.clone()),
             )?;
             joints.append(e)?;
         }
@@ -322,7 +322,7 @@ impl PyModel {
         for f in m.frames() {
             let e = PyDict::new(py);
             e.set_item("name", &f.name)?;
-            e.set_item("link", &m.links()[f.link].name)?;
+            e.set_item("link", &m.links()[f.link().index()].name)?;
             fr.append(e)?;
         }
         d.set_item("frames", fr)?;

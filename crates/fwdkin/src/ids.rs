@@ -12,6 +12,42 @@
 //! Where a user names a frame, a [`FrameId`] and a name (`&str`, `String`)
 //! are accepted alike ([`IntoFrameId`]).
 //!
+//! The model's items hand out ids too, never bare indices: a joint's
+//! [`parent`](crate::Joint::parent) and [`child`](crate::Joint::child)
+//! links and its [`variable`](crate::Joint::variable), a link's
+//! [`parent_joint`](crate::Link::parent_joint), a frame's
+//! [`link`](crate::Frame::link), a variable's
+//! [`joint`](crate::Variable::joint), a mimic's
+//! [`joint`](crate::model::Mimic::joint); [`Model::chain_to_link`],
+//! [`Model::leaf_links`], [`Model::child_joints`] and
+//! [`Model::mimic_order`] list ids. An id such an item hands out is valid in
+//! the model the item entered and in that model's descendants.
+//! [`FrameId::index`] and the others give the position for indexing a
+//! model's slices and a [`crate::Data`]'s pose vectors.
+//!
+//! ```
+//! # fn main() -> fwdkin::Result<()> {
+//! let m = fwdkin::load("builtin:planar2r")?;
+//! // Walk the tree: every joint's parent and child link.
+//! for j in m.joints() {
+//!     let parent = m.link(j.parent())?;
+//!     let child = m.link(j.child())?;
+//!     println!("{} → {} → {}", parent.name, j.name, child.name);
+//!     // The child's parent joint is this one.
+//!     assert_eq!(m.joint(child.parent_joint().unwrap())?.name, j.name);
+//! }
+//! // Up from the tool: its link, then the joints from the root to it.
+//! let link = m.frame("tool")?.link();
+//! let chain: Vec<&str> = m
+//!     .chain_to_link(link)?
+//!     .into_iter()
+//!     .map(|j| m.joint(j).map(|j| j.name.as_str()))
+//!     .collect::<fwdkin::Result<_>>()?;
+//! assert_eq!(chain, ["q1", "q2"]);
+//! # Ok(())
+//! # }
+//! ```
+//!
 //! ```
 //! let m = fwdkin::load("builtin:planar2r").unwrap();
 //! let tool = m.frame_id("tool").unwrap();

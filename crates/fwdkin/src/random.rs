@@ -23,6 +23,8 @@
 //! assert_eq!(q, random_configuration(&model, &mut Rng::new(7))); // seeded
 //! ```
 
+use crate::error::Result;
+use crate::ids::VarId;
 use crate::model::Model;
 use std::f64::consts::PI;
 
@@ -166,11 +168,22 @@ pub const DEFAULT_ANGLE_RANGE: (f64, f64) = (-PI, PI);
 /// The range `(lower, upper)` [`random_configuration`] draws variable `v` of
 /// `model` from: its limits, else [`DEFAULT_ANGLE_RANGE`] for an angle and
 /// [`DEFAULT_LENGTH_RANGE`] for a length. (A quaternion component's range is
-/// [−1, 1], though quaternions are drawn as uniform rotations.)
+/// [−1, 1], though quaternions are drawn as uniform rotations.) A variable
+/// of another model is an [`crate::Error::ForeignId`].
 ///
-/// # Panics
-/// If `v` is not a variable of `model` (`v < model.dof()`).
-pub fn variable_range(model: &Model, v: usize) -> (f64, f64) {
+/// ```
+/// let m = fwdkin::load("builtin:planar2r").unwrap();
+/// let q1 = m.variable_id("q1").unwrap();
+/// let (lo, hi) = fwdkin::random::variable_range(&m, q1).unwrap();
+/// assert!(lo < hi);
+/// ```
+pub fn variable_range(model: &Model, v: VarId) -> Result<(f64, f64)> {
+    model.variable(v)?;
+    Ok(range_of(model, v.index()))
+}
+
+/// [`variable_range`] of the variable at index `v`.
+fn range_of(model: &Model, v: usize) -> (f64, f64) {
     let var = &model.variables()[v];
     let joint = &model.joints()[var.joint];
     if joint
@@ -188,7 +201,7 @@ pub fn variable_range(model: &Model, v: usize) -> (f64, f64) {
 
 /// [`variable_range`] of every variable of `model`, in `q` order.
 pub fn configuration_ranges(model: &Model) -> Vec<(f64, f64)> {
-    (0..model.dof()).map(|v| variable_range(model, v)).collect()
+    (0..model.dof()).map(|v| range_of(model, v)).collect()
 }
 
 /// A random configuration of `model` within its limits: each variable
@@ -344,24 +357,32 @@ mod tests {
     #[test]
     fn random_configurations_respect_limits_and_the_default_ranges() {
         let m = mixed();
-        let slide = m.variable_id("slide").unwrap().index();
-        let elbow = m.variable_id("elbow").unwrap().index();
-        let spin = m.variable_id("spin").unwrap().index();
+        let slide = m.variable_id("slide").unwrap();
+        let elbow = m.variable_id("elbow").unwrap();
+        let spin = m.variable_id("spin").unwrap();
         let wrist = m.joints()[m.joint_id("wrist").unwrap().index()]
             .quaternion_slot()
             .unwrap();
-        assert_eq!(variable_range(&m, slide), DEFAULT_LENGTH_RANGE);
-        assert_eq!(variable_range(&m, elbow), (-0.5, 0.25));
-        assert_eq!(variable_range(&m, spin), (-PI, PI));
+        assert_eq!(variable_range(&m, slide).unwrap(), DEFAULT_LENGTH_RANGE);
+        assert_eq!(variable_range(&m, elbow).unwrap(), (-0.5, 0.25));
+        assert_eq!(variable_range(&m, spin).unwrap(), (-PI, PI));
+        let other = mixed();
+        assert!(matches!(
+            variable_range(&other, spin),
+            Err(crate::Error::ForeignId {
+                kind: "variable",
+                ..
+            })
+        ));
         let mut rng = Rng::new(5);
         let mut slide_max: f64 = 0.0;
         for _ in 0..2000 {
             let q = random_configuration(&m, &mut rng);
             assert!(m.limit_violations(&q).is_empty());
             // A prismatic joint without limits stays in ±1 m, never ±π m.
-            assert!(q[slide].abs() <= 1.0, "{}", q[slide]);
-            slide_max = slide_max.max(q[slide].abs());
-            assert!((-PI..=PI).contains(&q[spin]));
+            assert!(q[slide.index()].abs() <= 1.0, "{}", q[slide.index()]);
+            slide_max = slide_max.max(q[slide.index()].abs());
+            assert!((-PI..=PI).contains(&q[spin.index()]));
             let n: f64 = q[wrist..wrist + 4].iter().map(|x| x * x).sum();
             assert!((n - 1.0).abs() < 1e-14);
         }
