@@ -312,7 +312,9 @@ impl PyModel {
             e.set_item("child", &m.links()[j.child().index()].name)?;
             e.set_item(
                 "mimic",
-                j.mimic.as_ref().map(|mm| m.joints()[mm.joint().index()].name.clone()),
+                j.mimic
+                    .as_ref()
+                    .map(|mm| m.joints()[mm.joint().index()].name.clone()),
             )?;
             joints.append(e)?;
         }
