@@ -185,7 +185,7 @@ fn separately_loaded_models_are_equal_but_refuse_each_others_ids() {
     let f = a.frame_id("tool0").unwrap();
     assert!(matches!(
         b.clone().with_frame_aliases(vec![("tcp".into(), f)]),
-        Err(Error::Model { .. })
+        Err(Error::ForeignId { kind: "frame", .. })
     ));
     // The same ids in their own model: the same links, joints and variables.
     assert_eq!(

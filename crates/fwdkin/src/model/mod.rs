@@ -753,8 +753,8 @@ impl Model {
     }
     /// The same model with extra names for frames (`site:NAME` beside `NAME`):
     /// [`Model::frame_id`] finds a frame by any of them. An alias that is already a
-    /// frame's name or another alias is an error, and so is the id of a
-    /// frame of another model.
+    /// frame's name or another alias is an error, and the id of a frame of
+    /// another model is an [`Error::ForeignId`].
     ///
     /// ```
     /// let m = fwdkin::load("builtin:planar2r").unwrap();
@@ -765,16 +765,7 @@ impl Model {
     /// ```
     pub fn with_frame_aliases(mut self, aliases: Vec<(String, FrameId)>) -> Result<Model> {
         for (alias, id) in aliases {
-            let f = match self.frame_slot(id) {
-                Ok(f) => f,
-                Err(_) => {
-                    return Err(ModelError::AliasOfMissingFrame {
-                        alias,
-                        frame: id.index(),
-                    }
-                    .into())
-                }
-            };
+            let f = self.frame_slot(id)?;
             match self.frame_index.get(&alias) {
                 Some(&g) if g == f => continue,
                 Some(_) => return Err(ModelError::AliasTaken { alias }.into()),
