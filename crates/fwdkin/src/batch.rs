@@ -223,11 +223,12 @@ impl<'m> BatchJacobian<'m> {
                 run_jacobians(self, columns, qs, n, out, &mut scratch);
                 if !self.fk.plan.surely_finite(qs) && !out.iter().all(|x| x.is_finite()) {
                     let bad = out.iter().position(|x| !x.is_finite()).unwrap_or(0) / size;
-                    return Err(Error::NotFinite(format!(
-                        "configuration {}: the Jacobian of frame '{}' is not finite",
-                        bad + 1,
-                        model.frames()[self.frame.index()].name
-                    )));
+                    return Err(Error::not_finite(
+                        crate::error::Quantity::Jacobian,
+                        model.frames()[self.frame.index()].name.clone(),
+                        "",
+                    )
+                    .in_configuration(bad + 1));
                 }
                 Ok(())
             }
@@ -500,11 +501,12 @@ impl<'m> BatchFk<'m> {
             Err(e) => e.to_string(),
             Ok(()) => "it overflowed".to_string(),
         };
-        Err(Error::NotFinite(format!(
-            "configuration {}: the pose of frame '{}' is not finite ({why})",
-            i + 1,
-            self.model.frames()[self.frames[k].index()].name
-        )))
+        Err(Error::not_finite(
+            crate::error::Quantity::FramePose,
+            self.model.frames()[self.frames[k].index()].name.clone(),
+            why,
+        )
+        .in_configuration(i + 1))
     }
 
     fn count(&self, qs: &[f64], out_len: usize) -> Result<usize> {
@@ -560,12 +562,9 @@ impl<'m> BatchFk<'m> {
                     for (v, x) in q.iter_mut().enumerate() {
                         *x = qs[v * n + i];
                     }
-                    let e = self.model.check_q(&q).err().map(|e| e.to_string());
-                    return Err(Error::NotFinite(format!(
-                        "configuration {}: {}",
-                        i + 1,
-                        e.unwrap_or_default()
-                    )));
+                    if let Err(e) = self.model.check_q(&q) {
+                        return Err(e.in_configuration(i + 1));
+                    }
                 }
             }
         }

@@ -171,9 +171,19 @@ pub enum Error {
         /// The parameters without a value.
         params: Vec<String>,
     },
-    /// A result (a pose, a Jacobian, a workspace measure) or a composed
-    /// constant that is NaN or infinite: says where it overflowed.
-    NotFinite(String),
+    /// A result (a pose, a Jacobian, a workspace measure) that came out NaN
+    /// or infinite: what was computed, for which frame, link or joint, in
+    /// which configuration of a batch, and where it overflowed.
+    NotFinite {
+        /// What was computed.
+        quantity: Quantity,
+        /// The frame, link or joint it belongs to (empty for the base).
+        subject: String,
+        /// The configuration of a batch or workspace sample (1-based), if any.
+        configuration: Option<usize>,
+        /// Where or why it overflowed, in words (may be empty).
+        detail: String,
+    },
     /// A name of an option's value that fwdkin does not know (a sampling
     /// method, a representation, a notation, ...).
     UnknownName {
@@ -269,7 +279,87 @@ pub enum Error {
     DataMismatch,
 }
 
+/// What was computed when a number came out NaN or infinite (see
+/// [`Error::NotFinite`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Quantity {
+    /// The world pose of a frame.
+    FramePose,
+    /// The world pose of a link.
+    LinkPose,
+    /// The Jacobian of a frame.
+    Jacobian,
+    /// The closed-form (symbolic) pose of a frame.
+    SymbolicPose,
+    /// The closed-form (symbolic) Jacobian of a frame.
+    SymbolicJacobian,
+    /// The extent of a frame's workspace.
+    Workspace,
+    /// The sampling range of a joint (its width overflows).
+    SamplingRange,
+    /// The quaternion of a ball or free joint (zero: it gives no rotation).
+    Quaternion,
+    /// The model's base transform.
+    Base,
+}
+
+impl Quantity {
+    /// The quantity in words (`pose`, `Jacobian`, ...).
+    pub fn name(self) -> &'static str {
+        match self {
+            Quantity::FramePose | Quantity::LinkPose => "pose",
+            Quantity::Jacobian => "Jacobian",
+            Quantity::SymbolicPose => "symbolic pose",
+            Quantity::SymbolicJacobian => "symbolic Jacobian",
+            Quantity::Workspace => "workspace",
+            Quantity::SamplingRange => "sampling range",
+            Quantity::Quaternion => "quaternion",
+            Quantity::Base => "base transform",
+        }
+    }
+}
+
 impl Error {
+    /// An [`Error::NotFinite`] outside a batch.
+    ///
+    /// ```
+    /// use fwdkin::error::{Error, Quantity};
+    /// let e = Error::not_finite(Quantity::FramePose, "tool", "its placement overflowed");
+    /// assert_eq!(e.to_string(), "the pose of frame 'tool' is not finite: its placement overflowed");
+    /// ```
+    pub fn not_finite(
+        quantity: Quantity,
+        subject: impl Into<String>,
+        detail: impl Into<String>,
+    ) -> Error {
+        Error::NotFinite {
+            quantity,
+            subject: subject.into(),
+            configuration: None,
+            detail: detail.into(),
+        }
+    }
+
+    /// This error, if it is an [`Error::NotFinite`], placed in configuration
+    /// `configuration` (1-based) of a batch; any other error as it is.
+    pub fn in_configuration(self, configuration: usize) -> Error {
+        match self {
+            Error::NotFinite {
+                quantity,
+                subject,
+                detail,
+                ..
+            } => Error::NotFinite {
+                quantity,
+                subject,
+                configuration: Some(configuration),
+                detail,
+            },
+            other => other,
+        }
+    }
+
     /// A builder error without a location.
     pub fn model(error: ModelError) -> Error {
         Error::Model {
@@ -488,7 +578,49 @@ impl fmt::Display for Raw<'_> {
                 "parameters without a value: {} (give them values in [params], or use symbolic FK)",
                 list(params)
             ),
-            Error::NotFinite(m) => write!(f, "{m}"),
+            Error::NotFinite {
+                quantity,
+                subject,
+                configuration,
+                detail,
+            } => {
+                if let Some(c) = configuration {
+                    write!(f, "configuration {c}: ")?;
+                }
+                let tail = |f: &mut fmt::Formatter<'_>| {
+                    if detail.is_empty() {
+                        Ok(())
+                    } else {
+                        write!(f, ": {detail}")
+                    }
+                };
+                match quantity {
+                    Quantity::FramePose
+                    | Quantity::Jacobian
+                    | Quantity::SymbolicPose
+                    | Quantity::SymbolicJacobian => write!(
+                        f,
+                        "the {} of frame '{subject}' is not finite",
+                        quantity.name()
+                    )?,
+                    Quantity::LinkPose => {
+                        write!(f, "the pose of link '{subject}' is not finite")?
+                    }
+                    Quantity::Workspace => write!(
+                        f,
+                        "the workspace of frame '{subject}' is too large to measure in f64"
+                    )?,
+                    Quantity::SamplingRange => write!(
+                        f,
+                        "joint '{subject}': its range is wider than f64 can sample"
+                    )?,
+                    Quantity::Quaternion => {
+                        write!(f, "joint '{subject}': its quaternion is zero")?
+                    }
+                    Quantity::Base => write!(f, "the base transform is not finite")?,
+                }
+                tail(f)
+            }
             Error::UnknownName {
                 kind,
                 name,

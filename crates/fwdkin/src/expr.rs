@@ -212,6 +212,21 @@ impl Expr {
     }
 }
 
+/// An operation `e` on constants only (no parameter) must have a finite
+/// value (`1e308*10`, `0/0` are refused at the operator, offset `at`).
+fn finite_constant(e: &Expr, at: usize) -> Result<(), ParseError> {
+    match e.eval(&Params::new()) {
+        Ok(v) if !v.is_finite() => Err((
+            at,
+            format!(
+                "this operation on constants gives {}, not a finite number",
+                crate::error::number(v)
+            ),
+        )),
+        _ => Ok(()),
+    }
+}
+
 /// Whether `c` may start a parameter name.
 pub(crate) fn is_ident_start(c: char) -> bool {
     c.is_ascii_alphabetic() || c == '_'
@@ -258,12 +273,16 @@ impl ExprParser<'_> {
             self.skip_space();
             match self.peek_char() {
                 Some('+') => {
+                    let at = self.pos;
                     self.pos += 1;
                     e = Expr::Add(Box::new(e), Box::new(self.product()?));
+                    finite_constant(&e, at)?;
                 }
                 Some('-') => {
+                    let at = self.pos;
                     self.pos += 1;
                     e = Expr::Sub(Box::new(e), Box::new(self.product()?));
+                    finite_constant(&e, at)?;
                 }
                 _ => return Ok(e),
             }
@@ -276,12 +295,16 @@ impl ExprParser<'_> {
             self.skip_space();
             match self.peek_char() {
                 Some('*') => {
+                    let at = self.pos;
                     self.pos += 1;
                     e = Expr::Mul(Box::new(e), Box::new(self.unary()?));
+                    finite_constant(&e, at)?;
                 }
                 Some('/') => {
+                    let at = self.pos;
                     self.pos += 1;
                     e = Expr::Div(Box::new(e), Box::new(self.unary()?));
+                    finite_constant(&e, at)?;
                 }
                 _ => return Ok(e),
             }
@@ -349,6 +372,21 @@ impl ExprParser<'_> {
                     self.pos += 1;
                 }
                 let name = &self.text[start..self.pos];
+                if ["nan", "inf", "infinity"].contains(&name.to_ascii_lowercase().as_str()) {
+                    return Err((start, format!("'{name}' is not a finite number")));
+                }
+                let end = self.pos;
+                self.skip_space();
+                if self.peek_char() == Some('(') {
+                    return Err((
+                        start,
+                        format!(
+                            "'{name}(' is a function call; an expression has numbers, \
+                             parameters, pi, + - * / and parentheses, no functions"
+                        ),
+                    ));
+                }
+                self.pos = end;
                 Ok(if name == "pi" {
                     Expr::Pi
                 } else {
@@ -484,7 +522,14 @@ mod tests {
 
     #[test]
     fn parse_errors_point_at_the_offending_character() {
-        let cases: [(&str, usize, &str); 9] = [
+        let cases: [(&str, usize, &str); 16] = [
+            ("1e308*10", 5, "gives inf, not a finite number"),
+            ("0/0", 1, "gives NaN"),
+            ("1 / 0", 2, "gives inf"),
+            ("-1e308 - 1e308", 7, "gives -inf"),
+            ("nan", 0, "'nan' is not a finite number"),
+            ("2 * INF", 4, "'INF' is not a finite number"),
+            ("sqrt(-1)", 0, "'sqrt(' is a function call"),
             ("", 0, "unexpected end"),
             ("1 +", 3, "unexpected end"),
             ("l1 $ 2", 3, "unexpected '$'"),
@@ -500,5 +545,18 @@ mod tests {
             assert_eq!(pos, at, "{text}: {m}");
             assert!(m.contains(msg), "{text}: {m}");
         }
+    }
+
+    #[test]
+    fn finite_constants_and_parameters_still_parse() {
+        // 1e308 / 10 is finite; l * 1e308 depends on l, valued later.
+        assert_eq!(
+            Expr::parse("1e308 / 10").unwrap().eval(&Params::new()),
+            Ok(1e307)
+        );
+        let mut p = Params::new();
+        p.insert("l".into(), 0.5);
+        assert_eq!(Expr::parse("l * 1e308").unwrap().eval(&p), Ok(0.5e308));
+        assert_eq!(Expr::parse("info + 1").unwrap().param_names(), ["info"]);
     }
 }

@@ -133,22 +133,25 @@ impl Model {
         };
         let link = &self.links()[l];
         let Some(j) = link.parent_joint else {
-            return Err(Error::NotFinite("the base transform is not finite".into()));
+            return Err(Error::not_finite(crate::error::Quantity::Base, "", ""));
         };
         let joint = &self.joints()[j];
         let mut values = vec![0.0; self.joints().len()];
         self.joint_values(q, &mut values);
-        Err(Error::NotFinite(format!(
-            "the pose of link '{}' is not finite: it overflowed at joint '{}' (value {}{})",
-            link.name,
-            joint.name,
-            crate::error::number(values[j]),
-            if joint.mimic.is_some() {
-                ", from its mimic multiplier"
-            } else {
-                ""
-            }
-        )))
+        Err(Error::not_finite(
+            crate::error::Quantity::LinkPose,
+            link.name.clone(),
+            format!(
+                "it overflowed at joint '{}' (value {}{})",
+                joint.name,
+                crate::error::number(values[j]),
+                if joint.mimic.is_some() {
+                    ", from its mimic multiplier"
+                } else {
+                    ""
+                }
+            ),
+        ))
     }
 
     /// As [`Model::link_poses`], without checking `q` or `data` (length and
@@ -223,10 +226,11 @@ impl Model {
             return Ok(());
         }
         match o_m_frame.iter().position(|p| !p.is_finite()) {
-            Some(f) => Err(Error::NotFinite(format!(
-                "the pose of frame '{}' is not finite: its placement overflowed",
-                self.frames()[f].name
-            ))),
+            Some(f) => Err(Error::not_finite(
+                crate::error::Quantity::FramePose,
+                self.frames()[f].name.clone(),
+                "its placement overflowed",
+            )),
             None => Ok(()),
         }
     }
@@ -263,10 +267,11 @@ impl Model {
         let pose = data.frame(f)?;
         let frame = &self.frames[f.index()];
         if !pose.is_finite() {
-            return Err(Error::NotFinite(format!(
-                "the pose of frame '{}' is not finite: its placement overflowed",
-                frame.name
-            )));
+            return Err(Error::not_finite(
+                crate::error::Quantity::FramePose,
+                frame.name.clone(),
+                "its placement overflowed",
+            ));
         }
         Ok(pose)
     }

@@ -382,10 +382,11 @@ impl Model {
         let o_m_f = data.frame(frame)?;
         self.check_finite_frames(std::slice::from_ref(&o_m_f))
             .map_err(|_| {
-                Error::NotFinite(format!(
-                    "the pose of frame '{}' is not finite: its placement overflowed",
-                    f.name
-                ))
+                Error::not_finite(
+                    crate::error::Quantity::FramePose,
+                    f.name.clone(),
+                    "its placement overflowed",
+                )
             })?;
         let pe = o_m_f.translation;
         jac.cols.iter_mut().for_each(|c| *c = [0.0; 6]);
@@ -488,11 +489,11 @@ impl Model {
             .iter()
             .position(|c| c.iter().any(|x| !x.is_finite()))
         {
-            return Err(Error::NotFinite(format!(
-                "the Jacobian column of variable '{}' (frame '{}') is not finite",
-                self.velocity_names()[v],
-                f.name
-            )));
+            return Err(Error::not_finite(
+                crate::error::Quantity::Jacobian,
+                f.name.clone(),
+                format!("its column of variable '{}'", self.velocity_names()[v]),
+            ));
         }
         Ok(o_m_f)
     }

@@ -210,7 +210,7 @@ pub fn run(args: Args) -> CmdResult {
 fn with_range_hint(e: &fwdkin::Error, model: &fwdkin::Model, ranges: &[RangeOverride]) -> String {
     match workspace::range_needed(model, ranges) {
         Some(name) => format!("{e}, e.g. --range {name}=LO:HI"),
-        None if matches!(e, fwdkin::Error::NotFinite(_)) => {
+        None if matches!(e, fwdkin::Error::NotFinite { .. }) => {
             format!("{e} (with --range JOINT=LO:HI)")
         }
         None => e.to_string(),

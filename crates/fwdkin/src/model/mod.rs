@@ -944,13 +944,16 @@ impl Model {
             for j in &self.joints {
                 if let Some(at) = j.quaternion_at() {
                     if q[at..at + 4].iter().all(|&c| c == 0.0) {
-                        return Err(Error::NotFinite(format!(
-                            "{} joint '{}': its quaternion (q[{at}..{}], w x y z) is zero; \
-                             give a non-zero one, e.g. 1 0 0 0 for no rotation",
-                            j.joint_type.name(),
-                            j.name,
-                            at + 4
-                        )));
+                        return Err(Error::not_finite(
+                            crate::error::Quantity::Quaternion,
+                            j.name.clone(),
+                            format!(
+                                "q[{at}..{}] (w x y z) of this {} joint is zero; \
+                                 give a non-zero one, e.g. 1 0 0 0 for no rotation",
+                                at + 4,
+                                j.joint_type.name(),
+                            ),
+                        ));
                     }
                 }
             }

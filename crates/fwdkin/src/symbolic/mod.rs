@@ -243,10 +243,11 @@ pub fn forward_kinematics_bounded(
         if finite {
             Ok(())
         } else {
-            Err(Error::NotFinite(format!(
-                "symbolic pose of frame '{frame}': a coefficient is not finite after {}",
-                what()
-            )))
+            Err(Error::not_finite(
+                crate::error::Quantity::SymbolicPose,
+                frame,
+                format!("a coefficient overflowed after {}", what()),
+            ))
         }
     };
     chain.apply_const(model.base())?;
@@ -354,12 +355,11 @@ impl SymbolicFk {
             .map(|k| (k / 4, k % 4))
             .find(|&(i, j)| !m[i][j].is_finite())
         {
-            return Err(Error::NotFinite(format!(
-                "symbolic pose of frame '{}': entry ({}, {}) is not finite at these values",
-                self.frame,
-                i + 1,
-                j + 1
-            )));
+            return Err(Error::not_finite(
+                crate::error::Quantity::SymbolicPose,
+                self.frame.clone(),
+                format!("entry ({}, {}) at these values", i + 1, j + 1),
+            ));
         }
         Ok(m)
     }
@@ -422,10 +422,11 @@ impl SymbolicFk {
             .map(|col| col.each_ref().map(|e| e.eval(&v)))
             .collect();
         if let Some(c) = cols.iter().position(|c| c.iter().any(|x| !x.is_finite())) {
-            return Err(Error::NotFinite(format!(
-                "symbolic Jacobian of frame '{}': the column of variable '{}' is not finite",
-                self.frame, self.variables[c]
-            )));
+            return Err(Error::not_finite(
+                crate::error::Quantity::SymbolicJacobian,
+                self.frame.clone(),
+                format!("its column of variable '{}'", self.variables[c]),
+            ));
         }
         Ok(cols)
     }

@@ -194,7 +194,14 @@ impl PositionKernel<'_> {
         sampler.fill(chunk, first, n, &mut s.q);
         self.batch
             .positions(&s.q[..n * dof], &mut s.positions[..n])
-            .map_err(|e| Error::NotFinite(format!("workspace sample in chunk {chunk}: {e}")))?;
+            .map_err(|e| match e {
+                // The batch counts within the chunk; the sample's number is global.
+                Error::NotFinite {
+                    configuration: Some(c),
+                    ..
+                } => e.in_configuration(first as usize + c),
+                other => other,
+            })?;
         Ok((first, n))
     }
 }
@@ -477,16 +484,19 @@ pub fn sample_until(
 /// The error for a workspace whose extent, reach or measure does not fit in an f64.
 fn too_large(frame: &str, lo: Vec3, hi: Vec3) -> Error {
     let n = crate::error::number;
-    Error::NotFinite(format!(
-        "the workspace of frame '{frame}' is too large to measure in f64 (from [{}, {}, {}] \
-         to [{}, {}, {}] m); narrow the joint ranges",
-        n(lo[0]),
-        n(lo[1]),
-        n(lo[2]),
-        n(hi[0]),
-        n(hi[1]),
-        n(hi[2])
-    ))
+    Error::not_finite(
+        crate::error::Quantity::Workspace,
+        frame,
+        format!(
+            "from [{}, {}, {}] to [{}, {}, {}] m; narrow the joint ranges",
+            n(lo[0]),
+            n(lo[1]),
+            n(lo[2]),
+            n(hi[0]),
+            n(hi[1]),
+            n(hi[2])
+        ),
+    )
 }
 
 /// The grid for `samples` samples: in the pilot's plane if planar, with

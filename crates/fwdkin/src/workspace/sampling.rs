@@ -253,12 +253,15 @@ pub fn joint_ranges(model: &Model, overrides: &[RangeOverride]) -> Result<Vec<Jo
             // Samples are finite for any finite range (`lerp`), but a range
             // wider than f64 has no measurable extent: refused, naming it.
             if !(r.upper - r.lower).is_finite() {
-                return Err(Error::NotFinite(format!(
-                    "joint '{}': its range [{}, {}] is wider than f64 can sample; narrow it",
-                    r.name,
-                    crate::error::number(r.lower),
-                    crate::error::number(r.upper),
-                )));
+                return Err(Error::not_finite(
+                    crate::error::Quantity::SamplingRange,
+                    r.name.clone(),
+                    format!(
+                        "[{}, {}]; narrow it",
+                        crate::error::number(r.lower),
+                        crate::error::number(r.upper),
+                    ),
+                ));
             }
             Ok(r)
         })
