@@ -277,6 +277,14 @@ pub enum Error {
     /// A [`crate::Data`] made by another model, or by this model before
     /// `with_frame`/`with_base` changed it.
     DataMismatch,
+    /// The first error of a model file that has more: loading stops at the
+    /// first, `fwdkin check` lists them all.
+    MoreErrors {
+        /// The first error (located).
+        first: Box<Error>,
+        /// How many more errors the file has.
+        more: usize,
+    },
 }
 
 /// What was computed when a number came out NaN or infinite (see
@@ -683,6 +691,12 @@ impl fmt::Display for Raw<'_> {
                 f,
                 "{kind} #{index} is an id from another model: look it up in this one by name"
             ),
+            Error::MoreErrors { first, more } => write!(
+                f,
+                "{} (and {more} more error{}: `fwdkin check` lists them all)",
+                Raw(first),
+                if *more == 1 { "" } else { "s" }
+            ),
             Error::DataMismatch => write!(
                 f,
                 "this Data was made for another model (or before with_frame/with_base): \
@@ -705,6 +719,7 @@ impl std::error::Error for Error {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
             Error::Io { source, .. } => Some(&*source.0),
+            Error::MoreErrors { first, .. } => Some(&**first),
             Error::Model { error, .. } => match &**error {
                 ModelError::Configuration { reason, .. } => Some(&**reason),
                 _ => None,

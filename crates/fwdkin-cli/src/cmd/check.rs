@@ -41,8 +41,8 @@ fn problems(spec: &str) -> Vec<Problem> {
             Err(_) => load_problems(spec),
         },
         FileFormat::Xacro => fwdkin::frontend::xacro::check_file(spec, options),
-        // MJCF and model files: the loader's first error and its warnings.
-        FileFormat::Mjcf | FileFormat::Toml => load_problems(spec),
+        FileFormat::Toml => fwdkin::frontend::model_file::check_file(spec),
+        FileFormat::Mjcf => fwdkin::frontend::mjcf::check_file(spec),
     }
 }
 

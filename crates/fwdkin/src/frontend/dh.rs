@@ -84,6 +84,15 @@ impl DhTable {
     /// assert!(p.translation[0].abs() < 1e-15 && (p.translation[1] - 2.0).abs() < 1e-15);
     /// ```
     pub fn to_model(&self) -> Result<Model> {
+        self.to_model_reporting(&mut |e| Err(e.into()))
+    }
+
+    /// `to_model`, passing every builder problem to `report` (see
+    /// `ModelBuilder::build_reporting`): the model file places each in its source.
+    pub(crate) fn to_model_reporting(
+        &self,
+        report: &mut dyn FnMut(crate::error::ModelError) -> Result<()>,
+    ) -> Result<Model> {
         let mut b = ModelBuilder::new(self.name.clone());
         let mut unbound = Vec::new();
         let value = |seq: Vec<Elementary>, unbound: &mut Vec<String>| {
@@ -166,7 +175,7 @@ impl DhTable {
         let last = value(trailing, &mut unbound);
         b.add_frame("tool", format!("link{n}"), last.then(&self.tool));
         b.set_params(self.params.clone(), unbound);
-        b.build()
+        b.build_reporting(report)
     }
 }
 

@@ -353,6 +353,15 @@ impl EtsChain {
     /// assert!((p.translation[0] - 1.0).abs() < 1e-15 && (p.translation[1] - 0.5).abs() < 1e-15);
     /// ```
     pub fn to_model(&self) -> Result<Model> {
+        self.to_model_reporting(&mut |e| Err(e.into()))
+    }
+
+    /// `to_model`, passing every builder problem to `report` (see
+    /// `ModelBuilder::build_reporting`): the model file places each in its source.
+    pub(crate) fn to_model_reporting(
+        &self,
+        report: &mut dyn FnMut(crate::error::ModelError) -> Result<()>,
+    ) -> Result<Model> {
         let n = self.joint_count();
         if let Some(l) = &self.limits {
             if l.len() != n {
@@ -421,7 +430,7 @@ impl EtsChain {
             trailing.then(&self.tool),
         );
         b.set_params(self.params.clone(), unbound);
-        b.build()
+        b.build_reporting(report)
     }
 }
 

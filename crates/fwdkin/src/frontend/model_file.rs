@@ -62,18 +62,62 @@ pub fn load_file(path: &str) -> Result<Model> {
 /// ```
 pub fn load_str(text: &str, file_name: &str) -> Result<Model> {
     let warnings = std::cell::RefCell::new(Vec::new());
-    let cx = Cx {
-        text,
-        file: file_name,
-        params: Params::new(),
-        warnings: &warnings,
-    };
-    let spec: FileSpec = toml::from_str(text).map_err(|e| {
-        let at = e.span().map(|s| s.start).unwrap_or(0);
-        cx.error(at, e.message().trim_end().to_string())
-    })?;
-    let model = cx.build(spec)?;
-    Ok(model.with_diagnostics(warnings.into_inner()))
+    let cx = Cx::new(text, file_name, &warnings, false);
+    match cx.read() {
+        Ok(model) => Ok(model.with_diagnostics(warnings.into_inner())),
+        // Stopped at the first error: say how many more `check` finds.
+        Err(e) => Err(crate::diagnostic::with_more_errors(
+            e,
+            &check_str(text, file_name),
+        )),
+    }
+}
+
+/// Every problem of a model file's text, as `fwdkin check` lists them: the
+/// reading goes on past an entry with an error (a stand-in takes its place),
+/// and the model builder reports every problem it finds; each at its entry
+/// (`file:line:column`), errors first in file order, then warnings.
+///
+/// ```
+/// use fwdkin::frontend::urdf::check::Severity;
+/// let text = "[dh]\njoints = [\n  { type = \"revolute\", a = \"1/0\" },\n  { type = \"screw\" },\n]\n";
+/// let problems = fwdkin::frontend::model_file::check_str(text, "arm.toml");
+/// assert_eq!(problems.len(), 2);
+/// assert!(problems.iter().all(|p| p.severity == Severity::Error));
+/// assert_eq!(problems[1].location.as_ref().unwrap().line, 4);
+/// ```
+pub fn check_str(text: &str, file_name: &str) -> Vec<crate::frontend::urdf::check::Problem> {
+    let warnings = std::cell::RefCell::new(Vec::new());
+    let cx = Cx::new(text, file_name, &warnings, true);
+    let result = cx.read_collecting();
+    let (mut errors, model) = result;
+    let mut problems: Vec<_> = errors
+        .drain(..)
+        .map(crate::diagnostic::problem_of)
+        .collect();
+    problems.sort_by_key(|p| p.location.as_ref().map(|l| (l.line, l.column)));
+    let mut diagnostics = warnings.into_inner();
+    if let Some(m) = model {
+        for d in m.diagnostics() {
+            if !diagnostics.contains(d) {
+                diagnostics.push(d.clone());
+            }
+        }
+    }
+    problems.extend(
+        diagnostics
+            .iter()
+            .map(crate::frontend::urdf::check::Problem::from_diagnostic),
+    );
+    problems
+}
+
+/// [`check_str`] of a file; one that cannot be read is one problem.
+pub fn check_file(path: &str) -> Vec<crate::frontend::urdf::check::Problem> {
+    match crate::read_text(path) {
+        Ok(text) => check_str(&text, path),
+        Err(e) => vec![crate::diagnostic::problem_of(e)],
+    }
 }
 
 /// A number, or a string holding a constant expression.
@@ -194,9 +238,190 @@ struct Cx<'a> {
     params: Params,
     /// Warnings of a wrapped URDF, passed on to the caller.
     warnings: &'a std::cell::RefCell<Vec<crate::Diagnostic>>,
+    /// In check mode, every error found so far (reading goes on past them).
+    collected: Option<std::cell::RefCell<Vec<Error>>>,
 }
 
-impl Cx<'_> {
+/// Where the entries that the builder's errors name are written: each
+/// joint's entry (with its name and limits), the description, base and tool.
+#[derive(Default)]
+struct Places {
+    /// The description (`[dh]`, `ets = "..."`, ...).
+    description: Range<usize>,
+    /// Per builder joint (in the order the builder received them).
+    joints: Vec<JointPlace>,
+    /// `[base]`, if given.
+    base: Option<Range<usize>>,
+    /// `[tool]`, if given.
+    tool: Option<Range<usize>>,
+    /// Where the constant after the last joint is written (the last DH row,
+    /// POE's tool offset), if not the description.
+    tail: Option<Range<usize>>,
+    /// Whether the links' frames `link1`, `link2`, ... are DH rows' frames.
+    link_frames: bool,
+}
+
+#[derive(Clone, Default)]
+struct JointPlace {
+    entry: Range<usize>,
+    name: Option<Range<usize>>,
+    limits: Option<Range<usize>>,
+}
+
+impl Places {
+    /// Where the builder's error `e` belongs.
+    fn of(&self, e: &crate::error::ModelError) -> Range<usize> {
+        use crate::error::{ModelError::*, Subject};
+        let joint = |i: usize| self.joints.get(i).cloned().unwrap_or_default();
+        let frame = |f: &str| -> Range<usize> {
+            if f == "tool" {
+                return self
+                    .tool
+                    .clone()
+                    .or_else(|| self.tail.clone())
+                    .unwrap_or_else(|| self.description.clone());
+            }
+            match f.strip_prefix("link").and_then(|i| i.parse::<usize>().ok()) {
+                Some(i) if self.link_frames && i >= 1 && i <= self.joints.len() => {
+                    joint(i - 1).entry
+                }
+                _ => self.description.clone(),
+            }
+        };
+        let span = match e {
+            DuplicateJoint { second, .. } => {
+                let j = joint(*second);
+                j.name.unwrap_or(j.entry)
+            }
+            BadLimits { joint: j, .. } | LimitsTooWide { joint: j, .. } => {
+                let j = joint(j.index);
+                j.limits.unwrap_or(j.entry)
+            }
+            NotFinite {
+                subject: Subject::Frame(f),
+                ..
+            }
+            | FrameReachOverflow { frame: f } => frame(f),
+            NotFinite {
+                subject: Subject::Model,
+                ..
+            } => self
+                .base
+                .clone()
+                .unwrap_or_else(|| self.description.clone()),
+            other => match other.joint() {
+                Some(j) => joint(j.index).entry,
+                None => self.description.clone(),
+            },
+        };
+        if span == (0..0) {
+            self.description.clone()
+        } else {
+            span
+        }
+    }
+}
+
+impl<'a> Cx<'a> {
+    fn new(
+        text: &'a str,
+        file: &'a str,
+        warnings: &'a std::cell::RefCell<Vec<crate::Diagnostic>>,
+        check: bool,
+    ) -> Cx<'a> {
+        Cx {
+            text,
+            file,
+            params: Params::new(),
+            warnings,
+            collected: check.then(Default::default),
+        }
+    }
+
+    /// Parses and builds the model.
+    fn read(mut self) -> Result<Model> {
+        self.parse_and_build()
+    }
+
+    fn parse_and_build(&mut self) -> Result<Model> {
+        let spec: FileSpec = toml::from_str(self.text).map_err(|e| {
+            let at = e.span().map(|s| s.start).unwrap_or(0);
+            self.error(at, e.message().trim_end().to_string())
+        })?;
+        self.build(spec)
+    }
+
+    /// In check mode: every error, and the model if it could still be built.
+    fn read_collecting(mut self) -> (Vec<Error>, Option<Model>) {
+        let result = self.parse_and_build();
+        let mut errors = self
+            .collected
+            .take()
+            .map(|c| c.into_inner())
+            .unwrap_or_default();
+        match result {
+            Ok(m) => (errors, Some(m)),
+            Err(e) => {
+                if !errors.contains(&e) {
+                    errors.push(e);
+                }
+                (errors, None)
+            }
+        }
+    }
+
+    /// Reports `e`: in check mode it is collected and `Ok` lets the caller
+    /// go on with a stand-in; when loading, it is the error.
+    fn report(&self, e: Error) -> Result<()> {
+        match &self.collected {
+            Some(c) => {
+                c.borrow_mut().push(e);
+                Ok(())
+            }
+            None => Err(e),
+        }
+    }
+
+    /// `r`'s value, or in check mode `stand_in` once its error is reported.
+    fn or<T>(&self, r: Result<T>, stand_in: T) -> Result<T> {
+        match r {
+            Ok(v) => Ok(v),
+            Err(e) => {
+                self.report(e)?;
+                Ok(stand_in)
+            }
+        }
+    }
+
+    /// A builder error placed at the entry it names.
+    fn placed(&self, e: crate::error::ModelError, places: &Places) -> Error {
+        Error::Model {
+            location: Some(Location::from_offset(
+                Some(self.file),
+                self.text,
+                places.of(&e).start,
+            )),
+            error: Box::new(e),
+        }
+    }
+
+    /// A description's `to_model_reporting` result, every builder problem
+    /// placed (in check mode, each one reported).
+    fn built(
+        &self,
+        build: impl FnOnce(&mut dyn FnMut(crate::error::ModelError) -> Result<()>) -> Result<Model>,
+        places: &Places,
+    ) -> Result<Model> {
+        let result = build(&mut |e| self.report(self.placed(e, places)));
+        result.map_err(|e| match e {
+            Error::Model {
+                location: None,
+                error,
+            } => self.placed(*error, places),
+            other => other,
+        })
+    }
+
     fn error(&self, at: usize, message: String) -> Error {
         Error::Parse {
             location: Location::from_offset(Some(self.file), self.text, at),
@@ -370,7 +595,14 @@ impl Cx<'_> {
                 ),
             );
         }
-        v.get_ref().iter().map(|l| self.limits(l)).collect()
+        let stand_in = Limits {
+            lower: 0.0,
+            upper: 0.0,
+        };
+        v.get_ref()
+            .iter()
+            .map(|l| self.or(self.limits(l), stand_in))
+            .collect()
     }
 
     fn names(&self, v: &List<String>, n: usize, what: &str) -> Result<Vec<String>> {
@@ -383,32 +615,8 @@ impl Cx<'_> {
                 ),
             );
         }
-        let names: Vec<String> = v.get_ref().iter().map(|s| s.get_ref().clone()).collect();
-        let spans: Vec<Option<Range<usize>>> = v.get_ref().iter().map(|s| Some(s.span())).collect();
-        self.unique_names(&names, &spans)?;
-        Ok(names)
-    }
-
-    /// Errors at the second use of a joint name (`spans[i]`: where name `i`
-    /// is written, `None` for a default name).
-    fn unique_names(&self, names: &[String], spans: &[Option<Range<usize>>]) -> Result<()> {
-        for (i, n) in names.iter().enumerate() {
-            if let Some(first) = names[..i].iter().position(|m| m == n) {
-                let at = spans[i]
-                    .clone()
-                    .or_else(|| spans[first].clone())
-                    .unwrap_or(0..0);
-                return self.err(
-                    at,
-                    format!(
-                        "joint name '{n}' is used twice (joints {} and {})",
-                        first + 1,
-                        i + 1
-                    ),
-                );
-            }
-        }
-        Ok(())
+        // Two joints of one name: the builder's DuplicateJoint, placed at the second.
+        Ok(v.get_ref().iter().map(|s| s.get_ref().clone()).collect())
     }
 
     fn vec3(&self, v: &Spanned<Vec<f64>>, what: &str) -> Result<[f64; 3]> {
@@ -501,7 +709,7 @@ impl Cx<'_> {
         }
     }
 
-    fn build(mut self, spec: FileSpec) -> Result<Model> {
+    fn build(&mut self, spec: FileSpec) -> Result<Model> {
         // Parameters first: every other value may use them. A parameter may
         // be an expression of others, in any order (valued in dependency order).
         if let Some(params) = &spec.params {
@@ -512,40 +720,25 @@ impl Cx<'_> {
                     && name.chars().all(crate::expr::is_ident_char)
                     && name != "pi";
                 if !ok {
-                    return self.err(
-                        k.span(),
+                    self.report(self.error(
+                        k.span().start,
                         format!("parameter name '{name}': expected a name of letters, digits and _ (not pi)"),
-                    );
+                    ))?;
+                    continue;
                 }
                 pending.push((name.clone(), v));
             }
             pending = self.value_params(pending);
-            {
-                if !pending.is_empty() {
-                    // No progress: report the first one's own error (an unknown
-                    // parameter, or a cycle).
-                    let (name, v) = &pending[0];
-                    let e = self.parse_expr(v)?;
-                    let missing = match e.eval(&self.params) {
-                        Err(p) => p.name,
-                        // Valued but refused (not finite): number() says why.
-                        Ok(_) => {
-                            let what = format!("parameter {name}");
-                            return Err(self.number(v, &what).err().unwrap_or_else(|| {
-                                self.error(v.span().start, format!("{what} cannot be valued"))
-                            }));
-                        }
-                    };
-                    let why = if pending.iter().any(|(n, _)| *n == missing) {
-                        "which depends on it in turn (a cycle)"
-                    } else {
-                        "which has no value in [params]"
-                    };
-                    return self.err(
-                        v.span(),
-                        format!("parameter {name} uses parameter '{missing}', {why}"),
-                    );
-                }
+            // Those left: each one's own error (an unknown parameter, a
+            // cycle, a value that is not finite); loading stops at the first.
+            for (name, v) in &pending {
+                let e = self.param_error(name, v, &pending);
+                self.report(e)?;
+            }
+            // Checking goes on: a stand-in value, so that every use of the
+            // parameter is not one more error.
+            for (name, _) in pending {
+                self.params.insert(name, 0.0);
             }
         }
         // Exactly one description.
@@ -592,8 +785,15 @@ impl Cx<'_> {
                 .unwrap_or_else(|| "model".into()),
         };
         let mut unbound = Vec::new();
-        let base = self.place(&spec.base, &mut unbound)?;
-        let tool = self.place(&spec.tool, &mut unbound)?;
+        let base = self.place(&spec.base, &mut unbound);
+        let base = self.or(base, ConstTransform::identity())?;
+        let tool = self.place(&spec.tool, &mut unbound);
+        let tool = self.or(tool, ConstTransform::identity())?;
+        let mut places = Places {
+            base: spec.base.as_ref().map(|b| b.span()),
+            tool: spec.tool.as_ref().map(|t| t.span()),
+            ..Places::default()
+        };
         if let Some(u) = &spec.urdf {
             return self.urdf(u, &spec, base, tool, unbound);
         }
@@ -604,24 +804,28 @@ impl Cx<'_> {
                 Convention::Modified
             };
             let mut rows = Vec::new();
-            let mut names = Vec::new();
-            let mut spans = Vec::new();
-            for (k, j) in dh.get_ref().joints.get_ref().iter().enumerate() {
-                let row = self.dh_row(j)?;
-                names.push(row.name.clone().unwrap_or_else(|| format!("q{}", k + 1)));
-                spans.push(j.get_ref().name.as_ref().map(|n| n.span()));
-                rows.push(row);
+            places.description = dh.span();
+            places.link_frames = convention == Convention::Standard;
+            for j in dh.get_ref().joints.get_ref() {
+                rows.push(self.dh_row(j)?);
+                places.joints.push(JointPlace {
+                    entry: j.span(),
+                    name: j.get_ref().name.as_ref().map(|n| n.span()),
+                    limits: j.get_ref().limits.as_ref().map(|l| l.span()),
+                });
             }
-            self.unique_names(&names, &spans)?;
+            places.tail = places.joints.last().map(|j| j.entry.clone());
             let mut t = DhTable::new(name, convention, rows);
             t.base = base;
             t.tool = tool;
             t.params = self.params.clone();
-            t.to_model()
+            self.built(|r| t.to_model_reporting(r), &places)
         } else if let Some(p) = &spec.poe {
-            self.poe(p.get_ref(), name, base, tool)
+            places.description = p.span();
+            self.poe(p.get_ref(), name, base, tool, places)
         } else if let Some(s) = &spec.screw {
-            self.screw(s.get_ref(), name, base, tool)
+            places.description = s.span();
+            self.screw(s.get_ref(), name, base, tool, places)
         } else {
             let ets = spec.ets.as_ref().expect("one description is given");
             let text = ets.get_ref();
@@ -639,10 +843,37 @@ impl Cx<'_> {
                 base,
                 tool,
             };
-            if let Some(l) = &spec.limits {
-                c.limits = Some(self.limits_list(l, c.joint_count(), "the ets string")?);
+            places.description = ets.span();
+            // Builder joints in q order: q1, q2, ... each at its term.
+            let mut at: Vec<(usize, usize)> = c
+                .terms
+                .iter()
+                .filter_map(|t| match t {
+                    crate::description::EtsTerm::Joint { index, offset, .. } => {
+                        Some((*index, *offset))
+                    }
+                    _ => None,
+                })
+                .collect();
+            at.sort();
+            let limit_spans: Vec<Range<usize>> = spec
+                .limits
+                .iter()
+                .flat_map(|l| l.get_ref().iter().map(|x| x.span()))
+                .collect();
+            for (k, (_, offset)) in at.iter().enumerate() {
+                let start = self.inside_string(&ets.span(), text, *offset);
+                places.joints.push(JointPlace {
+                    entry: start..start + 1,
+                    name: None,
+                    limits: limit_spans.get(k).cloned(),
+                });
             }
-            c.to_model()
+            if let Some(l) = &spec.limits {
+                let limits = self.limits_list(l, c.joint_count(), "the ets string");
+                c.limits = self.or(limits.map(Some), None)?;
+            }
+            self.built(|r| c.to_model_reporting(r), &places)
         }?;
         let mut model = self.add_frames(model, &spec, &mut unbound)?;
         for u in unbound {
@@ -653,22 +884,52 @@ impl Cx<'_> {
         Ok(model)
     }
 
+    /// Why parameter `name` (one of `pending`, those without a value) has none.
+    fn param_error(&self, name: &str, v: &Num, pending: &[(String, &Num)]) -> Error {
+        let e = match self.parse_expr(v) {
+            Ok(e) => e,
+            Err(e) => return e,
+        };
+        let missing = match e.eval(&self.params) {
+            Err(p) => p.name,
+            // Valued but refused (not finite): number() says why.
+            Ok(_) => {
+                let what = format!("parameter {name}");
+                return self.number(v, &what).err().unwrap_or_else(|| {
+                    self.error(v.span().start, format!("{what} cannot be valued"))
+                });
+            }
+        };
+        let why = if pending.iter().any(|(n, _)| *n == missing) {
+            "which depends on it in turn (a cycle)"
+        } else {
+            "which has no value in [params]"
+        };
+        self.error(
+            v.span().start,
+            format!("parameter {name} uses parameter '{missing}', {why}"),
+        )
+    }
+
     fn dh_row(&self, j: &Spanned<DhJointSpec>) -> Result<DhRow> {
         let s = j.get_ref();
         let joint_type = match s.joint_type.get_ref().as_str() {
             "revolute" => JointType::Revolute,
             "prismatic" => JointType::Prismatic,
             other => {
-                return self.err(
-                    s.joint_type.span(),
+                self.report(self.error(
+                    s.joint_type.span().start,
                     format!(
                         "unknown joint type \"{other}\": expected \"revolute\" or \"prismatic\""
                     ),
-                )
+                ))?;
+                JointType::Revolute
             }
         };
+        // In check mode an entry with an error gets a stand-in (0, no limits).
         let e = |v: &Option<Num>| -> Result<Expr> {
-            v.as_ref().map_or(Ok(Expr::Num(0.0)), |v| self.expr(v))
+            let r = v.as_ref().map_or(Ok(Expr::Num(0.0)), |v| self.expr(v));
+            self.or(r, Expr::Num(0.0))
         };
         Ok(DhRow {
             name: s.name.as_ref().map(|n| n.get_ref().clone()),
@@ -678,10 +939,13 @@ impl Cx<'_> {
             a: e(&s.a)?,
             alpha: e(&s.alpha)?,
             offset: match &s.offset {
-                Some(o) => self.number(o, "offset")?,
+                Some(o) => self.or(self.number(o, "offset"), 0.0)?,
                 None => 0.0,
             },
-            limits: s.limits.as_ref().map(|l| self.limits(l)).transpose()?,
+            limits: match &s.limits {
+                Some(l) => self.or(self.limits(l).map(Some), None)?,
+                None => None,
+            },
             flip: s.flip.unwrap_or(false),
         })
     }
@@ -692,15 +956,32 @@ impl Cx<'_> {
         name: String,
         base: ConstTransform,
         tool: ConstTransform,
+        mut places: Places,
     ) -> Result<Model> {
         let n = p.axes.get_ref().len();
         let mut axes = Vec::with_capacity(n);
         for (k, a) in p.axes.get_ref().iter().enumerate() {
-            let h = self.vec3(a, &format!("axis h_{}", k + 1))?;
-            crate::frontend::poe::check_unit_axis(h, &format!("axis h_{}", k + 1))
-                .map_err(|e| self.located(a.span(), e))?;
-            axes.push(h);
+            let h = self.vec3(a, &format!("axis h_{}", k + 1)).and_then(|h| {
+                crate::frontend::poe::check_unit_axis(h, &format!("axis h_{}", k + 1))
+                    .map_err(|e| self.located(a.span(), e))
+                    .map(|()| h)
+            });
+            axes.push(self.or(h, [0.0, 0.0, 1.0])?);
+            places.joints.push(JointPlace {
+                entry: a.span(),
+                name: p
+                    .names
+                    .iter()
+                    .find_map(|v| v.get_ref().get(k))
+                    .map(|s| s.span()),
+                limits: p
+                    .limits
+                    .iter()
+                    .find_map(|v| v.get_ref().get(k))
+                    .map(|s| s.span()),
+            });
         }
+        places.tail = p.offsets.get_ref().get(n).map(|o| o.span());
         let m = p.offsets.get_ref().len();
         if m != n && m != n + 1 {
             return self.err(
@@ -717,7 +998,8 @@ impl Cx<'_> {
                 );
             }
             let v = o.get_ref();
-            offsets.push([self.expr(&v[0])?, self.expr(&v[1])?, self.expr(&v[2])?]);
+            let e = |x: &Num| self.or(self.expr(x), Expr::Num(0.0));
+            offsets.push([e(&v[0])?, e(&v[1])?, e(&v[2])?]);
         }
         if p.types.get_ref().len() != n {
             return self.err(
@@ -732,10 +1014,11 @@ impl Cx<'_> {
                 "continuous" => JointType::Continuous,
                 "prismatic" => JointType::Prismatic,
                 other => {
-                    return self.err(
-                        t.span(),
+                    self.report(self.error(
+                        t.span().start,
                         format!("unknown joint type \"{other}\": expected \"revolute\", \"continuous\" or \"prismatic\""),
-                    )
+                    ))?;
+                    JointType::Revolute
                 }
             });
         }
@@ -758,7 +1041,7 @@ impl Cx<'_> {
             base,
             tool,
         };
-        chain.to_model()
+        self.built(|r| chain.to_model_reporting(r), &places)
     }
 
     fn screw(
@@ -767,6 +1050,7 @@ impl Cx<'_> {
         name: String,
         base: ConstTransform,
         tool: ConstTransform,
+        mut places: Places,
     ) -> Result<Model> {
         let frame = match s.frame.get_ref().as_str() {
             "space" => ScrewFrame::Space,
@@ -793,9 +1077,23 @@ impl Cx<'_> {
                 );
             }
             let s6 = [v[0], v[1], v[2], v[3], v[4], v[5]];
-            crate::frontend::screw::check_axis(&s6, k + 1)
-                .map_err(|e| self.located(a.span(), e))?;
-            axes.push(s6);
+            let checked = crate::frontend::screw::check_axis(&s6, k + 1)
+                .map_err(|e| self.located(a.span(), e))
+                .map(|()| s6);
+            axes.push(self.or(checked, [0.0, 0.0, 1.0, 0.0, 0.0, 0.0])?);
+            places.joints.push(JointPlace {
+                entry: a.span(),
+                name: s
+                    .names
+                    .iter()
+                    .find_map(|v| v.get_ref().get(k))
+                    .map(|x| x.span()),
+                limits: s
+                    .limits
+                    .iter()
+                    .find_map(|v| v.get_ref().get(k))
+                    .map(|x| x.span()),
+            });
         }
         let chain = ScrewChain {
             name,
@@ -815,7 +1113,7 @@ impl Cx<'_> {
             base,
             tool,
         };
-        chain.to_model()
+        self.built(|r| chain.to_model_reporting(r), &places)
     }
 
     /// An error from the model layer, placed at `span`.
@@ -899,19 +1197,70 @@ impl Cx<'_> {
         spec: &FileSpec,
         unbound: &mut Vec<String>,
     ) -> Result<Model> {
+        // In check mode a frame with an error is reported and left out.
         for f in spec.frames.iter().flatten() {
             let s = f.get_ref();
-            let placement = self.placement(&s.xyz, &s.rpy, &s.matrix, unbound)?;
+            let placement = match self.placement(&s.xyz, &s.rpy, &s.matrix, unbound) {
+                Ok(p) => p,
+                Err(e) => {
+                    self.report(e)?;
+                    continue;
+                }
+            };
             let name = s.name.get_ref();
             if model.has_frame(name) {
-                return self.err(s.name.span(), format!("frame '{name}' already exists"));
+                self.report(self.error(
+                    s.name.span().start,
+                    format!("frame '{name}' already exists"),
+                ))?;
+                continue;
             }
             let (parent, placement) =
                 collapse_chain(&model, s.parent.get_ref(), placement, unbound);
-            // What is left to go wrong is the parent.
-            model = model
-                .with_frame(name.clone(), &parent, placement)
-                .map_err(|e| self.located(s.parent.span(), e))?;
+            // A frame on a frame composes their placements: they may overflow.
+            if !placement.value.is_finite() {
+                self.report(Error::Model {
+                    location: Some(Location::from_offset(
+                        Some(self.file),
+                        self.text,
+                        f.span().start,
+                    )),
+                    error: Box::new(crate::error::ModelError::NotFinite {
+                        subject: crate::error::Subject::Frame(name.clone()),
+                        what: "placement (composed with its parent frame's)",
+                    }),
+                })?;
+                continue;
+            }
+            // What is left to go wrong is the parent, or a placement that
+            // overflows: at the parent, or at the entry.
+            // Only a check goes on past an error, with the model as it was.
+            let keep = self.collected.as_ref().map(|_| model.clone());
+            match model.with_frame(name.clone(), &parent, placement) {
+                Ok(m) => model = m,
+                Err(e) => {
+                    let at = match &e {
+                        Error::Model { error, .. }
+                            if matches!(
+                                **error,
+                                crate::error::ModelError::UnknownFrameParent { .. }
+                                    | crate::error::ModelError::UnknownFrameLink { .. }
+                            ) =>
+                        {
+                            s.parent.span()
+                        }
+                        _ => f.span(),
+                    };
+                    let e = self.located(at, e);
+                    match keep {
+                        Some(m) => {
+                            self.report(e)?;
+                            model = m;
+                        }
+                        None => return Err(e),
+                    }
+                }
+            }
         }
         Ok(model)
     }

@@ -59,6 +59,15 @@ impl PoeChain {
     /// assert!(p.translation[0].abs() < 1e-15 && (p.translation[1] - 1.0).abs() < 1e-15);
     /// ```
     pub fn to_model(&self) -> Result<Model> {
+        self.to_model_reporting(&mut |e| Err(e.into()))
+    }
+
+    /// `to_model`, passing every builder problem to `report` (see
+    /// `ModelBuilder::build_reporting`): the model file places each in its source.
+    pub(crate) fn to_model_reporting(
+        &self,
+        report: &mut dyn FnMut(crate::error::ModelError) -> Result<()>,
+    ) -> Result<Model> {
         let n = self.axes.len();
         let count = |items, got, of| {
             Err(ModelError::Count {
@@ -139,7 +148,7 @@ impl PoeChain {
         };
         b.add_frame("tool", format!("link{n}"), tool.then(&self.tool));
         b.set_params(self.params.clone(), unbound);
-        b.build()
+        b.build_reporting(report)
     }
 }
 

@@ -89,6 +89,15 @@ impl ScrewChain {
     /// assert!((p.translation[0] - 1.0).abs() < 1e-15 && (p.translation[1] - 1.0).abs() < 1e-15);
     /// ```
     pub fn to_model(&self) -> Result<Model> {
+        self.to_model_reporting(&mut |e| Err(e.into()))
+    }
+
+    /// `to_model`, passing every builder problem to `report` (see
+    /// `ModelBuilder::build_reporting`): the model file places each in its source.
+    pub(crate) fn to_model_reporting(
+        &self,
+        report: &mut dyn FnMut(crate::error::ModelError) -> Result<()>,
+    ) -> Result<Model> {
         let n = self.axes.len();
         let count = |items, got| {
             Err(ModelError::Count {
@@ -159,7 +168,7 @@ impl ScrewChain {
             back
         };
         b.add_frame("tool", format!("link{n}"), tool.then(&self.tool));
-        b.build()
+        b.build_reporting(report)
     }
 }
 

@@ -133,7 +133,25 @@ fn read_contents(
     body_t_el: &Pose,
     world: bool,
 ) -> Result<()> {
+    // In check mode an element with an error is reported and left out.
     for c in &el.children {
+        if let Err(e) = read_child(cx, c, body, class, body_t_el, world) {
+            cx.files.report(e)?;
+        }
+    }
+    Ok(())
+}
+
+/// One child `c` of a body or frame into `body` (see [`read_contents`]).
+fn read_child(
+    cx: &Context,
+    c: &El,
+    body: &mut RawBody,
+    class: &str,
+    body_t_el: &Pose,
+    world: bool,
+) -> Result<()> {
+    {
         match c.name.as_str() {
             "body" => {
                 let cc = childclass(cx, c, class)?;

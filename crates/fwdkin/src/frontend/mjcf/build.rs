@@ -58,14 +58,16 @@ pub(super) fn build(files: &Files, name: &str, world: &RawBody) -> Result<(Model
             .iter()
             .filter_map(|c| c.name.as_deref().map(|n| ("camera", n, c.at)));
         for (kind, n, at) in named.chain(sites).chain(cameras) {
-            if let Some(first) = seen.insert((kind, n), at) {
-                return Err(files.error(
+            if let Some(&first) = seen.get(&(kind, n)) {
+                files.report(files.error(
                     at,
                     format!(
                         "duplicate {kind} name '{n}' (first at {})",
                         files.location(first)
                     ),
-                ));
+                ))?;
+            } else {
+                seen.insert((kind, n), at);
             }
         }
     }
@@ -111,12 +113,19 @@ pub(super) fn build(files: &Files, name: &str, world: &RawBody) -> Result<(Model
     let mut site_id = 0;
     let mut camera_id = 0;
     let mut frames = Vec::new();
+    // Each frame's element (a body's, a site's, a camera's), to place builder errors.
+    let mut frame_at: HashMap<String, At> = link_names
+        .iter()
+        .zip(&bodies)
+        .map(|(n, (b, _))| (n.clone(), b.at))
+        .collect();
     for (i, (b, _)) in bodies.iter().enumerate() {
         for s in &b.sites {
             let f = frame_name("site", &s.name, site_id);
             if let Some(n) = &s.name {
                 aliases.push((format!("site:{n}"), f.clone()));
             }
+            frame_at.insert(f.clone(), s.at);
             frames.push((f, i, s.body_t_frame));
             site_id += 1;
         }
@@ -125,6 +134,7 @@ pub(super) fn build(files: &Files, name: &str, world: &RawBody) -> Result<(Model
             if let Some(n) = &c.name {
                 aliases.push((format!("camera:{n}"), f.clone()));
             }
+            frame_at.insert(f.clone(), c.at);
             frames.push((f, i, c.body_t_frame));
             camera_id += 1;
         }
@@ -135,7 +145,9 @@ pub(super) fn build(files: &Files, name: &str, world: &RawBody) -> Result<(Model
         for j in &b.joints {
             if let Some(n) = &j.name {
                 if !joint_names.0.insert(n.clone()) {
-                    return Err(files.error(j.at, format!("duplicate joint name '{n}'")));
+                    // Reported here, at the element; the builder's own
+                    // DuplicateJoint is left out below.
+                    files.report(files.error(j.at, format!("duplicate joint name '{n}'")))?;
                 }
             }
         }
@@ -240,19 +252,34 @@ pub(super) fn build(files: &Files, name: &str, world: &RawBody) -> Result<(Model
             ConstTransform::from_pose(placement),
         );
     }
-    let model = builder.build().map_err(|e| match e {
+    // Every builder problem at its element (in check mode, all of them).
+    let place = |error: crate::error::ModelError| -> Error {
+        use crate::error::{ModelError, Subject};
+        let at = match &error {
+            ModelError::FrameReachOverflow { frame }
+            | ModelError::NotFinite {
+                subject: Subject::Frame(frame),
+                ..
+            } => frame_at.get(frame).copied(),
+            other => other.joint().and_then(|j| joint_at.get(j.index)).copied(),
+        };
         Error::Model {
-            location: None,
-            error,
-        } => Error::Model {
-            location: error
-                .joint()
-                .and_then(|j| joint_at.get(j.index))
-                .map(|&at| files.location(at)),
-            error,
-        },
-        other => other,
-    })?;
+            location: Some(files.location(at.unwrap_or(world.at))),
+            error: Box::new(error),
+        }
+    };
+    let model = builder
+        .build_reporting(&mut |e| match e {
+            crate::error::ModelError::DuplicateJoint { .. } if files.checking.is_some() => Ok(()),
+            e => files.report(place(e)),
+        })
+        .map_err(|e| match e {
+            Error::Model {
+                location: None,
+                error,
+            } => place(*error),
+            other => other,
+        })?;
     // An alias that is the frame's own name, or (a body called `site:x`)
     // another frame's, is left out: the real name wins.
     let aliases: Vec<(String, usize)> = aliases

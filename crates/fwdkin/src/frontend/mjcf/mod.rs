@@ -103,8 +103,98 @@ pub fn read_file(path: &str) -> Result<Mjcf> {
 
 /// Reads an MJCF model from a string with its keyframes and equalities.
 pub fn read_str(text: &str, file_name: Option<&str>) -> Result<Mjcf> {
+    let mut warnings = Vec::new();
+    read_inner(text, file_name, None, &mut warnings).map_err(|e| {
+        // Stopped at the first error: say how many more `check` finds.
+        crate::diagnostic::with_more_errors(e, &check_str(text, file_name))
+    })
+}
+
+/// Every problem of an MJCF model, as `fwdkin check` lists them: an element
+/// with an error (a joint, a site, a body) is reported and left out, and
+/// reading goes on; the model builder reports every problem it finds. Each
+/// at its element (`file:line:column`), errors first in file order, then
+/// warnings.
+///
+/// ```
+/// let xml = r#"<mujoco><worldbody>
+///   <body name="a"><joint name="j" axis="0 0 0"/></body>
+///   <body name="b"><joint name="k" type="twist"/></body>
+/// </worldbody></mujoco>"#;
+/// let problems = fwdkin::frontend::mjcf::check_str(xml, Some("arm.xml"));
+/// assert_eq!(problems.len(), 2);
+/// assert_eq!(problems[1].location.as_ref().unwrap().line, 3);
+/// ```
+pub fn check_str(
+    text: &str,
+    file_name: Option<&str>,
+) -> Vec<crate::frontend::urdf::check::Problem> {
+    let mut errors = Vec::new();
+    let mut warnings = Vec::new();
+    let collected = std::cell::RefCell::new(Vec::new());
+    let result = read_inner(text, file_name, Some(&collected), &mut warnings);
+    errors.extend(collected.into_inner());
+    if let Err(e) = result {
+        if !errors.contains(&e) {
+            errors.push(e);
+        }
+    }
+    let mut problems: Vec<_> = errors
+        .into_iter()
+        .map(crate::diagnostic::problem_of)
+        .collect();
+    problems.sort_by_key(|p| {
+        p.location
+            .as_ref()
+            .map(|l| (l.file.clone(), l.line, l.column))
+    });
+    problems.extend(
+        warnings
+            .iter()
+            .map(crate::frontend::urdf::check::Problem::from_diagnostic),
+    );
+    problems
+}
+
+/// [`check_str`] of a file; one that cannot be read is one problem.
+pub fn check_file(path: &str) -> Vec<crate::frontend::urdf::check::Problem> {
+    match crate::input::read_bytes(path).map(String::from_utf8) {
+        Ok(Ok(text)) => check_str(&text, Some(path)),
+        // The loader names the offending byte.
+        Ok(Err(_)) | Err(_) => match read_file(path) {
+            Ok(m) => m
+                .model
+                .diagnostics()
+                .iter()
+                .map(crate::frontend::urdf::check::Problem::from_diagnostic)
+                .collect(),
+            Err(e) => vec![crate::diagnostic::problem_of(e)],
+        },
+    }
+}
+
+/// Reads the model; with `checking`, errors go there and reading goes on
+/// where it can; the warnings go to `warnings` too.
+fn read_inner(
+    text: &str,
+    file_name: Option<&str>,
+    checking: Option<&std::cell::RefCell<Vec<Error>>>,
+    warnings_out: &mut Vec<crate::Diagnostic>,
+) -> Result<Mjcf> {
     let (mut files, root) = source::read(text, file_name.unwrap_or(""))?;
-    let compiler = compiler::read(&files, &root)?;
+    if checking.is_some() {
+        files.checking = Some(Default::default());
+    }
+    let result = read_files(&mut files, &root);
+    if let (Some(out), Some(c)) = (checking, files.checking.take()) {
+        out.borrow_mut().extend(c.into_inner());
+    }
+    warnings_out.extend(files.warnings.iter().cloned());
+    result
+}
+
+fn read_files(files: &mut source::Files, root: &source::El) -> Result<Mjcf> {
+    let compiler = compiler::read(files, root)?;
     let classes = defaults::read(&files, &root)?;
     let (meshes, materials) = assets::read(&files, &root, &compiler)?;
     let cx = bodies::Context {
@@ -155,7 +245,7 @@ pub fn read_str(text: &str, file_name: Option<&str>) -> Result<Mjcf> {
     let model = model
         .with_configurations(configurations)?
         .with_equalities(equalities.clone())
-        .with_diagnostics(files.warnings);
+        .with_diagnostics(files.warnings.clone());
     Ok(Mjcf {
         model,
         qpos0,

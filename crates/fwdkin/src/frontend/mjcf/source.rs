@@ -59,6 +59,9 @@ pub(super) struct Files {
     files: Vec<File>,
     /// The warnings, each at its element.
     pub warnings: Vec<Diagnostic>,
+    /// In check mode, every error found so far (reading goes on past an
+    /// element with an error, leaving it out).
+    pub checking: Option<std::cell::RefCell<Vec<Error>>>,
 }
 
 impl Files {
@@ -93,6 +96,18 @@ impl Files {
         Error::Parse {
             location: self.location(at),
             message: one_line(&format!("{}{}", message.into(), self.chain(at.file))),
+        }
+    }
+
+    /// Reports `e`: in check mode it is collected and `Ok` lets the caller
+    /// go on without the element at fault; when loading, it is the error.
+    pub fn report(&self, e: Error) -> Result<()> {
+        match &self.checking {
+            Some(c) => {
+                c.borrow_mut().push(e);
+                Ok(())
+            }
+            None => Err(e),
         }
     }
 
@@ -134,6 +149,7 @@ pub(super) fn read(text: &str, name: &str) -> Result<(Files, El)> {
             included_from: None,
         }],
         warnings: Vec::new(),
+        checking: None,
     };
     let root = parse_file(&mut files, 0)?;
     if root.name != "mujoco" {
