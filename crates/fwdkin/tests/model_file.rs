@@ -348,11 +348,11 @@ fn duplicate_joint_names_are_located() {
     let cases = [
         (
             "[dh]\njoints = [\n { type = \"revolute\" },\n { type = \"revolute\", name = \"q1\" },\n]",
-            "bad.toml:4:30: joint name 'q1' is used twice (joints 1 and 2)",
+            "bad.toml:4:30: duplicate joint name 'q1'",
         ),
         (
             "[poe]\naxes = [[0, 0, 1], [0, 0, 1]]\noffsets = [[0, 0, 0], [0, 0, 0]]\ntypes = [\"revolute\", \"revolute\"]\nnames = [\"a\", \"a\"]",
-            "bad.toml:5:15: joint name 'a' is used twice (joints 1 and 2)",
+            "bad.toml:5:15: duplicate joint name 'a'",
         ),
     ];
     for (text, want) in cases {
@@ -388,7 +388,7 @@ fn non_finite_numbers_are_errors() {
     );
     assert_eq!(
         error("ets = \"Rz(q1) Tx(1/0)\""),
-        "invalid model: frame 'tool': placement is not finite"
+        "bad.toml:1:19: in ETS string: this operation on constants gives inf, not a finite number"
     );
 }
 
@@ -496,6 +496,10 @@ fn params_may_use_each_other_in_any_order() {
     );
     assert_eq!(
         error("ets = \"Rz(q1)\"\n[params]\na = \"1/0\"\n"),
+        "bad.toml:3:7: in expression \"1/0\": this operation on constants gives inf, not a finite number"
+    );
+    assert_eq!(
+        error("ets = \"Rz(q1)\"\n[params]\na = \"b*b\"\nb = 1e200\n"),
         "bad.toml:3:5: parameter a evaluates to inf, not a finite number"
     );
 }
@@ -647,5 +651,243 @@ fn urdf_wrapper_passes_on_the_urdf_warnings() {
         warnings[0].contains("arm.urdf:3:") && warnings[0].contains("shoulder"),
         "{}",
         warnings[0]
+    );
+}
+
+/// `bad.toml:LINE:COL` of the first `needle` in `text` (counted here, not by fwdkin).
+fn at(text: &str, needle: &str) -> String {
+    let i = text
+        .find(needle)
+        .unwrap_or_else(|| panic!("{needle} not in {text}"));
+    let before = &text[..i];
+    let line = before.matches('\n').count() + 1;
+    let column = before.len() - before.rfind('\n').map_or(0, |n| n + 1) + 1;
+    format!("bad.toml:{line}:{column}")
+}
+
+/// The model error of loading `text`, checked to be the builder's `Error::Model`.
+fn builder_error(text: &str) -> (fwdkin::error::ModelError, String) {
+    match load_str(text, "bad.toml").unwrap_err() {
+        e @ Error::Model {
+            location: Some(_), ..
+        } => {
+            let Error::Model { error, .. } = &e else {
+                unreachable!()
+            };
+            ((**error).clone(), e.to_string())
+        }
+        other => panic!("not a located model error: {other:?}"),
+    }
+}
+
+#[test]
+fn builder_duplicate_joint_is_at_the_second_name() {
+    let text = "[poe]\naxes = [[0, 0, 1], [0, 0, 1]]\noffsets = [[0, 0, 0], [0, 0, 0]]\ntypes = [\"revolute\", \"revolute\"]\nnames = [\"a\", \"b\"]\n[[frames]]\nname = \"x\"\nparent = \"tool\"\n";
+    // Default names clash too: row 2 is called q1, row 1 is q1 by default.
+    let text2 =
+        "[dh]\njoints = [\n { type = \"revolute\" },\n { type = \"revolute\", name = \"q1\" },\n]";
+    assert!(load_str(text, "bad.toml").is_ok());
+    let (e, msg) = builder_error(text2);
+    assert!(
+        matches!(e, fwdkin::error::ModelError::DuplicateJoint { ref name, first: 0, second: 1 } if name == "q1"),
+        "{e:?}"
+    );
+    assert_eq!(
+        msg,
+        format!("{}: duplicate joint name 'q1'", at(text2, "\"q1\""))
+    );
+}
+
+#[test]
+fn builder_limits_too_wide_are_at_the_limits_entry_in_dh_poe_and_ets() {
+    let dh = "[dh]\njoints = [\n { type = \"revolute\" },\n { type = \"prismatic\", limits = [-1e308, 1e308] },\n]";
+    let poe = "[poe]\naxes = [[0, 0, 1]]\noffsets = [[0, 0, 0]]\ntypes = [\"prismatic\"]\nlimits = [[-1e308, 1e308]]";
+    let ets = "ets = \"Tx(q2) Rz(q1)\"\nlimits = [[-1, 1], [-1e308, 1e308]]";
+    for (text, joint) in [(dh, "q2"), (poe, "q1"), (ets, "q2")] {
+        let (e, msg) = builder_error(text);
+        assert!(
+            matches!(e, fwdkin::error::ModelError::LimitsTooWide { ref joint, .. } if joint.name == *joint.name),
+            "{e:?}"
+        );
+        assert_eq!(
+            msg,
+            format!(
+                "{}: joint '{joint}': limits [-1e308, 1e308] are wider than the range of f64 (upper − lower overflows); give a narrower range",
+                at(text, "[-1e308")
+            ),
+            "{text}"
+        );
+    }
+}
+
+#[test]
+fn builder_reach_overflow_is_at_the_joint_entry() {
+    // Two origins of 1e308 in a row: the second joint's link leaves f64.
+    let dh = "[dh]\njoints = [\n { type = \"revolute\", d = 1e308 },\n { type = \"revolute\", d = 1e308 },\n]";
+    let (e, msg) = builder_error(dh);
+    assert!(
+        matches!(e, fwdkin::error::ModelError::ReachOverflow { ref joint, .. } if joint.name == "q2"),
+        "{e:?}"
+    );
+    assert!(
+        msg.starts_with(&format!(
+            "{}: joint 'q2': its origin (1e308 m",
+            at(dh, "{ type = \"revolute\", d = 1e308 },\n]")
+        )),
+        "{msg}"
+    );
+    // In an ETS string, at the joint's term.
+    let ets = "ets = \"Tx(1e308) Rz(q1) Tx(1e308) Rz(q2)\"";
+    let (e, msg) = builder_error(ets);
+    assert!(
+        matches!(e, fwdkin::error::ModelError::ReachOverflow { ref joint, .. } if joint.name == "q2"),
+        "{e:?}"
+    );
+    assert!(
+        msg.starts_with(&format!("{}: joint 'q2'", at(ets, "Rz(q2)"))),
+        "{msg}"
+    );
+}
+
+#[test]
+fn builder_frame_reach_overflow_is_at_the_dh_row_of_the_frame() {
+    // Standard DH: frame link2 sits a = 1e308 past link1, itself 1e308 out.
+    let text = "[dh]\njoints = [\n { type = \"revolute\", a = 1e308 },\n { type = \"revolute\", a = 1e308 },\n]";
+    let (e, msg) = builder_error(text);
+    assert!(
+        matches!(e, fwdkin::error::ModelError::FrameReachOverflow { ref frame } if frame == "link2"),
+        "{e:?}"
+    );
+    assert_eq!(
+        msg,
+        format!(
+            "{}: frame 'link2': its placement puts it out of the range of f64",
+            at(text, "{ type = \"revolute\", a = 1e308 },\n]")
+        )
+    );
+}
+
+#[test]
+fn builder_not_finite_tool_is_at_the_description_or_the_tool_table() {
+    // l·l = 1e400 is known only with the parameter's value.
+    let ets = "ets = \"Rz(q1) Tx(l*l)\"\n[params]\nl = 1e200";
+    let (e, msg) = builder_error(ets);
+    assert!(
+        matches!(e, fwdkin::error::ModelError::NotFinite { subject: fwdkin::error::Subject::Frame(ref f), .. } if f == "tool"),
+        "{e:?}"
+    );
+    assert_eq!(
+        msg,
+        format!("{}: frame 'tool': placement is not finite", at(ets, "\"Rz"))
+    );
+    // A joint's origin: at the joint's term.
+    let ets = "ets = \"Tx(l*l) Rz(q1)\"\n[params]\nl = 1e200";
+    let (e, msg) = builder_error(ets);
+    assert!(
+        matches!(e, fwdkin::error::ModelError::NotFinite { subject: fwdkin::error::Subject::Joint(ref j), .. } if j.name == "q1"),
+        "{e:?}"
+    );
+    assert!(
+        msg.starts_with(&format!("{}: joint 'q1': ", at(ets, "Rz(q1)"))),
+        "{msg}"
+    );
+    // The tool of a POE chain whose tool offset overflows with [tool]: at [tool].
+    let poe = "[poe]\naxes = [[0, 0, 1]]\noffsets = [[0, 0, 0], [1e308, 0, 0]]\ntypes = [\"revolute\"]\n[tool]\nxyz = [1e308, 0, 0]";
+    let (e, msg) = builder_error(poe);
+    assert!(
+        matches!(
+            e,
+            fwdkin::error::ModelError::NotFinite { .. }
+                | fwdkin::error::ModelError::FrameReachOverflow { .. }
+        ),
+        "{e:?}"
+    );
+    assert!(
+        msg.starts_with(&format!("{}: frame 'tool'", at(poe, "[tool]"))),
+        "{msg}"
+    );
+}
+
+#[test]
+fn frame_on_a_frame_whose_composed_placement_overflows_is_refused_at_its_entry() {
+    let text = "ets = \"Rz(q1)\"\n[tool]\nxyz = [1e308, 0, 0]\n[[frames]]\nname = \"f\"\nparent = \"tool\"\nxyz = [1e308, 0, 0]";
+    let (e, msg) = builder_error(text);
+    assert!(
+        matches!(e, fwdkin::error::ModelError::NotFinite { subject: fwdkin::error::Subject::Frame(ref f), .. } if f == "f"),
+        "{e:?}"
+    );
+    assert!(
+        msg.starts_with(&format!("{}: frame 'f': ", at(text, "[[frames]]"))),
+        "{msg}"
+    );
+}
+
+/// A model file with seven problems of five kinds.
+const MANY_PROBLEMS: &str = r#"[params]
+l1 = "0/0"
+l2 = "l3 + 1"
+[dh]
+joints = [
+  { type = "revolute", a = "l1", limits = [1, -1] },
+  { type = "revolute", a = 0.5, name = "elbow" },
+  { type = "screw" },
+  { type = "prismatic", name = "elbow", limits = [-1e308, 1e308] },
+]
+"#;
+
+#[test]
+fn check_lists_every_problem_of_a_model_file_each_located() {
+    let problems = fwdkin::frontend::model_file::check_str(MANY_PROBLEMS, "bad.toml");
+    let lines: Vec<String> = problems.iter().map(|p| p.to_string()).collect();
+    let t = MANY_PROBLEMS;
+    let want = [
+        format!("{}: error: in expression \"0/0\": this operation on constants gives NaN, not a finite number", at(t, "/0\"")),
+        format!("{}: error: parameter l2 uses parameter 'l3', which has no value in [params]", at(t, "\"l3")),
+        format!("{}: error: limits [1, -1]: the lower limit exceeds the upper", at(t, "[1, -1]")),
+        format!("{}: error: unknown joint type \"screw\": expected \"revolute\" or \"prismatic\"", at(t, "\"screw\"")),
+        format!("{}: error: duplicate joint name 'elbow'", at(t, "\"elbow\", limits")),
+        format!("{}: error: joint 'elbow': limits [-1e308, 1e308] are wider than the range of f64 (upper − lower overflows); give a narrower range", at(t, "[-1e308")),
+    ];
+    assert_eq!(lines, want);
+    // Loading stops at the first and says how many more there are.
+    let e = load_str(MANY_PROBLEMS, "bad.toml").unwrap_err().to_string();
+    assert_eq!(
+        e,
+        format!(
+            "{} (and 5 more errors: `fwdkin check` lists them all)",
+            &want[0].replacen(": error", "", 1)
+        )
+    );
+    // A file without problems has none; one with a single error says no more.
+    assert!(fwdkin::frontend::model_file::check_str("ets = \"Rz(q1)\"", "ok.toml").is_empty());
+    assert!(!error("ets = \"Rz(q1)\"\nlimits = [[1, 0]]").contains("more error"));
+}
+
+#[test]
+fn check_of_a_model_file_lists_every_bad_frame() {
+    let text = "ets = \"Rz(q1)\"\n[[frames]]\nname = \"a\"\nparent = \"lnk1\"\n[[frames]]\nname = \"b\"\nparent = \"link1\"\nxyz = [0, nan, 0]\n[[frames]]\nname = \"tool\"\nparent = \"link1\"\n";
+    let problems = fwdkin::frontend::model_file::check_str(text, "bad.toml");
+    let lines: Vec<String> = problems.iter().map(|p| p.to_string()).collect();
+    assert_eq!(lines.len(), 3, "{lines:#?}");
+    assert!(
+        lines[0].starts_with(&format!(
+            "{}: error: frame 'a': parent 'lnk1'",
+            at(text, "\"lnk1\"")
+        )),
+        "{lines:#?}"
+    );
+    assert!(
+        lines[1].starts_with(&format!(
+            "{}: error: NaN is not a finite number",
+            at(text, "nan")
+        )),
+        "{lines:#?}"
+    );
+    assert_eq!(
+        lines[2],
+        format!(
+            "{}: error: frame 'tool' already exists",
+            at(text, "\"tool\"")
+        )
     );
 }

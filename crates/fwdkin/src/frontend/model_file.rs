@@ -731,9 +731,17 @@ impl<'a> Cx<'a> {
             pending = self.value_params(pending);
             // Those left: each one's own error (an unknown parameter, a
             // cycle, a value that is not finite); loading stops at the first.
+            // A parameter that uses one reported before it (its partner in
+            // a cycle, or one without a value) is no problem of its own.
+            let mut reported = std::collections::HashSet::new();
             for (name, v) in &pending {
-                let e = self.param_error(name, v, &pending);
-                self.report(e)?;
+                let consequence = self
+                    .parse_expr(v)
+                    .is_ok_and(|e| e.param_names().iter().any(|n| reported.contains(*n)));
+                if !consequence {
+                    self.report(self.param_error(name, v, &pending))?;
+                }
+                reported.insert(name.as_str());
             }
             // Checking goes on: a stand-in value, so that every use of the
             // parameter is not one more error.
@@ -1217,27 +1225,29 @@ impl<'a> Cx<'a> {
             }
             let (parent, placement) =
                 collapse_chain(&model, s.parent.get_ref(), placement, unbound);
-            // A frame on a frame composes their placements: they may overflow.
-            if !placement.value.is_finite() {
-                self.report(Error::Model {
-                    location: Some(Location::from_offset(
-                        Some(self.file),
-                        self.text,
-                        f.span().start,
-                    )),
-                    error: Box::new(crate::error::ModelError::NotFinite {
-                        subject: crate::error::Subject::Frame(name.clone()),
-                        what: "placement (composed with its parent frame's)",
-                    }),
-                })?;
-                continue;
-            }
             // What is left to go wrong is the parent, or a placement that
             // overflows: at the parent, or at the entry.
             // Only a check goes on past an error, with the model as it was.
             let keep = self.collected.as_ref().map(|_| model.clone());
             match model.with_frame(name.clone(), &parent, placement) {
-                Ok(m) => model = m,
+                // A frame on a frame composes their placements: they may overflow.
+                Ok(m) => match m.frame_id(name.as_str()) {
+                    Ok(id) if !m.frames()[id.index()].placement.value.is_finite() => {
+                        self.report(Error::Model {
+                            location: Some(Location::from_offset(
+                                Some(self.file),
+                                self.text,
+                                f.span().start,
+                            )),
+                            error: Box::new(crate::error::ModelError::NotFinite {
+                                subject: crate::error::Subject::Frame(name.clone()),
+                                what: "placement (composed with its parent frame's)",
+                            }),
+                        })?;
+                        model = keep.unwrap_or(m);
+                    }
+                    _ => model = m,
+                },
                 Err(e) => {
                     let at = match &e {
                         Error::Model { error, .. }
