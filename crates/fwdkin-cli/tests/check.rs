@@ -143,3 +143,111 @@ fn fk_reads_a_xacro_file_with_global_xacro_args() {
         "{base}"
     );
 }
+
+/// `FILE:LINE:COL` of the first `needle` in the file `path` (counted here).
+fn at(path: &str, needle: &str) -> String {
+    let text = std::fs::read_to_string(path).unwrap();
+    let i = text.find(needle).unwrap_or_else(|| panic!("{needle}"));
+    let before = &text[..i];
+    let line = before.matches('\n').count() + 1;
+    let column = before.len() - before.rfind('\n').map_or(0, |n| n + 1) + 1;
+    format!("{path}:{line}:{column}")
+}
+
+#[test]
+fn check_lists_every_problem_of_an_mjcf_file_each_located() {
+    let file = data("check/many_problems.xml");
+    let out = fwdkin(&["check", &file]);
+    assert_eq!(out.status.code(), Some(1));
+    let text = String::from_utf8(out.stdout).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    let expect = [
+        format!(
+            "{}: error: <joint 'shoulder'>: zero axis",
+            at(&file, "0 0 0\"/>")
+        ),
+        format!(
+            "{}: error: <joint 'elbow'>: unknown joint type 'twist' (hinge, slide, ball or free)",
+            at(&file, "twist")
+        ),
+        format!(
+            "{}: error: <site 'tip'>: pos: 'nan' is not a finite number",
+            at(&file, "nan")
+        ),
+        format!(
+            "{}: error: duplicate body name 'upper' (first at {})",
+            at(&file, "<body name=\"upper\" pos=\"0 1 0\""),
+            at(&file, "<body name=\"upper\"")
+        ),
+        format!(
+            "{}: error: <joint 'shoulder'>: range: lower 1 must not exceed upper -1",
+            at(&file, "1 -1")
+        ),
+        format!(
+            "{}: error: <geom>: no <mesh> asset called 'missing'",
+            at(&file, "missing")
+        ),
+        format!("{file}: 6 errors, 0 warnings"),
+    ];
+    assert_eq!(lines, expect);
+    // Loading stops at the first, and says how many more `check` lists.
+    let out = fwdkin(&["fk", &file]);
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(
+        err.trim(),
+        format!(
+            "fwdkin: error: {}: <joint 'shoulder'>: zero axis (and 5 more errors: `fwdkin check` lists them all)",
+            at(&file, "0 0 0\"/>")
+        )
+    );
+}
+
+#[test]
+fn check_lists_every_problem_of_a_model_file_as_json() {
+    let file = format!(
+        "{}/../../examples/models/dh-arm-with-six-mistakes.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let out = fwdkin(&["check", "--format", "json", &file]);
+    assert_eq!(out.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["ok"], false);
+    let errors = v["files"][0]["errors"].as_array().unwrap();
+    let lines: Vec<(u64, u64)> = errors
+        .iter()
+        .map(|e| (e["line"].as_u64().unwrap(), e["column"].as_u64().unwrap()))
+        .collect();
+    let want: Vec<(u64, u64)> = [
+        "/0\"",
+        "\"l3",
+        "[1, -1]",
+        "\"screw\"",
+        "\"elbow\", limits",
+        "[-1e308",
+    ]
+    .iter()
+    .map(|n| {
+        let a = at(&file, n);
+        let mut parts = a.rsplitn(3, ':');
+        let col = parts.next().unwrap().parse().unwrap();
+        let line = parts.next().unwrap().parse().unwrap();
+        (line, col)
+    })
+    .collect();
+    assert_eq!(lines, want);
+    assert_eq!(
+        errors[4]["message"].as_str().unwrap(),
+        "duplicate joint name 'elbow'"
+    );
+    assert!(v["files"][0]["warnings"].as_array().unwrap().is_empty());
+    // A good model file: no problems, status 0.
+    let good = format!(
+        "{}/../../examples/models/scara.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let out = fwdkin(&["check", &good]);
+    assert!(out.status.success());
+    assert!(String::from_utf8(out.stdout)
+        .unwrap()
+        .ends_with("scara.toml: 0 errors, 0 warnings\n"));
+}
