@@ -170,3 +170,72 @@ fn mjcf_builder_errors_are_placed_at_the_joint_element() {
         "{e:?}"
     );
 }
+
+/// `Tx(q1) Rz(q2) Tx(1e308)`: finite constants, a pose that overflows for q1 = 1e308.
+fn slide() -> fwdkin::Model {
+    fwdkin::load(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/hostile/slide_1e308.toml"
+    ))
+    .unwrap()
+}
+
+#[test]
+fn not_finite_is_typed_with_quantity_subject_and_configuration() {
+    use fwdkin::error::Quantity;
+    let m = slide();
+    let tool = m.frame_id("tool").unwrap();
+    // A single pose: the frame, no configuration.
+    match m.frame_pose(&[1e308, 0.0], tool).unwrap_err() {
+        Error::NotFinite {
+            quantity: Quantity::FramePose,
+            subject,
+            configuration: None,
+            ..
+        } => assert_eq!(subject, "tool"),
+        other => panic!("{other:?}"),
+    }
+    // In a batch: the configuration too (1-based), in the message as well.
+    let qs = fwdkin::batch::to_soa(&m, &[vec![0.0, 0.0], vec![1e308, 0.0]]).unwrap();
+    let mut out = vec![[0.0; 3]; 2];
+    let e = fwdkin::batch::positions(&m, tool, &qs, &mut out).unwrap_err();
+    assert!(
+        matches!(
+            &e,
+            Error::NotFinite {
+                quantity: Quantity::FramePose,
+                subject,
+                configuration: Some(2),
+                ..
+            } if subject == "tool"
+        ),
+        "{e:?}"
+    );
+    assert!(
+        e.to_string()
+            .starts_with("configuration 2: the pose of frame 'tool' is not finite"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_located_model_file_error_with_more_errors_keeps_the_first_as_its_source() {
+    // Two builder problems: loading reports the first, typed and located,
+    // and says that there is one more.
+    let text = "ets = \"Tz(q1) Tz(q2)\"\nlimits = [[-1e308, 1e308], [-1e308, 1e308]]";
+    let e = fwdkin::frontend::model_file::load_str(text, "m.toml").unwrap_err();
+    let Error::MoreErrors { first, more: 1 } = &e else {
+        panic!("{e:?}")
+    };
+    assert!(
+        matches!(&**first, Error::Model { location: Some(l), error }
+            if l.line == 2 && l.column == 11 && matches!(**error, ModelError::LimitsTooWide { .. })),
+        "{first:?}"
+    );
+    assert!(e.source().is_some());
+    assert!(
+        e.to_string()
+            .ends_with("(and 1 more error: `fwdkin check` lists them all)"),
+        "{e}"
+    );
+}

@@ -191,3 +191,37 @@ fn truncated_or_mangled_files_give_errors_never_panics() {
     }
     assert!(outcomes.1 > 100, "{outcomes:?}");
 }
+
+#[test]
+fn check_str_lists_every_problem_and_loading_counts_them() {
+    let xml = "<mujoco><worldbody>\n<body name=\"a\"><joint name=\"j\" axis=\"0 0 0\"/></body>\n<body name=\"b\"><joint name=\"j\"/><site name=\"s\" pos=\"1 inf 0\"/></body>\n</worldbody></mujoco>";
+    let problems = mjcf::check_str(xml, Some("t.xml"));
+    let lines: Vec<String> = problems.iter().map(|p| p.to_string()).collect();
+    let col = |line: &str, needle: &str| line.find(needle).unwrap() + 1;
+    let l2 = xml.lines().nth(1).unwrap();
+    let l3 = xml.lines().nth(2).unwrap();
+    assert_eq!(
+        lines,
+        [
+            format!(
+                "t.xml:2:{}: error: <joint 'j'>: zero axis",
+                col(l2, "0 0 0")
+            ),
+            format!(
+                "t.xml:3:{}: error: <site 's'>: pos: 'inf' is not a finite number",
+                col(l3, "inf")
+            ),
+        ]
+    );
+    assert!(err(xml).ends_with("(and 1 more error: `fwdkin check` lists them all)"));
+}
+
+#[test]
+fn a_site_whose_placement_overflows_is_located_at_the_site() {
+    let xml = body("<site name=\"far\" pos=\"1e308 0 0\"/>")
+        .replace("name=\"b\"", "name=\"b\" pos=\"1e308 0 0\"");
+    assert_eq!(
+        err(&xml),
+        "t.xml:4:1: frame 'far': its placement puts it out of the range of f64"
+    );
+}
