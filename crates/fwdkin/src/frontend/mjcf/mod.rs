@@ -195,23 +195,23 @@ fn read_inner(
 
 fn read_files(files: &mut source::Files, root: &source::El) -> Result<Mjcf> {
     let compiler = compiler::read(files, root)?;
-    let classes = defaults::read(&files, &root)?;
-    let (meshes, materials) = assets::read(&files, &root, &compiler)?;
+    let classes = defaults::read(files, root)?;
+    let (meshes, materials) = assets::read(files, root, &compiler)?;
     let cx = bodies::Context {
-        files: &files,
+        files,
         classes: &classes,
         compiler: &compiler,
         meshes: &meshes,
         materials: &materials,
     };
-    let world = bodies::read_world(&cx, &root)?;
+    let world = bodies::read_world(&cx, root)?;
     let name = root
         .attr("model")
         .map(|a| a.value.clone())
         .unwrap_or_else(|| "MuJoCo Model".into());
-    let (model, qpos0) = build::build(&files, &name, &world)?;
-    let keyframes = extras::keyframes(&files, &root, &qpos0)?;
-    let equalities = extras::equalities(&root);
+    let (model, qpos0) = build::build(files, &name, &world)?;
+    let keyframes = extras::keyframes(files, root, &qpos0)?;
+    let equalities = extras::equalities(root);
     for (e, el) in equalities.iter().zip(
         root.children_named("equality")
             .flat_map(|e| e.children.iter()),
