@@ -100,53 +100,6 @@ impl fmt::Display for Diagnostic {
     }
 }
 
-/// A front end's error as a `fwdkin check` problem, its location kept
-/// (also a located [`crate::Error::Model`]'s).
-pub(crate) fn problem_of(e: crate::Error) -> crate::frontend::urdf::check::Problem {
-    use crate::frontend::urdf::check::{Problem, Severity};
-    match e {
-        crate::Error::Model {
-            location: Some(location),
-            error,
-        } => Problem {
-            severity: Severity::Error,
-            location: Some(location),
-            message: error.to_string(),
-        },
-        other => Problem::from_error(other),
-    }
-}
-
-/// `first` (the error loading stopped at), saying how many more errors
-/// `fwdkin check` finds in the same file (`problems`, what it lists).
-pub(crate) fn with_more_errors(
-    first: crate::Error,
-    problems: &[crate::frontend::urdf::check::Problem],
-) -> crate::Error {
-    use crate::frontend::urdf::check::Severity;
-    let errors = problems
-        .iter()
-        .filter(|p| p.severity == Severity::Error)
-        .count();
-    if errors <= 1 {
-        return first;
-    }
-    let more = errors - 1;
-    match first {
-        crate::Error::Parse { location, message } => crate::Error::Parse {
-            location,
-            message: format!(
-                "{message} (and {more} more error{}: `fwdkin check` lists them all)",
-                if more == 1 { "" } else { "s" }
-            ),
-        },
-        first => crate::Error::MoreErrors {
-            first: Box::new(first),
-            more,
-        },
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

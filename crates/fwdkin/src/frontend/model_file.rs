@@ -66,7 +66,7 @@ pub fn load_str(text: &str, file_name: &str) -> Result<Model> {
     match cx.read() {
         Ok(model) => Ok(model.with_diagnostics(warnings.into_inner())),
         // Stopped at the first error: say how many more `check` finds.
-        Err(e) => Err(crate::diagnostic::with_more_errors(
+        Err(e) => Err(with_more_errors(
             e,
             &check_str(text, file_name),
         )),
@@ -93,7 +93,7 @@ pub fn check_str(text: &str, file_name: &str) -> Vec<crate::frontend::urdf::chec
     let (mut errors, model) = result;
     let mut problems: Vec<_> = errors
         .drain(..)
-        .map(crate::diagnostic::problem_of)
+        .map(problem_of)
         .collect();
     problems.sort_by_key(|p| p.location.as_ref().map(|l| (l.line, l.column)));
     let mut diagnostics = warnings.into_inner();
@@ -116,7 +116,56 @@ pub fn check_str(text: &str, file_name: &str) -> Vec<crate::frontend::urdf::chec
 pub fn check_file(path: &str) -> Vec<crate::frontend::urdf::check::Problem> {
     match crate::read_text(path) {
         Ok(text) => check_str(&text, path),
-        Err(e) => vec![crate::diagnostic::problem_of(e)],
+        Err(e) => vec![problem_of(e)],
+    }
+}
+
+/// A front end's error as a `fwdkin check` problem, its location kept
+/// (also a located [`crate::Error::Model`]'s).
+/// (Shared with the MJCF reader.)
+pub(crate) fn problem_of(e: crate::Error) -> crate::frontend::urdf::check::Problem {
+    use crate::frontend::urdf::check::{Problem, Severity};
+    match e {
+        crate::Error::Model {
+            location: Some(location),
+            error,
+        } => Problem {
+            severity: Severity::Error,
+            location: Some(location),
+            message: error.to_string(),
+        },
+        other => Problem::from_error(other),
+    }
+}
+
+/// `first` (the error loading stopped at), saying how many more errors
+/// `fwdkin check` finds in the same file (`problems`, what it lists).
+/// (Shared with the MJCF reader.)
+pub(crate) fn with_more_errors(
+    first: crate::Error,
+    problems: &[crate::frontend::urdf::check::Problem],
+) -> crate::Error {
+    use crate::frontend::urdf::check::Severity;
+    let errors = problems
+        .iter()
+        .filter(|p| p.severity == Severity::Error)
+        .count();
+    if errors <= 1 {
+        return first;
+    }
+    let more = errors - 1;
+    match first {
+        crate::Error::Parse { location, message } => crate::Error::Parse {
+            location,
+            message: format!(
+                "{message} (and {more} more error{}: `fwdkin check` lists them all)",
+                if more == 1 { "" } else { "s" }
+            ),
+        },
+        first => crate::Error::MoreErrors {
+            first: Box::new(first),
+            more,
+        },
     }
 }
 

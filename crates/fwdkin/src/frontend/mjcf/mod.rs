@@ -106,7 +106,7 @@ pub fn read_str(text: &str, file_name: Option<&str>) -> Result<Mjcf> {
     let mut warnings = Vec::new();
     read_inner(text, file_name, None, &mut warnings).map_err(|e| {
         // Stopped at the first error: say how many more `check` finds.
-        crate::diagnostic::with_more_errors(e, &check_str(text, file_name))
+        crate::frontend::model_file::with_more_errors(e, &check_str(text, file_name))
     })
 }
 
@@ -141,7 +141,7 @@ pub fn check_str(
     }
     let mut problems: Vec<_> = errors
         .into_iter()
-        .map(crate::diagnostic::problem_of)
+        .map(crate::frontend::model_file::problem_of)
         .collect();
     problems.sort_by_key(|p| {
         p.location
@@ -168,7 +168,7 @@ pub fn check_file(path: &str) -> Vec<crate::frontend::urdf::check::Problem> {
                 .iter()
                 .map(crate::frontend::urdf::check::Problem::from_diagnostic)
                 .collect(),
-            Err(e) => vec![crate::diagnostic::problem_of(e)],
+            Err(e) => vec![crate::frontend::model_file::problem_of(e)],
         },
     }
 }
