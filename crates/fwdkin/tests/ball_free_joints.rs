@@ -85,7 +85,9 @@ fn zero_quaternion_is_an_error_naming_the_joint() {
         .unwrap_err()
         .to_string();
     assert!(
-        e.contains("ball joint 'shoulder'") && e.contains("quaternion") && e.contains("zero"),
+        e.contains("joint 'shoulder'")
+            && e.contains("ball joint")
+            && e.contains("quaternion is zero"),
         "{e}"
     );
     let e = m

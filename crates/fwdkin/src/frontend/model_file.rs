@@ -66,10 +66,7 @@ pub fn load_str(text: &str, file_name: &str) -> Result<Model> {
     match cx.read() {
         Ok(model) => Ok(model.with_diagnostics(warnings.into_inner())),
         // Stopped at the first error: say how many more `check` finds.
-        Err(e) => Err(with_more_errors(
-            e,
-            &check_str(text, file_name),
-        )),
+        Err(e) => Err(with_more_errors(e, &check_str(text, file_name))),
     }
 }
 
@@ -91,10 +88,7 @@ pub fn check_str(text: &str, file_name: &str) -> Vec<crate::frontend::urdf::chec
     let cx = Cx::new(text, file_name, &warnings, true);
     let result = cx.read_collecting();
     let (mut errors, model) = result;
-    let mut problems: Vec<_> = errors
-        .drain(..)
-        .map(problem_of)
-        .collect();
+    let mut problems: Vec<_> = errors.drain(..).map(problem_of).collect();
     problems.sort_by_key(|p| p.location.as_ref().map(|l| (l.line, l.column)));
     let mut diagnostics = warnings.into_inner();
     if let Some(m) = model {

@@ -948,7 +948,7 @@ impl Model {
                             crate::error::Quantity::Quaternion,
                             j.name.clone(),
                             format!(
-                                "q[{at}..{}] (w x y z) of this {} joint is zero; \
+                                "q[{at}..{}] (w x y z) of this {} joint; \
                                  give a non-zero one, e.g. 1 0 0 0 for no rotation",
                                 at + 4,
                                 j.joint_type.name(),
