@@ -305,12 +305,15 @@ fn parse_number(token: &str) -> Result<f64, String> {
     const MAX_EXPR_LEN: usize = 200;
     let x = match token.parse::<f64>() {
         Ok(x) => x,
-        Err(_) => (token.len() <= MAX_EXPR_LEN)
-            .then(|| fwdkin::expr::Expr::parse(token).ok())
-            .flatten()
-            .filter(|e| e.param_names().is_empty())
-            .and_then(|e| e.eval(&fwdkin::expr::Params::new()).ok())
-            .ok_or_else(|| format!("'{}' is not a number", clip(token)))?,
+        Err(_) => match (token.len() <= MAX_EXPR_LEN).then(|| fwdkin::expr::Expr::parse(token)) {
+            // `1/0`, `nan`: the parser refuses constants that are not finite.
+            Some(Err((_, m))) if m.contains("not a finite number") => Some(f64::INFINITY),
+            parsed => parsed
+                .and_then(Result::ok)
+                .filter(|e| e.param_names().is_empty())
+                .and_then(|e| e.eval(&fwdkin::expr::Params::new()).ok()),
+        }
+        .ok_or_else(|| format!("'{}' is not a number", clip(token)))?,
     };
     if x.is_finite() {
         Ok(x)

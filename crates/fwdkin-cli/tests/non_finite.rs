@@ -148,7 +148,7 @@ fn warning_prints_1e308_and_1e_minus_320_with_bounded_digits() {
 #[test]
 fn constant_expression_1_over_0_is_rejected_with_file_line_and_column() {
     let e = err_alone(fwdkin(&["fk", &hostile("constant_1_over_0.toml")]));
-    assert!(e.contains("constant_1_over_0.toml:5:36:"), "{e}");
+    assert!(e.contains("constant_1_over_0.toml:5:38:"), "{e}");
     assert!(e.contains("\"1/0\"") && e.contains("inf"), "{e}");
 }
 
