@@ -282,13 +282,6 @@ pub enum ModelError {
         /// The frames and links the model has.
         known: Vec<String>,
     },
-    /// A frame alias that names a frame index the model does not have.
-    AliasOfMissingFrame {
-        /// The alias.
-        alias: String,
-        /// The index.
-        frame: usize,
-    },
     /// A frame alias that is another frame's name.
     AliasTaken {
         /// The alias.
@@ -565,10 +558,6 @@ impl fmt::Display for ModelError {
                 f,
                 "frame '{frame}': parent '{parent}' is neither a frame nor a link of the model (known: {})",
                 super::list(known)
-            ),
-            AliasOfMissingFrame { alias, frame } => write!(
-                f,
-                "frame alias '{alias}' names frame #{frame}, which does not exist"
             ),
             AliasTaken { alias } => {
                 write!(f, "frame alias '{alias}' is already another frame's name")
