@@ -200,3 +200,119 @@ fn truncated_and_mutated_xacro_files_never_panic() {
         }
     }
 }
+
+/// The expansion of `<link name="${expr}"/>`, or its error.
+fn link_name(expr: &str) -> Result<String, String> {
+    let path = dir().join("expr.xacro");
+    let path = path.to_str().unwrap().to_string();
+    let text = format!(
+        "{HEAD}\n<xacro:property name=\"a\" value=\"1\"/>\n<link name=\"${{{expr}}}\"/></robot>"
+    );
+    match expand_str(&text, &path, &LoadOptions::default()) {
+        Ok(x) => {
+            let start = x.urdf.find("<link name=\"").expect("a link") + 12;
+            let len = x.urdf[start..].find('"').expect("a closing quote");
+            Ok(x.urdf[start..start + len].to_string())
+        }
+        Err(e) => Err(e.to_string().replace(&path, "t.xacro")),
+    }
+}
+
+/// Asserts that `expr` is refused at the depth limit with a one-line,
+/// located, readable message.
+fn assert_too_deep(expr: &str) {
+    let e = link_name(expr).unwrap_err();
+    assert!(e.starts_with("t.xacro:3:1: "), "{}", &e[..200.min(e.len())]);
+    assert!(
+        e.contains(&format!(
+            "the expression nests more than {} deep",
+            fwdkin::frontend::xacro::MAX_EXPR_DEPTH
+        )),
+        "{}",
+        &e[..300.min(e.len())]
+    );
+    assert!(!e.contains('\n'), "one line");
+    assert!(e.len() < 1000, "a readable message: {} bytes", e.len());
+}
+
+#[test]
+fn an_expression_of_100000_nested_brackets_stops_at_the_depth_limit() {
+    let n = 100_000;
+    assert_too_deep(&format!("{}1{}", "(".repeat(n), ")".repeat(n)));
+    assert_too_deep(&format!("{}1{}", "[".repeat(n), "]".repeat(n)));
+    assert_too_deep(&format!("{}1{}", "min(".repeat(n), ")".repeat(n)));
+    // Just inside the limit, the nesting evaluates as Python does.
+    let d = fwdkin::frontend::xacro::MAX_EXPR_DEPTH - 1;
+    assert_eq!(
+        link_name(&format!("{}a + 1{}", "(".repeat(d), ")".repeat(d))).unwrap(),
+        "2"
+    );
+}
+
+#[test]
+fn an_expression_of_100000_unary_minus_stops_at_the_depth_limit() {
+    assert_too_deep(&format!("{}1", "- ".repeat(100_000)));
+    assert_too_deep(&format!("{}1", "-".repeat(100_000)));
+    // 2 ** 2 ** 2 ... nests to the right, as Python's power does.
+    assert_too_deep(&format!("{}1", "1 ** ".repeat(100_000)));
+    // An even number of minus signs within the limit: the value itself.
+    assert_eq!(link_name(&format!("{}3", "- ".repeat(98))).unwrap(), "3");
+}
+
+#[test]
+fn an_expression_of_100000_nots_stops_at_the_depth_limit() {
+    assert_too_deep(&format!("{}True", "not ".repeat(100_000)));
+    assert_eq!(
+        link_name(&format!("{}True", "not ".repeat(99))).unwrap(),
+        "False"
+    );
+}
+
+#[test]
+fn an_expression_of_100000_postfix_operations_stops_at_the_depth_limit() {
+    assert_too_deep(&format!("[1]{}", "[0:1]".repeat(100_000)));
+    assert_too_deep(&format!("'a'{}", ".upper".repeat(100_000)));
+}
+
+#[test]
+fn a_chain_of_100000_additions_evaluates_in_bounded_stack() {
+    // Flat chains may be as long as the file allows: a sum of 10^5 terms.
+    let n = 100_000;
+    let sum = format!("a{}", " + a".repeat(n - 1));
+    assert_eq!(link_name(&sum).unwrap(), n.to_string());
+    let mixed = format!("a{}", " * a - a + a".repeat(n / 4));
+    assert_eq!(link_name(&mixed).unwrap(), "1");
+    let and = format!("a{}", " and a".repeat(n - 1));
+    assert_eq!(link_name(&and).unwrap(), "1");
+    let or = format!("0{} or 7", " or 0".repeat(n));
+    assert_eq!(link_name(&or).unwrap(), "7");
+    // A 10^5-term string concatenation is linear, not quadratic.
+    let text = format!("'x'{}", " + 'y'".repeat(n));
+    let got = link_name(&text).unwrap();
+    assert_eq!(got.len(), n + 1);
+    assert!(got.starts_with("xyy") && got.ends_with("yyy"));
+}
+
+#[test]
+fn the_deepest_expression_of_every_operator_evaluates_within_the_limit() {
+    // Each level nests every kind of node (or, and, comparison, both chains,
+    // a call and an index): the evaluator's deepest recursion at the limit.
+    // Six levels each: four brackets, the call and its argument.
+    let levels = fwdkin::frontend::xacro::MAX_EXPR_DEPTH / 6;
+    let mut e = "a".to_string();
+    for _ in 0..levels {
+        e = format!("(0 or (a and (1 &lt; [a + 1 * min({e}, 5)][0])))");
+    }
+    assert_eq!(link_name(&e).unwrap(), "True");
+}
+
+#[test]
+fn a_string_repeated_beyond_the_value_limit_is_refused() {
+    let e = link_name("'x' * 1000000 * 1000000").unwrap_err();
+    assert!(
+        e.contains("the value would be longer than 16777216 characters or items"),
+        "{e}"
+    );
+    let e = link_name("[0] * 100000000").unwrap_err();
+    assert!(e.contains("would be longer than"), "{e}");
+}

@@ -714,7 +714,13 @@ impl Expander {
                 }
             };
             let Some(end) = rest.find(close) else {
-                return Err(self.error(at, format!("unterminated '${open}' in \"{text}\"")));
+                return Err(self.error(
+                    at,
+                    format!(
+                        "unterminated '${open}' in \"{}\"",
+                        crate::error::quote(text, 0)
+                    ),
+                ));
             };
             let inner = &rest[2..end];
             rest = &rest[end + 1..];
@@ -731,7 +737,10 @@ impl Expander {
                 };
                 let v = expr::eval(&inner, &mut env);
                 self.here = saved;
-                v.map_err(|m| self.error(at, format!("{m} (in '${{{inner}}}')")))?
+                v.map_err(|m| {
+                    let quoted = crate::error::quote(&format!("${{{inner}}}"), 0);
+                    self.error(at, format!("{m} (in '{quoted}')"))
+                })?
             } else {
                 Value::str(&self.substitution(&inner, scope, at)?)
             };

@@ -21,9 +21,25 @@
 //! string methods `upper lower strip lstrip rstrip split replace startswith
 //! endswith join format`-less formatting is not supported, nor are lambdas,
 //! comprehensions, assignments or any name starting with `__`.
+//!
+//! Bounds: sub-expressions nest at most [`MAX_EXPR_DEPTH`] deep (brackets,
+//! unary operators, `**`, `x if c else y`, calls, indexing and attributes
+//! each count one level; real robot files nest a few levels deep),
+//! so parsing and evaluation use bounded stack. Chains of one operator
+//! (`a + b + c ...`, `a and b and ...`) are flat and may be of any length;
+//! a string or list made by `+` or `*` has at most [`MAX_VALUE_LEN`] bytes
+//! or items.
 
 use super::value::{float_repr, Value};
 use std::rc::Rc;
+
+/// How deep sub-expressions may nest in one `${...}` (see the module
+/// documentation for what counts as a level).
+pub const MAX_EXPR_DEPTH: usize = 100;
+
+/// The most bytes of a string, or items of a list, that `+` and `*` may
+/// make (a guard against `'x' * 1000000 * 1000000` and doubling chains).
+pub const MAX_VALUE_LEN: usize = 1 << 24;
 
 /// What an expression can see beyond the built-ins: properties, and the
 /// functions that need the expander (files, arguments).
@@ -153,18 +169,37 @@ enum Ast {
     Call(Box<Ast>, Vec<Ast>, Vec<(String, Ast)>),
     Unary(&'static str, Box<Ast>),
     Binary(&'static str, Box<Ast>, Box<Ast>),
+    /// A left-associative chain `a op b op c ...` of `+ -` or `* / // %`,
+    /// flat so that its length costs no stack.
+    Chain(Box<Ast>, Vec<(&'static str, Ast)>),
     Compare(Box<Ast>, Vec<(&'static str, Ast)>),
-    And(Box<Ast>, Box<Ast>),
-    Or(Box<Ast>, Box<Ast>),
+    /// `a and b and ...`, flat.
+    And(Vec<Ast>),
+    /// `a or b or ...`, flat.
+    Or(Vec<Ast>),
     IfElse(Box<Ast>, Box<Ast>, Box<Ast>),
 }
 
 struct Parser {
     toks: Vec<Tok>,
     pos: usize,
+    /// How deep the parse nests now (bounded by [`MAX_EXPR_DEPTH`]).
+    depth: usize,
 }
 
 impl Parser {
+    /// One level deeper; an error past [`MAX_EXPR_DEPTH`]. Every call is
+    /// paired with a `self.depth -= 1` once the level's node is built.
+    fn enter(&mut self) -> Result<(), String> {
+        if self.depth >= MAX_EXPR_DEPTH {
+            return Err(format!(
+                "the expression nests more than {MAX_EXPR_DEPTH} deep (at {})",
+                self.found()
+            ));
+        }
+        self.depth += 1;
+        Ok(())
+    }
     fn peek(&self) -> Option<&Tok> {
         self.toks.get(self.pos)
     }
@@ -210,6 +245,12 @@ impl Parser {
     }
 
     fn expr(&mut self) -> Result<Ast, String> {
+        self.enter()?;
+        let e = self.expr_inner();
+        self.depth -= 1;
+        e
+    }
+    fn expr_inner(&mut self) -> Result<Ast, String> {
         if self.is_kw("lambda") {
             return Err("lambda is not supported in xacro expressions".into());
         }
@@ -225,22 +266,33 @@ impl Parser {
         Ok(body)
     }
     fn or(&mut self) -> Result<Ast, String> {
-        let mut left = self.and()?;
-        while self.eat_kw("or") {
-            left = Ast::Or(Box::new(left), Box::new(self.and()?));
+        let first = self.and()?;
+        if !self.is_kw("or") {
+            return Ok(first);
         }
-        Ok(left)
+        let mut items = vec![first];
+        while self.eat_kw("or") {
+            items.push(self.and()?);
+        }
+        Ok(Ast::Or(items))
     }
     fn and(&mut self) -> Result<Ast, String> {
-        let mut left = self.not()?;
-        while self.eat_kw("and") {
-            left = Ast::And(Box::new(left), Box::new(self.not()?));
+        let first = self.not()?;
+        if !self.is_kw("and") {
+            return Ok(first);
         }
-        Ok(left)
+        let mut items = vec![first];
+        while self.eat_kw("and") {
+            items.push(self.not()?);
+        }
+        Ok(Ast::And(items))
     }
     fn not(&mut self) -> Result<Ast, String> {
         if self.eat_kw("not") {
-            return Ok(Ast::Unary("not", Box::new(self.not()?)));
+            self.enter()?;
+            let operand = self.not();
+            self.depth -= 1;
+            return Ok(Ast::Unary("not", Box::new(operand?)));
         }
         self.comparison()
     }
@@ -282,42 +334,61 @@ impl Parser {
         })
     }
     fn arith(&mut self) -> Result<Ast, String> {
-        let mut left = self.term()?;
+        let first = self.term()?;
+        let mut rest = Vec::new();
         loop {
             let op = if self.eat_op("+") {
                 "+"
             } else if self.eat_op("-") {
                 "-"
             } else {
-                return Ok(left);
+                break;
             };
-            left = Ast::Binary(op, Box::new(left), Box::new(self.term()?));
+            rest.push((op, self.term()?));
         }
+        Ok(chain(first, rest))
     }
     fn term(&mut self) -> Result<Ast, String> {
-        let mut left = self.factor()?;
-        loop {
-            let op = ["*", "/", "//", "%"].into_iter().find(|op| self.is_op(op));
-            let Some(op) = op else { return Ok(left) };
+        let first = self.factor()?;
+        let mut rest = Vec::new();
+        while let Some(op) = ["*", "/", "//", "%"].into_iter().find(|op| self.is_op(op)) {
             self.pos += 1;
-            left = Ast::Binary(op, Box::new(left), Box::new(self.factor()?));
+            rest.push((op, self.factor()?));
         }
+        Ok(chain(first, rest))
     }
     fn factor(&mut self) -> Result<Ast, String> {
         for op in ["-", "+", "~"] {
             if self.eat_op(op) {
-                return Ok(Ast::Unary(op, Box::new(self.factor()?)));
+                self.enter()?;
+                let operand = self.factor();
+                self.depth -= 1;
+                return Ok(Ast::Unary(op, Box::new(operand?)));
             }
         }
         let base = self.primary()?;
         if self.eat_op("**") {
-            return Ok(Ast::Binary("**", Box::new(base), Box::new(self.factor()?)));
+            self.enter()?;
+            let exponent = self.factor();
+            self.depth -= 1;
+            return Ok(Ast::Binary("**", Box::new(base), Box::new(exponent?)));
         }
         Ok(base)
     }
+    /// An atom and its postfix operations (calls, indexing, attributes),
+    /// each of which nests the node one level deeper.
     fn primary(&mut self) -> Result<Ast, String> {
+        let outer = self.depth;
+        let e = self.postfix();
+        self.depth = outer;
+        e
+    }
+    fn postfix(&mut self) -> Result<Ast, String> {
         let mut e = self.atom()?;
         loop {
+            if self.is_op("(") || self.is_op("[") || self.is_op(".") {
+                self.enter()?;
+            }
             if self.eat_op("(") {
                 let (args, kwargs) = self.call_args()?;
                 e = Ast::Call(Box::new(e), args, kwargs);
@@ -447,6 +518,15 @@ impl Parser {
     }
 }
 
+/// `first` alone, or the flat chain `first op rest...`.
+fn chain(first: Ast, rest: Vec<(&'static str, Ast)>) -> Ast {
+    if rest.is_empty() {
+        first
+    } else {
+        Ast::Chain(Box::new(first), rest)
+    }
+}
+
 fn check_name(n: &str) -> Result<(), String> {
     if n.starts_with("__") {
         Err(format!("use of invalid name '{n}'"))
@@ -461,7 +541,11 @@ pub(crate) fn eval(src: &str, env: &mut dyn Env) -> Result<Value, String> {
     if toks.is_empty() {
         return Err("empty expression".into());
     }
-    let mut p = Parser { toks, pos: 0 };
+    let mut p = Parser {
+        toks,
+        pos: 0,
+        depth: 0,
+    };
     let ast = p.expr()?;
     if p.pos < p.toks.len() {
         return Err(format!("unexpected {} in the expression", p.found()));
@@ -662,8 +746,14 @@ pub(crate) fn binary(op: &str, a: &Value, b: &Value) -> Result<Value, String> {
     };
     match op {
         "+" => match (a, b) {
-            (Str(x), Str(y)) => Ok(Value::str(&format!("{x}{y}"))),
-            (List(x), List(y)) => Ok(List(Rc::new(x.iter().chain(y.iter()).cloned().collect()))),
+            (Str(x), Str(y)) => {
+                check_len(x.len() + y.len())?;
+                Ok(Value::str(&format!("{x}{y}")))
+            }
+            (List(x), List(y)) => {
+                check_len(x.len() + y.len())?;
+                Ok(List(Rc::new(x.iter().chain(y.iter()).cloned().collect())))
+            }
             _ => match ints {
                 Some((x, y)) => checked(x.checked_add(y)),
                 None => arith(op, a, b, |x, y| x + y),
@@ -675,10 +765,13 @@ pub(crate) fn binary(op: &str, a: &Value, b: &Value) -> Result<Value, String> {
         },
         "*" => match (a, b) {
             (Str(s), Int(n)) | (Int(n), Str(s)) => {
-                Ok(Value::str(&s.repeat((*n).clamp(0, 1 << 20) as usize)))
+                let n = usize::try_from(*n).unwrap_or(0);
+                check_len(s.len().saturating_mul(n))?;
+                Ok(Value::str(&s.repeat(n)))
             }
             (List(l), Int(n)) | (Int(n), List(l)) => {
-                let n = (*n).clamp(0, 1 << 16) as usize;
+                let n = usize::try_from(*n).unwrap_or(0);
+                check_len(l.len().saturating_mul(n))?;
                 Ok(List(Rc::new(
                     std::iter::repeat_n(l.iter(), n)
                         .flatten()
@@ -736,6 +829,61 @@ pub(crate) fn binary(op: &str, a: &Value, b: &Value) -> Result<Value, String> {
             }
         },
         _ => Err(format!("unsupported operator '{op}'")),
+    }
+}
+
+/// The running value of a chain: `a + b + c ...` of strings or lists grows
+/// one buffer (linear), not a new value per `+` (quadratic).
+enum Concat {
+    Value(Value),
+    Str(String),
+    List(Vec<Value>),
+}
+
+impl Concat {
+    fn apply(self, op: &str, v: Value) -> Result<Concat, String> {
+        if op == "+" {
+            match (self, &v) {
+                (Concat::Value(Value::Str(a)), Value::Str(_)) => {
+                    let mut s = String::with_capacity(a.len());
+                    s.push_str(&a);
+                    return Concat::Str(s).apply(op, v);
+                }
+                (Concat::Value(Value::List(a)), Value::List(_)) => {
+                    return Concat::List(a.to_vec()).apply(op, v);
+                }
+                (Concat::Str(mut s), Value::Str(b)) => {
+                    check_len(s.len() + b.len())?;
+                    s.push_str(b);
+                    return Ok(Concat::Str(s));
+                }
+                (Concat::List(mut l), Value::List(b)) => {
+                    check_len(l.len() + b.len())?;
+                    l.extend(b.iter().cloned());
+                    return Ok(Concat::List(l));
+                }
+                (other, _) => return Ok(Concat::Value(binary(op, &other.finish(), &v)?)),
+            }
+        }
+        Ok(Concat::Value(binary(op, &self.finish(), &v)?))
+    }
+    fn finish(self) -> Value {
+        match self {
+            Concat::Value(v) => v,
+            Concat::Str(s) => Value::str(&s),
+            Concat::List(l) => Value::List(Rc::new(l)),
+        }
+    }
+}
+
+/// An error when a string or list would exceed [`MAX_VALUE_LEN`].
+fn check_len(len: usize) -> Result<(), String> {
+    if len > MAX_VALUE_LEN {
+        Err(format!(
+            "the value would be longer than {MAX_VALUE_LEN} characters or items"
+        ))
+    } else {
+        Ok(())
     }
 }
 
@@ -915,21 +1063,33 @@ impl Evaluator<'_> {
                 }
                 Ok(Value::Bool(true))
             }
-            Ast::And(a, b) => {
-                let a = self.eval(a)?;
-                if a.truthy() {
-                    self.eval(b)
-                } else {
-                    Ok(a)
+            Ast::Chain(first, rest) => {
+                let mut acc = Concat::Value(self.eval(first)?);
+                for (op, operand) in rest {
+                    let v = self.eval(operand)?;
+                    acc = acc.apply(op, v)?;
                 }
+                Ok(acc.finish())
             }
-            Ast::Or(a, b) => {
-                let a = self.eval(a)?;
-                if a.truthy() {
-                    Ok(a)
-                } else {
-                    self.eval(b)
+            Ast::And(items) => {
+                let mut last = Value::Bool(true);
+                for item in items {
+                    last = self.eval(item)?;
+                    if !last.truthy() {
+                        break;
+                    }
                 }
+                Ok(last)
+            }
+            Ast::Or(items) => {
+                let mut last = Value::Bool(false);
+                for item in items {
+                    last = self.eval(item)?;
+                    if last.truthy() {
+                        break;
+                    }
+                }
+                Ok(last)
             }
             Ast::IfElse(cond, yes, no) => {
                 if self.eval(cond)?.truthy() {

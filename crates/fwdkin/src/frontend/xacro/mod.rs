@@ -70,6 +70,7 @@ mod xml;
 pub mod yaml;
 
 pub use expand::{MAX_ELEMENTS, MAX_ELEMENT_NESTING, MAX_INCLUDE_DEPTH, MAX_MACRO_DEPTH};
+pub use expr::{MAX_EXPR_DEPTH, MAX_VALUE_LEN};
 pub use suggest::suggest;
 
 use crate::diagnostic::Diagnostic;
