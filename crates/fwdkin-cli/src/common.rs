@@ -183,6 +183,71 @@ pub fn out_str(text: &str) -> CmdResult {
         .map_err(write_error)
 }
 
+/// Writes `value` as one line of JSON to stdout, serialized straight into
+/// the output (no intermediate `String` or `serde_json::Value` of the whole
+/// document, so a 10⁵-link model's `info` costs the model plus a buffer),
+/// escaped as [`out_str`] escapes, and checked (see [`write_error`]).
+pub fn out_json<T: serde::Serialize + ?Sized>(value: &T) -> CmdResult {
+    let mut w = EscapedStdout::default();
+    serde_json::to_writer(&mut w, value)
+        .map_err(io::Error::from)
+        .and_then(|()| w.write_all(b"\n"))
+        .and_then(|()| w.finish())
+        .map_err(write_error)
+}
+
+/// A writer to stdout that passes UTF-8 text through
+/// [`fwdkin::escape::stdout_text`] as it comes, holding back at most the
+/// bytes of one incomplete character between writes.
+#[derive(Default)]
+struct EscapedStdout {
+    /// Bytes not yet written: whole text up to `PENDING_MAX`, then flushed.
+    pending: Vec<u8>,
+}
+
+/// How many bytes [`EscapedStdout`] gathers before it writes them.
+const PENDING_MAX: usize = 1 << 16;
+
+impl EscapedStdout {
+    /// Writes the complete characters of `pending`, keeping an incomplete tail.
+    fn drain(&mut self, all: bool) -> io::Result<()> {
+        let valid = match std::str::from_utf8(&self.pending) {
+            Ok(_) => self.pending.len(),
+            Err(e) if e.error_len().is_none() && !all => e.valid_up_to(),
+            Err(_) => {
+                return Err(io::Error::new(
+                    io::ErrorKind::InvalidData,
+                    "the output is not UTF-8",
+                ))
+            }
+        };
+        let text = std::str::from_utf8(&self.pending[..valid]).map_err(io::Error::other)?;
+        io::stdout()
+            .lock()
+            .write_all(fwdkin::escape::stdout_text(text).as_bytes())?;
+        self.pending.drain(..valid);
+        Ok(())
+    }
+    /// Writes everything held back.
+    fn finish(&mut self) -> io::Result<()> {
+        self.drain(true)
+    }
+}
+
+impl Write for EscapedStdout {
+    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+        self.pending.extend_from_slice(buf);
+        if self.pending.len() >= PENDING_MAX {
+            self.drain(false)?;
+        }
+        Ok(buf.len())
+    }
+    fn flush(&mut self) -> io::Result<()> {
+        self.drain(false)?;
+        io::stdout().flush()
+    }
+}
+
 /// Prints a library diagnostic on stderr, `fwdkin: file:line:column: warning:
 /// MESSAGE` (escaped as [`warn`] does).
 pub fn print_diagnostic(d: &fwdkin::Diagnostic) {

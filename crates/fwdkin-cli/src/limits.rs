@@ -5,9 +5,12 @@
 //! checked against a [`Limit`] before anything is allocated; the error says
 //! the limit and the environment variable that raises it. Long runs watch
 //! for Ctrl-C ([`watch_ctrl_c`]) and stop between two units of work, so what
-//! they wrote is well formed.
+//! they wrote is well formed, and show how far they got on a terminal
+//! ([`Meter`], [`Progress`]).
 
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::io::{self, IsTerminal, Write};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::{Arc, Mutex};
 
 /// A bound on a size the user asks for, raisable through an environment variable.
 pub struct Limit {
@@ -115,9 +118,150 @@ pub fn interrupted() -> bool {
     INTERRUPTED.load(Ordering::Relaxed)
 }
 
+/// How far a long run has got: `done` of `total` units, in a named phase.
+/// Workers add to it from any thread; [`with_progress`] draws it.
+pub struct Meter {
+    done: AtomicU64,
+    total: u64,
+    unit: &'static str,
+    phase: Mutex<String>,
+}
+
+impl Meter {
+    /// A meter at 0 of `total` `unit`s (`samples`, `bytes`, `measurements`).
+    pub fn new(total: u64, unit: &'static str) -> Meter {
+        Meter {
+            done: AtomicU64::new(0),
+            total,
+            unit,
+            phase: Mutex::new(String::new()),
+        }
+    }
+    /// `n` more units done.
+    pub fn add(&self, n: u64) {
+        self.done.fetch_add(n, Ordering::Relaxed);
+    }
+    /// Units done so far.
+    pub fn done(&self) -> u64 {
+        self.done.load(Ordering::Relaxed)
+    }
+    /// Starts phase `name` (shown after the count), with `done` units done.
+    pub fn phase(&self, name: &str, done: u64) {
+        self.done.store(done, Ordering::Relaxed);
+        *self.phase.lock().unwrap_or_else(|p| p.into_inner()) = name.to_string();
+    }
+    /// The line the display shows now.
+    fn line(&self) -> String {
+        let phase = self.phase.lock().unwrap_or_else(|p| p.into_inner());
+        progress_line(self.done(), self.total, self.unit, &phase)
+    }
+}
+
+/// Whether a command shows progress: only on a terminal, and not with `--quiet`.
+pub fn show_progress(quiet: bool) -> bool {
+    !quiet && io::stderr().is_terminal()
+}
+
+/// One line of the progress display, `[####    ]  42% 420/1000 samples`,
+/// then the phase (if any); `done` is capped at `total`.
+pub fn progress_line(done: u64, total: u64, unit: &str, phase: &str) -> String {
+    const WIDTH: usize = 40;
+    let done = done.min(total);
+    let frac = done as f64 / total.max(1) as f64;
+    let filled = ((frac * WIDTH as f64) as usize).min(WIDTH);
+    let mut line = format!(
+        "[{}{}] {:3.0}% {done}/{total} {unit}",
+        "#".repeat(filled),
+        " ".repeat(WIDTH - filled),
+        frac * 100.0
+    );
+    if !phase.is_empty() {
+        line.push_str(": ");
+        line.push_str(&fwdkin::escape::terminal_text(phase));
+    }
+    line
+}
+
+/// The progress display of a long run: while it lives (and only when
+/// [`show_progress`] said so), a thread redraws its [`Meter`] on stderr every
+/// 100 ms; dropping it erases the line, so nothing of it is left before the
+/// result or error that follows, whichever way the command returns.
+pub struct Progress {
+    finished: Arc<AtomicBool>,
+    thread: Option<std::thread::JoinHandle<()>>,
+}
+
+impl Progress {
+    /// Starts drawing `meter` when `show`; otherwise does nothing.
+    pub fn start(show: bool, meter: Arc<Meter>) -> Progress {
+        let finished = Arc::new(AtomicBool::new(false));
+        let thread = show.then(|| {
+            let finished = finished.clone();
+            std::thread::spawn(move || {
+                let mut err = io::stderr();
+                let mut width = 0;
+                while !finished.load(Ordering::Relaxed) {
+                    let line = meter.line();
+                    width = width.max(line.chars().count());
+                    let _ = write!(err, "\r{line}");
+                    let _ = err.flush();
+                    std::thread::sleep(std::time::Duration::from_millis(100));
+                }
+                let _ = write!(err, "\r{}\r", " ".repeat(width));
+                let _ = err.flush();
+            })
+        });
+        Progress { finished, thread }
+    }
+}
+
+impl Drop for Progress {
+    fn drop(&mut self) {
+        self.finished.store(true, Ordering::Relaxed);
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_progress_line_shows_the_fraction_count_unit_and_phase() {
+        assert_eq!(
+            progress_line(0, 1000, "samples", ""),
+            format!("[{}]   0% 0/1000 samples", " ".repeat(40))
+        );
+        assert_eq!(
+            progress_line(250, 1000, "bytes", ""),
+            format!("[{}{}]  25% 250/1000 bytes", "#".repeat(10), " ".repeat(30))
+        );
+        // Past the total (a file that grew while read) the bar stays full.
+        assert_eq!(
+            progress_line(7, 6, "measurements", "batch FK, 4 threads"),
+            format!(
+                "[{}] 100% 6/6 measurements: batch FK, 4 threads",
+                "#".repeat(40)
+            )
+        );
+        // An empty total (an empty file) is not a division by zero.
+        assert!(progress_line(0, 0, "bytes", "").contains("  0% 0/0 bytes"));
+        // A phase quoting a hostile name cannot move the cursor.
+        assert!(!progress_line(1, 2, "x", "frame \u{1b}[2J").contains('\u{1b}'));
+    }
+
+    #[test]
+    fn a_meter_counts_across_phases_and_a_hidden_display_draws_nothing() {
+        let meter = Arc::new(Meter::new(10, "things"));
+        let display = Progress::start(false, meter.clone());
+        assert!(display.thread.is_none());
+        meter.add(4);
+        assert!(meter.line().contains("40% 4/10 things"));
+        meter.phase("second", 6);
+        assert!(meter.line().contains("60% 6/10 things: second"));
+    }
 
     #[test]
     fn a_count_over_the_limit_says_the_limit_and_how_to_raise_it() {

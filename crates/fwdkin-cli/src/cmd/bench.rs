@@ -7,11 +7,10 @@
 //! end-effector frames' poses ([`fwdkin::batch::BatchFk`]) on one
 //! thread and on `--threads` threads.
 
-use crate::common::{CmdResult, Format};
+use crate::common::{self, CmdResult, Format};
 use fwdkin::batch::{BatchFk, BatchJacobian};
 use fwdkin::jacobian::{Jacobian, Reference};
 use fwdkin::{Model, Pose};
-use serde_json::json;
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -36,6 +35,9 @@ pub struct Args {
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
+    /// No progress display (shown on a terminal: which measurement runs).
+    #[arg(long)]
+    pub quiet: bool,
 }
 
 /// The statistic reported over the repetitions.
@@ -127,12 +129,18 @@ pub fn run(args: Args) -> CmdResult {
     let ee = model.end_effector_frames();
     check_sizes(&args, dof, ee.len())?;
     crate::limits::watch_ctrl_c();
+    // Progress: the measurements done, of MEASUREMENTS, and the one running.
+    let meter = std::sync::Arc::new(crate::limits::Meter::new(MEASUREMENTS, "measurements"));
+    let display =
+        crate::limits::Progress::start(crate::limits::show_progress(args.quiet), meter.clone());
+    meter.phase("random configurations", 0);
     let qs = random_configs(&model, n);
     let configs: Vec<Vec<f64>> = (0..n)
         .map(|i| (0..dof).map(|v| qs[v * n + i]).collect())
         .collect();
 
     let mut data = model.data();
+    meter.phase("single configuration, all frames", 0);
     let single = time_ns(args.statistic, args.reps, n, || {
         for q in &configs {
             model.forward_kinematics(black_box(q), &mut data)?;
@@ -143,6 +151,7 @@ pub fn run(args: Args) -> CmdResult {
 
     let batch = BatchFk::new(&model, &ee).map_err(|e| e.to_string())?;
     let mut out = vec![Pose::IDENTITY; n * ee.len()];
+    meter.phase("batch, end-effector poses, 1 thread", 1);
     let one_thread = time_ns(args.statistic, args.reps, n, || {
         batch.poses(black_box(&qs), &mut out)?;
         black_box(&out);
@@ -152,6 +161,7 @@ pub fn run(args: Args) -> CmdResult {
         .num_threads(threads)
         .build()
         .map_err(|e| format!("cannot start {threads} threads: {e}"))?;
+    meter.phase(&format!("batch, end-effector poses, {threads} threads"), 2);
     let all_threads = pool.install(|| {
         time_ns(args.statistic, args.reps, n, || {
             batch.par_poses(black_box(&qs), &mut out)?;
@@ -165,6 +175,7 @@ pub fn run(args: Args) -> CmdResult {
     // configurations (at most JACOBIAN_BATCH of them: 6·nv numbers each).
     let jac_frame = *ee.first().ok_or("the model has no end-effector frame")?;
     let mut jac = Jacobian::zeros(model.nv());
+    meter.phase("Jacobian", 3);
     let jacobian = time_ns(args.statistic, args.reps, n, || {
         for q in &configs {
             model.jacobian_into(
@@ -178,6 +189,7 @@ pub fn run(args: Args) -> CmdResult {
         black_box(&jac);
         Ok(())
     })?;
+    meter.phase("FK + Jacobian", 4);
     let fk_jacobian = time_ns(args.statistic, args.reps, n, || {
         for q in &configs {
             model.forward_kinematics(black_box(q), &mut data)?;
@@ -190,12 +202,15 @@ pub fn run(args: Args) -> CmdResult {
     let batch_jac = BatchJacobian::new(&model, jac_frame).map_err(|e| e.to_string())?;
     let jac_qs = fwdkin::batch::to_soa(&model, &configs[..m]).map_err(|e| e.to_string())?;
     let mut jac_out = vec![0.0; m * 6 * model.nv()];
+    meter.phase("batch Jacobian", 5);
     let batch_jacobian = time_ns(args.statistic, args.reps, m, || {
         batch_jac.jacobians(black_box(&jac_qs), &mut jac_out)?;
         black_box(&jac_out);
         Ok(())
     })?;
 
+    meter.phase("", MEASUREMENTS);
+    drop(display);
     if crate::limits::interrupted() {
         return Err("interrupted (Ctrl-C) before the measurements were complete".into());
     }
@@ -204,28 +219,29 @@ pub fn run(args: Args) -> CmdResult {
         .map(|&f| model.frames()[f.index()].name.as_str())
         .collect();
     match args.format {
-        Format::Json => {
-            let v = json!({
-                "model": model.name(),
-                "dof": dof,
-                "links": model.links().len(),
-                "frames": model.frames().len(),
-                "ee_frames": ee_names,
-                "configs": n,
-                "reps": args.reps,
-                "statistic": if args.statistic == Statistic::Min { "min" } else { "median" },
-                "single_all_frames_ns": round2(single),
-                "batch_ee_ns_per_config": round2(one_thread),
-                "batch_ee_ns_per_config_all_threads": round2(all_threads),
-                "threads": threads,
-                "isa": fwdkin::isa(),
-                "jacobian_frame": model.frames()[jac_frame.index()].name,
-                "jacobian_ns": round2(jacobian),
-                "fk_jacobian_ns": round2(fk_jacobian),
-                "batch_jacobian_ns_per_config": round2(batch_jacobian),
-            });
-            crate::outln!("{v}");
-        }
+        Format::Json => common::out_json(&Report {
+            model: model.name(),
+            dof,
+            links: model.links().len(),
+            frames: model.frames().len(),
+            ee_frames: &ee_names,
+            configs: n,
+            reps: args.reps,
+            statistic: if args.statistic == Statistic::Min {
+                "min"
+            } else {
+                "median"
+            },
+            single_all_frames_ns: round2(single),
+            batch_ee_ns_per_config: round2(one_thread),
+            batch_ee_ns_per_config_all_threads: round2(all_threads),
+            threads,
+            isa: fwdkin::isa(),
+            jacobian_frame: &model.frames()[jac_frame.index()].name,
+            jacobian_ns: round2(jacobian),
+            fk_jacobian_ns: round2(fk_jacobian),
+            batch_jacobian_ns_per_config: round2(batch_jacobian),
+        })?,
         Format::Text => {
             crate::outln!(
                 "model {}: {dof} joint variables, {} links, {} frames",
@@ -274,6 +290,32 @@ pub fn run(args: Args) -> CmdResult {
     }
     Ok(())
 }
+
+/// What `fwdkin bench --format json` prints, in this key order (scripts
+/// read these keys: see the README's performance section).
+#[derive(serde::Serialize)]
+struct Report<'a> {
+    model: &'a str,
+    dof: usize,
+    links: usize,
+    frames: usize,
+    ee_frames: &'a [&'a str],
+    configs: usize,
+    reps: usize,
+    statistic: &'static str,
+    single_all_frames_ns: f64,
+    batch_ee_ns_per_config: f64,
+    batch_ee_ns_per_config_all_threads: f64,
+    threads: usize,
+    isa: &'static str,
+    jacobian_frame: &'a str,
+    jacobian_ns: f64,
+    fk_jacobian_ns: f64,
+    batch_jacobian_ns_per_config: f64,
+}
+
+/// How many measurements `bench` makes (its progress display counts them).
+const MEASUREMENTS: u64 = 6;
 
 /// How many configurations the batched Jacobian is timed on (its output is
 /// 6·nv numbers per configuration).

@@ -1,9 +1,10 @@
 //! `fwdkin fk`: the pose of the end effector, or of chosen frames, for joint values q.
 
 use crate::common::{self, CmdResult, Format, FramesOutput, Repr};
-use crate::limits::LINE;
+use crate::limits::{Meter, Progress, LINE};
 use fwdkin::{Data, FrameId, Model, Pose};
 use std::io::{self, BufRead, Read, Write};
+use std::sync::Arc;
 
 /// Which frames `--frames` prints.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -54,6 +55,10 @@ pub struct Args {
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
+    /// No progress display (shown on a terminal while a --q-file that is a
+    /// regular file is read: bytes read of its size).
+    #[arg(long)]
+    pub quiet: bool,
 }
 
 /// Runs `fwdkin fk`.
@@ -98,15 +103,26 @@ pub fn run(args: Args) -> CmdResult {
             // `stream` flushes whenever it waits for input.
             let mut out = io::BufWriter::with_capacity(1 << 16, out);
             if path == "-" {
-                fk.stream(io::stdin().lock(), "<stdin>", &mut out)
+                fk.stream(
+                    io::stdin().lock(),
+                    "<stdin>",
+                    &mut out,
+                    &Meter::new(0, "bytes"),
+                )
             } else {
                 let reason =
                     |e: io::Error| format!("cannot read {path}: {}", fwdkin::error::io_reason(&e));
                 let file = std::fs::File::open(path).map_err(reason)?;
-                if file.metadata().map_err(reason)?.is_dir() {
+                let meta = file.metadata().map_err(reason)?;
+                if meta.is_dir() {
                     return Err(format!("cannot read {path}: is a directory"));
                 }
-                fk.stream(file, path, &mut out)
+                // Progress only where the size is known: a regular file (a
+                // FIFO or a device has no size to count towards).
+                let meter = Arc::new(Meter::new(meta.len(), "bytes"));
+                let show = meta.is_file() && crate::limits::show_progress(args.quiet);
+                let _display = Progress::start(show, meter.clone());
+                fk.stream(file, path, &mut out, &meter)
             }
         }
     }
@@ -197,7 +213,13 @@ impl Fk<'_> {
     /// Memory is one line at most: a line longer than [`LINE`] is an error
     /// at that line (so `/dev/zero` ends at once). Ctrl-C stops between two
     /// lines, after the output so far is flushed: every line written is whole.
-    fn stream(&mut self, input: impl Read, name: &str, out: &mut impl Write) -> CmdResult {
+    fn stream(
+        &mut self,
+        input: impl Read,
+        name: &str,
+        out: &mut impl Write,
+        meter: &Meter,
+    ) -> CmdResult {
         let max = LINE.max()?;
         crate::limits::watch_ctrl_c();
         let mut input = io::BufReader::with_capacity(1 << 16, input);
@@ -228,6 +250,7 @@ impl Fk<'_> {
             if read == 0 {
                 break;
             }
+            meter.add(read as u64);
             number += 1;
             let context = format!("{name}:{number}");
             let body = bytes.strip_suffix(b"\n").unwrap_or(&bytes);
@@ -280,6 +303,7 @@ mod tests {
             strict: false,
             repr: Repr::Matrix,
             format,
+            quiet: false,
         }
     }
 

@@ -19,16 +19,12 @@ pub struct Args {
 /// Runs `fwdkin info`.
 pub fn run(args: Args) -> CmdResult {
     let model = common::load_model(&args.model)?;
-    let text = match args.format {
-        Format::Text => text(&model),
-        // The library's model summary (feature `serde`), on one line.
-        Format::Json => {
-            serde_json::to_string(&fwdkin::serialize::ModelSummary(&model))
-                .map_err(|e| format!("cannot write the model as JSON: {e}"))?
-                + "\n"
-        }
-    };
-    common::out_str(&text)
+    match args.format {
+        Format::Text => common::out_str(&text(&model)),
+        // The library's model summary (feature `serde`), on one line,
+        // streamed into the output.
+        Format::Json => common::out_json(&fwdkin::serialize::ModelSummary(&model)),
+    }
 }
 
 /// A joint type for people (`revolute`, `helical (pitch 0.1)`).

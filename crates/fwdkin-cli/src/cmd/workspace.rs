@@ -6,8 +6,8 @@
 use crate::common::{self, CmdResult, Format};
 use crate::render::{self, Cloud, ImageFormat, JointSpace, PlaneAxes};
 use fwdkin::workspace::{self, Chunk, Method, Options, RangeOverride, Size, Workspace, CHUNK};
-use std::io::{self, IsTerminal, Write};
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::io::{self, Write};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Mutex;
 
 /// Sampling method (`--method`).
@@ -124,7 +124,7 @@ pub fn run(args: Args) -> CmdResult {
         _ => None,
     };
     let kept_for_plot: Mutex<Vec<Kept>> = Mutex::new(Vec::new());
-    let done = AtomicU64::new(0);
+    let meter = std::sync::Arc::new(crate::limits::Meter::new(args.samples, "samples"));
     let stop = AtomicBool::new(false);
     crate::limits::watch_ctrl_c();
     let observer = |c: &Chunk<'_>| {
@@ -157,19 +157,13 @@ pub fn run(args: Args) -> CmdResult {
                 .unwrap_or_else(|p| p.into_inner())
                 .extend(mine);
         }
-        done.fetch_add(n as u64, Ordering::Relaxed);
+        meter.add(n as u64);
     };
 
-    let show_progress = !args.quiet && io::stderr().is_terminal();
-    let finished = AtomicBool::new(false);
-    let result = std::thread::scope(|s| {
-        if show_progress {
-            s.spawn(|| progress(&done, &finished, args.samples));
-        }
-        let r = workspace::sample_until(&model, &options, Some(&observer), &stop);
-        finished.store(true, Ordering::Relaxed);
-        r
-    });
+    let display =
+        crate::limits::Progress::start(crate::limits::show_progress(args.quiet), meter.clone());
+    let result = workspace::sample_until(&model, &options, Some(&observer), &stop);
+    drop(display);
     let written = match points_out {
         Some(file) => Some(
             file.into_inner()
@@ -215,28 +209,6 @@ fn with_range_hint(e: &fwdkin::Error, model: &fwdkin::Model, ranges: &[RangeOver
         }
         None => e.to_string(),
     }
-}
-
-/// A progress bar on stderr, redrawn until `finished`.
-fn progress(done: &AtomicU64, finished: &AtomicBool, total: u64) {
-    let mut err = io::stderr();
-    while !finished.load(Ordering::Relaxed) {
-        let d = done.load(Ordering::Relaxed).min(total);
-        let frac = d as f64 / total.max(1) as f64;
-        let width = 40;
-        let filled = (frac * width as f64) as usize;
-        let _ = write!(
-            err,
-            "\r[{}{}] {:3.0}% {d}/{total} samples",
-            "#".repeat(filled),
-            " ".repeat(width - filled),
-            frac * 100.0
-        );
-        let _ = err.flush();
-        std::thread::sleep(std::time::Duration::from_millis(100));
-    }
-    let _ = write!(err, "\r{}\r", " ".repeat(80));
-    let _ = err.flush();
 }
 
 /// A `--out` file written while the samples are computed: chunks arrive in
