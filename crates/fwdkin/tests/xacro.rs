@@ -161,3 +161,79 @@ fn demo_package_loads_through_fwdkin_load_with_args() {
         .unwrap();
     assert!((base.translation[1] - 0.25).abs() < 1e-15);
 }
+
+#[test]
+fn ur5e_description_reads_its_yaml_and_expands_as_python_xacro_does() {
+    // Universal Robots' ur_common.xacro reads the four YAML files of
+    // config/ur5e with xacro.load_yaml (`!degrees` tags, nested dicts,
+    // properties with scope="parent", `name:=^` defaults, meshes by macro).
+    assert_same_as_python_xacro("ur_description/urdf/ur5e.urdf.xacro", "expected/ur5e.urdf");
+}
+
+/// The standard-DH transform of one joint (textbook form:
+/// Rz(θ)·Tz(d)·Tx(a)·Rx(α)), as a row-major 4×4 matrix.
+fn dh(theta: f64, d: f64, a: f64, alpha: f64) -> [[f64; 4]; 4] {
+    let (st, ct) = theta.sin_cos();
+    let (sa, ca) = alpha.sin_cos();
+    [
+        [ct, -st * ca, st * sa, a * ct],
+        [st, ct * ca, -ct * sa, a * st],
+        [0.0, sa, ca, d],
+        [0.0, 0.0, 0.0, 1.0],
+    ]
+}
+
+fn mul(x: &[[f64; 4]; 4], y: &[[f64; 4]; 4]) -> [[f64; 4]; 4] {
+    let mut out = [[0.0; 4]; 4];
+    for (i, row) in out.iter_mut().enumerate() {
+        for (j, cell) in row.iter_mut().enumerate() {
+            *cell = (0..4).map(|k| x[i][k] * y[k][j]).sum();
+        }
+    }
+    out
+}
+
+#[test]
+fn ur5e_tool0_matches_the_published_dh_table() {
+    // Universal Robots' published UR5e DH table (the values of
+    // config/ur5e/default_kinematics.yaml; physical_parameters.yaml holds
+    // rounded ones, d1 = 0.163, that the chain does not use).
+    let d = [0.1625, 0.0, 0.0, 0.1333, 0.0997, 0.0996];
+    let a = [0.0, -0.425, -0.3922, 0.0, 0.0, 0.0];
+    let half_pi = std::f64::consts::FRAC_PI_2;
+    let alpha = [half_pi, 0.0, 0.0, half_pi, -half_pi, 0.0];
+    let model = fwdkin::load_with_options(&data("ur_description/urdf/ur5e.urdf.xacro"), &options())
+        .unwrap();
+    assert_eq!(model.dof(), 6);
+    for q in [[0.0; 6], [0.4, -1.2, 0.9, -0.6, 1.3, -2.1]] {
+        // DH frame 0 is the controller's Base, which the description calls
+        // `base`: base_link (the world here) turned by π about z.
+        let mut want = [
+            [-1.0, 0.0, 0.0, 0.0],
+            [0.0, -1.0, 0.0, 0.0],
+            [0.0, 0.0, 1.0, 0.0],
+            [0.0, 0.0, 0.0, 1.0],
+        ];
+        for i in 0..6 {
+            want = mul(&want, &dh(q[i], d[i], a[i], alpha[i]));
+        }
+        let got = model.frame_pose(&q, "tool0").unwrap().to_matrix();
+        for i in 0..4 {
+            for j in 0..4 {
+                // The YAML's angles are 1.570796327 (2e-10 off π/2) and its
+                // offsets 2e-11: agreement to 1e-8 m and rad.
+                assert!(
+                    (got[i][j] - want[i][j]).abs() < 1e-8,
+                    "q = {q:?}: tool0 {got:?} vs DH {want:?}"
+                );
+            }
+        }
+    }
+    // At q = 0 the arm is stretched out along the base's -x (x of base_link):
+    // x = 0.425 + 0.3922, y = 0.1333 + 0.0996, z = 0.1625 - 0.0997.
+    let t = model.frame_pose(&[0.0; 6], "tool0").unwrap().translation;
+    let want = [0.8172, 0.2329, 0.0628];
+    for (g, w) in t.iter().zip(want) {
+        assert!((g - w).abs() < 1e-8, "{t:?}");
+    }
+}
