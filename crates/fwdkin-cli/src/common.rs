@@ -281,13 +281,7 @@ const LIBRARY_TO_CLI: &[(&str, &str)] = &[
 
 /// `message` with the library's option names replaced by the CLI's flags.
 pub fn in_cli_words(message: &str) -> String {
-    let mut out = message.to_string();
-    for (library, cli) in LIBRARY_TO_CLI {
-        if out.contains(library) {
-            out = out.replace(library, cli);
-        }
-    }
-    out
+    fwdkin::error::reword(message, LIBRARY_TO_CLI)
 }
 
 /// Flushes stdout at the end of a command: a write that failed in the

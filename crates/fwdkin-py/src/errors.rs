@@ -28,10 +28,39 @@ pyo3::create_exception!(
     "Joint values outside their limits (an error instead with strict=True)."
 );
 
+/// The library names its options (`LoadOptions::xacro_args`); Python users
+/// write this package's keyword arguments. One table, applied to every error
+/// and warning the package raises (the command line has its own, in
+/// fwdkin-cli's `common.rs`); the mechanism is [`fwdkin::error::reword`].
+const LIBRARY_TO_PYTHON: &[(&str, &str)] = &[
+    (
+        " (LoadOptions::xacro_args)",
+        " (fwdkin.load(..., xacro_args={NAME: VALUE}))",
+    ),
+    (
+        "give a package path, LoadOptions::package_paths",
+        "give fwdkin.load(..., package_paths=[DIR])",
+    ),
+    (
+        "Options::substitute_params",
+        "symbolic(..., substitute_params=True)",
+    ),
+    ("DeriveOptions::tolerance", "convert(..., tolerance=...)"),
+    (
+        "write it as MJCF (export::mjcf) instead",
+        "convert(to='urdf') cannot write it (the fwdkin command writes MJCF: convert --to mjcf)",
+    ),
+];
+
+/// `message` with the library's option names replaced by this package's keywords.
+pub fn in_python_words(message: &str) -> String {
+    fwdkin::error::reword(message, LIBRARY_TO_PYTHON)
+}
+
 /// A library error as a Python exception: files that are missing, not
 /// readable or folders as the matching `OSError`, everything else as `fwdkin.Error`.
 pub fn to_py(e: fwdkin::Error) -> PyErr {
-    let text = e.to_string();
+    let text = in_python_words(&e.to_string());
     if let fwdkin::Error::Io { path, .. } = &e {
         // The library's message is for people; the kind is read off the path.
         match std::fs::metadata(path) {
@@ -66,6 +95,7 @@ pub fn value_error(message: impl Into<String>) -> PyErr {
 
 /// `warnings.warn(message, category)`, attributed to the caller's line.
 pub fn warn(py: Python<'_>, category: &Bound<'_, PyAny>, message: &str) -> PyResult<()> {
+    let message = in_python_words(message);
     let message = CString::new(message.replace('\0', " ")).unwrap_or_default();
     PyErr::warn(py, category, &message, 1)
 }

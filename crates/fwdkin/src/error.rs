@@ -367,6 +367,29 @@ pub fn io_reason(e: &std::io::Error) -> String {
     clean.replace(['\n', '\r'], " ")
 }
 
+/// `message` in a front end's words: each `(library, front end)` pair of
+/// `table` replaces the library's name of an option (`LoadOptions::xacro_args`)
+/// by what the user of that front end writes (a CLI flag, a Python keyword).
+/// The library's messages name only its own options; each front end keeps
+/// one table and passes every error and warning it shows through here.
+///
+/// ```
+/// let table = [("DeriveOptions::tolerance", "tolerance=")];
+/// assert_eq!(
+///     fwdkin::error::reword("a larger DeriveOptions::tolerance", &table),
+///     "a larger tolerance="
+/// );
+/// ```
+pub fn reword(message: &str, table: &[(&str, &str)]) -> String {
+    let mut out = message.to_string();
+    for (library, front_end) in table {
+        if out.contains(library) {
+            out = out.replace(library, front_end);
+        }
+    }
+    out
+}
+
 /// Characters of quoted input a message shows at most.
 pub const QUOTE_MAX: usize = 60;
 
