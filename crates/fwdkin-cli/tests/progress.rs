@@ -6,6 +6,18 @@ mod support;
 
 use support::{fwdkin, ok, tmp_dir};
 
+/// A short `bench` run (nine configurations, one repetition, one thread).
+const BENCH: [&str; 8] = [
+    "bench",
+    "builtin:planar2r",
+    "--configs",
+    "9",
+    "--reps",
+    "1",
+    "--threads",
+    "1",
+];
+
 #[test]
 fn no_progress_bytes_reach_a_stderr_that_is_not_a_terminal() {
     let qs = tmp_dir("progress").join("qs.txt");
@@ -17,16 +29,7 @@ fn no_progress_bytes_reach_a_stderr_that_is_not_a_terminal() {
     for quiet in [false, true] {
         let mut runs: Vec<Vec<&str>> = vec![
             vec!["fk", "builtin:puma560", "--q-file", qs, "--format", "json"],
-            vec![
-                "bench",
-                "builtin:planar2r",
-                "--configs",
-                "9",
-                "--reps",
-                "1",
-                "--threads",
-                "1",
-            ],
+            BENCH.to_vec(),
             vec!["workspace", "builtin:planar2r", "--samples", "20000"],
         ];
         for args in &mut runs {
@@ -52,18 +55,7 @@ fn no_progress_bytes_reach_a_stderr_that_is_not_a_terminal() {
 
 #[test]
 fn bench_json_keeps_its_keys_in_order() {
-    let out = ok(fwdkin(&[
-        "bench",
-        "builtin:planar2r",
-        "--configs",
-        "9",
-        "--reps",
-        "1",
-        "--threads",
-        "1",
-        "--format",
-        "json",
-    ]));
+    let out = ok(fwdkin(&[&BENCH[..], &["--format", "json"]].concat()));
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     let keys: Vec<&str> = v.as_object().unwrap().keys().map(|k| k.as_str()).collect();
     assert_eq!(
