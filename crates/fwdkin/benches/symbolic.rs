@@ -1,6 +1,7 @@
 //! Generated closed-form FK (benches/generated/*.rs) against the library's
 //! numeric FK, for the Puma560 and the UR5; and symbolic generation itself
-//! for a 7-joint arm (the Panda, `builtin:panda-mdh`).
+//! for a 7-joint arm (the Panda, `builtin:panda-mdh`); and reading an 8 KB
+//! closed form back (`SymbolicFk::parse`: a long sum and a long product).
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use fwdkin::symbolic::{forward_kinematics, Options};
@@ -53,5 +54,21 @@ fn generation(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, fk, generation);
+fn parse(c: &mut Criterion) {
+    let model = fwdkin::builtin::load("planar2r").unwrap();
+    let fk = forward_kinematics(&model, "tool", &Options::default()).unwrap();
+    // 700 distinct terms (about 8 KB), and 2000 single factors.
+    let sum: String = (0..700usize)
+        .map(|i| format!(" + {}θ1^{}θ2^{}c1", i + 1, i % 25, i / 25))
+        .collect();
+    let product = ["c1", "s2"].repeat(1000).join("*");
+    let mut g = c.benchmark_group("symbolic_parse");
+    g.bench_function("sum_8kb", |b| b.iter(|| fk.parse(black_box(&sum)).unwrap()));
+    g.bench_function("product_6kb", |b| {
+        b.iter(|| fk.parse(black_box(&product)).unwrap())
+    });
+    g.finish();
+}
+
+criterion_group!(benches, fk, generation, parse);
 criterion_main!(benches);

@@ -625,3 +625,64 @@ fn a_looser_right_angle_tolerance_gives_the_textbook_form_of_a_urdf() {
         assert!(d < 1e-8, "snapping moved the result by {d:e}");
     }
 }
+
+/// The planar 2R's symbolic FK, whose symbols are θ1 and θ2 (no parameters).
+fn planar2r_symbols() -> SymbolicFk {
+    let m = fwdkin::builtin::load("planar2r").unwrap();
+    symbolic(&m)
+}
+
+#[test]
+fn parse_of_an_8kb_product_of_sums_is_refused_at_once_not_expanded() {
+    // The fuzzer's 13.6 s input: `cos(q1)` times 880 factors `(q1 + q2)`
+    // (about 8 KB), with a typo near the end. The names are checked before
+    // anything is multiplied out, so the typo is the error, at its column.
+    let fk = planar2r_symbols();
+    let product = format!("cos(q1){}", "(q1 + q2)".repeat(880));
+    let typo = format!("{product} + zz");
+    let e = fk.parse(&typo).unwrap_err().to_string();
+    assert_eq!(
+        e,
+        format!("1:{}: unknown name 'zz', found 'z'", product.len() + 4)
+    );
+    // Without the typo the product is valid, but it expands to more than
+    // its text's budget allows: refused at the factor that crossed it.
+    let e = fk.parse(&product).unwrap_err().to_string();
+    assert!(e.contains("expands to too many terms"), "{e}");
+    let column: usize = e.split(':').nth(1).unwrap().parse().unwrap();
+    assert!(column > 8 && column < product.len(), "{e}");
+    assert_eq!(&product[column - 1..column], "(", "{e}");
+    // A short product of the same sums still expands, to the binomial sum.
+    let e = fk.parse(&format!("cos(q1){}", "(q1 + q2)".repeat(5))).unwrap();
+    let (a, b) = (0.3f64, -0.7f64);
+    let want = a.cos() * (a + b).powi(5);
+    assert!((e.eval(&[a, b]) - want).abs() < 1e-12);
+    assert_eq!(e.len(), 6);
+}
+
+#[test]
+fn parse_of_an_8kb_sum_and_an_8kb_product_of_single_factors_is_exact() {
+    // What users paste: long sums of short products. Each term is added in
+    // place, so the work is linear in the text (it was quadratic: the sum
+    // so far was copied at every `+`).
+    let fk = planar2r_symbols();
+    let (a, b) = (0.3f64, -0.7f64);
+    let mut text = String::new();
+    let mut want = 0.0;
+    for i in 0..700usize {
+        let (pa, pb) = (i % 25, i / 25);
+        text += &format!(" + {}θ1^{pa}θ2^{pb}c1", i + 1);
+        want += (i + 1) as f64 * a.powi(pa as i32) * b.powi(pb as i32) * a.cos();
+    }
+    assert!(text.len() > 8000, "{}", text.len());
+    let e = fk.parse(&text).unwrap();
+    assert_eq!(e.len(), 700);
+    assert!((e.eval(&[a, b]) - want).abs() < 1e-12 * want.abs(), "{want}");
+    // A product of 2000 single factors: cos θ1¹⁰⁰⁰ · sin θ2¹⁰⁰⁰.
+    let text = vec!["c1", "s2"].repeat(1000).join("*");
+    let e = fk.parse(&text).unwrap();
+    assert_eq!(e.len(), 1);
+    let want = 0.99f64.cos().powi(1000) * 0.01f64.sin().powi(1000);
+    let got = e.eval(&[0.99, 0.01]);
+    assert!((got - want).abs() <= 1e-12 * want.abs(), "{got} vs {want}");
+}

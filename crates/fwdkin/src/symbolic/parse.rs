@@ -5,6 +5,13 @@
 //! --check`). One parser, two meanings: exact ([`SymExpr`], when the text is
 //! a polynomial in the symbols and in sines and cosines of linear angles) and
 //! numeric (any expression, `sqrt` and powers of sums included).
+//!
+//! The exact reading runs in two passes: the first checks the syntax and the
+//! names without building anything (linear in the text), so a typo at the end
+//! of a long product is reported at once; the second expands, adding each
+//! term in place, within a budget of term multiplications that grows with the
+//! length of the text ([`work_budget`]), so that no input makes it
+//! super-linear: `(q1 + q2)` repeated 500 times is refused, not expanded.
 
 use super::poly::{Angle, SymExpr, Trig};
 use super::simplify::fold;
@@ -16,17 +23,72 @@ trait Algebra {
     type V: Clone;
     fn num(&self, v: f64) -> Self::V;
     fn symbol(&self, id: usize) -> Self::V;
-    fn add(&self, a: &Self::V, b: &Self::V) -> Self::V;
-    fn sub(&self, a: &Self::V, b: &Self::V) -> Self::V;
-    fn mul(&self, a: &Self::V, b: &Self::V) -> Self::V;
+    /// `a += sign · b`, in place (a sum of n terms costs n, not n²).
+    fn add_to(&self, a: &mut Self::V, b: &Self::V, sign: f64) -> std::result::Result<(), String>;
+    fn mul(&self, a: &Self::V, b: &Self::V) -> std::result::Result<Self::V, String>;
     fn neg(&self, a: &Self::V) -> Self::V;
     fn div(&self, a: &Self::V, b: &Self::V) -> std::result::Result<Self::V, String>;
     fn trig(&self, kind: Trig, a: &Self::V) -> std::result::Result<Self::V, String>;
     fn sqrt(&self, a: &Self::V) -> std::result::Result<Self::V, String>;
 }
 
-/// Exact: sums of products of symbols and sines and cosines.
-struct Exact;
+/// Syntax only: names and structure checked, nothing built.
+struct Syntax;
+
+impl Algebra for Syntax {
+    type V = ();
+    fn num(&self, _: f64) {}
+    fn symbol(&self, _: usize) {}
+    fn add_to(&self, _: &mut (), _: &(), _: f64) -> std::result::Result<(), String> {
+        Ok(())
+    }
+    fn mul(&self, _: &(), _: &()) -> std::result::Result<(), String> {
+        Ok(())
+    }
+    fn neg(&self, _: &()) {}
+    fn div(&self, _: &(), _: &()) -> std::result::Result<(), String> {
+        Ok(())
+    }
+    fn trig(&self, _: Trig, _: &()) -> std::result::Result<(), String> {
+        Ok(())
+    }
+    fn sqrt(&self, _: &()) -> std::result::Result<(), String> {
+        Ok(())
+    }
+}
+
+/// How many term multiplications (and term additions) the exact reading of
+/// a text of `len` bytes may do: a base for short texts, plus a constant per
+/// byte. A sum of products as a textbook (or `fwdkin symbolic`) writes it
+/// costs about one per factor, far below this; only products of long sums
+/// reach it.
+pub(crate) fn work_budget(len: usize) -> usize {
+    100_000usize.saturating_add(len.saturating_mul(16))
+}
+
+/// Exact: sums of products of symbols and sines and cosines, within a budget
+/// of term operations.
+struct Exact {
+    budget: usize,
+    work: std::cell::Cell<usize>,
+}
+
+impl Exact {
+    /// Charges `n` term operations against the budget.
+    fn charge(&self, n: usize) -> std::result::Result<(), String> {
+        let w = self.work.get().saturating_add(n);
+        self.work.set(w);
+        if w > self.budget {
+            Err(format!(
+                "the expression expands to too many terms (more than {} term operations \
+                 for a text of this length; write it with fewer products of sums)",
+                self.budget
+            ))
+        } else {
+            Ok(())
+        }
+    }
+}
 
 impl Algebra for Exact {
     type V = SymExpr;
@@ -36,14 +98,14 @@ impl Algebra for Exact {
     fn symbol(&self, id: usize) -> SymExpr {
         SymExpr::symbol(id)
     }
-    fn add(&self, a: &SymExpr, b: &SymExpr) -> SymExpr {
-        a + b
+    fn add_to(&self, a: &mut SymExpr, b: &SymExpr, sign: f64) -> std::result::Result<(), String> {
+        self.charge(b.len())?;
+        a.add_scaled(sign, b);
+        Ok(())
     }
-    fn sub(&self, a: &SymExpr, b: &SymExpr) -> SymExpr {
-        a - b
-    }
-    fn mul(&self, a: &SymExpr, b: &SymExpr) -> SymExpr {
-        a * b
+    fn mul(&self, a: &SymExpr, b: &SymExpr) -> std::result::Result<SymExpr, String> {
+        self.charge(a.len().saturating_mul(b.len()))?;
+        Ok(a * b)
     }
     fn neg(&self, a: &SymExpr) -> SymExpr {
         a.scale(-1.0)
@@ -85,14 +147,12 @@ impl Algebra for Numeric<'_> {
     fn symbol(&self, id: usize) -> f64 {
         self.0.get(id).copied().unwrap_or(f64::NAN)
     }
-    fn add(&self, a: &f64, b: &f64) -> f64 {
-        a + b
+    fn add_to(&self, a: &mut f64, b: &f64, sign: f64) -> std::result::Result<(), String> {
+        *a += sign * b;
+        Ok(())
     }
-    fn sub(&self, a: &f64, b: &f64) -> f64 {
-        a - b
-    }
-    fn mul(&self, a: &f64, b: &f64) -> f64 {
-        a * b
+    fn mul(&self, a: &f64, b: &f64) -> std::result::Result<f64, String> {
+        Ok(a * b)
     }
     fn neg(&self, a: &f64) -> f64 {
         -a
@@ -128,7 +188,12 @@ pub(crate) const MAX_DEPTH: usize = 64;
 
 /// Parses `text` over `symbols` (see [`super::SymbolicFk::parse`]).
 pub fn parse(text: &str, symbols: &Symbols) -> Result<SymExpr> {
-    let mut e = run(text, symbols, Exact)?;
+    run(text, symbols, Syntax)?;
+    let exact = Exact {
+        budget: work_budget(text.len()),
+        work: std::cell::Cell::new(0),
+    };
+    let mut e = run(text, symbols, exact)?;
     fold(&mut e);
     Ok(e)
 }
@@ -203,15 +268,14 @@ impl<A: Algebra> Parser<'_, A> {
         loop {
             self.skip_space();
             match self.peek() {
-                Some('+') => {
+                Some(c) if c == '+' || is_minus(c) => {
+                    let op = self.pos;
                     self.pos += 1;
                     let b = self.product()?;
-                    e = self.alg.add(&e, &b);
-                }
-                Some(c) if is_minus(c) => {
-                    self.pos += 1;
-                    let b = self.product()?;
-                    e = self.alg.sub(&e, &b);
+                    let sign = if c == '+' { 1.0 } else { -1.0 };
+                    if let Err(m) = self.alg.add_to(&mut e, &b, sign) {
+                        return Err(self.error_at(op, &m));
+                    }
                 }
                 _ => return Ok(e),
             }
@@ -225,9 +289,10 @@ impl<A: Algebra> Parser<'_, A> {
             self.skip_space();
             match self.peek() {
                 Some('*' | '·' | '⋅') => {
+                    let op = self.pos;
                     self.pos += 1;
                     let b = self.power()?;
-                    e = self.alg.mul(&e, &b);
+                    e = self.alg.mul(&e, &b).map_err(|m| self.error_at(op, &m))?;
                 }
                 Some('/') => {
                     self.pos += 1;
@@ -240,8 +305,9 @@ impl<A: Algebra> Parser<'_, A> {
                     };
                 }
                 Some(c) if c.is_alphanumeric() || c == '(' || c == '.' => {
+                    let start = self.pos;
                     let b = self.power()?;
-                    e = self.alg.mul(&e, &b);
+                    e = self.alg.mul(&e, &b).map_err(|m| self.error_at(start, &m))?;
                 }
                 _ => return Ok(e),
             }
@@ -249,6 +315,7 @@ impl<A: Algebra> Parser<'_, A> {
     }
 
     fn power(&mut self) -> Result<A::V> {
+        let start = self.pos;
         let base = self.atom()?;
         let n = match self.peek() {
             Some('²') => {
@@ -275,7 +342,7 @@ impl<A: Algebra> Parser<'_, A> {
         };
         let mut e = self.alg.num(1.0);
         for _ in 0..n {
-            e = self.alg.mul(&e, &base);
+            e = self.alg.mul(&e, &base).map_err(|m| self.error_at(start, &m))?;
         }
         Ok(e)
     }
@@ -412,7 +479,12 @@ impl<A: Algebra> Parser<'_, A> {
                 let mut angle = self.alg.num(0.0);
                 for n in numbers {
                     match joint(n) {
-                        Some(id) => angle = self.alg.add(&angle, &self.alg.symbol(id)),
+                        Some(id) => {
+                            let x = self.alg.symbol(id);
+                            self.alg
+                                .add_to(&mut angle, &x, 1.0)
+                                .map_err(|m| self.error_at(start, &m))?;
+                        }
                         None => {
                             return Err(self
                                 .error_at(start, &format!("joint variable {n} is not used here")))
