@@ -16,7 +16,8 @@ pub enum Format {
     C,
     /// A Python module with `def fk(q, **params)`, using only `math`.
     Python,
-    /// One JSON object: the entries as text and LaTeX, the symbols they use.
+    /// One JSON object: the entries as text and LaTeX, the symbols they use
+    /// (the nested form: its factors and their product order).
     Json,
 }
 
@@ -41,9 +42,9 @@ pub struct Args {
     #[arg(long, value_name = "TOL", default_value_t = 1e-12,
           value_parser = crate::values::snap_tolerance)]
     pub snap_angles: f64,
-    /// Print the nested form: the chain as a product of per-joint matrices
-    /// (linear in the joints; text only). Chosen by itself, with a warning,
-    /// when the expanded form would exceed FWDKIN_MAX_SYMBOLIC_TERMS terms.
+    /// Give the nested form: the chain as a product of per-joint matrices
+    /// (linear in the joints), in any format. Chosen by itself, with a
+    /// warning, when the expanded form would exceed FWDKIN_MAX_SYMBOLIC_TERMS terms.
     #[arg(long)]
     pub nested: bool,
     /// Name of the generated function (rust, c, python).
@@ -73,26 +74,28 @@ pub fn run(args: Args) -> CmdResult {
         lang.check_function_name(&args.name)
             .map_err(|e| format!("--name: {e}"))?;
     }
-    let nested_text = |why: Option<String>| -> CmdResult {
-        if args.format != Format::Text {
-            let why = why.map_or(String::new(), |w| format!("{w}; "));
-            return Err(format!(
-                "{why}the nested form is printed as text only (--format text)"
-            ));
-        }
+    let nested_out = |why: Option<String>| -> CmdResult {
         let nested =
             nested_forward_kinematics(&model, &frame, &options).map_err(|e| match &why {
                 Some(why) => format!("{why}; {e}"),
                 None => e.to_string(),
             })?;
+        let out = match (args.format, language) {
+            (_, Some(lang)) => nested
+                .to_code(lang, &args.name)
+                .map_err(|e| e.to_string())?,
+            (Format::Latex, _) => nested.to_latex(),
+            (Format::Json, _) => json(&nested)?,
+            _ => fwdkin::escape::terminal_lines(&nested.to_text()),
+        };
         if let Some(why) = why {
             crate::common::warn(&format!("{why}; printing the nested form instead"));
         }
-        crate::out!("{}", fwdkin::escape::terminal_lines(&nested.to_text()));
+        crate::out!("{out}");
         Ok(())
     };
     if args.nested {
-        return nested_text(None);
+        return nested_out(None);
     }
     let max_terms = crate::limits::SYMBOLIC_TERMS.max()? as usize;
     let fk = match forward_kinematics_bounded(&model, &frame, &options, max_terms) {
@@ -101,7 +104,7 @@ pub fn run(args: Args) -> CmdResult {
         Err(e @ fwdkin::Error::ClosedFormTooLarge { .. }) => {
             let why = e.to_string();
             let why = why.split("; use the nested form").next().unwrap_or(&why);
-            return nested_text(Some(format!(
+            return nested_out(Some(format!(
                 "{why} (set {} to raise the bound)",
                 crate::limits::SYMBOLIC_TERMS.env
             )));
@@ -122,7 +125,7 @@ pub fn run(args: Args) -> CmdResult {
         Format::Python => fk
             .to_code(Language::Python, &args.name)
             .map_err(|e| e.to_string())?,
-        Format::Json => json(&fk) + "\n",
+        Format::Json => json(&fk)?,
     };
     crate::out!("{out}");
     Ok(())
@@ -145,45 +148,10 @@ fn default_frame(model: &fwdkin::Model) -> Result<String, String> {
     }
 }
 
-/// `--format json`: `{"model", "frame", "variables", "symbols": [{"name",
-/// "kind": "joint"|"param", "variable" | "value"}], "matrix": 4×4 entries as
-/// text, "latex": the same as LaTeX}`.
-fn json(fk: &fwdkin::symbolic::SymbolicFk) -> String {
-    use fwdkin::symbolic::SymbolKind;
-    use serde_json::json;
-    let symbols: Vec<serde_json::Value> = fk
-        .symbols
-        .list()
-        .iter()
-        .map(|s| match s.kind {
-            SymbolKind::Joint { variable, angular } => json!({
-                "name": s.name, "kind": "joint", "variable": variable, "angular": angular,
-            }),
-            SymbolKind::Param => json!({"name": s.name, "kind": "param", "value": s.value}),
-        })
-        .collect();
-    let entries = |latex: bool| -> Vec<Vec<String>> {
-        (0..4)
-            .map(|r| {
-                (0..4)
-                    .map(|c| {
-                        if latex {
-                            fk.entry_latex(r, c)
-                        } else {
-                            fk.entry_text(r, c)
-                        }
-                    })
-                    .collect()
-            })
-            .collect()
-    };
-    json!({
-        "model": fk.model,
-        "frame": fk.frame,
-        "variables": fk.variables,
-        "symbols": symbols,
-        "matrix": entries(false),
-        "latex": entries(true),
-    })
-    .to_string()
+/// `--format json`: the library's serde shape (`fwdkin::symbolic`'s
+/// `Serialize` impls), one object and a newline.
+fn json(value: &impl serde::Serialize) -> Result<String, String> {
+    serde_json::to_string(value)
+        .map(|s| s + "\n")
+        .map_err(|e| format!("cannot write the JSON: {e}"))
 }

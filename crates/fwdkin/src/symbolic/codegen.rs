@@ -5,10 +5,17 @@
 //! a multivariate Horner scheme), the pieces are hash-consed into one DAG for
 //! all entries, and every piece used more than once becomes a local; every
 //! sine and cosine is computed once.
+//!
+//! The nested form ([`super::NestedFk`]) is generated the same way, over
+//! the entries of all its per-joint matrices at once (one DAG, so a sine,
+//! cosine or subexpression that two joints share is computed once), then
+//! multiplied out as a sequence of 3×4 products `Tk = Tk−1 · Ak` over named
+//! intermediates (`a3_01` an entry of A3, `T3_01` one of T3), with the
+//! entries that are 0 or 1 propagated instead of multiplied.
 
 use super::poly::{Angle, Factor, Real, SymExpr, SymbolId, Trig};
 use super::print::abbreviation;
-use super::{SymbolKind, SymbolicFk};
+use super::{NestedFk, SymbolKind, SymbolicFk, Symbols};
 use crate::error::{Error, Result};
 use crate::escape::{
     c_comment_text, comment_text, python_docstring_text, python_string, Identifiers,
@@ -332,8 +339,17 @@ impl Dag {
     }
 }
 
-/// Whether `s` has the shape of a generated local (`s12`, `c1_10`, `sa3`, `t7`).
+/// Whether `s` has the shape of a generated local (`s12`, `c1_10`, `sa3`,
+/// `t7`, and the nested form's `a3_01`, `T3_01`).
 fn local_shaped(s: &str) -> bool {
+    if let Some(rest) = s.strip_prefix(['a', 'T']) {
+        if let Some((k, ij)) = rest.split_once('_') {
+            let digits = |x: &str| !x.is_empty() && x.chars().all(|c| c.is_ascii_digit());
+            if digits(k) && digits(ij) {
+                return true;
+            }
+        }
+    }
     let mut c = s.chars();
     match c.next() {
         Some('s' | 'c' | 't') => {}
@@ -346,16 +362,32 @@ fn local_shaped(s: &str) -> bool {
 
 /// Identifiers for the parameters: the name where it is a safe identifier,
 /// else a sanitised `p_` form, unique (see [`Identifiers`]).
-fn param_idents(fk: &SymbolicFk, fn_name: &str) -> HashMap<SymbolId, String> {
+fn param_idents(symbols: &Symbols, fn_name: &str) -> HashMap<SymbolId, String> {
     let mut ids = Identifiers::new([fn_name]);
-    fk.symbols
+    symbols
         .params()
         .map(|(id, s)| (id, ids.make(&s.name, local_shaped)))
         .collect()
 }
 
+/// What the generated function computes: the product of `factors` (one
+/// matrix for the expanded form), over one symbol table.
+struct Source<'a> {
+    model: &'a str,
+    frame: &'a str,
+    variables: &'a [String],
+    symbols: &'a Symbols,
+    factors: Vec<&'a [[SymExpr; 4]; 4]>,
+}
+
+impl Source<'_> {
+    fn dof(&self) -> usize {
+        self.variables.len()
+    }
+}
+
 struct Emitter<'a> {
-    fk: &'a SymbolicFk,
+    fk: &'a Source<'a>,
     dag: Dag,
     params: HashMap<SymbolId, String>,
     leaf_names: Vec<String>,
@@ -501,6 +533,106 @@ impl Emitter<'_> {
 /// or docstring text that cannot close it, as a string literal that
 /// evaluates to the name.
 pub fn generate(fk: &SymbolicFk, lang: Language, name: &str) -> Result<String> {
+    let source = Source {
+        model: &fk.model,
+        frame: &fk.frame,
+        variables: &fk.variables,
+        symbols: &fk.symbols,
+        factors: vec![&fk.matrix],
+    };
+    emit(&source, lang, name)
+}
+
+/// Generates the code of the nested form `n`: one function that computes
+/// each per-joint matrix and multiplies them in order (see the module docs).
+pub fn generate_nested(n: &NestedFk, lang: Language, name: &str) -> Result<String> {
+    let empty = Symbols::default();
+    let source = Source {
+        model: &n.model,
+        frame: &n.frame,
+        variables: &n.variables,
+        symbols: n.factors.first().map_or(&empty, |f| &f.symbols),
+        factors: n.factors.iter().map(|f| &f.matrix).collect(),
+    };
+    emit(&source, lang, name)
+}
+
+/// A value in the nested product: a number, or a number times a local (or
+/// leaf) by name.
+#[derive(Clone, Debug, PartialEq)]
+enum Val {
+    Num(f64),
+    Term(f64, String),
+}
+
+/// Writes `let NAME = EXPR;` in `lang`.
+fn local(body: &mut String, lang: Language, name: &str, e: &str) {
+    let ind = "    ";
+    match lang {
+        Language::Rust => writeln!(body, "{ind}let {name} = {e};").unwrap(),
+        Language::C => writeln!(body, "{ind}const double {name} = {e};").unwrap(),
+        Language::Python => writeln!(body, "{ind}{name} = {e}").unwrap(),
+    }
+}
+
+/// `Σ_m t[m] · a[m] + extra`, folded: products with 0 vanish, products with
+/// numbers scale, and a result that is a number or one name needs no local.
+/// `Ok(val)` when no local is needed, else `Err(expression)`.
+fn dot<'a>(pairs: &[(&'a Val, &'a Val)], extra: &'a Val) -> std::result::Result<Val, String> {
+    let mut constant = 0.0;
+    let mut terms: Vec<(f64, Vec<&'a str>)> = Vec::new();
+    let mut push = |k: f64, names: Vec<&'a str>| {
+        if k == 0.0 {
+            return;
+        }
+        if names.is_empty() {
+            constant += k;
+        } else {
+            terms.push((k, names));
+        }
+    };
+    for (x, y) in pairs {
+        match (x, y) {
+            (Val::Num(a), Val::Num(b)) => push(a * b, vec![]),
+            (Val::Num(a), Val::Term(k, n)) | (Val::Term(k, n), Val::Num(a)) => {
+                push(a * k, vec![n])
+            }
+            (Val::Term(j, m), Val::Term(k, n)) => push(j * k, vec![m, n]),
+        }
+    }
+    match extra {
+        Val::Num(a) => push(*a, vec![]),
+        Val::Term(k, n) => push(*k, vec![n]),
+    }
+    if terms.is_empty() {
+        return Ok(Val::Num(constant));
+    }
+    if constant == 0.0 && terms.len() == 1 && terms[0].1.len() == 1 {
+        return Ok(Val::Term(terms[0].0, terms[0].1[0].to_string()));
+    }
+    let mut out = String::new();
+    for (i, (k, names)) in terms.iter().enumerate() {
+        let mut parts: Vec<String> = Vec::new();
+        if k.abs() != 1.0 {
+            parts.push(literal(k.abs()));
+        }
+        parts.extend(names.iter().map(|n| n.to_string()));
+        let body = parts.join(" * ");
+        match (i, *k < 0.0) {
+            (0, true) => write!(out, "-{body}").unwrap(),
+            (0, false) => out.push_str(&body),
+            (_, true) => write!(out, " - {body}").unwrap(),
+            (_, false) => write!(out, " + {body}").unwrap(),
+        }
+    }
+    if constant != 0.0 {
+        let sign = if constant < 0.0 { '-' } else { '+' };
+        write!(out, " {sign} {}", literal(constant.abs())).unwrap();
+    }
+    Err(out)
+}
+
+fn emit(fk: &Source, lang: Language, name: &str) -> Result<String> {
     lang.check_function_name(name)?;
     // Comment text per language: nothing a name holds can end the comment.
     let doc_text = |s: &str| match lang {
@@ -509,14 +641,20 @@ pub fn generate(fk: &SymbolicFk, lang: Language, name: &str) -> Result<String> {
         Language::Python => python_docstring_text(s),
     };
     let mut dag = Dag::default();
-    let mut roots = [[0usize; 4]; 4];
-    for (i, row) in fk.matrix.iter().enumerate() {
-        for (j, e) in row.iter().enumerate() {
-            let terms = dag.terms_of(e);
-            roots[i][j] = dag.build(terms);
+    // Per factor, the roots of its entries (the last row of a pose is constant).
+    let rows = if fk.factors.len() == 1 { 4 } else { 3 };
+    let mut factor_roots = Vec::with_capacity(fk.factors.len());
+    for m in &fk.factors {
+        let mut roots = [[0usize; 4]; 4];
+        for (i, row) in m.iter().enumerate().take(rows) {
+            for (j, e) in row.iter().enumerate() {
+                let terms = dag.terms_of(e);
+                roots[i][j] = dag.build(terms);
+            }
         }
+        factor_roots.push(roots);
     }
-    let params = param_idents(fk, name);
+    let params = param_idents(fk.symbols, name);
     let mut em = Emitter {
         fk,
         dag,
@@ -528,7 +666,10 @@ pub fn generate(fk: &SymbolicFk, lang: Language, name: &str) -> Result<String> {
     // Uses of each node, from the roots down; a node used twice becomes a local.
     let mut uses = vec![0usize; em.dag.nodes.len()];
     let mut seen = vec![false; em.dag.nodes.len()];
-    let mut stack: Vec<usize> = roots.iter().flatten().copied().collect();
+    let mut stack: Vec<usize> = factor_roots
+        .iter()
+        .flat_map(|r| r.iter().take(rows).flatten().copied())
+        .collect();
     for &r in &stack {
         uses[r] += 1;
     }
@@ -598,13 +739,73 @@ pub fn generate(fk: &SymbolicFk, lang: Language, name: &str) -> Result<String> {
     for &n in &temps {
         let t = &em.temp_names[&n];
         let (e, _) = em.render(n, true);
-        match lang {
-            Language::Rust => writeln!(body, "{ind}let {t} = {e};").unwrap(),
-            Language::C => writeln!(body, "{ind}const double {t} = {e};").unwrap(),
-            Language::Python => writeln!(body, "{ind}{t} = {e}").unwrap(),
-        }
+        local(&mut body, lang, t, &e);
     }
-    let entry = |i: usize, j: usize| em.render(roots[i][j], false).0;
+    // The expanded form returns its entries; the nested form multiplies its
+    // factors out over named intermediates first.
+    let entry: Box<dyn Fn(usize, usize) -> String> = if fk.factors.len() == 1 {
+        let roots = factor_roots[0];
+        let em = &em;
+        Box::new(move |i, j| em.render(roots[i][j], false).0)
+    } else {
+        let one = |i: usize, j: usize| Val::Num(if i == j { 1.0 } else { 0.0 });
+        let mut t: [[Val; 4]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| one(i, j)));
+        for (k, roots) in factor_roots.iter().enumerate() {
+            let mut a: [[Val; 4]; 3] = std::array::from_fn(|_| std::array::from_fn(|_| Val::Num(0.0)));
+            for i in 0..3 {
+                for j in 0..4 {
+                    let root = roots[i][j];
+                    // `k · x` with x an atom is kept as a term, not a local.
+                    let scaled = match &em.dag.nodes[root] {
+                        Node::Mul(c, xs) if xs.len() == 1 && !em.temp_names.contains_key(&root) => {
+                            let (x, prec) = em.render(xs[0], false);
+                            (prec == 2).then(|| Val::Term(c.get(), x))
+                        }
+                        _ => None,
+                    };
+                    let (e, prec) = em.render(root, false);
+                    a[i][j] = match (fk.factors[k][i][j].as_constant(), scaled) {
+                        (Some(v), _) => Val::Num(v),
+                        (None, Some(v)) => v,
+                        (None, None) if prec == 2 => Val::Term(1.0, e),
+                        (None, None) => {
+                            let n = format!("a{k}_{i}{j}");
+                            local(&mut body, lang, &n, &e);
+                            Val::Term(1.0, n)
+                        }
+                    };
+                }
+            }
+            let zero = Val::Num(0.0);
+            let mut next: [[Val; 4]; 3] = std::array::from_fn(|_| std::array::from_fn(|_| zero.clone()));
+            for i in 0..3 {
+                for j in 0..4 {
+                    let pairs: Vec<(&Val, &Val)> = (0..3).map(|m| (&t[i][m], &a[m][j])).collect();
+                    let extra = if j == 3 { &t[i][3] } else { &zero };
+                    next[i][j] = match dot(&pairs, extra) {
+                        Ok(v) => v,
+                        Err(e) => {
+                            let n = format!("T{k}_{i}{j}");
+                            local(&mut body, lang, &n, &e);
+                            Val::Term(1.0, n)
+                        }
+                    };
+                }
+            }
+            t = next;
+        }
+        Box::new(move |i, j| {
+            let v = if i < 3 { t[i][j].clone() } else { one(i, j) };
+            match v {
+                Val::Num(x) if x < 0.0 => format!("-{}", literal(-x)),
+                Val::Num(x) => literal(x),
+                Val::Term(k, n) if k == 1.0 => n,
+                Val::Term(k, n) if k == -1.0 => format!("-{n}"),
+                Val::Term(k, n) if k < 0.0 => format!("-{} * {n}", literal(-k)),
+                Val::Term(k, n) => format!("{} * {n}", literal(k)),
+            }
+        })
+    };
     let dof = fk.dof();
     let raw_vars = fk.variables.join(", ");
     let vars = doc_text(&raw_vars);
@@ -620,10 +821,18 @@ pub fn generate(fk: &SymbolicFk, lang: Language, name: &str) -> Result<String> {
             None => format!("{ident} (no value)"),
         })
         .collect();
+    let nested = if fk.factors.len() == 1 {
+        String::new()
+    } else {
+        format!(
+            " (nested form: the product of {} per-joint matrices)",
+            fk.factors.len()
+        )
+    };
     let doc = format!(
-        "Forward kinematics of '{}': world_T_{} as a row-major 4x4 matrix, generated by `fwdkin symbolic`.",
-        doc_text(&fk.model),
-        doc_text(&fk.frame)
+        "Forward kinematics of '{}': world_T_{} as a row-major 4x4 matrix{nested}, generated by `fwdkin symbolic`.",
+        doc_text(fk.model),
+        doc_text(fk.frame)
     );
     let qdoc = format!("q: the {dof} joint values in model order ({vars}), rad or m.");
     let pdoc = if values.is_empty() {
@@ -701,7 +910,7 @@ pub fn generate(fk: &SymbolicFk, lang: Language, name: &str) -> Result<String> {
             writeln!(
                 out,
                 "{ind}\"\"\"world_T_{} as nested lists (row-major 4x4).\n\n{ind}{qdoc}\n{ind}params: the symbolic parameters by name; defaults in PARAMS.\n{ind}\"\"\"",
-                doc_text(&fk.frame)
+                doc_text(fk.frame)
             )
             .unwrap();
             writeln!(out, "{ind}if len(q) != {dof}:").unwrap();
@@ -756,8 +965,9 @@ mod tests {
     #[test]
     fn names_that_would_clash_with_locals_get_a_prefix() {
         assert!(local_shaped("s12") && local_shaped("c1_10") && local_shaped("sa3"));
-        assert!(local_shaped("t0"));
+        assert!(local_shaped("t0") && local_shaped("a3_01") && local_shaped("T12_23"));
         assert!(!local_shaped("l1") && !local_shaped("d3") && !local_shaped("shoulder"));
+        assert!(!local_shaped("a1") && !local_shaped("T") && !local_shaped("a_1"));
     }
 
     #[test]

@@ -32,6 +32,8 @@ mod codegen;
 mod parse;
 mod poly;
 mod print;
+#[cfg(feature = "serde")]
+mod serialize;
 mod simplify;
 
 pub use codegen::Language;
@@ -584,9 +586,52 @@ impl NestedFk {
         Ok(t)
     }
 
+    /// The name of factor `k` as the text, LaTeX and JSON forms use it:
+    /// `B` for the base, `Ak` for the k-th joint on the path, `F` for the
+    /// frame's placement.
+    ///
+    /// ```
+    /// # let model = fwdkin::builtin::load("planar2r").unwrap();
+    /// # let n = fwdkin::symbolic::nested_forward_kinematics(&model, "tool", &Default::default()).unwrap();
+    /// let names: Vec<String> = (0..n.factors.len()).map(|k| n.factor_name(k)).collect();
+    /// assert_eq!(names, ["B", "A1", "A2", "F"]);
+    /// ```
+    pub fn factor_name(&self, k: usize) -> String {
+        match self.joints.get(k) {
+            Some(Some(_)) => format!("A{k}"),
+            _ if k == 0 => "B".to_string(),
+            _ => "F".to_string(),
+        }
+    }
+
     /// The nested form as text: the product, then each factor entry by entry.
     pub fn to_text(&self) -> String {
         print::nested_text(self)
+    }
+
+    /// A LaTeX document: the product `T_k = T_{k-1} A_k`, then each factor
+    /// as a `bmatrix` (as [`SymbolicFk::to_latex`] writes one).
+    pub fn to_latex(&self) -> String {
+        print::nested_latex(self)
+    }
+
+    /// Source code of one dependency-free function (Rust or C) or a Python
+    /// module computing the 4×4 matrix as [`SymbolicFk::to_code`] does, but
+    /// from the factors: each per-joint matrix is computed (every sine and
+    /// cosine once, subexpressions shared across joints as locals), then the
+    /// chain is multiplied out as a sequence of 3×4 products over named
+    /// intermediates. Linear in the joints.
+    ///
+    /// ```
+    /// use fwdkin::symbolic::{nested_forward_kinematics, Language, Options};
+    /// let model = fwdkin::builtin::load("planar2r").unwrap();
+    /// let n = nested_forward_kinematics(&model, "tool", &Options::default()).unwrap();
+    /// let rust = n.to_code(Language::Rust, "fk").unwrap();
+    /// assert!(rust.contains("pub fn fk(q: &[f64; 2]) -> [[f64; 4]; 4]"));
+    /// assert!(rust.contains("let T1_03 = "), "{rust}"); // an intermediate of T1
+    /// ```
+    pub fn to_code(&self, language: Language, name: &str) -> Result<String> {
+        codegen::generate_nested(self, language, name)
     }
 }
 

@@ -490,11 +490,7 @@ pub fn nested_text(n: &super::NestedFk) -> String {
     .unwrap();
     out.push('\n');
     let last = n.factors.len().saturating_sub(1);
-    let label = |k: usize| match &n.joints[k] {
-        Some(_) => format!("A{k}"),
-        None if k == 0 => "B".to_string(),
-        None => "F".to_string(),
-    };
+    let label = |k: usize| n.factor_name(k);
     for k in 0..n.factors.len() {
         let lhs = if k == last {
             format!("world_T_{}", n.frame)
@@ -556,10 +552,6 @@ const LATEX_INLINE_MAX: usize = 48;
 
 /// The LaTeX document of a result.
 pub fn latex(fk: &SymbolicFk) -> String {
-    let style = Style::Latex;
-    let dof = fk.dof();
-    let long =
-        (0..4).any(|i| (0..4).any(|j| fk.entry_text(i, j).chars().count() > LATEX_INLINE_MAX));
     let mut out = String::new();
     out.push_str("\\documentclass{article}\n\\usepackage{amsmath}\n\\begin{document}\n");
     writeln!(
@@ -569,7 +561,87 @@ pub fn latex(fk: &SymbolicFk) -> String {
         tex_escape(&fk.frame)
     )
     .unwrap();
-    out.push_str("\\[\n  T = \\begin{bmatrix}\n");
+    out.push_str(&latex_matrix(fk, "T"));
+    let legend = legend(fk, Style::Latex);
+    if !legend.is_empty() {
+        out.push_str("where ");
+        out.push_str(&legend.join(";\n"));
+        out.push_str(".\n");
+    }
+    out.push_str("\\end{document}\n");
+    out
+}
+
+/// The nested form as a LaTeX document: the product, each factor as a
+/// `bmatrix` (long entries listed under it), one legend for all.
+pub fn nested_latex(n: &super::NestedFk) -> String {
+    let mut out = String::new();
+    out.push_str("\\documentclass{article}\n\\usepackage{amsmath}\n\\begin{document}\n");
+    writeln!(
+        out,
+        "\\noindent Symbolic forward kinematics of \\texttt{{{}}}: the pose of frame \\texttt{{{}}} in the world frame, in nested form (a product of per-joint matrices),",
+        tex_escape(&n.model),
+        tex_escape(&n.frame)
+    )
+    .unwrap();
+    let last = n.factors.len().saturating_sub(1);
+    let label = |k: usize| match &n.joints[k] {
+        Some(_) => format!("A_{{{k}}}"),
+        None if k == 0 => "B".to_string(),
+        None => "F".to_string(),
+    };
+    out.push_str("\\begin{align*}\n");
+    let steps: Vec<String> = (0..n.factors.len())
+        .map(|k| {
+            let lhs = if k == last {
+                "T".to_string()
+            } else {
+                format!("T_{{{k}}}")
+            };
+            let rhs = if k == 0 {
+                label(0)
+            } else {
+                format!("T_{{{}}} {}", k - 1, label(k))
+            };
+            format!("  {lhs} &= {rhs}")
+        })
+        .collect();
+    out.push_str(&steps.join(" \\\\\n"));
+    out.push_str("\n\\end{align*}\n");
+    let mut legend_lines: Vec<String> = Vec::new();
+    let mut seen = std::collections::HashSet::new();
+    for (k, f) in n.factors.iter().enumerate() {
+        let what = match &n.joints[k] {
+            Some(j) => format!("joint \\texttt{{{}}}", tex_escape(j)),
+            None if k == 0 => "the base".to_string(),
+            None => format!("the placement of \\texttt{{{}}}", tex_escape(&n.frame)),
+        };
+        writeln!(out, "\\noindent for {what}:").unwrap();
+        out.push_str(&latex_matrix(f, &label(k)));
+        for l in legend(f, Style::Latex) {
+            if seen.insert(l.clone()) {
+                legend_lines.push(l);
+            }
+        }
+    }
+    if !legend_lines.is_empty() {
+        out.push_str("where ");
+        out.push_str(&legend_lines.join(";\n"));
+        out.push_str(".\n");
+    }
+    out.push_str("\\end{document}\n");
+    out
+}
+
+/// `\[ NAME = \begin{bmatrix} … \end{bmatrix} \]`, and an `align*` of the
+/// entries too long to sit in the matrix.
+fn latex_matrix(fk: &SymbolicFk, name: &str) -> String {
+    let style = Style::Latex;
+    let dof = fk.dof();
+    let long =
+        (0..4).any(|i| (0..4).any(|j| fk.entry_text(i, j).chars().count() > LATEX_INLINE_MAX));
+    let mut out = String::new();
+    writeln!(out, "\\[\n  {name} = \\begin{{bmatrix}}").unwrap();
     for i in 0..4 {
         let row: Vec<String> = (0..4)
             .map(|j| {
@@ -618,13 +690,6 @@ pub fn latex(fk: &SymbolicFk) -> String {
         out.push_str(&lines.join(" \\\\\n"));
         out.push_str("\n\\end{align*}\n");
     }
-    let legend = legend(fk, style);
-    if !legend.is_empty() {
-        out.push_str("where ");
-        out.push_str(&legend.join(";\n"));
-        out.push_str(".\n");
-    }
-    out.push_str("\\end{document}\n");
     out
 }
 
