@@ -1,22 +1,76 @@
 //! The generated Rust, C and Python, compiled and run, equal the numeric FK
-//! to 1e-12 at random configurations, for every built-in and reference model.
+//! to 1e-12 at random configurations, for every built-in and reference model,
+//! in the expanded and in the nested form (a 20-joint DH chain, too large to
+//! expand, included), and the planar 3R's equals its textbook closed form.
 
 mod support;
 
 use fwdkin::expr::Params;
-use fwdkin::symbolic::{forward_kinematics, Language, Options, SymbolicFk};
+use fwdkin::frontend::dh::{Convention, DhRow, DhTable};
+use fwdkin::symbolic::{
+    forward_kinematics, nested_forward_kinematics, Language, NestedFk, Options, SymbolicFk,
+    Symbols,
+};
+use std::f64::consts::FRAC_PI_2;
 use std::fmt::Write;
 use std::path::PathBuf;
 use std::process::Command;
 use support::models::*;
 use support::*;
 
+/// The form a function is generated from.
+enum Form {
+    Expanded(SymbolicFk),
+    Nested(NestedFk),
+}
+
+impl Form {
+    fn to_code(&self, lang: Language, name: &str) -> String {
+        match self {
+            Form::Expanded(fk) => fk.to_code(lang, name).unwrap(),
+            Form::Nested(n) => n.to_code(lang, name).unwrap(),
+        }
+    }
+
+    fn symbols(&self) -> &Symbols {
+        match self {
+            Form::Expanded(fk) => &fk.symbols,
+            Form::Nested(n) => &n.factors[0].symbols,
+        }
+    }
+}
+
 /// One generated function and the configurations it is run at.
 struct Case {
     label: String,
-    fk: SymbolicFk,
+    fk: Form,
     /// `(q, expected)`.
     runs: Vec<(Vec<f64>, Matrix)>,
+}
+
+/// A 20-joint DH chain (a = 0.3, d = 0.1, α alternating π/2 and 0.7): its
+/// expanded closed form is past the size bound, its nested form is not.
+fn dh20() -> fwdkin::Model {
+    let rows = (0..20)
+        .map(|i| DhRow::revolute(0.1, 0.3, if i % 2 == 1 { FRAC_PI_2 } else { 0.7 }))
+        .collect();
+    DhTable::new("dh20", Convention::Standard, rows)
+        .to_model()
+        .unwrap()
+}
+
+/// The planar 3R's pose in closed form: `Rz(θ1 + θ2 + θ3)` and
+/// `x = a1c1 + a2c12 + a3c123`, `y = a1s1 + a2s12 + a3s123`.
+fn planar3r_closed_form(a: [f64; 3], q: &[f64]) -> Matrix {
+    let (t1, t12, t123) = (q[0], q[0] + q[1], q[0] + q[1] + q[2]);
+    let x = a[0] * t1.cos() + a[1] * t12.cos() + a[2] * t123.cos();
+    let y = a[0] * t1.sin() + a[1] * t12.sin() + a[2] * t123.sin();
+    [
+        [t123.cos(), -t123.sin(), 0.0, x],
+        [t123.sin(), t123.cos(), 0.0, y],
+        [0.0, 0.0, 1.0, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ]
 }
 
 /// A chain whose parameter names clash with the generated locals and with
@@ -72,22 +126,65 @@ fn cases() -> Vec<Case> {
     for (name, m, frames) in models {
         for frame in frames {
             let fk = forward_kinematics(&m, &frame, &Options::default()).unwrap();
+            let nested = nested_forward_kinematics(&m, &frame, &Options::default()).unwrap();
             let f = m.frame_id(&frame).unwrap();
-            let runs = random_q(&m, 17 + out.len() as u64, 3)
-                .into_iter()
-                .map(|q| {
-                    let t = m.frame_pose(&q, f).unwrap().to_matrix();
-                    (q, t)
-                })
-                .collect();
-            out.push(Case {
-                label: format!("{name} frame {frame}"),
-                fk,
-                runs,
-            });
+            for form in [Form::Expanded(fk), Form::Nested(nested)] {
+                let runs = random_q(&m, 17 + out.len() as u64, 3)
+                    .into_iter()
+                    .map(|q| {
+                        let t = m.frame_pose(&q, f).unwrap().to_matrix();
+                        (q, t)
+                    })
+                    .collect();
+                let what = match form {
+                    Form::Expanded(_) => "",
+                    Form::Nested(_) => " (nested)",
+                };
+                out.push(Case {
+                    label: format!("{name} frame {frame}{what}"),
+                    fk: form,
+                    runs,
+                });
+            }
         }
     }
-    assert!(out.len() >= 14, "only {} models", out.len());
+    assert!(out.len() >= 28, "only {} cases", out.len());
+    // Only the nested form exists for the 20-joint chain.
+    let m = dh20();
+    let frame = ee_frames(&m).remove(0);
+    assert!(forward_kinematics(&m, &frame, &Options::default()).is_err());
+    let f = m.frame_id(&frame).unwrap();
+    let runs = random_q(&m, 5, 3)
+        .into_iter()
+        .map(|q| {
+            let t = m.frame_pose(&q, f).unwrap().to_matrix();
+            (q, t)
+        })
+        .collect();
+    let nested = nested_forward_kinematics(&m, &frame, &Options::default()).unwrap();
+    assert_eq!(nested.factors.len(), 22);
+    out.push(Case {
+        label: "20-joint DH chain (nested)".into(),
+        fk: Form::Nested(nested),
+        runs,
+    });
+    // The planar 3R against its textbook closed form, not the numeric FK.
+    let a = [0.7, 0.5, 0.3];
+    let m = planar(3, &a);
+    let frame = ee_frames(&m).remove(0);
+    let runs = random_q(&m, 6, 3)
+        .into_iter()
+        .map(|q| {
+            let t = planar3r_closed_form(a, &q);
+            (q, t)
+        })
+        .collect();
+    let nested = nested_forward_kinematics(&m, &frame, &Options::default()).unwrap();
+    out.push(Case {
+        label: "planar 3R (nested) against x = a1c1 + a2c12 + a3c123".into(),
+        fk: Form::Nested(nested),
+        runs,
+    });
     out
 }
 
@@ -97,8 +194,8 @@ fn temp_dir(what: &str) -> PathBuf {
     d
 }
 
-fn param_values(fk: &SymbolicFk) -> Vec<f64> {
-    fk.symbols
+fn param_values(symbols: &Symbols) -> Vec<f64> {
+    symbols
         .params()
         .map(|(_, s)| s.value.expect("test models have values"))
         .collect()
@@ -145,7 +242,7 @@ fn generated_rust_compiles_and_equals_the_numeric_fk() {
         writeln!(
             src,
             "mod m{i} {{\n{}}}",
-            c.fk.to_code(Language::Rust, &format!("fk_{i}")).unwrap()
+            c.fk.to_code(Language::Rust, &format!("fk_{i}"))
         )
         .unwrap();
     }
@@ -153,7 +250,7 @@ fn generated_rust_compiles_and_equals_the_numeric_fk() {
     for (i, c) in cases.iter().enumerate() {
         for (r, (q, _)) in c.runs.iter().enumerate() {
             let mut args = vec![format!("&[{}]", list(q))];
-            args.extend(param_values(&c.fk).iter().map(|v| format!("{v:?}")));
+            args.extend(param_values(c.fk.symbols()).iter().map(|v| format!("{v:?}")));
             writeln!(
                 src,
                 "    let t = m{i}::fk_{i}({});\n    print!(\"{i} {r}\");\n    for x in t.iter().flatten() {{ print!(\" {{x:?}}\"); }}\n    println!();",
@@ -190,7 +287,7 @@ fn generated_c_compiles_and_equals_the_numeric_fk() {
     let cases = cases();
     let mut src = String::from("#include <stdio.h>\n");
     for (i, c) in cases.iter().enumerate() {
-        src.push_str(&c.fk.to_code(Language::C, &format!("fk_{i}")).unwrap());
+        src.push_str(&c.fk.to_code(Language::C, &format!("fk_{i}")));
     }
     src.push_str("int main(void)\n{\n    double T[4][4];\n");
     for (i, c) in cases.iter().enumerate() {
@@ -201,7 +298,7 @@ fn generated_c_compiles_and_equals_the_numeric_fk() {
                 list(q)
             };
             let mut args = vec![format!("(const double[]){{{q}}}")];
-            args.extend(param_values(&c.fk).iter().map(|v| format!("{v:?}")));
+            args.extend(param_values(c.fk.symbols()).iter().map(|v| format!("{v:?}")));
             args.push("T".into());
             writeln!(
                 src,
@@ -249,7 +346,7 @@ fn generated_python_runs_and_equals_the_numeric_fk() {
     for (i, c) in cases.iter().enumerate() {
         std::fs::write(
             dir.join(format!("m{i}.py")),
-            c.fk.to_code(Language::Python, "fk").unwrap(),
+            c.fk.to_code(Language::Python, "fk"),
         )
         .unwrap();
         writeln!(driver, "import m{i}").unwrap();
@@ -399,4 +496,25 @@ fn bench_generated_code_is_up_to_date() {
             path.display()
         );
     }
+}
+
+#[test]
+fn nested_code_multiplies_per_joint_matrices_over_shared_intermediates() {
+    // The Puma560's nested Rust: each sine and cosine once (θ1 … θ6), no
+    // angle sums (those belong to the expanded form), intermediates of the
+    // products as locals, and a size linear in the joints.
+    let puma = fwdkin::builtin::load("puma560").unwrap();
+    let n = nested_forward_kinematics(&puma, "tool", &Options::default()).unwrap();
+    let rust = n.to_code(Language::Rust, "fk").unwrap();
+    assert_eq!(rust.matches(".sin_cos()").count(), 6, "{rust}");
+    assert!(!rust.contains("(q[1] + q[2])"), "{rust}");
+    assert!(rust.contains("let T6_00 = "), "{rust}");
+    assert!(rust.contains("nested form: the product of 8 per-joint matrices"));
+    let m = dh20();
+    let frame = ee_frames(&m).remove(0);
+    let n = nested_forward_kinematics(&m, &frame, &Options::default()).unwrap();
+    let c = n.to_code(Language::C, "fk").unwrap();
+    assert_eq!(c.matches("sin(").count(), 20, "one sine per joint");
+    // 20 joints, each at most 12 products of 3 terms: a few hundred lines.
+    assert!(c.lines().count() < 20 * 16 + 60, "{} lines", c.lines().count());
 }

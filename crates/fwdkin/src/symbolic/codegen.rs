@@ -686,7 +686,9 @@ fn emit(fk: &Source, lang: Language, name: &str) -> Result<String> {
     }
     let mut temps = Vec::new();
     for (n, node) in em.dag.nodes.iter().enumerate() {
-        if seen[n] && uses[n] >= 2 && matches!(node, Node::Mul(..) | Node::Add(..)) {
+        // The nested form keeps `k · x` as a term of its products, no local.
+        let scaled_leaf = rows == 3 && matches!(node, Node::Mul(_, xs) if xs.len() == 1);
+        if seen[n] && uses[n] >= 2 && matches!(node, Node::Mul(..) | Node::Add(..)) && !scaled_leaf {
             temps.push(n);
         }
     }
