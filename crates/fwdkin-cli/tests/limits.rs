@@ -438,12 +438,11 @@ fn symbolic_of_a_20_joint_dh_chain_ends_with_the_nested_form() {
     assert!(text.contains("nested form"), "{text}");
     assert!(text.contains("T20 = T19 · A20   (joint q20)"), "{text}");
     assert!(text.contains("world_T_tool = T20 · F"), "{text}");
-    // A code format cannot fall back: one line that says so.
-    let e = err_alone(run(&["symbolic", &path, "--format", "rust"], &[]));
-    assert!(
-        e.ends_with("the nested form is printed as text only (--format text)"),
-        "{e}"
-    );
+    // Every format falls back the same way (the code: per-joint products).
+    let rust = run(&["symbolic", &path, "--format", "rust"], &[]);
+    assert!(rust.status.success());
+    let code = String::from_utf8(rust.stdout).unwrap();
+    assert!(code.contains("(nested form: the product of 22 per-joint matrices)"), "{code}");
     // Raised, the bound lets a 12-term-ish chain of 4 joints expand (a tiny bound refuses it).
     let e = run(
         &["symbolic", "builtin:puma560"],

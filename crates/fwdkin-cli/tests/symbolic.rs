@@ -2,7 +2,7 @@
 
 mod support;
 
-use support::{err, example, fwdkin, ok};
+use support::{err, example, fwdkin, json_of, ok};
 
 #[test]
 fn symbolic_text_shows_entries_planar_form_and_legend() {
@@ -141,4 +141,101 @@ fn symbolic_bad_input_is_a_one_line_error() {
         let e = err(out);
         assert!(e.contains(message), "{e}");
     }
+}
+
+/// Evaluates the nested JSON of `fwdkin symbolic`: each factor's text entries
+/// read back by the library's parser over the model's symbols, multiplied in
+/// the order of `"product"`.
+fn eval_nested_json(v: &serde_json::Value, model: &fwdkin::Model, q: &[f64]) -> [[f64; 4]; 4] {
+    use fwdkin::symbolic::{nested_forward_kinematics, Options};
+    let frame = v["frame"].as_str().unwrap();
+    let reader = &nested_forward_kinematics(model, frame, &Options::default())
+        .unwrap()
+        .factors[0];
+    let values = reader.symbol_values(q, &Default::default()).unwrap();
+    let mut t = [[0.0; 4]; 4];
+    (0..4).for_each(|i| t[i][i] = 1.0);
+    for name in v["product"].as_array().unwrap() {
+        let factor = v["factors"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|f| &f["name"] == name)
+            .unwrap();
+        let mut a = [[0.0; 4]; 4];
+        for (i, row) in a.iter_mut().enumerate() {
+            for (j, x) in row.iter_mut().enumerate() {
+                let text = factor["matrix"][i][j].as_str().unwrap();
+                *x = reader.parse(text).unwrap().eval(&values);
+            }
+        }
+        let mut next = [[0.0; 4]; 4];
+        for i in 0..4 {
+            for j in 0..4 {
+                next[i][j] = (0..4).map(|k| t[i][k] * a[k][j]).sum();
+            }
+        }
+        t = next;
+    }
+    t
+}
+
+#[test]
+fn symbolic_nested_json_of_a_20_joint_chain_and_the_planar_3r_evaluates_to_the_pose() {
+    // 20 DH joints: past the expansion bound, so JSON falls back to the
+    // nested form, with the warning; its factors multiply out to the FK.
+    let rows: Vec<String> = (0..20)
+        .map(|i| {
+            let alpha = if i % 2 == 1 { "1.5707963267948966" } else { "0.7" };
+            format!("  {{ type = \"revolute\", theta = 0.0, d = 0.1, a = 0.3, alpha = {alpha} }}")
+        })
+        .collect();
+    let path = support::tmp_dir("symbolic-json").join("dh20.toml");
+    std::fs::write(
+        &path,
+        format!("[dh]\njoints = [\n{}\n]\n", rows.join(",\n")),
+    )
+    .unwrap();
+    let path = path.to_string_lossy().into_owned();
+    let out = fwdkin(&["symbolic", &path, "--format", "json"]);
+    assert!(out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.ends_with("printing the nested form instead\n"), "{stderr}");
+    let v = support::json(&String::from_utf8_lossy(&out.stdout));
+    assert_eq!(v["form"], "nested");
+    let product: Vec<&str> = v["product"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_str().unwrap())
+        .collect();
+    assert_eq!(product.len(), 22);
+    assert_eq!((product[0], product[1], product[21]), ("B", "A1", "F"));
+    assert_eq!(v["factors"][20]["joint"], "q20");
+    assert_eq!(v["symbols"].as_array().unwrap().len(), 20);
+    let model = fwdkin::load(&path).unwrap();
+    let tool = model.frame_id(v["frame"].as_str().unwrap()).unwrap();
+    let q: Vec<f64> = (0..20).map(|i| 0.1 * i as f64 - 0.9).collect();
+    let got = eval_nested_json(&v, &model, &q);
+    let want = model.frame_pose(&q, tool).unwrap().to_matrix();
+    for i in 0..4 {
+        for j in 0..4 {
+            assert!((got[i][j] - want[i][j]).abs() < 1e-12, "({i}, {j})");
+        }
+    }
+    // The planar 3R (l = 1, 0.8, 0.4), asked for with --nested: its position
+    // is the textbook x = l1c1 + l2c12 + l3c123, y = l1s1 + l2s12 + l3s123.
+    let v = json_of(&["symbolic", "builtin:planar3r", "--nested", "--format", "json"]);
+    let model = fwdkin::load("builtin:planar3r").unwrap();
+    let q = [0.4, -1.1, 0.7];
+    let t = eval_nested_json(&v, &model, &q);
+    let (c, s) = (|x: f64| x.cos(), |x: f64| x.sin());
+    let (t1, t12, t123) = (q[0], q[0] + q[1], q[0] + q[1] + q[2]);
+    let x = c(t1) + 0.8 * c(t12) + 0.4 * c(t123);
+    let y = s(t1) + 0.8 * s(t12) + 0.4 * s(t123);
+    assert!((t[0][3] - x).abs() < 1e-12 && (t[1][3] - y).abs() < 1e-12, "{t:?}");
+    // The expanded JSON says which form it is, with the same entries as before.
+    let v = json_of(&["symbolic", "builtin:planar3r", "--format", "json"]);
+    assert_eq!(v["form"], "expanded");
+    assert_eq!(v["matrix"][0][3], "c1 + 0.8c12 + 0.4c123");
 }

@@ -686,3 +686,22 @@ fn parse_of_an_8kb_sum_and_an_8kb_product_of_single_factors_is_exact() {
     let got = e.eval(&[0.99, 0.01]);
     assert!((got - want).abs() <= 1e-12 * want.abs(), "{got} vs {want}");
 }
+
+#[test]
+fn parse_reads_the_ten_joint_notation_back() {
+    // With ten joints or more, `c10` is joint 10 and `s(1,2,10)` a sum, as
+    // the result prints them (`c10` was read as joints 1 and 0: an error).
+    let lengths: Vec<f64> = (1..=12).map(|i| 0.1 * i as f64).collect();
+    let m = planar(12, &lengths);
+    let fk = symbolic(&m);
+    let px = fk.entry_text(0, 3);
+    assert!(px.contains("a10·c(1,2,3,4,5,6,7,8,9,10)"), "{px}");
+    assert_eq!(fk.parse(&px).unwrap(), fk.matrix[0][3]);
+    let q: Vec<f64> = (0..12).map(|i| 0.1 * i as f64 - 0.5).collect();
+    let values = fk.symbol_values(&q, &Params::new()).unwrap();
+    let e = fk.parse("c10 + s(1, 2,10)").unwrap();
+    let want = q[9].cos() + (q[0] + q[1] + q[9]).sin();
+    assert!((e.eval(&values) - want).abs() < 1e-15);
+    let err = fk.parse("s(1,2").unwrap_err().to_string();
+    assert_eq!(err, "1:6: expected ',' or ')', found the end");
+}

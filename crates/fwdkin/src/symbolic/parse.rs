@@ -377,6 +377,33 @@ impl<A: Algebra> Parser<'_, A> {
         e
     }
 
+    /// `(1,2,10)`: the joints of an abbreviation with ten joints or more.
+    fn joint_list(&mut self) -> Result<Vec<usize>> {
+        self.pos += 1; // '('
+        let mut out = Vec::new();
+        loop {
+            self.skip_space();
+            let start = self.pos;
+            while self.peek().is_some_and(|c| c.is_ascii_digit()) {
+                self.pos += 1;
+            }
+            let digits: String = self.chars[start..self.pos].iter().map(|c| c.1).collect();
+            match digits.parse::<usize>() {
+                Ok(n) => out.push(n),
+                Err(_) => return Err(self.error("expected a joint number")),
+            }
+            self.skip_space();
+            match self.peek() {
+                Some(',') => self.pos += 1,
+                Some(')') => {
+                    self.pos += 1;
+                    return Ok(out);
+                }
+                _ => return Err(self.error("expected ',' or ')'")),
+            }
+        }
+    }
+
     fn atom_within_depth(&mut self) -> Result<A::V> {
         let Some(c) = self.peek() else {
             return Err(self.error("expected a term"));
@@ -455,15 +482,26 @@ impl<A: Algebra> Parser<'_, A> {
                 return Ok(self.alg.num(std::f64::consts::PI));
             }
         }
+        // With ten joints or more the result prints `c10` for joint 10 and
+        // `c(1,2,10)` for a sum (see `abbreviation_label`); below, `c12` is
+        // joints 1 and 2.
+        let many = super::print::dof_of(self.symbols) >= 10;
+        let cs = matches!(letters.trim_end_matches('_'), "c" | "s");
+        let numbers: Vec<usize> = if many && cs && digits.is_empty() && self.peek() == Some('(') {
+            self.joint_list()?
+        } else if many {
+            digits.parse().ok().into_iter().collect()
+        } else {
+            digits
+                .chars()
+                .map(|d| d.to_digit(10).unwrap_or(0) as usize)
+                .collect()
+        };
         let joint = |n: usize| {
             self.symbols.list().iter().position(
                 |s| matches!(s.kind, SymbolKind::Joint { variable, .. } if variable + 1 == n),
             )
         };
-        let numbers: Vec<usize> = digits
-            .chars()
-            .map(|d| d.to_digit(10).unwrap_or(0) as usize)
-            .collect();
         // `θ_1`, `q_1`, `theta1` name joint variable 1 too.
         match letters.trim_end_matches('_') {
             "θ" | "q" | "theta" if !digits.is_empty() => {
@@ -475,7 +513,7 @@ impl<A: Algebra> Parser<'_, A> {
                     }
                 }
             }
-            "c" | "s" if !digits.is_empty() => {
+            "c" | "s" if !numbers.is_empty() => {
                 let mut angle = self.alg.num(0.0);
                 for n in numbers {
                     match joint(n) {

@@ -262,7 +262,8 @@ pub fn terms(e: &SymExpr, symbols: &Symbols, dof: usize, style: Style) -> Vec<(b
         .collect()
 }
 
-fn dof_of(symbols: &Symbols) -> usize {
+/// The joint variables a table's symbols reach (the highest used, plus one).
+pub(crate) fn dof_of(symbols: &Symbols) -> usize {
     symbols
         .list()
         .iter()
