@@ -442,7 +442,10 @@ fn symbolic_of_a_20_joint_dh_chain_ends_with_the_nested_form() {
     let rust = run(&["symbolic", &path, "--format", "rust"], &[]);
     assert!(rust.status.success());
     let code = String::from_utf8(rust.stdout).unwrap();
-    assert!(code.contains("(nested form: the product of 22 per-joint matrices)"), "{code}");
+    assert!(
+        code.contains("(nested form: the product of 22 per-joint matrices)"),
+        "{code}"
+    );
     // Raised, the bound lets a 12-term-ish chain of 4 joints expand (a tiny bound refuses it).
     let e = run(
         &["symbolic", "builtin:puma560"],

@@ -186,7 +186,11 @@ fn symbolic_nested_json_of_a_20_joint_chain_and_the_planar_3r_evaluates_to_the_p
     // nested form, with the warning; its factors multiply out to the FK.
     let rows: Vec<String> = (0..20)
         .map(|i| {
-            let alpha = if i % 2 == 1 { "1.5707963267948966" } else { "0.7" };
+            let alpha = if i % 2 == 1 {
+                "1.5707963267948966"
+            } else {
+                "0.7"
+            };
             format!("  {{ type = \"revolute\", theta = 0.0, d = 0.1, a = 0.3, alpha = {alpha} }}")
         })
         .collect();
@@ -200,7 +204,10 @@ fn symbolic_nested_json_of_a_20_joint_chain_and_the_planar_3r_evaluates_to_the_p
     let out = fwdkin(&["symbolic", &path, "--format", "json"]);
     assert!(out.status.success());
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(stderr.ends_with("printing the nested form instead\n"), "{stderr}");
+    assert!(
+        stderr.ends_with("printing the nested form instead\n"),
+        "{stderr}"
+    );
     let v = support::json(&String::from_utf8_lossy(&out.stdout));
     assert_eq!(v["form"], "nested");
     let product: Vec<&str> = v["product"]
@@ -225,7 +232,13 @@ fn symbolic_nested_json_of_a_20_joint_chain_and_the_planar_3r_evaluates_to_the_p
     }
     // The planar 3R (l = 1, 0.8, 0.4), asked for with --nested: its position
     // is the textbook x = l1c1 + l2c12 + l3c123, y = l1s1 + l2s12 + l3s123.
-    let v = json_of(&["symbolic", "builtin:planar3r", "--nested", "--format", "json"]);
+    let v = json_of(&[
+        "symbolic",
+        "builtin:planar3r",
+        "--nested",
+        "--format",
+        "json",
+    ]);
     let model = fwdkin::load("builtin:planar3r").unwrap();
     let q = [0.4, -1.1, 0.7];
     let t = eval_nested_json(&v, &model, &q);
@@ -233,9 +246,33 @@ fn symbolic_nested_json_of_a_20_joint_chain_and_the_planar_3r_evaluates_to_the_p
     let (t1, t12, t123) = (q[0], q[0] + q[1], q[0] + q[1] + q[2]);
     let x = c(t1) + 0.8 * c(t12) + 0.4 * c(t123);
     let y = s(t1) + 0.8 * s(t12) + 0.4 * s(t123);
-    assert!((t[0][3] - x).abs() < 1e-12 && (t[1][3] - y).abs() < 1e-12, "{t:?}");
+    assert!(
+        (t[0][3] - x).abs() < 1e-12 && (t[1][3] - y).abs() < 1e-12,
+        "{t:?}"
+    );
     // The expanded JSON says which form it is, with the same entries as before.
     let v = json_of(&["symbolic", "builtin:planar3r", "--format", "json"]);
     assert_eq!(v["form"], "expanded");
     assert_eq!(v["matrix"][0][3], "c1 + 0.8c12 + 0.4c123");
+}
+
+#[test]
+fn symbolic_nested_latex_is_a_document_of_per_joint_matrices() {
+    let tex = ok(fwdkin(&[
+        "symbolic",
+        "builtin:planar2r",
+        "--nested",
+        "--format",
+        "latex",
+    ]));
+    assert!(tex.starts_with("\\documentclass{article}"), "{tex}");
+    assert!(
+        tex.contains("  T_{2} &= T_{1} A_{2} \\\\\n  T &= T_{2} F\n"),
+        "{tex}"
+    );
+    assert!(
+        tex.contains("  A_{1} = \\begin{bmatrix}\n    c_{1} & -s_{1} & 0 & 0 \\\\"),
+        "{tex}"
+    );
+    assert!(tex.ends_with("\\end{document}\n"), "{tex}");
 }

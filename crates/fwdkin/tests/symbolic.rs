@@ -653,7 +653,9 @@ fn parse_of_an_8kb_product_of_sums_is_refused_at_once_not_expanded() {
     assert!(column > 8 && column < product.len(), "{e}");
     assert_eq!(&product[column - 1..column], "(", "{e}");
     // A short product of the same sums still expands, to the binomial sum.
-    let e = fk.parse(&format!("cos(q1){}", "(q1 + q2)".repeat(5))).unwrap();
+    let e = fk
+        .parse(&format!("cos(q1){}", "(q1 + q2)".repeat(5)))
+        .unwrap();
     let (a, b) = (0.3f64, -0.7f64);
     let want = a.cos() * (a + b).powi(5);
     assert!((e.eval(&[a, b]) - want).abs() < 1e-12);
@@ -677,7 +679,10 @@ fn parse_of_an_8kb_sum_and_an_8kb_product_of_single_factors_is_exact() {
     assert!(text.len() > 8000, "{}", text.len());
     let e = fk.parse(&text).unwrap();
     assert_eq!(e.len(), 700);
-    assert!((e.eval(&[a, b]) - want).abs() < 1e-12 * want.abs(), "{want}");
+    assert!(
+        (e.eval(&[a, b]) - want).abs() < 1e-12 * want.abs(),
+        "{want}"
+    );
     // A product of 2000 single factors: cos θ1¹⁰⁰⁰ · sin θ2¹⁰⁰⁰.
     let text = vec!["c1", "s2"].repeat(1000).join("*");
     let e = fk.parse(&text).unwrap();

@@ -8,8 +8,7 @@ mod support;
 use fwdkin::expr::Params;
 use fwdkin::frontend::dh::{Convention, DhRow, DhTable};
 use fwdkin::symbolic::{
-    forward_kinematics, nested_forward_kinematics, Language, NestedFk, Options, SymbolicFk,
-    Symbols,
+    forward_kinematics, nested_forward_kinematics, Language, NestedFk, Options, SymbolicFk, Symbols,
 };
 use std::f64::consts::FRAC_PI_2;
 use std::fmt::Write;
@@ -250,7 +249,11 @@ fn generated_rust_compiles_and_equals_the_numeric_fk() {
     for (i, c) in cases.iter().enumerate() {
         for (r, (q, _)) in c.runs.iter().enumerate() {
             let mut args = vec![format!("&[{}]", list(q))];
-            args.extend(param_values(c.fk.symbols()).iter().map(|v| format!("{v:?}")));
+            args.extend(
+                param_values(c.fk.symbols())
+                    .iter()
+                    .map(|v| format!("{v:?}")),
+            );
             writeln!(
                 src,
                 "    let t = m{i}::fk_{i}({});\n    print!(\"{i} {r}\");\n    for x in t.iter().flatten() {{ print!(\" {{x:?}}\"); }}\n    println!();",
@@ -298,7 +301,11 @@ fn generated_c_compiles_and_equals_the_numeric_fk() {
                 list(q)
             };
             let mut args = vec![format!("(const double[]){{{q}}}")];
-            args.extend(param_values(c.fk.symbols()).iter().map(|v| format!("{v:?}")));
+            args.extend(
+                param_values(c.fk.symbols())
+                    .iter()
+                    .map(|v| format!("{v:?}")),
+            );
             args.push("T".into());
             writeln!(
                 src,
@@ -516,5 +523,9 @@ fn nested_code_multiplies_per_joint_matrices_over_shared_intermediates() {
     let c = n.to_code(Language::C, "fk").unwrap();
     assert_eq!(c.matches("sin(").count(), 20, "one sine per joint");
     // 20 joints, each at most 12 products of 3 terms: a few hundred lines.
-    assert!(c.lines().count() < 20 * 16 + 60, "{} lines", c.lines().count());
+    assert!(
+        c.lines().count() < 20 * 16 + 60,
+        "{} lines",
+        c.lines().count()
+    );
 }

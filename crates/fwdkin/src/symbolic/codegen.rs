@@ -594,9 +594,7 @@ fn dot<'a>(pairs: &[(&'a Val, &'a Val)], extra: &'a Val) -> std::result::Result<
     for (x, y) in pairs {
         match (x, y) {
             (Val::Num(a), Val::Num(b)) => push(a * b, vec![]),
-            (Val::Num(a), Val::Term(k, n)) | (Val::Term(k, n), Val::Num(a)) => {
-                push(a * k, vec![n])
-            }
+            (Val::Num(a), Val::Term(k, n)) | (Val::Term(k, n), Val::Num(a)) => push(a * k, vec![n]),
             (Val::Term(j, m), Val::Term(k, n)) => push(j * k, vec![m, n]),
         }
     }
@@ -688,7 +686,8 @@ fn emit(fk: &Source, lang: Language, name: &str) -> Result<String> {
     for (n, node) in em.dag.nodes.iter().enumerate() {
         // The nested form keeps `k · x` as a term of its products, no local.
         let scaled_leaf = rows == 3 && matches!(node, Node::Mul(_, xs) if xs.len() == 1);
-        if seen[n] && uses[n] >= 2 && matches!(node, Node::Mul(..) | Node::Add(..)) && !scaled_leaf {
+        if seen[n] && uses[n] >= 2 && matches!(node, Node::Mul(..) | Node::Add(..)) && !scaled_leaf
+        {
             temps.push(n);
         }
     }
@@ -753,7 +752,8 @@ fn emit(fk: &Source, lang: Language, name: &str) -> Result<String> {
         let one = |i: usize, j: usize| Val::Num(if i == j { 1.0 } else { 0.0 });
         let mut t: [[Val; 4]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| one(i, j)));
         for (k, roots) in factor_roots.iter().enumerate() {
-            let mut a: [[Val; 4]; 3] = std::array::from_fn(|_| std::array::from_fn(|_| Val::Num(0.0)));
+            let mut a: [[Val; 4]; 3] =
+                std::array::from_fn(|_| std::array::from_fn(|_| Val::Num(0.0)));
             for i in 0..3 {
                 for j in 0..4 {
                     let root = roots[i][j];
@@ -779,7 +779,8 @@ fn emit(fk: &Source, lang: Language, name: &str) -> Result<String> {
                 }
             }
             let zero = Val::Num(0.0);
-            let mut next: [[Val; 4]; 3] = std::array::from_fn(|_| std::array::from_fn(|_| zero.clone()));
+            let mut next: [[Val; 4]; 3] =
+                std::array::from_fn(|_| std::array::from_fn(|_| zero.clone()));
             for i in 0..3 {
                 for j in 0..4 {
                     let pairs: Vec<(&Val, &Val)> = (0..3).map(|m| (&t[i][m], &a[m][j])).collect();

@@ -342,7 +342,10 @@ impl<A: Algebra> Parser<'_, A> {
         };
         let mut e = self.alg.num(1.0);
         for _ in 0..n {
-            e = self.alg.mul(&e, &base).map_err(|m| self.error_at(start, &m))?;
+            e = self
+                .alg
+                .mul(&e, &base)
+                .map_err(|m| self.error_at(start, &m))?;
         }
         Ok(e)
     }
