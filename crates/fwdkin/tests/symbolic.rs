@@ -684,7 +684,7 @@ fn parse_of_an_8kb_sum_and_an_8kb_product_of_single_factors_is_exact() {
         "{want}"
     );
     // A product of 2000 single factors: cos θ1¹⁰⁰⁰ · sin θ2¹⁰⁰⁰.
-    let text = vec!["c1", "s2"].repeat(1000).join("*");
+    let text = ["c1", "s2"].repeat(1000).join("*");
     let e = fk.parse(&text).unwrap();
     assert_eq!(e.len(), 1);
     let want = 0.99f64.cos().powi(1000) * 0.01f64.sin().powi(1000);

@@ -19,7 +19,7 @@ use support::*;
 
 /// The form a function is generated from.
 enum Form {
-    Expanded(SymbolicFk),
+    Expanded(Box<SymbolicFk>),
     Nested(NestedFk),
 }
 
@@ -127,7 +127,7 @@ fn cases() -> Vec<Case> {
             let fk = forward_kinematics(&m, &frame, &Options::default()).unwrap();
             let nested = nested_forward_kinematics(&m, &frame, &Options::default()).unwrap();
             let f = m.frame_id(&frame).unwrap();
-            for form in [Form::Expanded(fk), Form::Nested(nested)] {
+            for form in [Form::Expanded(Box::new(fk)), Form::Nested(nested)] {
                 let runs = random_q(&m, 17 + out.len() as u64, 3)
                     .into_iter()
                     .map(|q| {

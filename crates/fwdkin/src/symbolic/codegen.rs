@@ -446,7 +446,7 @@ impl Emitter<'_> {
                 Leaf::Symbol(s) => self.symbol_code(*s),
                 Leaf::Trig(a, t) => {
                     let p = if *t == Trig::Sin { "s" } else { "c" };
-                    match abbreviation(a, &self.fk.symbols) {
+                    match abbreviation(a, self.fk.symbols) {
                         Some(j) => {
                             let sep = if dof < 10 { "" } else { "_" };
                             let label: Vec<String> = j.iter().map(|x| x.to_string()).collect();
@@ -802,8 +802,8 @@ fn emit(fk: &Source, lang: Language, name: &str) -> Result<String> {
             match v {
                 Val::Num(x) if x < 0.0 => format!("-{}", literal(-x)),
                 Val::Num(x) => literal(x),
-                Val::Term(k, n) if k == 1.0 => n,
-                Val::Term(k, n) if k == -1.0 => format!("-{n}"),
+                Val::Term(1.0, n) => n,
+                Val::Term(-1.0, n) => format!("-{n}"),
                 Val::Term(k, n) if k < 0.0 => format!("-{} * {n}", literal(-k)),
                 Val::Term(k, n) => format!("{} * {n}", literal(k)),
             }

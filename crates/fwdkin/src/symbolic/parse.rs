@@ -10,7 +10,7 @@
 //! names without building anything (linear in the text), so a typo at the end
 //! of a long product is reported at once; the second expands, adding each
 //! term in place, within a budget of term multiplications that grows with the
-//! length of the text ([`work_budget`]), so that no input makes it
+//! length of the text (`work_budget`), so that no input makes it
 //! super-linear: `(q1 + q2)` repeated 500 times is refused, not expanded.
 
 use super::poly::{Angle, SymExpr, Trig};
