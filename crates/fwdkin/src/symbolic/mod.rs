@@ -628,7 +628,7 @@ impl NestedFk {
     /// let n = nested_forward_kinematics(&model, "tool", &Options::default()).unwrap();
     /// let rust = n.to_code(Language::Rust, "fk").unwrap();
     /// assert!(rust.contains("pub fn fk(q: &[f64; 2]) -> [[f64; 4]; 4]"));
-    /// assert!(rust.contains("let T1_03 = "), "{rust}"); // an intermediate of T1
+    /// assert!(rust.contains("let T2_00 = c1 * c2 - s1 * s2;"), "{rust}"); // entry (1, 1) of T2
     /// ```
     pub fn to_code(&self, language: Language, name: &str) -> Result<String> {
         codegen::generate_nested(self, language, name)
