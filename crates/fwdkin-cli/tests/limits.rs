@@ -402,22 +402,8 @@ fn huge_expression_in_a_model_file_gives_a_short_error_with_the_column() {
 
 #[test]
 fn symbolic_of_a_20_joint_dh_chain_ends_with_the_nested_form() {
-    let rows: Vec<String> = (0..20)
-        .map(|i| {
-            let alpha = if i % 2 == 1 {
-                "1.5707963267948966"
-            } else {
-                "0.7"
-            };
-            format!("  {{ type = \"revolute\", theta = 0.0, d = 0.1, a = 0.3, alpha = {alpha} }}")
-        })
-        .collect();
     let path = tmp("dh20.toml");
-    std::fs::write(
-        &path,
-        format!("[dh]\njoints = [\n{}\n]\n", rows.join(",\n")),
-    )
-    .unwrap();
+    std::fs::write(&path, support::dh20_model_file()).unwrap();
     let start = std::time::Instant::now();
     let out = run(&["symbolic", &path], &[]);
     assert!(start.elapsed().as_secs() < 30, "{:?}", start.elapsed());

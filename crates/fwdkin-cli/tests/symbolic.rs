@@ -153,8 +153,7 @@ fn eval_nested_json(v: &serde_json::Value, model: &fwdkin::Model, q: &[f64]) -> 
         .unwrap()
         .factors[0];
     let values = reader.symbol_values(q, &Default::default()).unwrap();
-    let mut t = [[0.0; 4]; 4];
-    (0..4).for_each(|i| t[i][i] = 1.0);
+    let mut t = fwdkin::Pose::IDENTITY;
     for name in v["product"].as_array().unwrap() {
         let factor = v["factors"]
             .as_array()
@@ -162,44 +161,22 @@ fn eval_nested_json(v: &serde_json::Value, model: &fwdkin::Model, q: &[f64]) -> 
             .iter()
             .find(|f| &f["name"] == name)
             .unwrap();
-        let mut a = [[0.0; 4]; 4];
-        for (i, row) in a.iter_mut().enumerate() {
-            for (j, x) in row.iter_mut().enumerate() {
-                let text = factor["matrix"][i][j].as_str().unwrap();
-                *x = reader.parse(text).unwrap().eval(&values);
-            }
-        }
-        let mut next = [[0.0; 4]; 4];
-        for i in 0..4 {
-            for j in 0..4 {
-                next[i][j] = (0..4).map(|k| t[i][k] * a[k][j]).sum();
-            }
-        }
-        t = next;
+        let entry = |i: usize, j: usize| {
+            let text = factor["matrix"][i][j].as_str().unwrap();
+            reader.parse(text).unwrap().eval(&values)
+        };
+        let r = std::array::from_fn(|i| std::array::from_fn(|j| entry(i, j)));
+        t = t * fwdkin::Pose::new(r, std::array::from_fn(|i| entry(i, 3)));
     }
-    t
+    t.to_matrix()
 }
 
 #[test]
 fn symbolic_nested_json_of_a_20_joint_chain_and_the_planar_3r_evaluates_to_the_pose() {
     // 20 DH joints: past the expansion bound, so JSON falls back to the
     // nested form, with the warning; its factors multiply out to the FK.
-    let rows: Vec<String> = (0..20)
-        .map(|i| {
-            let alpha = if i % 2 == 1 {
-                "1.5707963267948966"
-            } else {
-                "0.7"
-            };
-            format!("  {{ type = \"revolute\", theta = 0.0, d = 0.1, a = 0.3, alpha = {alpha} }}")
-        })
-        .collect();
     let path = support::tmp_dir("symbolic-json").join("dh20.toml");
-    std::fs::write(
-        &path,
-        format!("[dh]\njoints = [\n{}\n]\n", rows.join(",\n")),
-    )
-    .unwrap();
+    std::fs::write(&path, support::dh20_model_file()).unwrap();
     let path = path.to_string_lossy().into_owned();
     let out = fwdkin(&["symbolic", &path, "--format", "json"]);
     assert!(out.status.success());

@@ -152,6 +152,22 @@ pub fn example(name: &str) -> String {
     )
 }
 
+/// A model file of a 20-joint DH chain (a = 0.3, d = 0.1, α alternating 0.7
+/// and π/2): past the expansion bound of symbolic FK.
+pub fn dh20_model_file() -> String {
+    let rows: Vec<String> = (0..20)
+        .map(|i| {
+            let alpha = if i % 2 == 1 {
+                "1.5707963267948966"
+            } else {
+                "0.7"
+            };
+            format!("  {{ type = \"revolute\", theta = 0.0, d = 0.1, a = 0.3, alpha = {alpha} }}")
+        })
+        .collect();
+    format!("[dh]\njoints = [\n{}\n]\n", rows.join(",\n"))
+}
+
 /// A fresh-per-process temporary folder `fwdkin-TAG-PID`.
 pub fn tmp_dir(tag: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("fwdkin-{tag}-{}", std::process::id()));
