@@ -690,6 +690,32 @@ fn parse_of_an_8kb_sum_and_an_8kb_product_of_single_factors_is_exact() {
     let want = 0.99f64.cos().powi(1000) * 0.01f64.sin().powi(1000);
     let got = e.eval(&[0.99, 0.01]);
     assert!((got - want).abs() <= 1e-12 * want.abs(), "{got} vs {want}");
+    // Folding tries every pair of a term's sines and cosines: a product of
+    // 400 distinct ones (cos kθ1, sin kθ1 for k = 1…200, 8 KB) is refused,
+    // not simplified in t³ steps; 20 of them fold as they should.
+    let distinct = |n: usize| -> String {
+        (1..=n)
+            .flat_map(|k| [format!("cos({k}q1)"), format!("sin({k}q1)")])
+            .collect::<Vec<_>>()
+            .join("*")
+    };
+    let text = distinct(200);
+    assert!(text.len() > 4000, "{}", text.len());
+    let e = fk.parse(&text).unwrap_err().to_string();
+    assert!(
+        e.starts_with("1:1: the expression has too many sines and cosines in one product"),
+        "{e}"
+    );
+    let e = fk.parse(&distinct(10)).unwrap();
+    let want: f64 = (1..=10)
+        .map(|k| (k as f64 * 0.4).cos() * (k as f64 * 0.4).sin())
+        .product();
+    let got = e.eval(&[0.4, 0.0]);
+    assert!(
+        (got - want).abs() < 1e-12 * want.abs(),
+        "{got} vs {want}: {}",
+        fk.expr_text(&e)
+    );
 }
 
 #[test]
@@ -709,4 +735,24 @@ fn parse_reads_the_ten_joint_notation_back() {
     assert!((e.eval(&values) - want).abs() < 1e-15);
     let err = fk.parse("s(1,2").unwrap_err().to_string();
     assert_eq!(err, "1:6: expected ',' or ')', found the end");
+}
+
+#[test]
+fn a_sine_times_a_cosine_of_one_angle_does_not_fold_into_the_double_angle() {
+    // c1·s1 is one term, not the two terms of s(A)c(B) + c(A)s(B) = s(A+B):
+    // it was folded to s(2θ1), twice its value.
+    let fk = planar2r_symbols();
+    let (a, b) = (0.4f64, -0.3f64);
+    for (text, want) in [
+        ("c1s1", a.cos() * a.sin()),
+        (
+            "3c12s12 + c1",
+            3.0 * (a + b).cos() * (a + b).sin() + a.cos(),
+        ),
+        ("c1s1c2s2", a.cos() * a.sin() * b.cos() * b.sin()),
+    ] {
+        let e = fk.parse(text).unwrap();
+        let got = e.eval(&[a, b]);
+        assert!((got - want).abs() < 1e-15, "{text}: {got} vs {want}");
+    }
 }

@@ -176,7 +176,7 @@ struct Parser<'a, A: Algebra> {
     chars: Vec<(usize, char)>,
     pos: usize,
     symbols: &'a Symbols,
-    alg: A,
+    alg: &'a A,
     /// How many atoms (groups, function arguments, signs) are open.
     depth: usize,
 }
@@ -188,22 +188,46 @@ pub(crate) const MAX_DEPTH: usize = 64;
 
 /// Parses `text` over `symbols` (see [`super::SymbolicFk::parse`]).
 pub fn parse(text: &str, symbols: &Symbols) -> Result<SymExpr> {
-    run(text, symbols, Syntax)?;
+    run(text, symbols, &Syntax)?;
     let exact = Exact {
         budget: work_budget(text.len()),
         work: std::cell::Cell::new(0),
     };
-    let mut e = run(text, symbols, exact)?;
+    let mut e = run(text, symbols, &exact)?;
+    // Folding tries every pair of sines and cosines of a term against its
+    // partner (t² pairs of t factors each): charged too, so that a product of
+    // a thousand distinct sines and cosines is refused, not simplified for minutes.
+    let pairs: usize = e
+        .terms()
+        .map(|(m, _)| {
+            let t = m
+                .factors()
+                .iter()
+                .filter(|(f, p)| *p == 1 && matches!(f, super::poly::Factor::Trig(..)))
+                .count();
+            t.saturating_mul(t).saturating_mul(m.factors().len())
+        })
+        .fold(0usize, usize::saturating_add);
+    if exact.charge(pairs).is_err() {
+        return Err(Error::Parse {
+            location: Location::from_offset(None, text, 0),
+            message: format!(
+                "the expression has too many sines and cosines in one product to simplify \
+                 (more than {} term operations for a text of this length)",
+                exact.budget
+            ),
+        });
+    }
     fold(&mut e);
     Ok(e)
 }
 
 /// The value of `text` when the symbols take `values` (indexed by symbol id).
 pub fn eval(text: &str, symbols: &Symbols, values: &[f64]) -> Result<f64> {
-    run(text, symbols, Numeric(values))
+    run(text, symbols, &Numeric(values))
 }
 
-fn run<A: Algebra>(text: &str, symbols: &Symbols, alg: A) -> Result<A::V> {
+fn run<A: Algebra>(text: &str, symbols: &Symbols, alg: &A) -> Result<A::V> {
     let mut p = Parser {
         text,
         chars: text.char_indices().collect(),

@@ -49,6 +49,11 @@ fn fold_pair(e: &mut SymExpr, m: &Monomial, k: f64) -> bool {
             let partner = rest
                 .mul(&Monomial::of(Factor::Trig(a.clone(), fa.other())))
                 .mul(&Monomial::of(Factor::Trig(b.clone(), fb.other())));
+            // `c(A)·s(A)` is its own partner: one term, not the two of an
+            // identity (folding it gave `s(2A)`, twice its value).
+            if partner == *m {
+                continue;
+            }
             let k2 = e.coefficient(&partner);
             if k2 == 0.0 {
                 continue;
