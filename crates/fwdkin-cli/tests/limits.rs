@@ -402,22 +402,8 @@ fn huge_expression_in_a_model_file_gives_a_short_error_with_the_column() {
 
 #[test]
 fn symbolic_of_a_20_joint_dh_chain_ends_with_the_nested_form() {
-    let rows: Vec<String> = (0..20)
-        .map(|i| {
-            let alpha = if i % 2 == 1 {
-                "1.5707963267948966"
-            } else {
-                "0.7"
-            };
-            format!("  {{ type = \"revolute\", theta = 0.0, d = 0.1, a = 0.3, alpha = {alpha} }}")
-        })
-        .collect();
     let path = tmp("dh20.toml");
-    std::fs::write(
-        &path,
-        format!("[dh]\njoints = [\n{}\n]\n", rows.join(",\n")),
-    )
-    .unwrap();
+    std::fs::write(&path, support::dh20_model_file()).unwrap();
     let start = std::time::Instant::now();
     let out = run(&["symbolic", &path], &[]);
     assert!(start.elapsed().as_secs() < 30, "{:?}", start.elapsed());
@@ -438,11 +424,13 @@ fn symbolic_of_a_20_joint_dh_chain_ends_with_the_nested_form() {
     assert!(text.contains("nested form"), "{text}");
     assert!(text.contains("T20 = T19 · A20   (joint q20)"), "{text}");
     assert!(text.contains("world_T_tool = T20 · F"), "{text}");
-    // A code format cannot fall back: one line that says so.
-    let e = err_alone(run(&["symbolic", &path, "--format", "rust"], &[]));
+    // Every format falls back the same way (the code: per-joint products).
+    let rust = run(&["symbolic", &path, "--format", "rust"], &[]);
+    assert!(rust.status.success());
+    let code = String::from_utf8(rust.stdout).unwrap();
     assert!(
-        e.ends_with("the nested form is printed as text only (--format text)"),
-        "{e}"
+        code.contains("(nested form: the product of 22 per-joint matrices)"),
+        "{code}"
     );
     // Raised, the bound lets a 12-term-ish chain of 4 joints expand (a tiny bound refuses it).
     let e = run(

@@ -625,3 +625,134 @@ fn a_looser_right_angle_tolerance_gives_the_textbook_form_of_a_urdf() {
         assert!(d < 1e-8, "snapping moved the result by {d:e}");
     }
 }
+
+/// The planar 2R's symbolic FK, whose symbols are θ1 and θ2 (no parameters).
+fn planar2r_symbols() -> SymbolicFk {
+    let m = fwdkin::builtin::load("planar2r").unwrap();
+    symbolic(&m)
+}
+
+#[test]
+fn parse_of_an_8kb_product_of_sums_is_refused_at_once_not_expanded() {
+    // The fuzzer's 13.6 s input: `cos(q1)` times 880 factors `(q1 + q2)`
+    // (about 8 KB), with a typo near the end. The names are checked before
+    // anything is multiplied out, so the typo is the error, at its column.
+    let fk = planar2r_symbols();
+    let product = format!("cos(q1){}", "(q1 + q2)".repeat(880));
+    let typo = format!("{product} + zz");
+    let e = fk.parse(&typo).unwrap_err().to_string();
+    assert_eq!(
+        e,
+        format!("1:{}: unknown name 'zz', found 'z'", product.len() + 4)
+    );
+    // Without the typo the product is valid, but it expands to more than
+    // its text's budget allows: refused at the factor that crossed it.
+    let e = fk.parse(&product).unwrap_err().to_string();
+    assert!(e.contains("expands to too many terms"), "{e}");
+    let column: usize = e.split(':').nth(1).unwrap().parse().unwrap();
+    assert!(column > 8 && column < product.len(), "{e}");
+    assert_eq!(&product[column - 1..column], "(", "{e}");
+    // A short product of the same sums still expands, to the binomial sum.
+    let e = fk
+        .parse(&format!("cos(q1){}", "(q1 + q2)".repeat(5)))
+        .unwrap();
+    let (a, b) = (0.3f64, -0.7f64);
+    let want = a.cos() * (a + b).powi(5);
+    assert!((e.eval(&[a, b]) - want).abs() < 1e-12);
+    assert_eq!(e.len(), 6);
+}
+
+#[test]
+fn parse_of_an_8kb_sum_and_an_8kb_product_of_single_factors_is_exact() {
+    // What users paste: long sums of short products. Each term is added in
+    // place, so the work is linear in the text (it was quadratic: the sum
+    // so far was copied at every `+`).
+    let fk = planar2r_symbols();
+    let (a, b) = (0.3f64, -0.7f64);
+    let mut text = String::new();
+    let mut want = 0.0;
+    for i in 0..700usize {
+        let (pa, pb) = (i % 25, i / 25);
+        text += &format!(" + {}θ1^{pa}θ2^{pb}c1", i + 1);
+        want += (i + 1) as f64 * a.powi(pa as i32) * b.powi(pb as i32) * a.cos();
+    }
+    assert!(text.len() > 8000, "{}", text.len());
+    let e = fk.parse(&text).unwrap();
+    assert_eq!(e.len(), 700);
+    assert!(
+        (e.eval(&[a, b]) - want).abs() < 1e-12 * want.abs(),
+        "{want}"
+    );
+    // A product of 2000 single factors: cos θ1¹⁰⁰⁰ · sin θ2¹⁰⁰⁰.
+    let text = ["c1", "s2"].repeat(1000).join("*");
+    let e = fk.parse(&text).unwrap();
+    assert_eq!(e.len(), 1);
+    let want = 0.99f64.cos().powi(1000) * 0.01f64.sin().powi(1000);
+    let got = e.eval(&[0.99, 0.01]);
+    assert!((got - want).abs() <= 1e-12 * want.abs(), "{got} vs {want}");
+    // Folding tries every pair of a term's sines and cosines: a product of
+    // 400 distinct ones (cos kθ1, sin kθ1 for k = 1…200, 8 KB) is refused,
+    // not simplified in t³ steps; 20 of them fold as they should.
+    let distinct = |n: usize| -> String {
+        (1..=n)
+            .flat_map(|k| [format!("cos({k}q1)"), format!("sin({k}q1)")])
+            .collect::<Vec<_>>()
+            .join("*")
+    };
+    let text = distinct(200);
+    assert!(text.len() > 4000, "{}", text.len());
+    let e = fk.parse(&text).unwrap_err().to_string();
+    assert!(
+        e.starts_with("1:1: the expression has too many sines and cosines in one product"),
+        "{e}"
+    );
+    let e = fk.parse(&distinct(10)).unwrap();
+    let want: f64 = (1..=10)
+        .map(|k| (k as f64 * 0.4).cos() * (k as f64 * 0.4).sin())
+        .product();
+    let got = e.eval(&[0.4, 0.0]);
+    assert!(
+        (got - want).abs() < 1e-12 * want.abs(),
+        "{got} vs {want}: {}",
+        fk.expr_text(&e)
+    );
+}
+
+#[test]
+fn parse_reads_the_ten_joint_notation_back() {
+    // With ten joints or more, `c10` is joint 10 and `s(1,2,10)` a sum, as
+    // the result prints them (`c10` was read as joints 1 and 0: an error).
+    let lengths: Vec<f64> = (1..=12).map(|i| 0.1 * i as f64).collect();
+    let m = planar(12, &lengths);
+    let fk = symbolic(&m);
+    let px = fk.entry_text(0, 3);
+    assert!(px.contains("a10·c(1,2,3,4,5,6,7,8,9,10)"), "{px}");
+    assert_eq!(fk.parse(&px).unwrap(), fk.matrix[0][3]);
+    let q: Vec<f64> = (0..12).map(|i| 0.1 * i as f64 - 0.5).collect();
+    let values = fk.symbol_values(&q, &Params::new()).unwrap();
+    let e = fk.parse("c10 + s(1, 2,10)").unwrap();
+    let want = q[9].cos() + (q[0] + q[1] + q[9]).sin();
+    assert!((e.eval(&values) - want).abs() < 1e-15);
+    let err = fk.parse("s(1,2").unwrap_err().to_string();
+    assert_eq!(err, "1:6: expected ',' or ')', found the end");
+}
+
+#[test]
+fn a_sine_times_a_cosine_of_one_angle_does_not_fold_into_the_double_angle() {
+    // c1·s1 is one term, not the two terms of s(A)c(B) + c(A)s(B) = s(A+B):
+    // it was folded to s(2θ1), twice its value.
+    let fk = planar2r_symbols();
+    let (a, b) = (0.4f64, -0.3f64);
+    for (text, want) in [
+        ("c1s1", a.cos() * a.sin()),
+        (
+            "3c12s12 + c1",
+            3.0 * (a + b).cos() * (a + b).sin() + a.cos(),
+        ),
+        ("c1s1c2s2", a.cos() * a.sin() * b.cos() * b.sin()),
+    ] {
+        let e = fk.parse(text).unwrap();
+        let got = e.eval(&[a, b]);
+        assert!((got - want).abs() < 1e-15, "{text}: {got} vs {want}");
+    }
+}

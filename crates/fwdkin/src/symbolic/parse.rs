@@ -5,6 +5,13 @@
 //! --check`). One parser, two meanings: exact ([`SymExpr`], when the text is
 //! a polynomial in the symbols and in sines and cosines of linear angles) and
 //! numeric (any expression, `sqrt` and powers of sums included).
+//!
+//! The exact reading runs in two passes: the first checks the syntax and the
+//! names without building anything (linear in the text), so a typo at the end
+//! of a long product is reported at once; the second expands, adding each
+//! term in place, within a budget of term multiplications that grows with the
+//! length of the text (`work_budget`), so that no input makes it
+//! super-linear: `(q1 + q2)` repeated 500 times is refused, not expanded.
 
 use super::poly::{Angle, SymExpr, Trig};
 use super::simplify::fold;
@@ -16,17 +23,72 @@ trait Algebra {
     type V: Clone;
     fn num(&self, v: f64) -> Self::V;
     fn symbol(&self, id: usize) -> Self::V;
-    fn add(&self, a: &Self::V, b: &Self::V) -> Self::V;
-    fn sub(&self, a: &Self::V, b: &Self::V) -> Self::V;
-    fn mul(&self, a: &Self::V, b: &Self::V) -> Self::V;
+    /// `a += sign · b`, in place (a sum of n terms costs n, not n²).
+    fn add_to(&self, a: &mut Self::V, b: &Self::V, sign: f64) -> std::result::Result<(), String>;
+    fn mul(&self, a: &Self::V, b: &Self::V) -> std::result::Result<Self::V, String>;
     fn neg(&self, a: &Self::V) -> Self::V;
     fn div(&self, a: &Self::V, b: &Self::V) -> std::result::Result<Self::V, String>;
     fn trig(&self, kind: Trig, a: &Self::V) -> std::result::Result<Self::V, String>;
     fn sqrt(&self, a: &Self::V) -> std::result::Result<Self::V, String>;
 }
 
-/// Exact: sums of products of symbols and sines and cosines.
-struct Exact;
+/// Syntax only: names and structure checked, nothing built.
+struct Syntax;
+
+impl Algebra for Syntax {
+    type V = ();
+    fn num(&self, _: f64) {}
+    fn symbol(&self, _: usize) {}
+    fn add_to(&self, _: &mut (), _: &(), _: f64) -> std::result::Result<(), String> {
+        Ok(())
+    }
+    fn mul(&self, _: &(), _: &()) -> std::result::Result<(), String> {
+        Ok(())
+    }
+    fn neg(&self, _: &()) {}
+    fn div(&self, _: &(), _: &()) -> std::result::Result<(), String> {
+        Ok(())
+    }
+    fn trig(&self, _: Trig, _: &()) -> std::result::Result<(), String> {
+        Ok(())
+    }
+    fn sqrt(&self, _: &()) -> std::result::Result<(), String> {
+        Ok(())
+    }
+}
+
+/// How many term multiplications (and term additions) the exact reading of
+/// a text of `len` bytes may do: a base for short texts, plus a constant per
+/// byte. A sum of products as a textbook (or `fwdkin symbolic`) writes it
+/// costs about one per factor, far below this; only products of long sums
+/// reach it.
+pub(crate) fn work_budget(len: usize) -> usize {
+    100_000usize.saturating_add(len.saturating_mul(16))
+}
+
+/// Exact: sums of products of symbols and sines and cosines, within a budget
+/// of term operations.
+struct Exact {
+    budget: usize,
+    work: std::cell::Cell<usize>,
+}
+
+impl Exact {
+    /// Charges `n` term operations against the budget.
+    fn charge(&self, n: usize) -> std::result::Result<(), String> {
+        let w = self.work.get().saturating_add(n);
+        self.work.set(w);
+        if w > self.budget {
+            Err(format!(
+                "the expression expands to too many terms (more than {} term operations \
+                 for a text of this length; write it with fewer products of sums)",
+                self.budget
+            ))
+        } else {
+            Ok(())
+        }
+    }
+}
 
 impl Algebra for Exact {
     type V = SymExpr;
@@ -36,14 +98,14 @@ impl Algebra for Exact {
     fn symbol(&self, id: usize) -> SymExpr {
         SymExpr::symbol(id)
     }
-    fn add(&self, a: &SymExpr, b: &SymExpr) -> SymExpr {
-        a + b
+    fn add_to(&self, a: &mut SymExpr, b: &SymExpr, sign: f64) -> std::result::Result<(), String> {
+        self.charge(b.len())?;
+        a.add_scaled(sign, b);
+        Ok(())
     }
-    fn sub(&self, a: &SymExpr, b: &SymExpr) -> SymExpr {
-        a - b
-    }
-    fn mul(&self, a: &SymExpr, b: &SymExpr) -> SymExpr {
-        a * b
+    fn mul(&self, a: &SymExpr, b: &SymExpr) -> std::result::Result<SymExpr, String> {
+        self.charge(a.len().saturating_mul(b.len()))?;
+        Ok(a * b)
     }
     fn neg(&self, a: &SymExpr) -> SymExpr {
         a.scale(-1.0)
@@ -85,14 +147,12 @@ impl Algebra for Numeric<'_> {
     fn symbol(&self, id: usize) -> f64 {
         self.0.get(id).copied().unwrap_or(f64::NAN)
     }
-    fn add(&self, a: &f64, b: &f64) -> f64 {
-        a + b
+    fn add_to(&self, a: &mut f64, b: &f64, sign: f64) -> std::result::Result<(), String> {
+        *a += sign * b;
+        Ok(())
     }
-    fn sub(&self, a: &f64, b: &f64) -> f64 {
-        a - b
-    }
-    fn mul(&self, a: &f64, b: &f64) -> f64 {
-        a * b
+    fn mul(&self, a: &f64, b: &f64) -> std::result::Result<f64, String> {
+        Ok(a * b)
     }
     fn neg(&self, a: &f64) -> f64 {
         -a
@@ -116,7 +176,7 @@ struct Parser<'a, A: Algebra> {
     chars: Vec<(usize, char)>,
     pos: usize,
     symbols: &'a Symbols,
-    alg: A,
+    alg: &'a A,
     /// How many atoms (groups, function arguments, signs) are open.
     depth: usize,
 }
@@ -128,17 +188,46 @@ pub(crate) const MAX_DEPTH: usize = 64;
 
 /// Parses `text` over `symbols` (see [`super::SymbolicFk::parse`]).
 pub fn parse(text: &str, symbols: &Symbols) -> Result<SymExpr> {
-    let mut e = run(text, symbols, Exact)?;
+    run(text, symbols, &Syntax)?;
+    let exact = Exact {
+        budget: work_budget(text.len()),
+        work: std::cell::Cell::new(0),
+    };
+    let mut e = run(text, symbols, &exact)?;
+    // Folding tries every pair of sines and cosines of a term against its
+    // partner (t² pairs of t factors each): charged too, so that a product of
+    // a thousand distinct sines and cosines is refused, not simplified for minutes.
+    let pairs: usize = e
+        .terms()
+        .map(|(m, _)| {
+            let t = m
+                .factors()
+                .iter()
+                .filter(|(f, p)| *p == 1 && matches!(f, super::poly::Factor::Trig(..)))
+                .count();
+            t.saturating_mul(t).saturating_mul(m.factors().len())
+        })
+        .fold(0usize, usize::saturating_add);
+    if exact.charge(pairs).is_err() {
+        return Err(Error::Parse {
+            location: Location::from_offset(None, text, 0),
+            message: format!(
+                "the expression has too many sines and cosines in one product to simplify \
+                 (more than {} term operations for a text of this length)",
+                exact.budget
+            ),
+        });
+    }
     fold(&mut e);
     Ok(e)
 }
 
 /// The value of `text` when the symbols take `values` (indexed by symbol id).
 pub fn eval(text: &str, symbols: &Symbols, values: &[f64]) -> Result<f64> {
-    run(text, symbols, Numeric(values))
+    run(text, symbols, &Numeric(values))
 }
 
-fn run<A: Algebra>(text: &str, symbols: &Symbols, alg: A) -> Result<A::V> {
+fn run<A: Algebra>(text: &str, symbols: &Symbols, alg: &A) -> Result<A::V> {
     let mut p = Parser {
         text,
         chars: text.char_indices().collect(),
@@ -203,15 +292,14 @@ impl<A: Algebra> Parser<'_, A> {
         loop {
             self.skip_space();
             match self.peek() {
-                Some('+') => {
+                Some(c) if c == '+' || is_minus(c) => {
+                    let op = self.pos;
                     self.pos += 1;
                     let b = self.product()?;
-                    e = self.alg.add(&e, &b);
-                }
-                Some(c) if is_minus(c) => {
-                    self.pos += 1;
-                    let b = self.product()?;
-                    e = self.alg.sub(&e, &b);
+                    let sign = if c == '+' { 1.0 } else { -1.0 };
+                    if let Err(m) = self.alg.add_to(&mut e, &b, sign) {
+                        return Err(self.error_at(op, &m));
+                    }
                 }
                 _ => return Ok(e),
             }
@@ -225,9 +313,10 @@ impl<A: Algebra> Parser<'_, A> {
             self.skip_space();
             match self.peek() {
                 Some('*' | '·' | '⋅') => {
+                    let op = self.pos;
                     self.pos += 1;
                     let b = self.power()?;
-                    e = self.alg.mul(&e, &b);
+                    e = self.alg.mul(&e, &b).map_err(|m| self.error_at(op, &m))?;
                 }
                 Some('/') => {
                     self.pos += 1;
@@ -240,8 +329,9 @@ impl<A: Algebra> Parser<'_, A> {
                     };
                 }
                 Some(c) if c.is_alphanumeric() || c == '(' || c == '.' => {
+                    let start = self.pos;
                     let b = self.power()?;
-                    e = self.alg.mul(&e, &b);
+                    e = self.alg.mul(&e, &b).map_err(|m| self.error_at(start, &m))?;
                 }
                 _ => return Ok(e),
             }
@@ -249,6 +339,7 @@ impl<A: Algebra> Parser<'_, A> {
     }
 
     fn power(&mut self) -> Result<A::V> {
+        let start = self.pos;
         let base = self.atom()?;
         let n = match self.peek() {
             Some('²') => {
@@ -275,7 +366,10 @@ impl<A: Algebra> Parser<'_, A> {
         };
         let mut e = self.alg.num(1.0);
         for _ in 0..n {
-            e = self.alg.mul(&e, &base);
+            e = self
+                .alg
+                .mul(&e, &base)
+                .map_err(|m| self.error_at(start, &m))?;
         }
         Ok(e)
     }
@@ -308,6 +402,33 @@ impl<A: Algebra> Parser<'_, A> {
         let e = self.atom_within_depth();
         self.depth -= 1;
         e
+    }
+
+    /// `(1,2,10)`: the joints of an abbreviation with ten joints or more.
+    fn joint_list(&mut self) -> Result<Vec<usize>> {
+        self.pos += 1; // '('
+        let mut out = Vec::new();
+        loop {
+            self.skip_space();
+            let start = self.pos;
+            while self.peek().is_some_and(|c| c.is_ascii_digit()) {
+                self.pos += 1;
+            }
+            let digits: String = self.chars[start..self.pos].iter().map(|c| c.1).collect();
+            match digits.parse::<usize>() {
+                Ok(n) => out.push(n),
+                Err(_) => return Err(self.error("expected a joint number")),
+            }
+            self.skip_space();
+            match self.peek() {
+                Some(',') => self.pos += 1,
+                Some(')') => {
+                    self.pos += 1;
+                    return Ok(out);
+                }
+                _ => return Err(self.error("expected ',' or ')'")),
+            }
+        }
     }
 
     fn atom_within_depth(&mut self) -> Result<A::V> {
@@ -388,15 +509,26 @@ impl<A: Algebra> Parser<'_, A> {
                 return Ok(self.alg.num(std::f64::consts::PI));
             }
         }
+        // With ten joints or more the result prints `c10` for joint 10 and
+        // `c(1,2,10)` for a sum (see `abbreviation_label`); below, `c12` is
+        // joints 1 and 2.
+        let many = super::print::dof_of(self.symbols) >= 10;
+        let cs = matches!(letters.trim_end_matches('_'), "c" | "s");
+        let numbers: Vec<usize> = if many && cs && digits.is_empty() && self.peek() == Some('(') {
+            self.joint_list()?
+        } else if many {
+            digits.parse().ok().into_iter().collect()
+        } else {
+            digits
+                .chars()
+                .map(|d| d.to_digit(10).unwrap_or(0) as usize)
+                .collect()
+        };
         let joint = |n: usize| {
             self.symbols.list().iter().position(
                 |s| matches!(s.kind, SymbolKind::Joint { variable, .. } if variable + 1 == n),
             )
         };
-        let numbers: Vec<usize> = digits
-            .chars()
-            .map(|d| d.to_digit(10).unwrap_or(0) as usize)
-            .collect();
         // `θ_1`, `q_1`, `theta1` name joint variable 1 too.
         match letters.trim_end_matches('_') {
             "θ" | "q" | "theta" if !digits.is_empty() => {
@@ -408,11 +540,16 @@ impl<A: Algebra> Parser<'_, A> {
                     }
                 }
             }
-            "c" | "s" if !digits.is_empty() => {
+            "c" | "s" if !numbers.is_empty() => {
                 let mut angle = self.alg.num(0.0);
                 for n in numbers {
                     match joint(n) {
-                        Some(id) => angle = self.alg.add(&angle, &self.alg.symbol(id)),
+                        Some(id) => {
+                            let x = self.alg.symbol(id);
+                            self.alg
+                                .add_to(&mut angle, &x, 1.0)
+                                .map_err(|m| self.error_at(start, &m))?;
+                        }
                         None => {
                             return Err(self
                                 .error_at(start, &format!("joint variable {n} is not used here")))
