@@ -5,6 +5,7 @@
 //!             [--corpus DIR] [--crashes DIR] [--jobs J] [--max-nesting D]
 //! fwdkin-fuzz TARGET --seed S --index I      run (and save) one input again
 //! fwdkin-fuzz TARGET --replay FILE           run a saved input
+//! fwdkin-fuzz TARGET|all --write-seeds DIR    write the seeds to DIR/TARGET/
 //! ```
 //!
 //! Input `I` of a run depends only on the target, the seed `S`, the seed
@@ -17,10 +18,8 @@
 //! `--crashes DIR` (default `fuzz-crashes`; the first few of each kind of
 //! failure) and the exit status is 1. See docs/fuzzing.md.
 
-mod mutate;
-mod seeds;
-mod targets;
-
+use fwdkin_fuzz::targets::{self, Outcome, Target};
+use fwdkin_fuzz::{mutate, seeds};
 use std::collections::BTreeMap;
 use std::io::{BufRead, BufReader, Write};
 use std::panic::{self, AssertUnwindSafe};
@@ -29,7 +28,6 @@ use std::process::{Command, ExitCode, Stdio};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
-use targets::{Outcome, Target};
 
 /// An input slower than this (wall clock, `--slow SECONDS` to change) is
 /// reported: a parser must stay about linear.
@@ -53,6 +51,8 @@ struct Args {
     slow: Duration,
     index: Option<u64>,
     replay: Option<PathBuf>,
+    /// Write the seeds of each target into `DIR/TARGET/` and stop.
+    write_seeds: Option<PathBuf>,
     /// Worker mode: run inputs `from..inputs` in this process.
     worker: bool,
     from: u64,
@@ -60,7 +60,7 @@ struct Args {
 
 const USAGE: &str = "usage: fwdkin-fuzz urdf|mjcf|xacro|model-file|ets|expr|all \
 [--inputs N] [--seed S] [--corpus DIR] [--crashes DIR] [--jobs J] [--max-nesting D] \
-[--known FILE] [--slow SECONDS] [--index I] [--replay FILE]";
+[--known FILE] [--slow SECONDS] [--index I] [--replay FILE] [--write-seeds DIR]";
 
 /// The known failures of `path`: lines `TARGET<tab>text of the message`; `#` comments.
 fn read_known(path: &str) -> Result<Vec<(String, String)>, String> {
@@ -118,6 +118,7 @@ fn parse_args() -> Result<Args, String> {
         slow: Duration::from_secs(SLOW_SECONDS),
         index: None,
         replay: None,
+        write_seeds: None,
         worker: false,
         from: 0,
     };
@@ -140,6 +141,7 @@ fn parse_args() -> Result<Args, String> {
             "--slow" => args.slow = Duration::from_secs(number(&flag, &value)?),
             "--index" => args.index = Some(number(&flag, &value)?),
             "--replay" => args.replay = Some(value.into()),
+            "--write-seeds" => args.write_seeds = Some(value.into()),
             "--from" => args.from = number(&flag, &value)?,
             _ => return Err(format!("unknown option '{flag}'\n{USAGE}")),
         }
@@ -156,7 +158,21 @@ fn main() -> ExitCode {
         }
     };
     install_panic_hook();
-    let ok = if let Some(file) = &args.replay {
+    let ok = if let Some(dir) = &args.write_seeds {
+        args.targets.iter().all(|&t| {
+            let to = dir.join(t.name());
+            match seeds::write_seeds(t, args.corpus.as_deref(), &to) {
+                Ok(n) => {
+                    println!("{}: {n} seeds in {}", t.name(), to.display());
+                    true
+                }
+                Err(e) => {
+                    eprintln!("fwdkin-fuzz: {}: {e}", to.display());
+                    false
+                }
+            }
+        })
+    } else if let Some(file) = &args.replay {
         replay(&args, file)
     } else if let Some(index) = args.index {
         args.targets.iter().all(|&t| reproduce(&args, t, index))

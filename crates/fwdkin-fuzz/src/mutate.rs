@@ -19,64 +19,12 @@ fn below(rng: &mut Rng, n: usize) -> usize {
     (rng.next_u64() % n.max(1) as u64) as usize
 }
 
-/// Fragments shared by the XML formats.
-const XML: &[&str] = &[
-    "<",
-    ">",
-    "/>",
-    "</",
-    "\"",
-    "'",
-    "=",
-    " ",
-    "\n",
-    "&",
-    "&amp;",
-    "&#0;",
-    "&#x10FFFF;",
-    "&lt;",
-    "<!--",
-    "-->",
-    "<![CDATA[",
-    "]]>",
-    "<?xml version=\"1.0\"?>",
-    "<!DOCTYPE r>",
-    "<!ENTITY a \"aaaa\">",
-    "xmlns:x=\"u\"",
-    "é",
-    "\u{feff}",
-    "\u{0}",
-];
+/// Fragments shared by the XML formats (one list with the URDF test's, in
+/// crates/fwdkin/tests/data/fuzz).
+const XML: &[&str] = include!("../../fwdkin/tests/data/fuzz/xml_tokens.rs");
 
-/// URDF elements and attribute values.
-const URDF: &[&str] = &[
-    "<robot name=\"x\">",
-    "</robot>",
-    "<link name=\"a\"/>",
-    "<link name=\"base\"/>",
-    "<joint name=\"j\" type=\"fixed\">",
-    "<joint name=\"j\" type=\"revolute\">",
-    "</joint>",
-    "<parent link=\"",
-    "<child link=\"",
-    "<origin xyz=\"0 0 1\" rpy=\"0 0 0\"/>",
-    "<axis xyz=\"0 0 0\"/>",
-    "<axis xyz=\"1 0 0\"/>",
-    "<limit lower=\"1\" upper=\"-1\"/>",
-    "<limit lower=\"-1e308\" upper=\"1e308\" effort=\"1\" velocity=\"1\"/>",
-    "<mimic joint=\"j\" multiplier=\"1e200\" offset=\"0\"/>",
-    "type=\"planar\"",
-    "type=\"floating\"",
-    "type=\"continuous\"",
-    "type=\"prismatic\"",
-    "type=\"bogus\"",
-    "<visual><geometry><box size=\"1 1 1\"/></geometry></visual>",
-    "<inertial><mass value=\"1\"/></inertial>",
-    "<material name=\"m\"/>",
-    "package://p/m.stl",
-    "$(find p)",
-    "${x}",
-];
+/// URDF elements and attribute values (one list with the URDF test's).
+const URDF: &[&str] = include!("../../fwdkin/tests/data/fuzz/urdf_tokens.rs");
 
 /// MJCF elements and attributes.
 const MJCF: &[&str] = &[

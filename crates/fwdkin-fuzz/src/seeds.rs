@@ -170,6 +170,22 @@ pub fn seeds(target: Target, corpus: Option<&Path>) -> Vec<Seed> {
     out
 }
 
+/// Writes the seeds of `target` (and of `corpus`) into `dir`, one file
+/// each, named by their number and the target's extension: the starting
+/// corpus of a coverage-guided fuzzer. Returns how many were written.
+///
+/// # Errors
+/// When `dir` cannot be made or a file in it cannot be written.
+pub fn write_seeds(target: Target, corpus: Option<&Path>, dir: &Path) -> std::io::Result<usize> {
+    std::fs::create_dir_all(dir)?;
+    let seeds = seeds(target, corpus);
+    for (i, seed) in seeds.iter().enumerate() {
+        let file = dir.join(format!("seed-{i:04}.{}", target.extension()));
+        std::fs::write(file, &seed.text)?;
+    }
+    Ok(seeds.len())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -182,6 +198,25 @@ mod tests {
         }
         let ets = seeds(Target::Ets, None);
         assert!(ets.iter().any(|s| s.text.contains("Rz(q1)")), "{ets:?}");
+    }
+
+    #[test]
+    fn the_seeds_written_as_a_corpus_are_the_seeds() {
+        let dir = std::env::temp_dir().join(format!("fwdkin-fuzz-seeds-{}", std::process::id()));
+        let n = write_seeds(Target::Ets, None, &dir).unwrap();
+        let mut written: Vec<String> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| std::fs::read_to_string(e.unwrap().path()).unwrap())
+            .collect();
+        std::fs::remove_dir_all(&dir).unwrap();
+        let mut want: Vec<String> = seeds(Target::Ets, None)
+            .into_iter()
+            .map(|s| s.text)
+            .collect();
+        written.sort();
+        want.sort();
+        assert_eq!(n, want.len());
+        assert_eq!(written, want);
     }
 
     #[test]

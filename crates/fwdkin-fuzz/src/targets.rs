@@ -109,8 +109,12 @@ fn check_error(message: &str) -> Outcome {
     }
 }
 
-/// What loads computes finite poses at the neutral configuration (or an
-/// error), a batch equal to that, and exports to URDF that loads again.
+/// Random configurations (within the limits) tried besides the neutral one.
+const RANDOM_CONFIGURATIONS: usize = 3;
+
+/// What loads computes finite poses at the neutral configuration and at a
+/// few random ones within its limits (or an error of one line), a batch
+/// equal to the neutral one, and exports to URDF that loads again.
 fn check_model(model: &Model) -> Outcome {
     let q = model.neutral_q();
     let mut data = model.data();
@@ -128,6 +132,26 @@ fn check_model(model: &Model) -> Outcome {
     }
     if let Some(finding) = check_batch(model, &q, &data) {
         return finding;
+    }
+    // The same generator and stream for every input: a finding replays.
+    let mut rng = fwdkin::random::Rng::new(1);
+    let mut other = model.data();
+    for _ in 0..RANDOM_CONFIGURATIONS {
+        let q = fwdkin::random::random_configuration(model, &mut rng);
+        match model.forward_kinematics(&q, &mut other) {
+            Err(e) => {
+                if let finding @ Outcome::Finding(_) = check_error(&e.to_string()) {
+                    return finding;
+                }
+            }
+            Ok(()) => {
+                if let Some(i) = other.o_m_frame.iter().position(|p| !p.is_finite()) {
+                    return Outcome::Finding(format!(
+                        "frame {i} has a non-finite pose at q = {q:?} without an error"
+                    ));
+                }
+            }
+        }
     }
     // What loads can be written out and read again. The export may turn
     // variables into mimics (an MJCF joint equality becomes a URDF <mimic>),

@@ -8,56 +8,18 @@ use fwdkin::frontend::urdf;
 
 use support::Rng;
 
-/// Fragments that hit the parser's and the checker's corners.
-const TOKENS: &[&str] = &[
-    "<",
-    ">",
-    "/>",
-    "</",
-    "\"",
-    "'",
-    "=",
-    " ",
-    "\n",
-    "&",
-    "&amp;",
-    "&#0;",
-    "&#x10FFFF;",
-    "<!--",
-    "-->",
-    "<![CDATA[",
-    "]]>",
-    "<?xml?>",
-    "<!DOCTYPE r>",
-    "nan",
-    "inf",
-    "-0",
-    "1e999",
-    "1e-08",
-    ".649",
-    "+0.5",
-    "0 0 0",
-    "${x}",
-    "$(find p)",
-    "<xacro:if>",
-    "<link name=\"a\"/>",
-    "<link name=\"base\"/>",
-    "<joint name=\"j\" type=\"fixed\">",
-    "</joint>",
-    "<mimic joint=\"",
-    "type=\"planar\"",
-    "type=\"floating\"",
-    "type=\"bogus\"",
-    "<axis xyz=\"0 0 0\"/>",
-    "<limit lower=\"1\" upper=\"-1\"/>",
-    "<parent link=\"",
-    "<child link=\"",
-    "é",
-    "\u{feff}",
-    "\u{0}",
-    "<robot name=\"x\">",
-    "</robot>",
-];
+/// Fragments that hit the parser's and the checker's corners: the XML and
+/// URDF dictionaries of the mutation fuzzer (crates/fwdkin-fuzz), one file each.
+const XML_TOKENS: &[&str] = include!("data/fuzz/xml_tokens.rs");
+const URDF_TOKENS: &[&str] = include!("data/fuzz/urdf_tokens.rs");
+
+/// Token `i` of the two dictionaries, one after the other.
+fn token(i: usize) -> &'static str {
+    XML_TOKENS
+        .get(i)
+        .copied()
+        .unwrap_or_else(|| URDF_TOKENS[i - XML_TOKENS.len()])
+}
 
 fn mutate(rng: &mut Rng, src: &[u8]) -> Vec<u8> {
     let mut v = src.to_vec();
@@ -72,7 +34,7 @@ fn mutate(rng: &mut Rng, src: &[u8]) -> Vec<u8> {
             }
             2 => {
                 let at = rng.below(n + 1);
-                let t = TOKENS[rng.below(TOKENS.len())].as_bytes();
+                let t = token(rng.below(XML_TOKENS.len() + URDF_TOKENS.len())).as_bytes();
                 v.splice(at..at, t.iter().copied());
             }
             3 => {

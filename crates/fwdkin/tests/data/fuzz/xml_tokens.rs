@@ -1,0 +1,31 @@
+// Fragments of XML markup that hit the parsers' corners: the dictionary shared
+// by the mutation fuzzer (crates/fwdkin-fuzz/src/mutate.rs, for URDF, MJCF and
+// xacro) and crates/fwdkin/tests/urdf_fuzz.rs, which both `include!` this file.
+&[
+    "<",
+    ">",
+    "/>",
+    "</",
+    "\"",
+    "'",
+    "=",
+    " ",
+    "\n",
+    "&",
+    "&amp;",
+    "&#0;",
+    "&#x10FFFF;",
+    "&lt;",
+    "<!--",
+    "-->",
+    "<![CDATA[",
+    "]]>",
+    "<?xml?>",
+    "<?xml version=\"1.0\"?>",
+    "<!DOCTYPE r>",
+    "<!ENTITY a \"aaaa\">",
+    "xmlns:x=\"u\"",
+    "é",
+    "\u{feff}",
+    "\u{0}",
+]
