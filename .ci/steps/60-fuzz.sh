@@ -5,6 +5,8 @@
 # but do not fail the step; any other panic, abort, finding or input slower than 20 s does, and the
 # input is left under $CRASHES with the seed and index to reproduce it (docs/fuzzing.md).
 # The property tests (crates/fwdkin/tests/properties.rs) run in `cargo test`.
+# The coverage-guided targets (fuzz/, cargo-fuzz) are not run here: installing cargo-fuzz from
+# crates.io and building the instrumented targets take minutes, not seconds (docs/fuzzing.md).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 cargo build --release -p fwdkin-fuzz

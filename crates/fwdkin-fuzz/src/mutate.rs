@@ -229,8 +229,8 @@ const HUGE_NUMBERS: &[&str] = &[
     "١",
 ];
 
-/// The dictionary of a target.
-fn dictionary(target: Target) -> Vec<&'static str> {
+/// The dictionary of a target: the tokens the mutations insert.
+pub fn dictionary(target: Target) -> Vec<&'static str> {
     let own: &[&str] = match target {
         Target::Urdf => URDF,
         Target::Mjcf => MJCF,
@@ -250,6 +250,28 @@ fn dictionary(target: Target) -> Vec<&'static str> {
         _ => {}
     }
     d
+}
+
+/// The dictionary of `target` in libFuzzer's format (`-dict=FILE`): one
+/// quoted token a line, `\\`, `\"` and bytes outside printable ASCII
+/// escaped as `\xNN`.
+pub fn libfuzzer_dictionary(target: Target) -> String {
+    let mut out = String::new();
+    for token in dictionary(target) {
+        out.push('"');
+        for &b in token.as_bytes() {
+            match b {
+                b'"' | b'\\' => {
+                    out.push('\\');
+                    out.push(b as char);
+                }
+                b' '..=b'~' => out.push(b as char),
+                _ => out.push_str(&format!("\\x{b:02X}")),
+            }
+        }
+        out.push_str("\"\n");
+    }
+    out
 }
 
 /// The opening and closing text of one level of nesting in the target's syntax.
@@ -425,6 +447,24 @@ mod tests {
                 text: t.into(),
             })
             .to_vec()
+    }
+
+    #[test]
+    fn the_libfuzzer_dictionary_escapes_quotes_and_bytes_outside_ascii() {
+        let d = libfuzzer_dictionary(Target::Urdf);
+        assert_eq!(d.lines().count(), dictionary(Target::Urdf).len());
+        // `<robot name="x">`, `é` (C3 A9 in UTF-8), a newline, NUL.
+        for line in [
+            r#""<robot name=\"x\">""#,
+            r#""\xC3\xA9""#,
+            r#""\x0A""#,
+            r#""\x00""#,
+        ] {
+            assert!(d.lines().any(|l| l == line), "{line} not in\n{d}");
+        }
+        assert!(d
+            .lines()
+            .all(|l| l.len() >= 2 && l.starts_with('"') && l.ends_with('"')));
     }
 
     #[test]

@@ -172,7 +172,8 @@ pub fn seeds(target: Target, corpus: Option<&Path>) -> Vec<Seed> {
 
 /// Writes the seeds of `target` (and of `corpus`) into `dir`, one file
 /// each, named by their number and the target's extension: the starting
-/// corpus of a coverage-guided fuzzer. Returns how many were written.
+/// corpus of a coverage-guided fuzzer; and the target's dictionary beside it
+/// as `dir.dict` in libFuzzer's format. Returns how many seeds were written.
 ///
 /// # Errors
 /// When `dir` cannot be made or a file in it cannot be written.
@@ -183,6 +184,10 @@ pub fn write_seeds(target: Target, corpus: Option<&Path>, dir: &Path) -> std::io
         let file = dir.join(format!("seed-{i:04}.{}", target.extension()));
         std::fs::write(file, &seed.text)?;
     }
+    std::fs::write(
+        dir.with_extension("dict"),
+        crate::mutate::libfuzzer_dictionary(target),
+    )?;
     Ok(seeds.len())
 }
 
@@ -209,6 +214,9 @@ mod tests {
             .map(|e| std::fs::read_to_string(e.unwrap().path()).unwrap())
             .collect();
         std::fs::remove_dir_all(&dir).unwrap();
+        let dict = std::fs::read_to_string(dir.with_extension("dict")).unwrap();
+        std::fs::remove_file(dir.with_extension("dict")).unwrap();
+        assert!(dict.contains("\"Rz(q1)\""), "{dict}");
         let mut want: Vec<String> = seeds(Target::Ets, None)
             .into_iter()
             .map(|s| s.text)

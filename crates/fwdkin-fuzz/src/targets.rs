@@ -98,6 +98,38 @@ pub fn run(target: Target, input: &str, seed_path: &str) -> Outcome {
     }
 }
 
+/// Where a coverage-guided fuzzer's xacro inputs are taken to come from: a
+/// xacro package of the test data, so `<xacro:include>` of its files and
+/// `$(find demo_description)` resolve.
+pub const XACRO_SEED_PATH: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../fwdkin/tests/data/xacro/demo_description/urdf/fuzz.xacro"
+);
+
+/// One input of a coverage-guided fuzzer (the cargo-fuzz targets of the
+/// repository's `fuzz/` folder): `bytes` read as text (invalid UTF-8
+/// replaced, as the mutation fuzzer's inputs are) and [`run`]; a finding
+/// panics with its message, so the fuzzer records the input as a crash.
+///
+/// # Panics
+/// When the input breaks the contract (a [`Outcome::Finding`]), and when
+/// the parser itself panics.
+///
+/// ```
+/// fwdkin_fuzz::targets::fuzz_one(fwdkin_fuzz::targets::Target::Expr, b"l1 * (2 + pi)");
+/// ```
+pub fn fuzz_one(target: Target, bytes: &[u8]) {
+    let input = String::from_utf8_lossy(bytes);
+    let seed_path = if target == Target::Xacro {
+        XACRO_SEED_PATH
+    } else {
+        ""
+    };
+    if let Outcome::Finding(finding) = run(target, &input, seed_path) {
+        panic!("finding ({}): {finding}", target.name());
+    }
+}
+
 /// An error message must be one non-empty line.
 fn check_error(message: &str) -> Outcome {
     if message.trim().is_empty() {
@@ -270,6 +302,23 @@ mod tests {
         for t in Target::ALL {
             assert_eq!(Target::from_name(t.name()), Some(t));
         }
+    }
+
+    #[test]
+    fn a_coverage_guided_xacro_input_resolves_its_includes_from_the_demo_package() {
+        let path = format!(
+            "{}/../fwdkin/tests/data/xacro/demo_description/urdf/demo.urdf.xacro",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        let demo = std::fs::read_to_string(path).unwrap();
+        // Its `arm_macro.xacro` and `$(dirname)/common.xacro` are found there…
+        assert_eq!(run(Target::Xacro, &demo, XACRO_SEED_PATH), Outcome::Loaded);
+        // …and not from another folder.
+        assert_eq!(
+            run(Target::Xacro, &demo, "/nonexistent/x.xacro"),
+            Outcome::Rejected
+        );
+        fuzz_one(Target::Xacro, demo.as_bytes());
     }
 
     /// A crash file of `crashes/` (the fuzzer's reproducers, kept as
