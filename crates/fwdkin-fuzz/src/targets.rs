@@ -359,6 +359,22 @@ mod tests {
         assert_eq!(run(Target::Expr, &input, ""), Outcome::Rejected);
     }
 
+    /// Found by the coverage-guided `expr` target (a libFuzzer timeout): 951
+    /// bytes of juxtaposed sums, powers and `s21`s that `SymbolicFk::parse`
+    /// expands for about 15 s of CPU (release build) before answering.
+    #[test]
+    #[ignore = "needs SymbolicFk::parse's work budget (branch symbolic, commit 963ff6d): \
+                un-ignore when it is merged; before that the parse takes 15 s of CPU in a release build"]
+    fn symbolic_parse_of_a_short_product_of_sums_is_refused_within_its_work_budget() {
+        let input = crash("symbolic_parse_slow_products_of_sums.txt");
+        assert_eq!(run(Target::Expr, &input, ""), Outcome::Rejected);
+        let fk = fwdkin::builtin::load("planar2r")
+            .and_then(|m| fwdkin::symbolic::forward_kinematics(&m, "tool", &Default::default()))
+            .unwrap();
+        let e = fk.parse(&input).unwrap_err().to_string();
+        assert!(e.contains("expands to too many terms"), "{e}");
+    }
+
     #[test]
     fn xacro_deeply_nested_elements_are_an_error_not_a_stack_overflow() {
         refused_on_one_line(Target::Xacro, "xacro_deeply_nested_elements.xacro");
