@@ -19,64 +19,12 @@ fn below(rng: &mut Rng, n: usize) -> usize {
     (rng.next_u64() % n.max(1) as u64) as usize
 }
 
-/// Fragments shared by the XML formats.
-const XML: &[&str] = &[
-    "<",
-    ">",
-    "/>",
-    "</",
-    "\"",
-    "'",
-    "=",
-    " ",
-    "\n",
-    "&",
-    "&amp;",
-    "&#0;",
-    "&#x10FFFF;",
-    "&lt;",
-    "<!--",
-    "-->",
-    "<![CDATA[",
-    "]]>",
-    "<?xml version=\"1.0\"?>",
-    "<!DOCTYPE r>",
-    "<!ENTITY a \"aaaa\">",
-    "xmlns:x=\"u\"",
-    "é",
-    "\u{feff}",
-    "\u{0}",
-];
+/// Fragments shared by the XML formats (one list with the URDF test's, in
+/// crates/fwdkin/tests/data/fuzz).
+const XML: &[&str] = include!("../../fwdkin/tests/data/fuzz/xml_tokens.rs");
 
-/// URDF elements and attribute values.
-const URDF: &[&str] = &[
-    "<robot name=\"x\">",
-    "</robot>",
-    "<link name=\"a\"/>",
-    "<link name=\"base\"/>",
-    "<joint name=\"j\" type=\"fixed\">",
-    "<joint name=\"j\" type=\"revolute\">",
-    "</joint>",
-    "<parent link=\"",
-    "<child link=\"",
-    "<origin xyz=\"0 0 1\" rpy=\"0 0 0\"/>",
-    "<axis xyz=\"0 0 0\"/>",
-    "<axis xyz=\"1 0 0\"/>",
-    "<limit lower=\"1\" upper=\"-1\"/>",
-    "<limit lower=\"-1e308\" upper=\"1e308\" effort=\"1\" velocity=\"1\"/>",
-    "<mimic joint=\"j\" multiplier=\"1e200\" offset=\"0\"/>",
-    "type=\"planar\"",
-    "type=\"floating\"",
-    "type=\"continuous\"",
-    "type=\"prismatic\"",
-    "type=\"bogus\"",
-    "<visual><geometry><box size=\"1 1 1\"/></geometry></visual>",
-    "<inertial><mass value=\"1\"/></inertial>",
-    "<material name=\"m\"/>",
-    "package://p/m.stl",
-    "$(find p)",
-    "${x}",
-];
+/// URDF elements and attribute values (one list with the URDF test's).
+const URDF: &[&str] = include!("../../fwdkin/tests/data/fuzz/urdf_tokens.rs");
 
 /// MJCF elements and attributes.
 const MJCF: &[&str] = &[
@@ -281,8 +229,8 @@ const HUGE_NUMBERS: &[&str] = &[
     "١",
 ];
 
-/// The dictionary of a target.
-fn dictionary(target: Target) -> Vec<&'static str> {
+/// The dictionary of a target: the tokens the mutations insert.
+pub fn dictionary(target: Target) -> Vec<&'static str> {
     let own: &[&str] = match target {
         Target::Urdf => URDF,
         Target::Mjcf => MJCF,
@@ -302,6 +250,28 @@ fn dictionary(target: Target) -> Vec<&'static str> {
         _ => {}
     }
     d
+}
+
+/// The dictionary of `target` in libFuzzer's format (`-dict=FILE`): one
+/// quoted token a line, `\\`, `\"` and bytes outside printable ASCII
+/// escaped as `\xNN`.
+pub fn libfuzzer_dictionary(target: Target) -> String {
+    let mut out = String::new();
+    for token in dictionary(target) {
+        out.push('"');
+        for &b in token.as_bytes() {
+            match b {
+                b'"' | b'\\' => {
+                    out.push('\\');
+                    out.push(b as char);
+                }
+                b' '..=b'~' => out.push(b as char),
+                _ => out.push_str(&format!("\\x{b:02X}")),
+            }
+        }
+        out.push_str("\"\n");
+    }
+    out
 }
 
 /// The opening and closing text of one level of nesting in the target's syntax.
@@ -477,6 +447,24 @@ mod tests {
                 text: t.into(),
             })
             .to_vec()
+    }
+
+    #[test]
+    fn the_libfuzzer_dictionary_escapes_quotes_and_bytes_outside_ascii() {
+        let d = libfuzzer_dictionary(Target::Urdf);
+        assert_eq!(d.lines().count(), dictionary(Target::Urdf).len());
+        // `<robot name="x">`, `é` (C3 A9 in UTF-8), a newline, NUL.
+        for line in [
+            r#""<robot name=\"x\">""#,
+            r#""\xC3\xA9""#,
+            r#""\x0A""#,
+            r#""\x00""#,
+        ] {
+            assert!(d.lines().any(|l| l == line), "{line} not in\n{d}");
+        }
+        assert!(d
+            .lines()
+            .all(|l| l.len() >= 2 && l.starts_with('"') && l.ends_with('"')));
     }
 
     #[test]

@@ -98,6 +98,38 @@ pub fn run(target: Target, input: &str, seed_path: &str) -> Outcome {
     }
 }
 
+/// Where a coverage-guided fuzzer's xacro inputs are taken to come from: a
+/// xacro package of the test data, so `<xacro:include>` of its files and
+/// `$(find demo_description)` resolve.
+pub const XACRO_SEED_PATH: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../fwdkin/tests/data/xacro/demo_description/urdf/fuzz.xacro"
+);
+
+/// One input of a coverage-guided fuzzer (the cargo-fuzz targets of the
+/// repository's `fuzz/` folder): `bytes` read as text (invalid UTF-8
+/// replaced, as the mutation fuzzer's inputs are) and [`run`]; a finding
+/// panics with its message, so the fuzzer records the input as a crash.
+///
+/// # Panics
+/// When the input breaks the contract (a [`Outcome::Finding`]), and when
+/// the parser itself panics.
+///
+/// ```
+/// fwdkin_fuzz::targets::fuzz_one(fwdkin_fuzz::targets::Target::Expr, b"l1 * (2 + pi)");
+/// ```
+pub fn fuzz_one(target: Target, bytes: &[u8]) {
+    let input = String::from_utf8_lossy(bytes);
+    let seed_path = if target == Target::Xacro {
+        XACRO_SEED_PATH
+    } else {
+        ""
+    };
+    if let Outcome::Finding(finding) = run(target, &input, seed_path) {
+        panic!("finding ({}): {finding}", target.name());
+    }
+}
+
 /// An error message must be one non-empty line.
 fn check_error(message: &str) -> Outcome {
     if message.trim().is_empty() {
@@ -109,8 +141,12 @@ fn check_error(message: &str) -> Outcome {
     }
 }
 
-/// What loads computes finite poses at the neutral configuration (or an
-/// error), a batch equal to that, and exports to URDF that loads again.
+/// Random configurations (within the limits) tried besides the neutral one.
+const RANDOM_CONFIGURATIONS: usize = 3;
+
+/// What loads computes finite poses at the neutral configuration and at a
+/// few random ones within its limits (or an error of one line), a batch
+/// equal to the neutral one, and exports to URDF that loads again.
 fn check_model(model: &Model) -> Outcome {
     let q = model.neutral_q();
     let mut data = model.data();
@@ -128,6 +164,26 @@ fn check_model(model: &Model) -> Outcome {
     }
     if let Some(finding) = check_batch(model, &q, &data) {
         return finding;
+    }
+    // The same generator and stream for every input: a finding replays.
+    let mut rng = fwdkin::random::Rng::new(1);
+    let mut other = model.data();
+    for _ in 0..RANDOM_CONFIGURATIONS {
+        let q = fwdkin::random::random_configuration(model, &mut rng);
+        match model.forward_kinematics(&q, &mut other) {
+            Err(e) => {
+                if let finding @ Outcome::Finding(_) = check_error(&e.to_string()) {
+                    return finding;
+                }
+            }
+            Ok(()) => {
+                if let Some(i) = other.o_m_frame.iter().position(|p| !p.is_finite()) {
+                    return Outcome::Finding(format!(
+                        "frame {i} has a non-finite pose at q = {q:?} without an error"
+                    ));
+                }
+            }
+        }
     }
     // What loads can be written out and read again. The export may turn
     // variables into mimics (an MJCF joint equality becomes a URDF <mimic>),
@@ -248,6 +304,23 @@ mod tests {
         }
     }
 
+    #[test]
+    fn a_coverage_guided_xacro_input_resolves_its_includes_from_the_demo_package() {
+        let path = format!(
+            "{}/../fwdkin/tests/data/xacro/demo_description/urdf/demo.urdf.xacro",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        let demo = std::fs::read_to_string(path).unwrap();
+        // Its `arm_macro.xacro` and `$(dirname)/common.xacro` are found there…
+        assert_eq!(run(Target::Xacro, &demo, XACRO_SEED_PATH), Outcome::Loaded);
+        // …and not from another folder.
+        assert_eq!(
+            run(Target::Xacro, &demo, "/nonexistent/x.xacro"),
+            Outcome::Rejected
+        );
+        fuzz_one(Target::Xacro, demo.as_bytes());
+    }
+
     /// A crash file of `crashes/` (the fuzzer's reproducers, kept as
     /// regression inputs once their bug is fixed).
     fn crash(name: &str) -> String {
@@ -284,6 +357,22 @@ mod tests {
     fn symbolic_parse_error_with_a_newline_in_the_token_is_one_line() {
         let input = crash("symbolic_parse_error_message_with_newline.txt");
         assert_eq!(run(Target::Expr, &input, ""), Outcome::Rejected);
+    }
+
+    /// Found by the coverage-guided `expr` target (a libFuzzer timeout): 951
+    /// bytes of juxtaposed sums, powers and `s21`s that `SymbolicFk::parse`
+    /// expands for about 15 s of CPU (release build) before answering.
+    #[test]
+    #[ignore = "needs SymbolicFk::parse's work budget (branch symbolic, commit 963ff6d): \
+                un-ignore when it is merged; before that the parse takes 15 s of CPU in a release build"]
+    fn symbolic_parse_of_a_short_product_of_sums_is_refused_within_its_work_budget() {
+        let input = crash("symbolic_parse_slow_products_of_sums.txt");
+        assert_eq!(run(Target::Expr, &input, ""), Outcome::Rejected);
+        let fk = fwdkin::builtin::load("planar2r")
+            .and_then(|m| fwdkin::symbolic::forward_kinematics(&m, "tool", &Default::default()))
+            .unwrap();
+        let e = fk.parse(&input).unwrap_err().to_string();
+        assert!(e.contains("expands to too many terms"), "{e}");
     }
 
     #[test]
