@@ -1,13 +1,8 @@
 //! `fwdkin bench`: the JSON keys scripts read, and its errors.
 
-use std::process::Command;
+mod support;
 
-fn fwdkin(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_fwdkin"))
-        .args(args)
-        .output()
-        .unwrap()
-}
+use support::{fwdkin, SHORT_BENCH};
 
 #[test]
 fn bench_json_has_the_documented_keys() {
@@ -60,16 +55,7 @@ fn bench_json_has_the_documented_keys() {
 
 #[test]
 fn bench_text_names_each_measurement() {
-    let out = fwdkin(&[
-        "bench",
-        "builtin:planar2r",
-        "--configs",
-        "9",
-        "--reps",
-        "1",
-        "--threads",
-        "1",
-    ]);
+    let out = fwdkin(&SHORT_BENCH);
     assert!(
         out.status.success(),
         "{}",

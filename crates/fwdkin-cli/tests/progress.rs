@@ -4,19 +4,7 @@
 
 mod support;
 
-use support::{fwdkin, ok, tmp_dir};
-
-/// A short `bench` run (nine configurations, one repetition, one thread).
-const BENCH: [&str; 8] = [
-    "bench",
-    "builtin:planar2r",
-    "--configs",
-    "9",
-    "--reps",
-    "1",
-    "--threads",
-    "1",
-];
+use support::{fwdkin, ok, tmp_dir, SHORT_BENCH};
 
 #[test]
 fn no_progress_bytes_reach_a_stderr_that_is_not_a_terminal() {
@@ -29,7 +17,7 @@ fn no_progress_bytes_reach_a_stderr_that_is_not_a_terminal() {
     for quiet in [false, true] {
         let mut runs: Vec<Vec<&str>> = vec![
             vec!["fk", "builtin:puma560", "--q-file", qs, "--format", "json"],
-            BENCH.to_vec(),
+            SHORT_BENCH.to_vec(),
             vec!["workspace", "builtin:planar2r", "--samples", "20000"],
         ];
         for args in &mut runs {
@@ -55,7 +43,7 @@ fn no_progress_bytes_reach_a_stderr_that_is_not_a_terminal() {
 
 #[test]
 fn bench_json_keeps_its_keys_in_order() {
-    let out = ok(fwdkin(&[&BENCH[..], &["--format", "json"]].concat()));
+    let out = ok(fwdkin(&[&SHORT_BENCH[..], &["--format", "json"]].concat()));
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     let keys: Vec<&str> = v.as_object().unwrap().keys().map(|k| k.as_str()).collect();
     assert_eq!(

@@ -225,3 +225,46 @@ fn a_site_whose_placement_overflows_is_located_at_the_site() {
         "t.xml:4:1: frame 'far': its placement puts it out of the range of f64"
     );
 }
+
+#[test]
+fn check_goes_on_past_bad_compiler_default_asset_and_keyframe_elements() {
+    let xml = [
+        "<mujoco>",
+        "<compiler angle=\"gradian\" eulerseq=\"xyq\"/>",
+        "<default><default class=\"c\"/><default class=\"c\"/></default>",
+        "<asset><material name=\"m\" rgba=\"1 0 0\"/><mesh file=\"a.stl\" scale=\"1 nan 1\"/></asset>",
+        "<worldbody>",
+        "<body name=\"a\"><joint name=\"j\" axis=\"0 0 0\"/></body>",
+        "<body name=\"b\"><joint name=\"k\" type=\"twist\"/></body>",
+        "</worldbody>",
+        "<keyframe><key name=\"home\" qpos=\"1 2 3\"/></keyframe>",
+        "</mujoco>",
+    ]
+    .join("\n");
+    let problems = mjcf::check_str(&xml, Some("t.xml"));
+    let got: Vec<String> = problems
+        .iter()
+        .map(|p| p.to_string())
+        .filter(|p| p.contains(": error: "))
+        .collect();
+    // Where each problem is: (line, the token it points at, a part of its message).
+    let expected = [
+        (2, "gradian", "angle: 'gradian' is neither 'degree' nor 'radian'"),
+        (2, "xyq", "eulerseq: 'xyq' is not three of x, y, z"),
+        (3, "<default class=\"c\"/></default>", "duplicate default class 'c'"),
+        (4, "1 0 0", "rgba needs 4 numbers, got 3"),
+        (4, "nan", "'nan'"),
+        (6, "0 0 0", "zero axis"),
+        (7, "twist", "twist"),
+        (9, "1 2 3", "qpos has 3 numbers"),
+    ];
+    assert_eq!(got.len(), expected.len(), "{got:#?}");
+    for ((line, token, part), p) in expected.iter().zip(&got) {
+        let text = xml.lines().nth(line - 1).unwrap();
+        let col = text.find(token).unwrap() + 1;
+        assert!(
+            p.starts_with(&format!("t.xml:{line}:{col}: error: ")) && p.contains(part),
+            "expected {line}:{col} '{part}', got {p}"
+        );
+    }
+}

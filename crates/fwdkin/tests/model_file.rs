@@ -891,3 +891,29 @@ fn check_of_a_model_file_lists_every_bad_frame() {
         )
     );
 }
+
+#[test]
+fn check_goes_on_past_an_ets_string_that_does_not_parse() {
+    let text = "ets = \"Rz(q1) Tq(0.5)\"\nlimits = [[1, -1]]\n[[frames]]\nname = \"cam\"\nparent = \"link1\"\nxyz = [0, nan, 0]\n";
+    let problems = fwdkin::frontend::model_file::check_str(text, "bad.toml");
+    let lines: Vec<String> = problems.iter().map(|p| p.to_string()).collect();
+    assert_eq!(lines.len(), 3, "{lines:#?}");
+    assert!(
+        lines[0].starts_with(&format!("{}: error: in ETS string: ", at(text, "Tq"))),
+        "{lines:#?}"
+    );
+    assert_eq!(
+        lines[1],
+        format!(
+            "{}: error: limits [1, -1]: the lower limit exceeds the upper",
+            at(text, "[1, -1]")
+        )
+    );
+    assert!(
+        lines[2].starts_with(&format!("{}: error: ", at(text, "nan"))),
+        "{lines:#?}"
+    );
+    // Loading still stops at the string, and counts the rest.
+    let e = load_str(text, "bad.toml").unwrap_err().to_string();
+    assert!(e.ends_with("(and 2 more errors: `fwdkin check` lists them all)"), "{e}");
+}

@@ -9,6 +9,19 @@ use std::io::Write;
 use std::path::PathBuf;
 use std::process::{Command, Output, Stdio};
 
+/// A short `bench` run (nine configurations, one repetition, one thread),
+/// shared by the tests of `bench` and of progress displays.
+pub const SHORT_BENCH: [&str; 8] = [
+    "bench",
+    "builtin:planar2r",
+    "--configs",
+    "9",
+    "--reps",
+    "1",
+    "--threads",
+    "1",
+];
+
 /// Runs the built binary.
 pub fn fwdkin(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_fwdkin"))

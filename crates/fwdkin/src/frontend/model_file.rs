@@ -836,6 +836,7 @@ impl<'a> Cx<'a> {
                 .unwrap_or_else(|| "model".into()),
         };
         let mut unbound = Vec::new();
+        let mut ets_failed = false;
         let base = self.place(&spec.base, &mut unbound);
         let base = self.or(base, ConstTransform::identity())?;
         let tool = self.place(&spec.tool, &mut unbound);
@@ -880,12 +881,25 @@ impl<'a> Cx<'a> {
         } else {
             let ets = spec.ets.as_ref().expect("one description is given");
             let text = ets.get_ref();
-            let terms = crate::frontend::ets::parse(text).map_err(|(at, m)| {
-                self.error(
-                    self.inside_string(&ets.span(), text, at),
-                    format!("in ETS string: {m}"),
-                )
-            })?;
+            // In check mode a string that does not parse is reported, an
+            // empty chain stands in, and the rest of the file is checked
+            // (limits one by one; frames but not their parents).
+            let terms = match crate::frontend::ets::parse(text) {
+                Ok(t) => t,
+                Err((at, m)) => {
+                    self.report(self.error(
+                        self.inside_string(&ets.span(), text, at),
+                        format!("in ETS string: {m}"),
+                    ))?;
+                    ets_failed = true;
+                    for l in spec.limits.iter().flat_map(|l| l.get_ref()) {
+                        if let Err(e) = self.limits(l) {
+                            self.report(e)?;
+                        }
+                    }
+                    Vec::new()
+                }
+            };
             let mut c = EtsChain {
                 name,
                 terms,
@@ -920,13 +934,13 @@ impl<'a> Cx<'a> {
                     limits: limit_spans.get(k).cloned(),
                 });
             }
-            if let Some(l) = &spec.limits {
+            if let (Some(l), false) = (&spec.limits, ets_failed) {
                 let limits = self.limits_list(l, c.joint_count(), "the ets string");
                 c.limits = self.or(limits.map(Some), None)?;
             }
             self.built(|r| c.to_model_reporting(r), &places)
         }?;
-        let mut model = self.add_frames(model, &spec, &mut unbound)?;
+        let mut model = self.add_frames(model, &spec, &mut unbound, ets_failed)?;
         for u in unbound {
             if !model.unbound.contains(&u) {
                 model.unbound.push(u);
@@ -1247,8 +1261,11 @@ impl<'a> Cx<'a> {
         mut model: Model,
         spec: &FileSpec,
         unbound: &mut Vec<String>,
+        parents_unknown: bool,
     ) -> Result<Model> {
-        // In check mode a frame with an error is reported and left out.
+        // In check mode a frame with an error is reported and left out;
+        // with `parents_unknown` (a stand-in description) a missing parent
+        // is no error of the frame's.
         for f in spec.frames.iter().flatten() {
             let s = f.get_ref();
             let placement = match self.placement(&s.xyz, &s.rpy, &s.matrix, unbound) {
@@ -1292,17 +1309,23 @@ impl<'a> Cx<'a> {
                     _ => model = m,
                 },
                 Err(e) => {
-                    let at = match &e {
+                    let parent_missing = matches!(
+                        &e,
                         Error::Model { error, .. }
                             if matches!(
                                 **error,
                                 crate::error::ModelError::UnknownFrameParent { .. }
                                     | crate::error::ModelError::UnknownFrameLink { .. }
-                            ) =>
-                        {
-                            s.parent.span()
-                        }
-                        _ => f.span(),
+                            )
+                    );
+                    if let (true, true, Some(m)) = (parent_missing, parents_unknown, &keep) {
+                        model = m.clone();
+                        continue;
+                    }
+                    let at = if parent_missing {
+                        s.parent.span()
+                    } else {
+                        f.span()
                     };
                     let e = self.located(at, e);
                     match keep {

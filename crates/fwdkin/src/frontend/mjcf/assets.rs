@@ -27,8 +27,13 @@ pub(super) fn read(files: &Files, root: &El, c: &Compiler) -> Result<Assets> {
                     .map(|s| s.to_string_lossy().into_owned())
                     .unwrap_or_default(),
             };
-            let scale = match m.attr("scale") {
-                Some(a) => fixed::<3>(files, a, "<mesh>")?,
+            // In check mode a bad scale is reported and 1 stands in.
+            let scale = match m.attr("scale").map(|a| fixed::<3>(files, a, "<mesh>")) {
+                Some(Ok(s)) => s,
+                Some(Err(e)) => {
+                    files.report(e)?;
+                    [1.0; 3]
+                }
                 None => [1.0; 3],
             };
             let path = if Path::new(&file.value).is_absolute() {
@@ -40,7 +45,13 @@ pub(super) fn read(files: &Files, root: &El, c: &Compiler) -> Result<Assets> {
         }
         for m in asset.children_named("material") {
             if let (Some(n), Some(rgba)) = (m.attr("name"), m.attr("rgba")) {
-                materials.insert(n.value.clone(), fixed::<4>(files, rgba, "<material>")?);
+                // In check mode a material with a bad colour is reported and skipped.
+                match fixed::<4>(files, rgba, "<material>") {
+                    Ok(c) => {
+                        materials.insert(n.value.clone(), c);
+                    }
+                    Err(e) => files.report(e)?,
+                }
             }
         }
     }

@@ -31,6 +31,7 @@ impl Default for Compiler {
 }
 
 /// Reads every `<compiler>` child of the root (later ones override earlier attributes, as in MuJoCo).
+/// In check mode a bad attribute is reported and the setting keeps its previous value.
 pub(super) fn read(files: &Files, root: &El) -> Result<Compiler> {
     let mut c = Compiler::default();
     let mut assetdir = None;
@@ -38,31 +39,36 @@ pub(super) fn read(files: &Files, root: &El) -> Result<Compiler> {
         for a in &el.attrs {
             match a.name.as_str() {
                 "angle" => {
-                    c.angle_to_rad = match a.value.trim() {
-                        "degree" => std::f64::consts::PI / 180.0,
-                        "radian" => 1.0,
-                        v => {
-                            return Err(files.error(
-                                a.at,
-                                format!("<compiler> angle: '{v}' is neither 'degree' nor 'radian'"),
-                            ))
-                        }
+                    // In check mode a bad value is reported and the
+                    // setting keeps its value so far.
+                    match a.value.trim() {
+                        "degree" => c.angle_to_rad = std::f64::consts::PI / 180.0,
+                        "radian" => c.angle_to_rad = 1.0,
+                        v => files.report(files.error(
+                            a.at,
+                            format!("<compiler> angle: '{v}' is neither 'degree' nor 'radian'"),
+                        ))?,
                     }
                 }
                 "eulerseq" => {
                     let v = a.value.trim().as_bytes();
-                    if v.len() != 3 || !v.iter().all(|b| b"xyzXYZ".contains(b)) {
-                        return Err(files.error(
+                    match v {
+                        [x, y, z] if v.iter().all(|b| b"xyzXYZ".contains(b)) => {
+                            c.eulerseq = [*x, *y, *z]
+                        }
+                        _ => files.report(files.error(
                             a.at,
                             format!(
                                 "<compiler> eulerseq: '{}' is not three of x, y, z, X, Y, Z",
                                 a.value
                             ),
-                        ));
+                        ))?,
                     }
-                    c.eulerseq = [v[0], v[1], v[2]];
                 }
-                "autolimits" => c.autolimits = boolean(files, a, "<compiler>")?,
+                "autolimits" => match boolean(files, a, "<compiler>") {
+                    Ok(b) => c.autolimits = b,
+                    Err(e) => files.report(e)?,
+                },
                 "meshdir" => c.meshdir = Some(a.value.clone()),
                 "assetdir" => assetdir = Some(a.value.clone()),
                 _ => {}

@@ -66,7 +66,8 @@ fn read_class(
     top: bool,
 ) -> Result<()> {
     if let Some(at) = first_at.get(name) {
-        return Err(files.error(
+        // In check mode the duplicate is reported and skipped.
+        return files.report(files.error(
             d.at,
             format!(
                 "duplicate default class '{name}' (first defined at {})",
@@ -95,7 +96,9 @@ fn read_class(
     out.classes.insert(name.to_string(), values.clone());
     for c in d.children_named("default") {
         let Some(cn) = c.attr("class") else {
-            return Err(files.error(c.at, "a nested <default> needs a 'class' attribute"));
+            // In check mode the class-less default is reported and skipped.
+            files.report(files.error(c.at, "a nested <default> needs a 'class' attribute"))?;
+            continue;
         };
         read_class(files, c, &cn.value, &values, out, first_at, false)?;
     }

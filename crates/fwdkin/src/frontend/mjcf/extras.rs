@@ -32,7 +32,8 @@ pub(super) fn equalities(root: &El) -> Vec<Equality> {
         .collect()
 }
 
-/// Every `<key>` of the root; a `qpos` of the wrong length is an error.
+/// Every `<key>` of the root; a `qpos` of the wrong length is an error
+/// (in check mode reported, with qpos0 in its place).
 pub(super) fn keyframes(files: &Files, root: &El, qpos0: &[f64]) -> Result<Vec<Keyframe>> {
     let mut out = Vec::new();
     for (i, k) in root
@@ -44,21 +45,26 @@ pub(super) fn keyframes(files: &Files, root: &El, qpos0: &[f64]) -> Result<Vec<K
             .attr("name")
             .map(|a| a.value.clone())
             .unwrap_or_else(|| format!("key_{i}"));
+        // In check mode a bad qpos is reported and qpos0 stands in.
         let qpos = match k.attr("qpos") {
-            Some(a) => {
-                let v = numbers(files, a, &format!("<key '{name}'>"), 0, usize::MAX)?;
-                if v.len() != qpos0.len() {
-                    return Err(files.error(
+            Some(a) => match numbers(files, a, &format!("<key '{name}'>"), 0, usize::MAX) {
+                Ok(v) if v.len() == qpos0.len() => v,
+                Ok(v) => {
+                    files.report(files.error(
                         a.at,
                         format!(
                             "<key '{name}'>: qpos has {} numbers, the model's qpos has {}",
                             v.len(),
                             qpos0.len()
                         ),
-                    ));
+                    ))?;
+                    qpos0.to_vec()
                 }
-                v
-            }
+                Err(e) => {
+                    files.report(e)?;
+                    qpos0.to_vec()
+                }
+            },
             None => qpos0.to_vec(),
         };
         out.push(Keyframe { name, qpos });

@@ -230,7 +230,7 @@ fn read_files(files: &mut source::Files, root: &source::El) -> Result<Mjcf> {
     ) {
         if let Err(e) = model.check_q(&k.qpos) {
             let at = el.attr("qpos").map_or(el.at, |a| a.at);
-            return Err(files.error(at, format!("<key '{}'>: qpos: {e}", k.name)));
+            files.report(files.error(at, format!("<key '{}'>: qpos: {e}", k.name)))?;
         }
     }
     // The model keeps the keyframes as named configurations and the
