@@ -25,10 +25,11 @@ fn check_lists_every_problem_of_a_file_in_one_run() {
     let expect = [
         ":4:3: error: duplicate link name 'upper'",
         ":7:19: error: joint 'shoulder': parent link 'bse' does not exist (did you mean 'base'?)",
-        ":12:5: error: joint 'elbow' <axis>: xyz=\"0 0 0\" is a zero axis",
+        ":12:5: error: joint 'elbow': zero axis on a moving joint (<axis xyz=\"0 0 0\"/>)",
         ":14:29: error: joint 'wrist': unknown joint type 'revolutee'",
         ":15:40: error: joint 'wrist': child link 'hand' does not exist",
-        ":19:25: error: joint 'slide' <limit>: lower 0.5 is above upper -0.5",
+        ":18:40: error: link 'fore' is the child of two joints, 'elbow' and 'slide' (the first on line 10)",
+        ":19:25: error: joint 'slide': limits [0.5, -0.5] are not an interval (lower is above upper)",
         ":22:23: warning: mesh file 'package://no_such_package/meshes/tool.stl': package 'no_such_package' not found",
     ];
     assert_eq!(lines.len(), expect.len() + 1, "{text}");
@@ -39,9 +40,49 @@ fn check_lists_every_problem_of_a_file_in_one_run() {
         );
     }
     assert!(text.contains("did you mean 'revolute'?"), "{text}");
-    assert!(lines.last().unwrap().ends_with("6 errors, 1 warning"));
+    assert!(lines.last().unwrap().ends_with("7 errors, 1 warning"));
     let err = String::from_utf8(out.stderr).unwrap();
-    assert_eq!(err.trim(), "fwdkin: error: 6 errors in 1 file");
+    assert_eq!(err.trim(), "fwdkin: error: 7 errors in 1 file");
+}
+
+#[test]
+fn check_lists_every_problem_of_one_element_and_across_elements() {
+    // One joint with a misspelt parent, two bad origin numbers, a zero axis
+    // and limits in the wrong order; one with an unknown type, a misspelt
+    // child and a bad limit; a link with a bad mass and a bad radius.
+    let file = data("check/one_joint_many_problems.urdf");
+    let out = fwdkin(&["check", &file]);
+    assert_eq!(out.status.code(), Some(1));
+    let text = String::from_utf8(out.stdout).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    let expect = [
+        ":6:28: error: link 'lower' <mass>: value: 'heavy' is not a number",
+        ":7:41: error: link 'lower' <visual> <cylinder>: radius: '-' is not a number",
+        ":10:19: error: joint 'shoulder': parent link 'bse' does not exist (did you mean 'base'?)",
+        ":12:22: error: joint 'shoulder' <origin>: xyz: 'abc' is not a number",
+        ":12:36: error: joint 'shoulder' <origin>: rpy: 'nan' is not a finite number",
+        ":13:5: error: joint 'shoulder': zero axis on a moving joint (<axis xyz=\"0 0 0\"/>)",
+        ":14:5: error: joint 'shoulder': limits [1, -1] are not an interval (lower is above upper)",
+        ":16:29: error: joint 'elbow': unknown joint type 'revolutee' (expected revolute, continuous, \
+         prismatic, fixed, floating or planar); did you mean 'revolute'?",
+        ":18:18: error: joint 'elbow': child link 'lowr' does not exist (did you mean 'lower'?)",
+        ":19:19: error: joint 'elbow' <limit>: lower: 'x' is not a number",
+    ];
+    assert_eq!(lines.len(), expect.len() + 1, "{text}");
+    for (line, want) in lines.iter().zip(expect) {
+        assert_eq!(*line, format!("{file}{want}"));
+    }
+    assert!(lines.last().unwrap().ends_with(": 10 errors, 0 warnings"));
+    // Loading stops at the first and counts the rest.
+    let out = fwdkin(&["info", &file]);
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(
+        err.trim(),
+        format!(
+            "fwdkin: error: {file}:6:28: link 'lower' <mass>: value: 'heavy' is not a number \
+             (and 9 more errors: `fwdkin check` lists them all)"
+        )
+    );
 }
 
 #[test]

@@ -14,6 +14,9 @@
 //! - `load chain`: generated serial chains of 1 000 to 64 000 links; the
 //!   time per link (criterion's `thrpt`) stays flat but for one step where
 //!   the model outgrows the caches: loading is linear.
+//! - `huge name`: a URDF whose one link name has 10⁴ to 10⁵ characters and
+//!   whose joint misspells it: the "did you mean" search is linear in the
+//!   name's length (it was quadratic: 2.6 s of CPU for such a file).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
@@ -120,5 +123,30 @@ fn load_scaling(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, load, fk_all_links, load_scaling);
+/// A URDF whose one link name has `n` characters, misspelt (one character
+/// more) by the joint that names it.
+fn huge_name_urdf(n: usize) -> String {
+    let name = "a".repeat(n);
+    format!(
+        "<robot name=\"r\"><link name=\"base\"/><link name=\"{name}\"/>\
+         <joint name=\"j\" type=\"fixed\"><parent link=\"base\"/><child link=\"{name}b\"/></joint></robot>"
+    )
+}
+
+/// Refusing a file with a huge misspelt name, suggestion included: the time
+/// per character stays flat.
+fn huge_name(c: &mut Criterion) {
+    let mut g = c.benchmark_group("huge name");
+    g.sample_size(10);
+    for n in [10_000, 100_000] {
+        let text = huge_name_urdf(n);
+        g.throughput(criterion::Throughput::Bytes(n as u64));
+        g.bench_function(format!("{n} characters"), |b| {
+            b.iter(|| fwdkin::frontend::urdf::load_str(black_box(&text), None).unwrap_err())
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, load, fk_all_links, load_scaling, huge_name);
 criterion_main!(benches);

@@ -139,11 +139,11 @@ const WIDE_LIMITS: &str = r#"<robot name="r">
 #[test]
 fn urdf_limits_whose_width_overflows_are_a_located_error() {
     // Each end is finite, the width 2e308 is not: workspace and bench would
-    // compute with it, so the model is refused at load, at the joint.
+    // compute with it, so the model is refused at load, at its <limit>.
     let e = fwdkin::frontend::urdf::load_str(WIDE_LIMITS, Some("w.urdf")).unwrap_err();
     assert_eq!(
         e.to_string(),
-        "w.urdf:3:3: joint 'slide': limits [-1e308, 1e308] are wider than the range of f64 \
+        "w.urdf:5:5: joint 'slide': limits [-1e308, 1e308] are wider than the range of f64 \
          (upper − lower overflows); give a narrower range"
     );
     // The widest finite range still loads.

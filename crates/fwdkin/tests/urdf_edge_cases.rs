@@ -431,3 +431,38 @@ fn a_byte_order_mark_and_windows_line_ends_are_fine_and_columns_still_count() {
     let m = urdf::load_str(&fixed, None).unwrap();
     assert_eq!(pose(&m, &[], "b").translation, [1.0, 2.0, 3.0]);
 }
+
+/// A link name of 88 000 characters (an 88 KB file), misspelt by the joint
+/// that names it: the "did you mean" search filled a table of name length ×
+/// name length cells (≈ 2.6 s of CPU in a release build at this size,
+/// minutes in a debug one); it is linear now. The misspelt file gets its
+/// located error with the right suggestion, the correct one loads.
+#[test]
+fn an_88_kb_link_name_misspelt_is_refused_in_linear_time() {
+    let name = "a".repeat(88_000);
+    let file = |child: &str| {
+        format!(
+            "<robot name=\"r\">\n<link name=\"base\"/>\n<link name=\"{name}\"/>\n\
+             <joint name=\"j\" type=\"prismatic\"><parent link=\"base\"/><child link=\"{child}\"/>\
+             <axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n</robot>\n"
+        )
+    };
+    let typo = format!("{name}b");
+    let e = urdf::load_str(&file(&typo), Some("huge.urdf"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("huge.urdf:4:68: joint 'j': child link 'aaaa"),
+        "{}",
+        &e[..100]
+    );
+    assert!(
+        e.ends_with(&format!("does not exist (did you mean '{name}'?)")),
+        "{}",
+        &e[e.len() - 100..]
+    );
+    assert!(!e.contains('\n'));
+    let model = urdf::load_str(&file(&name), Some("huge.urdf")).unwrap();
+    let p = pose(&model, &[0.25], &name);
+    assert_eq!(p.translation, [0.0, 0.0, 0.25]);
+}

@@ -1,9 +1,12 @@
 //! Every malformed case the URDF front end rejects, each with its whole
-//! one-line message (element, line and column). The files are in
+//! one-line message (element, line and column), and its type: syntax and
+//! schema errors are `Error::Parse`, problems of the robot the builder's
+//! typed `ModelError` at the element's location. The files are in
 //! tests/data/urdf/bad/.
 
 mod support;
 
+use fwdkin::error::{Error, JointEnd, ModelError};
 use fwdkin::frontend::urdf;
 
 fn bad(name: &str) -> String {
@@ -19,7 +22,7 @@ fn every_malformed_file_gets_its_located_message() {
         ),
         (
             "child_of_two_joints",
-            r#"bad/child_of_two_joints.urdf:14:18: link 'b' is the child of two joints, 'j1' (line 6) and 'j2'"#,
+            r#"bad/child_of_two_joints.urdf:14:18: link 'b' is the child of two joints, 'j1' and 'j2' (the first on line 6)"#,
         ),
         (
             "cycle",
@@ -35,7 +38,7 @@ fn every_malformed_file_gets_its_located_message() {
         ),
         (
             "inverted_limits",
-            r#"bad/inverted_limits.urdf:9:5: joint 'j' <limit>: lower 1 is above upper -1"#,
+            r#"bad/inverted_limits.urdf:9:5: joint 'j': limits [1, -1] are not an interval (lower is above upper)"#,
         ),
         (
             "joint_without_name",
@@ -111,7 +114,7 @@ fn every_malformed_file_gets_its_located_message() {
         ),
         (
             "zero_axis",
-            r#"bad/zero_axis.urdf:8:5: joint 'j' <axis>: xyz="0 0 0" is a zero axis; a prismatic joint needs a direction"#,
+            r#"bad/zero_axis.urdf:8:5: joint 'j': zero axis on a moving joint (<axis xyz="0 0 0"/>)"#,
         ),
     ];
     let dir = support::data("urdf/bad");
@@ -211,4 +214,122 @@ fn wrong_counts_say_how_many_were_needed() {
         r#"<robot name="r"><link name="a"><inertial><mass value="1 2"/></inertial></link></robot>"#;
     let e = urdf::load_str(text, None).unwrap_err().to_string();
     assert_eq!(e, "1:55: link 'a' <mass>: value needs 1 number, got 2");
+}
+
+/// The model problems of tests/data/urdf/bad/, as typed errors.
+#[test]
+fn model_problems_are_typed_builder_errors_at_their_element() {
+    let cases: &[(&str, (usize, usize), fn(&ModelError) -> bool)] = &[
+        ("child_of_two_joints", (14, 18), |e| {
+            matches!(e, ModelError::ChildOfTwoJoints { link, first, second }
+                if link == "b" && first.name == "j1" && second.name == "j2")
+        }),
+        (
+            "cycle",
+            (19, 3),
+            |e| matches!(e, ModelError::Cycle { joints, .. } if joints.len() == 3),
+        ),
+        (
+            "duplicate_joint",
+            (12, 3),
+            |e| matches!(e, ModelError::DuplicateJoint { name, .. } if name == "j"),
+        ),
+        (
+            "duplicate_link",
+            (5, 3),
+            |e| matches!(e, ModelError::DuplicateLink { name, .. } if name == "a"),
+        ),
+        ("inverted_limits", (9, 5), |e| {
+            matches!(e, ModelError::BadLimits { joint, lower, upper }
+                if joint.name == "j" && *lower == 1.0 && *upper == -1.0)
+        }),
+        (
+            "mimic_cycle",
+            (10, 5),
+            |e| matches!(e, ModelError::MimicCycle { joints } if joints.len() == 2),
+        ),
+        (
+            "mimic_fixed",
+            (14, 5),
+            |e| matches!(e, ModelError::MimicOfMultiDof { follows, .. } if follows == "f"),
+        ),
+        (
+            "mimic_missing",
+            (9, 5),
+            |e| matches!(e, ModelError::MimicOfUnknown { follows, .. } if follows == "gone"),
+        ),
+        (
+            "missing_child_link",
+            (7, 18),
+            |e| matches!(e, ModelError::MissingLink { end: JointEnd::Child, link, .. } if link == "ghost"),
+        ),
+        (
+            "missing_parent_link",
+            (6, 19),
+            |e| matches!(e, ModelError::MissingLink { end: JointEnd::Parent, link, .. } if link == "nowhere"),
+        ),
+        (
+            "two_roots",
+            (5, 3),
+            |e| matches!(e, ModelError::SeveralRoots { links } if links.len() == 2),
+        ),
+        (
+            "zero_axis",
+            (8, 5),
+            |e| matches!(e, ModelError::ZeroAxis { joint } if joint.name == "j"),
+        ),
+    ];
+    for (name, (line, column), is) in cases {
+        let file = format!("bad/{name}.urdf");
+        let text = std::fs::read_to_string(bad(name)).unwrap();
+        match urdf::load_str(&text, Some(&file)).expect_err(name) {
+            Error::Model {
+                location: Some(l),
+                error,
+            } => {
+                assert_eq!(
+                    (l.file.as_deref(), l.line, l.column),
+                    (Some(file.as_str()), *line, *column),
+                    "{name}"
+                );
+                assert!(is(error.unnoted()), "{name}: {error:?}");
+            }
+            other => panic!("{name}: not a located model error: {other:?}"),
+        }
+    }
+    // Syntax and schema errors stay parse errors.
+    for name in [
+        "bad_number",
+        "no_parent_element",
+        "unknown_type",
+        "not_xml",
+        "wrong_count",
+    ] {
+        let text = std::fs::read_to_string(bad(name)).unwrap();
+        let e = urdf::load_str(&text, None).expect_err(name);
+        assert!(matches!(e, Error::Parse { .. }), "{name}: {e:?}");
+    }
+}
+
+/// A joint with a zero axis, limits in the wrong order and a parent that
+/// does not exist: loading stops at the first and counts the others, each
+/// a typed error of the builder.
+#[test]
+fn every_problem_of_one_joint_is_counted_when_loading() {
+    let text = r#"<robot name="r"><link name="base"/><link name="arm"/>
+<joint name="j" type="revolute"><parent link="bse"/><child link="arm"/>
+<axis xyz="0 0 0"/><limit lower="1" upper="-1" effort="1" velocity="1"/></joint></robot>"#;
+    let e = urdf::load_str(text, Some("j.urdf")).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "j.urdf:2:47: joint 'j': parent link 'bse' does not exist (did you mean 'base'?) \
+         (and 2 more errors: `fwdkin check` lists them all)"
+    );
+    let Error::Model { error, .. } = e else {
+        panic!("{e:?}")
+    };
+    assert!(matches!(
+        error.unnoted(),
+        ModelError::MissingLink { end: JointEnd::Parent, link, .. } if link == "bse"
+    ));
 }

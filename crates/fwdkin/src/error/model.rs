@@ -353,14 +353,49 @@ pub enum ModelError {
         /// Why.
         problem: AxisProblem,
     },
+    /// Another error as a front end words it for its source: `note` is
+    /// appended to its message as written, starting with its own separator
+    /// (` (first defined on line 3)`, ` (did you mean 'palm'?)`, `; a URDF
+    /// must be a tree`). [`ModelError::unnoted`] gives the error itself.
+    Noted {
+        /// The error.
+        error: Box<ModelError>,
+        /// What the front end adds.
+        note: String,
+    },
 }
 
 impl ModelError {
+    /// The error without the notes a front end added ([`ModelError::Noted`]),
+    /// to match on its kind.
+    pub fn unnoted(&self) -> &ModelError {
+        let mut e = self;
+        while let ModelError::Noted { error, .. } = e {
+            e = error;
+        }
+        e
+    }
+
+    /// `self` with `note` appended to its message (to the notes it has).
+    pub fn noted(self, note: impl Into<String>) -> ModelError {
+        let note = note.into();
+        match self {
+            ModelError::Noted { error, note: old } => ModelError::Noted {
+                error,
+                note: old + &note,
+            },
+            error => ModelError::Noted {
+                error: Box::new(error),
+                note,
+            },
+        }
+    }
+
     /// The joint the error is about, where it is about one joint; front ends
     /// place the error at that joint's element.
     pub fn joint(&self) -> Option<&Decl> {
         use ModelError::*;
-        match self {
+        match self.unnoted() {
             MissingLink { joint, .. }
             | BadLimits { joint, .. }
             | LimitsTooWide { joint, .. }
@@ -635,6 +670,7 @@ impl fmt::Display for ModelError {
                     "{subject} {axis:?}: |ω| = {length}; a revolute or screw joint needs |ω| = 1, a prismatic one ω = 0"
                 ),
             },
+            Noted { error, note } => write!(f, "{error}{note}"),
         }
     }
 }

@@ -202,6 +202,17 @@ impl ModelBuilder {
         )
     }
 
+    /// The links added so far, in the order they were added (a
+    /// [`crate::error::Decl`]'s index is a position here).
+    pub fn links(&self) -> &[Link] {
+        &self.links
+    }
+
+    /// The joints added so far, in the order they were added.
+    pub fn joints(&self) -> &[JointSpec] {
+        &self.joints
+    }
+
     /// Adds a joint. Joints with variables get them in the order they are added.
     pub fn add_joint(&mut self, joint: JointSpec) -> &mut Self {
         self.joints.push(joint);
@@ -283,8 +294,7 @@ impl ModelBuilder {
         problems.stop()?;
         let order = self.tree_order(&joints, &mut problems)?;
         problems.stop()?;
-        let mut model_joints = self.ordered_joints(&joints, &follows, &order, &mut problems)?;
-        problems.stop()?;
+        let mut model_joints = self.ordered_joints(&joints, &follows, &order);
         match self.finish(&joints, &order, &links, &mut model_joints) {
             // The later passes stop at their first problem; it goes to the
             // reporter too, so the front end places it.
@@ -417,7 +427,8 @@ impl ModelBuilder {
         Ok(t)
     }
 
-    /// Pass 3: the numbers of every joint are finite, its limits an interval.
+    /// Pass 3: the numbers of every joint are finite, its limits an interval,
+    /// the axis of a moving joint not zero.
     fn check_numbers(&self, problems: &mut Problems<'_>) -> Result<()> {
         for (j, js) in self.joints.iter().enumerate() {
             let not_finite = |what| ModelError::NotFinite {
@@ -433,6 +444,20 @@ impl ModelBuilder {
             if let JointType::Helical { pitch } = js.joint_type {
                 if !pitch.is_finite() {
                     problems.found(not_finite("pitch"))?;
+                }
+            }
+            let moving = !matches!(
+                js.joint_type,
+                JointType::Fixed | JointType::Floating | JointType::Ball | JointType::Free
+            );
+            if moving {
+                let n = norm(js.axis);
+                if !n.is_finite() || js.axis.iter().any(|v| !v.is_finite()) {
+                    problems.found(not_finite("axis"))?;
+                } else if n < 1e-12 {
+                    problems.found(ModelError::ZeroAxis {
+                        joint: Decl::new(j, &js.name),
+                    })?;
                 }
             }
             if let Some(l) = js.limits {
@@ -593,8 +618,7 @@ impl ModelBuilder {
         joints: &JointTable<'_>,
         follows: &[Option<usize>],
         order: &Order,
-        problems: &mut Problems<'_>,
-    ) -> Result<Vec<Joint>> {
+    ) -> Vec<Joint> {
         let mut out: Vec<Joint> = Vec::with_capacity(self.joints.len());
         for &j in &order.joints {
             let js = &self.joints[j];
@@ -602,22 +626,10 @@ impl ModelBuilder {
                 js.joint_type,
                 JointType::Fixed | JointType::Floating | JointType::Ball | JointType::Free
             );
-            let axis = if moving {
-                let n = norm(js.axis);
-                if !n.is_finite() || js.axis.iter().any(|v| !v.is_finite()) {
-                    problems.found(ModelError::NotFinite {
-                        subject: Subject::Joint(Decl::new(j, &js.name)),
-                        what: "axis",
-                    })?;
-                    [1.0, 0.0, 0.0]
-                } else if n < 1e-12 {
-                    problems.found(ModelError::ZeroAxis {
-                        joint: Decl::new(j, &js.name),
-                    })?;
-                    [1.0, 0.0, 0.0]
-                } else {
-                    [js.axis[0] / n, js.axis[1] / n, js.axis[2] / n]
-                }
+            // A zero or non-finite axis was refused in pass 3.
+            let n = norm(js.axis);
+            let axis = if moving && n.is_finite() && n >= 1e-12 {
+                [js.axis[0] / n, js.axis[1] / n, js.axis[2] / n]
             } else {
                 [1.0, 0.0, 0.0]
             };
@@ -650,7 +662,7 @@ impl ModelBuilder {
                 extras: js.extras.clone(),
             });
         }
-        Ok(out)
+        out
     }
 
     /// Pass 8: a mimic chain is composed into one `a·q + b` (as the plan

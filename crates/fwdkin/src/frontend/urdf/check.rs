@@ -56,6 +56,11 @@ impl Problem {
                 location: Some(location),
                 message,
             },
+            Error::Model { location, error } => Problem {
+                severity: Severity::Error,
+                location,
+                message: error.to_string(),
+            },
             other => Problem {
                 severity: Severity::Error,
                 location: None,
@@ -135,8 +140,8 @@ mod tests {
         let expected = [
             "hand.urdf:7:5: error: joint 'Left_index_q2' mimics joint 'left_index_q1', which does not exist (did you mean 'Left_index_q1'?)",
             "hand.urdf:8:70: error: joint 'j3': child link 'c' does not exist",
-            "hand.urdf:9:5: error: joint 'j3' <axis>: xyz=\"0 0 0\" is a zero axis",
-            "hand.urdf:11:5: error: joint 'j4' <limit>: lower 1 is above upper -1",
+            "hand.urdf:9:5: error: joint 'j3': zero axis on a moving joint (<axis xyz=\"0 0 0\"/>)",
+            "hand.urdf:11:5: error: joint 'j4': limits [1, -1] are not an interval (lower is above upper)",
             "hand.urdf:12:47: error: joint 'j5': parent link 'plam' does not exist (did you mean 'palm'?)",
             "hand.urdf:13:37: error: duplicate link name 'a'",
         ];

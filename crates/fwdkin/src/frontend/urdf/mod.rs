@@ -129,29 +129,39 @@ pub(crate) fn load_expanded_str(text: &str, file_name: Option<&str>) -> Result<M
 fn load_source(mut src: read::Source) -> Result<Model> {
     let (text, file_name, expanded) = (src.text, src.file, src.expanded);
     let loaded = read::read_robot(&mut src).and_then(|robot| tree::build(&src, robot));
-    match loaded {
-        Ok(model) => Ok(model.with_diagnostics(src.warnings)),
-        Err(Error::Parse { location, message }) => {
-            let problems = if expanded {
-                check::check_expanded_str(text, file_name)
-            } else {
-                check::check_str(text, file_name)
-            };
-            let errors = problems
-                .iter()
-                .filter(|p| p.severity == check::Severity::Error)
-                .count();
-            let message = if errors > 1 {
-                let more = errors - 1;
-                format!(
-                    "{message} (and {more} more error{}: `fwdkin check` lists them all)",
-                    if more == 1 { "" } else { "s" }
-                )
-            } else {
-                message
-            };
-            Err(Error::Parse { location, message })
-        }
-        Err(other) => Err(other),
+    let e = match loaded {
+        Ok(model) => return Ok(model.with_diagnostics(src.warnings)),
+        Err(e @ (Error::Parse { .. } | Error::Model { .. })) => e,
+        Err(other) => return Err(other),
+    };
+    // The file stays borrowed; everything read from it is dropped by now.
+    drop(src);
+    let problems = if expanded {
+        check::check_expanded_str(text, file_name)
+    } else {
+        check::check_str(text, file_name)
+    };
+    let errors = problems
+        .iter()
+        .filter(|p| p.severity == check::Severity::Error)
+        .count();
+    if errors <= 1 {
+        return Err(e);
     }
+    let more = errors - 1;
+    let note = format!(
+        " (and {more} more error{}: `fwdkin check` lists them all)",
+        if more == 1 { "" } else { "s" }
+    );
+    Err(match e {
+        Error::Parse { location, message } => Error::Parse {
+            location,
+            message: message + &note,
+        },
+        Error::Model { location, error } => Error::Model {
+            location,
+            error: Box::new(error.noted(note)),
+        },
+        other => other,
+    })
 }

@@ -23,12 +23,13 @@ pub(super) struct Source<'a> {
     /// In check mode, every error found (reading goes on after each);
     /// `None` when loading (the first error ends it).
     pub collected: Option<std::cell::RefCell<Vec<Error>>>,
-    /// In check mode, the joints left out for an error (a mimic of one is no
-    /// second problem).
-    pub dropped_joints: Vec<String>,
-    /// In check mode, the links such a joint names: `(joint, parent or
-    /// child, link, offset)`, checked once every link is known.
-    pub dropped_joint_links: Vec<(String, &'static str, String, usize)>,
+    /// In check mode, the joints whose type could not be read: they are
+    /// built as fixed joints (so that their links are checked), and a mimic
+    /// of one is no second problem.
+    pub untyped_joints: std::collections::HashSet<String>,
+    /// In check mode, whether a joint was left out (no name, no parent or
+    /// child): its child then looks like a second root.
+    pub left_out: bool,
     /// The text is xacro's output: a `${` or `$(` in it is literal (written
     /// as `$${` in the xacro file), not an unexpanded substitution.
     pub expanded: bool,
@@ -42,8 +43,8 @@ impl<'a> Source<'a> {
             line_starts: OnceCell::new(),
             warnings: Vec::new(),
             collected: None,
-            dropped_joints: Vec::new(),
-            dropped_joint_links: Vec::new(),
+            untyped_joints: Default::default(),
+            left_out: false,
             expanded: false,
         }
     }
@@ -65,6 +66,11 @@ impl<'a> Source<'a> {
             }
             None => Err(e),
         }
+    }
+
+    /// How many errors check mode has recorded.
+    fn errors(&self) -> usize {
+        self.collected.as_ref().map_or(0, |c| c.borrow().len())
     }
 
     /// The location of byte `offset`.
@@ -127,6 +133,19 @@ fn one_line(s: &str) -> String {
         .collect()
 }
 
+/// `r`'s value; on an error, in check mode the error is recorded and
+/// `fallback` returned (reading goes on, so that every problem of an element
+/// is listed); when loading, the error.
+fn keep<T>(src: &Source, r: Result<T>, fallback: T) -> Result<T> {
+    match r {
+        Ok(v) => Ok(v),
+        Err(e) => {
+            src.report(e)?;
+            Ok(fallback)
+        }
+    }
+}
+
 /// A `<link>` as read, with where it is.
 pub(super) struct RawLink {
     pub link: Link,
@@ -140,6 +159,8 @@ pub(super) struct RawJoint {
     pub parent_at: usize,
     pub child_at: usize,
     pub mimic_at: usize,
+    pub axis_at: usize,
+    pub limit_at: usize,
 }
 
 /// The `<robot>`: its name, links and joints in file order.
@@ -201,25 +222,16 @@ pub(super) fn read_robot(src: &mut Source) -> Result<RawRobot> {
                     }
                 }
             },
-            "joint" => match read_joint(src, node) {
-                Ok(j) => joints.push(j),
-                Err(e) => {
-                    src.report(e)?;
-                    if let Some(name) = node.attribute("name") {
-                        src.dropped_joints.push(name.to_string());
-                        for which in ["parent", "child"] {
-                            if let Ok((link, at)) = end_link(src, node, which, "") {
-                                src.dropped_joint_links
-                                    .push((name.to_string(), which, link, at));
-                            }
-                        }
-                    }
-                }
+            "joint" => match read_joint(src, node)? {
+                Some(j) => joints.push(j),
+                None => src.left_out = true,
             },
             "material" => {
-                let m = read_material(src, node, "<robot> <material>")?;
-                if let Some(name) = m.name.clone() {
-                    materials.insert(name, m);
+                let m = read_material(src, node, "<robot> <material>");
+                if let Some(m) = keep(src, m.map(Some), None)? {
+                    if let Some(name) = m.name.clone() {
+                        materials.insert(name, m);
+                    }
                 }
             }
             // <gazebo>, <transmission> and anything else: for other tools.
@@ -355,8 +367,18 @@ fn token_offset(src: &Source, a: &Attribute, tok_offset: usize) -> usize {
     }
 }
 
-/// The attribute `name` as exactly `N` numbers, or `None` if it is absent.
+/// The attribute `name` as exactly `N` numbers, or `None` if it is absent
+/// (or, in check mode, malformed: the error is recorded).
 fn numbers<const N: usize>(
+    src: &Source,
+    node: Node,
+    name: &str,
+    what: &str,
+) -> Result<Option<[f64; N]>> {
+    keep(src, exact_numbers(src, node, name, what), None)
+}
+
+fn exact_numbers<const N: usize>(
     src: &Source,
     node: Node,
     name: &str,
@@ -435,7 +457,11 @@ fn read_link(src: &mut Source, node: Node) -> Result<RawLink> {
     for c in node.children().filter(Node::is_element) {
         let kind = c.tag_name().name();
         if kind == "visual" || kind == "collision" {
-            if let Some(g) = read_geometry(src, c, &format!("{what} <{kind}>"))? {
+            let before = src.errors();
+            let g = read_geometry(src, c, &format!("{what} <{kind}>"));
+            let g = keep(src, g, None)?;
+            // In check mode, one with an error of its own is left out.
+            if let Some(g) = g.filter(|_| src.errors() == before) {
                 if kind == "visual" {
                     link.visuals.push(g);
                 } else {
@@ -453,7 +479,11 @@ fn read_inertial(src: &mut Source, node: Node, what: &str) -> Result<Inertial> {
         Some(m) => number(src, m, "value", &format!("{what} <mass>"))?,
         None => None,
     };
+    let mass_given = child(node, "mass").is_some_and(|m| attr(m, "value").is_some());
     let mass = mass.unwrap_or_else(|| {
+        if mass_given {
+            return 0.0; // malformed, already reported (check mode)
+        }
         src.warn(
             node.range().start,
             format!("{what}: <inertial> without a <mass value>; mass taken as 0"),
@@ -470,6 +500,7 @@ fn read_inertial(src: &mut Source, node: Node, what: &str) -> Result<Inertial> {
             {
                 match number(src, t, n, &w)? {
                     Some(v) => inertia[k] = v,
+                    None if attr(t, n).is_some() => {} // malformed, already reported
                     None => src.warn(t.range().start, format!("{w} has no '{n}'; taken as 0")),
                 }
             }
@@ -508,6 +539,10 @@ fn read_geometry(src: &mut Source, node: Node, what: &str) -> Result<Option<Geom
     let kind = shape.tag_name().name();
     let w = format!("{what} <{kind}>");
     let need = |v: Option<f64>, attr_name: &str| {
+        // A malformed value is reported already; the geometry is left out.
+        if attr(shape, attr_name).is_some() {
+            return Ok(v.unwrap_or(0.0));
+        }
         v.ok_or_else(|| {
             src.error(
                 shape.range().start,
@@ -517,9 +552,15 @@ fn read_geometry(src: &mut Source, node: Node, what: &str) -> Result<Option<Geom
     };
     let shape = match kind {
         "box" => Shape::Box {
-            size: numbers::<3>(src, shape, "size", &w)?.ok_or_else(|| {
-                src.error(shape.range().start, format!("{w} has no 'size' attribute"))
-            })?,
+            size: match numbers::<3>(src, shape, "size", &w)? {
+                Some(size) => size,
+                None if attr(shape, "size").is_some() => [0.0; 3], // reported
+                None => {
+                    return Err(
+                        src.error(shape.range().start, format!("{w} has no 'size' attribute"))
+                    )
+                }
+            },
         },
         "cylinder" => Shape::Cylinder {
             radius: need(number(src, shape, "radius", &w)?, "radius")?,
@@ -627,31 +668,33 @@ fn end_link(src: &Source, node: Node, which: &str, what: &str) -> Result<(String
     }
 }
 
-fn read_joint(src: &mut Source, node: Node) -> Result<RawJoint> {
+/// A `<joint>`; `None` when it is left out (check mode: no name, no parent
+/// or child link, every problem of it recorded). A joint whose type cannot
+/// be read is kept as a fixed joint between its links, so that they are
+/// checked too. The checks of the model (limits in order, a zero axis, links
+/// and mimicked joints that exist) are the builder's.
+fn read_joint(src: &mut Source, node: Node) -> Result<Option<RawJoint>> {
     let at = node.range().start;
-    let name = required(src, node, "name", "<joint>")?.to_string();
-    let joint_type = joint_type(src, node, &name)?;
+    let Some(name) = keep(src, required(src, node, "name", "<joint>").map(Some), None)? else {
+        return Ok(None);
+    };
+    let name = name.to_string();
+    let read_type = keep(src, joint_type(src, node, &name).map(Some), None)?;
+    let joint_type = read_type.unwrap_or(JointType::Fixed);
     let what = format!("joint '{name}'");
-    let (parent, parent_at) = end_link(src, node, "parent", &what)?;
-    let (child_name, child_at) = end_link(src, node, "child", &what)?;
-    let origin = origin(src, node, &what)?;
+    let parent = keep(src, end_link(src, node, "parent", &what).map(Some), None)?;
+    let child_link = keep(src, end_link(src, node, "child", &what).map(Some), None)?;
+    let origin = keep(src, origin(src, node, &what), ConstTransform::identity())?;
     let moving = !matches!(joint_type, JointType::Fixed | JointType::Floating);
     // URDF's default axis is x.
     let mut axis = [1.0, 0.0, 0.0];
+    let mut axis_at = at;
     if let Some(a) = child(node, "axis") {
+        axis_at = a.range().start;
         if let Some(v) = numbers::<3>(src, a, "xyz", &format!("{what} <axis>"))? {
             if moving {
-                if crate::pose::norm(v) < 1e-12 {
-                    return Err(src.error(
-                        a.range().start,
-                        format!(
-                            "{what} <axis>: xyz=\"{}\" is a zero axis; a {} joint needs a direction",
-                            attr(a, "xyz").map(|x| x.value()).unwrap_or(""),
-                            joint_type.name()
-                        ),
-                    ));
-                }
-                // Huge components would overflow the norm; their direction is what counts.
+                // Huge components would overflow the norm; their direction is
+                // what counts. A zero axis is the builder's to refuse.
                 axis = if crate::pose::norm(v).is_finite() {
                     v
                 } else {
@@ -663,8 +706,10 @@ fn read_joint(src: &mut Source, node: Node) -> Result<RawJoint> {
     }
     let mut extras = JointExtras::default();
     let mut limits = None;
+    let mut limit_at = at;
     match child(node, "limit") {
         Some(l) => {
+            limit_at = l.range().start;
             let w = format!("{what} <limit>");
             let lower = number(src, l, "lower", &w)?;
             let upper = number(src, l, "upper", &w)?;
@@ -673,12 +718,6 @@ fn read_joint(src: &mut Source, node: Node) -> Result<RawJoint> {
             if matches!(joint_type, JointType::Revolute | JointType::Prismatic) {
                 // urdfdom's defaults: an absent bound is 0.
                 let (lower, upper) = (lower.unwrap_or(0.0), upper.unwrap_or(0.0));
-                if lower > upper {
-                    return Err(src.error(
-                        l.range().start,
-                        format!("{w}: lower {lower} is above upper {upper}"),
-                    ));
-                }
                 // The widest numbers stand for no limits (fwdkin's export of an
                 // unlimited prismatic joint, which URDF cannot express).
                 let unlimited = lower == -f64::MAX && upper == f64::MAX;
@@ -703,17 +742,17 @@ fn read_joint(src: &mut Source, node: Node) -> Result<RawJoint> {
     let mut mimic_at = at;
     if let Some(m) = child(node, "mimic") {
         let w = format!("{what} <mimic>");
-        let followed = required(src, m, "joint", &w)?.to_string();
+        let followed = keep(src, required(src, m, "joint", &w).map(Some), None)?;
         let multiplier = number(src, m, "multiplier", &w)?.unwrap_or(1.0);
         let offset = number(src, m, "offset", &w)?.unwrap_or(0.0);
         mimic_at = m.range().start;
-        if joint_type == JointType::Fixed {
+        if read_type == Some(JointType::Fixed) {
             src.warn(
                 mimic_at,
                 format!("{w}: a fixed joint does not move; ignored"),
             );
-        } else {
-            mimic = Some((followed, multiplier, offset));
+        } else if read_type.is_some() {
+            mimic = followed.map(|f| (f.to_string(), multiplier, offset));
         }
     }
     if let Some(d) = child(node, "dynamics") {
@@ -733,6 +772,13 @@ fn read_joint(src: &mut Source, node: Node) -> Result<RawJoint> {
         extras.k_position = number(src, s, "k_position", &w)?;
         extras.k_velocity = number(src, s, "k_velocity", &w)?;
     }
+    let (Some((parent, parent_at)), Some((child_name, child_at))) = (parent, child_link) else {
+        return Ok(None);
+    };
+    if read_type.is_none() {
+        src.untyped_joints.insert(name.clone());
+        limits = None;
+    }
     let mut spec = JointSpec::of_type(name, joint_type)
         .between(parent, child_name)
         .origin(origin)
@@ -740,13 +786,15 @@ fn read_joint(src: &mut Source, node: Node) -> Result<RawJoint> {
     spec.limits = limits;
     spec.mimic = mimic;
     spec.extras = extras;
-    Ok(RawJoint {
+    Ok(Some(RawJoint {
         spec,
         at,
         parent_at,
         child_at,
         mimic_at,
-    })
+        axis_at,
+        limit_at,
+    }))
 }
 
 /// What only `fwdkin check` reports (loading does not need it): `<limit>`

@@ -1,136 +1,181 @@
-//! The build into a [`Model`]: the builder checks the tree and the mimics
-//! and names the elements at fault; each of its errors is placed here at the
-//! element's place in the file (`robot.urdf:41:9`), in URDF's words.
+//! The build into a [`Model`]: the builder checks the tree, the numbers and
+//! the mimics and names the elements at fault by their position; each of its
+//! typed errors is placed here at the element's place in the file
+//! (`robot.urdf:41:9`), with what the file adds to it (the line of the first
+//! of two duplicates, the closest existing name).
 
 use super::read::{RawRobot, Source};
-use crate::error::{ModelError, Result};
+use crate::error::{Error, JointEnd, ModelError, Result};
 use crate::model::{Model, ModelBuilder};
 
+/// Where each link and joint is: byte offsets, by the position the builder
+/// received it in.
+struct Places {
+    robot: usize,
+    links: Vec<usize>,
+    joints: Vec<Joint>,
+}
+
+/// Byte offsets of a joint's element and of its parts.
+struct Joint {
+    at: usize,
+    parent: usize,
+    child: usize,
+    mimic: usize,
+    axis: usize,
+    limit: usize,
+}
+
 /// Builds the model; every problem the builder finds is reported at its
-/// element (in check mode, all of them).
+/// element (in check mode, all of them). The links and joints move into the
+/// builder (no copy); only their places stay here.
 pub(super) fn build(src: &Source, robot: RawRobot) -> Result<Model> {
-    let link_names: Vec<&str> = robot.links.iter().map(|l| l.link.name.as_str()).collect();
-    let joint_names: Vec<&str> = robot.joints.iter().map(|j| j.spec.name.as_str()).collect();
-    let mut b = ModelBuilder::new(robot.name.clone());
-    for l in &robot.links {
-        b.add_link(l.link.clone(), true);
+    let mut b = ModelBuilder::new(robot.name);
+    let mut places = Places {
+        robot: robot.at,
+        links: Vec::with_capacity(robot.links.len()),
+        joints: Vec::with_capacity(robot.joints.len()),
+    };
+    for l in robot.links {
+        places.links.push(l.at);
+        b.add_link(l.link, true);
     }
-    for js in &robot.joints {
-        b.add_joint(js.spec.clone());
+    for j in robot.joints {
+        places.joints.push(Joint {
+            at: j.at,
+            parent: j.parent_at,
+            child: j.child_at,
+            mimic: j.mimic_at,
+            axis: j.axis_at,
+            limit: j.limit_at,
+        });
+        b.add_joint(j.spec);
     }
-    // A joint left out for an error of its own may name missing links too.
-    let known_links: std::collections::HashSet<&str> = link_names.iter().copied().collect();
-    for (joint, which, link, at) in &src.dropped_joint_links {
-        if !known_links.contains(link.as_str()) {
-            src.report(src.error(
-                *at,
-                format!(
-                    "joint '{joint}': {which} link '{link}' does not exist{}",
-                    did_you_mean(link, link_names.iter())
-                ),
-            ))?;
-        }
-    }
-    // In check mode, a joint left out for an error of its own would make its
-    // child look like a second root: the roots are checked only on a whole tree.
-    let whole = src.collected.as_ref().is_none_or(|c| c.borrow().is_empty());
+    let b = &b;
+    b.build_reporting(&mut |e| match locate(src, b, &places, e) {
+        Some(e) => src.report(e),
+        None => Ok(()),
+    })
+    .map_err(|e| match e {
+        // The build's own unlocated copy of the first problem: in check mode
+        // it is recorded (located) already; when loading, the reporter stopped
+        // the build with the located one.
+        Error::Model { location: None, .. } if src.collected.is_some() => src
+            .collected
+            .as_ref()
+            .and_then(|c| c.borrow().first().cloned())
+            .unwrap_or(e),
+        other => other,
+    })
+}
+
+/// The builder's error `e` at its element, in the file's words; `None` for
+/// one that is no problem of its own (a consequence of one reported already).
+fn locate(src: &Source, b: &ModelBuilder, places: &Places, e: ModelError) -> Option<Error> {
     let line = |at: usize| src.location(at).line;
-    let built = b.build_reporting(&mut |e| {
-        let (at, message) = match &e {
-            ModelError::DuplicateLink {
-                name,
-                first,
-                second,
-            } => (
-                robot.links[*second].at,
+    let joint = |i: usize| &places.joints[i];
+    let (at, note) = match &e {
+        ModelError::DuplicateLink { first, second, .. } => (
+            places.links[*second],
+            format!(" (first defined on line {})", line(places.links[*first])),
+        ),
+        ModelError::DuplicateJoint { first, second, .. } => (
+            joint(*second).at,
+            format!(" (first defined on line {})", line(joint(*first).at)),
+        ),
+        ModelError::MissingLink {
+            joint: j,
+            end,
+            link,
+        } => {
+            let at = match end {
+                JointEnd::Parent => joint(j.index).parent,
+                JointEnd::Child => joint(j.index).child,
+            };
+            let names = b.links().iter().map(|l| l.name.as_str());
+            (at, did_you_mean(link, names))
+        }
+        ModelError::ChildOfTwoJoints { first, second, .. } => (
+            joint(second.index).child,
+            format!(" (the first on line {})", line(joint(first.index).at)),
+        ),
+        ModelError::Cycle { joints, .. } => (
+            joints
+                .iter()
+                .map(|j| joint(j.index).at)
+                .max()
+                .unwrap_or(places.robot),
+            "; a URDF must be a tree".to_string(),
+        ),
+        // A joint left out (check mode) makes its child a second root.
+        ModelError::SeveralRoots { .. } if src.left_out => return None,
+        ModelError::SeveralRoots { links } => (
+            links.get(1).map_or(places.robot, |l| places.links[l.index]),
+            "; a URDF has exactly one".to_string(),
+        ),
+        ModelError::MimicOfUnknown { joint: j, follows } => {
+            let names = b.joints().iter().map(|j| j.name.as_str());
+            (joint(j.index).mimic, did_you_mean(follows, names))
+        }
+        // A joint whose type could not be read is built as a fixed joint:
+        // its mimics are no second problem.
+        ModelError::MimicOfMultiDof { follows, .. } if src.untyped_joints.contains(follows) => {
+            return None
+        }
+        ModelError::MimicOfMultiDof { joint: j, .. }
+        | ModelError::MimicByMultiDof { joint: j, .. }
+        | ModelError::MimicOverflow { joint: j, .. }
+        | ModelError::MimicRangeOverflow { joint: j, .. } => (joint(j.index).mimic, String::new()),
+        ModelError::MimicCycle { joints } => (
+            joints
+                .first()
+                .map_or(places.robot, |j| joint(j.index).mimic),
+            String::new(),
+        ),
+        ModelError::ZeroAxis { joint: j } => {
+            let xyz = b.joints()[j.index].axis;
+            (
+                joint(j.index).axis,
                 format!(
-                    "duplicate link name '{name}' (first defined on line {})",
-                    line(robot.links[*first].at)
+                    " (<axis xyz=\"{}\"/>)",
+                    xyz.map(crate::error::number).join(" ")
                 ),
-            ),
-            ModelError::DuplicateJoint {
-                name,
-                first,
-                second,
-            } => (
-                robot.joints[*second].at,
-                format!(
-                    "duplicate joint name '{name}' (first defined on line {})",
-                    line(robot.joints[*first].at)
-                ),
-            ),
-            ModelError::MissingLink { joint, end, link } => {
-                let j = &robot.joints[joint.index];
-                let at = match end {
-                    crate::error::JointEnd::Parent => j.parent_at,
-                    crate::error::JointEnd::Child => j.child_at,
-                };
-                (at, format!("{e}{}", did_you_mean(link, link_names.iter())))
-            }
-            ModelError::ChildOfTwoJoints {
-                link,
-                first,
-                second,
-            } => (
-                robot.joints[second.index].child_at,
-                format!(
-                    "link '{link}' is the child of two joints, '{first}' (line {}) and '{second}'",
-                    line(robot.joints[first.index].at)
-                ),
-            ),
-            ModelError::Cycle { joints, .. } => (
-                joints
-                    .iter()
-                    .map(|j| robot.joints[j.index].at)
-                    .max()
-                    .unwrap_or(robot.at),
-                format!("{e}; a URDF must be a tree"),
-            ),
-            ModelError::SeveralRoots { .. } if !whole => return Ok(()),
-            ModelError::SeveralRoots { links } => (
-                links.get(1).map_or(robot.at, |l| robot.links[l.index].at),
-                format!("{e}; a URDF has exactly one"),
-            ),
-            ModelError::MimicOfUnknown { follows, .. } if src.dropped_joints.contains(follows) => {
-                return Ok(()); // already reported
-            }
-            ModelError::MimicOfUnknown { joint, follows } => (
-                robot.joints[joint.index].mimic_at,
-                format!("{e}{}", did_you_mean(follows, joint_names.iter())),
-            ),
-            ModelError::MimicOfMultiDof { joint, .. }
-            | ModelError::MimicByMultiDof { joint, .. }
-            | ModelError::MimicOverflow { joint, .. }
-            | ModelError::MimicRangeOverflow { joint, .. } => {
-                (robot.joints[joint.index].mimic_at, e.to_string())
-            }
-            ModelError::MimicCycle { joints } => (
-                joints
-                    .first()
-                    .map_or(robot.at, |j| robot.joints[j.index].mimic_at),
-                e.to_string(),
-            ),
-            other => (
-                other.joint().map_or(robot.at, |j| robot.joints[j.index].at),
-                other.to_string(),
-            ),
-        };
-        src.report(src.error(at, message))
-    });
-    // In check mode, stop here when anything was wrong: the tree is not whole.
-    if let Some(first) = src
-        .collected
-        .as_ref()
-        .and_then(|c| c.borrow().first().cloned())
-    {
-        return Err(first);
+            )
+        }
+        ModelError::BadLimits {
+            joint: j,
+            lower,
+            upper,
+        } => (
+            joint(j.index).limit,
+            if lower > upper {
+                " (lower is above upper)".to_string()
+            } else {
+                String::new()
+            },
+        ),
+        ModelError::LimitsTooWide { joint: j, .. } => (joint(j.index).limit, String::new()),
+        other => (
+            other.joint().map_or(places.robot, |j| joint(j.index).at),
+            String::new(),
+        ),
+    };
+    let e = if note.is_empty() { e } else { e.noted(note) };
+    Some(located(src, at, e))
+}
+
+/// `e` at byte `at` of the source.
+fn located(src: &Source, at: usize, error: ModelError) -> Error {
+    Error::Model {
+        location: Some(src.location(at)),
+        error: Box::new(error),
     }
-    built
 }
 
 /// ` (did you mean 'NAME'?)` for the closest of `known`, or nothing.
-fn did_you_mean<'a>(name: &str, known: impl Iterator<Item = &'a &'a str>) -> String {
-    crate::frontend::xacro::suggest(name, known)
+fn did_you_mean<'a>(name: &str, known: impl Iterator<Item = &'a str>) -> String {
+    let known: Vec<&str> = known.collect();
+    crate::frontend::xacro::suggest(name, known.iter())
         .map(|s| format!(" (did you mean '{s}'?)"))
         .unwrap_or_default()
 }
