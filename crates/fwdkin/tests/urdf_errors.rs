@@ -216,10 +216,13 @@ fn wrong_counts_say_how_many_were_needed() {
     assert_eq!(e, "1:55: link 'a' <mass>: value needs 1 number, got 2");
 }
 
+/// A file of bad/, where its error is (line, column), and what it must be.
+type Case = (&'static str, (usize, usize), fn(&ModelError) -> bool);
+
 /// The model problems of tests/data/urdf/bad/, as typed errors.
 #[test]
 fn model_problems_are_typed_builder_errors_at_their_element() {
-    let cases: &[(&str, (usize, usize), fn(&ModelError) -> bool)] = &[
+    let cases: &[Case] = &[
         ("child_of_two_joints", (14, 18), |e| {
             matches!(e, ModelError::ChildOfTwoJoints { link, first, second }
                 if link == "b" && first.name == "j1" && second.name == "j2")
@@ -332,4 +335,37 @@ fn every_problem_of_one_joint_is_counted_when_loading() {
         error.unnoted(),
         ModelError::MissingLink { end: JointEnd::Parent, link, .. } if link == "bse"
     ));
+}
+
+/// A model problem in a xacro file's expansion is placed at the xacro
+/// element that wrote it, as a syntax error is.
+#[test]
+fn a_model_problem_in_a_xacro_expansion_is_placed_in_the_xacro_file() {
+    let xacro = r#"<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <xacro:property name="l" value="0.5"/>
+  <link name="base"/>
+  <link name="arm"/>
+  <joint name="j" type="revolute">
+    <parent link="bse"/> <child link="arm"/>
+    <origin xyz="0 0 ${l}"/> <limit lower="-1" upper="1" effort="1" velocity="1"/>
+  </joint>
+</robot>"#;
+    let options = fwdkin::LoadOptions::default();
+    let expansion = fwdkin::frontend::xacro::expand_str(xacro, "r.xacro", &options).unwrap();
+    let e = fwdkin::frontend::xacro::load_expansion(&expansion, "r.xacro").unwrap_err();
+    let Error::Model {
+        location: Some(l),
+        error,
+    } = &e
+    else {
+        panic!("{e:?}")
+    };
+    assert_eq!(l.file.as_deref(), Some("r.xacro"), "{e}");
+    assert_eq!(l.line, 6, "{e}");
+    assert!(matches!(error.unnoted(), ModelError::MissingLink { link, .. } if link == "bse"));
+    assert!(
+        e.to_string()
+            .contains("parent link 'bse' does not exist (did you mean 'base'?)"),
+        "{e}"
+    );
 }

@@ -46,6 +46,14 @@
 //! joint's child frame. The root is the one link that is no joint's child.
 //!
 //! # What is checked (each error names the element and its line:column)
+//! Syntax and schema errors are [`Error::Parse`]; problems of the robot
+//! (a zero axis, limits in the wrong order, names that do not exist,
+//! duplicates, the tree, mimics) are the [`crate::model::ModelBuilder`]'s
+//! typed [`crate::error::ModelError`] in [`Error::Model`], at the element
+//! (or its `<parent>`, `<child>`, `<axis>`, `<limit>`, `<mimic>`), with
+//! what the file adds in a [`crate::error::ModelError::Noted`] (the line of
+//! the first of two duplicates, the closest existing name).
+//!
 //! Not UTF-8 or not well-formed XML; elements nested more than 64 deep; a root element other than `<robot>`; a
 //! xacro file (`<xacro:...>` elements or `${...}`/`$(...)` substitutions: expand
 //! it with `xacro` first); a missing required attribute or element (`name`,

@@ -200,8 +200,10 @@ pub(super) fn read_robot(src: &mut Source) -> Result<RawRobot> {
         ));
     }
     let name = required(src, root, "name", "<robot>")?.to_string();
-    let mut links = Vec::new();
-    let mut joints = Vec::new();
+    // Sized once: a growing vector would hold up to twice its elements.
+    let count = |tag: &str| root.children().filter(|n| n.has_tag_name(tag)).count();
+    let mut links = Vec::with_capacity(count("link"));
+    let mut joints = Vec::with_capacity(count("joint"));
     let mut materials = std::collections::HashMap::new();
     for node in root.children().filter(Node::is_element) {
         match node.tag_name().name() {

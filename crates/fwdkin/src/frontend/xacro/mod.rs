@@ -188,6 +188,15 @@ pub fn load_expansion(expansion: &Expansion, path: &str) -> Result<Model> {
                 message: format!("{message} (in the URDF expanded from {path})"),
             })
         }
+        Err(Error::Model {
+            location: Some(location),
+            error,
+        }) => Err(Error::Model {
+            location: expansion
+                .source_of(location.line, location.column)
+                .or(Some(location)),
+            error: Box::new(error.noted(format!(" (in the URDF expanded from {path})"))),
+        }),
         Err(other) => Err(other),
     }
 }
