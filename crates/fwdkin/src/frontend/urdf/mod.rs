@@ -46,6 +46,14 @@
 //! joint's child frame. The root is the one link that is no joint's child.
 //!
 //! # What is checked (each error names the element and its line:column)
+//! Syntax and schema errors are [`Error::Parse`]; problems of the robot
+//! (a zero axis, limits in the wrong order, names that do not exist,
+//! duplicates, the tree, mimics) are the [`crate::model::ModelBuilder`]'s
+//! typed [`crate::error::ModelError`] in [`Error::Model`], at the element
+//! (or its `<parent>`, `<child>`, `<axis>`, `<limit>`, `<mimic>`), with
+//! what the file adds in a [`crate::error::ModelError::Noted`] (the line of
+//! the first of two duplicates, the closest existing name).
+//!
 //! Not UTF-8 or not well-formed XML; elements nested more than 64 deep; a root element other than `<robot>`; a
 //! xacro file (`<xacro:...>` elements or `${...}`/`$(...)` substitutions: expand
 //! it with `xacro` first); a missing required attribute or element (`name`,
@@ -129,29 +137,39 @@ pub(crate) fn load_expanded_str(text: &str, file_name: Option<&str>) -> Result<M
 fn load_source(mut src: read::Source) -> Result<Model> {
     let (text, file_name, expanded) = (src.text, src.file, src.expanded);
     let loaded = read::read_robot(&mut src).and_then(|robot| tree::build(&src, robot));
-    match loaded {
-        Ok(model) => Ok(model.with_diagnostics(src.warnings)),
-        Err(Error::Parse { location, message }) => {
-            let problems = if expanded {
-                check::check_expanded_str(text, file_name)
-            } else {
-                check::check_str(text, file_name)
-            };
-            let errors = problems
-                .iter()
-                .filter(|p| p.severity == check::Severity::Error)
-                .count();
-            let message = if errors > 1 {
-                let more = errors - 1;
-                format!(
-                    "{message} (and {more} more error{}: `fwdkin check` lists them all)",
-                    if more == 1 { "" } else { "s" }
-                )
-            } else {
-                message
-            };
-            Err(Error::Parse { location, message })
-        }
-        Err(other) => Err(other),
+    let e = match loaded {
+        Ok(model) => return Ok(model.with_diagnostics(src.warnings)),
+        Err(e @ (Error::Parse { .. } | Error::Model { .. })) => e,
+        Err(other) => return Err(other),
+    };
+    // The file stays borrowed; everything read from it is dropped by now.
+    drop(src);
+    let problems = if expanded {
+        check::check_expanded_str(text, file_name)
+    } else {
+        check::check_str(text, file_name)
+    };
+    let errors = problems
+        .iter()
+        .filter(|p| p.severity == check::Severity::Error)
+        .count();
+    if errors <= 1 {
+        return Err(e);
     }
+    let more = errors - 1;
+    let note = format!(
+        " (and {more} more error{}: `fwdkin check` lists them all)",
+        if more == 1 { "" } else { "s" }
+    );
+    Err(match e {
+        Error::Parse { location, message } => Error::Parse {
+            location,
+            message: message + &note,
+        },
+        Error::Model { location, error } => Error::Model {
+            location,
+            error: Box::new(error.noted(note)),
+        },
+        other => other,
+    })
 }
