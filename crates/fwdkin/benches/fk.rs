@@ -19,18 +19,15 @@ use std::time::Duration;
 const CONFIGS: usize = 1024;
 
 fn fk(c: &mut Criterion) {
-    let robots = [
-        ("panda", "robots/panda.urdf"),
-        ("ur5", "robots/ur5.urdf"),
-        ("humanoid32", "urdf/humanoid32.urdf"),
-    ];
-    for (name, rel) in robots {
-        let path = support::data(rel);
-        let model = support::load(rel);
-        let qs = support::random_soa(&model, CONFIGS, 42);
-        let configs: Vec<Vec<f64>> = (0..CONFIGS)
-            .map(|i| support::soa_config(&qs, model.dof(), i))
-            .collect();
+    for support::BenchRobot {
+        name,
+        path,
+        model,
+        qs,
+        configs,
+        ee,
+    } in support::bench_robots(CONFIGS)
+    {
         let mut g = c.benchmark_group(name);
         g.warm_up_time(Duration::from_millis(500))
             .measurement_time(Duration::from_secs(2))
@@ -58,21 +55,6 @@ fn fk(c: &mut Criterion) {
         });
 
         let leaves = BatchFk::end_effectors(&model).unwrap();
-        // The end effector: the leaf frame with the most moving joints above it.
-        let depth = |f: fwdkin::FrameId| {
-            let mut link = model.frames()[f.index()].link;
-            let mut n = 0;
-            while let Some(j) = model.links()[link].parent_joint {
-                n += usize::from(model.joints()[j].joint_type != fwdkin::JointType::Fixed);
-                link = model.joints()[j].parent;
-            }
-            n
-        };
-        let ee = model
-            .end_effector_frames()
-            .into_iter()
-            .max_by_key(|&f| depth(f))
-            .unwrap();
         let one = BatchFk::new(&model, &[ee]).unwrap();
         let mut poses = vec![Pose::IDENTITY; CONFIGS];
         let mut leaf_poses = vec![Pose::IDENTITY; CONFIGS * leaves.frames().len()];

@@ -4,10 +4,11 @@
 //! same 1024 random configurations): the end effector's geometric Jacobian
 //! in world axes at one configuration (`jacobian_into`, reused buffers; the
 //! counterpart of Pinocchio's `computeFrameJacobian`, LOCAL_WORLD_ALIGNED),
-//! FK of every frame then that Jacobian (`computeJointJacobians` +
+//! FK of every frame and that Jacobian in one pass
+//! (`forward_kinematics_jacobian`; `computeJointJacobians` +
 //! `getFrameJacobian`), and the batched Jacobian ([`BatchJacobian`], per batch
 //! of 1024: criterion's `thrpt` gives configurations per second).
-//! `FWDKIN_ISA=baseline|v3|avx512` picks the batch path ([`fwdkin::dispatch`]).
+//! `FWDKIN_ISA=baseline|v3|avx512` picks the path ([`fwdkin::dispatch`]).
 
 #[path = "../tests/support/mod.rs"]
 mod support;
@@ -16,42 +17,20 @@ use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criteri
 use fwdkin::batch::BatchJacobian;
 use fwdkin::jacobian::{Jacobian, Reference};
 use fwdkin::orientation::{Quaternion, Rpy};
-use fwdkin::Model;
 use std::time::Duration;
 
 const CONFIGS: usize = 1024;
 
-/// The leaf frame with the most moving joints above it (as the FK benches).
-fn end_effector(model: &Model) -> fwdkin::FrameId {
-    let depth = |f: fwdkin::FrameId| {
-        let mut link = model.frames()[f.index()].link;
-        let mut n = 0;
-        while let Some(j) = model.links()[link].parent_joint {
-            n += usize::from(model.joints()[j].joint_type != fwdkin::JointType::Fixed);
-            link = model.joints()[j].parent;
-        }
-        n
-    };
-    model
-        .end_effector_frames()
-        .into_iter()
-        .max_by_key(|&f| depth(f))
-        .unwrap()
-}
-
 fn urdf_jacobians(c: &mut Criterion) {
-    let robots = [
-        ("panda", "robots/panda.urdf"),
-        ("ur5", "robots/ur5.urdf"),
-        ("humanoid32", "urdf/humanoid32.urdf"),
-    ];
-    for (name, rel) in robots {
-        let model = support::load(rel);
-        let ee = end_effector(&model);
-        let qs = support::random_soa(&model, CONFIGS, 42);
-        let configs: Vec<Vec<f64>> = (0..CONFIGS)
-            .map(|i| support::soa_config(&qs, model.dof(), i))
-            .collect();
+    for support::BenchRobot {
+        name,
+        model,
+        qs,
+        configs,
+        ee,
+        ..
+    } in support::bench_robots(CONFIGS)
+    {
         let mut g = c.benchmark_group(format!("{name} jacobian"));
         g.warm_up_time(Duration::from_millis(500))
             .measurement_time(Duration::from_secs(2))
@@ -74,7 +53,23 @@ fn urdf_jacobians(c: &mut Criterion) {
                 black_box(jac.get(0, 0))
             })
         });
-        g.bench_function("fk all frames + jacobian_into ee world", |b| {
+        g.bench_function("forward_kinematics_jacobian ee world", |b| {
+            b.iter(|| {
+                i = (i + 1) & (CONFIGS - 1);
+                model
+                    .forward_kinematics_jacobian(
+                        black_box(&configs[i]),
+                        ee,
+                        Reference::WorldAligned,
+                        &mut data,
+                        &mut jac,
+                    )
+                    .unwrap();
+                black_box(data.o_m_frame[0].translation[0] + jac.get(0, 0))
+            })
+        });
+        // What it replaces: FK, then `jacobian_into` computing the poses again.
+        g.bench_function("forward_kinematics then jacobian_into ee world", |b| {
             b.iter(|| {
                 i = (i + 1) & (CONFIGS - 1);
                 model

@@ -115,12 +115,9 @@ pub struct BatchJacobian<'m> {
 /// A joint's contribution to velocity column `vel`.
 #[derive(Clone, Copy, Debug)]
 struct Column {
-    /// Slot of the parent body in the batch scratch.
+    /// Slot of the joint's child (a body) in the batch scratch.
     slot: usize,
-    /// `body_T_parent_link` (the plan's placement of a folded link).
-    parent_link: Placement,
-    /// The joint's origin `parent_link_T_joint`, type and axis.
-    origin: Pose,
+    /// The joint's type and axis.
     kind: JointType,
     axis: [f64; 3],
     vel: usize,
@@ -146,7 +143,7 @@ impl<'m> BatchJacobian<'m> {
         let plan = Arc::clone(&fk.plan);
         let mut columns = Some(Vec::new());
         // From the frame to the root, as `jacobian_into` adds them.
-        for &(si, ps, _) in fk.steps.iter().rev() {
+        for &(si, _, cs) in fk.steps.iter().rev() {
             let step = &plan.steps[si];
             let Some(j) = model.links()[step.child].parent_joint else {
                 continue;
@@ -174,9 +171,7 @@ impl<'m> BatchJacobian<'m> {
             };
             if let Some(c) = columns.as_mut() {
                 c.push(Column {
-                    slot: ps,
-                    parent_link: Placement::of(&plan.link_body[joint.parent].1),
-                    origin: joint.origin.value,
+                    slot: cs,
                     kind: joint.joint_type,
                     axis: joint.axis,
                     vel,
@@ -289,8 +284,8 @@ fn run_jacobians_body(
             let o_m_link = t.link.place(&lane_pose(&scratch[t.slot], i));
             let pe = (o_m_link * t.placement).translation;
             for c in columns {
-                let o_m_parent = c.parent_link.place(&lane_pose(&scratch[c.slot], i));
-                let (lin, ang) = one_dof_column(c.kind, c.axis, &(o_m_parent * c.origin), pe);
+                let o_m_child = lane_pose(&scratch[c.slot], i);
+                let (lin, ang) = one_dof_column(c.kind, c.axis, &o_m_child, pe);
                 for r in 0..3 {
                     dst[r * nv + c.vel] += c.factor * lin[r];
                     dst[(r + 3) * nv + c.vel] += c.factor * ang[r];

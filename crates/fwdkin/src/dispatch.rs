@@ -1,19 +1,31 @@
-//! Run-time instruction-set dispatch for the batch FK hot paths.
+//! Run-time instruction-set dispatch for the FK and Jacobian hot paths.
 //!
-//! A plain `cargo build --release` targets baseline x86-64 (SSE2). The batch
-//! paths ([`crate::batch`], with the sine/cosine lanes and the pose algebra
-//! inlined into them) are therefore compiled a second and third time from the
-//! same source, for x86-64-v3 (AVX2, FMA, BMI) and for AVX-512, and the best
-//! one the CPU supports is chosen once, at the first call, with
+//! A plain `cargo build --release` targets baseline x86-64 (SSE2). The hot
+//! paths are therefore compiled a second and third time from the same
+//! source, for x86-64-v3 (AVX2, FMA, BMI) and for AVX-512, and the best one
+//! the CPU supports is chosen once, at the first call, with
 //! `is_x86_feature_detected!`. Other architectures (aarch64: NEON is its
-//! baseline) run their baseline build.
+//! baseline) run their baseline build. Dispatched (each one call of a
+//! wrapper, nothing per joint):
 //!
-//! The single-configuration plan ([`crate::Model::forward_kinematics`], and
-//! the link poses under [`crate::Model::jacobian_into`]) is not dispatched:
-//! it is one dependency chain of 3×4 products, and measured here (criterion,
-//! Panda and UR5, same session) its v3 copy was no faster while the dispatch
-//! wrapper made it 5–15 % slower (the body no longer inlined into its caller).
-//! Without fused multiply-adds (below) wider registers do not shorten a chain.
+//! - the single-configuration plan: [`crate::Model::forward_kinematics`]
+//!   (links and frames in one dispatched call), [`crate::Model::link_poses`]
+//!   and the link poses under [`crate::Model::jacobian_into`];
+//! - the single Jacobian's columns ([`crate::Model::jacobian_into`],
+//!   [`crate::Model::forward_kinematics_jacobian`]);
+//! - the batches ([`crate::batch`], with the sine/cosine lanes and the pose
+//!   algebra inlined into them) and the batched Jacobian.
+//!
+//! The single plan was once left undispatched: measured then, its v3 copy
+//! was no faster and the wrapper cost 5–15 %. Measured again with the plan
+//! as it is now (links and frames in one body, sines and cosines of a block
+//! of steps before its chain), default build, `fwdkin bench` on the Panda,
+//! minimum of 15 runs, a loaded 2-core AMD EPYC (load ≈ 14), 2026-12-24:
+//! all-frames FK 219 ns with `FWDKIN_ISA=baseline`, 169 ns on x86-64-v3,
+//! 179 ns on AVX-512; the Jacobian 268 / 245 / 256 ns. The v3 copy wins
+//! (VEX three-operand forms and 256-bit moves of the 3×4 rows), so it is
+//! dispatched; the README's "Performance" section has the quiet-machine
+//! figures.
 //!
 //! How: each entry point is a small wrapper (`isa_dispatch!`) that hands an
 //! `#[inline(always)]` closure over its `#[inline(always)]` body to
@@ -38,10 +50,16 @@
 //! The arithmetic is the same on every path: the formulas are written with
 //! separate multiplies and adds (Rust never contracts them), so the dispatched
 //! copies gain wider vectors and VEX encoding, and their results equal the
-//! baseline's bit for bit. Only a build with `-C target-cpu=native` (or
-//! `target-feature=+fma`) on an FMA machine fuses multiply-adds
-//! ([`crate::sincos`]'s `fmadd`): that changes last digits (≲ 1e-15 relative),
-//! always within the 1e-12 of the reference tree walk that the tests require.
+//! baseline's bit for bit (tested, single and batch paths). Only a build with
+//! `-C target-cpu=native` (or `target-feature=+fma`) on an FMA machine fuses
+//! multiply-adds ([`crate::sincos`]'s `fmadd`): that changes last digits
+//! (≲ 1e-15 relative), always within the 1e-12 of the reference tree walk
+//! that the tests require. Fused multiply-adds on the v3/AVX-512 paths of a
+//! default build (a shorter dependency chain: the native build's single
+//! path is faster still) are not done: `fmadd` would have to be chosen per
+//! path, a type parameter threaded through every formula that the single
+//! path, the batches, [`crate::Data::frame`] and the Jacobians share, so
+//! that they keep agreeing bit for bit on each path as they do now.
 //!
 //! `FWDKIN_ISA=baseline|v3|avx512` (read once, at the first call) picks a
 //! path for testing and benchmarking; a path the CPU lacks, or an unknown

@@ -235,9 +235,8 @@ impl Model {
     /// caller's promise).
     #[inline]
     pub fn forward_kinematics_unchecked(&self, q: &[f64], data: &mut Data) {
-        let plan = &*data.plan;
-        plan.link_poses(self, q, &mut data.o_m_link);
-        plan.frame_poses(&data.o_m_link, &mut data.o_m_frame);
+        data.plan
+            .forward_kinematics(self, q, &mut data.o_m_link, &mut data.o_m_frame);
     }
 
     /// Recomputes `data.o_m_frame` from `data.o_m_link`, frame by frame from the

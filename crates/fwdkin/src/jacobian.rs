@@ -49,9 +49,10 @@
 //! assert!((w - 0.018809).abs() < 1e-6 && quat.w > 0.0);
 //! ```
 
+use crate::dispatch::isa_dispatch;
 use crate::error::{Error, Result};
 use crate::fk::Data;
-use crate::ids::IntoFrameId;
+use crate::ids::{FrameId, IntoFrameId};
 use crate::joint_placement::JointPlacement;
 use crate::model::{planar_basis, JointType, Model};
 use crate::orientation::{Representation, Rpy, Zyz};
@@ -198,6 +199,7 @@ impl Jacobian {
         w
     }
 
+    #[inline(always)]
     fn add(&mut self, k: usize, factor: f64, lin: Vec3, ang: Vec3) {
         let c = &mut self.cols[k];
         for i in 0..3 {
@@ -290,19 +292,24 @@ pub fn det(mut a: Vec<Vec<f64>>) -> f64 {
 }
 
 /// The column `(linear, angular)` of a revolute, prismatic or helical joint
-/// with unit `axis`, joint frame `world_T_joint` and the frame's origin `pe`
-/// (world axes), per unit joint value: `[z × (pe − p); z]`, `[z; 0]`, or
-/// `[z × (pe − p) + pitch · z; z]`. One formula for [`Model::jacobian_into`]
-/// and [`crate::batch::BatchJacobian`], so that they agree bit for bit.
+/// with unit `axis`, from its child link's world pose `o_m_child` and the
+/// frame's origin `pe` (world axes), per unit joint value: `[z × (pe − p); z]`,
+/// `[z; 0]`, or `[z × (pe − p) + pitch · z; z]`, with `z = R_child · axis`
+/// and `p` the child's origin. The joint's motion turns the child about its
+/// axis (which leaves `z` fixed) and moves it along `z` (which `z × ·`
+/// cancels), so this is the joint frame's column without composing the
+/// joint frame (`world_T_parent · origin`: a pose product per joint saved).
+/// One formula for [`Model::jacobian_into`] and
+/// [`crate::batch::BatchJacobian`], so that they agree bit for bit.
 #[inline(always)]
 pub(crate) fn one_dof_column(
     kind: JointType,
     axis: Vec3,
-    o_m_joint: &Pose,
+    o_m_child: &Pose,
     pe: Vec3,
 ) -> (Vec3, Vec3) {
-    let z = mat_vec(&o_m_joint.rotation, axis);
-    let p = o_m_joint.translation;
+    let z = mat_vec(&o_m_child.rotation, axis);
+    let p = o_m_child.translation;
     match kind {
         JointType::Prismatic => (z, [0.0; 3]),
         JointType::Helical { pitch } => {
@@ -320,10 +327,12 @@ pub(crate) fn one_dof_column(
     }
 }
 
+#[inline(always)]
 fn col(r: &Rotation, k: usize) -> Vec3 {
     [r[0][k], r[1][k], r[2][k]]
 }
 
+#[inline(always)]
 fn sub(a: Vec3, b: Vec3) -> Vec3 {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
@@ -357,6 +366,10 @@ impl Model {
     /// (allocation-free: `jac` must have [`Model::nv`] columns). Leaves
     /// the link poses at `q` in `data.o_m_link`; returns `world_T_frame`.
     /// A `data` or frame id of another model is an error.
+    ///
+    /// It computes the link poses itself: after [`Model::forward_kinematics`]
+    /// at the same `q`, call [`Model::forward_kinematics_jacobian`] instead,
+    /// which computes both in one pass.
     pub fn jacobian_into(
         &self,
         q: &[f64],
@@ -366,17 +379,10 @@ impl Model {
         jac: &mut Jacobian,
     ) -> Result<Pose> {
         let frame = frame.into_frame_id(self)?;
+        self.check_jacobian_buffer(jac)?;
         self.check_data(data)?;
         self.require_numeric()?;
         self.check_q(q)?;
-        let f = &self.frames[frame.index()];
-        if jac.ncols() != self.nv() {
-            return Err(Error::BufferSize {
-                buffer: "Jacobian buffer (columns)",
-                expected: format!("the model has {} velocity DOF", self.nv()),
-                got: jac.ncols(),
-            });
-        }
         self.link_poses_unchecked(q, data);
         self.check_finite_links(q, data)?;
         let o_m_f = data.frame(frame)?;
@@ -384,103 +390,107 @@ impl Model {
             .map_err(|_| {
                 Error::NotFinite(format!(
                     "the pose of frame '{}' is not finite: its placement overflowed",
-                    f.name
+                    self.frames[frame.index()].name
                 ))
             })?;
-        let pe = o_m_f.translation;
-        jac.cols.iter_mut().for_each(|c| *c = [0.0; 6]);
-        let mut link = f.link;
-        while let Some(j) = self.links[link].parent_joint {
-            link = self.joints[j].parent;
-            let joint = &self.joints[j];
-            if joint.joint_type == JointType::Fixed {
-                continue;
-            }
-            let o_m_joint = JointPlacement::of(joint, &data.o_m_link).world_T_joint;
-            let r0 = o_m_joint.rotation;
-            // The variable this joint's value derives from, and dv/dq.
-            let mut factor = if joint.flip { -1.0 } else { 1.0 };
-            let mut root = j;
-            while let Some(m) = self.joints[root].mimic {
-                factor *= m.multiplier;
-                root = m.joint;
-            }
-            let (Some(var), Some(vel)) = (self.joints[root].variable, self.joints[root].velocity)
-            else {
-                continue;
+        self.jacobian_of_poses(q, frame.index(), &o_m_f, reference, data, jac)?;
+        Ok(o_m_f)
+    }
+
+    /// Forward kinematics and the Jacobian of one frame in one pass: every
+    /// link and frame pose into `data` (as [`Model::forward_kinematics`]),
+    /// then the geometric Jacobian of `frame` from those poses (as
+    /// [`Model::jacobian_into`], same numbers), so the poses are computed
+    /// once, not twice as with `forward_kinematics` followed by
+    /// `jacobian_into`. Returns `world_T_frame`; allocation-free (`jac` must
+    /// have [`Model::nv`] columns).
+    ///
+    /// ```
+    /// use fwdkin::jacobian::{Jacobian, Reference};
+    /// let m = fwdkin::load("builtin:planar2r").unwrap();
+    /// let tool = m.frame_id("tool").unwrap();
+    /// let (mut data, mut j) = (m.data(), Jacobian::zeros(m.nv()));
+    /// let q = [0.0, std::f64::consts::FRAC_PI_2];
+    /// let pose = m.forward_kinematics_jacobian(&q, tool, Reference::WorldAligned, &mut data, &mut j).unwrap();
+    /// // The tool at (1, 1); ∂x/∂θ1 = −a1 s1 − a2 s12 = −1 (Siciliano 3.41).
+    /// assert!((pose.translation[1] - 1.0).abs() < 1e-12 && (j.get(0, 0) + 1.0).abs() < 1e-12);
+    /// assert_eq!(data.o_m_frame[tool.index()], pose);
+    /// ```
+    pub fn forward_kinematics_jacobian(
+        &self,
+        q: &[f64],
+        frame: impl IntoFrameId,
+        reference: Reference,
+        data: &mut Data,
+        jac: &mut Jacobian,
+    ) -> Result<Pose> {
+        let frame = frame.into_frame_id(self)?;
+        self.check_jacobian_buffer(jac)?;
+        self.forward_kinematics(q, data)?;
+        let o_m_f = data.o_m_frame[frame.index()];
+        self.jacobian_of_poses(q, frame.index(), &o_m_f, reference, data, jac)?;
+        Ok(o_m_f)
+    }
+
+    /// Of `frames`, the one with the most moving joints between it and the
+    /// root (the first of equals; `None` for none; frames of another model
+    /// are left out): the frame whose Jacobian
+    /// has the most columns to fill. `fwdkin bench` and the Jacobian benches
+    /// time the Jacobian of the deepest [`Model::end_effector_frames`].
+    ///
+    /// ```
+    /// let m = fwdkin::load("builtin:planar2r").unwrap();
+    /// let (link1, tool) = (m.frame_id("link1").unwrap(), m.frame_id("tool").unwrap());
+    /// assert_eq!(m.deepest_frame(&[link1, tool]), Some(tool));
+    /// ```
+    #[must_use]
+    pub fn deepest_frame(&self, frames: &[FrameId]) -> Option<FrameId> {
+        let depth = |f: &FrameId| {
+            let Ok(i) = f.checked(&self.lineage, self.frames.len()) else {
+                return None;
             };
-            match joint.joint_type {
-                JointType::Fixed => {}
-                JointType::Revolute
-                | JointType::Continuous
-                | JointType::Prismatic
-                | JointType::Helical { .. } => {
-                    let (lin, ang) = one_dof_column(joint.joint_type, joint.axis, &o_m_joint, pe);
-                    jac.add(vel, factor, lin, ang);
-                }
-                JointType::Floating => {
-                    let pc = data.o_m_link[joint.child].translation;
-                    let (pitch, yaw) = (q[var + 4], q[var + 5]);
-                    for k in 0..3 {
-                        jac.add(vel + k, 1.0, col(&r0, k), [0.0; 3]);
-                    }
-                    let r_yaw = (o_m_joint * Pose::rot_axis([0.0, 0.0, 1.0], yaw)).rotation;
-                    let r_pitch = (Pose::from_rotation(r_yaw)
-                        * Pose::rot_axis([0.0, 1.0, 0.0], pitch))
-                    .rotation;
-                    let axes = [col(&r_pitch, 0), col(&r_yaw, 1), col(&r0, 2)];
-                    for (k, w) in axes.into_iter().enumerate() {
-                        jac.add(vel + 3 + k, 1.0, cross(w, sub(pe, pc)), w);
-                    }
-                }
-                JointType::Ball | JointType::Free => {
-                    // MuJoCo's qvel: a free joint's linear velocity along the
-                    // joint frame's axes, then (both kinds) the angular
-                    // velocity in the moving (child) frame's axes.
-                    let o_m_c = data.o_m_link[joint.child];
-                    let mut k0 = vel;
-                    if joint.joint_type == JointType::Free {
-                        for k in 0..3 {
-                            jac.add(vel + k, 1.0, col(&r0, k), [0.0; 3]);
-                        }
-                        k0 += 3;
-                    }
-                    let arm = sub(pe, o_m_c.translation);
-                    for k in 0..3 {
-                        let w = col(&o_m_c.rotation, k);
-                        jac.add(k0 + k, 1.0, cross(w, arm), w);
-                    }
-                }
-                JointType::Planar => {
-                    let pc = data.o_m_link[joint.child].translation;
-                    let (u, w) = planar_basis(joint.axis);
-                    jac.add(vel, 1.0, mat_vec(&r0, u), [0.0; 3]);
-                    jac.add(vel + 1, 1.0, mat_vec(&r0, w), [0.0; 3]);
-                    let z = mat_vec(&r0, joint.axis);
-                    jac.add(vel + 2, 1.0, cross(z, sub(pe, pc)), z);
-                }
+            let mut link = self.frames[i].link;
+            let mut n = 0usize;
+            while let Some(j) = self.links[link].parent_joint {
+                n += usize::from(self.joints[j].joint_type != JointType::Fixed);
+                link = self.joints[j].parent;
             }
+            Some(n)
+        };
+        // `max_by_key` keeps the last of equals: reversed, the first.
+        frames
+            .iter()
+            .rev()
+            .filter_map(|f| Some((*f, depth(f)?)))
+            .max_by_key(|&(_, n)| n)
+            .map(|(f, _)| f)
+    }
+
+    fn check_jacobian_buffer(&self, jac: &Jacobian) -> Result<()> {
+        if jac.ncols() == self.nv() {
+            Ok(())
+        } else {
+            Err(Error::BufferSize {
+                buffer: "Jacobian buffer (columns)",
+                expected: format!("the model has {} velocity DOF", self.nv()),
+                got: jac.ncols(),
+            })
         }
-        match reference {
-            Reference::WorldAligned => {}
-            Reference::Local => {
-                let rt = transpose(&o_m_f.rotation);
-                for c in jac.cols.iter_mut() {
-                    let l = mat_vec(&rt, [c[0], c[1], c[2]]);
-                    let a = mat_vec(&rt, [c[3], c[4], c[5]]);
-                    *c = [l[0], l[1], l[2], a[0], a[1], a[2]];
-                }
-            }
-            Reference::Spatial => {
-                // v_O = v_F + ω × (O − p_F) = v_F − ω × p_F.
-                for c in jac.cols.iter_mut() {
-                    let w = cross([c[3], c[4], c[5]], pe);
-                    c[0] -= w[0];
-                    c[1] -= w[1];
-                    c[2] -= w[2];
-                }
-            }
-        }
+    }
+
+    /// The Jacobian of frame `f` (its world pose `o_m_f`) from the link
+    /// poses in `data.o_m_link` at `q` (dispatched, see [`crate::dispatch`]),
+    /// then the check that every column is finite.
+    fn jacobian_of_poses(
+        &self,
+        q: &[f64],
+        f: usize,
+        o_m_f: &Pose,
+        reference: Reference,
+        data: &Data,
+        jac: &mut Jacobian,
+    ) -> Result<()> {
+        jacobian_columns(self, q, f, o_m_f, reference, &data.o_m_link, jac);
         // A finite pose can still give an infinite column (a lever arm near
         // the range of f64, a huge mimic multiplier): an error, never a NaN.
         if let Some(v) = jac
@@ -491,10 +501,10 @@ impl Model {
             return Err(Error::NotFinite(format!(
                 "the Jacobian column of variable '{}' (frame '{}') is not finite",
                 self.velocity_names()[v],
-                f.name
+                self.frames[f].name
             )));
         }
-        Ok(o_m_f)
+        Ok(())
     }
 
     /// The analytical Jacobian `J_A = T_A(φ)⁻¹ J` of frame `frame` for the
@@ -548,6 +558,122 @@ impl Model {
             c[3..6].copy_from_slice(&a);
         }
         Ok((j, phi))
+    }
+}
+
+isa_dispatch! {
+    fn jacobian_columns(model: &Model, q: &[f64], f: usize, o_m_f: &Pose, reference: Reference, o_m_link: &[Pose], jac: &mut Jacobian) = jacobian_columns_body;
+}
+
+/// The columns of [`Model::jacobian_into`] from the link poses `o_m_link`
+/// at `q`, frame `f` at `o_m_f`: the joints from the frame to the root.
+#[inline(always)]
+fn jacobian_columns_body(
+    model: &Model,
+    q: &[f64],
+    f: usize,
+    o_m_f: &Pose,
+    reference: Reference,
+    o_m_link: &[Pose],
+    jac: &mut Jacobian,
+) {
+    let pe = o_m_f.translation;
+    jac.cols.iter_mut().for_each(|c| *c = [0.0; 6]);
+    let mut link = model.frames[f].link;
+    while let Some(j) = model.links[link].parent_joint {
+        let joint = &model.joints[j];
+        link = joint.parent;
+        if joint.joint_type == JointType::Fixed {
+            continue;
+        }
+        // The variable this joint's value derives from, and dv/dq.
+        let mut factor = if joint.flip { -1.0 } else { 1.0 };
+        let mut root = j;
+        while let Some(m) = model.joints[root].mimic {
+            factor *= m.multiplier;
+            root = m.joint;
+        }
+        let (Some(var), Some(vel)) = (model.joints[root].variable, model.joints[root].velocity)
+        else {
+            continue;
+        };
+        match joint.joint_type {
+            JointType::Fixed => {}
+            JointType::Revolute
+            | JointType::Continuous
+            | JointType::Prismatic
+            | JointType::Helical { .. } => {
+                // The child's pose has the joint frame's axis and (but for
+                // a helical or prismatic joint's travel along the axis,
+                // which the column does not see) its origin.
+                let (lin, ang) =
+                    one_dof_column(joint.joint_type, joint.axis, &o_m_link[joint.child], pe);
+                jac.add(vel, factor, lin, ang);
+            }
+            JointType::Floating => {
+                let r0 = JointPlacement::of(joint, o_m_link).world_T_joint;
+                let pc = o_m_link[joint.child].translation;
+                let (pitch, yaw) = (q[var + 4], q[var + 5]);
+                for k in 0..3 {
+                    jac.add(vel + k, 1.0, col(&r0.rotation, k), [0.0; 3]);
+                }
+                let r_yaw = (r0 * Pose::rot_axis([0.0, 0.0, 1.0], yaw)).rotation;
+                let r_pitch =
+                    (Pose::from_rotation(r_yaw) * Pose::rot_axis([0.0, 1.0, 0.0], pitch)).rotation;
+                let axes = [col(&r_pitch, 0), col(&r_yaw, 1), col(&r0.rotation, 2)];
+                for (k, w) in axes.into_iter().enumerate() {
+                    jac.add(vel + 3 + k, 1.0, cross(w, sub(pe, pc)), w);
+                }
+            }
+            JointType::Ball | JointType::Free => {
+                // MuJoCo's qvel: a free joint's linear velocity along the
+                // joint frame's axes, then (both kinds) the angular
+                // velocity in the moving (child) frame's axes.
+                let o_m_c = o_m_link[joint.child];
+                let mut k0 = vel;
+                if joint.joint_type == JointType::Free {
+                    let r0 = JointPlacement::of(joint, o_m_link).world_T_joint.rotation;
+                    for k in 0..3 {
+                        jac.add(vel + k, 1.0, col(&r0, k), [0.0; 3]);
+                    }
+                    k0 += 3;
+                }
+                let arm = sub(pe, o_m_c.translation);
+                for k in 0..3 {
+                    let w = col(&o_m_c.rotation, k);
+                    jac.add(k0 + k, 1.0, cross(w, arm), w);
+                }
+            }
+            JointType::Planar => {
+                let r0 = JointPlacement::of(joint, o_m_link).world_T_joint.rotation;
+                let pc = o_m_link[joint.child].translation;
+                let (u, w) = planar_basis(joint.axis);
+                jac.add(vel, 1.0, mat_vec(&r0, u), [0.0; 3]);
+                jac.add(vel + 1, 1.0, mat_vec(&r0, w), [0.0; 3]);
+                let z = mat_vec(&r0, joint.axis);
+                jac.add(vel + 2, 1.0, cross(z, sub(pe, pc)), z);
+            }
+        }
+    }
+    match reference {
+        Reference::WorldAligned => {}
+        Reference::Local => {
+            let rt = transpose(&o_m_f.rotation);
+            for c in jac.cols.iter_mut() {
+                let l = mat_vec(&rt, [c[0], c[1], c[2]]);
+                let a = mat_vec(&rt, [c[3], c[4], c[5]]);
+                *c = [l[0], l[1], l[2], a[0], a[1], a[2]];
+            }
+        }
+        Reference::Spatial => {
+            // v_O = v_F + ω × (O − p_F) = v_F − ω × p_F.
+            for c in jac.cols.iter_mut() {
+                let w = cross([c[3], c[4], c[5]], pe);
+                c[0] -= w[0];
+                c[1] -= w[1];
+                c[2] -= w[2];
+            }
+        }
     }
 }
 

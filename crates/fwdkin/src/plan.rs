@@ -28,6 +28,7 @@
 // Index loops over fixed-size arrays read like the matrix algebra and vectorise.
 #![allow(clippy::needless_range_loop)]
 
+use crate::dispatch::isa_dispatch;
 use crate::model::{JointType, Model};
 use crate::pose::{mat_mul, mat_vec, Pose, Rotation, Vec3};
 use crate::sincos::{fmadd, sin_cos, sin_cos_lanes};
@@ -479,9 +480,29 @@ impl Plan {
         self.folded.len()
     }
 
-    /// `world_T_link` for every link, into `o_m_link` (checked `q`).
+    /// `world_T_link` for every link, into `o_m_link` (checked `q`), on the
+    /// dispatched instruction-set path ([`crate::dispatch`]).
     #[inline]
     pub(crate) fn link_poses(&self, model: &Model, q: &[f64], o_m_link: &mut [Pose]) {
+        run_link_poses(self, model, q, o_m_link);
+    }
+
+    /// [`Plan::link_poses`], then every frame from them into `o_m_frame`:
+    /// one dispatched call for both.
+    #[inline]
+    pub(crate) fn forward_kinematics(
+        &self,
+        model: &Model,
+        q: &[f64],
+        o_m_link: &mut [Pose],
+        o_m_frame: &mut [Pose],
+    ) {
+        run_forward_kinematics(self, model, q, o_m_link, o_m_frame);
+    }
+
+    /// The body of [`Plan::link_poses`].
+    #[inline(always)]
+    fn link_poses_body(&self, model: &Model, q: &[f64], o_m_link: &mut [Pose]) {
         o_m_link[0] = self.base;
         let mut prev_link = 0;
         let mut prev = rows_of(&self.base);
@@ -539,10 +560,35 @@ impl Plan {
     }
 
     /// `world_T_frame` for every frame, from the body poses in `o_m_link`.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn frame_poses(&self, o_m_link: &[Pose], o_m_frame: &mut [Pose]) {
         self.frames_placed.run(o_m_link, o_m_frame);
     }
+}
+
+#[inline(always)]
+fn link_poses_body(plan: &Plan, model: &Model, q: &[f64], o_m_link: &mut [Pose]) {
+    plan.link_poses_body(model, q, o_m_link);
+}
+
+#[inline(always)]
+fn forward_kinematics_body(
+    plan: &Plan,
+    model: &Model,
+    q: &[f64],
+    o_m_link: &mut [Pose],
+    o_m_frame: &mut [Pose],
+) {
+    plan.link_poses_body(model, q, o_m_link);
+    plan.frame_poses(o_m_link, o_m_frame);
+}
+
+isa_dispatch! {
+    fn run_link_poses(plan: &Plan, model: &Model, q: &[f64], o_m_link: &mut [Pose]) = link_poses_body;
+}
+
+isa_dispatch! {
+    fn run_forward_kinematics(plan: &Plan, model: &Model, q: &[f64], o_m_link: &mut [Pose], o_m_frame: &mut [Pose]) = forward_kinematics_body;
 }
 
 impl Step {

@@ -11,35 +11,15 @@ use fwdkin::jacobian::{Jacobian, Reference};
 use fwdkin::Model;
 use support::Rng;
 
-const MODELS: [&str; 6] = [
-    "robots/panda.urdf",
-    "robots/ur5.urdf",
-    "robots/solo12.urdf",
-    "urdf/humanoid32.urdf",
-    "urdf/joint_types.urdf",
-    "urdf/mimic_chain.urdf",
-];
-
 /// 37 configurations (not a multiple of the lane count): 20 within the
 /// limits, 15 in ±1000 rad, and all +1000 / all −1000.
 fn configs(m: &Model) -> Vec<Vec<f64>> {
-    let mut rng = Rng::new(5);
-    let mut out: Vec<Vec<f64>> = (0..20).map(|_| rng.config(m)).collect();
-    out.extend((0..15).map(|_| rng.config_in(m, 1000.0)));
-    for s in [1000.0f64, -1000.0] {
-        out.push(
-            m.variables()
-                .iter()
-                .map(|v| if v.angular { s } else { 0.1 * s.signum() })
-                .collect(),
-        );
-    }
-    out
+    support::configs_to_1000_rad(m, 5, 20, 15)
 }
 
 #[test]
 fn batch_jacobian_equals_jacobian_into_on_every_isa_path() {
-    for rel in MODELS {
+    for rel in support::DISPATCH_MODELS {
         let m = support::load(rel);
         let qs = configs(&m);
         let soa = batch::to_soa(&m, &qs).unwrap();

@@ -1,8 +1,9 @@
 //! Every instruction-set path this CPU can run ([`fwdkin::dispatch`]),
 //! forced one after another, against the reference tree walk (an
 //! independent, unoptimised composition of every joint's transform) to
-//! 1e-12, joint values of ±1000 rad included; batches (dispatched), and
-//! single FK and the Jacobian (one path today, checked on each setting). One test function: forcing a path is process-wide.
+//! 1e-12, joint values of ±1000 rad included: single-configuration FK,
+//! the single Jacobian (alone and with FK in one pass) and the batches, all
+//! dispatched. One test function: forcing a path is process-wide.
 //! And the library holds no `unsafe` code: the dispatch's one `unsafe`
 //! call lives in the `fwdkin-isa` crate.
 
@@ -12,31 +13,10 @@ use fwdkin::batch::{self, BatchFk};
 use fwdkin::dispatch::{self, Isa};
 use fwdkin::jacobian::{Jacobian, Reference};
 use fwdkin::{Model, Pose};
-use support::Rng;
-
-const MODELS: [&str; 6] = [
-    "robots/panda.urdf",
-    "robots/ur5.urdf",
-    "robots/solo12.urdf",
-    "urdf/humanoid32.urdf",
-    "urdf/joint_types.urdf",
-    "urdf/mimic_chain.urdf",
-];
 
 /// Configurations: within the limits, uniform in ±1000 rad, and all ±1000.
 fn configs(m: &Model) -> Vec<Vec<f64>> {
-    let mut rng = Rng::new(12);
-    let mut out: Vec<Vec<f64>> = (0..20).map(|_| rng.config(m)).collect();
-    out.extend((0..20).map(|_| rng.config_in(m, 1000.0)));
-    let angular = |s: f64| -> Vec<f64> {
-        m.variables()
-            .iter()
-            .map(|v| if v.angular { s } else { 0.1 * s.signum() })
-            .collect()
-    };
-    out.push(angular(1000.0));
-    out.push(angular(-1000.0));
-    out
+    support::configs_to_1000_rad(m, 12, 20, 20)
 }
 
 /// What one path computes for one model: every link and frame pose of every
@@ -59,6 +39,16 @@ fn run(m: &Model, qs: &[Vec<f64>]) -> Results {
         let mut j = Jacobian::zeros(m.nv());
         m.jacobian_into(q, frame, Reference::WorldAligned, &mut data, &mut j)
             .unwrap();
+        // FK and the Jacobian in one pass: the same poses and columns.
+        let mut one_pass = Jacobian::zeros(m.nv());
+        m.forward_kinematics_jacobian(q, frame, Reference::WorldAligned, &mut data, &mut one_pass)
+            .unwrap();
+        assert_eq!(data.o_m_frame, *frames.last().unwrap());
+        for k in 0..j.ncols() {
+            for (a, b) in j.column(k).iter().zip(one_pass.column(k)) {
+                assert!((a - b).abs() < 1e-12, "{} column {k}", m.name());
+            }
+        }
         jacobians.push(j);
     }
     let fk = BatchFk::end_effectors(m).unwrap();
@@ -77,7 +67,7 @@ fn run(m: &Model, qs: &[Vec<f64>]) -> Results {
 fn every_supported_isa_path_matches_the_reference_walk_to_1e_12() {
     let paths = Isa::supported();
     assert!(paths.contains(&Isa::Baseline));
-    for rel in MODELS {
+    for rel in support::DISPATCH_MODELS {
         let m = support::load(rel);
         let qs = configs(&m);
         let mut reference = m.data();
@@ -105,10 +95,10 @@ fn every_supported_isa_path_matches_the_reference_walk_to_1e_12() {
                     assert!(d < 1e-12, "{}: {d:e}", what("batch frame", f.index()));
                 }
             }
-            // The Jacobian against central differences of the reference
-            // walk (an independent derivative), within the limits only.
+            // The Jacobian against central differences of FK (an
+            // independent derivative), ±1000 rad included.
             let frame = m.frame_ids().last().unwrap();
-            for (c, q) in qs.iter().take(20).enumerate() {
+            for (c, q) in qs.iter().enumerate() {
                 if m.nv() != m.dof() {
                     break; // quaternion joints: velocity ≠ position coordinates
                 }
@@ -137,6 +127,12 @@ fn every_supported_isa_path_matches_the_reference_walk_to_1e_12() {
                     }
                     for (x, y) in b.batch.iter().zip(&got.batch) {
                         assert_eq!(x.max_abs_diff(y), 0.0, "{rel} {}", isa.name());
+                    }
+                    for (x, y) in b.links.iter().flatten().zip(got.links.iter().flatten()) {
+                        assert_eq!(x.max_abs_diff(y), 0.0, "{rel} {} link", isa.name());
+                    }
+                    for (x, y) in b.frames.iter().flatten().zip(got.frames.iter().flatten()) {
+                        assert_eq!(x.max_abs_diff(y), 0.0, "{rel} {} frame", isa.name());
                     }
                 }
             }

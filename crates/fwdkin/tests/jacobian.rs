@@ -643,3 +643,118 @@ fn jacobian_matches_finite_differences_on_the_screw_reference_chains() {
         }
     }
 }
+
+/// FK and the Jacobian in one pass ([`Model::forward_kinematics_jacobian`],
+/// which reuses FK's poses instead of computing them again) gives the poses
+/// of `forward_kinematics` and the columns of `jacobian_into`, on the URDF
+/// robots, every joint type and a mimic chain, in every reference.
+#[test]
+fn forward_kinematics_jacobian_equals_forward_kinematics_then_jacobian_into() {
+    let mut models: Vec<Model> = URDF_ROBOTS.iter().map(|r| support::robot(r)).collect();
+    models.push(every_joint_type());
+    models.push(support::load("urdf/mimic_chain.urdf"));
+    for m in &models {
+        let mut rng = Rng::new(21);
+        let (mut two, mut one) = (m.data(), m.data());
+        let (mut j_two, mut j_one) = (Jacobian::zeros(m.nv()), Jacobian::zeros(m.nv()));
+        let deepest = m.deepest_frame(&m.end_effector_frames()).unwrap();
+        for frame in [deepest, m.frame_ids().last().unwrap()] {
+            for reference in Reference::ALL {
+                for _ in 0..10 {
+                    let q: Vec<f64> = if m.nv() == m.dof() {
+                        rng.config(m)
+                    } else {
+                        (0..m.dof()).map(|_| rng.uniform(-1.2, 1.2)).collect()
+                    };
+                    m.forward_kinematics(&q, &mut two).unwrap();
+                    let p_two = m
+                        .jacobian_into(&q, frame, reference, &mut two, &mut j_two)
+                        .unwrap();
+                    let p_one = m
+                        .forward_kinematics_jacobian(&q, frame, reference, &mut one, &mut j_one)
+                        .unwrap();
+                    let what = format!("{} frame {frame} {reference:?}", m.name());
+                    assert!(p_one.max_abs_diff(&p_two) < 1e-12, "{what}");
+                    for (a, b) in one.o_m_frame.iter().zip(&two.o_m_frame) {
+                        assert!(a.max_abs_diff(b) < 1e-12, "{what}");
+                    }
+                    for k in 0..m.nv() {
+                        for r in 0..6 {
+                            let d = (j_one.get(r, k) - j_two.get(r, k)).abs();
+                            assert!(d < 1e-12, "{what} J[{r}][{k}]: {d:e}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The one-pass FK + Jacobian of planar 2R and 3R arms against the closed
+/// forms: tool at `Σ a_i (cos θ_1..i, sin θ_1..i)`, and column k of the
+/// linear rows `Σ_{i ≥ k} a_i (−sin θ_1..i, cos θ_1..i)` (Siciliano 3.35).
+#[test]
+fn forward_kinematics_jacobian_of_planar_2r_and_3r_is_the_closed_form() {
+    let mut rng = Rng::new(31);
+    for a in [vec![1.0, 1.0], vec![0.5, 0.4, 0.3]] {
+        let m = support::models::planar(a.len(), &a);
+        let tool = m.frame_id("tool").unwrap();
+        let (mut data, mut j) = (m.data(), Jacobian::zeros(m.nv()));
+        for scale in [3.1, 1000.0] {
+            for _ in 0..50 {
+                let t: Vec<f64> = (0..a.len()).map(|_| rng.uniform(-scale, scale)).collect();
+                let pose = m
+                    .forward_kinematics_jacobian(
+                        &t,
+                        tool,
+                        Reference::WorldAligned,
+                        &mut data,
+                        &mut j,
+                    )
+                    .unwrap();
+                // Cumulative angles θ_1..i.
+                let cum: Vec<f64> = t
+                    .iter()
+                    .scan(0.0, |s, x| {
+                        *s += x;
+                        Some(*s)
+                    })
+                    .collect();
+                let px: f64 = a.iter().zip(&cum).map(|(ai, c)| ai * c.cos()).sum();
+                let py: f64 = a.iter().zip(&cum).map(|(ai, c)| ai * c.sin()).sum();
+                assert!(
+                    (pose.translation[0] - px).abs() < 1e-12
+                        && (pose.translation[1] - py).abs() < 1e-12,
+                    "{t:?}: {pose:?}"
+                );
+                for k in 0..a.len() {
+                    let jx: f64 = (k..a.len()).map(|i| -a[i] * cum[i].sin()).sum();
+                    let jy: f64 = (k..a.len()).map(|i| a[i] * cum[i].cos()).sum();
+                    assert!((j.get(0, k) - jx).abs() < 1e-12, "{t:?} column {k}");
+                    assert!((j.get(1, k) - jy).abs() < 1e-12, "{t:?} column {k}");
+                    assert!((j.get(5, k) - 1.0).abs() < 1e-12);
+                    for r in 2..5 {
+                        assert!(j.get(r, k).abs() < 1e-12);
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn deepest_frame_is_the_end_effector_with_the_most_moving_joints() {
+    // Panda: the fingers (7 arm joints + a finger's slide) are deeper than
+    // the hand's TCP (7); UR5: its 6-joint tips, the first of equals.
+    let panda = support::load("urdf/panda_nomimic.urdf");
+    let ee = panda.deepest_frame(&panda.end_effector_frames()).unwrap();
+    assert_eq!(panda.frames()[ee.index()].name, "panda_leftfinger");
+    let ur5 = support::robot("ur5");
+    let ee = ur5.deepest_frame(&ur5.end_effector_frames()).unwrap();
+    assert_eq!(ur5.frames()[ee.index()].name, "ee_link");
+    // None for none; a frame of another model is left out.
+    assert_eq!(ur5.deepest_frame(&[]), None);
+    let tcp = panda.frame_id("panda_hand_tcp").unwrap();
+    let base = ur5.frame_id("base_link").unwrap();
+    assert_eq!(ur5.deepest_frame(&[tcp, base]), Some(base));
+}

@@ -160,10 +160,12 @@ pub fn run(args: Args) -> CmdResult {
         })
     })?;
 
-    // The geometric Jacobian (base axes) of the first end-effector frame:
+    // The geometric Jacobian (base axes) of the deepest end-effector frame:
     // alone, after FK (as a controller calls both), and batched across
     // configurations (at most JACOBIAN_BATCH of them: 6·nv numbers each).
-    let jac_frame = *ee.first().ok_or("the model has no end-effector frame")?;
+    let jac_frame = model
+        .deepest_frame(&ee)
+        .ok_or("the model has no end-effector frame")?;
     let mut jac = Jacobian::zeros(model.nv());
     let jacobian = time_ns(args.statistic, args.reps, n, || {
         for q in &configs {
@@ -180,8 +182,13 @@ pub fn run(args: Args) -> CmdResult {
     })?;
     let fk_jacobian = time_ns(args.statistic, args.reps, n, || {
         for q in &configs {
-            model.forward_kinematics(black_box(q), &mut data)?;
-            model.jacobian_into(q, jac_frame, Reference::WorldAligned, &mut data, &mut jac)?;
+            model.forward_kinematics_jacobian(
+                black_box(q),
+                jac_frame,
+                Reference::WorldAligned,
+                &mut data,
+                &mut jac,
+            )?;
         }
         black_box(&jac);
         Ok(())

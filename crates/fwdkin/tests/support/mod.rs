@@ -199,3 +199,76 @@ pub fn fd_jacobian(m: &Model, q: &[f64], frame: fwdkin::FrameId) -> Vec<[f64; 6]
         })
         .collect()
 }
+
+/// The models that the instruction-set path tests (`isa_paths`,
+/// `batch_jacobian`) force every path on: arms, legs, a humanoid, every
+/// joint type and a mimic chain.
+pub const DISPATCH_MODELS: [&str; 6] = [
+    "robots/panda.urdf",
+    "robots/ur5.urdf",
+    "robots/solo12.urdf",
+    "urdf/humanoid32.urdf",
+    "urdf/joint_types.urdf",
+    "urdf/mimic_chain.urdf",
+];
+
+/// `within` random configurations within the limits, `wide` with the
+/// unlimited angles uniform in ±1000 rad, then every angle at +1000 and at
+/// −1000 rad (lengths ±0.1 m): the test range of the fast paths.
+pub fn configs_to_1000_rad(m: &Model, seed: u64, within: usize, wide: usize) -> Vec<Vec<f64>> {
+    let mut rng = Rng::new(seed);
+    let mut out: Vec<Vec<f64>> = (0..within).map(|_| rng.config(m)).collect();
+    out.extend((0..wide).map(|_| rng.config_in(m, 1000.0)));
+    for s in [1000.0f64, -1000.0] {
+        out.push(
+            m.variables()
+                .iter()
+                .map(|v| if v.angular { s } else { 0.1 * s.signum() })
+                .collect(),
+        );
+    }
+    out
+}
+
+/// The URDF robots of the criterion benches (`fk`, `jacobian`): name and
+/// path under `tests/data`.
+pub const BENCH_ROBOTS: [(&str, &str); 3] = [
+    ("panda", "robots/panda.urdf"),
+    ("ur5", "robots/ur5.urdf"),
+    ("humanoid32", "urdf/humanoid32.urdf"),
+];
+
+/// A bench robot with its inputs: `n` random configurations within the
+/// limits (seed 42), as one structure-of-arrays batch and one `Vec` each,
+/// and its deepest end-effector frame ([`Model::deepest_frame`]).
+pub struct BenchRobot {
+    pub name: &'static str,
+    pub path: String,
+    pub model: Model,
+    pub qs: Vec<f64>,
+    pub configs: Vec<Vec<f64>>,
+    pub ee: fwdkin::FrameId,
+}
+
+/// The [`BENCH_ROBOTS`] with `n` configurations each.
+pub fn bench_robots(n: usize) -> Vec<BenchRobot> {
+    BENCH_ROBOTS
+        .iter()
+        .map(|&(name, rel)| {
+            let model = load(rel);
+            let qs = random_soa(&model, n, 42);
+            let configs = (0..n).map(|i| soa_config(&qs, model.dof(), i)).collect();
+            let ee = model
+                .deepest_frame(&model.end_effector_frames())
+                .expect("an end effector");
+            BenchRobot {
+                name,
+                path: data(rel),
+                model,
+                qs,
+                configs,
+                ee,
+            }
+        })
+        .collect()
+}
