@@ -68,25 +68,6 @@ fn urdf_jacobians(c: &mut Criterion) {
                 black_box(data.o_m_frame[0].translation[0] + jac.get(0, 0))
             })
         });
-        // What it replaces: FK, then `jacobian_into` computing the poses again.
-        g.bench_function("forward_kinematics then jacobian_into ee world", |b| {
-            b.iter(|| {
-                i = (i + 1) & (CONFIGS - 1);
-                model
-                    .forward_kinematics(black_box(&configs[i]), &mut data)
-                    .unwrap();
-                model
-                    .jacobian_into(
-                        &configs[i],
-                        ee,
-                        Reference::WorldAligned,
-                        &mut data,
-                        &mut jac,
-                    )
-                    .unwrap();
-                black_box(data.o_m_frame[0].translation[0] + jac.get(0, 0))
-            })
-        });
         let bj = BatchJacobian::new(&model, ee).unwrap();
         let mut out = vec![0.0; CONFIGS * 6 * model.nv()];
         g.throughput(Throughput::Elements(CONFIGS as u64));
