@@ -1247,7 +1247,7 @@ impl<'a> Cx<'a> {
                 .with_frame("tool", &leaf, tool)
                 .map_err(|e| self.located(t.span(), e))?;
         }
-        model = self.add_frames(model, spec, &mut unbound)?;
+        model = self.add_frames(model, spec, &mut unbound, false)?;
         for n in unbound {
             if !model.unbound.contains(&n) {
                 model.unbound.push(n);
