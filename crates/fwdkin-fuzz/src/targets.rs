@@ -361,10 +361,9 @@ mod tests {
 
     /// Found by the coverage-guided `expr` target (a libFuzzer timeout): 951
     /// bytes of juxtaposed sums, powers and `s21`s that `SymbolicFk::parse`
-    /// expands for about 15 s of CPU (release build) before answering.
+    /// expanded for about 15 s of CPU (release build) before answering; the
+    /// parse's work budget refuses it at once.
     #[test]
-    #[ignore = "needs SymbolicFk::parse's work budget (branch symbolic, commit 963ff6d): \
-                un-ignore when it is merged; before that the parse takes 15 s of CPU in a release build"]
     fn symbolic_parse_of_a_short_product_of_sums_is_refused_within_its_work_budget() {
         let input = crash("symbolic_parse_slow_products_of_sums.txt");
         assert_eq!(run(Target::Expr, &input, ""), Outcome::Rejected);

@@ -2,6 +2,9 @@
 //! stops at its bound and the nested form is right; workspace sampling stops
 //! when asked; long chains of frames and parameters load right.
 
+#[path = "support/chains.rs"]
+mod chains;
+
 use fwdkin::frontend::model_file::load_str;
 use fwdkin::symbolic::{
     forward_kinematics, forward_kinematics_bounded, nested_forward_kinematics, Options, MAX_TERMS,
@@ -10,21 +13,7 @@ use std::sync::atomic::AtomicBool;
 
 /// A general DH chain of `n` revolute joints (alternating skew twists).
 fn dh_chain(n: usize) -> fwdkin::Model {
-    let rows: Vec<String> = (0..n)
-        .map(|i| {
-            let alpha = if i % 2 == 1 {
-                "1.5707963267948966"
-            } else {
-                "0.7"
-            };
-            format!("  {{ type = \"revolute\", theta = 0.0, d = 0.1, a = 0.3, alpha = {alpha} }}")
-        })
-        .collect();
-    load_str(
-        &format!("[dh]\njoints = [\n{}\n]\n", rows.join(",\n")),
-        "chain.toml",
-    )
-    .unwrap()
+    load_str(&chains::skew_dh_chain_toml(n), "chain.toml").unwrap()
 }
 
 /// The textbook DH product `Π Rz(θi) Tz(d) Tx(a) Rx(αi)`, written out here

@@ -547,12 +547,12 @@ fn urdf_limit_nan_is_refused() {
 
 #[test]
 fn urdf_limits_whose_width_overflows_are_refused() {
-    let text_needle = "<joint name=\"j\"";
+    // Located at the <limit> element that holds the two numbers.
     urdf(
         "",
         "0 0 1",
         r#"lower="-1e308" upper="1e308""#,
-        text_needle,
+        "<limit",
         "wider than the range of f64",
     );
 }

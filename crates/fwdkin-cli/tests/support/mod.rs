@@ -4,6 +4,9 @@
 //! binary includes it with `mod support;`; not every binary uses every helper.
 #![allow(dead_code)]
 
+#[path = "../../../fwdkin/tests/support/chains.rs"]
+mod chains;
+
 use serde_json::Value;
 use std::io::Write;
 use std::path::PathBuf;
@@ -168,17 +171,7 @@ pub fn example(name: &str) -> String {
 /// A model file of a 20-joint DH chain (a = 0.3, d = 0.1, α alternating 0.7
 /// and π/2): past the expansion bound of symbolic FK.
 pub fn dh20_model_file() -> String {
-    let rows: Vec<String> = (0..20)
-        .map(|i| {
-            let alpha = if i % 2 == 1 {
-                "1.5707963267948966"
-            } else {
-                "0.7"
-            };
-            format!("  {{ type = \"revolute\", theta = 0.0, d = 0.1, a = 0.3, alpha = {alpha} }}")
-        })
-        .collect();
-    format!("[dh]\njoints = [\n{}\n]\n", rows.join(",\n"))
+    chains::skew_dh_chain_toml(20)
 }
 
 /// A fresh-per-process temporary folder `fwdkin-TAG-PID`.
