@@ -130,6 +130,10 @@ impl fmt::Display for Elementary {
     }
 }
 
+/// Elementary transforms a composed placement keeps before
+/// [`ConstTransform::then_folded`] folds it into one pose.
+pub(crate) const MAX_SEQUENCE: usize = 64;
+
 /// A constant transform: the elementary sequence it came from and its value.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ConstTransform {
@@ -199,6 +203,26 @@ impl ConstTransform {
         ConstTransform {
             sequence,
             value: self.value * other.value,
+        }
+    }
+
+    /// `self · other` as [`ConstTransform::then`], folded into its pose when
+    /// the joined sequence would be longer than [`MAX_SEQUENCE`] and no
+    /// element names a parameter (exact: every value is a number). A frame
+    /// on a frame gets its parent's sequence in front of its own, so a chain
+    /// of n frames would otherwise hold n² elementary transforms.
+    pub(crate) fn then_folded(&self, other: &ConstTransform) -> ConstTransform {
+        let joined = self.then(other);
+        let numbers_only = || {
+            joined
+                .sequence
+                .iter()
+                .all(|e| elementary_params(e).is_empty())
+        };
+        if joined.sequence.len() > MAX_SEQUENCE && numbers_only() {
+            ConstTransform::from_pose(joined.value)
+        } else {
+            joined
         }
     }
 

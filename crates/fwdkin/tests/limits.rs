@@ -234,3 +234,40 @@ fn chained_frames_load_in_linear_time_not_quadratic() {
     let (small, large) = (time(1_000), time(10_000));
     assert!(large < 40.0 * small.max(1e-4), "{small} s, {large} s");
 }
+
+#[test]
+fn chained_frames_on_a_dh_table_keep_bounded_placements() {
+    // A DH link frame sits off its link's origin, so the loader's fold onto
+    // the link did not apply: each frame kept its parent's whole sequence,
+    // n² elementary transforms (10⁴ frames: 2 GB, then an abort), and
+    // `check` copied the model per frame (4 000 frames: six minutes).
+    let n = 3_000;
+    let mut text = String::from(
+        "[dh]\njoints = [{ type = \"revolute\", theta = 0.0, d = 0.1, a = 0.3, alpha = 0.0 }]\n",
+    );
+    let mut parent = "link1".to_string();
+    for i in 0..n {
+        text.push_str(&format!(
+            "[[frames]]\nname = \"f{i}\"\nparent = \"{parent}\"\nxyz = [0.001, 0, 0]\n"
+        ));
+        parent = format!("f{i}");
+    }
+    let m = load_str(&text, "frames.toml").unwrap();
+    let longest = m
+        .frames()
+        .iter()
+        .map(|f| f.placement.sequence.len())
+        .max()
+        .unwrap();
+    assert!(
+        longest <= 100,
+        "a placement of {longest} elementary transforms"
+    );
+    // link1 at a = 0.3 along x (q1 = 0), then n steps of 1 mm.
+    let last = m
+        .frame_pose(&[0.0], format!("f{}", n - 1).as_str())
+        .unwrap();
+    assert!((last.translation[0] - (0.3 + 0.001 * n as f64)).abs() < 1e-9);
+    assert!((last.translation[2] - 0.1).abs() < 1e-12);
+    assert!(fwdkin::frontend::model_file::check_str(&text, "frames.toml").is_empty());
+}

@@ -1283,109 +1283,32 @@ impl<'a> Cx<'a> {
                 ))?;
                 continue;
             }
-            let (parent, placement) =
-                collapse_chain(&model, s.parent.get_ref(), placement, unbound);
+            let parent = s.parent.get_ref().clone();
             // What is left to go wrong is the parent, or a placement that
-            // overflows: at the parent, or at the entry.
-            // Only a check goes on past an error, with the model as it was.
-            let keep = self.collected.as_ref().map(|_| model.clone());
-            match model.with_frame(name.clone(), &parent, placement) {
-                // A frame on a frame composes their placements: they may overflow.
-                Ok(m) => match m.frame_id(name.as_str()) {
-                    Ok(id) if !m.frames()[id.index()].placement.value.is_finite() => {
-                        self.report(Error::Model {
-                            location: Some(Location::from_offset(
-                                Some(self.file),
-                                self.text,
-                                f.span().start,
-                            )),
-                            error: Box::new(crate::error::ModelError::NotFinite {
-                                subject: crate::error::Subject::Frame(name.clone()),
-                                what: "placement (composed with its parent frame's)",
-                            }),
-                        })?;
-                        model = keep.unwrap_or(m);
-                    }
-                    _ => model = m,
-                },
-                Err(e) => {
-                    let parent_missing = matches!(
-                        &e,
-                        Error::Model { error, .. }
-                            if matches!(
-                                **error,
-                                crate::error::ModelError::UnknownFrameParent { .. }
-                                    | crate::error::ModelError::UnknownFrameLink { .. }
-                            )
-                    );
-                    if let (true, true, Some(m)) = (parent_missing, parents_unknown, &keep) {
-                        model = m.clone();
-                        continue;
-                    }
-                    let at = if parent_missing {
-                        s.parent.span()
-                    } else {
-                        f.span()
-                    };
-                    let e = self.located(at, e);
-                    match keep {
-                        Some(m) => {
-                            self.report(e)?;
-                            model = m;
-                        }
-                        None => return Err(e),
-                    }
+            // overflows (a frame on a frame composes their placements): at
+            // the parent, or at the entry. On an error the model is as it
+            // was, so a check goes on with it.
+            if let Err(e) = model.add_frame(name.clone(), &parent, placement) {
+                let parent_missing = matches!(
+                    &e,
+                    Error::Model { error, .. }
+                        if matches!(
+                            **error,
+                            crate::error::ModelError::UnknownFrameParent { .. }
+                                | crate::error::ModelError::UnknownFrameLink { .. }
+                        )
+                );
+                if parent_missing && parents_unknown && self.collected.is_some() {
+                    continue;
                 }
+                let at = if parent_missing {
+                    s.parent.span()
+                } else {
+                    f.span()
+                };
+                self.report(self.located(at, e))?;
             }
         }
         Ok(model)
     }
-}
-
-/// Elementary transforms a frame's placement keeps before a chain of frames
-/// (`[[frames]]` whose parent is another frame) is folded into one pose.
-const MAX_FRAME_SEQUENCE: usize = 64;
-
-/// The parent and placement to add a frame with. A frame on a frame gets
-/// its parent's sequence in front of its own, so a chain of n frames would
-/// hold n² elementary transforms; past [`MAX_FRAME_SEQUENCE`] the placement
-/// is folded into its pose on the parent's link (exact: every value is a
-/// number when no parameter is unbound; otherwise the sequence is kept).
-fn collapse_chain(
-    model: &Model,
-    parent: &str,
-    placement: ConstTransform,
-    unbound: &[String],
-) -> (String, ConstTransform) {
-    let keep = (parent.to_string(), placement.clone());
-    if !model.has_frame(parent) {
-        return keep;
-    }
-    let Ok(f) = model.frame_id(parent) else {
-        return keep;
-    };
-    let pf = &model.frames()[f.index()];
-    if !unbound.is_empty()
-        || pf.placement.sequence.len() + placement.sequence.len() <= MAX_FRAME_SEQUENCE
-    {
-        return keep;
-    }
-    // The link by name, unless a frame of that name would be taken instead
-    // (with_frame looks for a frame first): then only if that frame sits at
-    // the link's origin.
-    let link = &model.links()[pf.link].name;
-    let link_is_safe = match model.has_frame(link).then(|| model.frame_id(link)) {
-        Some(Ok(lf)) => {
-            let lf = &model.frames()[lf.index()];
-            lf.link == pf.link && lf.placement.is_identity()
-        }
-        _ => true,
-    };
-    if !link_is_safe {
-        return keep;
-    }
-    (
-        link.clone(),
-        ConstTransform::from_pose(pf.placement.value * placement.value),
-    )
 }

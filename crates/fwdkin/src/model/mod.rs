@@ -1041,6 +1041,33 @@ impl Model {
         parent: &str,
         placement: ConstTransform,
     ) -> Result<Model> {
+        self.add_frame(name, parent, placement)?;
+        Ok(self)
+    }
+
+    /// Adds a named frame at `placement` from `parent` in place, as
+    /// [`Model::with_frame`] does, and returns its id; on an error the model
+    /// is left as it was (so a check can go on without a copy of it).
+    ///
+    /// Errors if the name is taken, the parent does not exist, or the
+    /// placement, or its composition with a parent frame's, is not finite.
+    ///
+    /// ```
+    /// use fwdkin::elementary::ConstTransform;
+    /// use fwdkin::Pose;
+    /// let mut m = fwdkin::builtin::load("planar2r").unwrap();
+    /// let far = ConstTransform::from_pose(Pose::trans(1e308, 0.0, 0.0));
+    /// m.add_frame("far", "link2", far.clone()).unwrap();
+    /// // On top of "far", the translations add up past the range of f64.
+    /// assert!(m.add_frame("farther", "far", far).is_err());
+    /// assert!(!m.has_frame("farther") && m.has_frame("far"));
+    /// ```
+    pub fn add_frame(
+        &mut self,
+        name: impl Into<String>,
+        parent: &str,
+        placement: ConstTransform,
+    ) -> Result<FrameId> {
         let name = name.into();
         if self.frame_index.contains_key(&name) {
             return Err(ModelError::DuplicateFrame { name }.into());
@@ -1054,7 +1081,7 @@ impl Model {
         }
         let (link, placement) = if let Some(&f) = self.frame_index.get(parent) {
             let pf = &self.frames[f];
-            (pf.link, pf.placement.then(&placement))
+            (pf.link, pf.placement.then_folded(&placement))
         } else if let Ok(l) = self.link_id(parent).map(LinkId::index) {
             (l, placement)
         } else {
@@ -1071,6 +1098,13 @@ impl Model {
             }
             .into());
         };
+        if !placement.value.is_finite() {
+            return Err(ModelError::NotFinite {
+                subject: crate::error::Subject::Frame(name),
+                what: "placement (composed with its parent frame's)",
+            }
+            .into());
+        }
         // Ids made so far stay valid; a Data made before has too few frames.
         self.lineage.derive();
         self.frame_index.insert(name.clone(), self.frames.len());
@@ -1080,7 +1114,7 @@ impl Model {
             placement,
             rev: Rev(self.lineage.current()),
         });
-        Ok(self)
+        Ok(FrameId::new(self.frames.len() - 1, self.lineage.current()))
     }
 
     /// The joints on the path from the root to `link`, root first; an
