@@ -219,3 +219,200 @@ mod element_at_tests {
         assert_eq!(element_at("no tag", 3), "");
     }
 }
+
+/// The top level of an XML document as a linear scan finds it: where the
+/// root element's start tag is, and its content cut into pieces of whole
+/// child elements (with the text and comments before them), so that a
+/// reader can parse one piece at a time instead of building a tree of the
+/// whole file (a tree takes about 1.5 KB per URDF link).
+#[derive(Debug, PartialEq)]
+pub(crate) struct Outline {
+    /// The root's start tag, `<robot name="r" xmlns:...>`.
+    pub root_tag: std::ops::Range<usize>,
+    /// Its name as written (`robot`, `xacro:robot`).
+    pub root_name: std::ops::Range<usize>,
+    /// The content, in pieces that each end after a child element.
+    pub pieces: Vec<std::ops::Range<usize>>,
+    /// From the end of the last piece to the end of the text (the root's
+    /// end tag and what follows it).
+    pub tail: std::ops::Range<usize>,
+    /// How many child elements of the root have each of the names asked for.
+    pub counts: Vec<usize>,
+}
+
+/// Where markup starting at `b[i] == b'<'` ends (just past its `>`), and
+/// whether it opens an element (a start tag that is not `<.../>`), closes
+/// one, or neither. `None` for a DTD declaration or unterminated markup.
+fn markup_end(b: &[u8], i: usize) -> Option<(usize, Tag)> {
+    let rest = &b[i..];
+    let find = |from: usize, pat: &[u8]| -> Option<usize> {
+        b.get(from..)?
+            .windows(pat.len())
+            .position(|w| w == pat)
+            .map(|p| from + p + pat.len())
+    };
+    if rest.starts_with(b"<!--") {
+        return Some((find(i + 4, b"-->")?, Tag::Other));
+    }
+    if rest.starts_with(b"<![CDATA[") {
+        return Some((find(i + 9, b"]]>")?, Tag::Other));
+    }
+    if rest.starts_with(b"<?") {
+        return Some((find(i + 2, b"?>")?, Tag::Other));
+    }
+    if rest.starts_with(b"<!") {
+        return None;
+    }
+    if rest.starts_with(b"</") {
+        return Some((find(i + 2, b">")?, Tag::Close));
+    }
+    let mut j = i + 1;
+    while j < b.len() {
+        match b[j] {
+            q @ (b'"' | b'\'') => {
+                j += 1 + b.get(j + 1..)?.iter().position(|&c| c == q)?;
+            }
+            b'>' => {
+                let tag = if b[j - 1] == b'/' {
+                    Tag::Empty
+                } else {
+                    Tag::Open
+                };
+                return Some((j + 1, tag));
+            }
+            _ => {}
+        }
+        j += 1;
+    }
+    None
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Tag {
+    Open,
+    Empty,
+    Close,
+    Other,
+}
+
+/// The element name at the start tag `b[i] == b'<'`.
+fn tag_name(b: &[u8], i: usize) -> std::ops::Range<usize> {
+    let end = b[i + 1..]
+        .iter()
+        .position(|c| c.is_ascii_whitespace() || *c == b'/' || *c == b'>')
+        .map_or(b.len(), |p| i + 1 + p);
+    i + 1..end
+}
+
+/// The [`Outline`] of `text`, its pieces about `piece_bytes` long, and how
+/// many children of the root are called each of `count`. `None` when the
+/// scan cannot tell (a DTD, a root without content, markup that does not
+/// end): the caller then parses the whole text, whose parser reports what is
+/// wrong. The scan never decides what is well-formed: each piece is parsed
+/// by the XML parser, inside a copy of the root's start tag.
+pub(crate) fn outline(text: &str, piece_bytes: usize, count: &[&str]) -> Option<Outline> {
+    let b = text.as_bytes();
+    let mut i = if text.starts_with('\u{feff}') { 3 } else { 0 };
+    // The prolog: an XML declaration, comments, processing instructions.
+    let root_start = loop {
+        while i < b.len() && b[i].is_ascii_whitespace() {
+            i += 1;
+        }
+        if b.get(i) != Some(&b'<') {
+            return None;
+        }
+        match markup_end(b, i)? {
+            (end, Tag::Other) => i = end,
+            (_, Tag::Open) => break i,
+            _ => return None,
+        }
+    };
+    let (head_end, _) = markup_end(b, root_start)?;
+    let root_name = tag_name(b, root_start);
+    let mut out = Outline {
+        root_tag: root_start..head_end,
+        root_name,
+        pieces: Vec::new(),
+        tail: head_end..b.len(),
+        counts: vec![0; count.len()],
+    };
+    let mut depth = 0usize;
+    let mut piece_start = head_end;
+    i = head_end;
+    while i < b.len() {
+        if b[i] != b'<' {
+            i += 1;
+            continue;
+        }
+        let (end, tag) = markup_end(b, i)?;
+        match tag {
+            Tag::Close if depth == 0 => {
+                out.tail = piece_start..b.len();
+                return Some(out);
+            }
+            Tag::Close => depth -= 1,
+            Tag::Open | Tag::Empty if depth == 0 => {
+                let name = &text[tag_name(b, i)];
+                if let Some(k) = count.iter().position(|c| *c == name) {
+                    out.counts[k] += 1;
+                }
+                depth += usize::from(tag == Tag::Open);
+            }
+            Tag::Open => depth += 1,
+            Tag::Empty | Tag::Other => {}
+        }
+        i = end;
+        if depth == 0 && tag != Tag::Other && i - piece_start >= piece_bytes {
+            out.pieces.push(piece_start..i);
+            piece_start = i;
+        }
+    }
+    // No end tag for the root: the parser says so.
+    None
+}
+
+#[cfg(test)]
+mod outline_tests {
+    use super::outline;
+
+    #[test]
+    fn cuts_the_root_content_after_whole_children() {
+        let text = "<?xml version='1.0'?><!-- c --><robot name='r'>\n<link name='a'/>\
+                    <joint name='j' x='>'><parent link='a'/></joint><!-- <link> -->\
+                    <link name='b'></link></robot>\n";
+        let o = outline(text, 1, &["link", "joint"]).unwrap();
+        assert_eq!(&text[o.root_tag.clone()], "<robot name='r'>");
+        assert_eq!(&text[o.root_name.clone()], "robot");
+        let pieces: Vec<&str> = o.pieces.iter().map(|r| &text[r.clone()]).collect();
+        assert_eq!(
+            pieces,
+            [
+                "\n<link name='a'/>",
+                "<joint name='j' x='>'><parent link='a'/></joint>",
+                "<!-- <link> --><link name='b'></link>"
+            ]
+        );
+        assert_eq!(&text[o.tail.clone()], "</robot>\n");
+        assert_eq!(o.counts, [2, 1]);
+        // Large pieces: everything in one.
+        let o = outline(text, 1 << 20, &[]).unwrap();
+        assert!(o.pieces.is_empty());
+        assert_eq!(&text[o.tail.clone()], text[o.root_tag.end..].to_string());
+    }
+
+    #[test]
+    fn leaves_what_it_cannot_tell_to_the_parser() {
+        for t in [
+            "",
+            "text",
+            "<!DOCTYPE r><robot/>",
+            "<robot/>",
+            "<robot name='r'><link",
+            "<robot name='r'><link name='a'/>",
+            "<robot name='r'><!-- ",
+            "<robot name='",
+        ] {
+            assert_eq!(outline(t, 1, &[]), None, "{t}");
+        }
+    }
+}

@@ -33,6 +33,39 @@ pub(super) struct Source<'a> {
     /// The text is xacro's output: a `${` or `$(` in it is literal (written
     /// as `$${` in the xacro file), not an unexpanded substitution.
     pub expanded: bool,
+    /// How offsets in the tree being read map to offsets in `text` (the
+    /// tree is of one piece of the file at a time, see [`read_robot`]).
+    shift: std::cell::Cell<Shift>,
+}
+
+/// Where a piece of the file sits in the text it was parsed from: that text
+/// is a copy of the root's start tag (`open` bytes long, from byte `root` of
+/// the file), then the piece (`len` bytes from byte `start`), then the
+/// root's end tag.
+#[derive(Clone, Copy, Debug)]
+struct Shift {
+    open: usize,
+    root: usize,
+    start: usize,
+    len: usize,
+}
+
+impl Shift {
+    /// The whole file, parsed as it is.
+    const WHOLE: Shift = Shift {
+        open: 0,
+        root: 0,
+        start: 0,
+        len: usize::MAX,
+    };
+
+    fn file_offset(self, offset: usize) -> usize {
+        if offset < self.open {
+            self.root + offset
+        } else {
+            self.start + (offset - self.open).min(self.len)
+        }
+    }
 }
 
 impl<'a> Source<'a> {
@@ -46,7 +79,13 @@ impl<'a> Source<'a> {
             untyped_joints: Default::default(),
             left_out: false,
             expanded: false,
+            shift: std::cell::Cell::new(Shift::WHOLE),
         }
+    }
+
+    /// The offset in the file of `offset` in the tree being read.
+    pub fn pos(&self, offset: usize) -> usize {
+        self.shift.get().file_offset(offset)
     }
 
     /// A source read in check mode: errors are collected, not returned.
@@ -171,7 +210,16 @@ pub(super) struct RawRobot {
     pub joints: Vec<RawJoint>,
 }
 
-/// Parses the XML and reads the `<robot>`.
+/// Bytes of the file parsed at a time (whole child elements of `<robot>`):
+/// a tree of 64 KiB is about 0.4 MB, where one of the whole file would take
+/// about 1.5 KB per link.
+const PIECE_BYTES: usize = 64 * 1024;
+
+/// Parses the XML and reads the `<robot>`, one piece of whole child
+/// elements at a time (see [`crate::frontend::xml::outline`]); when that
+/// fails in any way (the XML is not well-formed, the file is no URDF, a
+/// problem stops the read), the whole file is parsed and read again, so that
+/// what goes wrong is said exactly as of the whole document.
 pub(super) fn read_robot(src: &mut Source) -> Result<RawRobot> {
     let text = src.text;
     if let Some(at) = super::nesting::too_deep(text, super::nesting::MAX_DEPTH) {
@@ -183,13 +231,117 @@ pub(super) fn read_robot(src: &mut Source) -> Result<RawRobot> {
             ),
         ));
     }
+    if let Some(outline) = crate::frontend::xml::outline(text, PIECE_BYTES, &["link", "joint"]) {
+        let check = src.collected.is_some();
+        if let Ok(Some(robot)) = read_pieces(src, &outline) {
+            return Ok(robot);
+        }
+        // Start again: forget what the pieces recorded.
+        src.warnings = Vec::new();
+        if check {
+            src.collected = Some(Default::default());
+        }
+        src.untyped_joints = Default::default();
+        src.left_out = false;
+    }
+    src.shift.set(Shift::WHOLE);
     let doc = match Document::parse(text) {
         Ok(d) => d,
         Err(e) => return Err(xml_error(src, &e)),
     };
-    reject_xacro(src, &doc)?;
+    reject_xacro(src, &doc, false)?;
     let root = doc.root_element();
-    let at = root.range().start;
+    let (name, at) = robot_element(src, root)?;
+    let count = |tag: &str| root.children().filter(|n| n.has_tag_name(tag)).count();
+    let mut robot = RawRobot {
+        name,
+        at,
+        links: Vec::with_capacity(count("link")),
+        joints: Vec::with_capacity(count("joint")),
+    };
+    let mut materials = std::collections::HashMap::new();
+    read_children(src, root, &mut robot, &mut materials)?;
+    let robot = finish_robot(src, robot, &materials)?;
+    if src.collected.is_some() {
+        check_only(src, root);
+    }
+    Ok(robot)
+}
+
+/// [`read_robot`] one piece at a time: `Ok(None)` when a piece is not
+/// well-formed or the root is not `<robot>` (the whole document says why).
+fn read_pieces(
+    src: &mut Source,
+    outline: &crate::frontend::xml::Outline,
+) -> Result<Option<RawRobot>> {
+    let text = src.text;
+    let open = &text[outline.root_tag.clone()];
+    let close = format!("</{}>", &text[outline.root_name.clone()]);
+    // The prolog and the root's start tag, closed.
+    src.shift.set(Shift {
+        open: 0,
+        root: 0,
+        start: 0,
+        len: outline.root_tag.end,
+    });
+    let head = format!("{}{close}", &text[..outline.root_tag.end]);
+    let Ok(doc) = Document::parse(&head) else {
+        return Ok(None);
+    };
+    let root = doc.root_element();
+    if root.tag_name().name() != "robot" {
+        return Ok(None);
+    }
+    reject_xacro(src, &doc, false)?;
+    let (name, at) = robot_element(src, root)?;
+    drop(doc);
+    let mut robot = RawRobot {
+        name,
+        at,
+        // Sized once: a growing vector would hold up to twice its elements.
+        links: Vec::with_capacity(outline.counts[0]),
+        joints: Vec::with_capacity(outline.counts[1]),
+    };
+    let mut materials = std::collections::HashMap::new();
+    // What only check reports comes after what reading reports, as when
+    // the whole file is read.
+    let mut late = Vec::new();
+    let mut buf = String::new();
+    let last = outline.pieces.len();
+    for (k, piece) in outline.pieces.iter().chain([&outline.tail]).enumerate() {
+        buf.clear();
+        buf.push_str(open);
+        buf.push_str(&text[piece.clone()]);
+        if k < last {
+            buf.push_str(&close);
+        }
+        src.shift.set(Shift {
+            open: open.len(),
+            root: outline.root_tag.start,
+            start: piece.start,
+            len: piece.len(),
+        });
+        let Ok(doc) = Document::parse(&buf) else {
+            return Ok(None);
+        };
+        let root = doc.root_element();
+        reject_xacro(src, &doc, true)?;
+        read_children(src, root, &mut robot, &mut materials)?;
+        if src.collected.is_some() {
+            let reading = std::mem::take(&mut src.warnings);
+            check_only(src, root);
+            late.extend(std::mem::replace(&mut src.warnings, reading));
+        }
+    }
+    src.shift.set(Shift::WHOLE);
+    src.warnings.extend(late);
+    finish_robot(src, robot, &materials).map(Some)
+}
+
+/// The `<robot>` element's name and offset; an error when the root is
+/// another element or has no name.
+fn robot_element(src: &Source, root: Node) -> Result<(String, usize)> {
+    let at = src.pos(root.range().start);
     if root.tag_name().name() != "robot" {
         return Err(src.error(
             at,
@@ -199,12 +351,17 @@ pub(super) fn read_robot(src: &mut Source) -> Result<RawRobot> {
             ),
         ));
     }
-    let name = required(src, root, "name", "<robot>")?.to_string();
-    // Sized once: a growing vector would hold up to twice its elements.
-    let count = |tag: &str| root.children().filter(|n| n.has_tag_name(tag)).count();
-    let mut links = Vec::with_capacity(count("link"));
-    let mut joints = Vec::with_capacity(count("joint"));
-    let mut materials = std::collections::HashMap::new();
+    Ok((required(src, root, "name", "<robot>")?.to_string(), at))
+}
+
+/// Reads the `<link>`s, `<joint>`s and `<material>`s among `root`'s children.
+fn read_children(
+    src: &mut Source,
+    root: Node,
+    robot: &mut RawRobot,
+    materials: &mut std::collections::HashMap<String, Material>,
+) -> Result<()> {
+    let (links, joints) = (&mut robot.links, &mut robot.joints);
     for node in root.children().filter(Node::is_element) {
         match node.tag_name().name() {
             "link" => match read_link(src, node) {
@@ -219,7 +376,7 @@ pub(super) fn read_robot(src: &mut Source) -> Result<RawRobot> {
                         };
                         links.push(RawLink {
                             link,
-                            at: node.range().start,
+                            at: src.pos(node.range().start),
                         });
                     }
                 }
@@ -240,9 +397,18 @@ pub(super) fn read_robot(src: &mut Source) -> Result<RawRobot> {
             _ => {}
         }
     }
+    Ok(())
+}
+
+/// Robot-level materials into the visuals that name them; a robot needs a link.
+fn finish_robot(
+    src: &Source,
+    mut robot: RawRobot,
+    materials: &std::collections::HashMap<String, Material>,
+) -> Result<RawRobot> {
     // A visual's <material name="..."/> without a colour of its own takes the
     // robot-level material of that name (declared before or after the link).
-    for raw in &mut links {
+    for raw in &mut robot.links {
         for g in &mut raw.link.visuals {
             if let Some(m) = g.material.as_mut() {
                 if let Some(named) = m.name.as_ref().and_then(|n| materials.get(n)) {
@@ -254,18 +420,10 @@ pub(super) fn read_robot(src: &mut Source) -> Result<RawRobot> {
             }
         }
     }
-    if links.is_empty() {
-        return Err(src.error(at, "<robot> has no <link>"));
+    if robot.links.is_empty() {
+        return Err(src.error(robot.at, "<robot> has no <link>"));
     }
-    if src.collected.is_some() {
-        check_only(src, root);
-    }
-    Ok(RawRobot {
-        name,
-        at,
-        links,
-        joints,
-    })
+    Ok(robot)
 }
 
 fn xml_error(src: &Source, e: &roxmltree::Error) -> Error {
@@ -309,10 +467,14 @@ fn xacro_message(what: &str) -> String {
 /// A xacro file (an element in the xacro namespace or with the `xacro:`
 /// prefix, or a `${...}` / `$(...)` substitution in an attribute) is refused.
 /// Expanded files often still declare `xmlns:xacro`; that alone is fine.
-fn reject_xacro(src: &Source, doc: &Document) -> Result<()> {
+fn reject_xacro(src: &Source, doc: &Document, skip_root: bool) -> Result<()> {
     let text = src.text;
-    for node in doc.descendants().filter(Node::is_element) {
-        let start = node.range().start;
+    let root = doc.root_element();
+    for node in doc
+        .descendants()
+        .filter(|n| n.is_element() && !(skip_root && *n == root))
+    {
+        let start = src.pos(node.range().start);
         let prefixed = text
             .get(start + 1..)
             .is_some_and(|s| s.starts_with("xacro:"));
@@ -330,7 +492,7 @@ fn reject_xacro(src: &Source, doc: &Document) -> Result<()> {
             let v = a.value();
             if v.contains("${") || v.contains("$(") {
                 return Err(src.error(
-                    a.range_value().start,
+                    src.pos(a.range_value().start),
                     xacro_message(&format!("{}=\"{v}\" has a xacro expression", a.name())),
                 ));
             }
@@ -353,7 +515,7 @@ fn required<'a>(src: &Source, node: Node<'a, '_>, name: &str, what: &str) -> Res
     match attr(node, name) {
         Some(a) => Ok(a.value()),
         None => Err(src.error(
-            node.range().start,
+            src.pos(node.range().start),
             format!("{what} has no '{name}' attribute"),
         )),
     }
@@ -361,11 +523,11 @@ fn required<'a>(src: &Source, node: Node<'a, '_>, name: &str, what: &str) -> Res
 
 /// Byte offset of the token at `tok_offset` within the attribute's value; the
 /// attribute's start where entities make the raw text differ from the value.
-fn token_offset(src: &Source, a: &Attribute, tok_offset: usize) -> usize {
+fn token_offset(src: &Source, node: Node, a: &Attribute, tok_offset: usize) -> usize {
     let r = a.range_value();
-    match src.text.get(r.clone()) {
-        Some(raw) if raw == a.value() => r.start + tok_offset,
-        _ => a.range().start,
+    match node.document().input_text().get(r.clone()) {
+        Some(raw) if raw == a.value() => src.pos(r.start + tok_offset),
+        _ => src.pos(a.range().start),
     }
 }
 
@@ -392,8 +554,12 @@ fn exact_numbers<const N: usize>(
     let mut out = [0.0; N];
     let mut count = 0;
     for (off, tok) in tokens(a.value()) {
-        let v = parse_number(tok)
-            .map_err(|m| src.error(token_offset(src, &a, off), format!("{what}: {name}: {m}")))?;
+        let v = parse_number(tok).map_err(|m| {
+            src.error(
+                token_offset(src, node, &a, off),
+                format!("{what}: {name}: {m}"),
+            )
+        })?;
         if count < N {
             out[count] = v;
         }
@@ -406,7 +572,7 @@ fn exact_numbers<const N: usize>(
             format!("{N} numbers")
         };
         return Err(src.error(
-            a.range_value().start,
+            src.pos(a.range_value().start),
             format!("{what}: {name} needs {needs}, got {count}"),
         ));
     }
@@ -446,7 +612,7 @@ fn origin(src: &Source, parent: Node, what: &str) -> Result<ConstTransform> {
 }
 
 fn read_link(src: &mut Source, node: Node) -> Result<RawLink> {
-    let at = node.range().start;
+    let at = src.pos(node.range().start);
     let name = required(src, node, "name", "<link>")?.to_string();
     let what = format!("link '{name}'");
     let mut link = Link {
@@ -487,7 +653,7 @@ fn read_inertial(src: &mut Source, node: Node, what: &str) -> Result<Inertial> {
             return 0.0; // malformed, already reported (check mode)
         }
         src.warn(
-            node.range().start,
+            src.pos(node.range().start),
             format!("{what}: <inertial> without a <mass value>; mass taken as 0"),
         );
         0.0
@@ -503,12 +669,15 @@ fn read_inertial(src: &mut Source, node: Node, what: &str) -> Result<Inertial> {
                 match number(src, t, n, &w)? {
                     Some(v) => inertia[k] = v,
                     None if attr(t, n).is_some() => {} // malformed, already reported
-                    None => src.warn(t.range().start, format!("{w} has no '{n}'; taken as 0")),
+                    None => src.warn(
+                        src.pos(t.range().start),
+                        format!("{w} has no '{n}'; taken as 0"),
+                    ),
                 }
             }
         }
         None => src.warn(
-            node.range().start,
+            src.pos(node.range().start),
             format!("{what}: <inertial> without <inertia>; inertia taken as 0"),
         ),
     }
@@ -526,14 +695,14 @@ fn read_geometry(src: &mut Source, node: Node, what: &str) -> Result<Option<Geom
     let name = attr(node, "name").map(|a| a.value().to_string());
     let Some(g) = child(node, "geometry") else {
         src.warn(
-            node.range().start,
+            src.pos(node.range().start),
             format!("{what} has no <geometry>; skipped"),
         );
         return Ok(None);
     };
     let Some(shape) = g.children().find(Node::is_element) else {
         src.warn(
-            g.range().start,
+            src.pos(g.range().start),
             format!("{what}: empty <geometry>; skipped"),
         );
         return Ok(None);
@@ -547,7 +716,7 @@ fn read_geometry(src: &mut Source, node: Node, what: &str) -> Result<Option<Geom
         }
         v.ok_or_else(|| {
             src.error(
-                shape.range().start,
+                src.pos(shape.range().start),
                 format!("{w} has no '{attr_name}' attribute"),
             )
         })
@@ -558,9 +727,10 @@ fn read_geometry(src: &mut Source, node: Node, what: &str) -> Result<Option<Geom
                 Some(size) => size,
                 None if attr(shape, "size").is_some() => [0.0; 3], // reported
                 None => {
-                    return Err(
-                        src.error(shape.range().start, format!("{w} has no 'size' attribute"))
-                    )
+                    return Err(src.error(
+                        src.pos(shape.range().start),
+                        format!("{w} has no 'size' attribute"),
+                    ))
                 }
             },
         },
@@ -577,7 +747,7 @@ fn read_geometry(src: &mut Source, node: Node, what: &str) -> Result<Option<Geom
         },
         other => {
             src.warn(
-                shape.range().start,
+                src.pos(shape.range().start),
                 format!("{what}: unknown geometry <{other}>; skipped"),
             );
             return Ok(None);
@@ -616,7 +786,7 @@ fn read_material(src: &mut Source, node: Node, what: &str) -> Result<Material> {
 fn joint_type(src: &Source, node: Node, name: &str) -> Result<JointType> {
     let Some(a) = attr(node, "type") else {
         return Err(src.error(
-            node.range().start,
+            src.pos(node.range().start),
             format!("<joint> '{name}' has no 'type' attribute"),
         ));
     };
@@ -629,7 +799,7 @@ fn joint_type(src: &Source, node: Node, name: &str) -> Result<JointType> {
         "planar" => JointType::Planar,
         other => {
             return Err(src.error(
-                a.range_value().start,
+                src.pos(a.range_value().start),
                 format!(
                     "joint '{name}': unknown joint type '{other}' (expected revolute, \
                      continuous, prismatic, fixed, floating or planar){}",
@@ -657,14 +827,14 @@ fn joint_type(src: &Source, node: Node, name: &str) -> Result<JointType> {
 fn end_link(src: &Source, node: Node, which: &str, what: &str) -> Result<(String, usize)> {
     let Some(e) = child(node, which) else {
         return Err(src.error(
-            node.range().start,
+            src.pos(node.range().start),
             format!("{what} has no <{which}> element"),
         ));
     };
     match attr(e, "link") {
-        Some(a) => Ok((a.value().to_string(), a.range_value().start)),
+        Some(a) => Ok((a.value().to_string(), src.pos(a.range_value().start))),
         None => Err(src.error(
-            e.range().start,
+            src.pos(e.range().start),
             format!("{what} <{which}> has no 'link' attribute"),
         )),
     }
@@ -676,7 +846,7 @@ fn end_link(src: &Source, node: Node, which: &str, what: &str) -> Result<(String
 /// checked too. The checks of the model (limits in order, a zero axis, links
 /// and mimicked joints that exist) are the builder's.
 fn read_joint(src: &mut Source, node: Node) -> Result<Option<RawJoint>> {
-    let at = node.range().start;
+    let at = src.pos(node.range().start);
     let Some(name) = keep(src, required(src, node, "name", "<joint>").map(Some), None)? else {
         return Ok(None);
     };
@@ -692,7 +862,7 @@ fn read_joint(src: &mut Source, node: Node) -> Result<Option<RawJoint>> {
     let mut axis = [1.0, 0.0, 0.0];
     let mut axis_at = at;
     if let Some(a) = child(node, "axis") {
-        axis_at = a.range().start;
+        axis_at = src.pos(a.range().start);
         if let Some(v) = numbers::<3>(src, a, "xyz", &format!("{what} <axis>"))? {
             if moving {
                 // Huge components would overflow the norm; their direction is
@@ -711,7 +881,7 @@ fn read_joint(src: &mut Source, node: Node) -> Result<Option<RawJoint>> {
     let mut limit_at = at;
     match child(node, "limit") {
         Some(l) => {
-            limit_at = l.range().start;
+            limit_at = src.pos(l.range().start);
             let w = format!("{what} <limit>");
             let lower = number(src, l, "lower", &w)?;
             let upper = number(src, l, "upper", &w)?;
@@ -747,7 +917,7 @@ fn read_joint(src: &mut Source, node: Node) -> Result<Option<RawJoint>> {
         let followed = keep(src, required(src, m, "joint", &w).map(Some), None)?;
         let multiplier = number(src, m, "multiplier", &w)?.unwrap_or(1.0);
         let offset = number(src, m, "offset", &w)?.unwrap_or(0.0);
-        mimic_at = m.range().start;
+        mimic_at = src.pos(m.range().start);
         if read_type == Some(JointType::Fixed) {
             src.warn(
                 mimic_at,
@@ -825,7 +995,7 @@ fn check_only(src: &mut Source, root: Node) {
                         .and_then(|p| p.attribute("name"))
                         .unwrap_or("?");
                     src.warn(
-                        node.range().start,
+                        src.pos(node.range().start),
                         format!(
                             "joint '{joint}' <limit> has no {}: urdfdom and other URDF tools refuse it",
                             missing.join(" and ")
@@ -840,13 +1010,16 @@ fn check_only(src: &mut Source, root: Node) {
                 match resolver.resolve(file, &base) {
                     Ok(path) if path.is_file() => {}
                     Ok(path) => src.warn(
-                        node.range().start,
+                        src.pos(node.range().start),
                         format!(
                             "mesh file '{file}' does not exist (looked at {})",
                             path.display()
                         ),
                     ),
-                    Err(e) => src.warn(node.range().start, format!("mesh file '{file}': {e}")),
+                    Err(e) => src.warn(
+                        src.pos(node.range().start),
+                        format!("mesh file '{file}': {e}"),
+                    ),
                 }
             }
             _ => {}
