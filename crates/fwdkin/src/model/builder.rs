@@ -1,6 +1,8 @@
 //! Building a [`Model`]: what front ends say about links, joints and frames,
 //! checked and put in topological order.
 
+use super::index::NameIndex;
+use super::index_value;
 use super::*;
 use crate::elementary::ConstTransform;
 use crate::error::{Decl, Error, JointEnd, ModelError, Result, Subject};
@@ -34,7 +36,7 @@ pub struct JointSpec {
     /// `(followed joint name, multiplier, offset)`.
     pub mimic: Option<(String, f64, f64)>,
     /// Data for other tools.
-    pub extras: JointExtras,
+    pub extras: SharedExtras,
 }
 
 impl JointSpec {
@@ -155,7 +157,7 @@ impl JointStart {
             offset: 0.0,
             flip: false,
             mimic: None,
-            extras: JointExtras::default(),
+            extras: SharedExtras::default(),
         }
     }
 }
@@ -283,6 +285,44 @@ impl ModelBuilder {
         &self,
         report: &mut dyn FnMut(ModelError) -> Result<()>,
     ) -> Result<Model> {
+        let checked = self.check_reporting(report)?;
+        match self.clone().assemble(checked) {
+            // The later passes stop at their first problem; it goes to the
+            // reporter too, so the front end places it.
+            Err(Error::Model {
+                location: None,
+                error,
+            }) => {
+                let unlocated = Error::model((*error).clone());
+                report(*error)?;
+                Err(unlocated)
+            }
+            other => other,
+        }
+    }
+
+    /// A builder holding `links` (each with its frame) and `joints`, as a
+    /// front end that read them all first has them: no copy.
+    pub(crate) fn from_parts(
+        name: impl Into<String>,
+        links: Vec<Link>,
+        joints: Vec<JointSpec>,
+    ) -> Self {
+        ModelBuilder {
+            name: name.into(),
+            link_frames: vec![true; links.len()],
+            links,
+            joints,
+            ..Default::default()
+        }
+    }
+
+    /// Passes 1 to 6 of [`ModelBuilder::build_reporting`]: the tree and its
+    /// numbers, every problem reported; what [`ModelBuilder::assemble`] needs.
+    pub(crate) fn check_reporting(
+        &self,
+        report: &mut dyn FnMut(ModelError) -> Result<()>,
+    ) -> Result<Checked> {
         let mut problems = Problems {
             report,
             first: None,
@@ -295,56 +335,75 @@ impl ModelBuilder {
         problems.stop()?;
         let order = self.tree_order(&joints, &mut problems)?;
         problems.stop()?;
-        let mut model_joints = self.ordered_joints(&joints, &follows, &order);
-        match self.finish(&joints, &order, &links, &mut model_joints) {
-            // The later passes stop at their first problem; it goes to the
-            // reporter too, so the front end places it.
-            Err(Error::Model {
-                location: None,
-                error,
-            }) => {
-                let unlocated = Error::model((*error).clone());
-                problems.found(*error)?;
-                Err(unlocated)
-            }
-            other => other,
-        }
+        let frame_links = self
+            .frames
+            .iter()
+            .map(|(_, link, _)| links.get(link.as_str()).copied())
+            .collect();
+        Ok(Checked {
+            ends: joints.ends,
+            parent_joint: joints.parent_joint,
+            follows,
+            order,
+            frame_links,
+        })
     }
 
-    /// Passes 8 to 12, on a tree without problems.
-    fn finish(
-        &self,
-        joints: &JointTable<'_>,
-        order: &Order,
-        links: &HashMap<&str, usize>,
-        model_joints: &mut Vec<Joint>,
-    ) -> Result<Model> {
-        let mut model_joints = std::mem::take(model_joints);
-        self.check_mimic_compositions(&model_joints, order)?;
-        let (variables, nv) = self.variables(order, &mut model_joints);
-        let model_links = self.ordered_links(joints, order);
-        let frames = self.frames(links, order)?;
+    /// Passes 7 to 12, on a tree without problems: the links, joints and
+    /// frames move into the model (no copy, reordered in place). A problem
+    /// is returned unlocated, for the front end to place.
+    pub(crate) fn assemble(self, checked: Checked) -> Result<Model> {
+        let ModelBuilder {
+            name,
+            links,
+            link_frames,
+            joints: specs,
+            frames: named,
+            base,
+            params,
+            unbound,
+        } = self;
+        let Checked {
+            ends,
+            parent_joint,
+            follows,
+            order,
+            frame_links,
+        } = checked;
+        // What is no longer needed goes before the next pass allocates.
+        let mut model_joints = ordered_joints(specs, &ends, &follows, &order);
+        drop((ends, follows));
+        let model_links = ordered_links(links, &parent_joint, &order);
+        drop(parent_joint);
+        check_mimic_compositions(&model_joints, &order)?;
+        let (variables, nv) = variables(&order, &mut model_joints);
+        let frames = frames(&model_links, &link_frames, &order, named, frame_links)?;
+        drop((link_frames, order.links, order.new_link, order.new_joint));
+        let order = Order {
+            joints: order.joints,
+            ..Order::default()
+        };
         let (frame_index, variable_index) = name_indexes(&frames, &variables, &model_joints)?;
-        if !self.base.value.is_finite() {
+        if !base.value.is_finite() {
             return Err(ModelError::NotFinite {
                 subject: Subject::Model,
                 what: "base transform",
             }
             .into());
         }
-        self.check_reach(&model_joints, &model_links, &frames)?;
+        check_reach(&base, &model_joints, &model_links, &frames, &order)?;
         let lineage = Lineage::new();
         let (links, joints, frames, variables) =
             stamp(&lineage, model_links, model_joints, frames, variables);
-        let model = Model {
-            name: self.name.clone(),
+        Ok(Model {
+            name,
             links,
             joints,
             frames,
             variables,
-            base: self.base.clone(),
-            params: self.params.clone(),
-            unbound: self.unbound.clone(),
+            base,
+            params,
+            unbound,
             frame_index,
             variable_index,
             nv,
@@ -353,10 +412,8 @@ impl ModelBuilder {
             frame_aliases: Vec::new(),
             lineage,
             diagnostics: Default::default(),
-        };
-        Ok(model)
+        })
     }
-
     /// Pass 1: links by name (a duplicate is left out).
     fn link_table(&self, problems: &mut Problems<'_>) -> Result<HashMap<&str, usize>> {
         if self.links.is_empty() {
@@ -614,18 +671,50 @@ impl ModelBuilder {
         }
         Ok(order)
     }
+}
 
-    /// Pass 7: the model's joints in topological order, axes normalised,
-    /// mimics pointing at model joints.
-    fn ordered_joints(
-        &self,
-        joints: &JointTable<'_>,
-        follows: &[Option<usize>],
-        order: &Order,
-    ) -> Vec<Joint> {
-        let mut out: Vec<Joint> = Vec::with_capacity(self.joints.len());
-        for &j in &order.joints {
-            let js = &self.joints[j];
+/// What the checking passes found, for [`ModelBuilder::assemble`]: by
+/// declaration position, each joint's links and the joint it follows, each
+/// link's parent joint, each named frame's link; the topological order.
+pub(crate) struct Checked {
+    ends: Vec<Option<(usize, usize)>>,
+    parent_joint: Vec<Option<usize>>,
+    follows: Vec<Option<usize>>,
+    order: Order,
+    frame_links: Vec<Option<usize>>,
+}
+
+/// Reorders `v` in place so that `v[k]` is what was at `from[k]` (`from` a
+/// permutation): each cycle of it is walked once, by swaps.
+fn permute<T>(v: &mut [T], from: &[usize]) {
+    let mut done = vec![false; v.len()];
+    for start in 0..v.len() {
+        let mut k = start;
+        while !done[k] {
+            done[k] = true;
+            let next = from[k];
+            if next == start {
+                break;
+            }
+            v.swap(k, next);
+            k = next;
+        }
+    }
+}
+
+/// Pass 7: the model's joints in topological order, axes normalised,
+/// mimics pointing at model joints. Each spec becomes its joint where it
+/// lies (the vector is reused), then they are reordered in place.
+fn ordered_joints(
+    specs: Vec<JointSpec>,
+    ends: &[Option<(usize, usize)>],
+    follows: &[Option<usize>],
+    order: &Order,
+) -> Vec<Joint> {
+    let mut out: Vec<Joint> = specs
+        .into_iter()
+        .enumerate()
+        .map(|(j, js)| {
             let moving = !matches!(
                 js.joint_type,
                 JointType::Fixed | JointType::Floating | JointType::Ball | JointType::Free
@@ -646,13 +735,13 @@ impl ModelBuilder {
                 }),
                 _ => None,
             };
-            let (p, c) = joints.ends[j].unwrap_or_default();
-            out.push(Joint {
-                name: js.name.clone(),
+            let (p, c) = ends[j].unwrap_or_default();
+            Joint {
+                name: js.name,
                 joint_type: js.joint_type,
                 parent: order.new_link[p],
                 child: order.new_link[c],
-                origin: js.origin.clone(),
+                origin: js.origin,
                 axis,
                 limits: if js.joint_type == JointType::Continuous {
                     None
@@ -664,209 +753,217 @@ impl ModelBuilder {
                 mimic,
                 variable: None,
                 velocity: None,
-                extras: js.extras.clone(),
+                extras: js.extras,
                 rev: Rev::default(),
-            });
-        }
-        out
-    }
+            }
+        })
+        .collect();
+    permute(&mut out, &order.joints);
+    out
+}
 
-    /// Pass 8: a mimic chain is composed into one `a·q + b` (as the plan
-    /// does): a product of multipliers, or an offset, that overflows can give
-    /// no finite pose, whatever q. Each joint's composition is computed once,
-    /// from the joint it follows, in an order where that one comes first.
-    fn check_mimic_compositions(&self, joints: &[Joint], order: &Order) -> Result<()> {
-        let resolved = resolve_mimics(joints);
-        for (j, joint) in joints.iter().enumerate() {
-            let Some((root, a, b)) = resolved[j] else {
-                continue;
-            };
-            let decl = || Decl::new(order.joints[j], &joint.name);
-            if !(a.is_finite() && b.is_finite()) {
-                let mut chain = vec![joint.name.clone()];
-                let mut multipliers = Vec::new();
-                let mut m = joint.mimic;
-                while let Some(mm) = m {
-                    multipliers.push(mm.multiplier);
-                    chain.push(joints[mm.joint].name.clone());
-                    m = joints[mm.joint].mimic;
-                }
-                return Err(ModelError::MimicOverflow {
+/// Pass 8: a mimic chain is composed into one `a·q + b` (as the plan
+/// does): a product of multipliers, or an offset, that overflows can give
+/// no finite pose, whatever q. Each joint's composition is computed once,
+/// from the joint it follows, in an order where that one comes first.
+fn check_mimic_compositions(joints: &[Joint], order: &Order) -> Result<()> {
+    let resolved = resolve_mimics(joints);
+    for (j, joint) in joints.iter().enumerate() {
+        let Some((root, a, b)) = resolved[j] else {
+            continue;
+        };
+        let decl = || Decl::new(order.joints[j], &joint.name);
+        if !(a.is_finite() && b.is_finite()) {
+            let mut chain = vec![joint.name.clone()];
+            let mut multipliers = Vec::new();
+            let mut m = joint.mimic;
+            while let Some(mm) = m {
+                multipliers.push(mm.multiplier);
+                chain.push(joints[mm.joint].name.clone());
+                m = joints[mm.joint].mimic;
+            }
+            return Err(ModelError::MimicOverflow {
+                joint: decl(),
+                chain,
+                multipliers,
+                product: a,
+                offset: b,
+            }
+            .into());
+        }
+        if root == j {
+            continue;
+        }
+        if let Some(l) = joints[root].limits {
+            let reach = a.abs() * l.lower.abs().max(l.upper.abs()) + b.abs();
+            if !reach.is_finite() {
+                return Err(ModelError::MimicRangeOverflow {
                     joint: decl(),
-                    chain,
-                    multipliers,
-                    product: a,
-                    offset: b,
+                    follows: joints[root].name.clone(),
+                    multiplier: a,
+                    lower: l.lower,
+                    upper: l.upper,
                 }
                 .into());
             }
-            if root == j {
-                continue;
-            }
-            if let Some(l) = joints[root].limits {
-                let reach = a.abs() * l.lower.abs().max(l.upper.abs()) + b.abs();
-                if !reach.is_finite() {
-                    return Err(ModelError::MimicRangeOverflow {
-                        joint: decl(),
-                        follows: joints[root].name.clone(),
-                        multiplier: a,
-                        lower: l.lower,
-                        upper: l.upper,
-                    }
-                    .into());
-                }
-            }
         }
-        Ok(())
     }
+    Ok(())
+}
 
-    /// Pass 9: variables in declaration order.
-    fn variables(&self, order: &Order, joints: &mut [Joint]) -> (Vec<Variable>, usize) {
-        let mut variables = Vec::new();
-        let mut nv = 0;
-        for (j, js) in self.joints.iter().enumerate() {
-            let nj = order.new_joint[j];
-            if js.mimic.is_some() || js.joint_type.dof() == 0 {
-                continue;
-            }
-            joints[nj].variable = Some(variables.len());
-            joints[nj].velocity = Some(nv);
-            nv += js.joint_type.nv();
-            let mut push = |suffix: Option<&str>, component, limits, angular| {
-                variables.push(Variable {
-                    name: match suffix {
-                        Some(s) => format!("{}/{s}", js.name),
-                        None => js.name.clone(),
-                    },
-                    joint: nj,
-                    component,
-                    limits,
-                    angular,
-                    rev: Rev::default(),
-                })
-            };
-            match js.joint_type {
-                JointType::Ball => {
-                    for (c, s) in ["qw", "qx", "qy", "qz"].iter().enumerate() {
-                        push(Some(s), c, None, false);
-                    }
-                }
-                JointType::Free => {
-                    for (c, s) in ["x", "y", "z", "qw", "qx", "qy", "qz"].iter().enumerate() {
-                        push(Some(s), c, None, false);
-                    }
-                }
-                JointType::Floating => {
-                    for (c, s) in ["x", "y", "z", "roll", "pitch", "yaw"].iter().enumerate() {
-                        push(Some(s), c, None, c >= 3);
-                    }
-                }
-                JointType::Planar => {
-                    for (c, s) in ["x", "y", "theta"].iter().enumerate() {
-                        push(Some(s), c, None, c == 2);
-                    }
-                }
-                t => push(None, 0, joints[nj].limits, t.is_angular()),
-            }
+/// Pass 9: variables in declaration order.
+fn variables(order: &Order, joints: &mut [Joint]) -> (Vec<Variable>, usize) {
+    let moves = |j: &Joint| j.mimic.is_none() && j.joint_type.dof() > 0;
+    let count = joints
+        .iter()
+        .filter(|j| moves(j))
+        .map(|j| j.joint_type.dof())
+        .sum();
+    let mut variables = Vec::with_capacity(count);
+    let mut nv = 0;
+    for &nj in &order.new_joint {
+        let js = &joints[nj];
+        if !moves(js) {
+            continue;
         }
-        (variables, nv)
-    }
-
-    /// Pass 10: links in topological order, with their parent joints.
-    fn ordered_links(&self, joints: &JointTable<'_>, order: &Order) -> Vec<Link> {
-        order
-            .links
-            .iter()
-            .map(|&l| {
-                let mut link = self.links[l].clone();
-                link.parent_joint = joints.parent_joint[l].map(|j| order.new_joint[j]);
-                link
+        let first = variables.len();
+        let mut push = |suffix: Option<&str>, component, limits, angular| {
+            variables.push(Variable {
+                name: match suffix {
+                    Some(s) => format!("{}/{s}", js.name),
+                    None => js.name.clone(),
+                },
+                joint: nj,
+                component,
+                limits,
+                angular,
+                rev: Rev::default(),
             })
-            .collect()
-    }
-
-    /// Pass 11: frames, link frames first (topological order), then the named ones.
-    fn frames(&self, links: &HashMap<&str, usize>, order: &Order) -> Result<Vec<Frame>> {
-        let mut frames = Vec::with_capacity(self.links.len() + self.frames.len());
-        for (n, &l) in order.links.iter().enumerate() {
-            if self.link_frames[l] {
-                frames.push(Frame {
-                    name: self.links[l].name.clone(),
-                    link: n,
-                    placement: ConstTransform::identity(),
-                    rev: Rev::default(),
-                });
+        };
+        match js.joint_type {
+            JointType::Ball => {
+                for (c, s) in ["qw", "qx", "qy", "qz"].iter().enumerate() {
+                    push(Some(s), c, None, false);
+                }
             }
+            JointType::Free => {
+                for (c, s) in ["x", "y", "z", "qw", "qx", "qy", "qz"].iter().enumerate() {
+                    push(Some(s), c, None, false);
+                }
+            }
+            JointType::Floating => {
+                for (c, s) in ["x", "y", "z", "roll", "pitch", "yaw"].iter().enumerate() {
+                    push(Some(s), c, None, c >= 3);
+                }
+            }
+            JointType::Planar => {
+                for (c, s) in ["x", "y", "theta"].iter().enumerate() {
+                    push(Some(s), c, None, c == 2);
+                }
+            }
+            t => push(None, 0, js.limits, t.is_angular()),
         }
-        for (name, link, placement) in &self.frames {
-            let Some(&l) = links.get(link.as_str()) else {
-                return Err(ModelError::UnknownFrameLink {
-                    frame: name.clone(),
-                    link: link.clone(),
-                }
-                .into());
-            };
-            if !placement.value.is_finite() {
-                return Err(ModelError::NotFinite {
-                    subject: Subject::Frame(name.clone()),
-                    what: "placement",
-                }
-                .into());
-            }
+        let joint_nv = js.joint_type.nv();
+        joints[nj].variable = Some(first);
+        joints[nj].velocity = Some(nv);
+        nv += joint_nv;
+    }
+    (variables, nv)
+}
+
+/// Pass 10: links in topological order (reordered in place), with their
+/// parent joints.
+fn ordered_links(mut links: Vec<Link>, parent_joint: &[Option<usize>], order: &Order) -> Vec<Link> {
+    for (link, pj) in links.iter_mut().zip(parent_joint) {
+        link.parent_joint = pj.map(|j| order.new_joint[j]);
+    }
+    permute(&mut links, &order.links);
+    links
+}
+
+/// Pass 11: frames, link frames first (topological order), then the named ones.
+fn frames(
+    links: &[Link],
+    link_frames: &[bool],
+    order: &Order,
+    named: Vec<(String, String, ConstTransform)>,
+    named_links: Vec<Option<usize>>,
+) -> Result<Vec<Frame>> {
+    let count = link_frames.iter().filter(|f| **f).count() + named.len();
+    let mut frames = Vec::with_capacity(count);
+    for (n, link) in links.iter().enumerate() {
+        if link_frames[order.links[n]] {
             frames.push(Frame {
-                name: name.clone(),
-                link: order.new_link[l],
-                placement: placement.clone(),
+                name: link.name.clone(),
+                link: n,
+                placement: ConstTransform::identity(),
                 rev: Rev::default(),
             });
         }
-        Ok(frames)
     }
+    for ((name, link, placement), l) in named.into_iter().zip(named_links) {
+        let Some(l) = l else {
+            return Err(ModelError::UnknownFrameLink { frame: name, link }.into());
+        };
+        if !placement.value.is_finite() {
+            return Err(ModelError::NotFinite {
+                subject: Subject::Frame(name),
+                what: "placement",
+            }
+            .into());
+        }
+        frames.push(Frame {
+            name,
+            link: order.new_link[l],
+            placement,
+            rev: Rev::default(),
+        });
+    }
+    Ok(frames)
+}
 
-    /// Pass 12: origins (and prismatic travel within limits) that add up past
-    /// the range of f64 give no finite pose: a bound on each link's distance
-    /// from the world origin, `|base| + Σ |origin| + Σ travel`, must stay
-    /// finite. The error names the first joint (or frame) where it overflows.
-    fn check_reach(&self, joints: &[Joint], links: &[Link], frames: &[Frame]) -> Result<()> {
-        let mut reach = vec![0.0f64; links.len()];
-        reach[0] = safe_norm(self.base.value.translation);
-        let mut declared = HashMap::with_capacity(self.joints.len());
-        for (i, js) in self.joints.iter().enumerate() {
-            declared.entry(js.name.as_str()).or_insert(i);
-        }
-        for j in joints {
-            let origin = safe_norm(j.origin.value.translation);
-            let travel = match (j.joint_type, j.limits) {
-                (JointType::Prismatic, Some(l)) => l.lower.abs().max(l.upper.abs()),
-                _ => 0.0,
-            };
-            let r = reach[j.parent] + origin + travel;
-            if !r.is_finite() {
-                return Err(ModelError::ReachOverflow {
-                    joint: Decl::new(
-                        declared.get(j.name.as_str()).copied().unwrap_or_default(),
-                        &j.name,
-                    ),
-                    origin,
-                    travel,
-                    link: links[j.child].name.clone(),
-                    before: reach[j.parent],
-                }
-                .into());
+/// Pass 12: origins (and prismatic travel within limits) that add up past
+/// the range of f64 give no finite pose: a bound on each link's distance
+/// from the world origin, `|base| + Σ |origin| + Σ travel`, must stay
+/// finite. The error names the first joint (or frame) where it overflows.
+fn check_reach(
+    base: &ConstTransform,
+    joints: &[Joint],
+    links: &[Link],
+    frames: &[Frame],
+    order: &Order,
+) -> Result<()> {
+    let mut reach = vec![0.0f64; links.len()];
+    reach[0] = safe_norm(base.value.translation);
+    for (k, j) in joints.iter().enumerate() {
+        let origin = safe_norm(j.origin.value.translation);
+        let travel = match (j.joint_type, j.limits) {
+            (JointType::Prismatic, Some(l)) => l.lower.abs().max(l.upper.abs()),
+            _ => 0.0,
+        };
+        let r = reach[j.parent] + origin + travel;
+        if !r.is_finite() {
+            return Err(ModelError::ReachOverflow {
+                joint: Decl::new(order.joints[k], &j.name),
+                origin,
+                travel,
+                link: links[j.child].name.clone(),
+                before: reach[j.parent],
             }
-            reach[j.child] = r;
+            .into());
         }
-        for f in frames {
-            let r = reach[f.link] + safe_norm(f.placement.value.translation);
-            if !r.is_finite() {
-                return Err(ModelError::FrameReachOverflow {
-                    frame: f.name.clone(),
-                }
-                .into());
-            }
-        }
-        Ok(())
+        reach[j.child] = r;
     }
+    for f in frames {
+        let r = reach[f.link] + safe_norm(f.placement.value.translation);
+        if !r.is_finite() {
+            return Err(ModelError::FrameReachOverflow {
+                frame: f.name.clone(),
+            }
+            .into());
+        }
+    }
+    Ok(())
 }
 
 /// The problems found so far, and where they go.
@@ -940,15 +1037,18 @@ fn stamp(
 }
 
 /// Frame and variable indexes by name; a name used twice is an error.
-#[allow(clippy::type_complexity)]
 fn name_indexes(
     frames: &[Frame],
     variables: &[Variable],
     joints: &[Joint],
-) -> Result<(HashMap<String, usize>, HashMap<String, usize>)> {
-    let mut frame_index = HashMap::with_capacity(frames.len());
+) -> Result<(NameIndex, NameIndex)> {
+    let mut frame_index = NameIndex::with_capacity(frames.len());
+    let frame_name = |v: u32| frames[v as usize].name.as_str();
     for (i, f) in frames.iter().enumerate() {
-        if frame_index.insert(f.name.clone(), i).is_some() {
+        if frame_index
+            .insert(&f.name, index_value(i)?, frame_name)
+            .is_some()
+        {
             return Err(ModelError::DuplicateFrame {
                 name: f.name.clone(),
             }
@@ -956,10 +1056,11 @@ fn name_indexes(
         }
     }
     // A generated variable name (`float/x`) must not be another joint's.
-    let mut variable_index = HashMap::with_capacity(variables.len());
+    let mut variable_index = NameIndex::with_capacity(variables.len());
+    let variable_name = |v: u32| variables[v as usize].name.as_str();
     for (i, v) in variables.iter().enumerate() {
-        if let Some(other) = variable_index.insert(v.name.clone(), i) {
-            let (a, b) = (&variables[other], v);
+        if let Some(other) = variable_index.insert(&v.name, index_value(i)?, variable_name) {
+            let (a, b) = (&variables[other as usize], v);
             let generated = |w: &Variable| joints[w.joint].name != w.name;
             let (gen, own) = if generated(a) { (a, b) } else { (b, a) };
             return Err(ModelError::VariableNameClash {
@@ -974,7 +1075,8 @@ fn name_indexes(
     }
     for j in joints {
         if j.variable.is_none() && j.mimic.is_some() {
-            if let Some(&i) = variable_index.get(&j.name) {
+            if let Some(i) = variable_index.get(&j.name, variable_name) {
+                let i = i as usize;
                 let owner = &joints[variables[i].joint];
                 return Err(ModelError::VariableNameClash {
                     joint: j.name.clone(),

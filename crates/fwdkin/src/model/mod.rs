@@ -21,12 +21,12 @@ use crate::error::{Error, ModelError, Result};
 use crate::expr::Params;
 use crate::ids::{FrameId, IntoFrameId, JointId, Lineage, LinkId, Rev, VarId};
 use crate::pose::{norm, Pose, Vec3};
-use std::collections::HashMap;
-
 mod builder;
+mod index;
 mod tree;
 pub(crate) use builder::mimic_affine;
 pub use builder::{JointSpec, JointStart, ModelBuilder};
+use index::NameIndex;
 
 /// The kind of motion a joint allows.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -191,6 +191,80 @@ pub struct JointExtras {
     pub k_velocity: Option<f64>,
 }
 
+/// A joint's [`JointExtras`], kept only when it has any and shared between
+/// joints that have the same (the joints of a URDF often repeat their
+/// `<limit effort velocity>`): 8 bytes on a joint instead of 160. It reads
+/// and writes as a `JointExtras` (`joint.extras.effort`).
+///
+/// ```
+/// use fwdkin::model::{JointExtras, SharedExtras};
+/// let mut a = SharedExtras::from(JointExtras { effort: Some(1.0), ..Default::default() });
+/// let b = a.clone();
+/// a.velocity = Some(2.0); // copied on write: `b` keeps its own
+/// assert_eq!((a.effort, a.velocity), (Some(1.0), Some(2.0)));
+/// assert_eq!((b.effort, b.velocity), (Some(1.0), None));
+/// assert_eq!(SharedExtras::default().damping, None);
+/// ```
+#[derive(Clone, Default)]
+pub struct SharedExtras(Option<std::sync::Arc<JointExtras>>);
+
+/// What a joint without extras reads.
+static NO_EXTRAS: JointExtras = JointExtras {
+    effort: None,
+    velocity: None,
+    damping: None,
+    friction: None,
+    calibration_rising: None,
+    calibration_falling: None,
+    soft_lower_limit: None,
+    soft_upper_limit: None,
+    k_position: None,
+    k_velocity: None,
+};
+
+impl SharedExtras {
+    /// These extras, sharing `other`'s storage when they are the same.
+    #[must_use]
+    pub fn shared_with(self, other: &SharedExtras) -> SharedExtras {
+        if *self == **other {
+            other.clone()
+        } else {
+            self
+        }
+    }
+}
+
+impl std::ops::Deref for SharedExtras {
+    type Target = JointExtras;
+    fn deref(&self) -> &JointExtras {
+        self.0.as_deref().unwrap_or(&NO_EXTRAS)
+    }
+}
+
+impl std::ops::DerefMut for SharedExtras {
+    fn deref_mut(&mut self) -> &mut JointExtras {
+        std::sync::Arc::make_mut(self.0.get_or_insert_with(Default::default))
+    }
+}
+
+impl From<JointExtras> for SharedExtras {
+    fn from(x: JointExtras) -> Self {
+        SharedExtras((x != NO_EXTRAS).then(|| std::sync::Arc::new(x)))
+    }
+}
+
+impl PartialEq for SharedExtras {
+    fn eq(&self, other: &SharedExtras) -> bool {
+        **self == **other
+    }
+}
+
+impl std::fmt::Debug for SharedExtras {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        (**self).fmt(f)
+    }
+}
+
 /// A joint: how a child link moves relative to its parent.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Joint {
@@ -219,7 +293,7 @@ pub struct Joint {
     /// Index of this joint's first velocity DOF (see [`Joint::velocity`]).
     pub(crate) velocity: Option<usize>,
     /// Data kept for other tools.
-    pub extras: JointExtras,
+    pub extras: SharedExtras,
     /// The revision it entered the model with: what its ids carry.
     pub(crate) rev: Rev,
 }
@@ -453,7 +527,7 @@ pub struct Link {
     /// The joint whose child this link is (see [`Link::parent_joint`]).
     pub(crate) parent_joint: Option<usize>,
     /// Mass properties, if known.
-    pub inertial: Option<Inertial>,
+    pub inertial: Option<Box<Inertial>>,
     /// Visual elements.
     pub visuals: Vec<Geometry>,
     /// Collision elements.
@@ -572,8 +646,9 @@ pub struct Model {
     pub(crate) base: ConstTransform,
     pub(crate) params: Params,
     pub(crate) unbound: Vec<String>,
-    pub(crate) frame_index: HashMap<String, usize>,
-    pub(crate) variable_index: HashMap<String, usize>,
+    /// Frames by name: a frame's position, or `ALIAS | i` for alias `i`.
+    pub(crate) frame_index: NameIndex,
+    pub(crate) variable_index: NameIndex,
     pub(crate) nv: usize,
     pub(crate) configurations: Vec<NamedConfiguration>,
     pub(crate) equalities: Vec<Equality>,
@@ -766,12 +841,16 @@ impl Model {
     pub fn with_frame_aliases(mut self, aliases: Vec<(String, FrameId)>) -> Result<Model> {
         for (alias, id) in aliases {
             let f = self.frame_slot(id)?;
-            match self.frame_index.get(&alias) {
-                Some(&g) if g == f => continue,
+            match self.find_frame(&alias) {
+                Some(g) if g == f => continue,
                 Some(_) => return Err(ModelError::AliasTaken { alias }.into()),
                 None => {
-                    self.frame_index.insert(alias.clone(), f);
+                    let a = index_value(self.frame_aliases.len())? | ALIAS;
                     self.frame_aliases.push((alias, f));
+                    let (frames, aliases) = (&self.frames, &self.frame_aliases);
+                    let (alias, _) = &aliases[aliases.len() - 1];
+                    self.frame_index
+                        .insert(alias, a, |v| frame_name(frames, aliases, v));
                 }
             }
         }
@@ -819,9 +898,8 @@ impl Model {
     /// [`Model::with_frame_aliases`]); on a miss, [`Error::UnknownFrame`]
     /// with the model's frame names.
     pub fn frame_id(&self, name: &str) -> Result<FrameId> {
-        self.frame_index
-            .get(name)
-            .map(|&i| FrameId::new(i, self.lineage.current()))
+        self.find_frame(name)
+            .map(|i| FrameId::new(i, self.lineage.current()))
             .ok_or_else(|| Error::UnknownFrame {
                 name: name.to_string(),
                 known: self.frames.iter().map(|f| f.name.clone()).collect(),
@@ -833,7 +911,20 @@ impl Model {
     /// a loader adding 10⁴ frames stays linear).
     #[must_use]
     pub fn has_frame(&self, name: &str) -> bool {
-        self.frame_index.contains_key(name)
+        self.find_frame(name).is_some()
+    }
+
+    /// The position of the frame called `name` or with that alias.
+    fn find_frame(&self, name: &str) -> Option<usize> {
+        let (frames, aliases) = (&self.frames, &self.frame_aliases);
+        let v = self
+            .frame_index
+            .get(name, |v| frame_name(frames, aliases, v))?;
+        Some(if v & ALIAS != 0 {
+            aliases[(v & !ALIAS) as usize].1
+        } else {
+            v as usize
+        })
     }
 
     /// The frame given by id or name.
@@ -858,8 +949,12 @@ impl Model {
     /// The id of the variable (entry of `q`) called `name`. A mimic joint's
     /// name gives [`Error::MimicJoint`], naming the joint it follows.
     pub fn variable_id(&self, name: &str) -> Result<VarId> {
-        if let Some(&i) = self.variable_index.get(name) {
-            return Ok(VarId::new(i, self.lineage.current()));
+        let variables = &self.variables;
+        if let Some(i) = self
+            .variable_index
+            .get(name, |v| variables[v as usize].name.as_str())
+        {
+            return Ok(VarId::new(i as usize, self.lineage.current()));
         }
         if let Some(j) = self.joints.iter().find(|j| j.name == name) {
             if let Some(m) = j.mimic {
@@ -1042,7 +1137,7 @@ impl Model {
         placement: ConstTransform,
     ) -> Result<Model> {
         let name = name.into();
-        if self.frame_index.contains_key(&name) {
+        if self.has_frame(&name) {
             return Err(ModelError::DuplicateFrame { name }.into());
         }
         if !placement.value.is_finite() {
@@ -1052,7 +1147,7 @@ impl Model {
             }
             .into());
         }
-        let (link, placement) = if let Some(&f) = self.frame_index.get(parent) {
+        let (link, placement) = if let Some(f) = self.find_frame(parent) {
             let pf = &self.frames[f];
             (pf.link, pf.placement.then(&placement))
         } else if let Ok(l) = self.link_id(parent).map(LinkId::index) {
@@ -1073,12 +1168,16 @@ impl Model {
         };
         // Ids made so far stay valid; a Data made before has too few frames.
         self.lineage.derive();
-        self.frame_index.insert(name.clone(), self.frames.len());
+        let f = index_value(self.frames.len())?;
         self.frames.push(Frame {
             name,
             link,
             placement,
             rev: Rev(self.lineage.current()),
+        });
+        let (frames, aliases) = (&self.frames, &self.frame_aliases);
+        self.frame_index.insert(&frames[f as usize].name, f, |v| {
+            frame_name(frames, aliases, v)
         });
         Ok(self)
     }
@@ -1330,4 +1429,28 @@ impl Equality {
             .collect();
         format!("<equality> {}{name}: {}", self.kind, attrs.join(" "))
     }
+}
+
+/// The tag of an alias's position in [`Model`]'s frame index.
+pub(crate) const ALIAS: u32 = 1 << 31;
+
+/// The name of frame index entry `v`: a frame's or an alias's.
+pub(crate) fn frame_name<'a>(
+    frames: &'a [Frame],
+    aliases: &'a [(String, usize)],
+    v: u32,
+) -> &'a str {
+    if v & ALIAS != 0 {
+        &aliases[(v & !ALIAS) as usize].0
+    } else {
+        &frames[v as usize].name
+    }
+}
+
+/// `i` as a position in a name index: below 2³¹.
+pub(crate) fn index_value(i: usize) -> Result<u32> {
+    u32::try_from(i)
+        .ok()
+        .filter(|v| v & ALIAS == 0)
+        .ok_or_else(|| Error::unsupported("model", "more than 2^31 frames or variables"))
 }

@@ -4,8 +4,13 @@
 //! element and attribute; the URDF semantics and checks are fwdkin's own.
 //! roxmltree 0.20 parses nested elements recursively and has no depth limit
 //! of its own, so a linear pre-scan refuses elements nested more than 64 deep
-//! before it runs (a deeply nested file cannot overflow the stack). Loading is linear in the
-//! file's size.
+//! before it runs (a deeply nested file cannot overflow the stack). Loading is
+//! linear in the file's size, in time and memory: the file is parsed about
+//! 64 KiB of whole `<robot>` children at a time (a tree of the whole file
+//! would take about 1.5 KB per link), each piece inside a copy of the root's
+//! start tag; when anything goes wrong the whole file is parsed again, so that
+//! errors are said as of the whole document. The links and joints read move
+//! into the model without copies (docs/limits.md has the figures).
 //!
 //! # What is read
 //! - `<robot name>`, its `<link>`s and `<joint>`s (direct children of `<robot>`).

@@ -7,6 +7,7 @@ use crate::elementary::{ConstTransform, Elementary};
 use crate::error::{Error, Location, Result};
 use crate::model::{
     Geometry, Inertial, JointExtras, JointSpec, JointType, Limits, Link, Material, Shape,
+    SharedExtras,
 };
 use crate::pose::Pose;
 use roxmltree::{Attribute, Document, Node};
@@ -36,6 +37,8 @@ pub(super) struct Source<'a> {
     /// How offsets in the tree being read map to offsets in `text` (the
     /// tree is of one piece of the file at a time, see [`read_robot`]).
     shift: std::cell::Cell<Shift>,
+    /// The extras of the joint read last, shared by the next that has the same.
+    last_extras: SharedExtras,
 }
 
 /// Where a piece of the file sits in the text it was parsed from: that text
@@ -80,6 +83,7 @@ impl<'a> Source<'a> {
             left_out: false,
             expanded: false,
             shift: std::cell::Cell::new(Shift::WHOLE),
+            last_extras: SharedExtras::default(),
         }
     }
 
@@ -194,20 +198,49 @@ pub(super) struct RawLink {
 /// A `<joint>` as read, with where its parts are.
 pub(super) struct RawJoint {
     pub spec: JointSpec,
-    pub at: usize,
-    pub parent_at: usize,
-    pub child_at: usize,
-    pub mimic_at: usize,
-    pub axis_at: usize,
-    pub limit_at: usize,
+    pub places: JointPlaces,
 }
 
-/// The `<robot>`: its name, links and joints in file order.
+/// Byte offsets of a joint's element and of its parts.
+#[derive(Clone, Copy)]
+pub(super) struct JointPlaces {
+    pub at: usize,
+    pub parent: usize,
+    pub child: usize,
+    pub mimic: usize,
+    pub axis: usize,
+    pub limit: usize,
+}
+
+/// The `<robot>`: its name, links and joints in file order, and where each
+/// is (kept apart, so that the links and joints move into the model builder
+/// as they are).
 pub(super) struct RawRobot {
     pub name: String,
     pub at: usize,
-    pub links: Vec<RawLink>,
-    pub joints: Vec<RawJoint>,
+    pub links: Vec<Link>,
+    pub link_at: Vec<usize>,
+    pub joints: Vec<JointSpec>,
+    pub joint_at: Vec<JointPlaces>,
+}
+
+impl RawRobot {
+    fn new(name: String, at: usize, links: usize, joints: usize) -> Self {
+        // Sized once: a growing vector would hold up to twice its elements.
+        RawRobot {
+            name,
+            at,
+            links: Vec::with_capacity(links),
+            link_at: Vec::with_capacity(links),
+            joints: Vec::with_capacity(joints),
+            joint_at: Vec::with_capacity(joints),
+        }
+    }
+
+    fn push_link(&mut self, link: RawLink) {
+        self.links.push(link.link);
+        self.link_at.push(link.at);
+    }
 }
 
 /// Bytes of the file parsed at a time (whole child elements of `<robot>`):
@@ -253,12 +286,7 @@ pub(super) fn read_robot(src: &mut Source) -> Result<RawRobot> {
     let root = doc.root_element();
     let (name, at) = robot_element(src, root)?;
     let count = |tag: &str| root.children().filter(|n| n.has_tag_name(tag)).count();
-    let mut robot = RawRobot {
-        name,
-        at,
-        links: Vec::with_capacity(count("link")),
-        joints: Vec::with_capacity(count("joint")),
-    };
+    let mut robot = RawRobot::new(name, at, count("link"), count("joint"));
     let mut materials = std::collections::HashMap::new();
     read_children(src, root, &mut robot, &mut materials)?;
     let robot = finish_robot(src, robot, &materials)?;
@@ -295,13 +323,7 @@ fn read_pieces(
     reject_xacro(src, &doc, false)?;
     let (name, at) = robot_element(src, root)?;
     drop(doc);
-    let mut robot = RawRobot {
-        name,
-        at,
-        // Sized once: a growing vector would hold up to twice its elements.
-        links: Vec::with_capacity(outline.counts[0]),
-        joints: Vec::with_capacity(outline.counts[1]),
-    };
+    let mut robot = RawRobot::new(name, at, outline.counts[0], outline.counts[1]);
     let mut materials = std::collections::HashMap::new();
     // What only check reports comes after what reading reports, as when
     // the whole file is read.
@@ -361,11 +383,10 @@ fn read_children(
     robot: &mut RawRobot,
     materials: &mut std::collections::HashMap<String, Material>,
 ) -> Result<()> {
-    let (links, joints) = (&mut robot.links, &mut robot.joints);
     for node in root.children().filter(Node::is_element) {
         match node.tag_name().name() {
             "link" => match read_link(src, node) {
-                Ok(l) => links.push(l),
+                Ok(l) => robot.push_link(l),
                 Err(e) => {
                     src.report(e)?;
                     // Keep its name, so that joints naming it are no second problem.
@@ -374,7 +395,7 @@ fn read_children(
                             name: name.to_string(),
                             ..Link::default()
                         };
-                        links.push(RawLink {
+                        robot.push_link(RawLink {
                             link,
                             at: src.pos(node.range().start),
                         });
@@ -382,7 +403,10 @@ fn read_children(
                 }
             },
             "joint" => match read_joint(src, node)? {
-                Some(j) => joints.push(j),
+                Some(j) => {
+                    robot.joints.push(j.spec);
+                    robot.joint_at.push(j.places);
+                }
                 None => src.left_out = true,
             },
             "material" => {
@@ -408,8 +432,8 @@ fn finish_robot(
 ) -> Result<RawRobot> {
     // A visual's <material name="..."/> without a colour of its own takes the
     // robot-level material of that name (declared before or after the link).
-    for raw in &mut robot.links {
-        for g in &mut raw.link.visuals {
+    for link in &mut robot.links {
+        for g in &mut link.visuals {
             if let Some(m) = g.material.as_mut() {
                 if let Some(named) = m.name.as_ref().and_then(|n| materials.get(n)) {
                     m.rgba = m.rgba.or(named.rgba);
@@ -594,17 +618,17 @@ fn origin(src: &Source, parent: Node, what: &str) -> Result<ConstTransform> {
     let rpy = numbers::<3>(src, o, "rpy", &what)?.unwrap_or([0.0; 3]);
     let [x, y, z] = xyz;
     let [roll, pitch, yaw] = rpy;
-    let sequence = [
+    let all = [
         Elementary::tx(x),
         Elementary::ty(y),
         Elementary::tz(z),
         Elementary::rz(yaw),
         Elementary::ry(pitch),
         Elementary::rx(roll),
-    ]
-    .into_iter()
-    .filter(|e| !e.is_identity())
-    .collect();
+    ];
+    // Sized exactly: collecting a filter reserves room for 4 (416 bytes).
+    let mut sequence = Vec::with_capacity(all.iter().filter(|e| !e.is_identity()).count());
+    sequence.extend(all.into_iter().filter(|e| !e.is_identity()));
     Ok(ConstTransform {
         sequence,
         value: Pose::trans(x, y, z) * Pose::from_rpy(roll, pitch, yaw),
@@ -620,7 +644,7 @@ fn read_link(src: &mut Source, node: Node) -> Result<RawLink> {
         ..Default::default()
     };
     if let Some(i) = child(node, "inertial") {
-        link.inertial = Some(read_inertial(src, i, &what)?);
+        link.inertial = Some(Box::new(read_inertial(src, i, &what)?));
     }
     for c in node.children().filter(Node::is_element) {
         let kind = c.tag_name().name();
@@ -957,15 +981,19 @@ fn read_joint(src: &mut Source, node: Node) -> Result<Option<RawJoint>> {
         .axis(axis);
     spec.limits = limits;
     spec.mimic = mimic;
-    spec.extras = extras;
+    // Consecutive joints often have the same extras: one copy of them.
+    spec.extras = SharedExtras::from(extras).shared_with(&src.last_extras);
+    src.last_extras = spec.extras.clone();
     Ok(Some(RawJoint {
         spec,
-        at,
-        parent_at,
-        child_at,
-        mimic_at,
-        axis_at,
-        limit_at,
+        places: JointPlaces {
+            at,
+            parent: parent_at,
+            child: child_at,
+            mimic: mimic_at,
+            axis: axis_at,
+            limit: limit_at,
+        },
     }))
 }
 
@@ -1024,5 +1052,93 @@ fn check_only(src: &mut Source, root: Node) {
             }
             _ => {}
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::error::{Error, Location};
+
+    /// A chain of `n` fixed joints, about 120 bytes a link: several pieces.
+    fn chain(n: usize) -> String {
+        let mut s = String::from("<robot name=\"r\">\n<link name=\"l0\"/>\n");
+        for i in 1..=n {
+            s += &format!(
+                "<link name=\"l{i}\"/>\n<joint name=\"j{i}\" type=\"fixed\">\
+                 <parent link=\"l{}\"/><child link=\"l{i}\"/></joint>\n",
+                i - 1
+            );
+        }
+        s + "</robot>\n"
+    }
+
+    fn location_of(text: &str, offset: usize) -> (usize, usize) {
+        let line = text[..offset].matches('\n').count() + 1;
+        let column = offset - text[..offset].rfind('\n').map_or(0, |p| p + 1) + 1;
+        (line, column)
+    }
+
+    #[test]
+    fn problems_past_the_first_piece_are_at_their_line() {
+        let text = chain(3000);
+        assert!(text.len() > 4 * super::PIECE_BYTES, "{}", text.len());
+        // A bad number, a warning and a missing link, each in a late piece.
+        let bad = text.replace(
+            "<joint name=\"j2900\" type=\"fixed\">",
+            "<joint name=\"j2900\" type=\"fixed\"><origin xyz=\"0 0 x\"/>",
+        );
+        let e = crate::frontend::urdf::load_str(&bad, Some("c.urdf")).unwrap_err();
+        let at = bad.find("x\"/>").unwrap();
+        let (line, column) = location_of(&bad, at);
+        assert_eq!(
+            e.to_string(),
+            format!("c.urdf:{line}:{column}: joint 'j2900' <origin>: xyz: 'x' is not a number")
+        );
+        let warned = text.replace(
+            "<joint name=\"j2500\" type=\"fixed\">",
+            "<joint name=\"j2500\" type=\"revolute\">",
+        );
+        let m = crate::frontend::urdf::load_str(&warned, None).unwrap();
+        let (line, column) = location_of(&warned, warned.find("<joint name=\"j2500\"").unwrap());
+        let w = &m.diagnostics()[0];
+        assert_eq!(
+            w.location,
+            Some(Location {
+                file: None,
+                line,
+                column
+            })
+        );
+        assert_eq!(w.subject, "<joint name=\"j2500\">");
+        let missing = text.replace("<parent link=\"l2700\"/>", "<parent link=\"l2700x\"/>");
+        let Err(Error::Model { location, .. }) = crate::frontend::urdf::load_str(&missing, None)
+        else {
+            panic!("a missing link is a model error");
+        };
+        let (line, column) = location_of(&missing, missing.find("l2700x").unwrap());
+        assert_eq!(location.map(|l| (l.line, l.column)), Some((line, column)));
+        // The same chain loads whole: every link, in a chain.
+        let m = crate::frontend::urdf::load_str(&text, None).unwrap();
+        assert_eq!(m.links().len(), 3001);
+        assert_eq!(m.links()[3000].name, "l3000");
+    }
+
+    #[test]
+    fn xml_broken_in_a_late_piece_is_said_as_of_the_whole_document() {
+        let text = chain(3000);
+        let broken = text.replace("<link name=\"l2800\"/>", "<link name=\"l2800\">");
+        let piecewise = crate::frontend::urdf::load_str(&broken, None).unwrap_err();
+        let whole = roxmltree::Document::parse(&broken).unwrap_err();
+        assert!(
+            piecewise.to_string().contains("not well-formed XML"),
+            "{piecewise}"
+        );
+        let pos = whole.pos();
+        assert!(
+            piecewise
+                .to_string()
+                .starts_with(&format!("{}:{}:", pos.row, pos.col)),
+            "{piecewise} / {whole}"
+        );
     }
 }

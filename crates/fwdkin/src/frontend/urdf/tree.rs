@@ -4,7 +4,7 @@
 //! (`robot.urdf:41:9`), with what the file adds to it (the line of the first
 //! of two duplicates, the closest existing name).
 
-use super::read::{RawRobot, Source};
+use super::read::{JointPlaces, RawRobot, Source};
 use crate::error::{Error, JointEnd, ModelError, Result};
 use crate::model::{Model, ModelBuilder};
 
@@ -13,65 +13,57 @@ use crate::model::{Model, ModelBuilder};
 struct Places {
     robot: usize,
     links: Vec<usize>,
-    joints: Vec<Joint>,
-}
-
-/// Byte offsets of a joint's element and of its parts.
-struct Joint {
-    at: usize,
-    parent: usize,
-    child: usize,
-    mimic: usize,
-    axis: usize,
-    limit: usize,
+    joints: Vec<JointPlaces>,
 }
 
 /// Builds the model; every problem the builder finds is reported at its
 /// element (in check mode, all of them). The links and joints move into the
-/// builder (no copy); only their places stay here.
+/// builder and on into the model (no copy); only their places stay here.
 pub(super) fn build(src: &Source, robot: RawRobot) -> Result<Model> {
-    let mut b = ModelBuilder::new(robot.name);
-    let mut places = Places {
+    let places = Places {
         robot: robot.at,
-        links: Vec::with_capacity(robot.links.len()),
-        joints: Vec::with_capacity(robot.joints.len()),
+        links: robot.link_at,
+        joints: robot.joint_at,
     };
-    for l in robot.links {
-        places.links.push(l.at);
-        b.add_link(l.link, true);
-    }
-    for j in robot.joints {
-        places.joints.push(Joint {
-            at: j.at,
-            parent: j.parent_at,
-            child: j.child_at,
-            mimic: j.mimic_at,
-            axis: j.axis_at,
-            limit: j.limit_at,
-        });
-        b.add_joint(j.spec);
-    }
-    let b = &b;
-    b.build_reporting(&mut |e| match locate(src, b, &places, e) {
-        Some(e) => src.report(e),
-        None => Ok(()),
-    })
-    .map_err(|e| match e {
-        // The build's own unlocated copy of the first problem: in check mode
-        // it is recorded (located) already; when loading, the reporter stopped
-        // the build with the located one.
+    let b = ModelBuilder::from_parts(robot.name, robot.links, robot.joints);
+    // The build's own unlocated copy of the first problem: in check mode it
+    // is recorded (located) already; when loading, the reporter stopped the
+    // build with the located one.
+    let first = |e: Error| match e {
         Error::Model { location: None, .. } if src.collected.is_some() => src
             .collected
             .as_ref()
             .and_then(|c| c.borrow().first().cloned())
             .unwrap_or(e),
         other => other,
-    })
+    };
+    let checked = b
+        .check_reporting(&mut |e| match locate(src, Some(&b), &places, e) {
+            Some(e) => src.report(e),
+            None => Ok(()),
+        })
+        .map_err(first)?;
+    match b.assemble(checked) {
+        // A problem of the later passes, which stop at it: placed here.
+        Err(Error::Model {
+            location: None,
+            error,
+        }) => {
+            let unlocated = Error::model((*error).clone());
+            if let Some(e) = locate(src, None, &places, *error) {
+                src.report(e)?;
+            }
+            Err(first(unlocated))
+        }
+        other => other,
+    }
 }
 
 /// The builder's error `e` at its element, in the file's words; `None` for
 /// one that is no problem of its own (a consequence of one reported already).
-fn locate(src: &Source, b: &ModelBuilder, places: &Places, e: ModelError) -> Option<Error> {
+/// `b` is the builder while it checks (its names give the did-you-means);
+/// `None` once its links and joints have moved into the model.
+fn locate(src: &Source, b: Option<&ModelBuilder>, places: &Places, e: ModelError) -> Option<Error> {
     let line = |at: usize| src.location(at).line;
     let joint = |i: usize| &places.joints[i];
     let (at, note) = match &e {
@@ -92,7 +84,7 @@ fn locate(src: &Source, b: &ModelBuilder, places: &Places, e: ModelError) -> Opt
                 JointEnd::Parent => joint(j.index).parent,
                 JointEnd::Child => joint(j.index).child,
             };
-            let names = b.links().iter().map(|l| l.name.as_str());
+            let names = b.iter().flat_map(|b| b.links()).map(|l| l.name.as_str());
             (at, did_you_mean(link, names))
         }
         ModelError::ChildOfTwoJoints { first, second, .. } => (
@@ -114,7 +106,7 @@ fn locate(src: &Source, b: &ModelBuilder, places: &Places, e: ModelError) -> Opt
             "; a URDF has exactly one".to_string(),
         ),
         ModelError::MimicOfUnknown { joint: j, follows } => {
-            let names = b.joints().iter().map(|j| j.name.as_str());
+            let names = b.iter().flat_map(|b| b.joints()).map(|j| j.name.as_str());
             (joint(j.index).mimic, did_you_mean(follows, names))
         }
         // A joint whose type could not be read is built as a fixed joint:
@@ -133,13 +125,16 @@ fn locate(src: &Source, b: &ModelBuilder, places: &Places, e: ModelError) -> Opt
             String::new(),
         ),
         ModelError::ZeroAxis { joint: j } => {
-            let xyz = b.joints()[j.index].axis;
+            let xyz = b.map(|b| b.joints()[j.index].axis);
             (
                 joint(j.index).axis,
-                format!(
-                    " (<axis xyz=\"{}\"/>)",
-                    xyz.map(crate::error::number).join(" ")
-                ),
+                xyz.map(|xyz| {
+                    format!(
+                        " (<axis xyz=\"{}\"/>)",
+                        xyz.map(crate::error::number).join(" ")
+                    )
+                })
+                .unwrap_or_default(),
             )
         }
         ModelError::BadLimits {
