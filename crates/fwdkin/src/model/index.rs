@@ -110,8 +110,8 @@ mod tests {
         let names: Vec<String> = (0..1000).map(|i| format!("n{i}")).collect();
         let name_of = |v: u32| names[v as usize].as_str();
         let mut index = NameIndex::with_capacity(3);
-        for i in 0..names.len() {
-            assert_eq!(index.insert(&names[i], i as u32, name_of), None);
+        for (i, n) in names.iter().enumerate() {
+            assert_eq!(index.insert(n, i as u32, name_of), None);
         }
         for (i, n) in names.iter().enumerate() {
             assert_eq!(index.get(n, name_of), Some(i as u32));
