@@ -249,17 +249,9 @@ fn check_goes_on_past_bad_compiler_default_asset_and_keyframe_elements() {
         .collect();
     // Where each problem is: (line, the token it points at, a part of its message).
     let expected = [
-        (
-            2,
-            "gradian",
-            "angle: 'gradian' is neither 'degree' nor 'radian'",
-        ),
+        (2, "gradian", "angle: 'gradian' is neither 'degree' nor 'radian'"),
         (2, "xyq", "eulerseq: 'xyq' is not three of x, y, z"),
-        (
-            3,
-            "<default class=\"c\"/></default>",
-            "duplicate default class 'c'",
-        ),
+        (3, "<default class=\"c\"/></default>", "duplicate default class 'c'"),
         (4, "1 0 0", "rgba needs 4 numbers, got 3"),
         (4, "nan", "'nan'"),
         (6, "0 0 0", "zero axis"),

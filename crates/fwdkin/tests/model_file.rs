@@ -915,8 +915,5 @@ fn check_goes_on_past_an_ets_string_that_does_not_parse() {
     );
     // Loading still stops at the string, and counts the rest.
     let e = load_str(text, "bad.toml").unwrap_err().to_string();
-    assert!(
-        e.ends_with("(and 2 more errors: `fwdkin check` lists them all)"),
-        "{e}"
-    );
+    assert!(e.ends_with("(and 2 more errors: `fwdkin check` lists them all)"), "{e}");
 }
