@@ -7,6 +7,7 @@ use crate::elementary::{ConstTransform, Elementary};
 use crate::error::{Error, Location, Result};
 use crate::model::{
     Geometry, Inertial, JointExtras, JointSpec, JointType, Limits, Link, Material, Shape,
+    SharedExtras,
 };
 use crate::pose::Pose;
 use roxmltree::{Attribute, Document, Node};
@@ -33,6 +34,41 @@ pub(super) struct Source<'a> {
     /// The text is xacro's output: a `${` or `$(` in it is literal (written
     /// as `$${` in the xacro file), not an unexpanded substitution.
     pub expanded: bool,
+    /// How offsets in the tree being read map to offsets in `text` (the
+    /// tree is of one piece of the file at a time, see [`read_robot`]).
+    shift: std::cell::Cell<Shift>,
+    /// The extras of the joint read last, shared by the next that has the same.
+    last_extras: SharedExtras,
+}
+
+/// Where a piece of the file sits in the text it was parsed from: that text
+/// is a copy of the root's start tag (`open` bytes long, from byte `root` of
+/// the file), then the piece (`len` bytes from byte `start`), then the
+/// root's end tag.
+#[derive(Clone, Copy, Debug)]
+struct Shift {
+    open: usize,
+    root: usize,
+    start: usize,
+    len: usize,
+}
+
+impl Shift {
+    /// The whole file, parsed as it is.
+    const WHOLE: Shift = Shift {
+        open: 0,
+        root: 0,
+        start: 0,
+        len: usize::MAX,
+    };
+
+    fn file_offset(self, offset: usize) -> usize {
+        if offset < self.open {
+            self.root + offset
+        } else {
+            self.start + (offset - self.open).min(self.len)
+        }
+    }
 }
 
 impl<'a> Source<'a> {
@@ -46,7 +82,14 @@ impl<'a> Source<'a> {
             untyped_joints: Default::default(),
             left_out: false,
             expanded: false,
+            shift: std::cell::Cell::new(Shift::WHOLE),
+            last_extras: SharedExtras::default(),
         }
+    }
+
+    /// The offset in the file of `offset` in the tree being read.
+    pub fn pos(&self, offset: usize) -> usize {
+        self.shift.get().file_offset(offset)
     }
 
     /// A source read in check mode: errors are collected, not returned.
@@ -155,23 +198,61 @@ pub(super) struct RawLink {
 /// A `<joint>` as read, with where its parts are.
 pub(super) struct RawJoint {
     pub spec: JointSpec,
-    pub at: usize,
-    pub parent_at: usize,
-    pub child_at: usize,
-    pub mimic_at: usize,
-    pub axis_at: usize,
-    pub limit_at: usize,
+    pub places: JointPlaces,
 }
 
-/// The `<robot>`: its name, links and joints in file order.
+/// Byte offsets of a joint's element and of its parts.
+#[derive(Clone, Copy)]
+pub(super) struct JointPlaces {
+    pub at: usize,
+    pub parent: usize,
+    pub child: usize,
+    pub mimic: usize,
+    pub axis: usize,
+    pub limit: usize,
+}
+
+/// The `<robot>`: its name, links and joints in file order, and where each
+/// is (kept apart, so that the links and joints move into the model builder
+/// as they are).
 pub(super) struct RawRobot {
     pub name: String,
     pub at: usize,
-    pub links: Vec<RawLink>,
-    pub joints: Vec<RawJoint>,
+    pub links: Vec<Link>,
+    pub link_at: Vec<usize>,
+    pub joints: Vec<JointSpec>,
+    pub joint_at: Vec<JointPlaces>,
 }
 
-/// Parses the XML and reads the `<robot>`.
+impl RawRobot {
+    fn new(name: String, at: usize, links: usize, joints: usize) -> Self {
+        // Sized once: a growing vector would hold up to twice its elements.
+        RawRobot {
+            name,
+            at,
+            links: Vec::with_capacity(links),
+            link_at: Vec::with_capacity(links),
+            joints: Vec::with_capacity(joints),
+            joint_at: Vec::with_capacity(joints),
+        }
+    }
+
+    fn push_link(&mut self, link: RawLink) {
+        self.links.push(link.link);
+        self.link_at.push(link.at);
+    }
+}
+
+/// Bytes of the file parsed at a time (whole child elements of `<robot>`):
+/// a tree of 64 KiB is about 0.4 MB, where one of the whole file would take
+/// about 1.5 KB per link.
+const PIECE_BYTES: usize = 64 * 1024;
+
+/// Parses the XML and reads the `<robot>`, one piece of whole child
+/// elements at a time (see [`crate::frontend::xml::outline`]); when that
+/// fails in any way (the XML is not well-formed, the file is no URDF, a
+/// problem stops the read), the whole file is parsed and read again, so that
+/// what goes wrong is said exactly as of the whole document.
 pub(super) fn read_robot(src: &mut Source) -> Result<RawRobot> {
     let text = src.text;
     if let Some(at) = super::nesting::too_deep(text, super::nesting::MAX_DEPTH) {
@@ -183,13 +264,106 @@ pub(super) fn read_robot(src: &mut Source) -> Result<RawRobot> {
             ),
         ));
     }
+    if let Some(outline) = crate::frontend::xml::outline(text, PIECE_BYTES, &["link", "joint"]) {
+        let check = src.collected.is_some();
+        if let Ok(Some(robot)) = read_pieces(src, &outline) {
+            return Ok(robot);
+        }
+        // Start again: forget what the pieces recorded.
+        src.warnings = Vec::new();
+        if check {
+            src.collected = Some(Default::default());
+        }
+        src.untyped_joints = Default::default();
+        src.left_out = false;
+    }
+    src.shift.set(Shift::WHOLE);
     let doc = match Document::parse(text) {
         Ok(d) => d,
         Err(e) => return Err(xml_error(src, &e)),
     };
-    reject_xacro(src, &doc)?;
+    reject_xacro(src, &doc, false)?;
     let root = doc.root_element();
-    let at = root.range().start;
+    let (name, at) = robot_element(src, root)?;
+    let count = |tag: &str| root.children().filter(|n| n.has_tag_name(tag)).count();
+    let mut robot = RawRobot::new(name, at, count("link"), count("joint"));
+    let mut materials = std::collections::HashMap::new();
+    read_children(src, root, &mut robot, &mut materials)?;
+    let robot = finish_robot(src, robot, &materials)?;
+    if src.collected.is_some() {
+        check_only(src, root);
+    }
+    Ok(robot)
+}
+
+/// [`read_robot`] one piece at a time: `Ok(None)` when a piece is not
+/// well-formed or the root is not `<robot>` (the whole document says why).
+fn read_pieces(
+    src: &mut Source,
+    outline: &crate::frontend::xml::Outline,
+) -> Result<Option<RawRobot>> {
+    let text = src.text;
+    let open = &text[outline.root_tag.clone()];
+    let close = format!("</{}>", &text[outline.root_name.clone()]);
+    // The prolog and the root's start tag, closed.
+    src.shift.set(Shift {
+        open: 0,
+        root: 0,
+        start: 0,
+        len: outline.root_tag.end,
+    });
+    let head = format!("{}{close}", &text[..outline.root_tag.end]);
+    let Ok(doc) = Document::parse(&head) else {
+        return Ok(None);
+    };
+    let root = doc.root_element();
+    if root.tag_name().name() != "robot" {
+        return Ok(None);
+    }
+    reject_xacro(src, &doc, false)?;
+    let (name, at) = robot_element(src, root)?;
+    drop(doc);
+    let mut robot = RawRobot::new(name, at, outline.counts[0], outline.counts[1]);
+    let mut materials = std::collections::HashMap::new();
+    // What only check reports comes after what reading reports, as when
+    // the whole file is read.
+    let mut late = Vec::new();
+    let mut buf = String::new();
+    let last = outline.pieces.len();
+    for (k, piece) in outline.pieces.iter().chain([&outline.tail]).enumerate() {
+        buf.clear();
+        buf.push_str(open);
+        buf.push_str(&text[piece.clone()]);
+        if k < last {
+            buf.push_str(&close);
+        }
+        src.shift.set(Shift {
+            open: open.len(),
+            root: outline.root_tag.start,
+            start: piece.start,
+            len: piece.len(),
+        });
+        let Ok(doc) = Document::parse(&buf) else {
+            return Ok(None);
+        };
+        let root = doc.root_element();
+        reject_xacro(src, &doc, true)?;
+        read_children(src, root, &mut robot, &mut materials)?;
+        if src.collected.is_some() {
+            let reading = std::mem::take(&mut src.warnings);
+            check_only(src, root);
+            late.extend(std::mem::replace(&mut src.warnings, reading));
+        }
+    }
+    src.shift.set(Shift::WHOLE);
+    src.warnings.extend(late);
+    finish_robot(src, robot, &materials).map(Some)
+}
+
+/// The `<robot>` element's name and offset; an error when the root is
+/// another element or has no name.
+fn robot_element(src: &Source, root: Node) -> Result<(String, usize)> {
+    let at = src.pos(root.range().start);
     if root.tag_name().name() != "robot" {
         return Err(src.error(
             at,
@@ -199,16 +373,20 @@ pub(super) fn read_robot(src: &mut Source) -> Result<RawRobot> {
             ),
         ));
     }
-    let name = required(src, root, "name", "<robot>")?.to_string();
-    // Sized once: a growing vector would hold up to twice its elements.
-    let count = |tag: &str| root.children().filter(|n| n.has_tag_name(tag)).count();
-    let mut links = Vec::with_capacity(count("link"));
-    let mut joints = Vec::with_capacity(count("joint"));
-    let mut materials = std::collections::HashMap::new();
+    Ok((required(src, root, "name", "<robot>")?.to_string(), at))
+}
+
+/// Reads the `<link>`s, `<joint>`s and `<material>`s among `root`'s children.
+fn read_children(
+    src: &mut Source,
+    root: Node,
+    robot: &mut RawRobot,
+    materials: &mut std::collections::HashMap<String, Material>,
+) -> Result<()> {
     for node in root.children().filter(Node::is_element) {
         match node.tag_name().name() {
             "link" => match read_link(src, node) {
-                Ok(l) => links.push(l),
+                Ok(l) => robot.push_link(l),
                 Err(e) => {
                     src.report(e)?;
                     // Keep its name, so that joints naming it are no second problem.
@@ -217,15 +395,18 @@ pub(super) fn read_robot(src: &mut Source) -> Result<RawRobot> {
                             name: name.to_string(),
                             ..Link::default()
                         };
-                        links.push(RawLink {
+                        robot.push_link(RawLink {
                             link,
-                            at: node.range().start,
+                            at: src.pos(node.range().start),
                         });
                     }
                 }
             },
             "joint" => match read_joint(src, node)? {
-                Some(j) => joints.push(j),
+                Some(j) => {
+                    robot.joints.push(j.spec);
+                    robot.joint_at.push(j.places);
+                }
                 None => src.left_out = true,
             },
             "material" => {
@@ -240,10 +421,19 @@ pub(super) fn read_robot(src: &mut Source) -> Result<RawRobot> {
             _ => {}
         }
     }
+    Ok(())
+}
+
+/// Robot-level materials into the visuals that name them; a robot needs a link.
+fn finish_robot(
+    src: &Source,
+    mut robot: RawRobot,
+    materials: &std::collections::HashMap<String, Material>,
+) -> Result<RawRobot> {
     // A visual's <material name="..."/> without a colour of its own takes the
     // robot-level material of that name (declared before or after the link).
-    for raw in &mut links {
-        for g in &mut raw.link.visuals {
+    for link in &mut robot.links {
+        for g in &mut link.visuals {
             if let Some(m) = g.material.as_mut() {
                 if let Some(named) = m.name.as_ref().and_then(|n| materials.get(n)) {
                     m.rgba = m.rgba.or(named.rgba);
@@ -254,18 +444,10 @@ pub(super) fn read_robot(src: &mut Source) -> Result<RawRobot> {
             }
         }
     }
-    if links.is_empty() {
-        return Err(src.error(at, "<robot> has no <link>"));
+    if robot.links.is_empty() {
+        return Err(src.error(robot.at, "<robot> has no <link>"));
     }
-    if src.collected.is_some() {
-        check_only(src, root);
-    }
-    Ok(RawRobot {
-        name,
-        at,
-        links,
-        joints,
-    })
+    Ok(robot)
 }
 
 fn xml_error(src: &Source, e: &roxmltree::Error) -> Error {
@@ -309,10 +491,14 @@ fn xacro_message(what: &str) -> String {
 /// A xacro file (an element in the xacro namespace or with the `xacro:`
 /// prefix, or a `${...}` / `$(...)` substitution in an attribute) is refused.
 /// Expanded files often still declare `xmlns:xacro`; that alone is fine.
-fn reject_xacro(src: &Source, doc: &Document) -> Result<()> {
+fn reject_xacro(src: &Source, doc: &Document, skip_root: bool) -> Result<()> {
     let text = src.text;
-    for node in doc.descendants().filter(Node::is_element) {
-        let start = node.range().start;
+    let root = doc.root_element();
+    for node in doc
+        .descendants()
+        .filter(|n| n.is_element() && !(skip_root && *n == root))
+    {
+        let start = src.pos(node.range().start);
         let prefixed = text
             .get(start + 1..)
             .is_some_and(|s| s.starts_with("xacro:"));
@@ -330,7 +516,7 @@ fn reject_xacro(src: &Source, doc: &Document) -> Result<()> {
             let v = a.value();
             if v.contains("${") || v.contains("$(") {
                 return Err(src.error(
-                    a.range_value().start,
+                    src.pos(a.range_value().start),
                     xacro_message(&format!("{}=\"{v}\" has a xacro expression", a.name())),
                 ));
             }
@@ -353,7 +539,7 @@ fn required<'a>(src: &Source, node: Node<'a, '_>, name: &str, what: &str) -> Res
     match attr(node, name) {
         Some(a) => Ok(a.value()),
         None => Err(src.error(
-            node.range().start,
+            src.pos(node.range().start),
             format!("{what} has no '{name}' attribute"),
         )),
     }
@@ -361,11 +547,11 @@ fn required<'a>(src: &Source, node: Node<'a, '_>, name: &str, what: &str) -> Res
 
 /// Byte offset of the token at `tok_offset` within the attribute's value; the
 /// attribute's start where entities make the raw text differ from the value.
-fn token_offset(src: &Source, a: &Attribute, tok_offset: usize) -> usize {
+fn token_offset(src: &Source, node: Node, a: &Attribute, tok_offset: usize) -> usize {
     let r = a.range_value();
-    match src.text.get(r.clone()) {
-        Some(raw) if raw == a.value() => r.start + tok_offset,
-        _ => a.range().start,
+    match node.document().input_text().get(r.clone()) {
+        Some(raw) if raw == a.value() => src.pos(r.start + tok_offset),
+        _ => src.pos(a.range().start),
     }
 }
 
@@ -392,8 +578,12 @@ fn exact_numbers<const N: usize>(
     let mut out = [0.0; N];
     let mut count = 0;
     for (off, tok) in tokens(a.value()) {
-        let v = parse_number(tok)
-            .map_err(|m| src.error(token_offset(src, &a, off), format!("{what}: {name}: {m}")))?;
+        let v = parse_number(tok).map_err(|m| {
+            src.error(
+                token_offset(src, node, &a, off),
+                format!("{what}: {name}: {m}"),
+            )
+        })?;
         if count < N {
             out[count] = v;
         }
@@ -406,7 +596,7 @@ fn exact_numbers<const N: usize>(
             format!("{N} numbers")
         };
         return Err(src.error(
-            a.range_value().start,
+            src.pos(a.range_value().start),
             format!("{what}: {name} needs {needs}, got {count}"),
         ));
     }
@@ -428,17 +618,17 @@ fn origin(src: &Source, parent: Node, what: &str) -> Result<ConstTransform> {
     let rpy = numbers::<3>(src, o, "rpy", &what)?.unwrap_or([0.0; 3]);
     let [x, y, z] = xyz;
     let [roll, pitch, yaw] = rpy;
-    let sequence = [
+    let all = [
         Elementary::tx(x),
         Elementary::ty(y),
         Elementary::tz(z),
         Elementary::rz(yaw),
         Elementary::ry(pitch),
         Elementary::rx(roll),
-    ]
-    .into_iter()
-    .filter(|e| !e.is_identity())
-    .collect();
+    ];
+    // Sized exactly: collecting a filter reserves room for 4 (416 bytes).
+    let mut sequence = Vec::with_capacity(all.iter().filter(|e| !e.is_identity()).count());
+    sequence.extend(all.into_iter().filter(|e| !e.is_identity()));
     Ok(ConstTransform {
         sequence,
         value: Pose::trans(x, y, z) * Pose::from_rpy(roll, pitch, yaw),
@@ -446,7 +636,7 @@ fn origin(src: &Source, parent: Node, what: &str) -> Result<ConstTransform> {
 }
 
 fn read_link(src: &mut Source, node: Node) -> Result<RawLink> {
-    let at = node.range().start;
+    let at = src.pos(node.range().start);
     let name = required(src, node, "name", "<link>")?.to_string();
     let what = format!("link '{name}'");
     let mut link = Link {
@@ -454,7 +644,7 @@ fn read_link(src: &mut Source, node: Node) -> Result<RawLink> {
         ..Default::default()
     };
     if let Some(i) = child(node, "inertial") {
-        link.inertial = Some(read_inertial(src, i, &what)?);
+        link.inertial = Some(Box::new(read_inertial(src, i, &what)?));
     }
     for c in node.children().filter(Node::is_element) {
         let kind = c.tag_name().name();
@@ -487,7 +677,7 @@ fn read_inertial(src: &mut Source, node: Node, what: &str) -> Result<Inertial> {
             return 0.0; // malformed, already reported (check mode)
         }
         src.warn(
-            node.range().start,
+            src.pos(node.range().start),
             format!("{what}: <inertial> without a <mass value>; mass taken as 0"),
         );
         0.0
@@ -503,12 +693,15 @@ fn read_inertial(src: &mut Source, node: Node, what: &str) -> Result<Inertial> {
                 match number(src, t, n, &w)? {
                     Some(v) => inertia[k] = v,
                     None if attr(t, n).is_some() => {} // malformed, already reported
-                    None => src.warn(t.range().start, format!("{w} has no '{n}'; taken as 0")),
+                    None => src.warn(
+                        src.pos(t.range().start),
+                        format!("{w} has no '{n}'; taken as 0"),
+                    ),
                 }
             }
         }
         None => src.warn(
-            node.range().start,
+            src.pos(node.range().start),
             format!("{what}: <inertial> without <inertia>; inertia taken as 0"),
         ),
     }
@@ -526,14 +719,14 @@ fn read_geometry(src: &mut Source, node: Node, what: &str) -> Result<Option<Geom
     let name = attr(node, "name").map(|a| a.value().to_string());
     let Some(g) = child(node, "geometry") else {
         src.warn(
-            node.range().start,
+            src.pos(node.range().start),
             format!("{what} has no <geometry>; skipped"),
         );
         return Ok(None);
     };
     let Some(shape) = g.children().find(Node::is_element) else {
         src.warn(
-            g.range().start,
+            src.pos(g.range().start),
             format!("{what}: empty <geometry>; skipped"),
         );
         return Ok(None);
@@ -547,7 +740,7 @@ fn read_geometry(src: &mut Source, node: Node, what: &str) -> Result<Option<Geom
         }
         v.ok_or_else(|| {
             src.error(
-                shape.range().start,
+                src.pos(shape.range().start),
                 format!("{w} has no '{attr_name}' attribute"),
             )
         })
@@ -558,9 +751,10 @@ fn read_geometry(src: &mut Source, node: Node, what: &str) -> Result<Option<Geom
                 Some(size) => size,
                 None if attr(shape, "size").is_some() => [0.0; 3], // reported
                 None => {
-                    return Err(
-                        src.error(shape.range().start, format!("{w} has no 'size' attribute"))
-                    )
+                    return Err(src.error(
+                        src.pos(shape.range().start),
+                        format!("{w} has no 'size' attribute"),
+                    ))
                 }
             },
         },
@@ -577,7 +771,7 @@ fn read_geometry(src: &mut Source, node: Node, what: &str) -> Result<Option<Geom
         },
         other => {
             src.warn(
-                shape.range().start,
+                src.pos(shape.range().start),
                 format!("{what}: unknown geometry <{other}>; skipped"),
             );
             return Ok(None);
@@ -616,7 +810,7 @@ fn read_material(src: &mut Source, node: Node, what: &str) -> Result<Material> {
 fn joint_type(src: &Source, node: Node, name: &str) -> Result<JointType> {
     let Some(a) = attr(node, "type") else {
         return Err(src.error(
-            node.range().start,
+            src.pos(node.range().start),
             format!("<joint> '{name}' has no 'type' attribute"),
         ));
     };
@@ -629,7 +823,7 @@ fn joint_type(src: &Source, node: Node, name: &str) -> Result<JointType> {
         "planar" => JointType::Planar,
         other => {
             return Err(src.error(
-                a.range_value().start,
+                src.pos(a.range_value().start),
                 format!(
                     "joint '{name}': unknown joint type '{other}' (expected revolute, \
                      continuous, prismatic, fixed, floating or planar){}",
@@ -657,14 +851,14 @@ fn joint_type(src: &Source, node: Node, name: &str) -> Result<JointType> {
 fn end_link(src: &Source, node: Node, which: &str, what: &str) -> Result<(String, usize)> {
     let Some(e) = child(node, which) else {
         return Err(src.error(
-            node.range().start,
+            src.pos(node.range().start),
             format!("{what} has no <{which}> element"),
         ));
     };
     match attr(e, "link") {
-        Some(a) => Ok((a.value().to_string(), a.range_value().start)),
+        Some(a) => Ok((a.value().to_string(), src.pos(a.range_value().start))),
         None => Err(src.error(
-            e.range().start,
+            src.pos(e.range().start),
             format!("{what} <{which}> has no 'link' attribute"),
         )),
     }
@@ -676,7 +870,7 @@ fn end_link(src: &Source, node: Node, which: &str, what: &str) -> Result<(String
 /// checked too. The checks of the model (limits in order, a zero axis, links
 /// and mimicked joints that exist) are the builder's.
 fn read_joint(src: &mut Source, node: Node) -> Result<Option<RawJoint>> {
-    let at = node.range().start;
+    let at = src.pos(node.range().start);
     let Some(name) = keep(src, required(src, node, "name", "<joint>").map(Some), None)? else {
         return Ok(None);
     };
@@ -692,7 +886,7 @@ fn read_joint(src: &mut Source, node: Node) -> Result<Option<RawJoint>> {
     let mut axis = [1.0, 0.0, 0.0];
     let mut axis_at = at;
     if let Some(a) = child(node, "axis") {
-        axis_at = a.range().start;
+        axis_at = src.pos(a.range().start);
         if let Some(v) = numbers::<3>(src, a, "xyz", &format!("{what} <axis>"))? {
             if moving {
                 // Huge components would overflow the norm; their direction is
@@ -711,7 +905,7 @@ fn read_joint(src: &mut Source, node: Node) -> Result<Option<RawJoint>> {
     let mut limit_at = at;
     match child(node, "limit") {
         Some(l) => {
-            limit_at = l.range().start;
+            limit_at = src.pos(l.range().start);
             let w = format!("{what} <limit>");
             let lower = number(src, l, "lower", &w)?;
             let upper = number(src, l, "upper", &w)?;
@@ -747,7 +941,7 @@ fn read_joint(src: &mut Source, node: Node) -> Result<Option<RawJoint>> {
         let followed = keep(src, required(src, m, "joint", &w).map(Some), None)?;
         let multiplier = number(src, m, "multiplier", &w)?.unwrap_or(1.0);
         let offset = number(src, m, "offset", &w)?.unwrap_or(0.0);
-        mimic_at = m.range().start;
+        mimic_at = src.pos(m.range().start);
         if read_type == Some(JointType::Fixed) {
             src.warn(
                 mimic_at,
@@ -787,15 +981,19 @@ fn read_joint(src: &mut Source, node: Node) -> Result<Option<RawJoint>> {
         .axis(axis);
     spec.limits = limits;
     spec.mimic = mimic;
-    spec.extras = extras;
+    // Consecutive joints often have the same extras: one copy of them.
+    spec.extras = SharedExtras::from(extras).shared_with(&src.last_extras);
+    src.last_extras = spec.extras.clone();
     Ok(Some(RawJoint {
         spec,
-        at,
-        parent_at,
-        child_at,
-        mimic_at,
-        axis_at,
-        limit_at,
+        places: JointPlaces {
+            at,
+            parent: parent_at,
+            child: child_at,
+            mimic: mimic_at,
+            axis: axis_at,
+            limit: limit_at,
+        },
     }))
 }
 
@@ -825,7 +1023,7 @@ fn check_only(src: &mut Source, root: Node) {
                         .and_then(|p| p.attribute("name"))
                         .unwrap_or("?");
                     src.warn(
-                        node.range().start,
+                        src.pos(node.range().start),
                         format!(
                             "joint '{joint}' <limit> has no {}: urdfdom and other URDF tools refuse it",
                             missing.join(" and ")
@@ -840,16 +1038,107 @@ fn check_only(src: &mut Source, root: Node) {
                 match resolver.resolve(file, &base) {
                     Ok(path) if path.is_file() => {}
                     Ok(path) => src.warn(
-                        node.range().start,
+                        src.pos(node.range().start),
                         format!(
                             "mesh file '{file}' does not exist (looked at {})",
                             path.display()
                         ),
                     ),
-                    Err(e) => src.warn(node.range().start, format!("mesh file '{file}': {e}")),
+                    Err(e) => src.warn(
+                        src.pos(node.range().start),
+                        format!("mesh file '{file}': {e}"),
+                    ),
                 }
             }
             _ => {}
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::error::{Error, Location};
+
+    /// A chain of `n` fixed joints, about 120 bytes a link: several pieces.
+    fn chain(n: usize) -> String {
+        let mut s = String::from("<robot name=\"r\">\n<link name=\"l0\"/>\n");
+        for i in 1..=n {
+            s += &format!(
+                "<link name=\"l{i}\"/>\n<joint name=\"j{i}\" type=\"fixed\">\
+                 <parent link=\"l{}\"/><child link=\"l{i}\"/></joint>\n",
+                i - 1
+            );
+        }
+        s + "</robot>\n"
+    }
+
+    fn location_of(text: &str, offset: usize) -> (usize, usize) {
+        let line = text[..offset].matches('\n').count() + 1;
+        let column = offset - text[..offset].rfind('\n').map_or(0, |p| p + 1) + 1;
+        (line, column)
+    }
+
+    #[test]
+    fn problems_past_the_first_piece_are_at_their_line() {
+        let text = chain(3000);
+        assert!(text.len() > 4 * super::PIECE_BYTES, "{}", text.len());
+        // A bad number, a warning and a missing link, each in a late piece.
+        let bad = text.replace(
+            "<joint name=\"j2900\" type=\"fixed\">",
+            "<joint name=\"j2900\" type=\"fixed\"><origin xyz=\"0 0 x\"/>",
+        );
+        let e = crate::frontend::urdf::load_str(&bad, Some("c.urdf")).unwrap_err();
+        let at = bad.find("x\"/>").unwrap();
+        let (line, column) = location_of(&bad, at);
+        assert_eq!(
+            e.to_string(),
+            format!("c.urdf:{line}:{column}: joint 'j2900' <origin>: xyz: 'x' is not a number")
+        );
+        let warned = text.replace(
+            "<joint name=\"j2500\" type=\"fixed\">",
+            "<joint name=\"j2500\" type=\"revolute\">",
+        );
+        let m = crate::frontend::urdf::load_str(&warned, None).unwrap();
+        let (line, column) = location_of(&warned, warned.find("<joint name=\"j2500\"").unwrap());
+        let w = &m.diagnostics()[0];
+        assert_eq!(
+            w.location,
+            Some(Location {
+                file: None,
+                line,
+                column
+            })
+        );
+        assert_eq!(w.subject, "<joint name=\"j2500\">");
+        let missing = text.replace("<parent link=\"l2700\"/>", "<parent link=\"l2700x\"/>");
+        let Err(Error::Model { location, .. }) = crate::frontend::urdf::load_str(&missing, None)
+        else {
+            panic!("a missing link is a model error");
+        };
+        let (line, column) = location_of(&missing, missing.find("l2700x").unwrap());
+        assert_eq!(location.map(|l| (l.line, l.column)), Some((line, column)));
+        // The same chain loads whole: every link, in a chain.
+        let m = crate::frontend::urdf::load_str(&text, None).unwrap();
+        assert_eq!(m.links().len(), 3001);
+        assert_eq!(m.links()[3000].name, "l3000");
+    }
+
+    #[test]
+    fn xml_broken_in_a_late_piece_is_said_as_of_the_whole_document() {
+        let text = chain(3000);
+        let broken = text.replace("<link name=\"l2800\"/>", "<link name=\"l2800\">");
+        let piecewise = crate::frontend::urdf::load_str(&broken, None).unwrap_err();
+        let whole = roxmltree::Document::parse(&broken).unwrap_err();
+        assert!(
+            piecewise.to_string().contains("not well-formed XML"),
+            "{piecewise}"
+        );
+        let pos = whole.pos();
+        assert!(
+            piecewise
+                .to_string()
+                .starts_with(&format!("{}:{}:", pos.row, pos.col)),
+            "{piecewise} / {whole}"
+        );
     }
 }
