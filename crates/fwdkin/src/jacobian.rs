@@ -56,6 +56,7 @@ use crate::ids::{FrameId, IntoFrameId};
 use crate::joint_placement::JointPlacement;
 use crate::model::{planar_basis, JointType, Model};
 use crate::orientation::{Representation, Rpy, Zyz};
+use crate::plan::{Plan, MAX_CHAIN};
 use crate::pose::{cross, mat_vec, transpose, Pose, Rotation, Vec3};
 
 /// Which velocity the Jacobian's rows give, in which axes (see the
@@ -363,13 +364,14 @@ impl Model {
     }
 
     /// As [`Model::jacobian`], writing into reused scratch and output
-    /// (allocation-free: `jac` must have [`Model::nv`] columns). Leaves
-    /// the link poses at `q` in `data.o_m_link`; returns `world_T_frame`.
-    /// A `data` or frame id of another model is an error.
+    /// (allocation-free: `jac` must have [`Model::nv`] columns); returns
+    /// `world_T_frame`. A `data` or frame id of another model is an error.
     ///
-    /// It computes the link poses itself: after [`Model::forward_kinematics`]
-    /// at the same `q`, call [`Model::forward_kinematics_jacobian`] instead,
-    /// which computes both in one pass.
+    /// It computes only the poses it needs: those of the links the frame's
+    /// moving joints carry (left in `data.o_m_link`, with the base's; the
+    /// other entries are unspecified). After [`Model::forward_kinematics`] at
+    /// the same `q`, or to have every pose, call
+    /// [`Model::forward_kinematics_jacobian`], which computes both in one pass.
     pub fn jacobian_into(
         &self,
         q: &[f64],
@@ -383,6 +385,27 @@ impl Model {
         self.check_data(data)?;
         self.require_numeric()?;
         self.check_q(q)?;
+        let f = frame.index();
+        // The common case: a chain of 1-DOF joints and joint values far from
+        // the range of f64 (so every pose is finite): FK of the frame's
+        // chain only, then its columns, in one dispatched call.
+        let mut buf = [0u32; MAX_CHAIN];
+        if data.plan.surely_finite(q) {
+            if let Some(chain) = data.plan.one_dof_chain(f, &mut buf) {
+                let o_m_f = chain_jacobian(
+                    self,
+                    &data.plan,
+                    q,
+                    chain,
+                    f,
+                    reference,
+                    &mut data.o_m_link,
+                    jac,
+                );
+                self.check_finite_columns(f, jac)?;
+                return Ok(o_m_f);
+            }
+        }
         self.link_poses_unchecked(q, data);
         self.check_finite_links(q, data)?;
         let o_m_f = data.frame(frame)?;
@@ -390,11 +413,11 @@ impl Model {
             .map_err(|_| {
                 Error::not_finite(
                     crate::error::Quantity::FramePose,
-                    self.frames[frame.index()].name.clone(),
+                    self.frames[f].name.clone(),
                     "its placement overflowed",
                 )
             })?;
-        self.jacobian_of_poses(q, frame.index(), &o_m_f, reference, data, jac)?;
+        self.jacobian_of_poses(q, f, &o_m_f, reference, data, jac)?;
         Ok(o_m_f)
     }
 
@@ -428,8 +451,15 @@ impl Model {
         let frame = frame.into_frame_id(self)?;
         self.check_jacobian_buffer(jac)?;
         self.forward_kinematics(q, data)?;
-        let o_m_f = data.o_m_frame[frame.index()];
-        self.jacobian_of_poses(q, frame.index(), &o_m_f, reference, data, jac)?;
+        let f = frame.index();
+        let o_m_f = data.o_m_frame[f];
+        let mut buf = [0u32; MAX_CHAIN];
+        if let Some(chain) = data.plan.one_dof_chain(f, &mut buf) {
+            chain_columns(&data.plan, chain, &o_m_f, reference, &data.o_m_link, jac);
+            self.check_finite_columns(f, jac)?;
+            return Ok(o_m_f);
+        }
+        self.jacobian_of_poses(q, f, &o_m_f, reference, data, jac)?;
         Ok(o_m_f)
     }
 
@@ -492,20 +522,33 @@ impl Model {
         jac: &mut Jacobian,
     ) -> Result<()> {
         jacobian_columns(self, q, f, o_m_f, reference, &data.o_m_link, jac);
-        // A finite pose can still give an infinite column (a lever arm near
-        // the range of f64, a huge mimic multiplier): an error, never a NaN.
-        if let Some(v) = jac
+        self.check_finite_columns(f, jac)
+    }
+
+    /// A finite pose can still give an infinite column (a lever arm near
+    /// the range of f64, a huge mimic multiplier): an error, never a NaN.
+    /// Branch-free on the way through (`x − x` is 0 unless `x` is not finite).
+    #[inline]
+    fn check_finite_columns(&self, f: usize, jac: &Jacobian) -> Result<()> {
+        let mut acc = [0.0f64; 6];
+        for c in &jac.cols {
+            for r in 0..6 {
+                acc[r] += c[r] - c[r];
+            }
+        }
+        if acc.iter().all(|&a| a == 0.0) {
+            return Ok(());
+        }
+        let v = jac
             .cols
             .iter()
             .position(|c| c.iter().any(|x| !x.is_finite()))
-        {
-            return Err(Error::not_finite(
-                crate::error::Quantity::Jacobian,
-                self.frames[f].name.clone(),
-                format!("its column of variable '{}'", self.velocity_names()[v]),
-            ));
-        }
-        Ok(())
+            .unwrap_or(0);
+        Err(Error::not_finite(
+            crate::error::Quantity::Jacobian,
+            self.frames[f].name.clone(),
+            format!("its column of variable '{}'", self.velocity_names()[v]),
+        ))
     }
 
     /// The analytical Jacobian `J_A = T_A(φ)⁻¹ J` of frame `frame` for the
@@ -560,6 +603,63 @@ impl Model {
         }
         Ok((j, phi))
     }
+}
+
+isa_dispatch! {
+    fn chain_jacobian(model: &Model, plan: &Plan, q: &[f64], chain: &[u32], f: usize, reference: Reference, o_m_link: &mut [Pose], jac: &mut Jacobian) -> Pose = chain_jacobian_body;
+}
+
+isa_dispatch! {
+    fn chain_columns(plan: &Plan, chain: &[u32], o_m_f: &Pose, reference: Reference, o_m_link: &[Pose], jac: &mut Jacobian) = chain_columns_body;
+}
+
+/// [`Model::jacobian_into`] on a chain of 1-DOF joints ([`Plan::one_dof_chain`]):
+/// the poses of the chain's links only (the plan's arithmetic, so the same
+/// bits as all links), then the columns; returns `world_T_frame`.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn chain_jacobian_body(
+    model: &Model,
+    plan: &Plan,
+    q: &[f64],
+    chain: &[u32],
+    f: usize,
+    reference: Reference,
+    o_m_link: &mut [Pose],
+    jac: &mut Jacobian,
+) -> Pose {
+    plan.chain_poses_body(model, q, chain, o_m_link);
+    let source = &plan.frames[f];
+    let o_m_f = source.x.place(&o_m_link[source.body]);
+    chain_columns_body(plan, chain, &o_m_f, reference, o_m_link, jac);
+    o_m_f
+}
+
+/// The columns of the joints of `chain` (root first) from their child
+/// links' poses in `o_m_link`, frame at `o_m_f`: the tree walk's columns,
+/// added in its order (frame to root), with the flip and mimic factors and
+/// velocity columns resolved in the plan.
+#[inline(always)]
+fn chain_columns_body(
+    plan: &Plan,
+    chain: &[u32],
+    o_m_f: &Pose,
+    reference: Reference,
+    o_m_link: &[Pose],
+    jac: &mut Jacobian,
+) {
+    let pe = o_m_f.translation;
+    jac.cols.iter_mut().for_each(|c| *c = [0.0; 6]);
+    for &s in chain.iter().rev() {
+        let c = &plan.columns[s as usize];
+        let Some(vel) = c.vel else {
+            continue;
+        };
+        let o_m_child = &o_m_link[plan.steps[s as usize].child];
+        let (lin, ang) = one_dof_column(c.kind, c.axis, o_m_child, pe);
+        jac.add(vel, c.factor, lin, ang);
+    }
+    apply_reference(reference, o_m_f, jac);
 }
 
 isa_dispatch! {
@@ -656,6 +756,13 @@ fn jacobian_columns_body(
             }
         }
     }
+    apply_reference(reference, o_m_f, jac);
+}
+
+/// World-aligned columns to `reference`'s, frame at `o_m_f`.
+#[inline(always)]
+fn apply_reference(reference: Reference, o_m_f: &Pose, jac: &mut Jacobian) {
+    let pe = o_m_f.translation;
     match reference {
         Reference::WorldAligned => {}
         Reference::Local => {

@@ -158,6 +158,57 @@ pub struct Plan {
     /// Every output is finite when every `|q|` is at most this (see
     /// [`finite_q_bound`]): the checked entry points then skip the output check.
     pub(crate) finite_q: f64,
+    /// For every step, the step that moves its parent body ([`NO_STEP`]:
+    /// the root): the chain of a frame is a walk up this list.
+    pub(crate) step_parent: Vec<u32>,
+    /// For every link, the step whose child it is ([`NO_STEP`]: the root
+    /// or a folded link).
+    pub(crate) body_step: Vec<u32>,
+    /// For every step, its Jacobian column.
+    pub(crate) columns: Vec<StepColumn>,
+}
+
+/// No step: the root body (or a folded link) in [`Plan::body_step`].
+pub(crate) const NO_STEP: u32 = u32::MAX;
+
+/// The longest chain the single Jacobian's chain path takes (its step list
+/// lives on the stack); a deeper frame takes the all-links path.
+pub(crate) const MAX_CHAIN: usize = 64;
+
+/// A step's column of the geometric Jacobian, resolved at compile time
+/// instead of per call: what `jacobian::one_dof_column` needs besides the
+/// poses, and where it goes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct StepColumn {
+    /// The joint's type (a general step's chain takes the all-links path).
+    pub kind: JointType,
+    /// The joint's unit axis, in its child link's axes.
+    pub axis: Vec3,
+    /// The velocity column its (followed) variable's rate fills; `None`
+    /// for a mimic of a joint without a variable.
+    pub vel: Option<usize>,
+    /// dv/dq: −1 for a flipped joint, times the mimic multipliers down to
+    /// the followed variable (in the order the tree walk multiplies them).
+    pub factor: f64,
+}
+
+impl StepColumn {
+    fn of(model: &Model, j: usize) -> StepColumn {
+        let joint = &model.joints[j];
+        let mut factor = if joint.flip { -1.0 } else { 1.0 };
+        let mut root = j;
+        while let Some(m) = model.joints[root].mimic {
+            factor *= m.multiplier;
+            root = m.joint;
+        }
+        let r = &model.joints[root];
+        StepColumn {
+            kind: joint.joint_type,
+            axis: joint.axis,
+            vel: r.variable.and(r.velocity),
+            factor,
+        }
+    }
 }
 
 /// A bound `Q` such that `max |q| ≤ Q` guarantees finite poses: with every
@@ -329,6 +380,9 @@ impl Plan {
         let mut link_body: Vec<(usize, Pose)> = vec![(0, Pose::IDENTITY); n];
         let mut steps = Vec::new();
         let mut folded = Vec::new();
+        let mut body_step = vec![NO_STEP; n];
+        let mut step_parent = Vec::new();
+        let mut columns = Vec::new();
         // Each joint's value as `a · q[var] + b` before flip and offset.
         let affine: Vec<Option<(usize, f64, f64)>> = crate::model::mimic_affine(model);
         let finite_q = finite_q_bound(model, &affine);
@@ -346,6 +400,9 @@ impl Plan {
                 continue;
             }
             link_body[c] = (c, Pose::IDENTITY);
+            step_parent.push(body_step[body]);
+            body_step[c] = steps.len() as u32;
+            columns.push(StepColumn::of(model, j));
             let a = joint.axis;
             let (var, scale, offset) = match joint.joint_type {
                 JointType::Floating | JointType::Planar | JointType::Ball | JointType::Free => {
@@ -452,6 +509,71 @@ impl Plan {
             links_placed,
             frames_placed,
             finite_q,
+            step_parent,
+            body_step,
+            columns,
+        }
+    }
+
+    /// The moving steps between frame `f` and the root, root first, into
+    /// `chain`; `None` when it has a floating, planar, ball or free joint
+    /// (whose column needs the joint frame) or more than [`MAX_CHAIN`]
+    /// steps: the caller then takes the all-links path.
+    #[inline]
+    pub(crate) fn one_dof_chain<'c>(
+        &self,
+        f: usize,
+        chain: &'c mut [u32; MAX_CHAIN],
+    ) -> Option<&'c [u32]> {
+        let mut s = self.body_step[self.frames[f].body];
+        let mut n = 0;
+        while s != NO_STEP {
+            if n == MAX_CHAIN || matches!(self.steps[s as usize].kind, StepKind::General { .. }) {
+                return None;
+            }
+            chain[n] = s;
+            n += 1;
+            s = self.step_parent[s as usize];
+        }
+        chain[..n].reverse();
+        Some(&chain[..n])
+    }
+
+    /// `world_T_body` of the children of `chain` (steps of one chain, root
+    /// first, as [`Plan::one_dof_chain`] gives them) into `o_m_link`, and
+    /// the base: the arithmetic of [`Plan::link_poses`] on those steps only
+    /// (so the same bits), for a frame's Jacobian.
+    #[inline(always)]
+    pub(crate) fn chain_poses_body(
+        &self,
+        model: &Model,
+        q: &[f64],
+        chain: &[u32],
+        o_m_link: &mut [Pose],
+    ) {
+        o_m_link[0] = self.base;
+        let mut prev = rows_of(&self.base);
+        let mut sines = [0.0; MAX_CHAIN];
+        let mut cosines = [0.0; MAX_CHAIN];
+        for ((group, sn), cs) in chain
+            .chunks(8)
+            .zip(sines.chunks_exact_mut(8))
+            .zip(cosines.chunks_exact_mut(8))
+        {
+            let mut angles = [0.0; 8];
+            for (a, &s) in angles.iter_mut().zip(group) {
+                *a = self.steps[s as usize].value(q);
+            }
+            let (s8, c8) = sin_cos_lanes(&angles);
+            sn.copy_from_slice(&s8);
+            cs.copy_from_slice(&c8);
+        }
+        // Each step's parent is the step before it (the first's, the base).
+        for ((&si, &sn), &cs) in chain.iter().zip(&sines).zip(&cosines) {
+            let s = &self.steps[si as usize];
+            let child = compose_rows(&prev, &s.local_with(model, q, sn, cs));
+            o_m_link[s.child] = pose_of(&child);
+            prev = child;
         }
     }
 

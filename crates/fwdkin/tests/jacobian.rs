@@ -690,6 +690,55 @@ fn forward_kinematics_jacobian_equals_forward_kinematics_then_jacobian_into() {
     }
 }
 
+/// `jacobian_into` computes only the poses of the frame's chain: on the
+/// humanoid (many branches) they and the Jacobian equal the one-pass FK +
+/// Jacobian's bit for bit, for every end effector; a chain deeper than the
+/// chain path's stack buffer (100 joints) takes the all-links path and
+/// still matches finite differences.
+#[test]
+fn jacobian_into_of_one_branch_and_of_a_100_joint_chain() {
+    let m = support::load("urdf/humanoid32.urdf");
+    let mut rng = Rng::new(5);
+    let (mut a, mut b) = (m.data(), m.data());
+    let (mut ja, mut jb) = (Jacobian::zeros(m.nv()), Jacobian::zeros(m.nv()));
+    let frames = m.end_effector_frames();
+    assert!(frames.len() > 10);
+    for frame in frames {
+        let q = rng.config(&m);
+        let pa = m
+            .jacobian_into(&q, frame, Reference::WorldAligned, &mut a, &mut ja)
+            .unwrap();
+        let pb = m
+            .forward_kinematics_jacobian(&q, frame, Reference::WorldAligned, &mut b, &mut jb)
+            .unwrap();
+        assert_eq!((pa, &ja), (pb, &jb), "frame {frame}");
+        let link = m.frame(frame).unwrap().link();
+        // The links the frame's moving joints carry (links on fixed
+        // joints are not computed: their entries are unspecified).
+        for j in m.chain_to_link(link).unwrap() {
+            let joint = m.joint(j).unwrap();
+            if joint.joint_type != JointType::Fixed {
+                let child = joint.child().index();
+                assert_eq!(a.o_m_link[child], b.o_m_link[child], "frame {frame}");
+            }
+        }
+    }
+    let mut urdf = String::from("<robot name=\"chain\"><link name=\"l0\"/>");
+    for i in 1..=100 {
+        urdf += &format!(
+            "<link name=\"l{i}\"/><joint name=\"j{i}\" type=\"revolute\"><parent link=\"l{}\"/>\
+             <child link=\"l{i}\"/><origin xyz=\"0.05 0 0\" rpy=\"0 0.2 0\"/><axis xyz=\"0 0 1\"/>\
+             <limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>",
+            i - 1
+        );
+    }
+    urdf += "</robot>";
+    let m = fwdkin::frontend::urdf::load_str(&urdf, None).unwrap();
+    let tip = m.frame_id("l100").unwrap();
+    let q = rng.config(&m);
+    assert_close_to_fd(&m, &q, tip, "100-joint chain");
+}
+
 /// The one-pass FK + Jacobian of planar 2R and 3R arms against the closed
 /// forms: tool at `Σ a_i (cos θ_1..i, sin θ_1..i)`, and column k of the
 /// linear rows `Σ_{i ≥ k} a_i (−sin θ_1..i, cos θ_1..i)` (Siciliano 3.35).
