@@ -41,6 +41,11 @@ fn bench_json_has_the_documented_keys() {
             .unwrap_or_else(|| panic!("{key} missing: {v}"));
         assert!(ns > 0.0 && ns < 1e6, "{key} = {ns}");
     }
+    // Loading the Panda's URDF takes tens of µs, not ns nor seconds.
+    let load_us = v["load_us"]
+        .as_f64()
+        .unwrap_or_else(|| panic!("load_us missing: {v}"));
+    assert!(load_us > 1.0 && load_us < 1e6, "load_us = {load_us}");
     assert_eq!(v["threads"], 2);
     assert!(
         ["baseline", "x86-64-v3", "avx512", "aarch64"].contains(&v["isa"].as_str().unwrap_or("")),
@@ -68,6 +73,7 @@ fn bench_text_names_each_measurement() {
         "{text}"
     );
     assert!(text.contains("end-effector frames: tool"), "{text}");
+    assert!(text.contains("load (file to model):"), "{text}");
 }
 
 #[test]

@@ -5,7 +5,10 @@
 //! single-configuration FK of every link and frame
 //! ([`fwdkin::Model::forward_kinematics`]), and batched FK of the
 //! end-effector frames' poses ([`fwdkin::batch::BatchFk`]) on one
-//! thread and on `--threads` threads.
+//! thread and on `--threads` threads, the geometric Jacobian of the deepest
+//! end-effector frame (alone, with FK in one pass, batched), and loading
+//! the model from its file (`load_us`: the median, or minimum, of at least
+//! [`LOAD_MIN_LOADS`] loads spanning at least [`LOAD_MIN_SECONDS`]).
 
 use crate::common::{self, CmdResult, Format};
 use fwdkin::batch::{BatchFk, BatchJacobian};
@@ -85,6 +88,39 @@ fn time_ns(
             t.elapsed().as_secs_f64() * 1e9 / (passes * items) as f64
         })
         .collect();
+    samples.sort_by(f64::total_cmp);
+    Ok(match stat {
+        Statistic::Median => samples[samples.len() / 2],
+        Statistic::Min => samples[0],
+    })
+}
+
+/// At least this many timed loads for `load_us`...
+const LOAD_MIN_LOADS: usize = 10;
+/// ...spanning at least this many seconds...
+const LOAD_MIN_SECONDS: f64 = 0.2;
+/// ...but no more loads once this many seconds have passed (a huge model).
+const LOAD_MAX_SECONDS: f64 = 2.0;
+
+/// Median (or minimum) time of loading `spec` from disk into a model
+/// (parse, validate, build: what the command itself did first), in µs, over
+/// at least [`LOAD_MIN_LOADS`] loads and [`LOAD_MIN_SECONDS`] (at most
+/// [`LOAD_MAX_SECONDS`] once one load has been timed).
+fn time_load_us(spec: &str, stat: Statistic) -> Result<f64, String> {
+    let start = Instant::now();
+    let mut samples = Vec::new();
+    loop {
+        let t = Instant::now();
+        let model =
+            fwdkin::load_with_options(spec, common::load_options()).map_err(|e| e.to_string())?;
+        samples.push(t.elapsed().as_secs_f64() * 1e6);
+        drop(black_box(model));
+        let elapsed = start.elapsed().as_secs_f64();
+        let enough = samples.len() >= LOAD_MIN_LOADS && elapsed >= LOAD_MIN_SECONDS;
+        if enough || elapsed >= LOAD_MAX_SECONDS || crate::limits::interrupted() {
+            break;
+        }
+    }
     samples.sort_by(f64::total_cmp);
     Ok(match stat {
         Statistic::Median => samples[samples.len() / 2],
@@ -216,6 +252,9 @@ pub fn run(args: Args) -> CmdResult {
         Ok(())
     })?;
 
+    meter.phase("loading the model", 6);
+    let load_us = time_load_us(&args.model, args.statistic)?;
+
     meter.phase("", MEASUREMENTS);
     drop(display);
     if crate::limits::interrupted() {
@@ -248,6 +287,7 @@ pub fn run(args: Args) -> CmdResult {
             jacobian_ns: round2(jacobian),
             fk_jacobian_ns: round2(fk_jacobian),
             batch_jacobian_ns_per_config: round2(batch_jacobian),
+            load_us: round2(load_us),
         })?,
         Format::Text => {
             crate::outln!(
@@ -293,6 +333,7 @@ pub fn run(args: Args) -> CmdResult {
             crate::outln!(
                 "batch Jacobian, 1 thread:              {batch_jacobian:9.1} ns per configuration"
             );
+            crate::outln!("load (file to model):                  {load_us:9.1} µs");
         }
     }
     Ok(())
@@ -319,10 +360,12 @@ struct Report<'a> {
     jacobian_ns: f64,
     fk_jacobian_ns: f64,
     batch_jacobian_ns_per_config: f64,
+    /// Loading the model from its file, in µs (not ns: a URDF takes tens of them).
+    load_us: f64,
 }
 
 /// How many measurements `bench` makes (its progress display counts them).
-const MEASUREMENTS: u64 = 6;
+const MEASUREMENTS: u64 = 7;
 
 /// How many configurations the batched Jacobian is timed on (its output is
 /// 6·nv numbers per configuration).
