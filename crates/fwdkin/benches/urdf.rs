@@ -4,7 +4,10 @@
 //! `cargo bench -p fwdkin --bench urdf -- --warm-up-time 1 --measurement-time 3`
 //!
 //! - `load`: file to model (`fwdkin::frontend::urdf::load_file`, which also
-//!   validates the tree and compiles the FK plan) vs `k::Chain::from_urdf_file`;
+//!   validates the tree) vs `k::Chain::from_urdf_file`, on the three robots
+//!   of the performance figures (Panda without its mimic tag, UR5, the
+//!   32-DOF humanoid: `fwdkin bench`'s `load_us`, beside Pinocchio's
+//!   `buildModelFromUrdf` in `report.sh`) and the Solo 12;
 //! - `fk all links`: the world pose of every link for one configuration,
 //!   fwdkin `forward_kinematics` into a reused `Data` (which checks `q`'s
 //!   length and finiteness) vs k `set_joint_positions_unchecked` +
@@ -22,6 +25,13 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 
 const ROBOTS: &[&str] = &["panda", "solo12"];
+/// The files `load` times, under `tests/data`, named as in the figures.
+const LOAD_ROBOTS: &[(&str, &str)] = &[
+    ("panda", "urdf/panda_nomimic.urdf"),
+    ("ur5", "robots/ur5.urdf"),
+    ("humanoid32", "urdf/humanoid32.urdf"),
+    ("solo12", "robots/solo12.urdf"),
+];
 const CONFIGS: usize = 256;
 
 fn path(robot: &str) -> String {
@@ -50,8 +60,8 @@ fn configs(n: usize, seed: u64) -> Vec<Vec<f64>> {
 
 fn load(c: &mut Criterion) {
     let mut g = c.benchmark_group("load");
-    for robot in ROBOTS {
-        let p = path(robot);
+    for (robot, file) in LOAD_ROBOTS {
+        let p = format!("{}/tests/data/{file}", env!("CARGO_MANIFEST_DIR"));
         g.bench_function(format!("{robot}/fwdkin"), |b| {
             b.iter(|| fwdkin::frontend::urdf::load_file(black_box(&p)).unwrap())
         });
