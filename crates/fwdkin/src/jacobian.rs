@@ -529,6 +529,7 @@ impl Model {
     /// the range of f64, a huge mimic multiplier): an error, never a NaN.
     /// Branch-free on the way through (`x − x` is 0 unless `x` is not finite).
     #[inline]
+    #[allow(clippy::eq_op)] // `x − x` on purpose: NaN for ±∞ and NaN, else 0
     fn check_finite_columns(&self, f: usize, jac: &Jacobian) -> Result<()> {
         let mut acc = [0.0f64; 6];
         for c in &jac.cols {
@@ -606,6 +607,7 @@ impl Model {
 }
 
 isa_dispatch! {
+    #[allow(clippy::too_many_arguments)]
     fn chain_jacobian(model: &Model, plan: &Plan, q: &[f64], chain: &[u32], f: usize, reference: Reference, o_m_link: &mut [Pose], jac: &mut Jacobian) -> Pose = chain_jacobian_body;
 }
 
