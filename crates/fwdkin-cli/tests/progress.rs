@@ -66,6 +66,7 @@ fn bench_json_keeps_its_keys_in_order() {
             "jacobian_ns",
             "fk_jacobian_ns",
             "batch_jacobian_ns_per_config",
+            "load_us",
         ]
     );
     assert_eq!(v["model"], "planar2r");
