@@ -119,7 +119,7 @@ pub fn interrupted() -> bool {
 }
 
 /// How far a long run has got: `done` of `total` units, in a named phase.
-/// Workers add to it from any thread; [`with_progress`] draws it.
+/// Workers add to it from any thread; a [`Progress`] draws it.
 pub struct Meter {
     done: AtomicU64,
     total: u64,
