@@ -177,9 +177,10 @@ pub fn write_error(e: io::Error) -> String {
 /// No control character of a hostile name reaches the terminal: the text
 /// passes [`fwdkin::escape::stdout_text`], which leaves JSON the same JSON.
 pub fn out_str(text: &str) -> CmdResult {
-    io::stdout()
-        .lock()
-        .write_all(fwdkin::escape::stdout_text(text).as_bytes())
+    // Escaped as it is written: no second copy of a long text.
+    let mut w = EscapedStdout::default();
+    w.write_all(text.as_bytes())
+        .and_then(|()| w.finish())
         .map_err(write_error)
 }
 
@@ -236,11 +237,16 @@ impl EscapedStdout {
 
 impl Write for EscapedStdout {
     fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
-        self.pending.extend_from_slice(buf);
+        // At most PENDING_MAX bytes at a time (write_all comes back for the
+        // rest), so that a long text is not copied whole.
+        let n = buf
+            .len()
+            .min(PENDING_MAX.saturating_sub(self.pending.len()).max(1));
+        self.pending.extend_from_slice(&buf[..n]);
         if self.pending.len() >= PENDING_MAX {
             self.drain(false)?;
         }
-        Ok(buf.len())
+        Ok(n)
     }
     fn flush(&mut self) -> io::Result<()> {
         self.drain(false)?;
@@ -683,25 +689,25 @@ pub fn print_frames(out: &mut impl Write, r: &FramesOutput, format: Format) -> C
 /// Cells are one line each: a name's control characters are escaped
 /// ([`terminal_text`]), so no name can break the table.
 pub fn table(rows: &[Vec<String>], indent: &str) -> String {
-    let rows: Vec<Vec<String>> = rows
-        .iter()
-        .map(|r| r.iter().map(|c| terminal_text(c)).collect())
-        .collect();
-    let rows = &rows;
+    // Each cell is escaped once to measure and once to write, so that no
+    // escaped copy of a long table is kept.
     let ncol = rows.iter().map(Vec::len).max().unwrap_or(0);
     let mut width = vec![0; ncol];
     for r in rows {
         for (i, c) in r.iter().enumerate() {
-            width[i] = width[i].max(c.chars().count());
+            width[i] = width[i].max(terminal_text(c).chars().count());
         }
     }
     let mut out = String::new();
+    let mut line = String::new();
     for r in rows {
-        let mut line = indent.to_string();
+        line.clear();
+        line += indent;
         for (i, c) in r.iter().enumerate() {
-            line += c;
+            let c = terminal_text(c);
+            line += &c;
             if i + 1 < r.len() {
-                line += &" ".repeat(width[i] - c.chars().count() + 2);
+                line.extend(std::iter::repeat_n(' ', width[i] - c.chars().count() + 2));
             }
         }
         out += line.trim_end();

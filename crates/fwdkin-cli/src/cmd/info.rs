@@ -248,6 +248,8 @@ fn text(model: &Model) -> String {
     } else {
         out += &table(&rows, "  ");
     }
+    // The rows of a 10⁶-joint model are hundreds of MB: gone before the next table.
+    drop(rows);
 
     let mimics: Vec<(&Joint, fwdkin::model::Mimic)> =
         joints.iter().filter_map(|j| Some((j, j.mimic?))).collect();
@@ -298,6 +300,7 @@ fn text(model: &Model) -> String {
         ]);
     }
     out += &table(&rows, "  ");
+    drop(rows);
     let ee: Vec<&str> = model
         .end_effector_frames()
         .iter()
