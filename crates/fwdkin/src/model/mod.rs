@@ -1200,9 +1200,9 @@ impl Model {
             }
             .into());
         }
+        let f = index_value(self.frames.len())?;
         // Ids made so far stay valid; a Data made before has too few frames.
         self.lineage.derive();
-        let f = index_value(self.frames.len())?;
         self.frames.push(Frame {
             name,
             link,
